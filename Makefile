@@ -1,0 +1,43 @@
+# Knotwork: `make run` starts the program, `make test` runs the whole test suite.
+# Both create .venv and install the project (with its test extra) when needed.
+PYTHON ?= python3
+VENV := .venv
+STAMP := $(VENV)/.installed
+# System libraries a headless Debian/Ubuntu machine lacks for Qt (xcb) and VTK under Xvfb.
+APT_PACKAGES := xvfb xauth libgl1-mesa-dri libegl1 libegl-mesa0 libdbus-1-3 libfontconfig1 \
+	libglib2.0-0 libxkbcommon0 libxkbcommon-x11-0 libxcb-cursor0 libxcb-icccm4 libxcb-image0 \
+	libxcb-keysyms1 libxcb-render-util0 libxcb-render0 libxcb-shape0 libxcb-util1 libxcb-xkb1
+
+.PHONY: run test bench system-deps clean
+
+$(STAMP): pyproject.toml
+	test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
+	$(VENV)/bin/python -m pip install --quiet --upgrade pip
+	$(VENV)/bin/python -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+system-deps:
+	@missing=""; for p in $(APT_PACKAGES); do \
+		dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+		if [ "$$(id -u)" = 0 ]; then \
+			export DEBIAN_FRONTEND=noninteractive; \
+			apt-get install -y -q $$missing || { apt-get update -q && apt-get install -y -q $$missing; }; \
+		else \
+			echo "Missing system packages; install them with:"; \
+			echo "  sudo apt-get install -y$$missing"; exit 1; \
+		fi; \
+	fi
+
+run: $(STAMP)
+	$(VENV)/bin/python -m core.demo
+
+test: system-deps $(STAMP)
+	@$(VENV)/bin/python -m pytest; rc=$$?; \
+	if [ $$rc = 5 ]; then echo "pytest collected no tests: failing"; exit 1; fi; exit $$rc
+
+bench: $(STAMP)
+	$(VENV)/bin/python benchmarks/bench_core.py
+
+clean:
+	rm -rf $(VENV) build *.egg-info

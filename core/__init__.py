@@ -1,0 +1,45 @@
+"""Knotwork's spline engine: pure numpy (+ scipy), no GUI imports.
+
+Public API::
+
+    from core import BSplineCurve, BSplineSurface, basis_functions, SplineError
+
+See README.md for the conventions (NURBS Book knot vectors with n + p + 1 entries, modes
+open / clamped / closed, right-limit evaluation at interior knots).
+"""
+from .analysis import arc_length, curvature, frenet_frame, surface_curvatures, torsion
+from .basis import basis_functions
+from .bezier import bernstein, bezier_curve, bezier_surface, de_boor, de_casteljau
+from .cache import CurveSampler, SurfaceSampler
+from .curve import BSplineCurve
+from .errors import (
+    ControlPointError,
+    DegreeError,
+    EmptyDomainError,
+    KnotCountError,
+    KnotMultiplicityError,
+    KnotOrderError,
+    KnotPeriodicityError,
+    KnotValueError,
+    ModeError,
+    ParameterError,
+    PointCountError,
+    RadiusError,
+    SplineError,
+    WeightError,
+)
+from .hull import Hull, convex_hull, strong_convex_hulls
+from .knots import MAX_DEGREE, MODES, generate_knots
+from .sampling import breakpoints, sample_parameters
+from .surface import BSplineSurface
+
+__all__ = [
+    "BSplineCurve", "BSplineSurface", "basis_functions", "SplineError",
+    "ControlPointError", "DegreeError", "EmptyDomainError", "KnotCountError",
+    "KnotMultiplicityError", "KnotOrderError", "KnotPeriodicityError", "KnotValueError",
+    "ModeError", "ParameterError", "PointCountError", "RadiusError", "WeightError",
+    "bernstein", "bezier_curve", "bezier_surface", "de_boor", "de_casteljau",
+    "CurveSampler", "SurfaceSampler", "Hull", "convex_hull", "strong_convex_hulls",
+    "MAX_DEGREE", "MODES", "generate_knots", "breakpoints", "sample_parameters",
+    "arc_length", "curvature", "frenet_frame", "surface_curvatures", "torsion",
+]

@@ -1,0 +1,147 @@
+"""Cached basis matrices for fixed knots, degree and parameters.
+
+While the user drags a control point, only the points change: the basis matrix ``B`` (rows =
+samples, columns = basis functions) stays the same. A sampler builds it once (sparse, at most
+p+1 non-zeros per row) and then
+
+* ``evaluate(obj)`` re-evaluates everything with one sparse product ``B @ P``;
+* ``update(obj, indices)`` recomputes only the samples whose basis functions support the moved
+  points (local support: at most p+1 spans per point), returning which rows changed.
+
+Rational objects are handled in homogeneous coordinates. Surfaces use one matrix per direction
+and update the sub-grid ``rows_u x rows_v`` of a moved net point.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from numpy.typing import ArrayLike, NDArray
+
+from .basis import assemble, local_basis
+from .curve import BSplineCurve
+from .direction import Direction
+from .surface import BSplineSurface, grid_product
+
+FloatArray = NDArray[np.float64]
+IntArray = NDArray[np.intp]
+
+
+def stored_indices(direction: Direction, user_index: int) -> list[int]:
+    """Basis-function (column) indices that carry a user point (two for wrapped copies)."""
+    cols = [user_index]
+    if direction.mode == "closed" and user_index < direction.degree:
+        cols.append(user_index + direction.n_user)
+    return cols
+
+
+class DirectionMatrix:
+    """Sparse basis matrix of one direction at fixed parameters, with column -> rows lookup."""
+
+    __slots__ = ("direction", "params", "matrix", "_csc")
+
+    def __init__(self, direction: Direction, params: ArrayLike) -> None:
+        self.direction = direction
+        self.params = direction.parameters(params)
+        spans = direction.spans(self.params)
+        values = local_basis(direction.knots, direction.degree, spans, self.params)
+        self.matrix: sp.csr_matrix = assemble(values, spans, direction.degree, direction.stored_count)
+        self._csc: sp.csc_matrix | None = None
+
+    def matches(self, direction: Direction) -> bool:
+        return self.direction.n_user == direction.n_user and self.direction.same_as(direction)
+
+    def rows_for(self, user_indices: ArrayLike) -> IntArray:
+        """Sorted sample rows influenced by any of the user points."""
+        if self._csc is None:
+            self._csc = self.matrix.tocsc()
+        csc = self._csc
+        cols = [c for i in np.atleast_1d(user_indices) for c in stored_indices(self.direction, int(i))]
+        parts = [csc.indices[csc.indptr[c]: csc.indptr[c + 1]] for c in cols]
+        return np.unique(np.concatenate(parts)) if parts else np.empty(0, dtype=np.intp)
+
+
+class CurveSampler:
+    """Samples of a curve at fixed parameters, updated locally when points move.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> c = BSplineCurve(np.random.default_rng(0).random((50, 3)))
+    >>> s = CurveSampler(c, np.linspace(0, 1, 1000))
+    >>> c2 = c.with_point(10, [0, 0, 5])
+    >>> rows = s.update(c2, [10])
+    >>> bool(np.allclose(s.values, c2.evaluate(s.params)))
+    True
+    """
+
+    def __init__(self, curve: BSplineCurve, params: ArrayLike) -> None:
+        self.basis = DirectionMatrix(curve.direction, params)
+        self.values = self.evaluate(curve)
+
+    @property
+    def params(self) -> FloatArray:
+        return self.basis.params
+
+    def matches(self, curve: BSplineCurve) -> bool:
+        """True when ``curve`` has the knots, degree and mode this sampler was built for."""
+        return self.basis.matches(curve.direction)
+
+    def evaluate(self, curve: BSplineCurve) -> FloatArray:
+        """All samples by one sparse product; also stored as ``values``."""
+        self.values = self._rows(curve, None)
+        return self.values
+
+    def update(self, curve: BSplineCurve, user_indices: ArrayLike) -> IntArray:
+        """Recompute the samples supported by the moved points; returns the changed rows."""
+        rows = self.basis.rows_for(user_indices)
+        if rows.size:
+            self.values[rows] = self._rows(curve, rows)
+        return rows
+
+    def _rows(self, curve: BSplineCurve, rows: IntArray | None) -> FloatArray:
+        matrix = self.basis.matrix if rows is None else self.basis.matrix[rows]
+        if curve.is_rational:
+            h = matrix @ curve.homogeneous_points()
+            return h[:, :-1] / h[:, -1:]
+        return np.asarray(matrix @ curve.wrapped_control_points)
+
+
+class SurfaceSampler:
+    """Grid samples of a surface at fixed ``u`` and ``v``, with optional first partials for
+    normals, updated on the sub-grid a moved net point supports."""
+
+    def __init__(self, surface: BSplineSurface, u: ArrayLike, v: ArrayLike) -> None:
+        du, dv = surface.directions
+        self.u = DirectionMatrix(du, u)
+        self.v = DirectionMatrix(dv, v)
+        self._bu = self.u.matrix.toarray()
+        self._bv = self.v.matrix.toarray()
+        self.values = self.evaluate(surface)
+
+    def matches(self, surface: BSplineSurface) -> bool:
+        du, dv = surface.directions
+        return self.u.matches(du) and self.v.matches(dv)
+
+    def evaluate(self, surface: BSplineSurface) -> FloatArray:
+        self.values = self._block(surface, slice(None), slice(None))
+        return self.values
+
+    def update(self, surface: BSplineSurface, indices: ArrayLike) -> tuple[IntArray, IntArray]:
+        """Recompute the block of samples supported by the moved (i, j) net points."""
+        pairs = np.atleast_2d(np.asarray(indices, dtype=int))
+        rows = self.u.rows_for(pairs[:, 0])
+        cols = self.v.rows_for(pairs[:, 1])
+        if rows.size and cols.size:
+            lo_r, hi_r, lo_c, hi_c = rows[0], rows[-1] + 1, cols[0], cols[-1] + 1
+            if hi_r - lo_r == rows.size and hi_c - lo_c == cols.size:
+                self.values[lo_r:hi_r, lo_c:hi_c] = self._block(surface, slice(lo_r, hi_r),
+                                                                slice(lo_c, hi_c))
+            else:
+                self.values[np.ix_(rows, cols)] = self._block(surface, rows, cols)
+        return rows, cols
+
+    def _block(self, surface: BSplineSurface, rows: object, cols: object) -> FloatArray:
+        values = grid_product(self._bu[rows], surface.homogeneous_net(), self._bv[cols])
+        if surface.is_rational:
+            return values[..., :3] / values[..., 3:]
+        return values

@@ -1,0 +1,69 @@
+"""Errors raised by the spline engine.
+
+Every rule that an input can break has its own subclass of :class:`SplineError`, so that callers
+(the file loader, the editor's panels) can tell the rules apart, and every message names the
+argument and the rule, e.g. ``"weights[5]: must be finite and > 0, got -1.0"``.
+"""
+from __future__ import annotations
+
+
+class SplineError(ValueError):
+    """Base class of every error the spline engine raises for bad input."""
+
+
+class DegreeError(SplineError):
+    """The degree is not an integer between 1 and 10."""
+
+
+class ModeError(SplineError):
+    """The mode is not one of ``open``, ``clamped``, ``closed``."""
+
+
+class ControlPointError(SplineError):
+    """Control points have the wrong shape or are not finite."""
+
+
+class PointCountError(SplineError):
+    """Too few control points for the degree (n >= p + 1 is needed)."""
+
+
+class KnotValueError(SplineError):
+    """A knot is not a finite number, or the knot array has the wrong shape."""
+
+
+class KnotOrderError(SplineError):
+    """The knot vector decreases somewhere."""
+
+
+class KnotCountError(SplineError):
+    """The knot vector does not have n + p + 1 entries."""
+
+
+class KnotMultiplicityError(SplineError):
+    """A knot is repeated more often than the degree allows."""
+
+
+class KnotPeriodicityError(SplineError):
+    """The knots of a closed object do not repeat their spacing across the seam."""
+
+
+class EmptyDomainError(SplineError):
+    """The domain [t_p, t_n] has zero length."""
+
+
+class WeightError(SplineError):
+    """Weights have the wrong shape, or a weight is not finite and positive."""
+
+
+class ParameterError(SplineError):
+    """A parameter value is not finite, or lies outside the domain."""
+
+
+class RadiusError(SplineError):
+    """A tube radius is not finite and positive."""
+
+
+def describe(value: object) -> str:
+    """Short, readable rendering of an offending value for an error message."""
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."

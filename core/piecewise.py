@@ -1,0 +1,122 @@
+"""Piecewise power-basis form of a B-spline and Horner evaluation over sorted parameters.
+
+This is the Taylor-expansion scheme of seed 000 (after W. Boehm): each non-empty knot span is
+converted *once* into a polynomial in a normalised local parameter, then points and derivatives
+are evaluated by Horner's rule. The expansion point is the middle of the span and the local
+parameter is ``x = (u - mid) / h`` in ``[-1/2, 1/2]`` (``h`` the span length), which keeps the
+monomial coefficients well conditioned up to degree 10.
+
+Coefficients come from the derivatives of the basis functions at the span centres
+(The NURBS Book A2.3, vectorised over spans): ``a_l = h^l / l! * sum_k N^(l)_{i-p+k}(mid) P_{i-p+k}``.
+For sorted parameters (what a sampler produces) each span's parameters form one contiguous block
+and the Horner loop runs with scalar coefficients per block; otherwise coefficients are gathered
+per parameter.
+"""
+from __future__ import annotations
+
+from math import factorial
+
+import numpy as np
+from numpy.typing import NDArray
+
+from .basis import local_basis_derivatives
+from .knots import nonempty_spans
+
+FloatArray = NDArray[np.float64]
+
+# Below this many parameters per span on average, gathering per parameter beats a Python loop
+# over the spans.
+_MIN_BLOCK = 48
+
+
+class SpanBasis:
+    """Power-basis coefficients of every basis function on every non-empty span.
+
+    ``matrix[s, k, l]`` is the coefficient of ``x^l`` of ``N_{span_s - p + k}`` on span ``s``.
+    Depends on the knots and degree only, so a curve computes it once and reuses it for any
+    control points.
+    """
+
+    __slots__ = ("degree", "spans", "low", "mid", "width", "matrix")
+
+    def __init__(self, knots: FloatArray, degree: int, n: int) -> None:
+        p = degree
+        self.degree = p
+        self.spans = nonempty_spans(knots, p, n)
+        self.low = knots[self.spans]
+        high = knots[self.spans + 1]
+        self.width = high - self.low
+        self.mid = 0.5 * (self.low + high)
+        ders = local_basis_derivatives(knots, p, self.spans, self.mid, p)   # (p+1, S, p+1)
+        scale = self.width[None, :] ** np.arange(p + 1)[:, None]            # (p+1, S)
+        scale /= np.array([factorial(k) for k in range(p + 1)], dtype=float)[:, None]
+        self.matrix = np.ascontiguousarray((ders * scale[:, :, None]).transpose(1, 2, 0))
+
+    def coefficients(self, points: FloatArray) -> FloatArray:
+        """Per-span polynomial coefficients (S, p+1, D) of the curve with these control points."""
+        p = self.degree
+        local = points[(self.spans - p)[:, None] + np.arange(p + 1)]        # (S, p+1, D)
+        return np.einsum("skl,skd->sld", self.matrix, local)
+
+    def locate(self, params: FloatArray) -> NDArray[np.intp]:
+        """Index into ``spans`` for each parameter (right limit inside, left limit at the end)."""
+        idx = np.searchsorted(self.low, params, side="right") - 1
+        np.clip(idx, 0, self.low.size - 1, out=idx)
+        return idx
+
+
+def derivative_coefficients(coeffs: FloatArray, width: FloatArray, order: int) -> FloatArray:
+    """Coefficients (S, p+1-order, D) of the ``order``-th derivative with respect to ``u``."""
+    p = coeffs.shape[1] - 1
+    if order > p:
+        return np.zeros((coeffs.shape[0], 1, coeffs.shape[2]))
+    powers = np.arange(order, p + 1)
+    falling = np.array([factorial(l) // factorial(l - order) for l in powers], dtype=float)
+    scale = falling[None, :, None] / width[:, None, None] ** order
+    return coeffs[:, order:, :] * scale
+
+
+def horner(coeffs: FloatArray, basis: SpanBasis, params: FloatArray) -> FloatArray:
+    """Evaluate per-span polynomials ``coeffs`` (S, q+1, D) at ``params``; returns (m, D)."""
+    m = params.shape[0]
+    dim = coeffs.shape[2]
+    if m == 0:
+        return np.empty((0, dim))
+    is_sorted = m < 2 or bool(np.all(params[1:] >= params[:-1]))
+    if is_sorted and m >= _MIN_BLOCK * basis.low.size:
+        return _horner_blocks(coeffs, basis, params)
+    return _horner_gather(coeffs, basis, params)
+
+
+def _horner_blocks(coeffs: FloatArray, basis: SpanBasis, params: FloatArray) -> FloatArray:
+    q = coeffs.shape[1] - 1
+    dim = coeffs.shape[2]
+    out = np.empty((dim, params.shape[0]))
+    bounds = np.searchsorted(params, basis.low, side="left")
+    bounds[0] = 0
+    bounds = np.append(bounds, params.shape[0])
+    for s in range(basis.low.size):
+        a, b = bounds[s], bounds[s + 1]
+        if a == b:
+            continue
+        x = params[a:b] - basis.mid[s]
+        x *= 1.0 / basis.width[s]
+        block = out[:, a:b]
+        c = coeffs[s]
+        block[:] = c[q][:, None]
+        for l in range(q - 1, -1, -1):
+            block *= x
+            block += c[l][:, None]
+    return out.T.copy()
+
+
+def _horner_gather(coeffs: FloatArray, basis: SpanBasis, params: FloatArray) -> FloatArray:
+    q = coeffs.shape[1] - 1
+    idx = basis.locate(params)
+    x = (params - basis.mid[idx]) / basis.width[idx]
+    x = x[:, None]
+    out = coeffs[idx, q, :].copy()
+    for l in range(q - 1, -1, -1):
+        out *= x
+        out += coeffs[idx, l, :]
+    return out

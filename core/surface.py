@@ -1,0 +1,251 @@
+"""Tensor-product B-spline / NURBS surfaces as immutable values.
+
+``S(u, v) = sum_ij N_i,p(u) N_j,q(v) w_ij P_ij / sum_ij N_i,p(u) N_j,q(v) w_ij``. Each direction
+follows the curve conventions of :mod:`core.curve` (n + p + 1 knots, modes open / clamped / closed,
+closed directions wrap the net by the degree). The first index of the control net is ``u``.
+"""
+from __future__ import annotations
+
+from math import comb
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from .direction import Direction
+from .validation import check_count, check_points, check_weights, wrap_rows
+
+FloatArray = NDArray[np.float64]
+
+
+def _pair(value: object, name: str) -> tuple[object, object]:
+    if isinstance(value, (tuple, list)) and len(value) == 2 and not isinstance(value, str):
+        return value[0], value[1]
+    if isinstance(value, (tuple, list)):
+        raise ValueError(f"{name}: give one value or a pair (u, v), got {len(value)} values")
+    return value, value
+
+
+class BSplineSurface:
+    """A B-spline / NURBS tensor-product surface in 3-D.
+
+    Parameters
+    ----------
+    control_net : (nu, nv, 3) array; the first index runs along u
+    degree : int or (p, q)
+    knots : (U, V) full knot vectors, either may be None (generated), or None
+    weights : (nu, nv) positive weights, or None
+    mode : one mode or a pair (mode_u, mode_v)
+    """
+
+    __slots__ = ("_net", "_weights", "_u", "_v", "_homogeneous")
+
+    def __init__(self, control_net: ArrayLike, degree: object = 3,
+                 knots: tuple[ArrayLike | None, ArrayLike | None] | None = None,
+                 weights: ArrayLike | None = None, mode: object = "clamped") -> None:
+        self._net = check_points(control_net, ndim=3, name="control_net", dims=(3,))
+        nu, nv = self._net.shape[:2]
+        pu, pv = _pair(degree, "degree")
+        mu, mv = _pair(mode, "mode")
+        ku, kv = (None, None) if knots is None else _pair(knots, "knots")
+        self._u = Direction(nu, pu, mu, ku, "u")
+        self._v = Direction(nv, pv, mv, kv, "v")
+        check_count(nu, self._u.degree, "control_net (u direction)")
+        check_count(nv, self._v.degree, "control_net (v direction)")
+        self._weights = check_weights(weights, (nu, nv))
+        self._homogeneous: FloatArray | None = None
+
+    # ----------------------------------------------------------------- properties
+    @property
+    def control_net(self) -> FloatArray:
+        return self._net
+
+    @property
+    def control_points(self) -> FloatArray:
+        return self._net
+
+    @property
+    def weights(self) -> FloatArray:
+        return self._weights
+
+    @property
+    def degree(self) -> tuple[int, int]:
+        return self._u.degree, self._v.degree
+
+    @property
+    def mode(self) -> tuple[str, str]:
+        return self._u.mode, self._v.mode
+
+    @property
+    def knots(self) -> tuple[FloatArray, FloatArray]:
+        return self._u.knots, self._v.knots
+
+    @property
+    def knots_generated(self) -> tuple[bool, bool]:
+        return self._u.generated, self._v.generated
+
+    @property
+    def domain(self) -> tuple[tuple[float, float], tuple[float, float]]:
+        return self._u.domain, self._v.domain
+
+    @property
+    def directions(self) -> tuple[Direction, Direction]:
+        return self._u, self._v
+
+    @property
+    def is_rational(self) -> bool:
+        return bool(np.any(self._weights != self._weights.flat[0]))
+
+    def _wrap(self, array: FloatArray) -> FloatArray:
+        if self._u.mode == "closed":
+            array = wrap_rows(array, self._u.degree, axis=0)
+        if self._v.mode == "closed":
+            array = wrap_rows(array, self._v.degree, axis=1)
+        return array
+
+    @property
+    def wrapped_control_net(self) -> FloatArray:
+        return self._wrap(self._net)
+
+    @property
+    def wrapped_weights(self) -> FloatArray:
+        return self._wrap(self._weights)
+
+    def homogeneous_net(self) -> FloatArray:
+        """Wrapped net in homogeneous form (nu, nv, 4): ``(w P, w)``; plain net if non-rational."""
+        if self._homogeneous is None:
+            if self.is_rational:
+                w = self.wrapped_weights[..., None]
+                self._homogeneous = np.concatenate([self.wrapped_control_net * w, w], axis=2)
+            else:
+                self._homogeneous = np.ascontiguousarray(self.wrapped_control_net)
+        return self._homogeneous
+
+    # ----------------------------------------------------------------- evaluation
+    def evaluate(self, u: ArrayLike, v: ArrayLike) -> FloatArray:
+        """Points on the tensor grid ``u x v``: (len(u), len(v), 3)."""
+        bu = self._u.dense_basis(self._u.parameters(u, "u"))[0]
+        bv = self._v.dense_basis(self._v.parameters(v, "v"))[0]
+        values = grid_product(bu, self.homogeneous_net(), bv)
+        if self.is_rational:
+            return values[..., :3] / values[..., 3:]
+        return values
+
+    def derivatives(self, u: ArrayLike, v: ArrayLike, order: int = 1) -> FloatArray:
+        """Partial derivatives (order+1, order+1, len(u), len(v), 3), zero where k + l > order.
+
+        ``[k, l]`` is d^(k+l) S / du^k dv^l; rational surfaces use The NURBS Book A4.4.
+        """
+        if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 0:
+            raise ValueError(f"order: must be an integer >= 0, got {order!r}")
+        bu = self._u.dense_basis(self._u.parameters(u, "u"), order)
+        bv = self._v.dense_basis(self._v.parameters(v, "v"), order)
+        net = self.homogeneous_net()
+        dim = net.shape[2]
+        raw = np.zeros((order + 1, order + 1, bu.shape[1], bv.shape[1], dim))
+        for k in range(order + 1):
+            half = np.tensordot(bu[k], net, axes=(1, 0))          # (mu, nv, D)
+            for l in range(order + 1 - k):
+                raw[k, l] = np.matmul(bv[l][None], half)
+        if not self.is_rational:
+            return raw
+        return rational_surface_derivatives(raw, order)
+
+    def normals(self, u: ArrayLike, v: ArrayLike) -> FloatArray:
+        """Unit normals ``S_u x S_v / |S_u x S_v|`` on the grid (len(u), len(v), 3).
+
+        Where the cross product vanishes (a pole, a collapsed edge), the normal is taken from
+        a point a little inside the domain.
+        """
+        uu = self._u.parameters(u, "u")
+        vv = self._v.parameters(v, "v")
+        normal = self._raw_normals(uu, vv)
+        length = np.linalg.norm(normal, axis=2)
+        scale = float(np.nanmax(length)) if length.size else 0.0
+        bad = ~(length > 1e-10 * max(scale, 1e-300))
+        if np.any(bad):
+            (u0, u1), (v0, v1) = self.domain
+            nudge_u = np.clip(uu, u0 + 1e-6 * (u1 - u0), u1 - 1e-6 * (u1 - u0))
+            nudge_v = np.clip(vv, v0 + 1e-6 * (v1 - v0), v1 - 1e-6 * (v1 - v0))
+            for i, j in np.argwhere(bad):
+                normal[i, j] = self._raw_normals(nudge_u[i:i + 1], nudge_v[j:j + 1])[0, 0]
+            length = np.linalg.norm(normal, axis=2)
+        return normal / np.where(length > 0, length, 1.0)[..., None]
+
+    def _raw_normals(self, u: FloatArray, v: FloatArray) -> FloatArray:
+        d = self.derivatives(u, v, 1)
+        return np.cross(d[1, 0], d[0, 1])
+
+    # ----------------------------------------------------------------- new values
+    def _replace(self, **changes: object) -> "BSplineSurface":
+        u, v = self._u, self._v
+        args: dict[str, object] = dict(
+            control_net=self._net, degree=(u.degree, v.degree),
+            knots=(None if u.generated else u.knots, None if v.generated else v.knots),
+            weights=self._weights, mode=(u.mode, v.mode))
+        args.update(changes)
+        return BSplineSurface(**args)  # type: ignore[arg-type]
+
+    def with_control_net(self, net: ArrayLike) -> "BSplineSurface":
+        net = np.asarray(net, dtype=float)
+        weights = self._weights if net.shape[:2] == self._net.shape[:2] else None
+        return self._replace(control_net=net, weights=weights)
+
+    def with_point(self, index: tuple[int, int], point: ArrayLike) -> "BSplineSurface":
+        net = np.array(self._net)
+        net[index] = point
+        return self._replace(control_net=net)
+
+    def with_weights(self, weights: ArrayLike | None) -> "BSplineSurface":
+        return self._replace(weights=weights)
+
+    def with_knots(self, knots: tuple[ArrayLike | None, ArrayLike | None]) -> "BSplineSurface":
+        return self._replace(knots=knots)
+
+    def with_degree(self, degree: object) -> "BSplineSurface":
+        """New degrees; knots are regenerated in the directions whose degree changed."""
+        pu, pv = _pair(degree, "degree")
+        ku = None if pu != self._u.degree or self._u.generated else self._u.knots
+        kv = None if pv != self._v.degree or self._v.generated else self._v.knots
+        return self._replace(degree=(pu, pv), knots=(ku, kv))
+
+    def with_mode(self, mode: object) -> "BSplineSurface":
+        """New modes; knots are regenerated in the directions whose mode changed."""
+        mu, mv = _pair(mode, "mode")
+        ku = None if mu != self._u.mode or self._u.generated else self._u.knots
+        kv = None if mv != self._v.mode or self._v.generated else self._v.knots
+        return self._replace(mode=(mu, mv), knots=(ku, kv))
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, BSplineSurface):
+            return NotImplemented
+        return (self._u.same_as(other._u) and self._v.same_as(other._v)
+                and np.array_equal(self._net, other._net)
+                and np.array_equal(self._weights, other._weights))
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def __repr__(self) -> str:
+        kind = "NURBS" if self.is_rational else "B-spline"
+        return (f"BSplineSurface({kind}, degree={self.degree}, mode={self.mode}, "
+                f"net={self._net.shape[0]}x{self._net.shape[1]})")
+
+
+def grid_product(bu: FloatArray, net: FloatArray, bv: FloatArray) -> FloatArray:
+    """``sum_ij bu[a, i] net[i, j, :] bv[b, j]`` as a contiguous (mu, mv, D) array."""
+    half = np.tensordot(bu, net, axes=(1, 0))            # (mu, nv, D)
+    return np.matmul(bv[None], half)                      # (mu, mv, D)
+
+
+def rational_surface_derivatives(raw: FloatArray, order: int) -> FloatArray:
+    """Derivatives of ``A / w`` from homogeneous partials ``raw`` (The NURBS Book A4.4)."""
+    a, w = raw[..., :3], raw[..., 3:]
+    out = np.zeros_like(a)
+    for k in range(order + 1):
+        for l in range(order + 1 - k):
+            value = a[k, l].copy()
+            for i in range(k + 1):
+                for j in range(l + 1):
+                    if i or j:
+                        value -= comb(k, i) * comb(l, j) * w[i, j] * out[k - i, l - j]
+            out[k, l] = value / w[0, 0]
+    return out
