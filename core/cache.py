@@ -35,29 +35,53 @@ def stored_indices(direction: Direction, user_index: int) -> list[int]:
 
 
 class DirectionMatrix:
-    """Sparse basis matrix of one direction at fixed parameters, with column -> rows lookup."""
+    """Basis matrix of one direction at fixed parameters, with point -> sample rows lookup.
 
-    __slots__ = ("direction", "params", "matrix", "_csc")
+    Keeps the local form (span and p+1 non-zero values per sample) next to the sparse matrix,
+    so that a moved point re-evaluates its rows with a few small dense operations.
+    """
+
+    __slots__ = ("direction", "params", "spans", "local", "columns", "matrix", "_sorted")
 
     def __init__(self, direction: Direction, params: ArrayLike) -> None:
+        p = direction.degree
         self.direction = direction
         self.params = direction.parameters(params)
-        spans = direction.spans(self.params)
-        values = local_basis(direction.knots, direction.degree, spans, self.params)
-        self.matrix: sp.csr_matrix = assemble(values, spans, direction.degree, direction.stored_count)
-        self._csc: sp.csc_matrix | None = None
+        self.spans = direction.spans(self.params)
+        self.local = local_basis(direction.knots, p, self.spans, self.params)
+        self.columns = (self.spans - p)[:, None] + np.arange(p + 1)
+        self.matrix: sp.csr_matrix = assemble(self.local, self.spans, p, direction.stored_count)
+        self._sorted = bool(np.all(np.diff(self.spans) >= 0))
 
     def matches(self, direction: Direction) -> bool:
         return self.direction.n_user == direction.n_user and self.direction.same_as(direction)
 
+    def row_ranges(self, user_indices: ArrayLike) -> list[IntArray | slice]:
+        """Sample rows influenced by the user points, as slices when the samples are sorted."""
+        p = self.direction.degree
+        cols = sorted({c for i in np.atleast_1d(user_indices)
+                       for c in stored_indices(self.direction, int(i))})
+        if not self._sorted:
+            hit = np.any((self.columns[:, :, None] == np.array(cols)).reshape(len(self.spans), -1),
+                         axis=1)
+            return [np.flatnonzero(hit)]
+        ranges: list[IntArray | slice] = []
+        for c in cols:      # span s supports columns s-p..s, so column c touches spans c..c+p
+            a = int(np.searchsorted(self.spans, c, side="left"))
+            b = int(np.searchsorted(self.spans, c + p, side="right"))
+            if b > a:
+                ranges.append(slice(a, b))
+        return ranges
+
     def rows_for(self, user_indices: ArrayLike) -> IntArray:
         """Sorted sample rows influenced by any of the user points."""
-        if self._csc is None:
-            self._csc = self.matrix.tocsc()
-        csc = self._csc
-        cols = [c for i in np.atleast_1d(user_indices) for c in stored_indices(self.direction, int(i))]
-        parts = [csc.indices[csc.indptr[c]: csc.indptr[c + 1]] for c in cols]
+        parts = [np.arange(r.start, r.stop) if isinstance(r, slice) else r
+                 for r in self.row_ranges(user_indices)]
         return np.unique(np.concatenate(parts)) if parts else np.empty(0, dtype=np.intp)
+
+    def combine(self, rows: IntArray | slice, points: FloatArray) -> FloatArray:
+        """``B[rows] @ points`` from the local form."""
+        return np.einsum("rk,rkd->rd", self.local[rows], points[self.columns[rows]])
 
 
 class CurveSampler:
@@ -91,12 +115,19 @@ class CurveSampler:
         self.values = self._rows(curve, None)
         return self.values
 
-    def update(self, curve: BSplineCurve, user_indices: ArrayLike) -> IntArray:
-        """Recompute the samples supported by the moved points; returns the changed rows."""
-        rows = self.basis.rows_for(user_indices)
-        if rows.size:
-            self.values[rows] = self._rows(curve, rows)
-        return rows
+    def update(self, curve: BSplineCurve, user_indices: ArrayLike) -> list[IntArray | slice]:
+        """Recompute the samples supported by the moved points; returns the changed row ranges."""
+        ranges = self.basis.row_ranges(user_indices)
+        if curve.is_rational:
+            source = curve.homogeneous_points()
+            for rows in ranges:
+                h = self.basis.combine(rows, source)
+                self.values[rows] = h[:, :-1] / h[:, -1:]
+        else:
+            source = curve.wrapped_control_points
+            for rows in ranges:
+                self.values[rows] = self.basis.combine(rows, source)
+        return ranges
 
     def _rows(self, curve: BSplineCurve, rows: IntArray | None) -> FloatArray:
         matrix = self.basis.matrix if rows is None else self.basis.matrix[rows]

@@ -154,10 +154,7 @@ class BSplineCurve:
     def evaluate(self, params: ArrayLike) -> FloatArray:
         """Points on the curve, (m, d), for m parameters (one vectorised pass)."""
         u = self.parameters(params)
-        values = horner(self._power_coefficients(), self.span_basis, u)
-        if self.is_rational:
-            return values[:, :-1] / values[:, -1:]
-        return values
+        return horner(self._power_coefficients(), self.span_basis, u, project=self.is_rational)
 
     def derivatives(self, params: ArrayLike, order: int = 1) -> FloatArray:
         """Points and derivatives (order+1, m, d): ``[k]`` is d^k C / du^k (exact for NURBS).

@@ -76,19 +76,25 @@ def derivative_coefficients(coeffs: FloatArray, width: FloatArray, order: int) -
     return coeffs[:, order:, :] * scale
 
 
-def horner(coeffs: FloatArray, basis: SpanBasis, params: FloatArray) -> FloatArray:
-    """Evaluate per-span polynomials ``coeffs`` (S, q+1, D) at ``params``; returns (m, D)."""
+def horner(coeffs: FloatArray, basis: SpanBasis, params: FloatArray,
+           project: bool = False) -> FloatArray:
+    """Evaluate per-span polynomials ``coeffs`` (S, q+1, D) at ``params``; returns (m, D).
+
+    With ``project`` the last coordinate is a weight: the result is (m, D-1), the first
+    coordinates divided by it (the homogeneous divide of a rational curve)."""
     m = params.shape[0]
     dim = coeffs.shape[2]
     if m == 0:
-        return np.empty((0, dim))
+        return np.empty((0, dim - 1 if project else dim))
     is_sorted = m < 2 or bool(np.all(params[1:] >= params[:-1]))
     if is_sorted and m >= _MIN_BLOCK * basis.low.size:
-        return _horner_blocks(coeffs, basis, params)
-    return _horner_gather(coeffs, basis, params)
+        return _horner_blocks(coeffs, basis, params, project)
+    out = _horner_gather(coeffs, basis, params)
+    return out[:, :-1] / out[:, -1:] if project else out
 
 
-def _horner_blocks(coeffs: FloatArray, basis: SpanBasis, params: FloatArray) -> FloatArray:
+def _horner_blocks(coeffs: FloatArray, basis: SpanBasis, params: FloatArray,
+                   project: bool) -> FloatArray:
     q = coeffs.shape[1] - 1
     dim = coeffs.shape[2]
     out = np.empty((dim, params.shape[0]))
@@ -107,6 +113,9 @@ def _horner_blocks(coeffs: FloatArray, basis: SpanBasis, params: FloatArray) -> 
         for l in range(q - 1, -1, -1):
             block *= x
             block += c[l][:, None]
+    if project:
+        out[:-1] /= out[-1]
+        return out[:-1].T.copy()
     return out.T.copy()
 
 

@@ -11,6 +11,7 @@ from math import comb
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .basis import local_basis
 from .direction import Direction
 from .validation import check_count, check_points, check_weights, wrap_rows
 
@@ -123,9 +124,11 @@ class BSplineSurface:
     # ----------------------------------------------------------------- evaluation
     def evaluate(self, u: ArrayLike, v: ArrayLike) -> FloatArray:
         """Points on the tensor grid ``u x v``: (len(u), len(v), 3)."""
-        bu = self._u.dense_basis(self._u.parameters(u, "u"))[0]
+        uu = self._u.parameters(u, "u")
+        spans = self._u.spans(uu)
+        local = local_basis(self._u.knots, self._u.degree, spans, uu)
         bv = self._v.dense_basis(self._v.parameters(v, "v"))[0]
-        values = grid_product(bu, self.homogeneous_net(), bv)
+        values = banded_grid_product(spans, local, self._u.degree, self.homogeneous_net(), bv)
         if self.is_rational:
             return values[..., :3] / values[..., 3:]
         return values
@@ -143,9 +146,8 @@ class BSplineSurface:
         dim = net.shape[2]
         raw = np.zeros((order + 1, order + 1, bu.shape[1], bv.shape[1], dim))
         for k in range(order + 1):
-            half = np.tensordot(bu[k], net, axes=(1, 0))          # (mu, nv, D)
             for l in range(order + 1 - k):
-                raw[k, l] = np.matmul(bv[l][None], half)
+                raw[k, l] = grid_product(bu[k], net, bv[l])
         if not self.is_rational:
             return raw
         return rational_surface_derivatives(raw, order)
@@ -231,9 +233,47 @@ class BSplineSurface:
 
 
 def grid_product(bu: FloatArray, net: FloatArray, bv: FloatArray) -> FloatArray:
-    """``sum_ij bu[a, i] net[i, j, :] bv[b, j]`` as a contiguous (mu, mv, D) array."""
-    half = np.tensordot(bu, net, axes=(1, 0))            # (mu, nv, D)
-    return np.matmul(bv[None], half)                      # (mu, mv, D)
+    """``sum_ij bu[a, i] net[i, j, :] bv[b, j]`` as a contiguous (mu, mv, D) array.
+
+    The small contraction over ``v`` runs first (nu x mv x D); the large one over ``u`` is then a
+    single matrix product whose output already has the (mu, mv, D) layout, so no transposing
+    copy of the big grid is needed.
+    """
+    nu, mv, dim = net.shape[0], bv.shape[0], net.shape[2]
+    return (bu @ _contract_v(net, bv)).reshape(bu.shape[0], mv, dim)
+
+
+def _contract_v(net: FloatArray, bv: FloatArray) -> FloatArray:
+    """``sum_j net[i, j, :] bv[b, j]`` laid out as (nu, mv * D), by one matrix product."""
+    nu, nv, dim = net.shape
+    mv = bv.shape[0]
+    product = bv @ net.transpose(1, 0, 2).reshape(nv, nu * dim)          # (mv, nu * D)
+    return np.ascontiguousarray(product.reshape(mv, nu, dim).transpose(1, 0, 2)).reshape(nu, mv * dim)
+
+
+def banded_grid_product(spans: NDArray[np.intp], local: FloatArray, degree: int,
+                        net: FloatArray, bv: FloatArray) -> FloatArray:
+    """:func:`grid_product` with the u-basis in local form (span, p+1 values per row).
+
+    For sorted ``u`` the rows of one span share their p+1 supporting net rows, so each span is
+    one small matrix product written straight into the output: p+1 instead of nu terms per
+    sample (local support).
+    """
+    nu, mv, dim = net.shape[0], bv.shape[0], net.shape[2]
+    flat = _contract_v(net, bv)
+    m = spans.size
+    breaks = np.flatnonzero(np.diff(spans)) + 1
+    if breaks.size + 1 > max(1, m // 4) or np.any(np.diff(spans) < 0):
+        dense = np.zeros((m, nu))
+        np.put_along_axis(dense, (spans - degree)[:, None] + np.arange(degree + 1), local, axis=1)
+        return (dense @ flat).reshape(m, mv, dim)
+    out = np.empty((m, mv * dim))
+    starts = np.concatenate([[0], breaks])
+    ends = np.concatenate([breaks, [m]])
+    for a, b in zip(starts.tolist(), ends.tolist()):
+        s = int(spans[a])
+        np.matmul(local[a:b], flat[s - degree: s + 1], out=out[a:b])
+    return out.reshape(m, mv, dim)
 
 
 def rational_surface_derivatives(raw: FloatArray, order: int) -> FloatArray:

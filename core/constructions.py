@@ -1,0 +1,70 @@
+"""Exact rational constructions (conics and quadrics as NURBS) from rational quadratic arcs.
+
+A circular arc of angle ``theta <= 90 degrees`` is a rational quadratic Bézier with the middle
+weight ``cos(theta / 2)`` (The NURBS Book, section 7.3); the full circle joins four such quarters
+with double knots (9 control points, weights 1, sqrt(2)/2, ...). Surfaces of revolution are the
+tensor product of the profile with that circle (section 8.5).
+"""
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .curve import BSplineCurve
+from .surface import BSplineSurface
+
+SQRT_HALF = float(np.sqrt(0.5))
+CIRCLE_KNOTS = (0, 0, 0, 0.25, 0.25, 0.5, 0.5, 0.75, 0.75, 1, 1, 1)
+CIRCLE_UNIT = np.array([[1, 0], [1, 1], [0, 1], [-1, 1], [-1, 0], [-1, -1], [0, -1], [1, -1], [1, 0]],
+                       dtype=float)
+CIRCLE_WEIGHTS = np.array([1, SQRT_HALF] * 4 + [1])
+HALF_KNOTS = (0, 0, 0, 0.5, 0.5, 1, 1, 1)
+
+
+def circle(radius: float = 1.0, centre: ArrayLike = (0.0, 0.0)) -> BSplineCurve:
+    """Exact circle as a rational quadratic B-spline of 9 control points (2-D)."""
+    return BSplineCurve(CIRCLE_UNIT * radius + np.asarray(centre, float), 2,
+                        knots=CIRCLE_KNOTS, weights=CIRCLE_WEIGHTS)
+
+
+def quarter_cylinder(radius: float = 1.0, height: float = 2.0) -> BSplineSurface:
+    """The seeds' right-angle cylindrical tube: a quarter circle (u, degree 2, rational) swept
+    along z (v, degree 1)."""
+    arc = np.array([[1, 0], [1, 1], [0, 1]], float) * radius
+    net = np.stack([np.column_stack([arc, np.full(3, z)]) for z in (0.0, height)], axis=1)
+    weights = np.array([[1, 1], [SQRT_HALF, SQRT_HALF], [1, 1]])
+    return BSplineSurface(net, (2, 1), weights=weights)
+
+
+def cylinder(radius: float = 1.0, height: float = 2.0) -> BSplineSurface:
+    """Full exact cylinder: the 9-point circle in u, a line in v."""
+    ring = CIRCLE_UNIT * radius
+    net = np.stack([np.column_stack([ring, np.full(9, z)]) for z in (0.0, height)], axis=1)
+    weights = np.column_stack([CIRCLE_WEIGHTS, CIRCLE_WEIGHTS])
+    return BSplineSurface(net, (2, 1), knots=(CIRCLE_KNOTS, None), weights=weights)
+
+
+def revolve(profile_xz: ArrayLike, profile_weights: ArrayLike, degree: int,
+            knots: ArrayLike) -> BSplineSurface:
+    """Surface of revolution about z of a rational profile in the xz-plane (u = profile,
+    v = the 9-point circle)."""
+    prof = np.asarray(profile_xz, float)
+    pw = np.asarray(profile_weights, float)
+    net = np.empty((prof.shape[0], 9, 3))
+    net[..., 0] = prof[:, :1] * CIRCLE_UNIT[None, :, 0]
+    net[..., 1] = prof[:, :1] * CIRCLE_UNIT[None, :, 1]
+    net[..., 2] = prof[:, 1:2]
+    weights = pw[:, None] * CIRCLE_WEIGHTS[None, :]
+    return BSplineSurface(net, (degree, 2), knots=(knots, CIRCLE_KNOTS), weights=weights)
+
+
+def rational_sphere(radius: float = 1.0) -> BSplineSurface:
+    """Exact sphere: a half circle from the south to the north pole revolved about z."""
+    half = np.array([[0, -1], [1, -1], [1, 0], [1, 1], [0, 1]], float) * radius
+    return revolve(half, [1, SQRT_HALF, 1, SQRT_HALF, 1], 2, HALF_KNOTS)
+
+
+def rational_torus(major: float = 2.0, minor: float = 0.5) -> BSplineSurface:
+    """Exact torus: a circle of radius ``minor`` at distance ``major`` revolved about z."""
+    tube = CIRCLE_UNIT * minor + np.array([major, 0.0])
+    return revolve(tube, CIRCLE_WEIGHTS, 2, CIRCLE_KNOTS)
