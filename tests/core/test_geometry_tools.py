@@ -195,3 +195,12 @@ def test_torsion_and_frame_of_the_twisted_cubic() -> None:
 
 def test_arc_length_of_circle() -> None:
     assert arc_length(circle(2.0)) == pytest.approx(4 * np.pi, rel=1e-12)
+
+
+def test_interpolation_passes_through_the_points() -> None:
+    from core.fitting import chord_length_parameters, interpolate
+
+    t = np.linspace(0, 4 * np.pi, 25)
+    pts = np.column_stack([np.cos(t), np.sin(t), 0.2 * t])
+    curve = interpolate(pts, 3)
+    np.testing.assert_allclose(curve.evaluate(chord_length_parameters(pts)), pts, atol=1e-12)

@@ -1,0 +1,1 @@
+"""Knotwork's desktop application: the Qt editor, its 3-D scene and the command line."""

@@ -1,0 +1,162 @@
+"""``knotwork`` command line: open the editor, or validate / inspect / render designs headless.
+
+Exit codes: 0 ok, 1 invalid input, 2 usage. Errors go to stderr, one line each; no traceback
+ever reaches the user.
+"""
+from __future__ import annotations
+
+import argparse
+import re
+import sys
+from pathlib import Path
+from typing import Sequence
+
+import numpy as np
+
+from core.design import CurveObject, Design
+from core.io import DesignFileError, load_design, validate_file
+
+COMMANDS = ("validate", "info", "render")
+EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
+
+
+def _size(text: str) -> tuple[int, int]:
+    match = re.fullmatch(r"(\d{1,5})x(\d{1,5})", text)
+    if not match:
+        raise argparse.ArgumentTypeError(f"size must look like 1600x1200, got {text!r}")
+    w, h = int(match.group(1)), int(match.group(2))
+    if not (16 <= w <= 8192 and 16 <= h <= 8192):
+        raise argparse.ArgumentTypeError(f"size: width and height must be 16..8192, got {text}")
+    return w, h
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="knotwork", description="Knotwork: B-spline, NURBS and "
+                                     "Bézier curve and surface editor.")
+    sub = parser.add_subparsers(dest="command")
+    v = sub.add_parser("validate", help="check design files; exit 1 if any is invalid")
+    v.add_argument("files", nargs="+", metavar="FILE")
+    i = sub.add_parser("info", help="describe the objects of a design")
+    i.add_argument("file", metavar="FILE")
+    r = sub.add_parser("render", help="render a design to PNG without a display")
+    r.add_argument("file", metavar="FILE")
+    r.add_argument("-o", "--output", required=True, metavar="OUT.png")
+    r.add_argument("--size", type=_size, default=(1600, 1200), metavar="WxH")
+    r.add_argument("--view", choices=("iso", "top", "front", "side"), default=None)
+    r.add_argument("--transparent", action="store_true", help="transparent background")
+    return parser
+
+
+def cmd_validate(files: list[str]) -> int:
+    status = EXIT_OK
+    for name in files:
+        errors = validate_file(name)
+        if errors:
+            status = EXIT_INVALID
+            for error in errors:
+                print(f"{name}: {error}", file=sys.stderr)
+        else:
+            print(f"{name}: ok")
+    return status
+
+
+def describe(design: Design) -> list[str]:
+    lines = []
+    for obj in design.objects:
+        if isinstance(obj, CurveObject):
+            c = obj.curve
+            kind = "NURBS curve" if c.is_rational else "B-spline curve"
+            pts = c.control_points
+            lines.append(f"{obj.name}: {kind}, degree {c.degree}, {c.mode}, {pts.shape[0]} control points "
+                         f"({c.dimension}-D), {c.knots.size} knots, domain [{c.domain[0]:g}, {c.domain[1]:g}], "
+                         f"bbox {_bbox(pts)}")
+        else:
+            s = obj.surface
+            kind = "NURBS surface" if s.is_rational else "B-spline surface"
+            nu, nv = s.control_net.shape[:2]
+            (u0, u1), (v0, v1) = s.domain
+            lines.append(f"{obj.name}: {kind}, degree {s.degree[0]}x{s.degree[1]}, {s.mode[0]} x {s.mode[1]}, "
+                         f"{nu}x{nv} control points, knots {s.knots[0].size}+{s.knots[1].size}, "
+                         f"domain [{u0:g}, {u1:g}] x [{v0:g}, {v1:g}], bbox {_bbox(s.control_net.reshape(-1, 3))}")
+    return lines or ["(no objects)"]
+
+
+def _bbox(points: np.ndarray) -> str:
+    lo, hi = points.min(axis=0), points.max(axis=0)
+    return "[" + ", ".join(f"{a:g}..{b:g}" for a, b in zip(lo, hi)) + "]"
+
+
+def cmd_info(name: str) -> int:
+    try:
+        design = load_design(name)
+    except DesignFileError as exc:
+        for error in exc.errors:
+            print(f"{name}: {error}", file=sys.stderr)
+        return EXIT_INVALID
+    print(f"{name}: {len(design.objects)} object(s)")
+    for line in describe(design):
+        print("  " + line)
+    return EXIT_OK
+
+
+def cmd_render(args: argparse.Namespace) -> int:
+    try:
+        design = load_design(args.file)
+    except DesignFileError as exc:
+        for error in exc.errors:
+            print(f"{args.file}: {error}", file=sys.stderr)
+        return EXIT_INVALID
+    out = Path(args.output)
+    if out.suffix.lower() != ".png":
+        print(f"knotwork render: output must be a .png file, got {out}", file=sys.stderr)
+        return EXIT_USAGE
+    if not out.parent.exists():
+        print(f"knotwork render: folder {out.parent} does not exist", file=sys.stderr)
+        return EXIT_INVALID
+    from app.scene.render import render_design
+
+    try:
+        render_design(design, out, size=args.size, view=args.view, transparent=args.transparent)
+    except OSError as exc:
+        print(f"knotwork render: cannot write {out}: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_INVALID
+    print(f"wrote {out} ({args.size[0]}x{args.size[1]})")
+    return EXIT_OK
+
+
+def open_editor(file: str | None) -> int:
+    try:
+        from app.main import run_editor
+    except ImportError:
+        print("knotwork: the editor is not available yet in this build", file=sys.stderr)
+        return EXIT_USAGE
+    return run_editor(file)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args_list = list(sys.argv[1:] if argv is None else argv)
+    if not args_list or args_list[0] not in COMMANDS and args_list[0] not in ("-h", "--help"):
+        if len(args_list) > 1 or (args_list and args_list[0].startswith("-")):
+            print("usage: knotwork [FILE] | knotwork {validate,info,render} ...", file=sys.stderr)
+            return EXIT_USAGE
+        return open_editor(args_list[0] if args_list else None)
+    parser = build_parser()
+    try:
+        args = parser.parse_args(args_list)
+    except SystemExit as exc:
+        return int(exc.code or 0) if exc.code in (0, None) else EXIT_USAGE
+    try:
+        if args.command == "validate":
+            return cmd_validate(args.files)
+        if args.command == "info":
+            return cmd_info(args.file)
+        return cmd_render(args)
+    except KeyboardInterrupt:
+        return 130
+    except Exception as exc:  # last line of defence: a message, never a traceback
+        print(f"knotwork: internal error: {type(exc).__name__}: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,174 @@
+"""Scene adapter of one curve: the curve (line or tube), control polygon, control points,
+knot markers and convex hull, each a mesh built once and updated in place."""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pyvista as pv
+
+from core.cache import CurveSampler
+from core.design import CurveObject, tube_radii
+from core.hull import convex_hull
+from core.sampling import breakpoints, span_samples
+
+from . import style
+from .meshes import hull_mesh, pad3, polyline, set_polyline
+
+
+class CurveView:
+    """Draws a :class:`CurveObject` on a plotter and follows its changes.
+
+    ``update(obj, moved)`` re-evaluates only the samples the moved points support when the
+    knots, degree and sampling are unchanged (cached basis matrix), otherwise rebuilds the
+    sampler; in both cases the existing meshes receive the new coordinates.
+    """
+
+    def __init__(self, plotter: Any, obj: CurveObject) -> None:
+        self.plotter = plotter
+        self.obj = obj
+        self.selected: int | None = None
+        self._sampler: CurveSampler | None = None
+        self._per_span = -1
+        self.curve_mesh = polyline(self._samples(obj))
+        self.polygon_mesh = polyline(obj.curve.control_points, obj.curve.mode == "closed")
+        self.points_mesh = pv.PolyData(pad3(obj.curve.control_points))
+        self.knots_mesh = pv.PolyData(pad3(breakpoints(obj.curve)[1]))
+        self.selected_mesh = pv.PolyData(pad3(obj.curve.control_points[:1]))
+        self.tube_mesh: pv.PolyData | None = None
+        self.hull: pv.PolyData | None = None
+        color = obj.display.color
+        add = plotter.add_mesh
+        self.actors: dict[str, Any] = {
+            "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH, pickable=False,
+                         reset_camera=False, name=None),
+            "polygon": add(self.polygon_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
+                           pickable=False, reset_camera=False),
+            "points": add(self.points_mesh, color=style.POINT_COLOR, point_size=style.POINT_SIZE,
+                          render_points_as_spheres=True, pickable=True, reset_camera=False),
+            "knots": add(self.knots_mesh, color=style.KNOT_COLOR, point_size=style.KNOT_SIZE,
+                         render_points_as_spheres=True, pickable=False, reset_camera=False),
+            "selected": add(self.selected_mesh, color=style.SELECTED_COLOR, point_size=style.SELECTED_SIZE,
+                            render_points_as_spheres=True, pickable=False, reset_camera=False),
+        }
+        self.actors["selected"].SetVisibility(False)
+        self.apply_display(obj)
+
+    # ------------------------------------------------------------------ geometry
+    def _samples(self, obj: CurveObject, moved: list[int] | None = None) -> np.ndarray:
+        curve = obj.curve
+        per_span = obj.display.samples_per_span
+        sampler = self._sampler
+        if (sampler is not None and per_span == self._per_span and sampler.matches(curve)):
+            if moved is None:
+                sampler.evaluate(curve)
+            else:
+                sampler.update(curve, moved)
+        else:
+            self._sampler = sampler = CurveSampler(curve, span_samples(curve.direction, per_span))
+            self._per_span = per_span
+        return sampler.values
+
+    @property
+    def sample_params(self) -> np.ndarray:
+        assert self._sampler is not None
+        return self._sampler.params
+
+    @property
+    def sample_points(self) -> np.ndarray:
+        assert self._sampler is not None
+        return pad3(self._sampler.values)
+
+    def update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
+        """Show ``obj``; ``moved`` lists the only control points that changed, if known."""
+        old = self.obj
+        self.obj = obj
+        curve = obj.curve
+        pts = pad3(curve.control_points)
+        set_polyline(self.curve_mesh, self._samples(obj, moved))
+        set_polyline(self.polygon_mesh, pts, curve.mode == "closed")
+        if self.points_mesh.n_points == len(pts):
+            self.points_mesh.points = pts
+        else:
+            self.points_mesh.copy_from(pv.PolyData(pts))
+        if moved is None or not np.array_equal(old.curve.knots, curve.knots):
+            self.knots_mesh.copy_from(pv.PolyData(pad3(breakpoints(curve)[1])))
+        else:
+            self.knots_mesh.points = pad3(breakpoints(curve)[1])
+        if old.display != obj.display:
+            self.apply_display(obj)
+        else:
+            self._refresh_extras(obj)
+        self.set_selected(self.selected if self.selected is not None and self.selected < len(pts) else None)
+
+    def _refresh_extras(self, obj: CurveObject) -> None:
+        """Tube and hull: recomputed only while shown."""
+        d = obj.display
+        if d.show_hull and d.visible:
+            mesh = hull_mesh(convex_hull(pad3(obj.curve.control_points)))
+            if self.hull is None:
+                self.hull = mesh
+                self.actors["hull"] = self.plotter.add_mesh(
+                    self.hull, color=d.color, opacity=style.HULL_OPACITY, show_edges=True,
+                    edge_color=d.color, pickable=False, reset_camera=False, point_size=style.POINT_SIZE,
+                    line_width=2)
+            else:
+                self.hull.copy_from(mesh)
+        if (d.tube_radius > 0 or d.radii is not None) and d.visible and d.show_curve:
+            line = polyline(self.sample_points)
+            line.point_data["radius"] = tube_radii(obj, self.sample_params)
+            tube = line.tube(scalars="radius", absolute=True, n_sides=20, capping=True)
+            tube.point_data.pop("radius", None)
+            if self.tube_mesh is None:
+                self.tube_mesh = tube
+                self.actors["tube"] = self.plotter.add_mesh(self.tube_mesh, color=d.color, smooth_shading=True,
+                                                            pickable=False, reset_camera=False,
+                                                            specular=0.3)
+            else:
+                self.tube_mesh.copy_from(tube)
+
+    # ------------------------------------------------------------------ display
+    def apply_display(self, obj: CurveObject) -> None:
+        d = obj.display
+        tube = d.tube_radius > 0 or d.radii is not None
+        shown = {
+            "curve": d.show_curve and not tube,
+            "tube": d.show_curve and tube,
+            "polygon": d.show_polygon,
+            "points": d.show_points,
+            "knots": d.show_knots and d.show_curve,
+            "hull": d.show_hull,
+        }
+        self._refresh_extras(obj)
+        for key, visible in shown.items():
+            actor = self.actors.get(key)
+            if actor is not None:
+                actor.SetVisibility(bool(visible and d.visible))
+        for key in ("curve", "tube", "hull"):
+            actor = self.actors.get(key)
+            if actor is not None:
+                actor.GetProperty().SetColor(pv.Color(d.color).float_rgb)
+        if "hull" in self.actors:
+            self.actors["hull"].GetProperty().SetEdgeColor(pv.Color(d.color).float_rgb)
+        self.actors["selected"].SetVisibility(self.selected is not None and d.visible and d.show_points)
+
+    def set_selected(self, index: int | None) -> None:
+        self.selected = index
+        if index is None:
+            self.actors["selected"].SetVisibility(False)
+            return
+        self.selected_mesh.points = pad3(self.obj.curve.control_points[index: index + 1])
+        d = self.obj.display
+        self.actors["selected"].SetVisibility(d.visible and d.show_points)
+
+    @property
+    def pick_actor(self) -> Any:
+        return self.actors["points"]
+
+    def bounds_points(self) -> np.ndarray:
+        return np.vstack([pad3(self.obj.curve.control_points), self.sample_points])
+
+    def remove(self) -> None:
+        for actor in self.actors.values():
+            self.plotter.remove_actor(actor, render=False)
+        self.actors.clear()

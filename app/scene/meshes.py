@@ -1,0 +1,80 @@
+"""Small builders of pyvista meshes shared by the object views."""
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+from core.hull import Hull
+
+
+def pad3(points: np.ndarray) -> np.ndarray:
+    """(n, 2) or (n, 3) points as (n, 3) floats (2-D geometry lies in z = 0)."""
+    pts = np.asarray(points, dtype=float)
+    if pts.shape[-1] == 3:
+        return pts
+    return np.concatenate([pts, np.zeros(pts.shape[:-1] + (1,))], axis=-1)
+
+
+def polyline_cells(count: int, closed: bool = False) -> np.ndarray:
+    """VTK line cell array of one polyline through ``count`` points."""
+    ids = np.arange(count)
+    if closed and count > 2:
+        ids = np.append(ids, 0)
+    return np.concatenate([[ids.size], ids])
+
+
+def polyline(points: np.ndarray, closed: bool = False) -> pv.PolyData:
+    mesh = pv.PolyData(pad3(points))
+    mesh.lines = polyline_cells(len(points), closed)
+    return mesh
+
+
+def set_polyline(mesh: pv.PolyData, points: np.ndarray, closed: bool = False) -> None:
+    """Replace a polyline's geometry in place (same VTK object, so its actor keeps it)."""
+    pts = pad3(points)
+    if mesh.n_points == pts.shape[0] and mesh.n_lines == 1:
+        mesh.points = pts
+        return
+    mesh.copy_from(polyline(pts, closed))
+
+
+def grid_lines(grid: np.ndarray, closed_u: bool, closed_v: bool) -> np.ndarray:
+    """Line cells for the rows and columns of a (nu, nv) grid of points (a control net)."""
+    nu, nv = grid.shape[:2]
+    index = np.arange(nu * nv).reshape(nu, nv)
+    cells = []
+    for i in range(nu):
+        ids = np.append(index[i], index[i, 0]) if closed_v and nv > 2 else index[i]
+        cells.append(np.concatenate([[ids.size], ids]))
+    for j in range(nv):
+        ids = np.append(index[:, j], index[0, j]) if closed_u and nu > 2 else index[:, j]
+        cells.append(np.concatenate([[ids.size], ids]))
+    return np.concatenate(cells)
+
+
+def quad_faces(mu: int, mv: int) -> np.ndarray:
+    """Face array of the quads of a (mu, mv) sample grid (points numbered row-major)."""
+    i, j = np.meshgrid(np.arange(mu - 1), np.arange(mv - 1), indexing="ij")
+    a = (i * mv + j).ravel()
+    quads = np.column_stack([np.full(a.size, 4), a, a + mv, a + mv + 1, a + 1])
+    return quads.ravel()
+
+
+def grid_normals(values: np.ndarray) -> np.ndarray:
+    """Unit normals of a sampled grid by central differences (cheap, for shading during drags)."""
+    du = np.gradient(values, axis=0)
+    dv = np.gradient(values, axis=1)
+    n = np.cross(du, dv)
+    length = np.linalg.norm(n, axis=2, keepdims=True)
+    return (n / np.where(length > 0, length, 1.0)).reshape(-1, 3)
+
+
+def hull_mesh(hull: Hull) -> pv.PolyData:
+    """A hull as a mesh: triangles for a polyhedron or polygon, a line, or a vertex."""
+    verts = pad3(hull.vertices)
+    if hull.kind in ("polyhedron", "polygon") and len(hull.triangles):
+        faces = np.column_stack([np.full(len(hull.triangles), 3), hull.triangles]).ravel()
+        return pv.PolyData(verts, faces=faces)
+    if hull.kind == "segment":
+        return polyline(verts)
+    return pv.PolyData(verts)

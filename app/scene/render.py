@@ -1,0 +1,51 @@
+"""Headless rendering of a design to PNG (``knotwork render``): the editor's own scene on an
+off-screen pyvista plotter (EGL when there is no display)."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+
+from core.design import CurveObject, Design
+
+
+def _prepare_headless() -> None:
+    if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
+        os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+
+def default_view(design: Design) -> str:
+    """"top" when every object lies in the plane z = 0, else "iso"."""
+    from .meshes import pad3
+
+    for obj in design.objects:
+        pts = obj.curve.control_points if isinstance(obj, CurveObject) else obj.surface.control_net
+        if np.any(pad3(pts)[..., 2] != 0):
+            return "iso"
+    return "top"
+
+
+def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, int] = (1600, 1200),
+                  view: str | None = None, transparent: bool = False) -> Path:
+    """Render ``design`` to ``out`` (PNG). ``view`` None uses the design's camera, else
+    :func:`default_view` (top for flat designs, iso otherwise)."""
+    _prepare_headless()
+    import pyvista as pv
+
+    from .scene import Scene
+    from .views import apply_view
+
+    plotter = pv.Plotter(off_screen=True, window_size=list(size))
+    try:
+        Scene(plotter).show_design(design)
+        if view is None and design.camera is not None:
+            cam = design.camera
+            plotter.camera_position = [cam.position, cam.focal_point, cam.view_up]
+        else:
+            apply_view(plotter, view or default_view(design))
+        target = Path(out)
+        plotter.screenshot(str(target), transparent_background=transparent, window_size=list(size))
+        return target
+    finally:
+        plotter.close()

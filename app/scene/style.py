@@ -1,0 +1,16 @@
+"""Colours and sizes of the scene, in one place."""
+from __future__ import annotations
+
+POLYGON_COLOR = "#6b6b6b"
+POINT_COLOR = "#202020"
+SELECTED_COLOR = "#ffcc00"
+HOVER_COLOR = "#ff8800"
+KNOT_COLOR = "#ffffff"
+HULL_OPACITY = 0.15
+POINT_SIZE = 13.0
+SELECTED_SIZE = 20.0
+KNOT_SIZE = 8.0
+LINE_WIDTH = 3.0
+POLYGON_WIDTH = 1.5
+BACKGROUND = "#f4f4f2"
+BACKGROUND_TOP = "#ffffff"

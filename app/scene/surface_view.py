@@ -1,0 +1,254 @@
+"""Scene adapter of one surface: shaded surface (plain, curvature or checker colouring),
+control net, net points, isoparametric lines at the knots, normals and convex hull."""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pyvista as pv
+
+from core.analysis import surface_curvatures
+from core.cache import SurfaceSampler
+from core.design import SurfaceObject
+from core.hull import convex_hull
+from core.sampling import breakpoint_parameters, span_samples
+
+from . import style
+from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces
+
+CHECKER_CELLS = 8
+
+
+def checker_texture(cells: int = CHECKER_CELLS, pixels: int = 32) -> pv.Texture:
+    """A cells x cells checkerboard covering the unit square of texture coordinates."""
+    ij = np.add.outer(np.arange(cells * pixels) // pixels, np.arange(cells * pixels) // pixels) % 2
+    image = np.where(ij[..., None] == 0, [235, 235, 235], [40, 40, 40]).astype(np.uint8)
+    return pv.Texture(image)
+
+
+class SurfaceView:
+    """Draws a :class:`SurfaceObject` and follows its changes in place."""
+
+    def __init__(self, plotter: Any, obj: SurfaceObject) -> None:
+        self.plotter = plotter
+        self.obj = obj
+        self.selected: tuple[int, int] | None = None
+        self._sampler: SurfaceSampler | None = None
+        self._per_span = -1
+        values = self._samples(obj)
+        self.surface_mesh = pv.PolyData(values.reshape(-1, 3), faces=quad_faces(*values.shape[:2]))
+        self._set_point_data(obj, values)
+        net = obj.surface.control_net
+        self.net_mesh = pv.PolyData(net.reshape(-1, 3), lines=self._net_cells(obj))
+        self.points_mesh = pv.PolyData(net.reshape(-1, 3))
+        self.selected_mesh = pv.PolyData(net[0, :1].reshape(-1, 3))
+        self.selection_lines = pv.PolyData(net.reshape(-1, 3), lines=self._net_cells(obj))
+        self.extras: dict[str, pv.PolyData] = {}
+        self.actors: dict[str, Any] = {}
+        self._texture = checker_texture()
+        add = plotter.add_mesh
+        self._add_surface_actor()
+        self.actors["net"] = add(self.net_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
+                                 pickable=False, reset_camera=False)
+        self.actors["points"] = add(self.points_mesh, color=style.POINT_COLOR, point_size=style.POINT_SIZE - 2,
+                                    render_points_as_spheres=True, pickable=True, reset_camera=False)
+        self.actors["selection"] = add(self.selection_lines, color=style.HOVER_COLOR, line_width=3,
+                                       pickable=False, reset_camera=False)
+        self.actors["selected"] = add(self.selected_mesh, color=style.SELECTED_COLOR,
+                                      point_size=style.SELECTED_SIZE, render_points_as_spheres=True,
+                                      pickable=False, reset_camera=False)
+        self.set_selected(None)
+        self.apply_display(obj)
+
+    # ------------------------------------------------------------------ geometry
+    def _samples(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> np.ndarray:
+        s = obj.surface
+        per_span = obj.display.samples_per_span
+        sampler = self._sampler
+        if sampler is not None and per_span == self._per_span and sampler.matches(s):
+            if moved is None:
+                sampler.evaluate(s)
+            else:
+                sampler.update(s, moved)
+        else:
+            du, dv = s.directions
+            self._sampler = sampler = SurfaceSampler(s, span_samples(du, per_span), span_samples(dv, per_span))
+            self._per_span = per_span
+        return sampler.values
+
+    @property
+    def params(self) -> tuple[np.ndarray, np.ndarray]:
+        assert self._sampler is not None
+        return self._sampler.u.params, self._sampler.v.params
+
+    @staticmethod
+    def _net_cells(obj: SurfaceObject) -> np.ndarray:
+        mu, mv = obj.surface.mode
+        return grid_lines(obj.surface.control_net, mu == "closed", mv == "closed")
+
+    def _set_point_data(self, obj: SurfaceObject, values: np.ndarray) -> None:
+        mesh = self.surface_mesh
+        mesh.point_data["Normals"] = grid_normals(values)
+        mesh.point_data.active_normals_name = "Normals"
+        mode = obj.display.color_mode
+        if mode in ("gaussian", "mean"):
+            u, v = self.params
+            gauss, mean = surface_curvatures(obj.surface, u, v)
+            field = np.nan_to_num(gauss if mode == "gaussian" else mean).ravel()
+            mesh.point_data["curvature"] = field
+        elif mode == "checker":
+            u, v = self.params
+            (u0, u1), (v0, v1) = obj.surface.domain
+            tu, tv = np.meshgrid((u - u0) / (u1 - u0), (v - v0) / (v1 - v0), indexing="ij")
+            mesh.active_texture_coordinates = np.column_stack([tu.ravel(), tv.ravel()])
+
+    def _add_surface_actor(self) -> None:
+        old = self.actors.pop("surface", None)
+        if old is not None:
+            self.plotter.remove_actor(old, render=False)
+        d = self.obj.display
+        kwargs: dict[str, Any] = dict(pickable=False, reset_camera=False, opacity=d.opacity,
+                                      specular=0.25, smooth_shading=False)
+        if d.color_mode in ("gaussian", "mean"):
+            field = self.surface_mesh.point_data["curvature"]
+            limit = float(np.percentile(np.abs(field), 98)) if field.size else 1.0
+            spread = float(field.max() - field.min()) if field.size else 0.0
+            centre = float(np.median(field))
+            if spread < 1e-9 * max(1.0, abs(centre)):
+                clim = [centre - 1.0, centre + 1.0] if centre == 0 else [0.5 * centre, 1.5 * centre]
+                clim.sort()
+            else:
+                clim = [-limit, limit] if field.min() < 0 < field.max() else [field.min(), field.max()]
+            kwargs.update(scalars="curvature", cmap="coolwarm", clim=clim, show_scalar_bar=False)
+        elif d.color_mode == "checker":
+            kwargs.update(texture=self._texture)
+        else:
+            kwargs.update(color=d.color)
+        self.actors["surface"] = self.plotter.add_mesh(self.surface_mesh, **kwargs)
+        self._surface_mode = d.color_mode
+
+    def update(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> None:
+        old = self.obj
+        self.obj = obj
+        values = self._samples(obj, moved)
+        flat = values.reshape(-1, 3)
+        if self.surface_mesh.n_points == flat.shape[0]:
+            self.surface_mesh.points = flat
+        else:
+            self.surface_mesh.copy_from(pv.PolyData(flat, faces=quad_faces(*values.shape[:2])))
+        self._set_point_data(obj, values)
+        net = obj.surface.control_net.reshape(-1, 3)
+        if self.points_mesh.n_points == net.shape[0] and old.surface.mode == obj.surface.mode:
+            self.points_mesh.points = net
+            self.net_mesh.points = net
+        else:
+            self.points_mesh.copy_from(pv.PolyData(net))
+            self.net_mesh.copy_from(pv.PolyData(net, lines=self._net_cells(obj)))
+        nu, nv = obj.surface.control_net.shape[:2]
+        if self.selected is not None and not (self.selected[0] < nu and self.selected[1] < nv):
+            self.selected = None
+        if old.display != obj.display:
+            self.apply_display(obj)
+        else:
+            self._refresh_extras(obj)
+            if obj.display.color_mode in ("gaussian", "mean"):
+                self._add_surface_actor()
+        self.set_selected(self.selected)
+
+    def _extra(self, key: str, mesh: pv.PolyData, **kwargs: Any) -> None:
+        if key in self.extras:
+            self.extras[key].copy_from(mesh)
+        else:
+            self.extras[key] = mesh
+            self.actors[key] = self.plotter.add_mesh(mesh, pickable=False, reset_camera=False, **kwargs)
+
+    def _refresh_extras(self, obj: SurfaceObject) -> None:
+        d, s = obj.display, obj.surface
+        if not d.visible:
+            return
+        if d.show_hull:
+            self._extra("hull", hull_mesh(convex_hull(s.control_net.reshape(-1, 3))), color=d.color,
+                        opacity=style.HULL_OPACITY, show_edges=True, edge_color=d.color)
+        if d.show_isolines:
+            self._extra("isolines", self._isolines(obj), color="#222222", line_width=2)
+        if d.show_normals:
+            self._extra("normals", self._normals(obj), color="#3050c0", line_width=1.5)
+
+    def _isolines(self, obj: SurfaceObject) -> pv.PolyData:
+        s = obj.surface
+        du, dv = s.directions
+        u, v = self.params
+        ku, kv = breakpoint_parameters(du), breakpoint_parameters(dv)
+        along_v = s.evaluate(ku, v)              # (len(ku), len(v), 3)
+        along_u = s.evaluate(u, kv).transpose(1, 0, 2)
+        pts, cells, start = [], [], 0
+        for family in (along_v, along_u):
+            for line in family:
+                pts.append(line)
+                cells.append(np.concatenate([[len(line)], start + np.arange(len(line))]))
+                start += len(line)
+        return pv.PolyData(np.vstack(pts), lines=np.concatenate(cells))
+
+    def _normals(self, obj: SurfaceObject) -> pv.PolyData:
+        u, v = self.params
+        step_u, step_v = max(1, len(u) // 16), max(1, len(v) // 16)
+        uu, vv = u[::step_u], v[::step_v]
+        base = obj.surface.evaluate(uu, vv).reshape(-1, 3)
+        normal = obj.surface.normals(uu, vv).reshape(-1, 3)
+        size = float(np.linalg.norm(np.ptp(obj.surface.control_net.reshape(-1, 3), axis=0))) * 0.06
+        pts = np.empty((2 * len(base), 3))
+        pts[0::2], pts[1::2] = base, base + size * normal
+        lines = np.column_stack([np.full(len(base), 2), np.arange(0, 2 * len(base), 2),
+                                 np.arange(1, 2 * len(base), 2)]).ravel()
+        return pv.PolyData(pts, lines=lines)
+
+    # ------------------------------------------------------------------ display
+    def apply_display(self, obj: SurfaceObject) -> None:
+        d = obj.display
+        self._refresh_extras(obj)
+        if getattr(self, "_surface_mode", None) != d.color_mode or "surface" not in self.actors:
+            self._set_point_data(obj, self._sampler.values if self._sampler else self._samples(obj))
+            self._add_surface_actor()
+        surface = self.actors["surface"].GetProperty()
+        surface.SetOpacity(d.opacity)
+        if d.color_mode == "plain":
+            surface.SetColor(pv.Color(d.color).float_rgb)
+        shown = {"surface": d.show_surface, "net": d.show_net, "points": d.show_points,
+                 "hull": d.show_hull, "isolines": d.show_isolines, "normals": d.show_normals}
+        for key, visible in shown.items():
+            actor = self.actors.get(key)
+            if actor is not None:
+                actor.SetVisibility(bool(visible and d.visible))
+        self.set_selected(self.selected)
+
+    def set_selected(self, index: tuple[int, int] | None) -> None:
+        self.selected = index
+        d = self.obj.display
+        visible = index is not None and d.visible and (d.show_points or d.show_net)
+        self.actors["selected"].SetVisibility(visible)
+        self.actors["selection"].SetVisibility(visible)
+        if index is None:
+            return
+        net = self.obj.surface.control_net
+        i, j = index
+        self.selected_mesh.points = net[i, j][None]
+        row, col = net[i], net[:, j]
+        pts = np.vstack([row, col])
+        lines = np.concatenate([[len(row)], np.arange(len(row)), [len(col)], len(row) + np.arange(len(col))])
+        self.selection_lines.copy_from(pv.PolyData(pts, lines=lines))
+
+    @property
+    def pick_actor(self) -> Any:
+        return self.actors["points"]
+
+    def index_of(self, flat: int) -> tuple[int, int]:
+        nv = self.obj.surface.control_net.shape[1]
+        return divmod(int(flat), nv)
+
+    def bounds_points(self) -> np.ndarray:
+        return np.vstack([self.obj.surface.control_net.reshape(-1, 3), self._sampler.values.reshape(-1, 3)])
+
+    def remove(self) -> None:
+        for actor in self.actors.values():
+            self.plotter.remove_actor(actor, render=False)
+        self.actors.clear()
