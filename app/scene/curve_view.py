@@ -123,7 +123,7 @@ class CurveView:
                 self.tube_mesh = tube
                 self.actors["tube"] = self.plotter.add_mesh(self.tube_mesh, color=d.color, smooth_shading=True,
                                                             pickable=False, reset_camera=False,
-                                                            specular=0.3)
+                                                            specular=0.3, ambient=0.25, diffuse=0.85)
             else:
                 self.tube_mesh.copy_from(tube)
 

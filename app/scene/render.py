@@ -36,8 +36,9 @@ def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, 
     from .scene import Scene
     from .views import apply_view
 
-    plotter = pv.Plotter(off_screen=True, window_size=list(size))
+    plotter = pv.Plotter(off_screen=True, window_size=list(size), lighting="three lights")
     try:
+        plotter.enable_anti_aliasing("fxaa")
         Scene(plotter).show_design(design)
         if view is None and design.camera is not None:
             cam = design.camera
@@ -45,6 +46,8 @@ def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, 
         else:
             apply_view(plotter, view or default_view(design))
         target = Path(out)
+        if transparent:
+            plotter.set_background("white")        # a gradient background cannot be transparent
         plotter.screenshot(str(target), transparent_background=transparent, window_size=list(size))
         return target
     finally:

@@ -108,7 +108,7 @@ class SurfaceView:
             self.plotter.remove_actor(old, render=False)
         d = self.obj.display
         kwargs: dict[str, Any] = dict(pickable=False, reset_camera=False, opacity=d.opacity,
-                                      specular=0.25, smooth_shading=False)
+                                      specular=0.25, ambient=0.25, diffuse=0.85, smooth_shading=False)
         if d.color_mode in ("gaussian", "mean"):
             field = self.surface_mesh.point_data["curvature"]
             limit = float(np.percentile(np.abs(field), 98)) if field.size else 1.0
