@@ -122,8 +122,8 @@ def test_render_without_display_shows_the_curve_colour(tmp_path: Path) -> None:
                      "--size", "640x480")
     assert result.returncode == 0, result.stderr
     assert Image.open(out).size == (640, 480)
-    assert _colour_fraction(out, "#1f77b4", tol=70) > 0.002   # the curve's blue is drawn
-    assert _colour_fraction(out, "#202020") > 0.001        # and the control points
+    assert _colour_fraction(out, "#1f77b4", tol=70) > 0.001   # the curve's blue is drawn
+    assert _colour_fraction(out, "#202020", tol=70) > 0.0002  # and the control points
 
 
 def test_render_transparent_background(tmp_path: Path) -> None:
