@@ -1,0 +1,75 @@
+"""Undo commands: the only way the Document changes. Each is tiny and touches only the
+document (redo sets the new value, undo the old one)."""
+from __future__ import annotations
+
+from typing import Any
+
+from PyQt6.QtGui import QUndoCommand
+
+from core.design import DesignObject
+
+from .document import Document
+
+MERGE_WEIGHT = 1001
+
+
+class ReplaceObject(QUndoCommand):
+    """Replace one object's value (geometry, display or name) — e.g. "Move point 3".
+
+    ``moved`` lists the control points that changed, letting views take the fast path.
+    ``merge_key`` lets successive edits of the same thing (wheel steps on one weight) merge
+    into one undo step.
+    """
+
+    def __init__(self, doc: Document, object_id: int, old: DesignObject, new: DesignObject, text: str,
+                 moved: list[Any] | None = None, merge_key: Any = None) -> None:
+        super().__init__(text)
+        self.doc, self.object_id, self.old, self.new = doc, object_id, old, new
+        self.moved = moved
+        self.merge_key = merge_key
+
+    def redo(self) -> None:
+        self.doc.set_object(self.object_id, self.new, self.moved)
+
+    def undo(self) -> None:
+        self.doc.set_object(self.object_id, self.old, self.moved)
+
+    def id(self) -> int:  # noqa: A003 - Qt's name
+        return MERGE_WEIGHT if self.merge_key is not None else -1
+
+    def mergeWith(self, other: QUndoCommand) -> bool:  # noqa: N802 - Qt's name
+        if not isinstance(other, ReplaceObject) or other.merge_key != self.merge_key \
+                or other.object_id != self.object_id:
+            return False
+        self.new = other.new
+        return True
+
+
+class AddObject(QUndoCommand):
+    def __init__(self, doc: Document, obj: DesignObject, text: str, index: int | None = None) -> None:
+        super().__init__(text)
+        self.doc, self.obj, self.index = doc, obj, index
+        self.object_id: int | None = None
+
+    def redo(self) -> None:
+        self.object_id = self.doc.insert_object(self.obj, self.index, self.object_id)
+        self.doc.select(self.object_id, None)
+
+    def undo(self) -> None:
+        assert self.object_id is not None
+        self.doc.remove_object(self.object_id)
+
+
+class RemoveObject(QUndoCommand):
+    def __init__(self, doc: Document, object_id: int) -> None:
+        super().__init__(f"Delete {doc.object(object_id).name}")
+        self.doc, self.object_id = doc, object_id
+        self.index = doc.index_of(object_id)
+        self.obj = doc.object(object_id)
+
+    def redo(self) -> None:
+        self.doc.remove_object(self.object_id)
+
+    def undo(self) -> None:
+        self.doc.insert_object(self.obj, self.index, self.object_id)
+        self.doc.select(self.object_id, None)

@@ -1,0 +1,221 @@
+"""Picking and dragging control points in the QtInteractor.
+
+An interactor style observer decides, on every left press, whether the press is on a control
+point. If it is, the camera is left alone: the point follows the mouse in the plane through it
+facing the camera (or along one world axis while X, Y or Z is held), each move is a document
+preview, and the release pushes one undo command. Elsewhere the press goes to the normal
+trackball camera (or pans, in 2-D mode). Ctrl+click adds a point; Shift+wheel over a point
+changes its weight.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from typing import Any, Callable
+
+import numpy as np
+from PyQt6.QtGui import QUndoStack
+from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
+from vtkmodules.vtkRenderingCore import vtkPointPicker
+
+from core.design import CurveObject, DesignObject
+from core.editing import insert_point, nearest_segment
+from core.errors import SplineError
+
+from ..commands import ReplaceObject
+from ..document import Document
+from ..object_points import describe_key, key_of, point_of, points3d, weight_of, with_point, with_weight
+from .projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
+
+WHEEL_FACTOR = 1.1
+INSERT_PIXELS = 12.0
+
+
+@dataclass
+class Drag:
+    object_id: int
+    key: Any
+    start_obj: DesignObject
+    start_point: np.ndarray
+    moved: bool = False
+
+
+class PointDragger:
+    """Owns the interactor style of a plotter and turns mouse gestures into edits."""
+
+    def __init__(self, plotter: Any, doc: Document, undo: QUndoStack, pick_actors: Callable[[], dict[Any, int]],
+                 notify: Callable[[str], None], hover: Callable[[int | None, Any], None]) -> None:
+        self.plotter, self.doc, self.undo = plotter, doc, undo
+        self.pick_actors = pick_actors
+        self.notify, self.hover = notify, hover
+        self.axis: int | None = None
+        self.two_d = False
+        self.drag: Drag | None = None
+        self.last_move_seconds = 0.0
+        self.picker = vtkPointPicker()
+        self.picker.SetTolerance(0.012)
+        self.style = vtkInteractorStyleTrackballCamera()
+        self._panning = False
+        plotter.iren.interactor.SetInteractorStyle(self.style)
+        for event, handler in (("LeftButtonPressEvent", self._press), ("MouseMoveEvent", self._move),
+                               ("LeftButtonReleaseEvent", self._release),
+                               ("MouseWheelForwardEvent", lambda o, e: self._wheel(+1)),
+                               ("MouseWheelBackwardEvent", lambda o, e: self._wheel(-1)),
+                               ("CharEvent", lambda o, e: None)):   # no VTK key bindings
+            self.style.AddObserver(event, handler)
+
+    # ------------------------------------------------------------------ picking
+    @property
+    def renderer(self) -> Any:
+        return self.plotter.renderer
+
+    def _event_xy(self) -> tuple[int, int]:
+        return self.plotter.iren.interactor.GetEventPosition()
+
+    def pick(self, x: float, y: float) -> tuple[int, Any] | None:
+        """(object id, point key) of the control point under the pixel, if any."""
+        actors = self.pick_actors()
+        if not actors:
+            return None
+        self.picker.InitializePickList()
+        for actor in actors:
+            self.picker.AddPickList(actor)
+        self.picker.PickFromListOn()
+        if not self.picker.Pick(x, y, 0, self.renderer):
+            return None
+        actor, point = self.picker.GetActor(), self.picker.GetPointId()
+        if actor is None or point < 0 or actor not in actors:
+            return None
+        object_id = actors[actor]
+        return object_id, key_of(self.doc.object(object_id), point)
+
+    # ------------------------------------------------------------------ gestures
+    def _press(self, obj: Any, event: str) -> None:
+        x, y = self._event_xy()
+        iren = self.plotter.iren.interactor
+        hit = self.pick(x, y)
+        if hit is not None:
+            object_id, key = hit
+            target = self.doc.object(object_id)
+            self.doc.select(object_id, key)
+            self.drag = Drag(object_id, key, target, point_of(target, key).copy())
+            return
+        if iren.GetControlKey():
+            self.add_point_at(x, y)
+            return
+        if self.two_d:
+            self.style.FindPokedRenderer(x, y)
+            self.style.StartPan()
+            self._panning = True
+            return
+        self.style.OnLeftButtonDown()
+
+    def _move(self, obj: Any, event: str) -> None:
+        if self.drag is None:
+            self.style.OnMouseMove()
+            if not self._panning and self.style.GetState() == 0:
+                x, y = self._event_xy()
+                hit = self.pick(x, y)
+                self.hover(*(hit if hit is not None else (None, None)))
+            return
+        x, y = self._event_xy()
+        self.move_drag_to(x, y)
+
+    def move_drag_to(self, x: float, y: float) -> None:
+        """One drag step: the point to the mouse position, previewed in the document."""
+        drag = self.drag
+        assert drag is not None
+        begin = time.perf_counter()
+        if self.axis is None:
+            origin, direction = display_ray(self.renderer, x, y)
+            target = ray_plane(origin, direction, drag.start_point, view_normal(self.renderer))
+        else:
+            target = axis_target(self.renderer, x, y, drag.start_point, self.axis)
+        current = self.doc.object(drag.object_id)
+        try:
+            new = with_point(current, drag.key, target)
+        except SplineError as exc:
+            self.notify(str(exc))
+            return
+        drag.moved = self.doc.set_object(drag.object_id, new, [drag.key]) or drag.moved
+        self.last_move_seconds = time.perf_counter() - begin
+
+    def _release(self, obj: Any, event: str) -> None:
+        if self._panning:
+            self.style.EndPan()
+            self._panning = False
+            return
+        if self.drag is None:
+            self.style.OnLeftButtonUp()
+            return
+        self.finish_drag()
+
+    def finish_drag(self) -> None:
+        drag, self.drag = self.drag, None
+        if drag is None or not drag.moved:
+            return
+        final = self.doc.object(drag.object_id)
+        text = f"Move {describe_key(final, drag.key)}"
+        self.undo.push(ReplaceObject(self.doc, drag.object_id, drag.start_obj, final, text, [drag.key]))
+
+    def cancel_drag(self) -> bool:
+        """Escape: put the point back; nothing reaches the undo stack."""
+        drag, self.drag = self.drag, None
+        if drag is None:
+            return False
+        self.doc.set_object(drag.object_id, drag.start_obj, [drag.key])
+        return True
+
+    def _wheel(self, direction: int) -> None:
+        iren = self.plotter.iren.interactor
+        if iren.GetShiftKey():
+            x, y = self._event_xy()
+            hit = self.pick(x, y)
+            if hit is not None:
+                self.change_weight(*hit, WHEEL_FACTOR ** direction)
+                return
+        if direction > 0:
+            self.style.OnMouseWheelForward()
+        else:
+            self.style.OnMouseWheelBackward()
+
+    def change_weight(self, object_id: int, key: Any, factor: float) -> None:
+        obj = self.doc.object(object_id)
+        weight = weight_of(obj, key) * factor
+        try:
+            new = with_weight(obj, key, weight)
+        except SplineError as exc:
+            self.notify(str(exc))
+            return
+        self.doc.select(object_id, key)
+        self.undo.push(ReplaceObject(self.doc, object_id, obj, new, f"Weight of {describe_key(obj, key)}",
+                                     [key], merge_key=("wheel", object_id, key)))
+        self.notify(f"weight {weight:.4g}")
+
+    # ------------------------------------------------------------------ adding points
+    def add_point_at(self, x: float, y: float) -> None:
+        """Ctrl+click: insert on the control polygon when near it, else append."""
+        object_id = self.doc.selected_id
+        obj = None if object_id is None else self.doc.object(object_id)
+        if not isinstance(obj, CurveObject):
+            self.notify("Select a curve to add points to it (Ctrl+click)")
+            return
+        pts = points3d(obj)
+        closed = obj.curve.mode == "closed"
+        screen = world_to_display(self.renderer, pts)
+        index, distance, t = nearest_segment(screen, np.array([x, y], float), closed)
+        if distance <= INSERT_PIXELS and len(pts) > 1:
+            b = pts[(index + 1) % len(pts)]
+            world = pts[index] + t * (b - pts[index])
+            position, text = index + 1, "Insert point"
+        else:
+            origin, direction = display_ray(self.renderer, x, y)
+            world = ray_plane(origin, direction, pts[-1], view_normal(self.renderer))
+            position, text = len(pts), "Append point"
+        try:
+            new = obj.with_geometry(insert_point(obj.curve, position, world))
+        except SplineError as exc:
+            self.notify(str(exc))
+            return
+        self.undo.push(ReplaceObject(self.doc, object_id, obj, new, text))
+        self.doc.select(object_id, position)

@@ -1,0 +1,63 @@
+"""Helpers shared by the panels: pushing an edit with a clear refusal, blocked-signal updates."""
+from __future__ import annotations
+
+from typing import Any, Callable
+
+from PyQt6.QtCore import QSignalBlocker
+from PyQt6.QtGui import QUndoStack
+from PyQt6.QtWidgets import QLabel, QWidget
+
+from core.design import DesignObject
+from core.errors import SplineError
+
+from ..commands import ReplaceObject
+from ..document import Document
+
+
+class ErrorLabel(QLabel):
+    """A red message line next to the fields; empty when the last edit was accepted."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setWordWrap(True)
+        self.setStyleSheet("color: #b00020;")
+        self.setVisible(False)
+
+    def show_error(self, text: str) -> None:
+        self.setText(text)
+        self.setVisible(bool(text))
+
+
+class Editor:
+    """Applies an edit function to the selected object and pushes one command; a
+    :class:`SplineError` is shown next to the field and nothing changes."""
+
+    def __init__(self, doc: Document, undo: QUndoStack, error: ErrorLabel) -> None:
+        self.doc, self.undo, self.error = doc, undo, error
+
+    def apply(self, text: str, edit: Callable[[DesignObject], DesignObject], moved: list[Any] | None = None,
+              merge_key: Any = None) -> bool:
+        object_id = self.doc.selected_id
+        if object_id is None:
+            return False
+        old = self.doc.object(object_id)
+        try:
+            new = edit(old)
+        except SplineError as exc:
+            self.error.show_error(str(exc))
+            return False
+        except (ValueError, TypeError) as exc:
+            self.error.show_error(f"{text}: {exc}")
+            return False
+        self.error.show_error("")
+        if new == old:
+            return False
+        self.undo.push(ReplaceObject(self.doc, object_id, old, new, text, moved, merge_key))
+        return True
+
+
+def set_quietly(widget: Any, setter: str, *args: Any) -> None:
+    """Call ``widget.<setter>(*args)`` with the widget's signals blocked (no feedback loops)."""
+    blocker = QSignalBlocker(widget)
+    getattr(widget, setter)(*args)
+    del blocker

@@ -1,0 +1,133 @@
+"""The knot ruler: a strip showing the knot vector, where knots are dragged between their
+neighbours, inserted by double-click and removed from their context menu."""
+from __future__ import annotations
+
+import numpy as np
+from PyQt6.QtCore import QPointF, QRectF, Qt, pyqtSignal
+from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent, QPen
+from PyQt6.QtWidgets import QMenu, QSizePolicy, QWidget
+
+MARGIN = 14.0
+HIT_PIXELS = 7.0
+
+
+class KnotRuler(QWidget):
+    knot_dragging = pyqtSignal(int, float)          # knot index, new value (preview)
+    knot_dropped = pyqtSignal(int, float, float)    # knot index, value at press, value at release
+    insert_requested = pyqtSignal(float)
+    remove_requested = pyqtSignal(int)
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.knots = np.zeros(0)
+        self.domain = (0.0, 1.0)
+        self.selected_span: tuple[float, float] | None = None
+        self._stack: list[int] = []
+        self._dragging: int | None = None
+        self._press_value = 0.0
+        self.setMinimumHeight(58)
+        self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
+        self.setMouseTracking(True)
+        self.setToolTip("Knot ruler: drag a knot between its neighbours, double-click to insert a knot "
+                        "(the shape is kept), right-click a knot to remove it")
+
+    def set_knots(self, knots: np.ndarray, domain: tuple[float, float]) -> None:
+        self.knots = np.asarray(knots, float)
+        self.domain = domain
+        self.update()
+
+    # ------------------------------------------------------------------ geometry
+    def _range(self) -> tuple[float, float]:
+        lo, hi = float(self.knots.min()), float(self.knots.max())
+        return (lo, hi) if hi > lo else (lo - 1, hi + 1)
+
+    def x_of(self, value: float) -> float:
+        lo, hi = self._range()
+        return MARGIN + (value - lo) / (hi - lo) * (self.width() - 2 * MARGIN)
+
+    def value_of(self, x: float) -> float:
+        lo, hi = self._range()
+        return lo + (x - MARGIN) / max(self.width() - 2 * MARGIN, 1.0) * (hi - lo)
+
+    def knot_at(self, x: float) -> list[int]:
+        """Indices of the knots drawn at pixel column x (a stack when repeated)."""
+        if self.knots.size == 0:
+            return []
+        xs = np.array([self.x_of(v) for v in self.knots])
+        nearest = int(np.argmin(np.abs(xs - x)))
+        if abs(xs[nearest] - x) > HIT_PIXELS:
+            return []
+        return [int(i) for i in np.flatnonzero(self.knots == self.knots[nearest])]
+
+    # ------------------------------------------------------------------ painting
+    def paintEvent(self, event: QPaintEvent) -> None:  # noqa: N802
+        painter = QPainter(self)
+        painter.setRenderHint(QPainter.RenderHint.Antialiasing)
+        base = self.height() - 16.0
+        painter.fillRect(self.rect(), QColor("#fafafa"))
+        if self.knots.size == 0:
+            return
+        lo, hi = self.domain
+        painter.fillRect(QRectF(QPointF(self.x_of(lo), base - 4), QPointF(self.x_of(hi), base + 4)),
+                         QColor("#cfe3f7"))
+        painter.setPen(QPen(QColor("#555555"), 1.5))
+        painter.drawLine(QPointF(MARGIN, base), QPointF(self.width() - MARGIN, base))
+        counts: dict[float, int] = {}
+        for i, value in enumerate(self.knots):
+            level = counts.get(float(value), 0)
+            counts[float(value)] = level + 1
+            x = self.x_of(float(value))
+            inside = lo <= value <= hi
+            colour = QColor("#d62728") if i == self._dragging else QColor("#1f4e79" if inside else "#9a9a9a")
+            painter.setPen(QPen(colour, 1))
+            painter.setBrush(colour)
+            painter.drawEllipse(QPointF(x, base - 9 - 9 * level), 4, 4)
+        painter.setPen(QColor("#333333"))
+        painter.drawText(QRectF(0, base + 2, self.width(), 14), Qt.AlignmentFlag.AlignLeft,
+                         f" {self.knots[0]:g}")
+        painter.drawText(QRectF(0, base + 2, self.width() - 2, 14), Qt.AlignmentFlag.AlignRight,
+                         f"{self.knots[-1]:g} ")
+
+    # ------------------------------------------------------------------ mouse
+    def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+        if event.button() != Qt.MouseButton.LeftButton:
+            return
+        self._stack = self.knot_at(event.position().x())
+        if self._stack:
+            self._press_value = float(self.knots[self._stack[0]])
+
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+        if not self._stack:
+            return
+        value = self.value_of(event.position().x())
+        if self._dragging is None:
+            # from a stack of equal knots, the right-most moves right and the left-most left
+            self._dragging = self._stack[-1] if value > self._press_value else self._stack[0]
+        i = self._dragging
+        if i == 0 or i == self.knots.size - 1:
+            return
+        value = float(np.clip(value, self.knots[i - 1], self.knots[i + 1]))
+        self.knot_dragging.emit(i, value)
+
+    def mouseReleaseEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+        if self._dragging is not None:
+            i = self._dragging
+            self.knot_dropped.emit(i, self._press_value, float(self.knots[i]))
+        self._dragging = None
+        self._stack = []
+        self.update()
+
+    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+        value = self.value_of(event.position().x())
+        lo, hi = self.domain
+        if lo < value < hi:
+            self.insert_requested.emit(float(value))
+
+    def contextMenuEvent(self, event) -> None:  # noqa: N802, ANN001
+        stack = self.knot_at(event.pos().x())
+        if not stack:
+            return
+        menu = QMenu(self)
+        action = menu.addAction(f"Remove knot {self.knots[stack[-1]]:g}")
+        if menu.exec(event.globalPos()) is action:
+            self.remove_requested.emit(stack[-1])

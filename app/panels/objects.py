@@ -1,0 +1,122 @@
+"""The Objects dock: the design's objects; add, duplicate, delete, rename, show/hide, select."""
+from __future__ import annotations
+
+from dataclasses import replace
+
+from PyQt6.QtCore import Qt, pyqtSignal
+from PyQt6.QtGui import QUndoStack
+from PyQt6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QPushButton, QVBoxLayout, QWidget
+
+from ..commands import AddObject, RemoveObject, ReplaceObject
+from ..document import Document
+from .common import set_quietly
+
+ID_ROLE = Qt.ItemDataRole.UserRole
+
+
+class ObjectsPanel(QWidget):
+    add_requested = pyqtSignal()
+
+    def __init__(self, doc: Document, undo: QUndoStack, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.doc, self.undo = doc, undo
+        self.list = QListWidget()
+        self.list.setToolTip("Objects of the design: click to select, double-click or F2 to rename, "
+                             "tick to show or hide")
+        self.add_button = QPushButton("Add…")
+        self.add_button.setToolTip("Add a curve or surface")
+        self.duplicate_button = QPushButton("Duplicate")
+        self.duplicate_button.setToolTip("Duplicate the selected object (Ctrl+D)")
+        self.delete_button = QPushButton("Delete")
+        self.delete_button.setToolTip("Delete the selected object")
+        buttons = QHBoxLayout()
+        for b in (self.add_button, self.duplicate_button, self.delete_button):
+            buttons.addWidget(b)
+        layout = QVBoxLayout(self)
+        layout.addWidget(self.list)
+        layout.addLayout(buttons)
+        self.add_button.clicked.connect(self.add_requested)
+        self.duplicate_button.clicked.connect(self.duplicate_selected)
+        self.delete_button.clicked.connect(self.delete_selected)
+        self.list.currentItemChanged.connect(self._current_changed)
+        self.list.itemChanged.connect(self._item_edited)
+        for signal in (doc.reset, doc.object_added, doc.object_removed):
+            signal.connect(self.rebuild)
+        doc.object_changed.connect(self._object_changed)
+        doc.selection_changed.connect(self._sync_selection)
+        self.rebuild()
+
+    def rebuild(self, *_: object) -> None:
+        set_quietly(self.list, "clear")
+        for object_id in self.doc.ids():
+            obj = self.doc.object(object_id)
+            item = QListWidgetItem(obj.name)
+            item.setData(ID_ROLE, object_id)
+            item.setFlags(item.flags() | Qt.ItemFlag.ItemIsEditable | Qt.ItemFlag.ItemIsUserCheckable)
+            item.setCheckState(Qt.CheckState.Checked if obj.display.visible else Qt.CheckState.Unchecked)
+            item.setToolTip(f"{obj.kind}: {obj.name}")
+            set_quietly(self.list, "addItem", item)
+        self._sync_selection()
+
+    def _row_of(self, object_id: int) -> int:
+        for row in range(self.list.count()):
+            if self.list.item(row).data(ID_ROLE) == object_id:
+                return row
+        return -1
+
+    def _object_changed(self, object_id: int, aspect: str) -> None:
+        if aspect not in ("name", "display"):
+            return
+        row = self._row_of(object_id)
+        if row < 0:
+            return
+        obj = self.doc.object(object_id)
+        item = self.list.item(row)
+        self.list.blockSignals(True)
+        item.setText(obj.name)
+        item.setCheckState(Qt.CheckState.Checked if obj.display.visible else Qt.CheckState.Unchecked)
+        self.list.blockSignals(False)
+
+    def _sync_selection(self) -> None:
+        row = -1 if self.doc.selected_id is None else self._row_of(self.doc.selected_id)
+        set_quietly(self.list, "setCurrentRow", row)
+        has = row >= 0
+        self.duplicate_button.setEnabled(has)
+        self.delete_button.setEnabled(has)
+
+    def _current_changed(self, item: QListWidgetItem | None, _old: object) -> None:
+        if item is not None:
+            self.doc.select(item.data(ID_ROLE), None)
+
+    def _item_edited(self, item: QListWidgetItem) -> None:
+        object_id = item.data(ID_ROLE)
+        obj = self.doc.object(object_id)
+        visible = item.checkState() == Qt.CheckState.Checked
+        name = item.text().strip()
+        if visible != obj.display.visible:
+            new = replace(obj, display=replace(obj.display, visible=visible))
+            self.undo.push(ReplaceObject(self.doc, object_id, obj, new, ("Show " if visible else "Hide ") + obj.name))
+            return
+        if name == obj.name:
+            return
+        if not name or name in self.doc.names():
+            self.list.blockSignals(True)
+            item.setText(obj.name)
+            self.list.blockSignals(False)
+            window = self.window()
+            if hasattr(window, "notify"):
+                window.notify("Name refused: it must be non-empty and unique" if name else "Name must not be empty")
+            return
+        self.undo.push(ReplaceObject(self.doc, object_id, obj, replace(obj, name=name), f"Rename to {name}"))
+
+    def duplicate_selected(self) -> None:
+        obj = self.doc.selected_object()
+        if obj is None:
+            return
+        copy = replace(obj, name=self.doc.unique_name(obj.name + " copy"))
+        index = self.doc.index_of(self.doc.selected_id) + 1  # type: ignore[arg-type]
+        self.undo.push(AddObject(self.doc, copy, f"Duplicate {obj.name}", index))
+
+    def delete_selected(self) -> None:
+        if self.doc.selected_id is not None:
+            self.undo.push(RemoveObject(self.doc, self.doc.selected_id))

@@ -1,0 +1,91 @@
+"""Editable table of control points: x, y, z, weight (and radius for per-point tubes)."""
+from __future__ import annotations
+
+from typing import Any, Callable
+
+import numpy as np
+from PyQt6.QtCore import Qt, pyqtSignal
+from PyQt6.QtWidgets import QAbstractItemView, QTableWidget, QTableWidgetItem, QWidget
+
+
+def _item(value: float, editable: bool = True) -> QTableWidgetItem:
+    item = QTableWidgetItem(f"{value:.6g}")
+    item.setData(Qt.ItemDataRole.UserRole, float(value))
+    if not editable:
+        item.setFlags(item.flags() & ~Qt.ItemFlag.ItemIsEditable)
+    return item
+
+
+class PointsTable(QTableWidget):
+    """Rows are control points. ``cell_edited(row, column, value)`` fires on a user edit;
+    ``row_selected(row)`` when the user selects a row."""
+
+    cell_edited = pyqtSignal(int, int, float)
+    row_selected = pyqtSignal(int)
+
+    def __init__(self, headers: list[str], parent: QWidget | None = None,
+                 label: Callable[[int], str] | None = None) -> None:
+        super().__init__(0, len(headers), parent)
+        self.setHorizontalHeaderLabels(headers)
+        self.label = label or str
+        self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
+        self.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
+        self.verticalHeader().setDefaultSectionSize(22)
+        self.setMinimumHeight(140)
+        self.itemChanged.connect(self._changed)
+        self.itemSelectionChanged.connect(self._selected)
+        self._filling = False
+
+    def fill(self, rows: np.ndarray, editable: list[bool] | None = None) -> None:
+        self._filling = True
+        self.blockSignals(True)
+        self.setRowCount(rows.shape[0])
+        self.setVerticalHeaderLabels([self.label(i) for i in range(rows.shape[0])])
+        for r, row in enumerate(rows):
+            for c, value in enumerate(row):
+                self.setItem(r, c, _item(value, True if editable is None else editable[c]))
+        self.blockSignals(False)
+        self._filling = False
+
+    def update_rows(self, rows: dict[int, np.ndarray]) -> None:
+        """Refresh a few rows (during a drag) without touching the others."""
+        self.blockSignals(True)
+        for r, values in rows.items():
+            if r < self.rowCount():
+                for c, value in enumerate(values):
+                    item = self.item(r, c)
+                    if item is not None:
+                        item.setText(f"{value:.6g}")
+                        item.setData(Qt.ItemDataRole.UserRole, float(value))
+        self.blockSignals(False)
+
+    def select_row(self, row: int | None) -> None:
+        self.blockSignals(True)
+        if row is None or row >= self.rowCount():
+            self.clearSelection()
+        else:
+            self.selectRow(row)
+            self.scrollToItem(self.item(row, 0))
+        self.blockSignals(False)
+
+    def _changed(self, item: QTableWidgetItem) -> None:
+        if self._filling:
+            return
+        try:
+            value = float(item.text())
+        except ValueError:
+            value = float("nan")
+        self.cell_edited.emit(item.row(), item.column(), value)
+
+    def _selected(self) -> None:
+        rows = {i.row() for i in self.selectedItems()}
+        if len(rows) == 1:
+            self.row_selected.emit(rows.pop())
+
+    def restore(self, row: int, column: int) -> None:
+        """Put back the stored value of a refused edit."""
+        item: Any = self.item(row, column)
+        if item is not None:
+            self.blockSignals(True)
+            item.setText(f"{item.data(Qt.ItemDataRole.UserRole):.6g}")
+            self.blockSignals(False)

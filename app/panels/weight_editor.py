@@ -1,0 +1,63 @@
+"""Weight of the selected point: a spin box and a logarithmic slider (weights > 0)."""
+from __future__ import annotations
+
+import math
+
+from PyQt6.QtCore import Qt, pyqtSignal
+from PyQt6.QtWidgets import QDoubleSpinBox, QHBoxLayout, QSlider, QWidget
+
+LOG_RANGE = 3.0      # the slider spans 10^-3 .. 10^3
+STEPS = 100          # slider steps per decade
+
+
+class WeightEditor(QWidget):
+    """``weight_changed(value, gesture)``: ``gesture`` is a token shared by the events of one
+    slider drag, so that they merge into one undo step."""
+
+    weight_changed = pyqtSignal(float, int)
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.spin = QDoubleSpinBox()
+        self.spin.setRange(1e-3, 1e3)
+        self.spin.setDecimals(4)
+        self.spin.setSingleStep(0.1)
+        self.spin.setToolTip("Weight of the selected control point (> 0); Shift+wheel over a point in the view")
+        self.slider = QSlider(Qt.Orientation.Horizontal)
+        self.slider.setRange(int(-LOG_RANGE * STEPS), int(LOG_RANGE * STEPS))
+        self.slider.setToolTip("Weight on a logarithmic scale, 0.001 to 1000")
+        layout = QHBoxLayout(self)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.spin)
+        layout.addWidget(self.slider, 1)
+        self._gesture = 0
+        self.spin.valueChanged.connect(self._spin_changed)
+        self.slider.valueChanged.connect(self._slider_changed)
+        self.slider.sliderPressed.connect(self._new_gesture)
+        self.spin.editingFinished.connect(self._new_gesture)
+
+    def _new_gesture(self) -> None:
+        self._gesture += 1
+
+    def set_weight(self, weight: float | None) -> None:
+        self.setEnabled(weight is not None)
+        value = 1.0 if weight is None else weight
+        self.spin.blockSignals(True)
+        self.slider.blockSignals(True)
+        self.spin.setValue(value)
+        self.slider.setValue(int(round(math.log10(value) * STEPS)))
+        self.spin.blockSignals(False)
+        self.slider.blockSignals(False)
+
+    def _spin_changed(self, value: float) -> None:
+        self.slider.blockSignals(True)
+        self.slider.setValue(int(round(math.log10(max(value, 1e-3)) * STEPS)))
+        self.slider.blockSignals(False)
+        self.weight_changed.emit(float(value), self._gesture)
+
+    def _slider_changed(self, position: int) -> None:
+        value = 10.0 ** (position / STEPS)
+        self.spin.blockSignals(True)
+        self.spin.setValue(value)
+        self.spin.blockSignals(False)
+        self.weight_changed.emit(float(value), self._gesture)

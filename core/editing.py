@@ -1,0 +1,146 @@
+"""Edits an editor makes to a curve, as functions returning new curves (never mutating).
+
+Each refuses an impossible edit with a :class:`SplineError` whose message says why, so the
+editor can show it and leave the document as it was.
+"""
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from .curve import BSplineCurve
+from .errors import KnotOrderError, PointCountError, SplineError, WeightError
+from .knots import generate_knots
+
+
+def _rebuilt(curve: BSplineCurve, points: np.ndarray, weights: np.ndarray) -> BSplineCurve:
+    """Same degree and mode with a new point count; knots are generated for the mode."""
+    return BSplineCurve(points, curve.degree, weights=weights, mode=curve.mode)
+
+
+def insert_point(curve: BSplineCurve, index: int, point: ArrayLike, weight: float = 1.0) -> BSplineCurve:
+    """Insert a control point before ``index`` (``index = n`` appends)."""
+    n = curve.control_points.shape[0]
+    if not 0 <= index <= n:
+        raise SplineError(f"index: must be 0..{n}, got {index}")
+    pts = np.insert(curve.control_points, index, np.asarray(point, float)[: curve.dimension], axis=0)
+    return _rebuilt(curve, pts, np.insert(curve.weights, index, weight))
+
+
+def remove_point(curve: BSplineCurve, index: int) -> BSplineCurve:
+    """Remove control point ``index``; refused when the degree needs more points."""
+    n = curve.control_points.shape[0]
+    if not 0 <= index < n:
+        raise SplineError(f"index: must be 0..{n - 1}, got {index}")
+    if n - 1 < curve.degree + 1:
+        raise PointCountError(
+            f"control_points: a degree-{curve.degree} curve needs at least {curve.degree + 1} points; "
+            f"lower the degree before deleting")
+    return _rebuilt(curve, np.delete(curve.control_points, index, axis=0), np.delete(curve.weights, index))
+
+
+def set_weight(curve: BSplineCurve, index: int, weight: float) -> BSplineCurve:
+    if not (np.isfinite(weight) and weight > 0):
+        raise WeightError(f"weights[{index}]: must be finite and > 0, got {weight}")
+    w = np.array(curve.weights)
+    w[index] = weight
+    return curve.with_weights(w)
+
+
+def nearest_segment(points: np.ndarray, target: np.ndarray, closed: bool) -> tuple[int, float, float]:
+    """Segment ``(i, i+1)`` of a polyline nearest to ``target``: (i, distance, t along it)."""
+    a = points
+    b = np.roll(points, -1, axis=0) if closed else points[1:]
+    a = a if closed else points[:-1]
+    ab = b - a
+    denom = np.einsum("ij,ij->i", ab, ab)
+    t = np.clip(np.einsum("ij,ij->i", target - a, ab) / np.where(denom > 0, denom, 1.0), 0, 1)
+    dist = np.linalg.norm(a + t[:, None] * ab - target, axis=1)
+    i = int(np.argmin(dist))
+    return i, float(dist[i]), float(t[i])
+
+
+def knot_bounds(curve: BSplineCurve, index: int) -> tuple[float, float]:
+    """Where knot ``index`` may move: between its neighbours (ends of the vector fixed)."""
+    t = curve.knots
+    if index <= 0 or index >= t.size - 1:
+        return float(t[index]), float(t[index])
+    return float(t[index - 1]), float(t[index + 1])
+
+
+def move_knot(curve: BSplineCurve, index: int, value: float) -> BSplineCurve:
+    """Knot ``index`` moved to ``value`` (clamped between its neighbours is the caller's job;
+    out-of-order values are refused). Closed curves keep their knot spacing periodic."""
+    t = np.array(curve.knots)
+    lo, hi = knot_bounds(curve, index)
+    if not lo <= value <= hi:
+        raise KnotOrderError(f"knots[{index}]: must stay between its neighbours {lo} and {hi}, got {value}")
+    if curve.mode == "closed":
+        return curve.with_knots(periodic_knots(t, curve.control_points.shape[0], curve.degree, index, value))
+    t[index] = value
+    return curve.with_knots(t)
+
+
+def periodic_knots(knots: np.ndarray, n_user: int, degree: int, index: int, value: float) -> np.ndarray:
+    """A closed knot vector with knot ``index`` moved and its periodic copies moved with it."""
+    p = degree
+    t = np.array(knots, float)
+    period = t[p + n_user] - t[p]
+    t[index] = value
+    k = (index - p) % n_user + p                   # the copy inside [t_p, t_{p+n})
+    base = value - (index - k) // n_user * period
+    for j in range(t.size):
+        if (j - k) % n_user == 0:
+            t[j] = base + (j - k) // n_user * period
+    return t
+
+
+def insert_knot_at(curve: BSplineCurve, value: float) -> BSplineCurve:
+    """Shape-preserving knot insertion (A5.1). A closed curve cannot stay periodic after one
+    insertion, so it becomes an open curve over its wrapped points (same shape)."""
+    from .ops import insert_knot
+
+    return insert_knot(curve, value)
+
+
+def remove_knot(curve: BSplineCurve, index: int) -> BSplineCurve:
+    """Remove knot ``index`` and one control point (the two points it separated are merged
+    into their weighted mean). Unlike insertion this changes the shape; the ends are kept."""
+    p = curve.degree
+    t = curve.knots
+    low, high = curve.domain
+    if curve.mode == "closed":
+        raise SplineError("knots: knots of a closed curve cannot be removed one by one; "
+                          "change the point count instead")
+    if not low < t[index] < high:
+        raise SplineError(f"knots[{index}]: only knots inside the domain ({low}, {high}) can be removed")
+    n = curve.control_points.shape[0]
+    if n - 1 < p + 1:
+        raise PointCountError(f"control_points: removing a knot would leave {n - 1} points, "
+                              f"degree {p} needs {p + 1}")
+    j = int(np.clip(index - p, 1, n - 1))          # merge points j-1 and j
+    pts, w = curve.control_points, curve.weights
+    merged_w = 0.5 * (w[j - 1] + w[j])
+    merged = (w[j - 1] * pts[j - 1] + w[j] * pts[j]) / (w[j - 1] + w[j])
+    new_pts = np.vstack([pts[: j - 1], merged[None], pts[j + 1:]])
+    new_w = np.concatenate([w[: j - 1], [merged_w], w[j + 1:]])
+    return BSplineCurve(new_pts, p, knots=np.delete(t, index), weights=new_w, mode=curve.mode)
+
+
+def uniform_knots(curve: BSplineCurve) -> BSplineCurve:
+    """Regenerate the knots of the current mode (uniform spacing)."""
+    return curve.with_knots(None)
+
+
+def clamped_knots(curve: BSplineCurve) -> BSplineCurve:
+    return curve.with_mode("clamped")
+
+
+def degree_limit(curve: BSplineCurve) -> int:
+    """The highest degree the point count allows (n >= p + 1), capped at 10."""
+    return int(min(10, curve.control_points.shape[0] - 1))
+
+
+__all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "knot_bounds", "move_knot",
+           "periodic_knots", "insert_knot_at", "remove_knot", "uniform_knots", "clamped_knots",
+           "degree_limit", "generate_knots"]
