@@ -102,6 +102,7 @@ class Document(QObject):
         if old == obj:
             return False
         self._objects[object_id] = obj
+        self._clamp_selection(object_id)
         if old.name != obj.name:
             self.object_changed.emit(object_id, "name")
         if old.display != obj.display:
@@ -113,7 +114,6 @@ class Document(QObject):
                 self.points_moved.emit(object_id, list(moved))
             else:
                 self.object_changed.emit(object_id, "geometry")
-        self._clamp_selection(object_id)
         return True
 
     def insert_object(self, obj: DesignObject, index: int | None = None, object_id: int | None = None) -> int:

@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 from PyQt6.QtCore import QEvent, QObject, QSettings, Qt, QTimer
-from PyQt6.QtGui import QCloseEvent, QKeyEvent, QUndoStack
+from PyQt6.QtGui import QCloseEvent, QKeyEvent, QUndoStack, QWheelEvent
 from PyQt6.QtWidgets import QDockWidget, QLabel, QMainWindow, QMessageBox, QScrollArea, QStackedWidget
 from pyvistaqt import QtInteractor
 
@@ -25,7 +25,7 @@ from .object_points import describe_key, point_of, weight_of
 from .panels.basis_plot import BasisPlot
 from .panels.curve_properties import CurveProperties
 from .panels.objects import ObjectsPanel
-from .scene import Scene, apply_view
+from .scene import Scene, apply_view, style
 from .scene.render import default_view
 
 AXIS_KEYS = {Qt.Key.Key_X: 0, Qt.Key.Key_Y: 1, Qt.Key.Key_Z: 2}
@@ -195,6 +195,15 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ keys
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802
+        if watched is self.plotter and event.type() == QEvent.Type.Wheel:
+            wheel: QWheelEvent = event  # type: ignore[assignment]
+            if wheel.modifiers() & Qt.KeyboardModifier.ShiftModifier:
+                steps = 1 if (wheel.angleDelta().y() or wheel.angleDelta().x()) > 0 else -1
+                ratio = self.plotter.devicePixelRatioF()
+                x = wheel.position().x() * ratio
+                y = (self.plotter.height() - wheel.position().y()) * ratio
+                if self.dragger.wheel(x, y, steps):
+                    return True
         if watched is self.plotter and event.type() in (QEvent.Type.KeyPress, QEvent.Type.KeyRelease):
             key_event: QKeyEvent = event  # type: ignore[assignment]
             key = Qt.Key(key_event.key())
@@ -260,8 +269,17 @@ class MainWindow(QMainWindow):
         return int(w), int(h)
 
     def screenshot(self, path: Path, scale: int, transparent: bool) -> None:
-        self.plotter.render()
-        self.plotter.screenshot(str(path), transparent_background=transparent, scale=scale)
+        """PNG of the view at ``scale`` times its size; a gradient background cannot be
+        transparent, so a plain one stands in while the image is taken."""
+        if transparent:
+            self.plotter.set_background("white")
+        try:
+            self.plotter.render()
+            self.plotter.screenshot(str(path), transparent_background=transparent, scale=scale)
+        finally:
+            if transparent:
+                self.plotter.set_background(style.BACKGROUND, top=style.BACKGROUND_TOP)
+                self.request_render()
 
     # ------------------------------------------------------------------ files
     def default_new_design(self) -> Design:

@@ -59,8 +59,6 @@ class PointDragger:
         plotter.iren.interactor.SetInteractorStyle(self.style)
         for event, handler in (("LeftButtonPressEvent", self._press), ("MouseMoveEvent", self._move),
                                ("LeftButtonReleaseEvent", self._release),
-                               ("MouseWheelForwardEvent", lambda o, e: self._wheel(+1)),
-                               ("MouseWheelBackwardEvent", lambda o, e: self._wheel(-1)),
                                ("CharEvent", lambda o, e: None)):   # no VTK key bindings
             self.style.AddObserver(event, handler)
 
@@ -166,18 +164,16 @@ class PointDragger:
         self.doc.set_object(drag.object_id, drag.start_obj, [drag.key])
         return True
 
-    def _wheel(self, direction: int) -> None:
-        iren = self.plotter.iren.interactor
-        if iren.GetShiftKey():
-            x, y = self._event_xy()
-            hit = self.pick(x, y)
-            if hit is not None:
-                self.change_weight(*hit, WHEEL_FACTOR ** direction)
-                return
-        if direction > 0:
-            self.style.OnMouseWheelForward()
-        else:
-            self.style.OnMouseWheelBackward()
+    def wheel(self, x: float, y: float, steps: int) -> bool:
+        """Shift+wheel at display (x, y): change the weight of the point there, if any.
+
+        Called from the window's Qt event filter, because the Qt-to-VTK bridge passes neither
+        the position nor the modifiers of wheel events."""
+        hit = self.pick(x, y)
+        if hit is None:
+            return False
+        self.change_weight(*hit, WHEEL_FACTOR ** steps)
+        return True
 
     def change_weight(self, object_id: int, key: Any, factor: float) -> None:
         obj = self.doc.object(object_id)

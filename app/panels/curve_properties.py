@@ -15,6 +15,7 @@ from PyQt6.QtWidgets import (
     QFormLayout,
     QGroupBox,
     QHBoxLayout,
+    QHeaderView,
     QPushButton,
     QSpinBox,
     QTableWidget,
@@ -80,6 +81,7 @@ class CurveProperties(QWidget):
         self.knot_table.setHorizontalHeaderLabels(["value", "multiplicity"])
         self.knot_table.setToolTip("The full knot vector; edit a value to move that knot between its neighbours")
         self.knot_table.setMaximumHeight(150)
+        self.knot_table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.uniform_button = QPushButton("Uniform")
         self.uniform_button.setToolTip("Regenerate uniform knots for the current mode")
         self.clamped_button = QPushButton("Clamped")
@@ -179,6 +181,9 @@ class CurveProperties(QWidget):
             return
         rows = self._rows(obj)
         self.table.update_rows({int(i): rows[int(i)] for i in moved})
+        point = self.doc.selected_point
+        if point is not None and point in moved:
+            self.weight.set_weight(float(obj.curve.weights[point]))
 
     def refresh_selection(self) -> None:
         obj = self.curve_object()

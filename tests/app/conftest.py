@@ -1,0 +1,68 @@
+"""Editor tests run the real window under Xvfb (pytest-xvfb) on the xcb platform: Qt's offscreen
+platform cannot host the VTK view."""
+from __future__ import annotations
+
+import os
+
+os.environ["QT_QPA_PLATFORM"] = "xcb"
+
+from pathlib import Path  # noqa: E402
+from typing import Iterator  # noqa: E402
+
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+from PyQt6.QtCore import QPoint, QSettings, Qt  # noqa: E402
+from PyQt6.QtTest import QTest  # noqa: E402
+
+from core.io import load_design  # noqa: E402
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "resources" / "examples"
+ARTIFACTS = ROOT / "test-artifacts" / "editor"
+
+
+@pytest.fixture
+def window(qtbot, tmp_path: Path) -> Iterator:  # type: ignore[no-untyped-def]
+    from app.main_window import MainWindow
+
+    settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
+    w = MainWindow(settings)
+    qtbot.addWidget(w)
+    w.files.confirm_discard = lambda: True          # no modal questions in tests
+    w.load_design(load_design(EXAMPLES / "seven-point-cubic.json"))
+    w.show()
+    qtbot.waitExposed(w)
+    w.set_view("top")
+    w.plotter.render()
+    yield w
+    w.undo.setClean()
+
+
+def screen_pos(window, world: np.ndarray) -> QPoint:  # type: ignore[no-untyped-def]
+    """Qt widget coordinates of a world point in the window's view."""
+    from app.interaction.projection import world_to_display
+
+    from app.scene.meshes import pad3
+
+    xy = world_to_display(window.plotter.renderer, pad3(np.atleast_2d(world)))[0]
+    ratio = window.plotter.devicePixelRatioF()
+    height = window.plotter.renderer.GetSize()[1]
+    return QPoint(int(round(xy[0] / ratio)), int(round((height - xy[1]) / ratio)))
+
+
+def drag(window, start: QPoint, end: QPoint, steps: int = 5, modifier=Qt.KeyboardModifier.NoModifier) -> None:  # type: ignore[no-untyped-def]
+    widget = window.plotter
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, modifier, start)
+    for k in range(1, steps + 1):
+        p = start + (end - start) * (k / steps)
+        QTest.mouseMove(widget, p)
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, modifier, end)
+
+
+def save_grab(window, name: str) -> Path:  # type: ignore[no-untyped-def]
+    ARTIFACTS.mkdir(parents=True, exist_ok=True)
+    window.plotter.render()
+    path = ARTIFACTS / f"{name}.png"
+    window.grab().save(str(path))
+    window.plotter.screenshot(str(ARTIFACTS / f"{name}-view.png"))
+    return path
