@@ -1,0 +1,96 @@
+"""Editor drag speed (headless, under a virtual X display).
+
+A 1000-point cubic curve sampled at ~10^4 points: the time from one mouse-move event to the
+meshes (and panels) being updated, excluding the GL render, as a ratio of one render of the
+same scene (target <= 0.1); and the frames per second of a scripted 200-step drag including
+rendering. Run: ``.venv/bin/python benchmarks/bench_editor.py``.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+os.environ["QT_QPA_PLATFORM"] = "xcb"
+
+
+def main() -> None:
+    display = None
+    if not os.environ.get("DISPLAY"):
+        from pyvirtualdisplay import Display
+
+        display = Display(visible=False, size=(1600, 1200))
+        display.start()
+    from PyQt6.QtCore import QPoint, QSettings, Qt
+    from PyQt6.QtTest import QTest
+    from PyQt6.QtWidgets import QApplication
+
+    from app.main_window import MainWindow
+    from core import BSplineCurve
+    from core.design import CurveDisplay, CurveObject, Design
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    window = MainWindow(QSettings("/tmp/knotwork-bench.ini", QSettings.Format.IniFormat))
+    t = np.linspace(0, 20 * np.pi, 1000)
+    pts = np.column_stack([t, np.sin(t) * 3, np.zeros_like(t)])
+    curve = BSplineCurve(pts, 3)
+    per_span = 10                                   # 997 spans -> 9971 samples
+    window.load_design(Design((CurveObject("long", curve, CurveDisplay(samples_per_span=per_span)),)))
+    window.show()
+    window.resize(1400, 900)
+    app.processEvents()
+    window.set_view("top")
+    window.plotter.render()
+    object_id = window.doc.ids()[0]
+    view = window.scene.views[object_id]
+    samples = view.curve_mesh.n_points
+
+    renders = []
+    for _ in range(15):
+        start = time.perf_counter()
+        window.plotter.render()
+        renders.append(time.perf_counter() - start)
+    render_time = float(np.median(renders))
+
+    from app.interaction.projection import world_to_display
+
+    index = 500
+    xy = world_to_display(window.plotter.renderer, pts[index:index + 1])[0]
+    height = window.plotter.renderer.GetSize()[1]
+    ratio = window.plotter.devicePixelRatioF()
+    press = QPoint(int(xy[0] / ratio), int((height - xy[1]) / ratio))
+    widget = window.plotter
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, press)
+    if window.dragger.drag is None:
+        raise SystemExit("the benchmark's press did not pick the control point")
+    moves = []
+    frame_start = time.perf_counter()
+    for step in range(200):
+        target = press + QPoint(int(40 * np.sin(step / 10)), int(step % 50))
+        begin = time.perf_counter()
+        QTest.mouseMove(widget, target)
+        moves.append(time.perf_counter() - begin)
+        window._render()                            # one frame per step
+    frames = 200 / (time.perf_counter() - frame_start)
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, target)
+    move_time = float(np.median(moves))
+    assert window.undo.count() == 1
+    print(f"curve: 1000 control points, {samples} samples; window {window.view_size()}")
+    print(f"one render of the scene (median of 15):      {render_time * 1e3:8.2f} ms")
+    print(f"mouse move -> meshes updated (median of 200): {move_time * 1e3:8.2f} ms")
+    print(f"ratio move / render:                          {move_time / render_time:8.3f}  (target <= 0.1)")
+    print(f"scripted 200-step drag with rendering:        {frames:8.1f} frames per second")
+    window.undo.setClean()
+    window.close()
+    window.deleteLater()
+    app.processEvents()
+    if display is not None:
+        os._exit(0)          # leave before the virtual display goes, so Qt never sees it vanish
+
+
+if __name__ == "__main__":
+    main()
