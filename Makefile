@@ -30,7 +30,7 @@ system-deps:
 	fi
 
 run: $(STAMP)
-	$(VENV)/bin/python -m core.demo
+	$(VENV)/bin/knotwork
 
 test: system-deps $(STAMP)
 	@$(VENV)/bin/python -m pytest; rc=$$?; \

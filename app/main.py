@@ -12,9 +12,17 @@ EXAMPLES = Path(__file__).resolve().parents[1] / "resources" / "examples"
 
 
 def run_editor(file: str | None = None) -> int:
-    from PyQt6.QtWidgets import QApplication, QMessageBox
-
+    """Open the editor on ``file`` (or the default example); 1 if the file cannot be loaded."""
     from core.io import DesignFileError, load_design
+
+    path = Path(file) if file is not None else EXAMPLES / DEFAULT_EXAMPLE
+    try:
+        design = load_design(path)
+    except DesignFileError as exc:
+        print("\n".join(f"{path}: {e}" for e in exc.errors), file=sys.stderr)
+        return 1
+
+    from PyQt6.QtWidgets import QApplication, QMessageBox
 
     from .main_window import MainWindow
 
@@ -29,15 +37,10 @@ def run_editor(file: str | None = None) -> int:
 
     sys.excepthook = excepthook
     window = MainWindow()
-    if file is None:
-        window.load_design(load_design(EXAMPLES / DEFAULT_EXAMPLE))
-    else:
-        try:
-            window.load_design(load_design(file))
-            window.files._set_path(Path(file))
-            window.files.add_recent(Path(file))
-        except DesignFileError as exc:
-            print("\n".join(f"{file}: {e}" for e in exc.errors), file=sys.stderr)
-            return 1
+    window.load_design(design)
+    if file is not None:
+        window.files.path = path
+        window.files.add_recent(path)
+        window._update_title()
     window.show()
     return app.exec()
