@@ -68,3 +68,29 @@ def rational_torus(major: float = 2.0, minor: float = 0.5) -> BSplineSurface:
     """Exact torus: a circle of radius ``minor`` at distance ``major`` revolved about z."""
     tube = CIRCLE_UNIT * minor + np.array([major, 0.0])
     return revolve(tube, CIRCLE_WEIGHTS, 2, CIRCLE_KNOTS)
+
+
+def flat_grid(nu: int = 6, nv: int = 6, degree: tuple[int, int] = (3, 3), size: float = 4.0) -> BSplineSurface:
+    """A flat clamped net of nu x nv points over a size x size square in z = 0."""
+    u, v = np.meshgrid(np.linspace(0, size, nu), np.linspace(0, size, nv), indexing="ij")
+    return BSplineSurface(np.stack([u, v, np.zeros_like(u)], axis=2), degree)
+
+
+def bezier_patch(size: float = 3.0) -> BSplineSurface:
+    """A bicubic Bézier patch (4 x 4 net, knots 0^4 1^4 in both directions) with a raised middle."""
+    u, v = np.meshgrid(np.linspace(0, size, 4), np.linspace(0, size, 4), indexing="ij")
+    z = np.array([[0, 0.5, 0.5, 0], [0.5, 2, 2, 0.5], [0.5, 2, 2, 0.5], [0, 0.5, 0.5, 0]], float)
+    return BSplineSurface(np.stack([u, v, z], axis=2), 3)
+
+
+def closed_torus(major: float = 3.0, minor: float = 1.0, nu: int = 8, nv: int = 6) -> BSplineSurface:
+    """A smooth torus as a closed x closed bicubic B-spline on a ring-shaped net (not exact:
+    the exact torus is :func:`rational_torus`, which is clamped at its seams)."""
+    a = np.arange(nu) * 2 * np.pi / nu
+    b = np.arange(nv) * 2 * np.pi / nv
+    # scale the net outwards so the uniform cubic passes near the circles (factor 3/(2 + cos(2pi/n)))
+    ku, kv = 3 / (2 + np.cos(2 * np.pi / nu)), 3 / (2 + np.cos(2 * np.pi / nv))
+    r = major * ku + minor * kv * np.cos(b)[None, :]
+    x, y = r * np.cos(a)[:, None], r * np.sin(a)[:, None]
+    net = np.stack([x, y, np.broadcast_to(minor * kv * np.sin(b)[None, :], x.shape)], axis=2)
+    return BSplineSurface(net, 3, mode=("closed", "closed"))

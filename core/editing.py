@@ -9,6 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .curve import BSplineCurve
+from .direction import Direction
 from .errors import KnotOrderError, PointCountError, SplineError, WeightError
 from .knots import generate_knots
 
@@ -60,25 +61,23 @@ def nearest_segment(points: np.ndarray, target: np.ndarray, closed: bool) -> tup
     return i, float(dist[i]), float(t[i])
 
 
-def knot_bounds(curve: BSplineCurve, index: int) -> tuple[float, float]:
-    """Where knot ``index`` may move: between its neighbours (ends of the vector fixed)."""
-    t = curve.knots
-    if index <= 0 or index >= t.size - 1:
-        return float(t[index]), float(t[index])
-    return float(t[index - 1]), float(t[index + 1])
+def moved_knots(direction: Direction, index: int, value: float) -> np.ndarray:
+    """The knot vector of a direction with knot ``index`` moved to ``value``; it must stay
+    between its neighbours. A closed direction keeps its spacing periodic (copies move too)."""
+    t = np.array(direction.knots)
+    lo, hi = (float(t[index]), float(t[index])) if index <= 0 or index >= t.size - 1 else \
+        (float(t[index - 1]), float(t[index + 1]))
+    if not lo <= value <= hi:
+        raise KnotOrderError(f"knots[{index}]: must stay between its neighbours {lo} and {hi}, got {value}")
+    if direction.mode == "closed":
+        return periodic_knots(t, direction.n_user, direction.degree, index, value)
+    t[index] = value
+    return t
 
 
 def move_knot(curve: BSplineCurve, index: int, value: float) -> BSplineCurve:
-    """Knot ``index`` moved to ``value`` (clamped between its neighbours is the caller's job;
-    out-of-order values are refused). Closed curves keep their knot spacing periodic."""
-    t = np.array(curve.knots)
-    lo, hi = knot_bounds(curve, index)
-    if not lo <= value <= hi:
-        raise KnotOrderError(f"knots[{index}]: must stay between its neighbours {lo} and {hi}, got {value}")
-    if curve.mode == "closed":
-        return curve.with_knots(periodic_knots(t, curve.control_points.shape[0], curve.degree, index, value))
-    t[index] = value
-    return curve.with_knots(t)
+    """The curve with knot ``index`` moved to ``value`` (see :func:`moved_knots`)."""
+    return curve.with_knots(moved_knots(curve.direction, index, value))
 
 
 def periodic_knots(knots: np.ndarray, n_user: int, degree: int, index: int, value: float) -> np.ndarray:
@@ -141,6 +140,6 @@ def degree_limit(curve: BSplineCurve) -> int:
     return int(min(10, curve.control_points.shape[0] - 1))
 
 
-__all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "knot_bounds", "move_knot",
+__all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "moved_knots", "move_knot",
            "periodic_knots", "insert_knot_at", "remove_knot", "uniform_knots", "clamped_knots",
            "degree_limit", "generate_knots"]

@@ -239,7 +239,7 @@ def grid_product(bu: FloatArray, net: FloatArray, bv: FloatArray) -> FloatArray:
     single matrix product whose output already has the (mu, mv, D) layout, so no transposing
     copy of the big grid is needed.
     """
-    nu, mv, dim = net.shape[0], bv.shape[0], net.shape[2]
+    mv, dim = bv.shape[0], net.shape[2]
     return (bu @ _contract_v(net, bv)).reshape(bu.shape[0], mv, dim)
 
 

@@ -10,32 +10,36 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import (
     QCheckBox,
-    QComboBox,
     QDoubleSpinBox,
     QFormLayout,
     QGroupBox,
-    QHBoxLayout,
-    QHeaderView,
-    QPushButton,
     QSpinBox,
-    QTableWidget,
-    QTableWidgetItem,
     QVBoxLayout,
     QWidget,
 )
 
 from core.design import CurveObject
-from core.editing import clamped_knots, insert_knot_at, move_knot, remove_knot, uniform_knots
-from core.editing import set_weight
-from core.errors import SplineError
-from core.knots import MODES
+from core.editing import insert_knot_at, remove_knot, set_weight
 
-from ..commands import ReplaceObject
 from ..document import Document
 from .common import Editor, ErrorLabel, set_quietly
-from .knot_ruler import KnotRuler
+from .direction_editor import DirectionAccess, DirectionEditor
 from .points_table import PointsTable
 from .weight_editor import WeightEditor
+
+def _curve_edit(fn: Any) -> Any:
+    return lambda o, *args: o.with_geometry(fn(o.curve, *args))
+
+
+CURVE_ACCESS = DirectionAccess(
+    name="",
+    direction=lambda o: o.curve.direction,
+    with_degree=_curve_edit(lambda c, p: c.with_degree(p)),
+    with_mode=_curve_edit(lambda c, m: c.with_mode(m)),
+    with_knots=_curve_edit(lambda c, k: c.with_knots(k)),
+    insert_knot=_curve_edit(insert_knot_at),
+    remove_knot=_curve_edit(remove_knot),
+)
 
 DISPLAY_TOGGLES = (("show_curve", "Curve"), ("show_polygon", "Control polygon"), ("show_points", "Points"),
                    ("show_hull", "Convex hull"), ("show_knots", "Knots on curve"))
@@ -47,60 +51,18 @@ class CurveProperties(QWidget):
         self.doc, self.undo = doc, undo
         self.error = ErrorLabel()
         self.editor = Editor(doc, undo, self.error)
-        self._knot_drag_start: CurveObject | None = None
+        self.direction = DirectionEditor(CURVE_ACCESS, self.editor)
+        d = self.direction          # short names used by the tests and the window
+        self.degree, self.mode, self.ruler, self.knot_table = d.degree, d.mode, d.ruler, d.table
+        self.uniform_button, self.clamped_button = d.uniform_button, d.clamped_button
         layout = QVBoxLayout(self)
-        layout.addWidget(self._shape_box())
+        layout.addWidget(self.direction)
         layout.addWidget(self.error)
-        layout.addWidget(self._knots_box())
         layout.addWidget(self._points_box())
         layout.addWidget(self._display_box())
         layout.addStretch(1)
 
     # ------------------------------------------------------------------ building
-    def _shape_box(self) -> QGroupBox:
-        box = QGroupBox("Shape")
-        form = QFormLayout(box)
-        self.degree = QSpinBox()
-        self.degree.setRange(1, 10)
-        self.degree.setToolTip("Degree p (1–10); p + 1 control points are needed at least")
-        self.mode = QComboBox()
-        self.mode.addItems(MODES)
-        self.mode.setToolTip("open: uniform knots, the curve does not reach the end points; clamped: "
-                             "through the end points; closed: a smooth loop")
-        form.addRow("Degree", self.degree)
-        form.addRow("Mode", self.mode)
-        self.degree.valueChanged.connect(self._degree_changed)
-        self.mode.currentTextChanged.connect(self._mode_changed)
-        return box
-
-    def _knots_box(self) -> QGroupBox:
-        box = QGroupBox("Knots (n + p + 1)")
-        layout = QVBoxLayout(box)
-        self.ruler = KnotRuler()
-        self.knot_table = QTableWidget(0, 2)
-        self.knot_table.setHorizontalHeaderLabels(["value", "multiplicity"])
-        self.knot_table.setToolTip("The full knot vector; edit a value to move that knot between its neighbours")
-        self.knot_table.setMaximumHeight(150)
-        self.knot_table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
-        self.uniform_button = QPushButton("Uniform")
-        self.uniform_button.setToolTip("Regenerate uniform knots for the current mode")
-        self.clamped_button = QPushButton("Clamped")
-        self.clamped_button.setToolTip("Switch to clamped knots: p + 1 repeated end knots")
-        buttons = QHBoxLayout()
-        buttons.addWidget(self.uniform_button)
-        buttons.addWidget(self.clamped_button)
-        layout.addWidget(self.ruler)
-        layout.addLayout(buttons)
-        layout.addWidget(self.knot_table)
-        self.ruler.knot_dragging.connect(self._knot_dragging)
-        self.ruler.knot_dropped.connect(self._knot_dropped)
-        self.ruler.insert_requested.connect(self._insert_knot)
-        self.ruler.remove_requested.connect(self._remove_knot)
-        self.uniform_button.clicked.connect(lambda: self._edit("Uniform knots", uniform_knots))
-        self.clamped_button.clicked.connect(lambda: self._edit("Clamped knots", clamped_knots))
-        self.knot_table.itemChanged.connect(self._knot_cell_edited)
-        return box
-
     def _points_box(self) -> QGroupBox:
         box = QGroupBox("Control points")
         layout = QVBoxLayout(box)
@@ -155,10 +117,7 @@ class CurveProperties(QWidget):
         if obj is None:
             return
         c = obj.curve
-        set_quietly(self.degree, "setValue", c.degree)
-        set_quietly(self.mode, "setCurrentText", c.mode)
-        self.ruler.set_knots(c.knots, c.domain)
-        self._fill_knot_table(c.knots)
+        self.direction.refresh(obj)
         self.table.fill(self._rows(obj), editable=[True, True, c.dimension == 3, True, obj.display.radii is not None])
         self.refresh_selection()
         d = obj.display
@@ -193,39 +152,7 @@ class CurveProperties(QWidget):
         self.table.select_row(point)
         self.weight.set_weight(None if point is None else float(obj.curve.weights[point]))
 
-    def _fill_knot_table(self, knots: np.ndarray) -> None:
-        table = self.knot_table
-        table.blockSignals(True)
-        table.setRowCount(knots.size)
-        for i, value in enumerate(knots):
-            table.setItem(i, 0, QTableWidgetItem(f"{value:.10g}"))
-            mult = QTableWidgetItem(str(int(np.count_nonzero(knots == value))))
-            mult.setFlags(mult.flags() & ~mult.flags().ItemIsEditable)
-            table.setItem(i, 1, mult)
-        table.blockSignals(False)
-
     # ------------------------------------------------------------------ edits
-    def _edit(self, text: str, edit: Any, moved: list[Any] | None = None, merge_key: Any = None) -> bool:
-        ok = self.editor.apply(text, lambda o: o.with_geometry(edit(o.curve)), moved, merge_key)
-        if not ok:
-            self.refresh()
-        return ok
-
-    def _degree_changed(self, p: int) -> None:
-        obj = self.curve_object()
-        if obj is None:
-            return
-        n = obj.curve.control_points.shape[0]
-        if n < p + 1:
-            self.error.show_error(f"Degree {p} needs at least {p + 1} control points; this curve has {n}. "
-                                  f"Add points first (Ctrl+click in the view).")
-            set_quietly(self.degree, "setValue", obj.curve.degree)
-            return
-        self._edit(f"Degree {p}", lambda c: c.with_degree(p))
-
-    def _mode_changed(self, mode: str) -> None:
-        self._edit(f"Mode {mode}", lambda c: c.with_mode(mode))
-
     def _display(self, text: str, **changes: Any) -> None:
         self.editor.apply(text, lambda o: replace(o, display=replace(o.display, **changes)))
 
@@ -266,42 +193,3 @@ class CurveProperties(QWidget):
     def _set_weight(self, row: int, value: float, merge_key: Any) -> bool:
         return self.editor.apply(f"Weight of point {row}", lambda o: o.with_geometry(set_weight(o.curve, row, value)),
                                  [row], merge_key)
-
-    def _knot_cell_edited(self, item: QTableWidgetItem) -> None:
-        try:
-            value = float(item.text())
-        except ValueError:
-            self.error.show_error(f"knots[{item.row()}]: must be a number, got {item.text()!r}")
-            self.refresh()
-            return
-        self._edit(f"Move knot {item.row()}", lambda c: move_knot(c, item.row(), value))
-
-    def _knot_dragging(self, index: int, value: float) -> None:
-        obj = self.curve_object()
-        if obj is None:
-            return
-        if self._knot_drag_start is None:
-            self._knot_drag_start = obj
-        try:
-            new = obj.with_geometry(move_knot(obj.curve, index, value))
-        except SplineError as exc:
-            self.error.show_error(str(exc))
-            return
-        self.doc.set_object(self.doc.selected_id, new)          # drag preview, not on the stack
-        self.ruler.set_knots(new.curve.knots, new.curve.domain)
-
-    def _knot_dropped(self, index: int, start: float, end: float) -> None:
-        begin, self._knot_drag_start = self._knot_drag_start, None
-        object_id = self.doc.selected_id
-        if begin is None or object_id is None:
-            return
-        final = self.doc.object(object_id)
-        if final != begin:
-            self.undo.push(ReplaceObject(self.doc, object_id, begin, final, f"Move knot {index}"))
-        self.refresh()
-
-    def _insert_knot(self, value: float) -> None:
-        self._edit(f"Insert knot {value:.4g}", lambda c: insert_knot_at(c, value))
-
-    def _remove_knot(self, index: int) -> None:
-        self._edit(f"Remove knot {index}", lambda c: remove_knot(c, index))

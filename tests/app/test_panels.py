@@ -72,7 +72,7 @@ def test_knot_ruler_drag_and_double_click_insert(window) -> None:  # type: ignor
     inserted = window.doc.object(object_id).curve
     assert inserted.control_points.shape[0] == 8 and inserted.knots.size == 12
     np.testing.assert_allclose(inserted.evaluate(u), curve.evaluate(u), atol=1e-12)   # shape kept
-    panel._remove_knot(5)
+    ruler.remove_requested.emit(5)
     assert window.doc.object(object_id).curve.knots.size == 11
 
 
