@@ -15,7 +15,7 @@ def random_knots(rng: np.random.Generator, n: int, p: int, kind: str) -> np.ndar
     if kind == "open":
         return np.sort(rng.random(n + p + 1)) * 3.0 - 1.0
     # interior knots with multiplicities up to p
-    values, t = [], []
+    t: list[float] = []
     while len(t) < n - p - 1:
         v = float(rng.random())
         m = int(min(rng.integers(1, p + 1), n - p - 1 - len(t)))
