@@ -6,6 +6,8 @@ from typing import Any, Callable
 from PyQt6.QtGui import QAction, QKeySequence
 from PyQt6.QtWidgets import QMenu
 
+from .panels.add_dialog import KINDS
+
 Std = QKeySequence.StandardKey
 
 
@@ -57,7 +59,12 @@ def build_menus(w: Any) -> None:
 
     add = bar.addMenu("&Add")
     w.add_menu = add
+    add.addAction(make_action(w, "&Object…", w.add_object_dialog, "Ctrl+Shift+A",
+                              "Add a curve or a surface, choosing its kind and size"))
+    add.addSeparator()
     add.addAction(make_action(w, "&Curve", w.add_curve, "Ctrl+Shift+C", "Add a cubic curve"))
+    for kind in KINDS[1:]:
+        add.addAction(make_action(w, kind, lambda _=False, k=kind: w.add_object(k), None, f"Add a {kind.lower()}"))
 
     view = bar.addMenu("&View")
     toolbar = w.addToolBar("View")

@@ -11,7 +11,8 @@ from PyQt6.QtWidgets import QDockWidget, QLabel, QMainWindow, QMessageBox, QScro
 from pyvistaqt import QtInteractor
 
 from core.curve import BSplineCurve
-from core.design import PALETTE, CurveDisplay, CurveObject, Design
+from core.design import PALETTE
+from core.design import CurveObject, Design, DesignObject, SurfaceObject
 from core.editing import remove_point
 from core.errors import SplineError
 from core.examples import SEVEN
@@ -21,10 +22,12 @@ from .commands import AddObject, ReplaceObject
 from .document import Document
 from .files import FileController, camera_of
 from .interaction.drag import PointDragger
-from .object_points import describe_key, point_of, weight_of
+from .object_points import describe_key, point_of, points3d, weight_of
 from .panels.basis_plot import BasisPlot
 from .panels.curve_properties import CurveProperties
+from .panels.add_dialog import AddDialog, build_object, offset
 from .panels.objects import ObjectsPanel
+from .panels.surface_properties import SurfaceProperties
 from .scene import Scene, apply_view, style
 from .scene.render import default_view
 
@@ -65,13 +68,15 @@ class MainWindow(QMainWindow):
     # ------------------------------------------------------------------ layout
     def _build_docks(self) -> None:
         self.objects_panel = ObjectsPanel(self.doc, self.undo)
-        self.objects_panel.add_requested.connect(self.add_curve)
+        self.objects_panel.add_requested.connect(self.add_object_dialog)
         self.curve_properties = CurveProperties(self.doc, self.undo)
+        self.surface_properties = SurfaceProperties(self.doc, self.undo)
         self.properties_stack = QStackedWidget()
         self.no_selection = QLabel("Select an object to edit its properties.")
         self.no_selection.setAlignment(Qt.AlignmentFlag.AlignTop)
         self.properties_stack.addWidget(self.no_selection)
         self.properties_stack.addWidget(self.curve_properties)
+        self.properties_stack.addWidget(self.surface_properties)
         scroll = QScrollArea()
         scroll.setWidgetResizable(True)
         scroll.setWidget(self.properties_stack)
@@ -149,7 +154,8 @@ class MainWindow(QMainWindow):
 
     def _refresh_properties(self) -> None:
         obj = self.doc.selected_object()
-        widget = self.curve_properties if isinstance(obj, CurveObject) else self.no_selection
+        widget = (self.curve_properties if isinstance(obj, CurveObject) else
+                  self.surface_properties if isinstance(obj, SurfaceObject) else self.no_selection)
         self.properties_stack.setCurrentWidget(widget)
         if widget is not self.no_selection:
             widget.refresh()
@@ -219,6 +225,9 @@ class MainWindow(QMainWindow):
     # ------------------------------------------------------------------ edits
     def delete_selected_point(self) -> None:
         obj, key = self.doc.selected_object(), self.doc.selected_point
+        if isinstance(obj, SurfaceObject):
+            self.notify("On a surface, delete a whole row or column (Properties › Control net)")
+            return
         if not isinstance(obj, CurveObject) or key is None:
             self.notify("Select a control point to delete")
             return
@@ -233,10 +242,34 @@ class MainWindow(QMainWindow):
         self.doc.select(object_id, None)
 
     def add_curve(self) -> None:
-        k = len(self.doc.ids())
-        curve = BSplineCurve(SEVEN[:5] + np.array([0.0, -4.0 * k, 0.0]), 3)
-        obj = CurveObject(self.doc.unique_name("curve"), curve, CurveDisplay(color=PALETTE[k % len(PALETTE)]))
-        self.undo.push(AddObject(self.doc, obj, "Add curve"))
+        self.add_object("Curve")
+
+    def add_object(self, kind: str, obj: DesignObject | None = None) -> None:
+        """Add a new object of ``kind`` (see ``KINDS``) beside what the scene already shows."""
+        if obj is None:
+            base = "curve" if kind == "Curve" else kind.split(" (")[0].lower()
+            obj = build_object(kind, self.doc.unique_name(base), PALETTE[len(self.doc.ids()) % len(PALETTE)])
+        views = list(self.scene.views.values())
+        if views:
+            existing = np.vstack([v.bounds_points() for v in views])
+            new_points = points3d(obj)
+            shift = np.array([existing[:, 0].max() - new_points[:, 0].min() + 1.5, 0.0, 0.0])
+            obj = offset(obj, shift)
+        self.undo.push(AddObject(self.doc, obj, f"Add {kind.lower()}"))
+        self.fit_view()
+
+    def add_object_dialog(self) -> None:
+        dialog = AddDialog(self, len(self.doc.ids()))
+        if dialog.exec() != AddDialog.DialogCode.Accepted:
+            return
+        kind = dialog.kind.currentText()
+        base = "curve" if kind == "Curve" else kind.split(" (")[0].lower()
+        try:
+            obj = dialog.result_object(self.doc.unique_name(base))
+        except SplineError as exc:
+            self.show_error("Cannot add the object", [str(exc)])
+            return
+        self.add_object(kind, obj)
 
     # ------------------------------------------------------------------ view
     def set_view(self, name: str) -> None:

@@ -129,7 +129,7 @@ def test_display_toggles_reach_the_view(window) -> None:  # type: ignore[no-unty
 
 def test_objects_panel_add_duplicate_rename_hide_delete(window) -> None:  # type: ignore[no-untyped-def]
     panel = window.objects_panel
-    panel.add_button.click()
+    window.add_curve()
     assert len(window.doc.ids()) == 2 and panel.list.count() == 2
     panel.duplicate_selected()
     assert [window.doc.object(i).name for i in window.doc.ids()] == ["cubic, 7 points", "curve", "curve copy"]
