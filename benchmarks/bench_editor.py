@@ -18,6 +18,62 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 os.environ["QT_QPA_PLATFORM"] = "xcb"
 
 
+def drag_timings(window, world_point: np.ndarray, steps: int = 200) -> tuple[float, float, float]:  # type: ignore[no-untyped-def]
+    """(median render, median move -> meshes updated, frames per second) of a scripted drag."""
+    from PyQt6.QtCore import QPoint, Qt
+    from PyQt6.QtTest import QTest
+
+    from app.interaction.projection import world_to_display
+
+    renders = []
+    for _ in range(15):
+        start = time.perf_counter()
+        window.plotter.render()
+        renders.append(time.perf_counter() - start)
+    xy = world_to_display(window.plotter.renderer, world_point[None])[0]
+    height = window.plotter.renderer.GetSize()[1]
+    ratio = window.plotter.devicePixelRatioF()
+    press = QPoint(int(xy[0] / ratio), int((height - xy[1]) / ratio))
+    widget = window.plotter
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, press)
+    if window.dragger.drag is None:
+        raise SystemExit("the benchmark's press did not pick the control point")
+    moves = []
+    frame_start = time.perf_counter()
+    target = press
+    for step in range(steps):
+        target = press + QPoint(int(40 * np.sin(step / 10)), int(step % 50))
+        begin = time.perf_counter()
+        QTest.mouseMove(widget, target)
+        moves.append(time.perf_counter() - begin)
+        window._render()                            # one frame per step
+    frames = steps / (time.perf_counter() - frame_start)
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, target)
+    return float(np.median(renders)), float(np.median(moves)), frames
+
+
+def surface_case(app, window) -> None:  # type: ignore[no-untyped-def]
+    from core.constructions import flat_grid
+    from core.design import Design, SurfaceDisplay, SurfaceObject
+
+    grid = flat_grid(40, 40, (3, 3), 40.0)
+    net = grid.control_net.copy()
+    net[..., 2] = np.sin(net[..., 0] / 4) * np.cos(net[..., 1] / 5) * 3
+    surface = grid.with_control_net(net)
+    window.load_design(Design((SurfaceObject("net 40x40", surface, SurfaceDisplay(samples_per_span=6)),)))
+    app.processEvents()
+    window.set_view("top")
+    window.plotter.render()
+    view = window.scene.views[window.doc.ids()[0]]
+    u, v = view.params
+    render_time, move_time, frames = drag_timings(window, net[20, 20])
+    print(f"surface: 40x40 bicubic net, {len(u)}x{len(v)} samples")
+    print(f"one render of the scene (median of 15):      {render_time * 1e3:8.2f} ms")
+    print(f"mouse move -> meshes updated (median of 200): {move_time * 1e3:8.2f} ms")
+    print(f"ratio move / render:                          {move_time / render_time:8.3f}  (target <= 0.1)")
+    print(f"scripted 200-step drag with rendering:        {frames:8.1f} frames per second")
+
+
 def main() -> None:
     display = None
     if not os.environ.get("DISPLAY"):
@@ -25,8 +81,7 @@ def main() -> None:
 
         display = Display(visible=False, size=(1600, 1200))
         display.start()
-    from PyQt6.QtCore import QPoint, QSettings, Qt
-    from PyQt6.QtTest import QTest
+    from PyQt6.QtCore import QSettings
     from PyQt6.QtWidgets import QApplication
 
     from app.main_window import MainWindow
@@ -45,45 +100,16 @@ def main() -> None:
     app.processEvents()
     window.set_view("top")
     window.plotter.render()
-    object_id = window.doc.ids()[0]
-    view = window.scene.views[object_id]
-    samples = view.curve_mesh.n_points
+    samples = window.scene.views[window.doc.ids()[0]].curve_mesh.n_points
 
-    renders = []
-    for _ in range(15):
-        start = time.perf_counter()
-        window.plotter.render()
-        renders.append(time.perf_counter() - start)
-    render_time = float(np.median(renders))
-
-    from app.interaction.projection import world_to_display
-
-    index = 500
-    xy = world_to_display(window.plotter.renderer, pts[index:index + 1])[0]
-    height = window.plotter.renderer.GetSize()[1]
-    ratio = window.plotter.devicePixelRatioF()
-    press = QPoint(int(xy[0] / ratio), int((height - xy[1]) / ratio))
-    widget = window.plotter
-    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, press)
-    if window.dragger.drag is None:
-        raise SystemExit("the benchmark's press did not pick the control point")
-    moves = []
-    frame_start = time.perf_counter()
-    for step in range(200):
-        target = press + QPoint(int(40 * np.sin(step / 10)), int(step % 50))
-        begin = time.perf_counter()
-        QTest.mouseMove(widget, target)
-        moves.append(time.perf_counter() - begin)
-        window._render()                            # one frame per step
-    frames = 200 / (time.perf_counter() - frame_start)
-    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, target)
-    move_time = float(np.median(moves))
+    render_time, move_time, frames = drag_timings(window, pts[500])
     assert window.undo.count() == 1
     print(f"curve: 1000 control points, {samples} samples; window {window.view_size()}")
     print(f"one render of the scene (median of 15):      {render_time * 1e3:8.2f} ms")
     print(f"mouse move -> meshes updated (median of 200): {move_time * 1e3:8.2f} ms")
     print(f"ratio move / render:                          {move_time / render_time:8.3f}  (target <= 0.1)")
     print(f"scripted 200-step drag with rendering:        {frames:8.1f} frames per second")
+    surface_case(app, window)
     window.undo.setClean()
     window.close()
     window.deleteLater()

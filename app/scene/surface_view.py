@@ -26,6 +26,21 @@ def checker_texture(cells: int = CHECKER_CELLS, pixels: int = 32) -> pv.Texture:
     return pv.Texture(image)
 
 
+def curvature_limits(field: np.ndarray) -> list[float]:
+    """Colour range of a curvature field: robust percentiles (poles and creases produce a few
+    huge values); a constant field is centred so it shows the middle colour."""
+    if field.size == 0:
+        return [-1.0, 1.0]
+    lo, hi = (float(x) for x in np.percentile(field, [3, 97]))
+    if hi - lo <= 1e-9 * max(1.0, abs(lo), abs(hi)):
+        half = max(0.5 * abs(lo), 1e-6)
+        return [lo - half, hi + half]
+    if lo < 0 < hi:
+        limit = max(-lo, hi)
+        return [-limit, limit]
+    return [lo, hi]
+
+
 class SurfaceView:
     """Draws a :class:`SurfaceObject` and follows its changes in place."""
 
@@ -110,16 +125,12 @@ class SurfaceView:
         kwargs: dict[str, Any] = dict(pickable=False, reset_camera=False, opacity=d.opacity,
                                       specular=0.25, ambient=0.25, diffuse=0.85, smooth_shading=False)
         if d.color_mode in ("gaussian", "mean"):
-            field = self.surface_mesh.point_data["curvature"]
-            limit = float(np.percentile(np.abs(field), 98)) if field.size else 1.0
-            spread = float(field.max() - field.min()) if field.size else 0.0
-            centre = float(np.median(field))
-            if spread < 1e-9 * max(1.0, abs(centre)):
-                clim = [centre - 1.0, centre + 1.0] if centre == 0 else [0.5 * centre, 1.5 * centre]
-                clim.sort()
-            else:
-                clim = [-limit, limit] if field.min() < 0 < field.max() else [field.min(), field.max()]
-            kwargs.update(scalars="curvature", cmap="coolwarm", clim=clim, show_scalar_bar=False)
+            field = np.asarray(self.surface_mesh.point_data["curvature"])
+            kwargs.update(scalars="curvature", cmap="coolwarm", clim=curvature_limits(field), show_scalar_bar=True,
+                          scalar_bar_args=dict(title="K" if d.color_mode == "gaussian" else "H",
+                                               n_labels=3, fmt="%.3g", color="#222222", vertical=True,
+                                               position_x=0.86, position_y=0.15, height=0.45, width=0.05,
+                                               title_font_size=14, label_font_size=12))
         elif d.color_mode == "checker":
             kwargs.update(texture=self._texture)
         else:
