@@ -1,11 +1,12 @@
 """Helpers shared by the panels: pushing an edit with a clear refusal, blocked-signal updates."""
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any, Callable
 
 from PyQt6.QtCore import QSignalBlocker
 from PyQt6.QtGui import QUndoStack
-from PyQt6.QtWidgets import QLabel, QWidget
+from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QWidget
 
 from core.design import DesignObject
 from core.errors import SplineError
@@ -54,6 +55,23 @@ class Editor:
             return False
         self.undo.push(ReplaceObject(self.doc, object_id, old, new, text, moved, merge_key))
         return True
+
+    def apply_display(self, text: str, **changes: Any) -> bool:
+        """Change display settings of the selected object (one command)."""
+        return self.apply(text, lambda o: replace(o, display=replace(o.display, **changes)))
+
+
+def add_display_toggles(form: QFormLayout, editor: "Editor", toggles: tuple[tuple[str, str], ...]) -> dict[str, QCheckBox]:
+    """One check box per display flag (field name, label); each toggle is one command."""
+    checks: dict[str, QCheckBox] = {}
+    for field, label in toggles:
+        check = QCheckBox(label)
+        check.setToolTip(f"Show or hide the {label.lower()}")
+        check.toggled.connect(lambda on, f=field, lab=label: editor.apply_display(
+            f"{'Show' if on else 'Hide'} {lab.lower()}", **{f: on}))
+        checks[field] = check
+        form.addRow(check)
+    return checks
 
 
 def set_quietly(widget: Any, setter: str, *args: Any) -> None:

@@ -22,7 +22,7 @@ from core.design import CurveObject
 from core.editing import insert_knot_at, remove_knot, set_weight
 
 from ..document import Document
-from .common import Editor, ErrorLabel, set_quietly
+from .common import Editor, ErrorLabel, add_display_toggles, set_quietly
 from .direction_editor import DirectionAccess, DirectionEditor
 from .points_table import PointsTable
 from .weight_editor import WeightEditor
@@ -81,24 +81,17 @@ class CurveProperties(QWidget):
     def _display_box(self) -> QGroupBox:
         box = QGroupBox("Display")
         form = QFormLayout(box)
-        self.toggles: dict[str, QCheckBox] = {}
-        for field, label in DISPLAY_TOGGLES:
-            check = QCheckBox(label)
-            check.setToolTip(f"Show or hide the {label.lower()}")
-            check.toggled.connect(lambda on, f=field, lab=label: self._display(f"{'Show' if on else 'Hide'} "
-                                                                                f"{lab.lower()}", **{f: on}))
-            self.toggles[field] = check
-            form.addRow(check)
+        self.toggles = add_display_toggles(form, self.editor, DISPLAY_TOGGLES)
         self.samples = QSpinBox()
         self.samples.setRange(1, 1024)
         self.samples.setToolTip("Display samples per knot span")
-        self.samples.valueChanged.connect(lambda v: self._display("Sampling", samples_per_span=v))
+        self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", samples_per_span=v))
         self.tube = QDoubleSpinBox()
         self.tube.setRange(0.0, 1e4)
         self.tube.setDecimals(3)
         self.tube.setSingleStep(0.05)
         self.tube.setToolTip("Tube radius (0 draws a line)")
-        self.tube.valueChanged.connect(lambda v: self._display("Tube radius", tube_radius=v))
+        self.tube.valueChanged.connect(lambda v: self.editor.apply_display("Tube radius", tube_radius=v))
         self.per_point = QCheckBox("Radius per control point")
         self.per_point.setToolTip("Blend one radius per control point with the curve's basis functions")
         self.per_point.toggled.connect(self._per_point_toggled)
@@ -153,9 +146,6 @@ class CurveProperties(QWidget):
         self.weight.set_weight(None if point is None else float(obj.curve.weights[point]))
 
     # ------------------------------------------------------------------ edits
-    def _display(self, text: str, **changes: Any) -> None:
-        self.editor.apply(text, lambda o: replace(o, display=replace(o.display, **changes)))
-
     def _per_point_toggled(self, on: bool) -> None:
         def edit(o: CurveObject) -> CurveObject:
             radius = o.display.tube_radius or 0.1

@@ -3,13 +3,11 @@ table), the net as a table (row, column -> x, y, z, w), the selected point's wei
 column insertion and deletion, and display settings (colour modes included)."""
 from __future__ import annotations
 
-from dataclasses import replace
 from typing import Any
 
 import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import (
-    QCheckBox,
     QComboBox,
     QDoubleSpinBox,
     QFormLayout,
@@ -28,7 +26,7 @@ from core.surface_editing import insert_net_line, insert_surface_knot, remove_ne
 
 from ..document import Document
 from ..object_points import with_weight
-from .common import Editor, ErrorLabel, set_quietly
+from .common import Editor, ErrorLabel, add_display_toggles, set_quietly
 from .direction_editor import DirectionAccess, DirectionEditor
 from .points_table import PointsTable
 from .weight_editor import WeightEditor
@@ -113,28 +111,21 @@ class SurfaceProperties(QWidget):
     def _display_box(self) -> QGroupBox:
         box = QGroupBox("Display")
         form = QFormLayout(box)
-        self.toggles: dict[str, QCheckBox] = {}
-        for field, label in TOGGLES:
-            check = QCheckBox(label)
-            check.setToolTip(f"Show or hide the {label.lower()}")
-            check.toggled.connect(lambda on, f=field, lab=label: self._display(
-                f"{'Show' if on else 'Hide'} {lab.lower()}", **{f: on}))
-            self.toggles[field] = check
-            form.addRow(check)
+        self.toggles = add_display_toggles(form, self.editor, TOGGLES)
         self.color_mode = QComboBox()
         self.color_mode.addItems(COLOR_MODES)
         self.color_mode.setToolTip("plain colour, Gaussian or mean curvature, or a checkerboard over the "
                                    "parameter domain (shows how the knots distribute the parameterisation)")
-        self.color_mode.currentTextChanged.connect(lambda m: self._display(f"Colour by {m}", color_mode=m))
+        self.color_mode.currentTextChanged.connect(lambda m: self.editor.apply_display(f"Colour by {m}", color_mode=m))
         self.samples = QSpinBox()
         self.samples.setRange(1, 256)
         self.samples.setToolTip("Display samples per knot span, in each direction")
-        self.samples.valueChanged.connect(lambda v: self._display("Sampling", samples_per_span=v))
+        self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", samples_per_span=v))
         self.opacity = QDoubleSpinBox()
         self.opacity.setRange(0.05, 1.0)
         self.opacity.setSingleStep(0.1)
         self.opacity.setToolTip("Opacity of the shaded surface")
-        self.opacity.valueChanged.connect(lambda v: self._display("Opacity", opacity=v))
+        self.opacity.valueChanged.connect(lambda v: self.editor.apply_display("Opacity", opacity=v))
         form.addRow("Colour", self.color_mode)
         form.addRow("Samples / span", self.samples)
         form.addRow("Opacity", self.opacity)
@@ -193,9 +184,6 @@ class SurfaceProperties(QWidget):
             button.setEnabled(point is not None)
 
     # ------------------------------------------------------------------ edits
-    def _display(self, text: str, **changes: Any) -> None:
-        self.editor.apply(text, lambda o: replace(o, display=replace(o.display, **changes)))
-
     def _row_selected(self, row: int) -> None:
         obj = self.surface_object()
         if obj is not None:
