@@ -128,3 +128,27 @@ def test_shift_wheel_over_a_point_changes_its_weight(window) -> None:  # type: i
     assert window.undo.count() == 1                       # wheel steps merge into one undo step
     window.undo.undo()
     assert window.doc.object(object_id).curve.weights[4] == 1.0
+
+
+def test_two_d_mode_pans_instead_of_rotating(window) -> None:  # type: ignore[no-untyped-def]
+    window.two_d_action.trigger()
+    window.plotter.render()
+    assert window.plotter.camera.parallel_projection
+    direction_before = np.subtract(window.plotter.camera.focal_point, window.plotter.camera.position)
+    focal_before = np.array(window.plotter.camera.focal_point)
+    drag(window, QPoint(30, 30), QPoint(130, 80), steps=6)
+    direction_after = np.subtract(window.plotter.camera.focal_point, window.plotter.camera.position)
+    np.testing.assert_allclose(direction_after, direction_before, atol=1e-9)     # still looking down z
+    assert np.linalg.norm(np.array(window.plotter.camera.focal_point) - focal_before) > 1e-3
+    assert window.undo.count() == 0
+    window.two_d_action.trigger()
+    assert not window.plotter.camera.parallel_projection
+
+
+def test_hover_shows_the_point_in_the_status_bar(window) -> None:  # type: ignore[no-untyped-def]
+    object_id = _curve_id(window)
+    window.doc.select(object_id, None)
+    pos = screen_pos(window, window.doc.object(object_id).curve.control_points[5])
+    QTest.mouseMove(window.plotter, pos)
+    text = window.hover_label.text()
+    assert "hover" in text and "point 5" in text and "(5, 2, 0)" in text and "w=1" in text
