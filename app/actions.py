@@ -89,5 +89,7 @@ def build_menus(w: Any) -> None:
         view.addAction(dock.toggleViewAction())
 
     helpmenu = bar.addMenu("&Help")
+    for menu in (files, w.recent_menu, edit, add, view, helpmenu):
+        menu.setToolTipsVisible(True)
     helpmenu.addAction(make_action(w, "&About Knotwork", w.about, None, "About Knotwork"))
     helpmenu.addAction(make_action(w, "&Mouse and Keys", w.show_help, Std.HelpContents, "Mouse and keyboard help"))

@@ -32,7 +32,8 @@ def polyline(points: np.ndarray, closed: bool = False) -> pv.PolyData:
 def set_polyline(mesh: pv.PolyData, points: np.ndarray, closed: bool = False) -> None:
     """Replace a polyline's geometry in place (same VTK object, so its actor keeps it)."""
     pts = pad3(points)
-    if mesh.n_points == pts.shape[0] and mesh.n_lines == 1:
+    cells = polyline_cells(pts.shape[0], closed)
+    if mesh.n_points == pts.shape[0] and np.array_equal(mesh.lines, cells):
         mesh.points = pts
         return
     mesh.copy_from(polyline(pts, closed))

@@ -148,3 +148,12 @@ def test_objects_panel_add_duplicate_rename_hide_delete(window) -> None:  # type
     while window.undo.canUndo():
         window.undo.undo()
     assert len(window.doc.ids()) == 1 and window.doc.object(first).display.visible
+
+
+def test_closing_a_curve_closes_its_polygon_in_the_view(window) -> None:  # type: ignore[no-untyped-def]
+    view = window.scene.views[window.doc.selected_id]
+    open_cells = view.polygon_mesh.lines.size
+    window.curve_properties.mode.setCurrentText("closed")
+    assert view.polygon_mesh.lines.size == open_cells + 1          # the closing segment P6 -> P0
+    points = np.array(view.curve_mesh.points)
+    np.testing.assert_allclose(points[0], points[-1], atol=1e-12)   # the drawn curve closes too
