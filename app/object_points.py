@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 
-from core.design import CurveObject, DesignObject, SurfaceObject
+from core.design import CurveObject, DesignObject
 from core.editing import set_weight
 
 from .scene.meshes import pad3
@@ -64,7 +64,3 @@ def with_weight(obj: DesignObject, key: PointKey, weight: float) -> DesignObject
 
 def describe_key(obj: DesignObject, key: PointKey) -> str:
     return f"point {key}" if isinstance(obj, CurveObject) else f"point ({key[0]}, {key[1]})"
-
-
-def is_surface(obj: DesignObject) -> bool:
-    return isinstance(obj, SurfaceObject)

@@ -6,13 +6,10 @@ Rational forms work in homogeneous coordinates and project the result.
 """
 from __future__ import annotations
 
-from math import comb
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import SplineError
-from .knots import check_degree
 from .validation import check_points, check_weights
 
 FloatArray = NDArray[np.float64]
@@ -114,11 +111,3 @@ def de_boor(curve: "object", t: float) -> list[FloatArray]:
         level = (1.0 - alpha)[:, None] * level[:-1] + alpha[:, None] * level[1:]
         levels.append(level)
     return [_project(lv, rational) for lv in levels]
-
-
-def bezier_degree(points: ArrayLike) -> int:
-    """Degree of the Bézier curve of ``points`` (count - 1), checked against the 1..10 range."""
-    return check_degree(len(np.asarray(points)) - 1)
-
-
-__all__ = ["bernstein", "bezier_curve", "bezier_surface", "de_casteljau", "de_boor", "comb"]

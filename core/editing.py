@@ -11,7 +11,6 @@ from numpy.typing import ArrayLike
 from .curve import BSplineCurve
 from .direction import Direction
 from .errors import KnotOrderError, PointCountError, SplineError, WeightError
-from .knots import generate_knots
 
 
 def _rebuilt(curve: BSplineCurve, points: np.ndarray, weights: np.ndarray) -> BSplineCurve:
@@ -126,20 +125,5 @@ def remove_knot(curve: BSplineCurve, index: int) -> BSplineCurve:
     return BSplineCurve(new_pts, p, knots=np.delete(t, index), weights=new_w, mode=curve.mode)
 
 
-def uniform_knots(curve: BSplineCurve) -> BSplineCurve:
-    """Regenerate the knots of the current mode (uniform spacing)."""
-    return curve.with_knots(None)
-
-
-def clamped_knots(curve: BSplineCurve) -> BSplineCurve:
-    return curve.with_mode("clamped")
-
-
-def degree_limit(curve: BSplineCurve) -> int:
-    """The highest degree the point count allows (n >= p + 1), capped at 10."""
-    return int(min(10, curve.control_points.shape[0] - 1))
-
-
 __all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "moved_knots", "move_knot",
-           "periodic_knots", "insert_knot_at", "remove_knot", "uniform_knots", "clamped_knots",
-           "degree_limit", "generate_knots"]
+           "periodic_knots", "insert_knot_at", "remove_knot"]

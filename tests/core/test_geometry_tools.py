@@ -204,3 +204,24 @@ def test_interpolation_passes_through_the_points() -> None:
     pts = np.column_stack([np.cos(t), np.sin(t), 0.2 * t])
     curve = interpolate(pts, 3)
     np.testing.assert_allclose(curve.evaluate(chord_length_parameters(pts)), pts, atol=1e-12)
+
+
+def test_continuity_at_a_knot_is_p_minus_multiplicity() -> None:
+    from core.knots import continuity_at
+
+    knots = [0, 0, 0, 0, 0.25, 0.5, 0.5, 0.75, 0.75, 0.75, 1, 1, 1, 1]
+    assert [continuity_at(knots, 3, v) for v in (0.25, 0.5, 0.75)] == [2, 1, 0]
+    # and the curve shows it: the first derivative jumps at the triple knot, not at the double one
+    c = BSplineCurve(np.random.default_rng(9).random((10, 2)), 3, knots=knots)
+    eps = 1e-9
+    d = c.derivatives([0.5 - eps, 0.5, 0.75 - eps, 0.75], 1)[1]
+    assert np.linalg.norm(d[0] - d[1]) < 1e-5 and np.linalg.norm(d[2] - d[3]) > 1e-3
+
+
+def test_signed_curvature_of_a_counter_clockwise_circle_is_positive() -> None:
+    from core.analysis import signed_curvature
+
+    u = np.linspace(0, 1, 11)
+    np.testing.assert_allclose(signed_curvature(circle(0.5), u), 2.0, atol=1e-10)
+    flipped = circle(0.5).with_control_points(circle(0.5).control_points * [1, -1])
+    np.testing.assert_allclose(signed_curvature(flipped, u), -2.0, atol=1e-10)
