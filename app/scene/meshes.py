@@ -62,12 +62,26 @@ def quad_faces(mu: int, mv: int) -> np.ndarray:
 
 
 def grid_normals(values: np.ndarray) -> np.ndarray:
-    """Unit normals of a sampled grid by central differences (cheap, for shading during drags)."""
-    du = np.gradient(values, axis=0)
-    dv = np.gradient(values, axis=1)
-    n = np.cross(du, dv)
-    length = np.linalg.norm(n, axis=2, keepdims=True)
-    return (n / np.where(length > 0, length, 1.0)).reshape(-1, 3)
+    """Unit normals (mu, mv, 3) of a sampled grid by central differences (cheap shading normals)."""
+    n = np.cross(np.gradient(values, axis=0), np.gradient(values, axis=1))
+    length = np.sqrt(np.einsum("...i,...i->...", n, n))[..., None]
+    return n / np.where(length > 0, length, 1.0)
+
+
+def update_grid_normals(normals: np.ndarray, values: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> None:
+    """Recompute ``normals`` in place where samples ``rows x cols`` changed (a drag's block).
+
+    Central differences reach one sample out, so the block is widened by one on each side and
+    computed with one more sample of context, giving the same values as a full recomputation."""
+    if rows.size == 0 or cols.size == 0:
+        return
+    mu, mv = values.shape[:2]
+    r0, r1 = max(int(rows.min()) - 1, 0), min(int(rows.max()) + 2, mu)
+    c0, c1 = max(int(cols.min()) - 1, 0), min(int(cols.max()) + 2, mv)
+    a0, a1 = max(r0 - 1, 0), min(r1 + 1, mu)
+    b0, b1 = max(c0 - 1, 0), min(c1 + 1, mv)
+    block = grid_normals(values[a0:a1, b0:b1])
+    normals[r0:r1, c0:c1] = block[r0 - a0: r1 - a0, c0 - b0: c1 - b0]
 
 
 def hull_mesh(hull: Hull) -> pv.PolyData:

@@ -14,7 +14,7 @@ from core.hull import convex_hull
 from core.sampling import breakpoint_parameters, span_samples
 
 from . import style
-from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces
+from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, update_grid_normals
 
 CHECKER_CELLS = 8
 
@@ -50,6 +50,8 @@ class SurfaceView:
         self.selected: tuple[int, int] | None = None
         self._sampler: SurfaceSampler | None = None
         self._per_span = -1
+        self._shading_normals = np.zeros((0, 0, 3))
+        self._changed_block: tuple[np.ndarray, np.ndarray] | None = None
         values = self._samples(obj)
         self.surface_mesh = pv.PolyData(values.reshape(-1, 3), faces=quad_faces(*values.shape[:2]))
         self._set_point_data(obj, values)
@@ -80,11 +82,12 @@ class SurfaceView:
         s = obj.surface
         per_span = obj.display.samples_per_span
         sampler = self._sampler
+        self._changed_block = None
         if sampler is not None and per_span == self._per_span and sampler.matches(s):
             if moved is None:
                 sampler.evaluate(s)
             else:
-                sampler.update(s, moved)
+                self._changed_block = sampler.update(s, moved)
         else:
             du, dv = s.directions
             self._sampler = sampler = SurfaceSampler(s, span_samples(du, per_span), span_samples(dv, per_span))
@@ -103,7 +106,12 @@ class SurfaceView:
 
     def _set_point_data(self, obj: SurfaceObject, values: np.ndarray) -> None:
         mesh = self.surface_mesh
-        mesh.point_data["Normals"] = grid_normals(values)
+        if self._changed_block is not None and self._shading_normals.shape == values.shape:
+            update_grid_normals(self._shading_normals, values, *self._changed_block)
+        else:
+            self._shading_normals = grid_normals(values)
+        self._changed_block = None
+        mesh.point_data["Normals"] = self._shading_normals.reshape(-1, 3)
         mesh.point_data.active_normals_name = "Normals"
         mode = obj.display.color_mode
         if mode in ("gaussian", "mean"):

@@ -203,3 +203,17 @@ def test_tube_with_per_point_radii_follows_a_drag(window) -> None:  # type: igno
 def test_surface_display_settings_validated(window) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(ValueError):
         SurfaceDisplay(color_mode="rainbow")
+
+
+def test_block_normal_update_equals_full_recomputation() -> None:
+    from app.scene.meshes import grid_normals, update_grid_normals
+
+    rng = np.random.default_rng(3)
+    values = rng.normal(size=(30, 25, 3))
+    normals = grid_normals(values)
+    values[10:14, 3:9] += rng.normal(size=(4, 6, 3))
+    update_grid_normals(normals, values, np.arange(10, 14), np.arange(3, 9))
+    np.testing.assert_allclose(normals, grid_normals(values), atol=1e-14)
+    values[0:2, 20:25] += 1.0                                           # at the border too
+    update_grid_normals(normals, values, np.arange(0, 2), np.arange(20, 25))
+    np.testing.assert_allclose(normals, grid_normals(values), atol=1e-14)
