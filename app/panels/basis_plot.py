@@ -94,4 +94,5 @@ class BasisPlot(QWidget):
             line.setPen(pg.mkPen(colour, width=4 if i in columns else 1.5))
         what = "u direction of the surface" if isinstance(obj, SurfaceObject) else "curve"
         self.caption.setText(f"N_i,{direction.degree}(t) of the {what}, {direction.mode}, "
-                             f"{direction.knots.size} knots" + (f" — point {point} highlighted" if point is not None else ""))
+                             f"{direction.knots.size} knots"
+                             + (f" — point {point} highlighted" if point is not None else ""))

@@ -61,7 +61,8 @@ class Editor:
         return self.apply(text, lambda o: replace(o, display=replace(o.display, **changes)))
 
 
-def add_display_toggles(form: QFormLayout, editor: "Editor", toggles: tuple[tuple[str, str], ...]) -> dict[str, QCheckBox]:
+def add_display_toggles(form: QFormLayout, editor: "Editor",
+                        toggles: tuple[tuple[str, str], ...]) -> dict[str, QCheckBox]:
     """One check box per display flag (field name, label); each toggle is one command."""
     checks: dict[str, QCheckBox] = {}
     for field, label in toggles:

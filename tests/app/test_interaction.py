@@ -73,7 +73,8 @@ def test_escape_cancels_a_drag(window) -> None:  # type: ignore[no-untyped-def]
     QTest.mouseMove(window.plotter, start + QPoint(30, 30))
     assert window.doc.object(object_id) != before
     QTest.keyPress(window.plotter, Qt.Key.Key_Escape)
-    QTest.mouseRelease(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start + QPoint(30, 30))
+    QTest.mouseRelease(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                       start + QPoint(30, 30))
     assert window.doc.object(object_id) == before and window.undo.count() == 0
 
 

@@ -62,7 +62,8 @@ def test_knot_ruler_drag_and_double_click_insert(window) -> None:  # type: ignor
     y = int(ruler.height() - 16 - 9)
     QTest.mousePress(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(x, y))
     QTest.mouseMove(ruler, QPoint(int(ruler.x_of(0.62)), y))
-    QTest.mouseRelease(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, QPoint(int(ruler.x_of(0.62)), y))
+    QTest.mouseRelease(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                       QPoint(int(ruler.x_of(0.62)), y))
     moved = window.doc.object(object_id).curve.knots
     assert 0.58 < moved[5] < 0.66 and window.undo.undoText() == "Move knot 5"
     window.undo.undo()

@@ -119,7 +119,8 @@ def test_net_rows_columns_table_and_weights(window) -> None:  # type: ignore[no-
     assert window.doc.object(object_id).surface.weights[1, 2] == 1.0 and "> 0" in panel.error.text()
     window.doc.select(object_id, (2, 3))
     panel.weight.spin.setValue(3.0)
-    assert window.doc.object(object_id).surface.weights[2, 3] == 3.0 and window.doc.object(object_id).surface.is_rational
+    surface = window.doc.object(object_id).surface
+    assert surface.weights[2, 3] == 3.0 and surface.is_rational
 
 
 def test_closed_by_open_surface_is_closed_in_u_only(window) -> None:  # type: ignore[no-untyped-def]
