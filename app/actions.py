@@ -45,7 +45,8 @@ def build_menus(w: Any) -> None:
     undo.setShortcut(Std.Undo)
     undo.setToolTip("Undo the last change")
     redo = w.undo.createRedoAction(w, "&Redo")
-    redo.setShortcuts([QKeySequence(Std.Redo), QKeySequence("Ctrl+Shift+Z")])
+    keys = [QKeySequence(Std.Redo), QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")]
+    redo.setShortcuts(list({k.toString(): k for k in keys if not k.isEmpty()}.values()))
     redo.setToolTip("Redo the change undone last")
     edit.addAction(undo)
     edit.addAction(redo)

@@ -7,7 +7,17 @@ from typing import Any
 import numpy as np
 from PyQt6.QtCore import QEvent, QObject, QSettings, Qt, QTimer
 from PyQt6.QtGui import QCloseEvent, QKeyEvent, QUndoStack, QWheelEvent
-from PyQt6.QtWidgets import QDockWidget, QLabel, QMainWindow, QMessageBox, QScrollArea, QStackedWidget
+from PyQt6.QtWidgets import (
+    QAbstractSpinBox,
+    QApplication,
+    QDockWidget,
+    QLabel,
+    QLineEdit,
+    QMainWindow,
+    QMessageBox,
+    QScrollArea,
+    QStackedWidget,
+)
 from pyvistaqt import QtInteractor
 
 from core.curve import BSplineCurve
@@ -61,6 +71,7 @@ class MainWindow(QMainWindow):
         self.hover_label = QLabel()
         self.statusBar().addPermanentWidget(self.hover_label)
         self._connect()
+        self.plotter.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.plotter.installEventFilter(self)
         self.resize(1280, 860)
         self._update_title()
@@ -201,6 +212,11 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ keys
     def eventFilter(self, watched: QObject, event: QEvent) -> bool:  # noqa: N802
+        if watched is self.plotter and event.type() in (QEvent.Type.Enter, QEvent.Type.MouseButtonPress):
+            # the view takes the keyboard while the mouse works in it, so X / Y / Z / Escape reach it
+            focused = QApplication.focusWidget()
+            if event.type() == QEvent.Type.MouseButtonPress or not isinstance(focused, (QLineEdit, QAbstractSpinBox)):
+                self.plotter.setFocus()
         if watched is self.plotter and event.type() == QEvent.Type.Wheel:
             wheel: QWheelEvent = event  # type: ignore[assignment]
             if wheel.modifiers() & Qt.KeyboardModifier.ShiftModifier:

@@ -153,3 +153,26 @@ def test_hover_shows_the_point_in_the_status_bar(window) -> None:  # type: ignor
     QTest.mouseMove(window.plotter, pos)
     text = window.hover_label.text()
     assert "hover" in text and "point 5" in text and "(5, 2, 0)" in text and "w=1" in text
+
+
+def test_edit_menu_names_the_action_and_has_platform_shortcuts(window) -> None:  # type: ignore[no-untyped-def]
+    from PyQt6.QtGui import QKeySequence
+
+    object_id = _curve_id(window)
+    before = window.doc.object(object_id)
+    start = screen_pos(window, before.curve.control_points[2])
+    drag(window, start, start + QPoint(25, 25))
+    after = window.doc.object(object_id)
+    edit = next(a for a in window.menuBar().actions() if a.text() == "&Edit").menu()
+    undo_action, redo_action = edit.actions()[:2]
+    assert undo_action.text() == "&Undo Move point 2"
+    assert undo_action.shortcut() == QKeySequence(QKeySequence.StandardKey.Undo)
+    assert QKeySequence("Ctrl+Shift+Z") in redo_action.shortcuts()
+    # (Xvfb has no window manager to activate the window, so shortcuts are checked, actions triggered)
+    undo_action.trigger()
+    assert window.doc.object(object_id) == before and redo_action.text() == "&Redo Move point 2"
+    redo_action.trigger()
+    assert window.doc.object(object_id) == after
+    for action in window.findChildren(type(undo_action)):
+        if action.text() and not action.isSeparator():
+            assert action.toolTip(), f"{action.text()} has no tooltip"
