@@ -43,4 +43,12 @@ def run_editor(file: str | None = None) -> int:
         window.files.add_recent(path)
         window._update_title()
     window.show()
+    pending = window.recovery.pending()
+    if pending is not None and QMessageBox.question(
+            window, "Restore unsaved work?",
+            "Knotwork did not close normally last time. Restore the unsaved design it kept?") \
+            == QMessageBox.StandardButton.Yes:
+        window.load_design(load_design(pending), modified=True)
+        window.files.path = None
+        window._update_title()
     return app.exec()

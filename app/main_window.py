@@ -32,6 +32,7 @@ from .commands import AddObject, ReplaceObject
 from .document import Document
 from .files import FileController, camera_of
 from .interaction.drag import PointDragger
+from .recovery import Recovery
 from .object_points import describe_key, point_of, points3d, weight_of
 from .panels.basis_plot import BasisPlot
 from .panels.curve_properties import CurveProperties
@@ -53,7 +54,7 @@ Ctrl+Z / Ctrl+Shift+Z undo and redo."""
 
 
 class MainWindow(QMainWindow):
-    def __init__(self, settings: QSettings | None = None) -> None:
+    def __init__(self, settings: QSettings | None = None, recovery_folder: Path | None = None) -> None:
         super().__init__()
         self.settings = settings or QSettings("Knotwork", "Knotwork")
         self.doc = Document()
@@ -66,6 +67,7 @@ class MainWindow(QMainWindow):
         self._render_pending = False
         self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.pick_actors, self.notify, self.on_hover)
         self.files = FileController(self, self.settings)
+        self.recovery = Recovery(self, recovery_folder)
         self._build_docks()
         build_menus(self)
         self.hover_label = QLabel()
@@ -334,10 +336,14 @@ class MainWindow(QMainWindow):
     def default_new_design(self) -> Design:
         return Design((CurveObject("curve", BSplineCurve(SEVEN[:5], 3)),))
 
-    def load_design(self, design: Design) -> None:
+    def load_design(self, design: Design, modified: bool = False) -> None:
+        """Show ``design`` (New, Open, recovery); ``modified`` marks it unsaved."""
         self.undo.clear()
         self.doc.load(design)
-        self.undo.setClean()
+        if modified:
+            self.undo.resetClean()
+        else:
+            self.undo.setClean()
         self._update_title()
 
     def current_design(self) -> Design:
@@ -379,6 +385,7 @@ class MainWindow(QMainWindow):
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802
         if self.files.confirm_discard():
+            self.recovery.discard()
             self.plotter.close()
             event.accept()
         else:

@@ -26,7 +26,7 @@ def window(qtbot, tmp_path: Path) -> Iterator:  # type: ignore[no-untyped-def]
     from app.main_window import MainWindow
 
     settings = QSettings(str(tmp_path / "settings.ini"), QSettings.Format.IniFormat)
-    w = MainWindow(settings)
+    w = MainWindow(settings, recovery_folder=tmp_path / "recovery")
     qtbot.addWidget(w)
     w.files.confirm_discard = lambda: True          # no modal questions in tests
     w.load_design(load_design(EXAMPLES / "seven-point-cubic.json"))
