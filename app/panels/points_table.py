@@ -8,8 +8,12 @@ from PyQt6.QtCore import Qt, pyqtSignal
 from PyQt6.QtWidgets import QAbstractItemView, QHeaderView, QTableWidget, QTableWidgetItem, QWidget
 
 
+def _text(value: float) -> str:
+    return "" if np.isnan(value) else f"{value:.6g}"      # NaN marks a cell with nothing to show
+
+
 def _item(value: float, editable: bool = True) -> QTableWidgetItem:
-    item = QTableWidgetItem(f"{value:.6g}")
+    item = QTableWidgetItem(_text(value))
     item.setData(Qt.ItemDataRole.UserRole, float(value))
     if not editable:
         item.setFlags(item.flags() & ~Qt.ItemFlag.ItemIsEditable)
@@ -56,7 +60,7 @@ class PointsTable(QTableWidget):
                 for c, value in enumerate(values):
                     item = self.item(r, c)
                     if item is not None:
-                        item.setText(f"{value:.6g}")
+                        item.setText(_text(value))
                         item.setData(Qt.ItemDataRole.UserRole, float(value))
         self.blockSignals(False)
 
@@ -88,5 +92,5 @@ class PointsTable(QTableWidget):
         item: Any = self.item(row, column)
         if item is not None:
             self.blockSignals(True)
-            item.setText(f"{item.data(Qt.ItemDataRole.UserRole):.6g}")
+            item.setText(_text(item.data(Qt.ItemDataRole.UserRole)))
             self.blockSignals(False)
