@@ -129,10 +129,6 @@ class BSplineCurve:
         """Power-basis form of the basis functions on every span (computed once per knots)."""
         return span_basis_for(self._dir)
 
-    def user_index(self, stored_index: int) -> int:
-        """User point index of a basis function index (they differ for the wrapped copies)."""
-        return stored_index % self._points.shape[0] if self.mode == "closed" else stored_index
-
     # ----------------------------------------------------------------- evaluation
     def homogeneous_points(self) -> FloatArray:
         """Wrapped control points in homogeneous form (n, d+1): ``(w P, w)``."""
