@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PyQt6.QtWidgets import QLabel, QVBoxLayout, QWidget
+from PyQt6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
 from core.basis import basis_functions
 from core.design import CurveObject, DesignObject, SurfaceObject
@@ -33,9 +33,16 @@ class BasisPlot(QWidget):
         self.plot.showGrid(x=True, y=True, alpha=0.2)
         self.plot.setYRange(-0.05, 1.05)
         self.caption = QLabel()
+        self.axis_choice = QComboBox()
+        self.axis_choice.addItems(["u direction", "v direction"])
+        self.axis_choice.setToolTip("Which direction of the surface to plot")
+        self.axis_choice.currentIndexChanged.connect(lambda _: self.refresh())
+        header = QHBoxLayout()
+        header.addWidget(self.caption, 1)
+        header.addWidget(self.axis_choice)
         layout = QVBoxLayout(self)
         layout.setContentsMargins(2, 2, 2, 2)
-        layout.addWidget(self.caption)
+        layout.addLayout(header)
         layout.addWidget(self.plot)
         self.lines: list[pg.PlotDataItem] = []
         self._key: tuple | None = None
@@ -43,12 +50,12 @@ class BasisPlot(QWidget):
         doc.object_changed.connect(lambda _id, aspect: self.refresh() if aspect == "geometry" else None)
         doc.reset.connect(self.refresh)
 
-    @staticmethod
-    def _direction(obj: DesignObject | None) -> Direction | None:
+    def _direction(self, obj: DesignObject | None) -> Direction | None:
+        self.axis_choice.setVisible(isinstance(obj, SurfaceObject))
         if isinstance(obj, CurveObject):
             return obj.curve.direction
         if isinstance(obj, SurfaceObject):
-            return obj.surface.directions[0]
+            return obj.surface.directions[self.axis_choice.currentIndex()]
         return None
 
     def refresh(self) -> None:
@@ -60,7 +67,7 @@ class BasisPlot(QWidget):
             self._key = None
             self.caption.setText("No object selected")
             return
-        key = (direction.knots.tobytes(), direction.degree, direction.mode)
+        key = (direction.knots.tobytes(), direction.degree, direction.mode, direction.n_user)
         if key != self._key:
             self._rebuild(direction)
             self._key = key
@@ -82,8 +89,9 @@ class BasisPlot(QWidget):
 
     def _highlight(self, obj: DesignObject | None, direction: Direction) -> None:
         point = self.doc.selected_point
+        axis = self.axis_choice.currentIndex()
         if isinstance(obj, SurfaceObject) and point is not None:
-            point = point[0]
+            point = point[axis]
         columns = set()
         if point is not None:
             columns = {point}
@@ -92,7 +100,7 @@ class BasisPlot(QWidget):
         for i, line in enumerate(self.lines):
             colour = pg.intColor(i, hues=max(len(self.lines), 2), alpha=255 if i in columns else 150)
             line.setPen(pg.mkPen(colour, width=4 if i in columns else 1.5))
-        what = "u direction of the surface" if isinstance(obj, SurfaceObject) else "curve"
+        what = f"{'uv'[axis]} direction of the surface" if isinstance(obj, SurfaceObject) else "curve"
         self.caption.setText(f"N_i,{direction.degree}(t) of the {what}, {direction.mode}, "
                              f"{direction.knots.size} knots"
                              + (f" — point {point} highlighted" if point is not None else ""))

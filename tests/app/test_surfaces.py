@@ -218,3 +218,12 @@ def test_block_normal_update_equals_full_recomputation() -> None:
     values[0:2, 20:25] += 1.0                                           # at the border too
     update_grid_normals(normals, values, np.arange(0, 2), np.arange(20, 25))
     np.testing.assert_allclose(normals, grid_normals(values), atol=1e-14)
+
+
+def test_basis_plot_shows_either_direction_of_a_surface(window) -> None:  # type: ignore[no-untyped-def]
+    object_id = _only(window, SurfaceObject("grid", flat_grid(5, 8, (2, 4))))
+    plot = window.basis_plot
+    window.doc.select(object_id, (1, 6))
+    assert plot.axis_choice.isVisibleTo(plot) and len(plot.lines) == 5 and "N_i,2" in plot.caption.text()
+    plot.axis_choice.setCurrentIndex(1)
+    assert len(plot.lines) == 8 and "N_i,4" in plot.caption.text() and "point 6 highlighted" in plot.caption.text()
