@@ -124,12 +124,12 @@ class PointDragger:
         drag = self.drag
         assert drag is not None
         begin = time.perf_counter()
+        current = self.doc.object(drag.object_id)
         if self.axis is None:
             origin, direction = display_ray(self.renderer, x, y)
-            target = ray_plane(origin, direction, drag.start_point, view_normal(self.renderer))
+            target = ray_plane(origin, direction, drag.start_point, self._drag_normal(current))
         else:
             target = axis_target(self.renderer, x, y, drag.start_point, self.axis)
-        current = self.doc.object(drag.object_id)
         try:
             new = with_point(current, drag.key, target)
         except SplineError as exc:
@@ -137,6 +137,14 @@ class PointDragger:
             return
         drag.moved = self.doc.set_object(drag.object_id, new, [drag.key]) or drag.moved
         self.last_move_seconds = time.perf_counter() - begin
+
+    def _drag_normal(self, obj: DesignObject) -> np.ndarray:
+        """Normal of the drag plane: facing the camera, except for 2-D curves, whose points stay
+        in their plane z = 0 (unless the camera looks along that plane)."""
+        normal = view_normal(self.renderer)
+        if isinstance(obj, CurveObject) and obj.curve.dimension == 2 and abs(normal[2]) > 0.2:
+            return np.array([0.0, 0.0, 1.0])
+        return normal
 
     def _release(self, obj: Any, event: str) -> None:
         if self._panning:

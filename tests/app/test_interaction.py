@@ -176,3 +176,23 @@ def test_edit_menu_names_the_action_and_has_platform_shortcuts(window) -> None: 
     for action in window.findChildren(type(undo_action)):
         if action.text() and not action.isSeparator():
             assert action.toolTip(), f"{action.text()} has no tooltip"
+
+
+def test_points_of_a_2d_curve_follow_the_mouse_in_their_plane(window) -> None:  # type: ignore[no-untyped-def]
+    from core import BSplineCurve
+    from core.design import Design
+
+    window.load_design(Design((CurveObject("flat", BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], 3)),)))
+    window.set_view("iso")
+    window.plotter.render()
+    object_id = window.doc.ids()[0]
+    start = screen_pos(window, [3.0, 2.0, 0.0])
+    drag(window, start, start + QPoint(30, 0))
+    moved = window.doc.object(object_id).curve.control_points[2]
+    from app.interaction.projection import world_to_display
+
+    # the new point is where the mouse is, seen through the camera: its screen position matches
+    xy = world_to_display(window.plotter.renderer, np.array([[moved[0], moved[1], 0.0]]))[0]
+    height = window.plotter.renderer.GetSize()[1]
+    target = start + QPoint(30, 0)
+    assert abs(xy[0] - target.x()) < 2 and abs((height - xy[1]) - target.y()) < 2
