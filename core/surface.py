@@ -7,6 +7,7 @@ closed directions wrap the net by the degree). The first index of the control ne
 from __future__ import annotations
 
 from math import comb
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -18,7 +19,7 @@ from .validation import check_count, check_points, check_weights, wrap_rows
 FloatArray = NDArray[np.float64]
 
 
-def _pair(value: object, name: str) -> tuple[object, object]:
+def _pair(value: Any, name: str) -> tuple[Any, Any]:
     if isinstance(value, (tuple, list)) and len(value) == 2 and not isinstance(value, str):
         return value[0], value[1]
     if isinstance(value, (tuple, list)):

@@ -3,6 +3,8 @@ column of control points, and knot insertion in one direction (The NURBS Book A5
 insertion applied to every row or column of the homogeneous net)."""
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 
 from .curve import BSplineCurve
@@ -13,9 +15,9 @@ from .surface import BSplineSurface
 AXIS_NAMES = ("u", "v")
 
 
-def _knots_keeping(surface: BSplineSurface, axis: int) -> tuple[object, object]:
+def _knots_keeping(surface: BSplineSurface, axis: int) -> tuple[Any, Any]:
     """Knots for a rebuilt surface: ``axis`` regenerated, the other direction kept."""
-    out: list[object] = [None if gen else k for gen, k in zip(surface.knots_generated, surface.knots)]
+    out: list[Any] = [None if gen else k for gen, k in zip(surface.knots_generated, surface.knots)]
     out[axis] = None
     return out[0], out[1]
 
@@ -69,7 +71,7 @@ def insert_surface_knot(surface: BSplineSurface, axis: int, value: float) -> BSp
         lines.append(insert_knot(curve, value))
     new_net = np.stack([c.control_points for c in lines], axis=1)
     new_w = np.stack([c.weights for c in lines], axis=1)
-    knots = [None, None]
+    knots: list[Any] = [None, None]
     knots[axis] = lines[0].knots
     modes = list(surface.mode)
     modes[axis] = "open" if modes[axis] == "closed" else modes[axis]
@@ -80,5 +82,5 @@ def insert_surface_knot(surface: BSplineSurface, axis: int, value: float) -> BSp
         new_w = np.take(new_w, range(other_dir.n_user), axis=1)
     knots[other] = None if other_dir.generated else other_dir.knots
     new_net, new_w = np.moveaxis(new_net, 0, axis), np.moveaxis(new_w, 0, axis)
-    return BSplineSurface(new_net, surface.degree, knots=tuple(knots), weights=new_w if rational else None,
+    return BSplineSurface(new_net, surface.degree, knots=(knots[0], knots[1]), weights=new_w if rational else None,
                           mode=tuple(modes))
