@@ -8,6 +8,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .basis import basis_functions
 from .curve import BSplineCurve
 from .direction import Direction
 from .errors import KnotOrderError, PointCountError, SplineError, WeightError
@@ -102,8 +103,14 @@ def insert_knot_at(curve: BSplineCurve, value: float) -> BSplineCurve:
 
 
 def remove_knot(curve: BSplineCurve, index: int) -> BSplineCurve:
-    """Remove knot ``index`` and one control point (the two points it separated are merged
-    into their weighted mean). Unlike insertion this changes the shape; the ends are kept."""
+    """Remove knot ``index`` (inside the domain) and one control point.
+
+    The new control points are the least-squares best fit of the old curve (in homogeneous
+    coordinates for NURBS) on the reduced knot vector, sampled densely on every span; clamped
+    ends stay exactly where they were. When the knot is removable (for instance one that was just
+    inserted) this recovers the curve exactly, which is what The NURBS Book's A5.8 decides with a
+    tolerance; otherwise it is the smallest change of shape in the least-squares sense.
+    """
     p = curve.degree
     t = curve.knots
     low, high = curve.domain
@@ -116,13 +123,28 @@ def remove_knot(curve: BSplineCurve, index: int) -> BSplineCurve:
     if n - 1 < p + 1:
         raise PointCountError(f"control_points: removing a knot would leave {n - 1} points, "
                               f"degree {p} needs {p + 1}")
-    j = int(np.clip(index - p, 1, n - 1))          # merge points j-1 and j
-    pts, w = curve.control_points, curve.weights
-    merged_w = 0.5 * (w[j - 1] + w[j])
-    merged = (w[j - 1] * pts[j - 1] + w[j] * pts[j]) / (w[j - 1] + w[j])
-    new_pts = np.vstack([pts[: j - 1], merged[None], pts[j + 1:]])
-    new_w = np.concatenate([w[: j - 1], [merged_w], w[j + 1:]])
-    return BSplineCurve(new_pts, p, knots=np.delete(t, index), weights=new_w, mode=curve.mode)
+    new_knots = np.delete(t, index)
+    breaks = np.unique(t[(t >= low) & (t <= high)])
+    steps = np.linspace(0, 1, 2 * p + 4)[:-1]
+    u = np.append((breaks[:-1, None] + steps[None, :] * np.diff(breaks)[:, None]).ravel(), high)
+    rational = curve.is_rational
+    source = curve.homogeneous_points() if rational else curve.wrapped_control_points
+    target = basis_functions(t, p, u) @ source                      # (m, D) samples of the old curve
+    basis = basis_functions(new_knots, p, u).toarray()               # (m, n - 1)
+    fixed = {0: source[0], n - 2: source[-1]} if curve.mode == "clamped" else {}
+    free = [j for j in range(n - 1) if j not in fixed]
+    rhs = target - sum((np.outer(basis[:, j], value) for j, value in fixed.items()), np.zeros_like(target))
+    solution, *_ = np.linalg.lstsq(basis[:, free], rhs, rcond=None)
+    coeffs = np.empty((n - 1, source.shape[1]))
+    coeffs[free] = solution
+    for j, value in fixed.items():
+        coeffs[j] = value
+    if not rational:
+        return BSplineCurve(coeffs, p, knots=new_knots, mode=curve.mode)
+    weights = coeffs[:, -1]
+    if np.any(weights <= 0):
+        raise WeightError(f"knots[{index}]: removing this knot would need a weight <= 0; not removed")
+    return BSplineCurve(coeffs[:, :-1] / weights[:, None], p, knots=new_knots, weights=weights, mode=curve.mode)
 
 
 __all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "moved_knots", "move_knot",

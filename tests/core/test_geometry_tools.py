@@ -225,3 +225,36 @@ def test_signed_curvature_of_a_counter_clockwise_circle_is_positive() -> None:
     np.testing.assert_allclose(signed_curvature(circle(0.5), u), 2.0, atol=1e-10)
     flipped = circle(0.5).with_control_points(circle(0.5).control_points * [1, -1])
     np.testing.assert_allclose(signed_curvature(flipped, u), -2.0, atol=1e-10)
+
+
+@given(curves(modes=("open", "clamped")), st.floats(0.1, 0.9))
+def test_removing_an_inserted_knot_gives_the_curve_back(curve: BSplineCurve, where: float) -> None:
+    from core.editing import remove_knot
+
+    low, high = curve.domain
+    value = low + where * (high - low)
+    if np.count_nonzero(curve.knots == value) >= curve.degree:
+        return
+    refined = insert_knot(curve, value)
+    index = int(np.flatnonzero(refined.knots == value)[-1])
+    back = remove_knot(refined, index)
+    np.testing.assert_allclose(back.knots, curve.knots, atol=0)
+    u = np.linspace(low, high, 101)
+    expected = curve.evaluate(u)
+    scale = max(1.0, float(np.abs(expected).max()))
+    np.testing.assert_allclose(back.evaluate(u), expected, atol=1e-8 * scale)
+    if curve.mode == "clamped":
+        # every clamped basis function is well represented on the domain: the points come back too
+        np.testing.assert_allclose(back.control_points, curve.control_points,
+                                   atol=1e-6 * max(1.0, float(np.abs(curve.control_points).max())))
+
+
+def test_removing_a_needed_knot_keeps_clamped_ends_and_changes_little() -> None:
+    from core.editing import remove_knot
+
+    c = BSplineCurve(np.array([[0, 0], [1, 3], [2, -1], [3, 3], [4, -1], [5, 2], [6, 0]], float), 3)
+    smaller = remove_knot(c, 5)                                     # the middle knot 0.5
+    assert smaller.control_points.shape[0] == 6
+    np.testing.assert_allclose(smaller.evaluate([0, 1]), c.evaluate([0, 1]), atol=1e-12)
+    u = np.linspace(0, 1, 200)
+    assert np.abs(smaller.evaluate(u) - c.evaluate(u)).max() < 1.5
