@@ -6,7 +6,7 @@ from typing import Any
 
 import numpy as np
 from PyQt6.QtCore import QEvent, QObject, QSettings, Qt, QTimer
-from PyQt6.QtGui import QCloseEvent, QKeyEvent, QUndoStack, QWheelEvent
+from PyQt6.QtGui import QCloseEvent, QIcon, QKeyEvent, QUndoStack, QWheelEvent
 from PyQt6.QtWidgets import (
     QAbstractSpinBox,
     QApplication,
@@ -42,6 +42,7 @@ from .panels.surface_properties import SurfaceProperties
 from .scene import Scene, apply_view, style
 from .scene.render import default_view
 
+ICON = Path(__file__).resolve().parents[1] / "resources" / "icons" / "knotwork.svg"
 AXIS_KEYS = {Qt.Key.Key_X: 0, Qt.Key.Key_Y: 1, Qt.Key.Key_Z: 2}
 HELP = """<b>Mouse</b><br>
 Click a control point to select it, drag it to move it in the plane facing you.<br>
@@ -75,6 +76,7 @@ class MainWindow(QMainWindow):
         self._connect()
         self.plotter.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.plotter.installEventFilter(self)
+        self.setWindowIcon(QIcon(str(ICON)))
         self.resize(1280, 860)
         self._update_title()
 

@@ -78,3 +78,9 @@ def test_unsaved_work_is_kept_for_recovery_until_saved(window, tmp_path: Path) -
     assert window.isWindowModified()
     window.files.save_as(tmp_path / "saved.json")                           # saving clears the copy
     assert recovery.pending() is None and not recovery.path.exists()
+
+
+def test_window_has_the_knotwork_icon(window) -> None:  # type: ignore[no-untyped-def]
+    from app.main_window import ICON
+
+    assert ICON.exists() and not window.windowIcon().isNull()
