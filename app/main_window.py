@@ -18,6 +18,7 @@ from PyQt6.QtWidgets import (
     QScrollArea,
     QStackedWidget,
 )
+import pyvista as pv
 from pyvistaqt import QtInteractor
 
 from core.curve import BSplineCurve
@@ -65,6 +66,11 @@ class MainWindow(QMainWindow):
         self.plotter.enable_anti_aliasing("fxaa")
         self.setCentralWidget(self.plotter)
         self.scene = Scene(self.plotter)
+        self.hover_mesh = pv.PolyData(np.zeros((1, 3)))
+        self.hover_actor = self.plotter.add_mesh(
+            self.hover_mesh, color=style.HOVER_COLOR, point_size=style.SELECTED_SIZE,
+            render_points_as_spheres=True, pickable=False, reset_camera=False)
+        self.hover_actor.SetVisibility(False)
         self._render_pending = False
         self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.pick_actors, self.notify, self.on_hover)
         self.files = FileController(self, self.settings)
@@ -195,10 +201,17 @@ class MainWindow(QMainWindow):
         return out
 
     def on_hover(self, object_id: int | None, key: Any) -> None:
-        if object_id is None:
-            self._show_point_status(self.doc.selected_id, self.doc.selected_point)
-        else:
+        """The point under the mouse: an orange marker and the status bar."""
+        shown = object_id is not None and object_id in self.doc
+        was = bool(self.hover_actor.GetVisibility())
+        if shown:
+            self.hover_mesh.points = point_of(self.doc.object(object_id), key)[None]  # type: ignore[arg-type]
             self._show_point_status(object_id, key, hovered=True)
+        else:
+            self._show_point_status(self.doc.selected_id, self.doc.selected_point)
+        self.hover_actor.SetVisibility(shown)
+        if shown or was:
+            self.request_render()
 
     def _show_point_status(self, object_id: int | None, key: Any, hovered: bool = False) -> None:
         if object_id is None or key is None or object_id not in self.doc:

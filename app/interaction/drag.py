@@ -95,6 +95,7 @@ class PointDragger:
         if hit is not None:
             object_id, key = hit
             target = self.doc.object(object_id)
+            self.hover(None, None)
             self.doc.select(object_id, key)
             self.drag = Drag(object_id, key, target, point_of(target, key).copy())
             return

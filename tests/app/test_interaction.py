@@ -153,6 +153,10 @@ def test_hover_shows_the_point_in_the_status_bar(window) -> None:  # type: ignor
     QTest.mouseMove(window.plotter, pos)
     text = window.hover_label.text()
     assert "hover" in text and "point 5" in text and "(5, 2, 0)" in text and "w=1" in text
+    assert window.hover_actor.GetVisibility()
+    np.testing.assert_allclose(window.hover_mesh.points[0], [5, 2, 0])
+    QTest.mouseMove(window.plotter, QPoint(5, 5))
+    assert not window.hover_actor.GetVisibility()
 
 
 def test_edit_menu_names_the_action_and_has_platform_shortcuts(window) -> None:  # type: ignore[no-untyped-def]
