@@ -57,7 +57,7 @@ class Document(QObject):
     def object(self, object_id: int) -> DesignObject:
         return self._objects[object_id]
 
-    def __contains__(self, object_id: object) -> bool:
+    def __contains__(self, object_id: Any) -> bool:
         return object_id in self._objects
 
     def index_of(self, object_id: int) -> int:

@@ -163,5 +163,5 @@ class FileController(QObject):
 
 
 def camera_of(plotter: Any) -> Camera:
-    position, focal, up = plotter.camera_position
-    return Camera(tuple(map(float, position)), tuple(map(float, focal)), tuple(map(float, up)))
+    position, focal, up = (tuple(float(x) for x in v[:3]) for v in plotter.camera_position)
+    return Camera((position[0], position[1], position[2]), (focal[0], focal[1], focal[2]), (up[0], up[1], up[2]))
