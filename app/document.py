@@ -8,23 +8,20 @@ from __future__ import annotations
 
 from typing import Any
 
-import numpy as np
 from PyQt6.QtCore import QObject, pyqtSignal
 
 from core.design import Camera, CurveObject, Design, DesignObject, SurfaceObject
 
 
 def same_structure(a: DesignObject, b: DesignObject) -> bool:
-    """True when only control point coordinates differ (so a cached basis stays valid)."""
-    if type(a) is not type(b):
-        return False
-    if isinstance(a, CurveObject):
-        ga, gb = a.curve, b.curve  # type: ignore[union-attr]
-        return (ga.degree == gb.degree and ga.mode == gb.mode
-                and ga.control_points.shape == gb.control_points.shape and np.array_equal(ga.knots, gb.knots))
-    sa, sb = a.surface, b.surface  # type: ignore[union-attr]
-    return (sa.degree == sb.degree and sa.mode == sb.mode and sa.control_net.shape == sb.control_net.shape
-            and all(np.array_equal(x, y) for x, y in zip(sa.knots, sb.knots)))
+    """True when only control point coordinates (or weights) differ, so a cached basis stays valid."""
+    if isinstance(a, CurveObject) and isinstance(b, CurveObject):
+        return a.curve.direction.same_as(b.curve.direction) and \
+            a.curve.control_points.shape == b.curve.control_points.shape
+    if isinstance(a, SurfaceObject) and isinstance(b, SurfaceObject):
+        return all(da.same_as(db) and da.n_user == db.n_user
+                   for da, db in zip(a.surface.directions, b.surface.directions))
+    return False
 
 
 class Document(QObject):

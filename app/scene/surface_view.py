@@ -171,7 +171,9 @@ class SurfaceView:
         else:
             self._refresh_extras(obj)
             if obj.display.color_mode in ("gaussian", "mean"):
-                self._add_surface_actor()
+                # the curvature array was refreshed in place; only its colour range follows
+                field = np.asarray(self.surface_mesh.point_data["curvature"])
+                self.actors["surface"].mapper.scalar_range = tuple(curvature_limits(field))
         self.set_selected(self.selected)
 
     def _extra(self, key: str, mesh: pv.PolyData, **kwargs: Any) -> None:

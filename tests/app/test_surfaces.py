@@ -227,3 +227,19 @@ def test_basis_plot_shows_either_direction_of_a_surface(window) -> None:  # type
     assert plot.axis_choice.isVisibleTo(plot) and len(plot.lines) == 5 and "N_i,2" in plot.caption.text()
     plot.axis_choice.setCurrentIndex(1)
     assert len(plot.lines) == 8 and "N_i,4" in plot.caption.text() and "point 6 highlighted" in plot.caption.text()
+
+
+def test_curvature_colouring_updates_in_place_while_dragging(window) -> None:  # type: ignore[no-untyped-def]
+    object_id = _only(window, SurfaceObject("grid", flat_grid(8, 8, (3, 3), 6.0),
+                                            SurfaceDisplay(color_mode="gaussian")))
+    view = window.scene.views[object_id]
+    actor = view.actors["surface"]
+    start = screen_pos(window, window.doc.object(object_id).surface.control_net[3, 3])
+    drag(window, start, start + QPoint(0, -40))
+    assert view.actors["surface"] is actor                              # same actor, no re-adding
+    surface = window.doc.object(object_id).surface
+    from core.analysis import surface_curvatures
+
+    gauss, _ = surface_curvatures(surface, *view.params)
+    np.testing.assert_allclose(np.asarray(view.surface_mesh.point_data["curvature"]),
+                               np.nan_to_num(gauss).ravel(), atol=1e-9)
