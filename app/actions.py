@@ -6,6 +6,7 @@ from typing import Any, Callable
 from PyQt6.QtGui import QAction, QKeySequence
 from PyQt6.QtWidgets import QMenu
 
+from .interaction.shortcuts import DocumentShortcuts
 from .panels.add_dialog import KINDS
 
 Std = QKeySequence.StandardKey
@@ -19,7 +20,12 @@ def make_action(window: Any, text: str, slot: Callable[..., Any], shortcut: Any 
     action.setToolTip(tip or text.replace("&", ""))
     action.setStatusTip(tip or text.replace("&", ""))
     action.setCheckable(checkable)
-    action.triggered.connect(slot)
+    # triggered(bool) must not reach a slot's optional first argument (File › New got
+    # design=False): checkable actions pass their state, the others call the slot bare
+    if checkable:
+        action.triggered.connect(slot)
+    else:
+        action.triggered.connect(lambda _checked=False: slot())
     window.addAction(action)
     return action
 
@@ -50,6 +56,7 @@ def build_menus(w: Any) -> None:
     redo.setToolTip("Redo the change undone last")
     edit.addAction(undo)
     edit.addAction(redo)
+    DocumentShortcuts(w, undo.shortcuts() + redo.shortcuts()).install()
     edit.addSeparator()
     edit.addAction(make_action(w, "Delete &Point", w.delete_selected_point, Std.Delete,
                                "Delete the selected control point"))

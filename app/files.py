@@ -13,12 +13,13 @@ from PyQt6.QtWidgets import (
     QFileDialog,
     QFormLayout,
     QMessageBox,
-    QSpinBox,
     QWidget,
 )
 
 from core.design import Camera, Design
 from core.io import DesignFileError, load_design, save_design
+
+from .panels.number_field import IntSpinBox
 
 MAX_RECENT = 8
 FILTER = "Knotwork designs (*.json);;All files (*)"
@@ -28,7 +29,7 @@ class ScreenshotDialog(QDialog):
     def __init__(self, parent: QWidget, view_size: tuple[int, int]) -> None:
         super().__init__(parent)
         self.setWindowTitle("Export Screenshot")
-        self.scale = QSpinBox()
+        self.scale = IntSpinBox()
         self.scale.setRange(1, 4)
         self.scale.setSuffix("×")
         self.scale.setToolTip(f"Image size as a multiple of the view ({view_size[0]}×{view_size[1]})")

@@ -371,7 +371,7 @@ class MainWindow(QMainWindow):
             return
         menu.clear()
         for path in self.files.recent():
-            action = menu.addAction(Path(path).name, lambda p=path: self.files.open(p))
+            action = menu.addAction(Path(path).name, lambda _checked=False, p=path: self.files.open(p))
             action.setToolTip(path)
         menu.setEnabled(bool(self.files.recent()))
 

@@ -3,12 +3,14 @@ rational cylinder, rational sphere, closed torus)."""
 from __future__ import annotations
 
 import numpy as np
-from PyQt6.QtWidgets import QComboBox, QDialog, QDialogButtonBox, QFormLayout, QSpinBox, QWidget
+from PyQt6.QtWidgets import QComboBox, QDialog, QDialogButtonBox, QFormLayout, QWidget
 
 from core.constructions import bezier_patch, closed_torus, cylinder, flat_grid, rational_sphere
 from core.curve import BSplineCurve
 from core.design import PALETTE, CurveDisplay, CurveObject, DesignObject, SurfaceDisplay, SurfaceObject
 from core.examples import SEVEN
+
+from .number_field import IntSpinBox
 
 KINDS = ("Curve", "Flat grid surface", "Bézier patch", "Rational cylinder", "Rational sphere",
          "Torus (closed × closed)")
@@ -38,7 +40,7 @@ class AddDialog(QDialog):
         self.kind = QComboBox()
         self.kind.addItems(KINDS)
         self.kind.setToolTip("What to add")
-        self.nu, self.nv, self.p, self.q = (QSpinBox() for _ in range(4))
+        self.nu, self.nv, self.p, self.q = (IntSpinBox() for _ in range(4))
         for spin, value, low, high, tip in ((self.nu, 6, 2, 200, "Rows of the net (u)"),
                                             (self.nv, 6, 2, 200, "Columns of the net (v)"),
                                             (self.p, 3, 1, 10, "Degree in u"), (self.q, 3, 1, 10, "Degree in v")):

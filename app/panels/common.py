@@ -35,6 +35,8 @@ class Editor:
 
     def __init__(self, doc: Document, undo: QUndoStack, error: ErrorLabel) -> None:
         self.doc, self.undo, self.error = doc, undo, error
+        # a refusal stays until the document changes (a later edit, undo, redo)
+        undo.indexChanged.connect(lambda _index: error.show_error(""))
 
     def apply(self, text: str, edit: Callable[[DesignObject], DesignObject], moved: list[Any] | None = None,
               merge_key: Any = None) -> bool:

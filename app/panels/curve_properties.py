@@ -10,10 +10,8 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import (
     QCheckBox,
-    QDoubleSpinBox,
     QFormLayout,
     QGroupBox,
-    QSpinBox,
     QVBoxLayout,
     QWidget,
 )
@@ -24,6 +22,7 @@ from core.editing import insert_knot_at, remove_knot, set_weight
 from ..document import Document
 from .common import Editor, ErrorLabel, add_display_toggles, set_quietly
 from .direction_editor import DirectionAccess, DirectionEditor
+from .number_field import ExactSpinBox, IntSpinBox
 from .points_table import PointsTable
 from .weight_editor import WeightEditor
 
@@ -82,13 +81,12 @@ class CurveProperties(QWidget):
         box = QGroupBox("Display")
         form = QFormLayout(box)
         self.toggles = add_display_toggles(form, self.editor, DISPLAY_TOGGLES)
-        self.samples = QSpinBox()
+        self.samples = IntSpinBox()
         self.samples.setRange(1, 1024)
         self.samples.setToolTip("Display samples per knot span")
         self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", samples_per_span=v))
-        self.tube = QDoubleSpinBox()
+        self.tube = ExactSpinBox()
         self.tube.setRange(0.0, 1e4)
-        self.tube.setDecimals(3)
         self.tube.setSingleStep(0.05)
         self.tube.setToolTip("Tube radius (0 draws a line)")
         self.tube.valueChanged.connect(lambda v: self.editor.apply_display("Tube radius", tube_radius=v))

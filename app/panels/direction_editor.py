@@ -17,7 +17,6 @@ from PyQt6.QtWidgets import (
     QHBoxLayout,
     QHeaderView,
     QPushButton,
-    QSpinBox,
     QTableWidget,
     QTableWidgetItem,
     QVBoxLayout,
@@ -33,6 +32,7 @@ from core.knots import MODES
 from ..commands import ReplaceObject
 from .common import Editor, set_quietly
 from .knot_ruler import KnotRuler
+from .number_field import VALUE_ROLE, ExactNumberDelegate, IntSpinBox, format_number, parse_number
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ class DirectionEditor(QGroupBox):
         self.access, self.editor = access, editor
         self.doc, self.undo = editor.doc, editor.undo
         self._drag_start: DesignObject | None = None
-        self.degree = QSpinBox()
+        self.degree = IntSpinBox()
         self.degree.setRange(1, 10)
         self.degree.setToolTip(f"Degree{suffix} (1–10); needs at least degree + 1 control points{suffix}")
         self.mode = QComboBox()
@@ -69,6 +69,7 @@ class DirectionEditor(QGroupBox):
         self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.table.setToolTip("The full knot vector (n + p + 1 entries); edit a value to move that knot")
         self.table.setMaximumHeight(150)
+        self.table.setItemDelegateForColumn(0, ExactNumberDelegate(self.table))
         self.uniform_button = QPushButton("Uniform")
         self.uniform_button.setToolTip("Regenerate uniform knots for the current mode")
         self.clamped_button = QPushButton("Clamped")
@@ -94,9 +95,8 @@ class DirectionEditor(QGroupBox):
         self.ruler.knot_dragging.connect(self._knot_dragging)
         self.ruler.knot_dropped.connect(self._knot_dropped)
         self.ruler.insert_requested.connect(
-            lambda v: self._apply(f"Insert knot {v:.4g}{suffix}", lambda o: access.insert_knot(o, v)))
-        self.ruler.remove_requested.connect(
-            lambda i: self._apply(f"Remove knot {i}{suffix}", lambda o: access.remove_knot(o, i)))
+            lambda v: self._apply(f"Insert knot {v:.6g}{suffix}", lambda o: access.insert_knot(o, v)))
+        self.ruler.remove_requested.connect(self._remove_knot)
         self.table.itemChanged.connect(self._cell_edited)
 
     @property
@@ -111,7 +111,9 @@ class DirectionEditor(QGroupBox):
         self.table.blockSignals(True)
         self.table.setRowCount(d.knots.size)
         for i, value in enumerate(d.knots):
-            self.table.setItem(i, 0, QTableWidgetItem(f"{value:.10g}"))
+            item = QTableWidgetItem(f"{value:.10g}")
+            item.setData(VALUE_ROLE, float(value))
+            self.table.setItem(i, 0, item)
             mult = QTableWidgetItem(str(int(np.count_nonzero(d.knots == value))))
             mult.setFlags(mult.flags() & ~mult.flags().ItemIsEditable)
             self.table.setItem(i, 1, mult)
@@ -130,26 +132,34 @@ class DirectionEditor(QGroupBox):
             return
         d = self.access.direction(obj)
         if d.n_user < p + 1:
+            # the refused value stays in the field beside its reason until the user changes it
             self.editor.error.show_error(
                 f"Degree {p}{self.suffix} needs at least {p + 1} control points{self.suffix}; there are "
                 f"{d.n_user}. Add points first.")
-            set_quietly(self.degree, "setValue", d.degree)
             return
         self._apply(f"Degree {p}{self.suffix}", lambda o: self.access.with_degree(o, p))
 
     def _move(self, obj: DesignObject, index: int, value: float) -> DesignObject:
         return self.access.with_knots(obj, moved_knots(self.access.direction(obj), index, value))
 
+    def _remove_knot(self, index: int) -> None:
+        obj = self.doc.selected_object()
+        if obj is None:
+            return
+        value = float(self.access.direction(obj).knots[index])
+        self._apply(f"Remove knot {value:.6g}{self.suffix}", lambda o: self.access.remove_knot(o, index))
+
     def _cell_edited(self, item: QTableWidgetItem) -> None:
-        try:
-            value = float(item.text())
-        except ValueError:
-            self.editor.error.show_error(f"knots[{item.row()}]: must be a number, got {item.text()!r}")
+        value = parse_number(item.text())
+        if value is None:
+            self.editor.error.show_error(f"knots[{item.row()}]: must be a finite number, got {item.text()!r}")
             obj = self.doc.selected_object()
             if obj is not None:
                 self.refresh(obj)
             return
-        self._apply(f"Move knot {item.row()}{self.suffix}", lambda o: self._move(o, item.row(), value))
+        old = item.data(VALUE_ROLE)
+        text = f"Move knot {format_number(old) if isinstance(old, float) else item.row()} to {format_number(value)}"
+        self._apply(text + self.suffix, lambda o: self._move(o, item.row(), value))
 
     def _knot_dragging(self, index: int, value: float) -> None:
         object_id, obj = self.doc.selected_id, self.doc.selected_object()
@@ -173,5 +183,6 @@ class DirectionEditor(QGroupBox):
             return
         final = self.doc.object(object_id)
         if final != begin:
-            self.undo.push(ReplaceObject(self.doc, object_id, begin, final, f"Move knot {index}{self.suffix}"))
+            text = f"Move knot {start:.6g} to {end:.4g}{self.suffix}"
+            self.undo.push(ReplaceObject(self.doc, object_id, begin, final, text))
         self.refresh(final)

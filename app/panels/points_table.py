@@ -7,6 +7,8 @@ import numpy as np
 from PyQt6.QtCore import Qt, pyqtSignal
 from PyQt6.QtWidgets import QAbstractItemView, QHeaderView, QTableWidget, QTableWidgetItem, QWidget
 
+from .number_field import ExactNumberDelegate, parse_number
+
 
 def _text(value: float) -> str:
     return "" if np.isnan(value) else f"{value:.6g}"      # NaN marks a cell with nothing to show
@@ -37,6 +39,7 @@ class PointsTable(QTableWidget):
         self.verticalHeader().setDefaultSectionSize(22)
         self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.setMinimumHeight(140)
+        self.setItemDelegate(ExactNumberDelegate(self))     # exact values in the cell editor
         self.itemChanged.connect(self._changed)
         self.itemSelectionChanged.connect(self._selected)
         self._filling = False
@@ -76,11 +79,8 @@ class PointsTable(QTableWidget):
     def _changed(self, item: QTableWidgetItem) -> None:
         if self._filling:
             return
-        try:
-            value = float(item.text())
-        except ValueError:
-            value = float("nan")
-        self.cell_edited.emit(item.row(), item.column(), value)
+        value = parse_number(item.text())
+        self.cell_edited.emit(item.row(), item.column(), float("nan") if value is None else value)
 
     def _selected(self) -> None:
         rows = {i.row() for i in self.selectedItems()}

@@ -9,13 +9,11 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import (
     QComboBox,
-    QDoubleSpinBox,
     QFormLayout,
     QGridLayout,
     QGroupBox,
     QHBoxLayout,
     QPushButton,
-    QSpinBox,
     QVBoxLayout,
     QWidget,
 )
@@ -28,6 +26,7 @@ from ..document import Document
 from ..object_points import with_weight
 from .common import Editor, ErrorLabel, add_display_toggles, set_quietly
 from .direction_editor import DirectionAccess, DirectionEditor
+from .number_field import ExactSpinBox, IntSpinBox
 from .points_table import PointsTable
 from .weight_editor import WeightEditor
 
@@ -117,11 +116,11 @@ class SurfaceProperties(QWidget):
         self.color_mode.setToolTip("plain colour, Gaussian or mean curvature, or a checkerboard over the "
                                    "parameter domain (shows how the knots distribute the parameterisation)")
         self.color_mode.currentTextChanged.connect(lambda m: self.editor.apply_display(f"Colour by {m}", color_mode=m))
-        self.samples = QSpinBox()
+        self.samples = IntSpinBox()
         self.samples.setRange(1, 256)
         self.samples.setToolTip("Display samples per knot span, in each direction")
         self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", samples_per_span=v))
-        self.opacity = QDoubleSpinBox()
+        self.opacity = ExactSpinBox()
         self.opacity.setRange(0.05, 1.0)
         self.opacity.setSingleStep(0.1)
         self.opacity.setToolTip("Opacity of the shaded surface")

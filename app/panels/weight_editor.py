@@ -4,9 +4,13 @@ from __future__ import annotations
 import math
 
 from PyQt6.QtCore import Qt, pyqtSignal
-from PyQt6.QtWidgets import QDoubleSpinBox, QHBoxLayout, QSlider, QWidget
+from PyQt6.QtWidgets import QHBoxLayout, QSlider, QWidget
+
+from .number_field import ExactSpinBox
+from .signals import signals_blocked
 
 LOG_RANGE = 3.0      # the slider spans 10^-3 .. 10^3
+WEIGHT_RANGE = (1e-8, 1e8)   # the spin box: the weights the engine evaluates exactly
 STEPS = 100          # slider steps per decade
 
 
@@ -18,9 +22,8 @@ class WeightEditor(QWidget):
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.spin = QDoubleSpinBox()
-        self.spin.setRange(1e-3, 1e3)
-        self.spin.setDecimals(4)
+        self.spin = ExactSpinBox()
+        self.spin.setRange(*WEIGHT_RANGE)
         self.spin.setSingleStep(0.1)
         self.spin.setToolTip("Weight of the selected control point (> 0); Shift+wheel over a point in the view")
         self.slider = QSlider(Qt.Orientation.Horizontal)
@@ -42,22 +45,17 @@ class WeightEditor(QWidget):
     def set_weight(self, weight: float | None) -> None:
         self.setEnabled(weight is not None)
         value = 1.0 if weight is None else weight
-        self.spin.blockSignals(True)
-        self.slider.blockSignals(True)
-        self.spin.setValue(value)
-        self.slider.setValue(int(round(math.log10(value) * STEPS)))
-        self.spin.blockSignals(False)
-        self.slider.blockSignals(False)
+        with signals_blocked(self.spin), signals_blocked(self.slider):
+            self.spin.setValue(value)
+            self.slider.setValue(int(round(math.log10(value) * STEPS)))
 
     def _spin_changed(self, value: float) -> None:
-        self.slider.blockSignals(True)
-        self.slider.setValue(int(round(math.log10(max(value, 1e-3)) * STEPS)))
-        self.slider.blockSignals(False)
+        with signals_blocked(self.slider):
+            self.slider.setValue(int(round(math.log10(max(value, 1e-3)) * STEPS)))
         self.weight_changed.emit(float(value), self._gesture)
 
     def _slider_changed(self, position: int) -> None:
         value = 10.0 ** (position / STEPS)
-        self.spin.blockSignals(True)
-        self.spin.setValue(value)
-        self.spin.blockSignals(False)
+        with signals_blocked(self.spin):
+            self.spin.setValue(value)
         self.weight_changed.emit(float(value), self._gesture)

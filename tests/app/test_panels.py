@@ -27,10 +27,11 @@ def test_degree_spin_changes_the_curve_and_refuses_impossible_degrees(window) ->
     design = window.doc.design()
     panel.degree.setValue(7)                        # 7 points allow at most degree 6
     assert window.doc.design() == design
-    assert panel.degree.value() == 5
+    assert panel.degree.value() == 7                 # the refused value stays, beside its reason
     assert "Degree 7 needs at least 8 control points" in panel.error.text() and panel.error.isVisibleTo(panel)
     window.undo.undo()
     assert _selected(window).curve.degree == 3
+    assert panel.degree.value() == 3 and not panel.error.isVisibleTo(panel)
 
 
 def test_mode_knot_buttons_and_knot_table(window) -> None:  # type: ignore[no-untyped-def]
@@ -65,7 +66,7 @@ def test_knot_ruler_drag_and_double_click_insert(window) -> None:  # type: ignor
     QTest.mouseRelease(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
                        QPoint(int(ruler.x_of(0.62)), y))
     moved = window.doc.object(object_id).curve.knots
-    assert 0.58 < moved[5] < 0.66 and window.undo.undoText() == "Move knot 5"
+    assert 0.58 < moved[5] < 0.66 and window.undo.undoText().startswith("Move knot 0.5 to 0.6")
     window.undo.undo()
     np.testing.assert_array_equal(window.doc.object(object_id).curve.knots, curve.knots)
     u = np.linspace(0, 1, 200)

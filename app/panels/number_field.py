@@ -1,0 +1,143 @@
+"""Numeric fields that never change a value the user did not change.
+
+* :func:`format_number` writes the shortest text that reads back as the same float, so
+  showing a value and pressing Enter is a no-op (a weight of 0.7071067811865476 stays exact).
+* :class:`ExactSpinBox` / :class:`IntSpinBox` apply a typed value once, when editing finishes
+  (Enter or focus out), not on every keystroke; arrows and the wheel step as usual, and the
+  wheel only reaches a field that has the keyboard focus, so scrolling a panel changes nothing.
+* :class:`ExactNumberDelegate` gives table cells the same rule: a short display (``.6g``), an
+  editor holding the exact value, and no edit at all when the typed value equals the old one.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from PyQt6.QtCore import QAbstractItemModel, QLocale, QModelIndex, QObject, Qt
+from PyQt6.QtGui import QValidator, QWheelEvent
+from PyQt6.QtWidgets import (
+    QDoubleSpinBox,
+    QLineEdit,
+    QSpinBox,
+    QStyledItemDelegate,
+    QStyleOptionViewItem,
+    QWidget,
+)
+
+#: Qt's largest number of decimals (DBL_MAX_10_EXP + DBL_DIG): QDoubleSpinBox rounds every
+#: value to its decimals, so anything smaller would round the user's values
+MAX_DECIMALS = 323
+VALUE_ROLE = Qt.ItemDataRole.UserRole
+
+
+def format_number(value: float) -> str:
+    """Shortest text that parses back to exactly ``value`` (positional for everyday magnitudes)."""
+    value = float(value)
+    if not math.isfinite(value):
+        return ""
+    if value == 0 or 1e-4 <= abs(value) < 1e12:
+        return np.format_float_positional(value, trim="-")
+    return repr(value)
+
+
+def parse_number(text: str) -> float | None:
+    """The float a user typed (``,`` accepted as the decimal mark), or None."""
+    try:
+        value = float(text.strip().replace(",", "."))
+    except ValueError:
+        return None
+    return value if math.isfinite(value) else None
+
+
+def _wheel_only_with_focus(widget: QWidget, event: QWheelEvent) -> bool:
+    """True when the wheel event is for the widget (it has the focus); else it goes to the panel."""
+    if widget.hasFocus():
+        return True
+    event.ignore()
+    return False
+
+
+class ExactSpinBox(QDoubleSpinBox):
+    """A double spin box that keeps full precision and commits on Enter / focus out."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setDecimals(MAX_DECIMALS)
+        self.setKeyboardTracking(False)
+        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.setLocale(QLocale.c())
+
+    def textFromValue(self, value: float) -> str:  # noqa: N802 - Qt's name
+        return format_number(value)
+
+    def valueFromText(self, text: str | None) -> float:  # noqa: N802 - Qt's name
+        value = parse_number(self._strip(text or ""))
+        return self.value() if value is None else value
+
+    def validate(self, text: str | None, pos: int) -> tuple[QValidator.State, str, int]:
+        body = self._strip(text or "")
+        if parse_number(body) is not None:
+            value = float(body.replace(",", "."))
+            state = (QValidator.State.Acceptable if self.minimum() <= value <= self.maximum()
+                     else QValidator.State.Intermediate)
+            return state, text or "", pos
+        partial = body in ("", "-", "+", ".", "-.", "+.") or body.lower().endswith(("e", "e-", "e+"))
+        return (QValidator.State.Intermediate if partial else QValidator.State.Invalid), text or "", pos
+
+    def fixup(self, text: str | None) -> str:
+        return format_number(self.value())
+
+    def _strip(self, text: str) -> str:
+        body = text.strip()
+        if self.suffix() and body.endswith(self.suffix()):
+            body = body[: -len(self.suffix())]
+        return body.strip()
+
+    def wheelEvent(self, event: QWheelEvent | None) -> None:  # noqa: N802 - Qt's name
+        if event is not None and _wheel_only_with_focus(self, event):
+            super().wheelEvent(event)
+
+
+class IntSpinBox(QSpinBox):
+    """An integer spin box that commits on Enter / focus out and takes the wheel only with focus."""
+
+    def __init__(self, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.setKeyboardTracking(False)
+        self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+
+    def wheelEvent(self, event: QWheelEvent | None) -> None:  # noqa: N802 - Qt's name
+        if event is not None and _wheel_only_with_focus(self, event):
+            super().wheelEvent(event)
+
+
+class ExactNumberDelegate(QStyledItemDelegate):
+    """Table cells holding floats: the exact value lives in ``VALUE_ROLE``; the cell shows it
+    short, the editor shows it exactly, and committing an unchanged value changes nothing."""
+
+    def __init__(self, parent: QObject | None = None) -> None:
+        super().__init__(parent)
+
+    def createEditor(self, parent: QWidget | None, option: QStyleOptionViewItem,  # noqa: N802
+                     index: QModelIndex) -> QWidget | None:
+        editor = QLineEdit(parent)
+        editor.setFrame(False)
+        return editor
+
+    def setEditorData(self, editor: QWidget | None, index: QModelIndex) -> None:  # noqa: N802
+        value = index.data(VALUE_ROLE)
+        if isinstance(editor, QLineEdit):
+            exact = isinstance(value, float) and math.isfinite(value)
+            editor.setText(format_number(value) if exact else str(index.data() or ""))
+            editor.selectAll()
+
+    def setModelData(self, editor: QWidget | None, model: QAbstractItemModel | None,  # noqa: N802
+                     index: QModelIndex) -> None:
+        if not isinstance(editor, QLineEdit) or model is None:
+            return
+        text = editor.text()
+        old = index.data(VALUE_ROLE)
+        typed = parse_number(text)
+        if typed is not None and isinstance(old, float) and typed == old:
+            return                                   # same value: no edit, no command
+        model.setData(index, text, Qt.ItemDataRole.EditRole)
