@@ -1,18 +1,56 @@
-"""Menus, toolbar and shortcuts of the main window (platform-standard keys, tooltips)."""
+"""Menus, toolbar and shortcuts of the main window (platform-standard keys, tooltips).
+
+:func:`build_menus` takes what the actions act on (typed collaborators, gathered in
+:class:`MenuTargets`) and returns what it built (:class:`Menus`); it writes nothing onto the
+window but the actions themselves (so their shortcuts work wherever the focus is).
+"""
 from __future__ import annotations
 
-from typing import Any, Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Protocol
 
-from PyQt6.QtGui import QAction, QKeySequence
-from PyQt6.QtWidgets import QMenu
+from PyQt6.QtGui import QAction, QKeySequence, QUndoStack
+from PyQt6.QtWidgets import QDockWidget, QMainWindow, QMenu
 
+from .files import FileController
 from .interaction.shortcuts import DocumentShortcuts
+from .object_edits import ObjectEdits
 from .panels.add_dialog import KINDS
+from .panels.objects import ObjectsPanel
 
 Std = QKeySequence.StandardKey
 
 
-def make_action(window: Any, text: str, slot: Callable[..., Any], shortcut: Any = None, tip: str = "",
+class ViewTargets(Protocol):
+    def set_view(self, name: str) -> None: ...
+    def fit_view(self) -> None: ...
+    def set_two_d(self, on: bool) -> None: ...
+    def set_grid(self, on: bool) -> None: ...
+
+
+@dataclass
+class MenuTargets:
+    files: FileController
+    undo: QUndoStack
+    edits: ObjectEdits
+    objects: ObjectsPanel
+    view: ViewTargets
+    docks: list[QDockWidget]
+    about: Callable[[], None]
+    show_help: Callable[[], None]
+
+
+@dataclass
+class Menus:
+    recent: QMenu
+    add: QMenu
+    two_d: QAction
+    grid: QAction
+    by_menu: dict[str, list[QAction]] = field(default_factory=dict)
+
+
+def make_action(window: QMainWindow, text: str, slot: Callable[..., Any], shortcut: Any = None, tip: str = "",
                 checkable: bool = False) -> QAction:
     action = QAction(text, window)
     if shortcut is not None:
@@ -30,27 +68,40 @@ def make_action(window: Any, text: str, slot: Callable[..., Any], shortcut: Any 
     return action
 
 
-def build_menus(w: Any) -> None:
+def rebuild_recent(menu: QMenu, files: FileController) -> None:
+    menu.clear()
+    for path in files.recent():
+        action = menu.addAction(Path(path).name)
+        assert action is not None
+        action.triggered.connect(lambda _checked=False, p=path: files.open(p))
+        action.setToolTip(path)
+    menu.setEnabled(bool(files.recent()))
+
+
+def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     """Create the File, Edit, Add, View and Help menus and the view toolbar of window ``w``."""
     bar = w.menuBar()
+    assert bar is not None
     files = bar.addMenu("&File")
-    files.addAction(make_action(w, "&New", w.files.new, Std.New, "Start a new design"))
-    files.addAction(make_action(w, "&Open…", lambda: w.files.open(), Std.Open, "Open a design file"))
-    w.recent_menu = QMenu("Open &Recent", w)
-    files.addMenu(w.recent_menu)
-    files.addAction(make_action(w, "&Save", w.files.save, Std.Save, "Save the design"))
-    files.addAction(make_action(w, "Save &As…", lambda: w.files.save_as(), Std.SaveAs, "Save under a new name"))
+    files.addAction(make_action(w, "&New", t.files.new, Std.New, "Start a new design"))
+    files.addAction(make_action(w, "&Open…", t.files.open, Std.Open, "Open a design file"))
+    recent = QMenu("Open &Recent", w)
+    files.addMenu(recent)
+    t.files.recent_changed.connect(lambda: rebuild_recent(recent, t.files))
+    rebuild_recent(recent, t.files)
+    files.addAction(make_action(w, "&Save", t.files.save, Std.Save, "Save the design"))
+    files.addAction(make_action(w, "Save &As…", t.files.save_as, Std.SaveAs, "Save under a new name"))
     files.addSeparator()
-    files.addAction(make_action(w, "&Export Screenshot…", lambda: w.files.export_screenshot(), "Ctrl+E",
+    files.addAction(make_action(w, "&Export Screenshot…", t.files.export_screenshot, "Ctrl+E",
                                 "Save the view as PNG (up to 4× the view size, optional transparent background)"))
     files.addSeparator()
     files.addAction(make_action(w, "&Quit", w.close, Std.Quit, "Quit Knotwork"))
 
     edit = bar.addMenu("&Edit")
-    undo = w.undo.createUndoAction(w, "&Undo")
+    undo = t.undo.createUndoAction(w, "&Undo")
     undo.setShortcut(Std.Undo)
     undo.setToolTip("Undo the last change")
-    redo = w.undo.createRedoAction(w, "&Redo")
+    redo = t.undo.createRedoAction(w, "&Redo")
     keys = [QKeySequence(Std.Redo), QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")]
     redo.setShortcuts(list({k.toString(): k for k in keys if not k.isEmpty()}.values()))
     redo.setToolTip("Redo the change undone last")
@@ -58,46 +109,49 @@ def build_menus(w: Any) -> None:
     edit.addAction(redo)
     DocumentShortcuts(w, undo.shortcuts() + redo.shortcuts()).install()
     edit.addSeparator()
-    edit.addAction(make_action(w, "Delete &Point", w.delete_selected_point, Std.Delete,
-                               "Delete the selected control point"))
-    edit.addAction(make_action(w, "D&uplicate Object", w.objects_panel.duplicate_selected, "Ctrl+D",
+    edit.addAction(make_action(w, "Delete &Point", t.edits.delete_selected_points, Std.Delete,
+                               "Delete the selected control points"))
+    edit.addAction(make_action(w, "D&uplicate Object", t.objects.duplicate_selected, "Ctrl+D",
                                "Duplicate the selected object"))
-    edit.addAction(make_action(w, "Delete &Object", w.objects_panel.delete_selected, "Ctrl+Shift+Delete",
+    edit.addAction(make_action(w, "Delete &Object", t.objects.delete_selected, "Ctrl+Shift+Delete",
                                "Delete the selected object"))
 
     add = bar.addMenu("&Add")
-    w.add_menu = add
-    add.addAction(make_action(w, "&Object…", w.add_object_dialog, "Ctrl+Shift+A",
+    add.addAction(make_action(w, "&Object…", t.edits.add_object_dialog, "Ctrl+Shift+A",
                               "Add a curve or a surface, choosing its kind and size"))
     add.addSeparator()
-    add.addAction(make_action(w, "&Curve", w.add_curve, "Ctrl+Shift+C", "Add a cubic curve"))
+    add.addAction(make_action(w, "&Curve", lambda: t.edits.add_object("Curve"), "Ctrl+Shift+C", "Add a cubic curve"))
     for kind in KINDS[1:]:
-        add.addAction(make_action(w, kind, lambda _=False, k=kind: w.add_object(k), None, f"Add a {kind.lower()}"))
+        add.addAction(make_action(w, kind, lambda k=kind: t.edits.add_object(k), None, f"Add a {kind.lower()}"))
 
     view = bar.addMenu("&View")
     toolbar = w.addToolBar("View")
+    assert toolbar is not None
     toolbar.setObjectName("view-toolbar")
     for text, name, key in (("&Iso", "iso", "Ctrl+1"), ("&Top", "top", "Ctrl+2"), ("&Front", "front", "Ctrl+3"),
                             ("&Side", "side", "Ctrl+4")):
-        action = make_action(w, text, lambda _=False, n=name: w.set_view(n), key, f"{text.replace('&', '')} view")
+        action = make_action(w, text, lambda n=name: t.view.set_view(n), key, f"{text.replace('&', '')} view")
         view.addAction(action)
         toolbar.addAction(action)
-    fit = make_action(w, "&Fit", w.fit_view, "F", "Fit everything into the view")
+    fit = make_action(w, "&Fit", t.view.fit_view, "F", "Fit the visible objects into the view")
     view.addAction(fit)
     toolbar.addAction(fit)
     view.addSeparator()
-    w.two_d_action = make_action(w, "&2-D Mode", w.set_two_d, "Ctrl+T",
-                                 "Lock the camera to the XY plane (drag on empty space pans)", checkable=True)
-    w.grid_action = make_action(w, "&Grid", w.set_grid, "Ctrl+G", "Show axes and a grid", checkable=True)
-    for action in (w.two_d_action, w.grid_action):
+    two_d = make_action(w, "&2-D Mode", t.view.set_two_d, "Ctrl+T",
+                        "Lock the camera to the XY plane (drag on empty space pans)", checkable=True)
+    grid = make_action(w, "&Grid", t.view.set_grid, "Ctrl+G", "Show axes and a grid (Ctrl while dragging snaps)",
+                       checkable=True)
+    for action in (two_d, grid):
         view.addAction(action)
         toolbar.addAction(action)
     view.addSeparator()
-    for dock in w.docks:
+    for dock in t.docks:
         view.addAction(dock.toggleViewAction())
 
     helpmenu = bar.addMenu("&Help")
-    for menu in (files, w.recent_menu, edit, add, view, helpmenu):
+    helpmenu.addAction(make_action(w, "&Mouse and Keys", t.show_help, Std.HelpContents, "Mouse and keyboard help"))
+    helpmenu.addAction(make_action(w, "&About Knotwork", t.about, None, "About Knotwork: version and credits"))
+    menus = {m.title(): [a for a in m.actions() if not a.isSeparator()] for m in (files, edit, add, view, helpmenu)}
+    for menu in (files, recent, edit, add, view, helpmenu):
         menu.setToolTipsVisible(True)
-    helpmenu.addAction(make_action(w, "&About Knotwork", w.about, None, "About Knotwork"))
-    helpmenu.addAction(make_action(w, "&Mouse and Keys", w.show_help, Std.HelpContents, "Mouse and keyboard help"))
+    return Menus(recent, add, two_d, grid, menus)

@@ -16,23 +16,21 @@ MERGE_WEIGHT = 1001
 class ReplaceObject(QUndoCommand):
     """Replace one object's value (geometry, display or name) — e.g. "Move point 3".
 
-    ``moved`` lists the control points that changed, letting views take the fast path.
     ``merge_key`` lets successive edits of the same thing (wheel steps on one weight) merge
-    into one undo step.
+    into one undo step. (Which points moved, the document works out itself.)
     """
 
     def __init__(self, doc: Document, object_id: int, old: DesignObject, new: DesignObject, text: str,
-                 moved: list[Any] | None = None, merge_key: Any = None) -> None:
+                 merge_key: Any = None) -> None:
         super().__init__(text)
         self.doc, self.object_id, self.old, self.new = doc, object_id, old, new
-        self.moved = moved
         self.merge_key = merge_key
 
     def redo(self) -> None:
-        self.doc.set_object(self.object_id, self.new, self.moved)
+        self.doc.set_object(self.object_id, self.new)
 
     def undo(self) -> None:
-        self.doc.set_object(self.object_id, self.old, self.moved)
+        self.doc.set_object(self.object_id, self.old)
 
     def id(self) -> int:  # noqa: A003 - Qt's name
         return MERGE_WEIGHT if self.merge_key is not None else -1

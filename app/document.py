@@ -10,18 +10,8 @@ from typing import Any
 
 from PyQt6.QtCore import QObject, pyqtSignal
 
-from core.design import Camera, CurveObject, Design, DesignObject, SurfaceObject
-
-
-def same_structure(a: DesignObject, b: DesignObject) -> bool:
-    """True when only control point coordinates (or weights) differ, so a cached basis stays valid."""
-    if isinstance(a, CurveObject) and isinstance(b, CurveObject):
-        return a.curve.direction.same_as(b.curve.direction) and \
-            a.curve.control_points.shape == b.curve.control_points.shape
-    if isinstance(a, SurfaceObject) and isinstance(b, SurfaceObject):
-        return all(da.same_as(db) and da.n_user == db.n_user
-                   for da, db in zip(a.surface.directions, b.surface.directions))
-    return False
+from core.design import Camera, Design, DesignObject, moved_keys
+from core.errors import SplineError
 
 
 class Document(QObject):
@@ -31,7 +21,8 @@ class Document(QObject):
     object_removed = pyqtSignal(int)
     #: id, and what changed: "geometry", "display" or "name" (several may fire)
     object_changed = pyqtSignal(int, str)
-    #: id and the indices of the only control points that moved (drag fast path)
+    #: id and the keys of the only control points that moved or were re-weighted (the drag
+    #: fast path); the document works them out by comparing the old value with the new one
     points_moved = pyqtSignal(int, list)
     selection_changed = pyqtSignal()
     reset = pyqtSignal()
@@ -43,7 +34,8 @@ class Document(QObject):
         self._next_id = 1
         self.camera: Camera | None = None
         self.selected_id: int | None = None
-        self.selected_point: Any = None
+        self.selected_point: Any = None            # the point clicked last (the "current" one)
+        self.selected_points: tuple[Any, ...] = ()  # every selected point of the selected object
         if design is not None:
             self.load(design)
 
@@ -89,11 +81,11 @@ class Document(QObject):
             self._next_id += 1
         self.camera = design.camera
         self.selected_id = self._order[0] if self._order else None
-        self.selected_point = None
+        self.selected_point, self.selected_points = None, ()
         self.reset.emit()
         self.selection_changed.emit()
 
-    def set_object(self, object_id: int, obj: DesignObject, moved: list[Any] | None = None) -> bool:
+    def set_object(self, object_id: int, obj: DesignObject) -> bool:
         """Replace an object's value; returns whether anything changed."""
         old = self._objects[object_id]
         if old == obj:
@@ -104,11 +96,10 @@ class Document(QObject):
             self.object_changed.emit(object_id, "name")
         if old.display != obj.display:
             self.object_changed.emit(object_id, "display")
-        geometry_old = old.curve if isinstance(old, CurveObject) else old.surface
-        geometry_new = obj.curve if isinstance(obj, CurveObject) else obj.surface
-        if geometry_old != geometry_new:
-            if moved is not None and same_structure(old, obj):
-                self.points_moved.emit(object_id, list(moved))
+        if old.geometry != obj.geometry:
+            moved = moved_keys(old, obj)
+            if moved is not None:
+                self.points_moved.emit(object_id, moved)
             else:
                 self.object_changed.emit(object_id, "geometry")
         return True
@@ -128,28 +119,58 @@ class Document(QObject):
         self._order.remove(object_id)
         if self.selected_id == object_id:
             self.selected_id = self._order[min(index, len(self._order) - 1)] if self._order else None
-            self.selected_point = None
+            self.selected_point, self.selected_points = None, ()
             self.selection_changed.emit()
         self.object_removed.emit(object_id)
         return index, obj
 
     # ------------------------------------------------------------------ selection
     def select(self, object_id: int | None, point: Any = None) -> None:
-        if object_id == self.selected_id and point == self.selected_point:
+        """Select an object and one of its points (or none)."""
+        self.select_points(object_id, () if point is None else (point,), point)
+
+    def select_points(self, object_id: int | None, points: Any, current: Any = None) -> None:
+        """Select several points of one object; ``current`` (default: the last) is the one the
+        status bar and the weight field describe."""
+        keys = tuple(dict.fromkeys(_key(p) for p in points))
+        current = _key(current) if current is not None else (keys[-1] if keys else None)
+        if current is not None and current not in keys:
+            keys += (current,)
+        if (object_id, current, keys) == (self.selected_id, self.selected_point, self.selected_points):
             return
-        self.selected_id = object_id
-        self.selected_point = point
+        self.selected_id, self.selected_point, self.selected_points = object_id, current, keys
         self.selection_changed.emit()
 
+    def toggle_point(self, object_id: int, point: Any) -> None:
+        """Shift+click: add the point to the selection, or take it out."""
+        if object_id != self.selected_id:
+            self.select(object_id, point)
+            return
+        key = _key(point)
+        if key in self.selected_points:
+            rest = tuple(k for k in self.selected_points if k != key)
+            self.select_points(object_id, rest, rest[-1] if rest else None)
+        else:
+            self.select_points(object_id, self.selected_points + (key,), key)
+
     def _clamp_selection(self, object_id: int) -> None:
-        if self.selected_id != object_id or self.selected_point is None:
+        """Drop selected points the object no longer has (after a point or row was deleted)."""
+        if self.selected_id != object_id or not self.selected_points:
             return
         obj = self._objects[object_id]
-        if isinstance(obj, CurveObject):
-            if not isinstance(self.selected_point, int) or self.selected_point >= obj.curve.control_points.shape[0]:
-                self.select(object_id, None)
-        elif isinstance(obj, SurfaceObject):
-            nu, nv = obj.surface.control_net.shape[:2]
-            i, j = self.selected_point
-            if i >= nu or j >= nv:
-                self.select(object_id, None)
+        kept = []
+        for key in self.selected_points:
+            try:
+                obj.flat_of(key)
+            except SplineError:
+                continue
+            kept.append(key)
+        if len(kept) != len(self.selected_points):
+            self.select_points(object_id, kept, self.selected_point if self.selected_point in kept else None)
+
+
+def _key(point: Any) -> Any:
+    """Point keys as plain hashable values: an int, or an (i, j) tuple."""
+    if isinstance(point, (tuple, list)) or hasattr(point, "__len__"):
+        return tuple(int(k) for k in point)
+    return int(point)

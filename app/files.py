@@ -2,10 +2,12 @@
 "unsaved changes" guard. Loading is all or nothing: a bad file leaves the current design."""
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import Protocol
 
 from PyQt6.QtCore import QObject, QSettings, pyqtSignal
+from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import (
     QCheckBox,
     QDialog,
@@ -16,9 +18,13 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
-from core.design import Camera, Design
+from core.curve import BSplineCurve
+from core.design import Camera, CurveObject, Design
+from core.examples import SEVEN
 from core.io import DesignFileError, load_design, save_design
 
+from .document import Document
+from .messages import Messages
 from .panels.number_field import IntSpinBox
 
 MAX_RECENT = 8
@@ -43,23 +49,37 @@ class ScreenshotDialog(QDialog):
         form.addRow(buttons)
 
 
+class View(Protocol):
+    """What the file actions need of the 3-D view."""
+
+    def camera(self) -> Camera: ...
+    def view_size(self) -> tuple[int, int]: ...
+    def screenshot(self, path: Path, scale: int, transparent: bool) -> None: ...
+
+
+def default_new_design() -> Design:
+    """File › New: one clamped cubic through five points, ready to drag."""
+    return Design((CurveObject("curve", BSplineCurve(SEVEN[:5], 3)),))
+
+
 class FileController(QObject):
     recent_changed = pyqtSignal()
     path_changed = pyqtSignal()
 
-    def __init__(self, window: Any, settings: QSettings) -> None:
-        super().__init__(window)
-        self.window = window
-        self.settings = settings
+    def __init__(self, doc: Document, undo: QUndoStack, parent: QWidget, settings: QSettings, view: View,
+                 messages: Messages) -> None:
+        super().__init__(parent)
+        self.doc, self.undo, self.parent_widget = doc, undo, parent
+        self.settings, self.view, self.messages = settings, view, messages
         self.path: Path | None = None
 
     # ------------------------------------------------------------------ guards
     def confirm_discard(self) -> bool:
         """True when it is fine to drop the current design (saved, or the user agrees)."""
-        if self.window.undo.isClean():
+        if self.undo.isClean():
             return True
         answer = QMessageBox.question(
-            self.window, "Unsaved changes", "The design has unsaved changes. Save them first?",
+            self.parent_widget, "Unsaved changes", "The design has unsaved changes. Save them first?",
             QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard | QMessageBox.StandardButton.Cancel,
             QMessageBox.StandardButton.Save)
         if answer == QMessageBox.StandardButton.Save:
@@ -67,18 +87,32 @@ class FileController(QObject):
         return answer == QMessageBox.StandardButton.Discard
 
     # ------------------------------------------------------------------ actions
+    def load(self, design: Design, path: Path | None = None, modified: bool = False) -> None:
+        """Show ``design`` (New, Open, start-up, recovery) with a fresh undo history;
+        ``modified`` marks it unsaved; ``path`` is the file it belongs to."""
+        self.undo.clear()
+        self.doc.load(design)
+        if modified:
+            self.undo.resetClean()
+        else:
+            self.undo.setClean()
+        self._set_path(path)
+
+    def current_design(self) -> Design:
+        """The design as it would be saved: the document with the view's camera."""
+        return replace(self.doc.design(), camera=self.view.camera())
+
     def new(self, design: Design | None = None) -> bool:
         if not self.confirm_discard():
             return False
-        self.window.load_design(design if design is not None else self.window.default_new_design())
-        self._set_path(None)
+        self.load(design if design is not None else default_new_design())
         return True
 
     def open(self, path: str | Path | None = None) -> bool:
         if not self.confirm_discard():
             return False
         if path is None:
-            chosen, _ = QFileDialog.getOpenFileName(self.window, "Open design", self._folder(), FILTER)
+            chosen, _ = QFileDialog.getOpenFileName(self.parent_widget, "Open design", self._folder(), FILTER)
             if not chosen:
                 return False
             path = chosen
@@ -89,10 +123,9 @@ class FileController(QObject):
         try:
             design = load_design(path)
         except DesignFileError as exc:
-            self.window.show_error(f"Cannot open {path.name}", exc.errors)
+            self.messages.show_error(f"Cannot open {path.name}", exc.errors)
             return False
-        self.window.load_design(design)
-        self._set_path(path)
+        self.load(design, path)
         self.add_recent(path)
         return True
 
@@ -103,44 +136,45 @@ class FileController(QObject):
 
     def save_as(self, path: str | Path | None = None) -> bool:
         if path is None:
-            chosen, _ = QFileDialog.getSaveFileName(self.window, "Save design", self._folder(), FILTER)
+            chosen, _ = QFileDialog.getSaveFileName(self.parent_widget, "Save design", self._folder(), FILTER)
             if not chosen:
                 return False
             path = chosen if chosen.lower().endswith(".json") else chosen + ".json"
         return self.save_to(Path(path))
 
     def save_to(self, path: Path) -> bool:
-        design = self.window.current_design()
+        design = self.current_design()
         try:
             save_design(design, path)
         except OSError as exc:
-            self.window.show_error(f"Cannot save {path.name}", [exc.strerror or str(exc)])
+            self.messages.show_error(f"Cannot save {path.name}", [exc.strerror or str(exc)])
             return False
-        self.window.undo.setClean()
+        self.undo.setClean()
         self._set_path(path)
         self.add_recent(path)
-        self.window.notify(f"Saved {path}")
+        self.messages.notify(f"Saved {path}")
         return True
 
     def export_screenshot(self, path: str | Path | None = None, scale: int | None = None,
                           transparent: bool | None = None) -> Path | None:
         if scale is None or transparent is None:
-            dialog = ScreenshotDialog(self.window, self.window.view_size())
+            dialog = ScreenshotDialog(self.parent_widget, self.view.view_size())
             if dialog.exec() != QDialog.DialogCode.Accepted:
                 return None
             scale, transparent = dialog.scale.value(), dialog.transparent.isChecked()
         if path is None:
-            chosen, _ = QFileDialog.getSaveFileName(self.window, "Export screenshot", self._folder(), "PNG (*.png)")
+            chosen, _ = QFileDialog.getSaveFileName(self.parent_widget, "Export screenshot", self._folder(),
+                                                    "PNG (*.png)")
             if not chosen:
                 return None
             path = chosen if chosen.lower().endswith(".png") else chosen + ".png"
         target = Path(path)
         try:
-            self.window.screenshot(target, int(scale), bool(transparent))
+            self.view.screenshot(target, int(scale), bool(transparent))
         except OSError as exc:
-            self.window.show_error(f"Cannot write {target.name}", [exc.strerror or str(exc)])
+            self.messages.show_error(f"Cannot write {target.name}", [exc.strerror or str(exc)])
             return None
-        self.window.notify(f"Exported {target}")
+        self.messages.notify(f"Exported {target}")
         return target
 
     # ------------------------------------------------------------------ recent files
@@ -162,7 +196,3 @@ class FileController(QObject):
         self.path = path
         self.path_changed.emit()
 
-
-def camera_of(plotter: Any) -> Camera:
-    position, focal, up = (tuple(float(x) for x in v[:3]) for v in plotter.camera_position)
-    return Camera((position[0], position[1], position[2]), (focal[0], focal[1], focal[2]), (up[0], up[1], up[2]))

@@ -37,18 +37,14 @@ def run_editor(file: str | None = None) -> int:
 
     sys.excepthook = excepthook
     window = MainWindow()
-    window.load_design(design)
+    window.files.load(design, path if file is not None else None)
     if file is not None:
-        window.files.path = path
         window.files.add_recent(path)
-        window._update_title()
     window.show()
     pending = window.recovery.pending()
     if pending is not None and QMessageBox.question(
             window, "Restore unsaved work?",
             "Knotwork did not close normally last time. Restore the unsaved design it kept?") \
             == QMessageBox.StandardButton.Yes:
-        window.load_design(load_design(pending), modified=True)
-        window.files.path = None
-        window._update_title()
+        window.files.load(load_design(pending), None, modified=True)
     return app.exec()

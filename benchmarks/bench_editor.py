@@ -23,7 +23,7 @@ def drag_timings(window, world_point: np.ndarray, steps: int = 200) -> tuple[flo
     from PyQt6.QtCore import QPoint, Qt
     from PyQt6.QtTest import QTest
 
-    from app.interaction.projection import world_to_display
+    from app.scene.projection import world_to_display
 
     renders = []
     for _ in range(15):

@@ -8,13 +8,19 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field, replace
-from typing import Union
+from typing import Any, Sequence, Union
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .curve import BSplineCurve
-from .errors import RadiusError, SplineError
+from .direction import Direction
+from .errors import RadiusError, SplineError, WeightError
+from .points import pad3
 from .surface import BSplineSurface
+
+#: a control point of an object: an index on a curve, an (i, j) pair on a surface
+PointKey = Union[int, tuple[int, int]]
 
 COLOR_PATTERN = re.compile(r"^#[0-9a-fA-F]{6}$")
 COLOR_MODES = ("plain", "gaussian", "mean", "checker")
@@ -104,6 +110,15 @@ class CurveObject:
     def kind(self) -> str:
         return "curve"
 
+    @property
+    def geometry(self) -> BSplineCurve:
+        return self.curve
+
+    @property
+    def directions(self) -> tuple[Direction]:
+        """The parametric directions (one for a curve: axis 0)."""
+        return (self.curve.direction,)
+
     def with_geometry(self, curve: BSplineCurve) -> "CurveObject":
         """Same object with new geometry; per-point radii follow a change of point count."""
         display = self.display
@@ -111,6 +126,36 @@ class CurveObject:
             display = replace(display, radii=resample_radii(display.radii,
                                                             curve.control_points.shape[0]))
         return replace(self, curve=curve, display=display)
+
+    # -- the control points, as every object kind answers them (keys are indices)
+    def points3d(self) -> NDArray[np.float64]:
+        """The user's control points as (n, 3) rows (2-D curves in z = 0)."""
+        return pad3(self.curve.control_points)
+
+    def flat_weights(self) -> NDArray[np.float64]:
+        return np.asarray(self.curve.weights, float)
+
+    def key_of(self, flat: int) -> int:
+        return int(flat)
+
+    def flat_of(self, key: Any) -> int:
+        return _checked_index(key, self.curve.control_points.shape[0], "point")
+
+    def with_points(self, keys: Sequence[Any], xyz: ArrayLike) -> "CurveObject":
+        """Move the points ``keys`` to the rows of ``xyz`` (z is dropped on 2-D curves)."""
+        c = self.curve
+        pts = np.array(c.control_points, float)
+        rows = [self.flat_of(k) for k in keys]
+        pts[rows] = np.asarray(xyz, float).reshape(len(rows), -1)[:, : c.dimension]
+        return self.with_geometry(c.with_control_points(pts))
+
+    def with_point_weights(self, keys: Sequence[Any], weights: ArrayLike) -> "CurveObject":
+        w = np.array(self.curve.weights, float)
+        w[[self.flat_of(k) for k in keys]] = _checked_weights(weights, keys, lambda k: f"weights[{int(k)}]")
+        return self.with_geometry(self.curve.with_weights(w))
+
+    def describe(self, key: Any) -> str:
+        return f"point {int(key)}"
 
 
 @dataclass(frozen=True)
@@ -123,11 +168,108 @@ class SurfaceObject:
     def kind(self) -> str:
         return "surface"
 
+    @property
+    def geometry(self) -> BSplineSurface:
+        return self.surface
+
+    @property
+    def directions(self) -> tuple[Direction, Direction]:
+        return self.surface.directions
+
     def with_geometry(self, surface: BSplineSurface) -> "SurfaceObject":
         return replace(self, surface=surface)
 
+    # -- the control points, as every object kind answers them (keys are (i, j) pairs)
+    def points3d(self) -> NDArray[np.float64]:
+        """The net as (nu * nv, 3) rows, row-major (u index first)."""
+        return np.asarray(self.surface.control_net, float).reshape(-1, 3)
+
+    def flat_weights(self) -> NDArray[np.float64]:
+        return np.asarray(self.surface.weights, float).reshape(-1)
+
+    def key_of(self, flat: int) -> tuple[int, int]:
+        i, j = divmod(int(flat), self.surface.control_net.shape[1])
+        return int(i), int(j)
+
+    def flat_of(self, key: Any) -> int:
+        nu, nv = self.surface.control_net.shape[:2]
+        try:
+            i, j = key
+        except (TypeError, ValueError):
+            raise PointKeyError(f"point: a surface point is an (i, j) pair, got {key!r}") from None
+        return _checked_index(i, nu, "point row") * nv + _checked_index(j, nv, "point column")
+
+    def with_points(self, keys: Sequence[Any], xyz: ArrayLike) -> "SurfaceObject":
+        net = np.array(self.surface.control_net, float)
+        flat = net.reshape(-1, 3)
+        flat[[self.flat_of(k) for k in keys]] = np.asarray(xyz, float).reshape(len(keys), 3)
+        return self.with_geometry(self.surface.with_control_net(net))
+
+    def with_point_weights(self, keys: Sequence[Any], weights: ArrayLike) -> "SurfaceObject":
+        w = np.array(self.surface.weights, float)
+        field = lambda k: f"weights[{int(k[0])}][{int(k[1])}]"  # noqa: E731
+        w.reshape(-1)[[self.flat_of(k) for k in keys]] = _checked_weights(weights, keys, field)
+        return self.with_geometry(self.surface.with_weights(w))
+
+    def describe(self, key: Any) -> str:
+        i, j = key
+        return f"point ({int(i)}, {int(j)})"
+
 
 DesignObject = Union[CurveObject, SurfaceObject]
+
+
+class PointKeyError(SplineError):
+    """A control point key that the object does not have."""
+
+
+def _checked_index(value: Any, count: int, name: str) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 0 <= int(value) < count:
+        raise PointKeyError(f"{name}: must be an index 0..{count - 1}, got {value!r}")
+    return int(value)
+
+
+def _checked_weights(weights: ArrayLike, keys: Sequence[Any], field: Any) -> NDArray[np.float64]:
+    w = np.broadcast_to(np.asarray(weights, float), (len(keys),))
+    for key, value in zip(keys, w):
+        if not (np.isfinite(value) and value > 0):
+            raise WeightError(f"{field(key)}: must be finite and > 0, got {value}")
+    return w
+
+
+# -- questions every object kind answers the same way, written once
+def point_of(obj: DesignObject, key: PointKey) -> NDArray[np.float64]:
+    return obj.points3d()[obj.flat_of(key)]
+
+
+def weight_of(obj: DesignObject, key: PointKey) -> float:
+    return float(obj.flat_weights()[obj.flat_of(key)])
+
+
+def with_point(obj: DesignObject, key: PointKey, xyz: ArrayLike) -> DesignObject:
+    return obj.with_points([key], np.asarray(xyz, float)[None])
+
+
+def with_weight(obj: DesignObject, key: PointKey, weight: float) -> DesignObject:
+    return obj.with_point_weights([key], [weight])
+
+
+def same_structure(a: DesignObject, b: DesignObject) -> bool:
+    """True when only control point coordinates or weights differ, so cached bases stay valid."""
+    if type(a) is not type(b):
+        return False
+    da, db = a.directions, b.directions
+    return all(x.same_as(y) and x.n_user == y.n_user for x, y in zip(da, db)) and \
+        a.points3d().shape == b.points3d().shape
+
+
+def moved_keys(old: DesignObject, new: DesignObject) -> list[Any] | None:
+    """The control points whose position or weight differ between two values of one object,
+    or None when the structure (degree, knots, mode, counts) differs."""
+    if not same_structure(old, new):
+        return None
+    changed = np.any(old.points3d() != new.points3d(), axis=1) | (old.flat_weights() != new.flat_weights())
+    return [new.key_of(int(f)) for f in np.flatnonzero(changed)]
 
 
 @dataclass(frozen=True)

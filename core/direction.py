@@ -76,6 +76,19 @@ class Direction:
             out[k, rows, cols] = local[k]
         return out
 
+    @property
+    def given_knots(self) -> FloatArray | None:
+        """The knots as the user gave them, or None when they are generated for the mode (a
+        rebuilt object then regenerates them for its new point count)."""
+        return None if self.generated else self.knots
+
+    def greville(self) -> FloatArray:
+        """Greville abscissae t*_i = (t_{i+1} + ... + t_{i+p}) / p of the user's control points:
+        the parameter each point pulls on most (the centre of its basis function)."""
+        p, t = self.degree, self.knots
+        sums = np.convolve(t[1:], np.ones(p), mode="valid")[: self.n_user]
+        return np.asarray(sums / p, float)
+
     def same_as(self, other: "Direction") -> bool:
         return (self.degree == other.degree and self.mode == other.mode
                 and np.array_equal(self.knots, other.knots))

@@ -29,7 +29,7 @@ def test_core_modules_import_no_gui_vtk_or_app(path: Path) -> None:
     assert not imported_roots(path) & (GUI | {"app"})
 
 
-@pytest.mark.parametrize("name", ["document.py", "commands.py", "object_points.py", "files.py"])
+@pytest.mark.parametrize("name", ["document.py", "commands.py", "files.py", "object_edits.py", "messages.py"])
 def test_model_modules_do_not_render(name: str) -> None:
     assert not imported_roots(ROOT / "app" / name) & RENDER
 

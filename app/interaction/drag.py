@@ -1,11 +1,13 @@
 """Picking and dragging control points in the QtInteractor.
 
 An interactor style observer decides, on every left press, whether the press is on a control
-point. If it is, the camera is left alone: the point follows the mouse in the plane through it
-facing the camera (or along one world axis while X, Y or Z is held), each move is a document
-preview, and the release pushes one undo command. Elsewhere the press goes to the normal
-trackball camera (or pans, in 2-D mode). Ctrl+click adds a point; Shift+wheel over a point
-changes its weight.
+point. If it is, the camera is left alone: the point (and every other selected point of its
+object, by the same offset) follows the mouse in the plane through it facing the camera, or
+along one world axis while X, Y or Z is held, snapping to the grid while Ctrl is held; each
+move is a document preview and the release pushes one undo command. Shift+click adds a point
+to the selection or takes it out; Shift+drag on empty space selects the points inside a
+rectangle. Elsewhere the press goes to the trackball camera (or pans, in 2-D mode).
+Ctrl+click on empty space adds a point; Shift+wheel over a point changes its weight.
 """
 from __future__ import annotations
 
@@ -18,14 +20,14 @@ from PyQt6.QtGui import QUndoStack
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
 from vtkmodules.vtkRenderingCore import vtkPointPicker
 
-from core.design import CurveObject, DesignObject
+from core.design import CurveObject, DesignObject, point_of, weight_of, with_weight
 from core.editing import insert_point, nearest_segment
 from core.errors import SplineError
 
 from ..commands import ReplaceObject
 from ..document import Document
-from ..object_points import describe_key, key_of, point_of, points3d, weight_of, with_point, with_weight
-from .projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
+from ..scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
+from .rubber_band import RubberBand, snap_step
 
 WHEEL_FACTOR = 1.1
 INSERT_PIXELS = 12.0
@@ -34,9 +36,11 @@ INSERT_PIXELS = 12.0
 @dataclass
 class Drag:
     object_id: int
-    key: Any
+    key: Any                     # the point under the mouse
+    keys: tuple[Any, ...]        # every point that moves with it (the selection)
     start_obj: DesignObject
     start_point: np.ndarray
+    start_points: np.ndarray     # (len(keys), 3)
     moved: bool = False
 
 
@@ -52,6 +56,7 @@ class PointDragger:
         self.two_d = False
         self.drag: Drag | None = None
         self.last_move_seconds = 0.0
+        self.rubber_band = RubberBand(plotter)
         self.picker = vtkPointPicker()
         self.picker.SetTolerance(0.012)
         self.style = vtkInteractorStyleTrackballCamera()
@@ -85,7 +90,7 @@ class PointDragger:
         if actor is None or point < 0 or actor not in actors:
             return None
         object_id = actors[actor]
-        return object_id, key_of(self.doc.object(object_id), point)
+        return object_id, self.doc.object(object_id).key_of(point)
 
     # ------------------------------------------------------------------ gestures
     def _press(self, obj: Any, event: str) -> None:
@@ -93,11 +98,10 @@ class PointDragger:
         iren = self.plotter.iren.interactor
         hit = self.pick(x, y)
         if hit is not None:
-            object_id, key = hit
-            target = self.doc.object(object_id)
-            self.hover(None, None)
-            self.doc.select(object_id, key)
-            self.drag = Drag(object_id, key, target, point_of(target, key).copy())
+            self._press_on_point(*hit, shift=bool(iren.GetShiftKey()))
+            return
+        if iren.GetShiftKey():
+            self.rubber_band.begin(x, y)
             return
         if iren.GetControlKey():
             self.add_point_at(x, y)
@@ -109,7 +113,27 @@ class PointDragger:
             return
         self.style.OnLeftButtonDown()
 
+    def _press_on_point(self, object_id: int, key: Any, shift: bool) -> None:
+        """Select (Shift: toggle) the point and start dragging the selection with it."""
+        self.hover(None, None)
+        doc = self.doc
+        if shift:
+            doc.toggle_point(object_id, key)
+            if key not in doc.selected_points:
+                return                                   # taken out of the selection: no drag
+        elif not (object_id == doc.selected_id and key in doc.selected_points):
+            doc.select(object_id, key)
+        else:
+            doc.select_points(object_id, doc.selected_points, key)
+        target = doc.object(object_id)
+        keys = doc.selected_points
+        start = target.points3d()[[target.flat_of(k) for k in keys]]
+        self.drag = Drag(object_id, key, keys, target, point_of(target, key).copy(), start)
+
     def _move(self, obj: Any, event: str) -> None:
+        if self.rubber_band.active:
+            self.rubber_band.extend(*self._event_xy())
+            return
         if self.drag is None:
             self.style.OnMouseMove()
             if not self._panning and self.style.GetState() == 0:
@@ -131,13 +155,29 @@ class PointDragger:
             target = ray_plane(origin, direction, drag.start_point, self._drag_normal(current))
         else:
             target = axis_target(self.renderer, x, y, drag.start_point, self.axis)
+        if self.plotter.iren.interactor.GetControlKey():
+            target = self._snapped(target, drag)
+        offset = target - drag.start_point
         try:
-            new = with_point(current, drag.key, target)
+            new = current.with_points(drag.keys, drag.start_points + offset)
         except SplineError as exc:
             self.notify(str(exc))
             return
-        drag.moved = self.doc.set_object(drag.object_id, new, [drag.key]) or drag.moved
+        drag.moved = self.doc.set_object(drag.object_id, new) or drag.moved
         self.last_move_seconds = time.perf_counter() - begin
+
+    def _snapped(self, target: np.ndarray, drag: Drag) -> np.ndarray:
+        """Ctrl held: the dragged point on the grid (the step follows the object's size); an
+        axis lock keeps the other coordinates where they were."""
+        step = snap_step(drag.start_obj.points3d())
+        snapped = np.round(target / step) * step
+        if self.axis is not None:
+            out = target.copy()
+            out[self.axis] = snapped[self.axis]
+            return out
+        if isinstance(drag.start_obj, CurveObject) and drag.start_obj.curve.dimension == 2:
+            snapped[2] = 0.0
+        return snapped
 
     def _drag_normal(self, obj: DesignObject) -> np.ndarray:
         """Normal of the drag plane: facing the camera, except for 2-D curves, whose points stay
@@ -148,6 +188,9 @@ class PointDragger:
         return normal
 
     def _release(self, obj: Any, event: str) -> None:
+        if self.rubber_band.active:
+            self._select_in_band(*self.rubber_band.end())
+            return
         if self._panning:
             self.style.EndPan()
             self._panning = False
@@ -162,16 +205,38 @@ class PointDragger:
         if drag is None or not drag.moved:
             return
         final = self.doc.object(drag.object_id)
-        text = f"Move {describe_key(final, drag.key)}"
-        self.undo.push(ReplaceObject(self.doc, drag.object_id, drag.start_obj, final, text, [drag.key]))
+        text = f"Move {final.describe(drag.key)}" if len(drag.keys) == 1 else f"Move {len(drag.keys)} points"
+        self.undo.push(ReplaceObject(self.doc, drag.object_id, drag.start_obj, final, text))
 
     def cancel_drag(self) -> bool:
         """Escape: put the point back; nothing reaches the undo stack."""
         drag, self.drag = self.drag, None
         if drag is None:
             return False
-        self.doc.set_object(drag.object_id, drag.start_obj, [drag.key])
+        self.doc.set_object(drag.object_id, drag.start_obj)
         return True
+
+    def _select_in_band(self, rect: tuple[float, float, float, float] | None) -> None:
+        """Select the points inside the rectangle: of the selected object when it has some
+        there, else of the visible object with the most points inside."""
+        if rect is None:
+            return
+        x0, y0, x1, y1 = rect
+        best: tuple[int, list[Any]] | None = None
+        for object_id in self.pick_actors().values():
+            obj = self.doc.object(object_id)
+            xy = world_to_display(self.renderer, obj.points3d())
+            inside = np.flatnonzero((xy[:, 0] >= x0) & (xy[:, 0] <= x1) & (xy[:, 1] >= y0) & (xy[:, 1] <= y1))
+            keys = [obj.key_of(int(f)) for f in inside]
+            if keys and (object_id == self.doc.selected_id or best is None or len(keys) > len(best[1])):
+                best = (object_id, keys)
+                if object_id == self.doc.selected_id:
+                    break
+        if best is None:
+            self.notify("No control points inside the rectangle")
+            return
+        self.doc.select_points(best[0], best[1])
+        self.notify(f"{len(best[1])} points selected")
 
     def wheel(self, x: float, y: float, steps: int) -> bool:
         """Shift+wheel at display (x, y): change the weight of the point there, if any.
@@ -193,8 +258,8 @@ class PointDragger:
             self.notify(str(exc))
             return
         self.doc.select(object_id, key)
-        self.undo.push(ReplaceObject(self.doc, object_id, obj, new, f"Weight of {describe_key(obj, key)}",
-                                     [key], merge_key=("wheel", object_id, key)))
+        self.undo.push(ReplaceObject(self.doc, object_id, obj, new, f"Weight of {obj.describe(key)}",
+                                     merge_key=("wheel", object_id, key)))
         self.notify(f"weight {weight:.4g}")
 
     # ------------------------------------------------------------------ adding points
@@ -205,7 +270,7 @@ class PointDragger:
         if not isinstance(obj, CurveObject):
             self.notify("Select a curve to add points to it (Ctrl+click)")
             return
-        pts = points3d(obj)
+        pts = obj.points3d()
         closed = obj.curve.mode == "closed"
         screen = world_to_display(self.renderer, pts)
         index, distance, t = nearest_segment(screen, np.array([x, y], float), closed)

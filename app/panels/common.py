@@ -4,7 +4,6 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any, Callable
 
-from PyQt6.QtCore import QSignalBlocker
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QWidget
 
@@ -38,8 +37,7 @@ class Editor:
         # a refusal stays until the document changes (a later edit, undo, redo)
         undo.indexChanged.connect(lambda _index: error.show_error(""))
 
-    def apply(self, text: str, edit: Callable[[DesignObject], DesignObject], moved: list[Any] | None = None,
-              merge_key: Any = None) -> bool:
+    def apply(self, text: str, edit: Callable[[DesignObject], DesignObject], merge_key: Any = None) -> bool:
         object_id = self.doc.selected_id
         if object_id is None:
             return False
@@ -49,13 +47,10 @@ class Editor:
         except SplineError as exc:
             self.error.show_error(str(exc))
             return False
-        except (ValueError, TypeError) as exc:
-            self.error.show_error(f"{text}: {exc}")
-            return False
         self.error.show_error("")
         if new == old:
             return False
-        self.undo.push(ReplaceObject(self.doc, object_id, old, new, text, moved, merge_key))
+        self.undo.push(ReplaceObject(self.doc, object_id, old, new, text, merge_key))
         return True
 
     def apply_display(self, text: str, **changes: Any) -> bool:
@@ -76,9 +71,3 @@ def add_display_toggles(form: QFormLayout, editor: "Editor",
         form.addRow(check)
     return checks
 
-
-def set_quietly(widget: Any, setter: str, *args: Any) -> None:
-    """Call ``widget.<setter>(*args)`` with the widget's signals blocked (no feedback loops)."""
-    blocker = QSignalBlocker(widget)
-    getattr(widget, setter)(*args)
-    del blocker

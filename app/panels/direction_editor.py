@@ -1,13 +1,12 @@
 """Degree, mode and knots of one parametric direction (a curve's, or a surface's u or v):
 spin box, mode list, knot ruler, knot table and the Uniform / Clamped resets.
 
-What "change the degree of this direction" means for the object is given by a
-:class:`DirectionAccess`, so curves and both surface directions share this widget.
+The widget knows only its axis; what an edit of that direction means is core's
+(:mod:`core.axis_edits`), so curves and both surface directions share this widget.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any, Callable
+from typing import Callable
 
 import numpy as np
 from PyQt6.QtWidgets import (
@@ -23,36 +22,32 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
+from core.axis_edits import (
+    direction_of,
+    insert_knot_along,
+    remove_knot_along,
+    with_degree_along,
+    with_knot_moved,
+    with_knots_along,
+    with_mode_along,
+)
 from core.design import DesignObject
-from core.direction import Direction
-from core.editing import moved_knots
 from core.errors import SplineError
 from core.knots import MODES
 
 from ..commands import ReplaceObject
-from .common import Editor, set_quietly
+from .common import Editor
 from .knot_ruler import KnotRuler
+from .signals import signals_blocked
 from .number_field import VALUE_ROLE, ExactNumberDelegate, IntSpinBox, format_number, parse_number
 
 
-@dataclass(frozen=True)
-class DirectionAccess:
-    """How to read and edit one direction of an object."""
-
-    name: str                                                   # "" for curves, "u" / "v" for surfaces
-    direction: Callable[[DesignObject], Direction]
-    with_degree: Callable[[DesignObject, int], DesignObject]
-    with_mode: Callable[[DesignObject, str], DesignObject]
-    with_knots: Callable[[DesignObject, Any], DesignObject]     # None regenerates for the mode
-    insert_knot: Callable[[DesignObject, float], DesignObject]
-    remove_knot: Callable[[DesignObject, int], DesignObject]
-
-
 class DirectionEditor(QGroupBox):
-    def __init__(self, access: DirectionAccess, editor: Editor, parent: QWidget | None = None) -> None:
-        suffix = f" in {access.name}" if access.name else ""
+    def __init__(self, axis: int, name: str, editor: Editor, parent: QWidget | None = None) -> None:
+        """``axis`` 0 for a curve (``name`` "") or a surface's u, 1 for its v."""
+        suffix = f" in {name}" if name else ""
         super().__init__(f"Degree, mode, knots{suffix}", parent)
-        self.access, self.editor = access, editor
+        self.axis, self.name, self.editor = axis, name, editor
         self.doc, self.undo = editor.doc, editor.undo
         self._drag_start: DesignObject | None = None
         self.degree = IntSpinBox()
@@ -87,26 +82,27 @@ class DirectionEditor(QGroupBox):
         layout.addWidget(self.table)
         self.degree.valueChanged.connect(self._degree_changed)
         self.mode.currentTextChanged.connect(
-            lambda m: self._apply(f"Mode {m}{suffix}", lambda o: access.with_mode(o, m)))
+            lambda m: self._apply(f"Mode {m}{suffix}", lambda o: with_mode_along(o, axis, m)))
         self.uniform_button.clicked.connect(
-            lambda: self._apply(f"Uniform knots{suffix}", lambda o: access.with_knots(o, None)))
+            lambda: self._apply(f"Uniform knots{suffix}", lambda o: with_knots_along(o, axis, None)))
         self.clamped_button.clicked.connect(
-            lambda: self._apply(f"Clamped knots{suffix}", lambda o: access.with_mode(o, "clamped")))
+            lambda: self._apply(f"Clamped knots{suffix}", lambda o: with_mode_along(o, axis, "clamped")))
         self.ruler.knot_dragging.connect(self._knot_dragging)
         self.ruler.knot_dropped.connect(self._knot_dropped)
         self.ruler.insert_requested.connect(
-            lambda v: self._apply(f"Insert knot {v:.6g}{suffix}", lambda o: access.insert_knot(o, v)))
+            lambda v: self._apply(f"Insert knot {v:.6g}{suffix}", lambda o: insert_knot_along(o, axis, v)))
         self.ruler.remove_requested.connect(self._remove_knot)
         self.table.itemChanged.connect(self._cell_edited)
 
     @property
     def suffix(self) -> str:
-        return f" in {self.access.name}" if self.access.name else ""
+        return f" in {self.name}" if self.name else ""
 
     def refresh(self, obj: DesignObject) -> None:
-        d = self.access.direction(obj)
-        set_quietly(self.degree, "setValue", d.degree)
-        set_quietly(self.mode, "setCurrentText", d.mode)
+        d = direction_of(obj, self.axis)
+        with signals_blocked(self.degree, self.mode):
+            self.degree.setValue(d.degree)
+            self.mode.setCurrentText(d.mode)
         self.ruler.set_knots(d.knots, d.domain)
         self.table.blockSignals(True)
         self.table.setRowCount(d.knots.size)
@@ -130,24 +126,24 @@ class DirectionEditor(QGroupBox):
         obj = self.doc.selected_object()
         if obj is None:
             return
-        d = self.access.direction(obj)
+        d = direction_of(obj, self.axis)
         if d.n_user < p + 1:
             # the refused value stays in the field beside its reason until the user changes it
             self.editor.error.show_error(
                 f"Degree {p}{self.suffix} needs at least {p + 1} control points{self.suffix}; there are "
                 f"{d.n_user}. Add points first.")
             return
-        self._apply(f"Degree {p}{self.suffix}", lambda o: self.access.with_degree(o, p))
+        self._apply(f"Degree {p}{self.suffix}", lambda o: with_degree_along(o, self.axis, p))
 
     def _move(self, obj: DesignObject, index: int, value: float) -> DesignObject:
-        return self.access.with_knots(obj, moved_knots(self.access.direction(obj), index, value))
+        return with_knot_moved(obj, self.axis, index, value)
 
     def _remove_knot(self, index: int) -> None:
         obj = self.doc.selected_object()
         if obj is None:
             return
-        value = float(self.access.direction(obj).knots[index])
-        self._apply(f"Remove knot {value:.6g}{self.suffix}", lambda o: self.access.remove_knot(o, index))
+        value = float(direction_of(obj, self.axis).knots[index])
+        self._apply(f"Remove knot {value:.6g}{self.suffix}", lambda o: remove_knot_along(o, self.axis, index))
 
     def _cell_edited(self, item: QTableWidgetItem) -> None:
         value = parse_number(item.text())
@@ -173,7 +169,7 @@ class DirectionEditor(QGroupBox):
             self.editor.error.show_error(str(exc))
             return
         self.doc.set_object(object_id, new)            # drag preview; one command on release
-        d = self.access.direction(new)
+        d = direction_of(new, self.axis)
         self.ruler.set_knots(d.knots, d.domain)
 
     def _knot_dropped(self, index: int, start: float, end: float) -> None:

@@ -1,6 +1,8 @@
 """The Objects dock: the design's objects; add, duplicate, delete, rename, show/hide, select."""
 from __future__ import annotations
 
+from typing import Callable
+
 from dataclasses import replace
 
 from PyQt6.QtCore import Qt, pyqtSignal
@@ -9,7 +11,7 @@ from PyQt6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QPushButt
 
 from ..commands import AddObject, RemoveObject, ReplaceObject
 from ..document import Document
-from .common import set_quietly
+from .signals import signals_blocked
 
 ID_ROLE = Qt.ItemDataRole.UserRole
 
@@ -17,9 +19,10 @@ ID_ROLE = Qt.ItemDataRole.UserRole
 class ObjectsPanel(QWidget):
     add_requested = pyqtSignal()
 
-    def __init__(self, doc: Document, undo: QUndoStack, parent: QWidget | None = None) -> None:
+    def __init__(self, doc: Document, undo: QUndoStack, notify: Callable[[str], None],
+                 parent: QWidget | None = None) -> None:
         super().__init__(parent)
-        self.doc, self.undo = doc, undo
+        self.doc, self.undo, self.notify = doc, undo, notify
         self.list = QListWidget()
         self.list.setToolTip("Objects of the design: click to select, double-click or F2 to rename, "
                              "tick to show or hide")
@@ -47,15 +50,16 @@ class ObjectsPanel(QWidget):
         self.rebuild()
 
     def rebuild(self, *_: object) -> None:
-        set_quietly(self.list, "clear")
-        for object_id in self.doc.ids():
-            obj = self.doc.object(object_id)
-            item = QListWidgetItem(obj.name)
-            item.setData(ID_ROLE, object_id)
-            item.setFlags(item.flags() | Qt.ItemFlag.ItemIsEditable | Qt.ItemFlag.ItemIsUserCheckable)
-            item.setCheckState(Qt.CheckState.Checked if obj.display.visible else Qt.CheckState.Unchecked)
-            item.setToolTip(f"{obj.kind}: {obj.name}")
-            set_quietly(self.list, "addItem", item)
+        with signals_blocked(self.list):
+            self.list.clear()
+            for object_id in self.doc.ids():
+                obj = self.doc.object(object_id)
+                item = QListWidgetItem(obj.name)
+                item.setData(ID_ROLE, object_id)
+                item.setFlags(item.flags() | Qt.ItemFlag.ItemIsEditable | Qt.ItemFlag.ItemIsUserCheckable)
+                item.setCheckState(Qt.CheckState.Checked if obj.display.visible else Qt.CheckState.Unchecked)
+                item.setToolTip(f"{obj.kind}: {obj.name}")
+                self.list.addItem(item)
         self._sync_selection()
 
     def _row_of(self, object_id: int) -> int:
@@ -72,14 +76,14 @@ class ObjectsPanel(QWidget):
             return
         obj = self.doc.object(object_id)
         item = self.list.item(row)
-        self.list.blockSignals(True)
-        item.setText(obj.name)
-        item.setCheckState(Qt.CheckState.Checked if obj.display.visible else Qt.CheckState.Unchecked)
-        self.list.blockSignals(False)
+        with signals_blocked(self.list):
+            item.setText(obj.name)
+            item.setCheckState(Qt.CheckState.Checked if obj.display.visible else Qt.CheckState.Unchecked)
 
     def _sync_selection(self) -> None:
         row = -1 if self.doc.selected_id is None else self._row_of(self.doc.selected_id)
-        set_quietly(self.list, "setCurrentRow", row)
+        with signals_blocked(self.list):
+            self.list.setCurrentRow(row)
         has = row >= 0
         self.duplicate_button.setEnabled(has)
         self.delete_button.setEnabled(has)
@@ -100,12 +104,9 @@ class ObjectsPanel(QWidget):
         if name == obj.name:
             return
         if not name or name in self.doc.names():
-            self.list.blockSignals(True)
-            item.setText(obj.name)
-            self.list.blockSignals(False)
-            window = self.window()
-            if hasattr(window, "notify"):
-                window.notify("Name refused: it must be non-empty and unique" if name else "Name must not be empty")
+            with signals_blocked(self.list):
+                item.setText(obj.name)
+            self.notify("Name refused: it must be unique" if name else "Name refused: it must not be empty")
             return
         self.undo.push(ReplaceObject(self.doc, object_id, obj, replace(obj, name=name), f"Rename to {name}"))
 

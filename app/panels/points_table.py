@@ -4,10 +4,11 @@ from __future__ import annotations
 from typing import Any, Callable
 
 import numpy as np
-from PyQt6.QtCore import Qt, pyqtSignal
+from PyQt6.QtCore import QItemSelection, QItemSelectionModel, Qt, pyqtSignal
 from PyQt6.QtWidgets import QAbstractItemView, QHeaderView, QTableWidget, QTableWidgetItem, QWidget
 
 from .number_field import ExactNumberDelegate, parse_number
+from .signals import signals_blocked
 
 
 def _text(value: float) -> str:
@@ -24,10 +25,10 @@ def _item(value: float, editable: bool = True) -> QTableWidgetItem:
 
 class PointsTable(QTableWidget):
     """Rows are control points. ``cell_edited(row, column, value)`` fires on a user edit;
-    ``row_selected(row)`` when the user selects a row."""
+    ``rows_selected(rows, current)`` when the user selects rows (Shift / Ctrl for several)."""
 
     cell_edited = pyqtSignal(int, int, float)
-    row_selected = pyqtSignal(int)
+    rows_selected = pyqtSignal(list, int)
 
     def __init__(self, headers: list[str], parent: QWidget | None = None,
                  label: Callable[[int], str] | None = None) -> None:
@@ -35,7 +36,7 @@ class PointsTable(QTableWidget):
         self.setHorizontalHeaderLabels(headers)
         self.label = label or str
         self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
-        self.setSelectionMode(QAbstractItemView.SelectionMode.SingleSelection)
+        self.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
         self.verticalHeader().setDefaultSectionSize(22)
         self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.setMinimumHeight(140)
@@ -67,14 +68,19 @@ class PointsTable(QTableWidget):
                         item.setData(Qt.ItemDataRole.UserRole, float(value))
         self.blockSignals(False)
 
-    def select_row(self, row: int | None) -> None:
-        self.blockSignals(True)
-        if row is None or row >= self.rowCount():
+    def select_rows(self, rows: list[int], current: int | None) -> None:
+        """Show the selection of the document (no signal back)."""
+        with signals_blocked(self, self.selectionModel()):
             self.clearSelection()
-        else:
-            self.selectRow(row)
-            self.scrollToItem(self.item(row, 0))
-        self.blockSignals(False)
+            model = self.model()
+            selection = QItemSelection()
+            for row in rows:
+                if 0 <= row < self.rowCount():
+                    selection.select(model.index(row, 0), model.index(row, self.columnCount() - 1))
+            self.selectionModel().select(selection, QItemSelectionModel.SelectionFlag.Select)
+            if current is not None and 0 <= current < self.rowCount():
+                self.scrollToItem(self.item(current, 0))
+        self.viewport().update()
 
     def _changed(self, item: QTableWidgetItem) -> None:
         if self._filling:
@@ -83,9 +89,10 @@ class PointsTable(QTableWidget):
         self.cell_edited.emit(item.row(), item.column(), float("nan") if value is None else value)
 
     def _selected(self) -> None:
-        rows = {i.row() for i in self.selectedItems()}
-        if len(rows) == 1:
-            self.row_selected.emit(rows.pop())
+        rows = sorted({i.row() for i in self.selectedIndexes()})
+        if rows:
+            current = self.currentRow()
+            self.rows_selected.emit(rows, current if current in rows else rows[-1])
 
     def restore(self, row: int, column: int) -> None:
         """Put back the stored value of a refused edit."""

@@ -10,10 +10,11 @@ import pyvista as pv
 from core.cache import CurveSampler
 from core.design import CurveObject, tube_radii
 from core.hull import convex_hull
+from core.points import pad3
 from core.sampling import breakpoints, span_samples
 
 from . import style
-from .meshes import hull_mesh, pad3, polyline, set_polyline
+from .meshes import hull_mesh, polyline, set_polyline
 
 
 class CurveView:
@@ -27,7 +28,7 @@ class CurveView:
     def __init__(self, plotter: Any, obj: CurveObject) -> None:
         self.plotter = plotter
         self.obj = obj
-        self.selected: int | None = None
+        self.selected: tuple[int, ...] = ()          # the selected control points
         self._sampler: CurveSampler | None = None
         self._per_span = -1
         self.curve_mesh = polyline(self._samples(obj))
@@ -99,7 +100,7 @@ class CurveView:
             self.apply_display(obj)
         else:
             self._refresh_extras(obj)
-        self.set_selected(self.selected if self.selected is not None and self.selected < len(pts) else None)
+        self.set_selected(tuple(k for k in self.selected if k < len(pts)))
 
     def _refresh_extras(self, obj: CurveObject) -> None:
         """Tube and hull: recomputed only while shown."""
@@ -150,14 +151,19 @@ class CurveView:
                 actor.GetProperty().SetColor(pv.Color(d.color).float_rgb)
         if "hull" in self.actors:
             self.actors["hull"].GetProperty().SetEdgeColor(pv.Color(d.color).float_rgb)
-        self.actors["selected"].SetVisibility(self.selected is not None and d.visible and d.show_points)
+        self.actors["selected"].SetVisibility(bool(self.selected) and d.visible and d.show_points)
 
-    def set_selected(self, index: int | None) -> None:
-        self.selected = index
-        if index is None:
+    def set_selected(self, keys: tuple[int, ...]) -> None:
+        """Highlight the selected control points (any number)."""
+        self.selected = tuple(keys)
+        if not keys:
             self.actors["selected"].SetVisibility(False)
             return
-        self.selected_mesh.points = pad3(self.obj.curve.control_points[index: index + 1])
+        pts = pad3(self.obj.curve.control_points[list(keys)])
+        if self.selected_mesh.n_points == len(pts):
+            self.selected_mesh.points = pts
+        else:
+            self.selected_mesh.copy_from(pv.PolyData(pts))
         d = self.obj.display
         self.actors["selected"].SetVisibility(d.visible and d.show_points)
 

@@ -5,14 +5,7 @@ import numpy as np
 import pyvista as pv
 
 from core.hull import Hull
-
-
-def pad3(points: np.ndarray) -> np.ndarray:
-    """(n, 2) or (n, 3) points as (n, 3) floats (2-D geometry lies in z = 0)."""
-    pts = np.asarray(points, dtype=float)
-    if pts.shape[-1] == 3:
-        return pts
-    return np.concatenate([pts, np.zeros(pts.shape[:-1] + (1,))], axis=-1)
+from core.points import pad3
 
 
 def polyline_cells(count: int, closed: bool = False) -> np.ndarray:

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from core.design import CurveObject, Design
+from core.design import Design
 
 
 def _prepare_headless() -> None:
@@ -17,11 +17,8 @@ def _prepare_headless() -> None:
 
 def default_view(design: Design) -> str:
     """"top" when every object lies in the plane z = 0, else "iso"."""
-    from .meshes import pad3
-
     for obj in design.objects:
-        pts = obj.curve.control_points if isinstance(obj, CurveObject) else obj.surface.control_net
-        if np.any(pad3(pts)[..., 2] != 0):
+        if np.any(obj.points3d()[:, 2] != 0):
             return "iso"
     return "top"
 

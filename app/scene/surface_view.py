@@ -27,8 +27,10 @@ def checker_texture(cells: int = CHECKER_CELLS, pixels: int = 32) -> pv.Texture:
 
 
 def curvature_limits(field: np.ndarray) -> list[float]:
-    """Colour range of a curvature field: robust percentiles (poles and creases produce a few
-    huge values); a constant field is centred so it shows the middle colour."""
+    """Colour range of a curvature field: robust percentiles of its finite values (creases and
+    near-singular points produce a few huge values); a constant field is centred so it shows
+    the middle colour."""
+    field = field[np.isfinite(field)]
     if field.size == 0:
         return [-1.0, 1.0]
     lo, hi = (float(x) for x in np.percentile(field, [3, 97]))
@@ -47,7 +49,7 @@ class SurfaceView:
     def __init__(self, plotter: Any, obj: SurfaceObject) -> None:
         self.plotter = plotter
         self.obj = obj
-        self.selected: tuple[int, int] | None = None
+        self.selected: tuple[tuple[int, int], ...] = ()   # the selected net points
         self._sampler: SurfaceSampler | None = None
         self._per_span = -1
         self._shading_normals = np.zeros((0, 0, 3))
@@ -63,6 +65,7 @@ class SurfaceView:
         self.extras: dict[str, pv.PolyData] = {}
         self.actors: dict[str, Any] = {}
         self._texture = checker_texture()
+        self._bar_title: str | None = None
         add = plotter.add_mesh
         self._add_surface_actor()
         self.actors["net"] = add(self.net_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
@@ -74,7 +77,7 @@ class SurfaceView:
         self.actors["selected"] = add(self.selected_mesh, color=style.SELECTED_COLOR,
                                       point_size=style.SELECTED_SIZE, render_points_as_spheres=True,
                                       pickable=False, reset_camera=False)
-        self.set_selected(None)
+        self.set_selected(())
         self.apply_display(obj)
 
     # ------------------------------------------------------------------ geometry
@@ -117,8 +120,8 @@ class SurfaceView:
         if mode in ("gaussian", "mean"):
             u, v = self.params
             gauss, mean = surface_curvatures(obj.surface, u, v)
-            field = np.nan_to_num(gauss if mode == "gaussian" else mean).ravel()
-            mesh.point_data["curvature"] = field
+            field = np.asarray(gauss if mode == "gaussian" else mean, float).ravel()
+            mesh.point_data["curvature"] = np.where(np.isfinite(field), field, np.nan)   # NaN: no limit there
         elif mode == "checker":
             u, v = self.params
             (u0, u1), (v0, v1) = obj.surface.domain
@@ -129,13 +132,17 @@ class SurfaceView:
         old = self.actors.pop("surface", None)
         if old is not None:
             self.plotter.remove_actor(old, render=False)
+        self._remove_scalar_bar()
         d = self.obj.display
         kwargs: dict[str, Any] = dict(pickable=False, reset_camera=False, opacity=d.opacity,
                                       specular=0.25, ambient=0.25, diffuse=0.85, smooth_shading=False)
         if d.color_mode in ("gaussian", "mean"):
             field = np.asarray(self.surface_mesh.point_data["curvature"])
+            # the bar's title is its key in the plotter: one bar per surface, removed with it
+            self._bar_title = f"{'K' if d.color_mode == 'gaussian' else 'H'} ({self.obj.name})"
             kwargs.update(scalars="curvature", cmap="coolwarm", clim=curvature_limits(field), show_scalar_bar=True,
-                          scalar_bar_args=dict(title="K" if d.color_mode == "gaussian" else "H",
+                          nan_color="#9a9a9a",
+                          scalar_bar_args=dict(title=self._bar_title,
                                                n_labels=3, fmt="%.3g", color="#222222", vertical=True,
                                                position_x=0.86, position_y=0.15, height=0.45, width=0.05,
                                                title_font_size=14, label_font_size=12))
@@ -164,8 +171,7 @@ class SurfaceView:
             self.points_mesh.copy_from(pv.PolyData(net))
             self.net_mesh.copy_from(pv.PolyData(net, lines=self._net_cells(obj)))
         nu, nv = obj.surface.control_net.shape[:2]
-        if self.selected is not None and not (self.selected[0] < nu and self.selected[1] < nv):
-            self.selected = None
+        self.selected = tuple(k for k in self.selected if k[0] < nu and k[1] < nv)
         if old.display != obj.display:
             self.apply_display(obj)
         else:
@@ -242,17 +248,22 @@ class SurfaceView:
                 actor.SetVisibility(bool(visible and d.visible))
         self.set_selected(self.selected)
 
-    def set_selected(self, index: tuple[int, int] | None) -> None:
-        self.selected = index
+    def set_selected(self, keys: tuple[tuple[int, int], ...]) -> None:
+        """Highlight the selected net points, and the row and column of the last one."""
+        self.selected = tuple(keys)
         d = self.obj.display
-        visible = index is not None and d.visible and (d.show_points or d.show_net)
+        visible = bool(keys) and d.visible and (d.show_points or d.show_net)
         self.actors["selected"].SetVisibility(visible)
         self.actors["selection"].SetVisibility(visible)
-        if index is None:
+        if not keys:
             return
         net = self.obj.surface.control_net
-        i, j = index
-        self.selected_mesh.points = net[i, j][None]
+        pts = np.array([net[i, j] for i, j in keys])
+        if self.selected_mesh.n_points == len(pts):
+            self.selected_mesh.points = pts
+        else:
+            self.selected_mesh.copy_from(pv.PolyData(pts))
+        i, j = keys[-1]
         row, col = net[i], net[:, j]
         pts = np.vstack([row, col])
         lines = np.concatenate([[len(row)], np.arange(len(row)), [len(col)], len(row) + np.arange(len(col))])
@@ -262,14 +273,18 @@ class SurfaceView:
     def pick_actor(self) -> Any:
         return self.actors["points"]
 
-    def index_of(self, flat: int) -> tuple[int, int]:
-        nv = self.obj.surface.control_net.shape[1]
-        return divmod(int(flat), nv)
-
     def bounds_points(self) -> np.ndarray:
         return np.vstack([self.obj.surface.control_net.reshape(-1, 3), self._sampler.values.reshape(-1, 3)])
 
+    def _remove_scalar_bar(self) -> None:
+        title = self._bar_title
+        if title is not None and title in self.plotter.scalar_bars:
+            self.plotter.remove_scalar_bar(title, render=False)
+        self._bar_title = None
+
     def remove(self) -> None:
+        """Take every actor this surface owns off the plotter, its colour bar included."""
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors.clear()
+        self._remove_scalar_bar()

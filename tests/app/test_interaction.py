@@ -193,7 +193,7 @@ def test_points_of_a_2d_curve_follow_the_mouse_in_their_plane(window) -> None:  
     start = screen_pos(window, [3.0, 2.0, 0.0])
     drag(window, start, start + QPoint(30, 0))
     moved = window.doc.object(object_id).curve.control_points[2]
-    from app.interaction.projection import world_to_display
+    from app.scene.projection import world_to_display
 
     # the new point is where the mouse is, seen through the camera: its screen position matches
     xy = world_to_display(window.plotter.renderer, np.array([[moved[0], moved[1], 0.0]]))[0]

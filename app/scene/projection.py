@@ -45,15 +45,6 @@ def view_normal(renderer: Any) -> np.ndarray:
     return d / np.linalg.norm(d)
 
 
-def constrain(start: np.ndarray, target: np.ndarray, axis: int | None) -> np.ndarray:
-    """Keep only the motion along one world axis (0, 1, 2) when ``axis`` is set."""
-    if axis is None:
-        return target
-    out = start.copy()
-    out[axis] = target[axis]
-    return out
-
-
 def axis_target(renderer: Any, x: float, y: float, start: np.ndarray, axis: int) -> np.ndarray:
     """Point on the world axis line through ``start`` closest to the mouse ray."""
     origin, direction = display_ray(renderer, x, y)

@@ -1,0 +1,71 @@
+"""The Properties dock: the panel of the selected object's kind, kept in step with the
+document (it subscribes itself; the window only places it)."""
+from __future__ import annotations
+
+from typing import Any
+
+from PyQt6.QtCore import Qt
+from PyQt6.QtGui import QUndoStack
+from PyQt6.QtWidgets import QFrame, QLabel, QScrollArea, QStackedWidget, QWidget
+
+from ..document import Document
+from .curve_properties import CurveProperties
+from .object_properties import ObjectProperties
+from .surface_properties import SurfaceProperties
+
+
+class PropertiesPanel(QScrollArea):
+    def __init__(self, doc: Document, undo: QUndoStack, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.doc = doc
+        self.curve = CurveProperties(doc, undo)
+        self.surface = SurfaceProperties(doc, undo)
+        self.panels: list[ObjectProperties] = [self.curve, self.surface]
+        self.none = QLabel("Select an object to edit its properties.")
+        self.none.setAlignment(Qt.AlignmentFlag.AlignTop)
+        self.stack = QStackedWidget()
+        for widget in (self.none, self.curve, self.surface):
+            self.stack.addWidget(widget)
+        self.setWidget(self.stack)
+        self.setWidgetResizable(True)
+        self.setFrameShape(QFrame.Shape.NoFrame)
+        self.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)   # the panels fit the width
+        self._shown_id: int | None = None
+        doc.selection_changed.connect(self._selection_changed)
+        doc.object_changed.connect(self._object_changed)
+        doc.points_moved.connect(self._points_moved)
+        doc.reset.connect(self._reset)
+
+    def current(self) -> QWidget:
+        return self.stack.currentWidget()
+
+    def _panel_for_selection(self) -> QWidget:
+        obj = self.doc.selected_object()
+        return next((p for p in self.panels if p.shows(obj)), self.none)
+
+    def _selection_changed(self) -> None:
+        panel = self._panel_for_selection()
+        if panel is not self.stack.currentWidget() or self.doc.selected_id != self._shown_id:
+            self.stack.setCurrentWidget(panel)
+            self._shown_id = self.doc.selected_id
+            if isinstance(panel, ObjectProperties):
+                panel.refresh()
+        elif isinstance(panel, ObjectProperties):
+            panel.refresh_selection()
+
+    def _reset(self) -> None:
+        self._shown_id = None
+        self._selection_changed()
+
+    def _object_changed(self, object_id: int, aspect: str) -> None:
+        if object_id == self.doc.selected_id:
+            panel = self._panel_for_selection()
+            self.stack.setCurrentWidget(panel)
+            if isinstance(panel, ObjectProperties):
+                panel.refresh()
+
+    def _points_moved(self, object_id: int, keys: list[Any]) -> None:
+        """Only the rows of the points that moved (one mouse move of a drag = one call)."""
+        panel = self.stack.currentWidget()
+        if object_id == self.doc.selected_id and isinstance(panel, ObjectProperties):
+            panel.refresh_points(keys)

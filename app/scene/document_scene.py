@@ -1,0 +1,117 @@
+"""The scene as a listener of the document: it subscribes to the document's narrow signals,
+keeps one view per object in step (in place when only points moved) and asks the viewport
+for one render per change. The hover marker follows the objects: it goes when its object
+is hidden or removed. ``close()`` disconnects."""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from PyQt6.QtCore import QObject
+
+from core.design import point_of
+from core.errors import SplineError
+
+from ..document import Document
+from .render import default_view
+from .scene import Scene
+from .viewport import Viewport
+
+
+class DocumentScene(QObject):
+    def __init__(self, doc: Document, viewport: Viewport) -> None:
+        super().__init__(viewport)
+        self.doc, self.viewport = doc, viewport
+        self.scene = Scene(viewport.plotter)
+        self.hovered: tuple[int, Any] | None = None
+        self._connections = [
+            (doc.object_added, self._added), (doc.object_removed, self._removed),
+            (doc.object_changed, self._changed), (doc.points_moved, self._moved),
+            (doc.selection_changed, self._selection_changed), (doc.reset, self._reset),
+        ]
+        for signal, slot in self._connections:
+            signal.connect(slot)
+
+    def close(self) -> None:
+        for signal, slot in self._connections:
+            signal.disconnect(slot)
+        self._connections = []
+        self.scene.clear()
+
+    @property
+    def views(self) -> dict[Any, Any]:
+        return self.scene.views
+
+    # ------------------------------------------------------------------ document -> views
+    def _added(self, object_id: int) -> None:
+        self.scene.add(object_id, self.doc.object(object_id))
+        self._show_selection(object_id)
+        self.viewport.request_render()
+
+    def _removed(self, object_id: int) -> None:
+        self.scene.remove(object_id)
+        self._check_hover()
+        self.viewport.request_render()
+
+    def _changed(self, object_id: int, aspect: str) -> None:
+        self.scene.update(object_id, self.doc.object(object_id))
+        self._show_selection(object_id)
+        self._check_hover()
+        self.viewport.request_render()
+
+    def _moved(self, object_id: int, keys: list[Any]) -> None:
+        self.scene.update(object_id, self.doc.object(object_id), keys)
+        self._check_hover()
+        self.viewport.request_render()
+
+    def _selection_changed(self) -> None:
+        for object_id in self.scene.views:
+            self._show_selection(object_id)
+        self.viewport.request_render()
+
+    def _show_selection(self, object_id: int) -> None:
+        view = self.scene.views.get(object_id)
+        if view is not None:
+            view.set_selected(self.doc.selected_points if object_id == self.doc.selected_id else ())
+
+    def _reset(self) -> None:
+        self.scene.clear()
+        self.hover(None, None)
+        for object_id in self.doc.ids():
+            self.scene.add(object_id, self.doc.object(object_id))
+            self._show_selection(object_id)
+        if self.doc.camera is not None:
+            self.viewport.set_camera(self.doc.camera)
+        else:
+            self.viewport.set_view(default_view(self.doc.design()), self.visible_points())
+        self.viewport.request_render()
+
+    # ------------------------------------------------------------------ picking and hover
+    def pick_actors(self) -> dict[Any, int]:
+        """The point actors the mouse may pick: visible objects showing their points."""
+        out = {}
+        for object_id, view in self.scene.views.items():
+            d = view.obj.display
+            if d.visible and d.show_points:
+                out[view.pick_actor] = object_id
+        return out
+
+    def hover(self, object_id: int | None, key: Any) -> None:
+        """Show the hover marker on a point of a visible object (None hides it)."""
+        shown = object_id is not None and object_id in self.doc and self.doc.object(object_id).display.visible
+        self.hovered = (object_id, key) if shown else None       # type: ignore[assignment]
+        self.viewport.show_hover(point_of(self.doc.object(object_id), key) if shown else None)  # type: ignore[arg-type]
+
+    def _check_hover(self) -> None:
+        if self.hovered is None:
+            return
+        object_id, key = self.hovered
+        try:
+            self.hover(object_id, key)
+        except SplineError:                 # the point itself is gone (deleted): no marker
+            self.hover(None, None)
+
+    def visible_points(self) -> np.ndarray | None:
+        """Control points and samples of the visible objects (what Fit frames)."""
+        parts = [view.bounds_points() for view in self.scene.views.values() if view.obj.display.visible]
+        return np.vstack(parts) if parts else None

@@ -1,0 +1,137 @@
+"""The viewport: the editor's 3-D view as one object — render scheduling, standard views,
+fitting, 2-D mode, the grid, the camera, screenshots and the hover marker.
+
+Everything that draws asks :meth:`Viewport.request_render`; many requests in one turn of the
+event loop cost one render.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pyvista as pv
+from PyQt6.QtCore import QObject, QTimer, pyqtSignal
+
+from core.design import Camera
+
+from . import style
+from .projection import display_ray, ray_plane, view_normal
+from .views import apply_view
+
+ZOOM_STEP = 1.1          # camera zoom per wheel notch
+
+
+class Viewport(QObject):
+    #: emitted after each render (the status bar and profilers follow the frame rate)
+    rendered = pyqtSignal()
+
+    def __init__(self, plotter: Any) -> None:
+        super().__init__(plotter)
+        self.plotter = plotter
+        self.two_d = False
+        self._render_pending = False
+        self.hover_mesh = pv.PolyData(np.zeros((1, 3)))
+        self.hover_actor = plotter.add_mesh(
+            self.hover_mesh, color=style.HOVER_COLOR, point_size=style.SELECTED_SIZE,
+            render_points_as_spheres=True, pickable=False, reset_camera=False)
+        self.hover_actor.SetVisibility(False)
+
+    # ------------------------------------------------------------------ rendering
+    def request_render(self) -> None:
+        """Coalesce redraws: many changes in one event-loop turn cost one render."""
+        if not self._render_pending:
+            self._render_pending = True
+            QTimer.singleShot(0, self._render)
+
+    def _render(self) -> None:
+        self._render_pending = False
+        self.plotter.render()
+        self.rendered.emit()
+
+    # ------------------------------------------------------------------ camera
+    def set_view(self, name: str, points: np.ndarray | None = None) -> None:
+        apply_view(self.plotter, name)
+        self.fit(points)
+
+    def fit(self, points: np.ndarray | None = None) -> None:
+        """Fit the camera to ``points`` (the visible objects); everything when None."""
+        if points is not None and len(points):
+            lo, hi = points.min(axis=0), points.max(axis=0)
+            pad = 1e-9 + 1e-3 * float(np.max(hi - lo))
+            bounds = (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad, lo[2] - pad, hi[2] + pad)
+            self.plotter.reset_camera(render=False, bounds=bounds)
+        else:
+            self.plotter.reset_camera(render=False)
+        self.request_render()
+
+    def camera(self) -> Camera:
+        position, focal, up = (tuple(float(x) for x in v[:3]) for v in self.plotter.camera_position)
+        return Camera((position[0], position[1], position[2]), (focal[0], focal[1], focal[2]),
+                      (up[0], up[1], up[2]))
+
+    def set_camera(self, camera: Camera) -> None:
+        self.plotter.camera_position = [camera.position, camera.focal_point, camera.view_up]
+        self.request_render()
+
+    def zoom_at(self, x: float, y: float, steps: int) -> None:
+        """Zoom by ``ZOOM_STEP ** steps`` keeping the world point under display pixel (x, y) in place."""
+        renderer = self.plotter.renderer
+        camera = renderer.GetActiveCamera()
+        factor = ZOOM_STEP ** steps
+        focal = np.array(camera.GetFocalPoint())
+        origin, direction = display_ray(renderer, x, y)
+        target = ray_plane(origin, direction, focal, view_normal(renderer))
+        shift = (target - focal) * (1.0 - 1.0 / factor)
+        if camera.GetParallelProjection():
+            camera.SetParallelScale(camera.GetParallelScale() / factor)
+        else:
+            camera.Dolly(factor)
+        camera.SetFocalPoint(*(np.array(camera.GetFocalPoint()) + shift))
+        camera.SetPosition(*(np.array(camera.GetPosition()) + shift))
+        renderer.ResetCameraClippingRange()
+        self.request_render()
+
+    def set_two_d(self, on: bool, points: np.ndarray | None = None) -> None:
+        self.two_d = bool(on)
+        if on:
+            self.plotter.view_xy(render=False)
+            self.plotter.enable_parallel_projection()
+        else:
+            self.plotter.disable_parallel_projection()
+        self.fit(points)
+
+    def set_grid(self, on: bool) -> None:
+        if on:
+            self.plotter.show_grid(color="#888888")
+        else:
+            self.plotter.remove_bounds_axes()
+        self.request_render()
+
+    # ------------------------------------------------------------------ the hover marker
+    def show_hover(self, xyz: np.ndarray | None) -> None:
+        """The orange marker on the point under the mouse (None hides it)."""
+        was = bool(self.hover_actor.GetVisibility())
+        if xyz is not None:
+            self.hover_mesh.points = np.asarray(xyz, float).reshape(1, 3)
+        self.hover_actor.SetVisibility(xyz is not None)
+        if xyz is not None or was:
+            self.request_render()
+
+    # ------------------------------------------------------------------ images
+    def view_size(self) -> tuple[int, int]:
+        w, h = self.plotter.window_size
+        return int(w), int(h)
+
+    def screenshot(self, path: Path, scale: int, transparent: bool) -> None:
+        """PNG of the view at ``scale`` times its size; a gradient background cannot be
+        transparent, so a plain one stands in while the image is taken."""
+        if transparent:
+            self.plotter.set_background("white")
+        try:
+            self.plotter.render()
+            self.plotter.screenshot(str(path), transparent_background=transparent, scale=scale)
+        finally:
+            if transparent:
+                self.plotter.set_background(style.BACKGROUND, top=style.BACKGROUND_TOP)
+                self.request_render()

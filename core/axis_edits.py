@@ -1,0 +1,97 @@
+"""Edits of one parametric direction, written once for curves and surfaces.
+
+A curve has one direction (axis 0); a surface has u (axis 0) and v (axis 1). The editor's
+degree, mode and knot fields call these with the axis they show, so the panels hold no
+mathematics and a third object kind only has to answer ``directions`` and ``with_geometry``.
+Knot insertion is The NURBS Book's A5.1 (curves) / A5.3 (surfaces, along one direction).
+"""
+from __future__ import annotations
+
+from typing import Any
+
+from numpy.typing import ArrayLike
+
+from .curve import BSplineCurve
+from .design import DesignObject
+from .direction import Direction
+from .editing import insert_knot_at, moved_knots, remove_knot
+from .errors import SplineError
+from .surface import BSplineSurface
+from .surface_editing import insert_surface_knot
+
+AXIS_NAMES = ("u", "v")
+
+
+class AxisError(SplineError):
+    """An axis the object does not have."""
+
+
+def axis_name(obj: DesignObject, axis: int) -> str:
+    """"" for a curve's only direction, "u" / "v" for a surface's."""
+    return "" if len(obj.directions) == 1 else AXIS_NAMES[axis]
+
+
+def direction_of(obj: DesignObject, axis: int) -> Direction:
+    directions = obj.directions
+    if not 0 <= axis < len(directions):
+        raise AxisError(f"axis: must be 0..{len(directions) - 1} for a {obj.kind}, got {axis}")
+    return directions[axis]
+
+
+def _pair(values: Any, axis: int, value: Any) -> tuple[Any, Any]:
+    out = list(values)
+    out[axis] = value
+    return out[0], out[1]
+
+
+def with_degree_along(obj: DesignObject, axis: int, degree: int) -> DesignObject:
+    """The object with the degree of ``axis`` changed (knots regenerated for that direction)."""
+    direction_of(obj, axis)
+    geometry = obj.geometry
+    if isinstance(geometry, BSplineCurve):
+        return obj.with_geometry(geometry.with_degree(degree))              # type: ignore[arg-type]
+    return obj.with_geometry(geometry.with_degree(_pair(geometry.degree, axis, degree)))  # type: ignore[arg-type]
+
+
+def with_mode_along(obj: DesignObject, axis: int, mode: str) -> DesignObject:
+    direction_of(obj, axis)
+    geometry = obj.geometry
+    if isinstance(geometry, BSplineCurve):
+        return obj.with_geometry(geometry.with_mode(mode))                  # type: ignore[arg-type]
+    return obj.with_geometry(geometry.with_mode(_pair(geometry.mode, axis, mode)))  # type: ignore[arg-type]
+
+
+def with_knots_along(obj: DesignObject, axis: int, knots: ArrayLike | None) -> DesignObject:
+    """The object with the full knot vector of ``axis`` replaced (None: generated for the mode);
+    a surface keeps the other direction's given knots."""
+    direction_of(obj, axis)
+    geometry = obj.geometry
+    if isinstance(geometry, BSplineCurve):
+        return obj.with_geometry(geometry.with_knots(knots))                # type: ignore[arg-type]
+    kept = tuple(d.given_knots for d in geometry.directions)
+    return obj.with_geometry(geometry.with_knots(_pair(kept, axis, knots)))  # type: ignore[arg-type]
+
+
+def with_knot_moved(obj: DesignObject, axis: int, index: int, value: float) -> DesignObject:
+    """Knot ``index`` of ``axis`` moved to ``value`` between its neighbours (periodic copies follow)."""
+    return with_knots_along(obj, axis, moved_knots(direction_of(obj, axis), index, value))
+
+
+def insert_knot_along(obj: DesignObject, axis: int, value: float) -> DesignObject:
+    """Shape-preserving insertion of ``value`` into the knots of ``axis``."""
+    direction_of(obj, axis)
+    geometry = obj.geometry
+    if isinstance(geometry, BSplineCurve):
+        return obj.with_geometry(insert_knot_at(geometry, value))           # type: ignore[arg-type]
+    assert isinstance(geometry, BSplineSurface)
+    return obj.with_geometry(insert_surface_knot(geometry, axis, value))    # type: ignore[arg-type]
+
+
+def remove_knot_along(obj: DesignObject, axis: int, index: int) -> DesignObject:
+    """Knot ``index`` of ``axis`` removed (curves; a surface deletes a row or column instead)."""
+    direction_of(obj, axis)
+    geometry = obj.geometry
+    if not isinstance(geometry, BSplineCurve):
+        raise SplineError("knots: removing a single knot is offered for curves; on a surface delete a row "
+                          "or column of the net instead")
+    return obj.with_geometry(remove_knot(geometry, index))                  # type: ignore[arg-type]
