@@ -189,7 +189,7 @@ class PointDragger:
 
     def _release(self, obj: Any, event: str) -> None:
         if self.rubber_band.active:
-            self._select_in_band(*self.rubber_band.end())
+            self._select_in_band(self.rubber_band.end())
             return
         if self._panning:
             self.style.EndPan()

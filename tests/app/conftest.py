@@ -32,6 +32,8 @@ def window(qtbot, tmp_path: Path) -> Iterator:  # type: ignore[no-untyped-def]
     w.load_design(load_design(EXAMPLES / "seven-point-cubic.json"))
     w.show()
     qtbot.waitExposed(w)
+    w.activateWindow()                              # no window manager on Xvfb: activate by hand, so
+    qtbot.waitUntil(w.isActiveWindow)               # shortcuts and keyboard focus work as for a user
     w.set_view("top")
     w.plotter.render()
     yield w
@@ -51,11 +53,21 @@ def screen_pos(window, world: np.ndarray) -> QPoint:  # type: ignore[no-untyped-
 
 
 def drag(window, start: QPoint, end: QPoint, steps: int = 5, modifier=Qt.KeyboardModifier.NoModifier) -> None:  # type: ignore[no-untyped-def]
+    """A left-button drag; ``modifier`` is held throughout (X servers report it on every move)."""
+    from PyQt6.QtCore import QEvent, QPointF
+    from PyQt6.QtGui import QMouseEvent
+    from PyQt6.QtWidgets import QApplication
+
     widget = window.plotter
     QTest.mousePress(widget, Qt.MouseButton.LeftButton, modifier, start)
     for k in range(1, steps + 1):
         p = start + (end - start) * (k / steps)
-        QTest.mouseMove(widget, p)
+        if modifier == Qt.KeyboardModifier.NoModifier:
+            QTest.mouseMove(widget, p)
+        else:
+            local = QPointF(p)
+            QApplication.sendEvent(widget, QMouseEvent(QEvent.Type.MouseMove, local, widget.mapToGlobal(local),
+                                                       Qt.MouseButton.NoButton, Qt.MouseButton.LeftButton, modifier))
     QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, modifier, end)
 
 
@@ -66,3 +78,38 @@ def save_grab(window, name: str) -> Path:  # type: ignore[no-untyped-def]
     window.grab().save(str(path))
     window.plotter.screenshot(str(ARTIFACTS / f"{name}-view.png"))
     return path
+
+
+def assert_agree(window) -> None:  # type: ignore[no-untyped-def]
+    """The document and the scene agree: the same objects, each view showing its object's
+    current value (point counts), no colour bar without a surface coloured by curvature, and
+    the hover marker only on a visible object."""
+    doc, views = window.doc, window.scene.views
+    assert set(views) == set(doc.ids())
+    bars = set()
+    for object_id in doc.ids():
+        obj, view = doc.object(object_id), views[object_id]
+        assert view.obj == obj
+        assert view.points_mesh.n_points == obj.points3d().shape[0]
+        np.testing.assert_allclose(np.asarray(view.points_mesh.points), obj.points3d())
+        if getattr(view, "_bar_title", None):
+            bars.add(view._bar_title)
+    assert set(window.plotter.scalar_bars.keys()) == bars
+    if window.hover_actor.GetVisibility():
+        assert window.scene.hovered is not None and doc.object(window.scene.hovered[0]).display.visible
+
+
+def close_modals(qtbot, interval_ms: int = 40):  # type: ignore[no-untyped-def]
+    """Answer every modal dialog that opens (reject / close), as a user pressing Escape."""
+    from PyQt6.QtCore import QTimer
+    from PyQt6.QtWidgets import QApplication, QDialog
+
+    def close() -> None:
+        for widget in QApplication.topLevelWidgets():
+            if isinstance(widget, QDialog) and widget.isVisible():
+                widget.reject()
+
+    timer = QTimer()
+    timer.timeout.connect(close)
+    timer.start(interval_ms)
+    return timer

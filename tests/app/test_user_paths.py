@@ -1,0 +1,275 @@
+"""Through the paths a person takes: the QActions of the menus, keys into focused fields, the
+mouse on the view — with the document and the scene checked to agree after each gesture.
+
+(File › New failed for every user while the tests called ``files.new()`` directly.)
+"""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PyQt6.QtCore import QPoint, QPointF, Qt
+from PyQt6.QtGui import QWheelEvent
+from PyQt6.QtTest import QTest
+from PyQt6.QtWidgets import QApplication
+
+from core.curve import BSplineCurve
+from core.design import CurveObject, Design
+from core.io import load_design
+
+from .conftest import EXAMPLES, assert_agree, close_modals, drag, screen_pos
+
+
+def _menu(window, title: str):  # type: ignore[no-untyped-def]
+    return next(a.menu() for a in window.menuBar().actions() if a.text() == title)
+
+
+def _action(window, menu: str, text: str):  # type: ignore[no-untyped-def]
+    return next(a for a in _menu(window, menu).actions() if a.text() == text)
+
+
+def _type_into(widget, text: str) -> None:  # type: ignore[no-untyped-def]
+    """Click into a field, select what is there and type ``text`` then Enter, as a user does."""
+    QTest.mouseClick(widget.lineEdit() if hasattr(widget, "lineEdit") else widget, Qt.MouseButton.LeftButton)
+    widget.setFocus()
+    QTest.keyClick(widget, Qt.Key.Key_A, Qt.KeyboardModifier.ControlModifier)
+    QTest.keyClicks(widget, text)
+    QTest.keyClick(widget, Qt.Key.Key_Return)
+
+
+def test_file_new_from_the_menu_and_its_shortcut(window) -> None:  # type: ignore[no-untyped-def]
+    window.add_curve()
+    _action(window, "&File", "&New").trigger()
+    assert len(window.doc.ids()) == 1 and window.undo.count() == 0
+    assert_agree(window)
+    assert window.windowTitle().startswith("untitled")
+    window.add_curve()
+    window.activateWindow()
+    window.plotter.setFocus()
+    QTest.keyClick(window.plotter, Qt.Key.Key_N, Qt.KeyboardModifier.ControlModifier)
+    assert len(window.doc.ids()) == 1 and window.undo.count() == 0
+    assert_agree(window)
+    start = screen_pos(window, window.doc.object(window.doc.ids()[0]).points3d()[2])
+    drag(window, start, start + QPoint(0, -40))               # the new design is editable
+    assert window.undo.count() == 1
+    assert_agree(window)
+
+
+@pytest.mark.parametrize("design", ["seven-point-cubic.json", "surface-modes.json"])
+def test_every_menu_action_keeps_document_and_scene_in_agreement(window, qtbot, design: str) -> None:  # type: ignore[no-untyped-def]
+    window.load_design(load_design(EXAMPLES / design))
+    timer = close_modals(qtbot)
+    try:
+        for title in ("&File", "&Edit", "&Add", "&View", "&Help"):
+            for action in window.menus.by_menu[title]:
+                if action.text() in ("&Quit",) or not action.isEnabled():
+                    continue
+                window.doc.select(window.doc.ids()[0] if window.doc.ids() else None, None)
+                action.trigger()
+                qtbot.wait(5)
+                assert_agree(window)
+        while window.undo.canUndo():                        # and everything undoes cleanly
+            window.undo.undo()
+            assert_agree(window)
+    finally:
+        timer.stop()
+
+
+def test_typing_a_degree_applies_once_on_enter(window) -> None:  # type: ignore[no-untyped-def]
+    panel = window.curve_properties
+    object_id = window.doc.selected_id
+    _type_into(panel.degree, "10")                 # 7 points: degree 10 is refused, nothing else applied
+    assert window.doc.object(object_id).curve.degree == 3 and window.undo.count() == 0
+    assert panel.degree.value() == 10 and "Degree 10 needs at least 11" in panel.error.text()
+    eleven = Design((CurveObject("eleven", BSplineCurve(np.column_stack([np.arange(11.0), np.sin(np.arange(11))]),
+                                                        3)),))
+    window.load_design(eleven)
+    _type_into(panel.degree, "10")
+    assert window.doc.object(window.doc.selected_id).curve.degree == 10
+    assert window.undo.count() == 1 and window.undo.undoText() == "Degree 10"
+    assert not panel.error.isVisibleTo(panel)
+    assert_agree(window)
+
+
+def test_ctrl_z_in_a_focused_field_is_the_documents_undo(window) -> None:  # type: ignore[no-untyped-def]
+    panel = window.curve_properties
+    object_id = window.doc.selected_id
+    _type_into(panel.degree, "4")
+    assert window.doc.object(object_id).curve.degree == 4 and window.undo.count() == 1
+    assert panel.degree.hasFocus()
+    QTest.keyClick(panel.degree, Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier)
+    assert window.doc.object(object_id).curve.degree == 3
+    assert window.undo.count() == 1 and window.undo.canRedo()          # history kept, redo possible
+    QTest.keyClick(panel.degree, Qt.Key.Key_Y, Qt.KeyboardModifier.ControlModifier)
+    assert window.doc.object(object_id).curve.degree == 4
+    assert panel.degree.value() == 4
+
+
+def test_enter_in_the_weight_field_keeps_an_exact_weight(window) -> None:  # type: ignore[no-untyped-def]
+    window.load_design(load_design(EXAMPLES / "rational-circle.json"))
+    object_id = window.doc.selected_id
+    weights = np.array(window.doc.object(object_id).curve.weights)
+    odd = int(np.flatnonzero(weights != 1)[0])
+    window.doc.select(object_id, odd)
+    spin = window.curve_properties.weight.spin
+    QTest.mouseClick(spin.lineEdit(), Qt.MouseButton.LeftButton)
+    spin.setFocus()
+    QTest.keyClick(spin, Qt.Key.Key_Return)
+    spin.clearFocus()
+    assert window.doc.object(object_id).curve.weights[odd] == weights[odd]      # bit for bit
+    assert window.undo.count() == 0 and not window.isWindowModified()
+    assert spin.text() == repr(float(weights[odd]))
+
+
+def test_a_table_cell_committed_unchanged_makes_no_command(window) -> None:  # type: ignore[no-untyped-def]
+    window.load_design(load_design(EXAMPLES / "rational-circle.json"))
+    table = window.curve_properties.table
+    object_id = window.doc.selected_id
+    before = window.doc.object(object_id)
+    item = table.item(1, 3)
+    table.setCurrentItem(item)
+    table.editItem(item)
+    editor = QApplication.focusWidget()
+    assert editor is not None and editor.text() == repr(float(before.curve.weights[1]))   # the exact value
+    QTest.keyClick(editor, Qt.Key.Key_Return)
+    QApplication.processEvents()
+    assert window.doc.object(object_id) == before and window.undo.count() == 0
+    QApplication.processEvents()                               # the editor closes
+    table.editItem(item)
+    editor = QApplication.focusWidget()
+    editor.setText("0.5")
+    QTest.keyClick(editor, Qt.Key.Key_Return)
+    QApplication.processEvents()
+    assert window.doc.object(object_id).curve.weights[1] == 0.5 and window.undo.count() == 1
+
+
+def test_the_wheel_changes_a_field_only_when_it_has_the_focus(window) -> None:  # type: ignore[no-untyped-def]
+    spin = window.curve_properties.samples
+    window.plotter.setFocus()
+    value = spin.value()
+
+    def wheel() -> None:
+        centre = QPointF(spin.width() / 2, spin.height() / 2)
+        event = QWheelEvent(centre, spin.mapToGlobal(centre), QPoint(), QPoint(0, 120), Qt.MouseButton.NoButton,
+                            Qt.KeyboardModifier.NoModifier, Qt.ScrollPhase.NoScrollPhase, False)
+        QApplication.sendEvent(spin, event)
+
+    wheel()
+    assert spin.value() == value and window.undo.count() == 0
+    spin.setFocus()
+    wheel()
+    assert spin.value() == value + 1 and window.undo.count() == 1
+
+
+def test_shift_click_selects_several_points_and_they_drag_together(window) -> None:  # type: ignore[no-untyped-def]
+    object_id = window.doc.selected_id
+    before = window.doc.object(object_id).curve.control_points.copy()
+    shift = Qt.KeyboardModifier.ShiftModifier
+    QTest.mouseClick(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                     screen_pos(window, before[1]))
+    QTest.mouseClick(window.plotter, Qt.MouseButton.LeftButton, shift, screen_pos(window, before[4]))
+    assert window.doc.selected_points == (1, 4)
+    assert window.scene.views[object_id].selected_mesh.n_points == 2
+    assert sorted({i.row() for i in window.curve_properties.table.selectedIndexes()}) == [1, 4]
+    QTest.qWait(QApplication.doubleClickInterval() + 50)        # a new press, not a double click
+    start = screen_pos(window, before[4])
+    drag(window, start, start + QPoint(0, -50))
+    after = window.doc.object(object_id).curve.control_points
+    offset = after - before
+    assert offset[1, 1] > 0.2 and np.allclose(offset[1], offset[4])
+    assert np.all(offset[[0, 2, 3, 5, 6]] == 0)
+    assert window.undo.count() == 1 and window.undo.undoText() == "Move 2 points"
+    assert_agree(window)
+    window.curve_properties.weight.spin.setValue(2.5)          # the weight field acts on all of them
+    assert list(window.doc.object(object_id).curve.weights[[1, 4]]) == [2.5, 2.5]
+    window.delete_selected_point()
+    assert window.doc.object(object_id).curve.control_points.shape[0] == 5
+    assert_agree(window)
+
+
+def test_shift_drag_on_empty_space_selects_a_rectangle(window) -> None:  # type: ignore[no-untyped-def]
+    object_id = window.doc.selected_id
+    pts = window.doc.object(object_id).curve.control_points
+    corners = [screen_pos(window, pts[k]) for k in (2, 3, 4)]
+    top_left = QPoint(min(c.x() for c in corners) - 25, min(c.y() for c in corners) - 25)
+    bottom_right = QPoint(max(c.x() for c in corners) + 25, max(c.y() for c in corners) + 25)
+    camera = window.plotter.camera_position
+    drag(window, top_left, bottom_right, modifier=Qt.KeyboardModifier.ShiftModifier)
+    inside = [k for k in range(len(pts)) if top_left.x() <= screen_pos(window, pts[k]).x() <= bottom_right.x()
+              and top_left.y() <= screen_pos(window, pts[k]).y() <= bottom_right.y()]
+    assert set(window.doc.selected_points) == set(inside) and {2, 3, 4} <= set(inside)
+    assert window.plotter.camera_position == camera and window.undo.count() == 0
+
+
+def test_ctrl_snaps_a_dragged_point_to_the_grid(window) -> None:  # type: ignore[no-untyped-def]
+    from app.interaction.rubber_band import snap_step
+
+    object_id = window.doc.selected_id
+    obj = window.doc.object(object_id)
+    step = snap_step(obj.points3d())
+    start = screen_pos(window, obj.curve.control_points[3])
+    drag(window, start, start + QPoint(13, -37), modifier=Qt.KeyboardModifier.ControlModifier)
+    moved = window.doc.object(object_id).curve.control_points[3]
+    assert not np.allclose(moved, obj.curve.control_points[3])
+    np.testing.assert_allclose(moved / step, np.round(moved / step), atol=1e-9)
+
+
+def test_colour_bar_goes_with_its_surface_and_design(window) -> None:  # type: ignore[no-untyped-def]
+    window.add_object("Rational sphere")
+    window.surface_properties.color_mode.setCurrentText("gaussian")
+    assert len(window.plotter.scalar_bars) == 1
+    assert_agree(window)
+    window.files.open_path(EXAMPLES / "seven-point-cubic.json")
+    assert len(window.plotter.scalar_bars) == 0
+    assert_agree(window)
+
+
+def test_hover_marker_goes_when_its_object_is_hidden_and_fit_ignores_hidden_objects(window) -> None:  # type: ignore[no-untyped-def]
+    from dataclasses import replace
+
+    from app.commands import ReplaceObject
+
+    object_id = window.doc.selected_id
+    QTest.mouseMove(window.plotter, screen_pos(window, window.doc.object(object_id).curve.control_points[5]))
+    assert window.hover_actor.GetVisibility()
+    obj = window.doc.object(object_id)
+    window.undo.push(ReplaceObject(window.doc, object_id, obj, replace(obj, display=replace(obj.display,
+                                                                                          visible=False)), "Hide"))
+    assert not window.hover_actor.GetVisibility()
+    assert window.scene.visible_points() is None
+    assert_agree(window)
+
+
+def test_status_line_follows_knot_edits_and_names_knots_by_value(window) -> None:  # type: ignore[no-untyped-def]
+    object_id = window.doc.selected_id
+    window.doc.select(object_id, 3)
+    QApplication.processEvents()
+    before = window.hover_label.text()
+    assert "t*=0.5" in before
+    window.curve_properties.ruler.insert_requested.emit(0.3)
+    QApplication.processEvents()
+    assert window.undo.undoText() == "Insert knot 0.3"
+    assert window.hover_label.text() != before and "t*=" in window.hover_label.text()
+    knots = window.doc.object(object_id).curve.knots
+    index = int(np.flatnonzero(knots == 0.3)[0])
+    window.curve_properties.ruler.remove_requested.emit(index)
+    assert window.undo.undoText() == "Remove knot 0.3"
+
+
+def test_a_refusal_clears_when_a_later_edit_succeeds(window) -> None:  # type: ignore[no-untyped-def]
+    panel = window.curve_properties
+    _type_into(panel.degree, "9")
+    assert panel.error.isVisibleTo(panel)
+    window.add_curve()                              # any later change of the document
+    window.doc.select(window.doc.ids()[0], None)
+    assert not panel.error.isVisibleTo(panel)
+
+
+def test_about_names_the_version(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from app.help import version
+
+    assert version()
+    timer = close_modals(qtbot)
+    try:
+        _action(window, "&Help", "&About Knotwork").trigger()
+    finally:
+        timer.stop()
