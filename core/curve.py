@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from .direction import Direction
 from .knots import check_degree, check_mode
 from .piecewise import SpanBasis, derivative_coefficients, horner
+from .rational import rational_basis_derivatives, unstable_spans
 from .validation import check_count, check_points, check_weights, wrap_rows
 
 FloatArray = NDArray[np.float64]
@@ -45,7 +46,7 @@ class BSplineCurve:
     [[0.0, 0.0], [4.0, 0.0]]
     """
 
-    __slots__ = ("_points", "_weights", "_dir", "_homogeneous", "_coeffs")
+    __slots__ = ("_points", "_weights", "_dir", "_homogeneous", "_coeffs", "_unstable")
 
     def __init__(self, control_points: ArrayLike, degree: int = 3, knots: ArrayLike | None = None,
                  weights: ArrayLike | None = None, mode: str = "clamped") -> None:
@@ -58,6 +59,7 @@ class BSplineCurve:
         self._dir = Direction(n, p, mode, knots)
         self._homogeneous: FloatArray | None = None
         self._coeffs: FloatArray | None = None
+        self._unstable: NDArray[np.bool_] | None = None
 
     # ----------------------------------------------------------------- properties
     @property
@@ -150,7 +152,11 @@ class BSplineCurve:
     def evaluate(self, params: ArrayLike) -> FloatArray:
         """Points on the curve, (m, d), for m parameters (one vectorised pass)."""
         u = self.parameters(params)
-        return horner(self._power_coefficients(), self.span_basis, u, project=self.is_rational)
+        if self.is_rational:
+            return self._rational(u, 0)[0]
+        points = horner(self._power_coefficients(), self.span_basis, u)
+        self._snap_clamped_ends(u, points)
+        return points
 
     def derivatives(self, params: ArrayLike, order: int = 1) -> FloatArray:
         """Points and derivatives (order+1, m, d): ``[k]`` is d^k C / du^k (exact for NURBS).
@@ -161,13 +167,49 @@ class BSplineCurve:
         if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 0:
             raise ValueError(f"order: must be an integer >= 0, got {order!r}")
         u = self.parameters(params)
+        if self.is_rational:
+            return self._rational(u, int(order))
+        out = self._homogeneous_derivatives(u, int(order))
+        self._snap_clamped_ends(u, out[0])
+        return out
+
+    def _homogeneous_derivatives(self, u: FloatArray, order: int) -> FloatArray:
         basis = self.span_basis
         coeffs = self._power_coefficients()
-        raw = np.stack([horner(derivative_coefficients(coeffs, basis.width, k), basis, u)
-                        if k else horner(coeffs, basis, u) for k in range(order + 1)])
-        if not self.is_rational:
-            return raw
-        return rational_derivatives(raw)
+        return np.stack([horner(derivative_coefficients(coeffs, basis.width, k), basis, u)
+                         if k else horner(coeffs, basis, u) for k in range(order + 1)])
+
+    def _rational(self, u: FloatArray, order: int) -> FloatArray:
+        """NURBS derivatives: the power-basis fast path, redone from the basis functions on the
+        spans whose weights spread too far for it (:mod:`core.rational`); clamped ends are the
+        end control points exactly."""
+        if order == 0:
+            out = horner(self._power_coefficients(), self.span_basis, u, project=True)[None]
+        else:
+            out = rational_derivatives(self._homogeneous_derivatives(u, order))
+        if self._unstable is None:
+            self._unstable = unstable_spans(self.span_basis.spans, self.degree, self.wrapped_weights)
+        if np.any(self._unstable):
+            self._redo_unstable(u, out)
+        self._snap_clamped_ends(u, out[0])
+        return out
+
+    def _redo_unstable(self, u: FloatArray, out: FloatArray) -> None:
+        basis = self.span_basis
+        located = basis.locate(u)
+        redo = np.flatnonzero(self._unstable[located])  # type: ignore[index]
+        if redo.size:
+            out[:, redo] = rational_basis_derivatives(
+                self.knots, self.degree, basis.spans[located[redo]], u[redo],
+                self.wrapped_control_points, self.wrapped_weights, out.shape[0] - 1)
+
+    def _snap_clamped_ends(self, u: FloatArray, points: FloatArray) -> None:
+        """A clamped end is the end control point (the divide ``w P / w`` may miss it by an ulp)."""
+        t, p = self.knots, self.degree
+        ends = ((t[p], t[0] == t[p], 0), (t[-p - 1], t[-1] == t[-p - 1], -1))
+        for value, clamped, index in ends:
+            if clamped:
+                points[u == value] = self.wrapped_control_points[index]
 
     # ----------------------------------------------------------------- new values
     def _replace(self, **changes: object) -> "BSplineCurve":
