@@ -7,7 +7,8 @@ Public API::
 See README.md for the conventions (NURBS Book knot vectors with n + p + 1 entries, modes
 open / clamped / closed, right-limit evaluation at interior knots).
 """
-from .analysis import arc_length, curvature, frenet_frame, surface_curvatures, torsion
+from .analysis import curvature, frenet_frame, surface_curvatures, torsion
+from .arclength import arc_length, parameter_at_length
 from .basis import basis_functions
 from .bezier import bernstein, bezier_curve, bezier_surface, de_boor, de_casteljau
 from .cache import CurveSampler, SurfaceSampler
@@ -41,5 +42,5 @@ __all__ = [
     "bernstein", "bezier_curve", "bezier_surface", "de_boor", "de_casteljau",
     "CurveSampler", "SurfaceSampler", "Hull", "convex_hull", "strong_convex_hulls",
     "MAX_DEGREE", "MODES", "generate_knots", "breakpoints", "sample_parameters",
-    "arc_length", "curvature", "frenet_frame", "surface_curvatures", "torsion",
+    "arc_length", "parameter_at_length", "curvature", "frenet_frame", "surface_curvatures", "torsion",
 ]

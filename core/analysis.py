@@ -9,6 +9,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .arclength import arc_length as arc_length  # re-exported: it lived here first
 from .curve import BSplineCurve
 from .surface import BSplineSurface
 
@@ -63,16 +64,6 @@ def frenet_frame(curve: BSplineCurve, params: ArrayLike) -> tuple[FloatArray, Fl
         binormal = np.where(bn > 1e-14 * np.max(bn, initial=1e-300), b / bn, np.nan)
     normal = np.cross(binormal, tangent)
     return tangent, normal, binormal
-
-
-def arc_length(curve: BSplineCurve, points_per_span: int = 16) -> float:
-    """Length of the curve by Gauss-Legendre quadrature on each span."""
-    nodes, weights = np.polynomial.legendre.leggauss(points_per_span)
-    basis = curve.span_basis
-    lo, width = basis.low, basis.width
-    params = (lo[:, None] + 0.5 * (nodes[None, :] + 1.0) * width[:, None]).ravel()
-    speed = np.linalg.norm(curve.derivatives(params, 1)[1], axis=1).reshape(lo.size, -1)
-    return float(np.sum(0.5 * width[:, None] * weights[None, :] * speed))
 
 
 def surface_curvatures(surface: BSplineSurface, u: ArrayLike, v: ArrayLike) -> tuple[FloatArray, FloatArray]:
