@@ -11,6 +11,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .arclength import arc_length as arc_length  # re-exported: it lived here first
 from .curve import BSplineCurve
+from .singular import blended_curvatures
 from .surface import BSplineSurface
 
 FloatArray = NDArray[np.float64]
@@ -70,15 +71,9 @@ def surface_curvatures(surface: BSplineSurface, u: ArrayLike, v: ArrayLike) -> t
     """Gaussian and mean curvature on the grid, from the fundamental forms.
 
     ``K = (LN - M^2) / (EG - F^2)``, ``H = (EN - 2FM + GL) / (2 (EG - F^2))``, with the normal
-    of :meth:`BSplineSurface.normals` (so signs follow its orientation).
+    of :meth:`BSplineSurface.normals` (so signs follow its orientation). At poles and collapsed
+    rows both are limits (:func:`core.singular.blended_curvatures`).
     """
-    d = surface.derivatives(u, v, 2)
-    su, sv, suu, suv, svv = d[1, 0], d[0, 1], d[2, 0], d[1, 1], d[0, 2]
-    n = surface.normals(u, v)
-    e_, f_, g_ = (np.einsum("...i,...i->...", a, b) for a, b in ((su, su), (su, sv), (sv, sv)))
-    l_, m_, n_ = (np.einsum("...i,...i->...", a, n) for a in (suu, suv, svv))
-    det = e_ * g_ - f_ * f_
-    with np.errstate(divide="ignore", invalid="ignore"):
-        gauss = np.where(det > 0, (l_ * n_ - m_ * m_) / det, np.nan)
-        mean = np.where(det > 0, (e_ * n_ - 2 * f_ * m_ + g_ * l_) / (2 * det), np.nan)
-    return gauss, mean
+    uu = surface.directions[0].parameters(u, "u")
+    vv = surface.directions[1].parameters(v, "v")
+    return blended_curvatures(surface, uu, vv, surface.derivatives(uu, vv, 2))

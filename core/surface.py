@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .basis import local_basis
 from .direction import Direction
+from .singular import blended_normals, collapsed_ends, has_degenerate_points, unit_normals
 from .validation import check_count, check_points, check_weights, wrap_rows
 
 FloatArray = NDArray[np.float64]
@@ -156,27 +157,15 @@ class BSplineSurface:
     def normals(self, u: ArrayLike, v: ArrayLike) -> FloatArray:
         """Unit normals ``S_u x S_v / |S_u x S_v|`` on the grid (len(u), len(v), 3).
 
-        Where the cross product vanishes (a pole, a collapsed edge), the normal is taken from
-        a point a little inside the domain.
+        Where a partial vanishes (a pole, a collapsed edge) the normal is its limit from inside
+        the domain (:mod:`core.singular`); NaN where no limit exists.
         """
         uu = self._u.parameters(u, "u")
         vv = self._v.parameters(v, "v")
-        normal = self._raw_normals(uu, vv)
-        length = np.linalg.norm(normal, axis=2)
-        scale = float(np.nanmax(length)) if length.size else 0.0
-        bad = ~(length > 1e-10 * max(scale, 1e-300))
-        if np.any(bad):
-            (u0, u1), (v0, v1) = self.domain
-            nudge_u = np.clip(uu, u0 + 1e-6 * (u1 - u0), u1 - 1e-6 * (u1 - u0))
-            nudge_v = np.clip(vv, v0 + 1e-6 * (v1 - v0), v1 - 1e-6 * (v1 - v0))
-            for i, j in np.argwhere(bad):
-                normal[i, j] = self._raw_normals(nudge_u[i:i + 1], nudge_v[j:j + 1])[0, 0]
-            length = np.linalg.norm(normal, axis=2)
-        return normal / np.where(length > 0, length, 1.0)[..., None]
-
-    def _raw_normals(self, u: FloatArray, v: FloatArray) -> FloatArray:
-        d = self.derivatives(u, v, 1)
-        return np.cross(d[1, 0], d[0, 1])
+        d = self.derivatives(uu, vv, 1)
+        if not has_degenerate_points(self, d) and not collapsed_ends(self):
+            return unit_normals(self, uu, vv, d)
+        return blended_normals(self, uu, vv, self.derivatives(uu, vv, 2))
 
     # ----------------------------------------------------------------- new values
     def _replace(self, **changes: object) -> "BSplineSurface":
