@@ -141,6 +141,7 @@ class Camera:
 class Design:
     objects: tuple[DesignObject, ...] = ()
     camera: Camera | None = None
+    description: str = ""   # one line: what the design shows (written only when not empty)
 
     def names(self) -> list[str]:
         return [o.name for o in self.objects]

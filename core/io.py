@@ -8,7 +8,8 @@ version is migrated (see :data:`MIGRATIONS`).
 
 Format (version 2)::
 
-    {"format": "knotwork-design", "version": 2, "knot_convention": "...", "camera": {...} | null,
+    {"format": "knotwork-design", "version": 2, "description": "..."?, "knot_convention": "...",
+     "camera": {...} | null,
      "objects": [{"type": "curve", "name": ..., "degree": 3, "mode": "clamped",
                   "control_points": [[x, y, z], ...], "weights": [...]?, "knots": [...]?,
                   "display": {...}}, ...]}
@@ -54,9 +55,11 @@ class DesignFileError(SplineError):
 
 # ---------------------------------------------------------------------------- writing
 def design_to_dict(design: Design) -> dict[str, Any]:
+    description = {"description": design.description} if design.description else {}
     return {
         "format": FORMAT,
         "version": VERSION,
+        **description,
         "knot_convention": KNOT_CONVENTION,
         "camera": None if design.camera is None else {
             "position": list(map(float, design.camera.position)),
@@ -326,7 +329,7 @@ def design_from_dict(data: Any) -> Design:
     cam = data.get("camera")
     camera = None if cam is None else Camera(tuple(cam["position"]), tuple(cam["focal_point"]),
                                             tuple(cam["view_up"]))
-    return Design(tuple(objects), camera)
+    return Design(tuple(objects), camera, data.get("description", ""))
 
 
 def loads(text: str | bytes) -> Design:

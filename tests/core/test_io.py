@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from pathlib import Path
 
 import jsonschema
@@ -186,10 +187,23 @@ def test_atomic_save_keeps_the_old_file_when_writing_fails(tmp_path: Path, monke
     assert load_design(path) == EXAMPLES["helix.json"]()
 
 
+NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?")
+
+
+def assert_same_but_float_noise(committed: str, generated: str, name: str) -> None:
+    """The text with every number masked must be identical; the numbers must agree to 1e-12 of
+    the file's scale (the interpolation solve differs in the last digits between numpy builds)."""
+    assert NUMBER.sub("#", committed) == NUMBER.sub("#", generated), f"{name} is stale: run python -m core.examples"
+    old, new = (np.array([float(x) for x in NUMBER.findall(t)]) for t in (committed, generated))
+    scale = max(1.0, float(np.abs(new).max(initial=0.0)))
+    np.testing.assert_allclose(old, new, rtol=1e-12, atol=1e-12 * scale,
+                               err_msg=f"{name} is stale: run python -m core.examples")
+
+
 def test_committed_examples_match_their_generator_and_the_schema() -> None:
     for name, build in EXAMPLES.items():
         text = (EXAMPLES_DIR / name).read_text()
-        assert text == dumps(build()), f"{name} is stale: run python -m core.examples"
+        assert_same_but_float_noise(text, dumps(build()), name)
         jsonschema.validate(json.loads(text), SCHEMA)
     assert sorted(p.name for p in EXAMPLES_DIR.glob("*.json")) == sorted(EXAMPLES)
 

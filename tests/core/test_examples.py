@@ -1,0 +1,80 @@
+"""The seeds' examples are faithful to the seeds and say what they show (issue 9, part 4)."""
+from __future__ import annotations
+
+import json
+import re
+
+import jsonschema
+import numpy as np
+import pytest
+from scipy.optimize import minimize_scalar
+
+from core.design import Design
+from core.examples import EXAMPLES, helix, multiple_points_vs_knots, seed_circle_parametrisation
+from core.io import SCHEMA_PATH, DesignFileError, dumps, loads
+
+SCHEMA = json.loads(SCHEMA_PATH.read_text())
+
+
+@pytest.mark.parametrize("name", sorted(EXAMPLES))
+def test_every_example_has_a_one_line_description_naming_its_seed(name: str) -> None:
+    description = EXAMPLES[name]().description
+    assert re.match(r"^Seed 00[0-2]: \S", description) and "\n" not in description
+    assert json.loads(dumps(EXAMPLES[name]()))["description"] == description
+
+
+def test_description_round_trips_and_is_optional() -> None:
+    design = Design(EXAMPLES["seven-point-cubic.json"]().objects, description="a note")
+    assert loads(dumps(design)) == design
+    plain = Design(design.objects)
+    assert "description" not in json.loads(dumps(plain)) and loads(dumps(plain)).description == ""
+
+
+def test_a_description_that_is_not_a_string_is_refused() -> None:
+    data = json.loads(dumps(EXAMPLES["seven-point-cubic.json"]()))
+    data["description"] = 3
+    with pytest.raises(jsonschema.ValidationError):
+        jsonschema.validate(data, SCHEMA)
+    with pytest.raises(DesignFileError, match="description"):
+        loads(json.dumps(data))
+
+
+def test_multiple_points_keep_five_points_and_two_segments() -> None:
+    a, b, c, knot, point = (o.curve for o in multiple_points_vs_knots().objects)
+    for curve in (a, b, c):
+        assert curve.control_points.shape[0] == 5 and curve.span_basis.spans.size == 2   # Q3, Q4
+    base = a.control_points
+    assert np.array_equal(b.control_points[2] - [8, 0, 0], base[1])
+    assert np.array_equal(c.control_points[2] - [16, 0, 0], base[1])
+    assert np.array_equal(c.control_points[3] - [16, 0, 0], base[1])
+    assert knot.knots.tolist() == [0, 1, 2, 3, 4, 4, 4, 5, 6, 7, 8]
+    # one polygon: the multiple-point curve's distinct points are the knot curve's points
+    shifted = point.control_points - [8, 0, 0]
+    distinct = shifted[np.r_[True, np.any(np.diff(shifted, axis=0) != 0, axis=1)]]
+    assert np.array_equal(distinct, knot.control_points)
+    # both interpolate K3, with and without the straight pieces either side
+    k3 = knot.control_points[3]
+    np.testing.assert_allclose(knot.evaluate([4.0])[0], k3, atol=1e-15)
+    assert np.allclose(point.evaluate(point.knots[[6]])[0] - [8, 0, 0], k3)
+
+
+def test_seed_circle_is_the_seeds_parametrisation() -> None:
+    seed = seed_circle_parametrisation().objects[0].curve
+    t = np.linspace(-1, 1, 401)
+    expected = np.column_stack([2 * t / (1 + t**2), (1 - t**2) / (1 + t**2), np.zeros_like(t)])
+    np.testing.assert_allclose(seed.evaluate(t), expected, atol=1e-15, rtol=0)
+
+
+def test_helix_description_states_its_true_deviation() -> None:
+    design = helix()
+    stated = float(re.search(r"within (\S+) of the true helix", design.description).group(1))
+    curve = design.objects[0].curve
+
+    def distance(point: np.ndarray) -> float:
+        guess = point[2] / 0.4
+        foot = minimize_scalar(lambda s: np.sum((np.array([2 * np.cos(s), 2 * np.sin(s), 0.4 * s]) - point) ** 2),
+                               bounds=(guess - 0.5, guess + 0.5), method="bounded", options={"xatol": 1e-10})
+        return float(np.sqrt(foot.fun))
+
+    measured = max(distance(q) for q in curve.evaluate(np.linspace(*curve.domain, 1201)))
+    assert 0.7 * stated <= measured <= 1.05 * stated
