@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from .direction import Direction
 from .knots import check_degree, check_mode
-from .piecewise import SpanBasis, derivative_coefficients, horner
+from .piecewise import SpanBasis, derivative_coefficients, horner, is_sorted, positions_of
 from .rational import rational_basis_derivatives, unstable_spans
 from .validation import check_count, check_points, check_weights, wrap_rows
 
@@ -152,10 +152,11 @@ class BSplineCurve:
     def evaluate(self, params: ArrayLike) -> FloatArray:
         """Points on the curve, (m, d), for m parameters (one vectorised pass)."""
         u = self.parameters(params)
+        ordered = is_sorted(u)
         if self.is_rational:
-            return self._rational(u, 0)[0]
-        points = horner(self._power_coefficients(), self.span_basis, u)
-        self._snap_clamped_ends(u, points)
+            return self._rational(u, 0, ordered)[0]
+        points = horner(self._power_coefficients(), self.span_basis, u, sorted_params=ordered)
+        self._snap_clamped_ends(u, ordered, points)
         return points
 
     def derivatives(self, params: ArrayLike, order: int = 1) -> FloatArray:
@@ -167,31 +168,33 @@ class BSplineCurve:
         if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 0:
             raise ValueError(f"order: must be an integer >= 0, got {order!r}")
         u = self.parameters(params)
+        ordered = is_sorted(u)
         if self.is_rational:
-            return self._rational(u, int(order))
-        out = self._homogeneous_derivatives(u, int(order))
-        self._snap_clamped_ends(u, out[0])
+            return self._rational(u, int(order), ordered)
+        out = self._homogeneous_derivatives(u, int(order), ordered)
+        self._snap_clamped_ends(u, ordered, out[0])
         return out
 
-    def _homogeneous_derivatives(self, u: FloatArray, order: int) -> FloatArray:
+    def _homogeneous_derivatives(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:
         basis = self.span_basis
         coeffs = self._power_coefficients()
-        return np.stack([horner(derivative_coefficients(coeffs, basis.width, k), basis, u)
-                         if k else horner(coeffs, basis, u) for k in range(order + 1)])
+        return np.stack([horner(derivative_coefficients(coeffs, basis.width, k) if k else coeffs,
+                                basis, u, sorted_params=ordered) for k in range(order + 1)])
 
-    def _rational(self, u: FloatArray, order: int) -> FloatArray:
+    def _rational(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:
         """NURBS derivatives: the power-basis fast path, redone from the basis functions on the
         spans whose weights spread too far for it (:mod:`core.rational`); clamped ends are the
         end control points exactly."""
         if order == 0:
-            out = horner(self._power_coefficients(), self.span_basis, u, project=True)[None]
+            out = horner(self._power_coefficients(), self.span_basis, u, project=True,
+                         sorted_params=ordered)[None]
         else:
-            out = rational_derivatives(self._homogeneous_derivatives(u, order))
+            out = rational_derivatives(self._homogeneous_derivatives(u, order, ordered))
         if self._unstable is None:
             self._unstable = unstable_spans(self.span_basis.spans, self.degree, self.wrapped_weights)
         if np.any(self._unstable):
             self._redo_unstable(u, out)
-        self._snap_clamped_ends(u, out[0])
+        self._snap_clamped_ends(u, ordered, out[0])
         return out
 
     def _redo_unstable(self, u: FloatArray, out: FloatArray) -> None:
@@ -203,13 +206,14 @@ class BSplineCurve:
                 self.knots, self.degree, basis.spans[located[redo]], u[redo],
                 self.wrapped_control_points, self.wrapped_weights, out.shape[0] - 1)
 
-    def _snap_clamped_ends(self, u: FloatArray, points: FloatArray) -> None:
-        """A clamped end is the end control point (the divide ``w P / w`` may miss it by an ulp)."""
+    def _snap_clamped_ends(self, u: FloatArray, ordered: bool, points: FloatArray) -> None:
+        """A clamped end is the end control point (Horner and the divide ``w P / w`` may miss it
+        by an ulp)."""
         t, p = self.knots, self.degree
         ends = ((t[p], t[0] == t[p], 0), (t[-p - 1], t[-1] == t[-p - 1], -1))
         for value, clamped, index in ends:
             if clamped:
-                points[u == value] = self.wrapped_control_points[index]
+                points[positions_of(u, value, ordered)] = self.wrapped_control_points[index]
 
     # ----------------------------------------------------------------- new values
     def _replace(self, **changes: object) -> "BSplineCurve":

@@ -76,18 +76,32 @@ def derivative_coefficients(coeffs: FloatArray, width: FloatArray, order: int) -
     return coeffs[:, order:, :] * scale
 
 
+def is_sorted(params: FloatArray) -> bool:
+    """Whether ``params`` are non-decreasing (then each span's parameters form one block)."""
+    return params.shape[0] < 2 or bool(np.all(params[1:] >= params[:-1]))
+
+
+def positions_of(params: FloatArray, value: float, sorted_params: bool) -> NDArray[np.intp]:
+    """Indices of the parameters equal to ``value``: a binary search when they are sorted."""
+    if sorted_params:
+        return np.arange(np.searchsorted(params, value, "left"), np.searchsorted(params, value, "right"))
+    return np.flatnonzero(params == value)
+
+
 def horner(coeffs: FloatArray, basis: SpanBasis, params: FloatArray,
-           project: bool = False) -> FloatArray:
+           project: bool = False, sorted_params: bool | None = None) -> FloatArray:
     """Evaluate per-span polynomials ``coeffs`` (S, q+1, D) at ``params``; returns (m, D).
 
     With ``project`` the last coordinate is a weight: the result is (m, D-1), the first
-    coordinates divided by it (the homogeneous divide of a rational curve)."""
+    coordinates divided by it (the homogeneous divide of a rational curve). ``sorted_params``
+    passes on a caller's :func:`is_sorted` (None: checked here)."""
     m = params.shape[0]
     dim = coeffs.shape[2]
     if m == 0:
         return np.empty((0, dim - 1 if project else dim))
-    is_sorted = m < 2 or bool(np.all(params[1:] >= params[:-1]))
-    if is_sorted and m >= _MIN_BLOCK * basis.low.size:
+    if sorted_params is None:
+        sorted_params = is_sorted(params)
+    if sorted_params and m >= _MIN_BLOCK * basis.low.size:
         return _horner_blocks(coeffs, basis, params, project)
     out = _horner_gather(coeffs, basis, params)
     return out[:, :-1] / out[:, -1:] if project else out
