@@ -47,6 +47,10 @@ def test_cusp_and_straight_line_have_their_analytic_lengths() -> None:
     # C'(t) = 3 ((1-2t)^2, 1-2t): a cusp at t = 1/2 and length 2^(3/2) - 1
     cusp = BSplineCurve([[0, 0], [1, 1], [0, 1], [1, 0]], 3)
     assert arc_length(cusp) == pytest.approx(2**1.5 - 1, rel=1e-12, abs=0)
+    # out and back along x, turning at t = 1/3 (not a bisection point): 1/3 out, 4/3 back
+    turn = BSplineCurve([[0, 0], [1, 0], [-1, 0]], 2)
+    assert arc_length(turn) == pytest.approx(5 / 3, rel=1e-12, abs=0)
+    assert parameter_at_length(turn, [2 / 3])[0] == pytest.approx(2 / 3, rel=1e-12)
     # unevenly spaced collinear points: the speed varies, the length is the distance
     line = BSplineCurve([[0, 0, 0], [0.1, 0.2, 0.2], [2, 4, 4], [2.5, 5, 5]], 2, weights=[1, 3, 0.5, 1])
     assert arc_length(line) == pytest.approx(7.5, rel=1e-12, abs=0)
