@@ -163,7 +163,8 @@ class BSplineCurve:
         """Points and derivatives (order+1, m, d): ``[k]`` is d^k C / du^k (exact for NURBS).
 
         Rational derivatives follow the quotient (Leibniz) rule of seed 000, The NURBS Book A4.2:
-        ``C^(k) = (A^(k) - sum_{i=1..k} binom(k, i) w^(i) C^(k-i)) / w``.
+        ``C^(k) = (A^(k) - sum_{i=1..k} binom(k, i) w^(i) C^(k-i)) / w``; on spans whose weights
+        spread too far for the power basis, in the stable form of :mod:`core.rational`.
         """
         if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 0:
             raise ValueError(f"order: must be an integer >= 0, got {order!r}")
@@ -193,14 +194,14 @@ class BSplineCurve:
         if self._unstable is None:
             self._unstable = unstable_spans(self.span_basis.spans, self.degree, self.wrapped_weights)
         if np.any(self._unstable):
-            self._redo_unstable(u, out)
+            self._redo_unstable(u, out, self._unstable)
         self._snap_clamped_ends(u, ordered, out[0])
         return out
 
-    def _redo_unstable(self, u: FloatArray, out: FloatArray) -> None:
+    def _redo_unstable(self, u: FloatArray, out: FloatArray, unstable: NDArray[np.bool_]) -> None:
         basis = self.span_basis
         located = basis.locate(u)
-        redo = np.flatnonzero(self._unstable[located])  # type: ignore[index]
+        redo = np.flatnonzero(unstable[located])
         if redo.size:
             out[:, redo] = rational_basis_derivatives(
                 self.knots, self.degree, basis.spans[located[redo]], u[redo],
