@@ -33,6 +33,7 @@ class Document(QObject):
         self._order: list[int] = []
         self._next_id = 1
         self.camera: Camera | None = None
+        self.description = ""                   # the design's one-line description (kept, not edited)
         self.selected_id: int | None = None
         self.selected_point: Any = None            # the point clicked last (the "current" one)
         self.selected_points: tuple[Any, ...] = ()  # every selected point of the selected object
@@ -65,7 +66,7 @@ class Document(QObject):
         return f"{base} {k}"
 
     def design(self) -> Design:
-        return Design(tuple(self._objects[i] for i in self._order), self.camera)
+        return Design(tuple(self._objects[i] for i in self._order), self.camera, self.description)
 
     def selected_object(self) -> DesignObject | None:
         return None if self.selected_id is None else self._objects.get(self.selected_id)
@@ -80,6 +81,7 @@ class Document(QObject):
             self._order.append(self._next_id)
             self._next_id += 1
         self.camera = design.camera
+        self.description = design.description
         self.selected_id = self._order[0] if self._order else None
         self.selected_point, self.selected_points = None, ()
         self.reset.emit()

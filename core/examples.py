@@ -23,7 +23,7 @@ def _curve(name: str, curve: BSplineCurve, color: str, **display: object) -> Cur
 
 
 def seven_point_cubic() -> Design:
-    return Design((_curve("cubic, 7 points", BSplineCurve(SEVEN, 3), "#1f77b4"),),
+    return Design((_curve("seed cubic", BSplineCurve(SEVEN, 3), "#1f77b4"),),
                   description="Seed 000: a cubic B-spline on seven control points, clamped so it "
                               "passes through the end points")
 

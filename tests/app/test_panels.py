@@ -134,7 +134,7 @@ def test_objects_panel_add_duplicate_rename_hide_delete(window) -> None:  # type
     window.add_curve()
     assert len(window.doc.ids()) == 2 and panel.list.count() == 2
     panel.duplicate_selected()
-    assert [window.doc.object(i).name for i in window.doc.ids()] == ["cubic, 7 points", "curve", "curve copy"]
+    assert [window.doc.object(i).name for i in window.doc.ids()] == ["seed cubic", "curve", "curve copy"]
     item = panel.list.item(2)
     item.setText("my curve")
     assert window.doc.object(window.doc.ids()[2]).name == "my curve"
