@@ -56,7 +56,9 @@ class PointDragger:
         self.picker.SetTolerance(0.012)
         self.style = vtkInteractorStyleTrackballCamera()
         self._panning = False
-        plotter.iren.interactor.SetInteractorStyle(self.style)
+        # through pyvista, not on the VTK interactor: pyvista re-applies the style it knows after a
+        # double click (chart toggling), which would drop these observers and revive VTK's keys
+        plotter.iren.style = self.style
         for event, handler in (("LeftButtonPressEvent", self._press), ("MouseMoveEvent", self._move),
                                ("LeftButtonReleaseEvent", self._release),
                                ("CharEvent", lambda o, e: None)):   # no VTK key bindings
