@@ -75,6 +75,7 @@ class CurveProperties(QWidget):
         layout.addWidget(self.table)
         self.table.cell_edited.connect(self._cell_edited)
         self.table.row_selected.connect(lambda row: self.doc.select(self.doc.selected_id, row))
+        self.table.edit_dropped.connect(self.error.show_error)
         self.weight.weight_changed.connect(self._weight_changed)
         return box
 

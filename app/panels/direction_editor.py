@@ -31,6 +31,7 @@ from core.errors import SplineError
 from core.knots import MODES
 
 from ..commands import ReplaceObject
+from .cell_edit import drop_open_edit
 from .common import Editor, set_quietly
 from .knot_ruler import KnotRuler
 
@@ -108,6 +109,9 @@ class DirectionEditor(QGroupBox):
         set_quietly(self.degree, "setValue", d.degree)
         set_quietly(self.mode, "setCurrentText", d.mode)
         self.ruler.set_knots(d.knots, d.domain)
+        dropped = drop_open_edit(self.table, lambda row, _column: f"knots[{row}]{self.suffix}")
+        if dropped is not None:
+            self.editor.error.show_error(dropped)
         self.table.blockSignals(True)
         self.table.setRowCount(d.knots.size)
         for i, value in enumerate(d.knots):

@@ -4,8 +4,10 @@ from __future__ import annotations
 from typing import Any, Callable
 
 import numpy as np
-from PyQt6.QtCore import Qt, pyqtSignal
+from PyQt6.QtCore import QItemSelectionModel, Qt, pyqtSignal
 from PyQt6.QtWidgets import QAbstractItemView, QHeaderView, QTableWidget, QTableWidgetItem, QWidget
+
+from .cell_edit import drop_open_edit, open_editor, pending_text
 
 
 def _text(value: float) -> str:
@@ -20,12 +22,18 @@ def _item(value: float, editable: bool = True) -> QTableWidgetItem:
     return item
 
 
+def _same(stored: float, value: float) -> bool:
+    return bool(stored == value or (np.isnan(stored) and np.isnan(value)))
+
+
 class PointsTable(QTableWidget):
     """Rows are control points. ``cell_edited(row, column, value)`` fires on a user edit;
-    ``row_selected(row)`` when the user selects a row."""
+    ``row_selected(row)`` when the user selects a row; ``edit_dropped(notice)`` when a refresh
+    had to drop what the user was typing into a cell (see :mod:`.cell_edit`)."""
 
     cell_edited = pyqtSignal(int, int, float)
     row_selected = pyqtSignal(int)
+    edit_dropped = pyqtSignal(str)
 
     def __init__(self, headers: list[str], parent: QWidget | None = None,
                  label: Callable[[int], str] | None = None) -> None:
@@ -42,6 +50,7 @@ class PointsTable(QTableWidget):
         self._filling = False
 
     def fill(self, rows: np.ndarray, editable: list[bool] | None = None) -> None:
+        self._drop_open_edit()
         self._filling = True
         self.blockSignals(True)
         self.setRowCount(rows.shape[0])
@@ -53,13 +62,20 @@ class PointsTable(QTableWidget):
         self._filling = False
 
     def update_rows(self, rows: dict[int, np.ndarray]) -> None:
-        """Refresh a few rows (during a drag) without touching the others."""
+        """Refresh a few rows (during a drag) without touching the others. A cell being typed
+        into keeps its editor while its own value stays; if that value changes the edit is dropped."""
+        typing = self._typing_cell()
+        if typing is not None and typing[0] in rows:
+            item = self.item(*typing)
+            if item is None or not _same(item.data(Qt.ItemDataRole.UserRole), rows[typing[0]][typing[1]]):
+                self._drop_open_edit()
+                typing = None
         self.blockSignals(True)
         for r, values in rows.items():
             if r < self.rowCount():
                 for c, value in enumerate(values):
                     item = self.item(r, c)
-                    if item is not None:
+                    if item is not None and (r, c) != typing:
                         item.setText(_text(value))
                         item.setData(Qt.ItemDataRole.UserRole, float(value))
         self.blockSignals(False)
@@ -69,9 +85,25 @@ class PointsTable(QTableWidget):
         if row is None or row >= self.rowCount():
             self.clearSelection()
         else:
+            column = max(self.currentColumn(), 0)
             self.selectRow(row)
-            self.scrollToItem(self.item(row, 0))
+            # selectRow makes column 0 current: keep the clicked cell current, so F2 or typing edits it
+            self.selectionModel().setCurrentIndex(self.model().index(row, column),
+                                                  QItemSelectionModel.SelectionFlag.NoUpdate)
+            self.scrollToItem(self.item(row, column))
         self.blockSignals(False)
+
+    def _typing_cell(self) -> tuple[int, int] | None:
+        edit = open_editor(self)
+        if edit is None or pending_text(self) is None:
+            return None
+        return edit[0].row(), edit[0].column()
+
+    def _drop_open_edit(self) -> None:
+        header = self.horizontalHeaderItem
+        notice = drop_open_edit(self, lambda r, c: f"{header(c).text() if header(c) else c} of point {self.label(r)}")
+        if notice is not None:
+            self.edit_dropped.emit(notice)
 
     def _changed(self, item: QTableWidgetItem) -> None:
         if self._filling:

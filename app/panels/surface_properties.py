@@ -105,6 +105,7 @@ class SurfaceProperties(QWidget):
         layout.addWidget(self.table)
         self.table.cell_edited.connect(self._cell_edited)
         self.table.row_selected.connect(self._row_selected)
+        self.table.edit_dropped.connect(self.error.show_error)
         self.weight.weight_changed.connect(self._weight_changed)
         return box
 
