@@ -3,11 +3,12 @@ committed to its own point, or dropped with a notice next to the fields; never l
 never applied to another object, and Qt never complains about an orphaned editor."""
 from __future__ import annotations
 
+from contextlib import contextmanager
 from typing import Iterator
 
 import numpy as np
 import pytest
-from PyQt6.QtCore import QPoint, QPointF, Qt
+from PyQt6.QtCore import QPoint, QPointF, Qt, qInstallMessageHandler
 from PyQt6.QtGui import QAction, QWheelEvent
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QAbstractItemView, QApplication, QLineEdit, QTableWidget
@@ -15,11 +16,32 @@ from PyQt6.QtWidgets import QAbstractItemView, QApplication, QLineEdit, QTableWi
 from .conftest import drag, screen_pos
 
 
+ORPHANED = "does not belong to this view"
+
+
+@contextmanager
+def qt_messages(pass_on: bool = True) -> Iterator[list[str]]:
+    """Qt's own warnings (qWarning) while inside, caught with qInstallMessageHandler and, with
+    ``pass_on``, handed on to the handler before (pytest-qt's)."""
+    seen: list[str] = []
+
+    def handler(kind, context, message):  # type: ignore[no-untyped-def]
+        seen.append(message)
+        if pass_on and previous is not None:
+            previous(kind, context, message)
+
+    previous = qInstallMessageHandler(handler)
+    try:
+        yield seen
+    finally:
+        qInstallMessageHandler(previous)
+
+
 @pytest.fixture(autouse=True)
-def no_orphaned_editor(qtlog) -> Iterator[None]:  # type: ignore[no-untyped-def]
-    yield
-    orphaned = [r.message for r in qtlog.records if "does not belong to this view" in r.message]
-    assert not orphaned
+def no_orphaned_editor() -> Iterator[None]:
+    with qt_messages() as seen:
+        yield
+    assert not [m for m in seen if ORPHANED in m]
 
 
 @pytest.fixture
@@ -77,6 +99,14 @@ def assert_table_shows_document(table: QTableWidget, rows: np.ndarray) -> None:
     assert table.state() != QAbstractItemView.State.EditingState
     shown = np.array([[float(table.item(r, c).text()) for c in range(rows.shape[1])] for r in range(rows.shape[0])])
     np.testing.assert_allclose(shown, rows, rtol=1e-5)
+
+
+def test_the_warning_check_sees_an_orphaned_editor(curve) -> None:  # type: ignore[no-untyped-def]
+    """The check itself: Qt's warning for an editor the view does not own is caught."""
+    window, _ = curve
+    with qt_messages(pass_on=False) as seen:
+        window.curve_properties.table.commitData(QLineEdit())
+    assert any(ORPHANED in m for m in seen)
 
 
 def test_return_commits_the_typed_value_to_its_point(curve) -> None:  # type: ignore[no-untyped-def]
