@@ -13,7 +13,9 @@ from PyQt6.QtGui import QAction, QWheelEvent
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QAbstractItemView, QApplication, QLineEdit, QTableWidget
 
-from .conftest import drag, screen_pos
+from core.io import load_design
+
+from .conftest import EXAMPLES, drag, screen_pos
 
 
 ORPHANED = "does not belong to this view"
@@ -240,3 +242,22 @@ def test_undo_while_typing_a_knot_drops_it_with_a_notice(curve) -> None:  # type
     assert knots.state() != QAbstractItemView.State.EditingState
     assert knots.item(4, 0).text() == "0.25" and knots.item(5, 0).text() == "0.5"
     assert "knots[4]" in window.curve_properties.error.text()
+
+
+def test_undo_of_a_net_cell_being_typed_drops_the_edit_with_a_notice(curve) -> None:  # type: ignore[no-untyped-def]
+    window, _ = curve
+    window.load_design(load_design(EXAMPLES / "bezier-patch.json"))
+    object_id = window.doc.ids()[0]
+    window.doc.select(object_id, None)
+    table = window.surface_properties.table
+    net = window.doc.object(object_id).surface.control_net.reshape(-1, 3).copy()
+    press_return(start_typing(table, 5, 2, "7"))                # point (1, 1): z -> 7
+    assert window.doc.object(object_id).surface.control_net[1, 1, 2] == 7.0
+    start_typing(table, 5, 2, "8")
+    action(window, "Undo").trigger()
+    click_empty_view(window)
+    np.testing.assert_array_equal(window.doc.object(object_id).surface.control_net.reshape(-1, 3), net)
+    assert window.undo.canRedo()
+    assert table.state() != QAbstractItemView.State.EditingState
+    assert float(table.item(5, 2).text()) == net[5, 2]
+    assert "z of point 1,1" in window.surface_properties.error.text()
