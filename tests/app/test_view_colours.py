@@ -18,7 +18,7 @@ from app.scene import style
 from .conftest import drag, save_grab, screen_pos
 
 # keys VTK's default interactor style binds: stereo, wireframe, surface, joystick, trackball,
-# exit, user, pick, reset, fly-to
+# exit, user, pick, reset camera
 VTK_KEYS = "3wsjteupr"
 
 
@@ -91,9 +91,12 @@ def test_the_colour_check_sees_a_magenta_view(window) -> None:  # type: ignore[n
 
 def test_vtk_keys_after_a_double_click_leave_the_view_in_the_scene_s_colours(window) -> None:  # type: ignore[no-untyped-def]
     double_click(window)
+    before, camera = view_pixels(window), window.plotter.camera_position
     for key in VTK_KEYS:
         type_on_view(window, key)
         assert_scene_colours(window, f"double-click-then-{key}")
+    assert window.plotter.camera_position == camera
+    np.testing.assert_array_equal(view_pixels(window), before)      # no wireframe, no stereo: nothing
 
 
 def test_a_double_click_keeps_point_dragging(window) -> None:  # type: ignore[no-untyped-def]
