@@ -36,6 +36,7 @@ from core.errors import SplineError
 from core.knots import MODES
 
 from ..commands import ReplaceObject
+from .cell_edit import drop_open_edit
 from .common import Editor
 from .knot_ruler import KnotRuler
 from .signals import signals_blocked
@@ -104,6 +105,9 @@ class DirectionEditor(QGroupBox):
             self.degree.setValue(d.degree)
             self.mode.setCurrentText(d.mode)
         self.ruler.set_knots(d.knots, d.domain)
+        dropped = drop_open_edit(self.table, lambda row, _column: f"knots[{row}]{self.suffix}")
+        if dropped is not None:
+            self.editor.error.show_error(dropped)
         self.table.blockSignals(True)
         self.table.setRowCount(d.knots.size)
         for i, value in enumerate(d.knots):

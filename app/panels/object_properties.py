@@ -36,6 +36,7 @@ class ObjectProperties(QWidget):
         self.weight = WeightEditor()
         self.table.cell_edited.connect(self._cell_edited)
         self.table.rows_selected.connect(self._rows_selected)
+        self.table.edit_dropped.connect(self.error.show_error)       # a half-typed cell a refresh closed
         self.weight.weight_changed.connect(self._weight_changed)
 
     # ------------------------------------------------------------------ to override
