@@ -26,6 +26,7 @@ from core.errors import SplineError
 
 from ..commands import ReplaceObject
 from ..document import Document
+from ..scene import quick_press_fix
 from ..scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
 from .rubber_band import RubberBand, snap_step
 
@@ -63,7 +64,7 @@ class PointDragger:
         self._panning = False
         # through pyvista, not on the VTK interactor: pyvista re-applies the style it knows after a
         # double click (chart toggling), which would drop these observers and revive VTK's keys
-        plotter.iren.style = self.style
+        quick_press_fix.install(plotter, self.style)
         for event, handler in (("LeftButtonPressEvent", self._press), ("MouseMoveEvent", self._move),
                                ("LeftButtonReleaseEvent", self._release),
                                ("CharEvent", lambda o, e: None)):   # no VTK key bindings
