@@ -37,6 +37,8 @@ def run_editor(file: str | None = None) -> int:
 
     sys.excepthook = excepthook
     window = MainWindow()
+    from .profiling import log_frames_if_requested     # KNOTWORK_PROFILE=path: frame timings
+    log_frames_if_requested(window)
     window.load_design(design)
     if file is not None:
         window.files.path = path

@@ -26,6 +26,7 @@ from ..commands import ReplaceObject
 from ..document import Document
 from ..object_points import describe_key, key_of, point_of, points3d, weight_of, with_point, with_weight
 from .projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
+from ..scene.quality import RenderQuality
 
 WHEEL_FACTOR = 1.1
 INSERT_PIXELS = 12.0
@@ -57,6 +58,8 @@ class PointDragger:
         self.style = vtkInteractorStyleTrackballCamera()
         self._panning = False
         plotter.iren.interactor.SetInteractorStyle(self.style)
+        self.quality = RenderQuality(plotter, plotter.render)   # cheap frames while a button is down
+        self.quality.watch_camera(self.style)
         for event, handler in (("LeftButtonPressEvent", self._press), ("MouseMoveEvent", self._move),
                                ("LeftButtonReleaseEvent", self._release),
                                ("CharEvent", lambda o, e: None)):   # no VTK key bindings
@@ -98,6 +101,7 @@ class PointDragger:
             self.hover(None, None)
             self.doc.select(object_id, key)
             self.drag = Drag(object_id, key, target, point_of(target, key).copy())
+            self.quality.begin_interaction()
             return
         if iren.GetControlKey():
             self.add_point_at(x, y)
@@ -159,6 +163,7 @@ class PointDragger:
 
     def finish_drag(self) -> None:
         drag, self.drag = self.drag, None
+        self.quality.end_interaction()
         if drag is None or not drag.moved:
             return
         final = self.doc.object(drag.object_id)
@@ -168,6 +173,7 @@ class PointDragger:
     def cancel_drag(self) -> bool:
         """Escape: put the point back; nothing reaches the undo stack."""
         drag, self.drag = self.drag, None
+        self.quality.end_interaction()
         if drag is None:
             return False
         self.doc.set_object(drag.object_id, drag.start_obj, [drag.key])

@@ -1,0 +1,85 @@
+"""Frame timing log, for the benchmarks: ``KNOTWORK_PROFILE=path knotwork FILE`` appends one
+line per event to ``path`` while the editor runs.
+
+Each line is ``kind wall_clock seconds [extra]`` (wall clock from ``time.time()``, so that a
+benchmark in another process can put the events on its own time line):
+
+* ``window T 0`` — the main window exists (imports and window construction are done);
+* ``render T D full`` — one frame of the 3-D view drawn in D seconds, ``full`` = 1 when at full
+  quality (FXAA on), 0 for a cheap interactive frame; T is when the frame was finished;
+* ``move T D`` — the drag handler moved a point in D seconds (document, scene, panels);
+* ``mouse T 0`` — a mouse move reached the 3-D view (Qt event), handled or not.
+
+Nothing here changes what the editor does; without the variable nothing is installed.
+"""
+from __future__ import annotations
+
+import os
+import time
+from pathlib import Path
+from typing import IO, Any
+
+from PyQt6.QtCore import QEvent, QObject
+
+PROFILE_VARIABLE = "KNOTWORK_PROFILE"
+
+
+class FrameLog:
+    """Appends event lines to a file, line-buffered so that a killed editor loses nothing."""
+
+    def __init__(self, path: Path) -> None:
+        self._file: IO[str] = path.open("a", buffering=1)
+
+    def write(self, kind: str, seconds: float = 0.0, extra: str = "") -> None:
+        self._file.write(f"{kind} {time.time():.6f} {seconds:.6f} {extra}\n")
+
+
+class _MouseMoves(QObject):
+    """Counts the mouse moves the view receives (Qt's, before VTK sees them)."""
+
+    def __init__(self, log: FrameLog) -> None:
+        super().__init__()
+        self.log = log
+
+    def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:  # noqa: N802
+        if event is not None and event.type() == QEvent.Type.MouseMove:
+            self.log.write("mouse")
+        return False
+
+
+def _time_renders(plotter: Any, log: FrameLog) -> None:
+    started = [0.0]
+
+    def start(_obj: Any, _event: str) -> None:
+        started[0] = time.perf_counter()
+
+    def end(_obj: Any, _event: str) -> None:
+        log.write("render", time.perf_counter() - started[0], str(int(plotter.renderer.GetUseFXAA())))
+
+    plotter.ren_win.AddObserver("StartEvent", start)
+    plotter.ren_win.AddObserver("EndEvent", end)
+
+
+def _time_moves(dragger: Any, log: FrameLog) -> None:
+    handler = dragger.move_drag_to
+
+    def timed(x: float, y: float) -> None:
+        begin = time.perf_counter()
+        handler(x, y)
+        log.write("move", time.perf_counter() - begin)
+
+    dragger.move_drag_to = timed        # the instance attribute shadows the method
+
+
+def log_frames_if_requested(window: Any) -> FrameLog | None:
+    """Install the timing hooks on a main window when ``KNOTWORK_PROFILE`` names a file."""
+    path = os.environ.get(PROFILE_VARIABLE)
+    if not path:
+        return None
+    log = FrameLog(Path(path))
+    log.write("window")
+    _time_renders(window.plotter, log)
+    _time_moves(window.dragger, log)
+    window._profile_mouse_moves = _MouseMoves(log)      # kept alive with the window
+    window.plotter.installEventFilter(window._profile_mouse_moves)
+    return log
