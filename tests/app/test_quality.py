@@ -1,0 +1,68 @@
+"""Level of detail: cheap frames (no FXAA) while a control point is dragged or the camera moves,
+full quality and one more frame after the release. Nothing is timed: the restore timer is waited
+for, however long the machine takes."""
+from __future__ import annotations
+
+from PyQt6.QtCore import QPoint, Qt
+from PyQt6.QtTest import QTest
+
+from .conftest import screen_pos
+
+
+def _frames(window) -> list[bool]:  # type: ignore[no-untyped-def]
+    """FXAA state of every frame drawn from now on (appended by a render-window observer)."""
+    frames: list[bool] = []
+    renderer = window.plotter.renderer
+    window.plotter.ren_win.AddObserver("EndEvent", lambda *_: frames.append(bool(renderer.GetUseFXAA())))
+    return frames
+
+
+def test_drag_draws_cheap_frames_then_full_quality_after_release(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    quality, renderer, widget = window.dragger.quality, window.plotter.renderer, window.plotter
+    assert renderer.GetUseFXAA() and quality.full
+    frames = _frames(window)
+    start = screen_pos(window, window.doc.object(window.doc.ids()[0]).curve.control_points[3])
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    assert window.dragger.drag is not None                          # the press picked point 3
+    for k in range(1, 6):
+        QTest.mouseMove(widget, start + QPoint(0, -8 * k))
+        window._render()
+    assert not renderer.GetUseFXAA() and not quality.full
+    assert frames and not any(frames)                               # every drag frame was cheap
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start + QPoint(0, -40))
+    assert window.undo.count() == 1
+    qtbot.waitUntil(lambda: renderer.GetUseFXAA(), timeout=5000)
+    assert quality.full and frames[-1]                              # a full-quality still frame was drawn
+
+
+def test_camera_rotation_draws_cheap_frames(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    renderer, widget = window.plotter.renderer, window.plotter
+    camera_before = window.plotter.camera_position
+    empty = QPoint(8, 8)                                            # a corner: no control point there
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, empty)
+    assert window.dragger.drag is None
+    for k in range(1, 6):
+        QTest.mouseMove(widget, empty + QPoint(10 * k, 6 * k))
+    assert not renderer.GetUseFXAA()
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, empty + QPoint(50, 30))
+    assert window.plotter.camera_position != camera_before          # it really was a rotation
+    qtbot.waitUntil(lambda: renderer.GetUseFXAA(), timeout=5000)
+
+
+def test_full_quality_can_be_kept_during_interaction(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    quality = window.dragger.quality
+    quality.keep_full = True
+    quality.begin_interaction()
+    assert window.plotter.renderer.GetUseFXAA() and quality.full
+    quality.end_interaction()
+    qtbot.waitUntil(lambda: not quality.interacting, timeout=5000)
+    assert window.plotter.renderer.GetUseFXAA()
+
+
+def test_user_without_anti_aliasing_keeps_it_off(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    quality, renderer = window.dragger.quality, window.plotter.renderer
+    renderer.SetUseFXAA(False)
+    quality.begin_interaction()
+    quality.end_interaction()
+    qtbot.waitUntil(lambda: not quality.interacting, timeout=5000)
+    assert not renderer.GetUseFXAA()                                # restored to what it was, not forced on
