@@ -1,25 +1,109 @@
-"""The Basis functions dock: a live plot of N_i,p(t) over the domain (pyqtgraph), knots marked,
-the selected point's function highlighted."""
+"""The Basis functions dock: a live plot of N_i,p(t) (or the rational R_i,p(t) when the weights
+differ) over the domain, knots marked, the selected point's function highlighted.
+
+The plot has a fixed number of pyqtgraph items whatever the number of functions: function i
+belongs to colour group ``i % GROUPS`` and each group is one polyline with NaN breaks between
+its functions, so a 10,000-point curve costs the same number of items as a seven-point one. It
+depends on the knots, the degree and the weights only: a moved control point does not redraw it.
+"""
 from __future__ import annotations
+
+from typing import Any
 
 import numpy as np
 import pyqtgraph as pg
 from PyQt6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
-from core.basis import basis_functions
+from core.basis import local_basis
 from core.design import CurveObject, DesignObject, SurfaceObject
 from core.direction import Direction
 
 from ..document import Document
 
-SAMPLES = 400
+#: polyline vertices of all functions together: the drawing cost stays flat as n grows
+VERTEX_BUDGET = 24_000
+MIN_PER_SPAN, MAX_PER_SPAN = 3, 100
+#: colour groups; the supports of N_i and N_{i+GROUPS} never overlap (degree <= 10 < GROUPS)
+GROUPS = 12
+KNOT_PEN = pg.mkPen((120, 120, 120), style=pg.QtCore.Qt.PenStyle.DashLine)
 
 
-def direction_basis(direction: Direction, samples: int = SAMPLES) -> tuple[np.ndarray, np.ndarray]:
-    """Parameters and the dense (samples, n_stored) matrix of basis values over the domain."""
-    low, high = direction.domain
-    t = np.linspace(low, high, samples)
-    return t, basis_functions(direction.knots, direction.degree, t).toarray()
+class BasisLines:
+    """The sampled basis functions of one direction: ``len()`` functions, ``[i]`` the (t, y)
+    polyline of function i, ``group(g)`` all functions ``i % GROUPS == g`` in one NaN-broken line."""
+
+    def __init__(self, function: np.ndarray, t: np.ndarray, y: np.ndarray, count: int) -> None:
+        self.function, self.t, self.y, self.count = function, t, y, count     # sorted by function
+        self._starts = np.searchsorted(function, np.arange(count + 1))
+
+    def __len__(self) -> int:
+        return self.count
+
+    def __getitem__(self, i: int) -> tuple[np.ndarray, np.ndarray]:
+        if not 0 <= i < self.count:
+            raise IndexError(f"basis function {i}: must be in 0..{self.count - 1}")
+        rows = slice(self._starts[i], self._starts[i + 1])
+        return self.t[rows], self.y[rows]
+
+    def polyline(self, mask: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The vertices whose function ``mask`` selects, a NaN between consecutive functions."""
+        function, t, y = self.function[mask], self.t[mask], self.y[mask]
+        breaks = np.flatnonzero(np.diff(function)) + 1
+        return np.insert(t, breaks, np.nan), np.insert(y, breaks, np.nan)
+
+    def group(self, g: int) -> tuple[np.ndarray, np.ndarray]:
+        return self.polyline(self.function % GROUPS == g)
+
+
+def sample_basis(direction: Direction, weights: np.ndarray | None = None,
+                 budget: int = VERTEX_BUDGET) -> BasisLines:
+    """Every stored basis function of ``direction`` on its own support, ``weights`` (one per
+    stored function) making them rational: R_i = w_i N_i / sum_j w_j N_j (NURBS Book eq. 4.2).
+
+    Each non-empty span of the domain gets the same number of samples, ends included, and each
+    sample has exactly p+1 non-zero functions (A2.2), so the polylines are assembled from those
+    (sample, function) pairs sorted by function: no loop over functions.
+    """
+    knots, p = direction.knots, direction.degree
+    n = direction.stored_count
+    spans = np.arange(p, n)
+    spans = spans[knots[spans + 1] > knots[spans]]
+    per_span = int(np.clip(budget // max(spans.size * (p + 1), 1), MIN_PER_SPAN, MAX_PER_SPAN))
+    fraction = np.linspace(0.0, 1.0, per_span)
+    t = (knots[spans, None] + fraction * (knots[spans + 1] - knots[spans])[:, None]).ravel()
+    sample_spans = np.repeat(spans, per_span)
+    values = local_basis(knots, p, sample_spans, t)                     # (m, p+1), the span's own values
+    function = sample_spans[:, None] - p + np.arange(p + 1)
+    if weights is not None:
+        values = values * weights[function]
+        values /= values.sum(axis=1, keepdims=True)
+    order = np.argsort(function.ravel(), kind="stable")                 # by function, then by t
+    return BasisLines(function.ravel()[order], np.repeat(t, p + 1)[order], values.ravel()[order], n)
+
+
+def knot_segments(knots: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Vertical segments at the distinct knots, as pairs for one ``connect="pairs"`` item."""
+    distinct = np.unique(knots)
+    return np.repeat(distinct, 2), np.tile([-0.05, 1.05], distinct.size)
+
+
+def group_pen(g: int, count: int, alpha: int = 150, width: float = 1.0) -> Any:
+    # a 1-pixel cosmetic pen takes Qt's fast path: 4 ms for 24,000 vertices, 1.5 pixels take 500
+    return pg.mkPen(pg.intColor(g, hues=max(min(count, GROUPS), 2), alpha=alpha), width=width)
+
+
+def plotted_weights(obj: DesignObject, axis: int, point: Any) -> np.ndarray | None:
+    """The weights that make the plotted functions rational, or None when all are equal: a
+    curve's own; for a surface, those of the net column (u) or row (v) through the selected
+    point (through index 0 when none is selected)."""
+    if isinstance(obj, CurveObject):
+        return obj.curve.wrapped_weights if obj.curve.is_rational else None
+    if not isinstance(obj, SurfaceObject) or not obj.surface.is_rational:
+        return None
+    other = 0 if point is None else int(point[1 - axis])
+    weights = obj.surface.wrapped_weights
+    line = weights[:, other] if axis == 0 else weights[other, :]
+    return None if np.all(line == line[0]) else line
 
 
 class BasisPlot(QWidget):
@@ -44,10 +128,15 @@ class BasisPlot(QWidget):
         layout.setContentsMargins(2, 2, 2, 2)
         layout.addLayout(header)
         layout.addWidget(self.plot)
-        self.lines: list[pg.PlotDataItem] = []
+        self.groups = [self.plot.plot(connect="finite", pen=group_pen(g, GROUPS)) for g in range(GROUPS)]
+        self.highlight = self.plot.plot(connect="finite")
+        self.knot_marks = pg.PlotCurveItem(connect="pairs", pen=KNOT_PEN)
+        self.plot.addItem(self.knot_marks)
+        self.lines = BasisLines(np.zeros(0, np.intp), np.zeros(0), np.zeros(0), 0)
         self._key: tuple | None = None
         doc.selection_changed.connect(self.refresh)
         doc.object_changed.connect(lambda _id, aspect: self.refresh() if aspect == "geometry" else None)
+        doc.points_moved.connect(self._points_moved)
         doc.reset.connect(self.refresh)
 
     def _direction(self, obj: DesignObject | None) -> Direction | None:
@@ -58,49 +147,66 @@ class BasisPlot(QWidget):
             return obj.surface.directions[self.axis_choice.currentIndex()]
         return None
 
-    def refresh(self) -> None:
+    def _points_moved(self, object_id: int, _moved: list[Any]) -> None:
+        """A drag or a weight edit: only a change of the plotted weights redraws the plot."""
+        if object_id == self.doc.selected_id:
+            self.refresh(highlight=False)
+
+    def refresh(self, highlight: bool = True) -> None:
         obj = self.doc.selected_object()
         direction = self._direction(obj)
-        if direction is None:
-            self.plot.clear()
-            self.lines = []
-            self._key = None
-            self.caption.setText("No object selected")
+        if obj is None or direction is None:
+            self._clear()
             return
-        key = (direction.knots.tobytes(), direction.degree, direction.mode, direction.n_user)
+        axis = self.axis_choice.currentIndex() if isinstance(obj, SurfaceObject) else 0
+        weights = plotted_weights(obj, axis, self.doc.selected_point)
+        key = (direction.knots.tobytes(), direction.degree, direction.mode, direction.n_user,
+               None if weights is None else weights.tobytes())
         if key != self._key:
-            self._rebuild(direction)
+            self._rebuild(direction, weights)
             self._key = key
-        self._highlight(obj, direction)
+            highlight = True
+        if highlight:
+            self._highlight(obj, direction, weights is not None)
 
-    def _rebuild(self, direction: Direction) -> None:
-        self.plot.clear()
-        t, values = direction_basis(direction)
-        count = values.shape[1]
-        self.lines = []
-        for i in range(count):
-            colour = pg.intColor(i, hues=max(count, 2), alpha=200)
-            self.lines.append(self.plot.plot(t, values[:, i], pen=pg.mkPen(colour, width=1.5)))
-        for knot in np.unique(direction.knots):
-            self.plot.addItem(pg.InfiniteLine(pos=float(knot), angle=90,
-                                              pen=pg.mkPen((120, 120, 120), style=pg.QtCore.Qt.PenStyle.DashLine)))
+    def _clear(self) -> None:
+        for item in self.groups + [self.highlight, self.knot_marks]:
+            item.setData([], [])
+        self.lines = BasisLines(np.zeros(0, np.intp), np.zeros(0), np.zeros(0), 0)
+        self._key = None
+        self.caption.setText("No object selected")
+
+    def _rebuild(self, direction: Direction, weights: np.ndarray | None) -> None:
+        self.lines = sample_basis(direction, weights)
+        count = len(self.lines)
+        for g, item in enumerate(self.groups):
+            item.setData(*self.lines.group(g))
+            item.setPen(group_pen(g, count))
+        self.knot_marks.setData(*knot_segments(direction.knots))
         low, high = direction.domain
         self.plot.setXRange(low, high, padding=0.02)
 
-    def _highlight(self, obj: DesignObject | None, direction: Direction) -> None:
+    def _selected_functions(self, obj: DesignObject, direction: Direction) -> list[int]:
         point = self.doc.selected_point
-        axis = self.axis_choice.currentIndex()
         if isinstance(obj, SurfaceObject) and point is not None:
-            point = point[axis]
-        columns = set()
-        if point is not None:
-            columns = {point}
-            if direction.mode == "closed" and point < direction.degree:
-                columns.add(point + direction.n_user)
-        for i, line in enumerate(self.lines):
-            colour = pg.intColor(i, hues=max(len(self.lines), 2), alpha=255 if i in columns else 150)
-            line.setPen(pg.mkPen(colour, width=4 if i in columns else 1.5))
+            point = point[self.axis_choice.currentIndex()]
+        if point is None:
+            return []
+        if direction.mode == "closed" and point < direction.degree:
+            return [point, point + direction.n_user]              # the wrapped copy is the same point
+        return [point]
+
+    def _highlight(self, obj: DesignObject, direction: Direction, rational: bool) -> None:
+        functions = self._selected_functions(obj, direction)
+        if functions:
+            self.highlight.setData(*self.lines.polyline(np.isin(self.lines.function, functions)))
+            self.highlight.setPen(group_pen(functions[0] % GROUPS, len(self.lines), alpha=255, width=4))
+        else:
+            self.highlight.setData([], [])
+        axis = self.axis_choice.currentIndex()
         what = f"{'uv'[axis]} direction of the surface" if isinstance(obj, SurfaceObject) else "curve"
-        self.caption.setText(f"N_i,{direction.degree}(t) of the {what}, {direction.mode}, "
+        name = "R" if rational else "N"
+        self.caption.setText(f"{name}_i,{direction.degree}(t) of the {what}, {direction.mode}, "
                              f"{direction.knots.size} knots"
-                             + (f" — point {point} highlighted" if point is not None else ""))
+                             + (", rational" if rational else "")
+                             + (f" — point {functions[0]} highlighted" if functions else ""))
