@@ -8,7 +8,11 @@ benchmark in another process can put the events on its own time line):
 * ``render T D full`` — one frame of the 3-D view drawn in D seconds, ``full`` = 1 when at full
   quality (FXAA on), 0 for a cheap interactive frame; T is when the frame was finished;
 * ``move T D`` — the drag handler moved a point in D seconds (document, scene, panels);
-* ``mouse T 0`` — a mouse move reached the 3-D view (Qt event), handled or not.
+* ``mouse T 0`` — a mouse move reached the 3-D view (Qt event), handled or not;
+* ``view T 0 x y width height ratio m00 .. m33`` — after a frame whose camera or placement
+  changed: the view's top-left corner on the screen (Qt pixels), its size in device pixels, the
+  device pixel ratio and the camera's world -> normalised device matrix, row by row (how a
+  benchmark finds a control point on the screen).
 
 Nothing here changes what the editor does; without the variable nothing is installed.
 """
@@ -19,7 +23,7 @@ import time
 from pathlib import Path
 from typing import IO, Any
 
-from PyQt6.QtCore import QEvent, QObject
+from PyQt6.QtCore import QEvent, QObject, QPoint
 
 PROFILE_VARIABLE = "KNOTWORK_PROFILE"
 
@@ -47,14 +51,30 @@ class _MouseMoves(QObject):
         return False
 
 
+def view_placement(plotter: Any) -> str:
+    """Screen corner, size, pixel ratio and projection matrix of the view (see ``view`` above)."""
+    width, height = plotter.renderer.GetSize()
+    matrix = plotter.renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(
+        width / max(height, 1), -1, 1)
+    corner = plotter.mapToGlobal(QPoint(0, 0))
+    numbers = [corner.x(), corner.y(), width, height, plotter.devicePixelRatioF()]
+    numbers += [matrix.GetElement(i, j) for i in range(4) for j in range(4)]
+    return " ".join(f"{v:.9g}" for v in numbers)
+
+
 def _time_renders(plotter: Any, log: FrameLog) -> None:
     started = [0.0]
+    placement = [""]
 
     def start(_obj: Any, _event: str) -> None:
         started[0] = time.perf_counter()
 
     def end(_obj: Any, _event: str) -> None:
         log.write("render", time.perf_counter() - started[0], str(int(plotter.renderer.GetUseFXAA())))
+        now = view_placement(plotter)
+        if now != placement[0]:
+            placement[0] = now
+            log.write("view", extra=now)
 
     plotter.ren_win.AddObserver("StartEvent", start)
     plotter.ren_win.AddObserver("EndEvent", end)

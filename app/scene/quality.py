@@ -13,9 +13,9 @@ from typing import Any, Callable
 
 from PyQt6.QtCore import QTimer
 
-#: after the release, so that a quick succession of wheel notches or drags stays cheap; the
+#: after the release, so that wheel notches in quick succession stay cheap; the
 #: still frame then lands well inside the 150 ms a person reads as "immediately"
-RESTORE_DELAY_MS = 100
+RESTORE_DELAY_MS = 50
 FULL_QUALITY_VARIABLE = "KNOTWORK_FULL_QUALITY"
 
 
