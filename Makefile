@@ -36,9 +36,10 @@ test: system-deps $(STAMP)
 	@$(VENV)/bin/python -m pytest; rc=$$?; \
 	if [ $$rc = 5 ]; then echo "pytest collected no tests: failing"; exit 1; fi; exit $$rc
 
-bench: $(STAMP)
+bench: system-deps $(STAMP)
 	$(VENV)/bin/python benchmarks/bench_core.py
 	$(VENV)/bin/python benchmarks/bench_editor.py
+	$(VENV)/bin/python benchmarks/bench_drag.py
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

@@ -1,14 +1,20 @@
 """Level of detail while the user interacts: cheaper frames while a mouse button is down, full
 quality again shortly after the release.
 
-On software OpenGL (llvmpipe under Xvfb) the FXAA pass costs about 19 of the 24 ms of a
-seven-point curve's frame, so frames during a drag or a camera move are drawn without it; a
-single-shot timer restores it and draws one still frame once the interaction has ended. Setting
-``KNOTWORK_FULL_QUALITY=1`` keeps full quality throughout (the benchmark compares both).
+Measured on software OpenGL (llvmpipe under Xvfb, window 1400x900): the FXAA pass costs about
+19 of the 24 ms of a seven-point curve's frame, so every frame during a drag or a camera move
+is drawn without it. Large scenes are then still dominated by their geometry: wide lines are
+drawn several times over and sphere-shaded points need a fragment shader per pixel (a 1000-point
+curve at 10 samples per span: 23 ms -> 13 ms with 1-pixel lines and flat points). So when a cheap
+frame still takes longer than ``THIN_FRAME_SECONDS``, the rest of the interaction also draws
+lines one pixel wide and points flat. A single-shot timer restores everything and draws one
+still frame once the interaction has ended. ``KNOTWORK_FULL_QUALITY=1`` keeps full quality
+throughout (the benchmark compares both).
 """
 from __future__ import annotations
 
 import os
+import time
 from typing import Any, Callable
 
 from PyQt6.QtCore import QTimer
@@ -16,6 +22,9 @@ from PyQt6.QtCore import QTimer
 #: after the release, so that wheel notches in quick succession stay cheap; the
 #: still frame then lands well inside the 150 ms a person reads as "immediately"
 RESTORE_DELAY_MS = 50
+#: Qt composes the whole window around the GL view for every frame (~15 ms on llvmpipe), so a
+#: render slower than this cannot reach 30 frames per second
+THIN_FRAME_SECONDS = 0.015
 FULL_QUALITY_VARIABLE = "KNOTWORK_FULL_QUALITY"
 
 
@@ -25,7 +34,7 @@ def full_quality_forced() -> bool:
 
 
 class RenderQuality:
-    """Switches a plotter's renderer between its full quality and a cheap interactive mode.
+    """Switches a plotter's renderer between its full quality and cheap interactive frames.
 
     ``render`` draws one frame (``plotter.render`` or a coalescing request); it is called once
     when full quality returns. Interactions nest: a camera move started inside a drag ends
@@ -37,11 +46,16 @@ class RenderQuality:
         self.render = render
         self.keep_full = full_quality_forced() if keep_full is None else keep_full
         self.interacting = False
+        self.thin = False                       # lines 1 px and points flat, for heavy scenes
         self._fxaa_wanted = False
-        self._restore_timer = QTimer()
+        self._thinned: list[tuple[Any, float, bool]] = []        # (property, line width, spheres)
+        self._frame_began = 0.0
+        self._restore_timer = QTimer(plotter)                    # dies with the view
         self._restore_timer.setSingleShot(True)
         self._restore_timer.setInterval(RESTORE_DELAY_MS)
         self._restore_timer.timeout.connect(self._restore)
+        plotter.ren_win.AddObserver("StartEvent", self._frame_start)
+        plotter.ren_win.AddObserver("EndEvent", self._frame_end)
 
     @property
     def full(self) -> bool:
@@ -66,9 +80,33 @@ class RenderQuality:
 
     def _restore(self) -> None:
         self.interacting = False
-        if not self.keep_full:
-            self.plotter.renderer.SetUseFXAA(self._fxaa_wanted)
-            self.render()
+        if self.keep_full:
+            return
+        self.plotter.renderer.SetUseFXAA(self._fxaa_wanted)
+        for prop, width, spheres in self._thinned:
+            prop.SetLineWidth(width)
+            prop.SetRenderPointsAsSpheres(spheres)
+        self._thinned, self.thin = [], False
+        self.render()
+
+    def _frame_start(self, _obj: Any, _event: str) -> None:
+        self._frame_began = time.perf_counter()
+
+    def _frame_end(self, _obj: Any, _event: str) -> None:
+        slow = time.perf_counter() - self._frame_began > THIN_FRAME_SECONDS
+        if slow and self.interacting and not self.keep_full and not self.thin:
+            self._thin_out()
+
+    def _thin_out(self) -> None:
+        """From the next frame on: every line one pixel wide, every point flat."""
+        self.thin = True
+        actors = self.plotter.renderer.GetActors()
+        actors.InitTraversal()
+        for _ in range(actors.GetNumberOfItems()):
+            prop = actors.GetNextActor().GetProperty()
+            self._thinned.append((prop, prop.GetLineWidth(), bool(prop.GetRenderPointsAsSpheres())))
+            prop.SetLineWidth(1.0)
+            prop.SetRenderPointsAsSpheres(False)
 
     def watch_camera(self, style: Any) -> None:
         """Follow the camera gestures of a VTK interactor style (rotate, pan, zoom, spin)."""

@@ -66,3 +66,36 @@ def test_user_without_anti_aliasing_keeps_it_off(window, qtbot) -> None:  # type
     quality.end_interaction()
     qtbot.waitUntil(lambda: not quality.interacting, timeout=5000)
     assert not renderer.GetUseFXAA()                                # restored to what it was, not forced on
+
+
+def test_slow_frames_also_thin_lines_and_flatten_points_until_release(window, qtbot, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    import app.scene.quality as quality_module
+
+    monkeypatch.setattr(quality_module, "THIN_FRAME_SECONDS", 0.0)     # every frame counts as slow
+    view = window.scene.views[window.doc.ids()[0]]
+    curve, points = view.actors["curve"].GetProperty(), view.actors["points"].GetProperty()
+    width = curve.GetLineWidth()
+    assert width > 1 and points.GetRenderPointsAsSpheres()
+    widget = window.plotter
+    start = screen_pos(window, window.doc.object(window.doc.ids()[0]).curve.control_points[3])
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    for k in range(1, 4):
+        QTest.mouseMove(widget, start + QPoint(0, -8 * k))
+        window._render()
+    assert window.dragger.quality.thin
+    assert curve.GetLineWidth() == 1 and not points.GetRenderPointsAsSpheres()
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start + QPoint(0, -24))
+    qtbot.waitUntil(lambda: not window.dragger.quality.interacting, timeout=5000)
+    assert curve.GetLineWidth() == width and points.GetRenderPointsAsSpheres()
+
+
+def test_fast_frames_keep_lines_and_spheres(window, qtbot, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    import app.scene.quality as quality_module
+
+    monkeypatch.setattr(quality_module, "THIN_FRAME_SECONDS", 1e9)
+    quality = window.dragger.quality
+    quality.begin_interaction()
+    window._render()
+    assert not quality.thin and window.scene.views[window.doc.ids()[0]].actors["curve"].GetProperty().GetLineWidth() > 1
+    quality.end_interaction()
+    qtbot.waitUntil(lambda: not quality.interacting, timeout=5000)
