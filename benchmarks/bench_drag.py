@@ -105,14 +105,16 @@ def read_log(path: Path) -> list[list[str]]:
     return [line.split() for line in path.read_text().splitlines()] if path.exists() else []
 
 
-def wait_for(path: Path, ready, timeout: float = 60.0) -> list[list[str]]:  # type: ignore[no-untyped-def]
+def wait_for(path: Path, ready, timeout: float = 60.0, must: bool = True) -> list[list[str]]:  # type: ignore[no-untyped-def]
+    """The log once ``ready(lines)`` holds; after ``timeout`` an error, or the log as it is."""
     deadline = time.time() + timeout
-    while time.time() < deadline:
+    while True:
         lines = read_log(path)
-        if ready(lines):
+        if ready(lines) or (time.time() > deadline and not must):
             return lines
+        if time.time() > deadline:
+            raise SystemExit(f"the editor did not get ready in {timeout:.0f} s (log {path})")
         time.sleep(0.05)
-    raise SystemExit(f"the editor did not get ready in {timeout:.0f} s (log {path})")
 
 
 def to_screen(view: list[str], world: np.ndarray) -> tuple[int, int]:
@@ -188,8 +190,8 @@ def measure(case: Case, full_quality: bool, seconds: float, scratch: Path) -> di
         time.sleep(0.8)                                         # the resize and its frame
         view = [r for r in read_log(log) if r[0] == "view"][-1]
         began, ended, sent, released = gesture(to_screen(view, case.point), seconds)
-        time.sleep(0.5)
-        lines = read_log(log)
+        lines = wait_for(log, lambda ls: not np.isnan(restore_delay(ls, released)),
+                         timeout=5.0, must=False)
         out = gesture_figures(lines, began, ended, sent)
         out.update(first_frame=first_frame * 1e3, window=window_at * 1e3, restore=restore_delay(lines, released))
         corner = (int(float(view[3])) + 60, int(float(view[4])) + 60)   # empty space: the camera turns
@@ -204,17 +206,20 @@ def measure(case: Case, full_quality: bool, seconds: float, scratch: Path) -> di
 
 
 def print_table(rows: list[tuple[str, str, dict[str, float]]]) -> None:
-    head = (f"{'design':20} {'quality':8} {'1st frame':>9} {'fps':>6} {'median':>7} {'p95':>7} {'render':>7} "
-            f"{'move':>6} {'handled/recv/sent':>17} {'full back':>9} {'cam fps':>7} {'cam rnd':>7}")
+    head = (f"{'design':20} {'quality':8} {'window':>7} {'1st frame':>9} {'fps':>6} {'median':>7} {'p95':>7} "
+            f"{'render':>7} {'move':>6} {'handled/recv/sent':>17} {'full back':>9} {'cam fps':>7} {'cam rnd':>7}")
     print(head)
     print("-" * len(head))
     for name, quality, f in rows:
         counts = f"{f['handled']}/{f['received']}/{f['sent']}"
-        print(f"{name:20} {quality:8} {f['first_frame']:7.0f}ms {f['fps']:6.1f} {f['interval']:5.1f}ms "
-              f"{f['p95']:5.1f}ms {f['render']:5.1f}ms {f['move']:4.1f}ms {counts:>17} {f['restore']:7.0f}ms "
+        print(f"{name:20} {quality:8} {f['window']:5.0f}ms {f['first_frame']:7.0f}ms {f['fps']:6.1f} "
+              f"{f['interval']:5.1f}ms {f['p95']:5.1f}ms {f['render']:5.1f}ms {f['move']:4.1f}ms {counts:>17} "
+              f"{f['restore']:7.0f}ms "
               f"{f['camera_fps']:7.1f} {f['camera_render']:5.1f}ms")
-    print("1st frame: process start -> first frame drawn; median / p95: interval between frames during the "
-          "drag;\nrender: one frame; move: the drag handler; full back: release -> first full-quality frame.")
+    print("window / 1st frame: process start -> main window built (imports) / first frame drawn;\n"
+          "median / p95: interval between frames during the drag; render: one frame; move: the drag handler;\n"
+          "handled/recv/sent: drag steps handled / mouse moves Qt delivered / moves xdotool sent;\n"
+          "full back: release -> first full-quality frame; cam: the same circle on empty space (rotation).")
 
 
 def main() -> None:
