@@ -26,7 +26,7 @@ def test_drag_draws_cheap_frames_then_full_quality_after_release(window, qtbot) 
     assert window.dragger.drag is not None                          # the press picked point 3
     for k in range(1, 6):
         QTest.mouseMove(widget, start + QPoint(0, -8 * k))
-        window._render()
+        window.plotter.render()
     assert not renderer.GetUseFXAA() and not quality.full
     assert frames and not any(frames)                               # every drag frame was cheap
     QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start + QPoint(0, -40))
@@ -81,7 +81,7 @@ def test_slow_frames_also_thin_lines_and_flatten_points_until_release(window, qt
     QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
     for k in range(1, 4):
         QTest.mouseMove(widget, start + QPoint(0, -8 * k))
-        window._render()
+        window.plotter.render()
     assert window.dragger.quality.thin
     assert curve.GetLineWidth() == 1 and not points.GetRenderPointsAsSpheres()
     QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start + QPoint(0, -24))
@@ -95,7 +95,7 @@ def test_fast_frames_keep_lines_and_spheres(window, qtbot, monkeypatch) -> None:
     monkeypatch.setattr(quality_module, "THIN_FRAME_SECONDS", 1e9)
     quality = window.dragger.quality
     quality.begin_interaction()
-    window._render()
+    window.plotter.render()
     assert not quality.thin and window.scene.views[window.doc.ids()[0]].actors["curve"].GetProperty().GetLineWidth() > 1
     quality.end_interaction()
     qtbot.waitUntil(lambda: not quality.interacting, timeout=5000)
