@@ -185,7 +185,8 @@ def measure(case: Case, full_quality: bool, seconds: float, scratch: Path) -> di
         lines = wait_for(log, lambda ls: any(r[0] == "render" for r in ls))
         first_frame = min(float(r[1]) for r in lines if r[0] == "render") - launched
         window_at = next(float(r[1]) for r in lines if r[0] == "window") - launched
-        window_id = subprocess.check_output(["xdotool", "search", "--sync", "--name", "Knotwork"]).split()[0]
+        window_id = subprocess.check_output(["xdotool", "search", "--sync", "--pid", str(editor.pid),
+                                             "--name", "Knotwork"]).split()[0]
         xdotool("windowsize", window_id.decode(), *WINDOW_SIZE, "windowmove", window_id.decode(), 0, 0)
         time.sleep(0.8)                                         # the resize and its frame
         view = [r for r in read_log(log) if r[0] == "view"][-1]
