@@ -28,6 +28,7 @@ from ..commands import ReplaceObject
 from ..document import Document
 from ..scene import quick_press_fix
 from ..scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
+from ..scene.quality import RenderQuality
 from .rubber_band import RubberBand, snap_step
 
 WHEEL_FACTOR = 1.1
@@ -65,6 +66,8 @@ class PointDragger:
         # through pyvista, not on the VTK interactor: pyvista re-applies the style it knows after a
         # double click (chart toggling), which would drop these observers and revive VTK's keys
         quick_press_fix.install(plotter, self.style)
+        self.quality = RenderQuality(plotter, plotter.render)   # cheap frames while a button is down
+        self.quality.watch_camera(self.style)
         for event, handler in (("LeftButtonPressEvent", self._press), ("MouseMoveEvent", self._move),
                                ("LeftButtonReleaseEvent", self._release),
                                ("CharEvent", lambda o, e: None)):   # no VTK key bindings
@@ -132,6 +135,7 @@ class PointDragger:
         keys = doc.selected_points
         start = target.points3d()[[target.flat_of(k) for k in keys]]
         self.drag = Drag(object_id, key, keys, target, point_of(target, key).copy(), start)
+        self.quality.begin_interaction()
 
     def _move(self, obj: Any, event: str) -> None:
         if self.rubber_band.active:
@@ -205,6 +209,7 @@ class PointDragger:
 
     def finish_drag(self) -> None:
         drag, self.drag = self.drag, None
+        self.quality.end_interaction()
         if drag is None or not drag.moved:
             return
         final = self.doc.object(drag.object_id)
@@ -214,6 +219,7 @@ class PointDragger:
     def cancel_drag(self) -> bool:
         """Escape: put the point back; nothing reaches the undo stack."""
         drag, self.drag = self.drag, None
+        self.quality.end_interaction()
         if drag is None:
             return False
         self.doc.set_object(drag.object_id, drag.start_obj)
