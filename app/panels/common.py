@@ -4,7 +4,6 @@ from __future__ import annotations
 from dataclasses import replace
 from typing import Any, Callable
 
-from PyQt6.QtCore import QTimer
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QWidget
 
@@ -27,18 +26,6 @@ class ErrorLabel(QLabel):
     def show_error(self, text: str) -> None:
         self.setText(text)
         self.setVisible(bool(text))
-        self._fresh = bool(text)                    # shown during the change now under way
-        if text:
-            QTimer.singleShot(0, self._settle)
-
-    def _settle(self) -> None:
-        self._fresh = False
-
-    def clear_stale(self) -> None:
-        """The document changed: an older refusal no longer applies (one raised by this very
-        change, e.g. an edit dropped by the refresh, stays)."""
-        if not getattr(self, "_fresh", False):
-            self.show_error("")
 
 
 class Editor:
@@ -47,8 +34,10 @@ class Editor:
 
     def __init__(self, doc: Document, undo: QUndoStack, error: ErrorLabel) -> None:
         self.doc, self.undo, self.error = doc, undo, error
-        # a refusal stays until the document changes (a later edit, undo, redo)
-        undo.indexChanged.connect(lambda _index: error.clear_stale())
+        # a refusal stays until the document changes (a later edit, undo, redo); connected before
+        # the panels' refreshes, so a notice a refresh raises (a dropped cell edit) is shown after
+        for signal in (doc.object_changed, doc.points_moved, doc.object_added, doc.object_removed, doc.reset):
+            signal.connect(lambda *_: error.show_error(""))
 
     def apply(self, text: str, edit: Callable[[DesignObject], DesignObject], merge_key: Any = None) -> bool:
         object_id = self.doc.selected_id
