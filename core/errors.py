@@ -67,3 +67,31 @@ def describe(value: object) -> str:
     """Short, readable rendering of an offending value for an error message."""
     text = repr(value)
     return text if len(text) <= 60 else text[:57] + "..."
+
+
+class DesignFileError(SplineError):
+    """A design file or document that cannot be loaded; ``errors`` lists the problems found
+    (at most ``core.design_schema.MAX_ERRORS``), each naming its place."""
+
+    def __init__(self, errors: list[str]) -> None:
+        self.errors = errors
+        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
+        super().__init__(errors[0] + more)
+
+
+class DesignSaveError(OSError):
+    """A design could not be written. An ``OSError`` (its ``strerror`` is the whole reason), so
+    every caller that handles failed writes handles it; the previous file is left as it was."""
+
+    def __init__(self, path: object, reason: str) -> None:
+        super().__init__(reason)
+        self.strerror = reason
+        self.filename = str(path)
+
+    def __str__(self) -> str:
+        return f"cannot save {self.filename}: {self.strerror}"
+
+
+class ReadOnlyTargetError(DesignSaveError):
+    """The target file is read-only; save again with ``overwrite_read_only=True`` once the
+    user has agreed (the editor asks, as other editors do)."""

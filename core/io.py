@@ -1,10 +1,16 @@
 """Design files: versioned JSON, validated against ``resources/schema`` and then by the core
-constructors, written atomically with a backup.
+constructors and the representable range, written atomically with a backup.
 
-Loading is all or nothing: :func:`load_design` either returns a complete :class:`Design` or raises
-:class:`DesignFileError`, whose ``errors`` list names each place, e.g.
-``objects[2].weights[5]: must be > 0, got -1.0``. A file of a newer version is refused; an older
-version is migrated (see :data:`MIGRATIONS`).
+Loading is all or nothing: :func:`load_design` either returns a complete :class:`Design` that
+can be drawn or raises :class:`DesignFileError`, whose ``errors`` list names each place, e.g.
+``objects[2].weights[5]: must be > 0, got -1.0``, in natural order, at most ``MAX_ERRORS``. A file
+of a newer version is refused; an older version is migrated (see :data:`MIGRATIONS`).
+
+The pipeline: read a regular file with the size cap enforced while reading
+(:func:`read_design_bytes`) -> text to a JSON tree (:mod:`core.json_text`: BOM, duplicate keys,
+syntax with line and column) -> migrate -> numeric arrays with numpy (:mod:`core.design_arrays`)
+and the rest against the schema (:mod:`core.design_schema`) -> core constructors -> the
+representable range (:mod:`core.design_limits`).
 
 Format (version 2)::
 
@@ -21,35 +27,32 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
-import tempfile
-from dataclasses import asdict, fields
+import stat
+from dataclasses import asdict, fields, replace
 from pathlib import Path
 from typing import Any, Callable
 
 import numpy as np
 
+from .atomic_save import write_atomically
 from .curve import BSplineCurve
 from .design import Camera, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
-from .errors import SplineError
+from .design_arrays import object_arrays, shown
+from .design_limits import MAX_COORDINATE, camera_errors, object_limit_errors
+from .design_schema import MAX_ERRORS, SCHEMA_PATH, path_text, schema_errors, sorted_errors
+from .errors import DesignFileError, DesignSaveError, ReadOnlyTargetError, SplineError
+from .json_text import cut, non_finite_location, parse_json
 from .surface import BSplineSurface
+
+__all__ = ["DesignFileError", "DesignSaveError", "ReadOnlyTargetError", "SCHEMA_PATH", "MAX_ERRORS",
+           "design_to_dict", "dumps", "save_design", "saveable", "parse_json", "loads", "load_design",
+           "validate_file", "design_from_dict", "path_text"]
 
 FORMAT = "knotwork-design"
 VERSION = 2
 MAX_BYTES = 64 * 1024 * 1024
-MAX_ERRORS = 20
 KNOT_CONVENTION = ("full NURBS Book knot vectors: n + p + 1 knots per direction for n stored control "
                    "points; a closed direction stores its n user points and n + 2p + 1 knots")
-SCHEMA_PATH = Path(__file__).resolve().parents[1] / "resources" / "schema" / "knotwork-design.schema.json"
-
-
-class DesignFileError(SplineError):
-    """A design file or document that cannot be loaded; ``errors`` lists every problem found."""
-
-    def __init__(self, errors: list[str]) -> None:
-        self.errors = errors
-        more = f" (and {len(errors) - 1} more)" if len(errors) > 1 else ""
-        super().__init__(errors[0] + more)
 
 
 # ---------------------------------------------------------------------------- writing
@@ -114,80 +117,56 @@ def dumps(design: Design) -> str:
     return _format(design_to_dict(design)) + "\n"
 
 
-def save_design(design: Design, path: str | os.PathLike[str], backup: bool = True) -> None:
-    """Write atomically: a temporary file in the same folder, flushed and fsynced, renamed over
-    the target. The previous file, if any, is kept as ``<name>.bak``."""
-    target = Path(path)
-    text = dumps(design).encode("utf-8")
-    folder = target.parent if str(target.parent) else Path(".")
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=folder)
+def saveable(design: Design) -> tuple[Design, list[str]]:
+    """The design as it can be written, and notes on what had to change: a camera that is not
+    finite or cannot draw (a view can produce one) is dropped, so nothing the view does makes a
+    design unsaveable; the view is fitted when the file is opened."""
+    cam = design.camera
+    if cam is None:
+        return design, []
+    problems = camera_errors({"position": list(cam.position), "focal_point": list(cam.focal_point),
+                              "view_up": list(cam.view_up)})
+    if not problems:
+        return design, []
+    return replace(design, camera=None), [f"{problems[0]}; the camera was not saved (the view is fitted on open)"]
+
+
+def save_design(design: Design, path: str | os.PathLike[str], backup: bool = True,
+                overwrite_read_only: bool = False) -> list[str]:
+    """Write ``design`` atomically (:func:`core.atomic_save.write_atomically`): a temporary file
+    renamed over the target, the previous file kept as ``<name>.bak`` (also by a rename), the
+    old file's mode kept, a symbolic link followed to its target.
+
+    Returns notes on what could not be saved as it was (a non-finite camera). Raises
+    :class:`ReadOnlyTargetError` for a read-only file unless ``overwrite_read_only`` (ask the
+    user, then retry with it), and :class:`DesignSaveError` for every other failure; both are
+    ``OSError`` subclasses.
+    """
+    design, notes = saveable(design)
     try:
-        with os.fdopen(fd, "wb") as handle:
-            handle.write(text)
-            handle.flush()
-            os.fsync(handle.fileno())
-        if backup and target.exists():
-            shutil.copy2(target, target.with_name(target.name + ".bak"))
-        os.replace(tmp, target)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except FileNotFoundError:
-            pass
-        raise
-    try:
-        dir_fd = os.open(folder, os.O_RDONLY)
-    except OSError:
-        return
-    try:
-        os.fsync(dir_fd)
-    except OSError:
-        pass
-    finally:
-        os.close(dir_fd)
+        data = dumps(design).encode("utf-8")
+    except (ValueError, TypeError, RecursionError) as exc:
+        raise DesignSaveError(path, f"the design cannot be written as JSON: {exc}") from exc
+    write_atomically(path, data, backup=backup, overwrite_read_only=overwrite_read_only)
+    return notes
 
 
 # ---------------------------------------------------------------------------- reading
-def _reject_constant(name: str) -> float:
-    raise ValueError(f"{name} is not a number JSON allows (numbers must be finite)")
-
-
-def _parse_float(text: str) -> float:
-    value = float(text)
-    if not math.isfinite(value):
-        raise ValueError(f"number {text[:40]} is too large (numbers must be finite)")
-    return value
-
-
-def parse_json(text: str | bytes) -> Any:
-    """JSON with NaN / Infinity / overflowing numbers refused; errors as DesignFileError."""
-    if isinstance(text, bytes):
-        try:
-            text = text.decode("utf-8")
-        except UnicodeDecodeError as exc:
-            raise DesignFileError([f"file: not UTF-8 text (byte {exc.start})"]) from None
-    try:
-        return json.loads(text, parse_constant=_reject_constant, parse_float=_parse_float)
-    except json.JSONDecodeError as exc:
-        raise DesignFileError([f"file: not valid JSON: {exc.msg} at line {exc.lineno} "
-                               f"column {exc.colno}"]) from None
-    except RecursionError:
-        raise DesignFileError(["file: nested too deeply to be a design"]) from None
-    except ValueError as exc:
-        raise DesignFileError([f"file: {exc}"]) from None
-
-
 def _migrate_1_to_2(data: dict[str, Any]) -> dict[str, Any]:
     """Version 1 (the preview format) kept an object's colour at the top level as [r, g, b]
-    floats in 0..1 and had no display block."""
+    floats in 0..1 and had no display block. Malformed parts are passed on unchanged for the
+    schema to name."""
     out = dict(data, version=2)
+    if not isinstance(data.get("objects"), list):
+        return out
     objects = []
-    for obj in data.get("objects", []):
-        obj = dict(obj) if isinstance(obj, dict) else obj
-        if isinstance(obj, dict) and "color" in obj:
+    for obj in data["objects"]:
+        if isinstance(obj, dict) and "color" in obj and isinstance(obj.get("display", {}), dict):
+            obj = dict(obj)
             rgb = obj.pop("color")
             display = dict(obj.get("display", {}))
-            if isinstance(rgb, list) and len(rgb) == 3 and all(isinstance(c, (int, float)) for c in rgb):
+            if isinstance(rgb, list) and len(rgb) == 3 and all(
+                    isinstance(c, (int, float)) and not isinstance(c, bool) and math.isfinite(c) for c in rgb):
                 display["color"] = "#" + "".join(f"{int(round(min(max(c, 0), 1) * 255)):02x}" for c in rgb)
             obj["display"] = display
         objects.append(obj)
@@ -203,74 +182,19 @@ def migrate(data: Any) -> dict[str, Any]:
     if not isinstance(data, dict):
         raise DesignFileError([f"file: must be a JSON object, got {type(data).__name__}"])
     if data.get("format") != FORMAT:
-        raise DesignFileError([f"format: must be {FORMAT!r}, got {data.get('format')!r}"])
+        raise DesignFileError([f"format: must be {FORMAT!r}, got {shown(data.get('format'))}"])
     version = data.get("version")
     if isinstance(version, bool) or not isinstance(version, int):
-        raise DesignFileError([f"version: must be an integer, got {version!r}"])
+        raise DesignFileError([f"version: must be an integer, got {shown(version)}"])
     if version > VERSION:
-        raise DesignFileError([f"version: this file is format version {version}, newer than this "
+        raise DesignFileError([f"version: this file is format version {cut(str(version))}, newer than this "
                                f"Knotwork reads (up to {VERSION}); please update Knotwork"])
     if version < 1:
-        raise DesignFileError([f"version: must be >= 1, got {version}"])
+        raise DesignFileError([f"version: must be >= 1, got {cut(str(version))}"])
     while version < VERSION:
         data = MIGRATIONS[version](data)
         version = data["version"]
     return data
-
-
-def _schema_validator() -> Any:
-    import jsonschema
-
-    schema = json.loads(SCHEMA_PATH.read_text(encoding="utf-8"))
-    return jsonschema.Draft202012Validator(schema)
-
-
-_VALIDATOR: Any = None
-
-
-def path_text(parts: Any) -> str:
-    text = ""
-    for part in parts:
-        text += f"[{part}]" if isinstance(part, int) else (f".{part}" if text else str(part))
-    return text or "file"
-
-
-def _schema_message(error: Any) -> str:
-    kind, value, inst = error.validator, error.validator_value, error.instance
-    shown = json.dumps(inst)[:60] if not isinstance(inst, (dict, list)) else type(inst).__name__
-    if kind == "exclusiveMinimum":
-        return f"must be > {value}, got {shown}"
-    if kind == "minimum":
-        return f"must be >= {value}, got {shown}"
-    if kind == "maximum":
-        return f"must be <= {value}, got {shown}"
-    if kind == "type":
-        return f"must be of type {value}, got {shown}"
-    if kind in ("enum", "const"):
-        allowed = value if kind == "enum" else [value]
-        return f"must be one of {', '.join(map(json.dumps, allowed))}, got {shown}"
-    if kind == "required":
-        return error.message.replace(" is a required property", "") + ": required field missing"
-    if kind == "additionalProperties":
-        return f"unknown field: {error.message.split('(')[-1].rstrip(')')}"
-    if kind == "minItems":
-        return f"must have at least {value} entries, got {len(inst)}"
-    if kind == "maxItems":
-        return f"must have at most {value} entries, got {len(inst)}"
-    if kind == "pattern":
-        return f"must match {value}, got {shown}"
-    return error.message
-
-
-def schema_errors(data: dict[str, Any]) -> list[str]:
-    global _VALIDATOR
-    if _VALIDATOR is None:
-        _VALIDATOR = _schema_validator()
-    errors = sorted(_VALIDATOR.iter_errors(data), key=lambda e: list(map(str, e.absolute_path)))
-    out = []
-    for error in errors[:MAX_ERRORS]:
-        out.append(f"{path_text(error.absolute_path)}: {_schema_message(error)}")
-    return out
 
 
 def _file_field(message: str) -> str:
@@ -281,76 +205,143 @@ def _file_field(message: str) -> str:
     return message
 
 
-def object_from_dict(data: dict[str, Any]) -> DesignObject:
+def object_from_dict(data: dict[str, Any], arrays: dict[str, Any] | None = None) -> DesignObject:
+    """Build one object; ``arrays`` holds its numeric fields already converted (design_arrays)."""
+    arrays = arrays or {}
+    points = arrays.get("control_points", data["control_points"])
+    weights = arrays.get("weights", data.get("weights"))
     if data["type"] == "curve":
-        curve = BSplineCurve(data["control_points"], data["degree"], knots=data.get("knots"),
-                             weights=data.get("weights"), mode=data["mode"])
-        display = CurveDisplay(**_display_args(CurveDisplay, data.get("display", {})))
+        curve = BSplineCurve(points, data["degree"], knots=arrays.get("knots", data.get("knots")),
+                             weights=weights, mode=data["mode"])
+        display_data = dict(data.get("display", {}))
+        if "display.radii" in arrays:
+            display_data["radii"] = arrays["display.radii"]
+        display = CurveDisplay(**_display_args(CurveDisplay, display_data))
         return CurveObject(data["name"], curve, display)
     knots = data.get("knots")
-    surface = BSplineSurface(data["control_points"], tuple(data["degree"]),
-                             knots=None if knots is None else tuple(knots),
-                             weights=data.get("weights"), mode=tuple(data["mode"]))
+    if knots is not None:
+        knots = tuple(arrays.get(f"knots[{i}]", k) for i, k in enumerate(knots))
+    surface = BSplineSurface(points, tuple(data["degree"]), knots=knots, weights=weights, mode=tuple(data["mode"]))
     display_s = SurfaceDisplay(**_display_args(SurfaceDisplay, data.get("display", {})))
     return SurfaceObject(data["name"], surface, display_s)
 
 
 def _display_args(cls: type, data: dict[str, Any]) -> dict[str, Any]:
+    """Display fields as the dataclass wants them: JSON's 32.0 is the integer 32, radii a tuple,
+    other numbers finite floats in range."""
     names = {f.name for f in fields(cls)}
     args = {k: v for k, v in data.items() if k in names}
+    if isinstance(args.get("samples_per_span"), float):
+        args["samples_per_span"] = int(args["samples_per_span"])         # the schema checked it is integral
     if "radii" in args and args["radii"] is not None:
-        args["radii"] = tuple(args["radii"])
+        args["radii"] = tuple(np.asarray(args["radii"], float).tolist())
+    for key in ("tube_radius", "opacity"):
+        if key in args:
+            try:
+                value = float(args[key])
+            except OverflowError:
+                value = math.inf
+            if not (math.isfinite(value) and abs(value) <= MAX_COORDINATE):
+                raise SplineError(f"display.{key}: must be a finite number of at most {MAX_COORDINATE:g}, "
+                                  f"got {shown(args[key])}")
+            args[key] = value
     return args
+
+
+def _array_errors(data: dict[str, Any]) -> tuple[list[dict[str, Any]], list[str]]:
+    objects = data.get("objects")
+    if not isinstance(objects, list):
+        return [], []
+    converted, errors = [], []
+    for i, item in enumerate(objects):
+        arrays, problems = object_arrays(item, f"objects[{i}]") if isinstance(item, dict) else ({}, [])
+        converted.append(arrays)
+        errors += problems
+        if len(errors) >= MAX_ERRORS:
+            break
+    return converted, errors
+
+
+def _build_objects(data: dict[str, Any], arrays: list[dict[str, Any]]) -> tuple[list[DesignObject], list[str]]:
+    objects: list[DesignObject] = []
+    problems: list[str] = []
+    seen: dict[str, int] = {}
+    for i, item in enumerate(data["objects"]):
+        try:
+            obj = object_from_dict(item, arrays[i])
+        except SplineError as exc:
+            problems.append(f"objects[{i}].{_file_field(str(exc))}")
+            continue
+        if obj.name in seen:
+            problems.append(f"objects[{i}].name: {cut(repr(obj.name))} is already used by objects[{seen[obj.name]}]")
+        seen[obj.name] = i
+        problems += object_limit_errors(obj, f"objects[{i}]")
+        objects.append(obj)
+    return objects, problems
 
 
 def design_from_dict(data: Any) -> Design:
     """Validate and build a design from parsed JSON; raises DesignFileError listing problems."""
     data = migrate(data)
-    problems = schema_errors(data)
-    if problems:
-        raise DesignFileError(problems)
-    objects: list[DesignObject] = []
-    seen: dict[str, int] = {}
-    for i, item in enumerate(data["objects"]):
-        try:
-            obj = object_from_dict(item)
-        except SplineError as exc:
-            problems.append(f"objects[{i}].{_file_field(str(exc))}")
-            continue
-        if obj.name in seen:
-            problems.append(f"objects[{i}].name: {obj.name!r} is already used by objects[{seen[obj.name]}]")
-        seen[obj.name] = i
-        objects.append(obj)
-    if problems:
-        raise DesignFileError(problems[:MAX_ERRORS])
+    arrays, problems = _array_errors(data)
+    problems += schema_errors(data)
     cam = data.get("camera")
-    camera = None if cam is None else Camera(tuple(cam["position"]), tuple(cam["focal_point"]),
-                                            tuple(cam["view_up"]))
+    if isinstance(cam, dict) and not any(p.startswith("camera") for p in problems):
+        problems += camera_errors(cam)
+    if problems:
+        raise DesignFileError(sorted_errors(problems))
+    objects, problems = _build_objects(data, arrays)
+    if problems:
+        raise DesignFileError(sorted_errors(problems))
+    camera = None if cam is None else Camera(*(tuple(float(x) for x in cam[k])  # type: ignore[arg-type]
+                                              for k in ("position", "focal_point", "view_up")))
     return Design(tuple(objects), camera)
 
 
 def loads(text: str | bytes) -> Design:
-    return design_from_dict(parse_json(text))
+    """A design from file text; a refusal caused by a non-finite literal says where it is."""
+    tree = parse_json(text)
+    try:
+        return design_from_dict(tree)
+    except DesignFileError as exc:
+        if any("finite" in e for e in exc.errors):
+            where = non_finite_location(text.decode("utf-8", "replace") if isinstance(text, bytes) else text)
+            if where:
+                exc.errors[:] = [f"{e} (first non-finite number of the file at {where})"
+                                 if "finite" in e else e for e in exc.errors]
+        raise
+
+
+def read_design_bytes(path: str | os.PathLike[str], limit: int = MAX_BYTES) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes. The limit holds while reading (a
+    device such as /dev/zero reports size 0), and a FIFO is refused without waiting for a writer."""
+    p = Path(path)
+    try:
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)
+    except FileNotFoundError:
+        raise DesignFileError([f"file: {p} does not exist"]) from None
+    except IsADirectoryError:
+        raise DesignFileError([f"file: {p} is a folder, not a design file"]) from None
+    except OSError as exc:
+        raise DesignFileError([f"file: cannot read {p}: {exc.strerror}"]) from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        what = "a folder, not a design file" if stat.S_ISDIR(mode) else "not a regular file (a device, FIFO or socket)"
+        raise DesignFileError([f"file: {p} is {what}"])
+    with os.fdopen(fd, "rb") as handle:
+        try:
+            raw = handle.read(limit + 1)
+        except OSError as exc:
+            raise DesignFileError([f"file: cannot read {p}: {exc.strerror}"]) from None
+    if len(raw) > limit:
+        raise DesignFileError([f"file: larger than the {limit // 2**20} MB a design may have"])
+    return raw
 
 
 def load_design(path: str | os.PathLike[str]) -> Design:
     """Read a design file (all or nothing)."""
-    p = Path(path)
-    try:
-        size = p.stat().st_size
-        if size > MAX_BYTES:
-            raise DesignFileError([f"file: {size / 2**20:.0f} MB is larger than the {MAX_BYTES // 2**20} MB "
-                                   f"a design may have"])
-        raw = p.read_bytes()
-    except DesignFileError:
-        raise
-    except IsADirectoryError:
-        raise DesignFileError([f"file: {p} is a folder, not a design file"]) from None
-    except FileNotFoundError:
-        raise DesignFileError([f"file: {p} does not exist"]) from None
-    except OSError as exc:
-        raise DesignFileError([f"file: cannot read {p}: {exc.strerror}"]) from None
-    return loads(raw)
+    return loads(read_design_bytes(path))
 
 
 def validate_file(path: str | os.PathLike[str]) -> list[str]:

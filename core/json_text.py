@@ -1,0 +1,135 @@
+"""Design file text -> JSON tree, with every refusal as one :class:`DesignFileError` line.
+
+The parse is the C scanner of :mod:`json`; the float callback costs one call and one test per
+number (a 10^6-point curve is 3 million numbers, ~0.2 s). Refused here, with line and column:
+bytes that are not UTF-8 (a UTF-8 byte order mark is accepted and dropped), syntax errors,
+``NaN`` / ``Infinity`` and float literals beyond the float range, nesting too deep, integers too
+long for Python to convert; and duplicate keys, with their place in the tree (JSON leaves their
+meaning open; we refuse them rather than let the last one win silently). Integers beyond the
+float range are refused by :mod:`core.design_arrays`, which knows their field.
+"""
+from __future__ import annotations
+
+import json
+import math
+import re
+from typing import Any, Iterator
+
+from .errors import DesignFileError
+
+BOM = "\ufeff"
+LONG_INTEGER = re.compile(r"\d{1000,}")
+NON_FINITE = re.compile(r"-?Infinity|NaN|\d+(?:\.\d+)?[eE]\+?\d{3,}|\d{309,}")
+MAX_SHOWN = 60
+
+
+def cut(text: str, limit: int = MAX_SHOWN) -> str:
+    """``text`` shortened to ``limit`` characters, so a huge value never floods a message."""
+    return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def line_column(text: str, offset: int) -> str:
+    line = text.count("\n", 0, offset) + 1
+    column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+    return f"line {line} column {column}"
+
+
+class DuplicateKeys(dict):  # type: ignore[type-arg]
+    """A JSON object that repeated a key; ``repeated`` names the keys (the last value is kept)."""
+
+    repeated: list[str]
+
+
+def _object(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    result = dict(pairs)
+    if len(result) == len(pairs):
+        return result
+    seen: set[str] = set()
+    marked = DuplicateKeys(result)
+    marked.repeated = [k for k, _ in pairs if k in seen or seen.add(k)]  # type: ignore[func-returns-value]
+    return marked
+
+
+def decode(raw: str | bytes) -> str:
+    """File bytes as text: UTF-8, with an optional byte order mark."""
+    if isinstance(raw, bytes):
+        try:
+            raw = raw.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            raise DesignFileError([f"file: not UTF-8 text (byte {exc.start})"]) from None
+    return raw[1:] if raw.startswith(BOM) else raw
+
+
+class _NonFinite(ValueError):
+    """Internal: a literal that is not a finite float (``token`` as written)."""
+
+    def __init__(self, token: str, message: str) -> None:
+        super().__init__(message)
+        self.token = token
+
+
+def _reject_constant(token: str) -> float:
+    raise _NonFinite(token, f"{token} is not a number JSON allows (numbers must be finite)")
+
+
+def _finite_float(token: str, _float: Any = float, _finite: Any = math.isfinite) -> float:
+    value = _float(token)
+    if _finite(value):
+        return value                          # the common case first: one call, one test
+    raise _NonFinite(token, f"number {cut(token, 40)} is too large (numbers must be finite)")
+
+
+def _token_place(text: str, token: str) -> str:
+    match = re.search(r"(?<![\w.\"])" + re.escape(token) + r"(?![\w.])", text)
+    return f" at {line_column(text, match.start())}" if match else ""
+
+
+def parse_json(raw: str | bytes) -> Any:
+    """The JSON tree of a design file; every refusal as DesignFileError with line and column."""
+    text = decode(raw)
+    try:
+        data = json.loads(text, object_pairs_hook=_object, parse_constant=_reject_constant,
+                          parse_float=_finite_float)
+    except json.JSONDecodeError as exc:
+        raise DesignFileError([f"file: not valid JSON: {exc.msg} at line {exc.lineno} "
+                               f"column {exc.colno}"]) from None
+    except RecursionError:
+        raise DesignFileError(["file: nested too deeply to be a design"]) from None
+    except _NonFinite as exc:
+        raise DesignFileError([f"file: {exc}{_token_place(text, exc.token)}"]) from None
+    except ValueError:                       # an integer literal longer than int() converts
+        match = LONG_INTEGER.search(text)
+        where = f" at {line_column(text, match.start())}" if match else ""
+        raise DesignFileError([f"file: a number has too many digits to be a coordinate{where}"]) from None
+    duplicates = [f"{path}: field {cut(key)!r} is given twice" for path, key in _repeated_keys(data)]
+    if duplicates:
+        raise DesignFileError(duplicates)
+    return data
+
+
+def _repeated_keys(data: Any) -> Iterator[tuple[str, str]]:
+    """(path, key) of each repeated key. Lists are entered only when they hold objects (the
+    ``objects`` list): a dict inside a numeric array is refused by the type checks anyway, and
+    a million-row array then costs nothing here."""
+    stack: list[tuple[str, Any]] = [("file", data)]
+    while stack:
+        path, node = stack.pop()
+        if isinstance(node, DuplicateKeys):
+            yield from ((path, key) for key in node.repeated)
+        if isinstance(node, dict):
+            stack.extend((_join(path, k), v) for k, v in node.items() if isinstance(v, (dict, list)))
+        elif node and isinstance(node[0], dict):
+            stack.extend((f"{path}[{i}]", v) for i, v in enumerate(node) if isinstance(v, (dict, list)))
+
+
+def _join(path: str, key: str) -> str:
+    return key if path == "file" else f"{path}.{key}"
+
+
+def non_finite_location(text: str) -> str | None:
+    """Line and column of the first NaN, Infinity or overflowing literal in the text."""
+    for match in NON_FINITE.finditer(text):
+        token = match.group()
+        if token.lstrip("-") in ("Infinity", "NaN") or math.isinf(float(token)):
+            return line_column(text, match.start())
+    return None
