@@ -36,7 +36,7 @@ def _temporary(target: Path, tag: str) -> Path:
 
 def remove_stale_temporaries(target: Path) -> list[Path]:
     """Remove temporaries of earlier saves of ``target`` whose process is gone."""
-    removed = []
+    removed: list[Path] = []
     prefix = f".{target.name}."
     try:
         entries = list(os.scandir(target.parent))

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import json
 from dataclasses import dataclass
-from itertools import chain, repeat
+from itertools import chain
 from typing import Any
 
 import numpy as np
@@ -68,33 +68,37 @@ def _levels(value: Any, spec: ArraySpec, path: str) -> tuple[list[Any], tuple[in
     level: list[Any] = [value]
     shape: list[int] = []
     for depth in range(spec.depth):
-        is_list = np.fromiter(map(isinstance, level, repeat(list)), bool, len(level))
-        if not is_list.all():
-            i = int(np.argmin(is_list))
+        if set(map(type, level)) - {list}:
+            i = next(k for k, v in enumerate(level) if not isinstance(v, list))
             raise ArrayRefused(f"{_index(path, i, tuple(shape))}: must be of type array, got {shown(level[i])}")
-        lengths = np.fromiter(map(len, level), np.int64, len(level))
+        lengths = set(map(len, level))
         innermost = depth == spec.depth - 1
         low = spec.last[0] if innermost and spec.last else (spec.min_items[depth] if depth < len(spec.min_items)
                                                             else 0)
         high = spec.last[1] if innermost and spec.last else None
-        for bad, rule in ((lengths < low, f"must have at least {low} entries"),
-                          (lengths > (high if high is not None else np.inf), f"must have at most {high} entries")):
-            if bad.any():
-                i = int(np.argmax(bad))
-                raise ArrayRefused(f"{_index(path, i, tuple(shape))}: {rule}, got {int(lengths[i])}")
-        if lengths.size and lengths.min() != lengths.max():
-            i = int(np.argmax(lengths != lengths[0]))
-            raise ArrayRefused(f"{_index(path, i, tuple(shape))}: must have {int(lengths[0])} entries like "
-                               f"the rows before it (the array must be rectangular), got {int(lengths[i])}")
-        shape.append(int(lengths[0]) if lengths.size else 0)
+        if lengths and (min(lengths) < low or (high is not None and max(lengths) > high) or len(lengths) > 1):
+            _refuse_lengths(level, low, high, path, tuple(shape))
+        shape.append(lengths.pop() if lengths else 0)
         level = list(chain.from_iterable(level))
     return level, tuple(shape)
 
 
+def _refuse_lengths(level: list[Any], low: int, high: int | None, path: str, shape: tuple[int, ...]) -> None:
+    """The first entry of ``level`` with too few, too many or (for a rectangle) other entries."""
+    lengths = np.fromiter(map(len, level), np.int64, len(level))
+    for bad, rule in ((lengths < low, f"must have at least {low} entries"),
+                      (lengths > (high if high is not None else np.inf), f"must have at most {high} entries")):
+        if bad.any():
+            i = int(np.argmax(bad))
+            raise ArrayRefused(f"{_index(path, i, shape)}: {rule}, got {int(lengths[i])}")
+    i = int(np.argmax(lengths != lengths[0]))
+    raise ArrayRefused(f"{_index(path, i, shape)}: must have {int(lengths[0])} entries like the rows "
+                       f"before it (the array must be rectangular), got {int(lengths[i])}")
+
+
 def _numbers(leaves: list[Any], shape: tuple[int, ...], path: str) -> FloatArray:
-    is_number = np.fromiter(map(NUMBER_TYPES.__contains__, map(type, leaves)), bool, len(leaves))
-    if not is_number.all():
-        i = int(np.argmin(is_number))
+    if set(map(type, leaves)) - NUMBER_TYPES:         # bool, str and None would convert silently
+        i = next(k for k, v in enumerate(leaves) if type(v) not in NUMBER_TYPES)
         raise ArrayRefused(f"{_index(path, i, shape)}: must be of type number, got {shown(leaves[i])}")
     try:
         return np.array(leaves, dtype=float).reshape(shape)

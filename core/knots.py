@@ -100,16 +100,19 @@ def check_knots(knots: ArrayLike, n: int, degree: int, name: str = "knots") -> F
         raise EmptyDomainError(
             f"{name}: the domain [t_{p}, t_{n}] = [{t[p]}, {t[n]}] is empty; it needs t_{p} < t_{n}")
     values, counts = distinct_knots(t)
-    for value, count in zip(values, counts):
-        inside = t[p] < value < t[n]
-        if inside and count > p:
-            raise KnotMultiplicityError(
-                f"{name}: interior knot {value} has multiplicity {count}, at most p = {p} is allowed "
-                f"(p + 1 would make the curve discontinuous there)")
-        if count > p + 1:
-            raise KnotMultiplicityError(
-                f"{name}: knot {value} has multiplicity {count}, at most p + 1 = {p + 1} is allowed "
-                f"(more would make a basis function vanish)")
+    inside = (values > t[p]) & (values < t[n])
+    too_many_inside = np.flatnonzero(inside & (counts > p))          # vectorised: 10^6 knots load fast
+    if too_many_inside.size:
+        k = too_many_inside[0]
+        raise KnotMultiplicityError(
+            f"{name}: interior knot {values[k]} has multiplicity {counts[k]}, at most p = {p} is allowed "
+            f"(p + 1 would make the curve discontinuous there)")
+    too_many = np.flatnonzero(counts > p + 1)
+    if too_many.size:
+        k = too_many[0]
+        raise KnotMultiplicityError(
+            f"{name}: knot {values[k]} has multiplicity {counts[k]}, at most p + 1 = {p + 1} is allowed "
+            f"(more would make a basis function vanish)")
     return t
 
 
