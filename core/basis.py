@@ -11,8 +11,9 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import ParameterError
-from .knots import check_degree, find_spans
+from .errors import KnotCountError, ParameterError, describe
+from .knots import check_degree, check_knots, find_spans
+from .validation import check_order, is_complex
 
 FloatArray = NDArray[np.float64]
 
@@ -97,7 +98,12 @@ def check_params(params: ArrayLike, low: float, high: float, name: str = "params
 
     Values within a few rounding errors of an end (as ``linspace`` produces) are snapped onto it.
     """
-    u = np.atleast_1d(np.asarray(params, dtype=float))
+    if is_complex(params):
+        raise ParameterError(f"{name}: must be real numbers, got {describe(params)}")
+    try:
+        u = np.atleast_1d(np.asarray(params, dtype=float))
+    except (TypeError, ValueError, OverflowError):
+        raise ParameterError(f"{name}: must be real numbers, got {describe(params)}") from None
     if u.ndim != 1:
         raise ParameterError(f"{name}: must be a number or a 1-D array, got shape {u.shape}")
     if u.size == 0:
@@ -120,7 +126,8 @@ def basis_functions(knots: ArrayLike, degree: int, params: ArrayLike,
                     derivative: int = 0) -> sp.csr_matrix:
     """Sparse (m, n) matrix of ``N_{i,p}^(derivative)(u_j)`` for the full knot vector ``knots``.
 
-    ``n = len(knots) - degree - 1``. Parameters must lie in the domain ``[t_p, t_n]``; interior
+    ``n = len(knots) - degree - 1``; the knot vector is validated like a curve's
+    (:func:`core.knots.check_knots`). Parameters must lie in the domain ``[t_p, t_n]``; interior
     knots take the right limit, the domain end the left limit of the last span. Each row has at
     most ``p + 1`` non-zeros (local support).
 
@@ -132,11 +139,14 @@ def basis_functions(knots: ArrayLike, degree: int, params: ArrayLike,
     >>> B[0, 2:5].tolist()
     [0.125, 0.75, 0.125]
     """
-    t = np.asarray(knots, dtype=float)
     p = check_degree(degree)
-    n = t.size - p - 1
-    if derivative < 0:
-        raise ParameterError(f"derivative: must be >= 0, got {derivative}")
+    size = np.size(knots) if not isinstance(knots, (str, bytes)) else 0
+    n = size - p - 1
+    if n < p + 1:
+        raise KnotCountError(f"knots: degree {p} needs at least 2(p + 1) = {2 * p + 2} knots "
+                             f"(n >= p + 1 basis functions), got {size}")
+    t = check_knots(knots, n, p)
+    derivative = check_order(derivative, "derivative")
     u = check_params(params, t[p], t[n])
     spans = find_spans(t, p, n, u)
     if derivative == 0:

@@ -21,7 +21,16 @@ from numpy.typing import ArrayLike, NDArray
 from .direction import Direction
 from .knots import check_degree, check_mode
 from .piecewise import SpanBasis, derivative_coefficients, horner
-from .validation import check_count, check_points, check_weights, wrap_rows
+from .errors import ControlPointError
+from .validation import (
+    as_float_array,
+    check_count,
+    check_order,
+    check_points,
+    check_weights,
+    replaced_point,
+    wrap_rows,
+)
 
 FloatArray = NDArray[np.float64]
 
@@ -158,8 +167,7 @@ class BSplineCurve:
         Rational derivatives follow the quotient (Leibniz) rule of seed 000, The NURBS Book A4.2:
         ``C^(k) = (A^(k) - sum_{i=1..k} binom(k, i) w^(i) C^(k-i)) / w``.
         """
-        if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 0:
-            raise ValueError(f"order: must be an integer >= 0, got {order!r}")
+        order = check_order(order)
         u = self.parameters(params)
         basis = self.span_basis
         coeffs = self._power_coefficients()
@@ -179,15 +187,13 @@ class BSplineCurve:
 
     def with_control_points(self, points: ArrayLike) -> "BSplineCurve":
         """Same curve with new points; a new count keeps generated knots generated."""
-        points = np.asarray(points, dtype=float)
+        points = as_float_array(points, "control_points", ControlPointError)
         same = points.shape[:1] == self._points.shape[:1]
         weights = self._weights if same else None
         return self._replace(control_points=points, weights=weights)
 
     def with_point(self, index: int, point: ArrayLike) -> "BSplineCurve":
-        points = np.array(self._points)
-        points[index] = point
-        return self._replace(control_points=points)
+        return self._replace(control_points=replaced_point(self._points, index, point))
 
     def with_weights(self, weights: ArrayLike | None) -> "BSplineCurve":
         return self._replace(weights=weights)

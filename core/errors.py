@@ -59,6 +59,14 @@ class ParameterError(SplineError):
     """A parameter value is not finite, or lies outside the domain."""
 
 
+class DerivativeOrderError(SplineError):
+    """A derivative order is not an integer >= 0."""
+
+
+class PointIndexError(SplineError):
+    """A control point index is not an integer inside the point list (or net)."""
+
+
 class RadiusError(SplineError):
     """A tube radius is not finite and positive."""
 

@@ -12,6 +12,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .validation import is_complex
 from .errors import (
     DegreeError,
     EmptyDomainError,
@@ -45,7 +46,7 @@ def check_degree(degree: object, name: str = "degree") -> int:
 
 def check_mode(mode: object, name: str = "mode") -> str:
     """Return ``mode`` or raise :class:`ModeError` unless it is open, clamped or closed."""
-    if mode not in MODES:
+    if not isinstance(mode, str) or mode not in MODES:
         raise ModeError(f"{name}: must be one of 'open', 'clamped', 'closed', got {describe(mode)}")
     return str(mode)
 
@@ -78,9 +79,11 @@ def check_knots(knots: ArrayLike, n: int, degree: int, name: str = "knots") -> F
     apart there); no knot repeated more than ``p + 1`` times anywhere (a basis function would
     vanish); a domain ``[t_p, t_n]`` of positive length.
     """
+    if is_complex(knots):
+        raise KnotValueError(f"{name}: must be real numbers, got {describe(knots)}")
     try:
         t = np.asarray(knots, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise KnotValueError(f"{name}: must be a list of numbers, got {describe(knots)}") from None
     if t.ndim != 1:
         raise KnotValueError(f"{name}: must be a flat list of numbers, got an array of shape {t.shape}")

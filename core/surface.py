@@ -7,24 +7,25 @@ closed directions wrap the net by the degree). The first index of the control ne
 from __future__ import annotations
 
 from math import comb
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .basis import local_basis
 from .direction import Direction
-from .validation import check_count, check_points, check_weights, wrap_rows
+from .errors import ControlPointError
+from .validation import (
+    as_float_array,
+    check_count,
+    check_order,
+    check_points,
+    check_weights,
+    replaced_point,
+    wrap_rows,
+)
+from .validation import split_pair as _pair
 
 FloatArray = NDArray[np.float64]
-
-
-def _pair(value: Any, name: str) -> tuple[Any, Any]:
-    if isinstance(value, (tuple, list)) and len(value) == 2 and not isinstance(value, str):
-        return value[0], value[1]
-    if isinstance(value, (tuple, list)):
-        raise ValueError(f"{name}: give one value or a pair (u, v), got {len(value)} values")
-    return value, value
 
 
 class BSplineSurface:
@@ -126,9 +127,12 @@ class BSplineSurface:
     def evaluate(self, u: ArrayLike, v: ArrayLike) -> FloatArray:
         """Points on the tensor grid ``u x v``: (len(u), len(v), 3)."""
         uu = self._u.parameters(u, "u")
+        vv = self._v.parameters(v, "v")
+        if uu.size == 0 or vv.size == 0:
+            return np.zeros((uu.size, vv.size, 3))
         spans = self._u.spans(uu)
         local = local_basis(self._u.knots, self._u.degree, spans, uu)
-        bv = self._v.dense_basis(self._v.parameters(v, "v"))[0]
+        bv = self._v.dense_basis(vv)[0]
         values = banded_grid_product(spans, local, self._u.degree, self.homogeneous_net(), bv)
         if self.is_rational:
             return values[..., :3] / values[..., 3:]
@@ -139,8 +143,7 @@ class BSplineSurface:
 
         ``[k, l]`` is d^(k+l) S / du^k dv^l; rational surfaces use The NURBS Book A4.4.
         """
-        if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 0:
-            raise ValueError(f"order: must be an integer >= 0, got {order!r}")
+        order = check_order(order)
         bu = self._u.dense_basis(self._u.parameters(u, "u"), order)
         bv = self._v.dense_basis(self._v.parameters(v, "v"), order)
         net = self.homogeneous_net()
@@ -189,14 +192,12 @@ class BSplineSurface:
         return BSplineSurface(**args)  # type: ignore[arg-type]
 
     def with_control_net(self, net: ArrayLike) -> "BSplineSurface":
-        net = np.asarray(net, dtype=float)
+        net = as_float_array(net, "control_net", ControlPointError)
         weights = self._weights if net.shape[:2] == self._net.shape[:2] else None
         return self._replace(control_net=net, weights=weights)
 
     def with_point(self, index: tuple[int, int], point: ArrayLike) -> "BSplineSurface":
-        net = np.array(self._net)
-        net[index] = point
-        return self._replace(control_net=net)
+        return self._replace(control_net=replaced_point(self._net, index, point, "control_net"))
 
     def with_weights(self, weights: ArrayLike | None) -> "BSplineSurface":
         return self._replace(weights=weights)

@@ -1,21 +1,89 @@
-"""Boundary checks shared by curves and surfaces: control points, weights, closed knots."""
+"""Boundary checks shared by curves and surfaces: control points, weights, closed knots,
+derivative orders, point indices and (u, v) pairs of arguments."""
 from __future__ import annotations
+
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .errors import ControlPointError, KnotPeriodicityError, PointCountError, WeightError, describe
+from .errors import (
+    ControlPointError,
+    DegreeError,
+    DerivativeOrderError,
+    KnotPeriodicityError,
+    KnotValueError,
+    ModeError,
+    PointCountError,
+    PointIndexError,
+    SplineError,
+    WeightError,
+    describe,
+)
 
 FloatArray = NDArray[np.float64]
+PAIR_ERRORS: dict[str, type[SplineError]] = {"degree": DegreeError, "mode": ModeError, "knots": KnotValueError}
 
 
-def as_float_array(value: ArrayLike, name: str, error: type[Exception]) -> FloatArray:
-    """``value`` as a float array, or ``error`` naming ``name`` when it is not numeric."""
+def is_complex(value: Any) -> bool:
+    """True for complex input (numpy would drop the imaginary part); False for anything that
+    is not an array at all (ragged lists are refused by the conversion that follows)."""
+    try:
+        return bool(np.iscomplexobj(value))
+    except (TypeError, ValueError, OverflowError):
+        return False
+
+
+def as_float_array(value: Any, name: str, error: type[Exception]) -> FloatArray:
+    """``value`` as a new float array, or ``error`` naming ``name`` when it is not real numbers
+    (text, ragged lists, complex numbers, whose imaginary part numpy would drop, or integers
+    beyond the float range)."""
+    if is_complex(value):
+        raise error(f"{name}: must be real numbers, got {describe(value)}")
     try:
         array = np.array(value, dtype=float)
-    except (TypeError, ValueError):
-        raise error(f"{name}: must be numbers, got {describe(value)}") from None
+    except (TypeError, ValueError, OverflowError):
+        raise error(f"{name}: must be real numbers in a regular array, got {describe(value)}") from None
     return array
+
+
+def check_order(order: object, name: str = "order") -> int:
+    """A derivative order: an integer >= 0 (bool excluded)."""
+    if isinstance(order, bool) or not isinstance(order, (int, np.integer)) or order < 0:
+        raise DerivativeOrderError(f"{name}: must be an integer >= 0, got {describe(order)}")
+    return int(order)
+
+
+def split_pair(value: Any, name: str) -> tuple[Any, Any]:
+    """One value for both directions, or a pair ``(u, v)``; ``name`` picks the error kind."""
+    if isinstance(value, np.ndarray):
+        value = value.tolist()
+    if isinstance(value, (tuple, list)):
+        if len(value) == 2:
+            return value[0], value[1]
+        want = "a pair (U, V) of knot vectors or None" if name == "knots" else "one value or a pair (u, v)"
+        raise PAIR_ERRORS.get(name, SplineError)(f"{name}: give {want}, got {len(value)} values")
+    return value, value
+
+
+def replaced_point(points: FloatArray, index: Any, point: ArrayLike, name: str = "control_points") -> FloatArray:
+    """A copy of ``points`` with the entry at ``index`` (an int, or an (i, j) pair for a net)
+    set to ``point``, which must have the entry's shape."""
+    lead = points.ndim - 1
+    parts = index if isinstance(index, tuple) else (index,)
+    if len(parts) != lead or any(isinstance(i, bool) or not isinstance(i, (int, np.integer)) for i in parts):
+        raise PointIndexError(f"index: must be {'an integer' if lead == 1 else 'a pair of integers'}, "
+                              f"got {describe(index)}")
+    for i, size in zip(parts, points.shape):
+        if not -size <= i < size:
+            raise PointIndexError(f"index: {describe(index)} is outside the {'x'.join(map(str, points.shape[:lead]))} "
+                                  f"control points")
+    value = as_float_array(point, "point", ControlPointError)
+    if value.shape != points.shape[lead:]:
+        raise ControlPointError(f"point: must have {points.shape[-1]} coordinates like {name}, got shape {value.shape}")
+    out = np.array(points)
+    out[parts] = value
+    return out
 
 
 def first_bad(mask: NDArray[np.bool_]) -> tuple[int, ...]:
