@@ -43,12 +43,20 @@ def run_editor(file: str | None = None) -> int:
         window.files.add_recent(path)
         window._update_title()
     window.show()
-    pending = window.recovery.pending()
-    if pending is not None and QMessageBox.question(
+    for entry in window.recovery.pending():             # work of editors that crashed; ask one by one
+        answer = QMessageBox.question(
             window, "Restore unsaved work?",
-            "Knotwork did not close normally last time. Restore the unsaved design it kept?") \
-            == QMessageBox.StandardButton.Yes:
-        window.load_design(load_design(pending), modified=True)
-        window.files.path = None
+            f"Knotwork did not close normally. Restore the unsaved design {entry.name!r} it kept?")
+        if answer != QMessageBox.StandardButton.Yes:
+            window.recovery.discard(entry)
+            continue
+        try:
+            restored, original = window.recovery.claim(entry)
+        except DesignFileError as exc:
+            window.show_error("Cannot restore the unsaved design", exc.errors)
+            continue
+        window.load_design(restored, modified=True)
+        window.files.path = original
         window._update_title()
+        break
     return app.exec()

@@ -74,7 +74,8 @@ class MainWindow(QMainWindow):
         self._render_pending = False
         self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.pick_actors, self.notify, self.on_hover)
         self.files = FileController(self, self.settings)
-        self.recovery = Recovery(self, recovery_folder)
+        self.recovery = Recovery(self.undo, self.current_design, lambda: self.files.path, self.notify,
+                                 recovery_folder, parent=self)
         self._build_docks()
         build_menus(self)
         self.hover_label = QLabel()
@@ -400,7 +401,7 @@ class MainWindow(QMainWindow):
 
     def closeEvent(self, event: QCloseEvent) -> None:  # noqa: N802
         if self.files.confirm_discard():
-            self.recovery.discard()
+            self.recovery.close()
             self.plotter.close()
             event.accept()
         else:

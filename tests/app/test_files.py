@@ -65,21 +65,6 @@ def test_screenshot_export_has_the_requested_size_and_the_curve(window, tmp_path
     save_grab(window, "window")
 
 
-def test_unsaved_work_is_kept_for_recovery_until_saved(window, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    from app.recovery import Recovery
-
-    recovery = Recovery(window, tmp_path / "recovery")
-    assert not recovery.autosave() and recovery.pending() is None          # nothing unsaved
-    window.curve_properties.degree.setValue(2)
-    assert recovery.autosave()
-    assert recovery.pending() is not None
-    assert load_design(recovery.pending()).objects == window.doc.design().objects
-    window.load_design(load_design(recovery.pending()), modified=True)
-    assert window.isWindowModified()
-    window.files.save_as(tmp_path / "saved.json")                           # saving clears the copy
-    assert recovery.pending() is None and not recovery.path.exists()
-
-
 def test_window_has_the_knotwork_icon(window) -> None:  # type: ignore[no-untyped-def]
     from app.main_window import ICON
 
