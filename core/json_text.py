@@ -101,7 +101,7 @@ def parse_json(raw: str | bytes) -> Any:
         match = LONG_INTEGER.search(text)
         where = f" at {line_column(text, match.start())}" if match else ""
         raise DesignFileError([f"file: a number has too many digits to be a coordinate{where}"]) from None
-    duplicates = [f"{path}: field {cut(key)!r} is given twice" for path, key in _repeated_keys(data)]
+    duplicates = [f"{path}: field {cut(json.dumps(key), 40)} is given twice" for path, key in _repeated_keys(data)]
     if duplicates:
         raise DesignFileError(duplicates)
     return data
@@ -123,7 +123,10 @@ def _repeated_keys(data: Any) -> Iterator[tuple[str, str]]:
 
 
 def _join(path: str, key: str) -> str:
-    return key if path == "file" else f"{path}.{key}"
+    """``path.key``; a key that is not a plain name is quoted (and cut), so a message stays
+    one short line whatever the file's keys hold."""
+    shown = key if key.isidentifier() else cut(json.dumps(key), 40)
+    return shown if path == "file" else f"{path}.{shown}"
 
 
 def non_finite_location(text: str) -> str | None:

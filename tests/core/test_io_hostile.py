@@ -74,9 +74,9 @@ def curve0(key: str, value: Any) -> Callable[[dict[str, Any]], Any]:
          "control_points": np.zeros((30, 30, 3)).tolist(), "display": {"samples_per_span": 256}}]}),
      "objects[0].display.samples_per_span: 256 samples per span make 47,789,569 points, more than"),
     ('{"format": "knotwork-design", "version": 2, "objects": [], "camera": null, "camera": null}',
-     "file: field 'camera' is given twice"),
+     'file: field "camera" is given twice'),
     (EXAMPLE.read_text().replace('"degree": 3', '"degree": 99, "degree": 3', 1),
-     "objects[0]: field 'degree' is given twice"),
+     'objects[0]: field "degree" is given twice'),
     ('{"format": "knotwork-design", "version": 2, "objects": [{"x": ' + "7" * 5000 + "}]}",
      "file: a number has too many digits to be a coordinate at line 1 column 63"),
     ('{"format": "knotwork-design",\n "version": NaN}', "file: NaN is not a number JSON allows (numbers must be "

@@ -1,0 +1,141 @@
+"""Seeded fuzzing of the loader: byte mutations, tree mutations and special values of the example
+files, and special files. Every outcome must be "loaded, drawable and saveable" or "refused,
+each line naming its place". ``KNOTWORK_FUZZ_CASES`` sets the number of cases per family (the
+suite runs a bounded number; ``make fuzz`` a long run)."""
+from __future__ import annotations
+
+import json
+import os
+import random
+import re
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+
+from core.design import CurveObject, Design
+from core.io import DesignFileError, dumps, load_design, loads
+
+EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "resources" / "examples").glob("*.json"))
+TEXTS = [p.read_bytes() for p in EXAMPLES]
+CASES = int(os.environ.get("KNOTWORK_FUZZ_CASES", "400"))
+PLACE = re.compile(r'^(file|[A-Za-z_]+)(\[\d+\]|\.[A-Za-z_]+|\."[^"\n]*"?\.*)*: \S')
+SPECIAL_VALUES: list[Any] = [0, -1, 1, 2, 3.5, 32.0, 1e308, -1e308, 1e-320, 5e-324, 1e150, 10**309, 2**64,
+                             -(2**63), "", "x" * 300, "#zzzzzz", None, True, False, [], {}, [[]], [None],
+                             [0, 0, 0], [1e300, 1e-300, 1.0], [[1e308, 0, 0]], {"a": 1}, list(range(50))]
+SPECIAL_TEXT = ["NaN", "Infinity", "-Infinity", "1e999", "9" * 400, "-0", "1E+308", "0.0e-400", '"\\ud800"',
+                "[[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]"]
+
+
+def check_outcome(raw: bytes | str) -> str:
+    """'loaded' or 'refused', after checking what each promises."""
+    try:
+        design = loads(raw)
+    except DesignFileError as exc:
+        assert 1 <= len(exc.errors) <= 20, exc.errors
+        for line in exc.errors:
+            assert "\n" not in line and len(line) < 500 and PLACE.match(line), line
+        return "refused"
+    assert_drawable(design)
+    assert loads(dumps(design)) == design
+    return "loaded"
+
+
+def assert_drawable(design: Design) -> None:
+    for obj in design.objects:
+        if isinstance(obj, CurveObject):
+            low, high = obj.curve.domain
+            values = obj.curve.derivatives(np.linspace(low, high, 9), 2)
+        else:
+            (u0, u1), (v0, v1) = obj.surface.domain
+            u, v = np.linspace(u0, u1, 5), np.linspace(v0, v1, 5)
+            values = np.concatenate([obj.surface.evaluate(u, v).ravel(), obj.surface.normals(u, v).ravel()])
+        assert np.isfinite(values).all(), obj.name
+
+
+def byte_mutation(rng: random.Random) -> bytes:
+    data = bytearray(rng.choice(TEXTS))
+    for _ in range(rng.randint(1, 4)):
+        if not data:
+            break
+        i = rng.randrange(len(data))
+        kind = rng.randrange(5)
+        if kind == 0:
+            data[i] = rng.randrange(256)
+        elif kind == 1:
+            data[i:i] = rng.choice([b"{", b"}", b"[", b"]", b",", b'"', b":", b"-", b"e", b"9" * 40, b"\xff", b"\x00"])
+        elif kind == 2:
+            del data[i:i + rng.randint(1, 40)]
+        elif kind == 3:
+            j = rng.randrange(len(data))
+            data[i:i] = data[j:j + rng.randint(1, 80)]
+        else:
+            del data[i:]
+    return bytes(data)
+
+
+def _nodes(tree: Any, path: tuple[Any, ...] = ()) -> list[tuple[Any, ...]]:
+    out = [path]
+    if isinstance(tree, dict):
+        for k, v in tree.items():
+            out += _nodes(v, path + (k,))
+    elif isinstance(tree, list):
+        for i, v in enumerate(tree[:8]):
+            out += _nodes(v, path + (i,))
+    return out
+
+
+def tree_mutation(rng: random.Random) -> str:
+    tree = json.loads(rng.choice(TEXTS))
+    for _ in range(rng.randint(1, 3)):
+        path = rng.choice(_nodes(tree)[1:])
+        parent = tree
+        for part in path[:-1]:
+            parent = parent[part]
+        key = path[-1]
+        kind = rng.randrange(4)
+        if kind == 0:
+            parent[key] = rng.choice(SPECIAL_VALUES)
+        elif kind == 1 and isinstance(parent, dict):
+            del parent[key]
+        elif kind == 2 and isinstance(parent[key], list) and all(isinstance(x, float) for x in parent[key]):
+            parent[key] = [x * rng.choice([1e300, 1e-300, -1, 0, 1e12]) for x in parent[key]]
+        elif isinstance(parent, dict):
+            parent[rng.choice(["extra", "degree", "weights", "knots"])] = rng.choice(SPECIAL_VALUES)
+    return json.dumps(tree)
+
+
+def special_value_text(rng: random.Random) -> str:
+    text = rng.choice(TEXTS).decode()
+    numbers = list(re.finditer(r"-?\d+(\.\d+)?(e-?\d+)?", text))
+    match = rng.choice(numbers)
+    return text[: match.start()] + rng.choice(SPECIAL_TEXT) + text[match.end():]
+
+
+@pytest.mark.parametrize("family", [byte_mutation, tree_mutation, special_value_text], ids=lambda f: f.__name__)
+def test_fuzzed_files_load_or_are_refused_with_their_place(family) -> None:  # type: ignore[no-untyped-def]
+    rng = random.Random(f"knotwork-{family.__name__}")
+    outcomes = {"loaded": 0, "refused": 0}
+    for case in range(CASES):
+        raw = family(rng)
+        try:
+            outcomes[check_outcome(raw)] += 1
+        except AssertionError:
+            raise
+        except Exception as exc:                                  # pragma: no cover - the failure report
+            raise AssertionError(f"case {case}: {type(exc).__name__}: {exc}\n{raw[:2000]!r}") from exc
+    assert outcomes["refused"] > 0
+
+
+def test_special_files_are_refused(tmp_path: Path) -> None:
+    (tmp_path / "folder").mkdir()
+    os.mkfifo(tmp_path / "fifo")
+    (tmp_path / "loop").symlink_to(tmp_path / "loop")
+    (tmp_path / "empty").write_bytes(b"")
+    (tmp_path / "bom-only").write_bytes(b"\xef\xbb\xbf")
+    for path in [tmp_path / n for n in ("folder", "fifo", "loop", "empty", "bom-only", "missing")] + \
+            [Path("/dev/zero"), Path("/dev/urandom"), Path("/proc/self/status")]:
+        with pytest.raises(DesignFileError) as info:
+            load_design(path)
+        assert len(info.value.errors) == 1 and info.value.errors[0].startswith("file: "), (path, info.value.errors)
