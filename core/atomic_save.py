@@ -97,6 +97,8 @@ def _make_backup(target: Path) -> None:
     """``target`` -> ``<name>.bak`` in one rename: a hard link to the current file (it keeps the
     old content once the target is replaced), or a complete copy where links are refused."""
     backup = target.with_name(target.name + ".bak")
+    if backup.exists() and os.path.samefile(target, backup):
+        return          # a save killed between its two renames: the backup already is this file
     tmp = _temporary(target, "bak")
     try:
         try:

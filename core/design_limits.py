@@ -5,10 +5,14 @@ second derivatives (normals, curvature colours, tubes), whose size grows like ``
 knot spans ``h``; weights enter as ``w P`` and ``w_max / w_min``; samples cost memory. A design
 file is accepted only inside these bounds (README, "Design files: limits"):
 
-* coordinates (control points, camera) and radii: ``|x| <= 1e100``;
+* coordinates (control points, camera) and radii: ``|x| <= 1e40`` (a unit normal squares the
+  cross product of two tangents, so ``(|P| / h)^4`` must stay finite);
 * weights: ``1e-100 <= w <= 1e100`` and, within one object, ``w_max / w_min <= 1e12``;
-* knots: ``|t| <= 1e100``; a domain ``t_n - t_p >= 1e-50``; every non-empty knot span at least
-  ``1e-12`` of the domain length (so ``1 / h^2`` stays far from overflow);
+* knots: ``|t| <= 1e15``; a domain ``t_n - t_p >= 1e-12``; every non-empty knot span at least
+  ``1e-12`` of the domain length. The evaluator scales each span's power basis by ``h^k`` and
+  the derivative basis by ``1 / h^k`` (k <= 10), so every span must lie within 1e-24..2e15;
+  a seeded stress run at these bounds (coordinates 1e40, weight ratios 1e12, degrees 1-10)
+  found every point, first and second derivative and surface normal finite;
 * samples: a curve draws at most 2^25 points (``spans * samples_per_span + 1``), a surface at most
   2^22 grid points (~100 MB per coordinate array); the sampler itself is not limited, the file is;
 * a camera must be finite and in the coordinate range; one that cannot draw (position on the
@@ -27,10 +31,10 @@ import numpy as np
 from .design import CurveObject, DesignObject
 from .direction import Direction
 
-MAX_COORDINATE = 1e100
-MAX_KNOT = 1e100
+MAX_COORDINATE = 1e40
+MAX_KNOT = 1e15
 MIN_WEIGHT, MAX_WEIGHT, MAX_WEIGHT_RATIO = 1e-100, 1e100, 1e12
-MIN_DOMAIN = 1e-50
+MIN_DOMAIN = 1e-12
 MIN_SPAN_RATIO = 1e-12
 MAX_CURVE_SAMPLES = 2**25
 MAX_SURFACE_SAMPLES = 2**22

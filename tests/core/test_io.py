@@ -79,7 +79,7 @@ def test_design_json_design_is_identity_and_bytes_are_stable(design: Design) -> 
 
 
 def test_floats_round_trip_exactly(tmp_path: Path) -> None:
-    pts = np.array([[0.1, 1 / 3, 2.0 ** -1074], [1e100, -0.0, np.pi], [np.nextafter(1, 2), 7e-300, 5.0],
+    pts = np.array([[0.1, 1 / 3, 2.0 ** -1074], [1e40, -0.0, np.pi], [np.nextafter(1, 2), 7e-300, 5.0],
                     [1.0, 2.0, 3.0]])
     design = Design((CurveObject("c", BSplineCurve(pts, 3)),))
     path = tmp_path / "f.json"
