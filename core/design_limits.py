@@ -13,6 +13,7 @@ file is accepted only inside these bounds (README, "Design files: limits"):
   the derivative basis by ``1 / h^k`` (k <= 10), so every span must lie within 1e-24..2e15;
   a seeded stress run at these bounds (coordinates 1e40, weight ratios 1e12, degrees 1-10)
   found every point, first and second derivative and surface normal finite;
+* at most 1000 objects (the view holds several actors per object);
 * samples: a curve draws at most 2^25 points (``spans * samples_per_span + 1``), a surface at most
   2^22 grid points (~100 MB per coordinate array); the sampler itself is not limited, the file is;
 * a camera must be finite and in the coordinate range; one that cannot draw (position on the
@@ -37,6 +38,7 @@ MIN_WEIGHT, MAX_WEIGHT, MAX_WEIGHT_RATIO = 1e-100, 1e100, 1e12
 MIN_DOMAIN = 1e-12
 MIN_SPAN_RATIO = 1e-12
 MAX_CURVE_SAMPLES = 2**25
+MAX_OBJECTS = 1000                  # the scene holds a few actors per object
 MAX_SURFACE_SAMPLES = 2**22
 LIMITS_NOTE = "the representable range of a design, README 'Design files: limits'"
 

@@ -38,7 +38,7 @@ from .atomic_save import write_atomically
 from .curve import BSplineCurve
 from .design import Camera, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
 from .design_arrays import object_arrays, shown
-from .design_limits import MAX_COORDINATE, camera_errors, object_limit_errors
+from .design_limits import MAX_COORDINATE, MAX_OBJECTS, camera_errors, object_limit_errors
 from .design_schema import MAX_ERRORS, SCHEMA_PATH, path_text, schema_errors, sorted_errors
 from .errors import DesignFileError, DesignSaveError, ReadOnlyTargetError, SplineError
 from .json_text import cut, non_finite_location, parse_json
@@ -283,6 +283,9 @@ def _build_objects(data: dict[str, Any], arrays: list[dict[str, Any]]) -> tuple[
 def design_from_dict(data: Any) -> Design:
     """Validate and build a design from parsed JSON; raises DesignFileError listing problems."""
     data = migrate(data)
+    count = len(data["objects"]) if isinstance(data.get("objects"), list) else 0
+    if count > MAX_OBJECTS:                  # refused before validating each of them
+        raise DesignFileError([f"objects: must have at most {MAX_OBJECTS} entries, got {count:,}"])
     arrays, problems = _array_errors(data)
     problems += schema_errors(data)
     cam = data.get("camera")

@@ -21,6 +21,10 @@ BOM = "\ufeff"
 LONG_INTEGER = re.compile(r"\d{1000,}")
 NON_FINITE = re.compile(r"-?Infinity|NaN|\d+(?:\.\d+)?[eE]\+?\d{3,}|\d{309,}")
 MAX_SHOWN = 60
+# A valid design holds at most ~2 JSON objects per design object (itself, its display) and names
+# of at most 200 characters; far more "{" than that is a file built to exhaust the parser (16
+# million empty objects fit in 64 MB), refused before parsing.
+MAX_BRACES = 250_000
 
 
 def cut(text: str, limit: int = MAX_SHOWN) -> str:
@@ -87,6 +91,10 @@ def _token_place(text: str, token: str) -> str:
 def parse_json(raw: str | bytes) -> Any:
     """The JSON tree of a design file; every refusal as DesignFileError with line and column."""
     text = decode(raw)
+    braces = text.count("{")
+    if braces > MAX_BRACES:
+        raise DesignFileError([f"file: holds {braces:,} JSON objects (\"{{\"), more than any design of at most "
+                               f"1000 objects can"])
     try:
         data = json.loads(text, object_pairs_hook=_object, parse_constant=_reject_constant,
                           parse_float=_finite_float)
