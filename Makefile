@@ -46,3 +46,8 @@ lint: $(STAMP)
 
 clean:
 	rm -rf $(VENV) build *.egg-info
+
+# Long run of the loader fuzz test (the suite runs 400 cases per family; this runs 20,000, ~2 min).
+.PHONY: fuzz
+fuzz: $(STAMP)
+	KNOTWORK_FUZZ_CASES=$${KNOTWORK_FUZZ_CASES:-20000} $(VENV)/bin/python -m pytest tests/core/test_fuzz_loader.py -q -p no:cacheprovider
