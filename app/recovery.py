@@ -180,7 +180,9 @@ class Recovery(QObject):
 
     # ------------------------------------------------------------------ start-up
     def pending(self) -> list[RecoveredDesign]:
-        """Recovery files of editors that are no longer running, newest first."""
+        """Recovery files of editors that are no longer running, newest first. The lock and
+        note files of editors that ended without unsaved work are removed on the way."""
+        self._remove_orphans()
         entries = []
         for path in sorted(self.folder.glob("session-*.json")):
             if path.name.endswith(".meta.json") or path == self.path:
@@ -189,6 +191,14 @@ class Recovery(QObject):
             if entry is not None and not owner_running(entry):
                 entries.append(entry)
         return sorted(entries, key=lambda e: -e.saved_at)
+
+    def _remove_orphans(self) -> None:
+        for lock in self.folder.glob("session-*.lock"):
+            entry = _read_entry(lock.with_name(lock.name.removesuffix(".lock") + ".json"), must_exist=False)
+            if entry is not None and entry.path != self.path and not entry.path.exists() \
+                    and not owner_running(entry):
+                entry.companion(".meta.json").unlink(missing_ok=True)
+                lock.unlink(missing_ok=True)
 
     def claim(self, entry: RecoveredDesign) -> tuple[Design, Path | None]:
         """Load ``entry`` and make it this editor's recovery file (kept until saved or cleaned).
@@ -205,13 +215,13 @@ class Recovery(QObject):
         return design, entry.original
 
 
-def _read_entry(path: Path) -> RecoveredDesign | None:
+def _read_entry(path: Path, must_exist: bool = True) -> RecoveredDesign | None:
     """The entry of a recovery file from its name and ``.meta.json`` (None if not ours)."""
     parts = path.name.removesuffix(".json").split("-")
     if len(parts) != 3 or not parts[1].isdigit():
         return None
     try:
-        entry = RecoveredDesign(path, None, int(parts[1]), path.stat().st_mtime)
+        entry = RecoveredDesign(path, None, int(parts[1]), path.stat().st_mtime if must_exist else 0.0)
     except OSError:
         return None
     try:

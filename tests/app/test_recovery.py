@@ -52,9 +52,12 @@ def start_child(folder: Path, original: Path) -> subprocess.Popen[bytes]:
     return subprocess.Popen([sys.executable, "-c", CHILD, str(folder), str(original)], cwd=ROOT, env=env)
 
 
-def wait_for_file(qtbot, folder: Path, pattern: str = "session-*[0-9a-f].json") -> Path:  # type: ignore[no-untyped-def]
-    qtbot.waitUntil(lambda: any(folder.glob(pattern)), timeout=30_000)
-    return next(folder.glob(pattern))
+def wait_for_file(qtbot, folder: Path, suffix: str = ".json") -> Path:  # type: ignore[no-untyped-def]
+    """The first file of the folder named ``session-*<suffix>`` (the design file by default)."""
+    def found() -> list[Path]:
+        return [p for p in folder.glob(f"session-*{suffix}") if suffix != ".json" or not p.name.endswith(".meta.json")]
+    qtbot.waitUntil(lambda: bool(found()), timeout=30_000)
+    return found()[0]
 
 
 def test_autosave_follows_changes_and_a_clean_stack_removes_it(qtbot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
@@ -82,7 +85,7 @@ def test_killed_editor_is_offered_with_its_file_name_and_restored(qtbot, tmp_pat
     folder = tmp_path / "recovery"
     child = start_child(folder, tmp_path / "my-design.json")
     try:
-        wait_for_file(qtbot, folder, "session-*.meta.json")
+        wait_for_file(qtbot, folder, ".meta.json")
         recovery, _, _ = make_recovery(folder)
         assert recovery.pending() == []                                      # its editor still runs
     finally:
@@ -98,7 +101,7 @@ def test_killed_editor_is_offered_with_its_file_name_and_restored(qtbot, tmp_pat
 def test_the_offer_survives_a_slow_answer_and_declining_deletes_it(qtbot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     folder = tmp_path / "recovery"
     child = start_child(folder, tmp_path / "a.json")
-    wait_for_file(qtbot, folder, "session-*.meta.json")
+    wait_for_file(qtbot, folder, ".meta.json")
     child.send_signal(signal.SIGKILL)
     child.wait()
     recovery, undo, _ = make_recovery(folder)
@@ -111,6 +114,18 @@ def test_the_offer_survives_a_slow_answer_and_declining_deletes_it(qtbot, tmp_pa
     recovery.discard(entry)                                                  # the answer: No
     assert recovery.pending() == [] and not entry.path.exists()
     assert not list(folder.glob(f"session-{child.pid}-*"))
+
+
+def test_an_editor_that_died_clean_leaves_nothing_behind(qtbot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    folder = tmp_path / "recovery"
+    child = start_child(folder, tmp_path / "a.json")
+    path = wait_for_file(qtbot, folder)
+    child.send_signal(signal.SIGKILL)
+    child.wait()
+    path.unlink()                                                            # as if it had been clean
+    recovery, _, _ = make_recovery(folder)
+    assert recovery.pending() == []
+    assert not list(folder.glob(f"session-{child.pid}-*"))                  # its lock and note removed
 
 
 def test_two_running_editors_never_offer_each_others_work(qtbot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
