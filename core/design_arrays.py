@@ -11,7 +11,6 @@ refused array.
 """
 from __future__ import annotations
 
-import json
 from dataclasses import dataclass
 from itertools import chain
 from typing import Any
@@ -20,9 +19,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from .design_limits import MAX_COORDINATE, MAX_KNOT, MAX_WEIGHT, MIN_WEIGHT
-from .json_text import cut
+from .json_text import shown
 
 NUMBER_TYPES = frozenset({int, float})
+HUGE_INTEGER = "got an integer of"           # the words of the one non-finite value a parse lets through
 FloatArray = NDArray[np.float64]
 
 
@@ -47,15 +47,6 @@ RADII = ArraySpec(1, "radius")
 
 class ArrayRefused(Exception):
     """Internal: the first problem of one array, as a finished message."""
-
-
-def shown(value: Any) -> str:
-    if isinstance(value, (dict, list)):
-        return "an object" if isinstance(value, dict) else f"a list of {len(value)}"
-    try:
-        return cut(json.dumps(value))
-    except (ValueError, TypeError):
-        return cut(repr(value))
 
 
 def _index(path: str, flat_index: int, shape: tuple[int, ...]) -> str:
@@ -104,7 +95,7 @@ def _numbers(leaves: list[Any], shape: tuple[int, ...], path: str) -> FloatArray
         return np.array(leaves, dtype=float).reshape(shape)
     except OverflowError:                       # an integer literal beyond the float range
         i = next(k for k, v in enumerate(leaves) if type(v) is int and abs(v) > 1.7e308)
-        raise ArrayRefused(f"{_index(path, i, shape)}: must be a finite number, got an integer of "
+        raise ArrayRefused(f"{_index(path, i, shape)}: must be a finite number, {HUGE_INTEGER} "
                            f"{len(str(abs(leaves[i])))} digits") from None
 
 

@@ -16,7 +16,7 @@ from itertools import islice
 from pathlib import Path
 from typing import Any, Iterable
 
-from .json_text import cut
+from .json_text import cut, shown
 
 SCHEMA_PATH = Path(__file__).resolve().parents[1] / "resources" / "schema" / "knotwork-design.schema.json"
 MAX_ERRORS = 20
@@ -55,29 +55,18 @@ def path_text(parts: Iterable[Any]) -> str:
     return text or "file"
 
 
-def _shown(instance: Any) -> str:
-    if isinstance(instance, dict):
-        return "an object"
-    if isinstance(instance, list):
-        return f"a list of {len(instance)}"
-    try:
-        return cut(json.dumps(instance))
-    except (TypeError, ValueError):
-        return cut(repr(instance))
-
-
 def schema_message(error: Any) -> str:
     kind, value, inst = error.validator, error.validator_value, error.instance
-    shown = _shown(inst)
+    shown_value = shown(inst)
     simple = {"exclusiveMinimum": "must be > {}", "minimum": "must be >= {}", "maximum": "must be <= {}",
               "type": "must be of type {}", "pattern": "must match {}", "maxLength": "must have at most {} characters",
               "minLength": "must have at least {} characters"}
     if kind in simple:
-        got = f"{len(inst):,} characters" if kind in ("maxLength", "minLength") else shown
+        got = f"{len(inst):,} characters" if kind in ("maxLength", "minLength") else shown_value
         return f"{simple[kind].format(_types(value) if kind == 'type' else value)}, got {got}"
     if kind in ("enum", "const"):
         allowed = value if kind == "enum" else [value]
-        return f"must be one of {', '.join(cut(json.dumps(a)) for a in allowed)}, got {shown}"
+        return f"must be one of {', '.join(cut(json.dumps(a)) for a in allowed)}, got {shown_value}"
     if kind == "required":
         return f"{cut(repr(error.message.split(' is a required')[0].strip(chr(39))))}: required field missing"
     if kind == "additionalProperties":

@@ -36,12 +36,21 @@ import numpy as np
 
 from .atomic_save import write_atomically
 from .curve import BSplineCurve
-from .design import Camera, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
-from .design_arrays import object_arrays, shown
+from .design import (
+    Camera,
+    CurveDisplay,
+    CurveObject,
+    Design,
+    DesignObject,
+    DisplayError,
+    SurfaceDisplay,
+    SurfaceObject,
+)
+from .design_arrays import HUGE_INTEGER, object_arrays
 from .design_limits import MAX_COORDINATE, MAX_OBJECTS, camera_errors, object_limit_errors
 from .design_schema import MAX_ERRORS, SCHEMA_PATH, path_text, schema_errors, sorted_errors
-from .errors import DesignFileError, DesignSaveError, ReadOnlyTargetError, SplineError
-from .json_text import cut, non_finite_location, parse_json
+from .errors import DesignFileError, DesignSaveError, RadiusError, ReadOnlyTargetError, SplineError
+from .json_text import cut, non_finite_location, parse_json, shown
 from .surface import BSplineSurface
 
 __all__ = ["DesignFileError", "DesignSaveError", "ReadOnlyTargetError", "SCHEMA_PATH", "MAX_ERRORS",
@@ -242,8 +251,9 @@ def _display_args(cls: type, data: dict[str, Any]) -> dict[str, Any]:
             except OverflowError:
                 value = math.inf
             if not (math.isfinite(value) and abs(value) <= MAX_COORDINATE):
-                raise SplineError(f"display.{key}: must be a finite number of at most {MAX_COORDINATE:g}, "
-                                  f"got {shown(args[key])}")
+                error = RadiusError if key == "tube_radius" else DisplayError
+                raise error(f"display.{key}: must be a finite number of at most {MAX_COORDINATE:g}, "
+                            f"got {shown(args[key])}")
             args[key] = value
     return args
 
@@ -307,11 +317,11 @@ def loads(text: str | bytes) -> Design:
     try:
         return design_from_dict(tree)
     except DesignFileError as exc:
-        if any("finite" in e for e in exc.errors):
+        overflowing = [i for i, e in enumerate(exc.errors) if HUGE_INTEGER in e]
+        if len(overflowing) == 1:            # then the one such literal of the text is this one
             where = non_finite_location(text.decode("utf-8", "replace") if isinstance(text, bytes) else text)
             if where:
-                exc.errors[:] = [f"{e} (first non-finite number of the file at {where})"
-                                 if "finite" in e else e for e in exc.errors]
+                exc.errors[overflowing[0]] += f" (at {where})"
         raise
 
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import json
 import math
 import re
+import sys
 from typing import Any, Iterator
 
 from .errors import DesignFileError
@@ -30,6 +31,18 @@ MAX_BRACES = 250_000
 def cut(text: str, limit: int = MAX_SHOWN) -> str:
     """``text`` shortened to ``limit`` characters, so a huge value never floods a message."""
     return text if len(text) <= limit else text[: limit - 3] + "..."
+
+
+def shown(value: Any) -> str:
+    """A JSON value as a message shows it: containers by kind and size, scalars as JSON, cut."""
+    if isinstance(value, dict):
+        return "an object"
+    if isinstance(value, list):
+        return f"a list of {len(value)}"
+    try:
+        return cut(json.dumps(value))
+    except (TypeError, ValueError):
+        return cut(repr(value))
 
 
 def line_column(text: str, offset: int) -> str:
@@ -108,7 +121,8 @@ def parse_json(raw: str | bytes) -> Any:
     except ValueError:                       # an integer literal longer than int() converts
         match = LONG_INTEGER.search(text)
         where = f" at {line_column(text, match.start())}" if match else ""
-        raise DesignFileError([f"file: a number has too many digits to be a coordinate{where}"]) from None
+        raise DesignFileError([f"file: an integer of more than {sys.get_int_max_str_digits()} digits{where} "
+                               f"(no number of a design is that long)"]) from None
     duplicates = [f"{path}: field {cut(json.dumps(key), 40)} is given twice" for path, key in _repeated_keys(data)]
     if duplicates:
         raise DesignFileError(duplicates)

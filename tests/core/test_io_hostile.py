@@ -78,7 +78,7 @@ def curve0(key: str, value: Any) -> Callable[[dict[str, Any]], Any]:
     (EXAMPLE.read_text().replace('"degree": 3', '"degree": 99, "degree": 3', 1),
      'objects[0]: field "degree" is given twice'),
     ('{"format": "knotwork-design", "version": 2, "objects": [{"x": ' + "7" * 5000 + "}]}",
-     "file: a number has too many digits to be a coordinate at line 1 column 63"),
+     "file: an integer of more than 4300 digits at line 1 column 63"),
     ('{"format": "knotwork-design",\n "version": NaN}', "file: NaN is not a number JSON allows (numbers must be "
                                                         "finite) at line 2 column 13"),
 ])
