@@ -22,7 +22,6 @@ from .design_limits import MAX_COORDINATE, MAX_KNOT, MAX_WEIGHT, MIN_WEIGHT
 from .json_text import shown
 
 NUMBER_TYPES = frozenset({int, float})
-HUGE_INTEGER = "got an integer of"           # the words of the one non-finite value a parse lets through
 FloatArray = NDArray[np.float64]
 
 
@@ -95,7 +94,7 @@ def _numbers(leaves: list[Any], shape: tuple[int, ...], path: str) -> FloatArray
         return np.array(leaves, dtype=float).reshape(shape)
     except OverflowError:                       # an integer literal beyond the float range
         i = next(k for k, v in enumerate(leaves) if type(v) is int and abs(v) > 1.7e308)
-        raise ArrayRefused(f"{_index(path, i, shape)}: must be a finite number, {HUGE_INTEGER} "
+        raise ArrayRefused(f"{_index(path, i, shape)}: must be a finite number, got an integer of "
                            f"{len(str(abs(leaves[i])))} digits") from None
 
 

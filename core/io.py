@@ -46,11 +46,11 @@ from .design import (
     SurfaceDisplay,
     SurfaceObject,
 )
-from .design_arrays import HUGE_INTEGER, object_arrays
+from .design_arrays import object_arrays
 from .design_limits import MAX_COORDINATE, MAX_OBJECTS, camera_errors, object_limit_errors
 from .design_schema import MAX_ERRORS, SCHEMA_PATH, path_text, schema_errors, sorted_errors
 from .errors import DesignFileError, DesignSaveError, RadiusError, ReadOnlyTargetError, SplineError
-from .json_text import cut, non_finite_location, parse_json, shown
+from .json_text import cut, parse_json, shown
 from .surface import BSplineSurface
 
 __all__ = ["DesignFileError", "DesignSaveError", "ReadOnlyTargetError", "SCHEMA_PATH", "MAX_ERRORS",
@@ -312,17 +312,9 @@ def design_from_dict(data: Any) -> Design:
 
 
 def loads(text: str | bytes) -> Design:
-    """A design from file text; a refusal caused by a non-finite literal says where it is."""
-    tree = parse_json(text)
-    try:
-        return design_from_dict(tree)
-    except DesignFileError as exc:
-        overflowing = [i for i, e in enumerate(exc.errors) if HUGE_INTEGER in e]
-        if len(overflowing) == 1:            # then the one such literal of the text is this one
-            where = non_finite_location(text.decode("utf-8", "replace") if isinstance(text, bytes) else text)
-            if where:
-                exc.errors[overflowing[0]] += f" (at {where})"
-        raise
+    """A design from file text. Errors of the text say their line and column; errors found in
+    the tree name their field instead (``objects[0].control_points[3][1]: ...``)."""
+    return design_from_dict(parse_json(text))
 
 
 def read_design_bytes(path: str | os.PathLike[str], limit: int = MAX_BYTES) -> bytes:

@@ -19,8 +19,7 @@ from typing import Any, Iterator
 from .errors import DesignFileError
 
 BOM = "\ufeff"
-LONG_INTEGER = re.compile(r"\d{1000,}")
-NON_FINITE = re.compile(r"-?Infinity|NaN|\d+(?:\.\d+)?[eE]\+?\d{3,}|\d{309,}")
+LONG_INTEGER = re.compile(r"(?<!\d)\d{1000}")          # the lookbehind: one try per digit run
 MAX_SHOWN = 60
 # A valid design holds at most ~2 JSON objects per design object (itself, its display) and names
 # of at most 200 characters; far more "{" than that is a file built to exhaust the parser (16
@@ -149,12 +148,3 @@ def _join(path: str, key: str) -> str:
     one short line whatever the file's keys hold."""
     shown = key if key.isidentifier() else cut(json.dumps(key), 40)
     return shown if path == "file" else f"{path}.{shown}"
-
-
-def non_finite_location(text: str) -> str | None:
-    """Line and column of the first NaN, Infinity or overflowing literal in the text."""
-    for match in NON_FINITE.finditer(text):
-        token = match.group()
-        if token.lstrip("-") in ("Infinity", "NaN") or math.isinf(float(token)):
-            return line_column(text, match.start())
-    return None
