@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Callable
 
+from PyQt6 import sip
 from PyQt6.QtCore import QObject, QStandardPaths, QTimer
 from PyQt6.QtGui import QUndoStack
 
@@ -128,6 +129,8 @@ class Recovery(QObject):
 
     # ------------------------------------------------------------------ this editor's slot
     def _changed(self, *_: object) -> None:
+        if sip.isdeleted(self.undo):              # QUndoStack's destructor clears it, with signals
+            return
         if self.undo.isClean():
             self.discard()
             return
@@ -145,7 +148,7 @@ class Recovery(QObject):
         """Write the design if it has unsaved changes; returns whether a file was written."""
         self.idle.stop()
         self.deadline.stop()
-        if self.undo.isClean():
+        if sip.isdeleted(self.undo) or self.undo.isClean():
             self.discard()
             return False
         try:
