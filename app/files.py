@@ -21,7 +21,7 @@ from PyQt6.QtWidgets import (
 from core.curve import BSplineCurve
 from core.design import Camera, CurveObject, Design
 from core.examples import SEVEN
-from core.io import DesignFileError, load_design, save_design
+from core.io import DesignFileError, ReadOnlyTargetError, load_design, save_design
 
 from .document import Document
 from .messages import Messages
@@ -108,6 +108,12 @@ class FileController(QObject):
         self.load(design if design is not None else default_new_design())
         return True
 
+    def _confirm_read_only(self, path: Path) -> bool:
+        answer = QMessageBox.question(
+            self.parent_widget, "Read-only file", f"{path.name} is read-only. Overwrite it anyway?",
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.Cancel, QMessageBox.StandardButton.Cancel)
+        return answer == QMessageBox.StandardButton.Yes
+
     def open(self, path: str | Path | None = None) -> bool:
         if not self.confirm_discard():
             return False
@@ -145,14 +151,19 @@ class FileController(QObject):
     def save_to(self, path: Path) -> bool:
         design = self.current_design()
         try:
-            save_design(design, path)
-        except OSError as exc:
+            try:
+                notes = save_design(design, path)
+            except ReadOnlyTargetError:
+                if not self._confirm_read_only(path):
+                    return False
+                notes = save_design(design, path, overwrite_read_only=True)
+        except OSError as exc:                       # DesignSaveError included: nothing was changed
             self.messages.show_error(f"Cannot save {path.name}", [exc.strerror or str(exc)])
             return False
         self.undo.setClean()
         self._set_path(path)
         self.add_recent(path)
-        self.messages.notify(f"Saved {path}")
+        self.messages.notify(f"Saved {path}" + (f" ({'; '.join(notes)})" if notes else ""))
         return True
 
     def export_screenshot(self, path: str | Path | None = None, scale: int | None = None,

@@ -43,10 +43,18 @@ def run_editor(file: str | None = None) -> int:
     if file is not None:
         window.files.add_recent(path)
     window.show()
-    pending = window.recovery.pending()
-    if pending is not None and QMessageBox.question(
+    for entry in window.recovery.pending():             # work of editors that crashed; ask one by one
+        answer = QMessageBox.question(
             window, "Restore unsaved work?",
-            "Knotwork did not close normally last time. Restore the unsaved design it kept?") \
-            == QMessageBox.StandardButton.Yes:
-        window.files.load(load_design(pending), None, modified=True)
+            f"Knotwork did not close normally. Restore the unsaved design {entry.name!r} it kept?")
+        if answer != QMessageBox.StandardButton.Yes:
+            window.recovery.discard(entry)
+            continue
+        try:
+            restored, original = window.recovery.claim(entry)
+        except DesignFileError as exc:
+            window.messages.show_error("Cannot restore the unsaved design", exc.errors)
+            continue
+        window.files.load(restored, original, modified=True)
+        break
     return app.exec()

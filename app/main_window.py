@@ -51,7 +51,8 @@ class MainWindow(QMainWindow):
             self.files, self.undo, self.edits, self.objects_panel, self, self.docks,
             about=lambda: show_about(self), show_help=lambda: show_help(self)))
         self.two_d_action, self.recent_menu = self.menus.two_d, self.menus.recent
-        self.recovery = Recovery(self, recovery_folder)
+        self.recovery = Recovery(self.undo, self.files.current_design, lambda: self.files.path, self.notify,
+                                 recovery_folder, parent=self)
         self.hover_label = PointStatus(self.doc)
         self.statusBar().addPermanentWidget(self.hover_label, 1)
         self.undo.cleanChanged.connect(self._update_title)
@@ -146,7 +147,7 @@ class MainWindow(QMainWindow):
         if event is None:
             return
         if self.files.confirm_discard():
-            self.recovery.discard()
+            self.recovery.close()
             self.scene.close()
             self.plotter.close()
             event.accept()

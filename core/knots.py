@@ -12,6 +12,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from .validation import is_complex
 from .errors import (
     DegreeError,
     EmptyDomainError,
@@ -45,7 +46,7 @@ def check_degree(degree: object, name: str = "degree") -> int:
 
 def check_mode(mode: object, name: str = "mode") -> str:
     """Return ``mode`` or raise :class:`ModeError` unless it is open, clamped or closed."""
-    if mode not in MODES:
+    if not isinstance(mode, str) or mode not in MODES:
         raise ModeError(f"{name}: must be one of 'open', 'clamped', 'closed', got {describe(mode)}")
     return str(mode)
 
@@ -78,9 +79,11 @@ def check_knots(knots: ArrayLike, n: int, degree: int, name: str = "knots") -> F
     apart there); no knot repeated more than ``p + 1`` times anywhere (a basis function would
     vanish); a domain ``[t_p, t_n]`` of positive length.
     """
+    if is_complex(knots):
+        raise KnotValueError(f"{name}: must be real numbers, got {describe(knots)}")
     try:
         t = np.asarray(knots, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise KnotValueError(f"{name}: must be a list of numbers, got {describe(knots)}") from None
     if t.ndim != 1:
         raise KnotValueError(f"{name}: must be a flat list of numbers, got an array of shape {t.shape}")
@@ -100,16 +103,19 @@ def check_knots(knots: ArrayLike, n: int, degree: int, name: str = "knots") -> F
         raise EmptyDomainError(
             f"{name}: the domain [t_{p}, t_{n}] = [{t[p]}, {t[n]}] is empty; it needs t_{p} < t_{n}")
     values, counts = distinct_knots(t)
-    for value, count in zip(values, counts):
-        inside = t[p] < value < t[n]
-        if inside and count > p:
-            raise KnotMultiplicityError(
-                f"{name}: interior knot {value} has multiplicity {count}, at most p = {p} is allowed "
-                f"(p + 1 would make the curve discontinuous there)")
-        if count > p + 1:
-            raise KnotMultiplicityError(
-                f"{name}: knot {value} has multiplicity {count}, at most p + 1 = {p + 1} is allowed "
-                f"(more would make a basis function vanish)")
+    inside = (values > t[p]) & (values < t[n])
+    too_many_inside = np.flatnonzero(inside & (counts > p))          # vectorised: 10^6 knots load fast
+    if too_many_inside.size:
+        k = too_many_inside[0]
+        raise KnotMultiplicityError(
+            f"{name}: interior knot {values[k]} has multiplicity {counts[k]}, at most p = {p} is allowed "
+            f"(p + 1 would make the curve discontinuous there)")
+    too_many = np.flatnonzero(counts > p + 1)
+    if too_many.size:
+        k = too_many[0]
+        raise KnotMultiplicityError(
+            f"{name}: knot {values[k]} has multiplicity {counts[k]}, at most p + 1 = {p + 1} is allowed "
+            f"(more would make a basis function vanish)")
     return t
 
 

@@ -10,6 +10,7 @@ import numpy as np
 from PyQt6.QtCore import QObject
 
 from core.design import point_of
+from core.design_limits import drawable_camera
 from core.errors import SplineError
 
 from ..document import Document
@@ -80,8 +81,9 @@ class DocumentScene(QObject):
         for object_id in self.doc.ids():
             self.scene.add(object_id, self.doc.object(object_id))
             self._show_selection(object_id)
-        if self.doc.camera is not None:
-            self.viewport.set_camera(self.doc.camera)
+        camera = drawable_camera(self.doc.camera)       # a degenerate camera (zero view-up...): fit
+        if camera is not None:
+            self.viewport.set_camera(camera)
         else:
             self.viewport.set_view(default_view(self.doc.design()), self.visible_points())
         self.viewport.request_render()

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 
 from core.design import Design
+from core.design_limits import drawable_camera
 
 
 def _prepare_headless() -> None:
@@ -37,8 +38,8 @@ def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, 
     try:
         plotter.enable_anti_aliasing("fxaa")
         Scene(plotter).show_design(design)
-        if view is None and design.camera is not None:
-            cam = design.camera
+        cam = drawable_camera(design.camera)
+        if view is None and cam is not None:
             plotter.camera_position = [cam.position, cam.focal_point, cam.view_up]
         else:
             apply_view(plotter, view or default_view(design))
