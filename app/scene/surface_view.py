@@ -222,6 +222,8 @@ class SurfaceView:
         uu, vv = u[::step_u], v[::step_v]
         base = obj.surface.evaluate(uu, vv).reshape(-1, 3)
         normal = obj.surface.normals(uu, vv).reshape(-1, 3)
+        known = np.isfinite(normal).all(axis=1)            # no normal where no tangent plane exists
+        base, normal = base[known], normal[known]
         size = float(np.linalg.norm(np.ptp(obj.surface.control_net.reshape(-1, 3), axis=0))) * 0.06
         pts = np.empty((2 * len(base), 3))
         pts[0::2], pts[1::2] = base, base + size * normal

@@ -50,7 +50,13 @@ def assert_drawable(design: Design) -> None:
         else:
             (u0, u1), (v0, v1) = obj.surface.domain
             u, v = np.linspace(u0, u1, 5), np.linspace(v0, v1, 5)
-            values = np.concatenate([obj.surface.evaluate(u, v).ravel(), obj.surface.normals(u, v).ravel()])
+            values = obj.surface.evaluate(u, v).ravel()
+            # a normal is NaN exactly where no tangent plane exists (a net collapsed to a point or
+            # a line, a cone apex); wherever it exists it is a unit vector
+            normals = obj.surface.normals(u, v).reshape(-1, 3)
+            known = np.isfinite(normals).all(axis=1)
+            assert (np.isnan(normals[~known]).all()), obj.name
+            np.testing.assert_allclose(np.linalg.norm(normals[known], axis=1), 1.0, atol=1e-9, err_msg=obj.name)
         assert np.isfinite(values).all(), obj.name
 
 
