@@ -1,0 +1,128 @@
+"""Knot operations as linear maps along one direction, shared by curves and surfaces.
+
+Every operation of this package (knot insertion and removal, degree elevation and reduction,
+splitting, reversal, reparametrisation) replaces one direction's degree, knots and mode and maps
+that direction's user control points through a matrix built from the knots alone:
+``new = A @ old``. As in splipy, the matrix is applied with ``tensordot`` along an axis -- a curve
+is axis 0, a surface has u = 0 and v = 1 -- so one implementation serves both. For a rational
+object the matrix acts on homogeneous points ``(w P, w)``, where The NURBS Book's algorithms work.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TypeVar
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..curve import BSplineCurve
+from ..direction import Direction
+from ..errors import SplineError, WeightError
+from ..sampling import span_samples
+from ..surface import BSplineSurface
+
+FloatArray = NDArray[np.float64]
+Geometry = TypeVar("Geometry", BSplineCurve, BSplineSurface)
+
+
+@dataclass(frozen=True)
+class DirectionMap:
+    """New user points ``matrix @ old`` with a new degree, knots (None: generated) and mode."""
+
+    matrix: FloatArray
+    degree: int
+    knots: FloatArray | None
+    mode: str
+
+
+def direction_of(geometry: BSplineCurve | BSplineSurface, axis: int) -> Direction:
+    """The direction a knot operation acts on (a curve has axis 0 only)."""
+    if isinstance(geometry, BSplineCurve):
+        if axis != 0:
+            raise SplineError(f"axis: a curve has one direction, axis 0; got {axis!r}")
+        return geometry.direction
+    if axis not in (0, 1):
+        raise SplineError(f"axis: a surface has the axes 0 (u) and 1 (v), got {axis!r}")
+    return geometry.directions[axis]
+
+
+def wrap_matrix(direction: Direction) -> FloatArray:
+    """(stored, user) 0/1 matrix of the closed wrap ``P_0..P_{n-1}, P_0..P_{p-1}`` (identity otherwise)."""
+    n, stored = direction.n_user, direction.stored_count
+    wrap = np.zeros((stored, n))
+    wrap[np.arange(stored), np.arange(stored) % n] = 1.0
+    return wrap
+
+
+def open_view(direction: Direction) -> Direction:
+    """The same basis functions as an open direction over the stored (wrapped) points."""
+    if direction.mode != "closed":
+        return direction
+    return Direction(direction.stored_count, direction.degree, "open", direction.knots)
+
+
+def unwrap_map(direction: Direction) -> DirectionMap:
+    """A closed direction as an open one over its wrapped points (same shape on the domain)."""
+    return DirectionMap(wrap_matrix(direction), direction.degree, direction.knots, "open")
+
+
+def user_basis(direction: Direction, params: FloatArray, order: int = 0) -> FloatArray:
+    """Dense (m, n_user) values of the basis (or its ``order``-th derivative) acting on the user
+    points: a closed direction's wrapped copies are folded back onto the points they repeat."""
+    dense = direction.dense_basis(params, order)[order]
+    return dense @ wrap_matrix(direction) if direction.mode == "closed" else dense
+
+
+def domain_samples(direction: Direction, per_degree: int = 8) -> FloatArray:
+    """Sorted parameters on every non-empty span, ``per_degree * (p + 1)`` intervals each."""
+    return span_samples(direction, per_degree * (direction.degree + 1))
+
+
+def compose(second: DirectionMap, first: DirectionMap) -> DirectionMap:
+    """``second`` after ``first``."""
+    return DirectionMap(second.matrix @ first.matrix, second.degree, second.knots, second.mode)
+
+
+def direction_after(dmap: DirectionMap) -> Direction:
+    """The direction a map produces (to chain another map onto it)."""
+    return Direction(int(dmap.matrix.shape[0]), dmap.degree, dmap.mode, dmap.knots)
+
+
+def apply_map(geometry: Geometry, axis: int, dmap: DirectionMap) -> Geometry:
+    """``geometry`` with direction ``axis`` mapped by ``dmap`` (homogeneous when rational)."""
+    direction_of(geometry, axis)
+    points = geometry.control_points if isinstance(geometry, BSplineCurve) else geometry.control_net
+    weights = geometry.weights
+    along = lambda a: np.moveaxis(np.tensordot(dmap.matrix, np.moveaxis(a, axis, 0), axes=1), 0, axis)  # noqa: E731
+    new_weights: FloatArray | None
+    if geometry.is_rational:
+        new_weights = along(weights)
+        if np.any(new_weights <= 0):
+            raise WeightError("weights: the operation would need a weight <= 0; not applied")
+        new_points = along(points * weights[..., None]) / new_weights[..., None]
+    else:
+        new_points = along(points)
+        new_weights = None if weights.flat[0] == 1 else np.full(new_points.shape[:-1], weights.flat[0])
+    return _rebuilt(geometry, axis, new_points, new_weights, dmap)
+
+
+def _rebuilt(geometry: Geometry, axis: int, points: FloatArray, weights: FloatArray | None,
+             dmap: DirectionMap) -> Geometry:
+    if isinstance(geometry, BSplineCurve):
+        return BSplineCurve(points, dmap.degree, knots=dmap.knots, weights=weights, mode=dmap.mode)
+    degree, mode = list(geometry.degree), list(geometry.mode)
+    knots = [None if generated else k for generated, k in zip(geometry.knots_generated, geometry.knots)]
+    degree[axis], knots[axis], mode[axis] = dmap.degree, dmap.knots, dmap.mode
+    return BSplineSurface(points, (degree[0], degree[1]), knots=(knots[0], knots[1]), weights=weights,
+                          mode=(mode[0], mode[1]))
+
+
+def max_deviation(old: Geometry, new: Geometry, axis: int = 0) -> float:
+    """Measured maximum distance between two geometries over ``old``'s domain, sampled densely
+    on every span of the changed direction (and of the other one for a surface)."""
+    if isinstance(old, BSplineCurve):
+        u = domain_samples(old.direction, 16)
+        return float(np.linalg.norm(old.evaluate(u) - new.evaluate(u), axis=-1).max())
+    counts = (16, 2) if axis == 0 else (2, 16)
+    u, v = (domain_samples(d, k) for d, k in zip(old.directions, counts))
+    return float(np.linalg.norm(old.evaluate(u, v) - new.evaluate(u, v), axis=-1).max())

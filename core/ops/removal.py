@@ -1,0 +1,128 @@
+"""Knot removal (The NURBS Book Algorithm A5.8) with the deviation it causes, measured.
+
+``remove_knot`` computes the new points with A5.8's two recurrences from both ends of the
+affected range (a linear map, see :mod:`core.ops.maps`), then measures the maximum distance
+between the old and the new geometry. Above the tolerance it tries the least-squares fit on the
+reduced knot vector (never worse than A5.8 in the least-squares sense) and refuses with
+:class:`KnotRemovalError`, carrying the deviation, if that is still too far. ``tolerance=None``
+always removes (the least-squares fit) and reports the deviation. A closed direction removes the
+knot with its periodic images by the least-squares fit and stays closed.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..direction import Direction
+from ..errors import PointCountError, SplineError
+from .errors import KnotRemovalError, NotAKnotError
+from .insertion import periodic_knot_vector
+from .maps import DirectionMap, Geometry, apply_map, compose, direction_after, direction_of, max_deviation
+from .projection import projection_map
+
+
+def a58_matrix(knots: np.ndarray, degree: int, n: int, u: float) -> np.ndarray:
+    """(n-1, n) matrix of one removal of the interior knot ``u`` (A5.8 with t = 0, applied to
+    the identity): points ``first..last`` from the left and the right recurrence, the middle
+    one (index ``(2r - s - p) // 2``) dropped."""
+    p = degree
+    r = int(np.flatnonzero(knots == u)[-1])
+    s = int(np.count_nonzero(knots == u))
+    first, last = r - p, r - s
+    old = np.eye(n)
+    temp = np.zeros((last - first + 3, n))
+    off = first - 1
+    temp[0], temp[last + 1 - off] = old[off], old[last + 1]
+    i, j, ii, jj = first, last, 1, last - off
+    while j - i > 0:
+        alpha_i = (u - knots[i]) / (knots[i + p + 1] - knots[i])
+        alpha_j = (u - knots[j]) / (knots[j + p + 1] - knots[j])
+        temp[ii] = (old[i] - (1.0 - alpha_i) * temp[ii - 1]) / alpha_i
+        temp[jj] = (old[j] - alpha_j * temp[jj + 1]) / (1.0 - alpha_j)
+        i, j, ii, jj = i + 1, j - 1, ii + 1, jj - 1
+    new = old.copy()
+    i, j = first, last
+    while j - i > 0:
+        new[i], new[j] = temp[i - off], temp[j - off]
+        i, j = i + 1, j - 1
+    return np.delete(new, (2 * r - s - p) // 2, axis=0)
+
+
+def _check_removable(direction: Direction, value: float, times: int) -> float:
+    if isinstance(times, bool) or not isinstance(times, (int, np.integer)) or times < 1:
+        raise SplineError(f"times: must be an integer >= 1, got {times!r}")
+    p, n = direction.degree, direction.n_user
+    low, high = direction.domain
+    u = float(value)
+    closed = direction.mode == "closed"
+    if closed and u == high:
+        u = low
+    knots = direction.knots[p:p + n] if closed else direction.knots
+    s = int(np.count_nonzero(knots == u))
+    if not (closed or low < u < high) or s == 0:
+        raise NotAKnotError(f"value: {value} is not a knot inside the domain ({low}, {high}); "
+                            f"only interior knots can be removed")
+    if s < times:
+        raise NotAKnotError(f"value: knot {u} has multiplicity {s}; cannot remove it {times} times")
+    if n - times < p + 1:
+        raise PointCountError(f"value: removing knot {u} {times} times would leave {n - times} points; "
+                              f"degree {p} needs at least {p + 1}")
+    return u
+
+
+def a58_map(direction: Direction, u: float, times: int) -> DirectionMap:
+    """``times`` removals of ``u`` by A5.8 (open or clamped direction)."""
+    dmap = DirectionMap(np.eye(direction.n_user), direction.degree, direction.knots, direction.mode)
+    for _ in range(times):
+        current = direction_after(dmap)
+        step = a58_matrix(current.knots, current.degree, current.n_user, u)
+        knots = np.delete(current.knots, int(np.flatnonzero(current.knots == u)[-1]))
+        dmap = compose(DirectionMap(step, current.degree, knots, current.mode), dmap)
+    return dmap
+
+
+def reduced_direction(direction: Direction, u: float, times: int) -> Direction:
+    """The direction with ``u`` removed ``times`` times (with its periodic images when closed)."""
+    p, n = direction.degree, direction.n_user
+    if direction.mode != "closed":
+        keep = np.ones(direction.knots.size, bool)
+        keep[np.flatnonzero(direction.knots == u)[-times:]] = False
+        return Direction(n - times, p, direction.mode, direction.knots[keep])
+    low, high = direction.domain
+    period = direction.knots[p:p + n]
+    keep = np.ones(n, bool)
+    keep[np.flatnonzero(period == u)[-times:]] = False
+    remaining = period[keep]
+    return Direction(n - times, p, "closed", periodic_knot_vector(remaining, high - low, p))
+
+
+def least_squares_removal_map(direction: Direction, u: float, times: int) -> DirectionMap:
+    target = reduced_direction(direction, u, times)
+    return projection_map(direction, target, fix_ends=direction.mode == "clamped")
+
+
+def remove_knot(geometry: Geometry, value: float, times: int = 1, tolerance: float | None = 1e-9,
+                axis: int = 0) -> tuple[Geometry, float]:
+    """``geometry`` with the knot ``value`` removed ``times`` times from direction ``axis`` and the
+    measured maximum distance between the two (A5.8; see the module docstring).
+
+    Raises :class:`KnotRemovalError` (with ``.deviation``) when the distance would exceed
+    ``tolerance``; the input is never changed. ``tolerance=None`` always removes.
+    """
+    direction = direction_of(geometry, axis)
+    u = _check_removable(direction, value, times)
+    if tolerance is not None and not (np.isfinite(tolerance) and tolerance >= 0):
+        raise SplineError(f"tolerance: must be a finite number >= 0 or None, got {tolerance!r}")
+    candidates = [] if tolerance is None or direction.mode == "closed" else [a58_map(direction, u, times)]
+    best: tuple[Geometry, float] | None = None
+    for make in candidates + [None]:
+        dmap = make if make is not None else least_squares_removal_map(direction, u, times)
+        result = apply_map(geometry, axis, dmap)
+        deviation = max_deviation(geometry, result, axis)
+        if best is None or deviation < best[1]:
+            best = (result, deviation)
+        if tolerance is None or best[1] <= tolerance:
+            return best
+    assert best is not None and tolerance is not None
+    raise KnotRemovalError(
+        f"value: removing knot {u} would move the shape by {best[1]:.3g}, more than the tolerance "
+        f"{tolerance:.3g}; not removed", best[1], tolerance)
