@@ -8,7 +8,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .basis import basis_functions
 from .curve import BSplineCurve
 from .direction import Direction
 from .errors import KnotOrderError, PointCountError, SplineError, WeightError
@@ -94,58 +93,25 @@ def periodic_knots(knots: np.ndarray, n_user: int, degree: int, index: int, valu
     return t
 
 
-def insert_knot_at(curve: BSplineCurve, value: float) -> BSplineCurve:
-    """Shape-preserving knot insertion (A5.1). A closed curve cannot stay periodic after one
-    insertion, so it becomes an open curve over its wrapped points (same shape)."""
-    from .ops import insert_knot
-
-    return insert_knot(curve, value)
-
-
 def remove_knot(curve: BSplineCurve, index: int) -> BSplineCurve:
-    """Remove knot ``index`` (inside the domain) and one control point.
+    """The knot ruler's removal by index: knot ``index`` (inside the domain; for a closed curve
+    any knot, with its periodic images) removed by :func:`core.ops.remove_knot` without a
+    tolerance -- the least-squares best fit on the reduced knots, exact when the knot is
+    removable, clamped ends kept. Callers that must bound the change use ``core.ops.remove_knot``
+    with a tolerance, which also reports the deviation."""
+    from .ops import remove_knot as remove_knot_value
 
-    The new control points are the least-squares best fit of the old curve (in homogeneous
-    coordinates for NURBS) on the reduced knot vector, sampled densely on every span; clamped
-    ends stay exactly where they were. When the knot is removable (for instance one that was just
-    inserted) this recovers the curve exactly, which is what The NURBS Book's A5.8 decides with a
-    tolerance; otherwise it is the smallest change of shape in the least-squares sense.
-    """
-    p = curve.degree
     t = curve.knots
+    if not 0 <= index < t.size:
+        raise SplineError(f"knots[{index}]: no such knot; the curve has {t.size}")
+    value = float(t[index])
     low, high = curve.domain
     if curve.mode == "closed":
-        raise SplineError("knots: knots of a closed curve cannot be removed one by one; "
-                          "change the point count instead")
-    if not low < t[index] < high:
+        value = low + (value - low) % (high - low)
+    elif not low < value < high:
         raise SplineError(f"knots[{index}]: only knots inside the domain ({low}, {high}) can be removed")
-    n = curve.control_points.shape[0]
-    if n - 1 < p + 1:
-        raise PointCountError(f"control_points: removing a knot would leave {n - 1} points, "
-                              f"degree {p} needs {p + 1}")
-    new_knots = np.delete(t, index)
-    breaks = np.unique(t[(t >= low) & (t <= high)])
-    steps = np.linspace(0, 1, 2 * p + 4)[:-1]
-    u = np.append((breaks[:-1, None] + steps[None, :] * np.diff(breaks)[:, None]).ravel(), high)
-    rational = curve.is_rational
-    source = curve.homogeneous_points() if rational else curve.wrapped_control_points
-    target = basis_functions(t, p, u) @ source                      # (m, D) samples of the old curve
-    basis = basis_functions(new_knots, p, u).toarray()               # (m, n - 1)
-    fixed = {0: source[0], n - 2: source[-1]} if curve.mode == "clamped" else {}
-    free = [j for j in range(n - 1) if j not in fixed]
-    rhs = target - sum((np.outer(basis[:, j], value) for j, value in fixed.items()), np.zeros_like(target))
-    solution, *_ = np.linalg.lstsq(basis[:, free], rhs, rcond=None)
-    coeffs = np.empty((n - 1, source.shape[1]))
-    coeffs[free] = solution
-    for j, value in fixed.items():
-        coeffs[j] = value
-    if not rational:
-        return BSplineCurve(coeffs, p, knots=new_knots, mode=curve.mode)
-    weights = coeffs[:, -1]
-    if np.any(weights <= 0):
-        raise WeightError(f"knots[{index}]: removing this knot would need a weight <= 0; not removed")
-    return BSplineCurve(coeffs[:, :-1] / weights[:, None], p, knots=new_knots, weights=weights, mode=curve.mode)
+    return remove_knot_value(curve, value, tolerance=None)[0]
 
 
 __all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "moved_knots", "move_knot",
-           "periodic_knots", "insert_knot_at", "remove_knot"]
+           "periodic_knots", "remove_knot"]

@@ -19,7 +19,8 @@ from PyQt6.QtWidgets import (
 )
 
 from core.design import CurveObject
-from core.editing import insert_knot_at, remove_knot, set_weight
+from core.editing import remove_knot, set_weight
+from core.ops import insert_knot
 
 from ..document import Document
 from .common import Editor, ErrorLabel, add_display_toggles, set_quietly
@@ -37,7 +38,7 @@ CURVE_ACCESS = DirectionAccess(
     with_degree=_curve_edit(lambda c, p: c.with_degree(p)),
     with_mode=_curve_edit(lambda c, m: c.with_mode(m)),
     with_knots=_curve_edit(lambda c, k: c.with_knots(k)),
-    insert_knot=_curve_edit(insert_knot_at),
+    insert_knot=_curve_edit(insert_knot),
     remove_knot=_curve_edit(remove_knot),
 )
 

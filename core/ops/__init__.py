@@ -1,4 +1,25 @@
-"""Operations that return new geometry: knot insertion, refinement, splitting to Bézier pieces."""
-from .insertion import insert_knot, refine_knots, to_bezier_segments
+"""Operations returning new geometry, each a linear map along one direction (:mod:`.maps`):
+knot insertion and refinement (A5.1, A5.4), removal (A5.8), degree elevation (A5.9) and
+reduction, splitting, Bézier decomposition (A5.6), reversal and reparametrisation. Curves are
+axis 0; surfaces take ``axis=0`` (u) or ``axis=1`` (v)."""
+from .degree import elevate_degree, reduce_degree
+from .errors import (
+    DegenerateParametersError,
+    DegreeReductionError,
+    IncompatibleCurvesError,
+    KnotRemovalError,
+    NotAKnotError,
+    RepeatedPointError,
+    ToleranceError,
+)
+from .insertion import insert_knot, refine_knots, to_bezier, to_bezier_segments
+from .maps import DirectionMap, apply_map, max_deviation
+from .pieces import reparametrize, reverse, split
+from .removal import remove_knot
 
-__all__ = ["insert_knot", "refine_knots", "to_bezier_segments"]
+__all__ = [
+    "insert_knot", "refine_knots", "remove_knot", "elevate_degree", "reduce_degree", "split",
+    "to_bezier", "to_bezier_segments", "reverse", "reparametrize", "DirectionMap", "apply_map",
+    "max_deviation", "ToleranceError", "KnotRemovalError", "DegreeReductionError", "NotAKnotError",
+    "RepeatedPointError", "DegenerateParametersError", "IncompatibleCurvesError",
+]
