@@ -28,10 +28,32 @@ from .errors import (
     SplineError,
     WeightError,
 )
+from .constructions import circle, circular_arc, ellipse
+from .cubics import catmull_rom, composite_bezier, cubic_through_four, hermite, natural_cubic
+from .fitting import approximate, interpolate
 from .hull import Hull, convex_hull, strong_convex_hulls
 from .knots import MAX_DEGREE, MODES, generate_knots
+from .ops import (
+    DegenerateParametersError,
+    DegreeReductionError,
+    IncompatibleCurvesError,
+    KnotRemovalError,
+    NotAKnotError,
+    RepeatedPointError,
+    ToleranceError,
+    elevate_degree,
+    insert_knot,
+    reduce_degree,
+    refine_knots,
+    remove_knot,
+    reparametrize,
+    reverse,
+    split,
+    to_bezier,
+)
 from .sampling import breakpoints, sample_parameters
 from .surface import BSplineSurface
+from .surface_fitting import interpolate_grid, loft
 
 __all__ = [
     "BSplineCurve", "BSplineSurface", "basis_functions", "SplineError",
@@ -42,4 +64,10 @@ __all__ = [
     "CurveSampler", "SurfaceSampler", "Hull", "convex_hull", "strong_convex_hulls",
     "MAX_DEGREE", "MODES", "generate_knots", "breakpoints", "sample_parameters",
     "arc_length", "curvature", "frenet_frame", "surface_curvatures", "torsion",
+    "insert_knot", "refine_knots", "remove_knot", "elevate_degree", "reduce_degree", "split",
+    "to_bezier", "reverse", "reparametrize", "interpolate", "approximate", "interpolate_grid", "loft",
+    "natural_cubic", "hermite", "catmull_rom", "cubic_through_four", "composite_bezier",
+    "circle", "circular_arc", "ellipse",
+    "ToleranceError", "KnotRemovalError", "DegreeReductionError", "NotAKnotError",
+    "RepeatedPointError", "DegenerateParametersError", "IncompatibleCurvesError",
 ]

@@ -1,4 +1,5 @@
-"""Exact rational constructions (conics and quadrics as NURBS) from rational quadratic arcs.
+"""Exact rational constructions (conics and quadrics as NURBS) from rational quadratic arcs:
+circle, circular arcs of any sweep (A7.1), ellipses, cylinder, sphere, torus.
 
 A circular arc of angle ``theta <= 90 degrees`` is a rational quadratic Bézier with the middle
 weight ``cos(theta / 2)`` (The NURBS Book, section 7.3); the full circle joins four such quarters
@@ -11,6 +12,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .curve import BSplineCurve
+from .errors import ControlPointError, ParameterError
 from .surface import BSplineSurface
 
 SQRT_HALF = float(np.sqrt(0.5))
@@ -25,6 +27,43 @@ def circle(radius: float = 1.0, centre: ArrayLike = (0.0, 0.0)) -> BSplineCurve:
     """Exact circle as a rational quadratic B-spline of 9 control points (2-D)."""
     return BSplineCurve(CIRCLE_UNIT * radius + np.asarray(centre, float), 2,
                         knots=CIRCLE_KNOTS, weights=CIRCLE_WEIGHTS)
+
+
+def circular_arc(radius: float = 1.0, start: float = 0.0, end: float = np.pi / 2,
+                 centre: ArrayLike = (0.0, 0.0)) -> BSplineCurve:
+    """Exact arc of a circle from angle ``start`` to ``end`` (radians, any sweep up to a full
+    turn, either direction) as a rational quadratic (The NURBS Book A7.1): the sweep is cut into
+    ``ceil(|sweep| / 90 degrees)`` equal pieces, each a rational quadratic Bézier whose middle
+    point is the tangents' intersection with weight ``cos(piece / 2)``; double knots join them."""
+    r, a, b = float(radius), float(start), float(end)
+    if not (np.isfinite(r) and r > 0):
+        raise ControlPointError(f"radius: must be finite and > 0, got {radius!r}")
+    sweep = b - a
+    if not np.isfinite(sweep) or sweep == 0 or abs(sweep) > 2 * np.pi + 1e-12:
+        raise ParameterError(f"end: the sweep end - start must be non-zero and at most a full turn, got {sweep!r}")
+    pieces = max(1, int(np.ceil(abs(sweep) / (np.pi / 2) - 1e-12)))
+    step = sweep / pieces
+    angles = a + step * np.arange(2 * pieces + 1) / 2
+    reach = np.where(np.arange(2 * pieces + 1) % 2, 1 / np.cos(step / 2), 1.0)
+    points = r * reach[:, None] * np.column_stack([np.cos(angles), np.sin(angles)])
+    weights = np.where(np.arange(2 * pieces + 1) % 2, np.cos(step / 2), 1.0)
+    joints = np.arange(1, pieces) / pieces
+    knots = np.concatenate([[0.0] * 3, np.repeat(joints, 2), [1.0] * 3])
+    return BSplineCurve(points + np.asarray(centre, float), 2, knots=knots, weights=weights)
+
+
+def ellipse(semi_axes: tuple[float, float] = (2.0, 1.0), centre: ArrayLike = (0.0, 0.0),
+            rotation: float = 0.0, start: float = 0.0, end: float = 2 * np.pi) -> BSplineCurve:
+    """Exact ellipse (or elliptic arc between the eccentric angles ``start`` and ``end``): the
+    unit circle's arc scaled by the semi-axes and rotated -- NURBS are invariant under affine
+    maps of their control points, weights kept."""
+    a, b = (float(x) for x in semi_axes)
+    if not (np.isfinite(a) and np.isfinite(b) and a > 0 and b > 0):
+        raise ControlPointError(f"semi_axes: must be two finite numbers > 0, got {semi_axes!r}")
+    unit = circular_arc(1.0, start, end)
+    c, s = np.cos(rotation), np.sin(rotation)
+    affine = np.array([[c, -s], [s, c]]) @ np.diag([a, b])
+    return unit.with_control_points(unit.control_points @ affine.T + np.asarray(centre, float))
 
 
 def quarter_cylinder(radius: float = 1.0, height: float = 2.0) -> BSplineSurface:

@@ -150,6 +150,7 @@ def bezier_map(direction: Direction) -> tuple[DirectionMap, FloatArray]:
     counts = np.array([np.count_nonzero(t == b) for b in breaks])
     need = np.where((breaks == low) | (breaks == high), p + 1, p) - counts
     refined = refinement_map(view, np.repeat(breaks, np.maximum(need, 0)))
+    assert refined.knots is not None
     first = int(np.searchsorted(refined.knots, low, side="right")) - p - 1
     rows = refined.matrix[first:first + (breaks.size - 1) * p + 1]
     if direction.mode == "closed":
