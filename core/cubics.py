@@ -17,7 +17,7 @@ from .basis import basis_functions
 from .bezier import bernstein
 from .curve import BSplineCurve
 from .errors import ControlPointError, PointCountError, SplineError
-from .fitting import _solve, check_data, data_parameters
+from .fitting import solve_collocation, check_data, data_parameters
 from .knots import check_degree
 from .validation import check_points
 
@@ -48,7 +48,7 @@ def natural_cubic(points: ArrayLike, params: ArrayLike | None = None) -> BSpline
     matrix = sp.vstack([rows[:1], ends[:1], rows[1:-1], ends[1:], rows[-1:]])
     zero = np.zeros((1, q.shape[1]))
     rhs = np.vstack([q[:1], zero, q[1:-1], zero, q[-1:]])
-    return BSplineCurve(_solve(matrix, rhs), 3, knots=knots)
+    return BSplineCurve(solve_collocation(matrix, rhs), 3, knots=knots)
 
 
 def hermite(points: ArrayLike, tangents: ArrayLike, params: ArrayLike | None = None) -> BSplineCurve:
@@ -118,11 +118,11 @@ def composite_bezier(segments: ArrayLike, continuity: int = 0) -> BSplineCurve:
     where they are not needed (exact, A5.8)."""
     from .ops import remove_knot
 
-    shape = np.shape(segments)
+    shape: tuple[int, ...] = np.shape(segments)
     if len(shape) != 3 or shape[0] < 1:
         raise ControlPointError(f"segments: must have shape (k, p + 1, d), got {shape}")
     seg = np.array(check_points(np.reshape(segments, (-1, shape[2])), ndim=2, name="segments")).reshape(shape)
-    k, p = seg.shape[0], check_degree(seg.shape[1] - 1, "segments (degree)")
+    k, p = shape[0], check_degree(shape[1] - 1, "segments (degree)")
     if continuity not in (0, 1, 2) or continuity > p - 1:
         raise SplineError(f"continuity: must be 0, 1 or 2 and below the degree {p}, got {continuity!r}")
     for i in range(1, k):

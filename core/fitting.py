@@ -77,7 +77,7 @@ def averaged_knots(u: FloatArray, degree: int, count: int) -> FloatArray:
     return np.concatenate([np.full(p + 1, u[0]), inner, np.full(p + 1, u[-1])])
 
 
-def _solve(matrix: sp.spmatrix, rhs: FloatArray) -> FloatArray:
+def solve_collocation(matrix: sp.spmatrix, rhs: FloatArray) -> FloatArray:
     try:
         return np.asarray(spla.splu(sp.csc_matrix(matrix)).solve(np.ascontiguousarray(rhs)))
     except RuntimeError:
@@ -92,11 +92,11 @@ def _open_interpolant(q: FloatArray, u: FloatArray, p: int, tangents: FloatArray
     knots = averaged_knots(u, p, count)
     rows = basis_functions(knots, p, u)
     if tangents is None:
-        return BSplineCurve(_solve(rows, q), p, knots=knots)
+        return BSplineCurve(solve_collocation(rows, q), p, knots=knots)
     ends = basis_functions(knots, p, u[[0, -1]], derivative=1)
     matrix = sp.vstack([rows[:1], ends[:1], rows[1:-1], ends[1:], rows[-1:]])
     rhs = np.vstack([q[:1], tangents[:1], q[1:-1], tangents[1:], q[-1:]])
-    return BSplineCurve(_solve(matrix, rhs), p, knots=knots)
+    return BSplineCurve(solve_collocation(matrix, rhs), p, knots=knots)
 
 
 def _closed_interpolant(q: FloatArray, u: FloatArray, p: int) -> BSplineCurve:
@@ -108,7 +108,7 @@ def _closed_interpolant(q: FloatArray, u: FloatArray, p: int) -> BSplineCurve:
     direction = Direction(m, p, "closed", knots)
     params = direction.parameters(u[:m])
     matrix = sp.csc_matrix(user_basis(direction, params))
-    return BSplineCurve(_solve(matrix, q), p, knots=knots, mode="closed")
+    return BSplineCurve(solve_collocation(matrix, q), p, knots=knots, mode="closed")
 
 
 def interpolate(points: ArrayLike, degree: int = 3, parameterization: str = "chord_length",

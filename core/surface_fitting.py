@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike, NDArray
 from .basis import basis_functions
 from .curve import BSplineCurve
 from .errors import PointCountError
-from .fitting import _solve, averaged_knots, data_parameters
+from .fitting import solve_collocation, averaged_knots, data_parameters
 from .knots import check_degree
 from .ops.errors import DegenerateParametersError, IncompatibleCurvesError
 from .surface import BSplineSurface, _pair
@@ -38,7 +38,7 @@ def interpolate_along(values: FloatArray, axis: int, degree: int,
     ``axis`` at the parameters ``u`` (one LU for all lines), and their knots."""
     knots = averaged_knots(u, degree, u.size)
     lines = np.moveaxis(values, axis, 0)
-    solved = _solve(basis_functions(knots, degree, u), lines.reshape(u.size, -1))
+    solved = solve_collocation(basis_functions(knots, degree, u), lines.reshape(u.size, -1))
     return np.moveaxis(solved.reshape(lines.shape), 0, axis), knots
 
 

@@ -35,6 +35,13 @@ def checked_value(direction: Direction, value: float, name: str = "value") -> fl
     return u
 
 
+def snapped_to_knot(knots: FloatArray, u: float) -> float:
+    """``u``, or the knot it is within a few rounding errors of: a span of width 1e-17 would
+    be a double knot in all but name, and its power basis would overflow."""
+    nearest = knots[int(np.argmin(np.abs(knots - u)))]
+    return float(nearest) if abs(nearest - u) <= 1e-13 * max(1.0, float(np.abs(knots).max())) else u
+
+
 def periodic_knot_vector(period: FloatArray, span: float, degree: int) -> FloatArray:
     """Full closed knot vector ``t_0..t_{n+2p}`` from the ``n`` sorted knots of one period
     ``[t_p, t_p + span)``, extended by ``p + 1`` periodic copies on each side."""
@@ -97,6 +104,7 @@ def insertion_map(direction: Direction, value: float, times: int = 1) -> Directi
     p = direction.degree
     low, high = direction.domain
     closed = direction.mode == "closed"
+    u = snapped_to_knot(direction.knots, u)
     if closed and u == high:
         u = low
     period = direction.knots[p:p + direction.n_user] if closed else direction.knots

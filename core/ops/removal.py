@@ -1,12 +1,12 @@
 """Knot removal (The NURBS Book Algorithm A5.8) with the deviation it causes, measured.
 
 ``remove_knot`` computes the new points with A5.8's two recurrences from both ends of the
-affected range (a linear map, see :mod:`core.ops.maps`), then measures the maximum distance
-between the old and the new geometry. Above the tolerance it tries the least-squares fit on the
-reduced knot vector (never worse than A5.8 in the least-squares sense) and refuses with
-:class:`KnotRemovalError`, carrying the deviation, if that is still too far. ``tolerance=None``
-always removes (the least-squares fit) and reports the deviation. A closed direction removes the
-knot with its periodic images by the least-squares fit and stays closed.
+affected range (a linear map, see :mod:`core.ops.maps`) and, as a second candidate, the
+least-squares fit on the reduced knot vector; it measures the maximum distance between the old
+geometry and each (dense samples on every span) and keeps the closer one. When even that is
+further than the tolerance it refuses with :class:`KnotRemovalError`, carrying the deviation.
+``tolerance=None`` always removes and reports the deviation. A closed direction removes the knot
+with its periodic images by the least-squares fit and stays closed.
 """
 from __future__ import annotations
 
@@ -112,17 +112,13 @@ def remove_knot(geometry: Geometry, value: float, times: int = 1, tolerance: flo
     u = _check_removable(direction, value, times)
     if tolerance is not None and not (np.isfinite(tolerance) and tolerance >= 0):
         raise SplineError(f"tolerance: must be a finite number >= 0 or None, got {tolerance!r}")
-    candidates = [] if tolerance is None or direction.mode == "closed" else [a58_map(direction, u, times)]
-    best: tuple[Geometry, float] | None = None
-    for make in candidates + [None]:
-        dmap = make if make is not None else least_squares_removal_map(direction, u, times)
-        result = apply_map(geometry, axis, dmap)
-        deviation = max_deviation(geometry, result, axis)
-        if best is None or deviation < best[1]:
-            best = (result, deviation)
-        if tolerance is None or best[1] <= tolerance:
-            return best
-    assert best is not None and tolerance is not None
+    maps = [least_squares_removal_map(direction, u, times)]
+    if direction.mode != "closed":
+        maps.insert(0, a58_map(direction, u, times))
+    results = [apply_map(geometry, axis, dmap) for dmap in maps]
+    best = min(((r, max_deviation(geometry, r, axis)) for r in results), key=lambda pair: pair[1])
+    if tolerance is None or best[1] <= tolerance:
+        return best
     raise KnotRemovalError(
         f"value: removing knot {u} would move the shape by {best[1]:.3g}, more than the tolerance "
         f"{tolerance:.3g}; not removed", best[1], tolerance)
