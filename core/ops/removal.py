@@ -12,12 +12,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..curve import BSplineCurve
 from ..direction import Direction
 from ..errors import PointCountError, SplineError
 from .errors import KnotRemovalError, NotAKnotError
 from .insertion import periodic_knot_vector
 from .maps import DirectionMap, Geometry, apply_map, compose, direction_after, direction_of, max_deviation
 from .projection import projection_map
+from ..surface import BSplineSurface
 
 
 def a58_matrix(knots: np.ndarray, degree: int, n: int, u: float) -> np.ndarray:
@@ -100,6 +102,11 @@ def least_squares_removal_map(direction: Direction, u: float, times: int) -> Dir
     return projection_map(direction, target, fix_ends=direction.mode == "clamped")
 
 
+def _size(geometry: BSplineCurve | BSplineSurface) -> float:
+    points = geometry.control_points if isinstance(geometry, BSplineCurve) else geometry.control_net
+    return max(1.0, float(np.abs(points).max()))
+
+
 def remove_knot(geometry: Geometry, value: float, times: int = 1, tolerance: float | None = 1e-9,
                 axis: int = 0) -> tuple[Geometry, float]:
     """``geometry`` with the knot ``value`` removed ``times`` times from direction ``axis`` and the
@@ -115,8 +122,11 @@ def remove_knot(geometry: Geometry, value: float, times: int = 1, tolerance: flo
     maps = [least_squares_removal_map(direction, u, times)]
     if direction.mode != "closed":
         maps.insert(0, a58_map(direction, u, times))
-    results = [apply_map(geometry, axis, dmap) for dmap in maps]
-    best = min(((r, max_deviation(geometry, r, axis)) for r in results), key=lambda pair: pair[1])
+    scored = [(r, max_deviation(geometry, r, axis)) for r in (apply_map(geometry, axis, m) for m in maps)]
+    # a removable knot: A5.8 is exact and its points well determined, where the fit's points
+    # may be ill-conditioned (tiny end basis functions of an open curve); keep A5.8 then
+    exact = 64 * np.finfo(float).eps * _size(geometry)
+    best = scored[0] if scored[0][1] <= exact else min(scored, key=lambda pair: pair[1])
     if tolerance is None or best[1] <= tolerance:
         return best
     raise KnotRemovalError(

@@ -187,3 +187,11 @@ def test_the_ruler_removes_knots_of_closed_curves_by_index() -> None:
     back = remove_knot_at_index(refined, index)
     assert back.mode == "closed"
     assert_same_curve(curve, back, rtol=1e-10)
+
+
+def test_an_open_high_degree_curve_gets_its_points_back_not_just_its_shape() -> None:
+    # one span, ten basis functions: the end ones are tiny there, so a least-squares refit would
+    # find the shape but not the points; A5.8 recovers both
+    curve = BSplineCurve(np.random.default_rng(17).uniform(-10, 10, (10, 2)), 9, mode="open")
+    back, _ = remove_knot(insert_knot(curve, 0.75), 0.75)
+    np.testing.assert_allclose(back.control_points, curve.control_points, atol=1e-10 * scale_of(curve))
