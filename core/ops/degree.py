@@ -16,15 +16,16 @@ from __future__ import annotations
 from math import comb
 
 import numpy as np
+import scipy.sparse as sp
 
 from ..direction import Direction
 from ..errors import DegreeError, SplineError
 from ..knots import MAX_DEGREE
 from .errors import DegreeReductionError
 from .insertion import bezier_map, periodic_knot_vector
-from .maps import DirectionMap, FloatArray, Geometry, apply_map, compose, direction_after, direction_of, max_deviation
+from .maps import DirectionMap, FloatArray, Geometry, apply_map, direction_of, max_deviation
 from .projection import projection_map
-from .removal import a58_map
+from .removal import a58_matrix
 
 
 def bezier_elevation(degree: int, times: int) -> FloatArray:
@@ -62,16 +63,21 @@ def elevation_map(direction: Direction, times: int = 1) -> DirectionMap:
         return projection_map(direction, _periodic_target(direction, p + times, times), fix_ends=False)
     decompose, breaks = bezier_map(direction)
     q, m = p + times, breaks.size - 1
-    raise_each = np.zeros((m * q + 1, m * p + 1))
     block = bezier_elevation(p, times)
-    for k in range(m):
-        raise_each[k * q:(k + 1) * q + 1, k * p:(k + 1) * p + 1] = block
+    rows, cols = np.nonzero(block)
+    k = np.arange(m)[:, None]
+    shared = (rows == 0)[None, :] & (k > 0)                   # a joint belongs to the piece before
+    raise_each = sp.csr_matrix(
+        (np.broadcast_to(block[rows, cols], shared.shape)[~shared],
+         ((k * q + rows)[~shared], (k * p + cols)[~shared])), shape=(m * q + 1, m * p + 1))
     knots = np.concatenate([[breaks[0]], np.repeat(breaks, q), [breaks[-1]]])
-    dmap = DirectionMap(raise_each @ decompose.matrix, q, knots, "clamped")
+    matrix = (raise_each @ decompose.matrix).tocsr()
+    n = matrix.shape[0]
     for value, s in zip(breaks[1:-1], _multiplicities(direction, breaks[1:-1])):
-        if p - s > 0:
-            dmap = compose(a58_map(direction_after(dmap), float(value), p - s), dmap)
-    return DirectionMap(dmap.matrix, q, dmap.knots, "clamped")
+        for _ in range(p - s):
+            matrix = (a58_matrix(knots, q, n, float(value)) @ matrix).tocsr()
+            knots, n = np.delete(knots, int(np.flatnonzero(knots == value)[-1])), n - 1
+    return DirectionMap(matrix, q, knots, "clamped")
 
 
 def reduction_target(direction: Direction) -> Direction:

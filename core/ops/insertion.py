@@ -8,19 +8,21 @@ periodic and the points periodic (one more user point).
 from __future__ import annotations
 
 from collections.abc import Iterable
+from math import comb
 
 import numpy as np
+import scipy.sparse as sp
 
 from ..curve import BSplineCurve
 from ..direction import Direction
 from ..errors import KnotMultiplicityError, ParameterError, SplineError
+from ..knots import find_spans
+from ..piecewise import SpanBasis
 from .maps import (
     DirectionMap,
     FloatArray,
     Geometry,
     apply_map,
-    compose,
-    direction_after,
     direction_of,
     open_view,
     wrap_matrix,
@@ -50,54 +52,45 @@ def periodic_knot_vector(period: FloatArray, span: float, degree: int) -> FloatA
     return period[j % n] + (j // n) * span
 
 
-def boehm_matrix(knots: FloatArray, degree: int, n: int, span: int, u: float) -> FloatArray:
+def boehm_matrix(knots: FloatArray, degree: int, n: int, span: int, u: float) -> sp.csr_matrix:
     """(n+1, n) matrix of one insertion of ``u`` in span ``span`` (A5.1): ``Q_i = a_i P_i +
-    (1 - a_i) P_{i-1}`` for ``i = k-p+1..k``, the other points shifted or kept."""
+    (1 - a_i) P_{i-1}`` for ``i = k-p+1..k``, the other points kept or shifted."""
     p, k = degree, span
-    matrix = np.zeros((n + 1, n))
-    keep = np.arange(k - p + 1)
-    matrix[keep, keep] = 1.0
-    shifted = np.arange(k + 1, n + 1)
-    matrix[shifted, shifted - 1] = 1.0
     i = np.arange(k - p + 1, k + 1)
     alpha = (u - knots[i]) / (knots[i + p] - knots[i])
-    matrix[i, i] = alpha
-    matrix[i, i - 1] = 1.0 - alpha
-    return matrix
+    keep, shifted = np.arange(k - p + 1), np.arange(k + 1, n + 1)
+    rows = np.concatenate([keep, shifted, i, i])
+    cols = np.concatenate([keep, shifted - 1, i, i - 1])
+    values = np.concatenate([np.ones(keep.size + shifted.size), alpha, 1.0 - alpha])
+    return sp.csr_matrix((values, (rows, cols)), shape=(n + 1, n))
 
 
-def _open_insertion(direction: Direction, u: float) -> DirectionMap:
-    t, p, n = direction.knots, direction.degree, direction.n_user
-    k = int(direction.spans(np.array([u]))[0])
-    knots = np.insert(t, k + 1, u)
-    return DirectionMap(boehm_matrix(t, p, n, k, u), p, knots, direction.mode)
+def _open_step(t: FloatArray, p: int, n: int, u: float) -> tuple[sp.csr_matrix, FloatArray]:
+    k = int(find_spans(t, p, n, np.array([u]))[0])
+    return boehm_matrix(t, p, n, k, u), np.insert(t, k + 1, u)
 
 
-def _periodic_insertion(direction: Direction, u: float) -> DirectionMap:
+def _periodic_step(t: FloatArray, p: int, n: int, u: float) -> tuple[sp.csr_matrix, FloatArray]:
     """Insert ``u`` and its images ``u + k T``: Boehm's formula on the bi-infinite periodic
     sequences, read over one period of the new points (indices ``k-p+1 .. k-p+1+n``)."""
-    t, p, n = direction.knots, direction.degree, direction.n_user
-    low, high = direction.domain
-    period = high - low
-    u = low if u == high else u
+    low, period = t[p], t[p + n] - t[p]
     k = int(np.searchsorted(t, u, side="right")) - 1            # p <= k < p + n
     tau = lambda i: t[p + (i - p) % n] + ((i - p) // n) * period  # noqa: E731
     i = np.arange(k - p + 1, k - p + 2 + n)
-    rows = i % (n + 1)
-    matrix = np.zeros((n + 1, n))
-    moved = i <= k
-    im = i[moved]
-    alpha = (u - tau(im)) / (tau(im + p) - tau(im))
-    np.add.at(matrix, (rows[moved], im % n), alpha)
-    np.add.at(matrix, (rows[moved], (im - 1) % n), 1.0 - alpha)
-    matrix[rows[~moved], (i[~moved] - 1) % n] = 1.0
+    moved, kept = i[i <= k], i[i > k]
+    alpha = (u - tau(moved)) / (tau(moved + p) - tau(moved))
+    rows = np.concatenate([moved, moved, kept]) % (n + 1)
+    cols = np.concatenate([moved, moved - 1, kept - 1]) % n
+    values = np.concatenate([alpha, 1.0 - alpha, np.ones(kept.size)])
+    matrix = sp.csr_matrix((values, (rows, cols)), shape=(n + 1, n))    # duplicates add up
     one_period = np.sort(np.append(t[p:p + n], u))
-    return DirectionMap(matrix, p, periodic_knot_vector(one_period, period, p), "closed")
+    assert one_period[0] == low
+    return matrix, periodic_knot_vector(one_period, period, p)
 
 
-def insertion_map(direction: Direction, value: float, times: int = 1) -> DirectionMap:
-    """Map inserting ``value`` ``times`` times (A5.1 repeated), refusing a multiplicity above
-    ``p`` inside the domain (``p + 1`` at the ends of a non-closed direction)."""
+def _checked_insertion(direction: Direction, value: float, times: int) -> float:
+    """The value to insert (snapped, wrapped to the period's start when closed), refusing a
+    multiplicity above ``p`` inside the domain (``p + 1`` at the ends of a non-closed one)."""
     u = checked_value(direction, value)
     if isinstance(times, bool) or not isinstance(times, (int, np.integer)) or times < 1:
         raise SplineError(f"times: must be an integer >= 1, got {times!r}")
@@ -113,21 +106,31 @@ def insertion_map(direction: Direction, value: float, times: int = 1) -> Directi
     if s + times > limit:
         raise KnotMultiplicityError(
             f"value: knot {u} already has multiplicity {s}; inserting {times} more would exceed {limit}")
-    step = _periodic_insertion if closed else _open_insertion
-    dmap = step(direction, u)
-    for _ in range(times - 1):
-        dmap = compose(step(direction_after(dmap), u), dmap)
-    return dmap
+    return u
+
+
+def _insertions(direction: Direction, values: list[float]) -> DirectionMap:
+    """A5.1 once per (checked, sorted) value, composed; raw arrays inside the loop."""
+    step = _periodic_step if direction.mode == "closed" else _open_step
+    t, p, n = direction.knots, direction.degree, direction.n_user
+    matrix = sp.identity(n, format="csr")
+    for u in values:
+        one, t = step(t, p, n, u)
+        matrix, n = (one @ matrix).tocsr(), n + 1
+    return DirectionMap(matrix, p, t, direction.mode)
+
+
+def insertion_map(direction: Direction, value: float, times: int = 1) -> DirectionMap:
+    """Map inserting ``value`` ``times`` times (A5.1 repeated)."""
+    return _insertions(direction, [_checked_insertion(direction, value, times)] * times)
 
 
 def refinement_map(direction: Direction, values: Iterable[float]) -> DirectionMap:
     """Map inserting every value of ``values`` (repeats allowed) -- A5.4's result."""
-    dmap = DirectionMap(np.eye(direction.n_user), direction.degree, direction.knots, direction.mode)
-    current = direction
-    for value in sorted(float(v) for v in values):
-        dmap = compose(insertion_map(current, value), dmap)
-        current = direction_after(dmap)
-    return dmap
+    wanted = np.sort(np.asarray([float(v) for v in values], dtype=float))
+    distinct, counts = np.unique(wanted, return_counts=True)
+    checked = [_checked_insertion(direction, float(v), int(k)) for v, k in zip(distinct, counts)]
+    return _insertions(direction, sorted(np.repeat(checked, counts).tolist()))
 
 
 def insert_knot(geometry: Geometry, value: float, times: int = 1, axis: int = 0) -> Geometry:
@@ -146,25 +149,46 @@ def refine_knots(geometry: Geometry, values: Iterable[float], axis: int = 0) -> 
     return apply_map(geometry, axis, refinement_map(direction_of(geometry, axis), values))
 
 
+def power_to_bernstein(degree: int) -> FloatArray:
+    """(p+1, p+1) matrix taking the coefficients of ``x^l``, ``x = s - 1/2``, to the Bernstein
+    coefficients in ``s`` on [0, 1]: ``s^i = sum_j C(j, i) / C(p, i) B_j(s)``."""
+    p = degree
+    out = np.zeros((p + 1, p + 1))
+    for l in range(p + 1):
+        for i in range(l + 1):
+            shift = comb(l, i) * (-0.5) ** (l - i)
+            j = np.arange(i, p + 1)
+            out[j, l] += shift * np.array([comb(int(jj), i) for jj in j]) / comb(p, i)
+    return out
+
+
 def bezier_map(direction: Direction) -> tuple[DirectionMap, FloatArray]:
     """Map to the Bézier points of every span of the domain (``m p + 1`` points, joints shared)
-    and the ``m + 1`` breakpoints: every breakpoint refined to multiplicity ``p`` (the ends to
-    ``p + 1``), the result of A5.6. A closed direction is decomposed over its wrapped points."""
+    and the ``m + 1`` breakpoints: what A5.6 computes by insertion, here read off each span's
+    power form (seed 000's Taylor expansion, :class:`core.piecewise.SpanBasis`) by the
+    power-to-Bernstein change of basis, for all spans at once. A closed direction is decomposed
+    over its wrapped points."""
     view = open_view(direction)
     p = view.degree
-    low, high = view.domain
-    t = view.knots
-    breaks = np.unique(t[(t >= low) & (t <= high)])
-    counts = np.array([np.count_nonzero(t == b) for b in breaks])
-    need = np.where((breaks == low) | (breaks == high), p + 1, p) - counts
-    refined = refinement_map(view, np.repeat(breaks, np.maximum(need, 0)))
-    assert refined.knots is not None
-    first = int(np.searchsorted(refined.knots, low, side="right")) - p - 1
-    rows = refined.matrix[first:first + (breaks.size - 1) * p + 1]
+    basis = SpanBasis(view.knots, p, view.n_user)
+    local = np.einsum("jl,skl->sjk", power_to_bernstein(p), basis.matrix)     # (S, p+1 Bézier, p+1)
+    spans = basis.spans.size
+    first_row = np.where(np.arange(spans) == 0, 0, 1)                         # joints: once
+    rows, cols, values = [], [], []
+    for j in range(p + 1):
+        take = np.flatnonzero(j >= first_row)
+        for k in range(p + 1):
+            rows.append(take * p + j)
+            cols.append(basis.spans[take] - p + k)
+            values.append(local[take, j, k])
+    matrix = sp.csr_matrix((np.concatenate(values), (np.concatenate(rows), np.concatenate(cols))),
+                           shape=(spans * p + 1, view.n_user))
     if direction.mode == "closed":
-        rows = rows @ wrap_matrix(direction)
-    knots = np.concatenate([[low], np.repeat(breaks, p), [high]])
-    return DirectionMap(rows, p, knots, "clamped"), breaks
+        matrix = (matrix @ wrap_matrix(direction)).tocsr()
+    breaks = np.append(basis.low, basis.low[-1] + basis.width[-1])
+    breaks[-1] = view.domain[1]
+    knots = np.concatenate([[breaks[0]], np.repeat(breaks, p), [breaks[-1]]])
+    return DirectionMap(matrix, p, knots, "clamped"), breaks
 
 
 def to_bezier(curve: BSplineCurve) -> list[BSplineCurve]:

@@ -3,7 +3,7 @@
 Every operation of this package (knot insertion and removal, degree elevation and reduction,
 splitting, reversal, reparametrisation) replaces one direction's degree, knots and mode and maps
 that direction's user control points through a matrix built from the knots alone:
-``new = A @ old``. As in splipy, the matrix is applied with ``tensordot`` along an axis -- a curve
+``new = A @ old``. As in splipy, the (sparse) matrix is applied along an axis -- a curve
 is axis 0, a surface has u = 0 and v = 1 -- so one implementation serves both. For a rational
 object the matrix acts on homogeneous points ``(w P, w)``, where The NURBS Book's algorithms work.
 """
@@ -13,11 +13,13 @@ from dataclasses import dataclass
 from typing import TypeVar
 
 import numpy as np
+import scipy.sparse as sp
 from numpy.typing import NDArray
 
 from ..curve import BSplineCurve
 from ..direction import Direction
 from ..errors import SplineError, WeightError
+from ..basis import basis_functions
 from ..sampling import span_samples
 from ..surface import BSplineSurface
 
@@ -27,9 +29,12 @@ Geometry = TypeVar("Geometry", BSplineCurve, BSplineSurface)
 
 @dataclass(frozen=True)
 class DirectionMap:
-    """New user points ``matrix @ old`` with a new degree, knots (None: generated) and mode."""
+    """New user points ``matrix @ old`` with a new degree, knots (None: generated) and mode.
 
-    matrix: FloatArray
+    The matrix is sparse (CSR): every algorithm here changes only the points near a knot, so a
+    1000-point curve costs what its few affected rows cost."""
+
+    matrix: sp.csr_matrix
     degree: int
     knots: FloatArray | None
     mode: str
@@ -46,12 +51,16 @@ def direction_of(geometry: BSplineCurve | BSplineSurface, axis: int) -> Directio
     return geometry.directions[axis]
 
 
-def wrap_matrix(direction: Direction) -> FloatArray:
+def identity_map(direction: Direction) -> DirectionMap:
+    return DirectionMap(sp.identity(direction.n_user, format="csr"), direction.degree, direction.knots,
+                        direction.mode)
+
+
+def wrap_matrix(direction: Direction) -> sp.csr_matrix:
     """(stored, user) 0/1 matrix of the closed wrap ``P_0..P_{n-1}, P_0..P_{p-1}`` (identity otherwise)."""
     n, stored = direction.n_user, direction.stored_count
-    wrap = np.zeros((stored, n))
-    wrap[np.arange(stored), np.arange(stored) % n] = 1.0
-    return wrap
+    rows = np.arange(stored)
+    return sp.csr_matrix((np.ones(stored), (rows, rows % n)), shape=(stored, n))
 
 
 def open_view(direction: Direction) -> Direction:
@@ -66,11 +75,12 @@ def unwrap_map(direction: Direction) -> DirectionMap:
     return DirectionMap(wrap_matrix(direction), direction.degree, direction.knots, "open")
 
 
-def user_basis(direction: Direction, params: FloatArray, order: int = 0) -> FloatArray:
-    """Dense (m, n_user) values of the basis (or its ``order``-th derivative) acting on the user
-    points: a closed direction's wrapped copies are folded back onto the points they repeat."""
-    dense = direction.dense_basis(params, order)[order]
-    return dense @ wrap_matrix(direction) if direction.mode == "closed" else dense
+def user_basis(direction: Direction, params: FloatArray) -> sp.csr_matrix:
+    """Sparse (m, n_user) basis values acting on the user points: a closed direction's wrapped
+    copies are folded back onto the points they repeat (parameters are wrapped by the period)."""
+    u = direction.parameters(params)
+    values = basis_functions(direction.knots, direction.degree, u)
+    return (values @ wrap_matrix(direction)).tocsr() if direction.mode == "closed" else values
 
 
 def domain_samples(direction: Direction, per_degree: int = 8) -> FloatArray:
@@ -80,7 +90,7 @@ def domain_samples(direction: Direction, per_degree: int = 8) -> FloatArray:
 
 def compose(second: DirectionMap, first: DirectionMap) -> DirectionMap:
     """``second`` after ``first``."""
-    return DirectionMap(second.matrix @ first.matrix, second.degree, second.knots, second.mode)
+    return DirectionMap((second.matrix @ first.matrix).tocsr(), second.degree, second.knots, second.mode)
 
 
 def direction_after(dmap: DirectionMap) -> Direction:
@@ -93,7 +103,12 @@ def apply_map(geometry: Geometry, axis: int, dmap: DirectionMap) -> Geometry:
     direction_of(geometry, axis)
     points = geometry.control_points if isinstance(geometry, BSplineCurve) else geometry.control_net
     weights = geometry.weights
-    along = lambda a: np.moveaxis(np.tensordot(dmap.matrix, np.moveaxis(a, axis, 0), axes=1), 0, axis)  # noqa: E731
+
+    def along(array: FloatArray) -> FloatArray:
+        lines = np.moveaxis(array, axis, 0)
+        mapped = np.asarray(dmap.matrix @ lines.reshape(lines.shape[0], -1))
+        return np.moveaxis(mapped.reshape((mapped.shape[0],) + lines.shape[1:]), 0, axis)
+
     new_weights: FloatArray | None
     if geometry.is_rational:
         new_weights = along(weights)
@@ -117,12 +132,18 @@ def _rebuilt(geometry: Geometry, axis: int, points: FloatArray, weights: FloatAr
                           mode=(mode[0], mode[1]))
 
 
-def max_deviation(old: Geometry, new: Geometry, axis: int = 0) -> float:
-    """Measured maximum distance between two geometries over ``old``'s domain, sampled densely
-    on every span of the changed direction (and of the other one for a surface)."""
+def max_deviation(old: Geometry, new: Geometry, axis: int = 0,
+                  within: tuple[float, float] | None = None) -> float:
+    """Measured maximum distance between two geometries over ``old``'s domain (or the part
+    ``within`` of direction ``axis`` where they can differ), sampled densely on every span of
+    the changed direction (and of the other one for a surface)."""
+    def samples(direction: Direction, per_degree: int, changed: bool) -> FloatArray:
+        u = domain_samples(direction, per_degree)
+        return u[(u >= within[0]) & (u <= within[1])] if changed and within is not None else u
+
     if isinstance(old, BSplineCurve):
-        u = domain_samples(old.direction, 16)
+        u = samples(old.direction, 16, True)
         return float(np.linalg.norm(old.evaluate(u) - new.evaluate(u), axis=-1).max())
     counts = (16, 2) if axis == 0 else (2, 16)
-    u, v = (domain_samples(d, k) for d, k in zip(old.directions, counts))
+    u, v = (samples(d, k, i == axis) for i, (d, k) in enumerate(zip(old.directions, counts)))
     return float(np.linalg.norm(old.evaluate(u, v) - new.evaluate(u, v), axis=-1).max())

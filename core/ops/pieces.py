@@ -8,11 +8,12 @@ change only the parameterisation (seed 000: the shape does not depend on it).
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
 
 from ..direction import Direction
 from ..errors import EmptyDomainError, ParameterError
 from .insertion import checked_value, insertion_map
-from .maps import DirectionMap, Geometry, apply_map, direction_of, unwrap_map
+from .maps import DirectionMap, Geometry, apply_map, direction_of, identity_map, unwrap_map
 
 
 def _open_geometry(geometry: Geometry, axis: int) -> Geometry:
@@ -29,8 +30,7 @@ def split_maps(direction: Direction, value: float) -> tuple[DirectionMap, Direct
     if not low < u < high:
         raise ParameterError(f"value: a split must lie inside the domain ({low}, {high}), got {value}")
     need = p - int(np.count_nonzero(direction.knots == u))
-    dmap = insertion_map(direction, u, need) if need > 0 else \
-        DirectionMap(np.eye(direction.n_user), p, direction.knots, direction.mode)
+    dmap = insertion_map(direction, u, need) if need > 0 else identity_map(direction)
     assert dmap.knots is not None
     t = dmap.knots
     r = int(np.flatnonzero(t == u)[0])
@@ -54,8 +54,7 @@ def reversal_map(direction: Direction) -> DirectionMap:
     p, n = direction.degree, direction.n_user
     low, high = direction.domain
     source = (p - 1 - np.arange(n)) % n if direction.mode == "closed" else np.arange(n)[::-1]
-    matrix = np.zeros((n, n))
-    matrix[np.arange(n), source] = 1.0
+    matrix = sp.csr_matrix((np.ones(n), (np.arange(n), source)), shape=(n, n))
     knots = None if direction.generated else low + high - direction.knots[::-1]
     return DirectionMap(matrix, p, knots, direction.mode)
 
@@ -80,5 +79,5 @@ def reparametrize(geometry: Geometry, domain: tuple[float, float], axis: int = 0
     t = direction.knots
     # the ends exactly, so that a clamped end keeps its multiplicity
     knots = np.where(t == low, a, np.where(t == high, b, a + (t - low) * ((b - a) / (high - low))))
-    dmap = DirectionMap(np.eye(direction.n_user), direction.degree, knots, direction.mode)
+    dmap = DirectionMap(identity_map(direction).matrix, direction.degree, knots, direction.mode)
     return apply_map(geometry, axis, dmap)

@@ -11,42 +11,59 @@ with its periodic images by the least-squares fit and stays closed.
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
 
 from ..curve import BSplineCurve
 from ..direction import Direction
 from ..errors import PointCountError, SplineError
 from .errors import KnotRemovalError, NotAKnotError
 from .insertion import periodic_knot_vector
-from .maps import DirectionMap, Geometry, apply_map, compose, direction_after, direction_of, max_deviation
-from .projection import projection_map
+from .maps import (
+    DirectionMap,
+    FloatArray,
+    Geometry,
+    apply_map,
+    direction_of,
+    max_deviation,
+)
+from .projection import local_fit, projection_map
 from ..surface import BSplineSurface
 
 
-def a58_matrix(knots: np.ndarray, degree: int, n: int, u: float) -> np.ndarray:
-    """(n-1, n) matrix of one removal of the interior knot ``u`` (A5.8 with t = 0, applied to
-    the identity): points ``first..last`` from the left and the right recurrence, the middle
-    one (index ``(2r - s - p) // 2``) dropped."""
+def a58_matrix(knots: FloatArray, degree: int, n: int, u: float) -> sp.csr_matrix:
+    """(n-1, n) matrix of one removal of the interior knot ``u`` (A5.8 with t = 0): new points
+    ``first..last`` from the left and the right recurrence, the middle one (index
+    ``(2r - s - p) // 2``) dropped, every other point kept. The recurrences run on the window of
+    old points ``first-1 .. last+1`` they read (as unit vectors), so the cost is O(p^2 + n)."""
     p = degree
     r = int(np.flatnonzero(knots == u)[-1])
     s = int(np.count_nonzero(knots == u))
     first, last = r - p, r - s
-    old = np.eye(n)
-    temp = np.zeros((last - first + 3, n))
     off = first - 1
-    temp[0], temp[last + 1 - off] = old[off], old[last + 1]
+    window = np.eye(last + 2 - off)                  # old points off .. last+1 as unit rows
+    temp = np.zeros_like(window)
+    temp[0], temp[-1] = window[0], window[-1]
     i, j, ii, jj = first, last, 1, last - off
     while j - i > 0:
         alpha_i = (u - knots[i]) / (knots[i + p + 1] - knots[i])
         alpha_j = (u - knots[j]) / (knots[j + p + 1] - knots[j])
-        temp[ii] = (old[i] - (1.0 - alpha_i) * temp[ii - 1]) / alpha_i
-        temp[jj] = (old[j] - alpha_j * temp[jj + 1]) / (1.0 - alpha_j)
+        temp[ii] = (window[i - off] - (1.0 - alpha_i) * temp[ii - 1]) / alpha_i
+        temp[jj] = (window[j - off] - alpha_j * temp[jj + 1]) / (1.0 - alpha_j)
         i, j, ii, jj = i + 1, j - 1, ii + 1, jj - 1
-    new = old.copy()
+    block = window.copy()                             # new points off .. last+1 before the drop
     i, j = first, last
     while j - i > 0:
-        new[i], new[j] = temp[i - off], temp[j - off]
+        block[i - off], block[j - off] = temp[i - off], temp[j - off]
         i, j = i + 1, j - 1
-    return np.delete(new, (2 * r - s - p) // 2, axis=0)
+    dropped = (2 * r - s - p) // 2
+    outside = np.concatenate([np.arange(off), np.arange(last + 2, n)])
+    local_rows, local_cols = np.nonzero(block)
+    rows = np.concatenate([outside, local_rows + off])
+    cols = np.concatenate([outside, local_cols + off])
+    values = np.concatenate([np.ones(outside.size), block[local_rows, local_cols]])
+    keep = rows != dropped
+    new_rows = rows[keep] - (rows[keep] > dropped)
+    return sp.csr_matrix((values[keep], (new_rows, cols[keep])), shape=(n - 1, n))
 
 
 def _check_removable(direction: Direction, value: float, times: int) -> float:
@@ -73,13 +90,12 @@ def _check_removable(direction: Direction, value: float, times: int) -> float:
 
 def a58_map(direction: Direction, u: float, times: int) -> DirectionMap:
     """``times`` removals of ``u`` by A5.8 (open or clamped direction)."""
-    dmap = DirectionMap(np.eye(direction.n_user), direction.degree, direction.knots, direction.mode)
+    t, p, n = direction.knots, direction.degree, direction.n_user
+    matrix = sp.identity(n, format="csr")
     for _ in range(times):
-        current = direction_after(dmap)
-        step = a58_matrix(current.knots, current.degree, current.n_user, u)
-        knots = np.delete(current.knots, int(np.flatnonzero(current.knots == u)[-1]))
-        dmap = compose(DirectionMap(step, current.degree, knots, current.mode), dmap)
-    return dmap
+        matrix = (a58_matrix(t, p, n, u) @ matrix).tocsr()
+        t, n = np.delete(t, int(np.flatnonzero(t == u)[-1])), n - 1
+    return DirectionMap(matrix, p, t, direction.mode)
 
 
 def reduced_direction(direction: Direction, u: float, times: int) -> Direction:
@@ -98,8 +114,22 @@ def reduced_direction(direction: Direction, u: float, times: int) -> Direction:
 
 
 def least_squares_removal_map(direction: Direction, u: float, times: int) -> DirectionMap:
+    """The removal as a least-squares fit: for a closed direction over the whole period; for an
+    open or clamped one locally -- the points A5.8 computes are refitted to the old curve on the
+    spans they influence, every other point is kept (so the ends stay where they are)."""
     target = reduced_direction(direction, u, times)
-    return projection_map(direction, target, fix_ends=direction.mode == "clamped")
+    if direction.mode == "closed":
+        return projection_map(direction, target, fix_ends=False)
+    exact = a58_map(direction, u, times)
+    return local_fit(direction, target, exact)
+
+
+def _influence(direction: Direction, u: float) -> tuple[float, float]:
+    """The parameters where the basis functions with ``u`` among their knots live: the only
+    place an open or clamped removal (A5.8 or its local refit) can change the curve."""
+    t, p = direction.knots, direction.degree
+    where = np.flatnonzero(t == u)
+    return float(t[max(where[0] - p - 1, 0)]), float(t[min(where[-1] + p + 1, t.size - 1)])
 
 
 def _size(geometry: BSplineCurve | BSplineSurface) -> float:
@@ -122,7 +152,8 @@ def remove_knot(geometry: Geometry, value: float, times: int = 1, tolerance: flo
     maps = [least_squares_removal_map(direction, u, times)]
     if direction.mode != "closed":
         maps.insert(0, a58_map(direction, u, times))
-    scored = [(r, max_deviation(geometry, r, axis)) for r in (apply_map(geometry, axis, m) for m in maps)]
+    within = None if direction.mode == "closed" else _influence(direction, u)
+    scored = [(r, max_deviation(geometry, r, axis, within)) for r in (apply_map(geometry, axis, m) for m in maps)]
     # a removable knot: A5.8 is exact and its points well determined, where the fit's points
     # may be ill-conditioned (tiny end basis functions of an open curve); keep A5.8 then
     exact = 64 * np.finfo(float).eps * _size(geometry)
