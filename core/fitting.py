@@ -8,6 +8,7 @@ approximation. The banded systems are solved with scipy's sparse LU.
 from __future__ import annotations
 
 import numpy as np
+import scipy.linalg as sla
 import scipy.sparse as sp
 import scipy.sparse.linalg as spla
 from numpy.typing import ArrayLike, NDArray
@@ -78,12 +79,21 @@ def averaged_knots(u: FloatArray, degree: int, count: int) -> FloatArray:
 
 
 def solve_collocation(matrix: sp.spmatrix, rhs: FloatArray) -> FloatArray:
+    """Solve a square B-spline system: banded LAPACK (gbsv) when the band is narrow, as it is
+    for interpolation and normal equations, sparse LU otherwise (periodic systems)."""
+    coo = sp.coo_matrix(matrix)
+    lower = int(max(0, (coo.row - coo.col).max(initial=0)))
+    upper = int(max(0, (coo.col - coo.row).max(initial=0)))
     try:
+        if lower + upper < 64:
+            band = np.zeros((lower + upper + 1, coo.shape[1]))
+            band[upper + coo.row - coo.col, coo.col] = coo.data
+            return np.asarray(sla.solve_banded((lower, upper), band, rhs, check_finite=False))
         return np.asarray(spla.splu(sp.csc_matrix(matrix)).solve(np.ascontiguousarray(rhs)))
-    except RuntimeError:
+    except (RuntimeError, np.linalg.LinAlgError):
         raise DegenerateParametersError(
-            "points: the interpolation system is singular for these parameters; try another "
-            "parameterization or fewer repeated directions") from None
+            "points: the fitting system is singular for these parameters; try another "
+            "parameterization or other points") from None
 
 
 def _open_interpolant(q: FloatArray, u: FloatArray, p: int, tangents: FloatArray | None) -> BSplineCurve:
@@ -173,14 +183,16 @@ def approximate(points: ArrayLike, n_control: int, degree: int = 3, parameteriza
         raise PointCountError(f"n_control: {n_control} control points need at least as many data points, got {m}")
     u = data_parameters(q, parameterization)
     knots = approximation_knots(u, p, n_control)
-    basis = basis_functions(knots, p, u).toarray()
+    basis = basis_functions(knots, p, u).tocsc()
     ctrl = np.empty((n_control, q.shape[1]))
     free = np.arange(n_control)
     rhs = q
     if fixed_ends:
         ctrl[0], ctrl[-1] = q[0], q[-1]
-        rhs = q - np.outer(basis[:, 0], q[0]) - np.outer(basis[:, -1], q[-1])
+        rhs = q - basis[:, [0]] @ q[:1] - basis[:, [n_control - 1]] @ q[-1:]
         free = free[1:-1]
-    ctrl[free] = np.linalg.lstsq(basis[:, free], rhs, rcond=None)[0]
+    # A9.7's normal equations N^T N P = N^T R: banded (bandwidth p), one sparse LU
+    fitting = basis[:, free]
+    ctrl[free] = solve_collocation((fitting.T @ fitting).tocsc(), np.asarray(fitting.T @ rhs))
     curve = BSplineCurve(ctrl, p, knots=knots)
     return curve, float(np.linalg.norm(curve.evaluate(u) - q, axis=1).max())
