@@ -12,14 +12,14 @@ from .errors import (
     RepeatedPointError,
     ToleranceError,
 )
-from .insertion import insert_knot, refine_knots, to_bezier, to_bezier_segments
+from .insertion import bezier_form, insert_knot, refine_knots, to_bezier, to_bezier_segments
 from .maps import DirectionMap, apply_map, max_deviation
 from .pieces import reparametrize, reverse, split
 from .removal import remove_knot
 
 __all__ = [
     "insert_knot", "refine_knots", "remove_knot", "elevate_degree", "reduce_degree", "split",
-    "to_bezier", "to_bezier_segments", "reverse", "reparametrize", "DirectionMap", "apply_map",
+    "to_bezier", "to_bezier_segments", "bezier_form", "reverse", "reparametrize", "DirectionMap", "apply_map",
     "max_deviation", "ToleranceError", "KnotRemovalError", "DegreeReductionError", "NotAKnotError",
     "RepeatedPointError", "DegenerateParametersError", "IncompatibleCurvesError",
 ]

@@ -191,6 +191,12 @@ def bezier_map(direction: Direction) -> tuple[DirectionMap, FloatArray]:
     return DirectionMap(matrix, p, knots, "clamped"), breaks
 
 
+def bezier_form(geometry: Geometry, axis: int = 0) -> Geometry:
+    """The same shape with every breakpoint of direction ``axis`` at multiplicity ``p`` (the
+    ends clamped): its control points are the Bézier points of all spans, joints shared."""
+    return apply_map(geometry, axis, bezier_map(direction_of(geometry, axis))[0])
+
+
 def to_bezier(curve: BSplineCurve) -> list[BSplineCurve]:
     """The Bézier segments of a curve (A5.6's result), one clamped curve of ``p + 1`` points
     per non-empty span; each keeps its parameter interval as its domain."""

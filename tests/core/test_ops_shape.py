@@ -157,3 +157,16 @@ def test_surface_elevation_and_split_per_direction(axis: int) -> None:
         np.testing.assert_allclose(part.evaluate(u, v), surface.evaluate(u, v), atol=1e-12 * scale_of(surface))
     assert first.domain[axis] == (0.0, 0.4) and second.domain[axis] == (0.4, 1.0)
     assert first.domain[1 - axis] == surface.domain[1 - axis]
+
+
+@given(curves())
+def test_bezier_form_is_the_same_curve_with_every_breakpoint_at_multiplicity_p(curve: BSplineCurve) -> None:
+    from core import bezier_form
+
+    form = bezier_form(curve)
+    p = curve.degree
+    breaks = breakpoint_parameters(curve.direction)
+    assert form.control_points.shape[0] == (breaks.size - 1) * p + 1
+    for value in breaks[1:-1]:
+        assert np.count_nonzero(form.knots == value) == p
+    assert_same_curve(curve, form, rtol=1e-11)
