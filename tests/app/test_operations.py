@@ -1,0 +1,178 @@
+"""The Curve menu's operations (app.operations) driven through their QActions on a Document and
+QUndoStack (no main window): dialogs are answered as a user would, each applied operation is
+one undo step, a refused one changes nothing."""
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator
+from typing import Any
+
+import numpy as np
+import pytest
+from PyQt6.QtCore import QTimer
+from PyQt6.QtGui import QUndoStack
+from PyQt6.QtWidgets import QApplication, QInputDialog, QMessageBox, QWidget
+
+from app.document import Document
+from app.operations import CurveOperations
+from core import BSplineCurve
+from core.constructions import flat_grid
+from core.design import CurveObject, Design, SurfaceObject
+
+SEVEN = np.array([[0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 2, 0], [4, -1, 0], [5, 2, 0], [6, 0, 0]], float)
+
+
+class Harness:
+    def __init__(self, qtbot: Any) -> None:
+        self.parent = QWidget()
+        qtbot.addWidget(self.parent)
+        self.doc = Document(Design((CurveObject("wave", BSplineCurve(SEVEN, 3)),)))
+        self.undo = QUndoStack()
+        self.messages: list[str] = []
+        self.ops = CurveOperations(self.doc, self.undo, self.messages.append, lambda: self.parent)
+
+    @property
+    def curve(self) -> BSplineCurve:
+        obj = self.doc.selected_object()
+        assert isinstance(obj, CurveObject)
+        return obj.curve
+
+    def trigger(self, key: str, *answers: Callable[[QWidget], None]) -> None:
+        """Trigger an action, answering the modal dialogs it opens in order."""
+        pending = list(answers)
+
+        def poll() -> None:
+            dialog = QApplication.activeModalWidget()
+            if dialog is None:
+                QTimer.singleShot(5, poll)
+                return
+            pending.pop(0)(dialog)
+            if pending:
+                QTimer.singleShot(5, poll)
+
+        if pending:
+            QTimer.singleShot(0, poll)
+        self.ops.actions[key].trigger()
+        assert not pending, "a dialog that was to be answered never opened"
+
+
+def number(value: float) -> Callable[[QWidget], None]:
+    def answer(dialog: QWidget) -> None:
+        assert isinstance(dialog, QInputDialog)
+        dialog.setDoubleValue(value)
+        dialog.accept()
+    return answer
+
+
+def item(text: str) -> Callable[[QWidget], None]:
+    def answer(dialog: QWidget) -> None:
+        assert isinstance(dialog, QInputDialog)
+        assert text in dialog.comboBoxItems()
+        dialog.setTextValue(text)
+        dialog.accept()
+    return answer
+
+
+def button(which: QMessageBox.StandardButton) -> Callable[[QWidget], None]:
+    def answer(dialog: QWidget) -> None:
+        assert isinstance(dialog, QMessageBox)
+        dialog.button(which).click()
+    return answer
+
+
+OK, CANCEL = QMessageBox.StandardButton.Ok, QMessageBox.StandardButton.Cancel
+
+
+@pytest.fixture
+def harness(qtbot: Any) -> Iterator[Harness]:
+    yield Harness(qtbot)
+
+
+def same_shape(a: BSplineCurve, b: BSplineCurve) -> bool:
+    u = np.linspace(*a.domain, 501)
+    return bool(np.allclose(a.evaluate(u), b.evaluate(u), atol=1e-12))
+
+
+def test_insert_knot_at_a_typed_value_is_one_undo_step(harness: Harness) -> None:
+    before = harness.curve
+    harness.trigger("insert_knot", number(0.3))
+    assert np.count_nonzero(harness.curve.knots == 0.3) == 1 and same_shape(before, harness.curve)
+    assert harness.undo.count() == 1 and harness.undo.undoText() == "Insert knot 0.3"
+    harness.undo.undo()
+    assert harness.curve == before
+
+
+def test_knot_removal_shows_the_deviation_and_is_refused_above_the_tolerance(harness: Harness) -> None:
+    before = harness.curve
+    harness.trigger("remove_knot", item("0.5"), button(OK))            # warning box: refused
+    assert harness.curve == before and harness.undo.count() == 0
+    assert "refused" in harness.messages[-1] and "deviation" not in harness.messages[-1]
+    shown = float(harness.messages[-2].split("up to ")[1].split(" ")[0])
+    assert shown > harness.ops.tolerance
+    harness.trigger("tolerance", number(10.0))
+    harness.trigger("remove_knot", item("0.5"), button(CANCEL))        # asked, declined
+    assert harness.curve == before and harness.undo.count() == 0
+    harness.trigger("remove_knot", item("0.5"), button(OK))
+    after = harness.curve
+    assert after.control_points.shape[0] == 6 and 0.5 not in after.knots
+    u = np.linspace(0, 1, 20001)
+    measured = float(np.linalg.norm(after.evaluate(u) - before.evaluate(u), axis=1).max())
+    assert measured == pytest.approx(shown, rel=1e-2)
+    assert harness.undo.count() == 1 and "deviation" in harness.undo.undoText()
+
+
+def test_elevate_and_reduce_degree(harness: Harness) -> None:
+    before = harness.curve
+    harness.trigger("elevate")
+    assert harness.curve.degree == 4 and same_shape(before, harness.curve)
+    harness.trigger("reduce", button(OK))                  # back to 3: no deviation, asked to apply
+    assert harness.curve.degree == 3 and same_shape(before, harness.curve)
+    assert harness.undo.count() == 2
+    harness.trigger("reduce", button(OK))                  # a real reduction: above 1e-3, refused
+    assert harness.curve.degree == 3 and harness.undo.count() == 2
+
+
+def test_split_makes_two_objects_in_one_undo_step(harness: Harness) -> None:
+    before = harness.curve
+    harness.trigger("split", number(0.4))
+    ids = harness.doc.ids()
+    assert len(ids) == 2 and harness.undo.count() == 1
+    left = harness.doc.object(ids[0])
+    right = harness.doc.object(ids[1])
+    assert isinstance(left, CurveObject) and isinstance(right, CurveObject)
+    assert left.curve.domain == (0.0, 0.4) and right.curve.domain == (0.4, 1.0)
+    assert right.name != left.name
+    u = np.linspace(0.4, 1.0, 101)
+    np.testing.assert_allclose(right.curve.evaluate(u), before.evaluate(u), atol=1e-12)
+    harness.undo.undo()
+    assert len(harness.doc.ids()) == 1 and harness.curve == before
+
+
+def test_decompose_and_reverse_keep_the_shape(harness: Harness) -> None:
+    before = harness.curve
+    harness.trigger("bezier")
+    assert harness.curve.control_points.shape[0] == 4 * 3 + 1 and same_shape(before, harness.curve)
+    harness.trigger("reverse")
+    u = np.linspace(0, 1, 101)
+    np.testing.assert_allclose(harness.curve.evaluate(u), before.evaluate(1 - u), atol=1e-12)
+    assert harness.undo.count() == 2
+
+
+@pytest.mark.parametrize("key", ["add_natural", "add_hermite", "add_catmull_rom", "add_four"])
+def test_add_constructions_pass_through_the_selected_points(harness: Harness, key: str) -> None:
+    harness.trigger(key)
+    assert len(harness.doc.ids()) == 2 and harness.undo.count() == 1
+    added = harness.doc.selected_object()
+    assert isinstance(added, CurveObject) and added.name != "wave"
+    through = SEVEN[:4] if key == "add_four" else SEVEN
+    distances = np.linalg.norm(added.curve.evaluate(np.linspace(0, 1, 20001))[:, None] - through[None], axis=2)
+    assert distances.min(axis=0).max() < 1e-3                   # every data point lies on the curve
+    harness.undo.undo()
+    assert len(harness.doc.ids()) == 1
+
+
+def test_curve_actions_are_disabled_for_a_surface(harness: Harness) -> None:
+    harness.doc.load(Design((SurfaceObject("grid", flat_grid()),)))
+    assert not harness.ops.actions["insert_knot"].isEnabled()
+    assert harness.ops.actions["tolerance"].isEnabled()
+    harness.ops.insert_knot()
+    assert harness.messages[-1] == "Select a curve first" and harness.undo.count() == 0
