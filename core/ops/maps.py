@@ -9,6 +9,7 @@ object the matrix acts on homogeneous points ``(w P, w)``, where The NURBS Book'
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import TypeVar
 
@@ -88,16 +89,6 @@ def domain_samples(direction: Direction, per_degree: int = 8) -> FloatArray:
     return span_samples(direction, per_degree * (direction.degree + 1))
 
 
-def compose(second: DirectionMap, first: DirectionMap) -> DirectionMap:
-    """``second`` after ``first``."""
-    return DirectionMap((second.matrix @ first.matrix).tocsr(), second.degree, second.knots, second.mode)
-
-
-def direction_after(dmap: DirectionMap) -> Direction:
-    """The direction a map produces (to chain another map onto it)."""
-    return Direction(int(dmap.matrix.shape[0]), dmap.degree, dmap.mode, dmap.knots)
-
-
 def apply_map(geometry: Geometry, axis: int, dmap: DirectionMap) -> Geometry:
     """``geometry`` with direction ``axis`` mapped by ``dmap`` (homogeneous when rational)."""
     direction_of(geometry, axis)
@@ -134,16 +125,40 @@ def _rebuilt(geometry: Geometry, axis: int, points: FloatArray, weights: FloatAr
 
 def max_deviation(old: Geometry, new: Geometry, axis: int = 0,
                   within: tuple[float, float] | None = None) -> float:
-    """Measured maximum distance between two geometries over ``old``'s domain (or the part
-    ``within`` of direction ``axis`` where they can differ), sampled densely on every span of
-    the changed direction (and of the other one for a surface)."""
+    """Maximum distance between two geometries over ``old``'s domain (or the part ``within`` of
+    direction ``axis`` where they can differ), sampled densely on every span of the changed
+    direction (and of the other one for a surface). For curves the largest samples are then
+    refined to the local maxima they sit on (golden-section search, all at once), so the
+    number bounds any denser sampling."""
     def samples(direction: Direction, per_degree: int, changed: bool) -> FloatArray:
         u = domain_samples(direction, per_degree)
         return u[(u >= within[0]) & (u <= within[1])] if changed and within is not None else u
 
     if isinstance(old, BSplineCurve):
         u = samples(old.direction, 16, True)
-        return float(np.linalg.norm(old.evaluate(u) - new.evaluate(u), axis=-1).max())
+        distance = lambda s: np.linalg.norm(old.evaluate(s) - new.evaluate(s), axis=-1)  # noqa: E731
+        values = distance(u)
+        return max(float(values.max()), _refined_maximum(distance, u, values))
     counts = (16, 2) if axis == 0 else (2, 16)
     u, v = (samples(d, k, i == axis) for i, (d, k) in enumerate(zip(old.directions, counts)))
     return float(np.linalg.norm(old.evaluate(u, v) - new.evaluate(u, v), axis=-1).max())
+
+
+def _refined_maximum(distance: Callable[[FloatArray], FloatArray], u: FloatArray, values: FloatArray,
+                     candidates: int = 8, steps: int = 60) -> float:
+    """Golden-section search for the maxima of ``distance`` between the neighbours of its
+    ``candidates`` largest samples."""
+    if u.size < 3:
+        return float(values.max())
+    top = np.argsort(values)[-candidates:]
+    a, b = u[np.maximum(top - 1, 0)], u[np.minimum(top + 1, u.size - 1)]
+    ratio = (np.sqrt(5.0) - 1.0) / 2.0
+    c, d = b - ratio * (b - a), a + ratio * (b - a)
+    fc, fd = distance(c), distance(d)
+    for _ in range(steps):
+        right = fc < fd                       # the maximum lies in [c, b]
+        a, b = np.where(right, c, a), np.where(right, b, d)
+        c, d = np.where(right, d, b - ratio * (b - a)), np.where(right, a + ratio * (b - a), c)
+        fresh = distance(np.where(right, d, c))
+        fc, fd = np.where(right, fd, fresh), np.where(right, fresh, fc)
+    return float(max(fc.max(), fd.max()))

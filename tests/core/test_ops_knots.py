@@ -143,8 +143,8 @@ def test_a_needed_knot_is_refused_with_its_deviation_and_nothing_changes() -> No
     np.testing.assert_array_equal(c.knots, before[1])
     np.testing.assert_array_equal(c.weights, before[2])
     assert refused.value.tolerance == 1e-9 and refused.value.deviation > 0.01
-    # tolerance=None removes it anyway; the deviation is the one refused, and it is what a
-    # much denser independent measurement of the radius error finds
+    # tolerance=None removes it anyway; the deviation is the one refused, and it bounds (and
+    # nearly equals) a much denser independent measurement
     smaller, deviation = remove_knot(c, 0.25, tolerance=None)
     assert smaller.control_points.shape[0] == c.control_points.shape[0] - 1
     assert deviation <= refused.value.deviation * (1 + 1e-12)
@@ -152,7 +152,7 @@ def test_a_needed_knot_is_refused_with_its_deviation_and_nothing_changes() -> No
     measured = float(np.abs(np.linalg.norm(smaller.evaluate(u), axis=1) - 1).max())
     true_distance = float(np.linalg.norm(smaller.evaluate(u) - c.evaluate(u), axis=1).max())
     assert measured <= true_distance * (1 + 1e-9)
-    assert true_distance * (1 - 1e-3) <= deviation <= true_distance * (1 + 1e-9)
+    assert true_distance <= deviation * (1 + 1e-12) and deviation <= true_distance * (1 + 1e-6)
     assert remove_knot(c, 0.25, tolerance=2 * deviation)[1] == pytest.approx(deviation)
 
 
@@ -161,7 +161,7 @@ def test_removal_within_a_loose_tolerance_reports_the_measured_change() -> None:
     smaller, deviation = remove_knot(c, 0.5, tolerance=10.0)
     u = np.linspace(0, 1, 100001)
     true_distance = float(np.linalg.norm(smaller.evaluate(u) - c.evaluate(u), axis=1).max())
-    assert true_distance * (1 - 1e-3) <= deviation <= true_distance * (1 + 1e-9)
+    assert true_distance <= deviation * (1 + 1e-12) and deviation <= true_distance * (1 + 1e-6)
     np.testing.assert_allclose(smaller.evaluate([0, 1]), c.evaluate([0, 1]), atol=1e-12)   # ends kept
     with pytest.raises(KnotRemovalError):
         remove_knot(c, 0.5, tolerance=0.5 * deviation)

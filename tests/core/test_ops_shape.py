@@ -66,7 +66,7 @@ def test_reduction_reports_the_measured_deviation_and_refuses_above_the_toleranc
     np.testing.assert_allclose(lower.evaluate([0, 1]), curve.evaluate([0, 1]), atol=1e-12)
     u = np.linspace(0, 1, 100001)
     true_distance = float(np.linalg.norm(lower.evaluate(u) - curve.evaluate(u), axis=1).max())
-    assert true_distance * (1 - 1e-3) <= deviation <= true_distance * (1 + 1e-9)
+    assert true_distance <= deviation * (1 + 1e-12) and deviation <= true_distance * (1 + 1e-6)
     with pytest.raises(DegreeReductionError) as refused:
         reduce_degree(curve, tolerance=deviation / 2)
     assert refused.value.deviation == pytest.approx(deviation)
