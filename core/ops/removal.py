@@ -17,7 +17,7 @@ from ..curve import BSplineCurve
 from ..direction import Direction
 from ..errors import PointCountError, SplineError
 from .errors import KnotRemovalError, NotAKnotError
-from .insertion import periodic_knot_vector
+from .insertion import periodic_knot_vector, snapped_to_knot
 from .maps import (
     DirectionMap,
     FloatArray,
@@ -71,7 +71,7 @@ def _check_removable(direction: Direction, value: float, times: int) -> float:
         raise SplineError(f"times: must be an integer >= 1, got {times!r}")
     p, n = direction.degree, direction.n_user
     low, high = direction.domain
-    u = float(value)
+    u = snapped_to_knot(direction.knots, float(value))
     closed = direction.mode == "closed"
     if closed and u == high:
         u = low
