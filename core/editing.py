@@ -96,9 +96,9 @@ def periodic_knots(knots: np.ndarray, n_user: int, degree: int, index: int, valu
 def remove_knot(curve: BSplineCurve, index: int) -> BSplineCurve:
     """The knot ruler's removal by index: knot ``index`` (inside the domain; for a closed curve
     any knot, with its periodic images) removed by :func:`core.ops.remove_knot` without a
-    tolerance -- the least-squares best fit on the reduced knots, exact when the knot is
-    removable, clamped ends kept. Callers that must bound the change use ``core.ops.remove_knot``
-    with a tolerance, which also reports the deviation."""
+    tolerance -- exact when the knot is removable, otherwise the closer of A5.8 and a local
+    least-squares refit, clamped ends kept. Callers that must bound the change use
+    ``core.ops.remove_knot`` with a tolerance, which also reports the deviation."""
     from .ops import remove_knot as remove_knot_value
 
     t = curve.knots

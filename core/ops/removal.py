@@ -1,9 +1,10 @@
 """Knot removal (The NURBS Book Algorithm A5.8) with the deviation it causes, measured.
 
 ``remove_knot`` computes the new points with A5.8's two recurrences from both ends of the
-affected range (a linear map, see :mod:`core.ops.maps`) and, as a second candidate, the
-least-squares fit on the reduced knot vector; it measures the maximum distance between the old
-geometry and each (dense samples on every span) and keeps the closer one. When even that is
+affected range (a linear map, see :mod:`core.ops.maps`) and, as a second candidate, the same
+points refitted by least squares to the old curve on the spans they influence (all other points
+stay); it measures the maximum distance between the old geometry and each and keeps the closer
+one (A5.8 whenever it is exact). When even that is
 further than the tolerance it refuses with :class:`KnotRemovalError`, carrying the deviation.
 ``tolerance=None`` always removes and reports the deviation. A closed direction removes the knot
 with its periodic images by the least-squares fit and stays closed.
@@ -16,6 +17,7 @@ import scipy.sparse as sp
 from ..curve import BSplineCurve
 from ..direction import Direction
 from ..errors import PointCountError, SplineError
+from ..surface import BSplineSurface
 from .errors import KnotRemovalError, NotAKnotError
 from .insertion import periodic_knot_vector, snapped_to_knot
 from .maps import (
@@ -27,7 +29,6 @@ from .maps import (
     max_deviation,
 )
 from .projection import local_fit, projection_map
-from ..surface import BSplineSurface
 
 
 def a58_matrix(knots: FloatArray, degree: int, n: int, u: float) -> sp.csr_matrix:
