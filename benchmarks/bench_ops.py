@@ -69,15 +69,18 @@ def compared() -> None:
     print(f"insert one knot, 1000-point cubic  {a * 1e3:8.2f} ms  FITPACK {b * 1e3:6.2f} ms  ratio {a / b:5.2f}")
 
 
+def operations_on(curve: BSplineCurve) -> dict[str, Callable[[], object]]:
+    value = float(curve.knots[curve.control_points.shape[0] // 2])
+    return {"remove_knot": lambda: remove_knot(curve, value, tolerance=None),
+            "elevate_degree": lambda: elevate_degree(curve),
+            "reduce_degree": lambda: reduce_degree(curve),
+            "split": lambda: split(curve, 0.50005),
+            "to_bezier": lambda: to_bezier(curve)}
+
+
 def alone() -> None:
     for n in (100, 1000):
-        curve = BSplineCurve(RNG.random((n, 3)), 3)
-        value = float(curve.knots[n // 2])
-        cases = {"remove_knot": lambda: remove_knot(curve, value, tolerance=None),
-                 "elevate_degree": lambda: elevate_degree(curve),
-                 "reduce_degree": lambda: reduce_degree(curve),
-                 "split": lambda: split(curve, 0.50005),
-                 "to_bezier": lambda: to_bezier(curve)}
+        cases = operations_on(BSplineCurve(RNG.random((n, 3)), 3))
         line = "  ".join(f"{name} {best(fn, 3) * 1e3:7.1f} ms" for name, fn in cases.items())
         print(f"{n:5d}-point cubic: {line}")
 
