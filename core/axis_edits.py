@@ -3,7 +3,8 @@
 A curve has one direction (axis 0); a surface has u (axis 0) and v (axis 1). The editor's
 degree, mode and knot fields call these with the axis they show, so the panels hold no
 mathematics and a third object kind only has to answer ``directions`` and ``with_geometry``.
-Knot insertion is The NURBS Book's A5.1 (curves) / A5.3 (surfaces, along one direction).
+Knot insertion is The NURBS Book's A5.1 / A5.3 and removal A5.8 (:mod:`core.ops`, written once
+along an axis for curves and surfaces).
 """
 from __future__ import annotations
 
@@ -14,10 +15,9 @@ from numpy.typing import ArrayLike
 from .curve import BSplineCurve
 from .design import DesignObject
 from .direction import Direction
-from .editing import insert_knot_at, moved_knots, remove_knot
+from .editing import moved_knots
 from .errors import SplineError
-from .surface import BSplineSurface
-from .surface_editing import insert_surface_knot
+from .ops import insert_knot, remove_knot
 
 AXIS_NAMES = ("u", "v")
 
@@ -78,20 +78,17 @@ def with_knot_moved(obj: DesignObject, axis: int, index: int, value: float) -> D
 
 
 def insert_knot_along(obj: DesignObject, axis: int, value: float) -> DesignObject:
-    """Shape-preserving insertion of ``value`` into the knots of ``axis``."""
+    """Shape-preserving insertion of ``value`` into the knots of ``axis`` (a closed direction
+    stays closed: the knot goes in with its periodic images)."""
     direction_of(obj, axis)
-    geometry = obj.geometry
-    if isinstance(geometry, BSplineCurve):
-        return obj.with_geometry(insert_knot_at(geometry, value))           # type: ignore[arg-type]
-    assert isinstance(geometry, BSplineSurface)
-    return obj.with_geometry(insert_surface_knot(geometry, axis, value))    # type: ignore[arg-type]
+    return obj.with_geometry(insert_knot(obj.geometry, value, axis=axis))  # type: ignore[arg-type]
 
 
-def remove_knot_along(obj: DesignObject, axis: int, index: int) -> DesignObject:
-    """Knot ``index`` of ``axis`` removed (curves; a surface deletes a row or column instead)."""
-    direction_of(obj, axis)
-    geometry = obj.geometry
-    if not isinstance(geometry, BSplineCurve):
-        raise SplineError("knots: removing a single knot is offered for curves; on a surface delete a row "
-                          "or column of the net instead")
-    return obj.with_geometry(remove_knot(geometry, index))                  # type: ignore[arg-type]
+def remove_knot_along(obj: DesignObject, axis: int, index: int) -> tuple[DesignObject, float]:
+    """Knot ``index`` of ``axis`` removed once, and the largest distance the shape moved (zero
+    up to rounding when the knot was removable; otherwise the least-squares best fit)."""
+    knots = direction_of(obj, axis).knots
+    if not 0 <= index < knots.size:
+        raise SplineError(f"knots: index must be 0..{knots.size - 1}, got {index}")
+    geometry, deviation = remove_knot(obj.geometry, float(knots[index]), tolerance=None, axis=axis)
+    return obj.with_geometry(geometry), float(deviation)                   # type: ignore[arg-type]

@@ -15,6 +15,7 @@ from PyQt6.QtWidgets import (
     QGroupBox,
     QHBoxLayout,
     QHeaderView,
+    QMessageBox,
     QPushButton,
     QTableWidget,
     QTableWidgetItem,
@@ -147,7 +148,23 @@ class DirectionEditor(QGroupBox):
         if obj is None:
             return
         value = float(direction_of(obj, self.axis).knots[index])
-        self._apply(f"Remove knot {value:.6g}{self.suffix}", lambda o: remove_knot_along(o, self.axis, index))
+        try:
+            new, deviation = remove_knot_along(obj, self.axis, index)
+        except SplineError as exc:
+            self.editor.error.show_error(str(exc))
+            return
+        size = float(np.max(np.ptp(obj.points3d(), axis=0))) or 1.0
+        if deviation > 1e-9 * size and not self._confirm_deviation(value, deviation, size):
+            return
+        self._apply(f"Remove knot {value:.6g}{self.suffix}", lambda o: new)
+
+    def _confirm_deviation(self, value: float, deviation: float, size: float) -> bool:
+        """A knot that is not removable changes the shape: say by how much before doing it."""
+        answer = QMessageBox.question(
+            self, "Remove knot", f"Knot {value:.6g}{self.suffix} is not removable exactly: the best fit without "
+            f"it moves the shape by up to {deviation:.4g} ({100 * deviation / size:.2g} % of its size). Remove it?",
+            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.Cancel, QMessageBox.StandardButton.Cancel)
+        return answer == QMessageBox.StandardButton.Yes
 
     def _cell_edited(self, item: QTableWidgetItem) -> None:
         value = parse_number(item.text())

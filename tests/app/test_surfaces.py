@@ -97,8 +97,11 @@ def test_per_direction_panel_edits(window) -> None:  # type: ignore[no-untyped-d
     assert after.control_net.shape == (7, 5, 3)
     grid = np.linspace(0, 1, 11)
     np.testing.assert_allclose(after.evaluate(grid, grid), before.evaluate(grid, grid), atol=1e-12)
-    v_editor.ruler.remove_requested.emit(4)
-    assert "on a surface delete a row" in panel.error.text()
+    index = int(np.flatnonzero(after.knots[0] == 0.3)[0])
+    u_editor.ruler.remove_requested.emit(index)                 # removable: back to the same shape
+    assert window.doc.object(object_id).surface.control_net.shape == (6, 5, 3)
+    np.testing.assert_allclose(window.doc.object(object_id).surface.evaluate(grid, grid),
+                               before.evaluate(grid, grid), atol=1e-12)
     while window.undo.canUndo():
         window.undo.undo()
     assert window.doc.object(object_id).surface == flat_grid(6, 5, (3, 3))
