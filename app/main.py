@@ -7,8 +7,9 @@ from pathlib import Path
 from types import TracebackType
 
 from core.examples import DEFAULT_EXAMPLE
+from core.resources import resource
 
-EXAMPLES = Path(__file__).resolve().parents[1] / "resources" / "examples"
+EXAMPLES = resource("examples")
 
 
 def run_editor(file: str | None = None) -> int:

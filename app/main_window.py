@@ -27,6 +27,7 @@ from core.design import CurveObject, Design, DesignObject, SurfaceObject
 from core.editing import remove_point
 from core.errors import SplineError
 from core.examples import SEVEN
+from core.resources import resource
 
 from .actions import build_menus
 from .commands import AddObject, ReplaceObject
@@ -43,7 +44,7 @@ from .panels.surface_properties import SurfaceProperties
 from .scene import Scene, apply_view, style
 from .scene.render import default_view
 
-ICON = Path(__file__).resolve().parents[1] / "resources" / "icons" / "knotwork.svg"
+ICON = resource("icons", "knotwork.svg")
 AXIS_KEYS = {Qt.Key.Key_X: 0, Qt.Key.Key_Y: 1, Qt.Key.Key_Z: 2}
 HELP = """<b>Mouse</b><br>
 Click a control point to select it, drag it to move it in the plane facing you.<br>

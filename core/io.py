@@ -32,6 +32,7 @@ import numpy as np
 from .curve import BSplineCurve
 from .design import Camera, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
 from .errors import SplineError
+from .resources import resource
 from .surface import BSplineSurface
 
 FORMAT = "knotwork-design"
@@ -40,7 +41,7 @@ MAX_BYTES = 64 * 1024 * 1024
 MAX_ERRORS = 20
 KNOT_CONVENTION = ("full NURBS Book knot vectors: n + p + 1 knots per direction for n stored control "
                    "points; a closed direction stores its n user points and n + 2p + 1 knots")
-SCHEMA_PATH = Path(__file__).resolve().parents[1] / "resources" / "schema" / "knotwork-design.schema.json"
+SCHEMA_PATH = resource("schema", "knotwork-design.schema.json")
 
 
 class DesignFileError(SplineError):
