@@ -1,0 +1,146 @@
+"""What every exchange format shares: reports, errors, object selection, atomic writes and the
+Knotwork metadata that lets a design survive a trip through a foreign file unchanged."""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, fields
+from pathlib import Path
+from typing import Any, Callable, NamedTuple
+
+import numpy as np
+
+from ..design import PALETTE, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay
+from ..errors import SplineError
+from ..io import object_to_dict
+
+METADATA_KEY = "knotwork"
+
+
+class ExchangeError(SplineError):
+    """A file cannot be exported or imported; the message names the file and, where there is
+    one, the object."""
+
+
+class MissingLibraryError(ExchangeError):
+    """The optional library a format needs is not installed."""
+
+
+@dataclass(frozen=True)
+class ExportReport:
+    """What an export wrote: the objects, the ones left out (with the reason) and the tolerance
+    of the approximation (``None`` when the format holds the geometry exactly)."""
+
+    path: Path
+    format: str
+    exported: tuple[str, ...]
+    skipped: tuple[tuple[str, str], ...] = ()
+    tolerance: float | None = None
+    notes: tuple[str, ...] = ()
+
+    def lines(self) -> list[str]:
+        exact = "exact" if self.tolerance is None else f"within {self.tolerance:.3g} (chordal)"
+        out = [f"wrote {self.path} ({self.format}, {len(self.exported)} object(s), {exact})"]
+        out += [f"{self.path}: object {name!r} skipped: {why}" for name, why in self.skipped]
+        return out + [f"{self.path}: {note}" for note in self.notes]
+
+
+class ImportResult(NamedTuple):
+    """An imported design and the objects of the file that were not imported (name, reason)."""
+
+    design: Design
+    skipped: tuple[tuple[str, str], ...]
+
+
+def require(module: str, fmt: str) -> Any:
+    """Import an optional library, or say in one line how to get it."""
+    try:
+        return __import__(module)
+    except ImportError as exc:
+        raise MissingLibraryError(f"{fmt} files need the Python package {module}: "
+                                  f"pip install 'knotwork[exchange]'") from exc
+
+
+def select_objects(design: Design, path: Path, object_name: str | None) -> tuple[DesignObject, ...]:
+    if object_name is None:
+        return design.objects
+    chosen = tuple(o for o in design.objects if o.name == object_name)
+    if not chosen:
+        names = ", ".join(repr(n) for n in design.names()) or "none"
+        raise ExchangeError(f"{path}: object {object_name!r}: no such object (the design has {names})")
+    return chosen
+
+
+def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
+    """Let ``write`` produce the file under a temporary name beside ``path``, then rename it:
+    a failed export leaves no half-written file and keeps an older one intact."""
+    if not path.parent.is_dir():
+        raise ExchangeError(f"{path}: folder {path.parent} does not exist")
+    fd, name = tempfile.mkstemp(prefix=".knotwork-", suffix=path.suffix, dir=path.parent)
+    os.close(fd)
+    tmp = Path(name)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except OSError as exc:
+        raise ExchangeError(f"{path}: cannot write: {exc.strerror or exc}") from exc
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+# ---------------------------------------------------------------------------- metadata
+def metadata_of(obj: DesignObject) -> str:
+    """JSON of what a foreign format has no field for: the Knotwork name, the dimension of a
+    curve, the modes (a 'closed' Knotwork object is stored wrapped) and the display settings."""
+    data = object_to_dict(obj)
+    keep = {"name": obj.name, "type": data["type"], "mode": data["mode"], "display": data["display"]}
+    if isinstance(obj, CurveObject):
+        keep["dimension"] = obj.curve.dimension
+        keep["outer_knots"] = [float(obj.curve.knots[0]), float(obj.curve.knots[-1])]
+    else:
+        keep["outer_knots"] = [[float(k[0]), float(k[-1])] for k in obj.surface.knots]
+    return json.dumps(keep, separators=(",", ":"))
+
+
+def parse_metadata(text: str | None, kind: str) -> dict[str, Any]:
+    """The metadata written by :func:`metadata_of`, or {} when absent, foreign or of another kind."""
+    if not text:
+        return {}
+    try:
+        data = json.loads(text)
+    except ValueError:
+        return {}
+    return data if isinstance(data, dict) and data.get("type") == kind else {}
+
+
+def display_from(metadata: dict[str, Any], kind: str, color: str | None) -> CurveDisplay | SurfaceDisplay:
+    """Display settings from the metadata; a file without them gets the defaults and its colour.
+    Settings that do not validate fall back to the defaults rather than refusing the geometry."""
+    cls: type[CurveDisplay] | type[SurfaceDisplay] = CurveDisplay if kind == "curve" else SurfaceDisplay
+    names = {f.name for f in fields(cls)}
+    args = {k: v for k, v in metadata.get("display", {}).items() if k in names}
+    if "radii" in args and args["radii"] is not None:
+        args["radii"] = tuple(args["radii"])
+    if color is not None:
+        args["color"] = color
+    try:
+        return cls(**args)
+    except (SplineError, TypeError):
+        return cls(color=color or PALETTE[0])
+
+
+def hex_color(rgb: tuple[int, int, int]) -> str:
+    return "#{:02x}{:02x}{:02x}".format(*(int(c) for c in rgb))
+
+
+def rgb_of(color: str) -> tuple[int, int, int]:
+    return int(color[1:3], 16), int(color[3:5], 16), int(color[5:7], 16)
+
+
+def generated_or_given(knots: np.ndarray, generated: np.ndarray) -> np.ndarray | None:
+    """None (let the object generate its knots) when the file's knots are exactly the generated
+    ones, so an imported design equals the exported one, generated flags included."""
+    if knots.shape == generated.shape and np.array_equal(knots, generated):
+        return None
+    return knots

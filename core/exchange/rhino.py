@@ -1,0 +1,228 @@
+"""Rhino ``.3dm`` files through ``rhino3dm`` (OpenNURBS): exact NURBS curves and surfaces.
+
+Knots: OpenNURBS stores ``n + p - 1`` knots per direction, the NURBS Book's full vector without
+its first and last entry (they never influence the curve on its domain). Export drops them;
+import puts them back by repeating the spacing of the neighbouring knots, which restores a
+clamped end (spacing 0) and a uniform one exactly.
+
+A Knotwork *closed* object (``n`` user points, wrapped by ``p``) becomes an OpenNURBS periodic
+object: ``n + p`` control points whose last ``p`` repeat the first, on periodic knots, so Rhino
+keeps it periodic. Control points are written in homogeneous form ``(w x, w y, w z, w)``, as
+OpenNURBS holds them. Names and colours are the object attributes; what Rhino has no field for
+(the dimension of a 2-D curve, modes, display settings) travels as the user string
+``knotwork`` and is used when it agrees with the geometry.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..curve import BSplineCurve
+from ..design import PALETTE, CurveObject, Design, DesignObject, SurfaceObject
+from ..errors import SplineError
+from ..knots import generate_knots
+from ..surface import BSplineSurface
+from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, display_from, generated_or_given,
+                     hex_color, metadata_of, parse_metadata, require, rgb_of, select_objects, write_atomically)
+
+ARCHIVE_VERSION = 7     # readable by Rhino 7 and 8
+
+
+# ---------------------------------------------------------------------------- knots
+def to_opennurbs_knots(knots: np.ndarray) -> np.ndarray:
+    """Full NURBS Book knots (n + p + 1) -> OpenNURBS knots (n + p - 1)."""
+    return np.asarray(knots, float)[1:-1]
+
+
+def from_opennurbs_knots(knots: np.ndarray, degree: int, outer: tuple[float, float] | None = None) -> np.ndarray:
+    """OpenNURBS knots (n + p - 1) -> full knots (n + p + 1).
+
+    The two outer knots are ``outer`` when the file kept them (Knotwork's metadata), else the end
+    spacing repeated (clamped and uniform ends come back exactly); degree 1 has no repeated end
+    knot in OpenNURBS' form, so its ends are clamped."""
+    k = np.asarray(knots, float)
+    if outer is not None and outer[0] <= k[0] and outer[1] >= k[-1]:     # stale if edited elsewhere
+        first, last = outer
+    elif degree == 1:
+        first, last = k[0], k[-1]
+    else:
+        first, last = 2 * k[0] - k[1], 2 * k[-1] - k[-2]
+    return np.concatenate([[first], k, [last]])
+
+
+def _homogeneous(points: np.ndarray, weights: np.ndarray) -> np.ndarray:
+    pts = points if points.shape[-1] == 3 else np.concatenate([points, np.zeros(points.shape[:-1] + (1,))], -1)
+    return np.concatenate([pts * weights[..., None], weights[..., None]], axis=-1)
+
+
+# ---------------------------------------------------------------------------- export
+def curve_to_rhino(curve: BSplineCurve) -> Any:
+    r3 = require("rhino3dm", "Rhino .3dm")
+    p, w = curve.degree, curve.wrapped_weights
+    rational = bool(np.any(w != 1))
+    out = r3.NurbsCurve(3, rational, p + 1, curve.stored_count)
+    for i, (x, y, z, h) in enumerate(_homogeneous(curve.wrapped_control_points, w).tolist()):
+        out.Points[i] = r3.Point4d(x, y, z, h)
+    for i, value in enumerate(to_opennurbs_knots(curve.knots).tolist()):
+        out.Knots[i] = value
+    return out
+
+
+def surface_to_rhino(surface: BSplineSurface) -> Any:
+    r3 = require("rhino3dm", "Rhino .3dm")
+    (p, q), w = surface.degree, surface.wrapped_weights
+    rational = bool(np.any(w != 1))
+    net = _homogeneous(surface.wrapped_control_net, w)
+    out = r3.NurbsSurface.Create(3, rational, p + 1, q + 1, net.shape[0], net.shape[1])
+    for (i, j), (x, y, z, h) in zip(np.ndindex(net.shape[:2]), net.reshape(-1, 4).tolist()):
+        out.Points[i, j] = r3.Point4d(x, y, z, h)
+    for knots, target in zip(surface.knots, (out.KnotsU, out.KnotsV)):
+        for i, value in enumerate(to_opennurbs_knots(knots).tolist()):
+            target[i] = value
+    return out
+
+
+def _attributes(r3: Any, obj: DesignObject) -> Any:
+    attributes = r3.ObjectAttributes()
+    attributes.Name = obj.name
+    attributes.ObjectColor = (*rgb_of(obj.display.color), 255)
+    attributes.ColorSource = r3.ObjectColorSource.ColorFromObject
+    attributes.SetUserString(METADATA_KEY, metadata_of(obj))
+    return attributes
+
+
+def export_3dm(design: Design, path: Path, object_name: str | None = None) -> ExportReport:
+    r3 = require("rhino3dm", "Rhino .3dm")
+    objects = select_objects(design, path, object_name)
+    model = r3.File3dm()
+    for obj in objects:
+        if isinstance(obj, CurveObject):
+            model.Objects.AddCurve(curve_to_rhino(obj.curve), _attributes(r3, obj))
+        else:
+            model.Objects.AddSurface(surface_to_rhino(obj.surface), _attributes(r3, obj))
+
+    def write(tmp: Path) -> None:
+        if not model.Write(str(tmp), ARCHIVE_VERSION):
+            raise OSError(f"rhino3dm could not write {tmp.name}")
+
+    write_atomically(path, write)
+    return ExportReport(path, "Rhino 3dm", tuple(o.name for o in objects))
+
+
+# ---------------------------------------------------------------------------- import
+def _euclidean(homogeneous: np.ndarray, rational: bool) -> tuple[np.ndarray, np.ndarray | None]:
+    if not rational:
+        return homogeneous[..., :3], None
+    w = homogeneous[..., 3]
+    return homogeneous[..., :3] / w[..., None], w
+
+
+def _is_clamped(full: np.ndarray, p: int) -> bool:
+    return bool(np.all(full[:p + 1] == full[0]) and np.all(full[-p - 1:] == full[-1]))
+
+
+def _direction_args(full: np.ndarray, p: int, count: int, periodic: bool, wanted: str | None
+                    ) -> tuple[str, int]:
+    """Mode and user point count of one direction: closed when the file's object is periodic,
+    else the exported mode when there is one, else clamped or open by the end knots."""
+    if periodic and count > 2 * p:
+        return "closed", count - p
+    if wanted in ("clamped", "open"):
+        return wanted, count
+    return ("clamped" if _is_clamped(full, p) else "open"), count
+
+
+def _knots_for(full: np.ndarray, count: int, p: int, mode: str) -> np.ndarray | None:
+    """None where the file's knots are the ones the mode generates (the outer two aside)."""
+    stored = count + p if mode == "closed" else count
+    generated = generate_knots(stored, p, mode)
+    if generated_or_given(full[1:-1], generated[1:-1]) is None:
+        return None
+    return full
+
+
+def _outer(metadata: dict[str, Any], axis: int | None) -> tuple[float, float] | None:
+    outer = metadata.get("outer_knots")
+    try:
+        pair = outer if axis is None else outer[axis]     # type: ignore[index]
+        return float(pair[0]), float(pair[1])
+    except (TypeError, IndexError, KeyError, ValueError):
+        return None
+
+
+def curve_from_rhino(geometry: Any, metadata: dict[str, Any]) -> BSplineCurve:
+    p, count = geometry.Order - 1, len(geometry.Points)
+    raw = np.array([[q.X, q.Y, q.Z, q.W] for q in (geometry.Points[i] for i in range(count))])
+    points, weights = _euclidean(raw, geometry.IsRational)
+    onurbs = np.array([geometry.Knots[i] for i in range(len(geometry.Knots))])
+    full = from_opennurbs_knots(onurbs, p, _outer(metadata, None))
+    mode, n = _direction_args(full, p, count, geometry.IsPeriodic, metadata.get("mode"))
+    if metadata.get("dimension") == 2 and np.all(points[:, 2] == 0):
+        points = points[:, :2]
+    try:
+        return BSplineCurve(points[:n], p, _knots_for(full, n, p, mode),
+                            None if weights is None else weights[:n], mode)
+    except SplineError:
+        if mode != "closed":
+            raise
+        # periodic in OpenNURBS' sense but not Knotwork's (uneven seam spacing): keep it exact, open
+        return BSplineCurve(points, p, full, weights, "open")
+
+
+def surface_from_rhino(geometry: Any, metadata: dict[str, Any]) -> BSplineSurface:
+    p, q = geometry.OrderU - 1, geometry.OrderV - 1
+    cu, cv = geometry.Points.CountU, geometry.Points.CountV
+    raw = np.array([[(pt.X, pt.Y, pt.Z, pt.W) for pt in (geometry.Points[i, j] for j in range(cv))]
+                    for i in range(cu)])
+    net, weights = _euclidean(raw, geometry.IsRational)
+    fulls = [from_opennurbs_knots(np.array(k.ToList()), d, _outer(metadata, axis))
+             for axis, (k, d) in enumerate(zip((geometry.KnotsU, geometry.KnotsV), (p, q)))]
+    wanted = metadata.get("mode") or [None, None]
+    (mu, nu), (mv, nv) = (_direction_args(f, d, c, geometry.IsPeriodic(axis), w)
+                          for f, d, c, axis, w in zip(fulls, (p, q), (cu, cv), (0, 1), wanted))
+    knots = (_knots_for(fulls[0], nu, p, mu), _knots_for(fulls[1], nv, q, mv))
+    return BSplineSurface(net[:nu, :nv], (p, q), knots, None if weights is None else weights[:nu, :nv], (mu, mv))
+
+
+def _color(r3: Any, attributes: Any) -> str | None:
+    if attributes.ColorSource != r3.ObjectColorSource.ColorFromObject:
+        return None
+    return hex_color(attributes.ObjectColor[:3])
+
+
+def _object_from_rhino(r3: Any, item: Any, index: int) -> DesignObject:
+    geometry, attributes = item.Geometry, item.Attributes
+    kind = "curve" if isinstance(geometry, r3.NurbsCurve) else "surface"
+    metadata = parse_metadata(attributes.GetUserString(METADATA_KEY), kind)
+    name = attributes.Name or metadata.get("name") or f"{kind} {index + 1}"
+    display = display_from(metadata, kind, _color(r3, attributes) or PALETTE[index % len(PALETTE)])
+    if kind == "curve":
+        curve = curve_from_rhino(geometry, metadata)
+        try:
+            return CurveObject(name, curve, display)     # type: ignore[arg-type]
+        except SplineError:                              # per-point radii of another point count
+            return CurveObject(name, curve, display_from({}, kind, display.color))  # type: ignore[arg-type]
+    return SurfaceObject(name, surface_from_rhino(geometry, metadata), display)  # type: ignore[arg-type]
+
+
+def import_3dm(path: Path) -> ImportResult:
+    r3 = require("rhino3dm", "Rhino .3dm")
+    if not path.is_file():
+        raise ExchangeError(f"{path}: no such file")
+    model = r3.File3dm.Read(str(path))
+    if model is None:
+        raise ExchangeError(f"{path}: not a readable Rhino .3dm file")
+    objects: list[DesignObject] = []
+    skipped: list[tuple[str, str]] = []
+    for index, item in enumerate(model.Objects):
+        label = item.Attributes.Name or f"object {index + 1}"
+        if not isinstance(item.Geometry, (r3.NurbsCurve, r3.NurbsSurface)):
+            skipped.append((label, f"{type(item.Geometry).__name__} is not a NURBS curve or surface"))
+            continue
+        try:
+            objects.append(_object_from_rhino(r3, item, index))
+        except SplineError as exc:
+            skipped.append((label, str(exc)))
+    return ImportResult(Design(tuple(objects)), tuple(skipped))
