@@ -11,9 +11,11 @@ from typing import Any, Callable, NamedTuple
 
 import numpy as np
 
+from ..curve import BSplineCurve
 from ..design import PALETTE, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay
 from ..errors import SplineError
 from ..io import object_to_dict
+from ..knots import generate_knots
 
 METADATA_KEY = "knotwork"
 
@@ -144,3 +146,45 @@ def generated_or_given(knots: np.ndarray, generated: np.ndarray) -> np.ndarray |
     if knots.shape == generated.shape and np.array_equal(knots, generated):
         return None
     return knots
+
+
+# ---------------------------------------------------------------------------- structure
+def _is_clamped(full: np.ndarray, p: int) -> bool:
+    return bool(np.all(full[:p + 1] == full[0]) and np.all(full[-p - 1:] == full[-1]))
+
+
+def mode_and_count(full: np.ndarray, p: int, count: int, periodic: bool, wanted: str | None
+                    ) -> tuple[str, int]:
+    """Mode and user point count of one direction: closed when the file's object is periodic,
+    else the exported mode when there is one, else clamped or open by the end knots."""
+    if periodic and count > 2 * p:
+        return "closed", count - p
+    if wanted in ("clamped", "open"):
+        return wanted, count
+    return ("clamped" if _is_clamped(full, p) else "open"), count
+
+
+def knots_or_generated(full: np.ndarray, count: int, p: int, mode: str) -> np.ndarray | None:
+    """None where the file's knots are the ones the mode generates (the outer two aside)."""
+    stored = count + p if mode == "closed" else count
+    generated = generate_knots(stored, p, mode)
+    if generated_or_given(full[1:-1], generated[1:-1]) is None:
+        return None
+    return full
+
+
+def curve_from_wrapped(points: np.ndarray, weights: np.ndarray | None, p: int, full: np.ndarray,
+                       periodic: bool, metadata: dict[str, Any]) -> BSplineCurve:
+    """A Knotwork curve from a file's stored (wrapped, 3-D) points and full knots: a periodic one
+    becomes closed (its last p points dropped), a 2-D one loses its zero z again."""
+    mode, n = mode_and_count(full, p, points.shape[0], periodic, metadata.get("mode"))
+    if metadata.get("dimension") == 2 and np.all(points[:, 2] == 0):
+        points = points[:, :2]
+    try:
+        return BSplineCurve(points[:n], p, knots_or_generated(full, n, p, mode),
+                            None if weights is None else weights[:n], mode)
+    except SplineError:
+        if mode != "closed":
+            raise
+        # periodic in the file's sense but not Knotwork's (uneven seam spacing): keep it exact, open
+        return BSplineCurve(points, p, full, weights, "open")

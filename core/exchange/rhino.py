@@ -22,10 +22,10 @@ import numpy as np
 from ..curve import BSplineCurve
 from ..design import PALETTE, CurveObject, Design, DesignObject, SurfaceObject
 from ..errors import SplineError
-from ..knots import generate_knots
 from ..surface import BSplineSurface
-from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, display_from, generated_or_given,
-                     hex_color, metadata_of, parse_metadata, require, rgb_of, select_objects, write_atomically)
+from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, curve_from_wrapped, display_from,
+                     hex_color, knots_or_generated, metadata_of, mode_and_count, parse_metadata, require, rgb_of,
+                     select_objects, write_atomically)
 
 ARCHIVE_VERSION = 7     # readable by Rhino 7 and 8
 
@@ -119,30 +119,6 @@ def _euclidean(homogeneous: np.ndarray, rational: bool) -> tuple[np.ndarray, np.
     return homogeneous[..., :3] / w[..., None], w
 
 
-def _is_clamped(full: np.ndarray, p: int) -> bool:
-    return bool(np.all(full[:p + 1] == full[0]) and np.all(full[-p - 1:] == full[-1]))
-
-
-def _direction_args(full: np.ndarray, p: int, count: int, periodic: bool, wanted: str | None
-                    ) -> tuple[str, int]:
-    """Mode and user point count of one direction: closed when the file's object is periodic,
-    else the exported mode when there is one, else clamped or open by the end knots."""
-    if periodic and count > 2 * p:
-        return "closed", count - p
-    if wanted in ("clamped", "open"):
-        return wanted, count
-    return ("clamped" if _is_clamped(full, p) else "open"), count
-
-
-def _knots_for(full: np.ndarray, count: int, p: int, mode: str) -> np.ndarray | None:
-    """None where the file's knots are the ones the mode generates (the outer two aside)."""
-    stored = count + p if mode == "closed" else count
-    generated = generate_knots(stored, p, mode)
-    if generated_or_given(full[1:-1], generated[1:-1]) is None:
-        return None
-    return full
-
-
 def _outer(metadata: dict[str, Any], axis: int | None) -> tuple[float, float] | None:
     outer = metadata.get("outer_knots")
     try:
@@ -158,17 +134,7 @@ def curve_from_rhino(geometry: Any, metadata: dict[str, Any]) -> BSplineCurve:
     points, weights = _euclidean(raw, geometry.IsRational)
     onurbs = np.array([geometry.Knots[i] for i in range(len(geometry.Knots))])
     full = from_opennurbs_knots(onurbs, p, _outer(metadata, None))
-    mode, n = _direction_args(full, p, count, geometry.IsPeriodic, metadata.get("mode"))
-    if metadata.get("dimension") == 2 and np.all(points[:, 2] == 0):
-        points = points[:, :2]
-    try:
-        return BSplineCurve(points[:n], p, _knots_for(full, n, p, mode),
-                            None if weights is None else weights[:n], mode)
-    except SplineError:
-        if mode != "closed":
-            raise
-        # periodic in OpenNURBS' sense but not Knotwork's (uneven seam spacing): keep it exact, open
-        return BSplineCurve(points, p, full, weights, "open")
+    return curve_from_wrapped(points, weights, p, full, geometry.IsPeriodic, metadata)
 
 
 def surface_from_rhino(geometry: Any, metadata: dict[str, Any]) -> BSplineSurface:
@@ -180,9 +146,9 @@ def surface_from_rhino(geometry: Any, metadata: dict[str, Any]) -> BSplineSurfac
     fulls = [from_opennurbs_knots(np.array(k.ToList()), d, _outer(metadata, axis))
              for axis, (k, d) in enumerate(zip((geometry.KnotsU, geometry.KnotsV), (p, q)))]
     wanted = metadata.get("mode") or [None, None]
-    (mu, nu), (mv, nv) = (_direction_args(f, d, c, geometry.IsPeriodic(axis), w)
+    (mu, nu), (mv, nv) = (mode_and_count(f, d, c, geometry.IsPeriodic(axis), w)
                           for f, d, c, axis, w in zip(fulls, (p, q), (cu, cv), (0, 1), wanted))
-    knots = (_knots_for(fulls[0], nu, p, mu), _knots_for(fulls[1], nv, q, mv))
+    knots = (knots_or_generated(fulls[0], nu, p, mu), knots_or_generated(fulls[1], nv, q, mv))
     return BSplineSurface(net[:nu, :nv], (p, q), knots, None if weights is None else weights[:nu, :nv], (mu, mv))
 
 

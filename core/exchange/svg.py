@@ -1,0 +1,149 @@
+"""SVG of the design's curves, seen in an orthographic view.
+
+An orthographic view is a linear map, and B-splines are affine invariant, so the projected
+curve is the B-spline of the projected control points (same knots and weights): exact.
+Non-rational curves of degree <= 3 are written as their Bézier decomposition (knot insertion,
+Algorithm A5.1 up to multiplicity p at every knot): exact ``L`` / ``Q`` / ``C`` path segments.
+Higher degrees and rational curves are approximated by cubic Béziers within a tolerance (see
+:mod:`.cubic_approximation`), stated in the file and in the report. Coordinates are the model's
+(SVG's y axis points down, so a group flips it), floats in shortest round-trip form.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import escape, quoteattr
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ..curve import BSplineCurve
+from ..design import Camera, CurveObject, Design
+from ..errors import SplineError
+from ..ops import to_bezier_segments
+from .common import ExchangeError, ExportReport, select_objects, write_atomically
+from .cubic_approximation import approximate_by_cubics
+
+FloatArray = NDArray[np.float64]
+# camera position (looking at the origin) and view-up of each standard view
+VIEWS = {"top": ((0, 0, 1), (0, 1, 0)), "front": ((0, -1, 0), (0, 0, 1)),
+         "side": ((1, 0, 0), (0, 0, 1)), "iso": ((1, 1, 1), (0, 0, 1))}
+RELATIVE_TOLERANCE = 1e-4
+PATH_LETTER = {1: "L", 2: "Q", 3: "C"}
+
+
+@dataclass(frozen=True)
+class SvgOptions:
+    """``view``: top, front, side, iso or camera (the design's camera, orthographic); ``tolerance``
+    of approximated curves in model units (default 1e-4 of the drawing's diagonal)."""
+
+    view: str = "top"
+    tolerance: float | None = None
+    polygon: bool = False
+    points: bool = False
+
+
+def projection(view: str, camera: Camera | None = None) -> FloatArray:
+    """(2, 3) matrix taking model points to the view's screen (right, up) coordinates."""
+    if view == "camera":
+        if camera is None:
+            raise SplineError("view: 'camera' needs a design with a camera")
+        position = np.subtract(camera.position, camera.focal_point)
+        up = np.asarray(camera.view_up, float)
+    elif view in VIEWS:
+        position, up = (np.asarray(v, float) for v in VIEWS[view])
+    else:
+        raise SplineError(f"view: must be one of {', '.join([*VIEWS, 'camera'])}, got {view!r}")
+    forward = -position / np.linalg.norm(position)
+    right = np.cross(forward, up)
+    right /= np.linalg.norm(right)
+    return np.stack([right, np.cross(right, forward)])
+
+
+def projected_curve(curve: BSplineCurve, matrix: FloatArray) -> BSplineCurve:
+    points = curve.control_points
+    if points.shape[1] == 2:
+        points = np.column_stack([points, np.zeros(points.shape[0])])
+    return BSplineCurve(points @ matrix.T, curve.degree, None if curve.knots_generated else curve.knots,
+                        curve.weights, curve.mode)
+
+
+def exact_path(curve: BSplineCurve) -> str:
+    """Path data of a non-rational curve of degree <= 3 from its Bézier segments."""
+    segments = to_bezier_segments(curve)
+    letter = PATH_LETTER[curve.degree]
+    parts = ["M " + _xy(segments[0][0][0])]
+    parts += [letter + " " + " ".join(_xy(q) for q in pts[1:]) for pts, _ in segments]
+    return " ".join(parts)
+
+
+def approximate_path(curve: BSplineCurve, tolerance: float) -> tuple[str, float]:
+    cubics, worst = approximate_by_cubics(curve, tolerance)
+    parts = ["M " + _xy(cubics[0, 0])] + ["C " + " ".join(_xy(q) for q in piece[1:]) for piece in cubics]
+    return " ".join(parts), worst
+
+
+def is_exact(curve: BSplineCurve) -> bool:
+    return curve.degree <= 3 and not np.any(curve.weights != curve.weights[0])
+
+
+def _xy(point: FloatArray) -> str:
+    return f"{float(point[0])!r},{float(point[1])!r}"
+
+
+def _overlays(curve: BSplineCurve, color: str, options: SvgOptions, size: float) -> list[str]:
+    pts = curve.wrapped_control_points if curve.mode == "closed" else curve.control_points
+    out = []
+    if options.polygon:
+        out.append(f'<polyline class="control-polygon" fill="none" stroke="{color}" stroke-opacity="0.5" '
+                   f'vector-effect="non-scaling-stroke" points="{" ".join(_xy(q) for q in pts)}"/>')
+    if options.points:
+        out += [f'<circle class="control-point" cx="{q[0]!r}" cy="{q[1]!r}" r="{size * 0.005!r}" fill="{color}"/>'
+                for q in curve.control_points.tolist()]
+    return out
+
+
+def export_svg(design: Design, path: Path, object_name: str | None = None,
+               options: SvgOptions = SvgOptions()) -> ExportReport:
+    objects = select_objects(design, path, object_name)
+    curves = [o for o in objects if isinstance(o, CurveObject)]
+    skipped = tuple((o.name, "SVG holds curves only") for o in objects if not isinstance(o, CurveObject))
+    if not curves:
+        raise ExchangeError(f"{path}: nothing to export: SVG holds curves only and the selection has none")
+    try:
+        matrix = projection(options.view, design.camera)
+    except SplineError as exc:
+        raise ExchangeError(f"{path}: {exc}") from exc
+    flat = [projected_curve(o.curve, matrix) for o in curves]
+    every = np.concatenate([c.wrapped_control_points for c in flat])
+    low, high = every.min(axis=0), every.max(axis=0)
+    size = float(np.linalg.norm(high - low)) or 1.0
+    tolerance = options.tolerance if options.tolerance is not None else RELATIVE_TOLERANCE * size
+    body, approximated, worst = [], [], 0.0
+    for obj, curve in zip(curves, flat):
+        if is_exact(curve):
+            d = exact_path(curve)
+        else:
+            try:
+                d, error = approximate_path(curve, tolerance)
+            except SplineError as exc:
+                raise ExchangeError(f"{path}: object {obj.name!r}: {exc}") from exc
+            approximated.append(obj.name)
+            worst = max(worst, error)
+        closing = " Z" if curve.mode == "closed" else ""
+        body.append(f'<g class="object" data-name={quoteattr(obj.name)}><title>{escape(obj.name)}</title>'
+                    f'<path class="curve" fill="none" stroke="{obj.display.color}" stroke-width="1.5" '
+                    f'vector-effect="non-scaling-stroke" d="{d}{closing}"/>'
+                    + "".join(_overlays(curve, obj.display.color, options, size)) + "</g>")
+    margin = 0.05 * size
+    x0, y0 = float(low[0] - margin), float(-high[1] - margin)
+    w, h = float(high[0] - low[0] + 2 * margin), float(high[1] - low[1] + 2 * margin)
+    note = (f"cubic Bézier approximation within {tolerance!r} (largest measured {worst!r}) of "
+            f"{', '.join(approximated)}; the other curves are exact" if approximated else "all curves exact")
+    text = (f'<?xml version="1.0" encoding="UTF-8"?>\n'
+            f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{x0!r} {y0!r} {w!r} {h!r}" '
+            f'data-view="{options.view}">\n<desc>Knotwork: {escape(note)}</desc>\n'
+            f'<g transform="scale(1,-1)">\n' + "\n".join(body) + "\n</g>\n</svg>\n")
+    write_atomically(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    return ExportReport(path, "SVG", tuple(o.name for o in curves), skipped,
+                        tolerance if approximated else None, () if not approximated else (note,))
