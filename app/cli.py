@@ -1,4 +1,5 @@
-"""``knotwork`` command line: open the editor, or validate / inspect / render designs headless.
+"""``knotwork`` command line: open the editor, or validate / inspect / render / export / import
+designs headless.
 
 Exit codes: 0 ok, 1 invalid input, 2 usage. Errors go to stderr, one line each; no traceback
 ever reaches the user.
@@ -16,7 +17,7 @@ import numpy as np
 from core.design import CurveObject, Design
 from core.io import DesignFileError, load_design, validate_file
 
-COMMANDS = ("validate", "info", "render")
+COMMANDS = ("validate", "info", "render", "export", "import")
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
 
 
@@ -44,7 +45,30 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--size", type=_size, default=(1600, 1200), metavar="WxH")
     r.add_argument("--view", choices=("iso", "top", "front", "side"), default=None)
     r.add_argument("--transparent", action="store_true", help="transparent background")
+    e = sub.add_parser("export", help="write a design as .3dm, .dxf, .svg or a mesh (.stl .obj .ply .gltf)")
+    e.add_argument("file", metavar="IN.json")
+    e.add_argument("output", metavar="OUT.ext")
+    e.add_argument("--object", default=None, metavar="NAME", help="export only this object")
+    e.add_argument("--tolerance", type=_tolerance, default=None, metavar="T",
+                   help="chordal tolerance of meshes and approximated SVG curves (model units)")
+    e.add_argument("--view", choices=("top", "front", "side", "iso", "camera"), default=None,
+                   help="SVG: the orthographic view (default: top for flat designs, else iso)")
+    e.add_argument("--polygon", action="store_true", help="SVG: draw the control polygons")
+    e.add_argument("--points", action="store_true", help="SVG: draw the control points")
+    m = sub.add_parser("import", help="read the NURBS curves and surfaces of a .3dm or .dxf file into a design")
+    m.add_argument("file", metavar="IN.3dm|IN.dxf")
+    m.add_argument("output", metavar="OUT.json")
     return parser
+
+
+def _tolerance(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (value > 0 and value < float("inf")):
+        raise argparse.ArgumentTypeError(f"tolerance must be a number > 0, got {text!r}")
+    return value
 
 
 def cmd_validate(files: list[str]) -> int:
@@ -124,6 +148,63 @@ def cmd_render(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _load(name: str) -> Design | None:
+    try:
+        return load_design(name)
+    except DesignFileError as exc:
+        for error in exc.errors:
+            print(f"{name}: {error}", file=sys.stderr)
+        return None
+
+
+def cmd_export(args: argparse.Namespace) -> int:
+    design = _load(args.file)
+    if design is None:
+        return EXIT_INVALID
+    from core.exchange import ExchangeError, SvgOptions
+
+    from app.scene.mesh_export import export_design
+    from app.scene.render import default_view
+
+    view = args.view or default_view(design)
+    try:
+        report = export_design(design, args.output, args.object, args.tolerance,
+                               SvgOptions(view, args.tolerance, args.polygon, args.points))
+    except ExchangeError as exc:
+        print(f"knotwork export: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    for line in report.lines():
+        print(line)
+    return EXIT_OK
+
+
+def cmd_import(args: argparse.Namespace) -> int:
+    from core.exchange import ExchangeError, import_design
+    from core.io import save_design
+
+    out = Path(args.output)
+    if out.suffix.lower() != ".json":
+        print(f"knotwork import: output must be a .json design, got {out}", file=sys.stderr)
+        return EXIT_USAGE
+    try:
+        design, skipped = import_design(args.file)
+    except ExchangeError as exc:
+        print(f"knotwork import: {exc}", file=sys.stderr)
+        return EXIT_INVALID
+    for name, why in skipped:
+        print(f"{args.file}: object {name!r} skipped: {why}", file=sys.stderr)
+    if not design.objects:
+        print(f"knotwork import: {args.file}: no NURBS curve or surface to import", file=sys.stderr)
+        return EXIT_INVALID
+    try:
+        save_design(design, out)
+    except OSError as exc:
+        print(f"knotwork import: cannot write {out}: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_INVALID
+    print(f"wrote {out} ({len(design.objects)} object(s) from {args.file}, {len(skipped)} skipped)")
+    return EXIT_OK
+
+
 def open_editor(file: str | None) -> int:
     try:
         from app.main import run_editor
@@ -137,7 +218,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args_list = list(sys.argv[1:] if argv is None else argv)
     if not args_list or args_list[0] not in COMMANDS and args_list[0] not in ("-h", "--help"):
         if len(args_list) > 1 or (args_list and args_list[0].startswith("-")):
-            print("usage: knotwork [FILE] | knotwork {validate,info,render} ...", file=sys.stderr)
+            print("usage: knotwork [FILE] | knotwork {validate,info,render,export,import} ...", file=sys.stderr)
             return EXIT_USAGE
         return open_editor(args_list[0] if args_list else None)
     parser = build_parser()
@@ -150,6 +231,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             return cmd_validate(args.files)
         if args.command == "info":
             return cmd_info(args.file)
+        if args.command == "export":
+            return cmd_export(args)
+        if args.command == "import":
+            return cmd_import(args)
         return cmd_render(args)
     except KeyboardInterrupt:
         return 130

@@ -40,7 +40,7 @@ def _suffix(path: Path, allowed: tuple[str, ...], verb: str) -> str:
 
 
 def export_design(design: Design, path: str | os.PathLike[str], object_name: str | None = None,
-                  svg: SvgOptions = SvgOptions()) -> ExportReport:
+                  svg: SvgOptions | None = None) -> ExportReport:
     """Write ``design`` (or only its object ``object_name``) in the format of ``path``'s extension."""
     target = Path(path)
     suffix = _suffix(target, EXPORT_SUFFIXES, "export to")
@@ -54,7 +54,7 @@ def export_design(design: Design, path: str | os.PathLike[str], object_name: str
         return export_dxf(design, target, object_name)
     from .svg import export_svg
 
-    return export_svg(design, target, object_name, svg)
+    return export_svg(design, target, object_name, svg or SvgOptions())
 
 
 def import_design(path: str | os.PathLike[str]) -> ImportResult:

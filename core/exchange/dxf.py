@@ -67,8 +67,8 @@ def export_dxf(design: Design, path: Path, object_name: str | None = None) -> Ex
         else:
             skipped.append((obj.name, "DXF holds curves only (SPLINE); export surfaces as .3dm or a mesh"))
     if not exported:
-        raise ExchangeError(f"{path}: nothing to export: DXF holds curves only and "
-                            f"{', '.join(repr(o.name) for o in objects) or 'the design'} has none")
+        raise ExchangeError(f"{path}: nothing to export: DXF holds curves only, and the selection "
+                            f"({', '.join(repr(o.name) for o in objects) or 'empty'}) has no curve")
     write_atomically(path, lambda tmp: doc.saveas(tmp))
     return ExportReport(path, "DXF", tuple(exported), tuple(skipped))
 

@@ -104,7 +104,8 @@ def _overlays(curve: BSplineCurve, color: str, options: SvgOptions, size: float)
 
 
 def export_svg(design: Design, path: Path, object_name: str | None = None,
-               options: SvgOptions = SvgOptions()) -> ExportReport:
+               options: SvgOptions | None = None) -> ExportReport:
+    options = options or SvgOptions()
     objects = select_objects(design, path, object_name)
     curves = [o for o in objects if isinstance(o, CurveObject)]
     skipped = tuple((o.name, "SVG holds curves only") for o in objects if not isinstance(o, CurveObject))

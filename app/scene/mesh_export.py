@@ -1,0 +1,130 @@
+"""Triangle meshes of surfaces and tubes for STL, OBJ, PLY and glTF, through VTK's writers.
+
+The density comes from a chordal tolerance (:mod:`core.exchange.tessellation`); vertex normals
+are the surfaces' exact unit normals (tubes: the tube filter's radial ones). All objects of the
+selection are merged into one mesh. Curves are meshed only when shown as tubes.
+
+``export_design`` here is the one entry point for File › Export… and ``knotwork export``: mesh
+formats are written here, every other format is handed to :func:`core.exchange.export_design`.
+"""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import numpy as np
+import pyvista as pv
+
+from core.design import CurveObject, Design, DesignObject, SurfaceObject, tube_radii
+from core.exchange import EXPORT_SUFFIXES, ExchangeError, ExportReport, SvgOptions
+from core.exchange import export_design as export_exact
+from core.exchange.common import select_objects, write_atomically
+from core.exchange.tessellation import circle_sides, surface_parameters
+from core.sampling import sample_parameters
+
+from .meshes import polyline, quad_faces
+
+MESH_SUFFIXES = (".stl", ".obj", ".ply", ".gltf")
+RELATIVE_TOLERANCE = 1e-3
+
+
+def surface_mesh(obj: SurfaceObject, tolerance: float) -> pv.PolyData:
+    s = obj.surface
+    u, v = surface_parameters(s, tolerance)
+    points = s.evaluate(u, v).reshape(-1, 3)
+    mesh = pv.PolyData(points, faces=quad_faces(u.size, v.size))
+    mesh.point_data["Normals"] = s.normals(u, v).reshape(-1, 3)
+    mesh = mesh.triangulate()
+    mesh.point_data.active_normals_name = "Normals"      # the writers save the active normals
+    return mesh
+
+
+def tube_mesh(obj: CurveObject, tolerance: float) -> pv.PolyData:
+    params = sample_parameters(obj.curve, tolerance=tolerance)
+    radii = tube_radii(obj, params)
+    line = polyline(obj.curve.evaluate(params))
+    line.point_data["radius"] = radii
+    tube = line.tube(scalars="radius", absolute=True, n_sides=circle_sides(float(radii.max()), tolerance),
+                     capping=True)
+    tube = tube.triangulate()
+    tube.point_data["Normals"] = tube.point_data.pop("TubeNormals")     # the filter's radial normals
+    tube.point_data.pop("radius", None)
+    tube.point_data.active_normals_name = "Normals"
+    return tube
+
+
+def object_mesh(obj: DesignObject, tolerance: float) -> pv.PolyData | None:
+    if isinstance(obj, SurfaceObject):
+        return surface_mesh(obj, tolerance)
+    if obj.display.tube_radius > 0 or obj.display.radii is not None:
+        return tube_mesh(obj, tolerance)
+    return None
+
+
+def design_size(objects: tuple[DesignObject, ...]) -> float:
+    pts = [o.surface.control_net.reshape(-1, 3) if isinstance(o, SurfaceObject) else o.curve.control_points
+           for o in objects]
+    pts3 = np.concatenate([np.pad(p, ((0, 0), (0, 3 - p.shape[1]))) for p in pts])
+    return float(np.linalg.norm(pts3.max(axis=0) - pts3.min(axis=0))) or 1.0
+
+
+def _write_gltf(meshes: list[pv.PolyData], path: Path) -> None:
+    """One glTF mesh per object. VTK's writer wants a multiblock of multiblocks (a flat one
+    crashes it), so each object's mesh goes in a block of its own."""
+    from vtkmodules.vtkCommonDataModel import vtkMultiBlockDataSet
+    from vtkmodules.vtkIOGeometry import vtkGLTFWriter
+
+    scene = vtkMultiBlockDataSet()
+    scene.SetNumberOfBlocks(len(meshes))
+    for index, mesh in enumerate(meshes):
+        block = vtkMultiBlockDataSet()
+        block.SetNumberOfBlocks(1)
+        block.SetBlock(0, mesh)
+        scene.SetBlock(index, block)
+    writer = vtkGLTFWriter()
+    writer.SetFileName(str(path))
+    writer.SetInlineData(True)          # one self-contained file, buffers base64 inside
+    writer.SetSaveNormal(True)
+    writer.SetInputData(scene)
+    writer.Write()
+
+
+def export_mesh(design: Design, path: Path, object_name: str | None = None,
+                tolerance: float | None = None) -> ExportReport:
+    """Write the surfaces and tubes of ``design`` as one triangle mesh within ``tolerance``
+    (default 1e-3 of the selection's size)."""
+    objects = select_objects(design, path, object_name)
+    tol = tolerance if tolerance is not None else RELATIVE_TOLERANCE * design_size(objects) if objects else 1.0
+    meshes, exported, skipped = [], [], []
+    for obj in objects:
+        try:
+            mesh = object_mesh(obj, tol)
+        except ValueError as exc:               # SplineError included: a tolerance out of range
+            raise ExchangeError(f"{path}: object {obj.name!r}: {exc}") from exc
+        if mesh is None:
+            skipped.append((obj.name, "a curve without a tube radius has no surface to mesh"))
+            continue
+        meshes.append(mesh)
+        exported.append(obj.name)
+    if not meshes:
+        raise ExchangeError(f"{path}: nothing to export: no surface or tube in the selection")
+    merged = pv.merge(meshes, merge_points=False) if len(meshes) > 1 else meshes[0]
+    if path.suffix.lower() == ".gltf":
+        write_atomically(path, lambda tmp: _write_gltf(meshes, tmp))
+    else:
+        write_atomically(path, lambda tmp: merged.save(str(tmp), binary=path.suffix.lower() != ".obj"))
+    note = f"{merged.n_cells} triangles, {merged.n_points} vertices"
+    return ExportReport(path, path.suffix.lower()[1:].upper() + " mesh", tuple(exported), tuple(skipped), tol, (note,))
+
+
+def export_design(design: Design, path: str | os.PathLike[str], object_name: str | None = None,
+                  tolerance: float | None = None, svg: SvgOptions | None = None) -> ExportReport:
+    """Export to any supported format by extension: meshes here, the exact formats in core."""
+    target = Path(path)
+    suffix = target.suffix.lower()
+    if suffix in MESH_SUFFIXES:
+        return export_mesh(design, target, object_name, tolerance)
+    if suffix not in EXPORT_SUFFIXES:
+        raise ExchangeError(f"{target}: cannot export to {suffix or 'files without an extension'}; "
+                            f"known: {', '.join(EXPORT_SUFFIXES + MESH_SUFFIXES)}")
+    return export_exact(design, target, object_name, svg)
