@@ -74,7 +74,7 @@ def select_objects(design: Design, path: Path, object_name: str | None) -> tuple
     return chosen
 
 
-def write_atomically(path: Path, write: Callable[[Path], None]) -> None:
+def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
     """Let ``write`` produce the file under a temporary name beside ``path``, then rename it:
     a failed export leaves no half-written file and keeps an older one intact."""
     if not path.parent.is_dir():
@@ -100,8 +100,10 @@ def metadata_of(obj: DesignObject) -> str:
     if isinstance(obj, CurveObject):
         keep["dimension"] = obj.curve.dimension
         keep["outer_knots"] = [float(obj.curve.knots[0]), float(obj.curve.knots[-1])]
+        keep["knots_given"] = not obj.curve.knots_generated
     else:
         keep["outer_knots"] = [[float(k[0]), float(k[-1])] for k in obj.surface.knots]
+        keep["knots_given"] = [not g for g in obj.surface.knots_generated]
     return json.dumps(keep, separators=(",", ":"))
 
 
@@ -164,8 +166,11 @@ def mode_and_count(full: np.ndarray, p: int, count: int, periodic: bool, wanted:
     return ("clamped" if _is_clamped(full, p) else "open"), count
 
 
-def knots_or_generated(full: np.ndarray, count: int, p: int, mode: str) -> np.ndarray | None:
-    """None where the file's knots are the ones the mode generates (the outer two aside)."""
+def knots_or_generated(full: np.ndarray, count: int, p: int, mode: str, given: bool = False) -> np.ndarray | None:
+    """None where the file's knots are the ones the mode generates (the outer two aside), unless
+    the metadata says the Knotwork object had them ``given`` explicitly."""
+    if given:
+        return full
     stored = count + p if mode == "closed" else count
     generated = generate_knots(stored, p, mode)
     if generated_or_given(full[1:-1], generated[1:-1]) is None:
@@ -181,7 +186,7 @@ def curve_from_wrapped(points: np.ndarray, weights: np.ndarray | None, p: int, f
     if metadata.get("dimension") == 2 and np.all(points[:, 2] == 0):
         points = points[:, :2]
     try:
-        return BSplineCurve(points[:n], p, knots_or_generated(full, n, p, mode),
+        return BSplineCurve(points[:n], p, knots_or_generated(full, n, p, mode, metadata.get("knots_given") is True),
                             None if weights is None else weights[:n], mode)
     except SplineError:
         if mode != "closed":

@@ -89,7 +89,8 @@ def _color(entity: Any) -> str | None:
     if 1 <= aci <= 255:
         from ezdxf.colors import aci2rgb
 
-        return hex_color(tuple(aci2rgb(aci)))
+        red, green, blue = aci2rgb(aci)
+        return hex_color((red, green, blue))
     return None
 
 

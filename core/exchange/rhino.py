@@ -120,9 +120,9 @@ def _euclidean(homogeneous: np.ndarray, rational: bool) -> tuple[np.ndarray, np.
 
 
 def _outer(metadata: dict[str, Any], axis: int | None) -> tuple[float, float] | None:
-    outer = metadata.get("outer_knots")
+    outer: Any = metadata.get("outer_knots")
     try:
-        pair = outer if axis is None else outer[axis]     # type: ignore[index]
+        pair = outer if axis is None else outer[axis]
         return float(pair[0]), float(pair[1])
     except (TypeError, IndexError, KeyError, ValueError):
         return None
@@ -148,7 +148,10 @@ def surface_from_rhino(geometry: Any, metadata: dict[str, Any]) -> BSplineSurfac
     wanted = metadata.get("mode") or [None, None]
     (mu, nu), (mv, nv) = (mode_and_count(f, d, c, geometry.IsPeriodic(axis), w)
                           for f, d, c, axis, w in zip(fulls, (p, q), (cu, cv), (0, 1), wanted))
-    knots = (knots_or_generated(fulls[0], nu, p, mu), knots_or_generated(fulls[1], nv, q, mv))
+    given = metadata.get("knots_given")
+    given = given if isinstance(given, list) and len(given) == 2 else [False, False]
+    knots = (knots_or_generated(fulls[0], nu, p, mu, given[0] is True),
+             knots_or_generated(fulls[1], nv, q, mv, given[1] is True))
     return BSplineSurface(net[:nu, :nv], (p, q), knots, None if weights is None else weights[:nu, :nv], (mu, mv))
 
 
