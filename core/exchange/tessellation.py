@@ -29,7 +29,9 @@ def check_tolerance(tolerance: float) -> float:
 def parameters_for(direction: Direction, second: FloatArray, tolerance: float, max_per_span: int) -> FloatArray:
     """Sorted parameters of one direction given ``|second derivative|`` at its probe samples."""
     breaks = breakpoint_parameters(direction)
-    per_span = np.maximum.reduceat(second[:-1], np.arange(0, second.size - 1, PROBES_PER_SPAN))
+    # both ends of each span count: the largest |C''| is often at a knot or the domain's end
+    starts = np.arange(0, second.size - 1, PROBES_PER_SPAN)
+    per_span = np.maximum(np.maximum.reduceat(second[:-1], starts), second[starts + PROBES_PER_SPAN])
     widths = np.diff(breaks)
     counts = np.clip(np.ceil(widths * np.sqrt(per_span / (8.0 * tolerance))), 1, max_per_span).astype(int)
     pieces = [b + np.arange(c) / c * w for b, c, w in zip(breaks[:-1], counts, widths)]
