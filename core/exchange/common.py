@@ -55,12 +55,13 @@ class ImportResult(NamedTuple):
     skipped: tuple[tuple[str, str], ...]
 
 
-def require(module: str, fmt: str) -> Any:
+def require(module: str, fmt: str, path: Path | None = None) -> Any:
     """Import an optional library, or say in one line how to get it."""
     try:
         return __import__(module)
     except ImportError as exc:
-        raise MissingLibraryError(f"{fmt} files need the Python package {module}: "
+        where = f"{path}: " if path is not None else ""
+        raise MissingLibraryError(f"{where}{fmt} files need the Python package {module}: "
                                   f"pip install 'knotwork[exchange]'") from exc
 
 

@@ -55,7 +55,7 @@ def _add_spline(doc: Any, obj: CurveObject) -> None:
 
 
 def export_dxf(design: Design, path: Path, object_name: str | None = None) -> ExportReport:
-    ezdxf = require("ezdxf", "DXF")
+    ezdxf = require("ezdxf", "DXF", path)
     objects = select_objects(design, path, object_name)
     doc = ezdxf.new(DXF_VERSION)
     doc.appids.add(APP_ID)
@@ -113,7 +113,7 @@ def curve_object_from_spline(entity: Any, index: int) -> CurveObject:
 
 
 def import_dxf(path: Path) -> ImportResult:
-    ezdxf = require("ezdxf", "DXF")
+    ezdxf = require("ezdxf", "DXF", path)
     if not path.is_file():
         raise ExchangeError(f"{path}: no such file")
     try:

@@ -94,7 +94,7 @@ def _attributes(r3: Any, obj: DesignObject) -> Any:
 
 
 def export_3dm(design: Design, path: Path, object_name: str | None = None) -> ExportReport:
-    r3 = require("rhino3dm", "Rhino .3dm")
+    r3 = require("rhino3dm", "Rhino .3dm", path)
     objects = select_objects(design, path, object_name)
     model = r3.File3dm()
     for obj in objects:
@@ -177,7 +177,7 @@ def _object_from_rhino(r3: Any, item: Any, index: int) -> DesignObject:
 
 
 def import_3dm(path: Path) -> ImportResult:
-    r3 = require("rhino3dm", "Rhino .3dm")
+    r3 = require("rhino3dm", "Rhino .3dm", path)
     if not path.is_file():
         raise ExchangeError(f"{path}: no such file")
     model = r3.File3dm.Read(str(path))

@@ -2,6 +2,7 @@
 the same design back, for every example; foreign files and failures behave."""
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -9,7 +10,7 @@ import pytest
 
 from core.curve import BSplineCurve
 from core.design import CurveObject, Design
-from core.exchange import ExchangeError, export_design, import_design
+from core.exchange import ExchangeError, MissingLibraryError, export_design, import_design
 from core.exchange.rhino import curve_to_rhino, from_opennurbs_knots, to_opennurbs_knots
 from core.io import dumps, load_design
 from core.knots import generate_knots
@@ -163,3 +164,14 @@ def test_one_object_only_with_its_name(tmp_path: Path) -> None:
     export_design(design, tmp_path / "one.3dm", "middle weight 5")
     back, _ = import_design(tmp_path / "one.3dm")
     assert back == Design((design.objects[1],))
+
+
+@pytest.mark.parametrize(("module", "suffix"), [("rhino3dm", ".3dm"), ("ezdxf", ".dxf")])
+def test_a_missing_optional_library_is_one_line_naming_the_file_and_the_extra(
+        module: str, suffix: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setitem(sys.modules, module, None)          # import now raises ImportError
+    design = load_design(EXAMPLES[IDS.index("helix")])
+    with pytest.raises(MissingLibraryError, match=rf"x\{suffix}: .* need the Python package {module}: "
+                                                  r"pip install 'knotwork\[exchange\]'"):
+        export_design(design, tmp_path / f"x{suffix}")
+    assert list(tmp_path.iterdir()) == []
