@@ -7,15 +7,16 @@ import os
 import tempfile
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any, Callable, NamedTuple
+from typing import Any, Callable, NamedTuple, TypeVar
 
 import numpy as np
 
 from ..curve import BSplineCurve
-from ..design import PALETTE, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay
+from ..design import CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
 from ..errors import SplineError
 from ..io import object_to_dict
 from ..knots import generate_knots
+from ..surface import BSplineSurface
 
 METADATA_KEY = "knotwork"
 
@@ -98,6 +99,8 @@ def metadata_of(obj: DesignObject) -> str:
     curve, the modes (a 'closed' Knotwork object is stored wrapped) and the display settings."""
     data = object_to_dict(obj)
     keep = {"name": obj.name, "type": data["type"], "mode": data["mode"], "display": data["display"]}
+    if "weights" in data:       # homogeneous storage (w x) / w may differ from x in the last bit
+        keep["points"] = data["control_points"]
     if isinstance(obj, CurveObject):
         keep["dimension"] = obj.curve.dimension
         keep["outer_knots"] = [float(obj.curve.knots[0]), float(obj.curve.knots[-1])]
@@ -119,20 +122,34 @@ def parse_metadata(text: str | None, kind: str) -> dict[str, Any]:
     return data if isinstance(data, dict) and data.get("type") == kind else {}
 
 
-def display_from(metadata: dict[str, Any], kind: str, color: str | None) -> CurveDisplay | SurfaceDisplay:
-    """Display settings from the metadata; a file without them gets the defaults and its colour.
-    Settings that do not validate fall back to the defaults rather than refusing the geometry."""
-    cls: type[CurveDisplay] | type[SurfaceDisplay] = CurveDisplay if kind == "curve" else SurfaceDisplay
+Display = TypeVar("Display", CurveDisplay, SurfaceDisplay)
+
+
+def display_from(cls: type[Display], metadata: dict[str, Any], color: str) -> Display:
+    """Display settings from the metadata with the file's colour; a file without them gets the
+    defaults. Settings that do not validate fall back to the defaults rather than refusing the
+    geometry."""
     names = {f.name for f in fields(cls)}
-    args = {k: v for k, v in metadata.get("display", {}).items() if k in names}
-    if "radii" in args and args["radii"] is not None:
+    args = {k: v for k, v in dict(metadata.get("display") or {}).items() if k in names}
+    if args.get("radii") is not None:
         args["radii"] = tuple(args["radii"])
-    if color is not None:
-        args["color"] = color
+    args["color"] = color
     try:
         return cls(**args)
-    except (SplineError, TypeError):
-        return cls(color=color or PALETTE[0])
+    except (SplineError, TypeError, ValueError):
+        return cls(color=color)
+
+
+def curve_object(name: str, curve: BSplineCurve, metadata: dict[str, Any], color: str) -> CurveObject:
+    display = display_from(CurveDisplay, metadata, color)
+    try:
+        return CurveObject(name, curve, display)
+    except SplineError:                  # per-point radii of another point count (edited elsewhere)
+        return CurveObject(name, curve, CurveDisplay(color=color))
+
+
+def surface_object(name: str, surface: BSplineSurface, metadata: dict[str, Any], color: str) -> SurfaceObject:
+    return SurfaceObject(name, surface, display_from(SurfaceDisplay, metadata, color))
 
 
 def hex_color(rgb: tuple[int, int, int]) -> str:
@@ -156,11 +173,19 @@ def _is_clamped(full: np.ndarray, p: int) -> bool:
     return bool(np.all(full[:p + 1] == full[0]) and np.all(full[-p - 1:] == full[-1]))
 
 
-def mode_and_count(full: np.ndarray, p: int, count: int, periodic: bool, wanted: str | None
-                    ) -> tuple[str, int]:
-    """Mode and user point count of one direction: closed when the file's object is periodic,
+def wraps(points: np.ndarray, p: int, axis: int = 0) -> bool:
+    """Whether the last ``p`` rows (along ``axis``) of stored points repeat the first ``p``."""
+    count = points.shape[axis]
+    first, last = np.take(points, range(p), axis), np.take(points, range(count - p, count), axis)
+    return count > 2 * p and np.array_equal(first, last)
+
+
+def mode_and_count(full: np.ndarray, p: int, count: int, closable: bool, wanted: str | None
+                   ) -> tuple[str, int]:
+    """Mode and user point count of one direction: closed when the file's object is periodic
+    (or was exported closed: OpenNURBS calls no degree-1 object periodic) and its points wrap,
     else the exported mode when there is one, else clamped or open by the end knots."""
-    if periodic and count > 2 * p:
+    if closable and count > 2 * p:
         return "closed", count - p
     if wanted in ("clamped", "open"):
         return wanted, count
@@ -183,7 +208,9 @@ def curve_from_wrapped(points: np.ndarray, weights: np.ndarray | None, p: int, f
                        periodic: bool, metadata: dict[str, Any]) -> BSplineCurve:
     """A Knotwork curve from a file's stored (wrapped, 3-D) points and full knots: a periodic one
     becomes closed (its last p points dropped), a 2-D one loses its zero z again."""
-    mode, n = mode_and_count(full, p, points.shape[0], periodic, metadata.get("mode"))
+    wanted = metadata.get("mode")
+    closable = (periodic or wanted == "closed") and wraps(points, p)
+    mode, n = mode_and_count(full, p, points.shape[0], closable, wanted)
     if metadata.get("dimension") == 2 and np.all(points[:, 2] == 0):
         points = points[:, :2]
     try:

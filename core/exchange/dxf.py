@@ -18,7 +18,7 @@ import numpy as np
 
 from ..design import PALETTE, CurveObject, Design, DesignObject
 from ..errors import SplineError
-from .common import (ExchangeError, ExportReport, ImportResult, curve_from_wrapped, display_from, hex_color,
+from .common import (ExchangeError, ExportReport, ImportResult, curve_from_wrapped, curve_object, hex_color,
                      metadata_of, parse_metadata, require, rgb_of, select_objects, write_atomically)
 
 APP_ID = "KNOTWORK"
@@ -102,14 +102,9 @@ def curve_object_from_spline(entity: Any, index: int) -> CurveObject:
     p = int(entity.dxf.degree)
     metadata = _metadata(entity)
     periodic = bool(entity.dxf.flags & entity.PERIODIC) or bool(entity.closed)
-    wrapped = periodic and points.shape[0] > 2 * p and np.array_equal(points[:p], points[-p:])
-    curve = curve_from_wrapped(points, weights, p, np.array(entity.knots, float), wrapped, metadata)
+    curve = curve_from_wrapped(points, weights, p, np.array(entity.knots, float), periodic, metadata)
     name = metadata.get("name") or f"spline {index + 1}"
-    display = display_from(metadata, "curve", _color(entity) or PALETTE[index % len(PALETTE)])
-    try:
-        return CurveObject(name, curve, display)              # type: ignore[arg-type]
-    except SplineError:                                       # per-point radii of another point count
-        return CurveObject(name, curve, display_from({}, "curve", display.color))  # type: ignore[arg-type]
+    return curve_object(name, curve, metadata, _color(entity) or PALETTE[index % len(PALETTE)])
 
 
 def import_dxf(path: Path) -> ImportResult:

@@ -20,12 +20,12 @@ from typing import Any
 import numpy as np
 
 from ..curve import BSplineCurve
-from ..design import PALETTE, CurveObject, Design, DesignObject, SurfaceObject
+from ..design import PALETTE, CurveObject, Design, DesignObject
 from ..errors import SplineError
 from ..surface import BSplineSurface
-from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, curve_from_wrapped, display_from,
+from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, curve_from_wrapped, curve_object,
                      hex_color, knots_or_generated, metadata_of, mode_and_count, parse_metadata, require, rgb_of,
-                     select_objects, write_atomically)
+                     select_objects, surface_object, wraps, write_atomically)
 
 ARCHIVE_VERSION = 7     # readable by Rhino 7 and 8
 
@@ -119,6 +119,25 @@ def _euclidean(homogeneous: np.ndarray, rational: bool) -> tuple[np.ndarray, np.
     return homogeneous[..., :3] / w[..., None], w
 
 
+def _exact_points(points: np.ndarray, raw: np.ndarray, metadata: dict[str, Any]) -> np.ndarray:
+    """The exported Euclidean points of a rational object, where the metadata has them and they
+    give exactly the file's homogeneous points; else ``points`` (from dividing by the weights).
+    Wrapped copies of a closed object take the value of the point they repeat."""
+    try:
+        exact = np.asarray(metadata.get("points"), float)
+        exact = np.concatenate([exact, np.zeros(exact.shape[:-1] + (3 - exact.shape[-1],))], axis=-1)
+        if exact.ndim != points.ndim or any(m > c for m, c in zip(exact.shape[:-1], points.shape[:-1])):
+            return points
+    except (TypeError, ValueError, IndexError):
+        return points
+    rows = np.ix_(*[np.arange(c) % m for c, m in zip(points.shape[:-1], exact.shape[:-1])])
+    candidate = exact[rows]
+    same = np.all(candidate * raw[..., 3:] == raw[..., :3], axis=-1)
+    if not same[tuple(slice(0, m) for m in exact.shape[:-1])].all():
+        return points                    # edited in Rhino since: the file's geometry wins
+    return np.where(same[..., None], candidate, points)
+
+
 def _outer(metadata: dict[str, Any], axis: int | None) -> tuple[float, float] | None:
     outer: Any = metadata.get("outer_knots")
     try:
@@ -132,6 +151,7 @@ def curve_from_rhino(geometry: Any, metadata: dict[str, Any]) -> BSplineCurve:
     p, count = geometry.Order - 1, len(geometry.Points)
     raw = np.array([[q.X, q.Y, q.Z, q.W] for q in (geometry.Points[i] for i in range(count))])
     points, weights = _euclidean(raw, geometry.IsRational)
+    points = _exact_points(points, raw, metadata) if weights is not None else points
     onurbs = np.array([geometry.Knots[i] for i in range(len(geometry.Knots))])
     full = from_opennurbs_knots(onurbs, p, _outer(metadata, None))
     return curve_from_wrapped(points, weights, p, full, geometry.IsPeriodic, metadata)
@@ -143,11 +163,14 @@ def surface_from_rhino(geometry: Any, metadata: dict[str, Any]) -> BSplineSurfac
     raw = np.array([[(pt.X, pt.Y, pt.Z, pt.W) for pt in (geometry.Points[i, j] for j in range(cv))]
                     for i in range(cu)])
     net, weights = _euclidean(raw, geometry.IsRational)
+    net = _exact_points(net, raw, metadata) if weights is not None else net
     fulls = [from_opennurbs_knots(np.array(k.ToList()), d, _outer(metadata, axis))
              for axis, (k, d) in enumerate(zip((geometry.KnotsU, geometry.KnotsV), (p, q)))]
     wanted = metadata.get("mode") or [None, None]
-    (mu, nu), (mv, nv) = (mode_and_count(f, d, c, geometry.IsPeriodic(axis), w)
-                          for f, d, c, axis, w in zip(fulls, (p, q), (cu, cv), (0, 1), wanted))
+    closable = [(geometry.IsPeriodic(axis) or w == "closed") and wraps(raw, d, axis)
+                for axis, (d, w) in enumerate(zip((p, q), wanted))]
+    (mu, nu), (mv, nv) = (mode_and_count(f, d, c, ok, w)
+                          for f, d, c, ok, w in zip(fulls, (p, q), (cu, cv), closable, wanted))
     given = metadata.get("knots_given")
     given = given if isinstance(given, list) and len(given) == 2 else [False, False]
     knots = (knots_or_generated(fulls[0], nu, p, mu, given[0] is True),
@@ -166,14 +189,10 @@ def _object_from_rhino(r3: Any, item: Any, index: int) -> DesignObject:
     kind = "curve" if isinstance(geometry, r3.NurbsCurve) else "surface"
     metadata = parse_metadata(attributes.GetUserString(METADATA_KEY), kind)
     name = attributes.Name or metadata.get("name") or f"{kind} {index + 1}"
-    display = display_from(metadata, kind, _color(r3, attributes) or PALETTE[index % len(PALETTE)])
+    color = _color(r3, attributes) or PALETTE[index % len(PALETTE)]
     if kind == "curve":
-        curve = curve_from_rhino(geometry, metadata)
-        try:
-            return CurveObject(name, curve, display)     # type: ignore[arg-type]
-        except SplineError:                              # per-point radii of another point count
-            return CurveObject(name, curve, display_from({}, kind, display.color))  # type: ignore[arg-type]
-    return SurfaceObject(name, surface_from_rhino(geometry, metadata), display)  # type: ignore[arg-type]
+        return curve_object(name, curve_from_rhino(geometry, metadata), metadata, color)
+    return surface_object(name, surface_from_rhino(geometry, metadata), metadata, color)
 
 
 def import_3dm(path: Path) -> ImportResult:

@@ -175,3 +175,20 @@ def test_a_missing_optional_library_is_one_line_naming_the_file_and_the_extra(
                                                   r"pip install 'knotwork\[exchange\]'"):
         export_design(design, tmp_path / f"x{suffix}")
     assert list(tmp_path.iterdir()) == []
+
+
+def test_edits_made_in_rhino_win_over_the_metadata(tmp_path: Path) -> None:
+    design = load_design(EXAMPLES[IDS.index("rational-circle")])
+    export_design(design, tmp_path / "c.3dm")
+    model = r3.File3dm.Read(str(tmp_path / "c.3dm"))
+    item = next(iter(model.Objects))
+    geometry = item.Geometry
+    geometry.Points[1] = r3.Point4d(9.0, 9.0, 0.0, 3.0)                # moved and reweighted in Rhino
+    edited = r3.File3dm()
+    edited.Objects.AddCurve(geometry, item.Attributes)
+    edited.Write(str(tmp_path / "e.3dm"), 7)
+    curve = import_design(tmp_path / "e.3dm").design.objects[0].curve
+    assert curve.control_points[1].tolist() == [3.0, 3.0, 0.0] and curve.weights[1] == 3.0
+    t = np.linspace(*curve.domain, 40)
+    theirs = np.array([[q.X, q.Y, q.Z] for q in map(geometry.PointAt, t)])
+    np.testing.assert_allclose(curve.evaluate(t), theirs, rtol=0, atol=1e-12)
