@@ -25,6 +25,10 @@ from core.sampling import sample_parameters
 from .meshes import polyline, quad_faces
 
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".gltf")
+# QFileDialog name filters for File › Export… and File › Import…
+EXPORT_FILTER = ("Rhino 3dm (*.3dm);;DXF (*.dxf);;SVG (*.svg);;STL mesh (*.stl);;OBJ mesh (*.obj);;"
+                 "PLY mesh (*.ply);;glTF mesh (*.gltf)")
+IMPORT_FILTER = "Rhino 3dm or DXF (*.3dm *.dxf);;Rhino 3dm (*.3dm);;DXF (*.dxf)"
 RELATIVE_TOLERANCE = 1e-3
 
 
