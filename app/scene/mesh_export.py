@@ -98,7 +98,9 @@ def export_mesh(design: Design, path: Path, object_name: str | None = None,
     """Write the surfaces and tubes of ``design`` as one triangle mesh within ``tolerance``
     (default 1e-3 of the selection's size)."""
     objects = select_objects(design, path, object_name)
-    tol = tolerance if tolerance is not None else RELATIVE_TOLERANCE * design_size(objects) if objects else 1.0
+    if not objects:
+        raise ExchangeError(f"{path}: nothing to export: the design has no objects")
+    tol = tolerance if tolerance is not None else RELATIVE_TOLERANCE * design_size(objects)
     meshes, exported, skipped = [], [], []
     for obj in objects:
         try:

@@ -160,14 +160,6 @@ def rgb_of(color: str) -> tuple[int, int, int]:
     return int(color[1:3], 16), int(color[3:5], 16), int(color[5:7], 16)
 
 
-def generated_or_given(knots: np.ndarray, generated: np.ndarray) -> np.ndarray | None:
-    """None (let the object generate its knots) when the file's knots are exactly the generated
-    ones, so an imported design equals the exported one, generated flags included."""
-    if knots.shape == generated.shape and np.array_equal(knots, generated):
-        return None
-    return knots
-
-
 # ---------------------------------------------------------------------------- structure
 def _is_clamped(full: np.ndarray, p: int) -> bool:
     return bool(np.all(full[:p + 1] == full[0]) and np.all(full[-p - 1:] == full[-1]))
@@ -199,7 +191,8 @@ def knots_or_generated(full: np.ndarray, count: int, p: int, mode: str, given: b
         return full
     stored = count + p if mode == "closed" else count
     generated = generate_knots(stored, p, mode)
-    if generated_or_given(full[1:-1], generated[1:-1]) is None:
+    # the outer two never act on the domain; the rest equal means "generated" (kept so in the file)
+    if full.shape == generated.shape and np.array_equal(full[1:-1], generated[1:-1]):
         return None
     return full
 
