@@ -103,14 +103,35 @@ def _overlays(curve: BSplineCurve, color: str, options: SvgOptions, size: float)
     return out
 
 
-def export_svg(design: Design, path: Path, object_name: str | None = None,
-               options: SvgOptions | None = None) -> ExportReport:
+def _curve_group(obj: CurveObject, curve: BSplineCurve, options: SvgOptions, size: float, tolerance: float,
+                 path: Path) -> tuple[str, float | None]:
+    """One object's ``<g>``, and the deviation measured when its curve was approximated."""
+    error = None
+    if is_exact(curve):
+        d = exact_path(curve)
+    else:
+        try:
+            d, error = approximate_path(curve, tolerance)
+        except SplineError as exc:
+            raise ExchangeError(f"{path}: object {obj.name!r}: {exc}") from exc
+    closing = " Z" if curve.mode == "closed" else ""
+    color = obj.display.color
+    group = (f'<g class="object" data-name={quoteattr(obj.name)}><title>{escape(obj.name)}</title>'
+             f'<path class="curve" fill="none" stroke="{color}" stroke-width="1.5" '
+             f'vector-effect="non-scaling-stroke" d="{d}{closing}"/>'
+             + "".join(_overlays(curve, color, options, size)) + "</g>")
+    return group, error
+
+
+def svg_document(design: Design, path: Path, object_name: str | None = None,
+                 options: SvgOptions | None = None, fmt: str = "SVG") -> tuple[str, ExportReport]:
+    """The SVG text of the design's curves and the report an export of it to ``path`` gives."""
     options = options or SvgOptions()
     objects = select_objects(design, path, object_name)
     curves = [o for o in objects if isinstance(o, CurveObject)]
-    skipped = tuple((o.name, "SVG holds curves only") for o in objects if not isinstance(o, CurveObject))
+    skipped = tuple((o.name, f"{fmt} holds curves only") for o in objects if not isinstance(o, CurveObject))
     if not curves:
-        raise ExchangeError(f"{path}: nothing to export: SVG holds curves only and the selection has none")
+        raise ExchangeError(f"{path}: nothing to export: {fmt} holds curves only and the selection has none")
     try:
         matrix = projection(options.view, design.camera)
     except SplineError as exc:
@@ -120,31 +141,25 @@ def export_svg(design: Design, path: Path, object_name: str | None = None,
     low, high = every.min(axis=0), every.max(axis=0)
     size = float(np.linalg.norm(high - low)) or 1.0
     tolerance = options.tolerance if options.tolerance is not None else RELATIVE_TOLERANCE * size
-    body, approximated, worst = [], [], 0.0
-    for obj, curve in zip(curves, flat):
-        if is_exact(curve):
-            d = exact_path(curve)
-        else:
-            try:
-                d, error = approximate_path(curve, tolerance)
-            except SplineError as exc:
-                raise ExchangeError(f"{path}: object {obj.name!r}: {exc}") from exc
-            approximated.append(obj.name)
-            worst = max(worst, error)
-        closing = " Z" if curve.mode == "closed" else ""
-        body.append(f'<g class="object" data-name={quoteattr(obj.name)}><title>{escape(obj.name)}</title>'
-                    f'<path class="curve" fill="none" stroke="{obj.display.color}" stroke-width="1.5" '
-                    f'vector-effect="non-scaling-stroke" d="{d}{closing}"/>'
-                    + "".join(_overlays(curve, obj.display.color, options, size)) + "</g>")
+    groups = [_curve_group(obj, curve, options, size, tolerance, path) for obj, curve in zip(curves, flat)]
+    approximated = [obj.name for obj, (_, error) in zip(curves, groups) if error is not None]
+    worst = max((error for _, error in groups if error is not None), default=0.0)
+    note = (f"cubic Bézier approximation within {tolerance!r} (largest measured {worst!r}) of "
+            f"{', '.join(approximated)}; the other curves are exact" if approximated else "all curves exact")
     margin = 0.05 * size
     x0, y0 = float(low[0] - margin), float(-high[1] - margin)
     w, h = float(high[0] - low[0] + 2 * margin), float(high[1] - low[1] + 2 * margin)
-    note = (f"cubic Bézier approximation within {tolerance!r} (largest measured {worst!r}) of "
-            f"{', '.join(approximated)}; the other curves are exact" if approximated else "all curves exact")
     text = (f'<?xml version="1.0" encoding="UTF-8"?>\n'
             f'<svg xmlns="http://www.w3.org/2000/svg" viewBox="{x0!r} {y0!r} {w!r} {h!r}" '
             f'data-view="{options.view}">\n<desc>Knotwork: {escape(note)}</desc>\n'
-            f'<g transform="scale(1,-1)">\n' + "\n".join(body) + "\n</g>\n</svg>\n")
+            f'<g transform="scale(1,-1)">\n' + "\n".join(g for g, _ in groups) + "\n</g>\n</svg>\n")
+    report = ExportReport(path, fmt, tuple(o.name for o in curves), skipped,
+                          tolerance if approximated else None, (note,) if approximated else ())
+    return text, report
+
+
+def export_svg(design: Design, path: Path, object_name: str | None = None,
+               options: SvgOptions | None = None) -> ExportReport:
+    text, report = svg_document(design, path, object_name, options)
     write_atomically(path, lambda tmp: tmp.write_text(text, encoding="utf-8"))
-    return ExportReport(path, "SVG", tuple(o.name for o in curves), skipped,
-                        tolerance if approximated else None, () if not approximated else (note,))
+    return report
