@@ -45,16 +45,16 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--size", type=_size, default=(1600, 1200), metavar="WxH")
     r.add_argument("--view", choices=("iso", "top", "front", "side"), default=None)
     r.add_argument("--transparent", action="store_true", help="transparent background")
-    e = sub.add_parser("export", help="write a design as .3dm, .dxf, .svg or a mesh (.stl .obj .ply .gltf)")
+    e = sub.add_parser("export", help="write a design as .3dm, .dxf, .svg, .pdf or a mesh (.stl .obj .ply .gltf)")
     e.add_argument("file", metavar="IN.json")
     e.add_argument("output", metavar="OUT.ext")
     e.add_argument("--object", default=None, metavar="NAME", help="export only this object")
     e.add_argument("--tolerance", type=_tolerance, default=None, metavar="T",
-                   help="chordal tolerance of meshes and approximated SVG curves (model units)")
+                   help="chordal tolerance of meshes and approximated SVG / PDF curves (model units)")
     e.add_argument("--view", choices=("top", "front", "side", "iso", "camera"), default=None,
-                   help="SVG: the orthographic view (default: top for flat designs, else iso)")
-    e.add_argument("--polygon", action="store_true", help="SVG: draw the control polygons")
-    e.add_argument("--points", action="store_true", help="SVG: draw the control points")
+                   help="SVG, PDF: the orthographic view (default: top for flat designs, else iso)")
+    e.add_argument("--polygon", action="store_true", help="SVG, PDF: draw the control polygons")
+    e.add_argument("--points", action="store_true", help="SVG, PDF: draw the control points")
     m = sub.add_parser("import", help="read the NURBS curves and surfaces of a .3dm or .dxf file into a design")
     m.add_argument("file", metavar="IN.3dm|IN.dxf")
     m.add_argument("output", metavar="OUT.json")
@@ -163,7 +163,7 @@ def cmd_export(args: argparse.Namespace) -> int:
         return EXIT_INVALID
     from core.exchange import ExchangeError, SvgOptions
 
-    from app.scene.mesh_export import export_design
+    from app.exchange import export_design
     from app.scene.render import default_view
 
     view = args.view or default_view(design)

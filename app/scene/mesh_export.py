@@ -4,31 +4,23 @@ The density comes from a chordal tolerance (:mod:`core.exchange.tessellation`); 
 are the surfaces' exact unit normals (tubes: the tube filter's radial ones). All objects of the
 selection are merged into one mesh. Curves are meshed only when shown as tubes.
 
-``export_design`` here is the one entry point for File › Export… and ``knotwork export``: mesh
-formats are written here, every other format is handed to :func:`core.exchange.export_design`.
+:func:`app.exchange.export_design` is the entry point that picks this module for mesh suffixes.
 """
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
 import pyvista as pv
 
 from core.design import CurveObject, Design, DesignObject, SurfaceObject, tube_radii
-from core.exchange import EXPORT_SUFFIXES, ExchangeError, ExportReport, SvgOptions
-from core.exchange import export_design as export_exact
+from core.exchange import ExchangeError, ExportReport
 from core.exchange.common import select_objects, write_atomically
 from core.exchange.tessellation import circle_sides, surface_parameters
 from core.sampling import sample_parameters
 
 from .meshes import polyline, quad_faces
 
-MESH_SUFFIXES = (".stl", ".obj", ".ply", ".gltf")
-# QFileDialog name filters for File › Export… and File › Import…
-EXPORT_FILTER = ("Rhino 3dm (*.3dm);;DXF (*.dxf);;SVG (*.svg);;STL mesh (*.stl);;OBJ mesh (*.obj);;"
-                 "PLY mesh (*.ply);;glTF mesh (*.gltf)")
-IMPORT_FILTER = "Rhino 3dm or DXF (*.3dm *.dxf);;Rhino 3dm (*.3dm);;DXF (*.dxf)"
 RELATIVE_TOLERANCE = 1e-3
 
 
@@ -121,16 +113,3 @@ def export_mesh(design: Design, path: Path, object_name: str | None = None,
         write_atomically(path, lambda tmp: merged.save(str(tmp), binary=path.suffix.lower() != ".obj"))
     note = f"{merged.n_cells} triangles, {merged.n_points} vertices"
     return ExportReport(path, path.suffix.lower()[1:].upper() + " mesh", tuple(exported), tuple(skipped), tol, (note,))
-
-
-def export_design(design: Design, path: str | os.PathLike[str], object_name: str | None = None,
-                  tolerance: float | None = None, svg: SvgOptions | None = None) -> ExportReport:
-    """Export to any supported format by extension: meshes here, the exact formats in core."""
-    target = Path(path)
-    suffix = target.suffix.lower()
-    if suffix in MESH_SUFFIXES:
-        return export_mesh(design, target, object_name, tolerance)
-    if suffix not in EXPORT_SUFFIXES:
-        raise ExchangeError(f"{target}: cannot export to {suffix or 'files without an extension'}; "
-                            f"known: {', '.join(EXPORT_SUFFIXES + MESH_SUFFIXES)}")
-    return export_exact(design, target, object_name, svg)

@@ -2,6 +2,8 @@
 meshes keep their density promise; failures are one line and leave files untouched."""
 from __future__ import annotations
 
+import re
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -9,7 +11,8 @@ import pytest
 import pyvista as pv
 
 from app.cli import main
-from app.scene.mesh_export import MESH_SUFFIXES, export_design, object_mesh, surface_mesh
+from app.exchange import MESH_SUFFIXES, export_design
+from app.scene.mesh_export import object_mesh, surface_mesh
 from core.design import CurveObject, Design, SurfaceObject
 from core.exchange.tessellation import circle_sides, surface_parameters
 from core.io import dumps, load_design
@@ -114,7 +117,7 @@ def test_cli_svg_export_with_options(tmp_path: Path, capsys: pytest.CaptureFixtu
 
 BAD = [
     (["export", "{src}", "{tmp}/x.3dm", "--object", "nope"], 1, "x.3dm: object 'nope': no such object"),
-    (["export", "{src}", "{tmp}/x.xyz"], 1, "x.xyz: cannot export to .xyz; known: .3dm, .dxf, .svg, .stl"),
+    (["export", "{src}", "{tmp}/x.xyz"], 1, "x.xyz: cannot export to .xyz; known: .3dm, .dxf, .svg, .pdf, .stl"),
     (["export", "{tmp}/missing.json", "{tmp}/x.svg"], 1, "missing.json: "),
     (["export", "{src}", "{tmp}/x.svg", "--tolerance", "-1"], 2, "tolerance must be a number > 0"),
     (["import", "{tmp}/junk.dxf", "{tmp}/out.json"], 1, "junk.dxf: not a readable DXF file"),
@@ -147,3 +150,43 @@ def test_imported_curves_keep_names_and_colours(tmp_path: Path) -> None:
     back = load_design(tmp_path / "d.json")
     assert [(o.name, o.display.color) for o in back.objects] == [(o.name, o.display.color) for o in design.objects]
     assert all(isinstance(o, CurveObject) for o in back.objects)
+
+
+def pdf_path_points(path: Path) -> list[np.ndarray]:
+    """Points of every stroked path in the PDF's (Flate-compressed) content streams: the ``m``
+    point, then the three points of each ``c``."""
+    paths = []
+    for raw in re.findall(rb"stream\r?\n(.*?)\r?\nendstream", path.read_bytes(), re.S):
+        try:
+            text = zlib.decompress(raw).decode("latin-1")
+        except zlib.error:
+            continue
+        for block in re.findall(r"([-\d.\s]+ m\s(?:[-\d.\s]+ c\s)+)", text):
+            paths.append(np.array(re.findall(r"-?\d+(?:\.\d+)?", block), float).reshape(-1, 2))
+    return paths
+
+
+@pytest.mark.parametrize("example", ["seven-point-cubic", "degrees-1-2-3", "closed-cubic"])
+def test_pdf_holds_the_exact_bezier_paths(example: str, tmp_path: Path) -> None:
+    from core.exchange.svg import projected_curve, projection
+    from core.ops import to_bezier_segments
+
+    design = load_design(ROOT / "resources" / "examples" / f"{example}.json")
+    assert main(["export", str(ROOT / "resources" / "examples" / f"{example}.json"), str(tmp_path / "d.pdf"),
+                 "--view", "top"]) == 0
+    found = pdf_path_points(tmp_path / "d.pdf")
+    curved = [o for o in design.objects if o.curve.degree in (2, 3)]   # degree 1 is written with l
+    assert len(found) == len(curved) >= 1
+    for obj, points in zip(curved, found):
+        segments = [pts for pts, _ in to_bezier_segments(projected_curve(obj.curve, projection("top")))]
+        if obj.curve.degree == 2:                   # PDF has cubics only: the exact degree elevation
+            segments = [np.array([q[0], q[0] + 2 / 3 * (q[1] - q[0]), q[2] + 2 / 3 * (q[1] - q[2]), q[2]])
+                        for q in segments]
+        expected = np.vstack([segments[0][:1]] + [pts[1:] for pts in segments])
+        assert points.shape == expected.shape
+        # page = model up to one uniform scale, a flip of y and a shift
+        design_matrix = np.column_stack([expected, np.ones(len(expected))])
+        fit, *_ = np.linalg.lstsq(design_matrix, points, rcond=None)
+        assert abs(fit[0, 0] + fit[1, 1]) <= 1e-6 * abs(fit[0, 0]) and abs(fit[0, 1]) + abs(fit[1, 0]) <= 1e-6
+        residual = np.abs(design_matrix @ fit - points).max()
+        assert residual <= 1e-6 * np.ptp(points)

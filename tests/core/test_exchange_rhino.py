@@ -2,6 +2,7 @@
 the same design back, for every example; foreign files and failures behave."""
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -192,3 +193,16 @@ def test_edits_made_in_rhino_win_over_the_metadata(tmp_path: Path) -> None:
     t = np.linspace(*curve.domain, 40)
     theirs = np.array([[q.X, q.Y, q.Z] for q in map(geometry.PointAt, t)])
     np.testing.assert_allclose(curve.evaluate(t), theirs, rtol=0, atol=1e-12)
+
+
+def test_exported_files_get_the_usual_permissions(tmp_path: Path) -> None:
+    umask = os.umask(0o022)
+    try:
+        export_design(load_design(EXAMPLES[0]), tmp_path / "new.3dm")
+        assert (tmp_path / "new.3dm").stat().st_mode & 0o777 == 0o644       # not mkstemp's 0600
+        (tmp_path / "old.3dm").write_bytes(b"")
+        (tmp_path / "old.3dm").chmod(0o640)
+        export_design(load_design(EXAMPLES[0]), tmp_path / "old.3dm")
+        assert (tmp_path / "old.3dm").stat().st_mode & 0o777 == 0o640       # a replaced file keeps its mode
+    finally:
+        os.umask(umask)
