@@ -3,8 +3,8 @@
 The slow test builds the wheel (offline: ``--no-build-isolation`` with the test extra's
 setuptools), installs it with ``--no-deps`` into a fresh venv that borrows the running venv's
 packages through a ``.pth`` line (so nothing is downloaded and the checkout is not on the path),
-and runs ``knotwork validate``, ``info``, ``render`` and the editor's start-up from a temporary
-folder.
+and runs ``knotwork validate``, ``info``, ``render``, ``export`` and the editor's start-up from a
+temporary folder.
 """
 from __future__ import annotations
 
@@ -114,6 +114,9 @@ def test_installed_wheel_validates_renders_and_starts_the_editor(tmp_path: Path)
     assert "curve, degree" in _run([knotwork, "info", str(example)], work, env).stdout
     _run([knotwork, "render", str(example), "-o", "helix.png", "--size", "64x48"], work, env)
     assert (work / "helix.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+    _run([knotwork, "export", str(example), "helix.svg"], work, env)
+    assert (work / "helix.svg").read_text().startswith("<?xml")
 
     started = _run([python, "-c", EDITOR_START], work, env).stdout
     assert "editor: ['" in started and "icon: True" in started, started
