@@ -110,12 +110,18 @@ def _bbox(points: np.ndarray) -> str:
     return "[" + ", ".join(f"{a:g}..{b:g}" for a, b in zip(lo, hi)) + "]"
 
 
-def cmd_info(name: str) -> int:
+def _load(name: str) -> Design | None:
     try:
-        design = load_design(name)
+        return load_design(name)
     except DesignFileError as exc:
         for error in exc.errors:
             print(f"{name}: {error}", file=sys.stderr)
+        return None
+
+
+def cmd_info(name: str) -> int:
+    design = _load(name)
+    if design is None:
         return EXIT_INVALID
     print(f"{name}: {len(design.objects)} object(s)")
     for line in describe(design):
@@ -124,11 +130,8 @@ def cmd_info(name: str) -> int:
 
 
 def cmd_render(args: argparse.Namespace) -> int:
-    try:
-        design = load_design(args.file)
-    except DesignFileError as exc:
-        for error in exc.errors:
-            print(f"{args.file}: {error}", file=sys.stderr)
+    design = _load(args.file)
+    if design is None:
         return EXIT_INVALID
     out = Path(args.output)
     if out.suffix.lower() != ".png":
@@ -148,15 +151,6 @@ def cmd_render(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _load(name: str) -> Design | None:
-    try:
-        return load_design(name)
-    except DesignFileError as exc:
-        for error in exc.errors:
-            print(f"{name}: {error}", file=sys.stderr)
-        return None
-
-
 def cmd_export(args: argparse.Namespace) -> int:
     design = _load(args.file)
     if design is None:
@@ -169,7 +163,8 @@ def cmd_export(args: argparse.Namespace) -> int:
     view = args.view or default_view(design)
     try:
         report = export_design(design, args.output, args.object, args.tolerance,
-                               SvgOptions(view, args.tolerance, args.polygon, args.points))
+                               SvgOptions(view=view, tolerance=args.tolerance, polygon=args.polygon,
+                                          points=args.points))
     except ExchangeError as exc:
         print(f"knotwork export: {exc}", file=sys.stderr)
         return EXIT_INVALID
