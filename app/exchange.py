@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Callable
 
 from core.design import Design
 from core.exchange import EXPORT_SUFFIXES, IMPORT_SUFFIXES, ExchangeError, ExportReport, SvgOptions
@@ -27,15 +28,17 @@ __all__ = ["ALL_EXPORT_SUFFIXES", "EXPORT_FILTER", "IMPORT_FILTER", "IMPORT_SUFF
 
 
 def export_design(design: Design, path: str | os.PathLike[str], object_name: str | None = None,
-                  tolerance: float | None = None, svg: SvgOptions | None = None) -> ExportReport:
+                  tolerance: float | None = None, svg: SvgOptions | None = None,
+                  progress: Callable[[float], bool] | None = None) -> ExportReport:
     """Write ``design`` (or its object ``object_name``) in the format of ``path``'s extension.
-    ``tolerance``: chordal tolerance of meshes; ``svg``: view and overlays of SVG and PDF."""
+    ``tolerance``: chordal tolerance of meshes; ``svg``: view and overlays of SVG and PDF;
+    ``progress(fraction) -> keep going`` is called during mesh exports (the only slow ones)."""
     target = Path(path)
     suffix = target.suffix.lower()
     if suffix in MESH_SUFFIXES:
         from .scene.mesh_export import export_mesh
 
-        return export_mesh(design, target, object_name, tolerance)
+        return export_mesh(design, target, object_name, tolerance, progress)
     if suffix == ".pdf":
         from .pdf_export import export_pdf
 

@@ -9,6 +9,7 @@ selection are merged into one mesh. Curves are meshed only when shown as tubes.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 import pyvista as pv
@@ -22,14 +23,28 @@ from core.sampling import sample_parameters
 from .meshes import polyline, quad_faces
 
 RELATIVE_TOLERANCE = 1e-3
+ROWS_PER_BLOCK = 64          # a fine surface is evaluated in blocks of u rows, reporting progress
+Progress = Callable[[float], bool]      # fraction done in [0, 1] -> False to cancel
 
 
-def surface_mesh(obj: SurfaceObject, tolerance: float) -> pv.PolyData:
+class ExportCancelled(ExchangeError):
+    """The export was cancelled through its progress callback; nothing was written."""
+
+
+def surface_mesh(obj: SurfaceObject, tolerance: float, done: Callable[[float], None] | None = None
+                 ) -> pv.PolyData:
+    """Triangles of a surface within ``tolerance``; ``done(fraction)`` after each block of rows."""
     s = obj.surface
     u, v = surface_parameters(s, tolerance)
-    points = s.evaluate(u, v).reshape(-1, 3)
-    mesh = pv.PolyData(points, faces=quad_faces(u.size, v.size))
-    mesh.point_data["Normals"] = s.normals(u, v).reshape(-1, 3)
+    points, normals = [], []
+    for start in range(0, u.size, ROWS_PER_BLOCK):
+        rows = u[start:start + ROWS_PER_BLOCK]
+        points.append(s.evaluate(rows, v).reshape(-1, 3))
+        normals.append(s.normals(rows, v).reshape(-1, 3))
+        if done is not None:
+            done(min(start + ROWS_PER_BLOCK, u.size) / u.size)
+    mesh = pv.PolyData(np.concatenate(points), faces=quad_faces(u.size, v.size))
+    mesh.point_data["Normals"] = np.concatenate(normals)
     mesh = mesh.triangulate()
     mesh.point_data.active_normals_name = "Normals"      # the writers save the active normals
     return mesh
@@ -49,9 +64,10 @@ def tube_mesh(obj: CurveObject, tolerance: float) -> pv.PolyData:
     return tube
 
 
-def object_mesh(obj: DesignObject, tolerance: float) -> pv.PolyData | None:
+def object_mesh(obj: DesignObject, tolerance: float, done: Callable[[float], None] | None = None
+                ) -> pv.PolyData | None:
     if isinstance(obj, SurfaceObject):
-        return surface_mesh(obj, tolerance)
+        return surface_mesh(obj, tolerance, done)
     if obj.display.tube_radius > 0 or obj.display.radii is not None:
         return tube_mesh(obj, tolerance)
     return None
@@ -86,19 +102,28 @@ def _write_gltf(meshes: list[pv.PolyData], path: Path) -> None:
 
 
 def export_mesh(design: Design, path: Path, object_name: str | None = None,
-                tolerance: float | None = None) -> ExportReport:
+                tolerance: float | None = None, progress: Progress | None = None) -> ExportReport:
     """Write the surfaces and tubes of ``design`` as one triangle mesh within ``tolerance``
-    (default 1e-3 of the selection's size)."""
+    (default 1e-3 of the selection's size). ``progress(fraction)`` is called as the work goes
+    on (for a progress dialog); when it returns False the export stops with
+    :class:`ExportCancelled` and writes nothing."""
     objects = select_objects(design, path, object_name)
     if not objects:
         raise ExchangeError(f"{path}: nothing to export: the design has no objects")
     tol = tolerance if tolerance is not None else RELATIVE_TOLERANCE * design_size(objects)
     meshes, exported, skipped = [], [], []
-    for obj in objects:
+    for index, obj in enumerate(objects):
+        def done(fraction: float, index: int = index) -> None:
+            if progress is not None and not progress((index + fraction) / len(objects)):
+                raise ExportCancelled(f"{path}: export cancelled; nothing was written")
+
         try:
-            mesh = object_mesh(obj, tol)
+            mesh = object_mesh(obj, tol, done)
+        except ExportCancelled:
+            raise
         except ValueError as exc:               # SplineError included: a tolerance out of range
             raise ExchangeError(f"{path}: object {obj.name!r}: {exc}") from exc
+        done(1.0)
         if mesh is None:
             skipped.append((obj.name, "a curve without a tube radius has no surface to mesh"))
             continue

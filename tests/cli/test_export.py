@@ -190,3 +190,25 @@ def test_pdf_holds_the_exact_bezier_paths(example: str, tmp_path: Path) -> None:
         assert abs(fit[0, 0] + fit[1, 1]) <= 1e-6 * abs(fit[0, 0]) and abs(fit[0, 1]) + abs(fit[1, 0]) <= 1e-6
         residual = np.abs(design_matrix @ fit - points).max()
         assert residual <= 1e-6 * np.ptp(points)
+
+
+def test_mesh_export_reports_progress_and_can_be_cancelled(tmp_path: Path) -> None:
+    from app.scene.mesh_export import ExportCancelled
+
+    design = load_design(ROOT / "resources" / "examples" / "surface-modes.json")
+    seen: list[float] = []
+
+    def keep_going(fraction: float) -> bool:
+        seen.append(fraction)
+        return True
+
+    def cancel_at_third(fraction: float) -> bool:
+        seen.append(fraction)
+        return len(seen) < 3
+
+    export_design(design, tmp_path / "all.ply", tolerance=1e-3, progress=keep_going)
+    assert seen == sorted(seen) and seen[-1] == 1.0 and len(seen) > len(design.objects) + 1
+    seen.clear()
+    with pytest.raises(ExportCancelled, match=r"cut\.ply: export cancelled; nothing was written"):
+        export_design(design, tmp_path / "cut.ply", tolerance=1e-3, progress=cancel_at_third)
+    assert len(seen) == 3 and sorted(p.name for p in tmp_path.iterdir()) == ["all.ply"]
