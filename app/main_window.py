@@ -15,6 +15,7 @@ from PyQt6.QtWidgets import QDockWidget, QMainWindow, QWidget
 from pyvistaqt import QtInteractor
 
 from core.design import Design
+from core.resources import resource
 
 from .actions import MenuTargets, build_menus
 from .document import Document
@@ -32,7 +33,7 @@ from .recovery import Recovery
 from .scene.document_scene import DocumentScene
 from .scene.viewport import Viewport
 
-ICON = Path(__file__).resolve().parents[1] / "resources" / "icons" / "knotwork.svg"
+ICON = resource("icons", "knotwork.svg")
 
 
 class MainWindow(QMainWindow):

@@ -13,12 +13,12 @@ import copy
 import json
 import re
 from itertools import islice
-from pathlib import Path
 from typing import Any, Iterable
 
 from .json_text import cut, shown
+from .resources import resource
 
-SCHEMA_PATH = Path(__file__).resolve().parents[1] / "resources" / "schema" / "knotwork-design.schema.json"
+SCHEMA_PATH = resource("schema", "knotwork-design.schema.json")
 MAX_ERRORS = 20
 NUMERIC_DEFS = ("curve_points", "weights", "knots", "radii", "net", "net_weights", "knots_or_null")
 
