@@ -285,6 +285,9 @@ class Design:
     camera: Camera | None = None
     description: str = ""   # one line: what the design shows (written only when not empty)
 
+    def names(self) -> list[str]:
+        return [o.name for o in self.objects]
+
 
 def resample_radii(radii: tuple[float, ...], count: int) -> tuple[float, ...]:
     """Radii for a new point count, interpolated along the old ones."""

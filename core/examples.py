@@ -85,9 +85,9 @@ def multiple_points_vs_knots() -> Design:
     knots = [0, 1, 2, 3, 4, 4, 4, 5, 6, 7, 8]
     below = [0, -7, 0]
     return Design((
-        _curve("(a) P0..P4", BSplineCurve(base, 3, mode="open"), "#1f77b4"),
-        _curve("(b) P1 = P2", BSplineCurve(double + [8, 0, 0], 3, mode="open"), "#ff7f0e"),
-        _curve("(c) P1 = P2 = P3", BSplineCurve(triple + [16, 0, 0], 3, mode="open"), "#2ca02c"),
+        _curve("a: P0..P4", BSplineCurve(base, 3, mode="open"), "#1f77b4"),
+        _curve("b: P1 = P2", BSplineCurve(double + [8, 0, 0], 3, mode="open"), "#ff7f0e"),
+        _curve("c: P1 = P2 = P3", BSplineCurve(triple + [16, 0, 0], 3, mode="open"), "#2ca02c"),
         _curve("multiple knots t=4,4,4", BSplineCurve(polygon + below, 3, knots=knots, mode="open"),
                "#d62728"),
         _curve("multiple points K3 x3", BSplineCurve(tripled_point + below + [8, 0, 0], 3, mode="open"),

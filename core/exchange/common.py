@@ -71,7 +71,7 @@ def select_objects(design: Design, path: Path, object_name: str | None) -> tuple
         return design.objects
     chosen = tuple(o for o in design.objects if o.name == object_name)
     if not chosen:
-        names = ", ".join(repr(n) for n in design.names()) or "none"
+        names = ", ".join(repr(o.name) for o in design.objects) or "none"
         raise ExchangeError(f"{path}: object {object_name!r}: no such object (the design has {names})")
     return chosen
 

@@ -28,6 +28,9 @@ DXF_VERSION = "R2010"
 LAYER_FORBIDDEN = re.compile(r'[<>/\\":;?*|=`,]')
 
 
+DESCRIPTION_TAG = "KNOTWORK_DESCRIPTION"
+
+
 def layer_name(name: str) -> str:
     """A valid DXF layer name for an object name (the exact name is kept in the XDATA)."""
     return LAYER_FORBIDDEN.sub("_", name).strip() or "knotwork"
@@ -59,6 +62,8 @@ def export_dxf(design: Design, path: Path, object_name: str | None = None) -> Ex
     objects = select_objects(design, path, object_name)
     doc = ezdxf.new(DXF_VERSION)
     doc.appids.add(APP_ID)
+    if design.description:                       # the design's one-line description, a header variable
+        doc.header.custom_vars.append(DESCRIPTION_TAG, design.description)
     exported, skipped = [], []
     for obj in objects:
         if isinstance(obj, CurveObject):
@@ -126,4 +131,5 @@ def import_dxf(path: Path) -> ImportResult:
             objects.append(curve_object_from_spline(entity, index))
         except (SplineError, ValueError) as exc:
             skipped.append((label, str(exc)))
-    return ImportResult(Design(tuple(objects)), tuple(skipped))
+    description = doc.header.custom_vars.get(DESCRIPTION_TAG) or ""
+    return ImportResult(Design(tuple(objects), description=description), tuple(skipped))

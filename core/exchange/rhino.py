@@ -31,6 +31,9 @@ ARCHIVE_VERSION = 7     # readable by Rhino 7 and 8
 
 
 # ---------------------------------------------------------------------------- knots
+DESCRIPTION_KEY = "knotwork.description"
+
+
 def to_opennurbs_knots(knots: np.ndarray) -> np.ndarray:
     """Full NURBS Book knots (n + p + 1) -> OpenNURBS knots (n + p - 1)."""
     return np.asarray(knots, float)[1:-1]
@@ -98,10 +101,13 @@ def export_3dm(design: Design, path: Path, object_name: str | None = None) -> Ex
     objects = select_objects(design, path, object_name)
     model = r3.File3dm()
     for obj in objects:
+        attributes = _attributes(r3, obj)
+        if design.description:          # rhino3dm cannot write document text: each object carries it
+            attributes.SetUserString(DESCRIPTION_KEY, design.description)
         if isinstance(obj, CurveObject):
-            model.Objects.AddCurve(curve_to_rhino(obj.curve), _attributes(r3, obj))
+            model.Objects.AddCurve(curve_to_rhino(obj.curve), attributes)
         else:
-            model.Objects.AddSurface(surface_to_rhino(obj.surface), _attributes(r3, obj))
+            model.Objects.AddSurface(surface_to_rhino(obj.surface), attributes)
 
     def write(tmp: Path) -> None:
         if not model.Write(str(tmp), ARCHIVE_VERSION):
@@ -213,4 +219,6 @@ def import_3dm(path: Path) -> ImportResult:
             objects.append(_object_from_rhino(r3, item, index))
         except SplineError as exc:
             skipped.append((label, str(exc)))
-    return ImportResult(Design(tuple(objects)), tuple(skipped))
+    description = next((d for d in (item.Attributes.GetUserString(DESCRIPTION_KEY) for item in model.Objects) if d),
+                       "")
+    return ImportResult(Design(tuple(objects), description=description), tuple(skipped))

@@ -47,7 +47,7 @@ def test_ezdxf_evaluation_agrees_and_the_round_trip_is_exact(example: Path, tmp_
         assert entity.dxf.degree == c.degree and np.array_equal(entity.knots, c.knots)
     back, skipped = import_design(out)
     assert skipped == () and back.objects == design.objects
-    assert dumps(Design(back.objects, design.camera)) == dumps(design)
+    assert dumps(Design(back.objects, design.camera, back.description)) == dumps(design)   # camera: not carried
 
 
 def test_closed_curves_are_written_periodic_with_wrapped_points(tmp_path: Path) -> None:

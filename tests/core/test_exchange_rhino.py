@@ -84,7 +84,7 @@ def test_export_then_import_gives_the_same_design(example: Path, tmp_path: Path)
     assert skipped == ()
     assert back.objects == design.objects
     # the design file too, byte for byte (generated knots stay generated; .3dm has no camera)
-    assert dumps(Design(back.objects, design.camera)) == dumps(design)
+    assert dumps(Design(back.objects, design.camera, back.description)) == dumps(design)   # camera: not carried
 
 
 def test_closed_objects_stay_periodic_in_rhino(tmp_path: Path) -> None:
@@ -164,7 +164,7 @@ def test_one_object_only_with_its_name(tmp_path: Path) -> None:
     design = load_design(EXAMPLES[IDS.index("weight-five")])
     export_design(design, tmp_path / "one.3dm", "middle weight 5")
     back, _ = import_design(tmp_path / "one.3dm")
-    assert back == Design((design.objects[1],))
+    assert back == Design((design.objects[1],), description=design.description)
 
 
 @pytest.mark.parametrize(("module", "suffix"), [("rhino3dm", ".3dm"), ("ezdxf", ".dxf")])
