@@ -13,9 +13,11 @@ from typing import Any, Callable, Protocol
 from PyQt6.QtGui import QAction, QKeySequence, QUndoStack
 from PyQt6.QtWidgets import QDockWidget, QMainWindow, QMenu
 
+from .exchange_actions import ExchangeActions
 from .files import FileController
 from .interaction.shortcuts import DocumentShortcuts
 from .object_edits import ObjectEdits
+from .operations import CurveOperations
 from .panels.add_dialog import KINDS
 from .panels.objects import ObjectsPanel
 
@@ -34,6 +36,8 @@ class MenuTargets:
     files: FileController
     undo: QUndoStack
     edits: ObjectEdits
+    exchange: ExchangeActions
+    operations: CurveOperations
     objects: ObjectsPanel
     view: ViewTargets
     docks: list[QDockWidget]
@@ -92,6 +96,10 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     files.addAction(make_action(w, "&Save", t.files.save, Std.Save, "Save the design"))
     files.addAction(make_action(w, "Save &As…", t.files.save_as, Std.SaveAs, "Save under a new name"))
     files.addSeparator()
+    files.addAction(make_action(w, "&Import…", t.exchange.import_dialog, "Ctrl+I",
+                                "Add the NURBS curves and surfaces of a Rhino .3dm or DXF file to the design"))
+    files.addAction(make_action(w, "E&xport…", t.exchange.export_dialog, "Ctrl+Shift+E",
+                                "Write the design as Rhino .3dm, DXF, SVG, PDF or a mesh (STL, OBJ, PLY, glTF)"))
     files.addAction(make_action(w, "&Export Screenshot…", t.files.export_screenshot, "Ctrl+E",
                                 "Save the view as PNG (up to 4× the view size, optional transparent background)"))
     files.addSeparator()
@@ -123,6 +131,11 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     add.addAction(make_action(w, "&Curve", lambda: t.edits.add_object("Curve"), "Ctrl+Shift+C", "Add a cubic curve"))
     for kind in KINDS[1:]:
         add.addAction(make_action(w, kind, lambda k=kind: t.edits.add_object(k), None, f"Add a {kind.lower()}"))
+    add.addSeparator()
+    add.addActions(t.operations.add_actions())
+
+    curve = bar.addMenu("&Curve")
+    curve.addActions(t.operations.curve_actions())
 
     view = bar.addMenu("&View")
     toolbar = w.addToolBar("View")
@@ -151,7 +164,8 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     helpmenu = bar.addMenu("&Help")
     helpmenu.addAction(make_action(w, "&Mouse and Keys", t.show_help, Std.HelpContents, "Mouse and keyboard help"))
     helpmenu.addAction(make_action(w, "&About Knotwork", t.about, None, "About Knotwork: version and credits"))
-    menus = {m.title(): [a for a in m.actions() if not a.isSeparator()] for m in (files, edit, add, view, helpmenu)}
-    for menu in (files, recent, edit, add, view, helpmenu):
+    menus = {m.title(): [a for a in m.actions() if not a.isSeparator()]
+             for m in (files, edit, add, curve, view, helpmenu)}
+    for menu in (files, recent, edit, add, curve, view, helpmenu):
         menu.setToolTipsVisible(True)
     return Menus(recent, add, two_d, grid, menus)

@@ -118,7 +118,7 @@ class FileController(QObject):
         if not self.confirm_discard():
             return False
         if path is None:
-            chosen, _ = QFileDialog.getOpenFileName(self.parent_widget, "Open design", self._folder(), FILTER)
+            chosen, _ = QFileDialog.getOpenFileName(self.parent_widget, "Open design", self.folder(), FILTER)
             if not chosen:
                 return False
             path = chosen
@@ -142,7 +142,7 @@ class FileController(QObject):
 
     def save_as(self, path: str | Path | None = None) -> bool:
         if path is None:
-            chosen, _ = QFileDialog.getSaveFileName(self.parent_widget, "Save design", self._folder(), FILTER)
+            chosen, _ = QFileDialog.getSaveFileName(self.parent_widget, "Save design", self.folder(), FILTER)
             if not chosen:
                 return False
             path = chosen if chosen.lower().endswith(".json") else chosen + ".json"
@@ -174,7 +174,7 @@ class FileController(QObject):
                 return None
             scale, transparent = dialog.scale.value(), dialog.transparent.isChecked()
         if path is None:
-            chosen, _ = QFileDialog.getSaveFileName(self.parent_widget, "Export screenshot", self._folder(),
+            chosen, _ = QFileDialog.getSaveFileName(self.parent_widget, "Export screenshot", self.folder(),
                                                     "PNG (*.png)")
             if not chosen:
                 return None
@@ -200,7 +200,8 @@ class FileController(QObject):
         self.settings.setValue("recent", items[:MAX_RECENT])
         self.recent_changed.emit()
 
-    def _folder(self) -> str:
+    def folder(self) -> str:
+        """Where the file dialogs start: the design's folder, else home."""
         return str(self.path.parent) if self.path else str(Path.home())
 
     def _set_path(self, path: Path | None) -> None:

@@ -19,12 +19,14 @@ from core.resources import resource
 
 from .actions import MenuTargets, build_menus
 from .document import Document
+from .exchange_actions import ExchangeActions
 from .files import FileController
 from .help import show_about, show_help
 from .interaction.drag import PointDragger
 from .interaction.view_events import ViewEvents
 from .messages import Messages
 from .object_edits import ObjectEdits
+from .operations import CurveOperations
 from .panels.basis_plot import BasisPlot
 from .panels.objects import ObjectsPanel
 from .panels.properties import PropertiesPanel
@@ -47,9 +49,11 @@ class MainWindow(QMainWindow):
         self._build_view()
         self.files = FileController(self.doc, self.undo, self, self.settings, self.viewport, self.messages)
         self.edits = ObjectEdits(self.doc, self.undo, self.messages, self, self.scene.visible_points, self.fit_view)
+        self.exchange = ExchangeActions(self.doc, self.undo, self.files, self.messages, self)
+        self.operations = CurveOperations(self.doc, self.undo, self.messages.notify, lambda: self)
         self._build_docks()
         self.menus = build_menus(self, MenuTargets(
-            self.files, self.undo, self.edits, self.objects_panel, self, self.docks,
+            self.files, self.undo, self.edits, self.exchange, self.operations, self.objects_panel, self, self.docks,
             about=lambda: show_about(self), show_help=lambda: show_help(self)))
         self.two_d_action, self.recent_menu = self.menus.two_d, self.menus.recent
         self.recovery = Recovery(self.undo, self.files.current_design, lambda: self.files.path, self.notify,

@@ -11,7 +11,8 @@ from typing import Any
 from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QLabel, QWidget
 
-from core.design import DesignObject, point_of, weight_of
+from core.arclength import arc_length
+from core.design import CurveObject, DesignObject, point_of, weight_of
 from core.errors import SplineError
 
 from ..document import Document
@@ -26,7 +27,8 @@ def describe_object(obj: DesignObject) -> str:
         name = "" if len(obj.directions) == 1 else "uv"[axis] + " "
         parts.append(f"{name}degree {d.degree} {d.mode}")
     count = obj.points3d().shape[0]
-    return f"{obj.kind} '{obj.name}': {', '.join(parts)}, {count} points"
+    length = f", length {arc_length(obj.curve):.6g}" if isinstance(obj, CurveObject) else ""
+    return f"{obj.kind} '{obj.name}': {', '.join(parts)}, {count} points{length}"
 
 
 def describe_point(obj: DesignObject, key: Any, prefix: str) -> str:

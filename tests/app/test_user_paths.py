@@ -273,3 +273,28 @@ def test_about_names_the_version(window, qtbot) -> None:  # type: ignore[no-unty
         _action(window, "&Help", "&About Knotwork").trigger()
     finally:
         timer.stop()
+
+
+def test_status_line_shows_the_length_of_the_selected_curve(window) -> None:  # type: ignore[no-untyped-def]
+    from core.arclength import arc_length
+
+    window.load_design(load_design(EXAMPLES / "rational-circle.json"))
+    QApplication.processEvents()
+    curve = window.doc.selected_object().curve
+    assert f"length {arc_length(curve):.6g}" in window.hover_label.text()
+
+
+def test_import_adds_the_objects_of_an_exported_file_as_one_undo_step(window, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    out = tmp_path / "design.3dm"
+    assert window.exchange.export_path(out)
+    before = [window.doc.object(i) for i in window.doc.ids()]
+    assert window.exchange.import_path(out) == len(before)
+    after = [window.doc.object(i) for i in window.doc.ids()]
+    assert len(after) == 2 * len(before)
+    assert [o.curve for o in after[len(before):]] == [o.curve for o in before]
+    assert len({o.name for o in after}) == len(after)                    # names kept unique
+    assert_agree(window)
+    window.undo.undo()                                                   # one step takes it all back
+    assert [window.doc.object(i) for i in window.doc.ids()] == before
+    assert window.exchange.import_path(tmp_path / "missing.3dm") == 0    # refused: nothing changes
+    assert [window.doc.object(i) for i in window.doc.ids()] == before
