@@ -81,7 +81,8 @@ def insert_knot_along(obj: DesignObject, axis: int, value: float) -> DesignObjec
     """Shape-preserving insertion of ``value`` into the knots of ``axis`` (a closed direction
     stays closed: the knot goes in with its periodic images)."""
     direction_of(obj, axis)
-    return obj.with_geometry(insert_knot(obj.geometry, value, axis=axis))  # type: ignore[arg-type]
+    geometry: Any = obj.geometry          # a curve or a surface: insert_knot keeps the kind
+    return obj.with_geometry(insert_knot(geometry, value, axis=axis))
 
 
 def remove_knot_along(obj: DesignObject, axis: int, index: int) -> tuple[DesignObject, float]:
@@ -90,5 +91,6 @@ def remove_knot_along(obj: DesignObject, axis: int, index: int) -> tuple[DesignO
     knots = direction_of(obj, axis).knots
     if not 0 <= index < knots.size:
         raise SplineError(f"knots: index must be 0..{knots.size - 1}, got {index}")
-    geometry, deviation = remove_knot(obj.geometry, float(knots[index]), tolerance=None, axis=axis)
-    return obj.with_geometry(geometry), float(deviation)                   # type: ignore[arg-type]
+    geometry: Any = obj.geometry
+    new, deviation = remove_knot(geometry, float(knots[index]), tolerance=None, axis=axis)
+    return obj.with_geometry(new), float(deviation)

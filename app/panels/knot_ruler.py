@@ -9,6 +9,14 @@ from PyQt6.QtWidgets import QMenu, QSizePolicy, QWidget
 
 MARGIN = 14.0
 HIT_PIXELS = 7.0
+SNAP_PIXELS = 6.0      # a double-click this close to a knot inserts that very knot (multiplicity + 1)
+CTRL_STEPS = 20        # Ctrl while dragging: the knot snaps to 1/20 of the domain
+
+
+def round_step(value: float, low: float, high: float, steps: int = CTRL_STEPS) -> float:
+    """``value`` rounded to the nearest of ``steps`` equal parts of [low, high]."""
+    step = (high - low) / steps
+    return low + round((value - low) / step) * step if step > 0 else value
 
 
 class KnotRuler(QWidget):
@@ -24,12 +32,14 @@ class KnotRuler(QWidget):
         self.selected_span: tuple[float, float] | None = None
         self._stack: list[int] = []
         self._dragging: int | None = None
+        self._drag_value: float | None = None          # shown beside the knot while it is dragged
         self._press_value = 0.0
         self.setMinimumHeight(58)
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.setMouseTracking(True)
-        self.setToolTip("Knot ruler: drag a knot between its neighbours, double-click to insert a knot "
-                        "(the shape is kept), right-click a knot to remove it")
+        self.setToolTip("Knot ruler: drag a knot between its neighbours (Ctrl: round steps), double-click "
+                        "to insert a knot (the shape is kept; on a knot: raise its multiplicity), "
+                        "right-click a knot to remove it")
 
     def set_knots(self, knots: np.ndarray, domain: tuple[float, float]) -> None:
         self.knots = np.asarray(knots, float)
@@ -87,6 +97,9 @@ class KnotRuler(QWidget):
                          f" {self.knots[0]:g}")
         painter.drawText(QRectF(0, base + 2, self.width() - 2, 14), Qt.AlignmentFlag.AlignRight,
                          f"{self.knots[-1]:g} ")
+        if self._drag_value is not None:                  # the value of the knot being dragged
+            painter.drawText(QRectF(self.x_of(self._drag_value) - 40, 0, 80, 14), Qt.AlignmentFlag.AlignCenter,
+                             f"{self._drag_value:.4g}")
 
     # ------------------------------------------------------------------ mouse
     def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802
@@ -106,19 +119,34 @@ class KnotRuler(QWidget):
         i = self._dragging
         if i == 0 or i == self.knots.size - 1:
             return
+        if event.modifiers() & Qt.KeyboardModifier.ControlModifier:
+            value = round_step(value, *self.domain)
         value = float(np.clip(value, self.knots[i - 1], self.knots[i + 1]))
+        self._drag_value = value
         self.knot_dragging.emit(i, value)
+        self.update()
 
     def mouseReleaseEvent(self, event: QMouseEvent) -> None:  # noqa: N802
         if self._dragging is not None:
             i = self._dragging
             self.knot_dropped.emit(i, self._press_value, float(self.knots[i]))
         self._dragging = None
+        self._drag_value = None
         self._stack = []
         self.update()
 
+    def insertion_value(self, x: float) -> float:
+        """The knot a double-click at pixel ``x`` inserts: an existing knot within a few pixels
+        (raising its multiplicity, as a teacher shows), else the value under the mouse."""
+        if self.knots.size:
+            xs = MARGIN + (self.knots - self._range()[0]) / np.ptp(self._range()) * (self.width() - 2 * MARGIN)
+            nearest = int(np.argmin(np.abs(xs - x)))
+            if abs(xs[nearest] - x) <= SNAP_PIXELS:
+                return float(self.knots[nearest])
+        return self.value_of(x)
+
     def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # noqa: N802
-        value = self.value_of(event.position().x())
+        value = self.insertion_value(event.position().x())
         lo, hi = self.domain
         if lo < value < hi:
             self.insert_requested.emit(float(value))

@@ -298,3 +298,33 @@ def test_import_adds_the_objects_of_an_exported_file_as_one_undo_step(window, tm
     assert [window.doc.object(i) for i in window.doc.ids()] == before
     assert window.exchange.import_path(tmp_path / "missing.3dm") == 0    # refused: nothing changes
     assert [window.doc.object(i) for i in window.doc.ids()] == before
+
+
+def test_knot_ruler_double_click_near_a_knot_raises_its_multiplicity(window) -> None:  # type: ignore[no-untyped-def]
+    ruler = window.curve_properties.ruler
+    ruler.resize(300, ruler.height())
+    object_id = window.doc.selected_id
+    y = int(ruler.height() - 16 - 9)
+    QTest.mouseDClick(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                      QPoint(int(ruler.x_of(0.5)) + 3, y))                 # 3 px beside the knot 0.5
+    knots = window.doc.object(object_id).curve.knots
+    assert np.count_nonzero(knots == 0.5) == 2 and window.undo.undoText() == "Insert knot 0.5"
+
+
+def test_ctrl_drag_on_the_knot_ruler_snaps_to_round_steps(window) -> None:  # type: ignore[no-untyped-def]
+    from PyQt6.QtCore import QEvent
+    from PyQt6.QtGui import QMouseEvent
+
+    ruler = window.curve_properties.ruler
+    ruler.resize(300, ruler.height())
+    object_id = window.doc.selected_id
+    y = int(ruler.height() - 16 - 9)
+    start, end = QPoint(int(ruler.x_of(0.5)), y), QPoint(int(ruler.x_of(0.633)), y)
+    QTest.mousePress(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.ControlModifier, start)
+    QApplication.sendEvent(ruler, QMouseEvent(QEvent.Type.MouseMove, QPointF(end), ruler.mapToGlobal(QPointF(end)),
+                                              Qt.MouseButton.NoButton, Qt.MouseButton.LeftButton,
+                                              Qt.KeyboardModifier.ControlModifier))
+    assert ruler._drag_value is not None                         # the value is shown while dragging
+    QTest.mouseRelease(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.ControlModifier, end)
+    knots = window.doc.object(object_id).curve.knots
+    assert 0.65 in knots and 0.5 not in knots                    # 0.633 rounded to a 1/20 step
