@@ -13,14 +13,58 @@ GUI = {"PyQt6", "PySide6", "pyvista", "pyvistaqt", "vtk", "vtkmodules", "pyqtgra
 RENDER = {"pyvista", "pyvistaqt", "vtk", "vtkmodules"}
 
 
-def imported_roots(path: Path) -> set[str]:
+def _module_name(path: Path) -> str:
+    return ".".join(path.relative_to(ROOT).with_suffix("").parts).removesuffix(".__init__")
+
+
+def imported_modules(path: Path) -> set[str]:
+    """Absolute names of everything ``path`` imports, relative imports resolved."""
     tree = ast.parse(path.read_text())
-    roots = set()
+    package = _module_name(path).rsplit(".", 1)[0] if path.name != "__init__.py" else _module_name(path)
+    names = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
-            roots |= {alias.name.split(".")[0] for alias in node.names}
-        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
-            roots.add(node.module.split(".")[0])
+            names |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                base = package.split(".")
+                base = base[: len(base) - (node.level - 1)]
+                module = ".".join(base + ([node.module] if node.module else []))
+            else:
+                module = node.module or ""
+            names.add(module)
+            names |= {f"{module}.{alias.name}" for alias in node.names}
+    return names
+
+
+def imported_roots(path: Path) -> set[str]:
+    return {name.split(".")[0] for name in imported_modules(path)}
+
+
+def project_file(module: str) -> Path | None:
+    base = ROOT.joinpath(*module.split("."))
+    for candidate in (base.with_suffix(".py"), base / "__init__.py"):
+        if candidate.exists():
+            return candidate
+    return None
+
+
+def reachable_roots(path: Path) -> set[str]:
+    """External roots imported by ``path`` and, transitively, by the project modules it imports."""
+    seen: set[Path] = set()
+    roots: set[str] = set()
+    stack = [path]
+    while stack:
+        current = stack.pop()
+        if current in seen:
+            continue
+        seen.add(current)
+        for name in imported_modules(current):
+            local = project_file(name)
+            if local is not None:
+                stack.append(local)
+            elif name.split(".")[0] not in ("core", "app"):
+                roots.add(name.split(".")[0])
     return roots
 
 
@@ -29,9 +73,26 @@ def test_core_modules_import_no_gui_vtk_or_app(path: Path) -> None:
     assert not imported_roots(path) & (GUI | {"app"})
 
 
-@pytest.mark.parametrize("name", ["document.py", "commands.py", "files.py", "object_edits.py", "messages.py"])
-def test_model_modules_do_not_render(name: str) -> None:
-    assert not imported_roots(ROOT / "app" / name) & RENDER
+@pytest.mark.parametrize("name", ["document.py", "commands.py", "files.py", "object_edits.py", "messages.py",
+                                  "recovery.py", "operations.py"])
+def test_model_modules_do_not_render_even_through_what_they_import(name: str) -> None:
+    assert not reachable_roots(ROOT / "app" / name) & RENDER
+
+
+def test_relative_imports_are_followed() -> None:
+    # the scene imports pyvista: a module importing the scene through "..scene" must be caught
+    assert "pyvista" in reachable_roots(ROOT / "app" / "scene" / "document_scene.py")
+
+
+def test_importing_the_model_loads_no_render_library() -> None:
+    import subprocess
+    import sys
+
+    code = ("import sys, core, app.document, app.commands, app.files, app.operations; "
+            "print(sorted(m for m in ('pyvista', 'pyvistaqt', 'vtk', 'vtkmodules') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]"
 
 
 def test_render_libraries_only_in_scene_interaction_and_window() -> None:
