@@ -44,21 +44,23 @@ def _pair(values: Any, axis: int, value: Any) -> tuple[Any, Any]:
     return out[0], out[1]
 
 
+def _with_field_along(obj: DesignObject, axis: int, field: str, value: Any) -> DesignObject:
+    """``with_<field>`` of the geometry for one direction: a curve takes the value, a surface a
+    pair with the other direction's value kept."""
+    direction_of(obj, axis)
+    geometry: Any = obj.geometry
+    if not isinstance(geometry, BSplineCurve):
+        value = _pair(getattr(geometry, field), axis, value)
+    return obj.with_geometry(getattr(geometry, f"with_{field}")(value))
+
+
 def with_degree_along(obj: DesignObject, axis: int, degree: int) -> DesignObject:
     """The object with the degree of ``axis`` changed (knots regenerated for that direction)."""
-    direction_of(obj, axis)
-    geometry = obj.geometry
-    if isinstance(geometry, BSplineCurve):
-        return obj.with_geometry(geometry.with_degree(degree))              # type: ignore[arg-type]
-    return obj.with_geometry(geometry.with_degree(_pair(geometry.degree, axis, degree)))  # type: ignore[arg-type]
+    return _with_field_along(obj, axis, "degree", degree)
 
 
 def with_mode_along(obj: DesignObject, axis: int, mode: str) -> DesignObject:
-    direction_of(obj, axis)
-    geometry = obj.geometry
-    if isinstance(geometry, BSplineCurve):
-        return obj.with_geometry(geometry.with_mode(mode))                  # type: ignore[arg-type]
-    return obj.with_geometry(geometry.with_mode(_pair(geometry.mode, axis, mode)))  # type: ignore[arg-type]
+    return _with_field_along(obj, axis, "mode", mode)
 
 
 def with_knots_along(obj: DesignObject, axis: int, knots: ArrayLike | None) -> DesignObject:
