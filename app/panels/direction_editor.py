@@ -109,16 +109,17 @@ class DirectionEditor(QGroupBox):
         dropped = drop_open_edit(self.table, lambda row, _column: f"knots[{row}]{self.suffix}")
         if dropped is not None:
             self.editor.error.show_error(dropped)
-        self.table.blockSignals(True)
-        self.table.setRowCount(d.knots.size)
-        for i, value in enumerate(d.knots):
-            item = QTableWidgetItem(f"{value:.10g}")
-            item.setData(VALUE_ROLE, float(value))
-            self.table.setItem(i, 0, item)
-            mult = QTableWidgetItem(str(int(np.count_nonzero(d.knots == value))))
-            mult.setFlags(mult.flags() & ~mult.flags().ItemIsEditable)
-            self.table.setItem(i, 1, mult)
-        self.table.blockSignals(False)
+        values, counts = np.unique(d.knots, return_counts=True)
+        multiplicity = dict(zip(values.tolist(), counts.tolist()))
+        with signals_blocked(self.table):
+            self.table.setRowCount(d.knots.size)
+            for i, value in enumerate(d.knots.tolist()):
+                item = QTableWidgetItem(f"{value:.10g}")
+                item.setData(VALUE_ROLE, float(value))
+                self.table.setItem(i, 0, item)
+                mult = QTableWidgetItem(str(multiplicity[value]))
+                mult.setFlags(mult.flags() & ~mult.flags().ItemIsEditable)
+                self.table.setItem(i, 1, mult)
 
     def _apply(self, text: str, edit: Callable[[DesignObject], DesignObject]) -> bool:
         ok = self.editor.apply(text, edit)
