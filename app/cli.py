@@ -201,11 +201,8 @@ def cmd_import(args: argparse.Namespace) -> int:
 
 
 def open_editor(file: str | None) -> int:
-    try:
-        from app.main import run_editor
-    except ImportError:
-        print("knotwork: the editor is not available yet in this build", file=sys.stderr)
-        return EXIT_USAGE
+    from app.main import run_editor             # the GUI's imports only when the editor opens
+
     return run_editor(file)
 
 

@@ -74,11 +74,6 @@ def moved_knots(direction: Direction, index: int, value: float) -> np.ndarray:
     return t
 
 
-def move_knot(curve: BSplineCurve, index: int, value: float) -> BSplineCurve:
-    """The curve with knot ``index`` moved to ``value`` (see :func:`moved_knots`)."""
-    return curve.with_knots(moved_knots(curve.direction, index, value))
-
-
 def periodic_knots(knots: np.ndarray, n_user: int, degree: int, index: int, value: float) -> np.ndarray:
     """A closed knot vector with knot ``index`` moved and its periodic copies moved with it."""
     p = degree
@@ -113,5 +108,5 @@ def remove_knot(curve: BSplineCurve, index: int) -> BSplineCurve:
     return remove_knot_value(curve, value, tolerance=None)[0]
 
 
-__all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "moved_knots", "move_knot",
+__all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "moved_knots",
            "periodic_knots", "remove_knot"]

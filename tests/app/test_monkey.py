@@ -15,7 +15,7 @@ from PyQt6.QtWidgets import QApplication
 
 from .conftest import assert_agree, close_modals, drag
 
-SECONDS = float(os.environ.get("KNOTWORK_MONKEY_SECONDS", "20"))
+SECONDS = float(os.environ.get("KNOTWORK_MONKEY_SECONDS", "30"))
 MODIFIERS = [Qt.KeyboardModifier.NoModifier, Qt.KeyboardModifier.ShiftModifier,
              Qt.KeyboardModifier.ControlModifier]
 KEYS = [(Qt.Key.Key_Delete, Qt.KeyboardModifier.NoModifier), (Qt.Key.Key_Z, Qt.KeyboardModifier.ControlModifier),
