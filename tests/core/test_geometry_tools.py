@@ -6,7 +6,7 @@ import sys
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from core import (
@@ -120,8 +120,7 @@ def test_surface_sampler_update() -> None:
 def test_knot_insertion_preserves_shape(curve: BSplineCurve, where: float) -> None:
     low, high = curve.domain
     value = low + where * (high - low)
-    if np.count_nonzero(curve.knots == value) >= curve.degree:
-        return
+    assume(not (np.count_nonzero(curve.knots == value) >= curve.degree))
     refined = insert_knot(curve, value)
     assert refined.control_points.shape[0] == curve.control_points.shape[0] + 1
     u = np.linspace(low, high, 77)
@@ -233,8 +232,7 @@ def test_removing_an_inserted_knot_gives_the_curve_back(curve: BSplineCurve, whe
 
     low, high = curve.domain
     value = low + where * (high - low)
-    if np.count_nonzero(curve.knots == value) >= curve.degree:
-        return
+    assume(not (np.count_nonzero(curve.knots == value) >= curve.degree))
     refined = insert_knot(curve, value)
     index = int(np.flatnonzero(refined.knots == value)[-1])
     back = remove_knot(refined, index)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.interpolate as si
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from core import (
@@ -40,8 +40,7 @@ def room_for(curve: BSplineCurve, value: float) -> int:
 def test_insertion_keeps_the_shape_and_the_mode(curve: BSplineCurve, where: float, times: int) -> None:
     value = interior_value(curve, where)
     times = min(times, room_for(curve, value))
-    if times < 1:
-        return
+    assume(not (times < 1))
     refined = insert_knot(curve, value, times)
     assert refined.control_points.shape[0] == curve.control_points.shape[0] + times
     assert refined.mode == curve.mode and refined.degree == curve.degree
@@ -51,8 +50,7 @@ def test_insertion_keeps_the_shape_and_the_mode(curve: BSplineCurve, where: floa
 @given(curves(modes=("closed",)), wheres)
 def test_a_closed_curve_stays_closed_across_the_period(curve: BSplineCurve, where: float) -> None:
     value = interior_value(curve, where)
-    if room_for(curve, value) < 1:
-        return
+    assume(not (room_for(curve, value) < 1))
     refined = insert_knot(curve, value)
     low, high = curve.domain
     outside = np.linspace(low - 2 * (high - low), high + 2 * (high - low), 301)   # wraps by the period
@@ -76,8 +74,7 @@ def test_insertion_matches_fitpack() -> None:
 def test_refinement_equals_one_insertion_after_another(curve: BSplineCurve, wheres: list[float]) -> None:
     values = [interior_value(curve, w) for w in wheres]
     counts = {v: values.count(v) for v in values}
-    if any(room_for(curve, v) < k for v, k in counts.items()):
-        return
+    assume(not (any(room_for(curve, v) < k for v, k in counts.items())))
     refined = refine_knots(curve, values)
     one_by_one = curve
     for v in sorted(values):
@@ -122,8 +119,7 @@ def test_surface_insertion_per_direction_keeps_the_surface(mode: tuple[str, str]
 def test_removing_inserted_knots_gives_the_original_back(curve: BSplineCurve, where: float, times: int) -> None:
     value = interior_value(curve, where)
     times = min(times, room_for(curve, value))
-    if times < 1:
-        return
+    assume(not (times < 1))
     refined = insert_knot(curve, value, times)
     back, deviation = remove_knot(refined, value, times)
     scale = scale_of(curve)
