@@ -22,6 +22,7 @@ from .document import Document
 from .exchange_actions import ExchangeActions
 from .files import FileController
 from .help import show_about, show_help
+from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
 from .interaction.view_events import ViewEvents
 from .messages import Messages
@@ -51,6 +52,8 @@ class MainWindow(QMainWindow):
         self.edits = ObjectEdits(self.doc, self.undo, self.messages, self, self.scene.visible_points, self.fit_view)
         self.exchange = ExchangeActions(self.doc, self.undo, self.files, self.messages, self)
         self.operations = CurveOperations(self.doc, self.undo, self.messages.notify, lambda: self)
+        self.view_events = ViewEvents(self.viewport, self.dragger, self.messages.notify,
+                                      CurveContextMenu(self.doc, self.scene, self.operations, self.plotter))
         self._build_docks()
         self.menus = build_menus(self, MenuTargets(
             self.files, self.undo, self.edits, self.exchange, self.operations, self.objects_panel, self, self.docks,
@@ -77,7 +80,6 @@ class MainWindow(QMainWindow):
         self.hover_actor, self.hover_mesh = self.viewport.hover_actor, self.viewport.hover_mesh
         self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.scene.pick_actors, self.messages.notify,
                                     self._hover)
-        self.view_events = ViewEvents(self.viewport, self.dragger, self.messages.notify)
 
     def _build_docks(self) -> None:
         self.objects_panel = ObjectsPanel(self.doc, self.undo, self.messages.notify)

@@ -165,13 +165,16 @@ class CurveOperations(QObject):
             self._replace(object_id, obj, result, f"{what} (deviation {deviation:.3g})")
 
     # ------------------------------------------------------------------ operations
-    def insert_knot(self) -> None:
+    def insert_knot(self, value: float | None = None) -> None:
+        """Insert a knot at ``value`` (asked for when None: the menu; given: the view's context menu)."""
         selected = self._selected()
         if selected is None:
             return
         object_id, obj = selected
         low, high = obj.curve.domain
-        value = self._ask_number("Insert Knot", f"Knot value in [{low:g}, {high:g}]:", 0.5 * (low + high), low, high)
+        if value is None:
+            value = self._ask_number("Insert Knot", f"Knot value in [{low:g}, {high:g}]:", 0.5 * (low + high),
+                                     low, high)
         if value is None:
             return
         try:
@@ -224,13 +227,16 @@ class CurveOperations(QObject):
             return
         self._approximation("Reduce Degree", object_id, obj, curve, deviation, f"Reduce degree to {curve.degree}")
 
-    def split(self) -> None:
+    def split(self, value: float | None = None) -> None:
+        """Cut the selected curve in two objects at ``value`` (asked for when None)."""
         selected = self._selected()
         if selected is None:
             return
         object_id, obj = selected
         low, high = obj.curve.domain
-        value = self._ask_number("Split", f"Cut at a parameter in ({low:g}, {high:g}):", 0.5 * (low + high), low, high)
+        if value is None:
+            value = self._ask_number("Split", f"Cut at a parameter in ({low:g}, {high:g}):", 0.5 * (low + high),
+                                     low, high)
         if value is None:
             return
         try:

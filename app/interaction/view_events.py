@@ -1,11 +1,12 @@
 """Qt events of the 3-D view that VTK does not see well: keyboard focus, X / Y / Z axis locks,
-Escape, the wheel (zoom toward the cursor; Shift+wheel over a point changes its weight)."""
+Escape, the wheel (zoom toward the cursor; Shift+wheel over a point changes its weight), and a
+right click without a drag (the operations at the clicked point of a curve)."""
 from __future__ import annotations
 
 from typing import Any
 
-from PyQt6.QtCore import QEvent, QObject, Qt
-from PyQt6.QtGui import QKeyEvent, QWheelEvent
+from PyQt6.QtCore import QEvent, QObject, QPointF, Qt
+from PyQt6.QtGui import QKeyEvent, QMouseEvent, QWheelEvent
 from PyQt6.QtWidgets import QAbstractSpinBox, QApplication, QLineEdit
 
 from ..scene.viewport import Viewport
@@ -17,9 +18,11 @@ AXIS_KEYS = {Qt.Key.Key_X: 0, Qt.Key.Key_Y: 1, Qt.Key.Key_Z: 2}
 class ViewEvents(QObject):
     """Event filter installed on the view widget."""
 
-    def __init__(self, viewport: Viewport, dragger: PointDragger, notify: Any) -> None:
+    def __init__(self, viewport: Viewport, dragger: PointDragger, notify: Any, context_menu: Any = None) -> None:
         super().__init__(viewport)
         self.viewport, self.dragger, self.notify = viewport, dragger, notify
+        self.context_menu = context_menu
+        self._right_press: QPointF | None = None
         widget = viewport.plotter
         widget.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         widget.installEventFilter(self)
@@ -30,6 +33,8 @@ class ViewEvents(QObject):
         kind = event.type()
         if kind in (QEvent.Type.Enter, QEvent.Type.MouseButtonPress):
             self._take_focus(kind)
+        if isinstance(event, QMouseEvent) and event.button() == Qt.MouseButton.RightButton:
+            self._right_click(event)
         elif kind == QEvent.Type.Wheel and isinstance(event, QWheelEvent):
             return self._wheel(event)
         elif kind in (QEvent.Type.KeyPress, QEvent.Type.KeyRelease) and isinstance(event, QKeyEvent):
@@ -43,7 +48,18 @@ class ViewEvents(QObject):
         if kind == QEvent.Type.MouseButtonPress or not isinstance(focused, (QLineEdit, QAbstractSpinBox)):
             self.viewport.plotter.setFocus()
 
-    def _display_xy(self, event: QWheelEvent) -> tuple[float, float]:
+    def _right_click(self, event: QMouseEvent) -> None:
+        """A right press and release within a few pixels: the context menu (a right drag zooms)."""
+        if event.type() == QEvent.Type.MouseButtonPress:
+            self._right_press = event.position()
+        elif event.type() == QEvent.Type.MouseButtonRelease and self._right_press is not None:
+            moved = (event.position() - self._right_press).manhattanLength()
+            self._right_press = None
+            if moved <= 4 and self.context_menu is not None:
+                x, y = self._display_xy(event)
+                self.context_menu.open_at(x, y, event.globalPosition().toPoint())
+
+    def _display_xy(self, event: QWheelEvent | QMouseEvent) -> tuple[float, float]:
         widget = self.viewport.plotter
         ratio = widget.devicePixelRatioF()
         return event.position().x() * ratio, (widget.height() - event.position().y()) * ratio

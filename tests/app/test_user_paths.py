@@ -328,3 +328,28 @@ def test_ctrl_drag_on_the_knot_ruler_snaps_to_round_steps(window) -> None:  # ty
     QTest.mouseRelease(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.ControlModifier, end)
     knots = window.doc.object(object_id).curve.knots
     assert 0.65 in knots and 0.5 not in knots                    # 0.633 rounded to a 1/20 step
+
+
+def test_right_click_on_the_curve_offers_operations_at_the_clicked_point(window) -> None:  # type: ignore[no-untyped-def]
+    object_id = window.doc.selected_id
+    curve = window.doc.object(object_id).curve
+    point = curve.evaluate([0.4])[0]
+    QTest.mouseClick(window.plotter, Qt.MouseButton.RightButton, Qt.KeyboardModifier.NoModifier,
+                     screen_pos(window, point))
+    menu = window.view_events.context_menu.menu
+    assert menu.isVisible()
+    split = next(a for a in menu.actions() if a.text().startswith("Split at t = "))
+    t = float(split.text().split("= ")[1])
+    assert abs(t - 0.4) < 0.02                                       # the parameter under the mouse
+    menu.close()
+    split.trigger()
+    assert len(window.doc.ids()) == 2 and window.undo.undoText() == f"Split {window.doc.object(object_id).name} at {t:.4g}"
+    left, right = (window.doc.object(i).curve for i in window.doc.ids())
+    assert left.domain[1] == right.domain[0] == pytest.approx(t, abs=1e-4)      # t as shown, to 4 digits
+    cut = left.domain[1]
+    np.testing.assert_allclose(left.evaluate([cut])[0], curve.evaluate([cut])[0], atol=1e-12)
+    assert_agree(window)
+    window.undo.undo()                                               # one step
+    assert len(window.doc.ids()) == 1 and window.doc.object(object_id).curve == curve
+    QTest.mouseClick(window.plotter, Qt.MouseButton.RightButton, Qt.KeyboardModifier.NoModifier, QPoint(3, 3))
+    assert not window.view_events.context_menu.open_at(3, 3, QPoint())    # empty space: no menu
