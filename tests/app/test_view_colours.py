@@ -65,6 +65,10 @@ def double_click(window, button: Qt.MouseButton = Qt.MouseButton.LeftButton,  # 
     mouseDClick alone sends only the last two)."""
     QTest.mouseClick(window.plotter, button, Qt.KeyboardModifier.NoModifier, QPoint(*at))
     QTest.mouseDClick(window.plotter, button, Qt.KeyboardModifier.NoModifier, QPoint(*at))
+    for _ in range(100):                    # the level of detail is back to full quality (a timer)
+        if window.dragger.quality.full:
+            break
+        QTest.qWait(10)
 
 
 def type_on_view(window, keys: str) -> None:  # type: ignore[no-untyped-def]
