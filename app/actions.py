@@ -11,7 +11,7 @@ from pathlib import Path
 from typing import Any, Callable, Protocol
 
 from PyQt6.QtGui import QAction, QKeySequence, QUndoStack
-from PyQt6.QtWidgets import QDockWidget, QMainWindow, QMenu
+from PyQt6.QtWidgets import QDockWidget, QMainWindow, QMenu, QMenuBar
 
 from .exchange_actions import ExchangeActions
 from .files import FileController
@@ -82,11 +82,17 @@ def rebuild_recent(menu: QMenu, files: FileController) -> None:
     menu.setEnabled(bool(files.recent()))
 
 
+def _menu(bar: QMenuBar, title: str) -> QMenu:
+    menu = bar.addMenu(title)
+    assert menu is not None
+    return menu
+
+
 def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
-    """Create the File, Edit, Add, View and Help menus and the view toolbar of window ``w``."""
+    """Create the File, Edit, Add, Curve, View and Help menus and the view toolbar of window ``w``."""
     bar = w.menuBar()
     assert bar is not None
-    files = bar.addMenu("&File")
+    files = _menu(bar, "&File")
     files.addAction(make_action(w, "&New", t.files.new, Std.New, "Start a new design"))
     files.addAction(make_action(w, "&Open…", t.files.open, Std.Open, "Open a design file"))
     recent = QMenu("Open &Recent", w)
@@ -105,11 +111,12 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     files.addSeparator()
     files.addAction(make_action(w, "&Quit", w.close, Std.Quit, "Quit Knotwork"))
 
-    edit = bar.addMenu("&Edit")
+    edit = _menu(bar, "&Edit")
     undo = t.undo.createUndoAction(w, "&Undo")
+    redo = t.undo.createRedoAction(w, "&Redo")
+    assert undo is not None and redo is not None
     undo.setShortcut(Std.Undo)
     undo.setToolTip("Undo the last change")
-    redo = t.undo.createRedoAction(w, "&Redo")
     keys = [QKeySequence(Std.Redo), QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")]
     redo.setShortcuts(list({k.toString(): k for k in keys if not k.isEmpty()}.values()))
     redo.setToolTip("Redo the change undone last")
@@ -124,7 +131,7 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     edit.addAction(make_action(w, "Delete &Object", t.objects.delete_selected, "Ctrl+Shift+Delete",
                                "Delete the selected object"))
 
-    add = bar.addMenu("&Add")
+    add = _menu(bar, "&Add")
     add.addAction(make_action(w, "&Object…", t.edits.add_object_dialog, "Ctrl+Shift+A",
                               "Add a curve or a surface, choosing its kind and size"))
     add.addSeparator()
@@ -134,10 +141,10 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     add.addSeparator()
     add.addActions(t.operations.add_actions())
 
-    curve = bar.addMenu("&Curve")
+    curve = _menu(bar, "&Curve")
     curve.addActions(t.operations.curve_actions())
 
-    view = bar.addMenu("&View")
+    view = _menu(bar, "&View")
     toolbar = w.addToolBar("View")
     assert toolbar is not None
     toolbar.setObjectName("view-toolbar")
@@ -161,7 +168,7 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     for dock in t.docks:
         view.addAction(dock.toggleViewAction())
 
-    helpmenu = bar.addMenu("&Help")
+    helpmenu = _menu(bar, "&Help")
     helpmenu.addAction(make_action(w, "&Mouse and Keys", t.show_help, Std.HelpContents, "Mouse and keyboard help"))
     helpmenu.addAction(make_action(w, "&About Knotwork", t.about, None, "About Knotwork: version and credits"))
     menus = {m.title(): [a for a in m.actions() if not a.isSeparator()]

@@ -17,15 +17,15 @@ from core.errors import SplineError
 class Document(QObject):
     """Objects by id, in display order, plus the selection (which is not undoable)."""
 
-    object_added = pyqtSignal(int)
-    object_removed = pyqtSignal(int)
+    object_added = pyqtSignal(int, arguments=["object_id"])
+    object_removed = pyqtSignal(int, arguments=["object_id"])
     #: id, and what changed: "geometry", "display" or "name" (several may fire)
-    object_changed = pyqtSignal(int, str)
+    object_changed = pyqtSignal(int, str, arguments=["object_id", "aspect"])
     #: id and the keys of the only control points that moved or were re-weighted (the drag
     #: fast path); the document works them out by comparing the old value with the new one
-    points_moved = pyqtSignal(int, list)
-    selection_changed = pyqtSignal()
-    reset = pyqtSignal()
+    points_moved = pyqtSignal(int, list, arguments=["object_id", "keys"])
+    selection_changed = pyqtSignal(arguments=[])
+    reset = pyqtSignal(arguments=[])
 
     def __init__(self, design: Design | None = None) -> None:
         super().__init__()

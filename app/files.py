@@ -63,12 +63,12 @@ def default_new_design() -> Design:
 
 
 class FileController(QObject):
-    recent_changed = pyqtSignal()
-    path_changed = pyqtSignal()
+    recent_changed = pyqtSignal(arguments=[])
+    path_changed = pyqtSignal(arguments=[])
 
     def __init__(self, doc: Document, undo: QUndoStack, parent: QWidget, settings: QSettings, view: View,
                  messages: Messages) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.undo, self.parent_widget = doc, undo, parent
         self.settings, self.view, self.messages = settings, view, messages
         self.path: Path | None = None

@@ -5,6 +5,7 @@ import sys
 import traceback
 from pathlib import Path
 from types import TracebackType
+from typing import cast
 
 from core.examples import DEFAULT_EXAMPLE
 from core.resources import resource
@@ -27,7 +28,7 @@ def run_editor(file: str | None = None) -> int:
 
     from .main_window import MainWindow
 
-    app = QApplication.instance() or QApplication(sys.argv[:1])
+    app = cast(QApplication, QApplication.instance() or QApplication(sys.argv[:1]))
     app.setApplicationName("Knotwork")
     app.setOrganizationName("Knotwork")
 

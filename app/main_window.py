@@ -62,7 +62,9 @@ class MainWindow(QMainWindow):
         self.recovery = Recovery(self.undo, self.files.current_design, lambda: self.files.path, self.notify,
                                  recovery_folder, parent=self)
         self.hover_label = PointStatus(self.doc)
-        self.statusBar().addPermanentWidget(self.hover_label, 1)
+        status_bar = self.statusBar()
+        assert status_bar is not None
+        status_bar.addPermanentWidget(self.hover_label, 1)
         self.undo.cleanChanged.connect(self._update_title)
         self.files.path_changed.connect(self._update_title)
         self.setWindowIcon(QIcon(str(ICON)))

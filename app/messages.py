@@ -12,7 +12,9 @@ class Messages:
         self.window = window
 
     def notify(self, text: str) -> None:
-        self.window.statusBar().showMessage(text, NOTE_MS)
+        bar = self.window.statusBar()
+        assert bar is not None                      # a QMainWindow creates it on first use
+        bar.showMessage(text, NOTE_MS)
 
     def show_error(self, title: str, lines: list[str]) -> None:
         box = QMessageBox(QMessageBox.Icon.Warning, title, lines[0] if lines else title, parent=self.window)

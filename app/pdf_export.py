@@ -10,7 +10,7 @@ import os
 import sys
 from pathlib import Path
 
-from PyQt6.QtCore import QByteArray, QMarginsF, QRectF, QSizeF
+from PyQt6.QtCore import QByteArray, QCoreApplication, QMarginsF, QRectF, QSizeF
 from PyQt6.QtGui import QGuiApplication, QPageLayout, QPageSize, QPainter, QPdfWriter
 from PyQt6.QtSvg import QSvgRenderer
 from PyQt6.QtWidgets import QApplication
@@ -27,7 +27,7 @@ RESOLUTION_DPI = 96      # the SVG's 1.5 px strokes come out 0.4 mm wide; coordi
 def _application() -> QGuiApplication:
     """The running Qt application, or a headless one for the command line (a full QApplication,
     so that widgets created later in the same process still work)."""
-    app = QGuiApplication.instance()
+    app: QCoreApplication | None = QGuiApplication.instance()
     if app is None:
         if not os.environ.get("DISPLAY") and not os.environ.get("WAYLAND_DISPLAY"):
             os.environ.setdefault("QT_QPA_PLATFORM", "offscreen")

@@ -105,7 +105,7 @@ class Recovery(QObject):
                  current_path: Callable[[], Path | None], notify: Callable[[str], None],
                  folder: Path | None = None, parent: QObject | None = None,
                  idle_ms: int = IDLE_MS, max_delay_ms: int = MAX_DELAY_MS) -> None:
-        super().__init__(parent if parent is not None else undo)
+        super().__init__(parent if parent is not None else undo)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.undo, self.current_design, self.current_path, self.notify = undo, current_design, current_path, notify
         self.folder = folder or default_folder()
         stem = f"session-{os.getpid()}-{secrets.token_hex(3)}"

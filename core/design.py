@@ -238,6 +238,13 @@ def _checked_weights(weights: ArrayLike, keys: Sequence[Any], field: Any) -> NDA
 
 
 # -- questions every object kind answers the same way, written once
+def with_display(obj: DesignObject, **changes: Any) -> DesignObject:
+    """The object with some display settings changed (validated by its display class)."""
+    display: Any = obj.display
+    return replace(obj, display=replace(display, **changes))  # type: ignore[arg-type]
+
+
+
 def point_of(obj: DesignObject, key: PointKey) -> NDArray[np.float64]:
     return obj.points3d()[obj.flat_of(key)]
 

@@ -40,7 +40,9 @@ class CurveContextMenu:
 
     def build(self, object_id: int, t: float) -> QMenu:
         menu = QMenu(self.widget)
-        low, high = self.doc.object(object_id).curve.domain
+        obj = self.doc.object(object_id)
+        assert isinstance(obj, CurveObject)
+        low, high = obj.curve.domain
         inside = low < t < high
         for text, slot in ((f"Insert Knot at t = {t:.4g}", lambda: self.operations.insert_knot(t)),
                            (f"Split at t = {t:.4g}", lambda: self.operations.split(t))):

@@ -17,6 +17,7 @@ from typing import Any, Callable
 
 import numpy as np
 from PyQt6.QtGui import QUndoStack
+from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
 from vtkmodules.vtkRenderingCore import vtkPointPicker
 
@@ -68,9 +69,10 @@ class PointDragger:
         quick_press_fix.install(plotter, self.style)
         self.quality = RenderQuality(plotter, plotter.render)   # cheap frames while a button is down
         self.quality.watch_camera(self.style)
-        for event, handler in (("LeftButtonPressEvent", self._press), ("MouseMoveEvent", self._move),
-                               ("LeftButtonReleaseEvent", self._release),
-                               ("CharEvent", lambda o, e: None)):   # no VTK key bindings
+        for event, handler in ((vtkCommand.LeftButtonPressEvent, self._press),
+                               (vtkCommand.MouseMoveEvent, self._move),
+                               (vtkCommand.LeftButtonReleaseEvent, self._release),
+                               (vtkCommand.CharEvent, lambda o, e: None)):   # no VTK key bindings
             self.style.AddObserver(event, handler)
 
     # ------------------------------------------------------------------ picking
@@ -296,5 +298,6 @@ class PointDragger:
         except SplineError as exc:
             self.notify(str(exc))
             return
+        assert object_id is not None                 # a curve was selected
         self.undo.push(ReplaceObject(self.doc, object_id, obj, new, text))
         self.doc.select(object_id, position)

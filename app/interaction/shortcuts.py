@@ -7,7 +7,7 @@ keys, so the Edit menu's actions run instead.
 """
 from __future__ import annotations
 
-from PyQt6.QtCore import QEvent, QObject
+from PyQt6.QtCore import QCoreApplication, QEvent, QObject
 from PyQt6.QtGui import QKeyEvent, QKeySequence
 from PyQt6.QtWidgets import QApplication, QWidget
 
@@ -16,14 +16,14 @@ class DocumentShortcuts(QObject):
     """Install with :meth:`install`; ``sequences`` are the keys that must reach the window."""
 
     def __init__(self, window: QWidget, sequences: list[QKeySequence]) -> None:
-        super().__init__(window)
+        super().__init__(window)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.window = window
         self.sequences = [s for s in sequences if not s.isEmpty()]
 
     def install(self) -> None:
-        app = QApplication.instance()
+        app: QCoreApplication | None = QApplication.instance()
         if app is not None:
-            app.installEventFilter(self)
+            app.installEventFilter(self)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type the filter as Self
 
     def claims(self, event: QKeyEvent) -> bool:
         combo = QKeySequence(event.keyCombination())

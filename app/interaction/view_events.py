@@ -19,7 +19,7 @@ class ViewEvents(QObject):
     """Event filter installed on the view widget."""
 
     def __init__(self, viewport: Viewport, dragger: PointDragger, notify: Any, context_menu: Any = None) -> None:
-        super().__init__(viewport)
+        super().__init__(viewport)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.viewport, self.dragger, self.notify = viewport, dragger, notify
         self.context_menu = context_menu
         self._right_press: QPointF | None = None

@@ -108,7 +108,7 @@ def plotted_weights(obj: DesignObject, axis: int, point: Any) -> np.ndarray | No
 
 class BasisPlot(QWidget):
     def __init__(self, doc: Document, parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc = doc
         pg.setConfigOptions(antialias=True, background="w", foreground="k")
         self.plot = pg.PlotWidget()

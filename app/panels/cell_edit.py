@@ -34,6 +34,7 @@ def pending_text(table: QTableWidget) -> str | None:
     if edit is None or not isinstance(edit[1], QLineEdit):
         return None
     index, editor = edit
+    assert isinstance(editor, QLineEdit)
     item = table.item(index.row(), index.column())
     stored = item.text() if item is not None else ""
     return None if editor.text() == stored else editor.text()

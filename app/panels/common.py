@@ -1,13 +1,12 @@
 """Helpers shared by the panels: pushing an edit with a clear refusal, blocked-signal updates."""
 from __future__ import annotations
 
-from dataclasses import replace
 from typing import Any, Callable
 
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QWidget
 
-from core.design import DesignObject
+from core.design import DesignObject, with_display
 from core.errors import SplineError
 
 from ..commands import ReplaceObject
@@ -57,7 +56,7 @@ class Editor:
 
     def apply_display(self, text: str, **changes: Any) -> bool:
         """Change display settings of the selected object (one command)."""
-        return self.apply(text, lambda o: replace(o, display=replace(o.display, **changes)))
+        return self.apply(text, lambda o: with_display(o, **changes))
 
 
 def add_display_toggles(form: QFormLayout, editor: "Editor",

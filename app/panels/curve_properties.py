@@ -89,7 +89,7 @@ class CurveProperties(ObjectProperties):
 
     # ------------------------------------------------------------------ edits
     def _per_point_toggled(self, on: bool) -> None:
-        def edit(o: CurveObject) -> CurveObject:
+        def edit(o: Any) -> Any:
             radius = o.display.tube_radius or 0.1
             radii = tuple([radius] * o.curve.control_points.shape[0]) if on else None
             return replace(o, display=replace(o.display, radii=radii))

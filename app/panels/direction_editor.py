@@ -62,8 +62,10 @@ class DirectionEditor(QGroupBox):
         self.ruler = KnotRuler()
         self.table = QTableWidget(0, 2)
         self.table.setHorizontalHeaderLabels(["knot", "mult."])
-        self.table.horizontalHeaderItem(1).setToolTip("multiplicity of the knot value")
-        self.table.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
+        header, mult_header = self.table.horizontalHeader(), self.table.horizontalHeaderItem(1)
+        assert header is not None and mult_header is not None
+        mult_header.setToolTip("multiplicity of the knot value")
+        header.setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.table.setToolTip("The full knot vector (n + p + 1 entries); edit a value to move that knot")
         self.table.setMaximumHeight(150)
         self.table.setItemDelegateForColumn(0, ExactNumberDelegate(self.table))

@@ -28,7 +28,7 @@ class ObjectProperties(QWidget):
     DISPLAY_TOGGLES: tuple[tuple[str, str], ...] = ()
 
     def __init__(self, doc: Document, undo: QUndoStack, headers: list[str], parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.undo = doc, undo
         self.error = ErrorLabel()
         self.editor = Editor(doc, undo, self.error)
@@ -41,6 +41,10 @@ class ObjectProperties(QWidget):
 
     # ------------------------------------------------------------------ to override
     def shows(self, obj: DesignObject | None) -> bool:
+        raise NotImplementedError
+
+    def refresh(self) -> None:
+        """Every field from the selected object."""
         raise NotImplementedError
 
     def rows(self, obj: Any) -> np.ndarray:

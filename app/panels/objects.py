@@ -1,13 +1,14 @@
 """The Objects dock: the design's objects; add, duplicate, delete, rename, show/hide, select."""
 from __future__ import annotations
 
-from typing import Callable
-
 from dataclasses import replace
+from typing import Callable
 
 from PyQt6.QtCore import Qt, pyqtSignal
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QPushButton, QVBoxLayout, QWidget
+
+from core.design import with_display
 
 from ..commands import AddObject, RemoveObject, ReplaceObject
 from ..document import Document
@@ -17,11 +18,11 @@ ID_ROLE = Qt.ItemDataRole.UserRole
 
 
 class ObjectsPanel(QWidget):
-    add_requested = pyqtSignal()
+    add_requested = pyqtSignal(arguments=[])
 
     def __init__(self, doc: Document, undo: QUndoStack, notify: Callable[[str], None],
                  parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.undo, self.notify = doc, undo, notify
         self.list = QListWidget()
         self.list.setToolTip("Objects of the design: click to select, double-click or F2 to rename, "
@@ -64,7 +65,8 @@ class ObjectsPanel(QWidget):
 
     def _row_of(self, object_id: int) -> int:
         for row in range(self.list.count()):
-            if self.list.item(row).data(ID_ROLE) == object_id:
+            item = self.list.item(row)
+            if item is not None and item.data(ID_ROLE) == object_id:
                 return row
         return -1
 
@@ -76,6 +78,7 @@ class ObjectsPanel(QWidget):
             return
         obj = self.doc.object(object_id)
         item = self.list.item(row)
+        assert item is not None
         with signals_blocked(self.list):
             item.setText(obj.name)
             item.setCheckState(Qt.CheckState.Checked if obj.display.visible else Qt.CheckState.Unchecked)
@@ -98,7 +101,7 @@ class ObjectsPanel(QWidget):
         visible = item.checkState() == Qt.CheckState.Checked
         name = item.text().strip()
         if visible != obj.display.visible:
-            new = replace(obj, display=replace(obj.display, visible=visible))
+            new = with_display(obj, visible=visible)
             self.undo.push(ReplaceObject(self.doc, object_id, obj, new, ("Show " if visible else "Hide ") + obj.name))
             return
         if name == obj.name:

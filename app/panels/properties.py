@@ -37,7 +37,9 @@ class PropertiesPanel(QScrollArea):
         doc.reset.connect(self._reset)
 
     def current(self) -> QWidget:
-        return self.stack.currentWidget()
+        widget = self.stack.currentWidget()
+        assert widget is not None                    # the stack always holds its three pages
+        return widget
 
     def _panel_for_selection(self) -> QWidget:
         obj = self.doc.selected_object()

@@ -18,10 +18,10 @@ class WeightEditor(QWidget):
     """``weight_changed(value, gesture)``: ``gesture`` is a token shared by the events of one
     slider drag, so that they merge into one undo step."""
 
-    weight_changed = pyqtSignal(float, int)
+    weight_changed = pyqtSignal(float, int, arguments=["weight", "gesture"])
 
     def __init__(self, parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.spin = ExactSpinBox()
         self.spin.setRange(*WEIGHT_RANGE)
         self.spin.setSingleStep(0.1)

@@ -21,11 +21,11 @@ from .viewport import Viewport
 
 class DocumentScene(QObject):
     def __init__(self, doc: Document, viewport: Viewport) -> None:
-        super().__init__(viewport)
+        super().__init__(viewport)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.viewport = doc, viewport
         self.scene = Scene(viewport.plotter)
         self.hovered: tuple[int, Any] | None = None
-        self._connections = [
+        self._connections: list[tuple[Any, Any]] = [
             (doc.object_added, self._added), (doc.object_removed, self._removed),
             (doc.object_changed, self._changed), (doc.points_moved, self._moved),
             (doc.selection_changed, self._selection_changed), (doc.reset, self._reset),
@@ -36,11 +36,11 @@ class DocumentScene(QObject):
     def close(self) -> None:
         for signal, slot in self._connections:
             signal.disconnect(slot)
-        self._connections = []
+        self._connections.clear()
         self.scene.clear()
 
     @property
-    def views(self) -> dict[Any, Any]:
+    def views(self) -> dict[Any, Any]:      # keyed by the document's object ids
         return self.scene.views
 
     # ------------------------------------------------------------------ document -> views

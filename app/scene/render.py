@@ -61,7 +61,7 @@ def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, 
             apply_view(plotter, view or default_view(design))
         target = Path(out)
         if transparent:
-            plotter.set_background("white")        # a gradient background cannot be transparent
+            plotter.set_background("white")  # type: ignore[arg-type]  # a gradient cannot be transparent
         plotter.screenshot(str(target), transparent_background=transparent, window_size=list(size))
         return target
     finally:

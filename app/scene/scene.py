@@ -17,7 +17,7 @@ class Scene:
 
     def __init__(self, plotter: Any) -> None:
         self.plotter = plotter
-        self.views: dict[Hashable, View] = {}
+        self.views: dict[Any, View] = {}          # keyed by the caller's ids (the document's object ids)
         plotter.set_background(style.BACKGROUND, top=style.BACKGROUND_TOP)
 
     def add(self, key: Hashable, obj: DesignObject) -> View:

@@ -24,7 +24,7 @@ ZOOM_STEP = 1.1          # camera zoom per wheel notch
 
 class Viewport(QObject):
     #: emitted after each render (the status bar and profilers follow the frame rate)
-    rendered = pyqtSignal()
+    rendered = pyqtSignal(arguments=[])
 
     def __init__(self, plotter: Any) -> None:
         super().__init__(plotter)
