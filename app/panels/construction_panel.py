@@ -1,0 +1,118 @@
+"""The "Construction at t" panel: a parameter slider with Play (a QTimer stepping it), the
+parameter's value, and the curvature comb's scale and density; plus the checkable actions that
+switch the overlays on and off (for the View menu)."""
+from __future__ import annotations
+
+from typing import Any
+
+from PyQt6.QtCore import Qt, QTimer
+from PyQt6.QtGui import QAction
+from PyQt6.QtWidgets import (QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton, QSlider,
+                             QSpinBox, QToolButton, QVBoxLayout, QWidget)
+
+from .signals import signals_blocked
+
+SLIDER_STEPS = 1000      # slider positions over the domain
+PLAY_INTERVAL_MS = 30    # one Play step per timer tick (about 33 frames a second)
+PLAY_STEP = 4            # slider positions per tick: the whole domain in about 7.5 s
+
+
+def overlay_actions(overlays: Any, parent: Any) -> dict[str, QAction]:
+    """Checkable actions "Construction at t", "Curvature comb", "Strong convex hull" that switch
+    the overlays (``install_overlays``'s result) on and off."""
+    actions = {}
+    for key, text, overlay in (("construction", "Construction at t", overlays.construction),
+                               ("comb", "Curvature comb", overlays.comb),
+                               ("strong_hull", "Strong convex hull", overlays.strong_hull)):
+        action = QAction(text, parent)
+        action.setCheckable(True)
+        action.setChecked(overlay.enabled)
+        action.toggled.connect(overlay.set_enabled)
+        actions[key] = action
+    return actions
+
+
+class ConstructionPanel(QWidget):
+    """Controls of the construction (``overlays.construction``) and the comb (``overlays.comb``);
+    ``show_action`` (optional) is the construction's toggle, shown as a button here too."""
+
+    def __init__(self, overlays: Any, show_action: QAction | None = None, parent: QWidget | None = None) -> None:
+        super().__init__(parent)
+        self.construction, self.comb = overlays.construction, overlays.comb
+        self.slider = QSlider(Qt.Orientation.Horizontal)
+        self.slider.setRange(0, SLIDER_STEPS)
+        self.slider.setToolTip("The parameter t of the construction, over the curve's domain")
+        self.value_label = QLabel()
+        self.play_button = QPushButton("Play")
+        self.play_button.setCheckable(True)
+        self.timer = QTimer(self)
+        self.timer.setInterval(PLAY_INTERVAL_MS)
+        self.scale = QDoubleSpinBox()
+        self.scale.setDecimals(4)
+        self.scale.setRange(1e-4, 1e6)
+        self.scale.setValue(self.comb.scale)
+        self.scale.setToolTip("Comb: tooth length = scale × curvature")
+        self.density = QSpinBox()
+        self.density.setRange(1, 256)
+        self.density.setValue(self.comb.density)
+        self.density.setToolTip("Comb: teeth per knot span")
+        fit = QPushButton("Fit")
+        fit.setToolTip("Scale the comb so its longest tooth is a fifth of the curve's size")
+        self._layout(show_action, fit)
+        self.slider.valueChanged.connect(self._slider_moved)
+        self.play_button.toggled.connect(self.set_playing)
+        self.timer.timeout.connect(self._step)
+        self.scale.valueChanged.connect(self.comb.set_scale)
+        self.density.valueChanged.connect(self.comb.set_density)
+        fit.clicked.connect(self._fit_comb)
+        self.construction.parameter_changed.connect(self._show_fraction)
+        self._show_fraction(self.construction.fraction)
+
+    def _layout(self, show_action: QAction | None, fit: QPushButton) -> None:
+        row = QHBoxLayout()
+        if show_action is not None:
+            toggle = QToolButton()
+            toggle.setDefaultAction(show_action)
+            row.addWidget(toggle)
+        row.addWidget(self.slider, 1)
+        row.addWidget(self.value_label)
+        row.addWidget(self.play_button)
+        comb = QHBoxLayout()
+        comb.addWidget(self.scale, 1)
+        comb.addWidget(fit)
+        form = QFormLayout()
+        form.addRow("Comb scale", comb)
+        form.addRow("Comb teeth per span", self.density)
+        layout = QVBoxLayout(self)
+        layout.addLayout(row)
+        layout.addLayout(form)
+        layout.addStretch(1)
+
+    def set_playing(self, on: bool) -> None:
+        with signals_blocked(self.play_button):
+            self.play_button.setChecked(on)
+        self.play_button.setText("Pause" if on else "Play")
+        if on:
+            self.timer.start()
+        else:
+            self.timer.stop()
+
+    def _step(self) -> None:
+        self.slider.setValue((self.slider.value() + PLAY_STEP) % (SLIDER_STEPS + 1))
+
+    def _slider_moved(self, position: int) -> None:
+        self.construction.set_fraction(position / SLIDER_STEPS)
+
+    def _show_fraction(self, fraction: float) -> None:
+        with signals_blocked(self.slider):
+            self.slider.setValue(int(round(fraction * SLIDER_STEPS)))
+        obj = self.construction.curve_object()
+        if obj is None:
+            self.value_label.setText(f"{fraction:.3f} of the domain")
+        else:
+            self.value_label.setText(f"t = {self.construction.parameter(obj.curve):.4g}")
+
+    def _fit_comb(self) -> None:
+        self.comb.fit_scale()
+        with signals_blocked(self.scale):
+            self.scale.setValue(self.comb.scale)

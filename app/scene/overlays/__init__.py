@@ -1,0 +1,38 @@
+"""Overlays that show the mathematics of the selected curve on the model: the de Boor /
+de Casteljau construction at a parameter, the curvature comb and the strong convex hull.
+
+Each overlay is toggleable, follows the document's signals (every edit and every drag frame),
+updates its meshes in place and removes its actors when it is switched off or its object goes.
+:func:`install_overlays` builds them all for a window's document and viewport.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+from .comb import CurvatureComb
+from .construction import ConstructionOverlay
+from .strong_hull import StrongHullOverlay
+
+
+@dataclass
+class Overlays:
+    construction: ConstructionOverlay
+    comb: CurvatureComb
+    strong_hull: StrongHullOverlay
+
+    def all(self) -> tuple[Any, ...]:
+        return (self.construction, self.comb, self.strong_hull)
+
+    def close(self) -> None:
+        for overlay in self.all():
+            overlay.close()
+
+
+def install_overlays(doc: Any, viewport: Any) -> Overlays:
+    """All overlays of ``doc`` drawn in ``viewport``, switched off; the strong hull's active
+    span follows the construction's parameter."""
+    overlays = Overlays(ConstructionOverlay(doc, viewport), CurvatureComb(doc, viewport),
+                        StrongHullOverlay(doc, viewport))
+    overlays.construction.parameter_changed.connect(overlays.strong_hull.set_fraction)
+    return overlays

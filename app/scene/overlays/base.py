@@ -1,0 +1,79 @@
+"""What every overlay of the selected curve shares: it follows the document's signals, draws
+only while switched on and while the selected object is a visible curve, builds its actors
+once and updates their meshes in place, and asks the viewport for one coalesced render."""
+from __future__ import annotations
+
+from typing import Any
+
+from PyQt6.QtCore import QObject
+
+from core.design import CurveObject
+
+
+class CurveOverlay(QObject):
+    """Base of the overlays: subclasses implement ``_build()`` (create ``self.actors``) and
+    ``_update(obj)`` (give the meshes the object's current values)."""
+
+    def __init__(self, doc: Any, viewport: Any) -> None:
+        super().__init__(viewport)
+        self.doc, self.viewport, self.plotter = doc, viewport, viewport.plotter
+        self.enabled = False
+        self.target: int | None = None            # the id of the curve drawn, None when none
+        self.actors: dict[str, Any] = {}
+        self._connections = [
+            (doc.object_removed, self._sync), (doc.object_changed, self._sync),
+            (doc.points_moved, self._sync), (doc.selection_changed, self._sync), (doc.reset, self._sync),
+        ]
+        for signal, slot in self._connections:
+            signal.connect(slot)
+
+    def set_enabled(self, on: bool) -> None:
+        self.enabled = bool(on)
+        self._sync()
+
+    def close(self) -> None:
+        for signal, slot in self._connections:
+            signal.disconnect(slot)
+        self._connections = []
+        self._remove_actors()
+
+    def curve_object(self) -> CurveObject | None:
+        """The object drawn: the selected object when it is a visible curve."""
+        object_id = self.doc.selected_id
+        if object_id is None or object_id not in self.doc:
+            return None
+        obj = self.doc.object(object_id)
+        return obj if isinstance(obj, CurveObject) and obj.display.visible else None
+
+    def refresh(self) -> None:
+        self._sync()
+
+    def _sync(self, *_: object) -> None:
+        obj = self.curve_object() if self.enabled else None
+        if obj is None:
+            had = bool(self.actors)
+            self._remove_actors()
+            self.target = None
+            if had:
+                self.viewport.request_render()
+            return
+        if not self.actors:
+            self._build()
+        self.target = self.doc.selected_id
+        self._update(obj)
+        self.viewport.request_render()
+
+    def _remove_actors(self) -> None:
+        for actor in self.actors.values():
+            self.plotter.remove_actor(actor, render=False)
+        self.actors = {}
+
+    def _add(self, name: str, mesh: Any, **style: Any) -> None:
+        self.actors[name] = self.plotter.add_mesh(mesh, pickable=False, reset_camera=False, **style)
+
+    # ------------------------------------------------------------------ for subclasses
+    def _build(self) -> None:
+        raise NotImplementedError
+
+    def _update(self, obj: CurveObject) -> None:
+        raise NotImplementedError

@@ -1,0 +1,89 @@
+"""The curvature comb of the selected curve: at ``density`` samples per span a tooth from C(u)
+along minus the curvature vector, ``scale * kappa(u)`` long, and the envelope through the tips.
+
+The curvature vector is ``kappa N = (C'' - (C'' . T) T) / |C'|^2`` from the curve's exact
+(rational) derivatives, so a tooth's length is ``scale`` times ``core.analysis.curvature``.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+from core.curve import BSplineCurve
+from core.design import CurveObject
+from core.points import pad3
+from core.sampling import span_samples
+
+from .base import CurveOverlay
+
+COMB_COLOR = "#e377c2"
+FIT_FRACTION = 0.2       # fit_scale(): the longest tooth this fraction of the control points' size
+
+
+def curvature_vectors(curve: BSplineCurve, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Points C(u) and curvature vectors kappa N (both (m, 3)); zero where the speed vanishes."""
+    d = pad3(curve.derivatives(params, 2))
+    speed2 = np.einsum("ij,ij->i", d[1], d[1])
+    safe = np.where(speed2 > 0, speed2, 1.0)
+    along = np.einsum("ij,ij->i", d[2], d[1]) / safe
+    normal_part = d[2] - along[:, None] * d[1]
+    return d[0], np.where(speed2[:, None] > 0, normal_part / safe[:, None], 0.0)
+
+
+def comb_mesh(base: np.ndarray, tips: np.ndarray) -> pv.PolyData:
+    """Teeth (base i to tip i) and the envelope polyline through the tips."""
+    m = base.shape[0]
+    teeth = np.column_stack([np.full(m, 2), np.arange(m), np.arange(m, 2 * m)]).ravel()
+    envelope = np.concatenate([[m], np.arange(m, 2 * m)])
+    mesh = pv.PolyData(np.vstack([base, tips]))
+    mesh.lines = np.concatenate([teeth, envelope])
+    return mesh
+
+
+class CurvatureComb(CurveOverlay):
+    """Comb of the selected curve; ``scale`` (model units per unit of curvature) and ``density``
+    (teeth per span) are settings."""
+
+    def __init__(self, doc: object, viewport: object, scale: float = 1.0, density: int = 16) -> None:
+        super().__init__(doc, viewport)
+        self.scale, self.density = float(scale), int(density)
+        self.params = np.zeros(0)
+        self.mesh = pv.PolyData(np.zeros((1, 3)))
+
+    def set_scale(self, scale: float) -> None:
+        self.scale = float(scale)
+        self._sync()
+
+    def set_density(self, density: int) -> None:
+        self.density = max(1, int(density))
+        self._sync()
+
+    def fit_scale(self) -> None:
+        """Choose the scale so the longest tooth is a fifth of the control points' size."""
+        obj = self.curve_object()
+        if obj is None:
+            return
+        params = span_samples(obj.curve.direction, self.density)
+        kappa = np.linalg.norm(curvature_vectors(obj.curve, params)[1], axis=1).max()
+        pts = obj.points3d()
+        size = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
+        if kappa > 0 and size > 0:
+            self.set_scale(FIT_FRACTION * size / kappa)
+
+    def teeth(self) -> tuple[np.ndarray, np.ndarray]:
+        """Bases and tips of the teeth as drawn."""
+        m = self.params.size
+        pts = np.asarray(self.mesh.points)
+        return pts[:m], pts[m:]
+
+    def _build(self) -> None:
+        self._add("comb", self.mesh, color=COMB_COLOR, line_width=1.5)
+
+    def _update(self, obj: CurveObject) -> None:
+        self.params = span_samples(obj.curve.direction, self.density)
+        base, kvec = curvature_vectors(obj.curve, self.params)
+        tips = base - self.scale * kvec          # teeth point away from the centre of curvature
+        if self.mesh.n_points == 2 * base.shape[0]:
+            self.mesh.points = np.vstack([base, tips])
+        else:
+            self.mesh.copy_from(comb_mesh(base, tips))
