@@ -64,7 +64,8 @@ class ConstructionPanel(QWidget):
         self.timer.timeout.connect(self._step)
         self.scale.valueChanged.connect(self.comb.set_scale)
         self.density.valueChanged.connect(self.comb.set_density)
-        fit.clicked.connect(self._fit_comb)
+        fit.clicked.connect(self.comb.fit_scale)
+        self.comb.scale_changed.connect(self._show_scale)
         self.construction.parameter_changed.connect(self._show_fraction)
         self._show_fraction(self.construction.fraction)
 
@@ -112,7 +113,6 @@ class ConstructionPanel(QWidget):
         else:
             self.value_label.setText(f"t = {self.construction.parameter(obj.curve):.4g}")
 
-    def _fit_comb(self) -> None:
-        self.comb.fit_scale()
+    def _show_scale(self, scale: float) -> None:
         with signals_blocked(self.scale):
-            self.scale.setValue(self.comb.scale)
+            self.scale.setValue(scale)

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyvista as pv
+from PyQt6.QtCore import pyqtSignal
 
 from core.curve import BSplineCurve
 from core.design import CurveObject
@@ -42,16 +43,29 @@ def comb_mesh(base: np.ndarray, tips: np.ndarray) -> pv.PolyData:
 
 class CurvatureComb(CurveOverlay):
     """Comb of the selected curve; ``scale`` (model units per unit of curvature) and ``density``
-    (teeth per span) are settings."""
+    (teeth per span) are settings. Until a scale is set, the first time the comb is shown it
+    fits its scale to the curve (:meth:`fit_scale`)."""
+
+    #: the scale changed (set or fitted)
+    scale_changed = pyqtSignal(float)
 
     def __init__(self, doc: object, viewport: object, scale: float = 1.0, density: int = 16) -> None:
         super().__init__(doc, viewport)
         self.scale, self.density = float(scale), int(density)
+        self._scale_chosen = False
         self.params = np.zeros(0)
         self.mesh = pv.PolyData(np.zeros((1, 3)))
 
+    def set_enabled(self, on: bool) -> None:
+        super().set_enabled(on)
+        if on and not self._scale_chosen:
+            self.fit_scale()
+
     def set_scale(self, scale: float) -> None:
-        self.scale = float(scale)
+        self._scale_chosen = True
+        if float(scale) != self.scale:
+            self.scale = float(scale)
+            self.scale_changed.emit(self.scale)
         self._sync()
 
     def set_density(self, density: int) -> None:

@@ -71,7 +71,7 @@ class ConstructionOverlay(CurveOverlay):
         self.fraction = 0.5
         self.levels: list[np.ndarray] = []
         self.tangent = np.zeros(3)               # unit tangent at C(t) (0 where the speed vanishes)
-        self.triangle = pv.PolyData(np.zeros((1, 3)))
+        self.triangle = triangle_mesh([np.zeros((1, 3))])
         self.span_points = pv.PolyData(np.zeros((1, 3)))
         self.point = pv.PolyData(np.zeros((1, 3)))
         self.tangent_line = polyline(np.zeros((2, 3)))

@@ -1,0 +1,211 @@
+"""The overlays of the selected curve: the construction at t draws core's de Boor / de Casteljau
+points (checked against independent evaluations too), the comb's teeth are core's curvature
+times the scale, the strong hull holds the active span; each overlay follows edits and drags in
+place and adds / removes its actors with its toggle and with its object."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from app.panels.construction_panel import SLIDER_STEPS, ConstructionPanel, overlay_actions
+from app.scene.overlays import install_overlays
+from core.analysis import curvature
+from core.bezier import bezier_curve, de_boor, de_casteljau
+from core.constructions import circle
+from core.curve import BSplineCurve
+from core.design import CurveObject, Design, SurfaceObject, with_point
+from core.hull import convex_hull
+from core.points import pad3
+from core.surface import BSplineSurface
+
+from .conftest import drag, save_grab, screen_pos
+
+
+@pytest.fixture
+def overlays(window):  # type: ignore[no-untyped-def]
+    made = install_overlays(window.doc, window.viewport)
+    yield made
+    made.close()
+
+
+def shown_actors(window) -> list:  # type: ignore[no-untyped-def]
+    return list(window.plotter.renderer.actors.values())
+
+
+def selected_curve(window) -> BSplineCurve:  # type: ignore[no-untyped-def]
+    return window.doc.object(window.doc.selected_id).curve
+
+
+def load_curve(window, curve: BSplineCurve) -> None:  # type: ignore[no-untyped-def]
+    window.load_design(Design((CurveObject("c", curve),)))
+
+
+def test_construction_draws_the_de_boor_triangle(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    construction = overlays.construction
+    construction.set_enabled(True)
+    construction.set_fraction(0.3)
+    curve = selected_curve(window)
+    t = curve.domain[0] + 0.3 * (curve.domain[1] - curve.domain[0])
+    expected = [pad3(level) for level in de_boor(curve, t)]
+    np.testing.assert_allclose(np.asarray(construction.triangle.points), np.vstack(expected), atol=1e-12)
+    assert [len(level) for level in construction.levels] == [4, 3, 2, 1]
+    levels = np.asarray(construction.triangle.point_data["level"])
+    np.testing.assert_array_equal(levels, np.repeat(np.arange(4), [4, 3, 2, 1]))
+    # independent references: C(t) from the curve's evaluation, the span's points from the knots
+    np.testing.assert_allclose(np.asarray(construction.point.points)[0], pad3(curve.evaluate([t]))[0],
+                               atol=1e-12)
+    span = int(np.searchsorted(curve.knots, t, side="right")) - 1
+    np.testing.assert_allclose(np.asarray(construction.span_points.points),
+                               pad3(curve.control_points[span - 3: span + 1]))
+    tangent = pad3(curve.derivatives([t], 1)[1])[0]
+    np.testing.assert_allclose(construction.tangent, tangent / np.linalg.norm(tangent), atol=1e-12)
+
+
+def test_construction_of_a_rational_bezier_is_de_casteljau(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    pts, w = [[0, 0, 0], [1, 2, 0], [3, 2, 1], [4, 0, 0]], [1.0, 3.0, 0.5, 1.0]
+    load_curve(window, BSplineCurve(pts, 3, weights=w))
+    overlays.construction.set_enabled(True)
+    overlays.construction.set_fraction(0.75)
+    expected = np.vstack(de_casteljau(pts, 0.75, w))
+    np.testing.assert_allclose(np.asarray(overlays.construction.triangle.points), expected, atol=1e-12)
+    np.testing.assert_allclose(np.asarray(overlays.construction.point.points)[0],
+                               bezier_curve(pts, [0.75], w)[0], atol=1e-12)
+
+
+def test_construction_follows_a_drag_in_place(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
+    construction = overlays.construction
+    construction.set_enabled(True)
+    construction.set_fraction(0.5)
+    actor, before = construction.actors["triangle"], np.asarray(construction.triangle.points).copy()
+    count = len(shown_actors(window))
+    start = screen_pos(window, window.doc.object(window.doc.selected_id).points3d()[3])
+    drag(window, start, start + type(start)(0, 60))
+    qtbot.wait(50)
+    curve = selected_curve(window)
+    assert not np.allclose(curve.control_points[3], [3, 2, 0])     # the drag moved point 3
+    t = curve.domain[0] + 0.5 * (curve.domain[1] - curve.domain[0])
+    after = np.asarray(construction.triangle.points)
+    assert not np.allclose(after, before)
+    np.testing.assert_allclose(after, np.vstack([pad3(x) for x in de_boor(curve, t)]), atol=1e-12)
+    assert construction.actors["triangle"] is actor and len(shown_actors(window)) == count
+
+
+def test_construction_follows_the_degree(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    overlays.construction.set_enabled(True)
+    object_id = window.doc.selected_id
+    obj = window.doc.object(object_id)
+    window.doc.set_object(object_id, obj.with_geometry(obj.curve.with_degree(5)))
+    assert overlays.construction.triangle.n_points == 6 * 7 // 2
+
+
+@pytest.mark.parametrize("name", ["construction", "comb", "strong_hull"])
+def test_actors_come_and_go_with_toggle_object_and_selection(window, overlays, name) -> None:  # type: ignore[no-untyped-def]
+    overlay = getattr(overlays, name)
+    before = len(shown_actors(window))
+    overlay.set_enabled(True)
+    added = list(overlay.actors.values())
+    assert added and all(a in shown_actors(window) for a in added)
+    overlay.set_enabled(False)
+    assert not overlay.actors and len(shown_actors(window)) == before
+    overlay.set_enabled(True)
+    window.doc.remove_object(window.doc.selected_id)             # its object goes: so do its actors
+    assert not overlay.actors and overlay.target is None
+    surface = SurfaceObject("s", BSplineSurface(np.random.default_rng(1).normal(size=(4, 4, 3)), 3))
+    window.doc.select(window.doc.insert_object(surface))          # a surface: nothing to draw
+    assert not overlay.actors
+    curve_id = window.doc.insert_object(CurveObject("c", BSplineCurve(np.eye(3) * [1, 2, 3], 2)))
+    window.doc.select(curve_id)
+    assert overlay.actors and overlay.target == curve_id
+
+
+def test_comb_teeth_are_curvature_times_scale(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    comb = overlays.comb
+    comb.set_density(9)
+    comb.set_scale(0.7)
+    comb.set_enabled(True)
+    curve = selected_curve(window)
+    base, tips = comb.teeth()
+    np.testing.assert_allclose(base, pad3(curve.evaluate(comb.params)), atol=1e-12)
+    lengths = np.linalg.norm(tips - base, axis=1)
+    np.testing.assert_allclose(lengths, 0.7 * curvature(curve, comb.params), rtol=1e-9, atol=1e-12)
+    tangents = pad3(curve.derivatives(comb.params, 1)[1])
+    np.testing.assert_allclose(np.einsum("ij,ij->i", tips - base, tangents), 0, atol=1e-9)
+    spans = np.unique(curve.knots).size - 1
+    assert comb.params.size == 9 * spans + 1
+
+
+def test_comb_of_a_circle_points_outwards(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    load_curve(window, circle(2.0))
+    overlays.comb.set_scale(1.5)
+    overlays.comb.set_enabled(True)
+    _, tips = overlays.comb.teeth()
+    # curvature 1/2 everywhere: every tip lies 1.5 / 2 outside the circle of radius 2
+    np.testing.assert_allclose(np.linalg.norm(tips[:, :2], axis=1), 2.0 + 1.5 / 2.0, rtol=1e-9)
+    overlays.comb.fit_scale()
+    base, tips = overlays.comb.teeth()
+    assert np.linalg.norm(tips - base, axis=1).max() == pytest.approx(0.2 * np.hypot(4, 4))
+
+
+def test_comb_follows_an_edit(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    comb = overlays.comb
+    comb.set_enabled(True)
+    fitted = comb.scale
+    object_id = window.doc.selected_id
+    window.doc.set_object(object_id, with_point(window.doc.object(object_id), 2, [2, -4, 0]))
+    curve = selected_curve(window)
+    base, tips = comb.teeth()
+    assert comb.scale == fitted                                  # fitted once, not on every edit
+    np.testing.assert_allclose(np.linalg.norm(tips - base, axis=1), fitted * curvature(curve, comb.params),
+                               rtol=1e-9, atol=1e-12)
+
+
+def test_strong_hull_active_span_holds_the_construction_point(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    overlays.strong_hull.set_enabled(True)
+    overlays.construction.set_enabled(True)
+    curve = selected_curve(window)
+    for fraction in (0.1, 0.45, 0.9):
+        overlays.construction.set_fraction(fraction)           # the hull follows the construction
+        hull = overlays.strong_hull
+        assert hull.fraction == fraction and hull.span_count == 4
+        span_points = pad3(curve.control_points[hull.active_span - 3: hull.active_span + 1])
+        np.testing.assert_allclose(np.asarray(overlays.construction.span_points.points), span_points)
+        drawn = np.asarray(hull.active_mesh.points)
+        assert convex_hull(span_points).contains(drawn).all()
+        c = np.asarray(overlays.construction.point.points)
+        assert convex_hull(drawn).contains(c).all()
+
+
+def test_panel_slider_play_and_actions(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
+    actions = overlay_actions(overlays, window)
+    panel = ConstructionPanel(overlays, actions["construction"])
+    qtbot.addWidget(panel)
+    actions["construction"].setChecked(True)
+    assert overlays.construction.enabled and overlays.construction.actors
+    panel.slider.setValue(SLIDER_STEPS // 4)
+    assert overlays.construction.fraction == 0.25
+    assert panel.value_label.text() == "t = 0.25"
+    panel.play_button.click()
+    qtbot.waitUntil(lambda: overlays.construction.fraction > 0.3, timeout=3000)
+    panel.play_button.click()
+    assert not panel.timer.isActive()
+    panel.scale.setValue(2.5)
+    panel.density.setValue(5)
+    assert (overlays.comb.scale, overlays.comb.density) == (2.5, 5)
+    actions["comb"].setChecked(True)
+    actions["strong_hull"].setChecked(True)
+    assert overlays.comb.actors and overlays.strong_hull.actors
+    assert save_grab(window, "overlays").exists()
+    actions["construction"].setChecked(False)
+    assert not overlays.construction.actors
+
+
+def test_comb_fits_its_scale_when_first_shown(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
+    load_curve(window, circle(2.0))
+    panel = ConstructionPanel(overlays)
+    qtbot.addWidget(panel)
+    overlays.comb.set_enabled(True)
+    base, tips = overlays.comb.teeth()
+    # radius 2: curvature 1/2; the longest tooth is a fifth of the control points' diagonal
+    assert overlays.comb.scale == pytest.approx(0.2 * np.hypot(4, 4) * 2)
+    assert panel.scale.value() == pytest.approx(overlays.comb.scale, abs=1e-4)
+    np.testing.assert_allclose(np.linalg.norm(tips - base, axis=1), 0.2 * np.hypot(4, 4), rtol=1e-9)
