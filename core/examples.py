@@ -12,6 +12,7 @@ from .curve import BSplineCurve
 from .design import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 from .fitting import interpolate
 from .io import save_design
+from .seed_examples import SEED_EXAMPLES
 from .surface import BSplineSurface
 
 SEVEN = np.array([[0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 2, 0], [4, -1, 0], [5, 2, 0], [6, 0, 0]], float)
@@ -206,6 +207,7 @@ EXAMPLES = {
     "right-angle-tube.json": right_angle_tube,
     "tubes.json": tubes,
     "bezier-patch.json": bezier_patch,
+    **SEED_EXAMPLES,
 }
 
 
