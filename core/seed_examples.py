@@ -8,6 +8,7 @@ from .cubics import catmull_rom, composite_bezier, cubic_through_four, hermite, 
 from .curve import BSplineCurve
 from .design import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 from .fitting import interpolate
+from .ops import to_bezier_segments
 from .surface import BSplineSurface
 
 #: data points shared by the cubic constructions of seed 001 (x increasing, a wave in y)
@@ -116,21 +117,24 @@ def de_casteljau_three_quarters() -> Design:
 
 
 def polynomial_wiggle() -> Design:
-    x = np.arange(11.0)
-    data = np.column_stack([x, np.where((x > 3) & (x < 7), 3.0, 0.0), np.zeros(11)])
+    x = np.arange(7.0)
+    data = np.column_stack([x, np.where((x >= 2) & (x <= 4), 2.0, 0.0), np.zeros(7)])
     return Design((_data_points("data points", data),
-                   _curve("one polynomial of degree 10", interpolate(data, 10, "uniform"), "#d62728",
-                          show_polygon=False, show_points=False),
+                   _curve("one polynomial of degree 6", interpolate(data, 6, "uniform"), "#d62728",
+                          show_polygon=False, show_points=False, samples_per_span=192),
                    _curve("cubic B-spline", interpolate(data, 3, "uniform"), "#1f77b4",
                           show_polygon=False, show_points=False)),
-                  description="Seed 002: interpolating eleven points with one polynomial of degree "
-                              "10 wiggles (red); a cubic B-spline through them does not (blue)")
+                  description="Seed 002: interpolating seven points with one polynomial of degree 6 "
+                              "wiggles (red); a cubic B-spline through them wiggles far less (blue)")
 
 
 def joined_bezier_segments() -> Design:
-    segments = np.array([[[0, 0, 0], [1, 2, 0], [2, 2, 0], [3, 0, 0]],
-                         [[3, 0, 0], [3.5, -2, 0], [5, -1, 0], [6, 1, 0]],
-                         [[6, 1, 0], [6.5, 2, 0], [8, 2, 0], [9, 0, 0]]], float)
+    """The Bézier pieces of a uniform cubic (C2 on equal intervals), bent at the joints; joining
+    them with C0, C1 and C2 restores more and more of the original's smoothness."""
+    smooth = BSplineCurve([[0, 0, 0], [1, 2, 0], [3, 2, 0], [4, -1, 0], [6, -1, 0], [7, 1, 0]], 3, mode="open")
+    segments = np.array([points for points, _ in to_bezier_segments(smooth)])
+    segments[1] += [[0.5, 0.8, 0], [0, 0.6, 0], [0, -0.7, 0], [0, 0, 0]]
+    segments[2] += [[0, -0.6, 0], [0.4, 0.9, 0], [0, -0.8, 0], [0, 0, 0]]
     colors = ("#d62728", "#ff7f0e", "#2ca02c")
     objects = tuple(_curve(f"C{k} joins", composite_bezier(segments + [0, -4.0 * k, 0], k), colors[k])
                     for k in range(3))

@@ -68,10 +68,10 @@ def test_classic_cubics_pass_through_their_points() -> None:
 def test_polynomial_wiggles_more_than_the_spline() -> None:
     design = se.polynomial_wiggle()
     poly, spline = design.objects[1].curve, design.objects[2].curve
-    assert poly.degree == 10 and poly.control_points.shape[0] == 11        # one polynomial piece
+    assert poly.degree == 6 and poly.control_points.shape[0] == 7          # one polynomial piece
     u = np.linspace(0, 1, 4001)
-    overshoot = [max(c.evaluate(u)[:, 1].max() - 3, -c.evaluate(u)[:, 1].min()) for c in (poly, spline)]
-    assert overshoot[0] > 3 * overshoot[1]
+    overshoot = [max(c.evaluate(u)[:, 1].max() - 2, -c.evaluate(u)[:, 1].min()) for c in (poly, spline)]
+    assert overshoot[0] > 2 * overshoot[1]                   # "far less": at most half
 
 
 def test_weights_below_one_push_the_curve_away() -> None:
