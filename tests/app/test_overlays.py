@@ -209,3 +209,16 @@ def test_comb_fits_its_scale_when_first_shown(window, overlays, qtbot) -> None: 
     assert overlays.comb.scale == pytest.approx(0.2 * np.hypot(4, 4) * 2)
     assert panel.scale.value() == pytest.approx(overlays.comb.scale, abs=1e-4)
     np.testing.assert_allclose(np.linalg.norm(tips - base, axis=1), 0.2 * np.hypot(4, 4), rtol=1e-9)
+
+
+def test_basis_plot_line_follows_the_parameter(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    from app.panels.parameter_line import ParameterLine
+
+    marker = ParameterLine(window.basis_plot, overlays.construction)
+    assert not marker.line.isVisible()
+    overlays.construction.set_enabled(True)
+    overlays.construction.set_fraction(0.4)
+    lo, hi = selected_curve(window).domain
+    assert marker.line.isVisible() and marker.line.value() == pytest.approx(lo + 0.4 * (hi - lo))
+    overlays.construction.set_enabled(False)
+    assert not marker.line.isVisible()

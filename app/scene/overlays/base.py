@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from typing import Any
 
-from PyQt6.QtCore import QObject
+from PyQt6.QtCore import QObject, pyqtSignal
 
 from core.design import CurveObject
 
@@ -13,6 +13,9 @@ from core.design import CurveObject
 class CurveOverlay(QObject):
     """Base of the overlays: subclasses implement ``_build()`` (create ``self.actors``) and
     ``_update(obj)`` (give the meshes the object's current values)."""
+
+    #: after each refresh: whether the overlay is drawn now
+    drawn = pyqtSignal(bool)
 
     def __init__(self, doc: Any, viewport: Any) -> None:
         super().__init__(viewport)
@@ -56,12 +59,14 @@ class CurveOverlay(QObject):
             self.target = None
             if had:
                 self.viewport.request_render()
+            self.drawn.emit(False)
             return
         if not self.actors:
             self._build()
         self.target = self.doc.selected_id
         self._update(obj)
         self.viewport.request_render()
+        self.drawn.emit(True)
 
     def _remove_actors(self) -> None:
         for actor in self.actors.values():
