@@ -65,8 +65,8 @@ def classic_cubics() -> Design:
     tangents = np.gradient(WAVE, np.linspace(0, 1, len(WAVE)), axis=0)
     below = np.array([0, -4.0, 0])
     return Design((
-        _data_points("data points", WAVE),
         _curve("natural cubic", natural_cubic(WAVE), "#1f77b4"),
+        _data_points("data points", WAVE),
         _data_points("data points (Hermite)", WAVE + below),
         _curve("Hermite", hermite(WAVE + below, tangents, np.linspace(0, 1, len(WAVE))), "#ff7f0e"),
         _data_points("data points (Catmull-Rom)", WAVE + 2 * below),
@@ -119,11 +119,11 @@ def de_casteljau_three_quarters() -> Design:
 def polynomial_wiggle() -> Design:
     x = np.arange(7.0)
     data = np.column_stack([x, np.where((x >= 2) & (x <= 4), 2.0, 0.0), np.zeros(7)])
-    return Design((_data_points("data points", data),
-                   _curve("one polynomial of degree 6", interpolate(data, 6, "uniform"), "#d62728",
+    return Design((_curve("one polynomial of degree 6", interpolate(data, 6, "uniform"), "#d62728",
                           show_polygon=False, show_points=False, samples_per_span=192),
                    _curve("cubic B-spline", interpolate(data, 3, "uniform"), "#1f77b4",
-                          show_polygon=False, show_points=False)),
+                          show_polygon=False, show_points=False),
+                   _data_points("data points", data)),
                   description="Seed 002: interpolating seven points with one polynomial of degree 6 "
                               "wiggles (red); a cubic B-spline through them wiggles far less (blue)")
 

@@ -222,3 +222,29 @@ def test_basis_plot_line_follows_the_parameter(window, overlays) -> None:  # typ
     assert marker.line.isVisible() and marker.line.value() == pytest.approx(lo + 0.4 * (hi - lo))
     overlays.construction.set_enabled(False)
     assert not marker.line.isVisible()
+
+
+def test_window_wiring_menus_dock_and_examples(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from app.overlay_ui import install_overlay_ui, menu_named, open_example
+    from core.resources import resource
+
+    ui = install_overlay_ui(window)
+    try:
+        view_texts = [a.text() for a in menu_named(window, "View").actions()]
+        assert {"Construction at t", "Curvature comb", "Strong convex hull"} <= set(view_texts)
+        assert menu_named(window, "Help").actions()[0] is ui.gallery_action
+        assert not ui.dock.isVisible()
+        ui.actions["construction"].trigger()
+        assert ui.dock.isVisible() and ui.overlays.construction.actors
+        assert open_example(window, ui, resource("examples") / "de-casteljau-075.json")
+        assert window.files.path is None                   # an untitled copy, not the shipped file
+        assert ui.overlays.construction.fraction == 0.75
+        curve = selected_curve(window)
+        np.testing.assert_allclose(np.asarray(ui.overlays.construction.triangle.points),
+                                   np.vstack(de_casteljau(curve.control_points, 0.75)), atol=1e-12)
+        assert open_example(window, ui, resource("examples") / "polynomial-wiggle.json")
+        assert ui.actions["comb"].isChecked() and ui.overlays.comb.actors
+        base, tips = ui.overlays.comb.teeth()
+        assert np.linalg.norm(tips - base, axis=1).max() > 0            # the polynomial is selected
+    finally:
+        ui.close()

@@ -67,7 +67,7 @@ def test_classic_cubics_pass_through_their_points() -> None:
 
 def test_polynomial_wiggles_more_than_the_spline() -> None:
     design = se.polynomial_wiggle()
-    poly, spline = design.objects[1].curve, design.objects[2].curve
+    poly, spline = design.objects[0].curve, design.objects[1].curve
     assert poly.degree == 6 and poly.control_points.shape[0] == 7          # one polynomial piece
     u = np.linspace(0, 1, 4001)
     overshoot = [max(c.evaluate(u)[:, 1].max() - 2, -c.evaluate(u)[:, 1].min()) for c in (poly, spline)]

@@ -1,0 +1,100 @@
+"""Wiring of the mathematics overlays into the main window (issue 12): the overlays, their View
+menu toggles, the "Construction at t" dock (shown when the construction is switched on), the
+parameter line in the basis plot and Help › Examples. ``install_overlay_ui(window)`` does it
+all after the menus are built; ``close()`` disconnects the overlays."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from PyQt6.QtCore import Qt
+from PyQt6.QtGui import QAction
+from PyQt6.QtWidgets import QDockWidget, QMenu
+
+from core.io import load_design
+
+from .panels.construction_panel import ConstructionPanel, overlay_actions
+from .panels.gallery import ExamplesGallery
+from .panels.parameter_line import ParameterLine
+from .scene.overlays import Overlays, install_overlays
+
+#: the overlay that makes an example's point, switched on when the gallery opens it:
+#: (overlay, fraction of the domain for the construction)
+EXAMPLE_OVERLAYS: dict[str, tuple[str, float | None]] = {
+    "de-casteljau-075.json": ("construction", 0.75),
+    "quadratic-de-boor.json": ("construction", 0.5),
+    "seven-point-cubic.json": ("construction", 0.5),
+    "rational-cubic-bezier.json": ("construction", 0.5),
+    "polynomial-wiggle.json": ("comb", None),
+    "joined-bezier-segments.json": ("comb", None),
+    "natural-hermite-catmull-rom.json": ("comb", None),
+    "repeated-middle-knot.json": ("strong_hull", None),
+}
+
+
+@dataclass
+class OverlayUI:
+    overlays: Overlays
+    actions: dict[str, QAction]
+    panel: ConstructionPanel
+    dock: QDockWidget
+    parameter_line: ParameterLine
+    gallery_action: QAction
+
+    def close(self) -> None:
+        self.panel.set_playing(False)
+        self.overlays.close()
+
+
+def menu_named(window: Any, title: str) -> QMenu | None:
+    for action in window.menuBar().actions():
+        if action.text().replace("&", "") == title.replace("&", ""):
+            return action.menu()
+    return None
+
+
+def install_overlay_ui(window: Any) -> OverlayUI:
+    """Overlays, toggles, dock, parameter line and gallery for a :class:`MainWindow`."""
+    overlays = install_overlays(window.doc, window.viewport)
+    actions = overlay_actions(overlays, window)
+    panel = ConstructionPanel(overlays, actions["construction"])
+    dock = QDockWidget("Construction at t", window)
+    dock.setObjectName("Construction at t")
+    dock.setWidget(panel)
+    window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
+    dock.hide()
+    actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
+    gallery = QAction("&Examples…", window)
+    gallery.setStatusTip("The lecture notes' examples: thumbnails, what each shows, which seed")
+    ui = OverlayUI(overlays, actions, panel, dock, ParameterLine(window.basis_plot, overlays.construction),
+                   gallery)
+    gallery.triggered.connect(lambda: show_gallery(window, ui))
+    view, help_menu = menu_named(window, "View"), menu_named(window, "Help")
+    if view is not None:
+        view.addSeparator()
+        for action in actions.values():
+            view.addAction(action)
+    if help_menu is not None:
+        help_menu.insertAction(help_menu.actions()[0] if help_menu.actions() else None, gallery)
+    return ui
+
+
+def show_gallery(window: Any, ui: OverlayUI) -> ExamplesGallery:
+    gallery = ExamplesGallery(lambda path: open_example(window, ui, path), window)
+    gallery.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+    gallery.show()
+    return gallery
+
+
+def open_example(window: Any, ui: OverlayUI, path: Path) -> bool:
+    """Open an example as a new, untitled design (the shipped file is never the save target),
+    with the overlay that makes its point."""
+    if not window.files.new(load_design(path)):
+        return False
+    name, fraction = EXAMPLE_OVERLAYS.get(path.name, (None, None))
+    if name is not None:
+        if fraction is not None:
+            ui.overlays.construction.set_fraction(fraction)
+        ui.actions[name].setChecked(True)
+    return True
