@@ -248,3 +248,32 @@ def test_window_wiring_menus_dock_and_examples(window, qtbot) -> None:  # type: 
         assert np.linalg.norm(tips - base, axis=1).max() > 0            # the polynomial is selected
     finally:
         ui.close()
+
+
+@pytest.mark.parametrize("mode", ["clamped", "closed"])
+def test_strong_hull_updates_only_what_a_drag_moves_and_agrees_with_core(window, overlays, mode) -> None:  # type: ignore[no-untyped-def]
+    from core.hull import strong_convex_hulls
+
+    pts = np.column_stack([np.arange(9.0), np.sin(np.arange(9.0)) * 2, np.cos(np.arange(9.0))])
+    load_curve(window, BSplineCurve(pts, 3, mode=mode))
+    hull = overlays.strong_hull
+    hull.set_enabled(True)
+    object_id = window.doc.selected_id
+    for index, xyz in ((0, [0, 3, 1]), (4, [4, -3, 2]), (8, [8, 1, -2])):
+        window.doc.set_object(object_id, with_point(window.doc.object(object_id), index, xyz))
+        curve = selected_curve(window)
+        expected = strong_convex_hulls(curve)
+        drawn = np.asarray(hull.hulls_mesh.points)
+        assert drawn.shape[0] == sum(len(h.vertices) for h in expected)
+        np.testing.assert_allclose(drawn, np.vstack([pad3(h.vertices) for h in expected]))
+
+
+def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    from app.scene.overlays.comb import MAX_TEETH
+
+    t = np.linspace(0, 20 * np.pi, 1000)
+    load_curve(window, BSplineCurve(np.column_stack([t, np.sin(t), 0 * t]), 3))
+    overlays.comb.set_density(16)
+    overlays.comb.set_enabled(True)
+    spans = 997
+    assert overlays.comb.params.size == (MAX_TEETH // spans) * spans + 1 <= MAX_TEETH + 1

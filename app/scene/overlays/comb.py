@@ -19,6 +19,13 @@ from .base import CurveOverlay
 
 COMB_COLOR = "#e377c2"
 FIT_FRACTION = 0.2       # fit_scale(): the longest tooth this fraction of the control points' size
+MAX_TEETH = 4000         # long curves get fewer teeth per span: drawing 10^4 lines halves the frame rate
+
+
+def comb_parameters(curve: BSplineCurve, density: int) -> np.ndarray:
+    """``density`` teeth per span, fewer when the whole comb would pass ``MAX_TEETH``."""
+    spans = max(1, curve.span_basis.spans.size)
+    return span_samples(curve.direction, max(1, min(int(density), MAX_TEETH // spans)))
 
 
 def curvature_vectors(curve: BSplineCurve, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -43,8 +50,8 @@ def comb_mesh(base: np.ndarray, tips: np.ndarray) -> pv.PolyData:
 
 class CurvatureComb(CurveOverlay):
     """Comb of the selected curve; ``scale`` (model units per unit of curvature) and ``density``
-    (teeth per span) are settings. Until a scale is set, the first time the comb is shown it
-    fits its scale to the curve (:meth:`fit_scale`)."""
+    (teeth per span, capped at ``MAX_TEETH`` in all) are settings. Until a scale is set, the
+    first time the comb is shown it fits its scale to the curve (:meth:`fit_scale`)."""
 
     #: the scale changed (set or fitted)
     scale_changed = pyqtSignal(float)
@@ -77,7 +84,7 @@ class CurvatureComb(CurveOverlay):
         obj = self.curve_object()
         if obj is None:
             return
-        params = span_samples(obj.curve.direction, self.density)
+        params = comb_parameters(obj.curve, self.density)
         kappa = np.linalg.norm(curvature_vectors(obj.curve, params)[1], axis=1).max()
         pts = obj.points3d()
         size = float(np.linalg.norm(pts.max(axis=0) - pts.min(axis=0)))
@@ -93,8 +100,8 @@ class CurvatureComb(CurveOverlay):
     def _build(self) -> None:
         self._add("comb", self.mesh, color=COMB_COLOR, line_width=1.5)
 
-    def _update(self, obj: CurveObject) -> None:
-        self.params = span_samples(obj.curve.direction, self.density)
+    def _update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
+        self.params = comb_parameters(obj.curve, self.density)
         base, kvec = curvature_vectors(obj.curve, self.params)
         tips = base - self.scale * kvec          # teeth point away from the centre of curvature
         if self.mesh.n_points == 2 * base.shape[0]:

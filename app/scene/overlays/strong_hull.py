@@ -1,13 +1,20 @@
 """The strong convex hull of the selected curve: each span lies in the hull of its p + 1
-control points (``core.hull.strong_convex_hulls``), drawn translucent; the active span (the one
-holding the construction's parameter) stronger."""
+control points (the strong convex hull property, The NURBS Book §2.2 P2.4 and §4.2), drawn
+translucent; the active span (the one holding the construction's parameter) stronger.
+
+A drag recomputes only the hulls of the spans the moved points support (p + 1 per point) and
+reassembles one mesh from the cached pieces, so a long curve costs a few Qhull calls per frame.
+"""
 from __future__ import annotations
+
+from typing import Any
 
 import numpy as np
 import pyvista as pv
 
+from core.curve import BSplineCurve
 from core.design import CurveObject
-from core.hull import convex_hull, strong_convex_hulls
+from core.hull import Hull, convex_hull
 from core.points import pad3
 
 from .. import style
@@ -15,10 +22,41 @@ from ..meshes import hull_mesh
 from .base import CurveOverlay
 
 ACTIVE_OPACITY = 0.45
+EMPTY = np.empty((0, 3))
 
 
-def merged_hulls(meshes: list[pv.PolyData]) -> pv.PolyData:
-    return meshes[0].merge(meshes[1:], merge_points=False) if len(meshes) > 1 else meshes[0]
+def hull_pieces(hull: Hull) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(vertices (k, 3), triangles (t, 3), segments (s, 2)) of one hull, local indices."""
+    verts = pad3(hull.vertices)
+    tris = hull.triangles if hull.kind in ("polyhedron", "polygon") else np.empty((0, 3), np.intp)
+    segs = np.array([[0, 1]]) if hull.kind == "segment" else np.empty((0, 2), np.intp)
+    return verts, tris, segs
+
+
+def assemble(pieces: list[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> pv.PolyData:
+    """One mesh of many hulls: their vertices stacked, their cells offset."""
+    counts = np.array([p[0].shape[0] for p in pieces])
+    offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
+    points = np.vstack([p[0] for p in pieces]) if pieces else EMPTY
+    tris = np.vstack([p[1] + o for p, o in zip(pieces, offsets)] + [np.empty((0, 3), np.intp)])
+    segs = np.vstack([p[2] + o for p, o in zip(pieces, offsets)] + [np.empty((0, 2), np.intp)])
+    mesh = pv.PolyData(points if len(points) else np.zeros((1, 3)))
+    if len(tris):
+        mesh.faces = np.column_stack([np.full(len(tris), 3), tris]).ravel()
+    if len(segs):
+        mesh.lines = np.column_stack([np.full(len(segs), 2), segs]).ravel()
+    return mesh
+
+
+def affected_spans(curve: BSplineCurve, spans: np.ndarray, moved: list[int]) -> np.ndarray:
+    """Positions in ``spans`` of the spans supported by the moved user points (closed curves:
+    a point of the first p also appears wrapped at index + n)."""
+    p, n = curve.degree, curve.control_points.shape[0]
+    wrapped = np.asarray(moved, dtype=np.intp)
+    if curve.mode == "closed":
+        wrapped = np.concatenate([wrapped, wrapped[wrapped < p] + n])
+    support = (wrapped[None, :] >= spans[:, None] - p) & (wrapped[None, :] <= spans[:, None])
+    return np.flatnonzero(support.any(axis=1))
 
 
 class StrongHullOverlay(CurveOverlay):
@@ -31,6 +69,8 @@ class StrongHullOverlay(CurveOverlay):
         self.span_count = 0
         self.hulls_mesh = pv.PolyData(np.zeros((1, 3)))
         self.active_mesh = pv.PolyData(np.zeros((1, 3)))
+        self._pieces: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+        self._structure: Any = None              # what the cached pieces belong to
 
     def set_fraction(self, fraction: float) -> None:
         """The active span is the one holding this fraction of the domain."""
@@ -43,14 +83,21 @@ class StrongHullOverlay(CurveOverlay):
         self._add("active", self.active_mesh, color="#17becf", opacity=ACTIVE_OPACITY,
                   show_edges=True, edge_color="#17becf", line_width=2)
 
-    def _update(self, obj: CurveObject) -> None:
+    def _update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
         curve = obj.curve
-        hulls = strong_convex_hulls(curve)
-        self.span_count = len(hulls)
-        self.hulls_mesh.copy_from(merged_hulls([hull_mesh(h) for h in hulls]))
+        p, spans = curve.degree, curve.span_basis.spans
+        points = curve.wrapped_control_points
+        structure = (self.target, curve.knots.tobytes(), p, curve.mode, points.shape)
+        if moved is None or structure != self._structure or len(self._pieces) != len(spans):
+            redo = np.arange(len(spans))
+            self._pieces = [(EMPTY, np.empty((0, 3), np.intp), np.empty((0, 2), np.intp))] * len(spans)
+        else:
+            redo = affected_spans(curve, spans, moved)
+        for k in redo:
+            self._pieces[k] = hull_pieces(convex_hull(points[spans[k] - p: spans[k] + 1]))
+        self._structure, self.span_count = structure, len(spans)
+        self.hulls_mesh.copy_from(assemble(self._pieces))
         a, b = curve.domain
-        u = curve.parameters([a + self.fraction * (b - a)])
-        self.active_span = int(curve.direction.spans(u)[0])
-        p = curve.degree
-        span_points = pad3(curve.wrapped_control_points[self.active_span - p: self.active_span + 1])
+        self.active_span = int(curve.direction.spans(curve.parameters([a + self.fraction * (b - a)]))[0])
+        span_points = pad3(points[self.active_span - p: self.active_span + 1])
         self.active_mesh.copy_from(hull_mesh(convex_hull(span_points)))

@@ -1,0 +1,105 @@
+"""Drag speed with the mathematics overlays on (headless, under a virtual X display).
+
+The editor benchmark's 1000-point cubic (~10^4 samples), dragged 200 steps with no overlay and
+with each overlay (construction at t, curvature comb at 16 teeth per span, strong convex hull)
+and all three: the median time from a mouse move to the meshes being updated, its ratio to one
+render of the scene (the editor's target is <= 0.1) and to the move without overlays, and the
+frames per second with rendering. Run: ``.venv/bin/python benchmarks/bench_overlays.py``.
+"""
+from __future__ import annotations
+
+import os
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+os.environ["QT_QPA_PLATFORM"] = "xcb"
+
+
+def drag_timings(window, world_point: np.ndarray, steps: int = 200) -> tuple[float, float, float]:  # type: ignore[no-untyped-def]
+    """(median render, median move -> meshes updated, frames per second) of a scripted drag
+    (bench_editor.py's, rendering through the viewport)."""
+    import time
+
+    from PyQt6.QtCore import QPoint, Qt
+    from PyQt6.QtTest import QTest
+
+    from app.scene.projection import world_to_display
+
+    renders = []
+    for _ in range(15):
+        start = time.perf_counter()
+        window.plotter.render()
+        renders.append(time.perf_counter() - start)
+    xy = world_to_display(window.plotter.renderer, world_point[None])[0]
+    height, ratio = window.plotter.renderer.GetSize()[1], window.plotter.devicePixelRatioF()
+    press = QPoint(int(xy[0] / ratio), int((height - xy[1]) / ratio))
+    widget = window.plotter
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, press)
+    if window.dragger.drag is None:
+        raise SystemExit("the benchmark's press did not pick the control point")
+    moves, target = [], press
+    frame_start = time.perf_counter()
+    for step in range(steps):
+        target = press + QPoint(int(40 * np.sin(step / 10)), int(step % 50))
+        begin = time.perf_counter()
+        QTest.mouseMove(widget, target)
+        moves.append(time.perf_counter() - begin)
+        window.plotter.render()                     # one frame per step
+    frames = steps / (time.perf_counter() - frame_start)
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, target)
+    return float(np.median(renders)), float(np.median(moves)), frames
+
+
+def main() -> None:
+    display = None
+    if not os.environ.get("DISPLAY"):
+        from pyvirtualdisplay import Display
+
+        display = Display(visible=False, size=(1600, 1200))
+        display.start()
+    from PyQt6.QtCore import QSettings
+    from PyQt6.QtWidgets import QApplication
+
+    from app.main_window import MainWindow
+    from app.scene.overlays import install_overlays
+    from core import BSplineCurve
+    from core.design import CurveDisplay, CurveObject, Design
+
+    app = QApplication.instance() or QApplication(sys.argv[:1])
+    window = MainWindow(QSettings("/tmp/knotwork-bench-overlays.ini", QSettings.Format.IniFormat))
+    t = np.linspace(0, 20 * np.pi, 1000)
+    pts = np.column_stack([t, np.sin(t) * 3, np.zeros_like(t)])
+    design = Design((CurveObject("long", BSplineCurve(pts, 3), CurveDisplay(samples_per_span=10)),))
+    window.load_design(design)
+    window.show()
+    window.resize(1400, 900)
+    app.processEvents()
+    window.set_view("top")
+    overlays = install_overlays(window.doc, window.viewport)
+    cases = [("no overlay", ()), ("construction", ("construction",)), ("comb", ("comb",)),
+             ("strong hull", ("strong_hull",)), ("all three", ("construction", "comb", "strong_hull"))]
+    base_move = None
+    print(f"{'overlays':<14} {'render ms':>10} {'move ms':>9} {'move/render':>12} {'move/plain':>11} {'fps':>7}")
+    for label, names in cases:
+        window.load_design(design)
+        for name in ("construction", "comb", "strong_hull"):
+            getattr(overlays, name).set_enabled(name in names)
+        app.processEvents()
+        render_time, move_time, frames = drag_timings(window, pts[500])
+        base_move = base_move or move_time
+        print(f"{label:<14} {render_time * 1e3:10.2f} {move_time * 1e3:9.2f} {move_time / render_time:12.3f} "
+              f"{move_time / base_move:11.2f} {frames:7.1f}")
+    overlays.close()
+    window.undo.setClean()
+    window.close()
+    window.deleteLater()
+    app.processEvents()
+    if display is not None:
+        os._exit(0)          # leave before the virtual display goes, so Qt never sees it vanish
+
+
+if __name__ == "__main__":
+    main()
