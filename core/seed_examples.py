@@ -60,7 +60,38 @@ def weights_below_one() -> Design:
                   "the NURBS curve away from it (0.5 orange, 0.1 red; all weights 1 grey)")
 
 
+def local_modification() -> Design:
+    """Seed 000's local modification scheme: moving p3,2 of a clamped bicubic 10 x 9 net changes
+    the surface only over [u3, u7) x [v2, v6), where N3,3(u) N2,3(v) is not zero."""
+    u, v = np.meshgrid(np.arange(10.0), np.arange(9.0), indexing="ij")
+    net = np.stack([u, v, 0.4 * np.sin(u) * np.cos(v / 2)], axis=2)
+    moved = net.copy()
+    moved[3, 2, 2] += 3.0
+    return Design((
+        SurfaceObject("before", BSplineSurface(net, 3), SurfaceDisplay(color=GREY, opacity=0.5, show_net=False,
+                                                                       show_points=False)),
+        SurfaceObject("p3,2 moved up by 3", BSplineSurface(moved, 3),
+                      SurfaceDisplay(color="#ff7f0e", show_isolines=True)),
+    ), description="Seed 000: the local modification scheme: moving p3,2 changes the bicubic surface "
+                   "only where N3,3(u) N2,3(v) is not zero (grey: before)")
+
+
 # ---------------------------------------------------------------------- seed 001
+def local_control() -> Design:
+    """Seed 001's uniform cubic on ten points, and P4 moved twice (P'4, P''4): each position
+    changes only the four segments over [t4, t8)."""
+    x = np.arange(10.0)
+    pts = np.column_stack([x, np.where(x % 2 == 0, 0.0, 2.0), np.zeros(10)])
+    objects = [_curve("P0..P9", BSplineCurve(pts, 3, mode="open"), "#1f77b4")]
+    for name, dy, color in (("P'4", 2.5, "#ff7f0e"), ("P''4", 5.0, "#d62728")):
+        moved = pts.copy()
+        moved[4, 1] += dy
+        objects.append(_curve(name, BSplineCurve(moved, 3, mode="open"), color, show_polygon=False,
+                              show_points=False))
+    return Design(tuple(objects), description="Seed 001: local control of a uniform cubic on ten "
+                  "points: moving P4 (to P'4, P''4) changes only the four segments it scales")
+
+
 def classic_cubics() -> Design:
     tangents = np.gradient(WAVE, np.linspace(0, 1, len(WAVE)), axis=0)
     below = np.array([0, -4.0, 0])
@@ -147,6 +178,8 @@ SEED_EXAMPLES = {
     "surface-clamped-closed.json": surface_clamped_closed,
     "weights-below-one.json": weights_below_one,
     "natural-hermite-catmull-rom.json": classic_cubics,
+    "local-modification.json": local_modification,
+    "local-control.json": local_control,
     "rational-cubic-bezier.json": rational_cubic_bezier,
     "quadratic-de-boor.json": quadratic_de_boor,
     "twisted-cubic.json": twisted_cubic,

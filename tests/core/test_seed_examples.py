@@ -105,3 +105,24 @@ def test_curves_are_drawable(name: str) -> None:
     for obj in se.SEED_EXAMPLES[name]().objects:
         if obj.kind == "curve" and obj.curve.degree >= 2:
             assert np.all(np.isfinite(curvature(obj.curve, np.linspace(*obj.curve.domain, 50))))
+
+
+def test_local_modification_changes_only_the_support_rectangle() -> None:
+    before, after = (o.surface for o in se.local_modification().objects)
+    U, V = before.knots
+    u, v = np.linspace(0, 1, 81), np.linspace(0, 1, 61)
+    diff = np.linalg.norm(after.evaluate(u, v) - before.evaluate(u, v), axis=2)
+    inside = ((u >= U[3]) & (u < U[7]))[:, None] & ((v >= V[2]) & (v < V[6]))[None, :]
+    open_inside = ((u > U[3]) & (u < U[7]))[:, None] & ((v > V[2]) & (v < V[6]))[None, :]
+    assert np.all(diff[~inside] < 1e-12) and np.all(diff[open_inside] > 1e-12)
+    assert inside.mean() < 0.4                                   # local: well under half the surface
+
+
+def test_local_control_changes_only_four_segments() -> None:
+    base, *moved = (o.curve for o in se.local_control().objects)
+    t = base.knots
+    u = np.linspace(*base.domain, 901)
+    inside = (u > t[4]) & (u < t[8])
+    for curve in moved:
+        diff = np.linalg.norm(curve.evaluate(u) - base.evaluate(u), axis=1)
+        assert np.all(diff[~inside] < 1e-12) and np.all(diff[inside] > 1e-9)
