@@ -127,7 +127,7 @@ def quadratic_de_boor() -> Design:
 def twisted_cubic() -> Design:
     u = np.array([-1, -1 / 3, 1 / 3, 1])
     samples = np.column_stack([2 * u, 2 * u**2, 2 * u**3])
-    return Design((_curve("(2u, 2u^2, 2u^3)", cubic_through_four(samples), "#17becf", show_hull=True),),
+    return Design((_curve("twisted cubic (2u, 2u^2, 2u^3)", cubic_through_four(samples), "#17becf", show_hull=True),),
                   description="Seed 002: the twisted cubic (u, u^2, u^3), u in [-1, 1] (scaled by 2), "
                               "exactly, as one cubic Bezier curve")
 

@@ -21,7 +21,7 @@ def test_every_new_example_is_registered() -> None:
 
 
 def test_twisted_cubic_is_exact() -> None:
-    curve = curves(se.twisted_cubic())["(2u, 2u^2, 2u^3)"]
+    curve = curves(se.twisted_cubic())["twisted cubic (2u, 2u^2, 2u^3)"]
     s = np.linspace(0, 1, 101)
     u = 2 * s - 1                                      # the Bezier's [0, 1] is the seed's [-1, 1]
     np.testing.assert_allclose(curve.evaluate(s), np.column_stack([2 * u, 2 * u**2, 2 * u**3]), atol=1e-13)
