@@ -268,6 +268,22 @@ def test_strong_hull_updates_only_what_a_drag_moves_and_agrees_with_core(window,
         np.testing.assert_allclose(drawn, np.vstack([pad3(h.vertices) for h in expected]))
 
 
+def test_a_drag_recomputes_only_the_hulls_of_the_spans_it_moves(window, overlays, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    import app.scene.overlays.strong_hull as module
+
+    pts = np.column_stack([np.arange(12.0), np.sin(np.arange(12.0)), np.zeros(12)])
+    load_curve(window, BSplineCurve(pts, 3))
+    overlays.strong_hull.set_enabled(True)
+    calls: list[int] = []
+    monkeypatch.setattr(module, "convex_hull", lambda p: calls.append(len(p)) or convex_hull(p))
+    object_id = window.doc.selected_id
+    window.doc.set_object(object_id, with_point(window.doc.object(object_id), 6, [6, 3, 0]))
+    assert len(calls) == 4 + 1                      # the p + 1 spans point 6 supports, and the active span
+    calls.clear()
+    window.doc.select(object_id, 2)                 # a new selected point: nothing moved
+    assert len(calls) == 1
+
+
 def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays) -> None:  # type: ignore[no-untyped-def]
     from app.scene.overlays.comb import MAX_TEETH
 

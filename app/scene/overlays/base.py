@@ -24,8 +24,8 @@ class CurveOverlay(QObject):
         self.target: int | None = None            # the id of the curve drawn, None when none
         self.actors: dict[str, Any] = {}
         self._connections = [
-            (doc.object_removed, self._sync), (doc.object_changed, self._sync),
-            (doc.points_moved, self._moved), (doc.selection_changed, self._sync), (doc.reset, self._sync),
+            (doc.object_removed, self._sync), (doc.object_changed, self._object_changed),
+            (doc.points_moved, self._object_changed), (doc.selection_changed, self._sync), (doc.reset, self._sync),
         ]
         for signal, slot in self._connections:
             signal.connect(slot)
@@ -51,14 +51,12 @@ class CurveOverlay(QObject):
     def refresh(self) -> None:
         self._sync()
 
-    def _moved(self, object_id: int, keys: list[Any]) -> None:
-        """The drag fast path: only ``keys`` moved (an overlay may update just what they support)."""
-        if object_id == self.target:
-            self._sync(moved=[int(k) for k in keys])
-        else:
+    def _object_changed(self, object_id: int, _what: Any) -> None:
+        """Another object's edits and drags do not concern the overlay of the selected one."""
+        if object_id == self.doc.selected_id:
             self._sync()
 
-    def _sync(self, *_: object, moved: list[int] | None = None) -> None:
+    def _sync(self, *_: object) -> None:
         obj = self.curve_object() if self.enabled else None
         if obj is None:
             had = bool(self.actors)
@@ -70,9 +68,8 @@ class CurveOverlay(QObject):
             return
         if not self.actors:
             self._build()
-            moved = None
         self.target = self.doc.selected_id
-        self._update(obj, moved)
+        self._update(obj)
         self.viewport.request_render()
         self.drawn.emit(True)
 
@@ -88,6 +85,5 @@ class CurveOverlay(QObject):
     def _build(self) -> None:
         raise NotImplementedError
 
-    def _update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
-        """Show ``obj``; ``moved`` lists the only control points that changed, when known."""
+    def _update(self, obj: CurveObject) -> None:
         raise NotImplementedError

@@ -100,7 +100,7 @@ class CurvatureComb(CurveOverlay):
     def _build(self) -> None:
         self._add("comb", self.mesh, color=COMB_COLOR, line_width=1.5)
 
-    def _update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
+    def _update(self, obj: CurveObject) -> None:
         self.params = comb_parameters(obj.curve, self.density)
         base, kvec = curvature_vectors(obj.curve, self.params)
         tips = base - self.scale * kvec          # teeth point away from the centre of curvature

@@ -94,7 +94,7 @@ class ConstructionOverlay(CurveOverlay):
                   render_points_as_spheres=True)
         self._add("tangent", self.tangent_line, color=TANGENT_COLOR, line_width=3.0)
 
-    def _update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
+    def _update(self, obj: CurveObject) -> None:
         curve = obj.curve
         t = self.parameter(curve)
         self.levels = construction_levels(curve, t)

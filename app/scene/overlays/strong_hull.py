@@ -2,8 +2,9 @@
 control points (the strong convex hull property, The NURBS Book §2.2 P2.4 and §4.2), drawn
 translucent; the active span (the one holding the construction's parameter) stronger.
 
-A drag recomputes only the hulls of the spans the moved points support (p + 1 per point) and
-reassembles one mesh from the cached pieces, so a long curve costs a few Qhull calls per frame.
+An update recomputes only the hulls of the spans whose control points changed (p + 1 per moved
+point, found by comparing with the points last drawn) and reassembles one mesh from the cached
+pieces, so a drag on a long curve costs a few Qhull calls per frame.
 """
 from __future__ import annotations
 
@@ -12,7 +13,6 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.curve import BSplineCurve
 from core.design import CurveObject
 from core.hull import Hull, convex_hull
 from core.points import pad3
@@ -48,14 +48,10 @@ def assemble(pieces: list[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> pv.Poly
     return mesh
 
 
-def affected_spans(curve: BSplineCurve, spans: np.ndarray, moved: list[int]) -> np.ndarray:
-    """Positions in ``spans`` of the spans supported by the moved user points (closed curves:
-    a point of the first p also appears wrapped at index + n)."""
-    p, n = curve.degree, curve.control_points.shape[0]
-    wrapped = np.asarray(moved, dtype=np.intp)
-    if curve.mode == "closed":
-        wrapped = np.concatenate([wrapped, wrapped[wrapped < p] + n])
-    support = (wrapped[None, :] >= spans[:, None] - p) & (wrapped[None, :] <= spans[:, None])
+def affected_spans(spans: np.ndarray, degree: int, changed_rows: np.ndarray) -> np.ndarray:
+    """Positions in ``spans`` of the spans whose p + 1 supporting (wrapped) control points
+    include a changed row."""
+    support = (changed_rows[None, :] >= spans[:, None] - degree) & (changed_rows[None, :] <= spans[:, None])
     return np.flatnonzero(support.any(axis=1))
 
 
@@ -71,6 +67,7 @@ class StrongHullOverlay(CurveOverlay):
         self.active_mesh = pv.PolyData(np.zeros((1, 3)))
         self._pieces: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
         self._structure: Any = None              # what the cached pieces belong to
+        self._points = np.empty((0, 3))          # the wrapped control points they were made from
 
     def set_fraction(self, fraction: float) -> None:
         """The active span is the one holding this fraction of the domain."""
@@ -83,19 +80,19 @@ class StrongHullOverlay(CurveOverlay):
         self._add("active", self.active_mesh, color="#17becf", opacity=ACTIVE_OPACITY,
                   show_edges=True, edge_color="#17becf", line_width=2)
 
-    def _update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
+    def _update(self, obj: CurveObject) -> None:
         curve = obj.curve
         p, spans = curve.degree, curve.span_basis.spans
         points = curve.wrapped_control_points
-        structure = (self.target, curve.knots.tobytes(), p, curve.mode, points.shape)
-        if moved is None or structure != self._structure or len(self._pieces) != len(spans):
+        structure = (curve.knots.tobytes(), p, points.shape)
+        if structure != self._structure or len(self._pieces) != len(spans):
             redo = np.arange(len(spans))
             self._pieces = [(EMPTY, np.empty((0, 3), np.intp), np.empty((0, 2), np.intp))] * len(spans)
         else:
-            redo = affected_spans(curve, spans, moved)
+            redo = affected_spans(spans, p, np.flatnonzero(np.any(points != self._points, axis=1)))
         for k in redo:
             self._pieces[k] = hull_pieces(convex_hull(points[spans[k] - p: spans[k] + 1]))
-        self._structure, self.span_count = structure, len(spans)
+        self._structure, self._points, self.span_count = structure, points.copy(), len(spans)
         self.hulls_mesh.copy_from(assemble(self._pieces))
         a, b = curve.domain
         self.active_span = int(curve.direction.spans(curve.parameters([a + self.fraction * (b - a)]))[0])
