@@ -293,3 +293,23 @@ def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays) -> None:
     overlays.comb.set_enabled(True)
     spans = 997
     assert overlays.comb.params.size == (MAX_TEETH // spans) * spans + 1 <= MAX_TEETH + 1
+
+
+@pytest.mark.parametrize("example", ["closed-cubic.json", "weight-five.json", "rational-circle.json",
+                                     "degree-6-interior-knots.json", "rational-cubic-bezier.json"])
+def test_construction_point_is_the_curve_point_on_every_kind_of_curve(window, overlays, example) -> None:  # type: ignore[no-untyped-def]
+    from core.io import load_design
+    from core.resources import resource
+
+    window.load_design(load_design(resource("examples") / example))
+    construction = overlays.construction
+    construction.set_enabled(True)
+    for object_id in window.doc.ids():
+        window.doc.select(object_id)
+        curve = selected_curve(window)
+        for fraction in (0.0, 0.37, 0.5, 1.0):
+            construction.set_fraction(fraction)
+            t = construction.parameter(curve)
+            c = np.asarray(construction.point.points)[0]
+            np.testing.assert_allclose(c, pad3(curve.evaluate([t]))[0], atol=1e-12)
+            assert len(construction.levels) == curve.degree + 1
