@@ -263,9 +263,11 @@ def test_strong_hull_updates_only_what_a_drag_moves_and_agrees_with_core(window,
         window.doc.set_object(object_id, with_point(window.doc.object(object_id), index, xyz))
         curve = selected_curve(window)
         expected = strong_convex_hulls(curve)
-        drawn = np.asarray(hull.hulls_mesh.points)
-        assert drawn.shape[0] == sum(len(h.vertices) for h in expected)
-        np.testing.assert_allclose(drawn, np.vstack([pad3(h.vertices) for h in expected]))
+        mesh = hull.hulls_mesh
+        triangles = np.asarray(mesh.faces).reshape(-1, 4)[:, 1:]
+        drawn = np.asarray(mesh.points)[triangles]                       # (t, 3, 3) corners
+        np.testing.assert_allclose(drawn, np.vstack([pad3(h.vertices)[h.triangles] for h in expected]))
+        assert mesh.n_lines == sum(h.kind == "segment" for h in expected)
 
 
 def test_a_drag_recomputes_only_the_hulls_of_the_spans_it_moves(window, overlays, monkeypatch) -> None:  # type: ignore[no-untyped-def]
@@ -313,3 +315,12 @@ def test_construction_point_is_the_curve_point_on_every_kind_of_curve(window, ov
             c = np.asarray(construction.point.points)[0]
             np.testing.assert_allclose(c, pad3(curve.evaluate([t]))[0], atol=1e-12)
             assert len(construction.levels) == curve.degree + 1
+
+
+def test_strong_hull_of_collinear_spans_is_segments(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    load_curve(window, BSplineCurve(np.column_stack([np.arange(5.0), 2 * np.arange(5.0)]), 2))
+    overlays.strong_hull.set_enabled(True)
+    mesh = overlays.strong_hull.hulls_mesh
+    assert mesh.n_lines == 3 and mesh.faces.size == 0
+    ends = np.asarray(mesh.points)[np.asarray(mesh.lines).reshape(-1, 3)[:, 1:]]
+    np.testing.assert_allclose(ends[:, :, 0], [[0, 2], [1, 3], [2, 4]])        # each span's end points

@@ -2,9 +2,10 @@
 control points (the strong convex hull property, The NURBS Book §2.2 P2.4 and §4.2), drawn
 translucent; the active span (the one holding the construction's parameter) stronger.
 
-An update recomputes only the hulls of the spans whose control points changed (p + 1 per moved
-point, found by comparing with the points last drawn) and reassembles one mesh from the cached
-pieces, so a drag on a long curve costs a few Qhull calls per frame.
+All hulls share one mesh whose points are every span's p + 1 supporting control points (so a
+frame moves them with one gather); an update recomputes only the cells of the spans whose points
+changed (p + 1 spans per moved point, found by comparing with the points last drawn), so a drag
+on a long curve costs a few Qhull calls per frame.
 """
 from __future__ import annotations
 
@@ -22,30 +23,22 @@ from ..meshes import hull_mesh
 from .base import CurveOverlay
 
 ACTIVE_OPACITY = 0.45
-EMPTY = np.empty((0, 3))
 
 
-def hull_pieces(hull: Hull) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """(vertices (k, 3), triangles (t, 3), segments (s, 2)) of one hull, local indices."""
+def hull_cells(hull: Hull, inputs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(triangles (t, 3), segments (s, 2)) of one hull, indexing the rows of ``inputs`` it was
+    made from (a hull's vertices are copies of input rows, so the nearest row is the row)."""
     verts = pad3(hull.vertices)
-    tris = hull.triangles if hull.kind in ("polyhedron", "polygon") else np.empty((0, 3), np.intp)
-    segs = np.array([[0, 1]]) if hull.kind == "segment" else np.empty((0, 2), np.intp)
-    return verts, tris, segs
+    rows = np.argmin(np.linalg.norm(verts[:, None, :] - pad3(inputs)[None, :, :], axis=2), axis=1)
+    tris = rows[hull.triangles] if hull.kind in ("polyhedron", "polygon") else np.empty((0, 3), np.intp)
+    segs = rows[None, :2] if hull.kind == "segment" else np.empty((0, 2), np.intp)
+    return tris, segs
 
 
-def assemble(pieces: list[tuple[np.ndarray, np.ndarray, np.ndarray]]) -> pv.PolyData:
-    """One mesh of many hulls: their vertices stacked, their cells offset."""
-    counts = np.array([p[0].shape[0] for p in pieces])
-    offsets = np.concatenate([[0], np.cumsum(counts)[:-1]])
-    points = np.vstack([p[0] for p in pieces]) if pieces else EMPTY
-    tris = np.vstack([p[1] + o for p, o in zip(pieces, offsets)] + [np.empty((0, 3), np.intp)])
-    segs = np.vstack([p[2] + o for p, o in zip(pieces, offsets)] + [np.empty((0, 2), np.intp)])
-    mesh = pv.PolyData(points if len(points) else np.zeros((1, 3)))
-    if len(tris):
-        mesh.faces = np.column_stack([np.full(len(tris), 3), tris]).ravel()
-    if len(segs):
-        mesh.lines = np.column_stack([np.full(len(segs), 2), segs]).ravel()
-    return mesh
+def cell_array(cells: list[np.ndarray], size: int) -> np.ndarray:
+    """VTK cell array of cells of ``size`` points each, stacked."""
+    stacked = np.concatenate(cells) if cells else np.empty((0, size), np.intp)
+    return np.column_stack([np.full(len(stacked), size), stacked]).ravel()
 
 
 def affected_spans(spans: np.ndarray, degree: int, changed_rows: np.ndarray) -> np.ndarray:
@@ -65,9 +58,20 @@ class StrongHullOverlay(CurveOverlay):
         self.span_count = 0
         self.hulls_mesh = pv.PolyData(np.zeros((1, 3)))
         self.active_mesh = pv.PolyData(np.zeros((1, 3)))
-        self._pieces: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+        self._tris: list[np.ndarray] = []        # per span: its hull's triangles (mesh point ids)
+        self._segs: list[np.ndarray] = []        # per span: a segment when its points are collinear
         self._structure: Any = None              # what the cached pieces belong to
         self._points = np.empty((0, 3))          # the wrapped control points they were made from
+
+    def _show_cells(self, slots: np.ndarray, cells_changed: bool) -> None:
+        mesh = self.hulls_mesh
+        if mesh.n_points == len(slots) and not cells_changed:
+            mesh.points = slots
+            return
+        fresh = pv.PolyData(slots)
+        fresh.faces = cell_array(self._tris, 3)
+        fresh.lines = cell_array(self._segs, 2)
+        mesh.copy_from(fresh)
 
     def set_fraction(self, fraction: float) -> None:
         """The active span is the one holding this fraction of the domain."""
@@ -83,17 +87,21 @@ class StrongHullOverlay(CurveOverlay):
     def _update(self, obj: CurveObject) -> None:
         curve = obj.curve
         p, spans = curve.degree, curve.span_basis.spans
-        points = curve.wrapped_control_points
+        points = pad3(curve.wrapped_control_points)
+        gather = (spans[:, None] - p + np.arange(p + 1)[None, :]).ravel()    # span k's points: slot k
         structure = (curve.knots.tobytes(), p, points.shape)
-        if structure != self._structure or len(self._pieces) != len(spans):
+        if structure != self._structure:
             redo = np.arange(len(spans))
-            self._pieces = [(EMPTY, np.empty((0, 3), np.intp), np.empty((0, 2), np.intp))] * len(spans)
+            self._tris = [np.empty((0, 3), np.intp)] * len(spans)
+            self._segs = [np.empty((0, 2), np.intp)] * len(spans)
         else:
             redo = affected_spans(spans, p, np.flatnonzero(np.any(points != self._points, axis=1)))
         for k in redo:
-            self._pieces[k] = hull_pieces(convex_hull(points[spans[k] - p: spans[k] + 1]))
+            inputs = points[spans[k] - p: spans[k] + 1]
+            tris, segs = hull_cells(convex_hull(inputs), inputs)
+            self._tris[k], self._segs[k] = tris + k * (p + 1), segs + k * (p + 1)
         self._structure, self._points, self.span_count = structure, points.copy(), len(spans)
-        self.hulls_mesh.copy_from(assemble(self._pieces))
+        self._show_cells(points[gather], bool(len(redo)))
         a, b = curve.domain
         self.active_span = int(curve.direction.spans(curve.parameters([a + self.fraction * (b - a)]))[0])
         span_points = pad3(points[self.active_span - p: self.active_span + 1])
