@@ -37,7 +37,7 @@ class ConstructionPanel(QWidget):
     ``show_action`` (optional) is the construction's toggle, shown as a button here too."""
 
     def __init__(self, overlays: Any, show_action: QAction | None = None, parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.construction, self.comb = overlays.construction, overlays.comb
         self.slider = QSlider(Qt.Orientation.Horizontal)
         self.slider.setRange(0, SLIDER_STEPS)

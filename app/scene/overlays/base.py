@@ -15,7 +15,7 @@ class CurveOverlay(QObject):
     ``_update(obj)`` (give the meshes the object's current values)."""
 
     #: after each refresh: whether the overlay is drawn now
-    drawn = pyqtSignal(bool)
+    drawn = pyqtSignal(bool, arguments=["drawn"])
 
     def __init__(self, doc: Any, viewport: Any) -> None:
         super().__init__(viewport)

@@ -54,7 +54,7 @@ class CurvatureComb(CurveOverlay):
     first time the comb is shown it fits its scale to the curve (:meth:`fit_scale`)."""
 
     #: the scale changed (set or fitted)
-    scale_changed = pyqtSignal(float)
+    scale_changed = pyqtSignal(float, arguments=["scale"])
 
     def __init__(self, doc: object, viewport: object, scale: float = 1.0, density: int = 16) -> None:
         super().__init__(doc, viewport)

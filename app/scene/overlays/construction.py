@@ -64,7 +64,7 @@ class ConstructionOverlay(CurveOverlay):
     """The construction at the parameter ``fraction`` of the selected curve's domain."""
 
     #: the fraction of the domain (0..1) after each change of the parameter
-    parameter_changed = pyqtSignal(float)
+    parameter_changed = pyqtSignal(float, arguments=["fraction"])
 
     def __init__(self, doc: object, viewport: object) -> None:
         super().__init__(doc, viewport)
