@@ -28,6 +28,7 @@ from .interaction.view_events import ViewEvents
 from .messages import Messages
 from .object_edits import ObjectEdits
 from .operations import CurveOperations
+from .overlay_ui import install_overlay_ui
 from .panels.basis_plot import BasisPlot
 from .panels.objects import ObjectsPanel
 from .panels.properties import PropertiesPanel
@@ -59,6 +60,9 @@ class MainWindow(QMainWindow):
             self.files, self.undo, self.edits, self.exchange, self.operations, self.objects_panel, self, self.docks,
             about=lambda: show_about(self), show_help=lambda: show_help(self)))
         self.two_d_action, self.recent_menu = self.menus.two_d, self.menus.recent
+        self.overlay_ui = install_overlay_ui(self)          # construction at t, comb, strong hull, gallery
+        self.menus.by_menu["&View"] += list(self.overlay_ui.actions.values())
+        self.menus.by_menu["&Help"].insert(0, self.overlay_ui.gallery_action)
         self.recovery = Recovery(self.undo, self.files.current_design, lambda: self.files.path, self.notify,
                                  recovery_folder, parent=self)
         self.hover_label = PointStatus(self.doc)
@@ -157,6 +161,7 @@ class MainWindow(QMainWindow):
             return
         if self.files.confirm_discard():
             self.recovery.close()
+            self.overlay_ui.close()
             self.scene.close()
             self.plotter.close()
             event.accept()

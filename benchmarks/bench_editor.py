@@ -46,7 +46,7 @@ def drag_timings(window, world_point: np.ndarray, steps: int = 200) -> tuple[flo
         begin = time.perf_counter()
         QTest.mouseMove(widget, target)
         moves.append(time.perf_counter() - begin)
-        window._render()                            # one frame per step
+        window.plotter.render()                          # one frame per step
     frames = steps / (time.perf_counter() - frame_start)
     QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, target)
     return float(np.median(renders)), float(np.median(moves)), frames
