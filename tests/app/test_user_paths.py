@@ -343,7 +343,8 @@ def test_right_click_on_the_curve_offers_operations_at_the_clicked_point(window)
     assert abs(t - 0.4) < 0.02                                       # the parameter under the mouse
     menu.close()
     split.trigger()
-    assert len(window.doc.ids()) == 2 and window.undo.undoText() == f"Split {window.doc.object(object_id).name} at {t:.4g}"
+    name = window.doc.object(object_id).name
+    assert len(window.doc.ids()) == 2 and window.undo.undoText() == f"Split {name} at {t:.4g}"
     left, right = (window.doc.object(i).curve for i in window.doc.ids())
     assert left.domain[1] == right.domain[0] == pytest.approx(t, abs=1e-4)      # t as shown, to 4 digits
     cut = left.domain[1]
