@@ -1,34 +1,55 @@
-"""Editable table of control points: x, y, z, weight (and radius for per-point tubes)."""
+"""Editable table of control points: x, y, z, weight (and radius for per-point tubes).
+
+A QTableView over :class:`.points_model.PointsModel`, so that a design of 10,000 points fills
+in a model reset and only the cells on screen are ever formatted. :class:`Cell` and the few
+item-style methods of :class:`PointsTable` (``item``, ``selectedItems``, ``editItem`` ...) keep
+the interface callers and :mod:`.cell_edit` used when this was a QTableWidget.
+"""
 from __future__ import annotations
 
 from typing import Any, Callable
 
 import numpy as np
-from PyQt6.QtCore import QItemSelection, QItemSelectionModel, Qt, pyqtSignal
-from PyQt6.QtWidgets import QAbstractItemView, QHeaderView, QTableWidget, QTableWidgetItem, QWidget
+from PyQt6.QtCore import QItemSelection, QItemSelectionModel, QModelIndex, QRect, pyqtSignal
+from PyQt6.QtWidgets import QAbstractItemView, QHeaderView, QTableView, QWidget
 
 from .cell_edit import drop_open_edit, open_editor, pending_text
 from .number_field import ExactNumberDelegate, parse_number
+from .points_model import PointsModel
 from .signals import signals_blocked
-
-
-def _text(value: float) -> str:
-    return "" if np.isnan(value) else f"{value:.6g}"      # NaN marks a cell with nothing to show
-
-
-def _item(value: float, editable: bool = True) -> QTableWidgetItem:
-    item = QTableWidgetItem(_text(value))
-    item.setData(Qt.ItemDataRole.UserRole, float(value))
-    if not editable:
-        item.setFlags(item.flags() & ~Qt.ItemFlag.ItemIsEditable)
-    return item
 
 
 def _same(stored: float, value: float) -> bool:
     return bool(stored == value or (np.isnan(stored) and np.isnan(value)))
 
 
-class PointsTable(QTableWidget):
+class Cell:
+    """One cell of a :class:`PointsTable`, with the part of QTableWidgetItem's interface that
+    callers use: ``row``, ``column``, ``text``, ``setText`` (a user edit) and ``data``."""
+
+    def __init__(self, model: PointsModel, row: int, column: int) -> None:
+        self.model, self._row, self._column = model, row, column
+
+    def index(self) -> QModelIndex:
+        return self.model.index(self._row, self._column)
+
+    def row(self) -> int:
+        return self._row
+
+    def column(self) -> int:
+        return self._column
+
+    def text(self) -> str:
+        return str(self.model.data(self.index()))
+
+    def setText(self, text: str) -> None:  # noqa: N802 - QTableWidgetItem's name
+        self.model.setData(self.index(), text)
+
+    def data(self, role: int) -> Any:
+        return self.model.data(self.index(), role)
+
+
+class PointsTable(QTableView):
     """Rows are control points. ``cell_edited(row, column, value)`` fires on a user edit;
     ``rows_selected(rows, current)`` when the user selects rows (Shift / Ctrl for several);
     ``edit_dropped(notice)`` when a refresh had to drop what the user was typing into a cell
@@ -40,88 +61,109 @@ class PointsTable(QTableWidget):
 
     def __init__(self, headers: list[str], parent: QWidget | None = None,
                  label: Callable[[int], str] | None = None) -> None:
-        super().__init__(0, len(headers), parent)
-        self.setHorizontalHeaderLabels(headers)
+        super().__init__(parent)
         self.label = label or str
+        self.points = PointsModel(headers, lambda row: self.label(row), self)
+        self.setModel(self.points)
         self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
         self.verticalHeader().setDefaultSectionSize(22)
         self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.setMinimumHeight(140)
         self.setItemDelegate(ExactNumberDelegate(self))     # exact values in the cell editor
-        self.itemChanged.connect(self._changed)
-        self.itemSelectionChanged.connect(self._selected)
-        self._filling = False
+        self.points.edited.connect(self._changed)
+        self.selectionModel().selectionChanged.connect(self._selected)
         self._committing = False
 
     def fill(self, rows: np.ndarray, editable: list[bool] | None = None) -> None:
         self._drop_open_edit()
-        self._filling = True
-        self.blockSignals(True)
-        self.setRowCount(rows.shape[0])
-        self.setVerticalHeaderLabels([self.label(i) for i in range(rows.shape[0])])
-        for r, row in enumerate(rows):
-            for c, value in enumerate(row):
-                self.setItem(r, c, _item(value, True if editable is None else editable[c]))
-        self.blockSignals(False)
-        self._filling = False
+        with signals_blocked(self.selectionModel()):
+            self.points.set_rows(rows, editable)
 
     def update_rows(self, rows: dict[int, np.ndarray]) -> None:
         """Refresh a few rows (during a drag) without touching the others. A cell being typed
         into keeps its editor while its own value stays; if that value changes the edit is dropped."""
         typing = self._typing_cell()
         if typing is not None and typing[0] in rows:
-            item = self.item(*typing)
-            if item is None or not _same(item.data(Qt.ItemDataRole.UserRole), rows[typing[0]][typing[1]]):
+            if not _same(self.points.values[typing], rows[typing[0]][typing[1]]):
                 self._drop_open_edit()
                 typing = None
-        self.blockSignals(True)
         for r, values in rows.items():
-            if r < self.rowCount():
-                for c, value in enumerate(values):
-                    item = self.item(r, c)
-                    if item is not None and (r, c) != typing:
-                        item.setText(_text(value))
-                        item.setData(Qt.ItemDataRole.UserRole, float(value))
-        self.blockSignals(False)
+            if 0 <= r < self.points.rowCount():
+                self.points.set_row(r, values, keep=typing[1] if typing is not None and typing[0] == r else None)
 
     def select_rows(self, rows: list[int], current: int | None) -> None:
         """Show the selection of the document (no signal back)."""
         with signals_blocked(self, self.selectionModel()):
             self.clearSelection()
-            model = self.model()
+            model, last = self.points, self.points.columnCount() - 1
             selection = QItemSelection()
             for row in rows:
-                if 0 <= row < self.rowCount():
-                    selection.select(model.index(row, 0), model.index(row, self.columnCount() - 1))
+                if 0 <= row < model.rowCount():
+                    selection.select(model.index(row, 0), model.index(row, last))
             self.selectionModel().select(selection, QItemSelectionModel.SelectionFlag.Select)
-            if current is not None and 0 <= current < self.rowCount():
+            if current is not None and 0 <= current < model.rowCount():
                 # keep the clicked column current, so F2 or typing edits the cell the user chose
-                column = max(self.currentColumn(), 0)
-                self.selectionModel().setCurrentIndex(model.index(current, column),
-                                                      QItemSelectionModel.SelectionFlag.NoUpdate)
-                self.scrollToItem(self.item(current, column))
+                index = model.index(current, max(self.currentColumn(), 0))
+                self.selectionModel().setCurrentIndex(index, QItemSelectionModel.SelectionFlag.NoUpdate)
+                self.scrollTo(index)
         self.viewport().update()
 
+    def restore(self, row: int, column: int) -> None:
+        """Put back the stored value of a refused edit."""
+        if 0 <= row < self.points.rowCount():
+            self.points.refresh_cell(row, column)
+
+    # ------------------------------------------------------------------ QTableWidget's item interface
+    def rowCount(self) -> int:  # noqa: N802 - QTableWidget's name
+        return self.points.rowCount()
+
+    def columnCount(self) -> int:  # noqa: N802
+        return self.points.columnCount()
+
+    def currentRow(self) -> int:  # noqa: N802
+        return self.currentIndex().row()
+
+    def currentColumn(self) -> int:  # noqa: N802
+        return self.currentIndex().column()
+
+    def item(self, row: int, column: int) -> Cell | None:
+        inside = 0 <= row < self.rowCount() and 0 <= column < self.columnCount()
+        return Cell(self.points, row, column) if inside else None
+
+    def selectedItems(self) -> list[Cell]:  # noqa: N802
+        return [Cell(self.points, i.row(), i.column()) for i in self.selectedIndexes()]
+
+    def setCurrentItem(self, cell: Cell) -> None:  # noqa: N802
+        self.setCurrentIndex(cell.index())
+
+    def editItem(self, cell: Cell) -> None:  # noqa: N802
+        self.edit(cell.index())
+
+    def scrollToItem(self, cell: Cell) -> None:  # noqa: N802
+        self.scrollTo(cell.index())
+
+    def visualItemRect(self, cell: Cell) -> QRect:  # noqa: N802
+        return self.visualRect(cell.index())
+
+    # ------------------------------------------------------------------ edits
     def _typing_cell(self) -> tuple[int, int] | None:
         edit = open_editor(self)
-        if self._committing or edit is None or pending_text(self) is None:
+        if self._committing or edit is None or pending_text(self) is None:  # type: ignore[arg-type]
             return None
         return edit[0].row(), edit[0].column()
 
     def _drop_open_edit(self) -> None:
-        header = self.horizontalHeaderItem
-        notice = drop_open_edit(self, lambda r, c: f"{header(c).text() if header(c) else c} of point {self.label(r)}")
+        header = self.points.headers
+        notice = drop_open_edit(self, lambda r, c: f"{header[c]} of point {self.label(r)}")  # type: ignore[arg-type]
         if notice is not None:
             self.edit_dropped.emit(notice)
 
-    def _changed(self, item: QTableWidgetItem) -> None:
-        if self._filling:
-            return
-        value = parse_number(item.text())
+    def _changed(self, row: int, column: int, text: str) -> None:
+        value = parse_number(text)
         self._committing = True            # the open editor's own commit: it is not a pending edit
         try:
-            self.cell_edited.emit(item.row(), item.column(), float("nan") if value is None else value)
+            self.cell_edited.emit(row, column, float("nan") if value is None else value)
         finally:
             self._committing = False
 
@@ -130,11 +172,3 @@ class PointsTable(QTableWidget):
         if rows:
             current = self.currentRow()
             self.rows_selected.emit(rows, current if current in rows else rows[-1])
-
-    def restore(self, row: int, column: int) -> None:
-        """Put back the stored value of a refused edit."""
-        item: Any = self.item(row, column)
-        if item is not None:
-            self.blockSignals(True)
-            item.setText(_text(item.data(Qt.ItemDataRole.UserRole)))
-            self.blockSignals(False)
