@@ -2,13 +2,38 @@
 neighbours, inserted by double-click and removed from their context menu."""
 from __future__ import annotations
 
+from typing import Any, Callable
+
 import numpy as np
 from PyQt6.QtCore import QPointF, QRectF, Qt, pyqtSignal
-from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent, QPen
+from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent, QPen, QPolygonF
 from PyQt6.QtWidgets import QMenu, QSizePolicy, QWidget
 
 MARGIN = 14.0
 HIT_PIXELS = 7.0
+DOT_DIAMETER = 9.0
+
+
+def _dot_pen(colour: str) -> QPen:
+    """A round pen as wide as a knot's dot: ``drawPoints`` then draws filled discs."""
+    pen = QPen(QColor(colour), DOT_DIAMETER)
+    pen.setCapStyle(Qt.PenCapStyle.RoundCap)
+    return pen
+
+
+def knot_columns(knots: np.ndarray, domain: tuple[float, float],
+                 x_of: Callable[[np.ndarray], np.ndarray]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The pixel columns where knots are drawn: their x, the height of the stack there (the
+    highest multiplicity of the knot values falling into that column, not their sum: distinct
+    knots a pixel apart are not a repeated knot) and whether any of them lies in ``domain``."""
+    values, multiplicity = np.unique(knots, return_counts=True)
+    pixel = np.round(x_of(values)).astype(np.int64)
+    columns, column_of = np.unique(pixel, return_inverse=True)
+    height = np.zeros(columns.size, np.int64)
+    np.maximum.at(height, column_of, multiplicity)
+    inside = np.zeros(columns.size, bool)
+    np.logical_or.at(inside, column_of, (values >= domain[0]) & (values <= domain[1]))
+    return columns.astype(float), height, inside
 
 
 class KnotRuler(QWidget):
@@ -41,7 +66,8 @@ class KnotRuler(QWidget):
         lo, hi = float(self.knots.min()), float(self.knots.max())
         return (lo, hi) if hi > lo else (lo - 1, hi + 1)
 
-    def x_of(self, value: float) -> float:
+    def x_of(self, value: Any) -> Any:
+        """The pixel column of a knot value (or of an array of them)."""
         lo, hi = self._range()
         return MARGIN + (value - lo) / (hi - lo) * (self.width() - 2 * MARGIN)
 
@@ -53,7 +79,7 @@ class KnotRuler(QWidget):
         """Indices of the knots drawn at pixel column x (a stack when repeated)."""
         if self.knots.size == 0:
             return []
-        xs = np.array([self.x_of(v) for v in self.knots])
+        xs = self.x_of(self.knots)
         nearest = int(np.argmin(np.abs(xs - x)))
         if abs(xs[nearest] - x) > HIT_PIXELS:
             return []
@@ -72,21 +98,30 @@ class KnotRuler(QWidget):
                          QColor("#cfe3f7"))
         painter.setPen(QPen(QColor("#555555"), 1.5))
         painter.drawLine(QPointF(MARGIN, base), QPointF(self.width() - MARGIN, base))
-        counts: dict[float, int] = {}
-        for i, value in enumerate(self.knots):
-            level = counts.get(float(value), 0)
-            counts[float(value)] = level + 1
-            x = self.x_of(float(value))
-            inside = lo <= value <= hi
-            colour = QColor("#d62728") if i == self._dragging else QColor("#1f4e79" if inside else "#9a9a9a")
-            painter.setPen(QPen(colour, 1))
-            painter.setBrush(colour)
-            painter.drawEllipse(QPointF(x, base - 9 - 9 * level), 4, 4)
+        self._draw_stacks(painter, base)
         painter.setPen(QColor("#333333"))
         painter.drawText(QRectF(0, base + 2, self.width(), 14), Qt.AlignmentFlag.AlignLeft,
                          f" {self.knots[0]:g}")
         painter.drawText(QRectF(0, base + 2, self.width() - 2, 14), Qt.AlignmentFlag.AlignRight,
                          f"{self.knots[-1]:g} ")
+
+    def _draw_stacks(self, painter: QPainter, base: float) -> None:
+        """One dot per knot, repeated knots stacked upwards. Thousands of knots share a few hundred
+        pixel columns, so the stacks are drawn per column (its highest multiplicity) and per level,
+        each level of each colour in one ``drawPoints`` call."""
+        columns, height, inside = knot_columns(self.knots, self.domain, self.x_of)
+        for level in range(int(height.max(initial=0))):
+            y = base - 9 - 9 * level
+            for colour, where in (("#1f4e79", inside), ("#9a9a9a", ~inside)):
+                xs = columns[where & (height > level)]
+                if xs.size:
+                    painter.setPen(_dot_pen(colour))
+                    painter.drawPoints(QPolygonF([QPointF(float(x), y) for x in xs]))
+        if self._dragging is not None and 0 <= self._dragging < self.knots.size:
+            i = self._dragging
+            level = i - int(np.searchsorted(self.knots, self.knots[i], side="left"))
+            painter.setPen(_dot_pen("#d62728"))
+            painter.drawPoint(QPointF(self.x_of(float(self.knots[i])), base - 9 - 9 * level))
 
     # ------------------------------------------------------------------ mouse
     def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802

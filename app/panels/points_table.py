@@ -106,6 +106,7 @@ class PointsTable(QTableView):
                 # keep the clicked column current, so F2 or typing edits the cell the user chose
                 index = model.index(current, max(self.currentColumn(), 0))
                 self.selectionModel().setCurrentIndex(index, QItemSelectionModel.SelectionFlag.NoUpdate)
+                self.executeDelayedItemsLayout()        # right after a fill the scroll range is not set yet
                 self.scrollTo(index)
         self.viewport().update()
 
