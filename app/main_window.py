@@ -64,9 +64,9 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ building
     def _build_view(self) -> None:
-        self.plotter = QtInteractor(self, auto_update=False, lighting="three lights")
+        self.plotter = QtInteractor(self, auto_update=False, lighting="three lights", multi_samples=0)
         self.plotter.iren.clear_key_event_callbacks()           # no VTK/pyvista single-key actions
-        self.plotter.enable_anti_aliasing("fxaa")
+        self.plotter.renderer.SetUseFXAA(True)      # as enable_anti_aliasing("fxaa"), without its throwaway window
         self.setCentralWidget(self.plotter)
         self.viewport = Viewport(self.plotter)
         self.scene = DocumentScene(self.doc, self.viewport)

@@ -11,7 +11,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.spatial import ConvexHull, QhullError
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
@@ -47,6 +46,8 @@ class Hull:
         if rank == 1:
             lo, hi = verts.min(), verts.max()
             return inside & (local[:, 0] >= lo - eps) & (local[:, 0] <= hi + eps)
+        from scipy.spatial import ConvexHull        # imported when first needed: see convex_hull
+
         hull = ConvexHull(verts)
         signed = local[:, :rank] @ hull.equations[:, :-1].T + hull.equations[:, -1]
         return inside & np.all(signed <= eps, axis=1)
@@ -63,6 +64,10 @@ def _frame(points: FloatArray, rel_tol: float = 1e-10) -> tuple[FloatArray, int]
 
 def convex_hull(points: ArrayLike) -> Hull:
     """Convex hull of 2-D or 3-D points (Qhull via scipy), degrading gracefully with rank."""
+    # scipy.spatial takes ~0.1 s to import and the editor's first frame shows no hull: import it
+    # on the first hull instead of at start-up
+    from scipy.spatial import ConvexHull, QhullError
+
     pts = np.atleast_2d(np.asarray(points, dtype=float))
     empty = np.empty((0, 3), dtype=np.intp)
     if pts.shape[0] == 0:
