@@ -15,6 +15,7 @@ from core.sampling import breakpoints, span_samples
 
 from . import style
 from .meshes import hull_mesh, polyline, set_polyline
+from .quality import coarse_indices, follow_detail, forget_detail, is_large
 
 
 class CurveView:
@@ -22,7 +23,9 @@ class CurveView:
 
     ``update(obj, moved)`` re-evaluates only the samples the moved points support when the
     knots, degree and sampling are unchanged (cached basis matrix), otherwise rebuilds the
-    sampler; in both cases the existing meshes receive the new coordinates.
+    sampler; in both cases the existing meshes receive the new coordinates. While the user
+    interacts a large curve shows every second sample (:mod:`.quality`); ``sample_params`` and
+    ``sample_points`` are always those the mesh shows.
     """
 
     def __init__(self, plotter: Any, obj: CurveObject) -> None:
@@ -31,7 +34,9 @@ class CurveView:
         self.selected: tuple[int, ...] = ()          # the selected control points
         self._sampler: CurveSampler | None = None
         self._per_span = -1
-        self.curve_mesh = polyline(self._samples(obj))
+        self._coarse = False                         # interaction in progress: large meshes coarser
+        self._samples(obj)
+        self.curve_mesh = polyline(self.sample_points)
         self.polygon_mesh = polyline(obj.curve.control_points, obj.curve.mode == "closed")
         self.points_mesh = pv.PolyData(pad3(obj.curve.control_points))
         self.knots_mesh = pv.PolyData(pad3(breakpoints(obj.curve)[1]))
@@ -54,6 +59,7 @@ class CurveView:
         }
         self.actors["selected"].SetVisibility(False)
         self.apply_display(obj)
+        follow_detail(plotter, self.set_coarse)
 
     # ------------------------------------------------------------------ geometry
     def _samples(self, obj: CurveObject, moved: list[int] | None = None) -> np.ndarray:
@@ -71,14 +77,31 @@ class CurveView:
         return sampler.values
 
     @property
+    def _shown(self) -> np.ndarray:
+        """Indices of the samples the mesh shows (all, or every second one while coarse)."""
+        assert self._sampler is not None
+        count = self._sampler.params.size
+        return coarse_indices(count, self._coarse and is_large(count))
+
+    @property
     def sample_params(self) -> np.ndarray:
         assert self._sampler is not None
-        return self._sampler.params
+        return self._sampler.params[self._shown]
 
     @property
     def sample_points(self) -> np.ndarray:
         assert self._sampler is not None
-        return pad3(self._sampler.values)
+        return pad3(self._sampler.values[self._shown])
+
+    def set_coarse(self, coarse: bool) -> None:
+        """Interaction began (True) or ended: a large curve's meshes switch their sample count."""
+        assert self._sampler is not None
+        if coarse == self._coarse:
+            return
+        self._coarse = coarse
+        if is_large(self._sampler.params.size):
+            set_polyline(self.curve_mesh, self.sample_points)
+            self._refresh_extras(self.obj)
 
     def update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
         """Show ``obj``; ``moved`` lists the only control points that changed, if known."""
@@ -86,7 +109,8 @@ class CurveView:
         self.obj = obj
         curve = obj.curve
         pts = pad3(curve.control_points)
-        set_polyline(self.curve_mesh, self._samples(obj, moved))
+        self._samples(obj, moved)
+        set_polyline(self.curve_mesh, self.sample_points)
         set_polyline(self.polygon_mesh, pts, curve.mode == "closed")
         if self.points_mesh.n_points == len(pts):
             self.points_mesh.points = pts
@@ -175,6 +199,7 @@ class CurveView:
         return np.vstack([pad3(self.obj.curve.control_points), self.sample_points])
 
     def remove(self) -> None:
+        forget_detail(self.plotter, self.set_coarse)
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors.clear()

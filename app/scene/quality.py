@@ -10,13 +10,20 @@ frame still takes longer than ``THIN_FRAME_SECONDS``, the rest of the interactio
 lines one pixel wide and points flat. A single-shot timer restores everything and draws one
 still frame once the interaction has ended. ``KNOTWORK_FULL_QUALITY=1`` keeps full quality
 throughout (the benchmark compares both).
+
+Large objects also draw coarser meshes meanwhile: a view registered with :func:`follow_detail`
+is told when interaction begins and ends, and then shows every second sample of a mesh of more
+than ``COARSE_ABOVE_SAMPLES`` (:func:`coarse_indices`); small designs keep every sample, so what
+a drag of an ordinary design shows never changes.
 """
 from __future__ import annotations
 
 import os
 import time
+import weakref
 from typing import Any, Callable
 
+import numpy as np
 from PyQt6.QtCore import QTimer
 
 #: after the release, so that wheel notches in quick succession stay cheap; the
@@ -26,6 +33,37 @@ RESTORE_DELAY_MS = 50
 #: render slower than this cannot reach 30 frames per second
 THIN_FRAME_SECONDS = 0.015
 FULL_QUALITY_VARIABLE = "KNOTWORK_FULL_QUALITY"
+#: meshes with more samples than this show every second one while the user interacts (a
+#: 10,000-point curve at 10 samples per span has 100,000; a 40x40 bicubic net at 6 per span 50,000)
+COARSE_ABOVE_SAMPLES = 20_000
+
+DetailListener = Callable[[bool], None]
+_listeners: "weakref.WeakKeyDictionary[Any, list[DetailListener]]" = weakref.WeakKeyDictionary()
+
+
+def follow_detail(plotter: Any, listener: DetailListener) -> None:
+    """Call ``listener(coarse)`` when interaction on ``plotter`` begins (True) and ends (False)."""
+    _listeners.setdefault(plotter, []).append(listener)
+
+
+def forget_detail(plotter: Any, listener: DetailListener) -> None:
+    """Stop calling ``listener`` (the view is removed)."""
+    listeners = _listeners.get(plotter, [])
+    if listener in listeners:
+        listeners.remove(listener)
+
+
+def coarse_indices(count: int, coarse: bool) -> np.ndarray:
+    """Which of ``count`` samples along one direction a mesh shows: all, or when ``coarse`` and the
+    mesh is large every second one and always the last (the curve still reaches its end)."""
+    if not coarse or count <= 2:
+        return np.arange(count)
+    return np.unique(np.append(np.arange(0, count, 2), count - 1))
+
+
+def is_large(samples: int) -> bool:
+    """Whether a mesh of ``samples`` points is drawn coarser during interaction."""
+    return samples > COARSE_ABOVE_SAMPLES
 
 
 def full_quality_forced() -> bool:
@@ -72,6 +110,7 @@ class RenderQuality:
         self.interacting = True
         if not self.keep_full:
             renderer.SetUseFXAA(False)
+            self._tell_views(coarse=True)
 
     def end_interaction(self) -> None:
         """The button is up: full quality and one still frame after ``RESTORE_DELAY_MS``."""
@@ -87,7 +126,12 @@ class RenderQuality:
             prop.SetLineWidth(width)
             prop.SetRenderPointsAsSpheres(spheres)
         self._thinned, self.thin = [], False
+        self._tell_views(coarse=False)
         self.render()
+
+    def _tell_views(self, coarse: bool) -> None:
+        for listener in list(_listeners.get(self.plotter, [])):
+            listener(coarse)
 
     def _frame_start(self, _obj: Any, _event: str) -> None:
         self._frame_began = time.perf_counter()

@@ -15,6 +15,7 @@ from core.sampling import breakpoint_parameters, span_samples
 
 from . import style
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, update_grid_normals
+from .quality import coarse_indices, follow_detail, forget_detail, is_large
 
 CHECKER_CELLS = 8
 
@@ -44,7 +45,9 @@ def curvature_limits(field: np.ndarray) -> list[float]:
 
 
 class SurfaceView:
-    """Draws a :class:`SurfaceObject` and follows its changes in place."""
+    """Draws a :class:`SurfaceObject` and follows its changes in place. While the user interacts
+    a large surface shows every second sample row and column (:mod:`.quality`); ``params`` are
+    always those of the samples the mesh shows."""
 
     def __init__(self, plotter: Any, obj: SurfaceObject) -> None:
         self.plotter = plotter
@@ -54,6 +57,7 @@ class SurfaceView:
         self._per_span = -1
         self._shading_normals = np.zeros((0, 0, 3))
         self._changed_block: tuple[np.ndarray, np.ndarray] | None = None
+        self._coarse = False                         # interaction in progress: large meshes coarser
         values = self._samples(obj)
         self.surface_mesh = pv.PolyData(values.reshape(-1, 3), faces=quad_faces(*values.shape[:2]))
         self._set_point_data(obj, values)
@@ -79,6 +83,7 @@ class SurfaceView:
                                       pickable=False, reset_camera=False)
         self.set_selected(())
         self.apply_display(obj)
+        follow_detail(plotter, self.set_coarse)
 
     # ------------------------------------------------------------------ geometry
     def _samples(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> np.ndarray:
@@ -97,10 +102,51 @@ class SurfaceView:
             self._per_span = per_span
         return sampler.values
 
+    def _shown(self) -> tuple[np.ndarray, np.ndarray]:
+        """Sample rows and columns the mesh shows (all, or every second one while coarse)."""
+        assert self._sampler is not None
+        mu, mv = self._sampler.values.shape[:2]
+        coarse = self._coarse and is_large(mu * mv)
+        return coarse_indices(mu, coarse), coarse_indices(mv, coarse)
+
+    def _shown_values(self, values: np.ndarray) -> np.ndarray:
+        rows, cols = self._shown()
+        if rows.size == values.shape[0] and cols.size == values.shape[1]:
+            return values
+        self._changed_block = None                   # its indices are the full grid's
+        return values[np.ix_(rows, cols)]
+
     @property
     def params(self) -> tuple[np.ndarray, np.ndarray]:
         assert self._sampler is not None
-        return self._sampler.u.params, self._sampler.v.params
+        rows, cols = self._shown()
+        return self._sampler.u.params[rows], self._sampler.v.params[cols]
+
+    def set_coarse(self, coarse: bool) -> None:
+        """Interaction began (True) or ended: a large surface's mesh switches its sample count."""
+        assert self._sampler is not None
+        if coarse == self._coarse:
+            return
+        self._coarse = coarse
+        if is_large(self._sampler.values.shape[0] * self._sampler.values.shape[1]):
+            self._show_samples(self.obj, self._sampler.values)
+            self._follow_curvature_range()
+            self._refresh_extras(self.obj)
+
+    def _show_samples(self, obj: SurfaceObject, values: np.ndarray) -> None:
+        shown = self._shown_values(values)
+        flat = shown.reshape(-1, 3)
+        if self.surface_mesh.n_points == flat.shape[0]:
+            self.surface_mesh.points = flat
+        else:
+            self.surface_mesh.copy_from(pv.PolyData(flat, faces=quad_faces(*shown.shape[:2])))
+        self._set_point_data(obj, shown)
+
+    def _follow_curvature_range(self) -> None:
+        if self.obj.display.color_mode in ("gaussian", "mean") and "surface" in self.actors:
+            # the curvature array was refreshed in place; only its colour range follows
+            field = np.asarray(self.surface_mesh.point_data["curvature"])
+            self.actors["surface"].mapper.scalar_range = tuple(curvature_limits(field))
 
     @staticmethod
     def _net_cells(obj: SurfaceObject) -> np.ndarray:
@@ -156,13 +202,7 @@ class SurfaceView:
     def update(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> None:
         old = self.obj
         self.obj = obj
-        values = self._samples(obj, moved)
-        flat = values.reshape(-1, 3)
-        if self.surface_mesh.n_points == flat.shape[0]:
-            self.surface_mesh.points = flat
-        else:
-            self.surface_mesh.copy_from(pv.PolyData(flat, faces=quad_faces(*values.shape[:2])))
-        self._set_point_data(obj, values)
+        self._show_samples(obj, self._samples(obj, moved))
         net = obj.surface.control_net.reshape(-1, 3)
         if self.points_mesh.n_points == net.shape[0] and old.surface.mode == obj.surface.mode:
             self.points_mesh.points = net
@@ -176,10 +216,7 @@ class SurfaceView:
             self.apply_display(obj)
         else:
             self._refresh_extras(obj)
-            if obj.display.color_mode in ("gaussian", "mean"):
-                # the curvature array was refreshed in place; only its colour range follows
-                field = np.asarray(self.surface_mesh.point_data["curvature"])
-                self.actors["surface"].mapper.scalar_range = tuple(curvature_limits(field))
+            self._follow_curvature_range()
         self.set_selected(self.selected)
 
     def _extra(self, key: str, mesh: pv.PolyData, **kwargs: Any) -> None:
@@ -236,7 +273,8 @@ class SurfaceView:
         d = obj.display
         self._refresh_extras(obj)
         if getattr(self, "_surface_mode", None) != d.color_mode or "surface" not in self.actors:
-            self._set_point_data(obj, self._sampler.values if self._sampler else self._samples(obj))
+            values = self._sampler.values if self._sampler else self._samples(obj)
+            self._set_point_data(obj, self._shown_values(values))
             self._add_surface_actor()
         surface = self.actors["surface"].GetProperty()
         surface.SetOpacity(d.opacity)
@@ -286,6 +324,7 @@ class SurfaceView:
 
     def remove(self) -> None:
         """Take every actor this surface owns off the plotter, its colour bar included."""
+        forget_detail(self.plotter, self.set_coarse)
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors.clear()

@@ -142,3 +142,77 @@ def test_ten_thousand_knots_share_pixel_columns_without_piling_up(ruler) -> None
     assert height[0] == 4 and height[-1] == 4 and set(height[1:-1]) == {1}
     assert _colour_at(ruler, 0.5, 0) == BLUE and _colour_at(ruler, 0.5, 1) == BACKGROUND
     assert _colour_at(ruler, 1.0, 3) == BLUE
+
+
+# ---------------------------------------------------------------------- coarser meshes while interacting
+def _big_curve(window, n: int = 10_000) -> int:  # type: ignore[no-untyped-def]
+    t = np.linspace(0, 20 * np.pi, n)
+    points = np.column_stack([t, np.sin(t) * 3, np.zeros_like(t)])
+    window.load_design(Design((CurveObject("big", BSplineCurve(points, 3), CurveDisplay(samples_per_span=10)),)))
+    return window.doc.ids()[0]
+
+
+def _every_second_and_the_last(count: int) -> int:
+    return len(range(0, count, 2)) + (1 if (count - 1) % 2 else 0)
+
+
+def test_a_large_curve_shows_every_second_sample_while_the_user_interacts(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    object_id = _big_curve(window)
+    view, quality = window.scene.views[object_id], window.dragger.quality
+    full = view.curve_mesh.n_points
+    assert full == 9997 * 10 + 1                                    # 9997 spans, 10 samples each
+    quality.begin_interaction()
+    assert view.curve_mesh.n_points == _every_second_and_the_last(full)
+    obj = window.doc.object(object_id)
+    moved = obj.curve.control_points.copy()
+    moved[5000, 1] += 2.0
+    window.doc.set_object(object_id, obj.with_points([5000], moved[5000:5001]))   # a drag's preview step
+    curve = window.doc.object(object_id).curve
+    shown = np.array(view.curve_mesh.points)
+    np.testing.assert_allclose(shown, curve.evaluate(view.sample_params), atol=1e-9)
+    np.testing.assert_allclose(shown[[0, -1]], curve.evaluate(np.array(curve.domain)), atol=1e-9)   # both ends
+    quality.end_interaction()
+    qtbot.waitUntil(lambda: quality.full, timeout=5000)
+    assert view.curve_mesh.n_points == full
+    np.testing.assert_allclose(np.array(view.curve_mesh.points), curve.evaluate(view.sample_params), atol=1e-9)
+
+
+def test_small_designs_and_full_quality_keep_every_sample(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    view, quality = window.scene.views[window.doc.ids()[0]], window.dragger.quality
+    count = view.curve_mesh.n_points
+    quality.begin_interaction()                                     # the seven-point example
+    assert view.curve_mesh.n_points == count
+    quality.end_interaction()
+    qtbot.waitUntil(lambda: quality.full, timeout=5000)
+    view = window.scene.views[_big_curve(window)]
+    count = view.curve_mesh.n_points
+    quality.keep_full = True
+    quality.begin_interaction()
+    assert view.curve_mesh.n_points == count
+
+
+def test_a_large_surface_shows_every_second_sample_row_and_column_while_interacting(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from core.constructions import flat_grid
+    from core.design import SurfaceDisplay, SurfaceObject
+
+    display = SurfaceDisplay(samples_per_span=6, color_mode="gaussian")
+    window.load_design(Design((SurfaceObject("net", flat_grid(40, 40, (3, 3)), display),)))
+    object_id = window.doc.ids()[0]
+    view, quality = window.scene.views[object_id], window.dragger.quality
+    side = 37 * 6 + 1
+    assert view.surface_mesh.n_points == side * side
+    quality.begin_interaction()
+    coarse = _every_second_and_the_last(side)
+    assert view.surface_mesh.n_points == coarse * coarse
+    obj = window.doc.object(object_id)
+    point = obj.surface.control_net[20, 20] + [0.0, 0.0, 1.5]
+    window.doc.set_object(object_id, obj.with_points([(20, 20)], point[None]))
+    surface = window.doc.object(object_id).surface
+    mesh = view.surface_mesh
+    np.testing.assert_allclose(np.array(mesh.points), surface.evaluate(*view.params).reshape(-1, 3), atol=1e-9)
+    assert len(mesh.point_data["Normals"]) == len(mesh.point_data["curvature"]) == mesh.n_points
+    quality.end_interaction()
+    qtbot.waitUntil(lambda: quality.full, timeout=5000)
+    assert view.surface_mesh.n_points == side * side
+    np.testing.assert_allclose(np.array(view.surface_mesh.points),
+                               surface.evaluate(*view.params).reshape(-1, 3), atol=1e-9)
