@@ -58,7 +58,8 @@ def coarse_indices(count: int, coarse: bool) -> np.ndarray:
     mesh is large every second one and always the last (the curve still reaches its end)."""
     if not coarse or count <= 2:
         return np.arange(count)
-    return np.unique(np.append(np.arange(0, count, 2), count - 1))
+    every_second = np.arange(0, count, 2)
+    return every_second if count % 2 else np.append(every_second, count - 1)
 
 
 def is_large(samples: int) -> bool:

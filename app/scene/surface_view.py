@@ -60,7 +60,10 @@ class SurfaceView:
         self._coarse = False                         # interaction in progress: large meshes coarser
         values = self._samples(obj)
         self.surface_mesh = pv.PolyData(values.reshape(-1, 3), faces=quad_faces(*values.shape[:2]))
-        self._set_point_data(obj, values)
+        self._mesh_shape = (int(values.shape[0]), int(values.shape[1]))
+        # quad cells of the full and the coarse grid, which alternate with every interaction
+        self._topologies: dict[tuple[int, int], Any] = {self._mesh_shape: self.surface_mesh.GetPolys()}
+        self._show_samples(obj, values)
         net = obj.surface.control_net
         self.net_mesh = pv.PolyData(net.reshape(-1, 3), lines=self._net_cells(obj))
         self.points_mesh = pv.PolyData(net.reshape(-1, 3))
@@ -109,13 +112,6 @@ class SurfaceView:
         coarse = self._coarse and is_large(mu * mv)
         return coarse_indices(mu, coarse), coarse_indices(mv, coarse)
 
-    def _shown_values(self, values: np.ndarray) -> np.ndarray:
-        rows, cols = self._shown()
-        if rows.size == values.shape[0] and cols.size == values.shape[1]:
-            return values
-        self._changed_block = None                   # its indices are the full grid's
-        return values[np.ix_(rows, cols)]
-
     @property
     def params(self) -> tuple[np.ndarray, np.ndarray]:
         assert self._sampler is not None
@@ -129,18 +125,47 @@ class SurfaceView:
             return
         self._coarse = coarse
         if is_large(self._sampler.values.shape[0] * self._sampler.values.shape[1]):
-            self._show_samples(self.obj, self._sampler.values)
+            self._display_samples(self.obj)            # samples and normals are current: no evaluation
             self._follow_curvature_range()
             self._refresh_extras(self.obj)
 
     def _show_samples(self, obj: SurfaceObject, values: np.ndarray) -> None:
-        shown = self._shown_values(values)
-        flat = shown.reshape(-1, 3)
-        if self.surface_mesh.n_points == flat.shape[0]:
-            self.surface_mesh.points = flat
+        """New samples (the sampler's full grid): shading normals, then the mesh."""
+        self._update_normals(values)
+        self._display_samples(obj)
+
+    def _update_normals(self, values: np.ndarray) -> None:
+        """Shading normals of the full grid, only around a drag's changed block when known: a
+        coarse mesh shows every second one, so they stay current through a coarse drag too."""
+        if self._changed_block is not None and self._shading_normals.shape == values.shape:
+            update_grid_normals(self._shading_normals, values, *self._changed_block)
         else:
-            self.surface_mesh.copy_from(pv.PolyData(flat, faces=quad_faces(*shown.shape[:2])))
-        self._set_point_data(obj, shown)
+            self._shading_normals = grid_normals(values)
+        self._changed_block = None
+
+    def _display_samples(self, obj: SurfaceObject) -> None:
+        assert self._sampler is not None
+        values, normals = self._sampler.values, self._shading_normals
+        rows, cols = self._shown()
+        if rows.size < values.shape[0] or cols.size < values.shape[1]:
+            values, normals = values[np.ix_(rows, cols)], normals[np.ix_(rows, cols)]
+        self._set_mesh_points(values)
+        self._set_point_data(obj, normals)
+
+    def _set_mesh_points(self, grid: np.ndarray) -> None:
+        """The mesh's points, in place; a new grid size reuses the quads made for it before."""
+        mesh, shape = self.surface_mesh, (int(grid.shape[0]), int(grid.shape[1]))
+        if shape == self._mesh_shape:
+            mesh.points = grid.reshape(-1, 3)
+            return
+        self._mesh_shape = shape
+        if shape not in self._topologies:
+            if len(self._topologies) >= 2:
+                self._topologies.clear()
+            self._topologies[shape] = pv.CellArray(quad_faces(*shape))
+        mesh.point_data.clear()                # arrays of the old size; _set_point_data sets them again
+        mesh.points = grid.reshape(-1, 3)
+        mesh.SetPolys(self._topologies[shape])
 
     def _follow_curvature_range(self) -> None:
         if self.obj.display.color_mode in ("gaussian", "mean") and "surface" in self.actors:
@@ -153,14 +178,9 @@ class SurfaceView:
         mu, mv = obj.surface.mode
         return grid_lines(obj.surface.control_net, mu == "closed", mv == "closed")
 
-    def _set_point_data(self, obj: SurfaceObject, values: np.ndarray) -> None:
+    def _set_point_data(self, obj: SurfaceObject, normals: np.ndarray) -> None:
         mesh = self.surface_mesh
-        if self._changed_block is not None and self._shading_normals.shape == values.shape:
-            update_grid_normals(self._shading_normals, values, *self._changed_block)
-        else:
-            self._shading_normals = grid_normals(values)
-        self._changed_block = None
-        mesh.point_data["Normals"] = self._shading_normals.reshape(-1, 3)
+        mesh.point_data["Normals"] = normals.reshape(-1, 3)
         mesh.point_data.active_normals_name = "Normals"
         mode = obj.display.color_mode
         if mode in ("gaussian", "mean"):
@@ -273,8 +293,7 @@ class SurfaceView:
         d = obj.display
         self._refresh_extras(obj)
         if getattr(self, "_surface_mode", None) != d.color_mode or "surface" not in self.actors:
-            values = self._sampler.values if self._sampler else self._samples(obj)
-            self._set_point_data(obj, self._shown_values(values))
+            self._show_samples(obj, self._sampler.values if self._sampler else self._samples(obj))
             self._add_surface_actor()
         surface = self.actors["surface"].GetProperty()
         surface.SetOpacity(d.opacity)

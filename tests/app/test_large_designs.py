@@ -3,6 +3,8 @@ draws stacks per pixel column with their multiplicity. Nothing is timed: what is
 work done (cells formatted) and what is checked is what the user sees (pixels, texts)."""
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 from PyQt6.QtCore import Qt
@@ -203,7 +205,7 @@ def test_a_large_surface_shows_every_second_sample_row_and_column_while_interact
     assert view.surface_mesh.n_points == side * side
     quality.begin_interaction()
     coarse = _every_second_and_the_last(side)
-    assert view.surface_mesh.n_points == coarse * coarse
+    assert view.surface_mesh.n_points == coarse * coarse and view.surface_mesh.n_cells == (coarse - 1) ** 2
     obj = window.doc.object(object_id)
     point = obj.surface.control_net[20, 20] + [0.0, 0.0, 1.5]
     window.doc.set_object(object_id, obj.with_points([(20, 20)], point[None]))
@@ -213,6 +215,11 @@ def test_a_large_surface_shows_every_second_sample_row_and_column_while_interact
     assert len(mesh.point_data["Normals"]) == len(mesh.point_data["curvature"]) == mesh.n_points
     quality.end_interaction()
     qtbot.waitUntil(lambda: quality.full, timeout=5000)
-    assert view.surface_mesh.n_points == side * side
+    assert view.surface_mesh.n_points == side * side and view.surface_mesh.n_cells == (side - 1) ** 2
     np.testing.assert_allclose(np.array(view.surface_mesh.points),
                                surface.evaluate(*view.params).reshape(-1, 3), atol=1e-9)
+    checker = dataclasses.replace(display, color_mode="checker")
+    window.doc.set_object(object_id, dataclasses.replace(window.doc.object(object_id), display=checker))
+    quality.begin_interaction()                                     # again, with texture coordinates
+    mesh = view.surface_mesh
+    assert mesh.n_cells == (coarse - 1) ** 2 and len(mesh.active_texture_coordinates) == mesh.n_points
