@@ -2,6 +2,7 @@
 knot markers and convex hull, each a mesh built once and updated in place."""
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -44,7 +45,8 @@ class CurveView:
         self.tube_mesh: pv.PolyData | None = None
         self.hull: pv.PolyData | None = None
         color = obj.display.color
-        add = plotter.add_mesh
+        # the scene renders once per change (document_scene): adding a mesh must not render as well
+        add = partial(plotter.add_mesh, render=False)
         self.actors: dict[str, Any] = {
             "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH, pickable=False,
                          reset_camera=False, name=None),
@@ -134,7 +136,7 @@ class CurveView:
             if self.hull is None:
                 self.hull = mesh
                 self.actors["hull"] = self.plotter.add_mesh(
-                    self.hull, color=d.color, opacity=style.HULL_OPACITY, show_edges=True,
+                    self.hull, render=False, color=d.color, opacity=style.HULL_OPACITY, show_edges=True,
                     edge_color=d.color, pickable=False, reset_camera=False, point_size=style.POINT_SIZE,
                     line_width=2)
             else:
@@ -147,7 +149,7 @@ class CurveView:
             if self.tube_mesh is None:
                 self.tube_mesh = tube
                 self.actors["tube"] = self.plotter.add_mesh(self.tube_mesh, color=d.color, smooth_shading=True,
-                                                            pickable=False, reset_camera=False,
+                                                            pickable=False, reset_camera=False, render=False,
                                                             specular=0.3, ambient=0.25, diffuse=0.85)
             else:
                 self.tube_mesh.copy_from(tube)

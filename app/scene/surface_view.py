@@ -2,6 +2,7 @@
 control net, net points, isoparametric lines at the knots, normals and convex hull."""
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -73,7 +74,8 @@ class SurfaceView:
         self.actors: dict[str, Any] = {}
         self._texture = checker_texture()
         self._bar_title: str | None = None
-        add = plotter.add_mesh
+        # the scene renders once per change (document_scene): adding a mesh must not render as well
+        add = partial(plotter.add_mesh, render=False)
         self._add_surface_actor()
         self.actors["net"] = add(self.net_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
                                  pickable=False, reset_camera=False)
@@ -216,7 +218,7 @@ class SurfaceView:
             kwargs.update(texture=self._texture)
         else:
             kwargs.update(color=d.color)
-        self.actors["surface"] = self.plotter.add_mesh(self.surface_mesh, **kwargs)
+        self.actors["surface"] = self.plotter.add_mesh(self.surface_mesh, render=False, **kwargs)
         self._surface_mode = d.color_mode
 
     def update(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> None:
@@ -244,7 +246,7 @@ class SurfaceView:
             self.extras[key].copy_from(mesh)
         else:
             self.extras[key] = mesh
-            self.actors[key] = self.plotter.add_mesh(mesh, pickable=False, reset_camera=False, **kwargs)
+            self.actors[key] = self.plotter.add_mesh(mesh, pickable=False, reset_camera=False, render=False, **kwargs)
 
     def _refresh_extras(self, obj: SurfaceObject) -> None:
         d, s = obj.display, obj.surface
