@@ -16,7 +16,7 @@ from core.sampling import breakpoints, span_samples
 
 from . import style
 from .meshes import hull_mesh, polyline, set_polyline
-from .quality import coarse_indices, follow_detail, forget_detail, is_large
+from .quality import coarse_indices, coarse_step, follow_detail, forget_detail
 
 
 class CurveView:
@@ -25,7 +25,7 @@ class CurveView:
     ``update(obj, moved)`` re-evaluates only the samples the moved points support when the
     knots, degree and sampling are unchanged (cached basis matrix), otherwise rebuilds the
     sampler; in both cases the existing meshes receive the new coordinates. While the user
-    interacts a large curve shows every second sample (:mod:`.quality`); ``sample_params`` and
+    interacts a large curve shows every k-th sample only (:mod:`.quality`); ``sample_params`` and
     ``sample_points`` are always those the mesh shows.
     """
 
@@ -80,10 +80,10 @@ class CurveView:
 
     @property
     def _shown(self) -> np.ndarray:
-        """Indices of the samples the mesh shows (all, or every second one while coarse)."""
+        """Indices of the samples the mesh shows (all, or every k-th one while coarse)."""
         assert self._sampler is not None
         count = self._sampler.params.size
-        return coarse_indices(count, self._coarse and is_large(count))
+        return coarse_indices(count, coarse_step(count) if self._coarse else 1)
 
     @property
     def sample_params(self) -> np.ndarray:
@@ -101,7 +101,7 @@ class CurveView:
         if coarse == self._coarse:
             return
         self._coarse = coarse
-        if is_large(self._sampler.params.size):
+        if coarse_step(self._sampler.params.size) > 1:
             set_polyline(self.curve_mesh, self.sample_points)
             self._refresh_extras(self.obj)
 

@@ -12,12 +12,16 @@ still frame once the interaction has ended. ``KNOTWORK_FULL_QUALITY=1`` keeps fu
 throughout (the benchmark compares both).
 
 Large objects also draw coarser meshes meanwhile: a view registered with :func:`follow_detail`
-is told when interaction begins and ends, and then shows every second sample of a mesh of more
-than ``COARSE_ABOVE_SAMPLES`` (:func:`coarse_indices`); small designs keep every sample, so what
-a drag of an ordinary design shows never changes.
+is told when interaction begins and ends, and then shows a mesh of more than
+``COARSE_ABOVE_SAMPLES`` samples with every k-th sample only, k chosen so that about that many
+remain (:func:`coarse_step`, :func:`coarse_indices`). Measured on llvmpipe, cheap frames of a
+10,000-point curve at 10 samples per span: 36 ms with every second sample, of which the curve
+line is 17; a 100x100 net at 6 per span: 45 ms, of which the surface is 32. Small designs keep
+every sample, so what a drag of an ordinary design shows never changes.
 """
 from __future__ import annotations
 
+import math
 import os
 import time
 import weakref
@@ -33,8 +37,9 @@ RESTORE_DELAY_MS = 50
 #: render slower than this cannot reach 30 frames per second
 THIN_FRAME_SECONDS = 0.015
 FULL_QUALITY_VARIABLE = "KNOTWORK_FULL_QUALITY"
-#: meshes with more samples than this show every second one while the user interacts (a
-#: 10,000-point curve at 10 samples per span has 100,000; a 40x40 bicubic net at 6 per span 50,000)
+#: meshes with more samples than this show about this many while the user interacts (a 10,000-point
+#: curve at 10 samples per span has 100,000: every 5th; a 40x40 bicubic net at 6 per span 50,000:
+#: every 2nd row and column); fewer than a pixel apart on any screen either way
 COARSE_ABOVE_SAMPLES = 20_000
 
 DetailListener = Callable[[bool], None]
@@ -53,18 +58,20 @@ def forget_detail(plotter: Any, listener: DetailListener) -> None:
         listeners.remove(listener)
 
 
-def coarse_indices(count: int, coarse: bool) -> np.ndarray:
-    """Which of ``count`` samples along one direction a mesh shows: all, or when ``coarse`` and the
-    mesh is large every second one and always the last (the curve still reaches its end)."""
-    if not coarse or count <= 2:
-        return np.arange(count)
-    every_second = np.arange(0, count, 2)
-    return every_second if count % 2 else np.append(every_second, count - 1)
+def coarse_step(samples: int, directions: int = 1) -> int:
+    """Step between the samples shown along each of ``directions`` while the user interacts, for
+    a mesh of ``samples`` points: 1 (all) up to ``COARSE_ABOVE_SAMPLES``, else the smallest step
+    leaving about that many."""
+    if samples <= COARSE_ABOVE_SAMPLES:
+        return 1
+    return max(2, math.ceil((samples / COARSE_ABOVE_SAMPLES) ** (1 / directions)))
 
 
-def is_large(samples: int) -> bool:
-    """Whether a mesh of ``samples`` points is drawn coarser during interaction."""
-    return samples > COARSE_ABOVE_SAMPLES
+def coarse_indices(count: int, step: int) -> np.ndarray:
+    """Which of ``count`` samples along one direction a mesh shows: every ``step``-th and always
+    the last (the curve still reaches its end, the surface its border)."""
+    shown = np.arange(0, count, max(step, 1))
+    return shown if shown[-1] == count - 1 else np.append(shown, count - 1)
 
 
 def full_quality_forced() -> bool:

@@ -16,7 +16,7 @@ from core.sampling import breakpoint_parameters, span_samples
 
 from . import style
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, update_grid_normals
-from .quality import coarse_indices, follow_detail, forget_detail, is_large
+from .quality import coarse_indices, coarse_step, follow_detail, forget_detail
 
 CHECKER_CELLS = 8
 
@@ -47,7 +47,7 @@ def curvature_limits(field: np.ndarray) -> list[float]:
 
 class SurfaceView:
     """Draws a :class:`SurfaceObject` and follows its changes in place. While the user interacts
-    a large surface shows every second sample row and column (:mod:`.quality`); ``params`` are
+    a large surface shows every k-th sample row and column only (:mod:`.quality`); ``params`` are
     always those of the samples the mesh shows."""
 
     def __init__(self, plotter: Any, obj: SurfaceObject) -> None:
@@ -108,11 +108,11 @@ class SurfaceView:
         return sampler.values
 
     def _shown(self) -> tuple[np.ndarray, np.ndarray]:
-        """Sample rows and columns the mesh shows (all, or every second one while coarse)."""
+        """Sample rows and columns the mesh shows (all, or every k-th one while coarse)."""
         assert self._sampler is not None
         mu, mv = self._sampler.values.shape[:2]
-        coarse = self._coarse and is_large(mu * mv)
-        return coarse_indices(mu, coarse), coarse_indices(mv, coarse)
+        step = coarse_step(mu * mv, directions=2) if self._coarse else 1
+        return coarse_indices(mu, step), coarse_indices(mv, step)
 
     @property
     def params(self) -> tuple[np.ndarray, np.ndarray]:
@@ -126,7 +126,7 @@ class SurfaceView:
         if coarse == self._coarse:
             return
         self._coarse = coarse
-        if is_large(self._sampler.values.shape[0] * self._sampler.values.shape[1]):
+        if coarse_step(self._sampler.values.shape[0] * self._sampler.values.shape[1], directions=2) > 1:
             self._display_samples(self.obj)            # samples and normals are current: no evaluation
             self._follow_curvature_range()
             self._refresh_extras(self.obj)

@@ -154,17 +154,18 @@ def _big_curve(window, n: int = 10_000) -> int:  # type: ignore[no-untyped-def]
     return window.doc.ids()[0]
 
 
-def _every_second_and_the_last(count: int) -> int:
-    return len(range(0, count, 2)) + (1 if (count - 1) % 2 else 0)
+def _every_kth_and_the_last(count: int, step: int) -> int:
+    return len(range(0, count, step)) + (1 if (count - 1) % step else 0)
 
 
-def test_a_large_curve_shows_every_second_sample_while_the_user_interacts(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+def test_a_large_curve_shows_every_fifth_sample_while_the_user_interacts(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     object_id = _big_curve(window)
     view, quality = window.scene.views[object_id], window.dragger.quality
     full = view.curve_mesh.n_points
     assert full == 9997 * 10 + 1                                    # 9997 spans, 10 samples each
     quality.begin_interaction()
-    assert view.curve_mesh.n_points == _every_second_and_the_last(full)
+    # 99,971 samples: every 5th leaves 19,995, about the 20,000 a cheap frame is given
+    assert view.curve_mesh.n_points == _every_kth_and_the_last(full, 5) == 19_995
     obj = window.doc.object(object_id)
     moved = obj.curve.control_points.copy()
     moved[5000, 1] += 2.0
@@ -204,7 +205,7 @@ def test_a_large_surface_shows_every_second_sample_row_and_column_while_interact
     side = 37 * 6 + 1
     assert view.surface_mesh.n_points == side * side
     quality.begin_interaction()
-    coarse = _every_second_and_the_last(side)
+    coarse = _every_kth_and_the_last(side, 2)                       # 223 x 223 = 49,729 samples: every 2nd
     assert view.surface_mesh.n_points == coarse * coarse and view.surface_mesh.n_cells == (coarse - 1) ** 2
     obj = window.doc.object(object_id)
     point = obj.surface.control_net[20, 20] + [0.0, 0.0, 1.5]
@@ -223,3 +224,17 @@ def test_a_large_surface_shows_every_second_sample_row_and_column_while_interact
     quality.begin_interaction()                                     # again, with texture coordinates
     mesh = view.surface_mesh
     assert mesh.n_cells == (coarse - 1) ** 2 and len(mesh.active_texture_coordinates) == mesh.n_points
+
+
+def test_the_coarse_step_leaves_about_the_budget_and_keeps_the_ends() -> None:
+    from app.scene.quality import COARSE_ABOVE_SAMPLES, coarse_indices, coarse_step
+
+    assert coarse_step(COARSE_ABOVE_SAMPLES) == 1 and coarse_step(COARSE_ABOVE_SAMPLES + 1) == 2
+    assert coarse_step(583 * 583, directions=2) == 5                # a 100x100 bicubic net at 6 per span
+    np.testing.assert_array_equal(coarse_indices(10, 3), [0, 3, 6, 9])
+    np.testing.assert_array_equal(coarse_indices(11, 3), [0, 3, 6, 9, 10])
+    np.testing.assert_array_equal(coarse_indices(4, 1), [0, 1, 2, 3])
+    for samples, directions in ((99_971, 1), (583 * 583, 2), (49_729, 2)):
+        side = round(samples ** (1 / directions))
+        shown = coarse_indices(side, coarse_step(samples, directions)).size ** directions
+        assert shown <= COARSE_ABOVE_SAMPLES * 1.1
