@@ -2,6 +2,7 @@
 knot markers and convex hull, each a mesh built once and updated in place."""
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -15,6 +16,7 @@ from core.sampling import breakpoints, span_samples
 
 from . import style
 from .meshes import hull_mesh, polyline, set_polyline
+from .quality import coarse_indices, coarse_step, follow_detail, forget_detail
 
 
 class CurveView:
@@ -22,7 +24,9 @@ class CurveView:
 
     ``update(obj, moved)`` re-evaluates only the samples the moved points support when the
     knots, degree and sampling are unchanged (cached basis matrix), otherwise rebuilds the
-    sampler; in both cases the existing meshes receive the new coordinates.
+    sampler; in both cases the existing meshes receive the new coordinates. While the user
+    interacts a large curve shows every k-th sample only (:mod:`.quality`); ``sample_params`` and
+    ``sample_points`` are always those the mesh shows.
     """
 
     def __init__(self, plotter: Any, obj: CurveObject) -> None:
@@ -31,7 +35,9 @@ class CurveView:
         self.selected: tuple[int, ...] = ()          # the selected control points
         self._sampler: CurveSampler | None = None
         self._per_span = -1
-        self.curve_mesh = polyline(self._samples(obj))
+        self._coarse = False                         # interaction in progress: large meshes coarser
+        self._samples(obj)
+        self.curve_mesh = polyline(self.sample_points)
         self.polygon_mesh = polyline(obj.curve.control_points, obj.curve.mode == "closed")
         self.points_mesh = pv.PolyData(pad3(obj.curve.control_points))
         self.knots_mesh = pv.PolyData(pad3(breakpoints(obj.curve)[1]))
@@ -39,7 +45,8 @@ class CurveView:
         self.tube_mesh: pv.PolyData | None = None
         self.hull: pv.PolyData | None = None
         color = obj.display.color
-        add = plotter.add_mesh
+        # the scene renders once per change (document_scene): adding a mesh must not render as well
+        add = partial(plotter.add_mesh, render=False)
         self.actors: dict[str, Any] = {
             "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH, pickable=False,
                          reset_camera=False, name=None),
@@ -54,6 +61,7 @@ class CurveView:
         }
         self.actors["selected"].SetVisibility(False)
         self.apply_display(obj)
+        follow_detail(plotter, self.set_coarse)
 
     # ------------------------------------------------------------------ geometry
     def _samples(self, obj: CurveObject, moved: list[int] | None = None) -> np.ndarray:
@@ -71,14 +79,31 @@ class CurveView:
         return sampler.values
 
     @property
+    def _shown(self) -> np.ndarray:
+        """Indices of the samples the mesh shows (all, or every k-th one while coarse)."""
+        assert self._sampler is not None
+        count = self._sampler.params.size
+        return coarse_indices(count, coarse_step(count) if self._coarse else 1)
+
+    @property
     def sample_params(self) -> np.ndarray:
         assert self._sampler is not None
-        return self._sampler.params
+        return self._sampler.params[self._shown]
 
     @property
     def sample_points(self) -> np.ndarray:
         assert self._sampler is not None
-        return pad3(self._sampler.values)
+        return pad3(self._sampler.values[self._shown])
+
+    def set_coarse(self, coarse: bool) -> None:
+        """Interaction began (True) or ended: a large curve's meshes switch their sample count."""
+        assert self._sampler is not None
+        if coarse == self._coarse:
+            return
+        self._coarse = coarse
+        if coarse_step(self._sampler.params.size) > 1:
+            set_polyline(self.curve_mesh, self.sample_points)
+            self._refresh_extras(self.obj)
 
     def update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
         """Show ``obj``; ``moved`` lists the only control points that changed, if known."""
@@ -86,7 +111,8 @@ class CurveView:
         self.obj = obj
         curve = obj.curve
         pts = pad3(curve.control_points)
-        set_polyline(self.curve_mesh, self._samples(obj, moved))
+        self._samples(obj, moved)
+        set_polyline(self.curve_mesh, self.sample_points)
         set_polyline(self.polygon_mesh, pts, curve.mode == "closed")
         if self.points_mesh.n_points == len(pts):
             self.points_mesh.points = pts
@@ -110,7 +136,7 @@ class CurveView:
             if self.hull is None:
                 self.hull = mesh
                 self.actors["hull"] = self.plotter.add_mesh(
-                    self.hull, color=d.color, opacity=style.HULL_OPACITY, show_edges=True,
+                    self.hull, render=False, color=d.color, opacity=style.HULL_OPACITY, show_edges=True,
                     edge_color=d.color, pickable=False, reset_camera=False, point_size=style.POINT_SIZE,
                     line_width=2)
             else:
@@ -123,7 +149,7 @@ class CurveView:
             if self.tube_mesh is None:
                 self.tube_mesh = tube
                 self.actors["tube"] = self.plotter.add_mesh(self.tube_mesh, color=d.color, smooth_shading=True,
-                                                            pickable=False, reset_camera=False,
+                                                            pickable=False, reset_camera=False, render=False,
                                                             specular=0.3, ambient=0.25, diffuse=0.85)
             else:
                 self.tube_mesh.copy_from(tube)
@@ -175,6 +201,7 @@ class CurveView:
         return np.vstack([pad3(self.obj.curve.control_points), self.sample_points])
 
     def remove(self) -> None:
+        forget_detail(self.plotter, self.set_coarse)
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors.clear()

@@ -10,13 +10,24 @@ frame still takes longer than ``THIN_FRAME_SECONDS``, the rest of the interactio
 lines one pixel wide and points flat. A single-shot timer restores everything and draws one
 still frame once the interaction has ended. ``KNOTWORK_FULL_QUALITY=1`` keeps full quality
 throughout (the benchmark compares both).
+
+Large objects also draw coarser meshes meanwhile: a view registered with :func:`follow_detail`
+is told when interaction begins and ends, and then shows a mesh of more than
+``COARSE_ABOVE_SAMPLES`` samples with every k-th sample only, k chosen so that about that many
+remain (:func:`coarse_step`, :func:`coarse_indices`). Measured on llvmpipe, cheap frames of a
+10,000-point curve at 10 samples per span: 36 ms with every second sample, of which the curve
+line is 17; a 100x100 net at 6 per span: 45 ms, of which the surface is 32. Small designs keep
+every sample, so what a drag of an ordinary design shows never changes.
 """
 from __future__ import annotations
 
+import math
 import os
 import time
+import weakref
 from typing import Any, Callable
 
+import numpy as np
 from PyQt6.QtCore import QTimer
 
 #: after the release, so that wheel notches in quick succession stay cheap; the
@@ -26,6 +37,41 @@ RESTORE_DELAY_MS = 50
 #: render slower than this cannot reach 30 frames per second
 THIN_FRAME_SECONDS = 0.015
 FULL_QUALITY_VARIABLE = "KNOTWORK_FULL_QUALITY"
+#: meshes with more samples than this show about this many while the user interacts (a 10,000-point
+#: curve at 10 samples per span has 100,000: every 5th; a 40x40 bicubic net at 6 per span 50,000:
+#: every 2nd row and column); fewer than a pixel apart on any screen either way
+COARSE_ABOVE_SAMPLES = 20_000
+
+DetailListener = Callable[[bool], None]
+_listeners: "weakref.WeakKeyDictionary[Any, list[DetailListener]]" = weakref.WeakKeyDictionary()
+
+
+def follow_detail(plotter: Any, listener: DetailListener) -> None:
+    """Call ``listener(coarse)`` when interaction on ``plotter`` begins (True) and ends (False)."""
+    _listeners.setdefault(plotter, []).append(listener)
+
+
+def forget_detail(plotter: Any, listener: DetailListener) -> None:
+    """Stop calling ``listener`` (the view is removed)."""
+    listeners = _listeners.get(plotter, [])
+    if listener in listeners:
+        listeners.remove(listener)
+
+
+def coarse_step(samples: int, directions: int = 1) -> int:
+    """Step between the samples shown along each of ``directions`` while the user interacts, for
+    a mesh of ``samples`` points: 1 (all) up to ``COARSE_ABOVE_SAMPLES``, else the smallest step
+    leaving about that many."""
+    if samples <= COARSE_ABOVE_SAMPLES:
+        return 1
+    return max(2, math.ceil((samples / COARSE_ABOVE_SAMPLES) ** (1 / directions)))
+
+
+def coarse_indices(count: int, step: int) -> np.ndarray:
+    """Which of ``count`` samples along one direction a mesh shows: every ``step``-th and always
+    the last (the curve still reaches its end, the surface its border)."""
+    shown = np.arange(0, count, max(step, 1))
+    return shown if shown[-1] == count - 1 else np.append(shown, count - 1)
 
 
 def full_quality_forced() -> bool:
@@ -72,6 +118,7 @@ class RenderQuality:
         self.interacting = True
         if not self.keep_full:
             renderer.SetUseFXAA(False)
+            self._tell_views(coarse=True)
 
     def end_interaction(self) -> None:
         """The button is up: full quality and one still frame after ``RESTORE_DELAY_MS``."""
@@ -87,7 +134,12 @@ class RenderQuality:
             prop.SetLineWidth(width)
             prop.SetRenderPointsAsSpheres(spheres)
         self._thinned, self.thin = [], False
+        self._tell_views(coarse=False)
         self.render()
+
+    def _tell_views(self, coarse: bool) -> None:
+        for listener in list(_listeners.get(self.plotter, [])):
+            listener(coarse)
 
     def _frame_start(self, _obj: Any, _event: str) -> None:
         self._frame_began = time.perf_counter()

@@ -2,6 +2,7 @@
 control net, net points, isoparametric lines at the knots, normals and convex hull."""
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -15,6 +16,7 @@ from core.sampling import breakpoint_parameters, span_samples
 
 from . import style
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, update_grid_normals
+from .quality import coarse_indices, coarse_step, follow_detail, forget_detail
 
 CHECKER_CELLS = 8
 
@@ -44,7 +46,9 @@ def curvature_limits(field: np.ndarray) -> list[float]:
 
 
 class SurfaceView:
-    """Draws a :class:`SurfaceObject` and follows its changes in place."""
+    """Draws a :class:`SurfaceObject` and follows its changes in place. While the user interacts
+    a large surface shows every k-th sample row and column only (:mod:`.quality`); ``params`` are
+    always those of the samples the mesh shows."""
 
     def __init__(self, plotter: Any, obj: SurfaceObject) -> None:
         self.plotter = plotter
@@ -54,9 +58,13 @@ class SurfaceView:
         self._per_span = -1
         self._shading_normals = np.zeros((0, 0, 3))
         self._changed_block: tuple[np.ndarray, np.ndarray] | None = None
+        self._coarse = False                         # interaction in progress: large meshes coarser
         values = self._samples(obj)
         self.surface_mesh = pv.PolyData(values.reshape(-1, 3), faces=quad_faces(*values.shape[:2]))
-        self._set_point_data(obj, values)
+        self._mesh_shape = (int(values.shape[0]), int(values.shape[1]))
+        # quad cells of the full and the coarse grid, which alternate with every interaction
+        self._topologies: dict[tuple[int, int], Any] = {self._mesh_shape: self.surface_mesh.GetPolys()}
+        self._show_samples(obj, values)
         net = obj.surface.control_net
         self.net_mesh = pv.PolyData(net.reshape(-1, 3), lines=self._net_cells(obj))
         self.points_mesh = pv.PolyData(net.reshape(-1, 3))
@@ -66,7 +74,8 @@ class SurfaceView:
         self.actors: dict[str, Any] = {}
         self._texture = checker_texture()
         self._bar_title: str | None = None
-        add = plotter.add_mesh
+        # the scene renders once per change (document_scene): adding a mesh must not render as well
+        add = partial(plotter.add_mesh, render=False)
         self._add_surface_actor()
         self.actors["net"] = add(self.net_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
                                  pickable=False, reset_camera=False)
@@ -79,6 +88,7 @@ class SurfaceView:
                                       pickable=False, reset_camera=False)
         self.set_selected(())
         self.apply_display(obj)
+        follow_detail(plotter, self.set_coarse)
 
     # ------------------------------------------------------------------ geometry
     def _samples(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> np.ndarray:
@@ -97,24 +107,82 @@ class SurfaceView:
             self._per_span = per_span
         return sampler.values
 
+    def _shown(self) -> tuple[np.ndarray, np.ndarray]:
+        """Sample rows and columns the mesh shows (all, or every k-th one while coarse)."""
+        assert self._sampler is not None
+        mu, mv = self._sampler.values.shape[:2]
+        step = coarse_step(mu * mv, directions=2) if self._coarse else 1
+        return coarse_indices(mu, step), coarse_indices(mv, step)
+
     @property
     def params(self) -> tuple[np.ndarray, np.ndarray]:
         assert self._sampler is not None
-        return self._sampler.u.params, self._sampler.v.params
+        rows, cols = self._shown()
+        return self._sampler.u.params[rows], self._sampler.v.params[cols]
+
+    def set_coarse(self, coarse: bool) -> None:
+        """Interaction began (True) or ended: a large surface's mesh switches its sample count."""
+        assert self._sampler is not None
+        if coarse == self._coarse:
+            return
+        self._coarse = coarse
+        if coarse_step(self._sampler.values.shape[0] * self._sampler.values.shape[1], directions=2) > 1:
+            self._display_samples(self.obj)            # samples and normals are current: no evaluation
+            self._follow_curvature_range()
+            self._refresh_extras(self.obj)
+
+    def _show_samples(self, obj: SurfaceObject, values: np.ndarray) -> None:
+        """New samples (the sampler's full grid): shading normals, then the mesh."""
+        self._update_normals(values)
+        self._display_samples(obj)
+
+    def _update_normals(self, values: np.ndarray) -> None:
+        """Shading normals of the full grid, only around a drag's changed block when known: a
+        coarse mesh shows every second one, so they stay current through a coarse drag too."""
+        if self._changed_block is not None and self._shading_normals.shape == values.shape:
+            update_grid_normals(self._shading_normals, values, *self._changed_block)
+        else:
+            self._shading_normals = grid_normals(values)
+        self._changed_block = None
+
+    def _display_samples(self, obj: SurfaceObject) -> None:
+        assert self._sampler is not None
+        values, normals = self._sampler.values, self._shading_normals
+        rows, cols = self._shown()
+        if rows.size < values.shape[0] or cols.size < values.shape[1]:
+            values, normals = values[np.ix_(rows, cols)], normals[np.ix_(rows, cols)]
+        self._set_mesh_points(values)
+        self._set_point_data(obj, normals)
+
+    def _set_mesh_points(self, grid: np.ndarray) -> None:
+        """The mesh's points, in place; a new grid size reuses the quads made for it before."""
+        mesh, shape = self.surface_mesh, (int(grid.shape[0]), int(grid.shape[1]))
+        if shape == self._mesh_shape:
+            mesh.points = grid.reshape(-1, 3)
+            return
+        self._mesh_shape = shape
+        if shape not in self._topologies:
+            if len(self._topologies) >= 2:
+                self._topologies.clear()
+            self._topologies[shape] = pv.CellArray(quad_faces(*shape))
+        mesh.point_data.clear()                # arrays of the old size; _set_point_data sets them again
+        mesh.points = grid.reshape(-1, 3)
+        mesh.SetPolys(self._topologies[shape])
+
+    def _follow_curvature_range(self) -> None:
+        if self.obj.display.color_mode in ("gaussian", "mean") and "surface" in self.actors:
+            # the curvature array was refreshed in place; only its colour range follows
+            field = np.asarray(self.surface_mesh.point_data["curvature"])
+            self.actors["surface"].mapper.scalar_range = tuple(curvature_limits(field))
 
     @staticmethod
     def _net_cells(obj: SurfaceObject) -> np.ndarray:
         mu, mv = obj.surface.mode
         return grid_lines(obj.surface.control_net, mu == "closed", mv == "closed")
 
-    def _set_point_data(self, obj: SurfaceObject, values: np.ndarray) -> None:
+    def _set_point_data(self, obj: SurfaceObject, normals: np.ndarray) -> None:
         mesh = self.surface_mesh
-        if self._changed_block is not None and self._shading_normals.shape == values.shape:
-            update_grid_normals(self._shading_normals, values, *self._changed_block)
-        else:
-            self._shading_normals = grid_normals(values)
-        self._changed_block = None
-        mesh.point_data["Normals"] = self._shading_normals.reshape(-1, 3)
+        mesh.point_data["Normals"] = normals.reshape(-1, 3)
         mesh.point_data.active_normals_name = "Normals"
         mode = obj.display.color_mode
         if mode in ("gaussian", "mean"):
@@ -150,19 +218,13 @@ class SurfaceView:
             kwargs.update(texture=self._texture)
         else:
             kwargs.update(color=d.color)
-        self.actors["surface"] = self.plotter.add_mesh(self.surface_mesh, **kwargs)
+        self.actors["surface"] = self.plotter.add_mesh(self.surface_mesh, render=False, **kwargs)
         self._surface_mode = d.color_mode
 
     def update(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> None:
         old = self.obj
         self.obj = obj
-        values = self._samples(obj, moved)
-        flat = values.reshape(-1, 3)
-        if self.surface_mesh.n_points == flat.shape[0]:
-            self.surface_mesh.points = flat
-        else:
-            self.surface_mesh.copy_from(pv.PolyData(flat, faces=quad_faces(*values.shape[:2])))
-        self._set_point_data(obj, values)
+        self._show_samples(obj, self._samples(obj, moved))
         net = obj.surface.control_net.reshape(-1, 3)
         if self.points_mesh.n_points == net.shape[0] and old.surface.mode == obj.surface.mode:
             self.points_mesh.points = net
@@ -176,10 +238,7 @@ class SurfaceView:
             self.apply_display(obj)
         else:
             self._refresh_extras(obj)
-            if obj.display.color_mode in ("gaussian", "mean"):
-                # the curvature array was refreshed in place; only its colour range follows
-                field = np.asarray(self.surface_mesh.point_data["curvature"])
-                self.actors["surface"].mapper.scalar_range = tuple(curvature_limits(field))
+            self._follow_curvature_range()
         self.set_selected(self.selected)
 
     def _extra(self, key: str, mesh: pv.PolyData, **kwargs: Any) -> None:
@@ -187,7 +246,7 @@ class SurfaceView:
             self.extras[key].copy_from(mesh)
         else:
             self.extras[key] = mesh
-            self.actors[key] = self.plotter.add_mesh(mesh, pickable=False, reset_camera=False, **kwargs)
+            self.actors[key] = self.plotter.add_mesh(mesh, pickable=False, reset_camera=False, render=False, **kwargs)
 
     def _refresh_extras(self, obj: SurfaceObject) -> None:
         d, s = obj.display, obj.surface
@@ -236,7 +295,7 @@ class SurfaceView:
         d = obj.display
         self._refresh_extras(obj)
         if getattr(self, "_surface_mode", None) != d.color_mode or "surface" not in self.actors:
-            self._set_point_data(obj, self._sampler.values if self._sampler else self._samples(obj))
+            self._show_samples(obj, self._sampler.values if self._sampler else self._samples(obj))
             self._add_surface_actor()
         surface = self.actors["surface"].GetProperty()
         surface.SetOpacity(d.opacity)
@@ -286,6 +345,7 @@ class SurfaceView:
 
     def remove(self) -> None:
         """Take every actor this surface owns off the plotter, its colour bar included."""
+        forget_detail(self.plotter, self.set_coarse)
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors.clear()

@@ -60,9 +60,9 @@ class Viewport(QObject):
             lo, hi = points.min(axis=0), points.max(axis=0)
             pad = 1e-9 + 1e-3 * float(np.max(hi - lo))
             bounds = (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad, lo[2] - pad, hi[2] + pad)
-            self.plotter.reset_camera(render=False, bounds=bounds)
+            self.plotter.renderer.reset_camera(render=False, bounds=bounds)   # Plotter.reset_camera always renders
         else:
-            self.plotter.reset_camera(render=False)
+            self.plotter.renderer.reset_camera(render=False)
         self.request_render()
 
     def camera(self) -> Camera:

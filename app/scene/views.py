@@ -18,4 +18,4 @@ def apply_view(plotter: Any, view: str) -> None:
         plotter.view_yz(render=False)
     else:
         raise ValueError(f"view: must be one of {', '.join(VIEWS)}, got {view!r}")
-    plotter.reset_camera(render=False)
+    plotter.renderer.reset_camera(render=False)          # Plotter.reset_camera always renders
