@@ -47,13 +47,13 @@ def knot_columns(knots: np.ndarray, domain: tuple[float, float],
 
 
 class KnotRuler(QWidget):
-    knot_dragging = pyqtSignal(int, float)          # knot index, new value (preview)
-    knot_dropped = pyqtSignal(int, float, float)    # knot index, value at press, value at release
-    insert_requested = pyqtSignal(float)
-    remove_requested = pyqtSignal(int)
+    knot_dragging = pyqtSignal(int, float, arguments=["index", "value"])           # a preview
+    knot_dropped = pyqtSignal(int, float, float, arguments=["index", "start", "end"])
+    insert_requested = pyqtSignal(float, arguments=["value"])
+    remove_requested = pyqtSignal(int, arguments=["index"])
 
     def __init__(self, parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.knots = np.zeros(0)
         self.domain = (0.0, 1.0)
         self.selected_span: tuple[float, float] | None = None
@@ -98,7 +98,7 @@ class KnotRuler(QWidget):
         return [int(i) for i in np.flatnonzero(self.knots == self.knots[nearest])]
 
     # ------------------------------------------------------------------ painting
-    def paintEvent(self, event: QPaintEvent) -> None:  # noqa: N802
+    def paintEvent(self, event: QPaintEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
         painter = QPainter(self)
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
         base = self.height() - 16.0
@@ -139,14 +139,14 @@ class KnotRuler(QWidget):
             painter.drawPoint(QPointF(self.x_of(float(self.knots[i])), base - 9 - 9 * level))
 
     # ------------------------------------------------------------------ mouse
-    def mousePressEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+    def mousePressEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
         if event.button() != Qt.MouseButton.LeftButton:
             return
         self._stack = self.knot_at(event.position().x())
         if self._stack:
             self._press_value = float(self.knots[self._stack[0]])
 
-    def mouseMoveEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
         if not self._stack:
             return
         value = self.value_of(event.position().x())
@@ -163,7 +163,7 @@ class KnotRuler(QWidget):
         self.knot_dragging.emit(i, value)
         self.update()
 
-    def mouseReleaseEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+    def mouseReleaseEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
         if self._dragging is not None:
             i = self._dragging
             self.knot_dropped.emit(i, self._press_value, float(self.knots[i]))
@@ -182,7 +182,7 @@ class KnotRuler(QWidget):
                 return float(self.knots[nearest])
         return self.value_of(x)
 
-    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # noqa: N802
+    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
         value = self.insertion_value(event.position().x())
         lo, hi = self.domain
         if lo < value < hi:

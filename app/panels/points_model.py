@@ -32,7 +32,7 @@ def cell_text(value: float) -> str:
 class PointsModel(QAbstractTableModel):
     """Rows of control point values; ``edited(row, column, text)`` when the user commits a cell."""
 
-    edited = pyqtSignal(int, int, str)
+    edited = pyqtSignal(int, int, str, arguments=["row", "column", "text"])
 
     def __init__(self, headers: list[str], label: Callable[[int], str], parent: QObject | None = None) -> None:
         super().__init__(parent)

@@ -55,29 +55,31 @@ class PointsTable(QTableView):
     ``edit_dropped(notice)`` when a refresh had to drop what the user was typing into a cell
     (see :mod:`.cell_edit`)."""
 
-    cell_edited = pyqtSignal(int, int, float)
-    rows_selected = pyqtSignal(list, int)
-    edit_dropped = pyqtSignal(str)
+    cell_edited = pyqtSignal(int, int, float, arguments=["row", "column", "value"])
+    rows_selected = pyqtSignal(list, int, arguments=["rows", "current"])
+    edit_dropped = pyqtSignal(str, arguments=["notice"])
 
     def __init__(self, headers: list[str], parent: QWidget | None = None,
                  label: Callable[[int], str] | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.label = label or str
         self.points = PointsModel(headers, lambda row: self.label(row), self)
         self.setModel(self.points)
         self.setSelectionBehavior(QAbstractItemView.SelectionBehavior.SelectRows)
         self.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
-        self.verticalHeader().setDefaultSectionSize(22)
-        self.horizontalHeader().setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
+        vertical, horizontal = self.verticalHeader(), self.horizontalHeader()
+        assert vertical is not None and horizontal is not None
+        vertical.setDefaultSectionSize(22)
+        horizontal.setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.setMinimumHeight(140)
         self.setItemDelegate(ExactNumberDelegate(self))     # exact values in the cell editor
         self.points.edited.connect(self._changed)
-        self.selectionModel().selectionChanged.connect(self._selected)
+        self.selection().selectionChanged.connect(self._selected)
         self._committing = False
 
     def fill(self, rows: np.ndarray, editable: list[bool] | None = None) -> None:
         self._drop_open_edit()
-        with signals_blocked(self.selectionModel()):
+        with signals_blocked(self.selection()):
             self.points.set_rows(rows, editable)
 
     def update_rows(self, rows: dict[int, np.ndarray]) -> None:
@@ -94,21 +96,29 @@ class PointsTable(QTableView):
 
     def select_rows(self, rows: list[int], current: int | None) -> None:
         """Show the selection of the document (no signal back)."""
-        with signals_blocked(self, self.selectionModel()):
+        with signals_blocked(self, self.selection()):
             self.clearSelection()
             model, last = self.points, self.points.columnCount() - 1
             selection = QItemSelection()
             for row in rows:
                 if 0 <= row < model.rowCount():
                     selection.select(model.index(row, 0), model.index(row, last))
-            self.selectionModel().select(selection, QItemSelectionModel.SelectionFlag.Select)
+            self.selection().select(selection, QItemSelectionModel.SelectionFlag.Select)
             if current is not None and 0 <= current < model.rowCount():
                 # keep the clicked column current, so F2 or typing edits the cell the user chose
                 index = model.index(current, max(self.currentColumn(), 0))
-                self.selectionModel().setCurrentIndex(index, QItemSelectionModel.SelectionFlag.NoUpdate)
+                self.selection().setCurrentIndex(index, QItemSelectionModel.SelectionFlag.NoUpdate)
                 self.executeDelayedItemsLayout()        # right after a fill the scroll range is not set yet
                 self.scrollTo(index)
-        self.viewport().update()
+        viewport = self.viewport()
+        if viewport is not None:
+            viewport.update()
+
+    def selection(self) -> QItemSelectionModel:
+        """The selection model (set with the model in the constructor: never None)."""
+        model = self.selectionModel()
+        assert model is not None
+        return model
 
     def restore(self, row: int, column: int) -> None:
         """Put back the stored value of a refused edit."""

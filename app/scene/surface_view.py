@@ -335,6 +335,7 @@ class SurfaceView:
         return self.actors["points"]
 
     def bounds_points(self) -> np.ndarray:
+        assert self._sampler is not None             # made in the constructor
         return np.vstack([self.obj.surface.control_net.reshape(-1, 3), self._sampler.values.reshape(-1, 3)])
 
     def _remove_scalar_bar(self) -> None:
