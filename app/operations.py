@@ -164,19 +164,26 @@ class CurveOperations(QObject):
         elif self._confirm(title, f"{message}. Apply?"):
             self._replace(object_id, obj, result, f"{what} (deviation {deviation:.3g})")
 
-    # ------------------------------------------------------------------ operations
-    def insert_knot(self, value: float | None = None) -> None:
-        """Insert a knot at ``value`` (asked for when None: the menu; given: the view's context menu)."""
+    def _curve_and_parameter(self, title: str, prompt: str, value: float | None
+                             ) -> tuple[int, CurveObject, float] | None:
+        """The selected curve and a parameter of it: ``value``, or asked for (``prompt`` may name
+        the domain as ``{low}`` / ``{high}``); None when there is no curve or the user cancels."""
         selected = self._selected()
         if selected is None:
-            return
+            return None
         object_id, obj = selected
         low, high = obj.curve.domain
         if value is None:
-            value = self._ask_number("Insert Knot", f"Knot value in [{low:g}, {high:g}]:", 0.5 * (low + high),
-                                     low, high)
-        if value is None:
+            value = self._ask_number(title, prompt.format(low=low, high=high), 0.5 * (low + high), low, high)
+        return None if value is None else (object_id, obj, value)
+
+    # ------------------------------------------------------------------ operations
+    def insert_knot(self, value: float | None = None) -> None:
+        """Insert a knot at ``value`` (asked for when None: the menu; given: the view's context menu)."""
+        chosen = self._curve_and_parameter("Insert Knot", "Knot value in [{low:g}, {high:g}]:", value)
+        if chosen is None:
             return
+        object_id, obj, value = chosen
         try:
             curve = insert_knot(obj.curve, value)
         except SplineError as error:
@@ -229,16 +236,10 @@ class CurveOperations(QObject):
 
     def split(self, value: float | None = None) -> None:
         """Cut the selected curve in two objects at ``value`` (asked for when None)."""
-        selected = self._selected()
-        if selected is None:
+        chosen = self._curve_and_parameter("Split", "Cut at a parameter in ({low:g}, {high:g}):", value)
+        if chosen is None:
             return
-        object_id, obj = selected
-        low, high = obj.curve.domain
-        if value is None:
-            value = self._ask_number("Split", f"Cut at a parameter in ({low:g}, {high:g}):", 0.5 * (low + high),
-                                     low, high)
-        if value is None:
-            return
+        object_id, obj, value = chosen
         try:
             left, right = split(obj.curve, value)
         except SplineError as error:
