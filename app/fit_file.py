@@ -111,7 +111,17 @@ class FileFit(QObject):
         self.job.start()
         return self.job
 
+    def stop(self) -> None:
+        """Cancel a running fit and wait for its thread (the document stays as it is)."""
+        job = self.job
+        if job is not None:
+            job.cancel()
+            job.wait()
+            self._finished()
+
     def _finished(self) -> None:
+        if self.job is None:          # stop() handled it already; this is the queued signal
+            return
         job, dialog = self.job, self.dialog
         self.job = self.dialog = None
         assert job is not None and dialog is not None

@@ -74,6 +74,12 @@ class FitTool(QObject):
             self._remove_actors()
             self.points, self.fit, self._press = np.empty((0, 3)), None, None
 
+    def close(self) -> None:
+        """The window closes: end the mode and stop a file fit (its thread must not outlive Qt)."""
+        self.action.setChecked(False)
+        if self.file_fit is not None:
+            self.file_fit.stop()
+
     def cancel(self) -> None:
         """End the mode; the document was never touched."""
         self.action.setChecked(False)

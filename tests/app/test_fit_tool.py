@@ -148,6 +148,41 @@ def test_ending_without_create_leaves_the_document_unchanged(window, tool, how: 
     assert window.current_design() == before and window.undo.count() == steps
 
 
+def test_in_a_3d_view_points_go_in_the_plane_through_the_last_facing_the_camera(window, tool) -> None:  # type: ignore[no-untyped-def]
+    from app.scene.projection import view_normal
+
+    window.set_view("iso")
+    window.plotter.render()
+    click(window, DATA[1])
+    for world in DATA[2:]:
+        pos = click(window, world)
+        assert (screen_pos(window, tool.points[-1]) - pos).manhattanLength() <= 1
+    normal = view_normal(window.plotter.renderer)
+    assert abs(normal[2]) < 0.99
+    np.testing.assert_allclose((tool.points[1:] - tool.points[0]) @ normal, 0.0, atol=1e-9)
+    assert tool.fit.curve.dimension == 3
+    assert passes_through(tool.fit.curve, tool.points, "chord_length") <= 1e-9
+
+
+def test_a_drag_places_no_point_and_leaves_the_camera(window, tool) -> None:  # type: ignore[no-untyped-def]
+    from .conftest import drag
+
+    camera = window.plotter.camera.position
+    drag(window, screen_pos(window, DATA[0]), screen_pos(window, DATA[1]))
+    assert len(tool.points) == 0 and window.plotter.camera.position == camera
+
+
+def test_closing_stops_a_running_file_fit(qtbot, window, tool, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
+    path = tmp_path / "line.txt"
+    path.write_text("\n".join(f"{i} {i % 7}" for i in range(20_000)))
+    before, steps = window.current_design(), window.undo.count()
+    job = tool.file_fit.start(path)
+    tool.close()
+    assert job.isFinished() and tool.file_fit.job is None and not tool.action.isChecked()
+    qtbot.wait(50)                                          # the queued finished signal is harmless
+    assert window.current_design() == before and window.undo.count() == steps
+
+
 # ---------------------------------------------------------------------- fitting a file
 def run_file_fit(qtbot, tool, path: Path):  # type: ignore[no-untyped-def]
     job = tool.file_fit.start(path)
