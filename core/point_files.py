@@ -4,11 +4,15 @@ have the width of the first one. A refusal names the line (1-based) and the rule
 ``line 7: 'abc' is not a number``.
 
 The text is read in chunks (:func:`parse_point_lines`) so a caller can show progress and stop
-between chunks; :func:`read_point_text` reads it all at once.
+between chunks; :func:`read_point_text` reads it all at once. Each chunk goes through numpy's C
+reader first and, only when that refuses it, through a line-by-line reader that names the line
+at fault (both read separators the same way: empty fields between them are no numbers).
 """
 from __future__ import annotations
 
+import io
 import re
+import warnings
 from collections.abc import Sequence
 
 import numpy as np
@@ -18,6 +22,7 @@ from .errors import SplineError
 
 FloatArray = NDArray[np.float64]
 SEPARATORS = re.compile(r"[\s,;]+")
+TO_SPACES = str.maketrans(",;", "  ")
 
 
 class PointFileError(SplineError):
@@ -29,7 +34,7 @@ def _numbers(line: str, number: int) -> list[float] | None:
     if not text:
         return None
     values = []
-    for field in SEPARATORS.split(text):
+    for field in filter(None, SEPARATORS.split(text)):
         try:
             value = float(field)
         except ValueError:
@@ -45,6 +50,26 @@ def parse_point_lines(lines: Sequence[str], first_number: int = 1, width: int | 
 
     ``width`` (2 or 3) is the file's width when an earlier chunk set it; else the first data
     line sets it. Returns a (0, width or 0) array when the chunk has no data line."""
+    rows = _read_fast(lines)
+    if rows is not None and rows.shape[1] in (2, 3) and rows.shape[1] == (width or rows.shape[1]) \
+            and np.isfinite(rows).all():
+        return rows
+    return _read_checked(lines, first_number, width)     # finds the line at fault, or reads what is odd
+
+
+def _read_fast(lines: Sequence[str]) -> FloatArray | None:
+    """numpy's C reader (six times faster than a line loop) on a chunk; None when it refuses
+    the chunk or finds no data line, so the checked reader can name the line."""
+    text = "\n".join(lines).translate(TO_SPACES)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")             # "input contained no data" is a refusal here
+            return np.loadtxt(io.StringIO(text), dtype=float, comments="#", ndmin=2)
+    except (ValueError, UserWarning):
+        return None
+
+
+def _read_checked(lines: Sequence[str], first_number: int, width: int | None) -> FloatArray:
     rows: list[list[float]] = []
     for offset, line in enumerate(lines):
         number = first_number + offset

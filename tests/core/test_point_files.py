@@ -26,6 +26,15 @@ def test_comments_blank_lines_and_a_header_comment_are_skipped() -> None:
     np.testing.assert_array_equal(read_point_text(text), [[1, 2, 3], [4, 5, 6]])
 
 
+def test_the_fast_and_the_line_reader_agree_on_odd_separators() -> None:
+    odd = ["1,2,", ",3;4", "5,,6", "7 ; 8"]
+    expected = [[1, 2], [3, 4], [5, 6], [7, 8]]
+    np.testing.assert_array_equal(read_point_text("\n".join(odd)), expected)
+    with pytest.raises(PointFileError, match=r"^line 5: 'z' is not a number"):   # line reader path
+        read_point_text("\n".join(odd + ["z 1"]))
+    np.testing.assert_array_equal(read_point_text("\n".join(odd + ["9 10 # nan"])), expected + [[9, 10]])
+
+
 @pytest.mark.parametrize("text, message", [
     ("0 0\n1 1\n\n2 x\n", "line 4: 'x' is not a number"),
     ("0 0\n1 1 1\n", "line 2: expected 2 numbers like the first point, got 3"),
