@@ -53,6 +53,7 @@ class FitTool(QObject):
         panel.settings_changed.connect(self.set_settings)
         panel.create_requested.connect(self.create)
         panel.cancel_requested.connect(self.cancel)
+        doc.reset.connect(self.cancel)          # a design opened or new: the points belonged to the old view
 
     @property
     def active(self) -> bool:
@@ -137,6 +138,7 @@ class FitTool(QObject):
             except SplineError as exc:
                 self.error = str(exc)       # shown in the panel; the next click may mend it
         self.panel.show_result(self._describe())
+        self.panel.create_button.setEnabled(self.fit is not None)
         self._draw()
 
     def _describe(self) -> str:

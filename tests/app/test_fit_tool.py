@@ -65,6 +65,7 @@ def test_the_action_is_in_the_curve_menu(window, tool) -> None:  # type: ignore[
 def test_clicks_place_points_in_z0_under_the_cursor_and_the_curve_follows(window, tool) -> None:  # type: ignore[no-untyped-def]
     before, steps = window.current_design(), window.undo.count()
     for count, world in enumerate(DATA, start=1):
+        assert tool.panel.create_button.isEnabled() == (count > 2)
         pos = click(window, world)
         assert len(tool.points) == count
         assert tool.points[-1, 2] == 0.0
@@ -130,7 +131,7 @@ def test_create_is_one_undo_step_and_ends_the_mode(window, tool) -> None:  # typ
     assert window.current_design() == before
 
 
-@pytest.mark.parametrize("how", ["escape", "cancel", "uncheck"])
+@pytest.mark.parametrize("how", ["escape", "cancel", "uncheck", "new design"])
 def test_ending_without_create_leaves_the_document_unchanged(window, tool, how: str) -> None:  # type: ignore[no-untyped-def]
     before, steps = window.current_design(), window.undo.count()
     point = window.doc.object(window.doc.ids()[0]).points3d()[2]
@@ -141,8 +142,10 @@ def test_ending_without_create_leaves_the_document_unchanged(window, tool, how: 
         QTest.keyClick(window.plotter, Qt.Key.Key_Escape)
     elif how == "cancel":
         QTest.mouseClick(tool.panel.cancel_button, Qt.MouseButton.LeftButton)
-    else:
+    elif how == "uncheck":
         tool.action.setChecked(False)
+    else:
+        window.load_design(before)
     assert not tool.action.isChecked()
     assert not any(actor in window.plotter.renderer.actors.values() for actor in actors)
     assert window.current_design() == before and window.undo.count() == steps
