@@ -28,6 +28,7 @@ from .interaction.view_events import ViewEvents
 from .messages import Messages
 from .object_edits import ObjectEdits
 from .operations import CurveOperations
+from .fit_ui import install_fit_tool
 from .overlay_ui import install_overlay_ui
 from .panels.basis_plot import BasisPlot
 from .panels.objects import ObjectsPanel
@@ -63,6 +64,9 @@ class MainWindow(QMainWindow):
         self.overlay_ui = install_overlay_ui(self)          # construction at t, comb, strong hull, gallery
         self.menus.by_menu["&View"] += list(self.overlay_ui.actions.values())
         self.menus.by_menu["&Help"].insert(0, self.overlay_ui.gallery_action)
+        self.fit_tool = install_fit_tool(self)              # Curve › Curve through points, fit from a file
+        assert self.fit_tool.file_fit is not None           # install_fit_tool makes it
+        self.menus.by_menu["&Curve"] += [self.fit_tool.action, self.fit_tool.file_fit.action]
         self.recovery = Recovery(self.undo, self.files.current_design, lambda: self.files.path, self.notify,
                                  recovery_folder, parent=self)
         self.hover_label = PointStatus(self.doc)
@@ -162,6 +166,7 @@ class MainWindow(QMainWindow):
         if self.files.confirm_discard():
             self.recovery.close()
             self.overlay_ui.close()
+            self.fit_tool.close()
             self.scene.close()
             self.plotter.close()
             event.accept()
