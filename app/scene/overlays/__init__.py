@@ -1,5 +1,6 @@
 """Overlays that show the mathematics of the selected curve on the model: the de Boor /
-de Casteljau construction at a parameter, the curvature comb and the strong convex hull.
+de Casteljau construction at a parameter, the curvature comb, the strong convex hull, the knots
+labelled with their continuity and the local support of the selected control point.
 
 Each overlay is toggleable, follows the document's signals (every edit and every drag frame),
 updates its meshes in place and removes its actors when it is switched off or its object goes.
@@ -12,6 +13,8 @@ from typing import Any
 
 from .comb import CurvatureComb
 from .construction import ConstructionOverlay
+from .knot_labels import KnotLabelsOverlay
+from .local_support import LocalSupportOverlay
 from .strong_hull import StrongHullOverlay
 
 
@@ -20,9 +23,11 @@ class Overlays:
     construction: ConstructionOverlay
     comb: CurvatureComb
     strong_hull: StrongHullOverlay
+    knot_labels: KnotLabelsOverlay
+    local_support: LocalSupportOverlay
 
     def all(self) -> tuple[Any, ...]:
-        return (self.construction, self.comb, self.strong_hull)
+        return (self.construction, self.comb, self.strong_hull, self.knot_labels, self.local_support)
 
     def close(self) -> None:
         for overlay in self.all():
@@ -33,6 +38,7 @@ def install_overlays(doc: Any, viewport: Any) -> Overlays:
     """All overlays of ``doc`` drawn in ``viewport``, switched off; the strong hull's active
     span follows the construction's parameter."""
     overlays = Overlays(ConstructionOverlay(doc, viewport), CurvatureComb(doc, viewport),
-                        StrongHullOverlay(doc, viewport))
+                        StrongHullOverlay(doc, viewport), KnotLabelsOverlay(doc, viewport),
+                        LocalSupportOverlay(doc, viewport))
     overlays.construction.parameter_changed.connect(overlays.strong_hull.set_fraction)
     return overlays

@@ -48,6 +48,10 @@ class CurveOverlay(QObject):
         obj = self.doc.object(object_id)
         return obj if isinstance(obj, CurveObject) and obj.display.visible else None
 
+    def shown_object(self) -> Any:
+        """The object the overlay draws now (a subclass may accept more kinds than curves)."""
+        return self.curve_object()
+
     def refresh(self) -> None:
         self._sync()
 
@@ -57,7 +61,7 @@ class CurveOverlay(QObject):
             self._sync()
 
     def _sync(self, *_: object) -> None:
-        obj = self.curve_object() if self.enabled else None
+        obj = self.shown_object() if self.enabled else None
         if obj is None:
             had = bool(self.actors)
             self._remove_actors()

@@ -1,0 +1,125 @@
+"""Local support of the selected control point: the part of the model it moves.
+
+P_i is weighted by N_i,p, which is non-zero only on [t_i, t_{i+p+1}) (The NURBS Book §2.2, P2.1
+"local support"), so moving P_i changes the curve there and nowhere else. The overlay draws that
+part of the curve thicker in a highlight colour; for a surface point P_ij the patch
+[u_i, u_{i+p+1}) × [v_j, v_{j+q+1}) is outlined on the surface. A closed direction's first p
+points are stored twice (wrapped), so their support is two intervals meeting at the seam.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pyvista as pv
+
+from core.curve import BSplineCurve
+from core.design import CurveObject, SurfaceObject
+from core.direction import Direction
+from core.points import pad3
+from core.sampling import span_samples
+from core.surface import BSplineSurface
+
+from .base import CurveOverlay
+
+SUPPORT_COLOR = "#e6550d"
+SUPPORT_WIDTH = 7.0
+PER_SPAN = 24            # samples per knot span along the highlighted part
+
+
+def stored_functions(direction: Direction, index: int) -> list[int]:
+    """The stored basis functions weighting user point ``index`` (two for a wrapped point)."""
+    if direction.mode == "closed" and index < direction.degree:
+        return [index, index + direction.n_user]
+    return [index]
+
+
+def support_intervals(direction: Direction, index: int) -> list[tuple[float, float]]:
+    """[t_i, t_{i+p+1}] of each stored function of point ``index``, clipped to the domain;
+    empty pieces (a support wholly outside the domain) left out."""
+    t, p = direction.knots, direction.degree
+    low, high = direction.domain
+    pieces = [(max(float(t[f]), low), min(float(t[f + p + 1]), high)) for f in stored_functions(direction, index)]
+    return [(lo, hi) for lo, hi in pieces if hi > lo]
+
+
+def interval_samples(direction: Direction, interval: tuple[float, float], per_span: int = PER_SPAN) -> np.ndarray:
+    """The display samples of ``direction`` in the closed interval (whose ends are breakpoints,
+    so both ends are samples)."""
+    samples = span_samples(direction, per_span)
+    return samples[(samples >= interval[0]) & (samples <= interval[1])]
+
+
+def polylines_mesh(pieces: list[np.ndarray], closed: bool = False) -> pv.PolyData:
+    """One mesh of several polylines (one line cell each; ``closed`` repeats each first point)."""
+    cells, start = [], 0
+    for piece in pieces:
+        ids = np.arange(start, start + len(piece))
+        ids = np.append(ids, start) if closed else ids
+        cells.append(np.concatenate([[ids.size], ids]))
+        start += len(piece)
+    mesh = pv.PolyData(pad3(np.vstack(pieces)) if pieces else np.zeros((1, 3)))
+    if cells:
+        mesh.lines = np.concatenate(cells)
+    return mesh
+
+
+def curve_support(curve: BSplineCurve, index: int) -> tuple[list[tuple[float, float]], list[np.ndarray]]:
+    """The intervals of point ``index`` and the curve's points along each."""
+    intervals = support_intervals(curve.direction, index)
+    return intervals, [curve.evaluate(interval_samples(curve.direction, iv)) for iv in intervals]
+
+
+def rectangle_outline(surface: BSplineSurface, us: np.ndarray, vs: np.ndarray) -> np.ndarray:
+    """The boundary of the patch ``us`` × ``vs`` on the surface, counter-clockwise in (u, v),
+    each corner once."""
+    bottom = surface.evaluate(us, vs[:1])[:, 0]
+    right = surface.evaluate(us[-1:], vs)[0]
+    top = surface.evaluate(us, vs[-1:])[::-1, 0]
+    left = surface.evaluate(us[:1], vs)[0, ::-1]
+    return np.vstack([bottom[:-1], right[:-1], top[:-1], left[:-1]])
+
+
+def surface_support(surface: BSplineSurface, key: tuple[int, int]) -> tuple[list[tuple], list[np.ndarray]]:
+    """The (u interval, v interval) rectangles of net point ``key`` and their outlines."""
+    du, dv = surface.directions
+    rectangles = [(iu, iv) for iu in support_intervals(du, key[0]) for iv in support_intervals(dv, key[1])]
+    outlines = [rectangle_outline(surface, interval_samples(du, iu), interval_samples(dv, iv))
+                for iu, iv in rectangles]
+    return rectangles, outlines
+
+
+class LocalSupportOverlay(CurveOverlay):
+    """The selected point's support on its curve (``intervals``) or surface (``rectangles``)."""
+
+    def __init__(self, doc: object, viewport: object) -> None:
+        super().__init__(doc, viewport)
+        self.intervals: list[tuple[float, float]] = []
+        self.rectangles: list[tuple] = []
+        self.mesh = pv.PolyData(np.zeros((1, 3)))
+
+    def shown_object(self) -> Any:
+        """The selected visible curve or surface, while one of its points is selected."""
+        object_id, point = self.doc.selected_id, self.doc.selected_point
+        if object_id is None or point is None or object_id not in self.doc:
+            return None
+        obj = self.doc.object(object_id)
+        return obj if isinstance(obj, (CurveObject, SurfaceObject)) and obj.display.visible else None
+
+    def _build(self) -> None:
+        self._add("support", self.mesh, color=SUPPORT_COLOR, line_width=SUPPORT_WIDTH,
+                  render_lines_as_tubes=True)
+
+    def _update(self, obj: CurveObject | SurfaceObject) -> None:
+        key = self.doc.selected_point
+        if isinstance(obj, CurveObject):
+            self.intervals, pieces = curve_support(obj.curve, int(key))
+            self.rectangles, closed = [], False
+        else:
+            self.rectangles, pieces = surface_support(obj.surface, (int(key[0]), int(key[1])))
+            self.intervals, closed = [], True
+        fresh = polylines_mesh(pieces, closed)
+        if fresh.n_points == self.mesh.n_points and np.array_equal(fresh.lines, self.mesh.lines):
+            self.mesh.points = fresh.points       # a drag: same cells, points moved in place
+        else:
+            self.mesh.copy_from(fresh)

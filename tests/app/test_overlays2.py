@@ -1,0 +1,156 @@
+"""The second half of the mathematics overlays: breakpoint labels equal core's multiplicities
+and continuity, the local support highlights exactly where the point's basis function is
+non-zero (scipy's B-spline basis as the oracle), and the curvature graph plots core's curvature;
+each follows edits and drags and adds / removes its actors with its toggle."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.interpolate import BSpline
+
+from app.scene.overlays import install_overlays
+from core.curve import BSplineCurve
+from core.design import CurveObject, Design, SurfaceObject, with_point
+from core.knots import continuity_at, multiplicity
+from core.points import pad3
+from core.sampling import span_samples
+from core.surface import BSplineSurface
+
+
+@pytest.fixture
+def overlays(window):  # type: ignore[no-untyped-def]
+    made = install_overlays(window.doc, window.viewport)
+    yield made
+    made.close()
+
+
+def load(window, obj) -> None:  # type: ignore[no-untyped-def]
+    window.load_design(Design((obj,)))
+
+
+def wavy(n: int = 8) -> np.ndarray:
+    k = np.arange(float(n))
+    return np.column_stack([k, np.sin(k) * 2, np.cos(k)])
+
+
+def basis_function(knots: np.ndarray, degree: int, f: int, t: np.ndarray) -> np.ndarray:
+    """N_f,p(t) from scipy (its basis element on t_f .. t_{f+p+1}), zero outside."""
+    element = BSpline.basis_element(knots[f: f + degree + 2], extrapolate=False)
+    return np.nan_to_num(element(t), nan=0.0)
+
+
+# ------------------------------------------------------------------ knots and continuity
+def test_knot_labels_state_core_multiplicity_and_continuity(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    knots = [0, 0, 0, 0, 1, 2, 2, 3, 3, 3, 4, 4, 4, 4]          # s = 1, 2, 3 inside, degree 3
+    curve = BSplineCurve(wavy(10), 3, knots=knots)
+    load(window, CurveObject("c", curve))
+    labels = overlays.knot_labels
+    labels.set_enabled(True)
+    np.testing.assert_array_equal(labels.params, [0, 1, 2, 3, 4])
+    inner = []
+    for t in (1.0, 2.0, 3.0):
+        s, k = multiplicity(knots, t), continuity_at(knots, 3, t)
+        inner.append(f"t={t:g} ×{s} C{'⁻' if k < 0 else ''}{'⁰¹²³'[abs(k)]}")
+    assert labels.labels == ["t=0 ×4 end", *inner, "t=4 ×4 end"]
+    assert labels.labels[1:4] == ["t=1 ×1 C²", "t=2 ×2 C¹", "t=3 ×3 C⁰"]
+    np.testing.assert_allclose(np.asarray(labels.mesh.points), pad3(curve.evaluate(labels.params)))
+    assert list(labels.mesh.point_data["label"])[1:4] == ["t=1 x1 C2", "t=2 x2 C1", "t=3 x3 C0"]
+    assert labels.actors["labels"] in window.plotter.renderer.actors.values()
+
+
+def test_knot_labels_follow_a_drag_and_a_knot_edit(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    labels = overlays.knot_labels
+    labels.set_enabled(True)
+    actor = labels.actors["labels"]
+    object_id = window.doc.selected_id
+    obj = window.doc.object(object_id)
+    window.doc.set_object(object_id, with_point(obj, 3, [1.5, 7.0, 0.0]))
+    moved = window.doc.object(object_id).curve
+    np.testing.assert_allclose(np.asarray(labels.mesh.points), pad3(moved.evaluate(labels.params)))
+    knots = moved.knots.copy()
+    knots[5] = knots[4]                                        # a double knot: C^(p-2) there
+    window.doc.set_object(object_id, CurveObject(obj.name, moved.with_knots(knots), obj.display))
+    value = knots[4]
+    label = labels.labels[list(labels.params).index(value)]
+    assert label.endswith(f"×2 C{'⁰¹²³'[continuity_at(knots, 3, value)]}")
+    assert labels.actors["labels"] is actor                    # the same actor, new texts
+    labels.set_enabled(False)
+    assert not labels.actors and actor not in window.plotter.renderer.actors.values()
+
+
+def test_closed_curve_labels_its_seam_once_with_continuity(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    curve = BSplineCurve(wavy(7), 3, mode="closed")
+    load(window, CurveObject("c", curve))
+    overlays.knot_labels.set_enabled(True)
+    lo, hi = curve.domain
+    params = overlays.knot_labels.params
+    assert params[0] == lo and hi not in params and params.size == 7
+    assert all(label.endswith("×1 C²") for label in overlays.knot_labels.labels)
+
+
+# ------------------------------------------------------------------ local support
+@pytest.mark.parametrize("mode", ["clamped", "closed", "open"])
+@pytest.mark.parametrize("index", [0, 1, 4, 7])
+def test_local_support_is_where_the_basis_function_is_positive(window, overlays, mode, index) -> None:  # type: ignore[no-untyped-def]
+    from app.scene.overlays.local_support import PER_SPAN
+
+    curve = BSplineCurve(wavy(8), 3, mode=mode)
+    load(window, CurveObject("c", curve))
+    support = overlays.local_support
+    support.set_enabled(True)
+    assert not support.actors                                   # no point selected: nothing drawn
+    window.doc.select(window.doc.selected_id, index)
+    assert support.actors
+    samples = span_samples(curve.direction, PER_SPAN)
+    functions = [index, index + 8] if mode == "closed" and index < 3 else [index]
+    positive = sum(basis_function(curve.knots, 3, f, samples) for f in functions) > 0
+    highlighted = np.zeros(samples.size, bool)
+    ends = np.zeros(samples.size, bool)
+    for lo, hi in support.intervals:
+        highlighted |= (samples >= lo) & (samples <= hi)
+        ends |= (samples == lo) | (samples == hi)
+    assert np.all(highlighted[positive])                        # every sample the point moves is drawn
+    assert not np.any(highlighted & ~positive & ~ends)          # and no other, but the pieces' ends
+    drawn = np.asarray(support.mesh.points)
+    expected = np.vstack([pad3(curve.evaluate(samples[(samples >= lo) & (samples <= hi)]))
+                          for lo, hi in support.intervals])
+    np.testing.assert_allclose(drawn, expected, atol=1e-12)
+
+
+def test_local_support_follows_a_drag_and_the_selection(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    support = overlays.local_support
+    support.set_enabled(True)
+    object_id = window.doc.selected_id
+    window.doc.select(object_id, 3)
+    first = list(support.intervals)
+    window.doc.set_object(object_id, with_point(window.doc.object(object_id), 3, [0.0, 9.0, 0.0]))
+    curve = window.doc.object(object_id).curve
+    lo, hi = first[0]
+    t = np.asarray(support.mesh.points)
+    np.testing.assert_allclose(t[[0, -1]], pad3(curve.evaluate([lo, hi])), atol=1e-12)
+    window.doc.select(object_id, 0)
+    assert support.intervals[0][0] == curve.domain[0] and support.intervals != first
+    window.doc.select(object_id, None)
+    assert not support.actors
+
+
+def test_surface_support_outlines_the_patch_rectangle(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    u, v = np.meshgrid(np.arange(6.0), np.arange(5.0), indexing="ij")
+    surface = BSplineSurface(np.stack([u, v, np.sin(u) * np.cos(v)], axis=-1), (3, 2))
+    load(window, SurfaceObject("s", surface))
+    support = overlays.local_support
+    support.set_enabled(True)
+    window.doc.select(window.doc.selected_id, (2, 1))
+    (iu, iv), = support.rectangles
+    tu, tv = surface.knots
+    (ulo, uhi), (vlo, vhi) = surface.domain
+    assert iu == (max(tu[2], ulo), min(tu[6], uhi)) and iv == (max(tv[1], vlo), min(tv[4], vhi))
+    # the patch is where N_2,3(u) N_1,2(v) > 0: its outline's corners are the surface there
+    drawn = np.asarray(support.mesh.points)
+    corners = surface.evaluate([iu[0], iu[1]], [iv[0], iv[1]])
+    for corner in corners.reshape(-1, 3):
+        assert np.min(np.linalg.norm(drawn - corner, axis=1)) < 1e-12
+    inside = (iu[0] + iu[1]) / 2, (iv[0] + iv[1]) / 2
+    assert basis_function(tu, 3, 2, np.array([inside[0]]))[0] > 0
+    assert basis_function(tv, 2, 1, np.array([inside[1]]))[0] > 0
+    assert basis_function(tu, 3, 2, np.array([iu[1] + 1e-9]))[0] == 0
