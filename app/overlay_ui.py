@@ -1,7 +1,8 @@
 """Wiring of the mathematics overlays into the main window (issue 12): the overlays, their View
 menu toggles, the "Construction at t" dock (shown when the construction is switched on), the
-parameter line in the basis plot and Help › Examples. ``install_overlay_ui(window)`` does it
-all after the menus are built; ``close()`` disconnects the overlays."""
+parameter line in the basis plot, the Curvature graph (a tab beside the Basis functions) and
+Help › Examples. ``install_overlay_ui(window)`` does it all after the menus are built;
+``close()`` disconnects the overlays."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -15,6 +16,7 @@ from PyQt6.QtWidgets import QDockWidget, QMenu
 from core.io import load_design
 
 from .panels.construction_panel import ConstructionPanel, overlay_actions
+from .panels.curvature_plot import CurvaturePlot
 from .panels.gallery import ExamplesGallery
 from .panels.parameter_line import ParameterLine
 from .scene.overlays import Overlays, install_overlays
@@ -41,6 +43,8 @@ class OverlayUI:
     dock: QDockWidget
     parameter_line: ParameterLine
     gallery_action: QAction
+    curvature_plot: CurvaturePlot
+    curvature_dock: QDockWidget
 
     def close(self) -> None:
         self.panel.set_playing(False)
@@ -65,10 +69,12 @@ def install_overlay_ui(window: Any) -> OverlayUI:
     window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
     dock.hide()
     actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
+    curvature_plot, curvature_dock = install_curvature_dock(window)
+    actions["curvature_plot"] = curvature_dock.toggleViewAction()
     gallery = QAction("&Examples…", window)
     gallery.setStatusTip("The lecture notes' examples: thumbnails, what each shows, which seed")
     ui = OverlayUI(overlays, actions, panel, dock, ParameterLine(window.basis_plot, overlays.construction),
-                   gallery)
+                   gallery, curvature_plot, curvature_dock)
     gallery.triggered.connect(lambda: show_gallery(window, ui))
     view, help_menu = menu_named(window, "View"), menu_named(window, "Help")
     if view is not None:
@@ -78,6 +84,20 @@ def install_overlay_ui(window: Any) -> OverlayUI:
     if help_menu is not None:
         help_menu.insertAction(help_menu.actions()[0] if help_menu.actions() else None, gallery)
     return ui
+
+
+def install_curvature_dock(window: Any) -> tuple[CurvaturePlot, QDockWidget]:
+    """The Curvature graph as a tab beside the Basis functions dock (which stays in front)."""
+    plot = CurvaturePlot(window.doc)
+    dock = QDockWidget("Curvature graph", window)
+    dock.setObjectName("Curvature graph")
+    dock.setWidget(plot)
+    window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, dock)
+    basis_dock = window.basis_plot.parentWidget()
+    if isinstance(basis_dock, QDockWidget):
+        window.tabifyDockWidget(basis_dock, dock)
+        basis_dock.raise_()
+    return plot, dock
 
 
 def show_gallery(window: Any, ui: OverlayUI) -> ExamplesGallery:

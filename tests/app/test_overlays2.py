@@ -154,3 +154,64 @@ def test_surface_support_outlines_the_patch_rectangle(window, overlays) -> None:
     assert basis_function(tu, 3, 2, np.array([inside[0]]))[0] > 0
     assert basis_function(tv, 2, 1, np.array([inside[1]]))[0] > 0
     assert basis_function(tu, 3, 2, np.array([iu[1] + 1e-9]))[0] == 0
+
+
+# ------------------------------------------------------------------ curvature graph
+def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_selection(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from app.panels.curvature_plot import CurvaturePlot
+    from core.analysis import curvature
+    from core.constructions import circle
+
+    plot = CurvaturePlot(window.doc)
+    qtbot.addWidget(plot)
+    curve = window.doc.object(window.doc.selected_id).curve
+    t, kappa = plot.graph.getData()
+    np.testing.assert_allclose(kappa, curvature(curve, t), rtol=1e-12, atol=1e-15)
+    assert set(np.unique(curve.knots)) <= set(t)                # every breakpoint is a sample
+    assert t[0] == curve.domain[0] and t[-1] == curve.domain[1] and np.all(np.diff(t) > 0)
+    marks_x, _ = plot.knot_marks.getData()
+    np.testing.assert_array_equal(np.unique(marks_x), np.unique(curve.knots))
+    object_id = window.doc.selected_id
+    window.doc.set_object(object_id, with_point(window.doc.object(object_id), 2, [2.0, -5.0, 0.0]))
+    qtbot.waitUntil(lambda: not plot._pending)
+    moved = window.doc.object(object_id).curve
+    np.testing.assert_allclose(plot.graph.getData()[1], curvature(moved, t), rtol=1e-12, atol=1e-15)
+    shown = plot.graph.getData()[1].copy()
+    calls: list[int] = []
+    plot.refresh = lambda: calls.append(1)                     # type: ignore[method-assign]
+    window.doc.select(object_id, 4)                             # a point only: the graph stays
+    qtbot.wait(10)
+    assert not calls and np.array_equal(plot.graph.getData()[1], shown)
+    del plot.refresh
+    load(window, CurveObject("circle", circle(2.0)))           # rational: κ = 1/r everywhere
+    qtbot.waitUntil(lambda: plot.kappa.size > 0 and abs(plot.kappa[0] - 0.5) < 1e-9)
+    np.testing.assert_allclose(plot.kappa, 0.5, rtol=1e-9)
+    assert "length" in plot.caption.text()
+
+
+def test_curvature_graph_is_empty_for_a_surface(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from app.panels.curvature_plot import CurvaturePlot
+
+    plot = CurvaturePlot(window.doc)
+    qtbot.addWidget(plot)
+    u, v = np.meshgrid(np.arange(4.0), np.arange(4.0), indexing="ij")
+    load(window, SurfaceObject("s", BSplineSurface(np.stack([u, v, u * v], axis=-1), 2)))
+    qtbot.waitUntil(lambda: plot.kappa.size == 0)
+    assert plot.caption.text() == "Curvature: select a curve"
+
+
+def test_window_wiring_of_the_second_half(window) -> None:  # type: ignore[no-untyped-def]
+    from app.overlay_ui import menu_named
+
+    ui = window.overlay_ui
+    texts = {a.text() for a in menu_named(window, "View").actions()}
+    assert {"Knots and continuity", "Local support", "Curvature graph"} <= texts
+    assert set(window.menus.by_menu["&View"]) >= {ui.actions["knot_labels"], ui.actions["local_support"]}
+    assert window.tabifiedDockWidgets(ui.curvature_dock) == [window.basis_plot.parentWidget()]
+    ui.actions["knot_labels"].setChecked(True)
+    assert ui.overlays.knot_labels.actors
+    window.doc.select(window.doc.selected_id, 2)
+    ui.actions["local_support"].setChecked(True)
+    assert ui.overlays.local_support.actors
+    ui.actions["knot_labels"].setChecked(False)
+    assert not ui.overlays.knot_labels.actors

@@ -1,0 +1,105 @@
+"""The Curvature dock: κ(t) of the selected curve over its domain (``core.analysis.curvature``,
+exact rational derivatives), knots as dashed vertical lines, the curve's length and the largest
+curvature in the caption.
+
+One pyqtgraph item draws the graph and one the knots whatever the curve's size: the samples per
+span shrink as spans grow (``SAMPLE_BUDGET`` in all). The graph depends on the geometry only: it
+redraws on an edit or a drag of the selected curve (at most once per turn of the event loop) and
+when another object is selected, never when only the selected point changes.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pyqtgraph as pg
+from PyQt6.QtCore import QTimer
+from PyQt6.QtWidgets import QLabel, QVBoxLayout, QWidget
+
+from core.analysis import curvature
+from core.arclength import arc_length
+from core.curve import BSplineCurve
+from core.design import CurveObject
+from core.sampling import breakpoint_parameters, span_samples
+
+from ..document import Document
+
+SAMPLE_BUDGET = 8000
+MIN_PER_SPAN, MAX_PER_SPAN = 4, 64
+GRAPH_PEN = pg.mkPen((31, 119, 180), width=1)
+KNOT_PEN = pg.mkPen((120, 120, 120), style=pg.QtCore.Qt.PenStyle.DashLine)
+
+
+def curvature_samples(curve: BSplineCurve, budget: int = SAMPLE_BUDGET) -> tuple[np.ndarray, np.ndarray]:
+    """Parameters (every breakpoint among them) and κ there."""
+    spans = max(1, breakpoint_parameters(curve.direction).size - 1)
+    per_span = int(np.clip(budget // spans, MIN_PER_SPAN, MAX_PER_SPAN))
+    t = span_samples(curve.direction, per_span)
+    return t, curvature(curve, t)
+
+
+def knot_lines(curve: BSplineCurve, top: float) -> tuple[np.ndarray, np.ndarray]:
+    """Vertical segments from 0 to ``top`` at the breakpoints, as pairs for ``connect="pairs"``."""
+    breaks = breakpoint_parameters(curve.direction)
+    return np.repeat(breaks, 2), np.tile([0.0, top], breaks.size)
+
+
+class CurvaturePlot(QWidget):
+    """κ(t) of the document's selected curve; ``t`` and ``kappa`` are the values plotted."""
+
+    def __init__(self, doc: Document, parent: QWidget | None = None) -> None:
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
+        self.doc = doc
+        self.plot = pg.PlotWidget()
+        self.plot.setToolTip("Curvature κ(t) of the selected curve; dashed lines are its breakpoints")
+        self.plot.showGrid(x=True, y=True, alpha=0.2)
+        self.plot.setLabel("left", "κ")
+        self.plot.setLabel("bottom", "t")
+        self.caption = QLabel()
+        layout = QVBoxLayout(self)
+        layout.setContentsMargins(2, 2, 2, 2)
+        layout.addWidget(self.caption)
+        layout.addWidget(self.plot)
+        self.graph = self.plot.plot(pen=GRAPH_PEN)
+        self.knot_marks = pg.PlotCurveItem(connect="pairs", pen=KNOT_PEN)
+        self.plot.addItem(self.knot_marks)
+        self.t, self.kappa = np.zeros(0), np.zeros(0)
+        self._shown_id: int | None = None
+        self._pending = False
+        doc.selection_changed.connect(self._selection_changed)
+        doc.object_changed.connect(lambda object_id, aspect: self._edited(object_id) if aspect == "geometry" else None)
+        doc.points_moved.connect(lambda object_id, _keys: self._edited(object_id))
+        doc.reset.connect(self.schedule)
+        doc.object_removed.connect(lambda _id: self.schedule())
+        self.refresh()
+
+    def _selection_changed(self) -> None:
+        if self.doc.selected_id != self._shown_id:
+            self.schedule()
+
+    def _edited(self, object_id: int) -> None:
+        if object_id == self.doc.selected_id:
+            self.schedule()
+
+    def schedule(self) -> None:
+        """Redraw once the current turn of the event loop is done (a drag's frames coalesce)."""
+        if not self._pending:
+            self._pending = True
+            QTimer.singleShot(0, self.refresh)
+
+    def refresh(self) -> None:
+        self._pending = False
+        obj = self.doc.selected_object()
+        self._shown_id = self.doc.selected_id
+        if not isinstance(obj, CurveObject):
+            self.t, self.kappa = np.zeros(0), np.zeros(0)
+            self.graph.setData([], [])
+            self.knot_marks.setData([], [])
+            self.caption.setText("Curvature: select a curve")
+            return
+        curve = obj.curve
+        self.t, self.kappa = curvature_samples(curve)
+        top = float(self.kappa.max()) if self.kappa.size else 0.0
+        self.graph.setData(self.t, self.kappa)
+        self.knot_marks.setData(*knot_lines(curve, 1.05 * top if top > 0 else 1.0))
+        peak = int(np.argmax(self.kappa))
+        self.caption.setText(f"κ(t) of '{obj.name}': length {arc_length(curve):.6g}, "
+                             f"largest κ {top:.4g} at t = {self.t[peak]:.4g}")
