@@ -70,7 +70,9 @@ def install_overlay_ui(window: Any) -> OverlayUI:
     dock.hide()
     actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
     curvature_plot, curvature_dock = install_curvature_dock(window)
-    actions["curvature_plot"] = curvature_dock.toggleViewAction()
+    curvature_toggle = curvature_dock.toggleViewAction()
+    assert curvature_toggle is not None
+    actions["curvature_plot"] = curvature_toggle
     gallery = QAction("&Examples…", window)
     gallery.setStatusTip("The lecture notes' examples: thumbnails, what each shows, which seed")
     ui = OverlayUI(overlays, actions, panel, dock, ParameterLine(window.basis_plot, overlays.construction),
