@@ -16,6 +16,8 @@ from core.points import pad3
 from core.sampling import span_samples
 from core.surface import BSplineSurface
 
+from .conftest import save_grab
+
 
 @pytest.fixture
 def overlays(window):  # type: ignore[no-untyped-def]
@@ -213,5 +215,7 @@ def test_window_wiring_of_the_second_half(window) -> None:  # type: ignore[no-un
     window.doc.select(window.doc.selected_id, 2)
     ui.actions["local_support"].setChecked(True)
     assert ui.overlays.local_support.actors
+    ui.curvature_dock.raise_()
+    assert save_grab(window, "knots-support-curvature").exists()
     ui.actions["knot_labels"].setChecked(False)
     assert not ui.overlays.knot_labels.actors
