@@ -19,13 +19,15 @@ PLAY_STEP = 4            # slider positions per tick: the whole domain in about 
 
 def overlay_actions(overlays: Any, parent: Any) -> dict[str, QAction]:
     """Checkable actions "Construction at t", "Curvature comb", "Strong convex hull", "Knots and
-    continuity", "Local support" that switch the overlays (``install_overlays``'s result) on and off."""
+    continuity", "Local support", "Rational view (homogeneous)" that switch the overlays
+    (``install_overlays``'s result) on and off."""
     actions = {}
     for key, text, overlay in (("construction", "Construction at t", overlays.construction),
                                ("comb", "Curvature comb", overlays.comb),
                                ("strong_hull", "Strong convex hull", overlays.strong_hull),
                                ("knot_labels", "Knots and continuity", overlays.knot_labels),
-                               ("local_support", "Local support", overlays.local_support)):
+                               ("local_support", "Local support", overlays.local_support),
+                               ("rational_view", "Rational view (homogeneous)", overlays.rational_view)):
         action = QAction(text, parent)
         action.setCheckable(True)
         action.setChecked(overlay.enabled)

@@ -207,7 +207,7 @@ def test_window_wiring_of_the_second_half(window) -> None:  # type: ignore[no-un
 
     ui = window.overlay_ui
     texts = {a.text() for a in menu_named(window, "View").actions()}
-    assert {"Knots and continuity", "Local support", "Curvature graph"} <= texts
+    assert {"Knots and continuity", "Local support", "Rational view (homogeneous)", "Curvature graph"} <= texts
     assert set(window.menus.by_menu["&View"]) >= {ui.actions["knot_labels"], ui.actions["local_support"]}
     assert window.tabifiedDockWidgets(ui.curvature_dock) == [window.basis_plot.parentWidget()]
     ui.actions["knot_labels"].setChecked(True)
@@ -215,7 +215,57 @@ def test_window_wiring_of_the_second_half(window) -> None:  # type: ignore[no-un
     window.doc.select(window.doc.selected_id, 2)
     ui.actions["local_support"].setChecked(True)
     assert ui.overlays.local_support.actors
+    ui.actions["rational_view"].setChecked(True)
+    assert ui.overlays.rational_view.actors
     ui.curvature_dock.raise_()
     assert save_grab(window, "knots-support-curvature").exists()
     ui.actions["knot_labels"].setChecked(False)
     assert not ui.overlays.knot_labels.actors
+
+
+# ------------------------------------------------------------------ rational view
+@pytest.mark.parametrize("example", ["rational-circle.json", "weight-five.json", "rational-cubic-bezier.json"])
+def test_rational_view_projects_the_homogeneous_bspline_onto_the_curve(window, overlays, example) -> None:  # type: ignore[no-untyped-def]
+    from core.io import load_design
+    from core.resources import resource
+
+    window.load_design(load_design(resource("examples") / example))
+    view = overlays.rational_view
+    view.set_enabled(True)
+    shown = 0
+    for object_id in window.doc.ids():
+        window.doc.select(object_id)
+        curve = window.doc.object(object_id).curve
+        if not view.actors:                                    # only planar curves are shown
+            assert np.any(pad3(curve.control_points)[:, 2] != 0)
+            continue
+        # C^w is the plain B-spline of (w x, w y, w): scipy on the stored (wrapped) points
+        w = curve.wrapped_weights
+        homogeneous = np.column_stack([curve.wrapped_control_points[:, :2] * w[:, None], w])
+        oracle = BSpline(curve.knots, homogeneous, curve.degree)(view.params)
+        lifted = np.asarray(view.meshes["lifted"].points)
+        np.testing.assert_allclose(lifted, oracle, atol=1e-12)
+        # its central projection onto w = 1 is the rational curve
+        np.testing.assert_allclose(lifted[:, :2] / lifted[:, 2:], curve.evaluate(view.params)[:, :2], atol=1e-12)
+        image = np.asarray(view.meshes["image"].points)
+        np.testing.assert_allclose(image[:, 2], 1.0)
+        cone = np.asarray(view.meshes["cone"].points)
+        np.testing.assert_array_equal(cone[0], [0, 0, 0])
+        np.testing.assert_allclose(cone[1:, :2] / cone[1:, 2:], image[:, :2], atol=1e-12)   # rays through both
+        assert np.all(np.linalg.norm(cone[1:], axis=1) >= np.linalg.norm(lifted, axis=1) - 1e-12)
+        shown += 1
+    assert shown > 0
+
+
+def test_rational_view_follows_a_weight_edit_and_skips_space_curves(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    view = overlays.rational_view
+    view.set_enabled(True)
+    object_id = window.doc.selected_id
+    obj = window.doc.object(object_id)
+    weights = np.ones(obj.curve.control_points.shape[0])
+    weights[3] = 4.0
+    window.doc.set_object(object_id, CurveObject(obj.name, obj.curve.with_weights(weights), obj.display))
+    polygon = np.asarray(view.meshes["polygon"].points)
+    np.testing.assert_allclose(polygon[3], [4 * obj.curve.control_points[3, 0], 4 * obj.curve.control_points[3, 1], 4])
+    load(window, CurveObject("space", BSplineCurve(wavy(6), 3)))
+    assert not view.actors

@@ -1,0 +1,107 @@
+"""Rational view of a planar curve: a NURBS curve is the central projection of a non-rational
+B-spline in homogeneous space (The NURBS Book §4.2, eq. 4.4; seed 001).
+
+With control points P^w_i = (w_i x_i, w_i y_i, w_i) the homogeneous curve
+C^w(t) = sum N_i,p(t) P^w_i is an ordinary B-spline in 3-D; the ray from the origin through
+C^w(t) meets the plane w = 1 at (C(t), 1), the rational curve. The overlay draws C^w with its
+control polygon, the image at w = 1, the projection cone (a translucent fan from the origin) and
+the rays through the homogeneous control points. The third axis is w, so the image floats at
+z = 1 above the model's own curve in z = 0.
+"""
+from __future__ import annotations
+
+import numpy as np
+import pyvista as pv
+
+from core.curve import BSplineCurve
+from core.design import CurveObject
+from core.sampling import span_samples
+
+from ..meshes import set_polyline
+from .base import CurveOverlay
+
+LIFTED_COLOR = "#9467bd"
+IMAGE_COLOR = "#8c564b"
+CONE_OPACITY = 0.12
+PER_SPAN = 16
+
+
+def is_planar(curve: BSplineCurve) -> bool:
+    """A curve in the xy plane: 2-D points, or 3-D ones with every z zero."""
+    points = curve.control_points
+    return points.shape[1] == 2 or bool(np.all(points[:, 2] == 0))
+
+
+def homogeneous_curve(curve: BSplineCurve) -> BSplineCurve:
+    """The non-rational B-spline with control points (w x, w y, w), same degree, knots, mode."""
+    w = curve.weights
+    lifted = np.column_stack([curve.control_points[:, :2] * w[:, None], w])
+    return curve.with_weights(None).with_control_points(lifted)
+
+
+def cone_mesh(rim: np.ndarray) -> pv.PolyData:
+    """Triangles from the origin (point 0) to consecutive rim points."""
+    m = rim.shape[0]
+    faces = np.column_stack([np.full(m - 1, 3), np.zeros(m - 1, int), np.arange(1, m), np.arange(2, m + 1)])
+    mesh = pv.PolyData(np.vstack([np.zeros((1, 3)), rim]))
+    mesh.faces = faces.ravel()
+    return mesh
+
+
+def rays_mesh(ends: np.ndarray) -> pv.PolyData:
+    """Segments from the origin to each of ``ends``."""
+    m = ends.shape[0]
+    mesh = pv.PolyData(np.vstack([np.zeros((1, 3)), ends]))
+    mesh.lines = np.column_stack([np.full(m, 2), np.zeros(m, int), np.arange(1, m + 1)]).ravel()
+    return mesh
+
+
+def farther(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row by row the point of ``a`` or ``b`` farther from the origin (the rays reach both)."""
+    keep_a = np.linalg.norm(a, axis=1) >= np.linalg.norm(b, axis=1)
+    return np.where(keep_a[:, None], a, b)
+
+
+class RationalViewOverlay(CurveOverlay):
+    """Homogeneous curve (``lifted``), its polygon, the image at w = 1 (``image``), the cone and
+    the control points' rays of the selected planar curve; ``params`` are the samples drawn."""
+
+    def __init__(self, doc: object, viewport: object) -> None:
+        super().__init__(doc, viewport)
+        self.params = np.zeros(0)
+        self.meshes = {name: pv.PolyData(np.zeros((1, 3))) for name in ("lifted", "polygon", "image", "cone", "rays")}
+
+    def shown_object(self) -> CurveObject | None:
+        """The selected visible curve when it is planar."""
+        obj = self.curve_object()
+        return obj if obj is not None and is_planar(obj.curve) else None
+
+    def _build(self) -> None:
+        m = self.meshes
+        self._add("lifted", m["lifted"], color=LIFTED_COLOR, line_width=3)
+        self._add("polygon", m["polygon"], color=LIFTED_COLOR, line_width=1, style="wireframe")
+        self._add("image", m["image"], color=IMAGE_COLOR, line_width=2)
+        self._add("cone", m["cone"], color=LIFTED_COLOR, opacity=CONE_OPACITY)
+        self._add("rays", m["rays"], color="#7f7f7f", line_width=1)
+
+    def _update(self, obj: CurveObject) -> None:
+        curve = obj.curve
+        lifted = homogeneous_curve(curve)
+        self.params = span_samples(curve.direction, PER_SPAN)
+        lifted_points = lifted.evaluate(self.params)
+        image = np.column_stack([curve.evaluate(self.params)[:, :2], np.ones(self.params.size)])
+        closed = curve.mode == "closed"
+        set_polyline(self.meshes["lifted"], lifted_points)
+        set_polyline(self.meshes["polygon"], lifted.control_points, closed)
+        set_polyline(self.meshes["image"], image)
+        self._replace("cone", cone_mesh(farther(lifted_points, image)))
+        control_image = lifted.control_points / lifted.control_points[:, 2:]
+        self._replace("rays", rays_mesh(farther(lifted.control_points, control_image)))
+
+    def _replace(self, name: str, fresh: pv.PolyData) -> None:
+        mesh = self.meshes[name]
+        if mesh.n_points == fresh.n_points and mesh.n_cells == fresh.n_cells:
+            mesh.points = fresh.points            # a drag: the same cells, moved
+        else:
+            mesh.copy_from(fresh)
+
