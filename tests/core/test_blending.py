@@ -65,9 +65,9 @@ def test_clamped_ends_non_uniform_spans_and_other_degrees_have_no_matrix() -> No
     knots = clamped.knots                                               # 0 0 0 0 1/6 .. 5/6 1 1 1 1
     assert not is_uniform_cubic_span(knots, 4)                          # t_2 = t_3 = t_4 = 0
     assert is_uniform_cubic_span(knots, 6)                              # 1/6 .. 1, equal to rounding
-    blend = uniform_cubic_span(clamped, 0.4)
+    blend = uniform_cubic_span(clamped, 0.55)
     assert blend is not None and blend.span == 6
-    np.testing.assert_allclose(blend.point, clamped.evaluate([0.4])[0], atol=1e-12)
+    np.testing.assert_allclose(blend.point, clamped.evaluate([0.55])[0], atol=1e-12)
     assert uniform_cubic_span(clamped, 0.1) is None
     uneven = BSplineCurve(wavy(6), 3, mode="open", knots=[0, 1, 2, 3, 4, 4.5, 6, 7, 8, 9])
     assert uniform_cubic_span(uneven, 3.5) is None                      # t_{i+2} = 4.5 breaks the spacing
