@@ -27,7 +27,7 @@ UNIFORM_CUBIC_MATRIX: FloatArray = np.array([[-1.0, 3.0, -3.0, 1.0],
 UNIFORM_CUBIC_MATRIX.flags.writeable = False
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)       # arrays inside: no element-wise ==
 class UniformCubicSpan:
     """One span's blending: its knot index ``span``, local parameter ``u``, the monomials
     [u^3, u^2, u, 1], the four blending values (the basis functions there), the stored indices

@@ -10,6 +10,7 @@ from PyQt6.QtGui import QAction
 from PyQt6.QtWidgets import (QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton, QSlider,
                              QSpinBox, QToolButton, QVBoxLayout, QWidget)
 
+from .blending_panel import BlendingMatrixView
 from .signals import signals_blocked
 
 SLIDER_STEPS = 1000      # slider positions over the domain
@@ -62,6 +63,7 @@ class ConstructionPanel(QWidget):
         self.density.setToolTip("Comb: teeth per knot span")
         fit = QPushButton("Fit")
         fit.setToolTip("Scale the comb so its longest tooth is a fifth of the curve's size")
+        self.blending = BlendingMatrixView(self.construction)
         self._layout(show_action, fit)
         self.slider.valueChanged.connect(self._slider_moved)
         self.play_button.toggled.connect(self.set_playing)
@@ -91,6 +93,7 @@ class ConstructionPanel(QWidget):
         layout = QVBoxLayout(self)
         layout.addLayout(row)
         layout.addLayout(form)
+        layout.addWidget(self.blending)
         layout.addStretch(1)
 
     def set_playing(self, on: bool) -> None:

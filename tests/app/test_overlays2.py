@@ -269,3 +269,32 @@ def test_rational_view_follows_a_weight_edit_and_skips_space_curves(window, over
     np.testing.assert_allclose(polygon[3], [4 * obj.curve.control_points[3, 0], 4 * obj.curve.control_points[3, 1], 4])
     load(window, CurveObject("space", BSplineCurve(wavy(6), 3)))
     assert not view.actors
+
+
+# ------------------------------------------------------------------ blending matrix
+def test_blending_matrix_of_the_construction_span(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from app.panels.construction_panel import ConstructionPanel
+    from core.blending import uniform_cubic_span
+
+    panel = ConstructionPanel(overlays)
+    qtbot.addWidget(panel)
+    view = panel.blending
+    overlays.construction.set_enabled(True)
+    overlays.construction.set_fraction(0.05)                    # clamped end: not uniform
+    qtbot.waitUntil(lambda: not view._pending)
+    assert view.blend is None and "not uniform" in view.text()
+    load(window, CurveObject("open", BSplineCurve(wavy(8), 3, mode="open")))
+    overlays.construction.set_fraction(0.63)
+    qtbot.waitUntil(lambda: not view._pending)
+    curve = window.doc.object(window.doc.selected_id).curve
+    t = overlays.construction.parameter(curve)
+    expected = uniform_cubic_span(curve, t)
+    assert view.blend is not None and expected is not None and 0 < view.blend.u < 1
+    np.testing.assert_array_equal(view.blend.blending, expected.blending)
+    np.testing.assert_allclose(view.blend.point, curve.evaluate([t])[0], atol=1e-12)
+    assert "1&nbsp;" in view.text() and "C(t)" in view.text()
+    object_id = window.doc.selected_id
+    window.doc.set_object(object_id, with_point(window.doc.object(object_id), 4, [4.0, 5.0, 0.0]))
+    qtbot.waitUntil(lambda: not view._pending)
+    moved = window.doc.object(object_id).curve
+    np.testing.assert_allclose(view.blend.point, moved.evaluate([t])[0], atol=1e-12)
