@@ -99,6 +99,8 @@ def install_curvature_dock(window: Any) -> tuple[CurvaturePlot, QDockWidget]:
     if isinstance(basis_dock, QDockWidget):
         window.tabifyDockWidget(basis_dock, dock)
         basis_dock.raise_()
+        plot.set_shown(False)                    # behind the basis functions: no work per drag frame
+    dock.visibilityChanged.connect(plot.set_shown)
     return plot, dock
 
 

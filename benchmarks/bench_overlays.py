@@ -1,10 +1,11 @@
 """Drag speed with the mathematics overlays on (headless, under a virtual X display).
 
 The editor benchmark's 1000-point cubic (~10^4 samples), dragged 200 steps with no overlay and
-with each overlay (construction at t, curvature comb at 16 teeth per span, strong convex hull)
-and all three: the median time from a mouse move to the meshes being updated, its ratio to one
-render of the scene (the editor's target is <= 0.1) and to the move without overlays, and the
-frames per second with rendering. Run: ``.venv/bin/python benchmarks/bench_overlays.py``.
+with each overlay (construction at t, curvature comb at 16 teeth per span, strong convex hull,
+knot labels, local support of the dragged point, rational view), the curvature graph's tab in
+front, and all of them: the median time from a mouse move to the meshes being updated, its
+ratio to one render of the scene (the editor's target is <= 0.1) and to the move without
+overlays, and the frames per second with rendering. Run: ``.venv/bin/python benchmarks/bench_overlays.py [STEPS]``.
 """
 from __future__ import annotations
 
@@ -25,6 +26,7 @@ def drag_timings(window, world_point: np.ndarray, steps: int = 200) -> tuple[flo
 
     from PyQt6.QtCore import QPoint, Qt
     from PyQt6.QtTest import QTest
+    from PyQt6.QtWidgets import QApplication
 
     from app.scene.projection import world_to_display
 
@@ -47,6 +49,7 @@ def drag_timings(window, world_point: np.ndarray, steps: int = 200) -> tuple[flo
         begin = time.perf_counter()
         QTest.mouseMove(widget, target)
         moves.append(time.perf_counter() - begin)
+        QApplication.processEvents()                # the panels' coalesced redraws (curvature graph)
         window.plotter.render()                     # one frame per step
     frames = steps / (time.perf_counter() - frame_start)
     QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, target)
@@ -68,6 +71,7 @@ def main() -> None:
     from core import BSplineCurve
     from core.design import CurveDisplay, CurveObject, Design
 
+    steps = int(sys.argv[1]) if len(sys.argv) > 1 else 200          # drag steps per case
     app = QApplication.instance() or QApplication(sys.argv[:1])
     window = MainWindow(QSettings("/tmp/knotwork-bench-overlays.ini", QSettings.Format.IniFormat))
     t = np.linspace(0, 20 * np.pi, 1000)
@@ -79,16 +83,21 @@ def main() -> None:
     app.processEvents()
     window.set_view("top")
     overlays = install_overlays(window.doc, window.viewport)
+    names_all = ("construction", "comb", "strong_hull", "knot_labels", "local_support", "rational_view")
     cases = [("no overlay", ()), ("construction", ("construction",)), ("comb", ("comb",)),
-             ("strong hull", ("strong_hull",)), ("all three", ("construction", "comb", "strong_hull"))]
+             ("strong hull", ("strong_hull",)), ("knot labels", ("knot_labels",)),
+             ("local support", ("local_support",)), ("rational view", ("rational_view",)),
+             ("curvature tab", ("curvature graph",)), ("all", names_all + ("curvature graph",))]
     base_move = None
     print(f"{'overlays':<14} {'render ms':>10} {'move ms':>9} {'move/render':>12} {'move/plain':>11} {'fps':>7}")
     for label, names in cases:
         window.load_design(design)
-        for name in ("construction", "comb", "strong_hull"):
+        for name in names_all:
             getattr(overlays, name).set_enabled(name in names)
+        dock = window.overlay_ui.curvature_dock if "curvature graph" in names else window.basis_plot.parentWidget()
+        dock.raise_()
         app.processEvents()
-        render_time, move_time, frames = drag_timings(window, pts[500])
+        render_time, move_time, frames = drag_timings(window, pts[500], steps)
         base_move = base_move or move_time
         print(f"{label:<14} {render_time * 1e3:10.2f} {move_time * 1e3:9.2f} {move_time / render_time:12.3f} "
               f"{move_time / base_move:11.2f} {frames:7.1f}")

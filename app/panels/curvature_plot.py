@@ -5,7 +5,8 @@ curvature in the caption.
 One pyqtgraph item draws the graph and one the knots whatever the curve's size: the samples per
 span shrink as spans grow (``SAMPLE_BUDGET`` in all). The graph depends on the geometry only: it
 redraws on an edit or a drag of the selected curve (at most once per turn of the event loop) and
-when another object is selected, never when only the selected point changes.
+when another object is selected, never when only the selected point changes; while it is hidden
+(its tab behind the basis functions) it only notes that it is stale and redraws when shown.
 """
 from __future__ import annotations
 
@@ -64,6 +65,8 @@ class CurvaturePlot(QWidget):
         self.t, self.kappa = np.zeros(0), np.zeros(0)
         self._shown_id: int | None = None
         self._pending = False
+        self._stale = False
+        self.shown = True                # False while its dock's tab is behind another
         doc.selection_changed.connect(self._selection_changed)
         doc.object_changed.connect(lambda object_id, aspect: self._edited(object_id) if aspect == "geometry" else None)
         doc.points_moved.connect(lambda object_id, _keys: self._edited(object_id))
@@ -80,13 +83,23 @@ class CurvaturePlot(QWidget):
             self.schedule()
 
     def schedule(self) -> None:
-        """Redraw once the current turn of the event loop is done (a drag's frames coalesce)."""
-        if not self._pending:
+        """Redraw once the current turn of the event loop is done (a drag's frames coalesce);
+        when hidden, once shown."""
+        if not self.shown:
+            self._stale = True
+        elif not self._pending:
             self._pending = True
             QTimer.singleShot(0, self.refresh)
 
+    def set_shown(self, on: bool) -> None:
+        """Whether the graph can be seen (a dock's ``visibilityChanged``): when it comes into
+        view after edits it missed, it redraws."""
+        self.shown = bool(on)
+        if self.shown and self._stale:
+            self.schedule()
+
     def refresh(self) -> None:
-        self._pending = False
+        self._pending = self._stale = False
         obj = self.doc.selected_object()
         self._shown_id = self.doc.selected_id
         if not isinstance(obj, CurveObject):

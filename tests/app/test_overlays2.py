@@ -189,6 +189,14 @@ def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_select
     qtbot.waitUntil(lambda: plot.kappa.size > 0 and abs(plot.kappa[0] - 0.5) < 1e-9)
     np.testing.assert_allclose(plot.kappa, 0.5, rtol=1e-9)
     assert "length" in plot.caption.text()
+    plot.set_shown(False)                                       # hidden: an edit only marks it stale
+    load(window, CurveObject("wavy", BSplineCurve(wavy(6), 3)))
+    qtbot.wait(10)
+    np.testing.assert_allclose(plot.kappa, 0.5, rtol=1e-9)
+    plot.set_shown(True)
+    qtbot.waitUntil(lambda: not np.allclose(plot.kappa, 0.5))
+    np.testing.assert_allclose(plot.kappa, curvature(window.doc.object(window.doc.selected_id).curve, plot.t),
+                               rtol=1e-12, atol=1e-15)
 
 
 def test_curvature_graph_is_empty_for_a_surface(window, qtbot) -> None:  # type: ignore[no-untyped-def]
@@ -202,7 +210,7 @@ def test_curvature_graph_is_empty_for_a_surface(window, qtbot) -> None:  # type:
     assert plot.caption.text() == "Curvature: select a curve"
 
 
-def test_window_wiring_of_the_second_half(window) -> None:  # type: ignore[no-untyped-def]
+def test_window_wiring_of_the_second_half(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     from app.overlay_ui import menu_named
 
     ui = window.overlay_ui
@@ -210,6 +218,7 @@ def test_window_wiring_of_the_second_half(window) -> None:  # type: ignore[no-un
     assert {"Knots and continuity", "Local support", "Rational view (homogeneous)", "Curvature graph"} <= texts
     assert set(window.menus.by_menu["&View"]) >= {ui.actions["knot_labels"], ui.actions["local_support"]}
     assert window.tabifiedDockWidgets(ui.curvature_dock) == [window.basis_plot.parentWidget()]
+    assert not ui.curvature_plot.shown                          # behind the basis functions at start
     ui.actions["knot_labels"].setChecked(True)
     assert ui.overlays.knot_labels.actors
     window.doc.select(window.doc.selected_id, 2)
@@ -218,6 +227,7 @@ def test_window_wiring_of_the_second_half(window) -> None:  # type: ignore[no-un
     ui.actions["rational_view"].setChecked(True)
     assert ui.overlays.rational_view.actors
     ui.curvature_dock.raise_()
+    qtbot.waitUntil(lambda: ui.curvature_plot.shown and ui.curvature_plot.kappa.size > 0)
     assert save_grab(window, "knots-support-curvature").exists()
     ui.actions["knot_labels"].setChecked(False)
     assert not ui.overlays.knot_labels.actors
@@ -251,6 +261,7 @@ def test_rational_view_projects_the_homogeneous_bspline_onto_the_curve(window, o
         np.testing.assert_allclose(image[:, 2], 1.0)
         cone = np.asarray(view.meshes["cone"].points)
         np.testing.assert_array_equal(cone[0], [0, 0, 0])
+        assert cone.shape[0] == image.shape[0] + 1                  # small curves: every sample on the rim
         np.testing.assert_allclose(cone[1:, :2] / cone[1:, 2:], image[:, :2], atol=1e-12)   # rays through both
         assert np.all(np.linalg.norm(cone[1:], axis=1) >= np.linalg.norm(lifted, axis=1) - 1e-12)
         shown += 1
@@ -267,6 +278,12 @@ def test_rational_view_follows_a_weight_edit_and_skips_space_curves(window, over
     window.doc.set_object(object_id, CurveObject(obj.name, obj.curve.with_weights(weights), obj.display))
     polygon = np.asarray(view.meshes["polygon"].points)
     np.testing.assert_allclose(polygon[3], [4 * obj.curve.control_points[3, 0], 4 * obj.curve.control_points[3, 1], 4])
+    t = np.linspace(0, 20 * np.pi, 1000)                       # a long curve: the cone's rim is thinned
+    load(window, CurveObject("long", BSplineCurve(np.column_stack([t, np.sin(t)]), 3)))
+    cone = np.asarray(view.meshes["cone"].points)
+    from app.scene.overlays.rational_view import CONE_RIM
+    assert cone.shape[0] <= CONE_RIM + 2
+    np.testing.assert_allclose(cone[-1], np.asarray(view.meshes["image"].points)[-1])      # ends at the end
     load(window, CurveObject("space", BSplineCurve(wavy(6), 3)))
     assert not view.actors
 

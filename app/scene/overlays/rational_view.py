@@ -24,6 +24,9 @@ LIFTED_COLOR = "#9467bd"
 IMAGE_COLOR = "#8c564b"
 CONE_OPACITY = 0.12
 PER_SPAN = 16
+#: the translucent cone's rim points at most: a 1000-span curve's 16,000 translucent triangles
+#: tripled the render time, and a fan of 512 looks the same
+CONE_RIM = 512
 
 
 def is_planar(curve: BSplineCurve) -> bool:
@@ -94,7 +97,9 @@ class RationalViewOverlay(CurveOverlay):
         set_polyline(self.meshes["lifted"], lifted_points)
         set_polyline(self.meshes["polygon"], lifted.control_points, closed)
         set_polyline(self.meshes["image"], image)
-        self._replace("cone", cone_mesh(farther(lifted_points, image)))
+        rim = farther(lifted_points, image)
+        stride = -(-rim.shape[0] // CONE_RIM)
+        self._replace("cone", cone_mesh(np.vstack([rim[:-1:stride], rim[-1:]])))
         control_image = lifted.control_points / lifted.control_points[:, 2:]
         self._replace("rays", rays_mesh(farther(lifted.control_points, control_image)))
 
