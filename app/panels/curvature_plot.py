@@ -1,6 +1,6 @@
 """The Curvature dock: κ(t) of the selected curve over its domain (``core.analysis.curvature``,
-exact rational derivatives), knots as dashed vertical lines, the curve's length and the largest
-curvature in the caption.
+exact rational derivatives), knots as dashed vertical lines, the largest curvature and (once
+edits pause) the curve's length in the caption.
 
 One pyqtgraph item draws the graph and one the knots whatever the curve's size: the samples per
 span shrink as spans grow (``SAMPLE_BUDGET`` in all). The graph depends on the geometry only: it
@@ -24,6 +24,9 @@ from core.sampling import breakpoint_parameters, span_samples
 from ..document import Document
 
 SAMPLE_BUDGET = 8000
+#: the caption's arc length waits until edits pause this long: on a 1000-span curve it costs
+#: 22 ms, ten times the graph itself, and a drag does not need it every frame
+LENGTH_DELAY_MS = 150
 MIN_PER_SPAN, MAX_PER_SPAN = 4, 64
 GRAPH_PEN = pg.mkPen((31, 119, 180), width=1)
 KNOT_PEN = pg.mkPen((120, 120, 120), style=pg.QtCore.Qt.PenStyle.DashLine)
@@ -67,6 +70,11 @@ class CurvaturePlot(QWidget):
         self._pending = False
         self._stale = False
         self.shown = True                # False while its dock's tab is behind another
+        self._length_timer = QTimer(self)
+        self._length_timer.setSingleShot(True)
+        self._length_timer.setInterval(LENGTH_DELAY_MS)
+        self._length_timer.timeout.connect(self._show_length)
+        self._peak_text = ""
         doc.selection_changed.connect(self._selection_changed)
         doc.object_changed.connect(lambda object_id, aspect: self._edited(object_id) if aspect == "geometry" else None)
         doc.points_moved.connect(lambda object_id, _keys: self._edited(object_id))
@@ -114,5 +122,11 @@ class CurvaturePlot(QWidget):
         self.graph.setData(self.t, self.kappa)
         self.knot_marks.setData(*knot_lines(curve, 1.05 * top if top > 0 else 1.0))
         peak = int(np.argmax(self.kappa))
-        self.caption.setText(f"κ(t) of '{obj.name}': length {arc_length(curve):.6g}, "
-                             f"largest κ {top:.4g} at t = {self.t[peak]:.4g}")
+        self._peak_text = f"largest κ {top:.4g} at t = {self.t[peak]:.4g}"
+        self.caption.setText(f"κ(t) of '{obj.name}': {self._peak_text}")
+        self._length_timer.start()
+
+    def _show_length(self) -> None:
+        obj = self.doc.selected_object()
+        if isinstance(obj, CurveObject) and self.kappa.size:
+            self.caption.setText(f"κ(t) of '{obj.name}': length {arc_length(obj.curve):.6g}, {self._peak_text}")

@@ -90,6 +90,27 @@ def test_closed_curve_labels_its_seam_once_with_continuity(window, overlays) -> 
     assert all(label.endswith("×1 C²") for label in overlays.knot_labels.labels)
 
 
+def test_a_long_curve_labels_its_ends_its_multiple_knots_and_evenly_spaced_others(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    from app.scene.overlays.knot_labels import MAX_LABELS
+
+    t = np.linspace(0, 20 * np.pi, 400)
+    curve = BSplineCurve(np.column_stack([t, np.sin(t), 0 * t]), 3)
+    knots = curve.knots.copy()
+    knots[200] = knots[201]                                    # one double knot among 397 breakpoints
+    curve = curve.with_knots(knots)
+    load(window, CurveObject("long", curve))
+    labels = overlays.knot_labels
+    labels.set_enabled(True)
+    assert labels.params.size == MAX_LABELS
+    assert labels.params[0] == curve.domain[0] and labels.params[-1] == curve.domain[1]
+    assert knots[201] in labels.params
+    for value, text in zip(labels.params[1:-1], labels.labels[1:-1]):
+        assert text.startswith(f"t={value:.4g} ×{multiplicity(knots, value)} ")
+    breaks = np.unique(knots[3:-3])
+    gaps = np.diff(np.searchsorted(breaks, labels.params))     # spread along the curve, not bunched
+    assert gaps.max() <= np.ceil(breaks.size / (MAX_LABELS - 1)) + 1
+
+
 # ------------------------------------------------------------------ local support
 @pytest.mark.parametrize("mode", ["clamped", "closed", "open"])
 @pytest.mark.parametrize("index", [0, 1, 4, 7])
@@ -188,7 +209,7 @@ def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_select
     load(window, CurveObject("circle", circle(2.0)))           # rational: κ = 1/r everywhere
     qtbot.waitUntil(lambda: plot.kappa.size > 0 and abs(plot.kappa[0] - 0.5) < 1e-9)
     np.testing.assert_allclose(plot.kappa, 0.5, rtol=1e-9)
-    assert "length" in plot.caption.text()
+    qtbot.waitUntil(lambda: "length 12.566" in plot.caption.text())           # 2 pi r, once edits pause
     plot.set_shown(False)                                       # hidden: an edit only marks it stale
     load(window, CurveObject("wavy", BSplineCurve(wavy(6), 3)))
     qtbot.wait(10)

@@ -19,6 +19,9 @@ from core.sampling import breakpoint_parameters
 from .base import CurveOverlay
 
 LABEL_COLOR = "#1f3a93"
+#: labels drawn at most: VTK re-places every label each drag frame (1000 labels halved the frame
+#: rate), and past a hundred they overlap anyway
+MAX_LABELS = 100
 SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 #: VTK's built-in fonts are ASCII only (pyvista refuses other text): the view shows "x2 C1"
 TO_ASCII = str.maketrans("×⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "x0123456789-")
@@ -30,10 +33,11 @@ def continuity_text(k: int) -> str:
 
 
 def breakpoint_labels(direction: Direction) -> tuple[np.ndarray, list[str]]:
-    """Breakpoint parameters of the domain and their labels. Interior breakpoints (and both
-    ends of a closed curve, where the curve joins itself) carry C^(p−s); the ends of an open
-    curve carry "end", since continuity there is not defined. A closed curve's domain end is
-    the same point as its start and is not labelled twice."""
+    """Breakpoint parameters of the domain and their labels (at most ``MAX_LABELS``, see
+    :func:`labelled_subset`). Interior breakpoints (and both ends of a closed curve, where the
+    curve joins itself) carry C^(p−s); the ends of an open curve carry "end", since continuity
+    there is not defined. A closed curve's domain end is the same point as its start and is
+    not labelled twice."""
     params = breakpoint_parameters(direction)
     values, counts = distinct_knots(direction.knots)
     s = counts[np.searchsorted(values, params)]
@@ -43,10 +47,26 @@ def breakpoint_labels(direction: Direction) -> tuple[np.ndarray, list[str]]:
     interior = np.ones(params.size, bool)
     if not closed:
         interior[[0, -1]] = False
+    keep = labelled_subset(s)
+    params, s, interior = params[keep], s[keep], interior[keep]
     p = direction.degree
     labels = [f"t={t:.4g} ×{m} " + (continuity_text(p - m) if inner else "end")
               for t, m, inner in zip(params, s, interior)]
     return params, labels
+
+
+def labelled_subset(multiplicities: np.ndarray, limit: int = MAX_LABELS) -> np.ndarray:
+    """Indices of the breakpoints to label: all when at most ``limit``; otherwise the ends, every
+    multiple knot (where continuity drops) and evenly spaced simple ones, ``limit`` in all."""
+    count = multiplicities.size
+    if count <= limit:
+        return np.arange(count)
+    notable = np.flatnonzero(multiplicities > 1)
+    notable = np.unique(np.concatenate([[0, count - 1], notable]))[:limit]
+    spare = limit - notable.size
+    even = np.unique(np.linspace(0, count - 1, spare + 2).round().astype(int)) if spare > 0 else notable
+    chosen = np.union1d(notable, even)
+    return chosen if chosen.size <= limit else notable
 
 
 def label_mesh(points: np.ndarray, labels: list[str]) -> pv.PolyData:
