@@ -1,5 +1,5 @@
 """Rational view of a planar curve: a NURBS curve is the central projection of a non-rational
-B-spline in homogeneous space (The NURBS Book §4.2, eq. 4.4; seed 001).
+B-spline in homogeneous space (The NURBS Book §4.2, the curve C^w; seed 001).
 
 With control points P^w_i = (w_i x_i, w_i y_i, w_i) the homogeneous curve
 C^w(t) = sum N_i,p(t) P^w_i is an ordinary B-spline in 3-D; the ray from the origin through
