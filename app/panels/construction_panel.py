@@ -10,6 +10,7 @@ from PyQt6.QtGui import QAction
 from PyQt6.QtWidgets import (QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton, QSlider,
                              QSpinBox, QToolButton, QVBoxLayout, QWidget)
 
+from .blending_panel import BlendingMatrixView
 from .signals import signals_blocked
 
 SLIDER_STEPS = 1000      # slider positions over the domain
@@ -18,12 +19,16 @@ PLAY_STEP = 4            # slider positions per tick: the whole domain in about 
 
 
 def overlay_actions(overlays: Any, parent: Any) -> dict[str, QAction]:
-    """Checkable actions "Construction at t", "Curvature comb", "Strong convex hull" that switch
-    the overlays (``install_overlays``'s result) on and off."""
+    """Checkable actions "Construction at t", "Curvature comb", "Strong convex hull", "Knots and
+    continuity", "Local support", "Rational view (homogeneous)" that switch the overlays
+    (``install_overlays``'s result) on and off."""
     actions = {}
     for key, text, overlay in (("construction", "Construction at t", overlays.construction),
                                ("comb", "Curvature comb", overlays.comb),
-                               ("strong_hull", "Strong convex hull", overlays.strong_hull)):
+                               ("strong_hull", "Strong convex hull", overlays.strong_hull),
+                               ("knot_labels", "Knots and continuity", overlays.knot_labels),
+                               ("local_support", "Local support", overlays.local_support),
+                               ("rational_view", "Rational view (homogeneous)", overlays.rational_view)):
         action = QAction(text, parent)
         action.setCheckable(True)
         action.setChecked(overlay.enabled)
@@ -58,6 +63,7 @@ class ConstructionPanel(QWidget):
         self.density.setToolTip("Comb: teeth per knot span")
         fit = QPushButton("Fit")
         fit.setToolTip("Scale the comb so its longest tooth is a fifth of the curve's size")
+        self.blending = BlendingMatrixView(self.construction)
         self._layout(show_action, fit)
         self.slider.valueChanged.connect(self._slider_moved)
         self.play_button.toggled.connect(self.set_playing)
@@ -87,6 +93,7 @@ class ConstructionPanel(QWidget):
         layout = QVBoxLayout(self)
         layout.addLayout(row)
         layout.addLayout(form)
+        layout.addWidget(self.blending)
         layout.addStretch(1)
 
     def set_playing(self, on: bool) -> None:
