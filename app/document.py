@@ -6,7 +6,8 @@ mouse moves and is committed as one command on release. Signals fire only on a r
 """
 from __future__ import annotations
 
-from typing import Any
+from contextlib import contextmanager
+from typing import Any, Iterator
 
 from PyQt6.QtCore import QObject, pyqtSignal
 
@@ -25,6 +26,9 @@ class Document(QObject):
     #: fast path); the document works them out by comparing the old value with the new one
     points_moved = pyqtSignal(int, list, arguments=["object_id", "keys"])
     selection_changed = pyqtSignal(arguments=[])
+    #: a proposed value of an object shown over it while the user decides (None: no preview);
+    #: never part of the design, never undoable
+    preview_changed = pyqtSignal(arguments=[])
     reset = pyqtSignal(arguments=[])
 
     def __init__(self, design: Design | None = None) -> None:
@@ -37,6 +41,7 @@ class Document(QObject):
         self.selected_id: int | None = None
         self.selected_point: Any = None            # the point clicked last (the "current" one)
         self.selected_points: tuple[Any, ...] = ()  # every selected point of the selected object
+        self.preview: DesignObject | None = None
         if design is not None:
             self.load(design)
 
@@ -125,6 +130,19 @@ class Document(QObject):
             self.selection_changed.emit()
         self.object_removed.emit(object_id)
         return index, obj
+
+    # ------------------------------------------------------------------ preview
+    @contextmanager
+    def previewing(self, obj: DesignObject) -> Iterator[None]:
+        """Show ``obj`` as a preview (e.g. the curve after a knot removal) during the ``with``
+        block, typically while a question is open; the design itself does not change."""
+        self.preview = obj
+        self.preview_changed.emit()
+        try:
+            yield
+        finally:
+            self.preview = None
+            self.preview_changed.emit()
 
     # ------------------------------------------------------------------ selection
     def select(self, object_id: int | None, point: Any = None) -> None:

@@ -161,8 +161,11 @@ class CurveOperations(QObject):
         self.notify(message)
         if deviation > self.tolerance:
             self._refuse(title, f"{message}: refused. Raise the tolerance to allow it.")
-        elif self._confirm(title, f"{message}. Apply?"):
-            self._replace(object_id, obj, result, f"{what} (deviation {deviation:.3g})")
+        else:
+            with self.doc.previewing(obj.with_geometry(result)):        # the new curve over the old
+                accepted = self._confirm(title, f"{message}. Apply?")
+            if accepted:
+                self._replace(object_id, obj, result, f"{what} (deviation {deviation:.3g})")
 
     def _curve_and_parameter(self, title: str, prompt: str, value: float | None
                              ) -> tuple[int, CurveObject, float] | None:

@@ -157,8 +157,11 @@ class DirectionEditor(QGroupBox):
             self.editor.error.show_error(str(exc))
             return
         size = float(np.max(np.ptp(obj.points3d(), axis=0))) or 1.0
-        if deviation > 1e-9 * size and not self._confirm_deviation(value, deviation, size):
-            return
+        if deviation > 1e-9 * size:
+            with self.doc.previewing(new):                               # the new shape over the old
+                accepted = self._confirm_deviation(value, deviation, size)
+            if not accepted:
+                return
         self._apply(f"Remove knot {value:.6g}{self.suffix}", lambda o: new)
 
     def _confirm_deviation(self, value: float, deviation: float, size: float) -> bool:

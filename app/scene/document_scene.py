@@ -14,6 +14,7 @@ from core.design_limits import drawable_camera
 from core.errors import SplineError
 
 from ..document import Document
+from .preview import PreviewView
 from .render import default_view
 from .scene import Scene
 from .viewport import Viewport
@@ -24,11 +25,13 @@ class DocumentScene(QObject):
         super().__init__(viewport)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.viewport = doc, viewport
         self.scene = Scene(viewport.plotter)
+        self.preview = PreviewView(viewport.plotter)
         self.hovered: tuple[int, Any] | None = None
         self._connections: list[tuple[Any, Any]] = [
             (doc.object_added, self._added), (doc.object_removed, self._removed),
             (doc.object_changed, self._changed), (doc.points_moved, self._moved),
             (doc.selection_changed, self._selection_changed), (doc.reset, self._reset),
+            (doc.preview_changed, self._preview_changed),
         ]
         for signal, slot in self._connections:
             signal.connect(slot)
@@ -37,6 +40,7 @@ class DocumentScene(QObject):
         for signal, slot in self._connections:
             signal.disconnect(slot)
         self._connections.clear()
+        self.preview.hide()
         self.scene.clear()
 
     @property
@@ -63,6 +67,10 @@ class DocumentScene(QObject):
     def _moved(self, object_id: int, keys: list[Any]) -> None:
         self.scene.update(object_id, self.doc.object(object_id), keys)
         self._check_hover()
+        self.viewport.request_render()
+
+    def _preview_changed(self) -> None:
+        self.preview.show(self.doc.preview)
         self.viewport.request_render()
 
     def _selection_changed(self) -> None:

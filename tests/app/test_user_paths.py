@@ -354,3 +354,34 @@ def test_right_click_on_the_curve_offers_operations_at_the_clicked_point(window)
     assert len(window.doc.ids()) == 1 and window.doc.object(object_id).curve == curve
     QTest.mouseClick(window.plotter, Qt.MouseButton.RightButton, Qt.KeyboardModifier.NoModifier, QPoint(3, 3))
     assert not window.view_events.context_menu.open_at(3, 3, QPoint())    # empty space: no menu
+
+
+def test_removing_a_knot_that_is_not_removable_previews_the_new_curve_while_asking(window) -> None:  # type: ignore[no-untyped-def]
+    from PyQt6.QtCore import QTimer
+    from PyQt6.QtWidgets import QMessageBox
+
+    object_id = window.doc.selected_id
+    before = window.doc.object(object_id)
+    index = int(np.flatnonzero(before.curve.knots == 0.5)[0])
+    seen: dict[str, object] = {}
+
+    def answer(button: QMessageBox.StandardButton) -> None:
+        box = QApplication.activeModalWidget()
+        if not isinstance(box, QMessageBox):
+            QTimer.singleShot(20, lambda: answer(button))
+            return
+        seen["preview"] = window.doc.preview
+        seen["actor"] = window.scene.preview.actor is not None
+        box.button(button).click()
+
+    QTimer.singleShot(20, lambda: answer(QMessageBox.StandardButton.Cancel))
+    window.curve_properties.ruler.remove_requested.emit(index)
+    assert seen["actor"] and seen["preview"] is not None
+    assert seen["preview"].curve.control_points.shape[0] == 6                  # the proposed curve
+    assert window.doc.object(object_id) == before and window.undo.count() == 0  # declined: unchanged
+    assert window.doc.preview is None and window.scene.preview.actor is None    # and the preview is gone
+    QTimer.singleShot(20, lambda: answer(QMessageBox.StandardButton.Yes))
+    window.curve_properties.ruler.remove_requested.emit(index)
+    assert window.doc.object(object_id).curve.control_points.shape[0] == 6
+    assert window.undo.undoText() == "Remove knot 0.5" and window.scene.preview.actor is None
+    assert_agree(window)
