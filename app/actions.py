@@ -20,6 +20,7 @@ from .object_edits import ObjectEdits
 from .operations import CurveOperations
 from .panels.add_dialog import KINDS
 from .panels.objects import ObjectsPanel
+from .surface_operations import SurfaceOperations
 
 Std = QKeySequence.StandardKey
 
@@ -38,6 +39,7 @@ class MenuTargets:
     edits: ObjectEdits
     exchange: ExchangeActions
     operations: CurveOperations
+    surface_operations: SurfaceOperations
     objects: ObjectsPanel
     view: ViewTargets
     docks: list[QDockWidget]
@@ -143,6 +145,8 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
 
     curve = _menu(bar, "&Curve")
     curve.addActions(t.operations.curve_actions())
+    surface = _menu(bar, "&Surface")
+    surface.addActions(t.surface_operations.actions)
 
     view = _menu(bar, "&View")
     toolbar = w.addToolBar("View")
@@ -172,7 +176,7 @@ def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
     helpmenu.addAction(make_action(w, "&Mouse and Keys", t.show_help, Std.HelpContents, "Mouse and keyboard help"))
     helpmenu.addAction(make_action(w, "&About Knotwork", t.about, None, "About Knotwork: version and credits"))
     menus = {m.title(): [a for a in m.actions() if not a.isSeparator()]
-             for m in (files, edit, add, curve, view, helpmenu)}
-    for menu in (files, recent, edit, add, curve, view, helpmenu):
+             for m in (files, edit, add, curve, surface, view, helpmenu)}
+    for menu in (files, recent, edit, add, curve, surface, view, helpmenu):
         menu.setToolTipsVisible(True)
     return Menus(recent, add, two_d, grid, menus)

@@ -30,6 +30,7 @@ from .object_edits import ObjectEdits
 from .operations import CurveOperations
 from .fit_ui import install_fit_tool
 from .overlay_ui import install_overlay_ui
+from .surface_operations import SurfaceOperations
 from .panels.basis_plot import BasisPlot
 from .panels.objects import ObjectsPanel
 from .panels.properties import PropertiesPanel
@@ -54,11 +55,13 @@ class MainWindow(QMainWindow):
         self.edits = ObjectEdits(self.doc, self.undo, self.messages, self, self.scene.visible_points, self.fit_view)
         self.exchange = ExchangeActions(self.doc, self.undo, self.files, self.messages, self)
         self.operations = CurveOperations(self.doc, self.undo, self.messages.notify, lambda: self)
+        self.surface_operations = SurfaceOperations(self.doc, self.undo, self.messages.notify, lambda: self)
         self.view_events = ViewEvents(self.viewport, self.dragger, self.messages.notify,
                                       CurveContextMenu(self.doc, self.scene, self.operations, self.plotter))
         self._build_docks()
         self.menus = build_menus(self, MenuTargets(
-            self.files, self.undo, self.edits, self.exchange, self.operations, self.objects_panel, self, self.docks,
+            self.files, self.undo, self.edits, self.exchange, self.operations, self.surface_operations,
+            self.objects_panel, self, self.docks,
             about=lambda: show_about(self), show_help=lambda: show_help(self)))
         self.two_d_action, self.recent_menu = self.menus.two_d, self.menus.recent
         self.overlay_ui = install_overlay_ui(self)          # construction at t, comb, strong hull, gallery

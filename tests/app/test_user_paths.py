@@ -385,3 +385,23 @@ def test_removing_a_knot_that_is_not_removable_previews_the_new_curve_while_aski
     assert window.doc.object(object_id).curve.control_points.shape[0] == 6
     assert window.undo.undoText() == "Remove knot 0.5" and window.scene.preview.actor is None
     assert_agree(window)
+
+
+def test_the_surface_menu_elevates_splits_and_reverses_along_one_direction(window) -> None:  # type: ignore[no-untyped-def]
+    window.load_design(load_design(EXAMPLES / "bezier-patch.json"))
+    object_id = window.doc.selected_id
+    before = window.doc.object(object_id).surface
+    grid = np.linspace(0, 1, 9)
+    _action(window, "&Surface", "&Elevate Degree in v").trigger()
+    elevated = window.doc.object(object_id).surface
+    assert elevated.degree == (before.degree[0], before.degree[1] + 1)
+    np.testing.assert_allclose(elevated.evaluate(grid, grid), before.evaluate(grid, grid), atol=1e-12)
+    window.surface_operations.split(0, 0.4)
+    first, second = (window.doc.object(i).surface for i in window.doc.ids())
+    np.testing.assert_allclose(first.evaluate([0.4], grid), second.evaluate([0.4], grid), atol=1e-12)
+    assert_agree(window)
+    window.undo.undo()                                           # the split is one step
+    assert window.doc.ids() == [object_id]
+    _action(window, "&Surface", "Re&verse u").trigger()
+    flipped = window.doc.object(object_id).surface
+    np.testing.assert_allclose(flipped.evaluate(grid, grid), elevated.evaluate(grid[::-1], grid), atol=1e-12)
