@@ -23,7 +23,7 @@ from .surface import BSplineSurface
 PointKey = Union[int, tuple[int, int]]
 
 COLOR_PATTERN = re.compile(r"^#[0-9a-fA-F]{6}$")
-COLOR_MODES = ("plain", "gaussian", "mean", "checker")
+COLOR_MODES = ("plain", "gaussian", "mean", "checker", "zebra")
 PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf")
 
 

@@ -19,6 +19,17 @@ from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, update_grid
 from .quality import coarse_indices, coarse_step, follow_detail, forget_detail
 
 CHECKER_CELLS = 8
+ZEBRA_STRIPES = 12                          # stripe pairs over the half turn of the normal
+ZEBRA_DIRECTION = np.array([1.0, 0.0, 0.0])
+ZEBRA_COLOURS = ("#151515", "#f2f2f2")
+
+
+def zebra_field(normals: np.ndarray, stripes: int = ZEBRA_STRIPES) -> np.ndarray:
+    """Zebra stripes: a value in [0, 1] that alternates with the angle between the unit normal
+    and a fixed direction, so the stripes are continuous where the surface is G1 and bend
+    smoothly where it is G2 — kinks and jumps in them show where continuity is lost."""
+    angle = np.arccos(np.clip(normals @ ZEBRA_DIRECTION, -1.0, 1.0))
+    return 0.5 + 0.5 * np.cos(2 * stripes * angle)
 
 
 def checker_texture(cells: int = CHECKER_CELLS, pixels: int = 32) -> pv.Texture:
@@ -190,6 +201,9 @@ class SurfaceView:
             gauss, mean = surface_curvatures(obj.surface, u, v)
             field = np.asarray(gauss if mode == "gaussian" else mean, float).ravel()
             mesh.point_data["curvature"] = np.where(np.isfinite(field), field, np.nan)   # NaN: no limit there
+        elif mode == "zebra":
+            u, v = self.params
+            mesh.point_data["zebra"] = zebra_field(obj.surface.normals(u, v).reshape(-1, 3))
         elif mode == "checker":
             u, v = self.params
             (u0, u1), (v0, v1) = obj.surface.domain
@@ -216,6 +230,10 @@ class SurfaceView:
                                                title_font_size=14, label_font_size=12))
         elif d.color_mode == "checker":
             kwargs.update(texture=self._texture)
+        elif d.color_mode == "zebra":
+            # two colours mapped after interpolation: sharp stripes; NaN where no normal exists
+            kwargs.update(scalars="zebra", cmap=list(ZEBRA_COLOURS), clim=[0.0, 1.0], show_scalar_bar=False,
+                          nan_color="#9a9a9a", interpolate_before_map=True)
         else:
             kwargs.update(color=d.color)
         self.actors["surface"] = self.plotter.add_mesh(self.surface_mesh, render=False, **kwargs)

@@ -246,3 +246,29 @@ def test_curvature_colouring_updates_in_place_while_dragging(window) -> None:  #
     gauss, _ = surface_curvatures(surface, *view.params)
     np.testing.assert_allclose(np.asarray(view.surface_mesh.point_data["curvature"]),
                                np.nan_to_num(gauss).ravel(), atol=1e-9)
+
+
+def test_zebra_stripes_follow_the_exact_normals_and_show_two_colours(window) -> None:  # type: ignore[no-untyped-def]
+    from app.scene.surface_view import ZEBRA_DIRECTION, ZEBRA_STRIPES
+
+    window.add_object("Rational sphere")
+    object_id = window.doc.selected_id
+    window.surface_properties.color_mode.setCurrentText("zebra")
+    assert window.doc.object(object_id).display.color_mode == "zebra" and window.undo.undoText() == "Colour by zebra"
+    view = window.scene.views[object_id]
+    u, v = view.params
+    normals = window.doc.object(object_id).surface.normals(u, v).reshape(-1, 3)
+    expected = 0.5 + 0.5 * np.cos(2 * ZEBRA_STRIPES * np.arccos(np.clip(normals @ ZEBRA_DIRECTION, -1, 1)))
+    np.testing.assert_allclose(np.asarray(view.surface_mesh.point_data["zebra"]), expected, atol=1e-12)
+    assert len(window.plotter.scalar_bars.keys()) == 0                  # stripes need no colour bar
+    for field in ("show_net", "show_points"):                           # nothing else drawn black
+        window.surface_properties.toggles[field].setChecked(False)
+
+    def dark_share() -> float:
+        window.plotter.render()
+        pixels = np.asarray(window.plotter.screenshot(None, return_img=True), dtype=float)[..., :3]
+        return float(np.all(pixels < 40, axis=-1).mean())
+
+    striped = dark_share()
+    window.surface_properties.color_mode.setCurrentText("plain")
+    assert striped > 0.002 and striped > 5 * dark_share()               # the black stripes are drawn
