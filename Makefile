@@ -38,7 +38,11 @@ test: system-deps $(STAMP)
 
 bench: system-deps $(STAMP)
 	$(VENV)/bin/python benchmarks/bench_core.py
+	$(VENV)/bin/python benchmarks/bench_ops.py
+	$(VENV)/bin/python benchmarks/bench_io.py
+	$(VENV)/bin/python benchmarks/bench_fit_file.py
 	$(VENV)/bin/python benchmarks/bench_editor.py
+	$(VENV)/bin/python benchmarks/bench_overlays.py
 	$(VENV)/bin/python benchmarks/bench_drag.py
 
 lint: $(STAMP)

@@ -187,8 +187,15 @@ class BSplineCurve:
     def _homogeneous_derivatives(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:
         basis = self.span_basis
         coeffs = self._power_coefficients()
-        return np.stack([horner(derivative_coefficients(coeffs, basis.width, k) if k else coeffs,
-                                basis, u, sorted_params=ordered) for k in range(order + 1)])
+        # one (order+1, D, m) buffer the sorted path writes into, returned as (order+1, m, D)
+        buffer = np.empty((order + 1, coeffs.shape[2], u.shape[0]))
+        result = buffer.transpose(0, 2, 1)
+        for k in range(order + 1):
+            values = horner(derivative_coefficients(coeffs, basis.width, k) if k else coeffs, basis, u,
+                            sorted_params=ordered, into=buffer[k])
+            if not np.shares_memory(values, buffer):
+                result[k] = values                       # the gather path made its own array
+        return result
 
     def _rational(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:
         """NURBS derivatives: the power-basis fast path, redone from the basis functions on the

@@ -89,12 +89,13 @@ def positions_of(params: FloatArray, value: float, sorted_params: bool) -> NDArr
 
 
 def horner(coeffs: FloatArray, basis: SpanBasis, params: FloatArray,
-           project: bool = False, sorted_params: bool | None = None) -> FloatArray:
+           project: bool = False, sorted_params: bool | None = None, into: FloatArray | None = None) -> FloatArray:
     """Evaluate per-span polynomials ``coeffs`` (S, q+1, D) at ``params``; returns (m, D).
 
     With ``project`` the last coordinate is a weight: the result is (m, D-1), the first
     coordinates divided by it (the homogeneous divide of a rational curve). ``sorted_params``
-    passes on a caller's :func:`is_sorted` (None: checked here)."""
+    passes on a caller's :func:`is_sorted` (None: checked here). ``into``, a (D, m) buffer,
+    receives the values of the sorted-block path (the result is then its transpose)."""
     m = params.shape[0]
     dim = coeffs.shape[2]
     if m == 0:
@@ -102,16 +103,16 @@ def horner(coeffs: FloatArray, basis: SpanBasis, params: FloatArray,
     if sorted_params is None:
         sorted_params = is_sorted(params)
     if sorted_params and m >= _MIN_BLOCK * basis.low.size:
-        return _horner_blocks(coeffs, basis, params, project)
+        return _horner_blocks(coeffs, basis, params, project, into)
     out = _horner_gather(coeffs, basis, params)
     return out[:, :-1] / out[:, -1:] if project else out
 
 
 def _horner_blocks(coeffs: FloatArray, basis: SpanBasis, params: FloatArray,
-                   project: bool) -> FloatArray:
+                   project: bool, into: FloatArray | None = None) -> FloatArray:
     q = coeffs.shape[1] - 1
     dim = coeffs.shape[2]
-    out = np.empty((dim, params.shape[0]))
+    out = np.empty((dim, params.shape[0])) if into is None else into
     bounds = np.searchsorted(params, basis.low, side="left")
     bounds[0] = 0
     bounds = np.append(bounds, params.shape[0])
@@ -127,10 +128,12 @@ def _horner_blocks(coeffs: FloatArray, basis: SpanBasis, params: FloatArray,
         for l in range(q - 1, -1, -1):
             block *= x
             block += c[l][:, None]
+    # the transposed view, not a copy: (m, D) values without a second pass over memory (the
+    # copy cost a third of a 10^6-parameter evaluation); numpy and VTK accept strided arrays
     if project:
         out[:-1] /= out[-1]
-        return out[:-1].T.copy()
-    return out.T.copy()
+        return out[:-1].T
+    return out.T
 
 
 def _horner_gather(coeffs: FloatArray, basis: SpanBasis, params: FloatArray) -> FloatArray:
