@@ -135,6 +135,22 @@ def continuity_at(knots: ArrayLike, degree: int, value: float) -> int:
     return degree - multiplicity(knots, value)
 
 
+_SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
+
+
+def continuity_text(k: int) -> str:
+    """``C`` with ``k`` as a superscript: C², C⁰, C⁻¹ (a jump)."""
+    return "C" + str(k).translate(_SUPERSCRIPT)
+
+
+def reduced_continuity(knots: ArrayLike, degree: int, domain: tuple[float, float]) -> list[tuple[float, int, int]]:
+    """(value, multiplicity s, continuity p − s) of the interior knots repeated at least twice:
+    where a curve is less smooth than its degree gives (seed 000, knot multiplicity)."""
+    values, counts = np.unique(np.asarray(knots, dtype=float), return_counts=True)
+    inner = (values > domain[0]) & (values < domain[1]) & (counts >= 2)
+    return [(float(v), int(s), degree - int(s)) for v, s in zip(values[inner], counts[inner])]
+
+
 def find_spans(knots: FloatArray, degree: int, n: int, params: FloatArray) -> NDArray[np.intp]:
     """Span index ``i`` (``t_i <= u < t_{i+1}``, ``p <= i < n``) for each parameter.
 

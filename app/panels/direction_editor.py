@@ -107,7 +107,7 @@ class DirectionEditor(QGroupBox):
         with signals_blocked(self.degree, self.mode):
             self.degree.setValue(d.degree)
             self.mode.setCurrentText(d.mode)
-        self.ruler.set_knots(d.knots, d.domain)
+        self.ruler.set_knots(d.knots, d.domain, d.degree)
         dropped = drop_open_edit(self.table, lambda row, _column: f"knots[{row}]{self.suffix}")
         if dropped is not None:
             self.editor.error.show_error(dropped)
@@ -197,7 +197,7 @@ class DirectionEditor(QGroupBox):
             return
         self.doc.set_object(object_id, new)            # drag preview; one command on release
         d = direction_of(new, self.axis)
-        self.ruler.set_knots(d.knots, d.domain)
+        self.ruler.set_knots(d.knots, d.domain, d.degree)
 
     def _knot_dropped(self, index: int, start: float, end: float) -> None:
         begin, self._drag_start = self._drag_start, None

@@ -9,8 +9,11 @@ from PyQt6.QtCore import QPointF, QRectF, Qt, pyqtSignal
 from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent, QPen, QPolygonF
 from PyQt6.QtWidgets import QMenu, QSizePolicy, QWidget
 
+from core.knots import continuity_text, reduced_continuity
+
 MARGIN = 14.0
 HIT_PIXELS = 7.0
+MAX_CONTINUITY_LABELS = 40
 SNAP_PIXELS = 6.0      # a double-click this close to a knot inserts that very knot (multiplicity + 1)
 CTRL_STEPS = 20        # Ctrl while dragging: the knot snaps to 1/20 of the domain
 
@@ -56,6 +59,7 @@ class KnotRuler(QWidget):
         super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.knots = np.zeros(0)
         self.domain = (0.0, 1.0)
+        self.continuity: list[tuple[float, int, int]] = []
         self.selected_span: tuple[float, float] | None = None
         self._stack: list[int] = []
         self._dragging: int | None = None
@@ -68,9 +72,12 @@ class KnotRuler(QWidget):
                         "to insert a knot (the shape is kept; on a knot: raise its multiplicity), "
                         "right-click a knot to remove it")
 
-    def set_knots(self, knots: np.ndarray, domain: tuple[float, float]) -> None:
+    def set_knots(self, knots: np.ndarray, domain: tuple[float, float], degree: int | None = None) -> None:
+        """Show ``knots``; with ``degree``, repeated interior knots are labelled with the
+        continuity left there (C^(p−s))."""
         self.knots = np.asarray(knots, float)
         self.domain = domain
+        self.continuity = [] if degree is None else reduced_continuity(self.knots, degree, domain)
         self.update()
 
     # ------------------------------------------------------------------ geometry
@@ -116,6 +123,10 @@ class KnotRuler(QWidget):
                          f" {self.knots[0]:g}")
         painter.drawText(QRectF(0, base + 2, self.width() - 2, 14), Qt.AlignmentFlag.AlignRight,
                          f"{self.knots[-1]:g} ")
+        painter.setPen(QColor("#7a1f1f"))
+        for value, s, k in self.continuity[:MAX_CONTINUITY_LABELS]:   # less smooth than the degree
+            painter.drawText(QRectF(self.x_of(value) - 20, base - 9 - 9 * s - 16, 40, 12),
+                             Qt.AlignmentFlag.AlignCenter, continuity_text(k))
         if self._drag_value is not None:                  # the value of the knot being dragged
             painter.drawText(QRectF(self.x_of(self._drag_value) - 40, 0, 80, 14), Qt.AlignmentFlag.AlignCenter,
                              f"{self._drag_value:.4g}")

@@ -14,6 +14,7 @@ from PyQt6.QtWidgets import QLabel, QWidget
 from core.arclength import arc_length
 from core.design import CurveObject, DesignObject, point_of, weight_of
 from core.errors import SplineError
+from core.knots import continuity_text, reduced_continuity
 
 from ..document import Document
 
@@ -25,7 +26,9 @@ def describe_object(obj: DesignObject) -> str:
     parts = []
     for axis, d in enumerate(obj.directions):
         name = "" if len(obj.directions) == 1 else "uv"[axis] + " "
-        parts.append(f"{name}degree {d.degree} {d.mode}")
+        reduced = reduced_continuity(d.knots, d.degree, d.domain)
+        where = "".join(f", {continuity_text(k)} at {name.strip() or 't'}={v:.4g}" for v, _s, k in reduced[:3])
+        parts.append(f"{name}degree {d.degree} {d.mode}{where}")
     count = obj.points3d().shape[0]
     length = f", length {arc_length(obj.curve):.6g}" if isinstance(obj, CurveObject) else ""
     return f"{obj.kind} '{obj.name}': {', '.join(parts)}, {count} points{length}"

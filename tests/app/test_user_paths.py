@@ -405,3 +405,20 @@ def test_the_surface_menu_elevates_splits_and_reverses_along_one_direction(windo
     _action(window, "&Surface", "Re&verse u").trigger()
     flipped = window.doc.object(object_id).surface
     np.testing.assert_allclose(flipped.evaluate(grid, grid), elevated.evaluate(grid[::-1], grid), atol=1e-12)
+
+
+def test_continuity_at_repeated_knots_is_told_on_the_ruler_and_the_status_line(window) -> None:  # type: ignore[no-untyped-def]
+    window.load_design(load_design(EXAMPLES / "repeated-middle-knot.json"))
+    window.doc.select(window.doc.ids()[1], None)                 # "middle knot x3"
+    QApplication.processEvents()
+    obj = window.doc.selected_object()
+    curve = obj.curve
+    values, counts = np.unique(curve.knots, return_counts=True)
+    low, high = curve.domain
+    inner = [(v, s) for v, s in zip(values, counts) if low < v < high and s >= 2]
+    assert inner                                                 # the example repeats its middle knot
+    value, s = inner[0]
+    expected = (float(value), int(s), curve.degree - int(s))
+    assert expected in window.curve_properties.ruler.continuity
+    from core.knots import continuity_text
+    assert f"{continuity_text(curve.degree - int(s))} at t={value:.4g}" in window.hover_label.text()

@@ -12,7 +12,7 @@ import pyvista as pv
 
 from core.design import CurveObject
 from core.direction import Direction
-from core.knots import distinct_knots
+from core.knots import continuity_text, distinct_knots
 from core.points import pad3
 from core.sampling import breakpoint_parameters
 
@@ -22,14 +22,8 @@ LABEL_COLOR = "#1f3a93"
 #: labels drawn at most: VTK re-places every label each drag frame (1000 labels halved the frame
 #: rate), and past a hundred they overlap anyway
 MAX_LABELS = 100
-SUPERSCRIPT = str.maketrans("0123456789-", "⁰¹²³⁴⁵⁶⁷⁸⁹⁻")
 #: VTK's built-in fonts are ASCII only (pyvista refuses other text): the view shows "x2 C1"
 TO_ASCII = str.maketrans("×⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "x0123456789-")
-
-
-def continuity_text(k: int) -> str:
-    """``C`` with ``k`` as a superscript: C², C⁰, C⁻¹ (a jump)."""
-    return "C" + str(k).translate(SUPERSCRIPT)
 
 
 def breakpoint_labels(direction: Direction) -> tuple[np.ndarray, list[str]]:
