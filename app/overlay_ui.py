@@ -1,7 +1,7 @@
 """Wiring of the mathematics overlays into the main window (issue 12): the overlays, their View
 menu toggles, the "Construction at t" dock (shown when the construction is switched on), the
-parameter line in the basis plot, the Curvature graph (a tab beside the Basis functions) and
-Help › Examples. ``install_overlay_ui(window)`` does it all after the menus are built;
+parameter line in the basis plot, the Curvature graph and the 2-D basis of a surface point (tabs
+beside the Basis functions), the local support following the hovered point, and Help › Examples. ``install_overlay_ui(window)`` does it all after the menus are built;
 ``close()`` disconnects the overlays."""
 from __future__ import annotations
 
@@ -15,6 +15,7 @@ from PyQt6.QtWidgets import QDockWidget, QMenu
 
 from core.io import load_design
 
+from .panels.basis_2d import Basis2DPlot
 from .panels.construction_panel import ConstructionPanel, overlay_actions
 from .panels.curvature_plot import CurvaturePlot
 from .panels.gallery import ExamplesGallery
@@ -32,6 +33,7 @@ EXAMPLE_OVERLAYS: dict[str, tuple[str, float | None]] = {
     "joined-bezier-segments.json": ("comb", None),
     "natural-hermite-catmull-rom.json": ("comb", None),
     "repeated-middle-knot.json": ("strong_hull", None),
+    "basis-2d-row.json": ("basis_2d", None),
 }
 
 
@@ -45,6 +47,8 @@ class OverlayUI:
     gallery_action: QAction
     curvature_plot: CurvaturePlot
     curvature_dock: QDockWidget
+    basis_2d: Basis2DPlot
+    basis_2d_dock: QDockWidget
 
     def close(self) -> None:
         self.panel.set_playing(False)
@@ -69,14 +73,17 @@ def install_overlay_ui(window: Any) -> OverlayUI:
     window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
     dock.hide()
     actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
+    window.scene.hover_changed.connect(overlays.local_support.set_hovered)
     curvature_plot, curvature_dock = install_curvature_dock(window)
-    curvature_toggle = curvature_dock.toggleViewAction()
-    assert curvature_toggle is not None
-    actions["curvature_plot"] = curvature_toggle
+    basis_2d, basis_2d_dock = install_tab_dock(window, "2-D basis", Basis2DPlot(window.doc))
+    for name, tab in (("curvature_plot", curvature_dock), ("basis_2d", basis_2d_dock)):
+        toggle = tab.toggleViewAction()
+        assert toggle is not None
+        actions[name] = toggle
     gallery = QAction("&Examples…", window)
     gallery.setStatusTip("The lecture notes' examples: thumbnails, what each shows, which seed")
     ui = OverlayUI(overlays, actions, panel, dock, ParameterLine(window.basis_plot, overlays.construction),
-                   gallery, curvature_plot, curvature_dock)
+                   gallery, curvature_plot, curvature_dock, basis_2d, basis_2d_dock)
     gallery.triggered.connect(lambda: show_gallery(window, ui))
     view, help_menu = menu_named(window, "View"), menu_named(window, "Help")
     if view is not None:
@@ -90,9 +97,14 @@ def install_overlay_ui(window: Any) -> OverlayUI:
 
 def install_curvature_dock(window: Any) -> tuple[CurvaturePlot, QDockWidget]:
     """The Curvature graph as a tab beside the Basis functions dock (which stays in front)."""
-    plot = CurvaturePlot(window.doc)
-    dock = QDockWidget("Curvature graph", window)
-    dock.setObjectName("Curvature graph")
+    return install_tab_dock(window, "Curvature graph", CurvaturePlot(window.doc))
+
+
+def install_tab_dock(window: Any, title: str, plot: Any) -> tuple[Any, QDockWidget]:
+    """``plot`` (a widget with ``set_shown``) as a tab beside the Basis functions dock (which
+    stays in front); it is told whenever its tab comes into or out of view."""
+    dock = QDockWidget(title, window)
+    dock.setObjectName(title)
     dock.setWidget(plot)
     window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, dock)
     basis_dock = window.basis_plot.parentWidget()
@@ -120,5 +132,9 @@ def open_example(window: Any, ui: OverlayUI, path: Path) -> bool:
     if name is not None:
         if fraction is not None:
             ui.overlays.construction.set_fraction(fraction)
-        ui.actions[name].setChecked(True)
+        if name == "basis_2d":                  # a tab, not an overlay: bring it to the front
+            ui.basis_2d_dock.show()
+            ui.basis_2d_dock.raise_()
+        else:
+            ui.actions[name].setChecked(True)
     return True

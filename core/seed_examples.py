@@ -76,6 +76,21 @@ def local_modification() -> Design:
                    "only where N3,3(u) N2,3(v) is not zero (grey: before)")
 
 
+BASIS_ROW = 2
+
+
+def basis_2d_row() -> Design:
+    """Seed 000's figures of the 2-D basis functions of p2,0 .. p2,5 on a bicubic 6 x 6 net: along
+    one row N2,3(u) stays the same while N_j,3(v) moves across the v domain."""
+    u, v = np.meshgrid(np.arange(6.0), np.arange(6.0), indexing="ij")
+    net = np.stack([u, v, 0.3 * np.cos(u) * np.sin(v)], axis=2)
+    return Design((SurfaceObject(f"row i = {BASIS_ROW} of a bicubic net", BSplineSurface(net, 3),
+                                 SurfaceDisplay(color="#9467bd", show_isolines=True)),),
+                  description=f"Seed 000: the 2-D basis functions N{BASIS_ROW},3(u) N_j,3(v) of the row "
+                              f"p{BASIS_ROW},0 .. p{BASIS_ROW},5: select a point of row i = {BASIS_ROW} "
+                              "and see its function in the 2-D basis tab")
+
+
 # ---------------------------------------------------------------------- seed 001
 def local_control() -> Design:
     """Seed 001's uniform cubic on ten points, and P4 moved twice (P'4, P''4): each position
@@ -179,6 +194,7 @@ SEED_EXAMPLES = {
     "weights-below-one.json": weights_below_one,
     "natural-hermite-catmull-rom.json": classic_cubics,
     "local-modification.json": local_modification,
+    "basis-2d-row.json": basis_2d_row,
     "local-control.json": local_control,
     "rational-cubic-bezier.json": rational_cubic_bezier,
     "quadratic-de-boor.json": quadratic_de_boor,

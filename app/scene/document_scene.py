@@ -7,7 +7,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from PyQt6.QtCore import QObject
+from PyQt6.QtCore import QObject, pyqtSignal
 
 from core.design import point_of
 from core.design_limits import drawable_camera
@@ -21,6 +21,9 @@ from .viewport import Viewport
 
 
 class DocumentScene(QObject):
+    #: the hovered point changed: (object id, key), both None when nothing is hovered
+    hover_changed = pyqtSignal(object, object, arguments=["object_id", "key"])
+
     def __init__(self, doc: Document, viewport: Viewport) -> None:
         super().__init__(viewport)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.viewport = doc, viewport
@@ -109,7 +112,10 @@ class DocumentScene(QObject):
     def hover(self, object_id: int | None, key: Any) -> None:
         """Show the hover marker on a point of a visible object (None hides it)."""
         shown = object_id is not None and object_id in self.doc and self.doc.object(object_id).display.visible
+        before = self.hovered
         self.hovered = (object_id, key) if shown else None       # type: ignore[assignment]
+        if self.hovered != before:
+            self.hover_changed.emit(*(self.hovered or (None, None)))
         self.viewport.show_hover(point_of(self.doc.object(object_id), key) if shown else None)  # type: ignore[arg-type]
 
     def _check_hover(self) -> None:

@@ -1,4 +1,5 @@
-"""Local support of the selected control point: the part of the model it moves.
+"""Local support of the selected control point (or, while none is selected, of the hovered one):
+the part of the model it moves.
 
 P_i is weighted by N_i,p, which is non-zero only on [t_i, t_{i+p+1}) (The NURBS Book §2.2, P2.1
 "local support"), so moving P_i changes the curve there and nowhere else. The overlay draws that
@@ -14,24 +15,19 @@ import numpy as np
 import pyvista as pv
 
 from core.curve import BSplineCurve
-from core.design import CurveObject, SurfaceObject
+from core.design import CurveObject, SurfaceObject, point_of
 from core.direction import Direction
+from core.errors import SplineError
 from core.points import pad3
 from core.sampling import span_samples
 from core.surface import BSplineSurface
+from core.surface_basis import stored_functions
 
 from .base import CurveOverlay
 
 SUPPORT_COLOR = "#e6550d"
 SUPPORT_WIDTH = 7.0
 PER_SPAN = 24            # samples per knot span along the highlighted part
-
-
-def stored_functions(direction: Direction, index: int) -> list[int]:
-    """The stored basis functions weighting user point ``index`` (two for a wrapped point)."""
-    if direction.mode == "closed" and index < direction.degree:
-        return [index, index + direction.n_user]
-    return [index]
 
 
 def support_intervals(direction: Direction, index: int) -> list[tuple[float, float]]:
@@ -90,28 +86,51 @@ def surface_support(surface: BSplineSurface, key: tuple[int, int]) -> tuple[list
 
 
 class LocalSupportOverlay(CurveOverlay):
-    """The selected point's support on its curve (``intervals``) or surface (``rectangles``)."""
+    """The selected point's support on its curve (``intervals``) or surface (``rectangles``);
+    while no point is selected, the hovered point's (``set_hovered``, from the scene's
+    ``hover_changed``)."""
 
     def __init__(self, doc: object, viewport: object) -> None:
         super().__init__(doc, viewport)
         self.intervals: list[tuple[float, float]] = []
         self.rectangles: list[tuple] = []
         self.mesh = pv.PolyData(np.zeros((1, 3)))
+        self.hovered: tuple[int, Any] | None = None
+
+    def set_hovered(self, object_id: int | None, key: Any) -> None:
+        self.hovered = None if object_id is None else (object_id, key)
+        if self.doc.selected_point is None:
+            self._sync()
+
+    def support_point(self) -> tuple[int, Any] | None:
+        """(object id, key) of the point shown: the selected one, else the hovered one."""
+        if self.doc.selected_id is not None and self.doc.selected_point is not None:
+            return self.doc.selected_id, self.doc.selected_point
+        return self.hovered
 
     def shown_object(self) -> Any:
-        """The selected visible curve or surface, while one of its points is selected."""
-        object_id, point = self.doc.selected_id, self.doc.selected_point
-        if object_id is None or point is None or object_id not in self.doc:
+        """The visible curve or surface of the selected (else hovered) point."""
+        point = self.support_point()
+        if point is None or point[0] not in self.doc:
             return None
-        obj = self.doc.object(object_id)
+        obj = self.doc.object(point[0])
+        try:
+            point_of(obj, point[1])
+        except SplineError:                       # a hovered point deleted before the hover heard
+            return None
         return obj if isinstance(obj, (CurveObject, SurfaceObject)) and obj.display.visible else None
+
+    def _object_changed(self, object_id: int, _what: Any) -> None:
+        point = self.support_point()
+        if point is not None and object_id == point[0]:
+            self._sync()
 
     def _build(self) -> None:
         self._add("support", self.mesh, color=SUPPORT_COLOR, line_width=SUPPORT_WIDTH,
                   render_lines_as_tubes=True)
 
     def _update(self, obj: CurveObject | SurfaceObject) -> None:
-        key = self.doc.selected_point
+        self.target, key = self.support_point()   # type: ignore[misc]  # shown_object() checked it
         if isinstance(obj, CurveObject):
             self.intervals, pieces = curve_support(obj.curve, int(key))
             self.rectangles, closed = [], False
