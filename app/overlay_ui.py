@@ -1,8 +1,9 @@
 """Wiring of the mathematics overlays into the main window (issue 12): the overlays, their View
 menu toggles, the "Construction at t" dock (shown when the construction is switched on), the
 parameter line in the basis plot, the Curvature graph and the 2-D basis of a surface point (tabs
-beside the Basis functions), the local support following the hovered point, and Help › Examples. ``install_overlay_ui(window)`` does it all after the menus are built;
-``close()`` disconnects the overlays."""
+beside the Basis functions), the local support following the hovered point, and Help › Examples.
+``install_overlay_ui(window)`` does it all after the menus are built; ``close()`` disconnects the
+overlays."""
 from __future__ import annotations
 
 from dataclasses import dataclass
