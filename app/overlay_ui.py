@@ -76,7 +76,7 @@ def install_overlay_ui(window: Any) -> OverlayUI:
     actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
     window.scene.hover_changed.connect(overlays.local_support.set_hovered)
     curvature_plot, curvature_dock = install_curvature_dock(window)
-    basis_2d, basis_2d_dock = install_tab_dock(window, "2-D basis", Basis2DPlot(window.doc))
+    basis_2d, basis_2d_dock = install_basis_2d_dock(window)
     for name, tab in (("curvature_plot", curvature_dock), ("basis_2d", basis_2d_dock)):
         toggle = tab.toggleViewAction()
         assert toggle is not None
@@ -114,6 +114,30 @@ def install_tab_dock(window: Any, title: str, plot: Any) -> tuple[Any, QDockWidg
         basis_dock.raise_()
         plot.set_shown(False)                    # behind the basis functions: no work per drag frame
     dock.visibilityChanged.connect(plot.set_shown)
+    return plot, dock
+
+
+def install_basis_2d_dock(window: Any) -> tuple[Basis2DPlot, QDockWidget]:
+    """The 2-D basis of a surface point: hidden until asked for (View › 2-D basis, or an example
+    that shows it), then a tab in front beside the Basis functions. It joins their tabs only
+    when first shown, so a window that never shows it keeps the two tabs it had."""
+    plot = Basis2DPlot(window.doc)
+    dock = QDockWidget("2-D basis", window)
+    dock.setObjectName("2-D basis")
+    dock.setWidget(plot)
+    window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, dock)
+    dock.hide()
+    plot.set_shown(False)
+    basis_dock = window.basis_plot.parentWidget()
+
+    def shown(on: bool) -> None:
+        if on and isinstance(basis_dock, QDockWidget) and dock not in window.tabifiedDockWidgets(basis_dock):
+            window.tabifyDockWidget(basis_dock, dock)
+            dock.show()
+            dock.raise_()
+        plot.set_shown(on)
+
+    dock.visibilityChanged.connect(shown)
     return plot, dock
 
 

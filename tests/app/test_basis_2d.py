@@ -23,10 +23,15 @@ def net(nu: int = 6, nv: int = 5) -> np.ndarray:
 
 
 def show_tab(window, qtbot):  # type: ignore[no-untyped-def]
+    """View › 2-D basis, as a user: the tab joins the Basis functions' tabs, in front."""
+    from app.overlay_ui import menu_named
+
     ui = window.overlay_ui
-    ui.basis_2d_dock.show()
-    ui.basis_2d_dock.raise_()
+    assert ui.actions["basis_2d"] in menu_named(window, "View").actions()
+    assert not ui.basis_2d_dock.isVisible()                    # hidden until asked for
+    ui.actions["basis_2d"].trigger()
     qtbot.waitUntil(lambda: ui.basis_2d.shown)
+    assert ui.basis_2d_dock in window.tabifiedDockWidgets(window.basis_plot.parentWidget())
     return ui.basis_2d
 
 
@@ -110,6 +115,7 @@ def test_row_example_opens_with_the_tab_in_front(window, qtbot) -> None:  # type
     assert open_example(window, window.overlay_ui, EXAMPLES / "basis-2d-row.json")
     plot = window.overlay_ui.basis_2d
     qtbot.waitUntil(lambda: plot.shown)
+    assert window.overlay_ui.basis_2d_dock in window.tabifiedDockWidgets(window.basis_plot.parentWidget())
     surface = window.doc.object(window.doc.selected_id).surface
     tu = surface.knots[0]
     for j in range(surface.control_net.shape[1]):
