@@ -126,3 +126,25 @@ def test_local_control_changes_only_four_segments() -> None:
     for curve in moved:
         diff = np.linalg.norm(curve.evaluate(u) - base.evaluate(u), axis=1)
         assert np.all(diff[~inside] < 1e-12) and np.all(diff[inside] > 1e-9)
+
+
+def test_basis_row_example_keeps_the_u_factor_along_its_row() -> None:
+    from core.surface_basis import surface_point_basis
+
+    design = se.basis_2d_row()
+    surface = design.objects[0].surface
+    nv = surface.control_net.shape[1]
+    assert f"p{se.BASIS_ROW},0 .. p{se.BASIS_ROW},{nv - 1}" in design.description
+    (u0, u1), (v0, v1) = surface.domain
+    u, v = np.linspace(u0, u1, 31), np.linspace(v0, v1, 37)
+    functions = [surface_point_basis(surface, (se.BASIS_ROW, j), u, v) for j in range(nv)]
+    u_factors = []
+    for value in functions:                     # each is rank one: N_i(u) times N_j(v)
+        singular = np.linalg.svd(value, compute_uv=False)
+        assert singular[1] < 1e-12 * singular[0]
+        column = value[:, np.argmax(value.max(axis=0))]
+        u_factors.append(column / column.max())
+    for factor in u_factors[1:]:                 # the same N_2,3(u) for every point of the row
+        np.testing.assert_allclose(factor, u_factors[0], atol=1e-12)
+    peaks = [np.unravel_index(np.argmax(value), value.shape)[1] for value in functions]
+    assert peaks == sorted(peaks) and len(set(peaks)) == nv       # N_j,3(v) moves across v
