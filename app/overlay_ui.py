@@ -15,6 +15,7 @@ from PyQt6.QtGui import QAction
 from PyQt6.QtWidgets import QDockWidget, QMenu
 
 from core.io import load_design
+from core.seed_examples import BASIS_ROW
 
 from .panels.basis_2d import Basis2DPlot
 from .panels.construction_panel import ConstructionPanel, overlay_actions
@@ -36,6 +37,9 @@ EXAMPLE_OVERLAYS: dict[str, tuple[str, float | None]] = {
     "repeated-middle-knot.json": ("strong_hull", None),
     "basis-2d-row.json": ("basis_2d", None),
 }
+
+#: the point of the first object an example selects when it opens (its overlay shows that point)
+EXAMPLE_POINTS: dict[str, object] = {"basis-2d-row.json": (BASIS_ROW, 2)}
 
 
 @dataclass
@@ -154,6 +158,8 @@ def open_example(window: Any, ui: OverlayUI, path: Path) -> bool:
     if not window.files.new(load_design(path)):
         return False
     name, fraction = EXAMPLE_OVERLAYS.get(path.name, (None, None))
+    if path.name in EXAMPLE_POINTS and window.doc.ids():
+        window.doc.select(window.doc.ids()[0], EXAMPLE_POINTS[path.name])
     if name is not None:
         if fraction is not None:
             ui.overlays.construction.set_fraction(fraction)

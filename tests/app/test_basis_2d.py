@@ -114,7 +114,8 @@ def test_local_support_follows_the_hovered_point_without_a_selection(window, qtb
 def test_row_example_opens_with_the_tab_in_front(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     assert open_example(window, window.overlay_ui, EXAMPLES / "basis-2d-row.json")
     plot = window.overlay_ui.basis_2d
-    qtbot.waitUntil(lambda: plot.shown)
+    qtbot.waitUntil(lambda: plot.shown and plot.key == (BASIS_ROW, 2))    # opens on p2,2
+    assert plot.values.max() > 0
     assert window.overlay_ui.basis_2d_dock in window.tabifiedDockWidgets(window.basis_plot.parentWidget())
     surface = window.doc.object(window.doc.selected_id).surface
     tu = surface.knots[0]
