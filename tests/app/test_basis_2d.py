@@ -14,7 +14,7 @@ from core.design import Design, SurfaceObject, with_point
 from core.seed_examples import BASIS_ROW
 from core.surface import BSplineSurface
 
-from .conftest import EXAMPLES, screen_pos
+from .conftest import EXAMPLES, save_grab, screen_pos
 
 
 def net(nu: int = 6, nv: int = 5) -> np.ndarray:
@@ -115,7 +115,7 @@ def test_row_example_opens_with_the_tab_in_front(window, qtbot) -> None:  # type
     assert open_example(window, window.overlay_ui, EXAMPLES / "basis-2d-row.json")
     plot = window.overlay_ui.basis_2d
     qtbot.waitUntil(lambda: plot.shown and plot.key == (BASIS_ROW, 2))    # opens on p2,2
-    assert plot.values.max() > 0
+    assert plot.values.max() > 0 and save_grab(window, "basis-2d-row").exists()
     assert window.overlay_ui.basis_2d_dock in window.tabifiedDockWidgets(window.basis_plot.parentWidget())
     surface = window.doc.object(window.doc.selected_id).surface
     tu = surface.knots[0]
