@@ -10,6 +10,7 @@ stored functions.
 from __future__ import annotations
 
 import numpy as np
+import scipy.sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from .direction import Direction
@@ -53,5 +54,7 @@ def surface_point_basis(surface: BSplineSurface, key: tuple[int, int], u: ArrayL
     if not surface.is_rational:
         return product
     weights = surface.wrapped_weights
-    denominator = all_u @ weights @ all_v.T          # sum_kl N_k(u) N_l(v) w_kl on the grid
+    # sum_kl N_k(u) N_l(v) w_kl on the grid; only p + 1 functions per row are non-zero, so the
+    # sparse product keeps a large net's weights (n_u x n_v) from costing m n_u n_v
+    denominator = np.asarray(sp.csr_matrix(all_u) @ weights) @ all_v.T
     return product * surface.weights[i, j] / denominator

@@ -99,7 +99,7 @@ class LocalSupportOverlay(CurveOverlay):
 
     def set_hovered(self, object_id: int | None, key: Any) -> None:
         self.hovered = None if object_id is None else (object_id, key)
-        if self.doc.selected_point is None:
+        if self.enabled and self.doc.selected_point is None:      # switched off: nothing to redraw
             self._sync()
 
     def support_point(self) -> tuple[int, Any] | None:
