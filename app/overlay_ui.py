@@ -1,8 +1,9 @@
 """Wiring of the mathematics overlays into the main window (issue 12): the overlays, their View
 menu toggles, the "Construction at t" dock (shown when the construction is switched on), the
-parameter line in the basis plot, the Curvature graph (a tab beside the Basis functions) and
-Help › Examples. ``install_overlay_ui(window)`` does it all after the menus are built;
-``close()`` disconnects the overlays."""
+parameter line in the basis plot, the Curvature graph and the 2-D basis of a surface point (tabs
+beside the Basis functions), the local support following the hovered point, and Help › Examples.
+``install_overlay_ui(window)`` does it all after the menus are built; ``close()`` disconnects the
+overlays."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -14,7 +15,9 @@ from PyQt6.QtGui import QAction
 from PyQt6.QtWidgets import QDockWidget, QMenu
 
 from core.io import load_design
+from core.seed_examples import BASIS_ROW
 
+from .panels.basis_2d import Basis2DPlot
 from .panels.construction_panel import ConstructionPanel, overlay_actions
 from .panels.curvature_plot import CurvaturePlot
 from .panels.gallery import ExamplesGallery
@@ -32,7 +35,11 @@ EXAMPLE_OVERLAYS: dict[str, tuple[str, float | None]] = {
     "joined-bezier-segments.json": ("comb", None),
     "natural-hermite-catmull-rom.json": ("comb", None),
     "repeated-middle-knot.json": ("strong_hull", None),
+    "basis-2d-row.json": ("basis_2d", None),
 }
+
+#: the point of the first object an example selects when it opens (its overlay shows that point)
+EXAMPLE_POINTS: dict[str, object] = {"basis-2d-row.json": (BASIS_ROW, 2)}
 
 
 @dataclass
@@ -45,6 +52,8 @@ class OverlayUI:
     gallery_action: QAction
     curvature_plot: CurvaturePlot
     curvature_dock: QDockWidget
+    basis_2d: Basis2DPlot
+    basis_2d_dock: QDockWidget
 
     def close(self) -> None:
         self.panel.set_playing(False)
@@ -69,14 +78,17 @@ def install_overlay_ui(window: Any) -> OverlayUI:
     window.addDockWidget(Qt.DockWidgetArea.RightDockWidgetArea, dock)
     dock.hide()
     actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
+    window.scene.hover_changed.connect(overlays.local_support.set_hovered)
     curvature_plot, curvature_dock = install_curvature_dock(window)
-    curvature_toggle = curvature_dock.toggleViewAction()
-    assert curvature_toggle is not None
-    actions["curvature_plot"] = curvature_toggle
+    basis_2d, basis_2d_dock = install_basis_2d_dock(window)
+    for name, tab in (("curvature_plot", curvature_dock), ("basis_2d", basis_2d_dock)):
+        toggle = tab.toggleViewAction()
+        assert toggle is not None
+        actions[name] = toggle
     gallery = QAction("&Examples…", window)
     gallery.setStatusTip("The lecture notes' examples: thumbnails, what each shows, which seed")
     ui = OverlayUI(overlays, actions, panel, dock, ParameterLine(window.basis_plot, overlays.construction),
-                   gallery, curvature_plot, curvature_dock)
+                   gallery, curvature_plot, curvature_dock, basis_2d, basis_2d_dock)
     gallery.triggered.connect(lambda: show_gallery(window, ui))
     view, help_menu = menu_named(window, "View"), menu_named(window, "Help")
     if view is not None:
@@ -90,9 +102,14 @@ def install_overlay_ui(window: Any) -> OverlayUI:
 
 def install_curvature_dock(window: Any) -> tuple[CurvaturePlot, QDockWidget]:
     """The Curvature graph as a tab beside the Basis functions dock (which stays in front)."""
-    plot = CurvaturePlot(window.doc)
-    dock = QDockWidget("Curvature graph", window)
-    dock.setObjectName("Curvature graph")
+    return install_tab_dock(window, "Curvature graph", CurvaturePlot(window.doc))
+
+
+def install_tab_dock(window: Any, title: str, plot: Any) -> tuple[Any, QDockWidget]:
+    """``plot`` (a widget with ``set_shown``) as a tab beside the Basis functions dock (which
+    stays in front); it is told whenever its tab comes into or out of view."""
+    dock = QDockWidget(title, window)
+    dock.setObjectName(title)
     dock.setWidget(plot)
     window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, dock)
     basis_dock = window.basis_plot.parentWidget()
@@ -101,6 +118,30 @@ def install_curvature_dock(window: Any) -> tuple[CurvaturePlot, QDockWidget]:
         basis_dock.raise_()
         plot.set_shown(False)                    # behind the basis functions: no work per drag frame
     dock.visibilityChanged.connect(plot.set_shown)
+    return plot, dock
+
+
+def install_basis_2d_dock(window: Any) -> tuple[Basis2DPlot, QDockWidget]:
+    """The 2-D basis of a surface point: hidden until asked for (View › 2-D basis, or an example
+    that shows it), then a tab in front beside the Basis functions. It joins their tabs only
+    when first shown, so a window that never shows it keeps the two tabs it had."""
+    plot = Basis2DPlot(window.doc)
+    dock = QDockWidget("2-D basis", window)
+    dock.setObjectName("2-D basis")
+    dock.setWidget(plot)
+    window.addDockWidget(Qt.DockWidgetArea.BottomDockWidgetArea, dock)
+    dock.hide()
+    plot.set_shown(False)
+    basis_dock = window.basis_plot.parentWidget()
+
+    def shown(on: bool) -> None:
+        if on and isinstance(basis_dock, QDockWidget) and dock not in window.tabifiedDockWidgets(basis_dock):
+            window.tabifyDockWidget(basis_dock, dock)
+            dock.show()
+            dock.raise_()
+        plot.set_shown(on)
+
+    dock.visibilityChanged.connect(shown)
     return plot, dock
 
 
@@ -117,8 +158,14 @@ def open_example(window: Any, ui: OverlayUI, path: Path) -> bool:
     if not window.files.new(load_design(path)):
         return False
     name, fraction = EXAMPLE_OVERLAYS.get(path.name, (None, None))
+    if path.name in EXAMPLE_POINTS and window.doc.ids():
+        window.doc.select(window.doc.ids()[0], EXAMPLE_POINTS[path.name])
     if name is not None:
         if fraction is not None:
             ui.overlays.construction.set_fraction(fraction)
-        ui.actions[name].setChecked(True)
+        if name == "basis_2d":                  # a tab, not an overlay: bring it to the front
+            ui.basis_2d_dock.show()
+            ui.basis_2d_dock.raise_()
+        else:
+            ui.actions[name].setChecked(True)
     return True
