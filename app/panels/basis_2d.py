@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 import pyqtgraph as pg
-from PyQt6.QtCore import QRectF, QTimer
+from PyQt6.QtCore import QRectF
 from PyQt6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
 from core.design import SurfaceObject
@@ -20,6 +20,7 @@ from core.surface import BSplineSurface
 from core.surface_basis import surface_point_basis
 
 from ..document import Document
+from .lazy_redraw import LazyRedraw
 
 SAMPLES = 100
 KNOT_PEN = pg.mkPen((255, 255, 255, 140), style=pg.QtCore.Qt.PenStyle.DashLine)
@@ -47,7 +48,7 @@ def knot_grid_lines(surface: BSplineSurface) -> tuple[np.ndarray, np.ndarray]:
     return x, y
 
 
-class Basis2DPlot(QWidget):
+class Basis2DPlot(LazyRedraw, QWidget):
     """The selected net point's 2-D basis function; ``values`` (len(u), len(v)) is the image
     shown, ``u`` and ``v`` its sample parameters, ``key`` the point (None when none)."""
 
@@ -72,8 +73,6 @@ class Basis2DPlot(QWidget):
         self.key: tuple[int, int] | None = None
         self.redraws = 0                        # how often the image was recomputed (tests)
         self._shown: tuple[int | None, object] = (None, None)
-        self._pending = self._stale = False
-        self.shown = True                       # False while its tab is behind another
         doc.selection_changed.connect(self._selection_changed)
         doc.object_changed.connect(lambda object_id, aspect: self._edited(object_id) if aspect == "geometry" else None)
         doc.reset.connect(self.schedule)
@@ -88,20 +87,6 @@ class Basis2DPlot(QWidget):
         if object_id == self.doc.selected_id:
             self.schedule()
 
-    def schedule(self) -> None:
-        """Redraw once the current turn of the event loop is done; when hidden, once shown."""
-        if not self.shown:
-            self._stale = True
-        elif not self._pending:
-            self._pending = True
-            QTimer.singleShot(0, self.refresh)
-
-    def set_shown(self, on: bool) -> None:
-        """Whether the plot can be seen (a dock's ``visibilityChanged``)."""
-        self.shown = bool(on)
-        if self.shown and self._stale:
-            self.schedule()
-
     def selected_net_point(self) -> tuple[SurfaceObject, tuple[int, int]] | None:
         obj, point = self.doc.selected_object(), self.doc.selected_point
         if not isinstance(obj, SurfaceObject) or point is None:
@@ -109,7 +94,7 @@ class Basis2DPlot(QWidget):
         return obj, (int(point[0]), int(point[1]))
 
     def refresh(self) -> None:
-        self._pending = self._stale = False
+        self.redrawn()
         self._shown = (self.doc.selected_id, self.doc.selected_point)
         chosen = self.selected_net_point()
         if chosen is None:

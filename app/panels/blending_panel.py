@@ -10,11 +10,13 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from PyQt6.QtCore import QTimer, Qt
+from PyQt6.QtCore import Qt
 from PyQt6.QtWidgets import QLabel, QWidget
 
 from core.blending import UNIFORM_CUBIC_MATRIX, UniformCubicSpan, uniform_cubic_span
 from core.design import CurveObject
+
+from .lazy_redraw import LazyRedraw
 
 
 def row_html(values: Any, fmt: str = "{:.4g}") -> str:
@@ -32,7 +34,7 @@ def matrix_html(blend: UniformCubicSpan) -> str:
             f"weights of {points}; C(t) = ({', '.join(f'{c:.4g}' for c in blend.point)})")
 
 
-class BlendingMatrixView(QLabel):
+class BlendingMatrixView(LazyRedraw, QLabel):
     """The blending of the span holding the construction's parameter (``construction``: the
     :class:`ConstructionOverlay`); ``blend`` is what is shown (None off a uniform cubic span)."""
 
@@ -43,19 +45,13 @@ class BlendingMatrixView(QLabel):
         self.setTextFormat(Qt.TextFormat.RichText)
         self.setWordWrap(True)
         self.setToolTip("Seed 001: a uniform cubic B-spline span as a matrix product")
-        self._pending = False
         construction.parameter_changed.connect(self.schedule)
         for signal in (self.doc.points_moved, self.doc.object_changed, self.doc.selection_changed, self.doc.reset):
             signal.connect(self.schedule)
         self.refresh()
 
-    def schedule(self, *_: object) -> None:
-        if not self._pending:
-            self._pending = True
-            QTimer.singleShot(0, self.refresh)
-
     def refresh(self) -> None:
-        self._pending = False
+        self.redrawn()
         obj = self.doc.selected_object()
         if not isinstance(obj, CurveObject):
             self.blend = None

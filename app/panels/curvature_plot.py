@@ -22,6 +22,7 @@ from core.design import CurveObject
 from core.sampling import breakpoint_parameters, span_samples
 
 from ..document import Document
+from .lazy_redraw import LazyRedraw
 
 SAMPLE_BUDGET = 8000
 #: the caption's arc length waits until edits pause this long: on a 1000-span curve it costs
@@ -46,7 +47,7 @@ def knot_lines(curve: BSplineCurve, top: float) -> tuple[np.ndarray, np.ndarray]
     return np.repeat(breaks, 2), np.tile([0.0, top], breaks.size)
 
 
-class CurvaturePlot(QWidget):
+class CurvaturePlot(LazyRedraw, QWidget):
     """κ(t) of the document's selected curve; ``t`` and ``kappa`` are the values plotted."""
 
     def __init__(self, doc: Document, parent: QWidget | None = None) -> None:
@@ -67,9 +68,6 @@ class CurvaturePlot(QWidget):
         self.plot.addItem(self.knot_marks)
         self.t, self.kappa = np.zeros(0), np.zeros(0)
         self._shown_id: int | None = None
-        self._pending = False
-        self._stale = False
-        self.shown = True                # False while its dock's tab is behind another
         self._length_timer = QTimer(self)
         self._length_timer.setSingleShot(True)
         self._length_timer.setInterval(LENGTH_DELAY_MS)
@@ -90,24 +88,8 @@ class CurvaturePlot(QWidget):
         if object_id == self.doc.selected_id:
             self.schedule()
 
-    def schedule(self) -> None:
-        """Redraw once the current turn of the event loop is done (a drag's frames coalesce);
-        when hidden, once shown."""
-        if not self.shown:
-            self._stale = True
-        elif not self._pending:
-            self._pending = True
-            QTimer.singleShot(0, self.refresh)
-
-    def set_shown(self, on: bool) -> None:
-        """Whether the graph can be seen (a dock's ``visibilityChanged``): when it comes into
-        view after edits it missed, it redraws."""
-        self.shown = bool(on)
-        if self.shown and self._stale:
-            self.schedule()
-
     def refresh(self) -> None:
-        self._pending = self._stale = False
+        self.redrawn()
         obj = self.doc.selected_object()
         self._shown_id = self.doc.selected_id
         if not isinstance(obj, CurveObject):

@@ -8,7 +8,6 @@ from __future__ import annotations
 
 from typing import Any
 
-from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QLabel, QWidget
 
 from core.arclength import arc_length
@@ -17,6 +16,7 @@ from core.errors import SplineError
 from core.knots import continuity_text, reduced_continuity
 
 from ..document import Document
+from .lazy_redraw import LazyRedraw
 
 HINT = ("click a point to select it, drag to move it (Ctrl snaps), Shift+click or Shift+drag selects "
         "several; drag empty space to rotate, wheel to zoom")
@@ -43,12 +43,11 @@ def describe_point(obj: DesignObject, key: Any, prefix: str) -> str:
     return text + f"  {'t*' if len(stars) == 1 else '(u*, v*)'}={', '.join(stars)} (Greville)"
 
 
-class PointStatus(QLabel):
+class PointStatus(LazyRedraw, QLabel):
     def __init__(self, doc: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.doc = doc
         self.hovered: tuple[int, Any] | None = None
-        self._pending = False
         for signal in (doc.selection_changed, doc.object_changed, doc.points_moved, doc.reset,
                        doc.object_removed, doc.object_added):
             signal.connect(self.schedule)
@@ -60,13 +59,8 @@ class PointStatus(QLabel):
             self.hovered = hovered
             self.refresh()             # one hover per mouse move: shown at once
 
-    def schedule(self, *_: object) -> None:
-        if not self._pending:
-            self._pending = True
-            QTimer.singleShot(0, self.refresh)
-
     def refresh(self) -> None:
-        self._pending = False
+        self.redrawn()
         self.setText(self.text_now())
 
     def text_now(self) -> str:
