@@ -7,7 +7,6 @@ agree before timing them.
 from __future__ import annotations
 
 import sys
-import time
 from pathlib import Path
 from typing import Callable
 
@@ -15,26 +14,12 @@ import numpy as np
 from scipy.interpolate import BSpline
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from timing import best, check  # noqa: E402
 
 from core import BSplineCurve, BSplineSurface, CurveSampler  # noqa: E402
 
 RNG = np.random.default_rng(2026)
 M = 10**6
-
-
-def best(fn: Callable[[], object], repeat: int = 7) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
-
-
-def check(a: np.ndarray, b: np.ndarray, what: str) -> None:
-    err = np.abs(np.asarray(a) - np.asarray(b)).max() / max(1.0, np.abs(b).max())
-    if err > 1e-9:
-        raise SystemExit(f"{what}: results disagree (relative error {err:.2e})")
 
 
 def curve_case(degree: int, rational: bool = False) -> tuple[Callable, Callable, BSplineCurve]:
@@ -76,7 +61,7 @@ def main() -> None:
 
     def record(name: str, ours: Callable, theirs: Callable, target: float) -> None:
         check(ours(), theirs(), name)
-        a, b = best(ours), best(theirs)
+        a, b = best(ours, 7), best(theirs, 7)
         rows.append((name, a, b, target))
 
     for degree in (3, 10):

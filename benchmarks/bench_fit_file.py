@@ -10,45 +10,35 @@ from __future__ import annotations
 
 import io
 import sys
-import time
 from pathlib import Path
-from typing import Callable
 
 import numpy as np
 from scipy.interpolate import make_interp_spline, make_lsq_spline
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from timing import best  # noqa: E402
 
 from app.interaction.fit_settings import FitSettings, fit_points  # noqa: E402
 from core.fitting import data_parameters  # noqa: E402
 from core.point_files import read_point_text  # noqa: E402
 
 
-def best(run: Callable[[], object], repeats: int = 3) -> float:
-    times = []
-    for _ in range(repeats):
-        begin = time.perf_counter()
-        run()
-        times.append(time.perf_counter() - begin)
-    return min(times)
-
-
 def report(count: int, rng: np.random.Generator) -> None:
     points = np.cumsum(rng.normal(size=(count, 3)), axis=0)
     text = "\n".join(" ".join(repr(float(v)) for v in row) for row in points)
-    ours = best(lambda: read_point_text(text))
-    ref = best(lambda: np.loadtxt(io.StringIO(text)))
+    ours = best(lambda: read_point_text(text), 3)
+    ref = best(lambda: np.loadtxt(io.StringIO(text)), 3)
     print(f"{f'read {count} rows vs np.loadtxt':44} {ours * 1e3:9.1f} {ref * 1e3:9.1f} {ours / ref:6.2f}")
     fit = fit_points(points, FitSettings())
     u = data_parameters(points)
-    ours = best(lambda: fit_points(points, FitSettings()))
-    ref = best(lambda: make_interp_spline(u, points, k=3, t=fit.curve.knots))
+    ours = best(lambda: fit_points(points, FitSettings()), 3)
+    ref = best(lambda: make_interp_spline(u, points, k=3, t=fit.curve.knots), 3)
     print(f"{f'interpolate {count}, cubic vs make_interp_spline':44} {ours * 1e3:9.1f} {ref * 1e3:9.1f} "
           f"{ours / ref:6.2f}")
     approx = FitSettings(n_control=count // 20)
     knots = fit_points(points, approx).curve.knots
-    ours = best(lambda: fit_points(points, approx))
-    ref = best(lambda: make_lsq_spline(u, points, knots, k=3))
+    ours = best(lambda: fit_points(points, approx), 3)
+    ref = best(lambda: make_lsq_spline(u, points, knots, k=3), 3)
     print(f"{f'approximate {count} by {count // 20} vs make_lsq_spline':44} {ours * 1e3:9.1f} "
           f"{ref * 1e3:9.1f} {ours / ref:6.2f}")
 

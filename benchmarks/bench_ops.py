@@ -7,7 +7,6 @@ Run: ``.venv/bin/python benchmarks/bench_ops.py``. Each case checks that both ag
 from __future__ import annotations
 
 import sys
-import time
 from pathlib import Path
 from typing import Callable
 
@@ -15,6 +14,7 @@ import numpy as np
 import scipy.interpolate as si
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+from timing import best, check  # noqa: E402
 
 from core import (  # noqa: E402
     BSplineCurve,
@@ -32,38 +32,23 @@ from core.fitting import data_parameters  # noqa: E402
 RNG = np.random.default_rng(2026)
 
 
-def best(fn: Callable[[], object], repeat: int = 5) -> float:
-    times = []
-    for _ in range(repeat):
-        start = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - start)
-    return min(times)
-
-
-def check(a: np.ndarray, b: np.ndarray, what: str) -> None:
-    err = np.abs(np.asarray(a) - np.asarray(b)).max() / max(1.0, float(np.abs(b).max()))
-    if err > 1e-8:
-        raise SystemExit(f"{what}: results disagree (relative error {err:.2e})")
-
-
 def compared() -> None:
     q = np.cumsum(RNG.standard_normal((10_000, 3)), axis=0)
     u = data_parameters(q)
     ours = interpolate(q, 3)
-    check(ours.control_points, si.make_interp_spline(u, q, 3, t=ours.knots).c, "interpolate")
+    check(ours.control_points, si.make_interp_spline(u, q, 3, t=ours.knots).c, "interpolate", 1e-8)
     a = best(lambda: interpolate(q, 3))
     b = best(lambda: si.make_interp_spline(u, q, 3, t=ours.knots))
     print(f"interpolate 10^4 points, cubic   {a * 1e3:8.2f} ms  scipy {b * 1e3:8.2f} ms  ratio {a / b:5.2f}")
     fit, _ = approximate(q, 500, 3, fixed_ends=False)
-    check(fit.control_points, si.make_lsq_spline(u, q, fit.knots, 3).c, "approximate")
+    check(fit.control_points, si.make_lsq_spline(u, q, fit.knots, 3).c, "approximate", 1e-8)
     a = best(lambda: approximate(q, 500, 3, fixed_ends=False))
     b = best(lambda: si.make_lsq_spline(u, q, fit.knots, 3))
     print(f"approximate 10^4 -> 500 points     {a * 1e3:8.2f} ms  scipy {b * 1e3:8.2f} ms  ratio {a / b:5.2f}")
     curve = BSplineCurve(RNG.random((1000, 3)), 3)
     tck = (curve.knots, list(curve.control_points.T), 3)
     t, c, _ = si.insert(0.50005, tck)
-    check(insert_knot(curve, 0.50005).control_points, np.asarray(c).T[:1001], "insert_knot")
+    check(insert_knot(curve, 0.50005).control_points, np.asarray(c).T[:1001], "insert_knot", 1e-8)
     a = best(lambda: insert_knot(curve, 0.50005))
     b = best(lambda: si.insert(0.50005, tck))
     print(f"insert one knot, 1000-point cubic  {a * 1e3:8.2f} ms  FITPACK {b * 1e3:6.2f} ms  ratio {a / b:5.2f}")
