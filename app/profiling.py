@@ -64,13 +64,20 @@ def view_placement(plotter: Any) -> str:
 
 def _time_renders(plotter: Any, log: FrameLog) -> None:
     started = [0.0]
-    placement = [""]
+    placement: list[Any] = ["", None]
 
     def start(_obj: Any, _event: str) -> None:
         started[0] = time.perf_counter()
 
     def end(_obj: Any, _event: str) -> None:
         log.write("render", time.perf_counter() - started[0], str(int(plotter.renderer.GetUseFXAA())))
+        # the placement is worked out again only when the camera, the size or the place changed
+        # (formatting it for every frame cost the measured editor about 1 ms a frame)
+        corner = plotter.mapToGlobal(QPoint(0, 0))
+        key = (plotter.renderer.GetActiveCamera().GetMTime(), plotter.renderer.GetSize(), corner.x(), corner.y())
+        if key == placement[1]:
+            return
+        placement[1] = key
         now = view_placement(plotter)
         if now != placement[0]:
             placement[0] = now

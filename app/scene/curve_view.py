@@ -12,11 +12,18 @@ from core.cache import CurveSampler
 from core.design import CurveObject, tube_radii
 from core.hull import convex_hull
 from core.points import pad3
-from core.sampling import breakpoints, span_samples
+from core.sampling import span_samples
 
 from . import style
-from .meshes import hull_mesh, polyline, set_polyline
-from .quality import coarse_indices, coarse_step, follow_detail, forget_detail
+from .meshes import hull_mesh, polyline, set_polyline, show_vertices
+from .quality import Detail, follow_detail, forget_detail
+from .screen_detail import LINES_ABOVE, POINTS_ABOVE, point_subset, polyline_subset, indices_with
+
+
+def _owned(points: np.ndarray) -> np.ndarray:
+    """``points`` in memory of their own: a mesh given a view of the sampler's buffer would
+    change behind VTK's back when the sampler refills it."""
+    return points if points.base is None else points.copy()
 
 
 class CurveView:
@@ -24,9 +31,10 @@ class CurveView:
 
     ``update(obj, moved)`` re-evaluates only the samples the moved points support when the
     knots, degree and sampling are unchanged (cached basis matrix), otherwise rebuilds the
-    sampler; in both cases the existing meshes receive the new coordinates. While the user
-    interacts a large curve shows every k-th sample only (:mod:`.quality`); ``sample_params`` and
-    ``sample_points`` are always those the mesh shows.
+    sampler; in both cases the existing meshes receive the new coordinates. A large curve shows
+    as many samples, points and knot markers as the screen can show (:mod:`.screen_detail`),
+    fewer while the user interacts; ``sample_params`` and ``sample_points`` are always those the
+    mesh shows, and the point meshes always hold every point (only their vertex cells thin out).
     """
 
     def __init__(self, plotter: Any, obj: CurveObject) -> None:
@@ -35,12 +43,14 @@ class CurveView:
         self.selected: tuple[int, ...] = ()          # the selected control points
         self._sampler: CurveSampler | None = None
         self._per_span = -1
-        self._coarse = False                         # interaction in progress: large meshes coarser
+        self._detail = follow_detail(plotter, self.set_detail)
+        self._line_shown: np.ndarray | None = None     # the samples the curve mesh shows (None: all)
         self._samples(obj)
+        self._fit_line()
         self.curve_mesh = polyline(self.sample_points)
         self.polygon_mesh = polyline(obj.curve.control_points, obj.curve.mode == "closed")
         self.points_mesh = pv.PolyData(pad3(obj.curve.control_points))
-        self.knots_mesh = pv.PolyData(pad3(breakpoints(obj.curve)[1]))
+        self.knots_mesh = pv.PolyData(self._knot_points())
         self.selected_mesh = pv.PolyData(pad3(obj.curve.control_points[:1]))
         self.tube_mesh: pv.PolyData | None = None
         self.hull: pv.PolyData | None = None
@@ -60,30 +70,73 @@ class CurveView:
                             render_points_as_spheres=True, pickable=False, reset_camera=False),
         }
         self.actors["selected"].SetVisibility(False)
+        self._fit_points()
         self.apply_display(obj)
-        follow_detail(plotter, self.set_coarse)
 
     # ------------------------------------------------------------------ geometry
-    def _samples(self, obj: CurveObject, moved: list[int] | None = None) -> np.ndarray:
+    def _samples(self, obj: CurveObject, moved: list[int] | None = None) -> list[Any] | None:
+        """Evaluate the samples; the row ranges that changed when only ``moved`` points did
+        (None: all of them may have)."""
         curve = obj.curve
         per_span = obj.display.samples_per_span
         sampler = self._sampler
         if (sampler is not None and per_span == self._per_span and sampler.matches(curve)):
-            if moved is None:
-                sampler.evaluate(curve)
-            else:
-                sampler.update(curve, moved)
+            if moved is not None:
+                return sampler.update(curve, moved)
+            sampler.evaluate(curve)
         else:
             self._sampler = sampler = CurveSampler(curve, span_samples(curve.direction, per_span))
             self._per_span = per_span
-        return sampler.values
+        return None
+
+    def _fit_line(self, changed: list[Any] | None = None) -> None:
+        """Choose the samples the curve mesh shows for the current screen. During an
+        interaction a drag keeps the samples chosen at its start plus every sample it changed."""
+        assert self._sampler is not None
+        values, screen = self._sampler.values, self._detail.screen
+        count = len(values)
+        if screen is None or count <= LINES_ABOVE:
+            self._line_shown = None
+        elif changed is not None and self._line_shown is not None and self._detail.moving:
+            self._line_shown = indices_with(self._line_shown, changed, count)
+        else:
+            pixels, _, front = screen.project(pad3(values))
+            self._line_shown = polyline_subset(pixels, front, self._detail.spacing.line)
+
+    def _fit_points(self) -> None:
+        """Which control points and knot markers are drawn: all of a small curve; of a large
+        one, those the screen can tell apart (the meshes keep every point for picking)."""
+        for mesh in (self.points_mesh, self.knots_mesh):
+            show_vertices(mesh, self._distinct(np.asarray(mesh.points)))
+
+    def _distinct(self, points: np.ndarray) -> np.ndarray | None:
+        screen = self._detail.screen
+        if screen is None or len(points) <= POINTS_ABOVE:
+            return None
+        return point_subset(*screen.project(points), self._detail.spacing.points)
+
+    def set_detail(self, detail: Detail) -> None:
+        """A new screen or spacing (:mod:`.quality`): a large curve chooses what it shows again."""
+        assert self._sampler is not None
+        self._detail = detail
+        if len(self._sampler.values) > LINES_ABOVE:
+            self._fit_line()
+            set_polyline(self.curve_mesh, self.sample_points)
+            self._refresh_extras(self.obj)
+        if self.points_mesh.n_points > POINTS_ABOVE or self.knots_mesh.n_points > POINTS_ABOVE:
+            self._fit_points()
+
+    def _knot_points(self) -> np.ndarray:
+        """The curve at its breakpoints: every ``per_span``-th sample, since the samples are
+        ``per_span`` to a span starting at each breakpoint (``span_samples``). Taken from the
+        sampler, so that a drag re-evaluates nothing for them (10,000 knots: 1.9 ms a move)."""
+        assert self._sampler is not None
+        return _owned(pad3(self._sampler.values[::self._per_span]))
 
     @property
-    def _shown(self) -> np.ndarray:
-        """Indices of the samples the mesh shows (all, or every k-th one while coarse)."""
-        assert self._sampler is not None
-        count = self._sampler.params.size
-        return coarse_indices(count, coarse_step(count) if self._coarse else 1)
+    def _shown(self) -> np.ndarray | slice:
+        """Indices of the samples the mesh shows (all, or those the screen needs)."""
+        return slice(None) if self._line_shown is None else self._line_shown
 
     @property
     def sample_params(self) -> np.ndarray:
@@ -93,17 +146,7 @@ class CurveView:
     @property
     def sample_points(self) -> np.ndarray:
         assert self._sampler is not None
-        return pad3(self._sampler.values[self._shown])
-
-    def set_coarse(self, coarse: bool) -> None:
-        """Interaction began (True) or ended: a large curve's meshes switch their sample count."""
-        assert self._sampler is not None
-        if coarse == self._coarse:
-            return
-        self._coarse = coarse
-        if coarse_step(self._sampler.params.size) > 1:
-            set_polyline(self.curve_mesh, self.sample_points)
-            self._refresh_extras(self.obj)
+        return _owned(pad3(self._sampler.values[self._shown]))
 
     def update(self, obj: CurveObject, moved: list[int] | None = None) -> None:
         """Show ``obj``; ``moved`` lists the only control points that changed, if known."""
@@ -111,17 +154,21 @@ class CurveView:
         self.obj = obj
         curve = obj.curve
         pts = pad3(curve.control_points)
-        self._samples(obj, moved)
+        self._fit_line(self._samples(obj, moved))
         set_polyline(self.curve_mesh, self.sample_points)
         set_polyline(self.polygon_mesh, pts, curve.mode == "closed")
-        if self.points_mesh.n_points == len(pts):
-            self.points_mesh.points = pts
-        else:
+        resized = self.points_mesh.n_points != len(pts)
+        if resized:
             self.points_mesh.copy_from(pv.PolyData(pts))
-        if moved is None or not np.array_equal(old.curve.knots, curve.knots):
-            self.knots_mesh.copy_from(pv.PolyData(pad3(breakpoints(curve)[1])))
         else:
-            self.knots_mesh.points = pad3(breakpoints(curve)[1])
+            self.points_mesh.points = pts
+        if moved is None or not np.array_equal(old.curve.knots, curve.knots):
+            self.knots_mesh.copy_from(pv.PolyData(self._knot_points()))
+            resized = True
+        else:
+            self.knots_mesh.points = self._knot_points()
+        if resized or not self._detail.moving:
+            self._fit_points()          # a drag keeps the points it started with (the moved ones are selected)
         if old.display != obj.display:
             self.apply_display(obj)
         else:
@@ -201,7 +248,7 @@ class CurveView:
         return np.vstack([pad3(self.obj.curve.control_points), self.sample_points])
 
     def remove(self) -> None:
-        forget_detail(self.plotter, self.set_coarse)
+        forget_detail(self.plotter, self.set_detail)
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors.clear()

@@ -55,24 +55,36 @@ def quad_faces(mu: int, mv: int) -> np.ndarray:
 
 
 def grid_normals(values: np.ndarray) -> np.ndarray:
-    """Unit normals (mu, mv, 3) of a sampled grid by central differences (cheap shading normals)."""
+    """Unit normals (mu, mv, 3) of a sampled grid by central differences (cheap shading normals).
+    Where the differences give none (a pole, where a whole row of samples is one point), the
+    normal is the mean of its neighbours' (3 x 3), so that smooth shading has no dark spots."""
     n = np.cross(np.gradient(values, axis=0), np.gradient(values, axis=1))
     length = np.sqrt(np.einsum("...i,...i->...", n, n))[..., None]
-    return n / np.where(length > 0, length, 1.0)
+    valid = length > 1e-300
+    n = np.where(valid, n / np.where(valid, length, 1.0), 0.0)
+    if not valid.all():
+        padded = np.pad(n, ((1, 1), (1, 1), (0, 0)))
+        mu, mv = n.shape[:2]
+        around = sum(padded[i:i + mu, j:j + mv] for i in range(3) for j in range(3))
+        size = np.sqrt(np.einsum("...i,...i->...", around, around))[..., None]
+        filled = np.where(size > 1e-300, around / np.where(size > 1e-300, size, 1.0), 0.0)
+        n = np.where(valid, n, filled)
+    return n
 
 
 def update_grid_normals(normals: np.ndarray, values: np.ndarray, rows: np.ndarray, cols: np.ndarray) -> None:
     """Recompute ``normals`` in place where samples ``rows x cols`` changed (a drag's block).
 
-    Central differences reach one sample out, so the block is widened by one on each side and
-    computed with one more sample of context, giving the same values as a full recomputation."""
+    Central differences reach one sample out and a missing normal (a pole) one more, so the block
+    is widened by two on each side and computed with two more samples of context, giving the same
+    values as a full recomputation."""
     if rows.size == 0 or cols.size == 0:
         return
     mu, mv = values.shape[:2]
-    r0, r1 = max(int(rows.min()) - 1, 0), min(int(rows.max()) + 2, mu)
-    c0, c1 = max(int(cols.min()) - 1, 0), min(int(cols.max()) + 2, mv)
-    a0, a1 = max(r0 - 1, 0), min(r1 + 1, mu)
-    b0, b1 = max(c0 - 1, 0), min(c1 + 1, mv)
+    r0, r1 = max(int(rows.min()) - 2, 0), min(int(rows.max()) + 3, mu)
+    c0, c1 = max(int(cols.min()) - 2, 0), min(int(cols.max()) + 3, mv)
+    a0, a1 = max(r0 - 2, 0), min(r1 + 2, mu)
+    b0, b1 = max(c0 - 2, 0), min(c1 + 2, mv)
     block = grid_normals(values[a0:a1, b0:b1])
     normals[r0:r1, c0:c1] = block[r0 - a0: r1 - a0, c0 - b0: c1 - b0]
 
@@ -86,3 +98,16 @@ def hull_mesh(hull: Hull) -> pv.PolyData:
     if hull.kind == "segment":
         return polyline(verts)
     return pv.PolyData(verts)
+
+
+def show_vertices(mesh: pv.PolyData, indices: np.ndarray | None) -> None:
+    """Draw only the points ``indices`` of a point mesh (None: every point) by its vertex cells;
+    the points themselves stay, so picking and in-place updates still see all of them."""
+    count = mesh.n_points
+    if indices is None:
+        if mesh.n_verts == count:
+            return
+        indices = np.arange(count)
+    cells = np.empty((len(indices), 2), dtype=np.int64)
+    cells[:, 0], cells[:, 1] = 1, indices
+    mesh.verts = cells.ravel()

@@ -11,24 +11,24 @@ lines one pixel wide and points flat. A single-shot timer restores everything an
 still frame once the interaction has ended. ``KNOTWORK_FULL_QUALITY=1`` keeps full quality
 throughout (the benchmark compares both).
 
-Large objects also draw coarser meshes meanwhile: a view registered with :func:`follow_detail`
-is told when interaction begins and ends, and then shows a mesh of more than
-``COARSE_ABOVE_SAMPLES`` samples with every k-th sample only, k chosen so that about that many
-remain (:func:`coarse_step`, :func:`coarse_indices`). Measured on llvmpipe, cheap frames of a
-10,000-point curve at 10 samples per span: 36 ms with every second sample, of which the curve
-line is 17; a 100x100 net at 6 per span: 45 ms, of which the surface is 32. Small designs keep
-every sample, so what a drag of an ordinary design shows never changes.
+Large objects draw as much as the screen can show (:mod:`.screen_detail`): a view registered with
+:func:`follow_detail` is told the screen and the pixel spacing to keep, with a spacing of a pixel
+or so for still frames and a few pixels while the user interacts, and again whenever the camera or
+the view's size changes before a still frame. Small designs keep every sample, so what a drag of
+an ordinary design shows never changes.
 """
 from __future__ import annotations
 
-import math
 import os
 import time
 import weakref
+from dataclasses import dataclass
 from typing import Any, Callable
 
 import numpy as np
 from PyQt6.QtCore import QTimer
+
+from .screen_detail import MOVING, STILL, Screen, Spacing, camera_key, screen_of
 
 #: after the release, so that wheel notches in quick succession stay cheap; the
 #: still frame then lands well inside the 150 ms a person reads as "immediately"
@@ -37,18 +37,30 @@ RESTORE_DELAY_MS = 50
 #: render slower than this cannot reach 30 frames per second
 THIN_FRAME_SECONDS = 0.015
 FULL_QUALITY_VARIABLE = "KNOTWORK_FULL_QUALITY"
-#: meshes with more samples than this show about this many while the user interacts (a 10,000-point
-#: curve at 10 samples per span has 100,000: every 5th; a 40x40 bicubic net at 6 per span 50,000:
-#: every 2nd row and column); fewer than a pixel apart on any screen either way
-COARSE_ABOVE_SAMPLES = 20_000
 
-DetailListener = Callable[[bool], None]
+
+@dataclass(frozen=True)
+class Detail:
+    """What a view is told: the screen (None before the first frame) and the spacing to keep."""
+    screen: Screen | None
+    spacing: Spacing
+
+    @property
+    def moving(self) -> bool:
+        return self.spacing is MOVING
+
+
+FULL_DETAIL = Detail(None, STILL)
+DetailListener = Callable[[Detail], None]
 _listeners: "weakref.WeakKeyDictionary[Any, list[DetailListener]]" = weakref.WeakKeyDictionary()
+_told: "weakref.WeakKeyDictionary[Any, Detail]" = weakref.WeakKeyDictionary()
 
 
-def follow_detail(plotter: Any, listener: DetailListener) -> None:
-    """Call ``listener(coarse)`` when interaction on ``plotter`` begins (True) and ends (False)."""
+def follow_detail(plotter: Any, listener: DetailListener) -> Detail:
+    """Call ``listener(detail)`` whenever the detail of ``plotter``'s frames changes; returns
+    the detail in force now, for the view to start with."""
     _listeners.setdefault(plotter, []).append(listener)
+    return _told.get(plotter, FULL_DETAIL)
 
 
 def forget_detail(plotter: Any, listener: DetailListener) -> None:
@@ -56,15 +68,6 @@ def forget_detail(plotter: Any, listener: DetailListener) -> None:
     listeners = _listeners.get(plotter, [])
     if listener in listeners:
         listeners.remove(listener)
-
-
-def coarse_step(samples: int, directions: int = 1) -> int:
-    """Step between the samples shown along each of ``directions`` while the user interacts, for
-    a mesh of ``samples`` points: 1 (all) up to ``COARSE_ABOVE_SAMPLES``, else the smallest step
-    leaving about that many."""
-    if samples <= COARSE_ABOVE_SAMPLES:
-        return 1
-    return max(2, math.ceil((samples / COARSE_ABOVE_SAMPLES) ** (1 / directions)))
 
 
 def coarse_indices(count: int, step: int) -> np.ndarray:
@@ -96,6 +99,7 @@ class RenderQuality:
         self._fxaa_wanted = False
         self._thinned: list[tuple[Any, float, bool]] = []        # (property, line width, spheres)
         self._frame_began = 0.0
+        self._detail_key: tuple[Any, ...] | None = None       # the camera the views were last told of
         self._restore_timer = QTimer(plotter)                    # dies with the view
         self._restore_timer.setSingleShot(True)
         self._restore_timer.setInterval(RESTORE_DELAY_MS)
@@ -118,7 +122,7 @@ class RenderQuality:
         self.interacting = True
         if not self.keep_full:
             renderer.SetUseFXAA(False)
-            self._tell_views(coarse=True)
+            self._tell_views(moving=True)
 
     def end_interaction(self) -> None:
         """The button is up: full quality and one still frame after ``RESTORE_DELAY_MS``."""
@@ -134,14 +138,23 @@ class RenderQuality:
             prop.SetLineWidth(width)
             prop.SetRenderPointsAsSpheres(spheres)
         self._thinned, self.thin = [], False
-        self._tell_views(coarse=False)
+        self._tell_views(moving=False)
         self.render()
 
-    def _tell_views(self, coarse: bool) -> None:
+    def _tell_views(self, moving: bool) -> None:
+        renderer = self.plotter.renderer
+        self._detail_key = camera_key(renderer)
+        detail = Detail(screen_of(renderer), MOVING if moving else STILL)
+        _told[self.plotter] = detail
         for listener in list(_listeners.get(self.plotter, [])):
-            listener(coarse)
+            listener(detail)
 
     def _frame_start(self, _obj: Any, _event: str) -> None:
+        # a still frame after the camera or the view's size changed: the views first fit their
+        # detail to the new screen (the meshes change before VTK draws them)
+        still = not self.interacting or self.keep_full
+        if still and camera_key(self.plotter.renderer) != self._detail_key:
+            self._tell_views(moving=False)
         self._frame_began = time.perf_counter()
 
     def _frame_end(self, _obj: Any, _event: str) -> None:

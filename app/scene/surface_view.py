@@ -15,8 +15,9 @@ from core.hull import convex_hull
 from core.sampling import breakpoint_parameters, span_samples
 
 from . import style
-from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, update_grid_normals
-from .quality import coarse_indices, coarse_step, follow_detail, forget_detail
+from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals
+from .quality import Detail, coarse_indices, follow_detail, forget_detail
+from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, grid_steps, point_subset
 
 CHECKER_CELLS = 8
 ZEBRA_STRIPES = 12                          # stripe pairs over the half turn of the normal
@@ -57,9 +58,9 @@ def curvature_limits(field: np.ndarray) -> list[float]:
 
 
 class SurfaceView:
-    """Draws a :class:`SurfaceObject` and follows its changes in place. While the user interacts
-    a large surface shows every k-th sample row and column only (:mod:`.quality`); ``params`` are
-    always those of the samples the mesh shows."""
+    """Draws a :class:`SurfaceObject` and follows its changes in place. A large surface shows
+    every k-th sample row and column, k chosen for the screen (:mod:`.screen_detail`), larger
+    while the user interacts; ``params`` are always those of the samples the mesh shows."""
 
     def __init__(self, plotter: Any, obj: SurfaceObject) -> None:
         self.plotter = plotter
@@ -69,8 +70,10 @@ class SurfaceView:
         self._per_span = -1
         self._shading_normals = np.zeros((0, 0, 3))
         self._changed_block: tuple[np.ndarray, np.ndarray] | None = None
-        self._coarse = False                         # interaction in progress: large meshes coarser
+        self._detail = follow_detail(plotter, self.set_detail)
+        self._steps = (1, 1)                         # between the sample rows and columns shown
         values = self._samples(obj)
+        self._fit_grid()
         self.surface_mesh = pv.PolyData(values.reshape(-1, 3), faces=quad_faces(*values.shape[:2]))
         self._mesh_shape = (int(values.shape[0]), int(values.shape[1]))
         # quad cells of the full and the coarse grid, which alternate with every interaction
@@ -98,8 +101,8 @@ class SurfaceView:
                                       point_size=style.SELECTED_SIZE, render_points_as_spheres=True,
                                       pickable=False, reset_camera=False)
         self.set_selected(())
+        self._fit_points()
         self.apply_display(obj)
-        follow_detail(plotter, self.set_coarse)
 
     # ------------------------------------------------------------------ geometry
     def _samples(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> np.ndarray:
@@ -119,28 +122,54 @@ class SurfaceView:
         return sampler.values
 
     def _shown(self) -> tuple[np.ndarray, np.ndarray]:
-        """Sample rows and columns the mesh shows (all, or every k-th one while coarse)."""
+        """Sample rows and columns the mesh shows (all, or every k-th one of a large surface)."""
         assert self._sampler is not None
         mu, mv = self._sampler.values.shape[:2]
-        step = coarse_step(mu * mv, directions=2) if self._coarse else 1
-        return coarse_indices(mu, step), coarse_indices(mv, step)
+        return coarse_indices(mu, self._steps[0]), coarse_indices(mv, self._steps[1])
+
+    def _large(self) -> bool:
+        assert self._sampler is not None
+        mu, mv = self._sampler.values.shape[:2]
+        return mu * mv > SURFACE_ABOVE
+
+    def _fit_grid(self) -> None:
+        """The steps between the sample rows and columns shown, for the current screen: at
+        most one sample per span is left out of every ``samples_per_span``."""
+        assert self._sampler is not None
+        screen = self._detail.screen
+        if screen is None or not self._large():
+            self._steps = (1, 1)
+        else:
+            most = max(1, self._per_span)
+            self._steps = grid_steps(screen, self._sampler.values, self._detail.spacing.surface, (most, most))
+
+    def _fit_points(self) -> None:
+        """Which net points are drawn: those the screen can tell apart (the mesh keeps all)."""
+        screen, points = self._detail.screen, np.asarray(self.points_mesh.points)
+        shown = None
+        if screen is not None and len(points) > POINTS_ABOVE:
+            shown = point_subset(*screen.project(points), self._detail.spacing.points)
+        show_vertices(self.points_mesh, shown)
+
+    def set_detail(self, detail: Detail) -> None:
+        """A new screen or spacing (:mod:`.quality`): a large surface chooses its steps again."""
+        assert self._sampler is not None
+        self._detail = detail
+        if self._large():
+            steps = self._steps
+            self._fit_grid()
+            if steps != self._steps:
+                self._display_samples(self.obj)            # samples and normals are current: no evaluation
+                self._follow_curvature_range()
+                self._refresh_extras(self.obj)
+        if self.points_mesh.n_points > POINTS_ABOVE:
+            self._fit_points()
 
     @property
     def params(self) -> tuple[np.ndarray, np.ndarray]:
         assert self._sampler is not None
         rows, cols = self._shown()
         return self._sampler.u.params[rows], self._sampler.v.params[cols]
-
-    def set_coarse(self, coarse: bool) -> None:
-        """Interaction began (True) or ended: a large surface's mesh switches its sample count."""
-        assert self._sampler is not None
-        if coarse == self._coarse:
-            return
-        self._coarse = coarse
-        if coarse_step(self._sampler.values.shape[0] * self._sampler.values.shape[1], directions=2) > 1:
-            self._display_samples(self.obj)            # samples and normals are current: no evaluation
-            self._follow_curvature_range()
-            self._refresh_extras(self.obj)
 
     def _show_samples(self, obj: SurfaceObject, values: np.ndarray) -> None:
         """New samples (the sampler's full grid): shading normals, then the mesh."""
@@ -149,7 +178,7 @@ class SurfaceView:
 
     def _update_normals(self, values: np.ndarray) -> None:
         """Shading normals of the full grid, only around a drag's changed block when known: a
-        coarse mesh shows every second one, so they stay current through a coarse drag too."""
+        coarser mesh shows some of them, so they stay current through a coarse drag too."""
         if self._changed_block is not None and self._shading_normals.shape == values.shape:
             update_grid_normals(self._shading_normals, values, *self._changed_block)
         else:
@@ -237,19 +266,30 @@ class SurfaceView:
         else:
             kwargs.update(color=d.color)
         self.actors["surface"] = self.plotter.add_mesh(self.surface_mesh, render=False, **kwargs)
+        # smooth shading from the grid's own normals (pyvista's smooth_shading would draw a copy
+        # of the mesh, which in-place updates never reach): samples a few pixels apart, as while
+        # the user interacts, then show no facets
+        self.actors["surface"].GetProperty().SetInterpolationToGouraud()
         self._surface_mode = d.color_mode
 
     def update(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> None:
         old = self.obj
         self.obj = obj
-        self._show_samples(obj, self._samples(obj, moved))
+        shape = self._sampler.values.shape if self._sampler is not None else None
+        values = self._samples(obj, moved)
+        if values.shape != shape or not self._detail.moving:
+            self._fit_grid()            # a drag keeps the steps it started with
+        self._show_samples(obj, values)
         net = obj.surface.control_net.reshape(-1, 3)
-        if self.points_mesh.n_points == net.shape[0] and old.surface.mode == obj.surface.mode:
-            self.points_mesh.points = net
-            self.net_mesh.points = net
-        else:
+        resized = not (self.points_mesh.n_points == net.shape[0] and old.surface.mode == obj.surface.mode)
+        if resized:
             self.points_mesh.copy_from(pv.PolyData(net))
             self.net_mesh.copy_from(pv.PolyData(net, lines=self._net_cells(obj)))
+        else:
+            self.points_mesh.points = net
+            self.net_mesh.points = net
+        if resized or not self._detail.moving:
+            self._fit_points()
         nu, nv = obj.surface.control_net.shape[:2]
         self.selected = tuple(k for k in self.selected if k[0] < nu and k[1] < nv)
         if old.display != obj.display:
@@ -364,7 +404,7 @@ class SurfaceView:
 
     def remove(self) -> None:
         """Take every actor this surface owns off the plotter, its colour bar included."""
-        forget_detail(self.plotter, self.set_coarse)
+        forget_detail(self.plotter, self.set_detail)
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors.clear()

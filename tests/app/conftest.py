@@ -92,6 +92,13 @@ def assert_agree(window) -> None:  # type: ignore[no-untyped-def]
         assert view.obj == obj
         assert view.points_mesh.n_points == obj.points3d().shape[0]
         np.testing.assert_allclose(np.asarray(view.points_mesh.points), obj.points3d())
+        if hasattr(view, "knots_mesh"):             # a curve: its line and knot markers are the curve's
+            from core.points import pad3
+            from core.sampling import breakpoints
+
+            np.testing.assert_allclose(np.asarray(view.curve_mesh.points), pad3(obj.curve.evaluate(view.sample_params)),
+                                       atol=1e-9)
+            np.testing.assert_allclose(np.asarray(view.knots_mesh.points), pad3(breakpoints(obj.curve)[1]), atol=1e-9)
         if getattr(view, "_bar_title", None):
             bars.add(view._bar_title)
     assert set(window.plotter.scalar_bars.keys()) == bars

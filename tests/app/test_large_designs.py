@@ -3,7 +3,6 @@ draws stacks per pixel column with their multiplicity. Nothing is timed: what is
 work done (cells formatted) and what is checked is what the user sees (pixels, texts)."""
 from __future__ import annotations
 
-import dataclasses
 
 import numpy as np
 import pytest
@@ -144,97 +143,3 @@ def test_ten_thousand_knots_share_pixel_columns_without_piling_up(ruler) -> None
     assert height[0] == 4 and height[-1] == 4 and set(height[1:-1]) == {1}
     assert _colour_at(ruler, 0.5, 0) == BLUE and _colour_at(ruler, 0.5, 1) == BACKGROUND
     assert _colour_at(ruler, 1.0, 3) == BLUE
-
-
-# ---------------------------------------------------------------------- coarser meshes while interacting
-def _big_curve(window, n: int = 10_000) -> int:  # type: ignore[no-untyped-def]
-    t = np.linspace(0, 20 * np.pi, n)
-    points = np.column_stack([t, np.sin(t) * 3, np.zeros_like(t)])
-    window.load_design(Design((CurveObject("big", BSplineCurve(points, 3), CurveDisplay(samples_per_span=10)),)))
-    return window.doc.ids()[0]
-
-
-def _every_kth_and_the_last(count: int, step: int) -> int:
-    return len(range(0, count, step)) + (1 if (count - 1) % step else 0)
-
-
-def test_a_large_curve_shows_every_fifth_sample_while_the_user_interacts(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    object_id = _big_curve(window)
-    view, quality = window.scene.views[object_id], window.dragger.quality
-    full = view.curve_mesh.n_points
-    assert full == 9997 * 10 + 1                                    # 9997 spans, 10 samples each
-    quality.begin_interaction()
-    # 99,971 samples: every 5th leaves 19,995, about the 20,000 a cheap frame is given
-    assert view.curve_mesh.n_points == _every_kth_and_the_last(full, 5) == 19_995
-    obj = window.doc.object(object_id)
-    moved = obj.curve.control_points.copy()
-    moved[5000, 1] += 2.0
-    window.doc.set_object(object_id, obj.with_points([5000], moved[5000:5001]))   # a drag's preview step
-    curve = window.doc.object(object_id).curve
-    shown = np.array(view.curve_mesh.points)
-    np.testing.assert_allclose(shown, curve.evaluate(view.sample_params), atol=1e-9)
-    np.testing.assert_allclose(shown[[0, -1]], curve.evaluate(np.array(curve.domain)), atol=1e-9)   # both ends
-    quality.end_interaction()
-    qtbot.waitUntil(lambda: quality.full, timeout=5000)
-    assert view.curve_mesh.n_points == full
-    np.testing.assert_allclose(np.array(view.curve_mesh.points), curve.evaluate(view.sample_params), atol=1e-9)
-
-
-def test_small_designs_and_full_quality_keep_every_sample(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    view, quality = window.scene.views[window.doc.ids()[0]], window.dragger.quality
-    count = view.curve_mesh.n_points
-    quality.begin_interaction()                                     # the seven-point example
-    assert view.curve_mesh.n_points == count
-    quality.end_interaction()
-    qtbot.waitUntil(lambda: quality.full, timeout=5000)
-    view = window.scene.views[_big_curve(window)]
-    count = view.curve_mesh.n_points
-    quality.keep_full = True
-    quality.begin_interaction()
-    assert view.curve_mesh.n_points == count
-
-
-def test_a_large_surface_shows_every_second_sample_row_and_column_while_interacting(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from core.constructions import flat_grid
-    from core.design import SurfaceDisplay, SurfaceObject
-
-    display = SurfaceDisplay(samples_per_span=6, color_mode="gaussian")
-    window.load_design(Design((SurfaceObject("net", flat_grid(40, 40, (3, 3)), display),)))
-    object_id = window.doc.ids()[0]
-    view, quality = window.scene.views[object_id], window.dragger.quality
-    side = 37 * 6 + 1
-    assert view.surface_mesh.n_points == side * side
-    quality.begin_interaction()
-    coarse = _every_kth_and_the_last(side, 2)                       # 223 x 223 = 49,729 samples: every 2nd
-    assert view.surface_mesh.n_points == coarse * coarse and view.surface_mesh.n_cells == (coarse - 1) ** 2
-    obj = window.doc.object(object_id)
-    point = obj.surface.control_net[20, 20] + [0.0, 0.0, 1.5]
-    window.doc.set_object(object_id, obj.with_points([(20, 20)], point[None]))
-    surface = window.doc.object(object_id).surface
-    mesh = view.surface_mesh
-    np.testing.assert_allclose(np.array(mesh.points), surface.evaluate(*view.params).reshape(-1, 3), atol=1e-9)
-    assert len(mesh.point_data["Normals"]) == len(mesh.point_data["curvature"]) == mesh.n_points
-    quality.end_interaction()
-    qtbot.waitUntil(lambda: quality.full, timeout=5000)
-    assert view.surface_mesh.n_points == side * side and view.surface_mesh.n_cells == (side - 1) ** 2
-    np.testing.assert_allclose(np.array(view.surface_mesh.points),
-                               surface.evaluate(*view.params).reshape(-1, 3), atol=1e-9)
-    checker = dataclasses.replace(display, color_mode="checker")
-    window.doc.set_object(object_id, dataclasses.replace(window.doc.object(object_id), display=checker))
-    quality.begin_interaction()                                     # again, with texture coordinates
-    mesh = view.surface_mesh
-    assert mesh.n_cells == (coarse - 1) ** 2 and len(mesh.active_texture_coordinates) == mesh.n_points
-
-
-def test_the_coarse_step_leaves_about_the_budget_and_keeps_the_ends() -> None:
-    from app.scene.quality import COARSE_ABOVE_SAMPLES, coarse_indices, coarse_step
-
-    assert coarse_step(COARSE_ABOVE_SAMPLES) == 1 and coarse_step(COARSE_ABOVE_SAMPLES + 1) == 2
-    assert coarse_step(583 * 583, directions=2) == 5                # a 100x100 bicubic net at 6 per span
-    np.testing.assert_array_equal(coarse_indices(10, 3), [0, 3, 6, 9])
-    np.testing.assert_array_equal(coarse_indices(11, 3), [0, 3, 6, 9, 10])
-    np.testing.assert_array_equal(coarse_indices(4, 1), [0, 1, 2, 3])
-    for samples, directions in ((99_971, 1), (583 * 583, 2), (49_729, 2)):
-        side = round(samples ** (1 / directions))
-        shown = coarse_indices(side, coarse_step(samples, directions)).size ** directions
-        assert shown <= COARSE_ABOVE_SAMPLES * 1.1

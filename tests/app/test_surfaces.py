@@ -272,3 +272,21 @@ def test_zebra_stripes_follow_the_exact_normals_and_show_two_colours(window) -> 
     striped = dark_share()
     window.surface_properties.color_mode.setCurrentText("plain")
     assert striped > 0.002 and striped > 5 * dark_share()               # the black stripes are drawn
+
+
+def test_shading_normals_at_a_pole_point_outwards_and_update_in_blocks() -> None:
+    """A sphere's pole row is one point: central differences give no normal there, and smooth
+    shading would draw it dark. It takes its neighbours' mean: outwards, within a few degrees."""
+    from app.scene.meshes import grid_normals, update_grid_normals
+
+    theta, phi = np.linspace(0, np.pi, 41), np.linspace(0, 2 * np.pi, 60)
+    t, p = np.meshgrid(theta, phi, indexing="ij")
+    values = np.stack([np.sin(t) * np.cos(p), np.sin(t) * np.sin(p), np.cos(t)], axis=-1)
+    normals = grid_normals(values)
+    np.testing.assert_allclose(np.linalg.norm(normals, axis=-1), 1.0, atol=1e-12)     # none missing
+    outward = np.einsum("...i,...i->...", normals, values)
+    assert abs(outward[0]).min() > 0.99 and abs(outward[-1]).min() > 0.99             # at both poles
+    assert np.all(np.sign(outward) == np.sign(outward[20, 0]))                        # one orientation
+    values[0:3, 10:20] *= 1.1                                                         # a drag near the pole
+    update_grid_normals(normals, values, np.arange(0, 3), np.arange(10, 20))
+    np.testing.assert_allclose(normals, grid_normals(values), atol=1e-14)

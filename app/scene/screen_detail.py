@@ -1,0 +1,146 @@
+"""Level of detail by screen size: a large mesh draws only as much as the screen can show.
+
+A 10,000-point curve at 10 samples per span has 100,000 samples; seen whole in a 700-pixel view
+that is some 50 samples to a pixel of its length, and its 10,000 control points of 13 pixels
+each cover one another many times over. On software OpenGL every one of them still costs its
+vertex work and its fill (measured on llvmpipe, a still frame of that curve: 124 ms, of which
+the curve line is 66 and the points 35). So when a mesh is large (more than ``LINES_ABOVE``
+samples, ``SURFACE_ABOVE`` surface samples, ``POINTS_ABOVE`` points), its view asks the
+camera how far apart its samples are on the screen and keeps:
+
+* on a curve, a sample wherever the curve has gone ``spacing`` pixels further on the screen
+  (:func:`polyline_subset`): a chord that short is within a small fraction of a pixel of a
+  smooth curve, and within half of ``spacing`` at a corner;
+* on a surface, every k-th sample row and column, k chosen so that neighbouring samples are
+  about ``spacing`` pixels apart where the surface is seen largest (:func:`grid_steps`);
+* of points, the nearest to the eye in every ``spacing``-pixel cell of the screen
+  (:func:`point_subset`): the others are hidden behind it, less than a cell away.
+
+Still frames use a spacing of a pixel or so (:data:`STILL`), so what they show does not change;
+while the user drags or turns the camera the spacing is a few pixels (:data:`MOVING`), the
+usual cheaper level of detail. The subsets are worked out again whenever the camera, the view's
+size or the mesh's size changes (:mod:`.quality` tells the views); points that cannot be
+projected (behind the eye) are always kept. Point meshes keep every point: only their vertex
+cells are a subset, so picking and in-place updates see all points.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+
+#: meshes at or below these sizes always draw everything
+LINES_ABOVE = 20_000
+SURFACE_ABOVE = 20_000
+POINTS_ABOVE = 2_000
+
+
+@dataclass(frozen=True)
+class Spacing:
+    """Pixels between the samples kept: along a curve, across a surface, between points."""
+    line: float
+    surface: float
+    points: float
+
+
+#: still frames: nothing a person could see is left out
+STILL = Spacing(line=1.0, surface=2.0, points=1.0)
+#: while a button is down (drag, camera): a few pixels
+MOVING = Spacing(line=3.0, surface=6.0, points=4.0)
+
+
+@dataclass(frozen=True)
+class Screen:
+    """The camera's world -> clip matrix and the view's size in device pixels."""
+    matrix: np.ndarray
+    width: int
+    height: int
+
+    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Pixel positions (N, 2), depths (N,) and which points lie in front of the eye, for
+        world points (N, 3); the positions of the others are meaningless."""
+        pts = np.asarray(points, float).reshape(-1, 3)
+        clip = pts @ self.matrix[:3, :3].T + self.matrix[:3, 3]
+        w = pts @ self.matrix[3, :3] + self.matrix[3, 3]
+        front = w > 1e-12
+        safe = np.where(front, w, 1.0)
+        pixels = np.empty((len(pts), 2))
+        pixels[:, 0] = (clip[:, 0] / safe + 1.0) * 0.5 * self.width
+        pixels[:, 1] = (clip[:, 1] / safe + 1.0) * 0.5 * self.height
+        return pixels, clip[:, 2] / safe, front
+
+
+def screen_of(renderer: Any) -> Screen:
+    """The current screen of a VTK renderer."""
+    width, height = renderer.GetSize()
+    camera = renderer.GetActiveCamera()
+    matrix = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1, 1)
+    numbers = np.array([matrix.GetElement(i, j) for i in range(4) for j in range(4)], float)
+    return Screen(numbers.reshape(4, 4), int(width), int(height))
+
+
+def camera_key(renderer: Any) -> tuple[Any, ...]:
+    """What the projection of the scene depends on, cheaply (not the clipping range, which VTK
+    resets on its own)."""
+    camera = renderer.GetActiveCamera()
+    return (camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp(), camera.GetViewAngle(),
+            camera.GetParallelProjection(), camera.GetParallelScale(), tuple(renderer.GetSize()))
+
+
+def polyline_subset(pixels: np.ndarray, front: np.ndarray, spacing: float) -> np.ndarray:
+    """Indices of the samples of a polyline to keep: the first, the last, and the first sample
+    of every further ``spacing`` pixels of its length on the screen, and both ends of every
+    segment with an end behind the eye (its length on the screen means nothing)."""
+    count = len(pixels)
+    if count <= 2:
+        return np.arange(count)
+    step = np.linalg.norm(np.diff(pixels, axis=0), axis=1)
+    unseen = ~(front[1:] & front[:-1]) | ~np.isfinite(step)
+    step[unseen] = 0.0
+    bucket = np.floor(np.concatenate([[0.0], np.cumsum(step)]) / spacing)
+    keep = np.flatnonzero(np.diff(bucket) > 0) + 1
+    around = np.flatnonzero(unseen)
+    return np.unique(np.concatenate([[0, count - 1], keep, around, around + 1]))
+
+
+def point_subset(pixels: np.ndarray, depth: np.ndarray, front: np.ndarray, cell: float) -> np.ndarray:
+    """Sorted indices of the points to draw: in every ``cell`` x ``cell`` pixel square the one
+    nearest to the eye, and every point behind it."""
+    seen = np.flatnonzero(front)
+    ij = np.clip(np.floor(pixels[seen] / cell), -2**30, 2**30).astype(np.int64)
+    key = (ij[:, 0] << 32) + ij[:, 1]                     # one integer per cell
+    order = np.lexsort((depth[seen], key))
+    first = np.ones(len(order), bool)
+    first[1:] = key[order[1:]] != key[order[:-1]]
+    return np.sort(np.concatenate([seen[order[first]], np.flatnonzero(~front)]))
+
+
+def grid_steps(screen: Screen, grid: np.ndarray, spacing: float, at_most: tuple[int, int],
+               probes: int = 64) -> tuple[int, int]:
+    """Steps between the sample rows and columns of a grid of points (mu, mv, 3) so that
+    neighbours are about ``spacing`` pixels apart where they are farthest apart (the 90th
+    percentile, so that a few stretched cells do not decide); at most ``at_most``. The gaps
+    along each direction are measured on ``probes`` lines of the other one."""
+    steps = []
+    for axis, limit in zip((0, 1), at_most):
+        lines = grid[:, ::max(1, grid.shape[1] // probes)] if axis == 0 else grid[::max(1, grid.shape[0] // probes)]
+        pixels, _, front = screen.project(lines.reshape(-1, 3))
+        pixels, front = pixels.reshape(*lines.shape[:2], 2), front.reshape(lines.shape[:2])
+        gap = np.linalg.norm(np.diff(pixels, axis=axis), axis=-1)
+        both = front[1:] & front[:-1] if axis == 0 else front[:, 1:] & front[:, :-1]
+        gap = gap[both & np.isfinite(gap)]
+        if gap.size == 0:
+            steps.append(1)
+            continue
+        largest = float(np.percentile(gap, 90))
+        step = int(spacing / largest * (1 + 1e-9)) if largest > 0 else limit     # 2 / 0.5000001 is 4
+        steps.append(max(1, min(step, limit)))
+    return steps[0], steps[1]
+
+
+def indices_with(kept: np.ndarray, ranges: list[Any], count: int) -> np.ndarray:
+    """``kept`` together with every index in ``ranges`` (slices or index arrays below ``count``):
+    the samples a drag changed are all shown, however coarse the rest."""
+    extra = [np.arange(count)[r] if isinstance(r, slice) else np.asarray(r, int) for r in ranges]
+    return np.union1d(kept, np.concatenate(extra)) if extra else kept
