@@ -32,7 +32,7 @@ from .screen_detail import MOVING, STILL, Screen, Spacing, camera_key, screen_of
 
 #: after the release, so that wheel notches in quick succession stay cheap; the
 #: still frame then lands well inside the 150 ms a person reads as "immediately"
-RESTORE_DELAY_MS = 50
+RESTORE_DELAY_MS = 30
 #: Qt composes the whole window around the GL view for every frame (~15 ms on llvmpipe), so a
 #: render slower than this cannot reach 30 frames per second
 THIN_FRAME_SECONDS = 0.015

@@ -45,9 +45,9 @@ class Spacing:
 
 
 #: still frames: nothing a person could see is left out
-STILL = Spacing(line=1.0, surface=2.0, points=1.0)
+STILL = Spacing(line=1.0, surface=3.0, points=1.0)
 #: while a button is down (drag, camera): a few pixels
-MOVING = Spacing(line=3.0, surface=6.0, points=4.0)
+MOVING = Spacing(line=3.0, surface=8.0, points=4.0)
 
 
 @dataclass(frozen=True)
@@ -61,14 +61,14 @@ class Screen:
         """Pixel positions (N, 2), depths (N,) and which points lie in front of the eye, for
         world points (N, 3); the positions of the others are meaningless."""
         pts = np.asarray(points, float).reshape(-1, 3)
-        clip = pts @ self.matrix[:3, :3].T + self.matrix[:3, 3]
-        w = pts @ self.matrix[3, :3] + self.matrix[3, 3]
-        front = w > 1e-12
-        safe = np.where(front, w, 1.0)
-        pixels = np.empty((len(pts), 2))
-        pixels[:, 0] = (clip[:, 0] / safe + 1.0) * 0.5 * self.width
-        pixels[:, 1] = (clip[:, 1] / safe + 1.0) * 0.5 * self.height
-        return pixels, clip[:, 2] / safe, front
+        h = pts @ self.matrix[:, :3].T
+        h += self.matrix[:, 3]
+        front = h[:, 3] > 1e-12
+        inverse = 1.0 / np.where(front, h[:, 3], 1.0)
+        pixels = h[:, :2] * inverse[:, None]
+        pixels += 1.0
+        pixels *= (0.5 * self.width, 0.5 * self.height)
+        return pixels, h[:, 2] * inverse, front
 
 
 def screen_of(renderer: Any) -> Screen:
