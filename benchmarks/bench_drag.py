@@ -12,10 +12,16 @@ down) and with ``KNOTWORK_FULL_QUALITY=1``.
 Run: ``.venv/bin/python benchmarks/bench_drag.py [--seconds 3]`` (``make bench``). It uses the
 display in ``DISPLAY`` or starts Xvfb on :92, and installs xdotool with apt-get when missing
 (as root). The numbers are only as quiet as the machine: the load average is printed with them.
+
+Start-up is measured as a user meets it: with the editor's bytecode compiled, as ``pip install``
+leaves a wheel and as Python leaves a checkout after its first run. Machines that set
+``PYTHONDONTWRITEBYTECODE`` (these do) would otherwise compile every module of ``app/`` and
+``core/`` on every start (about 170 ms here); ``--no-bytecode`` measures that case.
 """
 from __future__ import annotations
 
 import argparse
+import compileall
 import os
 import shutil
 import subprocess
@@ -173,6 +179,20 @@ def restore_delay(lines: list[list[str]], released: float) -> float:
     return (min(full) - released) * 1e3 if full else np.nan
 
 
+def compile_bytecode() -> None:
+    """Compile app/ and core/ as pip does when it installs the wheel."""
+    for package in ("app", "core"):
+        compileall.compile_dir(str(ROOT / package), quiet=1)
+
+
+def remove_bytecode() -> None:
+    """Remove the compiled bytecode of app/ and core/ (build output, ignored by git); the
+    installed libraries keep theirs."""
+    for package in ("app", "core"):
+        for cache in (ROOT / package).rglob("__pycache__"):
+            shutil.rmtree(cache)
+
+
 def measure(case: Case, full_quality: bool, seconds: float, scratch: Path) -> dict[str, float]:
     log = scratch / f"{case.path.stem}-{int(full_quality)}.log"
     home = Path(tempfile.mkdtemp(dir=scratch))                 # own settings, no recovery prompt
@@ -227,11 +247,19 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=3.0, help="length of each drag (default 3)")
     parser.add_argument("--only", default="", help="run only designs whose name contains this")
+    parser.add_argument("--no-bytecode", action="store_true",
+                        help="start the editor without compiled bytecode (compiles every module each start)")
     args = parser.parse_args()
+    if args.no_bytecode:
+        os.environ["PYTHONDONTWRITEBYTECODE"] = "1"
+        remove_bytecode()
+    else:
+        compile_bytecode()
     ensure_xdotool()
     server = ensure_display()
     print(f"bench_drag on {os.environ['DISPLAY']}, window {WINDOW_SIZE[0]}x{WINDOW_SIZE[1]}, "
-          f"circle of {RADIUS} px at {RATE_HZ} Hz for {args.seconds:g} s; load: "
+          f"circle of {RADIUS} px at {RATE_HZ} Hz for {args.seconds:g} s; "
+          f"bytecode {'compiled at each start' if args.no_bytecode else 'compiled once'}; load: "
           + subprocess.check_output(["uptime"], text=True).strip())
     rows = []
     try:

@@ -8,9 +8,7 @@ approximation. The banded systems are solved with scipy's sparse LU.
 from __future__ import annotations
 
 import numpy as np
-import scipy.linalg as sla
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 from numpy.typing import ArrayLike, NDArray
 
 from .basis import basis_functions
@@ -81,6 +79,9 @@ def averaged_knots(u: FloatArray, degree: int, count: int) -> FloatArray:
 def solve_collocation(matrix: sp.spmatrix, rhs: FloatArray) -> FloatArray:
     """Solve a square B-spline system: banded LAPACK (gbsv) when the band is narrow, as it is
     for interpolation and normal equations, sparse LU otherwise (periodic systems)."""
+    import scipy.linalg as sla                  # the solvers are loaded with the first fit, not at start-up
+    import scipy.sparse.linalg as spla
+
     coo = sp.coo_matrix(matrix)
     lower = int(max(0, (coo.row - coo.col).max(initial=0)))
     upper = int(max(0, (coo.col - coo.row).max(initial=0)))

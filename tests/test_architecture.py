@@ -95,6 +95,19 @@ def test_importing_the_model_loads_no_render_library() -> None:
     assert out.stdout.strip() == "[]"
 
 
+def test_starting_the_editor_loads_no_solver_it_does_not_need() -> None:
+    """Start-up (issue 10): the linear solvers are loaded with the first fit or projection;
+    building the window does not import them (about 45 ms of a 1.5 s start)."""
+    import subprocess
+    import sys
+
+    code = ("import sys, app.main_window; "
+            "print(sorted(m for m in ('scipy.linalg', 'scipy.sparse.linalg') if m in sys.modules))")
+    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]"
+
+
 def test_render_libraries_only_in_scene_interaction_and_window() -> None:
     allowed = {"scene", "interaction"}
     for path in (ROOT / "app").rglob("*.py"):

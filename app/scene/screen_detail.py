@@ -47,7 +47,7 @@ class Spacing:
 #: still frames: nothing a person could see is left out
 STILL = Spacing(line=1.0, surface=3.0, points=1.0)
 #: while a button is down (drag, camera): a few pixels
-MOVING = Spacing(line=3.0, surface=8.0, points=4.0)
+MOVING = Spacing(line=3.0, surface=8.0, points=6.0)
 
 
 @dataclass(frozen=True)

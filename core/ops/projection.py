@@ -11,7 +11,6 @@ from __future__ import annotations
 
 import numpy as np
 import scipy.sparse as sp
-import scipy.sparse.linalg as spla
 
 from ..direction import Direction
 from .maps import DirectionMap, domain_samples, user_basis
@@ -38,6 +37,8 @@ def projection_map(source: Direction, target: Direction, fix_ends: bool) -> Dire
         old = old - new[:, [0]] @ ends[[0]] - new[:, [n - 1]] @ ends[[1]]
         new = new[:, 1:n - 1]
     gram = (new.T @ new).tocsc()
+    import scipy.sparse.linalg as spla          # loaded with the first projection, not at start-up
+
     fitted = spla.splu(gram).solve(np.asarray((new.T @ old).toarray()))
     rows = np.vstack([ends[[0]].toarray(), fitted, ends[[1]].toarray()]) if fix_ends else fitted
     return DirectionMap(sp.csr_matrix(rows), target.degree, target.knots, target.mode)
