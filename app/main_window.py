@@ -92,7 +92,7 @@ class MainWindow(QMainWindow):
         self.scene = DocumentScene(self.doc, self.viewport)
         self.hover_actor, self.hover_mesh = self.viewport.hover_actor, self.viewport.hover_mesh
         self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.scene.pick_actors, self.messages.notify,
-                                    self._hover)
+                                    self._hover, self.viewport.request_render)
 
     def _build_docks(self) -> None:
         self.objects_panel = ObjectsPanel(self.doc, self.undo, self.messages.notify)

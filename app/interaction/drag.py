@@ -51,7 +51,8 @@ class PointDragger:
     """Owns the interactor style of a plotter and turns mouse gestures into edits."""
 
     def __init__(self, plotter: Any, doc: Document, undo: QUndoStack, pick_actors: Callable[[], dict[Any, int]],
-                 notify: Callable[[str], None], hover: Callable[[int | None, Any], None]) -> None:
+                 notify: Callable[[str], None], hover: Callable[[int | None, Any], None],
+                 request_render: Callable[[], None] | None = None) -> None:
         self.plotter, self.doc, self.undo = plotter, doc, undo
         self.pick_actors = pick_actors
         self.notify, self.hover = notify, hover
@@ -67,7 +68,9 @@ class PointDragger:
         # through pyvista, not on the VTK interactor: pyvista re-applies the style it knows after a
         # double click (chart toggling), which would drop these observers and revive VTK's keys
         quick_press_fix.install(plotter, self.style)
-        self.quality = RenderQuality(plotter, plotter.render)   # cheap frames while a button is down
+        # cheap frames while a button is down; the still frame after them through the view's
+        # coalescing request, so that it is the frame the last move asked for too
+        self.quality = RenderQuality(plotter, request_render or plotter.render)
         self.quality.watch_camera(self.style)
         for event, handler in ((vtkCommand.LeftButtonPressEvent, self._press),
                                (vtkCommand.MouseMoveEvent, self._move),
@@ -211,7 +214,7 @@ class PointDragger:
 
     def finish_drag(self) -> None:
         drag, self.drag = self.drag, None
-        self.quality.end_interaction()
+        self.quality.end_interaction(at_once=True)
         if drag is None or not drag.moved:
             return
         final = self.doc.object(drag.object_id)
@@ -221,7 +224,7 @@ class PointDragger:
     def cancel_drag(self) -> bool:
         """Escape: put the point back; nothing reaches the undo stack."""
         drag, self.drag = self.drag, None
-        self.quality.end_interaction()
+        self.quality.end_interaction(at_once=True)
         if drag is None:
             return False
         self.doc.set_object(drag.object_id, drag.start_obj)

@@ -85,8 +85,9 @@ def full_quality_forced() -> bool:
 class RenderQuality:
     """Switches a plotter's renderer between its full quality and cheap interactive frames.
 
-    ``render`` draws one frame (``plotter.render`` or a coalescing request); it is called once
-    when full quality returns. Interactions nest: a camera move started inside a drag ends
+    ``render`` draws one frame (``plotter.render`` or, better, a coalescing request, so that the
+    still frame and a frame already asked for are one); it is called once when full quality
+    returns. Interactions nest: a camera move started inside a drag ends
     with the drag.
     """
 
@@ -124,9 +125,16 @@ class RenderQuality:
             renderer.SetUseFXAA(False)
             self._tell_views(moving=True)
 
-    def end_interaction(self) -> None:
-        """The button is up: full quality and one still frame after ``RESTORE_DELAY_MS``."""
-        if self.interacting:
+    def end_interaction(self, at_once: bool = False) -> None:
+        """The button is up: full quality and one still frame after ``RESTORE_DELAY_MS`` (camera
+        gestures, which often follow one another), or ``at_once`` (a point drag has ended: its
+        last frame is then already the still one)."""
+        if not self.interacting:
+            return
+        if at_once:
+            self._restore_timer.stop()
+            self._restore()
+        else:
             self._restore_timer.start()
 
     def _restore(self) -> None:

@@ -82,10 +82,11 @@ def screen_of(renderer: Any) -> Screen:
 
 def camera_key(renderer: Any) -> tuple[Any, ...]:
     """What the projection of the scene depends on, cheaply (not the clipping range, which VTK
-    resets on its own)."""
+    resets on its own); the window centre moves for each tile of a scaled screenshot."""
     camera = renderer.GetActiveCamera()
     return (camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp(), camera.GetViewAngle(),
-            camera.GetParallelProjection(), camera.GetParallelScale(), tuple(renderer.GetSize()))
+            camera.GetParallelProjection(), camera.GetParallelScale(), camera.GetWindowCenter(),
+            tuple(renderer.GetSize()))
 
 
 def polyline_subset(pixels: np.ndarray, front: np.ndarray, spacing: float) -> np.ndarray:

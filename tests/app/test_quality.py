@@ -31,8 +31,11 @@ def test_drag_draws_cheap_frames_then_full_quality_after_release(window, qtbot) 
     assert frames and not any(frames)                               # every drag frame was cheap
     QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start + QPoint(0, -40))
     assert window.undo.count() == 1
-    qtbot.waitUntil(lambda: renderer.GetUseFXAA(), timeout=5000)
-    assert quality.full and frames[-1]                              # a full-quality still frame was drawn
+    # a drag's end restores full quality at once (its last frame is the still one): no timer
+    assert renderer.GetUseFXAA() and quality.full
+    cheap = len(frames)
+    qtbot.waitUntil(lambda: len(frames) > cheap, timeout=5000)
+    assert frames[cheap:] == [True]                                 # one still frame, at full quality
 
 
 def test_camera_rotation_draws_cheap_frames(window, qtbot) -> None:  # type: ignore[no-untyped-def]
