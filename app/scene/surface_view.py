@@ -76,7 +76,7 @@ class SurfaceView:
         self._fit_grid()
         self.surface_mesh = pv.PolyData(values.reshape(-1, 3), faces=quad_faces(*values.shape[:2]))
         self._mesh_shape = (int(values.shape[0]), int(values.shape[1]))
-        # quad cells of the full and the coarse grid, which alternate with every interaction
+        # quad cells of the grid sizes shown lately (the still and the moving one alternate)
         self._topologies: dict[tuple[int, int], Any] = {self._mesh_shape: self.surface_mesh.GetPolys()}
         self._show_samples(obj, values)
         net = obj.surface.control_net
