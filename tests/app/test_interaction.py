@@ -146,17 +146,21 @@ def test_two_d_mode_pans_instead_of_rotating(window) -> None:  # type: ignore[no
     assert not window.plotter.camera.parallel_projection
 
 
-def test_hover_shows_the_point_in_the_status_bar(window) -> None:  # type: ignore[no-untyped-def]
+def test_hover_shows_the_point_in_the_status_bar(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     object_id = _curve_id(window)
     window.doc.select(object_id, None)
     pos = screen_pos(window, window.doc.object(object_id).curve.control_points[5])
+    # QTest moves the X pointer: the motion event reaches the view when the X server sends it
+    # (and not at all if the pointer is already there), so come from elsewhere and wait for it
+    QTest.mouseMove(window.plotter, QPoint(5, 5))
     QTest.mouseMove(window.plotter, pos)
+    qtbot.waitUntil(lambda: "hover" in window.hover_label.text(), timeout=5000)
     text = window.hover_label.text()
     assert "hover" in text and "point 5" in text and "(5, 2, 0)" in text and "w=1" in text
     assert window.hover_actor.GetVisibility()
     np.testing.assert_allclose(window.hover_mesh.points[0], [5, 2, 0])
     QTest.mouseMove(window.plotter, QPoint(5, 5))
-    assert not window.hover_actor.GetVisibility()
+    qtbot.waitUntil(lambda: not window.hover_actor.GetVisibility(), timeout=5000)
 
 
 def test_edit_menu_names_the_action_and_has_platform_shortcuts(window) -> None:  # type: ignore[no-untyped-def]
