@@ -16,12 +16,14 @@ camera how far apart its samples are on the screen and keeps:
 * of points, the nearest to the eye in every ``spacing``-pixel cell of the screen
   (:func:`point_subset`): the others are hidden behind it, less than a cell away.
 
-Still frames use a spacing of a pixel or so (:data:`STILL`), so what they show does not change;
-while the user drags or turns the camera the spacing is a few pixels (:data:`MOVING`), the
-usual cheaper level of detail. The subsets are worked out again whenever the camera, the view's
-size or the mesh's size changes (:mod:`.quality` tells the views); points that cannot be
-projected (behind the eye) are always kept. Point meshes keep every point: only their vertex
-cells are a subset, so picking and in-place updates see all points.
+Still frames use a spacing of a pixel for curves and points and three pixels for surfaces, which
+are shaded smoothly from their grid normals (:data:`STILL`), so what they show does not visibly
+change (that curve's still frame: 25 ms); while the user drags or turns the camera the spacing is
+a few pixels more (:data:`MOVING`), the usual cheaper level of detail. The subsets are worked
+out again whenever the camera, the view's size or the mesh's size changes (:mod:`.quality` tells
+the views); points that cannot be projected (behind the eye) are always kept. Point meshes
+keep every point: only their vertex cells are a subset, so picking and in-place updates see all
+points.
 """
 from __future__ import annotations
 
@@ -44,7 +46,7 @@ class Spacing:
     points: float
 
 
-#: still frames: nothing a person could see is left out
+#: still frames: nothing a person could tell apart is left out
 STILL = Spacing(line=1.0, surface=3.0, points=1.0)
 #: while a button is down (drag, camera): a few pixels
 MOVING = Spacing(line=3.0, surface=8.0, points=6.0)
@@ -135,7 +137,7 @@ def grid_steps(screen: Screen, grid: np.ndarray, spacing: float, at_most: tuple[
             steps.append(1)
             continue
         largest = float(np.percentile(gap, 90))
-        step = int(spacing / largest * (1 + 1e-9)) if largest > 0 else limit     # 2 / 0.5000001 is 4
+        step = int(spacing / largest * (1 + 1e-9)) if largest > 0 else limit     # 2 / 0.5 computed as 3.99999... is 4
         steps.append(max(1, min(step, limit)))
     return steps[0], steps[1]
 
