@@ -51,7 +51,8 @@ class CurveProperties(ObjectProperties):
         box, form = self.display_box()
         self.samples = IntSpinBox()
         self.samples.setRange(1, 1024)
-        self.samples.setToolTip("Display samples per knot span")
+        self.samples.setToolTip("Display samples per knot span (a curve of more than 20,000 samples draws only\n"
+                                "those the screen can tell apart: about one per pixel of its length)")
         self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", samples_per_span=v))
         self.tube = ExactSpinBox()
         self.tube.setRange(0.0, 1e4)

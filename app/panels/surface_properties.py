@@ -67,7 +67,8 @@ class SurfaceProperties(ObjectProperties):
         self.color_mode.currentTextChanged.connect(lambda m: self.editor.apply_display(f"Colour by {m}", color_mode=m))
         self.samples = IntSpinBox()
         self.samples.setRange(1, 256)
-        self.samples.setToolTip("Display samples per knot span, in each direction")
+        self.samples.setToolTip("Display samples per knot span, in each direction (a surface of more than\n"
+                                "20,000 samples draws every k-th row and column, about 3 pixels apart)")
         self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", samples_per_span=v))
         self.opacity = ExactSpinBox()
         self.opacity.setRange(0.05, 1.0)
