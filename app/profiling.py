@@ -25,6 +25,8 @@ from typing import IO, Any
 
 from PyQt6.QtCore import QEvent, QObject, QPoint
 
+from .scene.projection import world_to_clip
+
 PROFILE_VARIABLE = "KNOTWORK_PROFILE"
 
 
@@ -54,11 +56,9 @@ class _MouseMoves(QObject):
 def view_placement(plotter: Any) -> str:
     """Screen corner, size, pixel ratio and projection matrix of the view (see ``view`` above)."""
     width, height = plotter.renderer.GetSize()
-    matrix = plotter.renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(
-        width / max(height, 1), -1, 1)
     corner = plotter.mapToGlobal(QPoint(0, 0))
     numbers = [corner.x(), corner.y(), width, height, plotter.devicePixelRatioF()]
-    numbers += [matrix.GetElement(i, j) for i in range(4) for j in range(4)]
+    numbers += [float(x) for x in world_to_clip(plotter.renderer).ravel()]
     return " ".join(f"{v:.9g}" for v in numbers)
 
 

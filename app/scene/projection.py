@@ -6,13 +6,17 @@ from typing import Any
 import numpy as np
 
 
+def world_to_clip(renderer: Any) -> np.ndarray:
+    """The camera's world -> clip matrix (4 x 4) for the renderer's current size."""
+    width, height = renderer.GetSize()
+    matrix = renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(width / max(height, 1), -1, 1)
+    return np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
+
+
 def world_to_display(renderer: Any, points: np.ndarray) -> np.ndarray:
     """Display coordinates (pixels, origin bottom-left) of world points (n, 3)."""
     width, height = renderer.GetSize()
-    aspect = width / max(height, 1)
-    matrix = renderer.GetActiveCamera().GetCompositeProjectionTransformMatrix(aspect, -1, 1)
-    m = np.array([[matrix.GetElement(i, j) for j in range(4)] for i in range(4)])
-    h = np.column_stack([points, np.ones(len(points))]) @ m.T
+    h = np.column_stack([points, np.ones(len(points))]) @ world_to_clip(renderer).T
     ndc = h[:, :3] / h[:, 3:4]
     x0, y0 = renderer.GetOrigin()
     return np.column_stack([x0 + (ndc[:, 0] + 1) * 0.5 * width, y0 + (ndc[:, 1] + 1) * 0.5 * height])

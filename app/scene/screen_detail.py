@@ -32,6 +32,8 @@ from typing import Any
 
 import numpy as np
 
+from .projection import world_to_clip
+
 #: meshes at or below these sizes always draw everything
 LINES_ABOVE = 20_000
 SURFACE_ABOVE = 20_000
@@ -76,10 +78,7 @@ class Screen:
 def screen_of(renderer: Any) -> Screen:
     """The current screen of a VTK renderer."""
     width, height = renderer.GetSize()
-    camera = renderer.GetActiveCamera()
-    matrix = camera.GetCompositeProjectionTransformMatrix(width / max(height, 1), -1, 1)
-    numbers = np.array([matrix.GetElement(i, j) for i in range(4) for j in range(4)], float)
-    return Screen(numbers.reshape(4, 4), int(width), int(height))
+    return Screen(world_to_clip(renderer), int(width), int(height))
 
 
 def camera_key(renderer: Any) -> tuple[Any, ...]:
