@@ -17,7 +17,7 @@ from core.sampling import span_samples
 from . import style
 from .meshes import hull_mesh, polyline, set_polyline, show_vertices
 from .quality import Detail, follow_detail, forget_detail
-from .screen_detail import LINES_ABOVE, POINTS_ABOVE, point_subset, polyline_subset, indices_with
+from .screen_detail import LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, polyline_subset
 
 
 def _owned(points: np.ndarray) -> np.ndarray:
@@ -107,13 +107,8 @@ class CurveView:
         """Which control points and knot markers are drawn: all of a small curve; of a large
         one, those the screen can tell apart (the meshes keep every point for picking)."""
         for mesh in (self.points_mesh, self.knots_mesh):
-            show_vertices(mesh, self._distinct(np.asarray(mesh.points)))
-
-    def _distinct(self, points: np.ndarray) -> np.ndarray | None:
-        screen = self._detail.screen
-        if screen is None or len(points) <= POINTS_ABOVE:
-            return None
-        return point_subset(*screen.project(points), self._detail.spacing.points)
+            show_vertices(mesh, distinct_points(self._detail.screen, np.asarray(mesh.points),
+                                                self._detail.spacing.points))
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large curve chooses what it shows again."""

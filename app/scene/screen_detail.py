@@ -118,6 +118,14 @@ def point_subset(pixels: np.ndarray, depth: np.ndarray, front: np.ndarray, cell:
     return np.sort(np.concatenate([seen[order[first]], np.flatnonzero(~front)]))
 
 
+def distinct_points(screen: Screen | None, points: np.ndarray, cell: float) -> np.ndarray | None:
+    """The points of a point mesh to draw (:func:`point_subset`), or None (every one) for a
+    small mesh or before the first frame."""
+    if screen is None or len(points) <= POINTS_ABOVE:
+        return None
+    return point_subset(*screen.project(points), cell)
+
+
 def grid_steps(screen: Screen, grid: np.ndarray, spacing: float, at_most: tuple[int, int],
                probes: int = 64) -> tuple[int, int]:
     """Steps between the sample rows and columns of a grid of points (mu, mv, 3) so that

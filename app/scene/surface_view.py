@@ -17,7 +17,7 @@ from core.sampling import breakpoint_parameters, span_samples
 from . import style
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals
 from .quality import Detail, coarse_indices, follow_detail, forget_detail
-from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, grid_steps, point_subset
+from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, grid_steps
 
 CHECKER_CELLS = 8
 ZEBRA_STRIPES = 12                          # stripe pairs over the half turn of the normal
@@ -145,11 +145,8 @@ class SurfaceView:
 
     def _fit_points(self) -> None:
         """Which net points are drawn: those the screen can tell apart (the mesh keeps all)."""
-        screen, points = self._detail.screen, np.asarray(self.points_mesh.points)
-        shown = None
-        if screen is not None and len(points) > POINTS_ABOVE:
-            shown = point_subset(*screen.project(points), self._detail.spacing.points)
-        show_vertices(self.points_mesh, shown)
+        show_vertices(self.points_mesh, distinct_points(self._detail.screen, np.asarray(self.points_mesh.points),
+                                                        self._detail.spacing.points))
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large surface chooses its steps again."""
