@@ -84,28 +84,26 @@ def test_relative_imports_are_followed() -> None:
     assert "pyvista" in reachable_roots(ROOT / "app" / "scene" / "document_scene.py")
 
 
-def test_importing_the_model_loads_no_render_library() -> None:
+def loaded_by(imports: str, modules: tuple[str, ...]) -> list[str]:
+    """Which of ``modules`` a fresh interpreter has loaded after ``import <imports>``."""
     import subprocess
     import sys
 
-    code = ("import sys, core, app.document, app.commands, app.files, app.operations; "
-            "print(sorted(m for m in ('pyvista', 'pyvistaqt', 'vtk', 'vtkmodules') if m in sys.modules))")
+    code = f"import sys, {imports}; print(sorted(m for m in {modules!r} if m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "[]"
+    return list(ast.literal_eval(out.stdout))
+
+
+def test_importing_the_model_loads_no_render_library() -> None:
+    assert loaded_by("core, app.document, app.commands, app.files, app.operations",
+                     ("pyvista", "pyvistaqt", "vtk", "vtkmodules")) == []
 
 
 def test_starting_the_editor_loads_no_solver_it_does_not_need() -> None:
     """Start-up (issue 10): the linear solvers are loaded with the first fit or projection;
     building the window does not import them (about 45 ms of a 1.5 s start)."""
-    import subprocess
-    import sys
-
-    code = ("import sys, app.main_window; "
-            "print(sorted(m for m in ('scipy.linalg', 'scipy.sparse.linalg') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "[]"
+    assert loaded_by("app.main_window", ("scipy.linalg", "scipy.sparse.linalg")) == []
 
 
 def test_render_libraries_only_in_scene_interaction_and_window() -> None:
