@@ -9,47 +9,13 @@ from __future__ import annotations
 
 import os
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 os.environ["QT_QPA_PLATFORM"] = "xcb"
-
-
-def drag_timings(window, world_point: np.ndarray, steps: int = 200) -> tuple[float, float, float]:  # type: ignore[no-untyped-def]
-    """(median render, median move -> meshes updated, frames per second) of a scripted drag."""
-    from PyQt6.QtCore import QPoint, Qt
-    from PyQt6.QtTest import QTest
-
-    from app.scene.projection import world_to_display
-
-    renders = []
-    for _ in range(15):
-        start = time.perf_counter()
-        window.plotter.render()
-        renders.append(time.perf_counter() - start)
-    xy = world_to_display(window.plotter.renderer, world_point[None])[0]
-    height = window.plotter.renderer.GetSize()[1]
-    ratio = window.plotter.devicePixelRatioF()
-    press = QPoint(int(xy[0] / ratio), int((height - xy[1]) / ratio))
-    widget = window.plotter
-    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, press)
-    if window.dragger.drag is None:
-        raise SystemExit("the benchmark's press did not pick the control point")
-    moves = []
-    frame_start = time.perf_counter()
-    target = press
-    for step in range(steps):
-        target = press + QPoint(int(40 * np.sin(step / 10)), int(step % 50))
-        begin = time.perf_counter()
-        QTest.mouseMove(widget, target)
-        moves.append(time.perf_counter() - begin)
-        window.plotter.render()                          # one frame per step
-    frames = steps / (time.perf_counter() - frame_start)
-    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, target)
-    return float(np.median(renders)), float(np.median(moves)), frames
+from scripted_drag import close_editor, drag_timings, virtual_display  # noqa: E402
 
 
 def surface_case(app, window) -> None:  # type: ignore[no-untyped-def]
@@ -75,12 +41,7 @@ def surface_case(app, window) -> None:  # type: ignore[no-untyped-def]
 
 
 def main() -> None:
-    display = None
-    if not os.environ.get("DISPLAY"):
-        from pyvirtualdisplay import Display
-
-        display = Display(visible=False, size=(1600, 1200))
-        display.start()
+    display = virtual_display()
     from PyQt6.QtCore import QSettings
     from PyQt6.QtWidgets import QApplication
 
@@ -110,12 +71,7 @@ def main() -> None:
     print(f"ratio move / render:                          {move_time / render_time:8.3f}  (target <= 0.1)")
     print(f"scripted 200-step drag with rendering:        {frames:8.1f} frames per second")
     surface_case(app, window)
-    window.undo.setClean()
-    window.close()
-    window.deleteLater()
-    app.processEvents()
-    if display is not None:
-        os._exit(0)          # leave before the virtual display goes, so Qt never sees it vanish
+    close_editor(app, window, display)
 
 
 if __name__ == "__main__":
