@@ -9,8 +9,9 @@ samples, ``SURFACE_ABOVE`` surface samples, ``POINTS_ABOVE`` points), its view a
 camera how far apart its samples are on the screen and keeps:
 
 * on a curve, a sample wherever the curve has gone ``spacing`` pixels further on the screen
-  (:func:`polyline_subset`): a chord that short is within a small fraction of a pixel of a
-  smooth curve, and within half of ``spacing`` at a corner;
+  (:func:`polyline_subset`): the chords drawn are at most ``spacing`` plus one sample step long
+  on the screen, so they are within a small fraction of a pixel of a smooth curve, and within
+  half their length at a corner;
 * on a surface, every k-th sample row and column, k chosen so that neighbouring samples are
   about ``spacing`` pixels apart where the surface is seen largest (:func:`grid_steps`);
 * of points, the nearest to the eye in every ``spacing``-pixel cell of the screen

@@ -237,3 +237,37 @@ def test_every_kth_sample_and_always_the_last() -> None:
     np.testing.assert_array_equal(coarse_indices(10, 3), [0, 3, 6, 9])
     np.testing.assert_array_equal(coarse_indices(11, 3), [0, 3, 6, 9, 10])
     np.testing.assert_array_equal(coarse_indices(4, 1), [0, 1, 2, 3])
+
+
+def test_a_mouse_drag_on_a_large_curve_shows_the_moved_piece_whole_then_the_still_detail(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Through the user's path: a press on control point 5000 in the view, moves, a release."""
+    from PyQt6.QtCore import QPoint, Qt
+    from PyQt6.QtTest import QTest
+
+    from .conftest import screen_pos
+
+    object_id = _big_curve(window)
+    view, renderer, widget = window.scene.views[object_id], window.plotter.renderer, window.plotter
+    window.plotter.camera.Zoom(20.0)                 # point 5000 alone under the cursor
+    window.plotter.camera.SetFocalPoint(*pad3(window.doc.object(object_id).curve.control_points[5000]))
+    window.plotter.render()
+    start = screen_pos(window, window.doc.object(object_id).curve.control_points[5000])
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    assert window.dragger.drag is not None and window.dragger.drag.key == 5000
+    for k in range(1, 6):
+        QTest.mouseMove(widget, start + QPoint(3 * k, -6 * k))
+    assert window.dragger.quality.interacting
+    curve = window.doc.object(object_id).curve
+    params, knots = view._sampler.params, curve.knots
+    support = params[(params > knots[5000]) & (params < knots[5000 + curve.degree + 1])]
+    assert np.isin(support, view.sample_params).all()                # the moved piece in full
+    np.testing.assert_allclose(np.array(view.curve_mesh.points), pad3(curve.evaluate(view.sample_params)), atol=1e-9)
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start + QPoint(15, -30))
+    assert window.undo.count() == 1 and not window.dragger.quality.interacting
+    curve = window.doc.object(object_id).curve
+    every = pad3(curve.evaluate(params))
+    screen = screen_of(renderer)
+    # the drag made a sharp tip: there a chord misses by up to half its length, which is at most
+    # the spacing plus one sample step on the screen
+    step = float(np.max(np.linalg.norm(np.diff(screen.project(every)[0], axis=0), axis=1)))
+    assert _left_out_distance(screen, every, _shown_indices(view)) <= (STILL.line + step) / 2
