@@ -14,8 +14,8 @@ from typing import Sequence
 
 import numpy as np
 
-from core.design import CurveObject, Design
-from core.io import DesignFileError, load_design, validate_file
+from core.design.model import CurveObject, Design
+from core.design.io import DesignFileError, load_design, validate_file
 
 COMMANDS = ("validate", "info", "render", "export", "import")
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
@@ -175,7 +175,7 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 def cmd_import(args: argparse.Namespace) -> int:
     from core.exchange import ExchangeError, import_design
-    from core.io import save_design
+    from core.design.io import save_design
 
     out = Path(args.output)
     if out.suffix.lower() != ".json":

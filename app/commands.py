@@ -6,7 +6,7 @@ from typing import Any
 
 from PyQt6.QtGui import QUndoCommand
 
-from core.design import DesignObject
+from core.design.model import DesignObject
 
 from .document import Document
 

@@ -11,7 +11,7 @@ from typing import Any, Iterator
 
 from PyQt6.QtCore import QObject, pyqtSignal
 
-from core.design import Camera, Design, DesignObject, moved_keys
+from core.design.model import Camera, Design, DesignObject, moved_keys
 from core.errors import SplineError
 
 

@@ -11,7 +11,7 @@ import os
 from pathlib import Path
 from typing import Callable
 
-from core.design import Design
+from core.design.model import Design
 from core.exchange import EXPORT_SUFFIXES, IMPORT_SUFFIXES, ExchangeError, ExportReport, SvgOptions
 from core.exchange import export_design as export_exact
 from core.exchange import import_design

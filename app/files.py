@@ -18,10 +18,10 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
-from core.curve import BSplineCurve
-from core.design import Camera, CurveObject, Design
-from core.examples import SEVEN
-from core.io import DesignFileError, ReadOnlyTargetError, load_design, save_design
+from core.geometry.curve import BSplineCurve
+from core.design.model import Camera, CurveObject, Design
+from core.design.examples import SEVEN
+from core.design.io import DesignFileError, ReadOnlyTargetError, load_design, save_design
 
 from .document import Document
 from .messages import Messages

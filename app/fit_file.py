@@ -13,9 +13,9 @@ from PyQt6.QtCore import QObject, Qt, QThread, pyqtSignal
 from PyQt6.QtGui import QAction, QUndoStack
 from PyQt6.QtWidgets import QFileDialog, QProgressDialog, QWidget
 
-from core.design import CurveObject
+from core.design.model import CurveObject
 from core.errors import SplineError
-from core.point_files import check_point_count, parse_point_lines
+from core.design.point_files import check_point_count, parse_point_lines
 
 from .commands import AddObject
 from .document import Document

@@ -7,15 +7,15 @@ from pathlib import Path
 from types import TracebackType
 from typing import cast
 
-from core.examples import DEFAULT_EXAMPLE
-from core.resources import resource
+from core.design.examples import DEFAULT_EXAMPLE
+from core.design.resources import resource
 
 EXAMPLES = resource("examples")
 
 
 def run_editor(file: str | None = None) -> int:
     """Open the editor on ``file`` (or the default example); 1 if the file cannot be loaded."""
-    from core.io import DesignFileError, load_design
+    from core.design.io import DesignFileError, load_design
 
     path = Path(file) if file is not None else EXAMPLES / DEFAULT_EXAMPLE
     try:

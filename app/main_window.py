@@ -14,8 +14,8 @@ from PyQt6.QtGui import QCloseEvent, QIcon, QUndoStack
 from PyQt6.QtWidgets import QDockWidget, QMainWindow, QWidget
 from pyvistaqt import QtInteractor
 
-from core.design import Design
-from core.resources import resource
+from core.design.model import Design
+from core.design.resources import resource
 
 from .actions import MenuTargets, build_menus
 from .document import Document

@@ -8,8 +8,8 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QWidget
 
-from core.design import PALETTE, CurveObject, DesignObject, SurfaceObject
-from core.editing import remove_point
+from core.design.model import PALETTE, CurveObject, DesignObject, SurfaceObject
+from core.edit.curve_edits import remove_point
 from core.errors import SplineError
 
 from .commands import AddObject, ReplaceObject

@@ -37,7 +37,7 @@ from core import (
     reverse,
     split,
 )
-from core.design import CurveObject
+from core.design.model import CurveObject
 
 from .commands import AddObject, ReplaceObject
 from .document import Document

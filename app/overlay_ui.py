@@ -14,8 +14,8 @@ from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QAction
 from PyQt6.QtWidgets import QDockWidget, QMenu
 
-from core.io import load_design
-from core.seed_examples import BASIS_ROW
+from core.design.io import load_design
+from core.design.seed_examples import BASIS_ROW
 
 from .panels.basis_2d import Basis2DPlot
 from .panels.construction_panel import ConstructionPanel, overlay_actions

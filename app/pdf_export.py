@@ -15,7 +15,7 @@ from PyQt6.QtGui import QGuiApplication, QPageLayout, QPageSize, QPainter, QPdfW
 from PyQt6.QtSvg import QSvgRenderer
 from PyQt6.QtWidgets import QApplication
 
-from core.design import Design
+from core.design.model import Design
 from core.exchange import ExchangeError, ExportReport, SvgOptions
 from core.exchange.common import write_atomically
 from core.exchange.svg import svg_document

@@ -27,9 +27,9 @@ from PyQt6 import sip
 from PyQt6.QtCore import QObject, QStandardPaths, QTimer
 from PyQt6.QtGui import QUndoStack
 
-from core.atomic_save import write_atomically
-from core.design import Design
-from core.io import DesignFileError, load_design, save_design
+from core.design.atomic_save import write_atomically
+from core.design.model import Design
+from core.design.io import DesignFileError, load_design, save_design
 
 try:
     import fcntl

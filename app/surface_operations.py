@@ -11,7 +11,7 @@ from PyQt6.QtCore import QObject
 from PyQt6.QtGui import QAction, QUndoStack
 from PyQt6.QtWidgets import QInputDialog, QWidget
 
-from core.design import SurfaceObject
+from core.design.model import SurfaceObject
 from core.errors import SplineError
 from core.ops import elevate_degree, reverse, split
 

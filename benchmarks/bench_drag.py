@@ -52,9 +52,9 @@ def make_designs(folder: Path) -> list[Case]:
     """The seven-point example plus large designs generated with core (10 samples per curve span,
     6 per surface span, as in bench_editor.py)."""
     from core import BSplineCurve
-    from core.constructions import flat_grid
-    from core.design import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
-    from core.io import load_design, save_design
+    from core.construct.conics import flat_grid
+    from core.design.model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
+    from core.design.io import load_design, save_design
 
     seven = ROOT / "resources" / "examples" / "seven-point-cubic.json"
     seven_points = load_design(seven).objects[0].curve.control_points           # type: ignore[union-attr]

@@ -19,8 +19,8 @@ from scripted_drag import close_editor, drag_timings, virtual_display  # noqa: E
 
 
 def surface_case(app, window) -> None:  # type: ignore[no-untyped-def]
-    from core.constructions import flat_grid
-    from core.design import Design, SurfaceDisplay, SurfaceObject
+    from core.construct.conics import flat_grid
+    from core.design.model import Design, SurfaceDisplay, SurfaceObject
 
     grid = flat_grid(40, 40, (3, 3), 40.0)
     net = grid.control_net.copy()
@@ -47,7 +47,7 @@ def main() -> None:
 
     from app.main_window import MainWindow
     from core import BSplineCurve
-    from core.design import CurveDisplay, CurveObject, Design
+    from core.design.model import CurveDisplay, CurveObject, Design
 
     app = QApplication.instance() or QApplication(sys.argv[:1])
     window = MainWindow(QSettings("/tmp/knotwork-bench.ini", QSettings.Format.IniFormat))

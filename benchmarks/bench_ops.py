@@ -27,7 +27,7 @@ from core import (  # noqa: E402
     split,
     to_bezier,
 )
-from core.fitting import data_parameters  # noqa: E402
+from core.construct.fitting import data_parameters  # noqa: E402
 
 RNG = np.random.default_rng(2026)
 

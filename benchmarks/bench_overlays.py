@@ -28,7 +28,7 @@ def main() -> None:
     from app.main_window import MainWindow
     from app.scene.overlays import install_overlays
     from core import BSplineCurve
-    from core.design import CurveDisplay, CurveObject, Design
+    from core.design.model import CurveDisplay, CurveObject, Design
 
     steps = int(sys.argv[1]) if len(sys.argv) > 1 else 200          # drag steps per case
     app = QApplication.instance() or QApplication(sys.argv[:1])

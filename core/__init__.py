@@ -7,13 +7,13 @@ Public API::
 See README.md for the conventions (NURBS Book knot vectors with n + p + 1 entries, modes
 open / clamped / closed, right-limit evaluation at interior knots).
 """
-from .analysis import curvature, frenet_frame, surface_curvatures, torsion
-from .arclength import arc_length, parameter_at_length
-from .basis import basis_functions
-from .bezier import bernstein, bezier_curve, bezier_surface, de_boor, de_casteljau
-from .cache import CurveSampler, SurfaceSampler
-from .curve import BSplineCurve
-from .errors import (
+from core.analysis.differential import curvature, frenet_frame, surface_curvatures, torsion
+from core.analysis.arclength import arc_length, parameter_at_length
+from core.geometry.basis import basis_functions
+from core.geometry.bezier import bernstein, bezier_curve, bezier_surface, de_boor, de_casteljau
+from core.geometry.cache import CurveSampler, SurfaceSampler
+from core.geometry.curve import BSplineCurve
+from core.errors import (
     ControlPointError,
     DegreeError,
     EmptyDomainError,
@@ -29,12 +29,12 @@ from .errors import (
     SplineError,
     WeightError,
 )
-from .constructions import circle, circular_arc, ellipse
-from .cubics import catmull_rom, composite_bezier, cubic_through_four, hermite, natural_cubic
-from .fitting import approximate, interpolate
-from .hull import Hull, convex_hull, strong_convex_hulls
-from .knots import MAX_DEGREE, MODES, generate_knots
-from .ops import (
+from core.construct.conics import circle, circular_arc, ellipse
+from core.construct.cubics import catmull_rom, composite_bezier, cubic_through_four, hermite, natural_cubic
+from core.construct.fitting import approximate, interpolate
+from core.analysis.hull import Hull, convex_hull, strong_convex_hulls
+from core.geometry.knots import MAX_DEGREE, MODES, generate_knots
+from core.ops import (
     DegenerateParametersError,
     DegreeReductionError,
     IncompatibleCurvesError,
@@ -53,9 +53,9 @@ from .ops import (
     split,
     to_bezier,
 )
-from .sampling import breakpoints, sample_parameters
-from .surface import BSplineSurface
-from .surface_fitting import interpolate_grid, loft
+from core.geometry.sampling import breakpoints, sample_parameters
+from core.geometry.surface import BSplineSurface
+from core.construct.surface_fitting import interpolate_grid, loft
 
 __all__ = [
     "BSplineCurve", "BSplineSurface", "basis_functions", "SplineError",

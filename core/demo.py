@@ -7,8 +7,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .analysis import curvature
-from .curve import BSplineCurve
+from core.analysis.differential import curvature
+from core.geometry.curve import BSplineCurve
 
 SEVEN = [[0, 0], [1, 2], [2, -1], [3, 2], [4, -1], [5, 2], [6, 0]]
 

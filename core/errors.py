@@ -79,7 +79,7 @@ def describe(value: object) -> str:
 
 class DesignFileError(SplineError):
     """A design file or document that cannot be loaded; ``errors`` lists the problems found
-    (at most ``core.design_schema.MAX_ERRORS``), each naming its place."""
+    (at most ``core.design.schema.MAX_ERRORS``), each naming its place."""
 
     def __init__(self, errors: list[str]) -> None:
         self.errors = errors

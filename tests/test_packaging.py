@@ -36,7 +36,7 @@ def test_every_package_folder_is_listed_for_the_wheel() -> None:
 
 
 def test_resources_are_mapped_into_core_and_the_helper_finds_them_in_the_checkout() -> None:
-    from core.resources import ResourceError, resource
+    from core.design.resources import ResourceError, resource
 
     assert PYPROJECT["tool"]["setuptools"]["package-dir"]["core.resource_files"] == "resources"
     for name in SHIPPED:
@@ -104,7 +104,7 @@ def test_installed_wheel_validates_renders_and_starts_the_editor(tmp_path: Path)
     work.mkdir()
     python, knotwork = str(venv / "bin" / "python"), str(venv / "bin" / "knotwork")
 
-    where = _run([python, "-c", "import core, app.main; from core.resources import resource; "
+    where = _run([python, "-c", "import core, app.main; from core.design.resources import resource; "
                   "print(core.__file__); print(app.main.EXAMPLES)"], work, env).stdout.split()
     assert all(Path(p).is_relative_to(venv) for p in where), where
     example = Path(where[1]) / "helix.json"

@@ -9,7 +9,7 @@ import numpy as np
 from PyQt6.QtCore import QPoint
 from PyQt6.QtWidgets import QMenu
 
-from core.design import CurveObject
+from core.design.model import CurveObject
 
 from ..document import Document
 from ..operations import CurveOperations

@@ -21,8 +21,8 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
 from vtkmodules.vtkRenderingCore import vtkPointPicker
 
-from core.design import CurveObject, DesignObject, point_of, weight_of, with_weight
-from core.editing import insert_point, nearest_segment
+from core.design.model import CurveObject, DesignObject, point_of, weight_of, with_weight
+from core.edit.curve_edits import insert_point, nearest_segment
 from core.errors import SplineError
 
 from ..commands import ReplaceObject

@@ -1,6 +1,6 @@
 """What the "curve through points" tool fits and how (no Qt): the user's settings and the fit
 of the data points under them — interpolation (The NURBS Book A9.1, periodic when closed) or
-least-squares approximation with N control points (A9.7), both from :mod:`core.fitting`."""
+least-squares approximation with N control points (A9.7), both from :mod:`core.construct.fitting`."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from core import BSplineCurve
-from core.fitting import approximate, interpolate
+from core.construct.fitting import approximate, interpolate
 
 MAX_DEGREE = 10
 

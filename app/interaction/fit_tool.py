@@ -18,7 +18,7 @@ from PyQt6.QtCore import QEvent, QObject, QPointF, Qt
 from PyQt6.QtGui import QAction, QKeyEvent, QMouseEvent, QUndoStack
 from PyQt6.QtWidgets import QDockWidget
 
-from core.design import CurveObject
+from core.design.model import CurveObject
 from core.errors import SplineError
 
 from ..commands import AddObject

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 from PyQt6.QtWidgets import QComboBox, QDialog, QDialogButtonBox, QFormLayout, QWidget
 
-from core.constructions import bezier_patch, closed_torus, cylinder, flat_grid, rational_sphere
-from core.curve import BSplineCurve
-from core.design import PALETTE, CurveDisplay, CurveObject, DesignObject, SurfaceDisplay, SurfaceObject
-from core.examples import SEVEN
+from core.construct.conics import bezier_patch, closed_torus, cylinder, flat_grid, rational_sphere
+from core.geometry.curve import BSplineCurve
+from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, SurfaceDisplay, SurfaceObject
+from core.design.examples import SEVEN
 
 from .number_field import IntSpinBox
 

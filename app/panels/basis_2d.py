@@ -1,7 +1,7 @@
 """The 2-D basis dock: the selected surface point's basis function N_i,p(u) N_j,q(v) (rational:
 R_ij) over the whole domain as a heat map, with the knot lines of both directions.
 
-One pyqtgraph ImageItem (``SAMPLES`` x ``SAMPLES`` values of ``core.surface_basis``) and one
+One pyqtgraph ImageItem (``SAMPLES`` x ``SAMPLES`` values of ``core.geometry.surface_basis``) and one
 item for all the knot lines, whatever the net's size. The function depends on the knots, the
 degrees, the weights and which point is selected, never on the points' positions: a drag does not
 redraw it; a selection change or a geometry edit of the shown surface does (once per turn of the
@@ -14,10 +14,10 @@ import pyqtgraph as pg
 from PyQt6.QtCore import QRectF
 from PyQt6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
-from core.design import SurfaceObject
-from core.sampling import breakpoint_parameters
-from core.surface import BSplineSurface
-from core.surface_basis import surface_point_basis
+from core.design.model import SurfaceObject
+from core.geometry.sampling import breakpoint_parameters
+from core.geometry.surface import BSplineSurface
+from core.geometry.surface_basis import surface_point_basis
 
 from ..document import Document
 from .lazy_redraw import LazyRedraw

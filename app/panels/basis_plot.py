@@ -14,9 +14,9 @@ import numpy as np
 import pyqtgraph as pg
 from PyQt6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
-from core.basis import local_basis
-from core.design import CurveObject, DesignObject, SurfaceObject
-from core.direction import Direction
+from core.geometry.basis import local_basis
+from core.design.model import CurveObject, DesignObject, SurfaceObject
+from core.geometry.direction import Direction
 
 from ..document import Document
 

@@ -1,5 +1,5 @@
 """The blending matrix of the construction's span, in the "Construction at t" panel: for a
-uniform cubic span (``core.blending``) the product C(t) = [u³ u² u 1] · M/6 · [P_{i-3} .. P_i]
+uniform cubic span (``core.analysis.blending``) the product C(t) = [u³ u² u 1] · M/6 · [P_{i-3} .. P_i]
 with the current values; on any other span, why the matrix does not apply.
 
 It follows the construction's parameter and the selected curve's edits and drags, redrawing at
@@ -13,8 +13,8 @@ import numpy as np
 from PyQt6.QtCore import Qt
 from PyQt6.QtWidgets import QLabel, QWidget
 
-from core.blending import UNIFORM_CUBIC_MATRIX, UniformCubicSpan, uniform_cubic_span
-from core.design import CurveObject
+from core.analysis.blending import UNIFORM_CUBIC_MATRIX, UniformCubicSpan, uniform_cubic_span
+from core.design.model import CurveObject
 
 from .lazy_redraw import LazyRedraw
 

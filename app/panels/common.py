@@ -6,7 +6,7 @@ from typing import Any, Callable
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QWidget
 
-from core.design import DesignObject, with_display
+from core.design.model import DesignObject, with_display
 from core.errors import SplineError
 
 from ..commands import ReplaceObject

@@ -1,4 +1,4 @@
-"""The Curvature dock: κ(t) of the selected curve over its domain (``core.analysis.curvature``,
+"""The Curvature dock: κ(t) of the selected curve over its domain (``core.analysis.differential.curvature``,
 exact rational derivatives), knots as dashed vertical lines, the largest curvature and (once
 edits pause) the curve's length in the caption.
 
@@ -15,11 +15,11 @@ import pyqtgraph as pg
 from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
-from core.analysis import curvature
-from core.arclength import arc_length
-from core.curve import BSplineCurve
-from core.design import CurveObject
-from core.sampling import breakpoint_parameters, span_samples
+from core.analysis.differential import curvature
+from core.analysis.arclength import arc_length
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject
+from core.geometry.sampling import breakpoint_parameters, span_samples
 
 from ..document import Document
 from .lazy_redraw import LazyRedraw

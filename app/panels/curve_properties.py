@@ -10,7 +10,7 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QGroupBox, QVBoxLayout, QWidget
 
-from core.design import CurveObject, DesignObject
+from core.design.model import CurveObject, DesignObject
 
 from ..document import Document
 from .direction_editor import DirectionEditor

@@ -2,7 +2,7 @@
 spin box, mode list, knot ruler, knot table and the Uniform / Clamped resets.
 
 The widget knows only its axis; what an edit of that direction means is core's
-(:mod:`core.axis_edits`), so curves and both surface directions share this widget.
+(:mod:`core.edit.axis_edits`), so curves and both surface directions share this widget.
 """
 from __future__ import annotations
 
@@ -23,7 +23,7 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
-from core.axis_edits import (
+from core.edit.axis_edits import (
     direction_of,
     insert_knot_along,
     remove_knot_along,
@@ -32,9 +32,9 @@ from core.axis_edits import (
     with_knots_along,
     with_mode_along,
 )
-from core.design import DesignObject
+from core.design.model import DesignObject
 from core.errors import SplineError
-from core.knots import MODES
+from core.geometry.knots import MODES
 
 from ..commands import ReplaceObject
 from .cell_edit import drop_open_edit

@@ -17,8 +17,8 @@ from PyQt6.QtGui import QIcon, QPixmap
 from PyQt6.QtWidgets import (QDialog, QDialogButtonBox, QListView, QListWidget, QListWidgetItem,
                              QVBoxLayout, QWidget)
 
-from core.io import load_design
-from core.resources import resource
+from core.design.io import load_design
+from core.design.resources import resource
 
 THUMBNAIL_SIZE = (240, 180)
 SEED_PATTERN = re.compile(r"\bseed\s+(\d{3})\b", re.IGNORECASE)

@@ -9,7 +9,7 @@ from PyQt6.QtCore import QPointF, QRectF, Qt, pyqtSignal
 from PyQt6.QtGui import QColor, QMouseEvent, QPainter, QPaintEvent, QPen, QPolygonF
 from PyQt6.QtWidgets import QMenu, QSizePolicy, QWidget
 
-from core.knots import continuity_text, reduced_continuity
+from core.geometry.knots import continuity_text, reduced_continuity
 
 MARGIN = 14.0
 HIT_PIXELS = 7.0

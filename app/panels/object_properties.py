@@ -10,7 +10,7 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QFormLayout, QGroupBox, QVBoxLayout, QWidget
 
-from core.design import DesignObject
+from core.design.model import DesignObject
 
 from ..document import Document
 from .common import Editor, ErrorLabel, add_display_toggles

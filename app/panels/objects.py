@@ -8,7 +8,7 @@ from PyQt6.QtCore import Qt, pyqtSignal
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QPushButton, QVBoxLayout, QWidget
 
-from core.design import with_display
+from core.design.model import with_display
 
 from ..commands import AddObject, RemoveObject, ReplaceObject
 from ..document import Document

@@ -10,10 +10,10 @@ from typing import Any
 
 from PyQt6.QtWidgets import QLabel, QWidget
 
-from core.arclength import arc_length
-from core.design import CurveObject, DesignObject, point_of, weight_of
+from core.analysis.arclength import arc_length
+from core.design.model import CurveObject, DesignObject, point_of, weight_of
 from core.errors import SplineError
-from core.knots import continuity_text, reduced_continuity
+from core.geometry.knots import continuity_text, reduced_continuity
 
 from ..document import Document
 from .lazy_redraw import LazyRedraw

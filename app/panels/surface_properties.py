@@ -6,8 +6,8 @@ from __future__ import annotations
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QComboBox, QGridLayout, QGroupBox, QHBoxLayout, QPushButton, QVBoxLayout, QWidget
 
-from core.design import COLOR_MODES, DesignObject, SurfaceObject
-from core.surface_editing import insert_net_line, remove_net_line
+from core.design.model import COLOR_MODES, DesignObject, SurfaceObject
+from core.edit.surface_edits import insert_net_line, remove_net_line
 
 from ..document import Document
 from .direction_editor import DirectionEditor

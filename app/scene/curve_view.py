@@ -8,11 +8,11 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.cache import CurveSampler
-from core.design import CurveObject, tube_radii
-from core.hull import convex_hull
-from core.points import pad3
-from core.sampling import span_samples
+from core.geometry.cache import CurveSampler
+from core.design.model import CurveObject, tube_radii
+from core.analysis.hull import convex_hull
+from core.geometry.points import pad3
+from core.geometry.sampling import span_samples
 
 from . import style
 from .meshes import hull_mesh, polyline, set_polyline, show_vertices

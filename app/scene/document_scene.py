@@ -9,8 +9,8 @@ from typing import Any
 import numpy as np
 from PyQt6.QtCore import QObject, pyqtSignal
 
-from core.design import point_of
-from core.design_limits import drawable_camera
+from core.design.model import point_of
+from core.design.limits import drawable_camera
 from core.errors import SplineError
 
 from ..document import Document

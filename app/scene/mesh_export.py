@@ -14,11 +14,11 @@ from typing import Callable
 import numpy as np
 import pyvista as pv
 
-from core.design import CurveObject, Design, DesignObject, SurfaceObject, tube_radii
+from core.design.model import CurveObject, Design, DesignObject, SurfaceObject, tube_radii
 from core.exchange import ExchangeError, ExportReport
 from core.exchange.common import select_objects, write_atomically
 from core.exchange.tessellation import circle_sides, surface_parameters
-from core.sampling import sample_parameters
+from core.geometry.sampling import sample_parameters
 
 from .meshes import polyline, quad_faces
 

@@ -4,8 +4,8 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
-from core.hull import Hull
-from core.points import pad3
+from core.analysis.hull import Hull
+from core.geometry.points import pad3
 
 
 def polyline_cells(count: int, closed: bool = False) -> np.ndarray:

@@ -8,9 +8,9 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.design import CurveObject, DesignObject
-from core.points import pad3
-from core.sampling import span_samples
+from core.design.model import CurveObject, DesignObject
+from core.geometry.points import pad3
+from core.geometry.sampling import span_samples
 
 PREVIEW_COLOR = "#e8590c"
 SAMPLES_PER_SPAN = 24

@@ -7,8 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from core.design import Design
-from core.design_limits import drawable_camera
+from core.design.model import Design
+from core.design.limits import drawable_camera
 
 
 def _prepare_headless() -> None:

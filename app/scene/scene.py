@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from typing import Any, Hashable
 
-from core.design import CurveObject, Design, DesignObject, SurfaceObject
+from core.design.model import CurveObject, Design, DesignObject, SurfaceObject
 
 from . import style
 from .curve_view import CurveView

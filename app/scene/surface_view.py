@@ -8,11 +8,11 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.analysis import surface_curvatures
-from core.cache import SurfaceSampler
-from core.design import SurfaceObject
-from core.hull import convex_hull
-from core.sampling import breakpoint_parameters, span_samples
+from core.analysis.differential import surface_curvatures
+from core.geometry.cache import SurfaceSampler
+from core.design.model import SurfaceObject
+from core.analysis.hull import convex_hull
+from core.geometry.sampling import breakpoint_parameters, span_samples
 
 from . import style
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals

@@ -13,7 +13,7 @@ import numpy as np
 import pyvista as pv
 from PyQt6.QtCore import QObject, QTimer, pyqtSignal
 
-from core.design import Camera
+from core.design.model import Camera
 
 from . import style
 from .projection import display_ray, ray_plane, view_normal

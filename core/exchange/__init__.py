@@ -20,7 +20,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-from ..design import Design
+from core.design.model import Design
 from .common import ExchangeError, ExportReport, ImportResult, MissingLibraryError
 from .svg import SvgOptions
 

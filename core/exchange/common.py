@@ -11,12 +11,12 @@ from typing import Any, Callable, NamedTuple, TypeVar
 
 import numpy as np
 
-from ..curve import BSplineCurve
-from ..design import CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
-from ..errors import SplineError
-from ..io import object_to_dict
-from ..knots import generate_knots
-from ..surface import BSplineSurface
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
+from core.errors import SplineError
+from core.design.io import object_to_dict
+from core.geometry.knots import generate_knots
+from core.geometry.surface import BSplineSurface
 
 METADATA_KEY = "knotwork"
 

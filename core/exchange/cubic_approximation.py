@@ -13,9 +13,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from ..curve import BSplineCurve
-from ..errors import SplineError
-from ..sampling import breakpoint_parameters
+from core.geometry.curve import BSplineCurve
+from core.errors import SplineError
+from core.geometry.sampling import breakpoint_parameters
 
 FloatArray = NDArray[np.float64]
 CHECKS = 17

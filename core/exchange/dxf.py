@@ -16,8 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from ..design import PALETTE, CurveObject, Design, DesignObject
-from ..errors import SplineError
+from core.design.model import PALETTE, CurveObject, Design, DesignObject
+from core.errors import SplineError
 from .common import (ExchangeError, ExportReport, ImportResult, curve_from_wrapped, curve_object, hex_color,
                      metadata_of, parse_metadata, require, rgb_of, select_objects, write_atomically)
 

@@ -19,10 +19,10 @@ from typing import Any
 
 import numpy as np
 
-from ..curve import BSplineCurve
-from ..design import PALETTE, CurveObject, Design, DesignObject
-from ..errors import SplineError
-from ..surface import BSplineSurface
+from core.geometry.curve import BSplineCurve
+from core.design.model import PALETTE, CurveObject, Design, DesignObject
+from core.errors import SplineError
+from core.geometry.surface import BSplineSurface
 from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, curve_from_wrapped, curve_object,
                      hex_color, knots_or_generated, metadata_of, mode_and_count, parse_metadata, require, rgb_of,
                      select_objects, surface_object, wraps, write_atomically)

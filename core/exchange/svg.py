@@ -17,10 +17,10 @@ from xml.sax.saxutils import escape, quoteattr
 import numpy as np
 from numpy.typing import NDArray
 
-from ..curve import BSplineCurve
-from ..design import Camera, CurveObject, Design
-from ..errors import SplineError
-from ..ops import to_bezier_segments
+from core.geometry.curve import BSplineCurve
+from core.design.model import Camera, CurveObject, Design
+from core.errors import SplineError
+from core.ops import to_bezier_segments
 from .common import ExchangeError, ExportReport, select_objects, write_atomically
 from .cubic_approximation import approximate_by_cubics
 

@@ -11,10 +11,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from ..direction import Direction
-from ..errors import SplineError
-from ..sampling import breakpoint_parameters, span_samples
-from ..surface import BSplineSurface
+from core.geometry.direction import Direction
+from core.errors import SplineError
+from core.geometry.sampling import breakpoint_parameters, span_samples
+from core.geometry.surface import BSplineSurface
 
 FloatArray = NDArray[np.float64]
 PROBES_PER_SPAN = 8

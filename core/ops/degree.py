@@ -18,9 +18,9 @@ from math import comb
 import numpy as np
 import scipy.sparse as sp
 
-from ..direction import Direction
-from ..errors import DegreeError, SplineError
-from ..knots import MAX_DEGREE
+from core.geometry.direction import Direction
+from core.errors import DegreeError, SplineError
+from core.geometry.knots import MAX_DEGREE
 from .errors import DegreeReductionError
 from .insertion import bezier_map, periodic_knot_vector
 from .maps import DirectionMap, FloatArray, Geometry, apply_map, direction_of, max_deviation

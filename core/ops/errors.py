@@ -5,7 +5,7 @@ for the validation errors of :mod:`core.errors`.
 """
 from __future__ import annotations
 
-from ..errors import SplineError
+from core.errors import SplineError
 
 
 class ToleranceError(SplineError):

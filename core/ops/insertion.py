@@ -13,11 +13,11 @@ from math import comb
 import numpy as np
 import scipy.sparse as sp
 
-from ..curve import BSplineCurve
-from ..direction import Direction
-from ..errors import KnotMultiplicityError, ParameterError, SplineError
-from ..knots import find_spans
-from ..piecewise import SpanBasis
+from core.geometry.curve import BSplineCurve
+from core.geometry.direction import Direction
+from core.errors import KnotMultiplicityError, ParameterError, SplineError
+from core.geometry.knots import find_spans
+from core.geometry.piecewise import SpanBasis
 from .maps import (
     DirectionMap,
     FloatArray,
@@ -165,7 +165,7 @@ def power_to_bernstein(degree: int) -> FloatArray:
 def bezier_map(direction: Direction) -> tuple[DirectionMap, FloatArray]:
     """Map to the Bézier points of every span of the domain (``m p + 1`` points, joints shared)
     and the ``m + 1`` breakpoints: what A5.6 computes by insertion, here read off each span's
-    power form (seed 000's Taylor expansion, :class:`core.piecewise.SpanBasis`) by the
+    power form (seed 000's Taylor expansion, :class:`core.geometry.piecewise.SpanBasis`) by the
     power-to-Bernstein change of basis, for all spans at once. A closed direction is decomposed
     over its wrapped points."""
     view = open_view(direction)

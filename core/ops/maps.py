@@ -17,12 +17,12 @@ import numpy as np
 import scipy.sparse as sp
 from numpy.typing import NDArray
 
-from ..curve import BSplineCurve
-from ..direction import Direction
-from ..errors import SplineError, WeightError
-from ..basis import basis_functions
-from ..sampling import span_samples
-from ..surface import BSplineSurface
+from core.geometry.curve import BSplineCurve
+from core.geometry.direction import Direction
+from core.errors import SplineError, WeightError
+from core.geometry.basis import basis_functions
+from core.geometry.sampling import span_samples
+from core.geometry.surface import BSplineSurface
 
 FloatArray = NDArray[np.float64]
 Geometry = TypeVar("Geometry", BSplineCurve, BSplineSurface)

@@ -10,8 +10,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from ..direction import Direction
-from ..errors import EmptyDomainError, ParameterError
+from core.geometry.direction import Direction
+from core.errors import EmptyDomainError, ParameterError
 from .insertion import checked_value, insertion_map
 from .maps import DirectionMap, Geometry, apply_map, direction_of, identity_map, unwrap_map
 

@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from ..direction import Direction
+from core.geometry.direction import Direction
 from .maps import DirectionMap, domain_samples, user_basis
 
 

@@ -14,10 +14,10 @@ from __future__ import annotations
 import numpy as np
 import scipy.sparse as sp
 
-from ..curve import BSplineCurve
-from ..direction import Direction
-from ..errors import PointCountError, SplineError
-from ..surface import BSplineSurface
+from core.geometry.curve import BSplineCurve
+from core.geometry.direction import Direction
+from core.errors import PointCountError, SplineError
+from core.geometry.surface import BSplineSurface
 from .errors import KnotRemovalError, NotAKnotError
 from .insertion import periodic_knot_vector, snapped_to_knot
 from .maps import (

@@ -14,7 +14,7 @@ import pytest  # noqa: E402
 from PyQt6.QtCore import QPoint, QSettings, Qt  # noqa: E402
 from PyQt6.QtTest import QTest  # noqa: E402
 
-from core.io import load_design  # noqa: E402
+from core.design.io import load_design  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "resources" / "examples"
@@ -44,7 +44,7 @@ def screen_pos(window, world: np.ndarray) -> QPoint:  # type: ignore[no-untyped-
     """Qt widget coordinates of a world point in the window's view."""
     from app.scene.projection import world_to_display
 
-    from core.points import pad3
+    from core.geometry.points import pad3
 
     xy = world_to_display(window.plotter.renderer, pad3(np.atleast_2d(world)))[0]
     ratio = window.plotter.devicePixelRatioF()
@@ -93,8 +93,8 @@ def assert_agree(window) -> None:  # type: ignore[no-untyped-def]
         assert view.points_mesh.n_points == obj.points3d().shape[0]
         np.testing.assert_allclose(np.asarray(view.points_mesh.points), obj.points3d())
         if hasattr(view, "knots_mesh"):             # a curve: its line and knot markers are the curve's
-            from core.points import pad3
-            from core.sampling import breakpoints
+            from core.geometry.points import pad3
+            from core.geometry.sampling import breakpoints
 
             np.testing.assert_allclose(np.asarray(view.curve_mesh.points), pad3(obj.curve.evaluate(view.sample_params)),
                                        atol=1e-9)

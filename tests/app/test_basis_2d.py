@@ -9,10 +9,10 @@ from PyQt6.QtCore import QPoint
 from PyQt6.QtTest import QTest
 
 from app.overlay_ui import open_example
-from core.basis import basis_functions
-from core.design import Design, SurfaceObject, with_point
-from core.seed_examples import BASIS_ROW
-from core.surface import BSplineSurface
+from core.geometry.basis import basis_functions
+from core.design.model import Design, SurfaceObject, with_point
+from core.design.seed_examples import BASIS_ROW
+from core.geometry.surface import BSplineSurface
 
 from .conftest import EXAMPLES, save_grab, screen_pos
 

@@ -8,7 +8,7 @@ from PyQt6.QtCore import QPoint
 from scipy.interpolate import BSpline
 
 from core import BSplineCurve
-from core.design import CurveObject, Design
+from core.design.model import CurveObject, Design
 
 from .conftest import drag, screen_pos
 

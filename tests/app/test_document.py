@@ -8,9 +8,9 @@ from PyQt6.QtGui import QUndoStack
 
 from app.commands import AddObject, RemoveObject, ReplaceObject
 from app.document import Document
-from core.curve import BSplineCurve
-from core.design import CurveObject, Design, with_point, with_weight
-from core.examples import SEVEN
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject, Design, with_point, with_weight
+from core.design.examples import SEVEN
 
 
 def _recorder(doc: Document) -> list[tuple]:

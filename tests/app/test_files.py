@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
-from core.io import load_design
+from core.design.io import load_design
 
 from .conftest import EXAMPLES, save_grab
 

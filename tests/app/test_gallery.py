@@ -11,8 +11,8 @@ from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QImage
 
 from app.panels.gallery import ExamplesGallery, gallery_entries, thumbnail
-from core.io import validate_file
-from core.resources import resource
+from core.design.io import validate_file
+from core.design.resources import resource
 
 
 def image_colours(path: Path) -> int:

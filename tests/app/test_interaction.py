@@ -5,7 +5,7 @@ import numpy as np
 from PyQt6.QtCore import QPoint, Qt
 from PyQt6.QtTest import QTest
 
-from core.design import CurveObject
+from core.design.model import CurveObject
 
 from .conftest import drag, save_grab, screen_pos
 
@@ -188,7 +188,7 @@ def test_edit_menu_names_the_action_and_has_platform_shortcuts(window) -> None: 
 
 def test_points_of_a_2d_curve_follow_the_mouse_in_their_plane(window) -> None:  # type: ignore[no-untyped-def]
     from core import BSplineCurve
-    from core.design import Design
+    from core.design.model import Design
 
     window.load_design(Design((CurveObject("flat", BSplineCurve([[0, 0], [1, 2], [3, 2], [4, 0]], 3)),)))
     window.set_view("iso")

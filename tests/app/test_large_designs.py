@@ -15,7 +15,7 @@ from app.panels.number_field import VALUE_ROLE
 from app.panels.points_table import PointsTable
 
 from core import BSplineCurve
-from core.design import CurveDisplay, CurveObject, Design
+from core.design.model import CurveDisplay, CurveObject, Design
 
 BLUE, GREY, RED, BACKGROUND = QColor("#1f4e79"), QColor("#9a9a9a"), QColor("#d62728"), QColor("#fafafa")
 

@@ -15,8 +15,8 @@ from PyQt6.QtWidgets import QApplication, QInputDialog, QMessageBox, QWidget
 from app.document import Document
 from app.operations import CurveOperations
 from core import BSplineCurve
-from core.constructions import flat_grid
-from core.design import CurveObject, Design, SurfaceObject
+from core.construct.conics import flat_grid
+from core.design.model import CurveObject, Design, SurfaceObject
 
 SEVEN = np.array([[0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 2, 0], [4, -1, 0], [5, 2, 0], [6, 0, 0]], float)
 

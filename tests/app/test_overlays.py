@@ -9,14 +9,14 @@ import pytest
 
 from app.panels.construction_panel import SLIDER_STEPS, ConstructionPanel, overlay_actions
 from app.scene.overlays import install_overlays
-from core.analysis import curvature
-from core.bezier import bezier_curve, de_boor, de_casteljau
-from core.constructions import circle
-from core.curve import BSplineCurve
-from core.design import CurveObject, Design, SurfaceObject, with_point
-from core.hull import convex_hull
-from core.points import pad3
-from core.surface import BSplineSurface
+from core.analysis.differential import curvature
+from core.geometry.bezier import bezier_curve, de_boor, de_casteljau
+from core.construct.conics import circle
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject, Design, SurfaceObject, with_point
+from core.analysis.hull import convex_hull
+from core.geometry.points import pad3
+from core.geometry.surface import BSplineSurface
 
 from .conftest import drag, save_grab, screen_pos
 
@@ -226,7 +226,7 @@ def test_basis_plot_line_follows_the_parameter(window, overlays) -> None:  # typ
 
 def test_window_wiring_menus_dock_and_examples(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     from app.overlay_ui import install_overlay_ui, menu_named, open_example
-    from core.resources import resource
+    from core.design.resources import resource
 
     ui = install_overlay_ui(window)
     try:
@@ -252,7 +252,7 @@ def test_window_wiring_menus_dock_and_examples(window, qtbot) -> None:  # type: 
 
 @pytest.mark.parametrize("mode", ["clamped", "closed"])
 def test_strong_hull_updates_only_what_a_drag_moves_and_agrees_with_core(window, overlays, mode) -> None:  # type: ignore[no-untyped-def]
-    from core.hull import strong_convex_hulls
+    from core.analysis.hull import strong_convex_hulls
 
     pts = np.column_stack([np.arange(9.0), np.sin(np.arange(9.0)) * 2, np.cos(np.arange(9.0))])
     load_curve(window, BSplineCurve(pts, 3, mode=mode))
@@ -300,8 +300,8 @@ def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays) -> None:
 @pytest.mark.parametrize("example", ["closed-cubic.json", "weight-five.json", "rational-circle.json",
                                      "degree-6-interior-knots.json", "rational-cubic-bezier.json"])
 def test_construction_point_is_the_curve_point_on_every_kind_of_curve(window, overlays, example) -> None:  # type: ignore[no-untyped-def]
-    from core.io import load_design
-    from core.resources import resource
+    from core.design.io import load_design
+    from core.design.resources import resource
 
     window.load_design(load_design(resource("examples") / example))
     construction = overlays.construction

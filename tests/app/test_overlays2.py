@@ -9,12 +9,12 @@ import pytest
 from scipy.interpolate import BSpline
 
 from app.scene.overlays import install_overlays
-from core.curve import BSplineCurve
-from core.design import CurveObject, Design, SurfaceObject, with_point
-from core.knots import continuity_at, multiplicity
-from core.points import pad3
-from core.sampling import span_samples
-from core.surface import BSplineSurface
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject, Design, SurfaceObject, with_point
+from core.geometry.knots import continuity_at, multiplicity
+from core.geometry.points import pad3
+from core.geometry.sampling import span_samples
+from core.geometry.surface import BSplineSurface
 
 from .conftest import save_grab
 
@@ -182,8 +182,8 @@ def test_surface_support_outlines_the_patch_rectangle(window, overlays) -> None:
 # ------------------------------------------------------------------ curvature graph
 def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_selection(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     from app.panels.curvature_plot import CurvaturePlot
-    from core.analysis import curvature
-    from core.constructions import circle
+    from core.analysis.differential import curvature
+    from core.construct.conics import circle
 
     plot = CurvaturePlot(window.doc)
     qtbot.addWidget(plot)
@@ -257,8 +257,8 @@ def test_window_wiring_of_the_second_half(window, qtbot) -> None:  # type: ignor
 # ------------------------------------------------------------------ rational view
 @pytest.mark.parametrize("example", ["rational-circle.json", "weight-five.json", "rational-cubic-bezier.json"])
 def test_rational_view_projects_the_homogeneous_bspline_onto_the_curve(window, overlays, example) -> None:  # type: ignore[no-untyped-def]
-    from core.io import load_design
-    from core.resources import resource
+    from core.design.io import load_design
+    from core.design.resources import resource
 
     window.load_design(load_design(resource("examples") / example))
     view = overlays.rational_view
@@ -312,7 +312,7 @@ def test_rational_view_follows_a_weight_edit_and_skips_space_curves(window, over
 # ------------------------------------------------------------------ blending matrix
 def test_blending_matrix_of_the_construction_span(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
     from app.panels.construction_panel import ConstructionPanel
-    from core.blending import uniform_cubic_span
+    from core.analysis.blending import uniform_cubic_span
 
     panel = ConstructionPanel(overlays)
     qtbot.addWidget(panel)

@@ -14,9 +14,9 @@ import pytest
 from PyQt6.QtGui import QUndoCommand, QUndoStack
 
 from app.recovery import Recovery
-from core.design import Design
-from core.examples import EXAMPLES
-from core.io import DesignFileError, load_design
+from core.design.model import Design
+from core.design.examples import EXAMPLES
+from core.design.io import DesignFileError, load_design
 
 ROOT = Path(__file__).resolve().parents[2]
 HELIX = EXAMPLES["helix.json"]()
@@ -29,7 +29,7 @@ CHILD = textwrap.dedent("""
     from PyQt6.QtGui import QGuiApplication, QUndoCommand, QUndoStack
     app = QGuiApplication([])
     from app.recovery import Recovery
-    from core.examples import EXAMPLES
+    from core.design.examples import EXAMPLES
     undo = QUndoStack()
     recovery = Recovery(undo, EXAMPLES["helix.json"], lambda: Path(sys.argv[2]), print, Path(sys.argv[1]),
                         idle_ms=20, max_delay_ms=100)

@@ -15,8 +15,8 @@ from app.scene.screen_detail import (MOVING, STILL, Screen, grid_steps, point_su
                                      screen_of)
 
 from core import BSplineCurve
-from core.design import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
-from core.points import pad3
+from core.design.model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
+from core.geometry.points import pad3
 
 
 # ---------------------------------------------------------------------------------- pure functions
@@ -139,7 +139,7 @@ def test_a_drag_shows_fewer_samples_and_every_sample_it_changes(window, qtbot) -
 
 
 def test_a_large_curve_draws_the_points_the_screen_can_tell_apart(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from core.sampling import breakpoints
+    from core.geometry.sampling import breakpoints
 
     object_id = _big_curve(window)
     view = window.scene.views[object_id]
@@ -178,7 +178,7 @@ def _gaps(screen: Screen, grid: np.ndarray) -> tuple[float, float]:
 def test_a_large_surface_steps_its_rows_and_columns_for_the_screen(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     import dataclasses
 
-    from core.constructions import flat_grid
+    from core.construct.conics import flat_grid
 
     display = SurfaceDisplay(samples_per_span=6, color_mode="gaussian")
     window.load_design(Design((SurfaceObject("net", flat_grid(40, 40, (3, 3)), display),)))

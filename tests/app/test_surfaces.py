@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from PyQt6.QtCore import QPoint
 
-from core.constructions import flat_grid
-from core.design import SurfaceDisplay, SurfaceObject
+from core.construct.conics import flat_grid
+from core.design.model import SurfaceDisplay, SurfaceObject
 
 from .conftest import drag, save_grab, screen_pos
 
@@ -146,7 +146,7 @@ def test_cylinder_lies_on_its_cylinder(window) -> None:  # type: ignore[no-untyp
     centre = 0.5 * (net.min(axis=0) + net.max(axis=0))                # the square net's centre = the axis
     pts = np.array(view.surface_mesh.points)
     np.testing.assert_allclose(np.linalg.norm(pts[:, :2] - centre, axis=1), 1.0, atol=1e-9)
-    from core.io import load_design
+    from core.design.io import load_design
 
     from .conftest import EXAMPLES
 
@@ -241,7 +241,7 @@ def test_curvature_colouring_updates_in_place_while_dragging(window) -> None:  #
     drag(window, start, start + QPoint(0, -40))
     assert view.actors["surface"] is actor                              # same actor, no re-adding
     surface = window.doc.object(object_id).surface
-    from core.analysis import surface_curvatures
+    from core.analysis.differential import surface_curvatures
 
     gauss, _ = surface_curvatures(surface, *view.params)
     np.testing.assert_allclose(np.asarray(view.surface_mesh.point_data["curvature"]),

@@ -13,7 +13,7 @@ from PyQt6.QtGui import QAction, QWheelEvent
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QAbstractItemView, QApplication, QLineEdit, QTableWidget
 
-from core.io import load_design
+from core.design.io import load_design
 
 from .conftest import EXAMPLES, drag, screen_pos
 

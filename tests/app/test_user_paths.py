@@ -12,9 +12,9 @@ from PyQt6.QtGui import QWheelEvent
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QApplication
 
-from core.curve import BSplineCurve
-from core.design import CurveObject, Design
-from core.io import load_design
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject, Design
+from core.design.io import load_design
 
 from .conftest import EXAMPLES, assert_agree, close_modals, drag, screen_pos
 
@@ -276,7 +276,7 @@ def test_about_names_the_version(window, qtbot) -> None:  # type: ignore[no-unty
 
 
 def test_status_line_shows_the_length_of_the_selected_curve(window) -> None:  # type: ignore[no-untyped-def]
-    from core.arclength import arc_length
+    from core.analysis.arclength import arc_length
 
     window.load_design(load_design(EXAMPLES / "rational-circle.json"))
     QApplication.processEvents()
@@ -420,5 +420,5 @@ def test_continuity_at_repeated_knots_is_told_on_the_ruler_and_the_status_line(w
     value, s = inner[0]
     expected = (float(value), int(s), curve.degree - int(s))
     assert expected in window.curve_properties.ruler.continuity
-    from core.knots import continuity_text
+    from core.geometry.knots import continuity_text
     assert f"{continuity_text(curve.degree - int(s))} at t={value:.4g}" in window.hover_label.text()

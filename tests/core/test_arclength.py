@@ -12,7 +12,7 @@ from scipy.integrate import quad
 from scipy.interpolate import BSpline
 
 from core import BSplineCurve, ParameterError, arc_length, parameter_at_length
-from core.constructions import circle
+from core.construct.conics import circle
 
 from .strategies import curves
 

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 from scipy.interpolate import BSpline
 
-from core.blending import UNIFORM_CUBIC_MATRIX, is_uniform_cubic_span, uniform_cubic_span
-from core.curve import BSplineCurve
+from core.analysis.blending import UNIFORM_CUBIC_MATRIX, is_uniform_cubic_span, uniform_cubic_span
+from core.geometry.curve import BSplineCurve
 
 
 def wavy(n: int) -> np.ndarray:

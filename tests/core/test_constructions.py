@@ -1,4 +1,4 @@
-"""The cubic forms and conics as B-splines (core.cubics, core.constructions), against scipy's
+"""The cubic forms and conics as B-splines (core.construct.cubics, core.construct.conics), against scipy's
 CubicSpline / CubicHermiteSpline, the Catmull-Rom matrix form, numpy's polynomial fit and the
 circle's and ellipse's implicit equations."""
 from __future__ import annotations
@@ -20,7 +20,7 @@ from core import (
     hermite,
     natural_cubic,
 )
-from core.fitting import data_parameters
+from core.construct.fitting import data_parameters
 
 S = np.linspace(0, 1, 1001)
 

@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize_scalar
 
-from core.design import Design
-from core.examples import EXAMPLES, helix, multiple_points_vs_knots, seed_circle_parametrisation
-from core.io import SCHEMA_PATH, DesignFileError, dumps, loads
+from core.design.model import Design
+from core.design.examples import EXAMPLES, helix, multiple_points_vs_knots, seed_circle_parametrisation
+from core.design.io import SCHEMA_PATH, DesignFileError, dumps, loads
 
 SCHEMA = json.loads(SCHEMA_PATH.read_text())
 

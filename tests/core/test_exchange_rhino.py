@@ -9,12 +9,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from core.curve import BSplineCurve
-from core.design import CurveObject, Design
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject, Design
 from core.exchange import ExchangeError, MissingLibraryError, export_design, import_design
 from core.exchange.rhino import curve_to_rhino, from_opennurbs_knots, to_opennurbs_knots
-from core.io import dumps, load_design
-from core.knots import generate_knots
+from core.design.io import dumps, load_design
+from core.geometry.knots import generate_knots
 
 r3 = pytest.importorskip("rhino3dm")
 

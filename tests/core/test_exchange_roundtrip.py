@@ -10,11 +10,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core.curve import BSplineCurve
-from core.design import PALETTE, CurveDisplay, CurveObject, Design, SurfaceObject
+from core.geometry.curve import BSplineCurve
+from core.design.model import PALETTE, CurveDisplay, CurveObject, Design, SurfaceObject
 from core.exchange import export_design, import_design
-from core.io import dumps
-from core.surface import BSplineSurface
+from core.design.io import dumps
+from core.geometry.surface import BSplineSurface
 
 pytest.importorskip("rhino3dm")
 pytest.importorskip("ezdxf")

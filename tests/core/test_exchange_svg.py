@@ -12,12 +12,12 @@ from scipy.spatial import cKDTree
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core.curve import BSplineCurve
-from core.design import Camera, CurveObject, Design
+from core.geometry.curve import BSplineCurve
+from core.design.model import Camera, CurveObject, Design
 from core.exchange import ExchangeError, SvgOptions, export_design
 from core.exchange.cubic_approximation import approximate_by_cubics, cubic_points
 from core.exchange.svg import VIEWS, projected_curve, projection
-from core.io import load_design
+from core.design.io import load_design
 from core.ops import to_bezier_segments
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "resources" / "examples").glob("*.json"))

@@ -1,4 +1,4 @@
-"""Interpolation and approximation through points (core.fitting, core.surface_fitting), against
+"""Interpolation and approximation through points (core.construct.fitting, core.construct.surface_fitting), against
 scipy's make_interp_spline / make_lsq_spline / CubicSpline on the same knots."""
 from __future__ import annotations
 
@@ -17,8 +17,8 @@ from core import (
     interpolate_grid,
     loft,
 )
-from core.fitting import PARAMETERIZATIONS, data_parameters
-from core.surface_fitting import averaged_parameters
+from core.construct.fitting import PARAMETERIZATIONS, data_parameters
+from core.construct.surface_fitting import averaged_parameters
 
 
 def helix(count: int) -> np.ndarray:

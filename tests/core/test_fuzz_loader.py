@@ -14,8 +14,8 @@ from typing import Any
 import numpy as np
 import pytest
 
-from core.design import CurveObject, Design
-from core.io import DesignFileError, dumps, load_design, loads
+from core.design.model import CurveObject, Design
+from core.design.io import DesignFileError, dumps, load_design, loads
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "resources" / "examples").glob("*.json"))
 TEXTS = [p.read_bytes() for p in EXAMPLES]

@@ -26,15 +26,15 @@ from core import (
     strong_convex_hulls,
     torsion,
 )
-from core.analysis import arc_length
-from core.constructions import circle
+from core.analysis.differential import arc_length
+from core.construct.conics import circle
 from core.ops import insert_knot, to_bezier_segments
 
 from .strategies import curves
 
 
 def test_core_imports_no_gui_or_vtk() -> None:
-    code = ("import sys, core, core.ops, core.constructions; "
+    code = ("import sys, core, core.ops, core.construct.conics; "
             "bad = [m for m in sys.modules if m.split('.')[0] in "
             "('PyQt6', 'PySide6', 'pyvista', 'pyvistaqt', 'vtk', 'vtkmodules', 'app')]; "
             "print(bad); sys.exit(1 if bad else 0)")
@@ -197,7 +197,7 @@ def test_arc_length_of_circle() -> None:
 
 
 def test_interpolation_passes_through_the_points() -> None:
-    from core.fitting import chord_length_parameters, interpolate
+    from core.construct.fitting import chord_length_parameters, interpolate
 
     t = np.linspace(0, 4 * np.pi, 25)
     pts = np.column_stack([np.cos(t), np.sin(t), 0.2 * t])
@@ -206,7 +206,7 @@ def test_interpolation_passes_through_the_points() -> None:
 
 
 def test_continuity_at_a_knot_is_p_minus_multiplicity() -> None:
-    from core.knots import continuity_at
+    from core.geometry.knots import continuity_at
 
     knots = [0, 0, 0, 0, 0.25, 0.5, 0.5, 0.75, 0.75, 0.75, 1, 1, 1, 1]
     assert [continuity_at(knots, 3, v) for v in (0.25, 0.5, 0.75)] == [2, 1, 0]
@@ -218,7 +218,7 @@ def test_continuity_at_a_knot_is_p_minus_multiplicity() -> None:
 
 
 def test_signed_curvature_of_a_counter_clockwise_circle_is_positive() -> None:
-    from core.analysis import signed_curvature
+    from core.analysis.differential import signed_curvature
 
     u = np.linspace(0, 1, 11)
     np.testing.assert_allclose(signed_curvature(circle(0.5), u), 2.0, atol=1e-10)
@@ -228,7 +228,7 @@ def test_signed_curvature_of_a_counter_clockwise_circle_is_positive() -> None:
 
 @given(curves(modes=("open", "clamped")), st.floats(0.1, 0.9))
 def test_removing_an_inserted_knot_gives_the_curve_back(curve: BSplineCurve, where: float) -> None:
-    from core.editing import remove_knot
+    from core.edit.curve_edits import remove_knot
 
     low, high = curve.domain
     value = low + where * (high - low)
@@ -248,7 +248,7 @@ def test_removing_an_inserted_knot_gives_the_curve_back(curve: BSplineCurve, whe
 
 
 def test_removing_a_needed_knot_keeps_clamped_ends_and_changes_little() -> None:
-    from core.editing import remove_knot
+    from core.edit.curve_edits import remove_knot
 
     c = BSplineCurve(np.array([[0, 0], [1, 3], [2, -1], [3, 3], [4, -1], [5, 2], [6, 0]], float), 3)
     smaller = remove_knot(c, 5)                                     # the middle knot 0.5

@@ -13,9 +13,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from core import BSplineCurve, BSplineSurface
-from core.design import Camera, CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
-from core.examples import EXAMPLES
-from core.io import (
+from core.design.model import Camera, CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
+from core.design.examples import EXAMPLES
+from core.design.io import (
     SCHEMA_PATH,
     DesignFileError,
     design_to_dict,
@@ -193,11 +193,12 @@ NUMBER = re.compile(r"-?\d+(?:\.\d+)?(?:[eE][+-]?\d+)?")
 def assert_same_but_float_noise(committed: str, generated: str, name: str) -> None:
     """The text with every number masked must be identical; the numbers must agree to 1e-12 of
     the file's scale (the interpolation solve differs in the last digits between numpy builds)."""
-    assert NUMBER.sub("#", committed) == NUMBER.sub("#", generated), f"{name} is stale: run python -m core.examples"
+    stale = f"{name} is stale: run python -m core.design.examples"
+    assert NUMBER.sub("#", committed) == NUMBER.sub("#", generated), stale
     old, new = (np.array([float(x) for x in NUMBER.findall(t)]) for t in (committed, generated))
     scale = max(1.0, float(np.abs(new).max(initial=0.0)))
     np.testing.assert_allclose(old, new, rtol=1e-12, atol=1e-12 * scale,
-                               err_msg=f"{name} is stale: run python -m core.examples")
+                               err_msg=f"{name} is stale: run python -m core.design.examples")
 
 
 def test_committed_examples_match_their_generator_and_the_schema() -> None:

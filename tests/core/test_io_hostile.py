@@ -12,10 +12,10 @@ import jsonschema
 import numpy as np
 import pytest
 
-from core.design_arrays import CURVE_ARRAYS, ArrayRefused, numeric_array
-from core.design_limits import drawable_camera
-from core.design_schema import natural_key, published_schema
-from core.io import DesignFileError, load_design, loads, read_design_bytes
+from core.design.arrays import CURVE_ARRAYS, ArrayRefused, numeric_array
+from core.design.limits import drawable_camera
+from core.design.schema import natural_key, published_schema
+from core.design.io import DesignFileError, load_design, loads, read_design_bytes
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "resources" / "examples" / "weight-five.json"
 

@@ -20,8 +20,8 @@ from core import (
     refine_knots,
     remove_knot,
 )
-from core.constructions import circle
-from core.editing import remove_knot as remove_knot_at_index
+from core.construct.conics import circle
+from core.edit.curve_edits import remove_knot as remove_knot_at_index
 
 from .ops_helpers import assert_same_curve, assert_same_surface, interior_value, scale_of
 from .strategies import curves

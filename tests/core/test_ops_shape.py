@@ -23,7 +23,7 @@ from core import (
     split,
     to_bezier,
 )
-from core.sampling import breakpoint_parameters
+from core.geometry.sampling import breakpoint_parameters
 
 from .ops_helpers import assert_same_curve, assert_same_surface, interior_value, scale_of
 from .strategies import curves, random_knots

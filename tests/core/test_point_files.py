@@ -7,7 +7,7 @@ import io
 import numpy as np
 import pytest
 
-from core.point_files import PointFileError, check_point_count, parse_point_lines, read_point_text
+from core.design.point_files import PointFileError, check_point_count, parse_point_lines, read_point_text
 
 
 @pytest.mark.parametrize("width", [2, 3])

@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from core import BSplineCurve
-from core.rational import FAST_WEIGHT_RATIO, rational_basis_derivatives, unstable_spans
+from core.geometry.rational import FAST_WEIGHT_RATIO, rational_basis_derivatives, unstable_spans
 
 from .exact_nurbs import exact_derivatives
 

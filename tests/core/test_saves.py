@@ -12,10 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from core.design import Camera, Design
+from core.design.model import Camera, Design
 from core.errors import DesignSaveError, ReadOnlyTargetError
-from core.examples import EXAMPLES
-from core.io import dumps, load_design, save_design
+from core.design.examples import EXAMPLES
+from core.design.io import dumps, load_design, save_design
 
 DESIGNS = [EXAMPLES[name]() for name in ("seven-point-cubic.json", "helix.json", "surface-modes.json")]
 

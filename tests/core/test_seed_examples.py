@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from core import seed_examples as se
-from core.analysis import curvature
-from core.bezier import bezier_curve
-from core.examples import EXAMPLES
+from core.design import seed_examples as se
+from core.analysis.differential import curvature
+from core.geometry.bezier import bezier_curve
+from core.design.examples import EXAMPLES
 
 
 def curves(design):  # type: ignore[no-untyped-def]
@@ -129,7 +129,7 @@ def test_local_control_changes_only_four_segments() -> None:
 
 
 def test_basis_row_example_keeps_the_u_factor_along_its_row() -> None:
-    from core.surface_basis import surface_point_basis
+    from core.geometry.surface_basis import surface_point_basis
 
     design = se.basis_2d_row()
     surface = design.objects[0].surface

@@ -11,7 +11,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from core import surface_curvatures
-from core.constructions import cylinder, rational_sphere, rational_torus, revolve
+from core.construct.conics import cylinder, rational_sphere, rational_torus, revolve
 
 NEAR_POLES = np.array([0.0, 1e-12, 1e-10, 1e-8, 1e-6, 1e-4, 1e-3, 2e-3, 0.25, 0.5, 1 - 1e-9, 1 - 1e-5, 1.0])
 AROUND = np.linspace(0.0, 1.0, 13)

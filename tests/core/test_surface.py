@@ -86,7 +86,7 @@ def test_normals_are_unit_and_orthogonal_to_the_partials() -> None:
 
 
 def test_rational_sphere_has_constant_curvature_and_pole_normals() -> None:
-    from core.constructions import rational_sphere
+    from core.construct.conics import rational_sphere
 
     sphere = rational_sphere(2.0)
     u = np.linspace(0.01, 0.99, 21)

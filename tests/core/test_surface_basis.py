@@ -8,8 +8,8 @@ import pytest
 from scipy.interpolate import BSpline
 
 from core.errors import PointIndexError
-from core.surface import BSplineSurface
-from core.surface_basis import surface_point_basis
+from core.geometry.surface import BSplineSurface
+from core.geometry.surface_basis import surface_point_basis
 
 RNG = np.random.default_rng(12)
 

@@ -7,7 +7,7 @@ from typing import Any
 
 from PyQt6.QtCore import QObject, pyqtSignal
 
-from core.design import CurveObject
+from core.design.model import CurveObject
 
 
 class CurveOverlay(QObject):

@@ -2,7 +2,7 @@
 along minus the curvature vector, ``scale * kappa(u)`` long, and the envelope through the tips.
 
 The curvature vector is ``kappa N = (C'' - (C'' . T) T) / |C'|^2`` from the curve's exact
-(rational) derivatives, so a tooth's length is ``scale`` times ``core.analysis.curvature``.
+(rational) derivatives, so a tooth's length is ``scale`` times ``core.analysis.differential.curvature``.
 """
 from __future__ import annotations
 
@@ -10,10 +10,10 @@ import numpy as np
 import pyvista as pv
 from PyQt6.QtCore import pyqtSignal
 
-from core.curve import BSplineCurve
-from core.design import CurveObject
-from core.points import pad3
-from core.sampling import span_samples
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject
+from core.geometry.points import pad3
+from core.geometry.sampling import span_samples
 
 from .base import CurveOverlay
 

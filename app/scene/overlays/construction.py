@@ -1,6 +1,6 @@
 """Construction at t: the de Boor triangle of a B-spline or NURBS curve (seed 001; The NURBS
-Book A5.1 specialised to evaluation, ``core.bezier.de_boor``), or de Casteljau's triangle of a
-Bézier curve (A1.3, ``core.bezier.de_casteljau``), drawn level by level and coloured by level,
+Book A5.1 specialised to evaluation, ``core.geometry.bezier.de_boor``), or de Casteljau's triangle of a
+Bézier curve (A1.3, ``core.geometry.bezier.de_casteljau``), drawn level by level and coloured by level,
 with the point C(t), its tangent and the active span's p + 1 control points highlighted."""
 from __future__ import annotations
 
@@ -8,10 +8,10 @@ import numpy as np
 import pyvista as pv
 from PyQt6.QtCore import pyqtSignal
 
-from core.bezier import de_boor, de_casteljau
-from core.curve import BSplineCurve
-from core.design import CurveObject
-from core.points import pad3
+from core.geometry.bezier import de_boor, de_casteljau
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject
+from core.geometry.points import pad3
 
 from .. import style
 from ..meshes import polyline

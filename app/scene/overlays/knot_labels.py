@@ -10,11 +10,11 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
-from core.design import CurveObject
-from core.direction import Direction
-from core.knots import continuity_text, distinct_knots
-from core.points import pad3
-from core.sampling import breakpoint_parameters
+from core.design.model import CurveObject
+from core.geometry.direction import Direction
+from core.geometry.knots import continuity_text, distinct_knots
+from core.geometry.points import pad3
+from core.geometry.sampling import breakpoint_parameters
 
 from .base import CurveOverlay
 

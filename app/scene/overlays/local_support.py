@@ -14,14 +14,14 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.curve import BSplineCurve
-from core.design import CurveObject, SurfaceObject, point_of
-from core.direction import Direction
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject, SurfaceObject, point_of
+from core.geometry.direction import Direction
 from core.errors import SplineError
-from core.points import pad3
-from core.sampling import span_samples
-from core.surface import BSplineSurface
-from core.surface_basis import stored_functions
+from core.geometry.points import pad3
+from core.geometry.sampling import span_samples
+from core.geometry.surface import BSplineSurface
+from core.geometry.surface_basis import stored_functions
 
 from .base import CurveOverlay
 

@@ -13,9 +13,9 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
-from core.curve import BSplineCurve
-from core.design import CurveObject
-from core.sampling import span_samples
+from core.geometry.curve import BSplineCurve
+from core.design.model import CurveObject
+from core.geometry.sampling import span_samples
 
 from ..meshes import set_polyline
 from .base import CurveOverlay

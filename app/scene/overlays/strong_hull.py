@@ -14,9 +14,9 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.design import CurveObject
-from core.hull import Hull, convex_hull
-from core.points import pad3
+from core.design.model import CurveObject
+from core.analysis.hull import Hull, convex_hull
+from core.geometry.points import pad3
 
 from .. import style
 from ..meshes import hull_mesh

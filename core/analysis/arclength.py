@@ -1,0 +1,145 @@
+"""Error-controlled arc length of a curve, and its inverse (the parameter at a given length).
+
+The length is ``integral |C'(u)| du``. The speed is smooth inside a knot span but only as smooth
+as the curve across a knot, so the integral is taken span by span (non-empty spans only), each
+span by adaptive Gauss-Legendre quadrature: an interval is accepted when its 16-node rule and the
+sum of the rules on its two halves agree to the interval's share of the tolerance, otherwise both
+halves are refined further. All intervals of one refinement level are evaluated in one vectorised
+call. The accepted intervals form a partition whose cumulative lengths
+:func:`parameter_at_length` inverts by safeguarded Newton iteration (the derivative of the length
+is the speed).
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from core.errors import ParameterError
+
+if TYPE_CHECKING:
+    from core.geometry.curve import BSplineCurve
+
+FloatArray = NDArray[np.float64]
+
+_NODES, _WEIGHTS = np.polynomial.legendre.leggauss(16)
+# Intervals narrower than this fraction of the domain are accepted as they are: only a cusp
+# (speed 0, a square-root singularity of the integrand) drives the bisection this far.
+_MIN_WIDTH = 1e-12
+_MAX_LEVELS = 60
+_NEWTON_STEPS = 60
+
+
+def _gauss(curve: "BSplineCurve", low: FloatArray, high: FloatArray) -> FloatArray:
+    """16-node Gauss-Legendre integral of the speed over each ``[low_i, high_i]``."""
+    half = 0.5 * (high - low)
+    params = (0.5 * (low + high))[:, None] + half[:, None] * _NODES[None, :]
+    speed = np.linalg.norm(curve.derivatives(params.ravel(), 1)[1], axis=1)
+    return half * (speed.reshape(low.size, -1) @ _WEIGHTS)
+
+
+def length_partition(curve: "BSplineCurve", rel_tol: float = 1e-12) -> tuple[FloatArray, FloatArray]:
+    """Breakpoints ``b`` (K+1,) refining the non-empty spans and the cumulative length at each.
+
+    Every piece ``[b_i, b_i+1]`` is integrated to its share ``rel_tol * width / domain width`` of
+    the total; ``cumulative[-1]`` is the arc length.
+    """
+    basis = curve.span_basis
+    low, high = basis.low, basis.low + basis.width
+    domain_width = float(high[-1] - low[0])
+    whole = _gauss(curve, low, high)
+    estimate = float(whole.sum())
+    done_low: list[FloatArray] = []
+    done_high: list[FloatArray] = []
+    done_len: list[FloatArray] = []
+    for _ in range(_MAX_LEVELS):
+        mid = 0.5 * (low + high)
+        left, right = _gauss(curve, low, mid), _gauss(curve, mid, high)
+        refined = left + right
+        estimate += float(np.sum(refined - whole))
+        share = rel_tol * max(estimate, np.finfo(float).tiny) * (high - low) / domain_width
+        accept = (np.abs(refined - whole) <= share) | (high - low < _MIN_WIDTH * domain_width)
+        done_low += [low[accept], mid[accept]]
+        done_high += [mid[accept], high[accept]]
+        done_len += [left[accept], right[accept]]
+        todo = ~accept
+        if not np.any(todo):
+            break
+        low = np.concatenate([low[todo], mid[todo]])
+        high = np.concatenate([mid[todo], high[todo]])
+        whole = np.concatenate([left[todo], right[todo]])
+    else:  # the level cap: keep the best estimates of what is left
+        done_low += [low]
+        done_high += [high]
+        done_len += [whole]
+    starts = np.concatenate(done_low)
+    order = np.argsort(starts, kind="stable")
+    pieces = np.concatenate(done_len)[order]
+    breaks = np.append(starts[order], np.concatenate(done_high)[order][-1])
+    return breaks, np.concatenate([[0.0], np.cumsum(pieces)])
+
+
+def arc_length(curve: "BSplineCurve", rel_tol: float = 1e-12) -> float:
+    """Length of the curve over its domain, to ``rel_tol`` relative error.
+
+    Examples
+    --------
+    >>> from core.construct.conics import circle
+    >>> round(arc_length(circle(1.0)) / np.pi, 12)
+    2.0
+    """
+    return float(length_partition(curve, rel_tol)[1][-1])
+
+
+def parameter_at_length(curve: "BSplineCurve", s: ArrayLike, rel_tol: float = 1e-12) -> FloatArray:
+    """Parameters ``u`` with ``length(C, domain start .. u) = s``, vectorised over ``s``.
+
+    ``s`` must lie in ``[0, arc_length(curve)]`` (values within a rounding error of the ends
+    are snapped); where the speed vanishes on an interval, the smallest such parameter is returned.
+    """
+    lengths = np.atleast_1d(np.asarray(s, dtype=float))
+    breaks, cumulative = length_partition(curve, rel_tol)
+    total = float(cumulative[-1])
+    slack = 4 * np.finfo(float).eps * max(total, 1.0)
+    if lengths.size and not (np.all(np.isfinite(lengths)) and lengths.min() >= -slack
+                             and lengths.max() <= total + slack):
+        raise ParameterError(f"s: arc lengths must lie in [0, {total!r}] (the curve's length), "
+                             f"got values in [{lengths.min()!r}, {lengths.max()!r}]")
+    target = np.clip(lengths.ravel(), 0.0, total)
+    piece = np.clip(np.searchsorted(cumulative, target, side="right") - 1, 0, breaks.size - 2)
+    return _invert(curve, breaks, cumulative, piece, target).reshape(lengths.shape)
+
+
+def _invert(curve: "BSplineCurve", breaks: FloatArray, cumulative: FloatArray,
+            piece: NDArray[np.intp], target: FloatArray) -> FloatArray:
+    """Safeguarded Newton on ``g(u) = cumulative[piece] + length(b_piece .. u) - target``: a
+    step that leaves the bracket of the root becomes a bisection; done when the residual or the
+    step is at rounding level, or the bracket has closed."""
+    eps = np.finfo(float).eps
+    tol = 8 * eps * max(float(cumulative[-1]), np.finfo(float).tiny)
+    start, lo, hi = breaks[piece], breaks[piece].copy(), breaks[piece + 1].copy()
+    base, span_length = cumulative[piece], np.diff(cumulative)[piece]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        fraction = np.where(span_length > 0, (target - base) / span_length, 0.0)
+    u = lo + np.clip(fraction, 0.0, 1.0) * (hi - lo)
+    active = np.ones(u.shape, dtype=bool)
+    for _ in range(_NEWTON_STEPS):
+        idx = np.flatnonzero(active)
+        if idx.size == 0:
+            break
+        ui = u[idx]
+        g = base[idx] + _gauss(curve, start[idx], ui) - target[idx]
+        speed = np.linalg.norm(curve.derivatives(ui, 1)[1], axis=1)
+        lo[idx] = np.where(g < 0, ui, lo[idx])
+        hi[idx] = np.where(g > 0, ui, hi[idx])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            step = ui - g / speed
+        inside = np.isfinite(step) & (step > lo[idx]) & (step < hi[idx])
+        u[idx] = np.where(inside, step, 0.5 * (lo[idx] + hi[idx]))
+        scale = 4 * eps * np.maximum(np.abs(ui), np.abs(hi[idx] - lo[idx]))
+        converged = ((np.abs(g) <= tol) | (np.abs(step - ui) <= scale)
+                     | (hi[idx] - lo[idx] <= 4 * eps * np.abs(ui)))
+        u[idx[converged]] = ui[converged]
+        active[idx[converged]] = False
+    return u

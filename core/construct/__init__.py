@@ -1,0 +1,1 @@
+"""Curves and surfaces built from data or classic forms: fitting, cubics, conics."""

@@ -1,0 +1,361 @@
+"""Design files: versioned JSON, validated against ``resources/schema`` and then by the core
+constructors and the representable range, written atomically with a backup.
+
+Loading is all or nothing: :func:`load_design` either returns a complete :class:`Design` that
+can be drawn or raises :class:`DesignFileError`, whose ``errors`` list names each place, e.g.
+``objects[2].weights[5]: must be > 0, got -1.0``, in natural order, at most ``MAX_ERRORS``. A file
+of a newer version is refused; an older version is migrated (see :data:`MIGRATIONS`).
+
+The pipeline: read a regular file with the size cap enforced while reading
+(:func:`read_design_bytes`) -> text to a JSON tree (:mod:`core.design.json_text`: BOM, duplicate keys,
+syntax with line and column) -> migrate -> numeric arrays with numpy (:mod:`core.design.arrays`)
+and the rest against the schema (:mod:`core.design.schema`) -> core constructors -> the
+representable range (:mod:`core.design.limits`).
+
+Format (version 2)::
+
+    {"format": "knotwork-design", "version": 2, "description": "..."?, "knot_convention": "...",
+     "camera": {...} | null,
+     "objects": [{"type": "curve", "name": ..., "degree": 3, "mode": "clamped",
+                  "control_points": [[x, y, z], ...], "weights": [...]?, "knots": [...]?,
+                  "display": {...}}, ...]}
+
+Floats are written with ``repr`` (shortest round-trip form), so save -> load -> save is
+byte-identical.
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+import stat
+from dataclasses import asdict, fields, replace
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from .atomic_save import write_atomically
+from core.geometry.curve import BSplineCurve
+from .model import (
+    Camera,
+    CurveDisplay,
+    CurveObject,
+    Design,
+    DesignObject,
+    DisplayError,
+    SurfaceDisplay,
+    SurfaceObject,
+)
+from .arrays import object_arrays
+from .limits import MAX_COORDINATE, MAX_OBJECTS, camera_errors, object_limit_errors
+from .schema import MAX_ERRORS, SCHEMA_PATH, path_text, schema_errors, sorted_errors
+from core.errors import DesignFileError, DesignSaveError, RadiusError, ReadOnlyTargetError, SplineError
+from .json_text import cut, parse_json, shown
+from core.geometry.surface import BSplineSurface
+
+__all__ = ["DesignFileError", "DesignSaveError", "ReadOnlyTargetError", "SCHEMA_PATH", "MAX_ERRORS",
+           "design_to_dict", "dumps", "save_design", "saveable", "parse_json", "loads", "load_design",
+           "validate_file", "design_from_dict", "path_text"]
+
+FORMAT = "knotwork-design"
+VERSION = 2
+MAX_BYTES = 64 * 1024 * 1024
+KNOT_CONVENTION = ("full NURBS Book knot vectors: n + p + 1 knots per direction for n stored control "
+                   "points; a closed direction stores its n user points and n + 2p + 1 knots")
+
+
+# ---------------------------------------------------------------------------- writing
+def design_to_dict(design: Design) -> dict[str, Any]:
+    description = {"description": design.description} if design.description else {}
+    return {
+        "format": FORMAT,
+        "version": VERSION,
+        **description,
+        "knot_convention": KNOT_CONVENTION,
+        "camera": None if design.camera is None else {
+            "position": list(map(float, design.camera.position)),
+            "focal_point": list(map(float, design.camera.focal_point)),
+            "view_up": list(map(float, design.camera.view_up))},
+        "objects": [object_to_dict(o) for o in design.objects],
+    }
+
+
+def object_to_dict(obj: DesignObject) -> dict[str, Any]:
+    if isinstance(obj, CurveObject):
+        g: Any = obj.curve
+        out: dict[str, Any] = {"type": "curve", "name": obj.name, "degree": g.degree, "mode": g.mode,
+                               "control_points": g.control_points.tolist()}
+        if np.any(g.weights != 1):
+            out["weights"] = g.weights.tolist()
+        if not g.knots_generated:
+            out["knots"] = g.knots.tolist()
+    else:
+        g = obj.surface
+        out = {"type": "surface", "name": obj.name, "degree": list(g.degree), "mode": list(g.mode),
+               "control_points": g.control_net.tolist()}
+        if np.any(g.weights != 1):
+            out["weights"] = g.weights.tolist()
+        if not all(g.knots_generated):
+            out["knots"] = [None if gen else k.tolist() for gen, k in zip(g.knots_generated, g.knots)]
+    display = asdict(obj.display)
+    if display.get("radii") is None:
+        display.pop("radii", None)
+    else:
+        display["radii"] = [float(r) for r in display["radii"]]
+    for key in ("tube_radius", "opacity"):
+        if key in display:
+            display[key] = float(display[key])
+    out["display"] = display
+    return out
+
+
+def _format(value: Any, depth: int = 0) -> str:
+    pad, inner = "  " * depth, "  " * (depth + 1)
+    if isinstance(value, dict):
+        if not value:
+            return "{}"
+        items = [f"{inner}{json.dumps(k)}: {_format(v, depth + 1)}" for k, v in value.items()]
+        return "{\n" + ",\n".join(items) + "\n" + pad + "}"
+    if isinstance(value, list):
+        if all(not isinstance(v, (list, dict)) for v in value):
+            return "[" + ", ".join(json.dumps(v, allow_nan=False) for v in value) + "]"
+        return "[\n" + ",\n".join(inner + _format(v, depth + 1) for v in value) + "\n" + pad + "]"
+    return json.dumps(value, allow_nan=False)
+
+
+def dumps(design: Design) -> str:
+    """The file text of a design (deterministic; floats in shortest round-trip form)."""
+    return _format(design_to_dict(design)) + "\n"
+
+
+def saveable(design: Design) -> tuple[Design, list[str]]:
+    """The design as it can be written, and notes on what had to change: a camera that is not
+    finite or cannot draw (a view can produce one) is dropped, so nothing the view does makes a
+    design unsaveable; the view is fitted when the file is opened."""
+    cam = design.camera
+    if cam is None:
+        return design, []
+    problems = camera_errors({"position": list(cam.position), "focal_point": list(cam.focal_point),
+                              "view_up": list(cam.view_up)})
+    if not problems:
+        return design, []
+    return replace(design, camera=None), [f"{problems[0]}; the camera was not saved (the view is fitted on open)"]
+
+
+def save_design(design: Design, path: str | os.PathLike[str], backup: bool = True,
+                overwrite_read_only: bool = False) -> list[str]:
+    """Write ``design`` atomically (:func:`core.design.atomic_save.write_atomically`): a temporary file
+    renamed over the target, the previous file kept as ``<name>.bak`` (also by a rename), the
+    old file's mode kept, a symbolic link followed to its target.
+
+    Returns notes on what could not be saved as it was (a non-finite camera). Raises
+    :class:`ReadOnlyTargetError` for a read-only file unless ``overwrite_read_only`` (ask the
+    user, then retry with it), and :class:`DesignSaveError` for every other failure; both are
+    ``OSError`` subclasses.
+    """
+    design, notes = saveable(design)
+    try:
+        data = dumps(design).encode("utf-8")
+    except (ValueError, TypeError, RecursionError) as exc:
+        raise DesignSaveError(path, f"the design cannot be written as JSON: {exc}") from exc
+    write_atomically(path, data, backup=backup, overwrite_read_only=overwrite_read_only)
+    return notes
+
+
+# ---------------------------------------------------------------------------- reading
+def _migrate_1_to_2(data: dict[str, Any]) -> dict[str, Any]:
+    """Version 1 (the preview format) kept an object's colour at the top level as [r, g, b]
+    floats in 0..1 and had no display block. Malformed parts are passed on unchanged for the
+    schema to name."""
+    out = dict(data, version=2)
+    if not isinstance(data.get("objects"), list):
+        return out
+    objects = []
+    for obj in data["objects"]:
+        if isinstance(obj, dict) and "color" in obj and isinstance(obj.get("display", {}), dict):
+            obj = dict(obj)
+            rgb = obj.pop("color")
+            display = dict(obj.get("display", {}))
+            if isinstance(rgb, list) and len(rgb) == 3 and all(
+                    isinstance(c, (int, float)) and not isinstance(c, bool) and math.isfinite(c) for c in rgb):
+                display["color"] = "#" + "".join(f"{int(round(min(max(c, 0), 1) * 255)):02x}" for c in rgb)
+            obj["display"] = display
+        objects.append(obj)
+    out["objects"] = objects
+    return out
+
+
+MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _migrate_1_to_2}
+
+
+def migrate(data: Any) -> dict[str, Any]:
+    """Bring a parsed file to the current version, or refuse it with a reason."""
+    if not isinstance(data, dict):
+        raise DesignFileError([f"file: must be a JSON object, got {type(data).__name__}"])
+    if data.get("format") != FORMAT:
+        raise DesignFileError([f"format: must be {FORMAT!r}, got {shown(data.get('format'))}"])
+    version = data.get("version")
+    if isinstance(version, bool) or not isinstance(version, int):
+        raise DesignFileError([f"version: must be an integer, got {shown(version)}"])
+    if version > VERSION:
+        raise DesignFileError([f"version: this file is format version {cut(str(version))}, newer than this "
+                               f"Knotwork reads (up to {VERSION}); please update Knotwork"])
+    if version < 1:
+        raise DesignFileError([f"version: must be >= 1, got {cut(str(version))}"])
+    while version < VERSION:
+        data = MIGRATIONS[version](data)
+        version = data["version"]
+    return data
+
+
+def _file_field(message: str) -> str:
+    """Core messages name constructor arguments; map them to the file's field names."""
+    for core_name, file_name in (("[u]", "[0]"), ("[v]", "[1]"), ("control_net", "control_points")):
+        head, sep, tail = message.partition(":")
+        message = head.replace(core_name, file_name) + sep + tail
+    return message
+
+
+def object_from_dict(data: dict[str, Any], arrays: dict[str, Any] | None = None) -> DesignObject:
+    """Build one object; ``arrays`` holds its numeric fields already converted (design_arrays)."""
+    arrays = arrays or {}
+    points = arrays.get("control_points", data["control_points"])
+    weights = arrays.get("weights", data.get("weights"))
+    if data["type"] == "curve":
+        curve = BSplineCurve(points, data["degree"], knots=arrays.get("knots", data.get("knots")),
+                             weights=weights, mode=data["mode"])
+        display_data = dict(data.get("display", {}))
+        if "display.radii" in arrays:
+            display_data["radii"] = arrays["display.radii"]
+        display = CurveDisplay(**_display_args(CurveDisplay, display_data))
+        return CurveObject(data["name"], curve, display)
+    knots = data.get("knots")
+    if knots is not None:
+        knots = tuple(arrays.get(f"knots[{i}]", k) for i, k in enumerate(knots))
+    surface = BSplineSurface(points, tuple(data["degree"]), knots=knots, weights=weights, mode=tuple(data["mode"]))
+    display_s = SurfaceDisplay(**_display_args(SurfaceDisplay, data.get("display", {})))
+    return SurfaceObject(data["name"], surface, display_s)
+
+
+def _display_args(cls: type, data: dict[str, Any]) -> dict[str, Any]:
+    """Display fields as the dataclass wants them: JSON's 32.0 is the integer 32, radii a tuple,
+    other numbers finite floats in range."""
+    names = {f.name for f in fields(cls)}
+    args = {k: v for k, v in data.items() if k in names}
+    if isinstance(args.get("samples_per_span"), float):
+        args["samples_per_span"] = int(args["samples_per_span"])         # the schema checked it is integral
+    if "radii" in args and args["radii"] is not None:
+        args["radii"] = tuple(np.asarray(args["radii"], float).tolist())
+    for key in ("tube_radius", "opacity"):
+        if key in args:
+            try:
+                value = float(args[key])
+            except OverflowError:
+                value = math.inf
+            if not (math.isfinite(value) and abs(value) <= MAX_COORDINATE):
+                error = RadiusError if key == "tube_radius" else DisplayError
+                raise error(f"display.{key}: must be a finite number of at most {MAX_COORDINATE:g}, "
+                            f"got {shown(args[key])}")
+            args[key] = value
+    return args
+
+
+def _array_errors(data: dict[str, Any]) -> tuple[list[dict[str, Any]], list[str]]:
+    objects = data.get("objects")
+    if not isinstance(objects, list):
+        return [], []
+    converted, errors = [], []
+    for i, item in enumerate(objects):
+        arrays, problems = object_arrays(item, f"objects[{i}]") if isinstance(item, dict) else ({}, [])
+        converted.append(arrays)
+        errors += problems
+        if len(errors) >= MAX_ERRORS:
+            break
+    return converted, errors
+
+
+def _build_objects(data: dict[str, Any], arrays: list[dict[str, Any]]) -> tuple[list[DesignObject], list[str]]:
+    objects: list[DesignObject] = []
+    problems: list[str] = []
+    seen: dict[str, int] = {}
+    for i, item in enumerate(data["objects"]):
+        try:
+            obj = object_from_dict(item, arrays[i])
+        except SplineError as exc:
+            problems.append(f"objects[{i}].{_file_field(str(exc))}")
+            continue
+        if obj.name in seen:
+            problems.append(f"objects[{i}].name: {cut(repr(obj.name))} is already used by objects[{seen[obj.name]}]")
+        seen[obj.name] = i
+        problems += object_limit_errors(obj, f"objects[{i}]")
+        objects.append(obj)
+    return objects, problems
+
+
+def design_from_dict(data: Any) -> Design:
+    """Validate and build a design from parsed JSON; raises DesignFileError listing problems."""
+    data = migrate(data)
+    count = len(data["objects"]) if isinstance(data.get("objects"), list) else 0
+    if count > MAX_OBJECTS:                  # refused before validating each of them
+        raise DesignFileError([f"objects: must have at most {MAX_OBJECTS} entries, got {count:,}"])
+    arrays, problems = _array_errors(data)
+    problems += schema_errors(data)
+    cam = data.get("camera")
+    if isinstance(cam, dict) and not any(p.startswith("camera") for p in problems):
+        problems += camera_errors(cam)
+    if problems:
+        raise DesignFileError(sorted_errors(problems))
+    objects, problems = _build_objects(data, arrays)
+    if problems:
+        raise DesignFileError(sorted_errors(problems))
+    camera = None if cam is None else Camera(*(tuple(float(x) for x in cam[k])  # type: ignore[arg-type]
+                                              for k in ("position", "focal_point", "view_up")))
+    return Design(tuple(objects), camera, data.get("description", ""))
+
+
+def loads(text: str | bytes) -> Design:
+    """A design from file text. Errors of the text say their line and column; errors found in
+    the tree name their field instead (``objects[0].control_points[3][1]: ...``)."""
+    return design_from_dict(parse_json(text))
+
+
+def read_design_bytes(path: str | os.PathLike[str], limit: int = MAX_BYTES) -> bytes:
+    """The bytes of a regular file of at most ``limit`` bytes. The limit holds while reading (a
+    device such as /dev/zero reports size 0), and a FIFO is refused without waiting for a writer."""
+    p = Path(path)
+    try:
+        fd = os.open(p, os.O_RDONLY | os.O_NONBLOCK)
+    except FileNotFoundError:
+        raise DesignFileError([f"file: {p} does not exist"]) from None
+    except IsADirectoryError:
+        raise DesignFileError([f"file: {p} is a folder, not a design file"]) from None
+    except OSError as exc:
+        raise DesignFileError([f"file: cannot read {p}: {exc.strerror}"]) from None
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        os.close(fd)
+        what = "a folder, not a design file" if stat.S_ISDIR(mode) else "not a regular file (a device, FIFO or socket)"
+        raise DesignFileError([f"file: {p} is {what}"])
+    with os.fdopen(fd, "rb") as handle:
+        try:
+            raw = handle.read(limit + 1)
+        except OSError as exc:
+            raise DesignFileError([f"file: cannot read {p}: {exc.strerror}"]) from None
+    if len(raw) > limit:
+        raise DesignFileError([f"file: larger than the {limit // 2**20} MB a design may have"])
+    return raw
+
+
+def load_design(path: str | os.PathLike[str]) -> Design:
+    """Read a design file (all or nothing)."""
+    return loads(read_design_bytes(path))
+
+
+def validate_file(path: str | os.PathLike[str]) -> list[str]:
+    """Every problem of a file (empty when it loads)."""
+    try:
+        load_design(path)
+    except DesignFileError as exc:
+        return exc.errors
+    return []

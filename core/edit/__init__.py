@@ -1,0 +1,1 @@
+"""Edits an editor makes to a net (points, rows, one direction), as functions returning new values."""

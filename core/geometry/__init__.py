@@ -1,0 +1,1 @@
+"""Curves and surfaces as values: basis functions, knots, evaluation, caches."""

@@ -1,0 +1,164 @@
+"""B-spline basis functions and their derivatives, vectorised over parameters.
+
+Implements The NURBS Book Algorithms A2.2 (BasisFuns) and A2.3 (DersBasisFuns) with every
+parameter processed at once: the inner loops run over the degree (at most 10), the numpy
+operations over all parameters. The Cox-de Boor convention 0/0 := 0 never needs a special case
+here, because every denominator is a difference of knots bracketing a non-empty span.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+from numpy.typing import ArrayLike, NDArray
+
+from core.errors import KnotCountError, ParameterError, describe
+from .knots import check_degree, check_knots, find_spans
+from .validation import check_order, is_complex
+
+FloatArray = NDArray[np.float64]
+
+
+def local_basis(knots: FloatArray, degree: int, spans: NDArray[np.intp],
+                params: FloatArray) -> FloatArray:
+    """Non-zero basis values ``N_{i-p+k,p}(u)``, ``k = 0..p``, as an (m, p+1) array (A2.2)."""
+    p = degree
+    m = params.shape[0]
+    values = np.zeros((m, p + 1))
+    values[:, 0] = 1.0
+    left = np.empty((p + 1, m))
+    right = np.empty((p + 1, m))
+    for j in range(1, p + 1):
+        left[j] = params - knots[spans + 1 - j]
+        right[j] = knots[spans + j] - params
+        saved = np.zeros(m)
+        for r in range(j):
+            temp = values[:, r] / (right[r + 1] + left[j - r])
+            values[:, r] = saved + right[r + 1] * temp
+            saved = left[j - r] * temp
+        values[:, j] = saved
+    return values
+
+
+def local_basis_derivatives(knots: FloatArray, degree: int, spans: NDArray[np.intp],
+                            params: FloatArray, order: int) -> FloatArray:
+    """Non-zero basis functions and derivatives as an (order+1, m, p+1) array (A2.3).
+
+    ``result[k, :, j]`` is the k-th derivative of ``N_{i-p+j,p}`` at each parameter; orders
+    above ``p`` are zero.
+    """
+    p = degree
+    m = params.shape[0]
+    ndu = np.empty((p + 1, p + 1, m))
+    ndu[0, 0] = 1.0
+    left = np.empty((p + 1, m))
+    right = np.empty((p + 1, m))
+    for j in range(1, p + 1):
+        left[j] = params - knots[spans + 1 - j]
+        right[j] = knots[spans + j] - params
+        saved = np.zeros(m)
+        for r in range(j):
+            ndu[j, r] = right[r + 1] + left[j - r]          # lower triangle: knot differences
+            temp = ndu[r, j - 1] / ndu[j, r]
+            ndu[r, j] = saved + right[r + 1] * temp           # upper triangle: basis values
+            saved = left[j - r] * temp
+        ndu[j, j] = saved
+    ders = np.zeros((order + 1, m, p + 1))
+    for j in range(p + 1):
+        ders[0, :, j] = ndu[j, p]
+    top = min(order, p)
+    a = np.zeros((2, p + 1, m))
+    for r in range(p + 1):
+        s1, s2 = 0, 1
+        a[0, 0] = 1.0
+        for k in range(1, top + 1):
+            d = np.zeros(m)
+            rk, pk = r - k, p - k
+            if r >= k:
+                a[s2, 0] = a[s1, 0] / ndu[pk + 1, rk]
+                d = a[s2, 0] * ndu[rk, pk]
+            j1 = 1 if rk >= -1 else -rk
+            j2 = k - 1 if r - 1 <= pk else p - r
+            for j in range(j1, j2 + 1):
+                a[s2, j] = (a[s1, j] - a[s1, j - 1]) / ndu[pk + 1, rk + j]
+                d = d + a[s2, j] * ndu[rk + j, pk]
+            if r <= pk:
+                a[s2, k] = -a[s1, k - 1] / ndu[pk + 1, r]
+                d = d + a[s2, k] * ndu[r, pk]
+            ders[k, :, r] = d
+            s1, s2 = s2, s1
+    factor = float(p)
+    for k in range(1, top + 1):
+        ders[k] *= factor
+        factor *= p - k
+    return ders
+
+
+def check_params(params: ArrayLike, low: float, high: float, name: str = "params") -> FloatArray:
+    """Parameters as a 1-D float array, each finite and inside ``[low, high]``.
+
+    Values within a few rounding errors of an end (as ``linspace`` produces) are snapped onto it.
+    """
+    if is_complex(params):
+        raise ParameterError(f"{name}: must be real numbers, got {describe(params)}")
+    try:
+        u = np.atleast_1d(np.asarray(params, dtype=float))
+    except (TypeError, ValueError, OverflowError):
+        raise ParameterError(f"{name}: must be real numbers, got {describe(params)}") from None
+    if u.ndim != 1:
+        raise ParameterError(f"{name}: must be a number or a 1-D array, got shape {u.shape}")
+    if u.size == 0:
+        return u
+    bad = np.flatnonzero(~np.isfinite(u))
+    if bad.size:
+        raise ParameterError(f"{name}[{bad[0]}]: must be finite, got {u[bad[0]]}")
+    slack = 4 * np.finfo(float).eps * max(abs(low), abs(high), high - low)
+    lo, hi = float(u.min()), float(u.max())
+    if lo < low - slack or hi > high + slack:
+        i = int(np.argmin(u)) if lo < low - slack else int(np.argmax(u))
+        raise ParameterError(
+            f"{name}[{i}]: must lie in the domain [{low}, {high}], got {u[i]}")
+    if lo < low or hi > high:
+        u = np.clip(u, low, high)
+    return u
+
+
+def basis_functions(knots: ArrayLike, degree: int, params: ArrayLike,
+                    derivative: int = 0) -> sp.csr_matrix:
+    """Sparse (m, n) matrix of ``N_{i,p}^(derivative)(u_j)`` for the full knot vector ``knots``.
+
+    ``n = len(knots) - degree - 1``; the knot vector is validated like a curve's
+    (:func:`core.geometry.knots.check_knots`). Parameters must lie in the domain ``[t_p, t_n]``; interior
+    knots take the right limit, the domain end the left limit of the last span. Each row has at
+    most ``p + 1`` non-zeros (local support).
+
+    Examples
+    --------
+    NURBS Book Ex. 2.3:
+
+    >>> B = basis_functions([0, 0, 0, 1, 2, 3, 4, 4, 5, 5, 5], 2, [2.5]).toarray()
+    >>> B[0, 2:5].tolist()
+    [0.125, 0.75, 0.125]
+    """
+    p = check_degree(degree)
+    size = np.size(knots) if not isinstance(knots, (str, bytes)) else 0
+    n = size - p - 1
+    if n < p + 1:
+        raise KnotCountError(f"knots: degree {p} needs at least 2(p + 1) = {2 * p + 2} knots "
+                             f"(n >= p + 1 basis functions), got {size}")
+    t = check_knots(knots, n, p)
+    derivative = check_order(derivative, "derivative")
+    u = check_params(params, t[p], t[n])
+    spans = find_spans(t, p, n, u)
+    if derivative == 0:
+        values = local_basis(t, p, spans, u)
+    else:
+        values = local_basis_derivatives(t, p, spans, u, derivative)[derivative]
+    return assemble(values, spans, p, n)
+
+
+def assemble(values: FloatArray, spans: NDArray[np.intp], degree: int, n: int) -> sp.csr_matrix:
+    """CSR matrix (m, n) from local values (m, p+1) at columns ``span - p + k``."""
+    m = values.shape[0]
+    cols = (spans - degree)[:, None] + np.arange(degree + 1)
+    indptr = np.arange(0, m * (degree + 1) + 1, degree + 1)
+    return sp.csr_matrix((values.ravel(), cols.ravel(), indptr), shape=(m, n))
