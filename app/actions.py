@@ -1,182 +1,229 @@
-"""Menus, toolbar and shortcuts of the main window (platform-standard keys, tooltips).
+"""Actions declared as data: one table gives the menus, the toolbar, the shortcuts, the tooltips,
+the greying-out of what cannot run, and the F1 keys page.
 
-:func:`build_menus` takes what the actions act on (typed collaborators, gathered in
-:class:`MenuTargets`) and returns what it built (:class:`Menus`); it writes nothing onto the
-window but the actions themselves (so their shortcuts work wherever the focus is).
+A feature declares each of its commands as an :class:`ActionSpec` — where it goes in the menus,
+its text, shortcut and tooltip, and the :class:`Rule` under which it can run ("needs a curve").
+:class:`ActionTable` turns the specs into QActions on the window (so their shortcuts work
+wherever the focus is), builds the menus in :data:`MENU_ORDER` with a separator between sections,
+and keeps every action enabled exactly when its rule holds (napari's action manager and
+orange-canvas-core work the same way). A disabled action cannot be triggered, so no command has
+to run and then refuse for want of a selection.
 """
 from __future__ import annotations
 
+import html
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any, Callable, Protocol
+from typing import Any, Callable
 
-from PyQt6.QtGui import QAction, QKeySequence, QUndoStack
-from PyQt6.QtWidgets import QDockWidget, QMainWindow, QMenu, QMenuBar
+from PyQt6.QtCore import QObject
+from PyQt6.QtGui import QAction, QKeySequence
+from PyQt6.QtWidgets import QMainWindow, QMenu
 
-from .exchange_actions import ExchangeActions
-from .files import FileController
-from .interaction.shortcuts import DocumentShortcuts
-from .object_edits import ObjectEdits
-from .operations import CurveOperations
-from .panels.add_dialog import KINDS
-from .panels.objects import ObjectsPanel
-from .surface_operations import SurfaceOperations
+from .editor import SubmenuSpec
+from .model.document import Document
 
 Std = QKeySequence.StandardKey
+Shortcut = str | QKeySequence.StandardKey | tuple[Any, ...] | None
+
+#: the menu bar, in order (a menu path's first part names one of these)
+MENU_ORDER = ("File", "Edit", "Add", "Curve", "Surface", "View", "Help")
+#: the mnemonic of each top-level menu
+MENU_TITLES = {"File": "&File", "Edit": "&Edit", "Add": "&Add", "Curve": "&Curve", "Surface": "&Surface",
+               "View": "&View", "Help": "&Help"}
 
 
-class ViewTargets(Protocol):
-    def set_view(self, name: str) -> None: ...
-    def fit_view(self) -> None: ...
-    def set_two_d(self, on: bool) -> None: ...
-    def set_grid(self, on: bool) -> None: ...
+@dataclass(frozen=True)
+class Rule:
+    """When an action can run: ``test(doc)``; ``name`` says it in the keys page ("a curve")."""
+
+    name: str
+    test: Callable[[Document], bool]
+
+
+def _dimensions(doc: Document) -> int:
+    obj = doc.selected_object()
+    return 0 if obj is None else len(obj.directions)
+
+
+ALWAYS = Rule("", lambda doc: True)
+OBJECT = Rule("a selected object", lambda doc: doc.selected_object() is not None)
+CURVE = Rule("a selected curve", lambda doc: _dimensions(doc) == 1)
+SURFACE = Rule("a selected surface", lambda doc: _dimensions(doc) == 2)
+POINT = Rule("a selected point", lambda doc: doc.selected_object() is not None and bool(doc.selected_points))
+OBJECTS = Rule("objects in the design", lambda doc: bool(doc.ids()))
 
 
 @dataclass
-class MenuTargets:
-    files: FileController
-    undo: QUndoStack
-    edits: ObjectEdits
-    exchange: ExchangeActions
-    operations: CurveOperations
-    surface_operations: SurfaceOperations
-    objects: ObjectsPanel
-    view: ViewTargets
-    docks: list[QDockWidget]
-    about: Callable[[], None]
-    show_help: Callable[[], None]
+class ActionSpec:
+    """One command of the editor, as data.
+
+    ``menu`` is a path ("Curve", "Surface/From Curves"); ``section`` groups actions between
+    separators within a menu; ``run`` is called bare (or with the checked state when
+    ``checkable``); ``qaction`` adopts an action made elsewhere (the undo stack's Undo, a dock's
+    toggle) so it is placed and described like the others.
+    """
+
+    id: str
+    menu: str
+    text: str
+    run: Callable[..., Any] | None = None
+    shortcut: Shortcut = None
+    tip: str = ""
+    enabled_when: Rule | None = ALWAYS
+    checkable: bool = False
+    section: str = ""
+    toolbar: bool = False
+    qaction: QAction | None = None
+    #: more shortcuts for the same action (Redo: Ctrl+Shift+Z and Ctrl+Y)
+    more_shortcuts: tuple[Shortcut, ...] = field(default_factory=tuple)
+
+    @property
+    def plain_text(self) -> str:
+        return self.text.replace("&", "").replace("…", "")
 
 
-@dataclass
-class Menus:
-    recent: QMenu
-    add: QMenu
-    two_d: QAction
-    grid: QAction
-    by_menu: dict[str, list[QAction]] = field(default_factory=dict)
+def key_sequences(spec: ActionSpec) -> list[QKeySequence]:
+    """Every key sequence of an action (a standard key may bind several, or none here)."""
+    out: list[QKeySequence] = []
+    for shortcut in (spec.shortcut, *spec.more_shortcuts):
+        if shortcut is None:
+            continue
+        if isinstance(shortcut, QKeySequence.StandardKey):
+            out += QKeySequence.keyBindings(shortcut)
+        else:
+            out.append(QKeySequence(shortcut))
+    unique = {k.toString(): k for k in out if not k.isEmpty()}
+    return list(unique.values())
 
 
-def make_action(window: QMainWindow, text: str, slot: Callable[..., Any], shortcut: Any = None, tip: str = "",
-                checkable: bool = False) -> QAction:
-    action = QAction(text, window)
-    if shortcut is not None:
-        action.setShortcut(QKeySequence(shortcut) if isinstance(shortcut, str) else shortcut)
-    action.setToolTip(tip or text.replace("&", ""))
-    action.setStatusTip(tip or text.replace("&", ""))
-    action.setCheckable(checkable)
-    # triggered(bool) must not reach a slot's optional first argument (File › New got
-    # design=False): checkable actions pass their state, the others call the slot bare
-    if checkable:
-        action.triggered.connect(slot)
-    else:
-        action.triggered.connect(lambda _checked=False: slot())
-    window.addAction(action)
-    return action
+def shown_keys(spec: ActionSpec) -> str:
+    """The shortcuts as a person reads them: the first binding of each (a standard key binds
+    several on some platforms, such as the keyboard's own New key)."""
+    shown = []
+    for shortcut in (spec.shortcut, *spec.more_shortcuts):
+        if shortcut is None:
+            continue
+        bindings = (QKeySequence.keyBindings(shortcut) if isinstance(shortcut, QKeySequence.StandardKey)
+                    else [QKeySequence(shortcut)])
+        if bindings:
+            text = bindings[0].toString(QKeySequence.SequenceFormat.NativeText)
+            if text not in shown:
+                shown.append(text)
+    return ", ".join(shown)
 
 
-def rebuild_recent(menu: QMenu, files: FileController) -> None:
-    menu.clear()
-    for path in files.recent():
-        action = menu.addAction(Path(path).name)
-        assert action is not None
-        action.triggered.connect(lambda _checked=False, p=path: files.open(p))
-        action.setToolTip(path)
-    menu.setEnabled(bool(files.recent()))
+def tooltip(spec: ActionSpec) -> str:
+    """The tooltip names the shortcut, as Qt Creator and Blender show it: "Fit the view (F)"."""
+    keys = shown_keys(spec)
+    return f"{spec.tip or spec.plain_text} ({keys})" if keys else spec.tip or spec.plain_text
 
 
-def _menu(bar: QMenuBar, title: str) -> QMenu:
-    menu = bar.addMenu(title)
-    assert menu is not None
-    return menu
+class ActionTable(QObject):
+    """QActions, menus and the toolbar of a window, built from specs and kept in step with the
+    document (each action enabled exactly when its rule holds)."""
 
+    def __init__(self, window: QMainWindow, doc: Document, specs: list[ActionSpec],
+                 submenus: list[SubmenuSpec] = ()) -> None:  # type: ignore[assignment]
+        super().__init__(window)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
+        self.window, self.doc = window, doc
+        self.specs = list(specs)
+        self.actions: dict[str, QAction] = {}
+        self.menus: dict[str, QMenu] = {}
+        toolbar = window.addToolBar("View")
+        assert toolbar is not None
+        toolbar.setObjectName("view-toolbar")
+        self.toolbar = toolbar
+        for spec in self.specs:
+            if spec.id in self.actions:
+                raise ValueError(f"action {spec.id!r} is declared twice")
+            self.actions[spec.id] = self._make(spec)
+        self._build_menus(list(submenus))
+        for signal in (doc.selection_changed, doc.reset, doc.object_added, doc.object_removed,
+                       doc.geometry_changed):
+            signal.connect(self.update_enabled)
+        self.update_enabled()
 
-def build_menus(w: QMainWindow, t: MenuTargets) -> Menus:
-    """Create the File, Edit, Add, Curve, View and Help menus and the view toolbar of window ``w``."""
-    bar = w.menuBar()
-    assert bar is not None
-    files = _menu(bar, "&File")
-    files.addAction(make_action(w, "&New", t.files.new, Std.New, "Start a new design"))
-    files.addAction(make_action(w, "&Open…", t.files.open, Std.Open, "Open a design file"))
-    recent = QMenu("Open &Recent", w)
-    files.addMenu(recent)
-    t.files.recent_changed.connect(lambda: rebuild_recent(recent, t.files))
-    rebuild_recent(recent, t.files)
-    files.addAction(make_action(w, "&Save", t.files.save, Std.Save, "Save the design"))
-    files.addAction(make_action(w, "Save &As…", t.files.save_as, Std.SaveAs, "Save under a new name"))
-    files.addSeparator()
-    files.addAction(make_action(w, "&Import…", t.exchange.import_dialog, "Ctrl+I",
-                                "Add the NURBS curves and surfaces of a Rhino .3dm or DXF file to the design"))
-    files.addAction(make_action(w, "E&xport…", t.exchange.export_dialog, "Ctrl+Shift+E",
-                                "Write the design as Rhino .3dm, DXF, SVG, PDF or a mesh (STL, OBJ, PLY, glTF)"))
-    files.addAction(make_action(w, "&Export Screenshot…", t.files.export_screenshot, "Ctrl+E",
-                                "Save the view as PNG (up to 4× the view size, optional transparent background)"))
-    files.addSeparator()
-    files.addAction(make_action(w, "&Quit", w.close, Std.Quit, "Quit Knotwork"))
+    def _make(self, spec: ActionSpec) -> QAction:
+        action = spec.qaction if spec.qaction is not None else QAction(spec.text, self.window)
+        action.setText(spec.text)
+        keys = key_sequences(spec)
+        if keys or spec.qaction is None:
+            action.setShortcuts(keys)
+        action.setToolTip(tooltip(spec))
+        action.setStatusTip(spec.tip or spec.plain_text)
+        action.setObjectName(spec.id)
+        if spec.run is not None:
+            action.setCheckable(spec.checkable)
+            run = spec.run
+            # triggered(bool) must not reach a slot's optional first argument (File › New got
+            # design=False): checkable actions pass their state, the others call run bare
+            if spec.checkable:
+                action.triggered.connect(run)
+            else:
+                action.triggered.connect(lambda _checked=False: run())
+        self.window.addAction(action)
+        return action
 
-    edit = _menu(bar, "&Edit")
-    undo = t.undo.createUndoAction(w, "&Undo")
-    redo = t.undo.createRedoAction(w, "&Redo")
-    assert undo is not None and redo is not None
-    undo.setShortcut(Std.Undo)
-    undo.setToolTip("Undo the last change")
-    keys = [QKeySequence(Std.Redo), QKeySequence("Ctrl+Shift+Z"), QKeySequence("Ctrl+Y")]
-    redo.setShortcuts(list({k.toString(): k for k in keys if not k.isEmpty()}.values()))
-    redo.setToolTip("Redo the change undone last")
-    edit.addAction(undo)
-    edit.addAction(redo)
-    DocumentShortcuts(w, undo.shortcuts() + redo.shortcuts()).install()
-    edit.addSeparator()
-    edit.addAction(make_action(w, "Delete &Point", t.edits.delete_selected_points, Std.Delete,
-                               "Delete the selected control points"))
-    edit.addAction(make_action(w, "D&uplicate Object", t.objects.duplicate_selected, "Ctrl+D",
-                               "Duplicate the selected object"))
-    edit.addAction(make_action(w, "Delete &Object", t.objects.delete_selected, "Ctrl+Shift+Delete",
-                               "Delete the selected object"))
-
-    add = _menu(bar, "&Add")
-    add.addAction(make_action(w, "&Object…", t.edits.add_object_dialog, "Ctrl+Shift+A",
-                              "Add a curve or a surface, choosing its kind and size"))
-    add.addSeparator()
-    add.addAction(make_action(w, "&Curve", lambda: t.edits.add_object("Curve"), "Ctrl+Shift+C", "Add a cubic curve"))
-    for kind in KINDS[1:]:
-        add.addAction(make_action(w, kind, lambda k=kind: t.edits.add_object(k), None, f"Add a {kind.lower()}"))
-    add.addSeparator()
-    add.addActions(t.operations.add_actions())
-
-    curve = _menu(bar, "&Curve")
-    curve.addActions(t.operations.curve_actions())
-    surface = _menu(bar, "&Surface")
-    surface.addActions(t.surface_operations.actions)
-
-    view = _menu(bar, "&View")
-    toolbar = w.addToolBar("View")
-    assert toolbar is not None
-    toolbar.setObjectName("view-toolbar")
-    for text, name, key in (("&Iso", "iso", "Ctrl+1"), ("&Top", "top", "Ctrl+2"), ("&Front", "front", "Ctrl+3"),
-                            ("&Side", "side", "Ctrl+4")):
-        action = make_action(w, text, lambda n=name: t.view.set_view(n), key, f"{text.replace('&', '')} view")
-        view.addAction(action)
-        toolbar.addAction(action)
-    fit = make_action(w, "&Fit", t.view.fit_view, "F", "Fit the visible objects into the view")
-    view.addAction(fit)
-    toolbar.addAction(fit)
-    view.addSeparator()
-    two_d = make_action(w, "&2-D Mode", t.view.set_two_d, "Ctrl+T",
-                        "Lock the camera to the XY plane (drag on empty space pans)", checkable=True)
-    grid = make_action(w, "&Grid", t.view.set_grid, "Ctrl+G", "Show axes and a grid (Ctrl while dragging snaps)",
-                       checkable=True)
-    for action in (two_d, grid):
-        view.addAction(action)
-        toolbar.addAction(action)
-    view.addSeparator()
-    for dock in t.docks:
-        view.addAction(dock.toggleViewAction())
-
-    helpmenu = _menu(bar, "&Help")
-    helpmenu.addAction(make_action(w, "&Mouse and Keys", t.show_help, Std.HelpContents, "Mouse and keyboard help"))
-    helpmenu.addAction(make_action(w, "&About Knotwork", t.about, None, "About Knotwork: version and credits"))
-    menus = {m.title(): [a for a in m.actions() if not a.isSeparator()]
-             for m in (files, edit, add, curve, surface, view, helpmenu)}
-    for menu in (files, recent, edit, add, curve, surface, view, helpmenu):
+    def _menu(self, path: str) -> QMenu:
+        if path in self.menus:
+            return self.menus[path]
+        parent, _, name = path.rpartition("/")
+        made: QMenu | None
+        if parent:
+            made = self._menu(parent).addMenu(f"&{name}")
+        else:
+            bar = self.window.menuBar()
+            assert bar is not None
+            made = bar.addMenu(MENU_TITLES.get(name, name))
+        assert made is not None
+        menu = made
         menu.setToolTipsVisible(True)
-    return Menus(recent, add, two_d, grid, menus)
+        self.menus[path] = menu
+        return menu
+
+    def _build_menus(self, submenus: list[SubmenuSpec]) -> None:
+        for top in MENU_ORDER:
+            self._menu(top)
+        entries: dict[str, list[tuple[str, Any]]] = {}
+        for spec in self.specs:
+            entries.setdefault(spec.menu, []).append((spec.section, self.actions[spec.id]))
+        for sub in submenus:
+            entries.setdefault(sub.menu, []).append((sub.section, sub.submenu))
+        for path, items in entries.items():
+            menu = self._menu(path)
+            sections: dict[str, list[Any]] = {}
+            for section, item in items:
+                sections.setdefault(section, []).append(item)
+            for k, group in enumerate(sections.values()):
+                if k:
+                    menu.addSeparator()
+                for item in group:
+                    if isinstance(item, QMenu):
+                        item.setToolTipsVisible(True)
+                        menu.addMenu(item)
+                    else:
+                        menu.addAction(item)
+        for spec in self.specs:
+            if spec.toolbar:
+                self.toolbar.addAction(self.actions[spec.id])
+
+    def update_enabled(self, *_: object) -> None:
+        for spec in self.specs:
+            if spec.enabled_when is not None:
+                self.actions[spec.id].setEnabled(spec.enabled_when.test(self.doc))
+
+    def action(self, action_id: str) -> QAction:
+        return self.actions[action_id]
+
+    def keys_page(self) -> str:
+        """Help › Keys (F1): every action with a shortcut, by menu, as an HTML table."""
+        rows = []
+        for spec in self.specs:
+            shortcut = shown_keys(spec)
+            if not shortcut:
+                continue
+            needs = f" — needs {spec.enabled_when.name}" if spec.enabled_when and spec.enabled_when.name else ""
+            where = html.escape(f"{spec.menu.replace('/', ' › ')} › {spec.plain_text}")
+            rows.append(f"<tr><td><b>{html.escape(shortcut)}</b></td><td>{where}</td>"
+                        f"<td>{html.escape(spec.tip)}{html.escape(needs)}</td></tr>")
+        return "<table cellspacing=4>" + "".join(rows) + "</table>"

@@ -157,7 +157,7 @@ def cmd_export(args: argparse.Namespace) -> int:
         return EXIT_INVALID
     from core.exchange import ExchangeError, SvgOptions
 
-    from app.exchange import export_design
+    from app.exchange.formats import export_design
     from app.scene.render import default_view
 
     view = args.view or default_view(design)
@@ -201,7 +201,7 @@ def cmd_import(args: argparse.Namespace) -> int:
 
 
 def open_editor(file: str | None) -> int:
-    from app.main import run_editor             # the GUI's imports only when the editor opens
+    from .main import run_editor             # the GUI's imports only when the editor opens
 
     return run_editor(file)
 

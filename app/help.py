@@ -2,8 +2,13 @@
 from __future__ import annotations
 
 from importlib import metadata
+from typing import Callable
 
-from PyQt6.QtWidgets import QMessageBox, QWidget
+from PyQt6.QtCore import Qt
+from PyQt6.QtWidgets import QDialog, QDialogButtonBox, QTextBrowser, QVBoxLayout, QWidget
+
+from .actions import ActionSpec, Std
+from .editor import EditorContext, Feature
 
 HELP = """<b>Mouse</b><br>
 Click a control point to select it, drag it to move it in the plane facing you
@@ -15,10 +20,9 @@ Shift+wheel over a point changes its weight.<br>
 Ctrl+click on the control polygon inserts a point, elsewhere appends one.<br>
 Drag on empty space rotates the camera (pans in 2-D mode); the wheel zooms toward the cursor;
 the middle button pans.<br>
-<b>Keys</b><br>Delete removes the selected points, Escape cancels a drag, F fits the view,
-Ctrl+1..4 standard views, Ctrl+Z / Ctrl+Shift+Z undo and redo (wherever the focus is).<br>
+Escape cancels a drag; Ctrl+Z / Ctrl+Shift+Z undo and redo wherever the focus is.<br>
 <b>Fields</b><br>A typed value applies on Enter or when the field loses the focus; the wheel
-changes a field only while it has the focus."""
+changes a field only while it has the focus.<br>"""
 
 
 def version() -> str:
@@ -28,11 +32,38 @@ def version() -> str:
         return "development checkout"
 
 
-def show_about(parent: QWidget) -> None:
-    QMessageBox.about(parent, "About Knotwork",
-                      f"<b>Knotwork</b> {version()}<br>B-spline, NURBS and Bézier curves and surfaces.<br>"
-                      "Algorithms after Piegl &amp; Tiller, <i>The NURBS Book</i>.")
+ABOUT = ("<b>Knotwork</b> {version}<br>B-spline, NURBS and Bézier curves and surfaces.<br>"
+         "Algorithms after Piegl &amp; Tiller, <i>The NURBS Book</i>.")
 
 
-def show_help(parent: QWidget) -> None:
-    QMessageBox.information(parent, "Mouse and Keys", HELP)
+def show_page(parent: QWidget, title: str, text: str) -> QDialog:
+    """A scrollable, resizable page (the keys table is longer than a message box shows)."""
+    dialog = QDialog(parent)
+    dialog.setWindowTitle(title)
+    dialog.setAttribute(Qt.WidgetAttribute.WA_DeleteOnClose)
+    browser = QTextBrowser()
+    browser.setHtml(text)
+    buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Close)
+    buttons.rejected.connect(dialog.reject)
+    layout = QVBoxLayout(dialog)
+    layout.addWidget(browser)
+    layout.addWidget(buttons)
+    dialog.resize(720, 560)
+    dialog.show()
+    return dialog
+
+
+def build(ctx: EditorContext, keys_page: Callable[[], str]) -> Feature:
+    """Help › Mouse and Keys (F1: the mouse, then every shortcut from the action table) and About."""
+    def show_keys() -> QDialog:
+        return show_page(ctx.parent, "Mouse and Keys", HELP + "<b>Keys</b>" + keys_page())
+
+    def show_about() -> QDialog:
+        return show_page(ctx.parent, "About Knotwork", ABOUT.format(version=version()))
+
+    return Feature(actions=[
+        ActionSpec("help.keys", "Help", "&Mouse and Keys", show_keys, Std.HelpContents,
+                   "The mouse gestures and every keyboard shortcut", section="help"),
+        ActionSpec("help.about", "Help", "&About Knotwork", show_about, None, "About Knotwork: version and credits",
+                   section="about"),
+    ])

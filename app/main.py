@@ -40,7 +40,7 @@ def run_editor(file: str | None = None) -> int:
     sys.excepthook = excepthook
     window = MainWindow()
     from .profiling import log_frames_if_requested     # KNOTWORK_PROFILE=path: frame timings
-    log_frames_if_requested(window)
+    log_frames_if_requested(window.plotter, window.dragger)
     window.files.load(design, path if file is not None else None)
     if file is not None:
         window.files.add_recent(path)

@@ -1,8 +1,10 @@
-"""The main window: builds the rooms and connects them; it holds no behaviour of its own.
+"""The main window: builds the editor context, asks each feature for what it contributes and
+places it — the actions (menus, toolbar, shortcuts, from one table), the docks, the status line.
+It holds no behaviour of its own; no feature imports it.
 
 Document and undo stack (the model) → the scene, the panels and the status line, which
-subscribe to the document themselves → the interaction layer and the panels, which push
-commands. The window places the widgets, builds the menus and keeps the title.
+subscribe to the document themselves → the interaction layer and the features, which push
+commands.
 """
 from __future__ import annotations
 
@@ -17,25 +19,25 @@ from pyvistaqt import QtInteractor
 from core.design.model import Design
 from core.design.resources import resource
 
-from .actions import MenuTargets, build_menus
-from .document import Document
-from .exchange_actions import ExchangeActions
-from .files import FileController
-from .help import show_about, show_help
+from . import help as help_feature
+from .actions import ActionSpec, ActionTable, Std
+from .edit import feature as edit_feature
+from .editor import DockSpec, EditorContext, Feature, make_dock
+from .exchange import feature as exchange_feature
+from .files import feature as files_feature
+from .fit import feature as fit_feature
+from .gallery import feature as gallery_feature
+from .view import feature as view_feature
 from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
 from .interaction.view_events import ViewEvents
 from .messages import Messages
-from .object_edits import ObjectEdits
-from .operations import CurveOperations
-from .fit_ui import install_fit_tool
-from .overlay_ui import install_overlay_ui
-from .surface_operations import SurfaceOperations
+from .model.document import Document
+from .operations import feature as operations_feature
+from .overlays import feature as overlays_feature
 from .panels.basis_plot import BasisPlot
-from .panels.objects import ObjectsPanel
 from .panels.properties import PropertiesPanel
 from .panels.status import PointStatus
-from .recovery import Recovery
 from .scene.document_scene import DocumentScene
 from .scene.viewport import Viewport
 
@@ -50,40 +52,29 @@ class MainWindow(QMainWindow):
         self.undo = QUndoStack(self)
         self.messages = Messages(self)
         self.notify = self.messages.notify
-        self._build_view()
-        self.files = FileController(self.doc, self.undo, self, self.settings, self.viewport, self.messages)
-        self.edits = ObjectEdits(self.doc, self.undo, self.messages, self, self.scene.visible_points, self.fit_view)
-        self.exchange = ExchangeActions(self.doc, self.undo, self.files, self.messages, self)
-        self.operations = CurveOperations(self.doc, self.undo, self.messages.notify, lambda: self)
-        self.surface_operations = SurfaceOperations(self.doc, self.undo, self.messages.notify, lambda: self)
-        self.view_events = ViewEvents(self.viewport, self.dragger, self.messages.notify,
-                                      CurveContextMenu(self.doc, self.scene, self.operations, self.plotter))
-        self._build_docks()
-        self.menus = build_menus(self, MenuTargets(
-            self.files, self.undo, self.edits, self.exchange, self.operations, self.surface_operations,
-            self.objects_panel, self, self.docks,
-            about=lambda: show_about(self), show_help=lambda: show_help(self)))
-        self.two_d_action, self.recent_menu = self.menus.two_d, self.menus.recent
-        self.overlay_ui = install_overlay_ui(self)          # construction at t, comb, strong hull, gallery
-        self.menus.by_menu["&View"] += list(self.overlay_ui.actions.values())
-        self.menus.by_menu["&Help"].insert(0, self.overlay_ui.gallery_action)
-        self.fit_tool = install_fit_tool(self)              # Curve › Curve through points, fit from a file
-        assert self.fit_tool.file_fit is not None           # install_fit_tool makes it
-        self.menus.by_menu["&Curve"] += [self.fit_tool.action, self.fit_tool.file_fit.action]
-        self.recovery = Recovery(self.undo, self.files.current_design, lambda: self.files.path, self.notify,
-                                 recovery_folder, parent=self)
+        self.ctx = self._build_context()
+        self.features = self._build_features(recovery_folder)
+        specs = [spec for feature in self.features for spec in feature.actions]
+        specs.append(ActionSpec("file.quit", "File", "&Quit", self.close, Std.Quit, "Quit Knotwork", section="quit"))
+        self.table = ActionTable(self, self.doc, specs, [s for f in self.features for s in f.submenus])
+        self._place_docks([d for feature in self.features for d in feature.docks])
+        self.view_events = ViewEvents(self.viewport, self.dragger, self.notify, CurveContextMenu(
+            self.doc, self.scene, self.plotter, self.operations.insert_knot, self.operations.split,
+            [self.table.action(f"curve.{key}") for key in ("remove_knot", "elevate", "reduce", "bezier", "reverse")]))
         self.hover_label = PointStatus(self.doc)
         status_bar = self.statusBar()
         assert status_bar is not None
         status_bar.addPermanentWidget(self.hover_label, 1)
+        self.doc.reset.connect(self._reset_features)
         self.undo.cleanChanged.connect(self._update_title)
         self.files.path_changed.connect(self._update_title)
+        self.files.path_changed.connect(self.table.update_enabled)
         self.setWindowIcon(QIcon(str(ICON)))
         self.resize(1280, 860)
         self._update_title()
 
     # ------------------------------------------------------------------ building
-    def _build_view(self) -> None:
+    def _build_context(self) -> EditorContext:
         self.plotter = QtInteractor(self, auto_update=False, lighting="three lights", multi_samples=0)
         self.plotter.iren.clear_key_event_callbacks()           # no VTK/pyvista single-key actions
         self.plotter.renderer.SetUseFXAA(True)      # as enable_anti_aliasing("fxaa"), without its throwaway window
@@ -91,52 +82,78 @@ class MainWindow(QMainWindow):
         self.viewport = Viewport(self.plotter)
         self.scene = DocumentScene(self.doc, self.viewport)
         self.hover_actor, self.hover_mesh = self.viewport.hover_actor, self.viewport.hover_mesh
-        self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.scene.pick_actors, self.messages.notify,
+        self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.scene.pick_actors, self.notify,
                                     self._hover, self.viewport.request_render)
+        return EditorContext(self.doc, self.undo, self.viewport, self.scene, self.dragger, self.messages,
+                             self.settings, self)
 
-    def _build_docks(self) -> None:
-        self.objects_panel = ObjectsPanel(self.doc, self.undo, self.messages.notify)
-        self.objects_panel.add_requested.connect(self.edits.add_object_dialog)
+    def _build_features(self, recovery_folder: Path | None) -> list[Feature]:
+        """Each feature from the context, in menu order; a feature that needs another's result
+        (the gallery opens files and switches overlays on) is handed that result."""
+        ctx = self.ctx
+        files, self.files, self.recovery = files_feature.build(ctx, recovery_folder)
+        exchange, self.exchange = exchange_feature.build(ctx, files=self.files)
+        edit, self.edits, self.objects_panel = edit_feature.build(ctx)
+        operations, self.operations = operations_feature.build(ctx)
+        fit, self.fit_tool = fit_feature.build(ctx)
+        panels = self._build_panels()
+        view, self.view_control = view_feature.build(ctx)
+        overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot, self.basis_dock)
+        gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
+        helps = help_feature.build(ctx, lambda: self.table.keys_page())
+        return [files, exchange, edit, operations, fit, panels, view, overlays, gallery, helps]
+
+    def _build_panels(self) -> Feature:
+        """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""
         self.properties = PropertiesPanel(self.doc, self.undo)
         self.curve_properties, self.surface_properties = self.properties.curve, self.properties.surface
         self.basis_plot = BasisPlot(self.doc)
+        self.properties_dock = make_dock(self, "Properties", self.properties)
+        self.properties_dock.setMinimumWidth(400)
+        self.basis_dock = make_dock(self, "Basis functions", self.basis_plot)
+        return Feature(docks=[DockSpec(self.properties_dock, Qt.DockWidgetArea.RightDockWidgetArea),
+                              DockSpec(self.basis_dock, Qt.DockWidgetArea.BottomDockWidgetArea)])
+
+    def _place_docks(self, specs: list[DockSpec]) -> None:
         self.docks: list[QDockWidget] = []
-        for title, widget, area in (("Objects", self.objects_panel, Qt.DockWidgetArea.LeftDockWidgetArea),
-                                    ("Properties", self.properties, Qt.DockWidgetArea.RightDockWidgetArea),
-                                    ("Basis functions", self.basis_plot, Qt.DockWidgetArea.BottomDockWidgetArea)):
-            self.docks.append(self._dock(title, widget, area))
-        self.docks[1].setMinimumWidth(400)
+        placed: dict[str, QDockWidget] = {}
+        panels = self.table.menus["View"].addMenu("&Panels")
+        assert panels is not None
+        for spec in specs:
+            self.addDockWidget(spec.area, spec.dock)
+            placed[spec.title] = spec.dock
+            if spec.tab_with in placed:
+                self.tabifyDockWidget(placed[spec.tab_with], spec.dock)
+                placed[spec.tab_with].raise_()
+            if spec.hidden:
+                spec.dock.hide()
+            if spec.title in ("Objects", "Properties", "Basis functions"):
+                self.docks.append(spec.dock)
+                toggle = spec.dock.toggleViewAction()
+                assert toggle is not None
+                toggle.setToolTip(f"Show or hide the {spec.title} panel")
+                panels.addAction(toggle)
         self.setCorner(Qt.Corner.BottomLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea)
         self.setCorner(Qt.Corner.BottomRightCorner, Qt.DockWidgetArea.RightDockWidgetArea)
-        self.resizeDocks([self.docks[2]], [210], Qt.Orientation.Vertical)
-        self.resizeDocks([self.docks[0], self.docks[1]], [200, 430], Qt.Orientation.Horizontal)
-
-    def _dock(self, title: str, widget: QWidget, area: Qt.DockWidgetArea) -> QDockWidget:
-        dock = QDockWidget(title, self)
-        dock.setObjectName(title)
-        dock.setWidget(widget)
-        self.addDockWidget(area, dock)
-        return dock
+        self.resizeDocks([placed["Basis functions"]], [210], Qt.Orientation.Vertical)
+        self.resizeDocks([placed["Objects"], placed["Properties"]], [200, 430], Qt.Orientation.Horizontal)
 
     def _hover(self, object_id: int | None, key: Any) -> None:
         self.scene.hover(object_id, key)
         self.hover_label.set_hovered(object_id, key)
 
-    # ------------------------------------------------------------------ view (menu targets)
+    def _reset_features(self) -> None:
+        for feature in self.features:
+            if feature.reset is not None:
+                feature.reset()
+
+    # ------------------------------------------------------------------ shortcuts for callers (tests, main)
     def set_view(self, name: str) -> None:
-        self.viewport.set_view(name, self.scene.visible_points())
+        self.view_control.set_view(name)
 
     def fit_view(self) -> None:
-        self.viewport.fit(self.scene.visible_points())
+        self.ctx.fit_view()
 
-    def set_two_d(self, on: bool) -> None:
-        self.dragger.two_d = bool(on)
-        self.viewport.set_two_d(on, self.scene.visible_points())
-
-    def set_grid(self, on: bool) -> None:
-        self.viewport.set_grid(on)
-
-    # ------------------------------------------------------------------ shortcuts for callers
     def properties_widget(self) -> QWidget:
         return self.properties.current()
 
@@ -145,12 +162,6 @@ class MainWindow(QMainWindow):
 
     def current_design(self) -> Design:
         return self.files.current_design()
-
-    def delete_selected_point(self) -> None:
-        self.edits.delete_selected_points()
-
-    def add_object(self, kind: str) -> None:
-        self.edits.add_object(kind)
 
     def add_curve(self) -> None:
         self.edits.add_object("Curve")
@@ -163,13 +174,13 @@ class MainWindow(QMainWindow):
         self.setWindowTitle(f"{name}[*] — Knotwork")
         self.setWindowModified(not self.undo.isClean())
 
-    def closeEvent(self, event: QCloseEvent | None) -> None:  # noqa: N802
+    def closeEvent(self, event: QCloseEvent | None) -> None:
         if event is None:
             return
         if self.files.confirm_discard():
-            self.recovery.close()
-            self.overlay_ui.close()
-            self.fit_tool.close()
+            for feature in self.features:
+                if feature.close is not None:
+                    feature.close()
             self.scene.close()
             self.plotter.close()
             event.accept()

@@ -25,7 +25,7 @@ from typing import IO, Any
 
 from PyQt6.QtCore import QEvent, QObject, QPoint
 
-from .scene.projection import world_to_clip
+from app.scene.projection import world_to_clip
 
 PROFILE_VARIABLE = "KNOTWORK_PROFILE"
 
@@ -47,7 +47,7 @@ class _MouseMoves(QObject):
         super().__init__()
         self.log = log
 
-    def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:  # noqa: N802
+    def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:
         if event is not None and event.type() == QEvent.Type.MouseMove:
             self.log.write("mouse")
         return False
@@ -98,15 +98,16 @@ def _time_moves(dragger: Any, log: FrameLog) -> None:
     dragger.move_drag_to = timed        # the instance attribute shadows the method
 
 
-def log_frames_if_requested(window: Any) -> FrameLog | None:
-    """Install the timing hooks on a main window when ``KNOTWORK_PROFILE`` names a file."""
+def log_frames_if_requested(plotter: Any, dragger: Any) -> FrameLog | None:
+    """Install the timing hooks on the view and its dragger when ``KNOTWORK_PROFILE`` names a file."""
     path = os.environ.get(PROFILE_VARIABLE)
     if not path:
         return None
     log = FrameLog(Path(path))
     log.write("window")
-    _time_renders(window.plotter, log)
-    _time_moves(window.dragger, log)
-    window._profile_mouse_moves = _MouseMoves(log)      # kept alive with the window
-    window.plotter.installEventFilter(window._profile_mouse_moves)
+    _time_renders(plotter, log)
+    _time_moves(dragger, log)
+    mouse_moves = _MouseMoves(log)
+    mouse_moves.setParent(plotter)                      # kept alive with the view
+    plotter.installEventFilter(mouse_moves)
     return log

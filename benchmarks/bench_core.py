@@ -14,9 +14,9 @@ import numpy as np
 from scipy.interpolate import BSpline
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from timing import best, check  # noqa: E402
+from timing import best, check
 
-from core import BSplineCurve, BSplineSurface, CurveSampler  # noqa: E402
+from core import BSplineCurve, BSplineSurface, CurveSampler
 
 RNG = np.random.default_rng(2026)
 M = 10**6

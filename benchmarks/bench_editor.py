@@ -15,7 +15,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 os.environ["QT_QPA_PLATFORM"] = "xcb"
-from scripted_drag import close_editor, drag_timings, virtual_display  # noqa: E402
+from scripted_drag import close_editor, drag_timings, virtual_display
 
 
 def surface_case(app, window) -> None:  # type: ignore[no-untyped-def]

@@ -1,6 +1,6 @@
 """Speed of "Fit points from file…" (issue 11) on 10^4 and 10^5 points: reading the rows
 (``core.design.point_files``) against ``np.loadtxt`` of the same text, and the fit
-(``app.interaction.fit_settings.fit_points``: interpolation A9.1, approximation A9.7) against
+(``app.fit.fit_settings.fit_points``: interpolation A9.1, approximation A9.7) against
 ``scipy.interpolate.make_interp_spline`` / ``make_lsq_spline`` on the same parameters and knots.
 Ratios = ours / theirs (best of 3 in the same run).
 
@@ -16,11 +16,11 @@ import numpy as np
 from scipy.interpolate import make_interp_spline, make_lsq_spline
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from timing import best  # noqa: E402
+from timing import best
 
-from app.interaction.fit_settings import FitSettings, fit_points  # noqa: E402
-from core.construct.fitting import data_parameters  # noqa: E402
-from core.design.point_files import read_point_text  # noqa: E402
+from app.fit.fit_settings import FitSettings, fit_points
+from core.construct.fitting import data_parameters
+from core.design.point_files import read_point_text
 
 
 def report(count: int, rng: np.random.Generator) -> None:

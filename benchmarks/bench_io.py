@@ -17,7 +17,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from core.design.io import DesignFileError, load_design  # noqa: E402
+from core.design.io import DesignFileError, load_design
 
 N = 10**6
 RNG = np.random.default_rng(15)

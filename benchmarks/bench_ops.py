@@ -14,9 +14,9 @@ import numpy as np
 import scipy.interpolate as si
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from timing import best, check  # noqa: E402
+from timing import best, check
 
-from core import (  # noqa: E402
+from core import (
     BSplineCurve,
     approximate,
     elevate_degree,
@@ -27,7 +27,7 @@ from core import (  # noqa: E402
     split,
     to_bezier,
 )
-from core.construct.fitting import data_parameters  # noqa: E402
+from core.construct.fitting import data_parameters
 
 RNG = np.random.default_rng(2026)
 

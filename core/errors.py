@@ -55,6 +55,10 @@ class WeightError(SplineError):
     """Weights have the wrong shape, or a weight is not finite and positive."""
 
 
+class AxisError(SplineError):
+    """An axis the object does not have (a curve has axis 0; a surface 0 (u) and 1 (v))."""
+
+
 class ParameterError(SplineError):
     """A parameter value is not finite, or lies outside the domain."""
 

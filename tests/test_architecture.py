@@ -4,6 +4,7 @@ the view)."""
 from __future__ import annotations
 
 import ast
+import re
 from pathlib import Path
 
 import pytest
@@ -73,8 +74,9 @@ def test_core_modules_import_no_gui_vtk_or_app(path: Path) -> None:
     assert not imported_roots(path) & (GUI | {"app"})
 
 
-@pytest.mark.parametrize("name", ["document.py", "commands.py", "files.py", "object_edits.py", "messages.py",
-                                  "recovery.py", "operations.py"])
+@pytest.mark.parametrize("name", ["model/document.py", "model/commands.py", "files/controller.py",
+                                  "edit/object_edits.py", "messages.py", "files/recovery.py",
+                                  "operations/operations.py"])
 def test_model_modules_do_not_render_even_through_what_they_import(name: str) -> None:
     assert not reachable_roots(ROOT / "app" / name) & RENDER
 
@@ -96,8 +98,8 @@ def loaded_by(imports: str, modules: tuple[str, ...]) -> list[str]:
 
 
 def test_importing_the_model_loads_no_render_library() -> None:
-    assert loaded_by("core, app.document, app.commands, app.files, app.operations",
-                     ("pyvista", "pyvistaqt", "vtk", "vtkmodules")) == []
+    model = "core, app.model.document, app.model.commands, app.files.controller, app.operations.operations"
+    assert loaded_by(model, ("pyvista", "pyvistaqt", "vtk", "vtkmodules")) == []
 
 
 def test_starting_the_editor_loads_no_solver_it_does_not_need() -> None:
@@ -118,3 +120,71 @@ def test_render_libraries_only_in_scene_interaction_and_window() -> None:
 def test_files_stay_small() -> None:
     for path in list((ROOT / "core").rglob("*.py")) + list((ROOT / "app").rglob("*.py")):
         assert len(path.read_text().splitlines()) <= 420, f"{path} grew past ~400 lines"
+
+
+#: the app's rooms, lowest first: a module may import its own room and the rooms below it
+APP_LAYERS = {
+    "model": 0, "messages": 0,
+    "scene": 1,
+    "panels": 2, "interaction": 2,
+    "editor": 3, "actions": 3,
+    "files": 4, "exchange": 4, "edit": 4, "operations": 4, "fit": 4, "overlays": 4, "gallery": 4, "view": 4,
+    "help": 4, "profiling": 4,
+    "main_window": 5,
+    "main": 6, "cli": 6,
+}
+
+
+def _room(module: str) -> str | None:
+    parts = module.split(".")
+    return parts[1] if len(parts) > 1 and parts[0] == "app" else None
+
+
+def app_imports() -> list[tuple[str, str, str]]:
+    """(file, its room, the room it imports) for every import between the app's rooms."""
+    out = []
+    for path in (ROOT / "app").rglob("*.py"):
+        rel = path.relative_to(ROOT / "app")
+        here = rel.parts[0].removesuffix(".py")
+        if here == "__init__":
+            continue
+        for name in imported_modules(path):
+            there = _room(name)
+            if there is not None and there in APP_LAYERS and there != here:
+                out.append((str(rel), here, there))
+    return out
+
+
+def test_every_app_room_has_a_layer() -> None:
+    rooms = {p.name.removesuffix(".py") for p in (ROOT / "app").iterdir()
+             if p.name != "__init__.py" and (p.suffix == ".py" or (p / "__init__.py").exists())}
+    assert rooms == set(APP_LAYERS)
+
+
+def test_nothing_in_app_imports_upward() -> None:
+    upward = [(f, there) for f, here, there in app_imports() if APP_LAYERS[there] > APP_LAYERS[here]]
+    assert upward == []
+
+
+def test_panels_and_interaction_do_not_import_each_other() -> None:
+    crossing = [(f, there) for f, here, there in app_imports() if {here, there} == {"panels", "interaction"}]
+    assert crossing == []
+
+
+def test_features_import_the_context_and_never_the_window() -> None:
+    """Only the entry points build the window; a feature gets the editor context."""
+    importers = {f for f, _here, there in app_imports() if there == "main_window"}
+    assert importers <= {"main.py", "cli.py"}
+
+
+def test_at_most_ten_files_at_the_top_of_app_and_fifteen_at_the_top_of_core() -> None:
+    assert len(list((ROOT / "app").glob("*.py"))) <= 10
+    assert len(list((ROOT / "core").glob("*.py"))) <= 15
+
+
+def test_few_questions_about_the_kind_of_an_object() -> None:
+    """"Curve or surface?" is answered by the shared object face (its directions, points,
+    geometry); isinstance on a model type stays only where a feature exists for one kind."""
+    pattern = re.compile(r"isinstance\([^)]*\b(CurveObject|SurfaceObject|BSplineCurve|BSplineSurface)\b")
+    count = sum(len(pattern.findall(p.read_text())) for p in (ROOT / "app").rglob("*.py"))
+    assert count <= 15

@@ -3,25 +3,29 @@ point: insert a knot there, split there, and the selected curve's other operatio
 knot, elevate / reduce the degree, Bézier segments, reverse). A right drag still zooms."""
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Callable
 
 import numpy as np
 from PyQt6.QtCore import QPoint
+from PyQt6.QtGui import QAction
 from PyQt6.QtWidgets import QMenu
 
-from core.design.model import CurveObject
 
-from ..document import Document
-from ..operations import CurveOperations
-from ..scene.document_scene import DocumentScene
-from ..scene.projection import world_to_display
+from app.model.document import Document
+from app.scene.document_scene import DocumentScene
+from app.scene.projection import world_to_display
 
 NEAR_PIXELS = 14.0
 
 
 class CurveContextMenu:
-    def __init__(self, doc: Document, scene: DocumentScene, operations: CurveOperations, widget: Any) -> None:
-        self.doc, self.scene, self.operations, self.widget = doc, scene, operations, widget
+    """``insert_knot(axis, t)`` and ``split(axis, t)`` act at the clicked parameter; ``actions``
+    are the selected curve's other operations (the Curve menu's own QActions)."""
+
+    def __init__(self, doc: Document, scene: DocumentScene, widget: Any, insert_knot: Callable[..., None],
+                 split: Callable[..., None], actions: list[QAction]) -> None:
+        self.doc, self.scene, self.widget = doc, scene, widget
+        self.insert_knot, self.split, self.actions = insert_knot, split, actions
 
     def curve_at(self, x: float, y: float) -> tuple[int, float] | None:
         """(object id, parameter) of the visible curve sample nearest to display pixel (x, y)."""
@@ -29,7 +33,7 @@ class CurveContextMenu:
         renderer = self.widget.renderer
         for object_id, view in self.scene.views.items():
             obj = view.obj
-            if not isinstance(obj, CurveObject) or not (obj.display.visible and obj.display.show_curve):
+            if len(obj.directions) != 1 or not (obj.display.visible and obj.display.show_curve):
                 continue
             xy = world_to_display(renderer, view.sample_points)
             distance = np.hypot(xy[:, 0] - x, xy[:, 1] - y)
@@ -40,19 +44,16 @@ class CurveContextMenu:
 
     def build(self, object_id: int, t: float) -> QMenu:
         menu = QMenu(self.widget)
-        obj = self.doc.object(object_id)
-        assert isinstance(obj, CurveObject)
-        low, high = obj.curve.domain
+        low, high = self.doc.object(object_id).directions[0].domain
         inside = low < t < high
-        for text, slot in ((f"Insert Knot at t = {t:.4g}", lambda: self.operations.insert_knot(t)),
-                           (f"Split at t = {t:.4g}", lambda: self.operations.split(t))):
+        for text, slot in ((f"Insert Knot at t = {t:.4g}", lambda: self.insert_knot(0, t, 1)),
+                           (f"Split at t = {t:.4g}", lambda: self.split(0, t))):
             action = menu.addAction(text)
             assert action is not None
             action.setEnabled(inside)
             action.triggered.connect(lambda _checked=False, s=slot: s())
         menu.addSeparator()
-        for action in self.operations.curve_actions()[1:]:        # remove knot, degree, Bézier, reverse, ...
-            menu.addAction(action)
+        menu.addActions(self.actions)           # remove knot, degree, Bézier, reverse
         return menu
 
     def open_at(self, x: float, y: float, global_pos: QPoint) -> bool:

@@ -25,11 +25,11 @@ from core.design.model import CurveObject, DesignObject, point_of, weight_of, wi
 from core.edit.curve_edits import insert_point, nearest_segment
 from core.errors import SplineError
 
-from ..commands import ReplaceObject
-from ..document import Document
-from ..scene import quick_press_fix
-from ..scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
-from ..scene.quality import RenderQuality
+from app.model.commands import ReplaceObject
+from app.model.document import Document
+from app.scene import quick_press_fix
+from app.scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
+from app.scene.quality import RenderQuality
 from .rubber_band import RubberBand, snap_step
 
 WHEEL_FACTOR = 1.1

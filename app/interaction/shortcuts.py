@@ -29,7 +29,7 @@ class DocumentShortcuts(QObject):
         combo = QKeySequence(event.keyCombination())
         return any(combo.matches(s) == QKeySequence.SequenceMatch.ExactMatch for s in self.sequences)
 
-    def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:  # noqa: N802 - Qt's name
+    def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:
         if event is not None and event.type() == QEvent.Type.ShortcutOverride and isinstance(watched, QWidget) \
                 and watched.window() is self.window and isinstance(event, QKeyEvent) and self.claims(event):
             event.ignore()            # not the field's: the shortcut map delivers it to the QAction

@@ -15,10 +15,10 @@ import pyqtgraph as pg
 from PyQt6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
 from core.geometry.basis import local_basis
-from core.design.model import CurveObject, DesignObject, SurfaceObject
+from core.design.model import DesignObject
 from core.geometry.direction import Direction
 
-from ..document import Document
+from app.model.document import Document
 
 #: polyline vertices of all functions together: the drawing cost stays flat as n grows
 VERTEX_BUDGET = 24_000
@@ -96,12 +96,13 @@ def plotted_weights(obj: DesignObject, axis: int, point: Any) -> np.ndarray | No
     """The weights that make the plotted functions rational, or None when all are equal: a
     curve's own; for a surface, those of the net column (u) or row (v) through the selected
     point (through index 0 when none is selected)."""
-    if isinstance(obj, CurveObject):
-        return obj.curve.wrapped_weights if obj.curve.is_rational else None
-    if not isinstance(obj, SurfaceObject) or not obj.surface.is_rational:
+    geometry = obj.geometry
+    if not geometry.is_rational:
         return None
+    if len(obj.directions) == 1:
+        return geometry.wrapped_weights
     other = 0 if point is None else int(point[1 - axis])
-    weights = obj.surface.wrapped_weights
+    weights = geometry.wrapped_weights
     line = weights[:, other] if axis == 0 else weights[other, :]
     return None if np.all(line == line[0]) else line
 
@@ -135,17 +136,16 @@ class BasisPlot(QWidget):
         self.lines = BasisLines(np.zeros(0, np.intp), np.zeros(0), np.zeros(0), 0)
         self._key: tuple | None = None
         doc.selection_changed.connect(self.refresh)
-        doc.object_changed.connect(lambda _id, aspect: self.refresh() if aspect == "geometry" else None)
+        doc.geometry_changed.connect(lambda _id: self.refresh())
         doc.points_moved.connect(self._points_moved)
         doc.reset.connect(self.refresh)
 
     def _direction(self, obj: DesignObject | None) -> Direction | None:
-        self.axis_choice.setVisible(isinstance(obj, SurfaceObject))
-        if isinstance(obj, CurveObject):
-            return obj.curve.direction
-        if isinstance(obj, SurfaceObject):
-            return obj.surface.directions[self.axis_choice.currentIndex()]
-        return None
+        two = obj is not None and len(obj.directions) == 2
+        self.axis_choice.setVisible(two)
+        if obj is None:
+            return None
+        return obj.directions[self.axis_choice.currentIndex() if two else 0]
 
     def _points_moved(self, object_id: int, _moved: list[Any]) -> None:
         """A drag or a weight edit: only a change of the plotted weights redraws the plot."""
@@ -158,7 +158,7 @@ class BasisPlot(QWidget):
         if obj is None or direction is None:
             self._clear()
             return
-        axis = self.axis_choice.currentIndex() if isinstance(obj, SurfaceObject) else 0
+        axis = self.axis_choice.currentIndex() if len(obj.directions) == 2 else 0
         weights = plotted_weights(obj, axis, self.doc.selected_point)
         key = (direction.knots.tobytes(), direction.degree, direction.mode, direction.n_user,
                None if weights is None else weights.tobytes())
@@ -188,7 +188,7 @@ class BasisPlot(QWidget):
 
     def _selected_functions(self, obj: DesignObject, direction: Direction) -> list[int]:
         point = self.doc.selected_point
-        if isinstance(obj, SurfaceObject) and point is not None:
+        if len(obj.directions) == 2 and point is not None:
             point = point[self.axis_choice.currentIndex()]
         if point is None:
             return []
@@ -204,7 +204,7 @@ class BasisPlot(QWidget):
         else:
             self.highlight.setData([], [])
         axis = self.axis_choice.currentIndex()
-        what = f"{'uv'[axis]} direction of the surface" if isinstance(obj, SurfaceObject) else "curve"
+        what = f"{'uv'[axis]} direction of the surface" if len(obj.directions) == 2 else "curve"
         name = "R" if rational else "N"
         self.caption.setText(f"{name}_i,{direction.degree}(t) of the {what}, {direction.mode}, "
                              f"{direction.knots.size} knots"

@@ -9,8 +9,8 @@ from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QWidget
 from core.design.model import DesignObject, with_display
 from core.errors import SplineError
 
-from ..commands import ReplaceObject
-from ..document import Document
+from app.model.commands import ReplaceObject
+from app.model.document import Document
 
 
 class ErrorLabel(QLabel):
@@ -35,7 +35,7 @@ class Editor:
         self.doc, self.undo, self.error = doc, undo, error
         # a refusal stays until the document changes (a later edit, undo, redo); connected before
         # the panels' refreshes, so a notice a refresh raises (a dropped cell edit) is shown after
-        for signal in (doc.object_changed, doc.points_moved, doc.object_added, doc.object_removed, doc.reset):
+        for signal in (*doc.edited_signals(), doc.object_added, doc.object_removed, doc.reset):
             signal.connect(lambda *_: error.show_error(""))
 
     def apply(self, text: str, edit: Callable[[DesignObject], DesignObject], merge_key: Any = None) -> bool:

@@ -12,7 +12,7 @@ from PyQt6.QtWidgets import QCheckBox, QGroupBox, QVBoxLayout, QWidget
 
 from core.design.model import CurveObject, DesignObject
 
-from ..document import Document
+from app.model.document import Document
 from .direction_editor import DirectionEditor
 from .number_field import ExactSpinBox, IntSpinBox
 from .object_properties import ObjectProperties

@@ -36,7 +36,7 @@ from core.design.model import DesignObject
 from core.errors import SplineError
 from core.geometry.knots import MODES
 
-from ..commands import ReplaceObject
+from app.model.commands import ReplaceObject
 from .cell_edit import drop_open_edit
 from .common import Editor
 from .knot_ruler import KnotRuler

@@ -105,7 +105,7 @@ class KnotRuler(QWidget):
         return [int(i) for i in np.flatnonzero(self.knots == self.knots[nearest])]
 
     # ------------------------------------------------------------------ painting
-    def paintEvent(self, event: QPaintEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
+    def paintEvent(self, event: QPaintEvent) -> None:  # type: ignore[override]
         painter = QPainter(self)
         painter.setRenderHint(QPainter.RenderHint.Antialiasing)
         base = self.height() - 16.0
@@ -150,14 +150,14 @@ class KnotRuler(QWidget):
             painter.drawPoint(QPointF(self.x_of(float(self.knots[i])), base - 9 - 9 * level))
 
     # ------------------------------------------------------------------ mouse
-    def mousePressEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
+    def mousePressEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]
         if event.button() != Qt.MouseButton.LeftButton:
             return
         self._stack = self.knot_at(event.position().x())
         if self._stack:
             self._press_value = float(self.knots[self._stack[0]])
 
-    def mouseMoveEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
+    def mouseMoveEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]
         if not self._stack:
             return
         value = self.value_of(event.position().x())
@@ -174,7 +174,7 @@ class KnotRuler(QWidget):
         self.knot_dragging.emit(i, value)
         self.update()
 
-    def mouseReleaseEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
+    def mouseReleaseEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]
         if self._dragging is not None:
             i = self._dragging
             self.knot_dropped.emit(i, self._press_value, float(self.knots[i]))
@@ -193,13 +193,13 @@ class KnotRuler(QWidget):
                 return float(self.knots[nearest])
         return self.value_of(x)
 
-    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]  # noqa: N802 - Qt never passes None
+    def mouseDoubleClickEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]
         value = self.insertion_value(event.position().x())
         lo, hi = self.domain
         if lo < value < hi:
             self.insert_requested.emit(float(value))
 
-    def contextMenuEvent(self, event) -> None:  # noqa: N802, ANN001
+    def contextMenuEvent(self, event) -> None:
         stack = self.knot_at(event.pos().x())
         if not stack:
             return

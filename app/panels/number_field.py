@@ -67,10 +67,10 @@ class ExactSpinBox(QDoubleSpinBox):
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setLocale(QLocale.c())
 
-    def textFromValue(self, value: float) -> str:  # noqa: N802 - Qt's name
+    def textFromValue(self, value: float) -> str:
         return format_number(value)
 
-    def valueFromText(self, text: str | None) -> float:  # noqa: N802 - Qt's name
+    def valueFromText(self, text: str | None) -> float:
         value = parse_number(self._strip(text or ""))
         return self.value() if value is None else value
 
@@ -93,7 +93,7 @@ class ExactSpinBox(QDoubleSpinBox):
             body = body[: -len(self.suffix())]
         return body.strip()
 
-    def wheelEvent(self, event: QWheelEvent | None) -> None:  # noqa: N802 - Qt's name
+    def wheelEvent(self, event: QWheelEvent | None) -> None:
         if event is not None and _wheel_only_with_focus(self, event):
             super().wheelEvent(event)
 
@@ -106,7 +106,7 @@ class IntSpinBox(QSpinBox):
         self.setKeyboardTracking(False)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
 
-    def wheelEvent(self, event: QWheelEvent | None) -> None:  # noqa: N802 - Qt's name
+    def wheelEvent(self, event: QWheelEvent | None) -> None:
         if event is not None and _wheel_only_with_focus(self, event):
             super().wheelEvent(event)
 
@@ -118,20 +118,20 @@ class ExactNumberDelegate(QStyledItemDelegate):
     def __init__(self, parent: QObject | None = None) -> None:
         super().__init__(parent)
 
-    def createEditor(self, parent: QWidget | None, option: QStyleOptionViewItem,  # noqa: N802
+    def createEditor(self, parent: QWidget | None, option: QStyleOptionViewItem,
                      index: QModelIndex) -> QWidget | None:
         editor = QLineEdit(parent)
         editor.setFrame(False)
         return editor
 
-    def setEditorData(self, editor: QWidget | None, index: QModelIndex) -> None:  # noqa: N802
+    def setEditorData(self, editor: QWidget | None, index: QModelIndex) -> None:
         value = index.data(VALUE_ROLE)
         if isinstance(editor, QLineEdit):
             exact = isinstance(value, float) and math.isfinite(value)
             editor.setText(format_number(value) if exact else str(index.data() or ""))
             editor.selectAll()
 
-    def setModelData(self, editor: QWidget | None, model: QAbstractItemModel | None,  # noqa: N802
+    def setModelData(self, editor: QWidget | None, model: QAbstractItemModel | None,
                      index: QModelIndex) -> None:
         if not isinstance(editor, QLineEdit) or model is None:
             return

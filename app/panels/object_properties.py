@@ -12,7 +12,7 @@ from PyQt6.QtWidgets import QCheckBox, QFormLayout, QGroupBox, QVBoxLayout, QWid
 
 from core.design.model import DesignObject
 
-from ..document import Document
+from app.model.document import Document
 from .common import Editor, ErrorLabel, add_display_toggles
 from .points_table import PointsTable
 from .signals import signals_blocked

@@ -10,8 +10,8 @@ from PyQt6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QPushButt
 
 from core.design.model import with_display
 
-from ..commands import AddObject, RemoveObject, ReplaceObject
-from ..document import Document
+from app.model.commands import AddObject, RemoveObject, ReplaceObject
+from app.model.document import Document
 from .signals import signals_blocked
 
 ID_ROLE = Qt.ItemDataRole.UserRole
@@ -46,7 +46,8 @@ class ObjectsPanel(QWidget):
         self.list.itemChanged.connect(self._item_edited)
         for signal in (doc.reset, doc.object_added, doc.object_removed):
             signal.connect(self.rebuild)
-        doc.object_changed.connect(self._object_changed)
+        doc.name_changed.connect(self._object_changed)
+        doc.display_changed.connect(self._object_changed)
         doc.selection_changed.connect(self._sync_selection)
         self.rebuild()
 
@@ -70,9 +71,7 @@ class ObjectsPanel(QWidget):
                 return row
         return -1
 
-    def _object_changed(self, object_id: int, aspect: str) -> None:
-        if aspect not in ("name", "display"):
-            return
+    def _object_changed(self, object_id: int) -> None:
         row = self._row_of(object_id)
         if row < 0:
             return

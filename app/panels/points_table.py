@@ -42,7 +42,7 @@ class Cell:
     def text(self) -> str:
         return str(self.model.data(self.index()))
 
-    def setText(self, text: str) -> None:  # noqa: N802 - QTableWidgetItem's name
+    def setText(self, text: str) -> None:
         self.model.setData(self.index(), text)
 
     def data(self, role: int) -> Any:
@@ -61,7 +61,7 @@ class PointsTable(QTableView):
 
     def __init__(self, headers: list[str], parent: QWidget | None = None,
                  label: Callable[[int], str] | None = None) -> None:
-        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
+        super().__init__(parent)
         self.label = label or str
         self.points = PointsModel(headers, lambda row: self.label(row), self)
         self.setModel(self.points)
@@ -126,35 +126,35 @@ class PointsTable(QTableView):
             self.points.refresh_cell(row, column)
 
     # ------------------------------------------------------------------ QTableWidget's item interface
-    def rowCount(self) -> int:  # noqa: N802 - QTableWidget's name
+    def rowCount(self) -> int:
         return self.points.rowCount()
 
-    def columnCount(self) -> int:  # noqa: N802
+    def columnCount(self) -> int:
         return self.points.columnCount()
 
-    def currentRow(self) -> int:  # noqa: N802
+    def currentRow(self) -> int:
         return self.currentIndex().row()
 
-    def currentColumn(self) -> int:  # noqa: N802
+    def currentColumn(self) -> int:
         return self.currentIndex().column()
 
     def item(self, row: int, column: int) -> Cell | None:
         inside = 0 <= row < self.rowCount() and 0 <= column < self.columnCount()
         return Cell(self.points, row, column) if inside else None
 
-    def selectedItems(self) -> list[Cell]:  # noqa: N802
+    def selectedItems(self) -> list[Cell]:
         return [Cell(self.points, i.row(), i.column()) for i in self.selectedIndexes()]
 
-    def setCurrentItem(self, cell: Cell) -> None:  # noqa: N802
+    def setCurrentItem(self, cell: Cell) -> None:
         self.setCurrentIndex(cell.index())
 
-    def editItem(self, cell: Cell) -> None:  # noqa: N802
+    def editItem(self, cell: Cell) -> None:
         self.edit(cell.index())
 
-    def scrollToItem(self, cell: Cell) -> None:  # noqa: N802
+    def scrollToItem(self, cell: Cell) -> None:
         self.scrollTo(cell.index())
 
-    def visualItemRect(self, cell: Cell) -> QRect:  # noqa: N802
+    def visualItemRect(self, cell: Cell) -> QRect:
         return self.visualRect(cell.index())
 
     # ------------------------------------------------------------------ edits

@@ -8,7 +8,7 @@ from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QFrame, QLabel, QScrollArea, QStackedWidget, QWidget
 
-from ..document import Document
+from app.model.document import Document
 from .curve_properties import CurveProperties
 from .object_properties import ObjectProperties
 from .surface_properties import SurfaceProperties
@@ -32,7 +32,8 @@ class PropertiesPanel(QScrollArea):
         self.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)   # the panels fit the width
         self._shown_id: int | None = None
         doc.selection_changed.connect(self._selection_changed)
-        doc.object_changed.connect(self._object_changed)
+        for signal in (doc.geometry_changed, doc.display_changed, doc.name_changed):
+            signal.connect(self._object_changed)
         doc.points_moved.connect(self._points_moved)
         doc.reset.connect(self._reset)
 
@@ -59,7 +60,7 @@ class PropertiesPanel(QScrollArea):
         self._shown_id = None
         self._selection_changed()
 
-    def _object_changed(self, object_id: int, aspect: str) -> None:
+    def _object_changed(self, object_id: int) -> None:
         if object_id == self.doc.selected_id:
             panel = self._panel_for_selection()
             self.stack.setCurrentWidget(panel)

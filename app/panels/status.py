@@ -11,11 +11,11 @@ from typing import Any
 from PyQt6.QtWidgets import QLabel, QWidget
 
 from core.analysis.arclength import arc_length
-from core.design.model import CurveObject, DesignObject, point_of, weight_of
+from core.design.model import DesignObject, point_of, weight_of
 from core.errors import SplineError
 from core.geometry.knots import continuity_text, reduced_continuity
 
-from ..document import Document
+from app.model.document import Document
 from .lazy_redraw import LazyRedraw
 
 HINT = ("click a point to select it, drag to move it (Ctrl snaps), Shift+click or Shift+drag selects "
@@ -30,7 +30,7 @@ def describe_object(obj: DesignObject) -> str:
         where = "".join(f", {continuity_text(k)} at {name.strip() or 't'}={v:.4g}" for v, _s, k in reduced[:3])
         parts.append(f"{name}degree {d.degree} {d.mode}{where}")
     count = obj.points3d().shape[0]
-    length = f", length {arc_length(obj.curve):.6g}" if isinstance(obj, CurveObject) else ""
+    length = f", length {arc_length(obj.geometry):.6g}" if len(obj.directions) == 1 else ""
     return f"{obj.kind} '{obj.name}': {', '.join(parts)}, {count} points{length}"
 
 
@@ -48,7 +48,7 @@ class PointStatus(LazyRedraw, QLabel):
         super().__init__(parent)
         self.doc = doc
         self.hovered: tuple[int, Any] | None = None
-        for signal in (doc.selection_changed, doc.object_changed, doc.points_moved, doc.reset,
+        for signal in (doc.selection_changed, *doc.edited_signals(), doc.reset,
                        doc.object_removed, doc.object_added):
             signal.connect(self.schedule)
         self.schedule()

@@ -9,7 +9,7 @@ from PyQt6.QtWidgets import QComboBox, QGridLayout, QGroupBox, QHBoxLayout, QPus
 from core.design.model import COLOR_MODES, DesignObject, SurfaceObject
 from core.edit.surface_edits import insert_net_line, remove_net_line
 
-from ..document import Document
+from app.model.document import Document
 from .direction_editor import DirectionEditor
 from .number_field import ExactSpinBox, IntSpinBox
 from .object_properties import ObjectProperties

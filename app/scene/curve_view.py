@@ -16,7 +16,8 @@ from core.geometry.sampling import span_samples
 
 from . import style
 from .meshes import hull_mesh, polyline, set_polyline, show_vertices
-from .quality import Detail, follow_detail, forget_detail
+from .object_view import ObjectView
+from .quality import Detail
 from .screen_detail import LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, polyline_subset
 
 
@@ -26,7 +27,7 @@ def _owned(points: np.ndarray) -> np.ndarray:
     return points if points.base is None else points.copy()
 
 
-class CurveView:
+class CurveView(ObjectView):
     """Draws a :class:`CurveObject` on a plotter and follows its changes.
 
     ``update(obj, moved)`` re-evaluates only the samples the moved points support when the
@@ -37,13 +38,12 @@ class CurveView:
     mesh shows, and the point meshes always hold every point (only their vertex cells thin out).
     """
 
+    obj: CurveObject
+
     def __init__(self, plotter: Any, obj: CurveObject) -> None:
-        self.plotter = plotter
-        self.obj = obj
-        self.selected: tuple[int, ...] = ()          # the selected control points
+        super().__init__(plotter, obj)
         self._sampler: CurveSampler | None = None
         self._per_span = -1
-        self._detail = follow_detail(plotter, self.set_detail)
         self._line_shown: np.ndarray | None = None     # the samples the curve mesh shows (None: all)
         self._samples(obj)
         self._fit_line()
@@ -57,7 +57,7 @@ class CurveView:
         color = obj.display.color
         # the scene renders once per change (document_scene): adding a mesh must not render as well
         add = partial(plotter.add_mesh, render=False)
-        self.actors: dict[str, Any] = {
+        self.actors.update({
             "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH, pickable=False,
                          reset_camera=False, name=None),
             "polygon": add(self.polygon_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
@@ -68,7 +68,7 @@ class CurveView:
                          render_points_as_spheres=True, pickable=False, reset_camera=False),
             "selected": add(self.selected_mesh, color=style.SELECTED_COLOR, point_size=style.SELECTED_SIZE,
                             render_points_as_spheres=True, pickable=False, reset_camera=False),
-        }
+        })
         self.actors["selected"].SetVisibility(False)
         self._fit_points()
         self.apply_display(obj)
@@ -235,15 +235,6 @@ class CurveView:
         d = self.obj.display
         self.actors["selected"].SetVisibility(d.visible and d.show_points)
 
-    @property
-    def pick_actor(self) -> Any:
-        return self.actors["points"]
-
-    def bounds_points(self) -> np.ndarray:
-        return np.vstack([pad3(self.obj.curve.control_points), self.sample_points])
-
-    def remove(self) -> None:
-        forget_detail(self.plotter, self.set_detail)
-        for actor in self.actors.values():
-            self.plotter.remove_actor(actor, render=False)
-        self.actors.clear()
+    def drawn_points(self) -> list[np.ndarray]:
+        d = self.obj.display
+        return [self.sample_points] if d.show_curve else []

@@ -13,7 +13,7 @@ from core.design.model import point_of
 from core.design.limits import drawable_camera
 from core.errors import SplineError
 
-from ..document import Document
+from app.model.document import Document
 from .preview import PreviewView
 from .render import default_view
 from .scene import Scene
@@ -32,7 +32,8 @@ class DocumentScene(QObject):
         self.hovered: tuple[int, Any] | None = None
         self._connections: list[tuple[Any, Any]] = [
             (doc.object_added, self._added), (doc.object_removed, self._removed),
-            (doc.object_changed, self._changed), (doc.points_moved, self._moved),
+            (doc.geometry_changed, self._changed), (doc.display_changed, self._display_changed),
+            (doc.points_moved, self._moved),
             (doc.selection_changed, self._selection_changed), (doc.reset, self._reset),
             (doc.preview_changed, self._preview_changed),
         ]
@@ -61,9 +62,16 @@ class DocumentScene(QObject):
         self._check_hover()
         self.viewport.request_render()
 
-    def _changed(self, object_id: int, aspect: str) -> None:
+    def _changed(self, object_id: int) -> None:
         self.scene.update(object_id, self.doc.object(object_id))
         self._show_selection(object_id)
+        self._check_hover()
+        self.viewport.request_render()
+
+    def _display_changed(self, object_id: int) -> None:
+        """A display setting: the view restyles what it has (no geometry is evaluated, unless
+        the sampling density itself changed)."""
+        self.scene.update_display(object_id, self.doc.object(object_id))
         self._check_hover()
         self.viewport.request_render()
 

@@ -4,7 +4,7 @@ The density comes from a chordal tolerance (:mod:`core.exchange.tessellation`); 
 are the surfaces' exact unit normals (tubes: the tube filter's radial ones). All objects of the
 selection are merged into one mesh. Curves are meshed only when shown as tubes.
 
-:func:`app.exchange.export_design` is the entry point that picks this module for mesh suffixes.
+:func:`app.exchange.formats.export_design` is the entry point that picks this module for mesh suffixes.
 """
 from __future__ import annotations
 
@@ -66,7 +66,7 @@ def tube_mesh(obj: CurveObject, tolerance: float) -> pv.PolyData:
 
 def object_mesh(obj: DesignObject, tolerance: float, done: Callable[[float], None] | None = None
                 ) -> pv.PolyData | None:
-    if isinstance(obj, SurfaceObject):
+    if len(obj.directions) == 2:
         return surface_mesh(obj, tolerance, done)
     if obj.display.tube_radius > 0 or obj.display.radii is not None:
         return tube_mesh(obj, tolerance)
@@ -74,9 +74,7 @@ def object_mesh(obj: DesignObject, tolerance: float, done: Callable[[float], Non
 
 
 def design_size(objects: tuple[DesignObject, ...]) -> float:
-    pts = [o.surface.control_net.reshape(-1, 3) if isinstance(o, SurfaceObject) else o.curve.control_points
-           for o in objects]
-    pts3 = np.concatenate([np.pad(p, ((0, 0), (0, 3 - p.shape[1]))) for p in pts])
+    pts3 = np.concatenate([o.points3d() for o in objects])
     return float(np.linalg.norm(pts3.max(axis=0) - pts3.min(axis=0))) or 1.0
 
 

@@ -7,9 +7,12 @@ from core.design.model import CurveObject, Design, DesignObject, SurfaceObject
 
 from . import style
 from .curve_view import CurveView
+from .object_view import ObjectView
 from .surface_view import SurfaceView
 
-View = CurveView | SurfaceView
+View = ObjectView
+#: the view class that draws each kind of design object
+VIEW_FOR: dict[type, type[ObjectView]] = {CurveObject: CurveView, SurfaceObject: SurfaceView}
 
 
 class Scene:
@@ -21,20 +24,26 @@ class Scene:
         plotter.set_background(style.BACKGROUND, top=style.BACKGROUND_TOP)
 
     def add(self, key: Hashable, obj: DesignObject) -> View:
-        view: View = CurveView(self.plotter, obj) if isinstance(obj, CurveObject) else SurfaceView(self.plotter, obj)
+        view = VIEW_FOR[type(obj)](self.plotter, obj)
         self.views[key] = view
         return view
 
     def update(self, key: Hashable, obj: DesignObject, moved: list[Any] | None = None) -> None:
         """Show the new value of an object; a change of kind replaces its view."""
         view = self.views.get(key)
-        same_kind = (isinstance(view, CurveView) and isinstance(obj, CurveObject)) or \
-                    (isinstance(view, SurfaceView) and isinstance(obj, SurfaceObject))
-        if view is None or not same_kind:
+        if view is None or type(view) is not VIEW_FOR[type(obj)]:
             self.remove(key)
             self.add(key, obj)
             return
-        view.update(obj, moved)  # type: ignore[arg-type]
+        view.update(obj, moved)
+
+    def update_display(self, key: Hashable, obj: DesignObject) -> None:
+        """Show a new display setting of an object (its geometry is unchanged)."""
+        view = self.views.get(key)
+        if view is None:
+            self.add(key, obj)
+        else:
+            view.update_display(obj)
 
     def remove(self, key: Hashable) -> None:
         view = self.views.pop(key, None)

@@ -16,7 +16,8 @@ from core.geometry.sampling import breakpoint_parameters, span_samples
 
 from . import style
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals
-from .quality import Detail, coarse_indices, follow_detail, forget_detail
+from .object_view import ObjectView
+from .quality import Detail, coarse_indices
 from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, grid_steps
 
 CHECKER_CELLS = 8
@@ -57,20 +58,19 @@ def curvature_limits(field: np.ndarray) -> list[float]:
     return [lo, hi]
 
 
-class SurfaceView:
+class SurfaceView(ObjectView):
     """Draws a :class:`SurfaceObject` and follows its changes in place. A large surface shows
     every k-th sample row and column, k chosen for the screen (:mod:`.screen_detail`), larger
     while the user interacts; ``params`` are always those of the samples the mesh shows."""
 
+    obj: SurfaceObject
+
     def __init__(self, plotter: Any, obj: SurfaceObject) -> None:
-        self.plotter = plotter
-        self.obj = obj
-        self.selected: tuple[tuple[int, int], ...] = ()   # the selected net points
+        super().__init__(plotter, obj)
         self._sampler: SurfaceSampler | None = None
         self._per_span = -1
         self._shading_normals = np.zeros((0, 0, 3))
         self._changed_block: tuple[np.ndarray, np.ndarray] | None = None
-        self._detail = follow_detail(plotter, self.set_detail)
         self._steps = (1, 1)                         # between the sample rows and columns shown
         values = self._samples(obj)
         self._fit_grid()
@@ -85,7 +85,6 @@ class SurfaceView:
         self.selected_mesh = pv.PolyData(net[0, :1].reshape(-1, 3))
         self.selection_lines = pv.PolyData(net.reshape(-1, 3), lines=self._net_cells(obj))
         self.extras: dict[str, pv.PolyData] = {}
-        self.actors: dict[str, Any] = {}
         self._texture = checker_texture()
         self._bar_title: str | None = None
         # the scene renders once per change (document_scene): adding a mesh must not render as well
@@ -385,13 +384,10 @@ class SurfaceView:
         lines = np.concatenate([[len(row)], np.arange(len(row)), [len(col)], len(row) + np.arange(len(col))])
         self.selection_lines.copy_from(pv.PolyData(pts, lines=lines))
 
-    @property
-    def pick_actor(self) -> Any:
-        return self.actors["points"]
-
-    def bounds_points(self) -> np.ndarray:
+    def drawn_points(self) -> list[np.ndarray]:
         assert self._sampler is not None             # made in the constructor
-        return np.vstack([self.obj.surface.control_net.reshape(-1, 3), self._sampler.values.reshape(-1, 3)])
+        d = self.obj.display
+        return [self._sampler.values.reshape(-1, 3)] if d.show_surface or d.show_isolines else []
 
     def _remove_scalar_bar(self) -> None:
         title = self._bar_title
@@ -401,8 +397,5 @@ class SurfaceView:
 
     def remove(self) -> None:
         """Take every actor this surface owns off the plotter, its colour bar included."""
-        forget_detail(self.plotter, self.set_detail)
-        for actor in self.actors.values():
-            self.plotter.remove_actor(actor, render=False)
-        self.actors.clear()
+        super().remove()
         self._remove_scalar_bar()

@@ -50,7 +50,7 @@ def line_column(text: str, offset: int) -> str:
     return f"line {line} column {column}"
 
 
-class DuplicateKeys(dict):  # type: ignore[type-arg]
+class DuplicateKeys(dict):
     """A JSON object that repeated a key; ``repeated`` names the keys (the last value is kept)."""
 
     repeated: list[str]

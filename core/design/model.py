@@ -241,7 +241,7 @@ def _checked_weights(weights: ArrayLike, keys: Sequence[Any], field: Any) -> NDA
 def with_display(obj: DesignObject, **changes: Any) -> DesignObject:
     """The object with some display settings changed (validated by its display class)."""
     display: Any = obj.display
-    return replace(obj, display=replace(display, **changes))  # type: ignore[arg-type]
+    return replace(obj, display=replace(display, **changes))
 
 
 

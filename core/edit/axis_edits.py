@@ -16,26 +16,16 @@ from core.geometry.curve import BSplineCurve
 from core.design.model import DesignObject
 from core.geometry.direction import Direction
 from .curve_edits import moved_knots
+from core.errors import AxisError as AxisError  # re-exported: the error of direction_of
 from core.errors import SplineError
 from core.ops import insert_knot, remove_knot
+from core.ops.maps import direction_of as geometry_direction
 
-AXIS_NAMES = ("u", "v")
-
-
-class AxisError(SplineError):
-    """An axis the object does not have."""
-
-
-def axis_name(obj: DesignObject, axis: int) -> str:
-    """"" for a curve's only direction, "u" / "v" for a surface's."""
-    return "" if len(obj.directions) == 1 else AXIS_NAMES[axis]
 
 
 def direction_of(obj: DesignObject, axis: int) -> Direction:
-    directions = obj.directions
-    if not 0 <= axis < len(directions):
-        raise AxisError(f"axis: must be 0..{len(directions) - 1} for a {obj.kind}, got {axis}")
-    return directions[axis]
+    """The object's direction ``axis`` (:func:`core.ops.maps.direction_of` of its geometry)."""
+    return geometry_direction(obj.geometry, axis)
 
 
 def _pair(values: Any, axis: int, value: Any) -> tuple[Any, Any]:

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike
 
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
-from core.errors import KnotOrderError, PointCountError, SplineError, WeightError
+from core.errors import KnotOrderError, PointCountError, SplineError
 
 
 def _rebuilt(curve: BSplineCurve, points: np.ndarray, weights: np.ndarray) -> BSplineCurve:
@@ -37,14 +37,6 @@ def remove_point(curve: BSplineCurve, index: int) -> BSplineCurve:
             f"control_points: a degree-{curve.degree} curve needs at least {curve.degree + 1} points; "
             f"lower the degree before deleting")
     return _rebuilt(curve, np.delete(curve.control_points, index, axis=0), np.delete(curve.weights, index))
-
-
-def set_weight(curve: BSplineCurve, index: int, weight: float) -> BSplineCurve:
-    if not (np.isfinite(weight) and weight > 0):
-        raise WeightError(f"weights[{index}]: must be finite and > 0, got {weight}")
-    w = np.array(curve.weights)
-    w[index] = weight
-    return curve.with_weights(w)
 
 
 def nearest_segment(points: np.ndarray, target: np.ndarray, closed: bool) -> tuple[int, float, float]:
@@ -108,5 +100,5 @@ def remove_knot(curve: BSplineCurve, index: int) -> BSplineCurve:
     return remove_knot_value(curve, value, tolerance=None)[0]
 
 
-__all__ = ["insert_point", "remove_point", "set_weight", "nearest_segment", "moved_knots",
+__all__ = ["insert_point", "remove_point", "nearest_segment", "moved_knots",
            "periodic_knots", "remove_knot"]

@@ -7,9 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from core.geometry.curve import BSplineCurve
 from core.errors import PointCountError, SplineError
-from core.ops import insert_knot
 from core.geometry.surface import BSplineSurface
 
 AXIS_NAMES = ("u", "v")
@@ -53,34 +51,3 @@ def remove_net_line(surface: BSplineSurface, axis: int, index: int) -> BSplineSu
                               f"lower the degree before deleting")
     return BSplineSurface(np.delete(net, index, axis=axis), surface.degree, knots=_knots_keeping(surface, axis),
                           weights=np.delete(surface.weights, index, axis=axis), mode=surface.mode)
-
-
-def insert_surface_knot(surface: BSplineSurface, axis: int, value: float) -> BSplineSurface:
-    """Shape-preserving knot insertion in one direction (A5.3). A closed direction becomes
-    open over its wrapped points, as for curves."""
-    direction = surface.directions[axis]
-    other = 1 - axis
-    net = np.moveaxis(surface.wrapped_control_net, axis, 0)          # (n_axis, n_other, 3)
-    w = np.moveaxis(surface.wrapped_weights, axis, 0)
-    # every line across the other direction is a curve in this one with the same knots
-    rational = surface.is_rational
-    lines = []
-    for j in range(net.shape[1]):
-        curve = BSplineCurve(net[:, j], direction.degree, knots=direction.knots,
-                             weights=w[:, j] if rational else None, mode="open")
-        lines.append(insert_knot(curve, value))
-    new_net = np.stack([c.control_points for c in lines], axis=1)
-    new_w = np.stack([c.weights for c in lines], axis=1)
-    knots: list[Any] = [None, None]
-    knots[axis] = lines[0].knots
-    modes = list(surface.mode)
-    modes[axis] = "open" if modes[axis] == "closed" else modes[axis]
-    other_dir = surface.directions[other]
-    if modes[other] == "closed":
-        # keep the other direction's wrap: drop its duplicated lines and keep it closed
-        new_net = np.take(new_net, range(other_dir.n_user), axis=1)
-        new_w = np.take(new_w, range(other_dir.n_user), axis=1)
-    knots[other] = None if other_dir.generated else other_dir.knots
-    new_net, new_w = np.moveaxis(new_net, 0, axis), np.moveaxis(new_w, 0, axis)
-    return BSplineSurface(new_net, surface.degree, knots=(knots[0], knots[1]), weights=new_w if rational else None,
-                          mode=tuple(modes))

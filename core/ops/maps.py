@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
-from core.errors import SplineError, WeightError
+from core.errors import AxisError, WeightError
 from core.geometry.basis import basis_functions
 from core.geometry.sampling import span_samples
 from core.geometry.surface import BSplineSurface
@@ -45,10 +45,10 @@ def direction_of(geometry: BSplineCurve | BSplineSurface, axis: int) -> Directio
     """The direction a knot operation acts on (a curve has axis 0 only)."""
     if isinstance(geometry, BSplineCurve):
         if axis != 0:
-            raise SplineError(f"axis: a curve has one direction, axis 0; got {axis!r}")
+            raise AxisError(f"axis: a curve has one direction, axis 0; got {axis!r}")
         return geometry.direction
     if axis not in (0, 1):
-        raise SplineError(f"axis: a surface has the axes 0 (u) and 1 (v), got {axis!r}")
+        raise AxisError(f"axis: a surface has the axes 0 (u) and 1 (v), got {axis!r}")
     return geometry.directions[axis]
 
 

@@ -6,15 +6,15 @@ import os
 
 os.environ["QT_QPA_PLATFORM"] = "xcb"
 
-from pathlib import Path  # noqa: E402
-from typing import Iterator  # noqa: E402
+from pathlib import Path
+from typing import Iterator
 
-import numpy as np  # noqa: E402
-import pytest  # noqa: E402
-from PyQt6.QtCore import QPoint, QSettings, Qt  # noqa: E402
-from PyQt6.QtTest import QTest  # noqa: E402
+import numpy as np
+import pytest
+from PyQt6.QtCore import QPoint, QSettings, Qt
+from PyQt6.QtTest import QTest
 
-from core.design.io import load_design  # noqa: E402
+from core.design.io import load_design
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "resources" / "examples"
@@ -120,3 +120,20 @@ def close_modals(qtbot, interval_ms: int = 40):  # type: ignore[no-untyped-def]
     timer.timeout.connect(close)
     timer.start(interval_ms)
     return timer
+
+
+def menu_actions(window, path: str) -> list:  # type: ignore[no-untyped-def]
+    """The actions a user finds in the menu ``path`` ("View", "Surface/In u"), submenus opened."""
+    out = []
+    for action in window.table.menus[path].actions():
+        if action.isSeparator():
+            continue
+        sub = action.menu()
+        out.extend(a for a in sub.actions() if not a.isSeparator()) if sub is not None else out.append(action)
+    return out
+
+
+def all_menu_actions(window) -> list:  # type: ignore[no-untyped-def]
+    """Every action of every menu bar menu (submenus opened), in menu order."""
+    return [a for path in ("File", "Edit", "Add", "Curve", "Surface", "View", "Help")
+            for a in menu_actions(window, path)]

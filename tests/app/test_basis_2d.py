@@ -8,7 +8,6 @@ import numpy as np
 from PyQt6.QtCore import QPoint
 from PyQt6.QtTest import QTest
 
-from app.overlay_ui import open_example
 from core.geometry.basis import basis_functions
 from core.design.model import Design, SurfaceObject, with_point
 from core.design.seed_examples import BASIS_ROW
@@ -24,10 +23,10 @@ def net(nu: int = 6, nv: int = 5) -> np.ndarray:
 
 def show_tab(window, qtbot):  # type: ignore[no-untyped-def]
     """View › 2-D basis, as a user: the tab joins the Basis functions' tabs, in front."""
-    from app.overlay_ui import menu_named
+    from .conftest import menu_actions
 
     ui = window.overlay_ui
-    assert ui.actions["basis_2d"] in menu_named(window, "View").actions()
+    assert ui.actions["basis_2d"] in menu_actions(window, "View")
     assert not ui.basis_2d_dock.isVisible()                    # hidden until asked for
     ui.actions["basis_2d"].trigger()
     qtbot.waitUntil(lambda: ui.basis_2d.shown)
@@ -112,7 +111,7 @@ def test_local_support_follows_the_hovered_point_without_a_selection(window, qtb
 
 
 def test_row_example_opens_with_the_tab_in_front(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    assert open_example(window, window.overlay_ui, EXAMPLES / "basis-2d-row.json")
+    assert window.examples.open_example(EXAMPLES / "basis-2d-row.json")
     plot = window.overlay_ui.basis_2d
     qtbot.waitUntil(lambda: plot.shown and plot.key == (BASIS_ROW, 2))    # opens on p2,2
     assert plot.values.max() > 0 and save_grab(window, "basis-2d-row").exists()

@@ -6,8 +6,8 @@ from dataclasses import replace
 
 from PyQt6.QtGui import QUndoStack
 
-from app.commands import AddObject, RemoveObject, ReplaceObject
-from app.document import Document
+from app.model.commands import AddObject, RemoveObject, ReplaceObject
+from app.model.document import Document
 from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject, Design, with_point, with_weight
 from core.design.examples import SEVEN
@@ -15,7 +15,8 @@ from core.design.examples import SEVEN
 
 def _recorder(doc: Document) -> list[tuple]:
     events: list[tuple] = []
-    doc.object_changed.connect(lambda i, aspect: events.append(("changed", i, aspect)))
+    for aspect in ("geometry", "display", "name"):
+        getattr(doc, f"{aspect}_changed").connect(lambda i, a=aspect: events.append(("changed", i, a)))
     doc.points_moved.connect(lambda i, keys: events.append(("moved", i, keys)))
     doc.selection_changed.connect(lambda: events.append(("selection",)))
     return events

@@ -26,7 +26,8 @@ def test_save_then_open_gives_the_same_design(window, tmp_path: Path) -> None:  
     assert window.doc.design().objects == saved.objects
     assert load_design(path).camera is not None
     assert window.files.recent()[0] == str(path.resolve())
-    assert window.recent_menu.actions()[0].text() == "mine.json"
+    recent = next(a.menu() for a in window.table.menus["File"].actions() if a.menu() is not None)
+    assert recent.actions()[0].text().startswith("mine.json")           # with its folder after it
 
 
 def test_a_bad_file_shows_the_message_and_keeps_the_design(window, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

@@ -34,10 +34,9 @@ def passes_through(curve, points: np.ndarray, kind: str, closed: bool = False) -
 
 @pytest.fixture
 def tool(window):  # type: ignore[no-untyped-def]
-    from app.fit_ui import install_fit_tool
-
-    tool = install_fit_tool(window)
-    tool.action.setChecked(True)
+    tool = window.fit_tool
+    window.table.action("curve.through_points").trigger()           # Curve › Curve Through Points
+    assert tool.action.isChecked()
     return tool
 
 
@@ -55,10 +54,10 @@ def place(window, tool, points: np.ndarray = DATA) -> None:  # type: ignore[no-u
 
 
 def test_the_action_is_in_the_curve_menu(window, tool) -> None:  # type: ignore[no-untyped-def]
-    from app.overlay_ui import menu_named
+    from .conftest import menu_actions
 
-    menu = menu_named(window, "Curve")
-    assert menu is not None and tool.action in menu.actions() and tool.file_fit.action in menu.actions()
+    menu = menu_actions(window, "Curve")
+    assert tool.action in menu and tool.file_fit.action in menu
     assert tool.dock.isVisible()
 
 
@@ -77,7 +76,7 @@ def test_clicks_place_points_in_z0_under_the_cursor_and_the_curve_follows(window
     assert tool.fit.curve.dimension == 2                 # placed in the plane z = 0
     np.testing.assert_allclose(tool.points[:, :2], DATA[:, :2], atol=0.05)   # a pixel in world units
     assert tool.panel.degree.maximum() == 4
-    curve_mesh = tool.actors["curve"].GetMapper().GetInput()
+    curve_mesh = tool.sketch.actors["curve"].GetMapper().GetInput()
     np.testing.assert_allclose(np.asarray(curve_mesh.GetPoint(0)), tool.points[0], atol=1e-12)
     assert window.current_design() == before and window.undo.count() == steps
 
@@ -124,7 +123,7 @@ def test_create_is_one_undo_step_and_ends_the_mode(window, tool) -> None:  # typ
     assert added.name == "fitted curve"
     u = np.linspace(*expected.domain, 50)
     np.testing.assert_array_equal(added.curve.evaluate(u), expected.evaluate(u))
-    assert not tool.action.isChecked() and not tool.actors and not tool.dock.isVisible()
+    assert not tool.action.isChecked() and not tool.sketch.actors and not tool.dock.isVisible()
     click(window, DATA[0])                                   # the mode is over: no point placed
     assert len(tool.points) == 0 and window.undo.count() == steps + 1
     window.undo.undo()
@@ -136,7 +135,7 @@ def test_ending_without_create_leaves_the_document_unchanged(window, tool, how: 
     before, steps = window.current_design(), window.undo.count()
     point = window.doc.object(window.doc.ids()[0]).points3d()[2]
     place(window, tool, np.vstack([DATA[:3], point]))       # a click on a control point too
-    actors = list(tool.actors.values())
+    actors = list(tool.sketch.actors.values())
     assert all(actor in window.plotter.renderer.actors.values() for actor in actors)
     if how == "escape":
         QTest.keyClick(window.plotter, Qt.Key.Key_Escape)

@@ -10,7 +10,7 @@ import pytest
 from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QImage
 
-from app.panels.gallery import ExamplesGallery, gallery_entries, thumbnail
+from app.gallery.gallery import ExamplesGallery, gallery_entries, thumbnail
 from core.design.io import validate_file
 from core.design.resources import resource
 

@@ -99,14 +99,14 @@ def test_ctrl_click_inserts_on_the_polygon_and_appends_elsewhere(window) -> None
 def test_delete_point_and_refusal_when_degree_forbids(window) -> None:  # type: ignore[no-untyped-def]
     object_id = _curve_id(window)
     window.doc.select(object_id, 3)
-    window.delete_selected_point()
+    window.edits.delete_selected_points()
     assert window.doc.object(object_id).curve.control_points.shape[0] == 6
     for _ in range(2):
         window.doc.select(object_id, 0)
-        window.delete_selected_point()
+        window.edits.delete_selected_points()
     assert window.doc.object(object_id).curve.control_points.shape[0] == 4
     window.doc.select(object_id, 0)
-    window.delete_selected_point()
+    window.edits.delete_selected_points()
     assert window.doc.object(object_id).curve.control_points.shape[0] == 4
     assert "needs at least 4 points" in window.statusBar().currentMessage()
 
@@ -132,7 +132,7 @@ def test_shift_wheel_over_a_point_changes_its_weight(window) -> None:  # type: i
 
 
 def test_two_d_mode_pans_instead_of_rotating(window) -> None:  # type: ignore[no-untyped-def]
-    window.two_d_action.trigger()
+    window.table.action("view.two_d").trigger()
     window.plotter.render()
     assert window.plotter.camera.parallel_projection
     direction_before = np.subtract(window.plotter.camera.focal_point, window.plotter.camera.position)
@@ -142,7 +142,7 @@ def test_two_d_mode_pans_instead_of_rotating(window) -> None:  # type: ignore[no
     np.testing.assert_allclose(direction_after, direction_before, atol=1e-9)     # still looking down z
     assert np.linalg.norm(np.array(window.plotter.camera.focal_point) - focal_before) > 1e-3
     assert window.undo.count() == 0
-    window.two_d_action.trigger()
+    window.table.action("view.two_d").trigger()
     assert not window.plotter.camera.parallel_projection
 
 

@@ -37,7 +37,9 @@ def test_a_random_user_breaks_nothing(window, qtbot) -> None:  # type: ignore[no
     rng = random.Random(20261213)
     random.seed(20261213)
     view = window.plotter
-    actions = {a.text(): a for menu in window.menus.by_menu.values() for a in menu}
+    from .conftest import all_menu_actions
+
+    actions = {a.text(): a for a in all_menu_actions(window)}
     timer = close_modals(qtbot)
     end = time.monotonic() + SECONDS
     steps = 0

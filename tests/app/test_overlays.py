@@ -7,7 +7,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from app.panels.construction_panel import SLIDER_STEPS, ConstructionPanel, overlay_actions
+from app.overlays.construction_panel import SLIDER_STEPS, ConstructionPanel, overlay_actions
 from app.scene.overlays import install_overlays
 from core.analysis.differential import curvature
 from core.geometry.bezier import bezier_curve, de_boor, de_casteljau
@@ -212,7 +212,7 @@ def test_comb_fits_its_scale_when_first_shown(window, overlays, qtbot) -> None: 
 
 
 def test_basis_plot_line_follows_the_parameter(window, overlays) -> None:  # type: ignore[no-untyped-def]
-    from app.panels.parameter_line import ParameterLine
+    from app.overlays.parameter_line import ParameterLine
 
     marker = ParameterLine(window.basis_plot, overlays.construction)
     assert not marker.line.isVisible()
@@ -225,29 +225,29 @@ def test_basis_plot_line_follows_the_parameter(window, overlays) -> None:  # typ
 
 
 def test_window_wiring_menus_dock_and_examples(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from app.overlay_ui import install_overlay_ui, menu_named, open_example
     from core.design.resources import resource
 
-    ui = install_overlay_ui(window)
-    try:
-        view_texts = [a.text() for a in menu_named(window, "View").actions()]
+    from .conftest import menu_actions
+
+    ui = window.overlay_ui
+    open_example = window.examples.open_example
+    if True:
+        view_texts = [a.text() for a in menu_actions(window, "View")]
         assert {"Construction at t", "Curvature comb", "Strong convex hull"} <= set(view_texts)
-        assert menu_named(window, "Help").actions()[0] is ui.gallery_action
+        assert menu_actions(window, "Help")[0] is window.table.action("help.examples")
         assert not ui.dock.isVisible()
         ui.actions["construction"].trigger()
         assert ui.dock.isVisible() and ui.overlays.construction.actors
-        assert open_example(window, ui, resource("examples") / "de-casteljau-075.json")
+        assert open_example(resource("examples") / "de-casteljau-075.json")
         assert window.files.path is None                   # an untitled copy, not the shipped file
         assert ui.overlays.construction.fraction == 0.75
         curve = selected_curve(window)
         np.testing.assert_allclose(np.asarray(ui.overlays.construction.triangle.points),
                                    np.vstack(de_casteljau(curve.control_points, 0.75)), atol=1e-12)
-        assert open_example(window, ui, resource("examples") / "polynomial-wiggle.json")
+        assert open_example(resource("examples") / "polynomial-wiggle.json")
         assert ui.actions["comb"].isChecked() and ui.overlays.comb.actors
         base, tips = ui.overlays.comb.teeth()
         assert np.linalg.norm(tips - base, axis=1).max() > 0            # the polynomial is selected
-    finally:
-        ui.close()
 
 
 @pytest.mark.parametrize("mode", ["clamped", "closed"])

@@ -181,7 +181,7 @@ def test_surface_support_outlines_the_patch_rectangle(window, overlays) -> None:
 
 # ------------------------------------------------------------------ curvature graph
 def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_selection(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from app.panels.curvature_plot import CurvaturePlot
+    from app.overlays.curvature_plot import CurvaturePlot
     from core.analysis.differential import curvature
     from core.construct.conics import circle
 
@@ -221,7 +221,7 @@ def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_select
 
 
 def test_curvature_graph_is_empty_for_a_surface(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from app.panels.curvature_plot import CurvaturePlot
+    from app.overlays.curvature_plot import CurvaturePlot
 
     plot = CurvaturePlot(window.doc)
     qtbot.addWidget(plot)
@@ -232,12 +232,12 @@ def test_curvature_graph_is_empty_for_a_surface(window, qtbot) -> None:  # type:
 
 
 def test_window_wiring_of_the_second_half(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from app.overlay_ui import menu_named
+    from .conftest import menu_actions
 
     ui = window.overlay_ui
-    texts = {a.text() for a in menu_named(window, "View").actions()}
+    texts = {a.text() for a in menu_actions(window, "View")}
     assert {"Knots and continuity", "Local support", "Rational view (homogeneous)", "Curvature graph"} <= texts
-    assert set(window.menus.by_menu["&View"]) >= {ui.actions["knot_labels"], ui.actions["local_support"]}
+    assert set(menu_actions(window, "View")) >= {ui.actions["knot_labels"], ui.actions["local_support"]}
     assert window.tabifiedDockWidgets(ui.curvature_dock) == [window.basis_plot.parentWidget()]
     assert not ui.curvature_plot.shown                          # behind the basis functions at start
     ui.actions["knot_labels"].setChecked(True)
@@ -311,7 +311,7 @@ def test_rational_view_follows_a_weight_edit_and_skips_space_curves(window, over
 
 # ------------------------------------------------------------------ blending matrix
 def test_blending_matrix_of_the_construction_span(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
-    from app.panels.construction_panel import ConstructionPanel
+    from app.overlays.construction_panel import ConstructionPanel
     from core.analysis.blending import uniform_cubic_span
 
     panel = ConstructionPanel(overlays)

@@ -24,7 +24,7 @@ def test_nothing_is_installed_without_the_variable(window, monkeypatch) -> None:
     from app.profiling import log_frames_if_requested
 
     monkeypatch.delenv("KNOTWORK_PROFILE", raising=False)
-    assert log_frames_if_requested(window) is None
+    assert log_frames_if_requested(window.plotter, window.dragger) is None
     assert "move_drag_to" not in vars(window.dragger)
 
 
@@ -33,7 +33,7 @@ def test_log_records_frames_drag_steps_and_the_view(window, monkeypatch, tmp_pat
 
     log = tmp_path / "frames.log"
     monkeypatch.setenv("KNOTWORK_PROFILE", str(log))
-    assert log_frames_if_requested(window) is not None
+    assert log_frames_if_requested(window.plotter, window.dragger) is not None
     point = window.doc.object(window.doc.ids()[0]).curve.control_points[3]
     window.plotter.render()
     start = screen_pos(window, point)

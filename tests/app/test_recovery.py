@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 from PyQt6.QtGui import QUndoCommand, QUndoStack
 
-from app.recovery import Recovery
+from app.files.recovery import Recovery
 from core.design.model import Design
 from core.design.examples import EXAMPLES
 from core.design.io import DesignFileError, load_design
@@ -28,7 +28,7 @@ CHILD = textwrap.dedent("""
     os.environ["QT_QPA_PLATFORM"] = "offscreen"
     from PyQt6.QtGui import QGuiApplication, QUndoCommand, QUndoStack
     app = QGuiApplication([])
-    from app.recovery import Recovery
+    from app.files.recovery import Recovery
     from core.design.examples import EXAMPLES
     undo = QUndoStack()
     recovery = Recovery(undo, EXAMPLES["helix.json"], lambda: Path(sys.argv[2]), print, Path(sys.argv[1]),

@@ -15,7 +15,7 @@ from .conftest import drag, save_grab, screen_pos
 
 
 def _add(window, kind: str):  # type: ignore[no-untyped-def]
-    window.add_object(kind)
+    window.edits.add_object(kind)
     object_id = window.doc.selected_id
     return object_id, window.doc.object(object_id), window.scene.views[object_id]
 
@@ -251,7 +251,7 @@ def test_curvature_colouring_updates_in_place_while_dragging(window) -> None:  #
 def test_zebra_stripes_follow_the_exact_normals_and_show_two_colours(window) -> None:  # type: ignore[no-untyped-def]
     from app.scene.surface_view import ZEBRA_DIRECTION, ZEBRA_STRIPES
 
-    window.add_object("Rational sphere")
+    window.edits.add_object("Rational sphere")
     object_id = window.doc.selected_id
     window.surface_properties.color_mode.setCurrentText("zebra")
     assert window.doc.object(object_id).display.color_mode == "zebra" and window.undo.undoText() == "Colour by zebra"

@@ -16,7 +16,7 @@ from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject, Design
 from core.design.io import load_design
 
-from .conftest import EXAMPLES, assert_agree, close_modals, drag, screen_pos
+from .conftest import EXAMPLES, assert_agree, close_modals, drag, screen_pos, menu_actions
 
 
 def _menu(window, title: str):  # type: ignore[no-untyped-def]
@@ -59,8 +59,8 @@ def test_every_menu_action_keeps_document_and_scene_in_agreement(window, qtbot, 
     window.load_design(load_design(EXAMPLES / design))
     timer = close_modals(qtbot)
     try:
-        for title in ("&File", "&Edit", "&Add", "&View", "&Help"):
-            for action in window.menus.by_menu[title]:
+        for title in ("File", "Edit", "Add", "View", "Help"):
+            for action in menu_actions(window, title):
                 if action.text() in ("&Quit",) or not action.isEnabled():
                     continue
                 window.doc.select(window.doc.ids()[0] if window.doc.ids() else None, None)
@@ -181,7 +181,7 @@ def test_shift_click_selects_several_points_and_they_drag_together(window) -> No
     assert_agree(window)
     window.curve_properties.weight.spin.setValue(2.5)          # the weight field acts on all of them
     assert list(window.doc.object(object_id).curve.weights[[1, 4]]) == [2.5, 2.5]
-    window.delete_selected_point()
+    window.edits.delete_selected_points()
     assert window.doc.object(object_id).curve.control_points.shape[0] == 5
     assert_agree(window)
 
@@ -214,7 +214,7 @@ def test_ctrl_snaps_a_dragged_point_to_the_grid(window) -> None:  # type: ignore
 
 
 def test_colour_bar_goes_with_its_surface_and_design(window) -> None:  # type: ignore[no-untyped-def]
-    window.add_object("Rational sphere")
+    window.edits.add_object("Rational sphere")
     window.surface_properties.color_mode.setCurrentText("gaussian")
     assert len(window.plotter.scalar_bars) == 1
     assert_agree(window)
@@ -226,7 +226,7 @@ def test_colour_bar_goes_with_its_surface_and_design(window) -> None:  # type: i
 def test_hover_marker_goes_when_its_object_is_hidden_and_fit_ignores_hidden_objects(window) -> None:  # type: ignore[no-untyped-def]
     from dataclasses import replace
 
-    from app.commands import ReplaceObject
+    from app.model.commands import ReplaceObject
 
     object_id = window.doc.selected_id
     QTest.mouseMove(window.plotter, screen_pos(window, window.doc.object(object_id).curve.control_points[5]))
@@ -396,7 +396,7 @@ def test_the_surface_menu_elevates_splits_and_reverses_along_one_direction(windo
     elevated = window.doc.object(object_id).surface
     assert elevated.degree == (before.degree[0], before.degree[1] + 1)
     np.testing.assert_allclose(elevated.evaluate(grid, grid), before.evaluate(grid, grid), atol=1e-12)
-    window.surface_operations.split(0, 0.4)
+    window.operations.split(0, 0.4)
     first, second = (window.doc.object(i).surface for i in window.doc.ids())
     np.testing.assert_allclose(first.evaluate([0.4], grid), second.evaluate([0.4], grid), atol=1e-12)
     assert_agree(window)

@@ -121,8 +121,8 @@ def test_view_actions_mixed_with_vtk_keys_keep_the_scene_s_colours(window, gestu
     steps = {
         "view shortcuts": [lambda k=k: QTest.keyClick(w, k, Qt.KeyboardModifier.ControlModifier)  # type: ignore[misc]
                            for k in "1234"] + [lambda: QTest.keyClick(w, "f")],
-        "2-D mode and grid": [window.two_d_action.trigger, window.menus.grid.trigger,
-                              window.two_d_action.trigger, window.menus.grid.trigger],
+        "2-D mode and grid": [window.table.action("view.two_d").trigger, window.table.action("view.grid").trigger,
+                              window.table.action("view.two_d").trigger, window.table.action("view.grid").trigger],
         "right and double clicks": [
             lambda: QTest.mouseClick(w, Qt.MouseButton.RightButton, Qt.KeyboardModifier.NoModifier, QPoint(30, 40)),
             lambda: double_click(window),

@@ -11,7 +11,7 @@ import pytest
 import pyvista as pv
 
 from app.cli import main
-from app.exchange import MESH_SUFFIXES, export_design
+from app.exchange.formats import MESH_SUFFIXES, export_design
 from app.scene.mesh_export import object_mesh, surface_mesh
 from core.design.model import CurveObject, Design, SurfaceObject
 from core.exchange.tessellation import circle_sides, surface_parameters

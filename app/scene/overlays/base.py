@@ -24,8 +24,9 @@ class CurveOverlay(QObject):
         self.target: int | None = None            # the id of the curve drawn, None when none
         self.actors: dict[str, Any] = {}
         self._connections = [
-            (doc.object_removed, self._sync), (doc.object_changed, self._object_changed),
-            (doc.points_moved, self._object_changed), (doc.selection_changed, self._sync), (doc.reset, self._sync),
+            (doc.object_removed, self._sync), (doc.geometry_changed, self._object_changed),
+            (doc.display_changed, self._object_changed), (doc.points_moved, self._object_changed),
+            (doc.selection_changed, self._sync), (doc.reset, self._sync),
         ]
         for signal, slot in self._connections:
             signal.connect(slot)
@@ -55,7 +56,7 @@ class CurveOverlay(QObject):
     def refresh(self) -> None:
         self._sync()
 
-    def _object_changed(self, object_id: int, _what: Any) -> None:
+    def _object_changed(self, object_id: int, _keys: Any = None) -> None:
         """Another object's edits and drags do not concern the overlay of the selected one."""
         if object_id == self.doc.selected_id:
             self._sync()

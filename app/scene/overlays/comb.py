@@ -68,6 +68,10 @@ class CurvatureComb(CurveOverlay):
         if on and not self._scale_chosen:
             self.fit_scale()
 
+    def forget_scale(self) -> None:
+        """A new document: the next time the comb is shown it fits its scale to that curve."""
+        self._scale_chosen = False
+
     def set_scale(self, scale: float) -> None:
         self._scale_chosen = True
         if float(scale) != self.scale:

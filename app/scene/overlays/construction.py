@@ -13,8 +13,8 @@ from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject
 from core.geometry.points import pad3
 
-from .. import style
-from ..meshes import polyline
+from app.scene import style
+from app.scene.meshes import polyline
 from .base import CurveOverlay
 
 LEVEL_COLORMAP = "plasma"

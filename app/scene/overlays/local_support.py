@@ -118,9 +118,9 @@ class LocalSupportOverlay(CurveOverlay):
             point_of(obj, point[1])
         except SplineError:                       # a hovered point deleted before the hover heard
             return None
-        return obj if isinstance(obj, (CurveObject, SurfaceObject)) and obj.display.visible else None
+        return obj if obj.display.visible else None
 
-    def _object_changed(self, object_id: int, _what: Any) -> None:
+    def _object_changed(self, object_id: int, _keys: Any = None) -> None:
         point = self.support_point()
         if point is not None and object_id == point[0]:
             self._sync()

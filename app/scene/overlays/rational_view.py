@@ -17,7 +17,7 @@ from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject
 from core.geometry.sampling import span_samples
 
-from ..meshes import set_polyline
+from app.scene.meshes import set_polyline
 from .base import CurveOverlay
 
 LIFTED_COLOR = "#9467bd"

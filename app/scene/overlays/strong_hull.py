@@ -18,8 +18,8 @@ from core.design.model import CurveObject
 from core.analysis.hull import Hull, convex_hull
 from core.geometry.points import pad3
 
-from .. import style
-from ..meshes import hull_mesh
+from app.scene import style
+from app.scene.meshes import hull_mesh
 from .base import CurveOverlay
 
 ACTIVE_OPACITY = 0.45

@@ -1,6 +1,6 @@
 """The "Curve through points" dock: degree, parameterization, closed, approximation with N
 control points (with its maximum residual), Create and Cancel. The panel only holds the
-settings; the tool (:mod:`app.interaction.fit_tool`) fits and draws."""
+settings; the tool (:mod:`app.fit.fit_tool`) fits and draws."""
 from __future__ import annotations
 
 from PyQt6.QtCore import pyqtSignal
@@ -15,7 +15,7 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
-from ..interaction.fit_settings import MAX_DEGREE, FitSettings, usable_control_count, usable_degree
+from .fit_settings import MAX_DEGREE, FitSettings, usable_control_count, usable_degree
 
 PARAMETERIZATION_NAMES = {"uniform": "Uniform", "chord_length": "Chord length", "centripetal": "Centripetal"}
 

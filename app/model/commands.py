@@ -32,10 +32,10 @@ class ReplaceObject(QUndoCommand):
     def undo(self) -> None:
         self.doc.set_object(self.object_id, self.old)
 
-    def id(self) -> int:  # noqa: A003 - Qt's name
+    def id(self) -> int:
         return MERGE_WEIGHT if self.merge_key is not None else -1
 
-    def mergeWith(self, other: QUndoCommand) -> bool:  # noqa: N802 - Qt's name
+    def mergeWith(self, other: QUndoCommand) -> bool:
         if not isinstance(other, ReplaceObject) or other.merge_key != self.merge_key \
                 or other.object_id != self.object_id:
             return False

@@ -59,7 +59,7 @@ def thumbnail(path: Path, cache: Path, size: tuple[int, int] = THUMBNAIL_SIZE) -
     digest = hashlib.sha256(path.read_bytes()).hexdigest()[:20]
     target = cache / f"{path.stem}-{digest}-{size[0]}x{size[1]}.png"
     if not target.exists():
-        from ..scene.render import render_design
+        from app.scene.render import render_design
 
         cache.mkdir(parents=True, exist_ok=True)
         partial = target.with_suffix(".part.png")      # a failed render leaves no thumbnail behind

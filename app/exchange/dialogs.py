@@ -14,11 +14,11 @@ from PyQt6.QtWidgets import QApplication, QFileDialog, QMessageBox, QProgressDia
 
 from core.exchange import ExchangeError, SvgOptions
 
-from .commands import AddObject
-from .document import Document
-from .exchange import EXPORT_FILTER, IMPORT_FILTER, export_design, import_design
-from .files import FileController
-from .messages import Messages
+from app.model.commands import AddObject
+from app.model.document import Document
+from .formats import EXPORT_FILTER, IMPORT_FILTER, export_design, import_design
+from app.files.controller import FileController
+from app.messages import Messages
 
 
 class ExchangeActions:

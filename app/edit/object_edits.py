@@ -8,14 +8,14 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QWidget
 
-from core.design.model import PALETTE, CurveObject, DesignObject, SurfaceObject
+from core.design.model import PALETTE, DesignObject
 from core.edit.curve_edits import remove_point
 from core.errors import SplineError
 
-from .commands import AddObject, ReplaceObject
-from .document import Document
-from .messages import Messages
-from .panels.add_dialog import AddDialog, build_object, offset
+from app.model.commands import AddObject, ReplaceObject
+from app.model.document import Document
+from app.messages import Messages
+from app.panels.add_dialog import AddDialog, build_object, offset
 
 
 class ObjectEdits:
@@ -28,14 +28,14 @@ class ObjectEdits:
         """Delete the selected control points of a curve (refused, with the reason, when the
         degree needs more points); on a surface, rows and columns are deleted instead."""
         obj, keys = self.doc.selected_object(), self.doc.selected_points
-        if isinstance(obj, SurfaceObject):
+        if obj is not None and len(obj.directions) == 2:
             self.messages.notify("On a surface, delete a whole row or column (Properties › Control net)")
             return
-        if not isinstance(obj, CurveObject) or not keys:
+        if obj is None or not keys:
             self.messages.notify("Select a control point to delete")
             return
         try:
-            curve = obj.curve
+            curve = obj.geometry
             for index in sorted((int(k) for k in keys), reverse=True):
                 curve = remove_point(curve, index)
             new = obj.with_geometry(curve)

@@ -1,6 +1,6 @@
 """The Document: the design being edited, with narrow Qt signals.
 
-Only commands (``app.commands``) change it, plus the drag preview, which moves points while the
+Only commands (``app.model.commands``) change it, plus the drag preview, which moves points while the
 mouse moves and is committed as one command on release. Signals fire only on a real change
 (values are compared with ``==``, which is array-aware for geometry).
 """
@@ -20,8 +20,12 @@ class Document(QObject):
 
     object_added = pyqtSignal(int, arguments=["object_id"])
     object_removed = pyqtSignal(int, arguments=["object_id"])
-    #: id, and what changed: "geometry", "display" or "name" (several may fire)
-    object_changed = pyqtSignal(int, str, arguments=["object_id", "aspect"])
+    #: what changed of an object, each its own signal (several may fire for one edit): the
+    #: geometry beyond a move of some points (degree, knots, mode, point count...), the display
+    #: settings (a toggle re-evaluates nothing), the name
+    geometry_changed = pyqtSignal(int, arguments=["object_id"])
+    display_changed = pyqtSignal(int, arguments=["object_id"])
+    name_changed = pyqtSignal(int, arguments=["object_id"])
     #: id and the keys of the only control points that moved or were re-weighted (the drag
     #: fast path); the document works them out by comparing the old value with the new one
     points_moved = pyqtSignal(int, list, arguments=["object_id", "keys"])
@@ -73,6 +77,11 @@ class Document(QObject):
     def design(self) -> Design:
         return Design(tuple(self._objects[i] for i in self._order), self.camera, self.description)
 
+    def edited_signals(self) -> tuple[Any, ...]:
+        """Every signal that says an object's value changed (any aspect, moves included), for
+        listeners that show a little of everything (the status line, a refusal to clear)."""
+        return (self.geometry_changed, self.display_changed, self.name_changed, self.points_moved)
+
     def selected_object(self) -> DesignObject | None:
         return None if self.selected_id is None else self._objects.get(self.selected_id)
 
@@ -100,15 +109,15 @@ class Document(QObject):
         self._objects[object_id] = obj
         self._clamp_selection(object_id)
         if old.name != obj.name:
-            self.object_changed.emit(object_id, "name")
+            self.name_changed.emit(object_id)
         if old.display != obj.display:
-            self.object_changed.emit(object_id, "display")
+            self.display_changed.emit(object_id)
         if old.geometry != obj.geometry:
             moved = moved_keys(old, obj)
             if moved is not None:
                 self.points_moved.emit(object_id, moved)
             else:
-                self.object_changed.emit(object_id, "geometry")
+                self.geometry_changed.emit(object_id)
         return True
 
     def insert_object(self, obj: DesignObject, index: int | None = None, object_id: int | None = None) -> int:

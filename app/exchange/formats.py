@@ -1,7 +1,7 @@
 """Export and import by file extension, for File › Export… / Import… and ``knotwork export``.
 
 Exact formats (.3dm, .dxf, .svg) are written by :mod:`core.exchange`, PDF by
-:mod:`app.pdf_export` (Qt), meshes (.stl, .obj, .ply, .gltf) by :mod:`app.scene.mesh_export`
+:mod:`app.exchange.pdf_export` (Qt), meshes (.stl, .obj, .ply, .gltf) by :mod:`app.scene.mesh_export`
 (VTK). Importing is :func:`core.exchange.import_design`: it returns a new design and the skipped
 objects, so the open document changes only when the caller adopts the result.
 """
@@ -36,7 +36,7 @@ def export_design(design: Design, path: str | os.PathLike[str], object_name: str
     target = Path(path)
     suffix = target.suffix.lower()
     if suffix in MESH_SUFFIXES:
-        from .scene.mesh_export import export_mesh
+        from app.scene.mesh_export import export_mesh
 
         return export_mesh(design, target, object_name, tolerance, progress)
     if suffix == ".pdf":

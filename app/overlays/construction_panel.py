@@ -11,7 +11,7 @@ from PyQt6.QtWidgets import (QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, Q
                              QSpinBox, QToolButton, QVBoxLayout, QWidget)
 
 from .blending_panel import BlendingMatrixView
-from .signals import signals_blocked
+from app.panels.signals import signals_blocked
 
 SLIDER_STEPS = 1000      # slider positions over the domain
 PLAY_INTERVAL_MS = 30    # one Play step per timer tick (about 33 frames a second)

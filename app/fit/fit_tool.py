@@ -13,7 +13,6 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, Any, Callable
 
 import numpy as np
-import pyvista as pv
 from PyQt6.QtCore import QEvent, QObject, QPointF, Qt
 from PyQt6.QtGui import QAction, QKeyEvent, QMouseEvent, QUndoStack
 from PyQt6.QtWidgets import QDockWidget
@@ -21,14 +20,15 @@ from PyQt6.QtWidgets import QDockWidget
 from core.design.model import CurveObject
 from core.errors import SplineError
 
-from ..commands import AddObject
-from ..document import Document
-from ..panels.fit_panel import FitPanel
-from ..scene.projection import display_ray, ray_plane, view_normal
+from app.model.commands import AddObject
+from app.model.document import Document
+from .fit_panel import FitPanel
+from app.scene.projection import display_ray, ray_plane, view_normal
+from app.scene.sketch import Sketch
 from .fit_settings import Fit, FitSettings, fit_points
 
 if TYPE_CHECKING:
-    from ..fit_file import FileFit
+    from .fit_file import FileFit
 
 CLICK_PIXELS = 4          # a press and release further apart is a drag, not a click
 CURVE_NAME = "fitted curve"
@@ -45,9 +45,9 @@ class FitTool(QObject):
         self.settings = panel.settings()
         self.fit: Fit | None = None
         self.error: str | None = None
-        self.actors: dict[str, Any] = {}
+        self.sketch = Sketch(plotter)
         self._press: QPointF | None = None
-        self.dock: QDockWidget | None = None          # set by app.fit_ui.install_fit_tool
+        self.dock: QDockWidget | None = None          # set by app.fit.feature.install_fit_tool
         self.file_fit: FileFit | None = None
         action.toggled.connect(self._toggled)
         panel.settings_changed.connect(self.set_settings)
@@ -159,34 +159,18 @@ class FitTool(QObject):
         return np.column_stack([xyz, np.zeros(count)]) if xyz.shape[1] == 2 else xyz
 
     def _draw(self) -> None:
-        self._show("markers", pv.PolyData(self.points) if len(self.points) else None,
-                   color="#ff7f0e", point_size=11, render_points_as_spheres=True)
-        self._show("curve", pv.lines_from_points(self.curve_samples()) if self.fit is not None else None,
-                   color="#2ca02c", line_width=3)
+        self.sketch.points("markers", np.asarray(self.points, float).reshape(-1, 3),
+                           color="#ff7f0e", point_size=11, render_points_as_spheres=True)
+        self.sketch.line("curve", self.curve_samples() if self.fit is not None else None,
+                         color="#2ca02c", line_width=3)
         self.viewport.request_render()
 
-    def _show(self, name: str, mesh: pv.PolyData | None, **style: Any) -> None:
-        """Put ``mesh`` into the tool's actor ``name`` (made on first use), or hide it."""
-        actor = self.actors.get(name)
-        if mesh is None:
-            if actor is not None:
-                actor.SetVisibility(False)
-            return
-        if actor is None:
-            self.actors[name] = self.plotter.add_mesh(mesh, pickable=False, reset_camera=False,
-                                                      render=False, **style)
-            return
-        actor.GetMapper().SetInputData(mesh)
-        actor.SetVisibility(True)
-
     def _remove_actors(self) -> None:
-        for actor in self.actors.values():
-            self.plotter.remove_actor(actor, render=False)
-        self.actors.clear()
+        self.sketch.clear()
         self.viewport.request_render()
 
     # ------------------------------------------------------------------ events of the view
-    def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:  # noqa: N802 - Qt's name
+    def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:
         if event is None or watched is not self.plotter:
             return False
         if isinstance(event, QKeyEvent) and event.type() == QEvent.Type.KeyPress:

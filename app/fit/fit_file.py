@@ -17,9 +17,9 @@ from core.design.model import CurveObject
 from core.errors import SplineError
 from core.design.point_files import check_point_count, parse_point_lines
 
-from .commands import AddObject
-from .document import Document
-from .interaction.fit_settings import Fit, FitSettings, fit_points
+from app.model.commands import AddObject
+from app.model.document import Document
+from .fit_settings import Fit, FitSettings, fit_points
 
 CHUNK_LINES = 2000
 READ_SHARE = 80            # percent of the bar for reading; the rest is the solve

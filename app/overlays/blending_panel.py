@@ -16,7 +16,7 @@ from PyQt6.QtWidgets import QLabel, QWidget
 from core.analysis.blending import UNIFORM_CUBIC_MATRIX, UniformCubicSpan, uniform_cubic_span
 from core.design.model import CurveObject
 
-from .lazy_redraw import LazyRedraw
+from app.panels.lazy_redraw import LazyRedraw
 
 
 def row_html(values: Any, fmt: str = "{:.4g}") -> str:
@@ -46,7 +46,7 @@ class BlendingMatrixView(LazyRedraw, QLabel):
         self.setWordWrap(True)
         self.setToolTip("Seed 001: a uniform cubic B-spline span as a matrix product")
         construction.parameter_changed.connect(self.schedule)
-        for signal in (self.doc.points_moved, self.doc.object_changed, self.doc.selection_changed, self.doc.reset):
+        for signal in (self.doc.points_moved, self.doc.geometry_changed, self.doc.selection_changed, self.doc.reset):
             signal.connect(self.schedule)
         self.refresh()
 

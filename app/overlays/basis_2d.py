@@ -19,8 +19,8 @@ from core.geometry.sampling import breakpoint_parameters
 from core.geometry.surface import BSplineSurface
 from core.geometry.surface_basis import surface_point_basis
 
-from ..document import Document
-from .lazy_redraw import LazyRedraw
+from app.model.document import Document
+from app.panels.lazy_redraw import LazyRedraw
 
 SAMPLES = 100
 KNOT_PEN = pg.mkPen((255, 255, 255, 140), style=pg.QtCore.Qt.PenStyle.DashLine)
@@ -74,7 +74,7 @@ class Basis2DPlot(LazyRedraw, QWidget):
         self.redraws = 0                        # how often the image was recomputed (tests)
         self._shown: tuple[int | None, object] = (None, None)
         doc.selection_changed.connect(self._selection_changed)
-        doc.object_changed.connect(lambda object_id, aspect: self._edited(object_id) if aspect == "geometry" else None)
+        doc.geometry_changed.connect(self._edited)
         doc.reset.connect(self.schedule)
         doc.object_removed.connect(lambda _id: self.schedule())
         self.refresh()

@@ -21,8 +21,8 @@ from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject
 from core.geometry.sampling import breakpoint_parameters, span_samples
 
-from ..document import Document
-from .lazy_redraw import LazyRedraw
+from app.model.document import Document
+from app.panels.lazy_redraw import LazyRedraw
 
 SAMPLE_BUDGET = 8000
 #: the caption's arc length waits until edits pause this long: on a 1000-span curve it costs
@@ -74,7 +74,7 @@ class CurvaturePlot(LazyRedraw, QWidget):
         self._length_timer.timeout.connect(self._show_length)
         self._peak_text = ""
         doc.selection_changed.connect(self._selection_changed)
-        doc.object_changed.connect(lambda object_id, aspect: self._edited(object_id) if aspect == "geometry" else None)
+        doc.geometry_changed.connect(self._edited)
         doc.points_moved.connect(lambda object_id, _keys: self._edited(object_id))
         doc.reset.connect(self.schedule)
         doc.object_removed.connect(lambda _id: self.schedule())

@@ -23,9 +23,9 @@ from core.design.model import Camera, CurveObject, Design
 from core.design.examples import SEVEN
 from core.design.io import DesignFileError, ReadOnlyTargetError, load_design, save_design
 
-from .document import Document
-from .messages import Messages
-from .panels.number_field import IntSpinBox
+from app.model.document import Document
+from app.messages import Messages
+from app.panels.number_field import IntSpinBox
 
 MAX_RECENT = 8
 FILTER = "Knotwork designs (*.json);;All files (*)"
@@ -134,6 +134,21 @@ class FileController(QObject):
         self.load(design, path)
         self.add_recent(path)
         return True
+
+    def revert(self) -> bool:
+        """File › Revert to Saved: read the design's file again, dropping the unsaved changes
+        (after asking, naming the file); nothing changes when the file cannot be read."""
+        if self.path is None:
+            self.messages.notify("Revert needs a design saved to a file")
+            return False
+        if not self.undo.isClean():
+            answer = QMessageBox.question(
+                self.parent_widget, "Revert to saved", f"Drop the unsaved changes and read {self.path} again?",
+                QMessageBox.StandardButton.Discard | QMessageBox.StandardButton.Cancel,
+                QMessageBox.StandardButton.Cancel)
+            if answer != QMessageBox.StandardButton.Discard:
+                return False
+        return self.open_path(self.path)
 
     def save(self) -> bool:
         if self.path is None:

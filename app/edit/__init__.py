@@ -1,0 +1,1 @@
+"""Edits of the design that are not one field of a panel: the Edit and Add menus."""

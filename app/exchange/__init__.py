@@ -1,0 +1,1 @@
+"""Other programs' formats: File › Import / Export (Rhino, DXF, SVG, PDF, meshes)."""

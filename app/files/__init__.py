@@ -1,0 +1,1 @@
+"""Files of the editor: New / Open / Save / Revert, recent files, crash recovery."""

@@ -1,0 +1,1 @@
+"""Curve through points (a view mode) and fit points from a file."""

@@ -1,0 +1,1 @@
+"""Help › Examples: the lecture notes' examples as thumbnails, opened as untitled copies."""

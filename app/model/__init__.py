@@ -1,0 +1,1 @@
+"""The model: the Document (objects, selection, narrow signals) and the undo commands that change it."""

@@ -1,0 +1,1 @@
+"""The Curve and Surface menus: core.ops along one axis, one undo step each."""

@@ -1,0 +1,114 @@
+"""The mathematics overlays as a feature of the editor context (issue 12): their View menu
+toggles, the "Construction at t" dock (shown when the construction is switched on), the
+parameter line in the basis plot, the Curvature graph and the 2-D basis of a surface point
+(tabs beside the Basis functions), and the local support following the hovered point.
+``reset()`` (a new document) switches every overlay off and lets the comb fit its scale again,
+so nothing carries over from one design to the next."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from PyQt6.QtCore import Qt
+from PyQt6.QtGui import QAction
+from PyQt6.QtWidgets import QDockWidget, QMainWindow
+
+from app.actions import ActionSpec
+from app.editor import DockSpec, EditorContext, Feature, make_dock
+from app.panels.basis_plot import BasisPlot
+from app.scene.overlays import Overlays, install_overlays
+
+from .basis_2d import Basis2DPlot
+from .construction_panel import ConstructionPanel, overlay_actions
+from .curvature_plot import CurvaturePlot
+from .parameter_line import ParameterLine
+
+BASIS_DOCK = "Basis functions"
+TIPS = {
+    "construction": "The de Boor (or de Casteljau) triangle of the selected curve at a parameter t",
+    "comb": "Curvature comb: teeth scale × κ(t) along the normal, with their envelope",
+    "strong_hull": "The convex hull of each span's p + 1 control points",
+    "knot_labels": "Each breakpoint labelled with its multiplicity and continuity",
+    "local_support": "The part of the curve or surface the selected (or hovered) point moves",
+    "rational_view": "A planar NURBS curve as the projection of its homogeneous B-spline",
+    "curvature_plot": "The curvature graph κ(t) of the selected curve, beside the basis functions",
+    "basis_2d": "The 2-D basis function of the selected surface point, beside the basis functions",
+}
+
+
+@dataclass
+class OverlayUI:
+    overlays: Overlays
+    actions: dict[str, QAction]
+    panel: ConstructionPanel
+    dock: QDockWidget
+    parameter_line: ParameterLine
+    curvature_plot: CurvaturePlot
+    curvature_dock: QDockWidget
+    basis_2d: Basis2DPlot
+    basis_2d_dock: QDockWidget
+
+    def show(self, name: str, fraction: float | None = None) -> None:
+        """Switch on the overlay ``name`` (the construction at ``fraction`` of the domain), or
+        bring the 2-D basis tab to the front."""
+        if fraction is not None:
+            self.overlays.construction.set_fraction(fraction)
+        if name == "basis_2d":
+            self.basis_2d_dock.show()
+            self.basis_2d_dock.raise_()
+        else:
+            self.actions[name].setChecked(True)
+
+    def reset(self) -> None:
+        """A new document: every overlay off, the comb's scale fitted afresh when next shown."""
+        for name, action in self.actions.items():
+            if name not in ("curvature_plot", "basis_2d"):
+                action.setChecked(False)
+        self.overlays.comb.forget_scale()
+
+    def close(self) -> None:
+        self.panel.set_playing(False)
+        self.overlays.close()
+
+
+def follow_basis_2d(window: QMainWindow, dock: QDockWidget, plot: Basis2DPlot, basis_dock: QDockWidget) -> None:
+    """The 2-D basis waits hidden until asked for (View › 2-D basis, or an example that shows
+    it), then joins the Basis functions' tabs in front; it joins them only when first shown, so a
+    window that never shows it keeps the tabs it had."""
+    plot.set_shown(False)
+
+    def shown(on: bool) -> None:
+        if on and dock not in window.tabifiedDockWidgets(basis_dock):
+            window.tabifyDockWidget(basis_dock, dock)
+            dock.show()
+            dock.raise_()
+        plot.set_shown(on)
+
+    dock.visibilityChanged.connect(shown)
+
+
+def build(ctx: EditorContext, basis_plot: BasisPlot, basis_dock: QDockWidget) -> tuple[Feature, OverlayUI]:
+    overlays = install_overlays(ctx.doc, ctx.viewport)
+    actions = overlay_actions(overlays, ctx.parent)
+    panel = ConstructionPanel(overlays, actions["construction"])
+    ctx.scene.hover_changed.connect(overlays.local_support.set_hovered)
+    curvature, basis_2d = CurvaturePlot(ctx.doc), Basis2DPlot(ctx.doc)
+    dock = make_dock(ctx.parent, "Construction at t", panel)
+    curvature_dock = make_dock(ctx.parent, "Curvature graph", curvature)
+    basis_2d_dock = make_dock(ctx.parent, "2-D basis", basis_2d)
+    actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
+    curvature.set_shown(False)                      # behind the basis functions: no work per drag frame
+    curvature_dock.visibilityChanged.connect(curvature.set_shown)
+    follow_basis_2d(ctx.parent, basis_2d_dock, basis_2d, basis_dock)
+    for key, tab in (("curvature_plot", curvature_dock), ("basis_2d", basis_2d_dock)):
+        toggle = tab.toggleViewAction()
+        assert toggle is not None
+        actions[key] = toggle
+    ui = OverlayUI(overlays, actions, panel, dock, ParameterLine(basis_plot, overlays.construction),
+                   curvature, curvature_dock, basis_2d, basis_2d_dock)
+    specs = [ActionSpec(f"view.{key}", "View", action.text(), qaction=action, tip=TIPS[key], enabled_when=None,
+                        section="overlays" if key in TIPS and key not in ("curvature_plot", "basis_2d") else "tabs")
+             for key, action in actions.items()]
+    docks = [DockSpec(dock, Qt.DockWidgetArea.RightDockWidgetArea, hidden=True),
+             DockSpec(curvature_dock, Qt.DockWidgetArea.BottomDockWidgetArea, tab_with=BASIS_DOCK),
+             DockSpec(basis_2d_dock, Qt.DockWidgetArea.BottomDockWidgetArea, hidden=True)]
+    return Feature(actions=specs, docks=docks, reset=ui.reset, close=ui.close), ui

@@ -1,0 +1,75 @@
+"""What every object's view answers, written once: the scene adapter of one design object.
+
+A view builds its meshes once and updates them in place: ``update(obj, moved)`` for a new value
+(only the samples the ``moved`` points support, when known), ``update_display(obj)`` for a new
+display setting (restyled, nothing evaluated unless the sampling density changed),
+``set_selected(keys)`` for the highlighted points. The scene picks the view class for an object
+from :data:`app.scene.scene.VIEW_FOR` (napari maps layer types to visuals the same way).
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from core.design.model import DesignObject
+
+from .quality import Detail, follow_detail, forget_detail
+
+
+class ObjectView:
+    """Base of :class:`~app.scene.curve_view.CurveView` and :class:`~app.scene.surface_view.SurfaceView`."""
+
+    def __init__(self, plotter: Any, obj: DesignObject) -> None:
+        self.plotter = plotter
+        self.obj = obj
+        self.selected: tuple[Any, ...] = ()
+        self.actors: dict[str, Any] = {}
+        self._detail = follow_detail(plotter, self.set_detail)
+
+    # -- what each kind draws its own way
+    def update(self, obj: Any, moved: list[Any] | None = None) -> None:
+        raise NotImplementedError
+
+    def apply_display(self, obj: Any) -> None:
+        raise NotImplementedError
+
+    def set_selected(self, keys: tuple[Any, ...]) -> None:
+        raise NotImplementedError
+
+    def set_detail(self, detail: Detail) -> None:
+        raise NotImplementedError
+
+    def drawn_points(self) -> list[np.ndarray]:
+        """The sample points of what is drawn (curve, tube axis, surface), for Fit."""
+        raise NotImplementedError
+
+    # -- written once
+    def update_display(self, obj: Any) -> None:
+        """A display change: restyle; re-sample only when the sampling density changed."""
+        if obj.display.samples_per_span != self.obj.display.samples_per_span:
+            self.update(obj)
+            return
+        self.obj = obj
+        self.apply_display(obj)
+        self.set_selected(self.selected)
+
+    @property
+    def pick_actor(self) -> Any:
+        return self.actors["points"]
+
+    def bounds_points(self) -> np.ndarray:
+        """What Fit frames: the drawn samples, and the control points only where they are drawn
+        (points or polygon / net shown), as Rhino's Zoom Extents frames what is visible."""
+        d = self.obj.display
+        parts = list(self.drawn_points())
+        if d.show_points or getattr(d, "show_polygon", False) or getattr(d, "show_net", False) or not parts:
+            parts.append(self.obj.points3d())
+        return np.vstack(parts)
+
+    def remove(self) -> None:
+        """Take every actor this view owns off the plotter."""
+        forget_detail(self.plotter, self.set_detail)
+        for actor in self.actors.values():
+            self.plotter.remove_actor(actor, render=False)
+        self.actors.clear()

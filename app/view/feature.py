@@ -1,0 +1,45 @@
+"""The View menu's camera actions and the view toolbar: standard views, Fit, 2-D mode and the
+grid, declared as actions of the editor context."""
+from __future__ import annotations
+
+from app.actions import ActionSpec
+from app.editor import EditorContext, Feature
+
+
+class ViewControl:
+    """What the view actions do: the camera of ``ctx.viewport`` over what the scene draws."""
+
+    def __init__(self, ctx: EditorContext) -> None:
+        self.ctx = ctx
+
+    def set_view(self, name: str) -> None:
+        self.ctx.viewport.set_view(name, self.ctx.visible_points())
+
+    def fit_view(self) -> None:
+        self.ctx.fit_view()
+
+    def set_two_d(self, on: bool) -> None:
+        self.ctx.dragger.two_d = bool(on)
+        self.ctx.viewport.set_two_d(on, self.ctx.visible_points())
+
+    def set_grid(self, on: bool) -> None:
+        self.ctx.viewport.set_grid(on)
+
+
+def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
+    view = ViewControl(ctx)
+    specs = [ActionSpec(f"view.{name}", "View", text, lambda n=name: view.set_view(n), key,
+                        f"{text.replace('&', '')} view: look along the standard direction and fit",
+                        section="camera", toolbar=True)
+             for text, name, key in (("&Iso", "iso", "Ctrl+1"), ("&Top", "top", "Ctrl+2"),
+                                     ("&Front", "front", "Ctrl+3"), ("&Side", "side", "Ctrl+4"))]
+    specs += [
+        ActionSpec("view.fit", "View", "&Fit", view.fit_view, "F", "Fit what is drawn into the view",
+                   section="camera", toolbar=True),
+        ActionSpec("view.two_d", "View", "&2-D Mode", view.set_two_d, "Ctrl+T",
+                   "Lock the camera to the XY plane (drag on empty space pans)", checkable=True, section="mode",
+                   toolbar=True),
+        ActionSpec("view.grid", "View", "&Grid", view.set_grid, "Ctrl+G",
+                   "Show axes and a grid (Ctrl while dragging snaps)", checkable=True, section="mode", toolbar=True),
+    ]
+    return Feature(actions=specs), view
