@@ -143,3 +143,22 @@ def _invert(curve: "BSplineCurve", breaks: FloatArray, cumulative: FloatArray,
         u[idx[converged]] = ui[converged]
         active[idx[converged]] = False
     return u
+
+
+def length_to(curve: "BSplineCurve", params: ArrayLike, rel_tol: float = 1e-12) -> FloatArray:
+    """Arc length from the domain start to each parameter (the partition of
+    :func:`length_partition`, plus one Gauss rule on the partial piece)."""
+    u = curve.parameters(np.atleast_1d(np.asarray(params, dtype=float)))
+    breaks, cumulative = length_partition(curve, rel_tol)
+    piece = np.clip(np.searchsorted(breaks, u, side="right") - 1, 0, breaks.size - 2)
+    return cumulative[piece] + _gauss(curve, breaks[piece], u)
+
+
+def length_between(curve: "BSplineCurve", a: float, b: float, rel_tol: float = 1e-12) -> float:
+    """Length of the curve piece between parameters ``a`` and ``b``: from the smaller to the
+    larger, except on a closed curve, where a > b runs forward from a across the seam to b."""
+    ua, ub = curve.parameters([a, b])
+    la, lb, total = length_to(curve, [ua, ub, curve.domain[1]], rel_tol)
+    if curve.mode == "closed" and ua > ub:
+        return float(total - la + lb)
+    return float(abs(lb - la))
