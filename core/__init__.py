@@ -73,3 +73,35 @@ __all__ = [
     "ToleranceError", "KnotRemovalError", "DegreeReductionError", "NotAKnotError",
     "RepeatedPointError", "DegenerateParametersError", "IncompatibleCurvesError",
 ]
+
+# --- issue 22 (editing like a CAD tool): transforms, point-on drags, edit points, arithmetic,
+# proportional editing, working planes, measuring, snapping
+from core.transforms import (  # noqa: E402
+    TransformError, map_points, mirror, mirror_matrix, radius_scale, rotate, rotation_matrix, scale,
+    scale_matrix, transform, transform_points, translate, translation_matrix,
+)
+from core.edit.point_on import (  # noqa: E402
+    ConstraintError, curve_point_support, move_curve_point, move_curve_points, move_surface_point,
+    surface_point_support,
+)
+from core.edit.edit_points import edit_parameters, edit_points, move_edit_point  # noqa: E402
+from core.arithmetic import ParseError, parse_number  # noqa: E402
+from core.edit.proportional import (  # noqa: E402
+    ProportionalError, net_line, proportional_factors, proportional_offsets, symmetric_partners,
+)
+from core.geometry.planes import (  # noqa: E402
+    Plane, PlaneError, best_fit_plane, curve_plane, is_planar, plane_from_points,
+)
+from core.analysis.measure import MeasureError, angle, curve_piece_length, distance  # noqa: E402
+from core.geometry.snapping import Snap, SnapError, grid_snap, nearest_on_curve, snap  # noqa: E402
+
+__all__ += [
+    "TransformError", "map_points", "mirror", "mirror_matrix", "radius_scale", "rotate", "rotation_matrix",
+    "scale", "scale_matrix", "transform", "transform_points", "translate", "translation_matrix",
+    "ConstraintError", "curve_point_support", "move_curve_point", "move_curve_points", "move_surface_point",
+    "surface_point_support", "edit_parameters", "edit_points", "move_edit_point", "ParseError", "parse_number",
+    "ProportionalError", "net_line", "proportional_factors", "proportional_offsets", "symmetric_partners",
+    "Plane", "PlaneError", "best_fit_plane", "curve_plane", "is_planar", "plane_from_points",
+    "MeasureError", "angle", "curve_piece_length", "distance", "Snap", "SnapError", "grid_snap",
+    "nearest_on_curve", "snap",
+]
