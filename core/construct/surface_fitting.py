@@ -1,5 +1,5 @@
 """Surfaces through data: a grid of points (The NURBS Book A9.4) and a loft (skinning, section
-10.3) through compatible curves. Both interpolate curve-wise along one axis with the curve
+10.3) through section curves, made compatible first. Both interpolate curve-wise along one axis with the curve
 machinery of :mod:`core.construct.fitting`: parameters averaged over the rows (eqs. 9.5 / 9.3 / 9.6 per
 row, then their mean), knots by averaging (eq. 9.8)."""
 from __future__ import annotations
@@ -11,10 +11,15 @@ from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
-from core.errors import PointCountError
+import scipy.sparse as sp
+
+from core.errors import PointCountError, SplineError
+from core.geometry.direction import Direction
+from core.ops.insertion import periodic_knot_vector
+from core.ops.maps import user_basis
 from .fitting import solve_collocation, averaged_knots, data_parameters
 from core.geometry.knots import check_degree
-from core.ops.errors import DegenerateParametersError, IncompatibleCurvesError
+from core.ops.errors import DegenerateParametersError
 from core.geometry.surface import BSplineSurface, _pair
 from core.geometry.validation import check_points
 
@@ -58,41 +63,72 @@ def interpolate_grid(points: ArrayLike, degree: object = 3,
     return BSplineSurface(net, (degrees[0], degrees[1]), knots=(knots[0], knots[1]))
 
 
-def _check_compatible(curves: Sequence[BSplineCurve]) -> None:
-    first = curves[0]
-    for i, c in enumerate(curves[1:], start=1):
-        if not isinstance(c, BSplineCurve):
-            raise IncompatibleCurvesError(f"curves[{i}]: must be a BSplineCurve, got {type(c).__name__}")
-        if (c.degree, c.mode, c.control_points.shape[0]) != (first.degree, first.mode, first.control_points.shape[0]):
-            raise IncompatibleCurvesError(
-                f"curves[{i}]: degree {c.degree}, mode {c.mode!r}, {c.control_points.shape[0]} points differ "
-                f"from curves[0] (degree {first.degree}, mode {first.mode!r}, {first.control_points.shape[0]} "
-                f"points); make them compatible first (elevate_degree, refine_knots)")
-        if not np.array_equal(c.knots, first.knots):
-            raise IncompatibleCurvesError(f"curves[{i}]: knots differ from curves[0]'s; refine both to "
-                                          f"the union of their knots first")
+def _section_parameters(pts: FloatArray, parameterization: object, closed: bool) -> FloatArray:
+    """v of every section: given values (mapped onto [0, 1]), or averaged over the rows of
+    corresponding control points (eq. 9.5 etc.); a closed loft has one more, 1, for the return."""
+    count = pts.shape[1] + (1 if closed else 0)
+    if isinstance(parameterization, str):
+        if not closed:
+            return averaged_parameters(pts, 1, parameterization)
+        v = np.mean([data_parameters(row, parameterization, True) for row in pts], axis=0)
+    else:
+        v = np.asarray(parameterization, dtype=float).ravel()
+        if v.size != count or not np.all(np.isfinite(v)):
+            raise SplineError(f"parameterization: give {count} finite section parameters or a name, got {v.size}")
+        v = (v - v[0]) / (v[-1] - v[0]) if v[-1] != v[0] else v
+    v[0], v[-1] = 0.0, 1.0
+    if np.any(np.diff(v) <= 0):
+        raise DegenerateParametersError(f"curves: sections {int(np.flatnonzero(np.diff(v) <= 0)[0])} and the "
+                                        f"next have the same parameter (they coincide); remove one")
+    return v
 
 
-def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: str = "chord_length") -> BSplineSurface:
-    """Surface through compatible curves (same degree, mode, knots): u along the curves, v across
-    them, interpolating corresponding control points (homogeneous when rational) at averaged
-    parameters; the v degree is at most ``len(curves) - 1``."""
+def _closed_along(values: FloatArray, degree: int, v: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Periodic interpolation along axis 1 (knots as :func:`core.construct.fitting.interpolate`)."""
+    m = values.shape[1]
+    period = v[:m] if degree % 2 else 0.5 * (v[:m] + v[1:])
+    knots = periodic_knot_vector(period, 1.0, degree)
+    direction = Direction(m, degree, "closed", knots)
+    matrix = sp.csc_matrix(user_basis(direction, direction.parameters(v[:m])))
+    lines = np.moveaxis(values, 1, 0)
+    solved = solve_collocation(matrix, lines.reshape(m, -1))
+    return np.moveaxis(solved.reshape(lines.shape), 0, 1), knots
+
+
+def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: object = "chord_length",
+         closed: bool = False, with_parameters: bool = False) -> BSplineSurface | tuple[BSplineSurface, FloatArray]:
+    """Skinned surface through the section curves (The NURBS Book section 10.3): u along the
+    curves, v across them. The sections are made compatible first (:mod:`.compatible`: degree
+    elevation, then knot merging; exact), then corresponding control points (homogeneous when
+    rational) are interpolated across the sections at the section parameters ``v_k`` --
+    averaged over the rows (``parameterization`` = "chord_length", "centripetal", "uniform") or
+    given (one value per section, plus one for the return when closed). ``S(u, v_k)`` is section
+    ``k``. The v degree is at most ``len(curves) - 1``; ``closed=True`` closes the loft back to the
+    first section (periodic in v). ``with_parameters=True`` returns ``(surface, v)``."""
+    from .compatible import as_3d, make_compatible
+
     if len(curves) < 2:
         raise PointCountError(f"curves: a loft needs at least 2 curves, got {len(curves)}")
-    if not isinstance(curves[0], BSplineCurve):
-        raise IncompatibleCurvesError(f"curves[0]: must be a BSplineCurve, got {type(curves[0]).__name__}")
-    _check_compatible(curves)
+    sections = [as_3d(c) for c in make_compatible(list(curves))]
     q = min(check_degree(degree), len(curves) - 1)
-    pts = np.stack([np.pad(c.control_points, ((0, 0), (0, 3 - c.dimension))) for c in curves], axis=1)
-    weights = np.stack([c.weights for c in curves], axis=1)
-    rational = any(c.is_rational for c in curves)
-    v = averaged_parameters(pts, 1, parameterization)
+    if closed and len(curves) < 3:
+        raise PointCountError(f"curves: a closed loft needs at least 3 sections, got {len(curves)}")
+    pts = np.stack([c.control_points for c in sections], axis=1)
+    weights = np.stack([c.weights for c in sections], axis=1)
+    rational = any(c.is_rational for c in sections)
+    v = _section_parameters(pts, parameterization, closed)
     homogeneous = np.concatenate([pts * weights[..., None], weights[..., None]], axis=2) if rational else pts
-    net, v_knots = interpolate_along(homogeneous, 1, q, v)
-    first = curves[0]
+    if closed:
+        net, v_knots = _closed_along(homogeneous, q, v)
+    else:
+        net, v_knots = interpolate_along(homogeneous, 1, q, v)
+    first = sections[0]
     u_knots = None if first.knots_generated else first.knots
+    mode = (first.mode, "closed" if closed else "clamped")
     if not rational:
-        return BSplineSurface(net, (first.degree, q), knots=(u_knots, v_knots), mode=(first.mode, "clamped"))
-    w = net[..., 3]
-    return BSplineSurface(net[..., :3] / w[..., None], (first.degree, q), knots=(u_knots, v_knots),
-                          weights=w, mode=(first.mode, "clamped"))
+        surface = BSplineSurface(net, (first.degree, q), knots=(u_knots, v_knots), mode=mode)
+    else:
+        w = net[..., 3]
+        surface = BSplineSurface(net[..., :3] / w[..., None], (first.degree, q), knots=(u_knots, v_knots),
+                                 weights=w, mode=mode)
+    return (surface, v) if with_parameters else surface

@@ -43,3 +43,38 @@ class DegenerateParametersError(SplineError):
 
 class IncompatibleCurvesError(SplineError):
     """Curves to loft differ in degree, knots or mode."""
+
+
+class ZeroLengthCurveError(SplineError):
+    """A curve (or the part of it an operation needs) collapses to a single point."""
+
+
+class AxisCrossingError(SplineError):
+    """A profile to revolve crosses the axis of revolution."""
+
+
+class RailCuspError(SplineError):
+    """A sweep rail has a cusp or kink (its tangent vanishes or turns abruptly), so no frame exists."""
+
+
+class SelfBlendError(SplineError):
+    """Blending or matching a curve end with itself."""
+
+
+class OffsetSelfIntersectionError(SplineError):
+    """The offset distance exceeds the radius of curvature somewhere: the offset would cross itself.
+
+    ``radius`` is the smallest radius of curvature on the offset side and ``parameter`` where it is."""
+
+    def __init__(self, message: str, radius: float, parameter: float) -> None:
+        super().__init__(message)
+        self.radius = radius
+        self.parameter = parameter
+
+
+class CurveNetworkError(SplineError):
+    """Boundary or network curves that do not meet where a Coons or Gordon surface needs them to."""
+
+
+class NoIntersectionError(SplineError):
+    """Curves to join or match do not meet within the tolerance."""
