@@ -78,3 +78,8 @@ class CurveNetworkError(SplineError):
 
 class NoIntersectionError(SplineError):
     """Curves to join or match do not meet within the tolerance."""
+
+
+class FrameError(SplineError):
+    """The chosen sweep frame is undefined somewhere on the rail (a Frenet frame where the
+    curvature vanishes)."""
