@@ -56,6 +56,27 @@ from core.ops import (
 from core.geometry.sampling import breakpoints, sample_parameters
 from core.geometry.surface import BSplineSurface
 from core.construct.surface_fitting import interpolate_grid, loft
+from core.construct import coons, extrude, gordon, revolve, ruled, sweep
+from core.ops import (
+    AxisCrossingError,
+    Continuity,
+    CurveNetworkError,
+    FrameError,
+    NoIntersectionError,
+    OffsetSelfIntersectionError,
+    Plane,
+    RailCuspError,
+    SelfBlendError,
+    ZeroLengthCurveError,
+    blend,
+    closest_point,
+    continuity,
+    extend,
+    intersect,
+    join,
+    match,
+    offset,
+)
 
 __all__ = [
     "BSplineCurve", "BSplineSurface", "basis_functions", "SplineError",
@@ -72,4 +93,8 @@ __all__ = [
     "circle", "circular_arc", "ellipse",
     "ToleranceError", "KnotRemovalError", "DegreeReductionError", "NotAKnotError",
     "RepeatedPointError", "DegenerateParametersError", "IncompatibleCurvesError",
+    "extrude", "ruled", "revolve", "sweep", "coons", "gordon",
+    "join", "extend", "offset", "blend", "match", "continuity", "Continuity", "intersect", "closest_point", "Plane",
+    "ZeroLengthCurveError", "AxisCrossingError", "RailCuspError", "SelfBlendError", "OffsetSelfIntersectionError",
+    "CurveNetworkError", "NoIntersectionError", "FrameError",
 ]

@@ -51,7 +51,8 @@ def clamped_form(curve: BSplineCurve) -> BSplineCurve:
     p = curve.degree
     low, high = curve.domain
     t = curve.knots
-    missing = [low] * max(0, p - int(np.count_nonzero(t == low))) + [high] * max(0, p - int(np.count_nonzero(t == high)))
+    missing = ([low] * max(0, p - int(np.count_nonzero(t == low)))
+               + [high] * max(0, p - int(np.count_nonzero(t == high))))
     if missing or curve.mode == "open":
         if missing:
             curve = refine_knots(curve, missing)

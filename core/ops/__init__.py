@@ -16,10 +16,27 @@ from .insertion import bezier_form, insert_knot, refine_knots, to_bezier, to_bez
 from .maps import DirectionMap, apply_map, max_deviation
 from .pieces import reparametrize, reverse, split
 from .removal import remove_knot
+from .errors import (
+    AxisCrossingError,
+    CurveNetworkError,
+    FrameError,
+    NoIntersectionError,
+    OffsetSelfIntersectionError,
+    RailCuspError,
+    SelfBlendError,
+    ZeroLengthCurveError,
+)
+from .joining import extend, join
+from .offset import offset
+from .blending_curves import Continuity, blend, continuity, match
+from .intersection import Plane, closest_point, intersect
 
 __all__ = [
     "insert_knot", "refine_knots", "remove_knot", "elevate_degree", "reduce_degree", "split",
     "to_bezier", "to_bezier_segments", "bezier_form", "reverse", "reparametrize", "DirectionMap", "apply_map",
     "max_deviation", "ToleranceError", "KnotRemovalError", "DegreeReductionError", "NotAKnotError",
     "RepeatedPointError", "DegenerateParametersError", "IncompatibleCurvesError",
+    "join", "extend", "offset", "blend", "match", "continuity", "Continuity", "intersect", "closest_point", "Plane",
+    "ZeroLengthCurveError", "AxisCrossingError", "RailCuspError", "SelfBlendError", "OffsetSelfIntersectionError",
+    "CurveNetworkError", "NoIntersectionError", "FrameError",
 ]

@@ -126,7 +126,8 @@ def _refine_pair(a: BSplineCurve, b: BSplineCurve, s: float, t: float) -> tuple[
     return s, t, float(np.linalg.norm(a.evaluate([s])[0] - b.evaluate([t])[0]))
 
 
-def intersect_curves(a: BSplineCurve, b: BSplineCurve, tolerance: float = 1e-9) -> list[tuple[float, float, FloatArray]]:
+def intersect_curves(a: BSplineCurve, b: BSplineCurve,
+                     tolerance: float = 1e-9) -> list[tuple[float, float, FloatArray]]:
     """Every intersection ``(s, t, point)`` of two curves (sorted by s) where they come within
     ``tolerance`` (relative to their size) of each other."""
     if a.dimension != b.dimension:
@@ -139,7 +140,8 @@ def intersect_curves(a: BSplineCurve, b: BSplineCurve, tolerance: float = 1e-9) 
     padded = np.pad(dist, 1, constant_values=np.inf)
     neighbours = np.min([padded[1 + di:1 + di + dist.shape[0], 1 + dj:1 + dj + dist.shape[1]]
                          for di in (-1, 0, 1) for dj in (-1, 0, 1) if di or dj], axis=0)
-    reach = 2.0 * max(np.linalg.norm(np.diff(pa, axis=0), axis=1).max(), np.linalg.norm(np.diff(pb, axis=0), axis=1).max())
+    reach = 2.0 * max(np.linalg.norm(np.diff(pa, axis=0), axis=1).max(),
+                      np.linalg.norm(np.diff(pb, axis=0), axis=1).max())
     candidates = np.argwhere((dist <= neighbours) & (dist <= reach))
     scale = max(1.0, float(np.abs(pa).max()), float(np.abs(pb).max()))
     found: list[tuple[float, float, FloatArray]] = []

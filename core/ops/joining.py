@@ -123,14 +123,14 @@ def _smooth_piece(curve: BSplineCurve, length: float) -> BSplineCurve:
     def piece(s: float) -> BSplineCurve:
         pts = hom.copy()                       # right part of the subdivision at 1 of [0, s]
         left = [pts[0]]
-        for r in range(1, pts.shape[0]):       # left part [0, s] by de Casteljau at s
+        for _ in range(1, pts.shape[0]):       # left part [0, s] by de Casteljau at s
             pts = (1 - s) * pts[:-1] + s * pts[1:]
             left.append(pts[0])
         ext = np.array(left)
         right = ext.copy()
         tau = 1.0 / s
         out = [right[-1]]
-        for r in range(1, right.shape[0]):     # the part [1/s, 1] of the [0, s] curve = [1, s]
+        for _ in range(1, right.shape[0]):     # the part [1/s, 1] of the [0, s] curve = [1, s]
             right = (1 - tau) * right[:-1] + tau * right[1:]
             out.append(right[-1])
         seg = np.array(out[::-1])
