@@ -43,7 +43,7 @@ def test_revolve_matches_occt_and_keeps_the_radius(angle):
     start = PROFILE.evaluate(S) - origin
     x = start - np.outer(start @ axis, axis)
     for i, u in enumerate(S[::5]):
-        for j, v in enumerate(S[::5]):
+        for j in range(S[::5].size):
             p = points[5 * i, 5 * j] - origin
             r = p - (p @ axis) * axis
             phi = np.arctan2(np.cross(x[5 * i], r) @ turn, x[5 * i] @ r) % (2 * np.pi)
