@@ -2,6 +2,8 @@
 
 * ``.3dm``  Rhino / OpenNURBS through rhino3dm: curves and surfaces, exact, both ways
 * ``.dxf``  DXF SPLINE entities through ezdxf: curves, exact, both ways
+* ``.step`` / ``.stp``  STEP AP214 through OpenCASCADE (``OCP``): curves and surfaces, exact, both ways
+* ``.igs`` / ``.iges``  IGES 5.3 (entities 126, 128) through OpenCASCADE: exact, both ways
 * ``.svg``  curves in an orthographic view: exact for non-rational degree <= 3, else cubic
   Béziers within a stated tolerance (export only)
 
@@ -24,8 +26,10 @@ from core.design.model import Design
 from .common import ExchangeError, ExportReport, ImportResult, MissingLibraryError
 from .svg import SvgOptions
 
-EXPORT_SUFFIXES = (".3dm", ".dxf", ".svg")
-IMPORT_SUFFIXES = (".3dm", ".dxf")
+STEP_SUFFIXES = (".step", ".stp")
+IGES_SUFFIXES = (".igs", ".iges")
+EXPORT_SUFFIXES = (".3dm", ".dxf") + STEP_SUFFIXES + IGES_SUFFIXES + (".svg",)
+IMPORT_SUFFIXES = (".3dm", ".dxf") + STEP_SUFFIXES + IGES_SUFFIXES
 
 __all__ = ["EXPORT_SUFFIXES", "IMPORT_SUFFIXES", "ExchangeError", "ExportReport", "ImportResult",
            "MissingLibraryError", "SvgOptions", "export_design", "import_design"]
@@ -52,19 +56,36 @@ def export_design(design: Design, path: str | os.PathLike[str], object_name: str
         from .dxf import export_dxf
 
         return export_dxf(design, target, object_name)
+    if suffix in STEP_SUFFIXES:
+        from .step import export_step
+
+        return export_step(design, target, object_name)
+    if suffix in IGES_SUFFIXES:
+        from .iges import export_iges
+
+        return export_iges(design, target, object_name)
     from .svg import export_svg
 
     return export_svg(design, target, object_name, svg or SvgOptions())
 
 
 def import_design(path: str | os.PathLike[str]) -> ImportResult:
-    """A new design from a .3dm or .dxf file, and the file's objects that were skipped (name, why)."""
+    """A new design from a .3dm, .dxf, STEP or IGES file, and the file's objects that were skipped
+    (name, why); for STEP and IGES also each face whose trimming was dropped."""
     source = Path(path)
     suffix = _suffix(source, IMPORT_SUFFIXES, "import")
     if suffix == ".3dm":
         from .rhino import import_3dm
 
         return import_3dm(source)
+    if suffix in STEP_SUFFIXES:
+        from .step import import_step
+
+        return import_step(source)
+    if suffix in IGES_SUFFIXES:
+        from .iges import import_iges
+
+        return import_iges(source)
     from .dxf import import_dxf
 
     return import_dxf(source)

@@ -165,6 +165,23 @@ def direction_mode(knots: Knots, p: int, poles: FloatArray, weights: FloatArray 
     return mode, n, (None if np.array_equal(generated, full) else full)
 
 
+def clamp_c0_seam(knots: Knots, p: int, poles: FloatArray, weights: FloatArray | None, axis: int
+                  ) -> tuple[Knots, FloatArray, FloatArray | None]:
+    """A periodic direction whose seam knot has multiplicity ``p`` (a C0 seam through the first
+    pole) as the same curve clamped: the first pole repeated at the end, end multiplicities
+    ``p + 1``. OCCT's STEP reader makes closed clamped curves periodic this way; Knotwork's closed
+    mode is for smooth seams, so they come back clamped, as they were exported."""
+    if not knots.periodic or int(knots.mults[0]) != p:
+        return knots, poles, weights
+    mults = knots.mults.copy()
+    mults[0] = mults[-1] = p + 1
+    first = [0]
+    poles = np.concatenate([poles, np.take(poles, first, axis)], axis=axis)
+    if weights is not None:
+        weights = np.concatenate([weights, np.take(weights, first, axis)], axis=axis)
+    return Knots(knots.values, mults, False), poles, weights
+
+
 # ---------------------------------------------------------------------------- Knotwork <-> data
 def _pad3(points: FloatArray) -> FloatArray:
     if points.shape[-1] == 3:
@@ -196,14 +213,17 @@ def surface_data(surface: BSplineSurface) -> SurfaceData:
 def curve_from_data(data: CurveData) -> BSplineCurve:
     """A Knotwork curve from the OCCT form: periodic or written-out closed directions closed."""
     p = data.degree
-    mode, n, full = direction_mode(data.knots, p, data.poles, data.weights, 0)
-    return BSplineCurve(data.poles[:n], p, full, None if data.weights is None else data.weights[:n], mode)
+    knots, poles, weights = clamp_c0_seam(data.knots, p, data.poles, data.weights, 0)
+    mode, n, full = direction_mode(knots, p, poles, weights, 0)
+    return BSplineCurve(poles[:n], p, full, None if weights is None else weights[:n], mode)
 
 
 def surface_from_data(data: SurfaceData) -> BSplineSurface:
     """A Knotwork surface from the OCCT form."""
     (p, q), (ku, kv) = data.degree, data.knots
-    mu, nu, fu = direction_mode(ku, p, data.poles, data.weights, 0)
-    mv, nv, fv = direction_mode(kv, q, data.poles, data.weights, 1)
-    weights = None if data.weights is None else data.weights[:nu, :nv]
-    return BSplineSurface(data.poles[:nu, :nv], (p, q), (fu, fv), weights, (mu, mv))
+    ku, poles, weights = clamp_c0_seam(ku, p, data.poles, data.weights, 0)
+    kv, poles, weights = clamp_c0_seam(kv, q, poles, weights, 1)
+    mu, nu, fu = direction_mode(ku, p, poles, weights, 0)
+    mv, nv, fv = direction_mode(kv, q, poles, weights, 1)
+    weights = None if weights is None else weights[:nu, :nv]
+    return BSplineSurface(poles[:nu, :nv], (p, q), (fu, fv), weights, (mu, mv))

@@ -1,0 +1,61 @@
+"""IGES 5.3 through OpenCASCADE: curves as rational B-spline curves (entity 126), surfaces as
+rational B-spline surfaces (entity 128), exact.
+
+Export: the objects' XCAF document (:mod:`core.exchange.occt_document`) through
+``IGESCAFControl_Writer`` (an ``IGESControl_Writer`` that also writes names and colours), faces
+in mode 0 (untrimmed surfaces, no B-rep solids). OCCT writes IGES reals with 9 digits; Knotwork
+sends the model itself through ``IGESData_IGESWriter`` with ``%#.17G``, so values read back bit
+for bit.
+
+Import: ``IGESCAFControl_Reader`` in a worker process (:mod:`core.exchange.occt_reader`).
+"""
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+from core.design.model import Design
+from .common import ExchangeError, ExportReport, ImportResult, select_objects, write_atomically
+from .occt_geometry import ocp
+from .occt_reader import TIME_LIMIT_S, import_occt
+from .step import REAL_FORMAT
+
+
+def iges_bytes(doc: object) -> bytes:
+    """The IGES 5.3 file of an XCAF document, reals written exactly."""
+    from OCP.IGESCAFControl import IGESCAFControl_Writer
+    from OCP.IGESData import IGESData_IGESWriter
+    from OCP.Interface import Interface_Static
+
+    Interface_Static.SetIVal_s("write.iges.brep.mode", 0)         # faces as surfaces, not MSBO solids
+    writer = IGESCAFControl_Writer()
+    writer.SetNameMode(True)
+    writer.SetColorMode(True)
+    if not writer.Transfer(doc):
+        raise ExchangeError("OpenCASCADE could not translate the objects to IGES")
+    writer.ComputeModel()
+    model = writer.Model()
+    out = IGESData_IGESWriter(model)
+    out.FloatWriter().SetFormat(REAL_FORMAT)
+    out.SendModel(model.Protocol())
+    buffer = io.BytesIO()
+    if not out.Print(buffer):
+        raise ExchangeError("OpenCASCADE could not write the IGES text")
+    return buffer.getvalue()
+
+
+def export_iges(design: Design, path: Path, object_name: str | None = None) -> ExportReport:
+    ocp("IGES", path)
+    from .occt_document import document_of
+
+    objects = select_objects(design, path, object_name)
+    doc, exported, refused = document_of(objects)
+    if not exported:
+        raise ExchangeError(f"{path}: nothing to export" + (f": {refused[0][0]!r}: {refused[0][1]}" if refused else ""))
+    data = iges_bytes(doc)
+    write_atomically(path, lambda tmp: tmp.write_bytes(data))
+    return ExportReport(path, "IGES 5.3", tuple(exported), tuple(refused))
+
+
+def import_iges(path: Path, time_limit: float = TIME_LIMIT_S) -> ImportResult:
+    return import_occt(path, "iges", time_limit)

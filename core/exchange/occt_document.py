@@ -1,0 +1,188 @@
+"""The OCCT side of STEP and IGES: a design as an XCAF document (one named, coloured label per
+object) for the writers, and an XCAF document read back as plain data for the importer.
+
+Both run only where ``OCP`` is installed; :mod:`core.exchange.occt_reader` calls
+:func:`items_of_document` inside its worker process.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from core.design.limits import MAX_OBJECTS
+from core.design.model import CurveObject, DesignObject
+from core.errors import SplineError
+from .common import rgb_of
+from .occt_geometry import (bspline_curve, bspline_surface, curve_data_of, surface_data_of, to_geom_curve,
+                            to_geom_surface)
+from .occt_knots import CurveData, SurfaceData, curve_data, surface_data
+
+
+@dataclass(frozen=True)
+class Item:
+    """One object read from a file: its name, colour (``#rrggbb`` or None) and geometry."""
+
+    name: str
+    color: str | None
+    data: CurveData | SurfaceData
+
+
+@dataclass
+class Reading:
+    """What the worker hands back: the objects, the skipped ones and the dropped trimming."""
+
+    items: list[Item] = field(default_factory=list)
+    skipped: list[tuple[str, str]] = field(default_factory=list)
+    dropped: list[tuple[str, str]] = field(default_factory=list)
+
+
+# ---------------------------------------------------------------------------- export
+def shape_of(obj: DesignObject) -> Any:
+    """The TopoDS edge (curve) or face (surface, its natural bounds) of one object."""
+    from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace
+
+    if isinstance(obj, CurveObject):
+        return BRepBuilderAPI_MakeEdge(to_geom_curve(curve_data(obj.curve))).Edge()
+    return BRepBuilderAPI_MakeFace(to_geom_surface(surface_data(obj.surface)), 1e-7).Face()
+
+
+def new_document() -> Any:
+    from OCP.TCollection import TCollection_ExtendedString
+    from OCP.TDocStd import TDocStd_Document
+
+    return TDocStd_Document(TCollection_ExtendedString("MDTV-XCAF"))
+
+
+def document_of(objects: tuple[DesignObject, ...]) -> tuple[Any, list[str], list[tuple[str, str]]]:
+    """An XCAF document with one label per object (name, colour), the exported names and the
+    objects OCCT refused (name, why)."""
+    from OCP.Quantity import Quantity_Color, Quantity_TypeOfColor
+    from OCP.TCollection import TCollection_ExtendedString
+    from OCP.TDataStd import TDataStd_Name
+    from OCP.XCAFDoc import XCAFDoc_ColorType, XCAFDoc_DocumentTool
+
+    doc = new_document()
+    shapes, colors = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()), XCAFDoc_DocumentTool.ColorTool_s(doc.Main())
+    exported, refused = [], []
+    for obj in objects:
+        try:
+            shape = shape_of(obj)
+        except SplineError as exc:
+            refused.append((obj.name, str(exc)))
+            continue
+        label = shapes.AddShape(shape, False)
+        TDataStd_Name.Set_s(label, TCollection_ExtendedString(obj.name, True))
+        red, green, blue = (c / 255 for c in rgb_of(obj.display.color))
+        kind = XCAFDoc_ColorType.XCAFDoc_ColorCurv if isinstance(obj, CurveObject) else XCAFDoc_ColorType.XCAFDoc_ColorSurf
+        colors.SetColor(label, Quantity_Color(red, green, blue, Quantity_TypeOfColor.Quantity_TOC_sRGB), kind)
+        exported.append(obj.name)
+    return doc, exported, refused
+
+
+# ---------------------------------------------------------------------------- import
+def _name(label: Any) -> str:
+    from OCP.TDataStd import TDataStd_Name
+
+    attribute = TDataStd_Name()
+    if label.FindAttribute(TDataStd_Name.GetID_s(), attribute):
+        return attribute.Get().ToExtString()
+    return ""
+
+
+def _color(colors: Any, shape: Any, kinds: tuple[Any, ...]) -> str | None:
+    from OCP.Quantity import Quantity_Color, Quantity_TypeOfColor
+
+    color = Quantity_Color()
+    for kind in kinds:
+        if colors.GetColor(shape, kind, color):
+            rgb = color.Values(Quantity_TypeOfColor.Quantity_TOC_sRGB)
+            return "#{:02x}{:02x}{:02x}".format(*(int(np.clip(round(c * 255), 0, 255)) for c in rgb))
+    return None
+
+
+def _faces_and_free_edges(shape: Any) -> tuple[list[Any], list[Any]]:
+    from OCP.TopAbs import TopAbs_EDGE, TopAbs_FACE
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    faces, edges = [], []
+    explorer = TopExp_Explorer(shape, TopAbs_FACE)
+    while explorer.More():
+        faces.append(TopoDS.Face(explorer.Current()))
+        explorer.Next()
+    explorer = TopExp_Explorer(shape, TopAbs_EDGE, TopAbs_FACE)
+    while explorer.More():
+        edges.append(TopoDS.Edge(explorer.Current()))
+        explorer.Next()
+    return faces, edges
+
+
+def _face_data(face: Any) -> tuple[SurfaceData, str | None]:
+    """The face's underlying surface (untrimmed) and what was dropped, if anything."""
+    from OCP.BRep import BRep_Tool
+    from OCP.BRepTools import BRepTools
+    from OCP.TopAbs import TopAbs_WIRE
+    from OCP.TopExp import TopExp_Explorer
+
+    surface = BRep_Tool.Surface_s(face)
+    bounds = BRepTools.UVBounds_s(face)
+    geom = bspline_surface(surface, bounds)
+    wires, explorer = 0, TopExp_Explorer(face, TopAbs_WIRE)
+    while explorer.More():
+        wires += 1
+        explorer.Next()
+    natural = tuple(float(b) for b in geom.Bounds())
+    if wires <= 1 and np.allclose(natural, bounds, rtol=0, atol=1e-9 * max(1.0, float(np.abs(natural).max()))):
+        return surface_data_of(geom), None
+    return surface_data_of(geom), (f"trimming dropped: the face's boundary ({wires} wire(s), parameter box "
+                                   f"{', '.join(f'{b:.6g}' for b in bounds)}) is not kept; the whole "
+                                   f"underlying surface was imported")
+
+
+def _edge_data(edge: Any) -> tuple[CurveData, str | None]:
+    from OCP.BRep import BRep_Tool
+
+    first, last = BRep_Tool.Range_s(edge)
+    curve = BRep_Tool.Curve_s(edge, first, last)
+    if curve is None:
+        raise SplineError("the edge has no 3-D curve")
+    geom, note = bspline_curve(curve, first, last)
+    return curve_data_of(geom), note
+
+
+def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
+    """Every face and free edge of the document's top-level shapes, as plain data. Reading stops
+    after ``limit + 1`` objects (the importer refuses more than a design may hold)."""
+    from OCP.collections import Sequence_TDF_Label
+    from OCP.Standard import Standard_Failure
+    from OCP.XCAFDoc import XCAFDoc_ColorType, XCAFDoc_DocumentTool
+
+    shapes, colors = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()), XCAFDoc_DocumentTool.ColorTool_s(doc.Main())
+    labels = Sequence_TDF_Label()
+    shapes.GetFreeShapes(labels)
+    reading = Reading()
+    surf = (XCAFDoc_ColorType.XCAFDoc_ColorSurf, XCAFDoc_ColorType.XCAFDoc_ColorGen)
+    curv = (XCAFDoc_ColorType.XCAFDoc_ColorCurv, XCAFDoc_ColorType.XCAFDoc_ColorGen)
+    for index in range(1, labels.Length() + 1):
+        label = labels.Value(index)
+        shape = shapes.GetShape_s(label)
+        base = _name(label) or f"shape {index}"
+        faces, edges = _faces_and_free_edges(shape)
+        pieces = [("surface", f) for f in faces] + [("curve", e) for e in edges]
+        for number, (kind, piece) in enumerate(pieces, start=1):
+            if len(reading.items) > limit:
+                return reading
+            name = base if len(pieces) == 1 else f"{base} {kind} {number}"
+            try:
+                data, note = _face_data(piece) if kind == "surface" else _edge_data(piece)
+            except (SplineError, Standard_Failure) as exc:
+                reading.skipped.append((name, str(exc) or type(exc).__name__))
+                continue
+            color = _color(colors, piece, surf if kind == "surface" else curv) or _color(
+                colors, shape, surf if kind == "surface" else curv)
+            reading.items.append(Item(name, color, data))
+            if note:
+                reading.dropped.append((name, note))
+    return reading
