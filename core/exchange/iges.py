@@ -54,7 +54,9 @@ def export_iges(design: Design, path: Path, object_name: str | None = None) -> E
         raise ExchangeError(f"{path}: nothing to export" + (f": {refused[0][0]!r}: {refused[0][1]}" if refused else ""))
     data = iges_bytes(doc)
     write_atomically(path, lambda tmp: tmp.write_bytes(data))
-    return ExportReport(path, "IGES 5.3", tuple(exported), tuple(refused))
+    notes = tuple(f"object {name!r}: IGES names are ASCII; OCCT writes other characters garbled"
+                  for name in exported if not name.isascii())
+    return ExportReport(path, "IGES 5.3", tuple(exported), tuple(refused), notes=notes)
 
 
 def import_iges(path: Path, time_limit: float = TIME_LIMIT_S) -> ImportResult:

@@ -40,12 +40,16 @@ class Reading:
 
 # ---------------------------------------------------------------------------- export
 def shape_of(obj: DesignObject) -> Any:
-    """The TopoDS edge (curve) or face (surface, its natural bounds) of one object."""
+    """The TopoDS edge (curve) or face (surface, its natural bounds) of one object.
+
+    Closed directions go into files over their wrapped points (unclamped, exact): STEP has no
+    periodic B-splines, and OCCT's periodic -> file -> periodic trip moved rational surface
+    poles by an ulp (measured). The importer recognises them as closed again (:func:`closes`)."""
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace
 
     if isinstance(obj, CurveObject):
-        return BRepBuilderAPI_MakeEdge(to_geom_curve(curve_data(obj.curve))).Edge()
-    return BRepBuilderAPI_MakeFace(to_geom_surface(surface_data(obj.surface)), 1e-7).Face()
+        return BRepBuilderAPI_MakeEdge(to_geom_curve(curve_data(obj.curve, periodic=False))).Edge()
+    return BRepBuilderAPI_MakeFace(to_geom_surface(surface_data(obj.surface, periodic=False)), 1e-7).Face()
 
 
 def new_document() -> Any:

@@ -100,9 +100,10 @@ def expand_periodic(knots: Knots, p: int, n: int) -> FloatArray:
     return base[j % n] + (j // n) * period
 
 
-def to_occt(full: FloatArray, p: int, mode: str, n_user: int) -> Knots:
-    """OCCT knots of one Knotwork direction (closed ones periodic where exact, see above)."""
-    if mode == "closed":
+def to_occt(full: FloatArray, p: int, mode: str, n_user: int, periodic: bool = True) -> Knots:
+    """OCCT knots of one Knotwork direction (closed ones periodic where exact, see above, unless
+    ``periodic`` is False: then every direction goes over its wrapped points)."""
+    if mode == "closed" and periodic:
         knots = periodic_knots(full, p, n_user)
         if knots is not None:
             return knots
@@ -159,7 +160,7 @@ def direction_mode(knots: Knots, p: int, poles: FloatArray, weights: FloatArray 
         mode, n = ("clamped" if clamped else "open"), count
     stored = n + p if mode == "closed" else n
     generated = generate_knots(stored, p, mode)
-    if knots.periodic:      # the domain decides; outside it both are the same periodic sequence
+    if mode == "closed":    # the domain decides; outside it both are the same periodic sequence
         same = np.array_equal(generated[p:n + p + 1], full[p:n + p + 1])
         return mode, n, (None if same and np.allclose(generated, full, rtol=0, atol=1e-12) else full)
     return mode, n, (None if np.array_equal(generated, full) else full)
@@ -171,7 +172,7 @@ def clamp_c0_seam(knots: Knots, p: int, poles: FloatArray, weights: FloatArray |
     pole) as the same curve clamped: the first pole repeated at the end, end multiplicities
     ``p + 1``. OCCT's STEP reader makes closed clamped curves periodic this way; Knotwork's closed
     mode is for smooth seams, so they come back clamped, as they were exported."""
-    if not knots.periodic or int(knots.mults[0]) != p:
+    if not knots.periodic or p == 1 or int(knots.mults[0]) != p:      # degree 1: a closed polygon stays closed
         return knots, poles, weights
     mults = knots.mults.copy()
     mults[0] = mults[-1] = p + 1
@@ -189,20 +190,20 @@ def _pad3(points: FloatArray) -> FloatArray:
     return np.concatenate([points, np.zeros(points.shape[:-1] + (3 - points.shape[-1],))], axis=-1)
 
 
-def curve_data(curve: BSplineCurve) -> CurveData:
+def curve_data(curve: BSplineCurve, periodic: bool = True) -> CurveData:
     """The OCCT form of a Knotwork curve (2-D curves at z = 0)."""
     p = curve.degree
-    knots = to_occt(curve.knots, p, curve.mode, curve.control_points.shape[0])
+    knots = to_occt(curve.knots, p, curve.mode, curve.control_points.shape[0], periodic)
     poles = curve.control_points if knots.periodic else curve.wrapped_control_points
     weights = curve.weights if knots.periodic else curve.wrapped_weights
     return CurveData(_pad3(poles), None if np.all(weights == 1) else weights, p, knots)
 
 
-def surface_data(surface: BSplineSurface) -> SurfaceData:
+def surface_data(surface: BSplineSurface, periodic: bool = True) -> SurfaceData:
     """The OCCT form of a Knotwork surface, each direction periodic where it is closed."""
     (p, q), (mu, mv) = surface.degree, surface.mode
     nu, nv = surface.control_net.shape[:2]
-    ku, kv = to_occt(surface.knots[0], p, mu, nu), to_occt(surface.knots[1], q, mv, nv)
+    ku, kv = to_occt(surface.knots[0], p, mu, nu, periodic), to_occt(surface.knots[1], q, mv, nv, periodic)
     net, weights = surface.wrapped_control_net, surface.wrapped_weights
     rows = nu if ku.periodic else net.shape[0]
     cols = nv if kv.periodic else net.shape[1]

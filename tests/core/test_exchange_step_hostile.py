@@ -1,0 +1,150 @@
+"""STEP and IGES files OCCT itself wrote are imported as what they hold; hostile files end in one
+ExchangeError line (the reader runs in a worker process) and the caller's process stays up."""
+from __future__ import annotations
+
+import builtins
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from core.design.model import CurveObject, Design, SurfaceObject
+from core.exchange import ExchangeError, MissingLibraryError, export_design, import_design
+from core.exchange.occt_reader import import_occt
+from core.geometry.curve import BSplineCurve
+
+pytest.importorskip("OCP")
+DATA = Path(__file__).resolve().parents[1] / "data" / "occt"
+
+
+@pytest.mark.parametrize("suffix", [".step", ".igs"])
+def test_files_written_by_occt_import_as_what_they_hold(suffix: str) -> None:
+    line, skipped = import_design(DATA / f"line{suffix}")
+    assert skipped == ()
+    (obj,) = line.objects
+    assert isinstance(obj, CurveObject) and obj.curve.degree == 1
+    np.testing.assert_allclose(obj.curve.evaluate(np.array(obj.curve.domain)), [[0, 0, 0], [3, 4, 0]], atol=1e-12)
+
+    circle, skipped = import_design(DATA / f"circle{suffix}")
+    assert skipped == ()
+    curve = circle.objects[0].curve
+    assert curve.degree == 2 and curve.is_rational
+    points = curve.evaluate(np.linspace(*curve.domain, 101))
+    np.testing.assert_allclose(np.linalg.norm(points - [1, 2, 3], axis=1), 2.0, rtol=1e-12)   # exact conic
+    np.testing.assert_allclose(points[:, 2], 3.0, atol=1e-12)
+
+    cylinder, skipped = import_design(DATA / f"cylinder{suffix}")
+    surface = cylinder.objects[0].surface
+    assert len(skipped) == 1 and skipped[0][0].endswith("(trimming)") and "trimming dropped" in skipped[0][1]
+    (u0, u1), (v0, v1) = surface.domain
+    grid = surface.evaluate(np.linspace(u0, u1, 37), np.linspace(v0, v1, 5))
+    np.testing.assert_allclose(np.hypot(grid[..., 0], grid[..., 1]), 1.5, rtol=1e-12)
+    assert grid[..., 2].min() == pytest.approx(0.0, abs=1e-12) and grid[..., 2].max() == pytest.approx(2.0)
+
+    patch, skipped = import_design(DATA / f"bspline{suffix}")
+    assert skipped == ()
+    net = patch.objects[0].surface.control_net
+    i, j = np.meshgrid(np.arange(4), np.arange(4), indexing="ij")
+    assert np.array_equal(net, np.stack([i, j, (i - 1.5) * (j - 1.5)], axis=-1).astype(float))
+
+
+def one_line(exc: pytest.ExceptionInfo[ExchangeError]) -> str:
+    text = str(exc.value)
+    assert "\n" not in text
+    return text
+
+
+def exported_step(tmp_path: Path) -> Path:
+    curve = BSplineCurve(np.random.default_rng(0).normal(size=(6, 3)), 3)
+    export_design(Design((CurveObject("c", curve),)), tmp_path / "c.step")
+    return tmp_path / "c.step"
+
+
+def test_truncated_step_and_binary_garbage(tmp_path: Path) -> None:
+    text = exported_step(tmp_path).read_bytes()
+    (tmp_path / "t.step").write_bytes(text[: len(text) // 2])
+    result = None
+    try:
+        result = import_design(tmp_path / "t.step")
+    except ExchangeError as exc:
+        assert "\n" not in str(exc)
+    if result is not None:                     # OCCT may recover the entities before the cut
+        assert len(result.design.objects) <= 1
+    (tmp_path / "g.step").write_bytes(np.random.default_rng(1).integers(0, 256, 200_000, dtype=np.uint8).tobytes())
+    with pytest.raises(ExchangeError) as exc:
+        import_design(tmp_path / "g.step")
+    assert "g.step" in one_line(exc)
+    (tmp_path / "g.igs").write_bytes(b"\x00\xff" * 50_000)
+    with pytest.raises(ExchangeError) as exc:
+        import_design(tmp_path / "g.igs")
+    one_line(exc)
+
+
+def test_nan_coordinates_and_decreasing_knots_are_refused(tmp_path: Path) -> None:
+    text = exported_step(tmp_path).read_text()
+    nan = text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(NAN,", 3)
+    (tmp_path / "nan.step").write_text(nan)
+    try:
+        design, _ = import_design(tmp_path / "nan.step")
+        assert all(np.isfinite(o.curve.control_points).all() for o in design.objects)
+    except ExchangeError as exc:
+        assert "\n" not in str(exc)
+    huge = text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(1.E300,", 6)  # past the design limits
+    (tmp_path / "huge.step").write_text(huge.replace("(1.E300,", "(", 0))
+    design, skipped = import_design(tmp_path / "huge.step") if "1.E300" in huge else (None, ())
+    assert not design.objects or all(np.abs(o.curve.control_points).max() <= 1e40 for o in design.objects)
+    knots = text[text.index("B_SPLINE_CURVE_WITH_KNOTS"):]
+    values = knots[knots.index("),(", knots.index(".F.")) + 3:knots.index(")", knots.index("),(", knots.index(".F.")) + 3)]
+    backwards = ",".join(reversed(values.split(",")))
+    (tmp_path / "dec.step").write_text(text.replace(values, backwards))
+    try:
+        design, skipped = import_design(tmp_path / "dec.step")
+        for obj in design.objects:
+            assert np.all(np.diff(obj.curve.knots) >= 0)
+    except ExchangeError as exc:
+        assert "\n" not in str(exc)
+
+
+def test_hundred_thousand_entities(tmp_path: Path) -> None:
+    text = exported_step(tmp_path).read_text()
+    head, tail = text.split("ENDSEC;\nEND-ISO-10303-21;")[0], "ENDSEC;\nEND-ISO-10303-21;\n"
+    extra = "".join(f"#{100000 + i} = CARTESIAN_POINT('',({i}.,0.,0.));\n" for i in range(100_000))
+    (tmp_path / "many.step").write_text(head + extra + tail)
+    try:
+        design, _ = import_design(tmp_path / "many.step")
+        assert len(design.objects) == 1
+    except ExchangeError as exc:
+        assert "\n" not in str(exc)
+
+
+def test_an_endless_read_is_stopped_at_the_time_limit(tmp_path: Path) -> None:
+    with pytest.raises(ExchangeError) as exc:
+        import_occt(exported_step(tmp_path), "step", time_limit=0.05)
+    assert "longer than" in one_line(exc)
+
+
+def test_a_crashing_reader_is_one_line(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    import core.exchange.occt_reader as reader
+
+    monkeypatch.setattr(reader, "_CHILD", "import os; os.abort()")
+    with pytest.raises(ExchangeError) as exc:
+        import_design(exported_step(tmp_path))
+    assert "reader stopped" in one_line(exc)
+
+
+@pytest.mark.parametrize("suffix", [".step", ".igs"])
+def test_without_ocp_the_formats_name_the_package(tmp_path: Path, monkeypatch: pytest.MonkeyPatch, suffix: str) -> None:
+    real = builtins.__import__
+
+    def no_ocp(name: str, *args: object, **kwargs: object) -> object:
+        if name == "OCP" or name.startswith("OCP."):
+            raise ImportError(name)
+        return real(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", no_ocp)
+    design = Design((SurfaceObject("s", __import__("core.geometry.surface", fromlist=["x"]).BSplineSurface(
+        np.random.default_rng(0).normal(size=(3, 3, 3)), 1)),))
+    for call in (lambda: export_design(design, tmp_path / f"x{suffix}"), lambda: import_design(DATA / f"line{suffix}")):
+        with pytest.raises(MissingLibraryError) as exc:
+            call()
+        assert "cadquery-ocp-novtk" in one_line(exc) and "knotwork[step]" in str(exc.value)
