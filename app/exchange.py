@@ -19,9 +19,11 @@ from core.exchange import import_design
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".gltf")
 ALL_EXPORT_SUFFIXES = EXPORT_SUFFIXES + (".pdf",) + MESH_SUFFIXES
 # QFileDialog name filters
-EXPORT_FILTER = ("Rhino 3dm (*.3dm);;DXF (*.dxf);;SVG (*.svg);;PDF (*.pdf);;STL mesh (*.stl);;"
+EXPORT_FILTER = ("Rhino 3dm (*.3dm);;DXF (*.dxf);;STEP (*.step *.stp);;IGES (*.igs *.iges);;"
+                 "SVG (*.svg);;PDF (*.pdf);;STL mesh (*.stl);;"
                  "OBJ mesh (*.obj);;PLY mesh (*.ply);;glTF mesh (*.gltf)")
-IMPORT_FILTER = "Rhino 3dm or DXF (*.3dm *.dxf);;Rhino 3dm (*.3dm);;DXF (*.dxf)"
+IMPORT_FILTER = ("Rhino 3dm, DXF, STEP or IGES (*.3dm *.dxf *.step *.stp *.igs *.iges);;Rhino 3dm (*.3dm);;"
+                 "DXF (*.dxf);;STEP (*.step *.stp);;IGES (*.igs *.iges)")
 
 __all__ = ["ALL_EXPORT_SUFFIXES", "EXPORT_FILTER", "IMPORT_FILTER", "IMPORT_SUFFIXES", "export_design",
            "import_design"]

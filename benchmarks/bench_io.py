@@ -3,6 +3,9 @@ same text in the same run (ratio = load_design / json.loads; the parse is the fl
 
 Run: ``.venv/bin/python benchmarks/bench_io.py``. Targets (issue 15): a valid 10^6-point curve
 loads in <= 3 s, any file under the 64 MB limit is accepted or refused in <= 2 s.
+Issue 24: a 100-object STEP export and import (worker process included), each timed, target < 2 s,
+beside the .3dm export and import of the same design in the same run (the peer; skipped without
+rhino3dm / OCP).
 """
 from __future__ import annotations
 
@@ -65,5 +68,47 @@ def main() -> None:
             print(f"{name:40s} {len(text) / 2**20:6.1f} {load:7.2f}s {parse:7.2f}s {load / parse:6.2f}  {outcome}")
 
 
+def step_design() -> Any:
+    from core.design.model import CurveObject, Design, SurfaceObject
+    from core.geometry.curve import BSplineCurve
+    from core.geometry.surface import BSplineSurface
+
+    rng = np.random.default_rng(24)
+    objects = [CurveObject(f"curve {i}", BSplineCurve(rng.normal(size=(12, 3)), 3, None,
+                                                      rng.uniform(0.5, 2, 12), ("clamped", "open", "closed")[i % 3]))
+               for i in range(50)]
+    objects += [SurfaceObject(f"surface {i}", BSplineSurface(rng.normal(size=(8, 7, 3)), (3, 2),
+                                                             weights=rng.uniform(0.5, 2, (8, 7))))
+                for i in range(50)]
+    return Design(tuple(objects))
+
+
+def step_main() -> None:
+    try:
+        import OCP  # noqa: F401
+    except ImportError:
+        print("STEP: OCP (cadquery-ocp-novtk) not installed, skipped")
+        return
+    from core.exchange import export_design, import_design
+
+    design = step_design()
+    print(f"\n{'100 objects':40s} {'export':>8s} {'import':>8s}")
+    with tempfile.TemporaryDirectory() as folder:
+        for suffix in (".step", ".igs", ".3dm"):
+            path = Path(folder) / f"d{suffix}"
+            start = time.perf_counter()
+            try:
+                export_design(design, path)
+            except Exception as exc:          # a peer library missing: say so, keep going
+                print(f"{suffix:40s} skipped: {exc}")
+                continue
+            middle = time.perf_counter()
+            back, skipped = import_design(path)
+            end = time.perf_counter()
+            assert len(back.objects) == 100, skipped
+            print(f"{suffix:40s} {middle - start:7.2f}s {end - middle:7.2f}s  ({path.stat().st_size / 2**20:.1f} MB)")
+
+
 if __name__ == "__main__":
-    main()
+    main() if "--step" not in sys.argv else None
+    step_main()

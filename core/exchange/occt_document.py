@@ -79,7 +79,8 @@ def document_of(objects: tuple[DesignObject, ...]) -> tuple[Any, list[str], list
         label = shapes.AddShape(shape, False)
         TDataStd_Name.Set_s(label, TCollection_ExtendedString(obj.name, True))
         red, green, blue = (c / 255 for c in rgb_of(obj.display.color))
-        kind = XCAFDoc_ColorType.XCAFDoc_ColorCurv if isinstance(obj, CurveObject) else XCAFDoc_ColorType.XCAFDoc_ColorSurf
+        kind = (XCAFDoc_ColorType.XCAFDoc_ColorCurv if isinstance(obj, CurveObject)
+                else XCAFDoc_ColorType.XCAFDoc_ColorSurf)
         colors.SetColor(label, Quantity_Color(red, green, blue, Quantity_TypeOfColor.Quantity_TOC_sRGB), kind)
         exported.append(obj.name)
     return doc, exported, refused

@@ -94,7 +94,8 @@ def test_nan_coordinates_and_decreasing_knots_are_refused(tmp_path: Path) -> Non
     design, skipped = import_design(tmp_path / "huge.step") if "1.E300" in huge else (None, ())
     assert not design.objects or all(np.abs(o.curve.control_points).max() <= 1e40 for o in design.objects)
     knots = text[text.index("B_SPLINE_CURVE_WITH_KNOTS"):]
-    values = knots[knots.index("),(", knots.index(".F.")) + 3:knots.index(")", knots.index("),(", knots.index(".F.")) + 3)]
+    start = knots.index("),(", knots.index(".F.")) + 3
+    values = knots[start:knots.index(")", start)]
     backwards = ",".join(reversed(values.split(",")))
     (tmp_path / "dec.step").write_text(text.replace(values, backwards))
     try:
