@@ -64,7 +64,6 @@ from core.ops import (
     FrameError,
     NoIntersectionError,
     OffsetSelfIntersectionError,
-    Plane,
     RailCuspError,
     SelfBlendError,
     ZeroLengthCurveError,

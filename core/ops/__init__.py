@@ -29,14 +29,14 @@ from .errors import (
 from .joining import extend, join
 from .offset import offset
 from .blending_curves import Continuity, blend, continuity, match
-from .intersection import Plane, closest_point, intersect
+from .intersection import closest_point, intersect
 
 __all__ = [
     "insert_knot", "refine_knots", "remove_knot", "elevate_degree", "reduce_degree", "split",
     "to_bezier", "to_bezier_segments", "bezier_form", "reverse", "reparametrize", "DirectionMap", "apply_map",
     "max_deviation", "ToleranceError", "KnotRemovalError", "DegreeReductionError", "NotAKnotError",
     "RepeatedPointError", "DegenerateParametersError", "IncompatibleCurvesError",
-    "join", "extend", "offset", "blend", "match", "continuity", "Continuity", "intersect", "closest_point", "Plane",
+    "join", "extend", "offset", "blend", "match", "continuity", "Continuity", "intersect", "closest_point",
     "ZeroLengthCurveError", "AxisCrossingError", "RailCuspError", "SelfBlendError", "OffsetSelfIntersectionError",
     "CurveNetworkError", "NoIntersectionError", "FrameError",
 ]

@@ -6,25 +6,17 @@ eqs. 6.6-6.7, started from the best of dense samples), curve-curve intersections
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from core.errors import ControlPointError
 from core.geometry.curve import BSplineCurve
+from core.geometry.planes import Plane
 from core.geometry.sampling import span_samples
 from core.geometry.surface import BSplineSurface
 
 FloatArray = NDArray[np.float64]
-
-
-@dataclass(frozen=True)
-class Plane:
-    """The plane through ``point`` with normal ``normal`` (3-D; a 2-D curve lies in z = 0)."""
-
-    point: tuple[float, float, float]
-    normal: tuple[float, float, float]
 
 
 def _pad(points: FloatArray) -> FloatArray:
@@ -160,7 +152,7 @@ def intersect_plane(curve: BSplineCurve, plane: Plane) -> list[tuple[float, Floa
     signed distance bracketed by dense samples and refined by Brent's method)."""
     from scipy.optimize import brentq
 
-    origin = np.asarray(plane.point, float)
+    origin = np.asarray(plane.origin, float)
     normal = np.asarray(plane.normal, float)
     if origin.size != 3 or normal.size != 3 or not np.linalg.norm(normal) > 0:
         raise ControlPointError(f"plane: needs a 3-D point and a non-zero 3-D normal, got {plane!r}")

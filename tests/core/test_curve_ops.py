@@ -8,7 +8,8 @@ from core import BSplineCurve, blend, closest_point, continuity, curvature, exte
 from core.analysis.arclength import arc_length
 from core.construct.compatible import clamped_form
 from core.construct.conics import circle, circular_arc
-from core.ops import OffsetSelfIntersectionError, Plane, SelfBlendError
+from core import Plane
+from core.ops import OffsetSelfIntersectionError, SelfBlendError
 
 from .occt_oracle import occt_curve
 
@@ -85,7 +86,7 @@ def test_intersections_match_occt():
     assert len(ours) == len(theirs) > 0
     for (s, t, _), (so, to) in zip(ours, sorted(theirs)):
         assert abs(s - so) < 1e-12 and abs(t - to) < 1e-12
-    hits = intersect(circle(1.0), Plane((0, 0.3, 0), (0, 1, 0)))
+    hits = intersect(circle(1.0), Plane.through((0, 0.3, 0), (0, 1, 0)))
     xs = sorted(p[0] for _, p in hits)
     np.testing.assert_allclose(xs, [-np.sqrt(0.91), np.sqrt(0.91)], atol=1e-15)
 
