@@ -51,6 +51,15 @@ CURVE = Rule("a selected curve", lambda doc: _dimensions(doc) == 1)
 SURFACE = Rule("a selected surface", lambda doc: _dimensions(doc) == 2)
 POINT = Rule("a selected point", lambda doc: doc.selected_object() is not None and bool(doc.selected_points))
 OBJECTS = Rule("objects in the design", lambda doc: bool(doc.ids()))
+SELECTION = Rule("selected objects", lambda doc: bool(doc.selected_ids))
+
+
+def _count(doc: Document, directions: int) -> int:
+    return sum(1 for obj in doc.selected_objects() if len(obj.directions) == directions)
+
+
+CURVES = Rule("selected curves", lambda doc: _count(doc, 1) >= 1)
+TWO_CURVES = Rule("two selected curves", lambda doc: _count(doc, 1) >= 2)
 
 
 @dataclass

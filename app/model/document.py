@@ -42,7 +42,8 @@ class Document(QObject):
         self._next_id = 1
         self.camera: Camera | None = None
         self.description = ""                   # the design's one-line description (kept, not edited)
-        self.selected_id: int | None = None
+        self.selected_id: int | None = None        # the current object (panels, points, operations)
+        self.selected_ids: tuple[int, ...] = ()     # every selected object, the current one last
         self.selected_point: Any = None            # the point clicked last (the "current" one)
         self.selected_points: tuple[Any, ...] = ()  # every selected point of the selected object
         self.preview: DesignObject | None = None
@@ -97,6 +98,7 @@ class Document(QObject):
         self.camera = design.camera
         self.description = design.description
         self.selected_id = self._order[0] if self._order else None
+        self.selected_ids = (self.selected_id,) if self.selected_id is not None else ()
         self.selected_point, self.selected_points = None, ()
         self.reset.emit()
         self.selection_changed.emit()
@@ -133,8 +135,14 @@ class Document(QObject):
         index = self._order.index(object_id)
         obj = self._objects.pop(object_id)
         self._order.remove(object_id)
+        if object_id in self.selected_ids:
+            self.selected_ids = tuple(i for i in self.selected_ids if i != object_id)
+            if self.selected_id != object_id:
+                self.selection_changed.emit()
         if self.selected_id == object_id:
             self.selected_id = self._order[min(index, len(self._order) - 1)] if self._order else None
+            if self.selected_id is not None and not self.selected_ids:
+                self.selected_ids = (self.selected_id,)
             self.selected_point, self.selected_points = None, ()
             self.selection_changed.emit()
         self.object_removed.emit(object_id)
@@ -165,10 +173,33 @@ class Document(QObject):
         current = _key(current) if current is not None else (keys[-1] if keys else None)
         if current is not None and current not in keys:
             keys += (current,)
-        if (object_id, current, keys) == (self.selected_id, self.selected_point, self.selected_points):
+        ids = self.selected_ids if object_id in self.selected_ids else ((object_id,) if object_id is not None else ())
+        ids = tuple(i for i in ids if i != object_id) + ((object_id,) if object_id is not None else ())
+        if (object_id, current, keys, ids) == (self.selected_id, self.selected_point, self.selected_points,
+                                               self.selected_ids):
             return
         self.selected_id, self.selected_point, self.selected_points = object_id, current, keys
+        self.selected_ids = ids
         self.selection_changed.emit()
+
+    def select_objects(self, object_ids: Any, current: int | None = None) -> None:
+        """Select several objects (no points); ``current`` (default: the last) is the one the
+        panels show. An empty selection selects nothing."""
+        ids = tuple(dict.fromkeys(int(i) for i in object_ids if i in self._objects))
+        if current is not None and current in self._objects and current not in ids:
+            ids += (current,)
+        if current is not None and current in ids:
+            ids = tuple(i for i in ids if i != current) + (current,)
+        now = ids[-1] if ids else None
+        if (ids, now) == (self.selected_ids, self.selected_id) and not self.selected_points:
+            return
+        self.selected_ids, self.selected_id = ids, now
+        self.selected_point, self.selected_points = None, ()
+        self.selection_changed.emit()
+
+    def selected_objects(self) -> list[DesignObject]:
+        """The selected objects, in selection order (the current one last)."""
+        return [self._objects[i] for i in self.selected_ids if i in self._objects]
 
     def toggle_point(self, object_id: int, point: Any) -> None:
         """Shift+click: add the point to the selection, or take it out."""

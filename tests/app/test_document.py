@@ -84,3 +84,23 @@ def test_wheel_steps_on_one_weight_merge_into_one_command(qapp) -> None:  # type
     assert undo.count() == 1
     undo.undo()
     assert doc.object(object_id).curve.weights[2] == 1.0
+
+
+def test_several_objects_are_selected_with_the_current_one_last(qapp) -> None:  # type: ignore[no-untyped-def]
+    doc = Document(Design(tuple(CurveObject(f"c{k}", BSplineCurve(SEVEN + k, 3)) for k in range(3))))
+    a, b, c = doc.ids()
+    assert doc.selected_ids == (a,) and doc.selected_id == a
+    events = _recorder(doc)
+    doc.select_objects([c, a])
+    assert doc.selected_ids == (c, a) and doc.selected_id == a and events == [("selection",)]
+    doc.select_objects([c, a])                       # the same selection: no signal
+    assert events == [("selection",)]
+    doc.select(c, 2)                                 # a point of a selected object keeps the others
+    assert doc.selected_ids == (a, c) and doc.selected_point == 2
+    doc.select(b, None)                              # an object outside the selection replaces it
+    assert doc.selected_ids == (b,)
+    doc.select_objects([a, b, c], current=b)
+    doc.remove_object(a)
+    assert doc.selected_ids == (c, b) and doc.selected_id == b
+    doc.select_objects([])
+    assert doc.selected_ids == () and doc.selected_id is None
