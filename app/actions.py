@@ -92,32 +92,24 @@ class ActionSpec:
 
 
 def key_sequences(spec: ActionSpec) -> list[QKeySequence]:
-    """Every key sequence of an action (a standard key may bind several, or none here)."""
+    """Every key sequence of an action. A standard key gives its platform's first binding, as
+    ``QAction.setShortcut(StandardKey)`` does (X11 binds Delete to Ctrl+D as well, which is
+    Duplicate here); more are declared in ``more_shortcuts``."""
     out: list[QKeySequence] = []
     for shortcut in (spec.shortcut, *spec.more_shortcuts):
-        if shortcut is None:
-            continue
-        if isinstance(shortcut, QKeySequence.StandardKey):
-            out += QKeySequence.keyBindings(shortcut)
-        else:
+        if shortcut is not None:
             out.append(QKeySequence(shortcut))
     unique = {k.toString(): k for k in out if not k.isEmpty()}
     return list(unique.values())
 
 
 def shown_keys(spec: ActionSpec) -> str:
-    """The shortcuts as a person reads them: the first binding of each (a standard key binds
-    several on some platforms, such as the keyboard's own New key)."""
-    shown = []
-    for shortcut in (spec.shortcut, *spec.more_shortcuts):
-        if shortcut is None:
-            continue
-        bindings = (QKeySequence.keyBindings(shortcut) if isinstance(shortcut, QKeySequence.StandardKey)
-                    else [QKeySequence(shortcut)])
-        if bindings:
-            text = bindings[0].toString(QKeySequence.SequenceFormat.NativeText)
-            if text not in shown:
-                shown.append(text)
+    """The shortcuts as a person reads them ("Ctrl+Shift+Z, Ctrl+Y")."""
+    shown: list[str] = []
+    for key in key_sequences(spec):
+        text = key.toString(QKeySequence.SequenceFormat.NativeText)
+        if text not in shown:
+            shown.append(text)
     return ", ".join(shown)
 
 
@@ -125,6 +117,16 @@ def tooltip(spec: ActionSpec) -> str:
     """The tooltip names the shortcut, as Qt Creator and Blender show it: "Fit the view (F)"."""
     keys = shown_keys(spec)
     return f"{spec.tip or spec.plain_text} ({keys})" if keys else spec.tip or spec.plain_text
+
+
+def with_free_mnemonic(name: str, menu: QMenu) -> str:
+    """``name`` with "&" before its first letter no other item of ``menu`` uses ("In &v" after
+    "&In u"), so each submenu keeps a mnemonic of its own."""
+    used = {a.text().split("&")[1][:1].lower() for a in menu.actions() if "&" in a.text()}
+    for k, letter in enumerate(name):
+        if letter.isalnum() and letter.lower() not in used:
+            return f"{name[:k]}&{name[k:]}"
+    return name
 
 
 class ActionTable(QObject):
@@ -179,7 +181,8 @@ class ActionTable(QObject):
         parent, _, name = path.rpartition("/")
         made: QMenu | None
         if parent:
-            made = self._menu(parent).addMenu(f"&{name}")
+            outer = self._menu(parent)
+            made = outer.addMenu(with_free_mnemonic(name, outer))
         else:
             bar = self.window.menuBar()
             assert bar is not None

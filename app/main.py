@@ -5,27 +5,38 @@ import sys
 import traceback
 from pathlib import Path
 from types import TracebackType
-from typing import cast
+from typing import TYPE_CHECKING, cast
 
 from core.design.examples import DEFAULT_EXAMPLE
 from core.design.resources import resource
 
 EXAMPLES = resource("examples")
 
+if TYPE_CHECKING:
+    from .main_window import MainWindow
+
 
 def run_editor(file: str | None = None) -> int:
-    """Open the editor on ``file`` (or the default example); 1 if the file cannot be loaded."""
-    from core.design.io import DesignFileError, load_design
+    """Open the editor on ``file`` (or the default example) and run it until it closes."""
+    from PyQt6.QtWidgets import QApplication
 
-    path = Path(file) if file is not None else EXAMPLES / DEFAULT_EXAMPLE
-    try:
-        design = load_design(path)
-    except DesignFileError as exc:
-        print("\n".join(f"{path}: {e}" for e in exc.errors), file=sys.stderr)
-        return 1
+    window = build_editor(file)
+    app = QApplication.instance()
+    assert app is not None
+    code = app.exec()
+    del window
+    return code
 
+
+def build_editor(file: str | None = None) -> "MainWindow":
+    """The editor's window on ``file``, shown. A file that does not exist starts a new design
+    that saves there; a file that cannot be read opens the default design with the reasons shown
+    in the window (and on the console): started from a file manager, the user sees why."""
     from PyQt6.QtWidgets import QApplication, QMessageBox
 
+    from core.design.io import DesignFileError, load_design
+
+    from .files.controller import default_new_design, is_shipped_example
     from .main_window import MainWindow
 
     app = cast(QApplication, QApplication.instance() or QApplication(sys.argv[:1]))
@@ -41,11 +52,38 @@ def run_editor(file: str | None = None) -> int:
     window = MainWindow()
     from .profiling import log_frames_if_requested     # KNOTWORK_PROFILE=path: frame timings
     log_frames_if_requested(window.plotter, window.dragger)
-    window.files.load(design, path if file is not None else None)
-    if file is not None:
-        window.files.add_recent(path)
+    path = Path(file) if file is not None else EXAMPLES / DEFAULT_EXAMPLE
+    problem: list[str] = []
+    if file is not None and not path.exists():
+        window.files.load(default_new_design(), path)
+        window.messages.notify(f"New design: {path} does not exist yet; Save creates it")
+    else:
+        try:
+            design = load_design(path)
+        except DesignFileError as exc:
+            problem = exc.errors
+            print("\n".join(f"{path}: {e}" for e in exc.errors), file=sys.stderr)
+            window.files.load(default_new_design(), None)
+        else:
+            shipped = file is None or is_shipped_example(path)
+            window.files.load(design, None if shipped else path)
+            if not shipped:
+                window.files.add_recent(path)
     window.show()
-    for entry in window.recovery.pending():             # work of editors that crashed; ask one by one
+    if problem:
+        window.messages.show_error(f"Cannot open {path.name}", problem)
+    else:
+        offer_recovery(window)
+    return window
+
+
+def offer_recovery(window: "MainWindow") -> None:
+    """Work of editors that crashed: asked one by one; the first restored one is opened."""
+    from PyQt6.QtWidgets import QMessageBox
+
+    from core.design.io import DesignFileError
+
+    for entry in window.recovery.pending():
         answer = QMessageBox.question(
             window, "Restore unsaved work?",
             f"Knotwork did not close normally. Restore the unsaved design {entry.name!r} it kept?")
@@ -59,4 +97,3 @@ def run_editor(file: str | None = None) -> int:
             continue
         window.files.load(restored, original, modified=True)
         break
-    return app.exec()

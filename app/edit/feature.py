@@ -29,7 +29,7 @@ def build(ctx: EditorContext) -> tuple[Feature, ObjectEdits, ObjectsPanel]:
                    tip="Redo the change undone last", enabled_when=None, qaction=redo, section="history"),
         ActionSpec("edit.delete_points", "Edit", "Delete &Point", edits.delete_selected_points, Std.Delete,
                    "Delete the selected control points", POINT, section="delete"),
-        ActionSpec("edit.duplicate", "Edit", "D&uplicate Object", objects.duplicate_selected, "Ctrl+D",
+        ActionSpec("edit.duplicate", "Edit", "Dup&licate Object", objects.duplicate_selected, "Ctrl+D",
                    "Duplicate the selected object", OBJECT, section="objects"),
         ActionSpec("edit.delete_object", "Edit", "Delete &Object", objects.delete_selected, "Ctrl+Shift+Delete",
                    "Delete the selected object", OBJECT, section="objects"),
@@ -38,10 +38,13 @@ def build(ctx: EditorContext) -> tuple[Feature, ObjectEdits, ObjectsPanel]:
         ActionSpec("add.curve", "Add", "&Curve", lambda: edits.add_object("Curve"), "Ctrl+Shift+C",
                    "Add a cubic curve", section="kinds"),
     ]
+    texts = {"Flat grid surface": "Flat &Grid Surface", "Bézier patch": "&Bézier Patch",
+             "Rational cylinder": "Rational C&ylinder", "Rational sphere": "Rational &Sphere",
+             "Torus (closed × closed)": "&Torus (Closed × Closed)"}
     for kind in KINDS[1:]:
-        specs.append(ActionSpec(f"add.{kind.split(' (')[0].lower().replace(' ', '_')}", "Add", kind,
+        specs.append(ActionSpec(f"add.{kind.split(' (')[0].lower().replace(' ', '_')}", "Add", texts.get(kind, kind),
                                 lambda k=kind: edits.add_object(k), tip=f"Add a {kind.lower()}", section="kinds"))
-    mnemonic = {"natural": "&Natural Cubic", "hermite": "&Hermite", "catmull_rom": "&Catmull-Rom",
+    mnemonic = {"natural": "&Natural Cubic", "hermite": "&Hermite", "catmull_rom": "Catmull-&Rom",
                 "four": "Cubic Through &Four Points"}
     for kind, text in mnemonic.items():
         specs.append(ActionSpec(

@@ -22,6 +22,8 @@ from core.geometry.curve import BSplineCurve
 from core.design.model import Camera, CurveObject, Design
 from core.design.examples import SEVEN
 from core.design.io import DesignFileError, ReadOnlyTargetError, load_design, save_design
+from core.design.resources import resource
+from core.errors import SplineError
 
 from app.model.document import Document
 from app.messages import Messages
@@ -58,8 +60,17 @@ class View(Protocol):
 
 
 def default_new_design() -> Design:
-    """File › New: one clamped cubic through five points, ready to drag."""
-    return Design((CurveObject("curve", BSplineCurve(SEVEN[:5], 3)),))
+    """File › New: the seven-point cubic the editor starts with (issue 21 polish 1), ready to drag."""
+    return Design((CurveObject("curve", BSplineCurve(SEVEN, 3)),))
+
+
+def is_shipped_example(path: Path) -> bool:
+    """Whether ``path`` is one of the examples shipped with Knotwork (checkout or installed)."""
+    try:
+        folder = resource("examples").resolve()
+        return path.resolve().parent == folder
+    except (OSError, SplineError):
+        return False
 
 
 class FileController(QObject):
@@ -78,8 +89,10 @@ class FileController(QObject):
         """True when it is fine to drop the current design (saved, or the user agrees)."""
         if self.undo.isClean():
             return True
+        target = f"Save them to {self.path}" if self.path is not None else "Save them to a file (Save As…)"
         answer = QMessageBox.question(
-            self.parent_widget, "Unsaved changes", "The design has unsaved changes. Save them first?",
+            self.parent_widget, "Unsaved changes",
+            f"The design {self.path.name if self.path else '(untitled)'} has unsaved changes. {target} first?",
             QMessageBox.StandardButton.Save | QMessageBox.StandardButton.Discard | QMessageBox.StandardButton.Cancel,
             QMessageBox.StandardButton.Save)
         if answer == QMessageBox.StandardButton.Save:
@@ -131,6 +144,10 @@ class FileController(QObject):
         except DesignFileError as exc:
             self.messages.show_error(f"Cannot open {path.name}", exc.errors)
             return False
+        if is_shipped_example(path):            # never the save target, wherever it was opened from
+            self.load(design, None)
+            self.messages.notify(f"Opened the example {path.name} as an untitled copy: Save asks for a name")
+            return True
         self.load(design, path)
         self.add_recent(path)
         return True

@@ -40,7 +40,7 @@ def build(ctx: EditorContext, recovery_folder: Path | None = None) -> tuple[Feat
                    section="save"),
         ActionSpec("file.revert", "File", "Re&vert to Saved", files.revert, None,
                    "Drop the unsaved changes and read the file again (after asking)", saved, section="save"),
-        ActionSpec("file.screenshot", "File", "Export &Screenshot…", files.export_screenshot, "Ctrl+E",
+        ActionSpec("file.screenshot", "File", "Export Screens&hot…", files.export_screenshot, "Ctrl+E",
                    "Save the view as PNG (up to 4× the view size, optional transparent background)", ALWAYS,
                    section="exchange"),
     ]

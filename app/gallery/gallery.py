@@ -13,14 +13,16 @@ from pathlib import Path
 from typing import Callable
 
 from PyQt6.QtCore import QSize, QStandardPaths, Qt, QTimer
-from PyQt6.QtGui import QIcon, QPixmap
-from PyQt6.QtWidgets import (QDialog, QDialogButtonBox, QListView, QListWidget, QListWidgetItem,
-                             QVBoxLayout, QWidget)
+from PyQt6.QtGui import QColor, QIcon, QPixmap
+from PyQt6.QtWidgets import (QDialog, QDialogButtonBox, QLabel, QListView, QListWidget, QListWidgetItem,
+                             QStyle, QVBoxLayout, QWidget)
 
 from core.design.io import load_design
 from core.design.resources import resource
 
 THUMBNAIL_SIZE = (240, 180)
+#: one cell of the gallery's grid: the thumbnail and two lines of caption
+GRID = (THUMBNAIL_SIZE[0] + 24, THUMBNAIL_SIZE[1] + 56)
 SEED_PATTERN = re.compile(r"\bseed\s+(\d{3})\b", re.IGNORECASE)
 
 
@@ -81,23 +83,41 @@ class ExamplesGallery(QDialog):
         self.list = QListWidget()
         self.list.setViewMode(QListView.ViewMode.IconMode)
         self.list.setIconSize(QSize(*THUMBNAIL_SIZE))
-        self.list.setGridSize(QSize(THUMBNAIL_SIZE[0] + 24, THUMBNAIL_SIZE[1] + 56))
+        # a fixed grid, and every item holding a placeholder of the thumbnail's size from the start:
+        # nothing moves when the thumbnails arrive, so a click lands on the item under the cursor
+        self.list.setGridSize(QSize(*GRID))
+        self.list.setUniformItemSizes(True)
         self.list.setResizeMode(QListView.ResizeMode.Adjust)
         self.list.setMovement(QListView.Movement.Static)
+        self.list.setSelectionMode(QListView.SelectionMode.SingleSelection)
         self.list.setWordWrap(True)
+        placeholder = QPixmap(*THUMBNAIL_SIZE)
+        placeholder.fill(QColor("#e8ecf0"))
         for entry in self.entries:
-            item = QListWidgetItem(entry.caption)
+            item = QListWidgetItem(QIcon(placeholder), entry.caption)
             item.setToolTip(entry.description)
             item.setData(Qt.ItemDataRole.UserRole, str(entry.path))
             self.list.addItem(item)
+        self.description = QLabel("Click an example to read what it shows; double-click or Open opens it.")
+        self.description.setWordWrap(True)
+        self.description.setMinimumHeight(3 * self.description.fontMetrics().height())
+        self.description.setObjectName("description")
         buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Open | QDialogButtonBox.StandardButton.Close)
+        self.open_button = buttons.button(QDialogButtonBox.StandardButton.Open)
+        assert self.open_button is not None
+        self.open_button.setEnabled(False)              # nothing chosen: nothing to open
         buttons.accepted.connect(self.open_selected)
         buttons.rejected.connect(self.reject)
         self.list.itemDoubleClicked.connect(lambda _item: self.open_selected())
+        self.list.itemSelectionChanged.connect(self._chosen)
         layout = QVBoxLayout(self)
         layout.addWidget(self.list)
+        layout.addWidget(self.description)
         layout.addWidget(buttons)
-        self.resize(4 * (THUMBNAIL_SIZE[0] + 24) + 40, 3 * (THUMBNAIL_SIZE[1] + 56) + 60)
+        # four whole columns: the grid, the list's frame and spacing, and a vertical scroll bar
+        scroll = self.list.style().pixelMetric(QStyle.PixelMetric.PM_ScrollBarExtent) if self.list.style() else 16
+        self.resize(4 * GRID[0] + 2 * self.list.frameWidth() + scroll + 24 + 2 * layout.contentsMargins().left(),
+                    3 * GRID[1] + 140)
         self._pending = list(range(len(self.entries)))
         self._timer = QTimer(self)
         self._timer.timeout.connect(self._render_next)
@@ -117,8 +137,22 @@ class ExamplesGallery(QDialog):
         if item is not None:
             item.setIcon(QIcon(QPixmap(str(png))))
 
+    def chosen(self) -> QListWidgetItem | None:
+        """The example the user picked (a selected item; Qt's "current" item alone is not a choice)."""
+        items = self.list.selectedItems()
+        return items[0] if items else None
+
+    def _chosen(self) -> None:
+        item = self.chosen()
+        assert self.open_button is not None
+        self.open_button.setEnabled(item is not None)
+        if item is not None:
+            entry = self.entries[self.list.row(item)]
+            seed = f" (seed {entry.seed})" if entry.seed else ""
+            self.description.setText(f"<b>{entry.title}</b>{seed}: {entry.description}")
+
     def open_selected(self) -> None:
-        item = self.list.currentItem()
+        item = self.chosen()
         if item is None:
             return
         self._timer.stop()

@@ -8,13 +8,14 @@ from __future__ import annotations
 
 from typing import Any
 
-from PyQt6.QtWidgets import QLabel, QWidget
+from PyQt6.QtWidgets import QWidget
 
 from core.analysis.arclength import arc_length
 from core.design.model import DesignObject, point_of, weight_of
 from core.errors import SplineError
 from core.geometry.knots import continuity_text, reduced_continuity
 
+from app.messages import ElidedLabel
 from app.model.document import Document
 from .lazy_redraw import LazyRedraw
 
@@ -43,7 +44,9 @@ def describe_point(obj: DesignObject, key: Any, prefix: str) -> str:
     return text + f"  {'t*' if len(stars) == 1 else '(u*, v*)'}={', '.join(stars)} (Greville)"
 
 
-class PointStatus(LazyRedraw, QLabel):
+class PointStatus(LazyRedraw, ElidedLabel):
+    """The point / object line of the status bar (elided to its room, whole in the tooltip)."""
+
     def __init__(self, doc: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.doc = doc
@@ -61,7 +64,7 @@ class PointStatus(LazyRedraw, QLabel):
 
     def refresh(self) -> None:
         self.redrawn()
-        self.setText(self.text_now())
+        self.set_full_text(self.text_now())
 
     def text_now(self) -> str:
         doc = self.doc

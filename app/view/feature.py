@@ -34,7 +34,7 @@ def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
              for text, name, key in (("&Iso", "iso", "Ctrl+1"), ("&Top", "top", "Ctrl+2"),
                                      ("&Front", "front", "Ctrl+3"), ("&Side", "side", "Ctrl+4"))]
     specs += [
-        ActionSpec("view.fit", "View", "&Fit", view.fit_view, "F", "Fit what is drawn into the view",
+        ActionSpec("view.fit", "View", "Fit &All", view.fit_view, "F", "Fit what is drawn into the view",
                    section="camera", toolbar=True),
         ActionSpec("view.two_d", "View", "&2-D Mode", view.set_two_d, "Ctrl+T",
                    "Lock the camera to the XY plane (drag on empty space pans)", checkable=True, section="mode",

@@ -137,3 +137,11 @@ def all_menu_actions(window) -> list:  # type: ignore[no-untyped-def]
     """Every action of every menu bar menu (submenus opened), in menu order."""
     return [a for path in ("File", "Edit", "Add", "Curve", "Surface", "View", "Help")
             for a in menu_actions(window, path)]
+
+
+def notice(window) -> str:  # type: ignore[no-untyped-def]
+    """The notice a person sees in the status line now: the label must be shown, on screen, with
+    room for at least a few words (what ``currentMessage()`` never checked)."""
+    label = window.messages.notice
+    assert label.isVisible() and label.width() >= 200, (label.isVisible(), label.width())
+    return label.full_text()

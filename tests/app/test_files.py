@@ -10,7 +10,7 @@ from PIL import Image
 
 from core.design.io import load_design
 
-from .conftest import EXAMPLES, save_grab
+from .conftest import EXAMPLES, save_grab, notice
 
 
 def test_save_then_open_gives_the_same_design(window, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
@@ -38,7 +38,7 @@ def test_a_bad_file_shows_the_message_and_keeps_the_design(window, tmp_path: Pat
     design = window.doc.design()
     assert not window.files.open(bad)
     assert window.doc.design() == design
-    assert "objects[0].weights" in window.statusBar().currentMessage()
+    assert "objects[0].weights" in notice(window)
 
 
 def test_unsaved_changes_are_guarded(window, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

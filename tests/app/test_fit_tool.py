@@ -11,7 +11,7 @@ from PyQt6.QtCore import QPoint, Qt
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QPushButton
 
-from .conftest import screen_pos
+from .conftest import screen_pos, notice
 
 DATA = np.array([[0.5, 0.5, 0.0], [2.0, 3.0, 0.0], [3.5, 1.0, 0.0], [5.0, 3.5, 0.0], [6.0, 1.5, 0.0]])
 
@@ -200,7 +200,7 @@ def test_a_file_fit_is_one_command_through_its_points(qtbot, window, tool, tmp_p
     path.write_text("# x, y, z\n" + "\n".join(f"{float(x)!r},{float(y)!r},{float(z)!r}" for x, y, z in points) + "\n")
     steps = window.undo.count()
     run_file_fit(qtbot, tool, path)
-    assert window.statusBar().currentMessage().startswith("Fitted spiral: 12000 points")
+    assert notice(window).startswith("Fitted spiral: 12000 points")
     assert window.undo.count() == steps + 1
     added = window.doc.object(window.doc.selected_id)
     assert added.name == "spiral" and added.curve.control_points.shape[0] == 12_000
@@ -212,7 +212,7 @@ def test_a_bad_line_is_refused_naming_it(qtbot, window, tool, tmp_path: Path) ->
     path.write_text("0 0\n1 1\n\n2 x\n3 3\n")
     before, steps = window.current_design(), window.undo.count()
     run_file_fit(qtbot, tool, path)
-    assert window.statusBar().currentMessage() == "bad.txt: line 4: 'x' is not a number"
+    assert notice(window) == "bad.txt: line 4: 'x' is not a number"
     assert window.current_design() == before and window.undo.count() == steps
 
 
@@ -226,5 +226,5 @@ def test_a_cancelled_file_fit_changes_nothing(qtbot, window, tool, tmp_path: Pat
     dialog.show()
     QTest.mouseClick(dialog.findChild(QPushButton), Qt.MouseButton.LeftButton)
     qtbot.waitUntil(lambda: tool.file_fit.job is None, timeout=20000)
-    assert "cancelled" in window.statusBar().currentMessage()
+    assert "cancelled" in notice(window)
     assert window.current_design() == before and window.undo.count() == steps

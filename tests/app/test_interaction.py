@@ -7,7 +7,7 @@ from PyQt6.QtTest import QTest
 
 from core.design.model import CurveObject
 
-from .conftest import drag, save_grab, screen_pos
+from .conftest import drag, save_grab, screen_pos, notice
 
 
 def _curve_id(window) -> int:  # type: ignore[no-untyped-def]
@@ -108,7 +108,7 @@ def test_delete_point_and_refusal_when_degree_forbids(window) -> None:  # type: 
     window.doc.select(object_id, 0)
     window.edits.delete_selected_points()
     assert window.doc.object(object_id).curve.control_points.shape[0] == 4
-    assert "needs at least 4 points" in window.statusBar().currentMessage()
+    assert "needs at least 4 points" in notice(window)
 
 
 def test_shift_wheel_over_a_point_changes_its_weight(window) -> None:  # type: ignore[no-untyped-def]

@@ -22,8 +22,8 @@ KEYS = [(Qt.Key.Key_Delete, Qt.KeyboardModifier.NoModifier), (Qt.Key.Key_Z, Qt.K
         (Qt.Key.Key_Y, Qt.KeyboardModifier.ControlModifier), (Qt.Key.Key_Escape, Qt.KeyboardModifier.NoModifier),
         (Qt.Key.Key_F, Qt.KeyboardModifier.NoModifier), (Qt.Key.Key_3, Qt.KeyboardModifier.NoModifier),
         (Qt.Key.Key_W, Qt.KeyboardModifier.NoModifier)]
-SAFE_ACTIONS = ("&Iso", "&Top", "&Front", "&Side", "&Fit", "&2-D Mode", "&Grid", "&Curve", "Rational sphere",
-                "Bézier patch", "&Elevate Degree", "Re&verse", "D&uplicate Object", "Delete &Point")
+SAFE_ACTIONS = ("&Iso", "&Top", "&Front", "&Side", "Fit &All", "&2-D Mode", "&Grid", "&Curve", "Rational &Sphere",
+                "&Bézier Patch", "&Elevate Degree", "Re&verse", "Dup&licate Object", "Delete &Point")
 
 
 def _wheel(widget, pos: QPoint, modifier) -> None:  # type: ignore[no-untyped-def]

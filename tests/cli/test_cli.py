@@ -149,6 +149,3 @@ def test_every_example_renders_with_its_colours(example: Path) -> None:
     assert img.std() > 5                                    # not a blank frame
 
 
-def test_opening_the_editor_on_a_bad_file_fails_cleanly(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    assert main([str(tmp_path / "missing.json")]) == 1
-    assert "does not exist" in capsys.readouterr().err
