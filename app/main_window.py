@@ -62,6 +62,7 @@ class MainWindow(QMainWindow):
             self.doc, self.scene, self.plotter, self.operations.insert_knot, self.operations.split,
             [self.table.action(f"curve.{key}") for key in ("remove_knot", "elevate", "reduce", "bezier", "reverse")]))
         self.hover_label = PointStatus(self.doc)
+        self.scene.hover_changed.connect(self.hover_label.set_hovered)       # the scene's hover is the truth
         status_bar = self.statusBar()
         assert status_bar is not None
         status_bar.addPermanentWidget(self.hover_label, 1)
@@ -98,7 +99,7 @@ class MainWindow(QMainWindow):
         fit, self.fit_tool = fit_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
-        overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot, self.basis_dock)
+        overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
         return [files, exchange, edit, operations, fit, panels, view, overlays, gallery, helps]
@@ -140,7 +141,6 @@ class MainWindow(QMainWindow):
 
     def _hover(self, object_id: int | None, key: Any) -> None:
         self.scene.hover(object_id, key)
-        self.hover_label.set_hovered(object_id, key)
 
     def _reset_features(self) -> None:
         for feature in self.features:

@@ -71,6 +71,17 @@ class NoticeLabel(ElidedLabel):
         self.hide()
 
 
+def beside_the_view(box: QWidget, owner: QWidget | None) -> None:
+    """Place a question at the top right of the window, over the panels, so the 3-D view (and
+    the preview it asks about) stays in sight; Qt would centre it on the view."""
+    window = owner.window() if owner is not None else None
+    if window is None:
+        return
+    box.adjustSize()
+    corner = window.mapToGlobal(window.rect().topRight())
+    box.move(corner.x() - box.width() - 16, corner.y() + 60)
+
+
 class Messages:
     def __init__(self, window: QMainWindow) -> None:
         self.window = window

@@ -46,8 +46,8 @@ class CurveContextMenu:
         menu = QMenu(self.widget)
         low, high = self.doc.object(object_id).directions[0].domain
         inside = low < t < high
-        for text, slot in ((f"Insert Knot at t = {t:.4g}", lambda: self.insert_knot(0, t, 1)),
-                           (f"Split at t = {t:.4g}", lambda: self.split(0, t))):
+        for text, slot in ((f"Insert Knot at t = {t:.6g}", lambda: self.insert_knot(0, t, 1)),
+                           (f"Split at t = {t:.6g}", lambda: self.split(0, t))):
             action = menu.addAction(text)
             assert action is not None
             action.setEnabled(inside)

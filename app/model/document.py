@@ -47,6 +47,9 @@ class Document(QObject):
         self.selected_point: Any = None            # the point clicked last (the "current" one)
         self.selected_points: tuple[Any, ...] = ()  # every selected point of the selected object
         self.preview: DesignObject | None = None
+        #: the largest deviation (model units) a knot removal or degree reduction may cause, from
+        #: the Curve menu or a knot ruler alike (Curve › Set Tolerance…); an editor setting, not saved
+        self.tolerance = 1e-3
         if design is not None:
             self.load(design)
 

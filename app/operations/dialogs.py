@@ -15,7 +15,7 @@ from PyQt6.QtWidgets import (
 
 from core.geometry.direction import Direction
 
-from app.panels.number_field import IntSpinBox, format_number, parse_number
+from app.panels.number_field import IntSpinBox, format_number, parse_number, why_not_a_number
 
 
 class ValueDialog(QDialog):
@@ -50,15 +50,15 @@ class ValueDialog(QDialog):
         self._check()
 
     def value(self) -> float | None:
-        number = _parse(self.field.text())
+        number = parse_number(self.field.text())
         if number is None or not self.low <= number <= self.high:
             return None
         return number
 
     def _check(self) -> None:
-        number = _parse(self.field.text())
+        number = parse_number(self.field.text())
         if number is None:
-            reason = f"'{self.field.text().strip()}' is not a number"
+            reason = why_not_a_number(self.field.text())
         elif not self.low <= number <= self.high:
             reason = f"{number:g} is outside [{self.low:g}, {self.high:g}]"
         else:
@@ -67,17 +67,6 @@ class ValueDialog(QDialog):
         ok = self.buttons.button(QDialogButtonBox.StandardButton.Ok)
         assert ok is not None
         ok.setEnabled(not reason)
-
-
-def _parse(text: str) -> float | None:
-    try:                                    # the core's arithmetic parser, when present
-        from core.arithmetic import parse_number as arithmetic
-    except ImportError:                     # pragma: no cover - kept working without it
-        return parse_number(text)
-    try:
-        return float(arithmetic(text))
-    except ValueError:
-        return None
 
 
 def ask_knot(parent: QWidget | None, title: str, direction: Direction, value: float | None = None

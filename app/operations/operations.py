@@ -22,6 +22,7 @@ from core import SplineError, bezier_form, elevate_degree, insert_knot, reduce_d
 from core.design.model import DesignObject
 from core.geometry.direction import Direction
 
+from app.messages import beside_the_view
 from app.model.commands import AddObject, ReplaceObject
 from app.model.document import Document
 
@@ -53,11 +54,18 @@ class Operations(QObject):
     ``parent`` owns the dialogs. ``tolerance`` is the largest deviation (model units, relative
     to nothing) a knot removal or degree reduction may cause; *Set Tolerance…* changes it."""
 
-    def __init__(self, doc: Document, undo: QUndoStack, notify: Callable[[str], None], parent: QWidget,
-                 tolerance: float = 1e-3) -> None:
+    def __init__(self, doc: Document, undo: QUndoStack, notify: Callable[[str], None], parent: QWidget) -> None:
         super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.undo, self.notify, self.parent_widget = doc, undo, notify, parent
-        self.tolerance = tolerance
+
+    @property
+    def tolerance(self) -> float:
+        """The document's removal tolerance, shared with the knot rulers."""
+        return self.doc.tolerance
+
+    @tolerance.setter
+    def tolerance(self, value: float) -> None:
+        self.doc.tolerance = float(value)
 
     # ------------------------------------------------------------------ helpers
     def _selected(self, axis: int) -> tuple[int, DesignObject] | None:
@@ -78,6 +86,7 @@ class Operations(QObject):
     def _confirm(self, title: str, text: str) -> bool:
         box = QMessageBox(QMessageBox.Icon.Question, title, text,
                           QMessageBox.StandardButton.Ok | QMessageBox.StandardButton.Cancel, self.parent_widget)
+        beside_the_view(box, self.parent_widget)            # the preview it asks about stays in sight
         return box.exec() == QMessageBox.StandardButton.Ok
 
     def _approximation(self, title: str, object_id: int, obj: DesignObject, result: Any,

@@ -102,6 +102,7 @@ class Basis2DPlot(LazyRedraw, QWidget):
             self.image.clear()
             self.knot_marks.setData([], [])
             self.caption.setText("2-D basis: select a point of a surface")
+            self.plot.setRange(xRange=(0.0, 1.0), yRange=(0.0, 1.0), padding=0)   # not an empty -500..500
             return
         obj, self.key = chosen
         surface = obj.surface

@@ -8,9 +8,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from PyQt6.QtCore import Qt
+from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtGui import QAction
-from PyQt6.QtWidgets import QDockWidget, QMainWindow
+from PyQt6.QtWidgets import QDockWidget
 
 from app.actions import ActionSpec
 from app.editor import DockSpec, EditorContext, Feature, make_dock
@@ -70,23 +70,20 @@ class OverlayUI:
         self.overlays.close()
 
 
-def follow_basis_2d(window: QMainWindow, dock: QDockWidget, plot: Basis2DPlot, basis_dock: QDockWidget) -> None:
-    """The 2-D basis waits hidden until asked for (View › 2-D basis, or an example that shows
-    it), then joins the Basis functions' tabs in front; it joins them only when first shown, so a
-    window that never shows it keeps the tabs it had."""
+def follow_basis_2d(dock: QDockWidget, plot: Basis2DPlot) -> None:
+    """The 2-D basis waits, a hidden tab of the Basis functions (a hidden dock shows no tab), until
+    asked for (View › 2-D basis, or an example that shows it); then its tab comes to the front.
+    Tabbed from the start, it never stands beside the basis plot, which widened the window by its
+    size hint (issue 21, minor 1)."""
     plot.set_shown(False)
-
-    def shown(on: bool) -> None:
-        if on and dock not in window.tabifiedDockWidgets(basis_dock):
-            window.tabifyDockWidget(basis_dock, dock)
-            dock.show()
-            dock.raise_()
-        plot.set_shown(on)
-
-    dock.visibilityChanged.connect(shown)
+    toggle = dock.toggleViewAction()
+    assert toggle is not None
+    # asked for: its tab comes to the front once the tab bar has it (the next turn of the loop)
+    toggle.toggled.connect(lambda on: QTimer.singleShot(0, dock.raise_) if on else None)
+    dock.visibilityChanged.connect(plot.set_shown)
 
 
-def build(ctx: EditorContext, basis_plot: BasisPlot, basis_dock: QDockWidget) -> tuple[Feature, OverlayUI]:
+def build(ctx: EditorContext, basis_plot: BasisPlot) -> tuple[Feature, OverlayUI]:
     overlays = install_overlays(ctx.doc, ctx.viewport)
     actions = overlay_actions(overlays, ctx.parent)
     panel = ConstructionPanel(overlays, actions["construction"])
@@ -98,7 +95,7 @@ def build(ctx: EditorContext, basis_plot: BasisPlot, basis_dock: QDockWidget) ->
     actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
     curvature.set_shown(False)                      # behind the basis functions: no work per drag frame
     curvature_dock.visibilityChanged.connect(curvature.set_shown)
-    follow_basis_2d(ctx.parent, basis_2d_dock, basis_2d, basis_dock)
+    follow_basis_2d(basis_2d_dock, basis_2d)
     for key, tab in (("curvature_plot", curvature_dock), ("basis_2d", basis_2d_dock)):
         toggle = tab.toggleViewAction()
         assert toggle is not None
@@ -110,5 +107,5 @@ def build(ctx: EditorContext, basis_plot: BasisPlot, basis_dock: QDockWidget) ->
              for key, action in actions.items()]
     docks = [DockSpec(dock, Qt.DockWidgetArea.RightDockWidgetArea, hidden=True),
              DockSpec(curvature_dock, Qt.DockWidgetArea.BottomDockWidgetArea, tab_with=BASIS_DOCK),
-             DockSpec(basis_2d_dock, Qt.DockWidgetArea.BottomDockWidgetArea, hidden=True)]
+             DockSpec(basis_2d_dock, Qt.DockWidgetArea.BottomDockWidgetArea, hidden=True, tab_with=BASIS_DOCK)]
     return Feature(actions=specs, docks=docks, reset=ui.reset, close=ui.close), ui

@@ -36,6 +36,7 @@ from core.design.model import DesignObject
 from core.errors import SplineError
 from core.geometry.knots import MODES
 
+from app.messages import beside_the_view
 from app.model.commands import ReplaceObject
 from .cell_edit import drop_open_edit
 from .common import Editor
@@ -157,6 +158,11 @@ class DirectionEditor(QGroupBox):
             self.editor.error.show_error(str(exc))
             return
         size = float(np.max(np.ptp(obj.points3d(), axis=0))) or 1.0
+        if deviation > self.doc.tolerance:          # the Curve menu's rule, the same tolerance
+            self.editor.error.show_error(
+                f"Removing knot {value:.6g}{self.suffix} moves the shape by up to {deviation:.3g}, above the "
+                f"tolerance {self.doc.tolerance:.3g}: refused (Curve › Set Tolerance… allows more)")
+            return
         if deviation > 1e-9 * size:
             with self.doc.previewing(new):                               # the new shape over the old
                 accepted = self._confirm_deviation(value, deviation, size)
@@ -166,11 +172,13 @@ class DirectionEditor(QGroupBox):
 
     def _confirm_deviation(self, value: float, deviation: float, size: float) -> bool:
         """A knot that is not removable changes the shape: say by how much before doing it."""
-        answer = QMessageBox.question(
-            self, "Remove knot", f"Knot {value:.6g}{self.suffix} is not removable exactly: the best fit without "
-            f"it moves the shape by up to {deviation:.4g} ({100 * deviation / size:.2g} % of its size). Remove it?",
-            QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.Cancel, QMessageBox.StandardButton.Cancel)
-        return answer == QMessageBox.StandardButton.Yes
+        box = QMessageBox(
+            QMessageBox.Icon.Question, "Remove knot", f"Knot {value:.6g}{self.suffix} is not removable exactly: the "
+            f"best fit without it moves the shape by up to {deviation:.4g} ({100 * deviation / size:.2g} % of its "
+            "size). Remove it?", QMessageBox.StandardButton.Yes | QMessageBox.StandardButton.Cancel, self)
+        box.setDefaultButton(QMessageBox.StandardButton.Cancel)
+        beside_the_view(box, self)                  # the preview it asks about stays in sight
+        return box.exec() == QMessageBox.StandardButton.Yes
 
     def _cell_edited(self, item: QTableWidgetItem) -> None:
         value = parse_number(item.text())

@@ -13,7 +13,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from PyQt6.QtCore import QAbstractItemModel, QLocale, QModelIndex, QObject, Qt
+from PyQt6.QtCore import QAbstractItemModel, QLocale, QModelIndex, QObject, Qt, pyqtSignal
 from PyQt6.QtGui import QValidator, QWheelEvent
 from PyQt6.QtWidgets import (
     QDoubleSpinBox,
@@ -23,6 +23,8 @@ from PyQt6.QtWidgets import (
     QStyleOptionViewItem,
     QWidget,
 )
+
+from core.arithmetic import parse_number as arithmetic
 
 #: Qt's largest number of decimals (DBL_MAX_10_EXP + DBL_DIG): QDoubleSpinBox rounds every
 #: value to its decimals, so anything smaller would round the user's values
@@ -41,12 +43,27 @@ def format_number(value: float) -> str:
 
 
 def parse_number(text: str) -> float | None:
-    """The float a user typed (``,`` accepted as the decimal mark), or None."""
+    """The float a user typed (``,`` accepted as the decimal mark), or the value of simple
+    arithmetic (``2*3``, ``1/3``, ``sqrt(2)``, ``pi``: :func:`core.arithmetic.parse_number`,
+    never ``eval``); None when it is neither."""
+    body = text.strip()
     try:
-        value = float(text.strip().replace(",", "."))
+        value = float(body.replace(",", "."))
     except ValueError:
-        return None
+        try:
+            value = arithmetic(body)
+        except ValueError:
+            return None
     return value if math.isfinite(value) else None
+
+
+def why_not_a_number(text: str) -> str:
+    """Why ``text`` is refused, in a person's words ("'2*' is not a number: ...")."""
+    try:
+        arithmetic(text.strip())
+    except ValueError as exc:
+        return f"'{text.strip()}' is not a number: {exc}"
+    return f"'{text.strip()}' is not a finite number"
 
 
 def _wheel_only_with_focus(widget: QWidget, event: QWheelEvent) -> bool:
@@ -58,7 +75,11 @@ def _wheel_only_with_focus(widget: QWidget, event: QWheelEvent) -> bool:
 
 
 class ExactSpinBox(QDoubleSpinBox):
-    """A double spin box that keeps full precision and commits on Enter / focus out."""
+    """A double spin box that keeps full precision and commits on Enter / focus out. It takes
+    arithmetic (``1/3``); a value it cannot take is put back with the reason in ``refused``."""
+
+    #: the reason a typed value was put back (not a number, outside the range)
+    refused = pyqtSignal(str, arguments=["reason"])
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
@@ -75,17 +96,23 @@ class ExactSpinBox(QDoubleSpinBox):
         return self.value() if value is None else value
 
     def validate(self, text: str | None, pos: int) -> tuple[QValidator.State, str, int]:
-        body = self._strip(text or "")
-        if parse_number(body) is not None:
-            value = float(body.replace(",", "."))
-            state = (QValidator.State.Acceptable if self.minimum() <= value <= self.maximum()
-                     else QValidator.State.Intermediate)
-            return state, text or "", pos
-        partial = body in ("", "-", "+", ".", "-.", "+.") or body.lower().endswith(("e", "e-", "e+"))
-        return (QValidator.State.Intermediate if partial else QValidator.State.Invalid), text or "", pos
+        value = parse_number(self._strip(text or ""))
+        if value is not None and self.minimum() <= value <= self.maximum():
+            return QValidator.State.Acceptable, text or "", pos
+        return QValidator.State.Intermediate, text or "", pos      # still typing, or refused at the end
 
     def fixup(self, text: str | None) -> str:
+        body = self._strip(text or "")
+        value = parse_number(body)
+        if value is None:
+            self.refused.emit(why_not_a_number(body))
+        else:
+            self.refused.emit(f"{format_number(value)} is outside {format_number(self.minimum())} .. "
+                              f"{format_number(self.maximum())}{self.range_note}")
         return format_number(self.value())
+
+    #: words after a range refusal ("; a weight must be > 0")
+    range_note = ""
 
     def _strip(self, text: str) -> str:
         body = text.strip()

@@ -38,6 +38,7 @@ class ObjectProperties(QWidget):
         self.table.rows_selected.connect(self._rows_selected)
         self.table.edit_dropped.connect(self.error.show_error)       # a half-typed cell a refresh closed
         self.weight.weight_changed.connect(self._weight_changed)
+        self.weight.spin.refused.connect(lambda reason: self.error.show_error(f"Weight: {reason}"))
 
     # ------------------------------------------------------------------ to override
     def shows(self, obj: DesignObject | None) -> bool:

@@ -14,7 +14,7 @@ from PyQt6.QtCore import QItemSelection, QItemSelectionModel, QModelIndex, QRect
 from PyQt6.QtWidgets import QAbstractItemView, QHeaderView, QTableView, QWidget
 
 from .cell_edit import drop_open_edit, open_editor, pending_text
-from .number_field import ExactNumberDelegate, parse_number
+from .number_field import ExactNumberDelegate, parse_number, why_not_a_number
 from .points_model import PointsModel
 from .signals import signals_blocked
 
@@ -172,6 +172,11 @@ class PointsTable(QTableView):
 
     def _changed(self, row: int, column: int, text: str) -> None:
         value = parse_number(text)
+        if value is None:                  # said in words, the cell keeps its value
+            self.edit_dropped.emit(f"{self.points.headers[column]} of point {self.label(row)}: "
+                                   f"{why_not_a_number(text)}")
+            self.restore(row, column)
+            return
         self._committing = True            # the open editor's own commit: it is not a pending edit
         try:
             self.cell_edited.emit(row, column, float("nan") if value is None else value)

@@ -24,6 +24,7 @@ class WeightEditor(QWidget):
         super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.spin = ExactSpinBox()
         self.spin.setRange(*WEIGHT_RANGE)
+        self.spin.range_note = ": a weight must be > 0 (and at most 1e8)"
         self.spin.setSingleStep(0.1)
         self.spin.setToolTip("Weight of the selected control point (> 0); Shift+wheel over a point in the view")
         self.slider = QSlider(Qt.Orientation.Horizontal)

@@ -58,7 +58,9 @@ class CurveView(ObjectView):
         # the scene renders once per change (document_scene): adding a mesh must not render as well
         add = partial(plotter.add_mesh, render=False)
         self.actors.update({
-            "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH, pickable=False,
+            # drawn as tubes: round joins, no square beads or gaps at bends (llvmpipe's wide lines)
+            "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH, render_lines_as_tubes=True,
+                         pickable=False,
                          reset_camera=False, name=None),
             "polygon": add(self.polygon_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
                            pickable=False, reset_camera=False),

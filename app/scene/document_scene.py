@@ -53,6 +53,7 @@ class DocumentScene(QObject):
 
     # ------------------------------------------------------------------ document -> views
     def _added(self, object_id: int) -> None:
+        self.hover(None, None)                  # what was under the cursor may now be behind the new object
         self.scene.add(object_id, self.doc.object(object_id))
         self._show_selection(object_id)
         self.viewport.request_render()
@@ -65,6 +66,8 @@ class DocumentScene(QObject):
     def _changed(self, object_id: int) -> None:
         self.scene.update(object_id, self.doc.object(object_id))
         self._show_selection(object_id)
+        if self.hovered is not None and self.hovered[0] == object_id:
+            self.hover(None, None)              # its points were renumbered (a knot, a degree): not that point
         self._check_hover()
         self.viewport.request_render()
 

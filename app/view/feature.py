@@ -13,9 +13,11 @@ class ViewControl:
         self.ctx = ctx
 
     def set_view(self, name: str) -> None:
+        self.ctx.scene.hover(None, None)        # the camera moves: nothing is under the cursor any more
         self.ctx.viewport.set_view(name, self.ctx.visible_points())
 
     def fit_view(self) -> None:
+        self.ctx.scene.hover(None, None)
         self.ctx.fit_view()
 
     def set_two_d(self, on: bool) -> None:

@@ -109,9 +109,17 @@ def test_ticking_convex_hull_evaluates_no_sample(window, qtbot, monkeypatch) -> 
         original = getattr(CurveSampler, name)
         monkeypatch.setattr(CurveSampler, name, lambda self, *a, _o=original, _n=name, **k: (calls.append(_n),
                                                                                             _o(self, *a, **k))[1])
+    from PyQt6.QtWidgets import QScrollArea
+
     box = next(b for b in window.curve_properties.findChildren(QCheckBox) if b.text() == "Convex hull")
     assert not box.isChecked()
-    QTest.mouseClick(box, Qt.MouseButton.LeftButton)        # the user's path: the panel's checkbox
+    scroll = window.properties_dock.findChild(QScrollArea)
+    if scroll is not None:
+        scroll.ensureWidgetVisible(box)                   # scrolled to, as a user scrolls the panel
+    from PyQt6.QtCore import QPoint
+
+    # the user's path: a click on the box itself (a check box takes clicks on its box and label only)
+    QTest.mouseClick(box, Qt.MouseButton.LeftButton, pos=QPoint(8, box.height() // 2))
     view = window.scene.views[window.doc.selected_id]
     assert window.doc.selected_object().display.show_hull and view.actors["hull"].GetVisibility()
     assert calls == []

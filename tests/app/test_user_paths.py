@@ -19,12 +19,9 @@ from core.design.io import load_design
 from .conftest import EXAMPLES, assert_agree, close_modals, drag, screen_pos, menu_actions
 
 
-def _menu(window, title: str):  # type: ignore[no-untyped-def]
-    return next(a.menu() for a in window.menuBar().actions() if a.text() == title)
-
-
 def _action(window, menu: str, text: str):  # type: ignore[no-untyped-def]
-    return next(a for a in _menu(window, menu).actions() if a.text() == text)
+    """The action a user finds under ``menu`` ("&Surface/In v") by its text."""
+    return next(a for a in menu_actions(window, menu.replace("&", "")) if a.text() == text)
 
 
 def _type_into(widget, text: str) -> None:  # type: ignore[no-untyped-def]
@@ -344,7 +341,7 @@ def test_right_click_on_the_curve_offers_operations_at_the_clicked_point(window)
     menu.close()
     split.trigger()
     name = window.doc.object(object_id).name
-    assert len(window.doc.ids()) == 2 and window.undo.undoText() == f"Split {name} at {t:.4g}"
+    assert len(window.doc.ids()) == 2 and window.undo.undoText() == f"Split {name} at {t:.6g}"
     left, right = (window.doc.object(i).curve for i in window.doc.ids())
     assert left.domain[1] == right.domain[0] == pytest.approx(t, abs=1e-4)      # t as shown, to 4 digits
     cut = left.domain[1]
@@ -364,6 +361,10 @@ def test_removing_a_knot_that_is_not_removable_previews_the_new_curve_while_aski
     before = window.doc.object(object_id)
     index = int(np.flatnonzero(before.curve.knots == 0.5)[0])
     seen: dict[str, object] = {}
+    window.curve_properties.ruler.remove_requested.emit(index)     # above the menu's tolerance 1e-3: refused
+    assert "refused" in window.curve_properties.error.text() and window.curve_properties.error.isVisible()
+    assert window.doc.object(object_id) == before
+    window.operations.tolerance = 10.0                             # Curve › Set Tolerance… (as the menu's)
 
     def answer(button: QMessageBox.StandardButton) -> None:
         box = QApplication.activeModalWidget()
@@ -392,7 +393,7 @@ def test_the_surface_menu_elevates_splits_and_reverses_along_one_direction(windo
     object_id = window.doc.selected_id
     before = window.doc.object(object_id).surface
     grid = np.linspace(0, 1, 9)
-    _action(window, "&Surface", "&Elevate Degree in v").trigger()
+    _action(window, "&Surface/In v", "&Elevate Degree").trigger()
     elevated = window.doc.object(object_id).surface
     assert elevated.degree == (before.degree[0], before.degree[1] + 1)
     np.testing.assert_allclose(elevated.evaluate(grid, grid), before.evaluate(grid, grid), atol=1e-12)
@@ -402,7 +403,7 @@ def test_the_surface_menu_elevates_splits_and_reverses_along_one_direction(windo
     assert_agree(window)
     window.undo.undo()                                           # the split is one step
     assert window.doc.ids() == [object_id]
-    _action(window, "&Surface", "Re&verse u").trigger()
+    _action(window, "&Surface/In u", "Re&verse").trigger()
     flipped = window.doc.object(object_id).surface
     np.testing.assert_allclose(flipped.evaluate(grid, grid), elevated.evaluate(grid[::-1], grid), atol=1e-12)
 

@@ -117,7 +117,7 @@ def test_cli_svg_export_with_options(tmp_path: Path, capsys: pytest.CaptureFixtu
 
 BAD = [
     (["export", "{src}", "{tmp}/x.3dm", "--object", "nope"], 1, "x.3dm: object 'nope': no such object"),
-    (["export", "{src}", "{tmp}/x.xyz"], 1, "x.xyz: cannot export to .xyz; known: .3dm, .dxf, .svg, .pdf, .stl"),
+    (["export", "{src}", "{tmp}/x.xyz"], 1, "x.xyz: cannot export to .xyz; known: .3dm, .dxf, .step, .stp, .igs, .iges, .svg, .pdf, .stl"),
     (["export", "{tmp}/missing.json", "{tmp}/x.svg"], 1, "missing.json: "),
     (["export", "{src}", "{tmp}/x.svg", "--tolerance", "-1"], 2, "tolerance must be a number > 0"),
     (["import", "{tmp}/junk.dxf", "{tmp}/out.json"], 1, "junk.dxf: not a readable DXF file"),
