@@ -34,6 +34,7 @@ from .interaction.view_events import ViewEvents
 from .messages import Messages
 from .model.document import Document
 from .operations import feature as operations_feature
+from .selection import feature as selection_feature
 from .overlays import feature as overlays_feature
 from .panels.basis_plot import BasisPlot
 from .panels.properties import PropertiesPanel
@@ -94,6 +95,7 @@ class MainWindow(QMainWindow):
         files, self.files, self.recovery = files_feature.build(ctx, recovery_folder)
         exchange, self.exchange = exchange_feature.build(ctx, files=self.files)
         edit, self.edits, self.objects_panel = edit_feature.build(ctx)
+        selection, self.selection = selection_feature.build(ctx)
         operations, self.operations = operations_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
         panels = self._build_panels()
@@ -101,7 +103,7 @@ class MainWindow(QMainWindow):
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot, self.basis_dock)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, operations, fit, panels, view, overlays, gallery, helps]
+        return [files, exchange, edit, selection, operations, fit, panels, view, overlays, gallery, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""

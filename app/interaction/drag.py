@@ -5,8 +5,8 @@ point. If it is, the camera is left alone: the point (and every other selected p
 object, by the same offset) follows the mouse in the plane through it facing the camera, or
 along one world axis while X, Y or Z is held, snapping to the grid while Ctrl is held; each
 move is a document preview and the release pushes one undo command. Shift+click adds a point
-to the selection or takes it out; Shift+drag on empty space selects the points inside a
-rectangle. Elsewhere the press goes to the trackball camera (or pans, in 2-D mode).
+to the selection or takes it out; clicks on curves and surfaces and Shift+drag rectangles select
+as :mod:`app.interaction.click_select` says. Elsewhere the press goes to the trackball camera (or pans, in 2-D mode).
 Ctrl+click on empty space adds a point; Shift+wheel over a point changes its weight.
 """
 from __future__ import annotations
@@ -30,6 +30,7 @@ from app.model.document import Document
 from app.scene import quick_press_fix
 from app.scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
 from app.scene.quality import RenderQuality
+from .click_select import ClickSelect
 from .rubber_band import RubberBand, snap_step
 
 WHEEL_FACTOR = 1.1
@@ -61,6 +62,9 @@ class PointDragger:
         self.drag: Drag | None = None
         self.last_move_seconds = 0.0
         self.rubber_band = RubberBand(plotter)
+        self.clicks = ClickSelect(doc, lambda: self.renderer, pick_actors, notify)
+        #: Escape in the view with no drag to cancel (the selection feature: Select None)
+        self.on_escape: Callable[[], None] = lambda: None
         self.picker = vtkPointPicker()
         self.picker.SetTolerance(0.012)
         self.style = vtkInteractorStyleTrackballCamera()
@@ -107,6 +111,7 @@ class PointDragger:
     def _press(self, obj: Any, event: str) -> None:
         x, y = self._event_xy()
         iren = self.plotter.iren.interactor
+        self.clicks.press(x, y)
         hit = self.pick(x, y)
         if hit is not None:
             self._press_on_point(*hit, shift=bool(iren.GetShiftKey()))
@@ -201,14 +206,19 @@ class PointDragger:
 
     def _release(self, obj: Any, event: str) -> None:
         if self.rubber_band.active:
-            self._select_in_band(self.rubber_band.end())
+            rect = self.rubber_band.end()
+            if rect is None:
+                self.clicks.release(*self._event_xy(), shift=True)
+            self.clicks.band(rect)
             return
         if self._panning:
             self.style.EndPan()
             self._panning = False
+            self.clicks.release(*self._event_xy())
             return
         if self.drag is None:
             self.style.OnLeftButtonUp()
+            self.clicks.release(*self._event_xy())
             return
         self.finish_drag()
 
@@ -229,28 +239,6 @@ class PointDragger:
             return False
         self.doc.set_object(drag.object_id, drag.start_obj)
         return True
-
-    def _select_in_band(self, rect: tuple[float, float, float, float] | None) -> None:
-        """Select the points inside the rectangle: of the selected object when it has some
-        there, else of the visible object with the most points inside."""
-        if rect is None:
-            return
-        x0, y0, x1, y1 = rect
-        best: tuple[int, list[Any]] | None = None
-        for object_id in self.pick_actors().values():
-            obj = self.doc.object(object_id)
-            xy = world_to_display(self.renderer, obj.points3d())
-            inside = np.flatnonzero((xy[:, 0] >= x0) & (xy[:, 0] <= x1) & (xy[:, 1] >= y0) & (xy[:, 1] <= y1))
-            keys = [obj.key_of(int(f)) for f in inside]
-            if keys and (object_id == self.doc.selected_id or best is None or len(keys) > len(best[1])):
-                best = (object_id, keys)
-                if object_id == self.doc.selected_id:
-                    break
-        if best is None:
-            self.notify("No control points inside the rectangle")
-            return
-        self.doc.select_points(best[0], best[1])
-        self.notify(f"{len(best[1])} points selected")
 
     def wheel(self, x: float, y: float, steps: int) -> bool:
         """Shift+wheel at display (x, y): change the weight of the point there, if any.

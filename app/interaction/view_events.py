@@ -1,6 +1,6 @@
 """Qt events of the 3-D view that VTK does not see well: keyboard focus, X / Y / Z axis locks,
-Escape, the wheel (zoom toward the cursor; Shift+wheel over a point changes its weight), and a
-right click without a drag (the operations at the clicked point of a curve)."""
+Escape (cancels a drag, else deselects), the wheel (zoom toward the cursor; Shift+wheel over a
+point changes its weight), and a right click without a drag (the operations at the clicked point of a curve)."""
 from __future__ import annotations
 
 from typing import Any
@@ -37,6 +37,10 @@ class ViewEvents(QObject):
             self._right_click(event)
         elif kind == QEvent.Type.Wheel and isinstance(event, QWheelEvent):
             return self._wheel(event)
+        elif kind == QEvent.Type.ShortcutOverride and isinstance(event, QKeyEvent) \
+                and event.key() == Qt.Key.Key_Escape:
+            event.accept()          # Escape in the view is the view's (a drag, the fit tool), not Select None's
+            return True
         elif kind in (QEvent.Type.KeyPress, QEvent.Type.KeyRelease) and isinstance(event, QKeyEvent):
             return self._key(event)
         return False
@@ -83,5 +87,7 @@ class ViewEvents(QObject):
         if key == Qt.Key.Key_Escape and event.type() == QEvent.Type.KeyPress:
             if self.dragger.cancel_drag():
                 self.notify("Drag cancelled")
+            else:
+                self.dragger.on_escape()
             return True
         return False

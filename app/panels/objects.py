@@ -1,4 +1,6 @@
-"""The Objects dock: the design's objects; add, duplicate, delete, rename, show/hide, select."""
+"""The Objects dock: the design's objects; add, duplicate, delete, rename, show/hide, select —
+several at once (Ctrl+click, Shift+click): the list shows the document's selected objects and
+its current item is the current object."""
 from __future__ import annotations
 
 from dataclasses import replace
@@ -6,7 +8,15 @@ from typing import Callable
 
 from PyQt6.QtCore import Qt, pyqtSignal
 from PyQt6.QtGui import QUndoStack
-from PyQt6.QtWidgets import QHBoxLayout, QListWidget, QListWidgetItem, QPushButton, QVBoxLayout, QWidget
+from PyQt6.QtWidgets import (
+    QAbstractItemView,
+    QHBoxLayout,
+    QListWidget,
+    QListWidgetItem,
+    QPushButton,
+    QVBoxLayout,
+    QWidget,
+)
 
 from core.design.model import with_display
 
@@ -25,8 +35,9 @@ class ObjectsPanel(QWidget):
         super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.undo, self.notify = doc, undo, notify
         self.list = QListWidget()
-        self.list.setToolTip("Objects of the design: click to select, double-click or F2 to rename, "
-                             "tick to show or hide")
+        self.list.setSelectionMode(QAbstractItemView.SelectionMode.ExtendedSelection)
+        self.list.setToolTip("Objects of the design: click to select (Ctrl+click, Shift+click: several), "
+                             "double-click or F2 to rename, tick to show or hide")
         self.add_button = QPushButton("Add…")
         self.add_button.setToolTip("Add a curve or surface")
         self.duplicate_button = QPushButton("Duplicate")
@@ -42,7 +53,7 @@ class ObjectsPanel(QWidget):
         self.add_button.clicked.connect(self.add_requested)
         self.duplicate_button.clicked.connect(self.duplicate_selected)
         self.delete_button.clicked.connect(self.delete_selected)
-        self.list.currentItemChanged.connect(self._current_changed)
+        self.list.itemSelectionChanged.connect(self._selection_edited)
         self.list.itemChanged.connect(self._item_edited)
         for signal in (doc.reset, doc.object_added, doc.object_removed):
             signal.connect(self.rebuild)
@@ -84,15 +95,29 @@ class ObjectsPanel(QWidget):
 
     def _sync_selection(self) -> None:
         row = -1 if self.doc.selected_id is None else self._row_of(self.doc.selected_id)
+        chosen = set(self.doc.selected_ids)
         with signals_blocked(self.list):
-            self.list.setCurrentRow(row)
+            model = self.list.selectionModel()
+            assert model is not None
+            model.setCurrentIndex(self.list.model().index(row, 0),  # type: ignore[union-attr]  # row -1: none
+                                  model.SelectionFlag.NoUpdate)
+            for r in range(self.list.count()):
+                item = self.list.item(r)
+                if item is not None:
+                    item.setSelected(item.data(ID_ROLE) in chosen)
         has = row >= 0
         self.duplicate_button.setEnabled(has)
         self.delete_button.setEnabled(has)
 
-    def _current_changed(self, item: QListWidgetItem | None, _old: object) -> None:
-        if item is not None:
-            self.doc.select(item.data(ID_ROLE), None)
+    def _selection_edited(self) -> None:
+        """The user changed the list's selection: the document selects those objects, the
+        list's current item (when selected) the current object."""
+        ids = [item.data(ID_ROLE) for item in self.list.selectedItems()]
+        current = self.list.currentItem()
+        current_id = current.data(ID_ROLE) if current is not None and current.isSelected() else None
+        order = [self.doc.ids().index(i) for i in ids]
+        ids = [i for _, i in sorted(zip(order, ids))]
+        self.doc.select_objects(ids, current=current_id)
 
     def _item_edited(self, item: QListWidgetItem) -> None:
         object_id = item.data(ID_ROLE)

@@ -1,0 +1,1 @@
+"""Edit › Select All / Select None / Invert Selection."""

@@ -1,0 +1,27 @@
+"""Edit › Select All / Select None / Invert Selection, declared as actions; Escape in the view
+(with no drag to cancel) selects nothing too. Clicks and rectangles in the view select through
+:mod:`app.interaction.click_select`."""
+from __future__ import annotations
+
+from app.actions import OBJECTS, ActionSpec, Rule, Std
+from app.editor import EditorContext, Feature
+
+from .control import SelectionControl
+
+ANYTHING = Rule("a selection", lambda doc: bool(doc.selected_ids) or doc.selected_id is not None)
+
+
+def build(ctx: EditorContext) -> tuple[Feature, SelectionControl]:
+    control = SelectionControl(ctx.doc, ctx.notify)
+    ctx.dragger.on_escape = control.select_none
+    specs = [
+        ActionSpec("edit.select_all", "Edit", "Select &All", control.select_all, Std.SelectAll,
+                   "Select every point of the current object (again: every object; no object: every object)",
+                   OBJECTS, section="select"),
+        ActionSpec("edit.select_none", "Edit", "Select &None", control.select_none, "Esc",
+                   "Select nothing (in the view, Escape first cancels a drag)", ANYTHING, section="select"),
+        ActionSpec("edit.invert_selection", "Edit", "&Invert Selection", control.invert, "Ctrl+Shift+I",
+                   "Select the other points of the current object, or the other objects when no point is selected",
+                   OBJECTS, section="select"),
+    ]
+    return Feature(actions=specs), control
