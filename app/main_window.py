@@ -23,6 +23,7 @@ from . import help as help_feature
 from .actions import ActionSpec, ActionTable, Std
 from .edit import feature as edit_feature
 from .editor import DockSpec, EditorContext, Feature, make_dock
+from .clipboard import feature as clipboard_feature
 from .exchange import feature as exchange_feature
 from .files import feature as files_feature
 from .fit import feature as fit_feature
@@ -96,6 +97,7 @@ class MainWindow(QMainWindow):
         exchange, self.exchange = exchange_feature.build(ctx, files=self.files)
         edit, self.edits, self.objects_panel = edit_feature.build(ctx)
         selection, self.selection = selection_feature.build(ctx)
+        clipboard, self.clipboard = clipboard_feature.build(ctx, self.edits.delete_selected_points)
         operations, self.operations = operations_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
         panels = self._build_panels()
@@ -103,7 +105,7 @@ class MainWindow(QMainWindow):
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot, self.basis_dock)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, selection, operations, fit, panels, view, overlays, gallery, helps]
+        return [files, exchange, edit, selection, clipboard, operations, fit, panels, view, overlays, gallery, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""
