@@ -32,6 +32,7 @@ from .view import feature as view_feature
 from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
 from .interaction.view_events import ViewEvents
+from .memory import feature as memory_feature
 from .messages import Messages
 from .model.document import Document
 from .operations import feature as operations_feature
@@ -104,8 +105,10 @@ class MainWindow(QMainWindow):
         view, self.view_control = view_feature.build(ctx)
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot, self.basis_dock)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
+        memory, self.layout_memory, self.history = memory_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, selection, clipboard, operations, fit, panels, view, overlays, gallery, helps]
+        return [files, exchange, edit, selection, clipboard, operations, fit, panels, view, overlays, gallery, memory,
+                helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""

@@ -216,10 +216,16 @@ class FileController(QObject):
         self.recent_changed.emit()
 
     def folder(self) -> str:
-        """Where the file dialogs start: the design's folder, else home."""
-        return str(self.path.parent) if self.path else str(Path.home())
+        """Where the file dialogs start: the design's folder, else the last folder a design was
+        opened from or saved to (kept in the settings between runs), else home."""
+        if self.path:
+            return str(self.path.parent)
+        last = self.settings.value("last_folder")
+        return str(last) if last and Path(str(last)).is_dir() else str(Path.home())
 
     def _set_path(self, path: Path | None) -> None:
         self.path = path
+        if path is not None:
+            self.settings.setValue("last_folder", str(path.resolve().parent))
         self.path_changed.emit()
 

@@ -1,0 +1,1 @@
+"""Memory between runs: window geometry, dock layout, view toggles; the History dock."""

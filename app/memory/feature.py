@@ -1,0 +1,31 @@
+"""View › Reset Layout and View › History: the layout kept between runs
+(:mod:`app.memory.layout`) and a History dock — the undo stack's commands as a list (QUndoView);
+a click on a line undoes or redoes back to it."""
+from __future__ import annotations
+
+from PyQt6.QtCore import Qt
+from PyQt6.QtWidgets import QUndoView
+
+from app.actions import ActionSpec
+from app.editor import DockSpec, EditorContext, Feature, make_dock
+
+from .layout import LayoutMemory
+
+
+def build(ctx: EditorContext) -> tuple[Feature, LayoutMemory, QUndoView]:
+    memory = LayoutMemory(ctx.parent, ctx.settings)
+    history = QUndoView(ctx.undo)
+    history.setEmptyLabel("<opened>")
+    history.setToolTip("What was done, oldest first: click a line to go back to it (undo or redo up to there)")
+    dock = make_dock(ctx.parent, "History", history)
+    toggle = dock.toggleViewAction()
+    assert toggle is not None
+    specs = [
+        ActionSpec("view.history", "View", "&History", qaction=toggle, enabled_when=None,
+                   tip="Show or hide the History panel: click a line to go back to it", section="layout"),
+        ActionSpec("view.reset_layout", "View", "&Reset Layout", memory.reset,
+                   tip="Put the panels, toolbar and window size back as they were at first start",
+                   section="layout"),
+    ]
+    docks = [DockSpec(dock, Qt.DockWidgetArea.LeftDockWidgetArea, hidden=True)]
+    return Feature(actions=specs, docks=docks, close=memory.save), memory, history
