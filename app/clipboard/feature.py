@@ -173,7 +173,7 @@ def build(ctx: EditorContext, delete_points: Callable[[], None]) -> tuple[Featur
         ActionSpec("edit.copy", "Edit", "&Copy", clipboard.copy, Std.Copy,
                    "Copy the selected points (x y z lines) or objects (design JSON) to the clipboard", SOMETHING,
                    section="clipboard"),
-        ActionSpec("edit.paste", "Edit", "&Paste", clipboard.paste, Std.Paste,
+        ActionSpec("edit.paste", "Edit", "Past&e", clipboard.paste, Std.Paste,
                    "Paste objects, or x y z lines as points of the current curve (no curve: a curve through them)",
                    ALWAYS, section="clipboard"),
     ]
