@@ -23,6 +23,7 @@ from . import help as help_feature
 from .actions import ActionSpec, ActionTable, Std
 from .edit import feature as edit_feature
 from .editor import DockSpec, EditorContext, Feature, make_dock
+from .clipboard import feature as clipboard_feature
 from .exchange import feature as exchange_feature
 from .files import feature as files_feature
 from .fit import feature as fit_feature
@@ -31,9 +32,11 @@ from .view import feature as view_feature
 from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
 from .interaction.view_events import ViewEvents
+from .memory import feature as memory_feature
 from .messages import Messages
 from .model.document import Document
 from .operations import feature as operations_feature
+from .selection import feature as selection_feature
 from .overlays import feature as overlays_feature
 from .panels.basis_plot import BasisPlot
 from .panels.properties import PropertiesPanel
@@ -95,14 +98,18 @@ class MainWindow(QMainWindow):
         files, self.files, self.recovery = files_feature.build(ctx, recovery_folder)
         exchange, self.exchange = exchange_feature.build(ctx, files=self.files)
         edit, self.edits, self.objects_panel = edit_feature.build(ctx)
+        selection, self.selection = selection_feature.build(ctx)
+        clipboard, self.clipboard = clipboard_feature.build(ctx, self.edits.delete_selected_points)
         operations, self.operations = operations_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
+        memory, self.layout_memory, self.history = memory_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, operations, fit, panels, view, overlays, gallery, helps]
+        return [files, exchange, edit, selection, clipboard, operations, fit, panels, view, overlays, gallery, memory,
+                helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""
