@@ -27,6 +27,7 @@ from .exchange import feature as exchange_feature
 from .files import feature as files_feature
 from .fit import feature as fit_feature
 from .gallery import feature as gallery_feature
+from .transform import feature as transform_feature
 from .view import feature as view_feature
 from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
@@ -95,13 +96,14 @@ class MainWindow(QMainWindow):
         exchange, self.exchange = exchange_feature.build(ctx, files=self.files)
         edit, self.edits, self.objects_panel = edit_feature.build(ctx)
         operations, self.operations = operations_feature.build(ctx)
+        transform, self.transform_tool = transform_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot, self.basis_dock)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, operations, fit, panels, view, overlays, gallery, helps]
+        return [files, exchange, edit, operations, transform, fit, panels, view, overlays, gallery, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""
