@@ -30,6 +30,7 @@ from app.model.document import Document
 from app.scene import quick_press_fix
 from app.scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
 from app.scene.quality import RenderQuality
+from .curve_drag import CurveDrag
 from .rubber_band import RubberBand, snap_step
 
 WHEEL_FACTOR = 1.1
@@ -61,6 +62,7 @@ class PointDragger:
         self.drag: Drag | None = None
         self.last_move_seconds = 0.0
         self.rubber_band = RubberBand(plotter)
+        self.curve_drag = CurveDrag(self)        # a press on a curve's line drags the curve (issue 22 §4)
         self.picker = vtkPointPicker()
         self.picker.SetTolerance(0.012)
         self.style = vtkInteractorStyleTrackballCamera()
@@ -111,6 +113,8 @@ class PointDragger:
         if hit is not None:
             self._press_on_point(*hit, shift=bool(iren.GetShiftKey()))
             return
+        if not (iren.GetShiftKey() or iren.GetControlKey()) and self.curve_drag.press(x, y):
+            return
         if iren.GetShiftKey():
             self.rubber_band.begin(x, y)
             return
@@ -145,6 +149,9 @@ class PointDragger:
     def _move(self, obj: Any, event: str) -> None:
         if self.rubber_band.active:
             self.rubber_band.extend(*self._event_xy())
+            return
+        if self.curve_drag.active:
+            self.curve_drag.move(*self._event_xy())
             return
         if self.drag is None:
             self.style.OnMouseMove()
@@ -203,6 +210,9 @@ class PointDragger:
         if self.rubber_band.active:
             self._select_in_band(self.rubber_band.end())
             return
+        if self.curve_drag.active:
+            self.curve_drag.release()
+            return
         if self._panning:
             self.style.EndPan()
             self._panning = False
@@ -222,7 +232,9 @@ class PointDragger:
         self.undo.push(ReplaceObject(self.doc, drag.object_id, drag.start_obj, final, text))
 
     def cancel_drag(self) -> bool:
-        """Escape: put the point back; nothing reaches the undo stack."""
+        """Escape: put the point (or the dragged curve) back; nothing reaches the undo stack."""
+        if self.curve_drag.cancel():
+            return True
         drag, self.drag = self.drag, None
         self.quality.end_interaction(at_once=True)
         if drag is None:
