@@ -63,6 +63,8 @@ class PointDragger:
         self.last_move_seconds = 0.0
         self.rubber_band = RubberBand(plotter)
         self.curve_drag = CurveDrag(self)        # a press on a curve's line drags the curve (issue 22 §4)
+        #: working plane and snaps (app.interaction.placement): (target, object, display xy) -> target
+        self.adjust_target: Callable[[np.ndarray, DesignObject, tuple[float, float]], np.ndarray] | None = None
         self.picker = vtkPointPicker()
         self.picker.SetTolerance(0.012)
         self.style = vtkInteractorStyleTrackballCamera()
@@ -174,6 +176,8 @@ class PointDragger:
             target = ray_plane(origin, direction, drag.start_point, self._drag_normal(current))
         else:
             target = axis_target(self.renderer, x, y, drag.start_point, self.axis)
+        if self.adjust_target is not None and self.axis is None:
+            target = self.adjust_target(target, drag.start_obj, (x, y))
         if self.plotter.iren.interactor.GetControlKey():
             target = self._snapped(target, drag)
         offset = target - drag.start_point

@@ -2,8 +2,13 @@
 grid, declared as actions of the editor context."""
 from __future__ import annotations
 
-from app.actions import ActionSpec
+from PyQt6.QtGui import QAction
+
+from app.actions import ALWAYS, ActionSpec
 from app.editor import EditorContext, Feature
+from app.scene.ground import Ground
+
+from .placement_actions import PlacementControl, placement_specs
 
 
 class ViewControl:
@@ -11,6 +16,18 @@ class ViewControl:
 
     def __init__(self, ctx: EditorContext) -> None:
         self.ctx = ctx
+        self.ground = Ground(ctx.plotter)
+        self.placement: PlacementControl | None = None
+        for signal in (ctx.doc.reset, ctx.doc.object_added, ctx.doc.object_removed):
+            signal.connect(self.fit_ground)
+
+    def fit_ground(self, *_: object) -> None:
+        self.ground.fit(self.ctx.visible_points())
+        self.ctx.viewport.request_render()
+
+    def set_ground(self, on: bool) -> None:
+        self.ground.set_visible(on)
+        self.ctx.viewport.request_render()
 
     def set_view(self, name: str) -> None:
         self.ctx.viewport.set_view(name, self.ctx.visible_points())
@@ -42,4 +59,13 @@ def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
         ActionSpec("view.grid", "View", "&Grid", view.set_grid, "Ctrl+G",
                    "Show axes and a grid (Ctrl while dragging snaps)", checkable=True, section="mode", toolbar=True),
     ]
+    ground = QAction("Ground &Plane Grid", ctx.parent)
+    ground.setCheckable(True)
+    ground.setChecked(True)
+    specs.append(ActionSpec("view.ground", "View", "Ground &Plane Grid", view.set_ground, "Ctrl+Shift+G",
+                            "Show the ground grid (minor and major lines, X red, Y green) on the working plane, "
+                            "with the origin", ALWAYS, checkable=True, section="mode", qaction=ground))
+    placement, view.placement = placement_specs(ctx, view.ground.set_plane)
+    specs += placement
+    view.fit_ground()
     return Feature(actions=specs), view
