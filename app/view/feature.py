@@ -8,6 +8,7 @@ from app.actions import ALWAYS, ActionSpec
 from app.editor import EditorContext, Feature
 from app.scene.ground import Ground
 
+from .measure_actions import Measure, measure_specs
 from .placement_actions import PlacementControl, placement_specs
 
 
@@ -18,6 +19,7 @@ class ViewControl:
         self.ctx = ctx
         self.ground = Ground(ctx.plotter)
         self.placement: PlacementControl | None = None
+        self.measure: Measure | None = None
         for signal in (ctx.doc.reset, ctx.doc.object_added, ctx.doc.object_removed):
             signal.connect(self.fit_ground)
 
@@ -67,5 +69,7 @@ def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
                             "with the origin", ALWAYS, checkable=True, section="mode", qaction=ground))
     placement, view.placement = placement_specs(ctx, view.ground.set_plane)
     specs += placement
+    measures, view.measure = measure_specs(ctx)
+    specs += measures
     view.fit_ground()
     return Feature(actions=specs), view
