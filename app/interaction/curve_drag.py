@@ -82,9 +82,9 @@ class CurveDrag:
         doc, renderer = self.dragger.doc, self.dragger.renderer
         xy = np.array([x, y], float)
         best: tuple[float, int, float] | None = None
-        for object_id in set(self.dragger.pick_actors().values()):
+        for object_id in doc.ids():
             obj = doc.object(object_id)
-            if len(obj.directions) != 1:
+            if len(obj.directions) != 1 or not (obj.display.visible and obj.display.show_curve):
                 continue
             curve = obj.geometry
             params = span_samples(curve.direction, SAMPLES_PER_SPAN)
