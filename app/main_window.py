@@ -28,6 +28,7 @@ from .exchange import feature as exchange_feature
 from .files import feature as files_feature
 from .fit import feature as fit_feature
 from .gallery import feature as gallery_feature
+from .transform import feature as transform_feature
 from .view import feature as view_feature
 from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
@@ -101,6 +102,7 @@ class MainWindow(QMainWindow):
         selection, self.selection = selection_feature.build(ctx)
         clipboard, self.clipboard = clipboard_feature.build(ctx, self.edits.delete_selected_points)
         operations, self.operations = operations_feature.build(ctx)
+        transform, self.transform_tool = transform_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
@@ -108,8 +110,8 @@ class MainWindow(QMainWindow):
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         memory, self.layout_memory, self.history = memory_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, selection, clipboard, operations, fit, panels, view, overlays, gallery, memory,
-                helps]
+        return [files, exchange, edit, selection, clipboard, operations, transform, fit, panels, view, overlays,
+                gallery, memory, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""

@@ -31,6 +31,7 @@ from app.scene import quick_press_fix
 from app.scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
 from app.scene.quality import RenderQuality
 from .click_select import ClickSelect
+from .curve_drag import CurveDrag
 from .rubber_band import RubberBand, snap_step
 
 WHEEL_FACTOR = 1.1
@@ -46,6 +47,9 @@ class Drag:
     start_point: np.ndarray
     start_points: np.ndarray     # (len(keys), 3)
     moved: bool = False
+    #: the point minus where the press ray met its drag plane: the point keeps this offset from the
+    #: cursor, so it does not jump to the cursor on the first move (issue 21, minor 4)
+    grab: np.ndarray | None = None
 
 
 class PointDragger:
@@ -65,6 +69,9 @@ class PointDragger:
         self.clicks = ClickSelect(doc, lambda: self.renderer, pick_actors, notify)
         #: Escape in the view with no drag to cancel (the selection feature: Select None)
         self.on_escape: Callable[[], None] = lambda: None
+        self.curve_drag = CurveDrag(self)        # a press on a curve's line drags the curve (issue 22 §4)
+        #: working plane and snaps (app.interaction.placement): (target, object, display xy) -> target
+        self.adjust_target: Callable[[np.ndarray, DesignObject, tuple[float, float]], np.ndarray] | None = None
         self.picker = vtkPointPicker()
         self.picker.SetTolerance(0.012)
         self.style = vtkInteractorStyleTrackballCamera()
@@ -116,6 +123,8 @@ class PointDragger:
         if hit is not None:
             self._press_on_point(*hit, shift=bool(iren.GetShiftKey()))
             return
+        if not (iren.GetShiftKey() or iren.GetControlKey()) and self.curve_drag.press(x, y):
+            return
         if iren.GetShiftKey():
             self.rubber_band.begin(x, y)
             return
@@ -145,11 +154,19 @@ class PointDragger:
         keys = doc.selected_points
         start = target.points3d()[[target.flat_of(k) for k in keys]]
         self.drag = Drag(object_id, key, keys, target, point_of(target, key).copy(), start)
+        x, y = self._event_xy()
+        origin, direction = display_ray(self.renderer, x, y)
+        pressed = ray_plane(origin, direction, self.drag.start_point, self._drag_normal(target))
+        if pressed is not None and np.all(np.isfinite(pressed)):
+            self.drag.grab = self.drag.start_point - pressed
         self.quality.begin_interaction()
 
     def _move(self, obj: Any, event: str) -> None:
         if self.rubber_band.active:
             self.rubber_band.extend(*self._event_xy())
+            return
+        if self.curve_drag.active:
+            self.curve_drag.move(*self._event_xy())
             return
         if self.drag is None:
             self.style.OnMouseMove()
@@ -170,8 +187,11 @@ class PointDragger:
         if self.axis is None:
             origin, direction = display_ray(self.renderer, x, y)
             target = ray_plane(origin, direction, drag.start_point, self._drag_normal(current))
-        else:
+            if drag.grab is not None:
+                target = target + drag.grab
             target = axis_target(self.renderer, x, y, drag.start_point, self.axis)
+        if self.adjust_target is not None and self.axis is None:
+            target = self.adjust_target(target, drag.start_obj, (x, y))
         if self.plotter.iren.interactor.GetControlKey():
             target = self._snapped(target, drag)
         offset = target - drag.start_point
@@ -211,6 +231,9 @@ class PointDragger:
                 self.clicks.release(*self._event_xy(), shift=True)
             self.clicks.band(rect)
             return
+        if self.curve_drag.active:
+            self.curve_drag.release()
+            return
         if self._panning:
             self.style.EndPan()
             self._panning = False
@@ -232,7 +255,9 @@ class PointDragger:
         self.undo.push(ReplaceObject(self.doc, drag.object_id, drag.start_obj, final, text))
 
     def cancel_drag(self) -> bool:
-        """Escape: put the point back; nothing reaches the undo stack."""
+        """Escape: put the point (or the dragged curve) back; nothing reaches the undo stack."""
+        if self.curve_drag.cancel():
+            return True
         drag, self.drag = self.drag, None
         self.quality.end_interaction(at_once=True)
         if drag is None:

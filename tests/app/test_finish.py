@@ -169,3 +169,17 @@ def test_open_recent_names_the_folder_too(window, tmp_path: Path) -> None:  # ty
     recent = next(a.menu() for a in window.table.menus["File"].actions() if a.menu() is not None)
     texts = [a.text() for a in recent.actions()]
     assert texts[0] != texts[1] and str(tmp_path / "b") in texts[0]
+
+
+def test_a_dragged_point_keeps_its_grab_offset(window) -> None:  # type: ignore[no-untyped-def]
+    """Minor 4: a vertical drag in the top view changes y only; the point does not jump to the
+    cursor on the first move (x stayed 1, not 0.9989)."""
+    from .conftest import drag, screen_pos
+
+    object_id = window.doc.ids()[0]
+    before = window.doc.object(object_id).points3d()[1].copy()
+    start = screen_pos(window, before) + QPoint(2, 1)        # pressed a little off the point's centre
+    drag(window, start, start + QPoint(0, -40))
+    after = window.doc.object(object_id).points3d()[1]
+    assert after[0] == before[0] or abs(after[0] - before[0]) < 1e-9 * max(1.0, abs(before[0]))
+    assert after[1] > before[1] + 0.1
