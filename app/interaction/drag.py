@@ -71,7 +71,9 @@ class PointDragger:
         self.on_escape: Callable[[], None] = lambda: None
         self.curve_drag = CurveDrag(self)        # a press on a curve's line drags the curve (issue 22 §4)
         #: working plane and snaps (app.interaction.placement): (target, object, display xy) -> target
-        self.adjust_target: Callable[[np.ndarray, DesignObject, tuple[float, float]], np.ndarray] | None = None
+        self.adjust_target: Callable[..., np.ndarray] | None = None
+        #: where the cursor's ray meets the plane a drag of an object stays in (placement), if any
+        self.plane_hit: Callable[[DesignObject, tuple[float, float]], np.ndarray | None] | None = None
         self.picker = vtkPointPicker()
         self.picker.SetTolerance(0.012)
         self.style = vtkInteractorStyleTrackballCamera()
@@ -156,8 +158,10 @@ class PointDragger:
         self.drag = Drag(object_id, key, keys, target, point_of(target, key).copy(), start)
         x, y = self._event_xy()
         origin, direction = display_ray(self.renderer, x, y)
-        pressed = ray_plane(origin, direction, self.drag.start_point, self._drag_normal(target))
-        if pressed is not None and np.all(np.isfinite(pressed)):
+        pressed = self.plane_hit(target, (x, y)) if self.plane_hit is not None else None
+        if pressed is None:
+            pressed = ray_plane(origin, direction, self.drag.start_point, self._drag_normal(target))
+        if np.all(np.isfinite(pressed)):
             self.drag.grab = self.drag.start_point - pressed
         self.quality.begin_interaction()
 
@@ -187,11 +191,12 @@ class PointDragger:
         if self.axis is None:
             origin, direction = display_ray(self.renderer, x, y)
             target = ray_plane(origin, direction, drag.start_point, self._drag_normal(current))
-            if drag.grab is not None:
+            if drag.grab is not None and self.adjust_target is None:
                 target = target + drag.grab
+        else:
             target = axis_target(self.renderer, x, y, drag.start_point, self.axis)
         if self.adjust_target is not None and self.axis is None:
-            target = self.adjust_target(target, drag.start_obj, (x, y))
+            target = self.adjust_target(target, drag.start_obj, (x, y), drag.grab)
         if self.plotter.iren.interactor.GetControlKey():
             target = self._snapped(target, drag)
         offset = target - drag.start_point

@@ -64,14 +64,23 @@ class Placement:
             return curve_plane(obj.geometry, 1e-9 * max(1.0, float(np.abs(obj.points3d()).max())))
         return None
 
-    def adjust(self, target: np.ndarray, obj: DesignObject, xy: tuple[float, float]) -> np.ndarray:
-        """The dragger's ``target`` for the cursor at display ``xy``, on the plane and snapped."""
+    def plane_hit(self, obj: DesignObject, xy: tuple[float, float]) -> np.ndarray | None:
+        """Where the cursor's ray meets the plane a drag of ``obj`` stays in (None: no such plane)."""
         plane = self.plane_for(obj)
-        if plane is not None:
-            origin, direction = display_ray(self.renderer, *xy)
-            hit = plane.intersect_ray(origin, direction)
-            if hit is not None:
-                target = hit
+        if plane is None:
+            return None
+        origin, direction = display_ray(self.renderer, *xy)
+        return plane.intersect_ray(origin, direction)
+
+    def adjust(self, target: np.ndarray, obj: DesignObject, xy: tuple[float, float],
+               grab: np.ndarray | None = None) -> np.ndarray:
+        """The dragger's ``target`` for the cursor at display ``xy``, on the plane (plus the
+        ``grab`` offset the point kept from the cursor at the press) and snapped."""
+        hit = self.plane_hit(obj, xy)
+        if hit is not None:
+            target = hit if grab is None else hit + grab
+        elif grab is not None:
+            target = target + grab
         found = self.snap_target(target, obj, xy)
         self.last_snap = found
         self.show_marker(None if found is None else found.point)

@@ -31,6 +31,7 @@ class PlacementControl:
         self.ctx, self.on_plane = ctx, on_plane
         self.placement = Placement(ctx.plotter, ctx.doc, ctx.dragger.style)
         ctx.dragger.adjust_target = self.placement.adjust
+        ctx.dragger.plane_hit = self.placement.plane_hit
         self.plane_actions: dict[str, QAction] = {}
         self.group = QActionGroup(ctx.parent)
         self.group.setExclusive(True)
