@@ -101,13 +101,6 @@ class Viewport(QObject):
             self.plotter.disable_parallel_projection()
         self.fit(points)
 
-    def set_grid(self, on: bool) -> None:
-        if on:
-            self.plotter.show_grid(color="#888888")
-        else:
-            self.plotter.remove_bounds_axes()
-        self.request_render()
-
     # ------------------------------------------------------------------ the hover marker
     def show_hover(self, xyz: np.ndarray | None) -> None:
         """The orange marker on the point under the mouse (None hides it)."""

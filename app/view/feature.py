@@ -43,8 +43,6 @@ class ViewControl:
         self.ctx.dragger.two_d = bool(on)
         self.ctx.viewport.set_two_d(on, self.ctx.visible_points())
 
-    def set_grid(self, on: bool) -> None:
-        self.ctx.viewport.set_grid(on)
 
 
 def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
@@ -60,15 +58,16 @@ def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
         ActionSpec("view.two_d", "View", "&2-D Mode", view.set_two_d, "Ctrl+T",
                    "Lock the camera to the XY plane (drag on empty space pans)", checkable=True, section="mode",
                    toolbar=True),
-        ActionSpec("view.grid", "View", "&Grid", view.set_grid, "Ctrl+G",
-                   "Show axes and a grid (Ctrl while dragging snaps)", checkable=True, section="mode", toolbar=True),
     ]
-    ground = QAction("Ground &Plane Grid", ctx.parent)
+    # the ground grid replaces the labelled bounding box "Grid" was (issue 22 §3): on from the start
+    ground = QAction("&Grid", ctx.parent)
     ground.setCheckable(True)
     ground.setChecked(True)
-    specs.append(ActionSpec("view.ground", "View", "Ground &Plane Grid", view.set_ground, "Ctrl+Shift+G",
-                            "Show the ground grid (minor and major lines, X red, Y green) on the working plane, "
-                            "with the origin", ALWAYS, checkable=True, section="mode", qaction=ground))
+    ground.toggled.connect(view.set_ground)
+    specs.append(ActionSpec("view.grid", "View", "&Grid", None, "Ctrl+G",
+                            "The ground grid on the working plane: minor and major lines, X axis red, Y green, the "
+                            "origin (Ctrl while dragging snaps to a grid step)", ALWAYS, section="mode",
+                            qaction=ground, toolbar=True))
     placement, view.placement = placement_specs(ctx, view.ground.set_plane)
     specs += placement
     measures, view.measure = measure_specs(ctx)
