@@ -32,6 +32,7 @@ from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
 from .interaction.view_events import ViewEvents
 from .messages import Messages
+from .modelling import feature as modelling_feature
 from .model.document import Document
 from .operations import feature as operations_feature
 from .overlays import feature as overlays_feature
@@ -96,12 +97,13 @@ class MainWindow(QMainWindow):
         edit, self.edits, self.objects_panel = edit_feature.build(ctx)
         operations, self.operations = operations_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
+        modelling, self.modelling, self.curve_checks = modelling_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot, self.basis_dock)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, operations, fit, panels, view, overlays, gallery, helps]
+        return [files, exchange, edit, operations, fit, modelling, panels, view, overlays, gallery, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""

@@ -1,0 +1,99 @@
+"""The options dialog of a modelling command: its fields, a one-line reason when the options
+cannot make a result, an optional "Hide the source curves", and a LIVE PREVIEW of the result
+over the scene, recomputed whenever an option changes. Nothing in the document changes until
+OK; the caller then pushes the result as one undo step."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+from PyQt6.QtWidgets import QCheckBox, QDialog, QDialogButtonBox, QFormLayout, QLabel, QWidget
+
+from core import SplineError
+from core.design.model import DesignObject
+
+from .fields import Field, changed_signal, make_widget, read
+from .live_preview import LivePreview
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What the options make: the proposed object and a note for the user (a measured error)."""
+
+    obj: DesignObject
+    note: str = ""
+
+
+Build = Callable[[dict[str, Any]], Outcome]
+
+
+class ConstructionDialog(QDialog):
+    """``build(values)`` makes the result from the fields' values (raising a SplineError that
+    says why it cannot); :attr:`outcome` holds the last good result, None while the reason
+    shows (then OK is disabled)."""
+
+    def __init__(self, parent: QWidget | None, title: str, fields: Sequence[Field], build: Build,
+                 preview: LivePreview, hide_option: bool = False, intro: str = "") -> None:
+        super().__init__(parent)
+        self.setWindowTitle(title)
+        self.fields, self.build, self.preview = list(fields), build, preview
+        self.widgets: dict[str, QWidget] = {}
+        self.outcome: Outcome | None = None
+        form = QFormLayout(self)
+        if intro:
+            words = QLabel(intro)
+            words.setWordWrap(True)
+            form.addRow(words)
+        for field in self.fields:
+            widget = make_widget(field)
+            self.widgets[field.key] = widget
+            form.addRow(field.label, widget)
+            changed_signal(widget).connect(self.recompute)
+        self.hide_sources = QCheckBox("Hide the source curves")
+        self.hide_sources.setObjectName("hide_sources")
+        self.hide_sources.setToolTip("Hide the curves the result is made from (they stay in the design)")
+        if hide_option:
+            form.addRow(self.hide_sources)
+        self.note = QLabel("")
+        self.note.setObjectName("note")
+        self.reason = QLabel("")
+        self.reason.setObjectName("reason")
+        self.reason.setStyleSheet("color: #b00020")
+        self.reason.setWordWrap(True)
+        form.addRow(self.note)
+        form.addRow(self.reason)
+        self.buttons = QDialogButtonBox(QDialogButtonBox.StandardButton.Ok | QDialogButtonBox.StandardButton.Cancel)
+        self.buttons.accepted.connect(self.accept)
+        self.buttons.rejected.connect(self.reject)
+        form.addRow(self.buttons)
+        self.recompute()
+
+    @property
+    def ok_button(self) -> Any:
+        return self.buttons.button(QDialogButtonBox.StandardButton.Ok)
+
+    def values(self) -> dict[str, Any]:
+        return {f.key: read(f, self.widgets[f.key]) for f in self.fields}
+
+    def recompute(self, *_: object) -> None:
+        """Make the result from the options now, and show it (or the reason there is none)."""
+        try:
+            self.outcome = self.build(self.values())
+        except (SplineError, ValueError) as error:      # a core rule broken: say which, propose nothing
+            self.outcome = None
+            self.reason.setText(str(error).splitlines()[0] if str(error) else type(error).__name__)
+            self.note.setText("")
+            self.preview.show(None)
+        else:
+            self.reason.setText("")
+            self.note.setText(self.outcome.note)
+            self.preview.show(self.outcome.obj)
+        self.ok_button.setEnabled(self.outcome is not None)
+
+    def ask(self) -> Outcome | None:
+        """Open modally; the accepted result, or None (cancelled). The preview goes either way."""
+        try:
+            accepted = self.exec() == QDialog.DialogCode.Accepted
+        finally:
+            self.preview.close()
+        return self.outcome if accepted else None

@@ -1,0 +1,151 @@
+"""Surface › From Curves: the options and the construction of each family (core.construct), as
+data. ``make(curves, values)`` builds the surface from the selected curves (in selection order)
+and the dialog's values; a broken rule raises the core's SplineError, which the dialog shows."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any, Callable, Sequence
+
+import numpy as np
+
+from core import BSplineCurve, BSplineSurface, SplineError, coons, extrude, gordon, loft, reverse, revolve, ruled, sweep
+from core.construct.surfaces_sweep import FRAMES
+from core.geometry.points import pad3
+
+from .fields import Field
+
+Make = Callable[[Sequence[BSplineCurve], dict[str, Any]], tuple[BSplineSurface, str]]
+
+
+@dataclass(frozen=True)
+class Family:
+    """One construction: its name (also the new surface's), how many curves it takes (at least
+    ``fewest``; ``most`` None for any number), its options (from the curves, for defaults that
+    fit them) and how it is made."""
+
+    name: str
+    fewest: int
+    most: int | None
+    fields: Callable[[Sequence[BSplineCurve]], list[Field]]
+    make: Make
+    intro: str
+
+
+def size(curves: Sequence[BSplineCurve]) -> float:
+    """The diagonal of the curves' control points' box (1 when they are all one point)."""
+    points = np.vstack([pad3(c.control_points) for c in curves])
+    return float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
+
+
+def _extrude_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
+    return [Field("vector", "Vector", (0.0, 0.0, round(size(curves) / 2, 3) or 1.0),
+                  "The direction and length of the extrusion: x, y, z")]
+
+
+def _loft_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
+    return [Field("degree", "Degree across", 3, "The degree across the sections (at most sections - 1)", low=1, high=9),
+            Field("parameterization", "Parameterization", "chord_length", "How the sections are spaced in v",
+                  choices=("chord_length", "centripetal", "uniform")),
+            Field("closed", "Closed", False, "Loft back to the first section (needs at least 3)")]
+
+
+def _revolve_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
+    return [Field("axis_point", "Axis point", (0.0, 0.0, 0.0), "A point on the axis of revolution: x, y, z"),
+            Field("axis_direction", "Axis direction", (0.0, 1.0, 0.0), "The direction of the axis: x, y, z"),
+            Field("angle", "Angle (degrees)", 360.0, "How far to turn, up to a full turn (360), either sign")]
+
+
+def _sweep_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
+    return [Field("frame", "Frame", "rotation_minimizing", "How the profile turns along the rail", choices=FRAMES),
+            Field("tolerance", "Tolerance", 1e-4 * size(curves), "The largest deviation from the exact sweep")]
+
+
+def _gordon_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
+    return [Field("u_count", "Curves in u", max(2, len(curves) // 2),
+                  "How many of the selected curves (the first ones) run in u; the rest run in v",
+                  low=2, high=max(2, len(curves) - 2))]
+
+
+def _no_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
+    return []
+
+
+def _extrude(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    return extrude(curves[0], values["vector"]), ""
+
+
+def _ruled(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    return ruled(curves[0], curves[1]), ""
+
+
+def _loft(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    surface, v = loft(list(curves), values["degree"], values["parameterization"], values["closed"],
+                      with_parameters=True)
+    return surface, "sections at v = " + ", ".join(f"{x:.4g}" for x in np.asarray(v)[:len(curves)])
+
+
+def _revolve(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    return revolve(curves[0], values["axis_point"], values["axis_direction"], np.radians(values["angle"])), ""
+
+
+def _sweep(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    surface, error = sweep(curves[0], curves[1], values["frame"], values["tolerance"])
+    return surface, f"largest deviation from the exact sweep {error:.3g}"
+
+
+def arrange_boundary(curves: Sequence[BSplineCurve]) -> tuple[BSplineCurve, BSplineCurve, BSplineCurve, BSplineCurve]:
+    """Four curves that bound a patch, in any order and direction, as ``coons``' c0, c1, d0, d1:
+    c0 is the first; d0 and d1 the curves that meet its start and its end, turned to leave c0;
+    c1 the last, turned to run from d0's end to d1's end. Curves that do not close a loop are
+    returned as given (the core then names the corner that misses)."""
+    c0, rest = curves[0], list(curves[1:])
+    ends = [_ends(c) for c in curves]
+    scale = size(curves)
+
+    def touching(point: np.ndarray, pool: list[BSplineCurve]) -> tuple[BSplineCurve, bool] | None:
+        best = min(((min(np.linalg.norm(_ends(c)[k] - point) for k in (0, 1)), i) for i, c in enumerate(pool)))
+        if best[0] > 1e-6 * scale:
+            return None
+        c = pool.pop(best[1])
+        start, end = _ends(c)
+        return (c, False) if np.linalg.norm(start - point) <= np.linalg.norm(end - point) else (c, True)
+
+    a, b = ends[0]
+    d0, d1 = touching(a, rest), touching(b, rest)
+    if d0 is None or d1 is None:
+        return curves[0], curves[1], curves[2], curves[3]
+    e0, e1 = (reverse(d0[0]) if d0[1] else d0[0]), (reverse(d1[0]) if d1[1] else d1[0])
+    c1 = rest[0]
+    start = _ends(c1)[0]
+    if np.linalg.norm(start - _ends(e0)[1]) > np.linalg.norm(start - _ends(e1)[1]):
+        c1 = reverse(c1)
+    return c0, c1, e0, e1
+
+
+def _ends(curve: BSplineCurve) -> tuple[np.ndarray, np.ndarray]:
+    points = pad3(curve.evaluate(np.array(curve.domain, float)))
+    return points[0], points[1]
+
+
+def _coons(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    return coons(*arrange_boundary(curves)), ""
+
+
+def _gordon(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    k = values["u_count"]
+    if not 2 <= k <= len(curves) - 2:
+        raise SplineError(f"Curves in u: must leave at least two curves in each direction, got {k} of {len(curves)}")
+    return gordon(list(curves[:k]), list(curves[k:])), ""
+
+
+FAMILIES: dict[str, Family] = {
+    "extrude": Family("Extrusion", 1, 1, _extrude_fields, _extrude, "The current curve moved along a vector."),
+    "ruled": Family("Ruled", 2, 2, _no_fields, _ruled, "Straight lines between the first two selected curves."),
+    "loft": Family("Loft", 2, None, _loft_fields, _loft, "A surface through the selected curves, in selection order."),
+    "revolve": Family("Revolution", 1, 1, _revolve_fields, _revolve, "The current curve turned about an axis."),
+    "sweep": Family("Sweep", 2, 2, _sweep_fields, _sweep,
+                    "The first selected curve (the profile) swept along the second (the rail)."),
+    "coons": Family("Coons patch", 4, 4, _no_fields, _coons, "A patch bounded by the four selected curves."),
+    "gordon": Family("Network", 4, None, _gordon_fields, _gordon,
+                     "A surface through a network: the first curves run in u, the rest cross them in v."),
+}
