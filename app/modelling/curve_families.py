@@ -47,9 +47,22 @@ def _extend_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
                   "arc: a tangent arc of the end's curvature", choices=("smooth", "line", "arc"))]
 
 
+def plane_normal(curve: BSplineCurve) -> tuple[float, float, float]:
+    """The normal of the plane the curve's control points span (turned towards +z, +y, +x), or
+    z where they do not span one (a straight line lies in many planes: the view's ground)."""
+    points = pad3(curve.control_points)
+    _, s, vt = np.linalg.svd(points - points.mean(axis=0))
+    if not s[1] > 1e-9 * max(s[0], 1e-300):
+        return (0.0, 0.0, 1.0)
+    n = vt[-1]
+    n = -n if n[np.flatnonzero(np.abs(n) > 1e-12)[-1]] < 0 else n
+    return tuple(round(float(x), 12) + 0.0 for x in n)      # type: ignore[return-value]
+
+
 def _offset_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
     return [Field("distance", "Distance", round(size(curves) / 10, 3) or 0.1,
-                  "How far from the curve (> 0 to its left in its plane)"),
+                  "How far from the curve (> 0 to its left, seen from the plane normal)"),
+            Field("normal", "Plane normal", plane_normal(curves[0]), "The normal of the curve's plane: x, y, z"),
             Field("tolerance", "Tolerance", 1e-5 * size(curves), "The largest error against the exact offset")]
 
 
@@ -70,7 +83,7 @@ def _extend(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSp
 
 
 def _offset(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineCurve, str]:
-    curve, error = offset(curves[0], values["distance"], tolerance=values["tolerance"])
+    curve, error = offset(curves[0], values["distance"], values["normal"], values["tolerance"])
     return curve, f"largest error against the exact offset {error:.3g}"
 
 
