@@ -1,7 +1,12 @@
 """Loft of 10 sections x 100 control points and revolve of a 100-point profile, each against
 OpenCASCADE on the same input (issue 23's target: under 50 ms each). Run:
     PYTHONPATH=. python benchmarks/bench_modelling.py (beside bench_ops.py, which times the knot
-operations against scipy)."""
+operations against scipy).
+
+``--preview`` (needs a display: ``xvfb-run -a``) times the editor's live preview instead: a
+loft's and a revolve's options dialog open over the real window while a source curve's control
+point moves in a scripted loop; each frame is the construction recomputed, the preview mesh
+rebuilt and the view rendered (frames/s, target 30)."""
 from __future__ import annotations
 
 import sys
@@ -54,5 +59,75 @@ def main() -> None:
           f"ratio {ours_rev / theirs_rev:.2f}   target < 50 ms: {'ok' if ours_rev < 50 else 'MISSED'}")
 
 
+def preview_fps(frames: int = 60) -> None:
+    import os
+    import tempfile
+
+    os.environ.setdefault("QT_QPA_PLATFORM", "xcb")
+    from PyQt6.QtCore import QSettings
+    from PyQt6.QtWidgets import QApplication
+
+    app = QApplication.instance() or QApplication([])
+    from app.main_window import MainWindow
+    from app.modelling.dialog import ConstructionDialog
+    from app.modelling.surface_families import FAMILIES
+    from core.design.model import CurveObject, Design, SurfaceObject
+
+    folder = Path(tempfile.mkdtemp())
+    window = MainWindow(QSettings(str(folder / "s.ini"), QSettings.Format.IniFormat), recovery_folder=folder / "r")
+    window.files.confirm_discard = lambda: True
+    window.show()
+    rng = np.random.default_rng(1)
+
+    def sections(count: int, points: int) -> list[BSplineCurve]:
+        x = np.linspace(0, 10, points)
+        return [BSplineCurve(np.c_[x, rng.uniform(-0.2, 0.2, points), np.full(points, k)], 3) for k in range(count)]
+
+    def profile(points: int) -> list[BSplineCurve]:
+        x = np.linspace(0, 10, points)
+        return [BSplineCurve(np.c_[1 + 0.5 * np.sin(x), np.zeros(points), x], 3)]
+
+    cases = [("loft", "3 sections x 8 points", sections(3, 8)), ("loft", "10 sections x 100 points", sections(10, 100)),
+             ("revolve", "8-point profile", profile(8)), ("revolve", "100-point profile", profile(100))]
+    for key, what, curves in cases:
+        family = FAMILIES[key]
+        window.load_design(Design(tuple(CurveObject(f"c{k}", c) for k, c in enumerate(curves))))
+        window.fit_view()
+        live = list(curves)
+
+        def build(values: dict, family=family, live=live):  # type: ignore[no-untyped-def]
+            from app.modelling.dialog import Outcome
+            surface, note = family.make(live, values)
+            return Outcome(SurfaceObject("preview", surface), note)
+
+        dialog = ConstructionDialog(window, key, family.fields(live), build, window.modelling.preview)
+        dialog.show()
+        app.processEvents()
+        moved = live[0].control_points.copy()
+        update = render = 0.0
+        for frame in range(frames):             # the drag: one control point of the first curve moves
+            moved[len(moved) // 2, 1] = 0.5 * np.sin(frame / 5)
+            start = time.perf_counter()
+            live[0] = live[0].with_control_points(moved.copy())
+            dialog.recompute()                  # the construction, the document's preview, the preview mesh
+            middle = time.perf_counter()
+            window.plotter.render()
+            update, render = update + middle - start, render + time.perf_counter() - middle
+        app.processEvents()
+        bare = best(window.plotter.render, frames) / 1e3    # the peer: the same view rendered, nothing changed
+        assert dialog.outcome is not None, dialog.reason.text()
+        dialog.reject()
+        window.modelling.preview.close()
+        fps, frame_fps = frames / update, frames / (update + render)
+        print(f"live preview {key:8s} {what:26s} recompute+preview {fps:7.1f} /s (target 30: "
+              f"{'ok' if fps >= 30 else 'MISSED'})   with render {frame_fps:6.1f} /s   "
+              f"render alone {1 / bare:6.1f} /s")
+    window.undo.setClean()
+    window.close()
+
+
 if __name__ == "__main__":
-    main()
+    if "--preview" in sys.argv:
+        preview_fps()
+    else:
+        main()

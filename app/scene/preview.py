@@ -1,6 +1,8 @@
 """The proposed value of an object (the document's ``preview``: e.g. the curve after removing
 a knot that is not removable, while the user is asked) drawn over the object in a warning
-colour, so the deviation the question names can be seen. One mesh, rebuilt per preview."""
+colour, so the deviation the question names can be seen. One mesh, rebuilt per preview: a
+modelling dialog proposes a new surface each time an option changes, so a surface is drawn by
+its isoparametric lines at the knots (at most ``MAX_ISOLINES`` each way), not a dense grid."""
 from __future__ import annotations
 
 from typing import Any
@@ -10,10 +12,20 @@ import pyvista as pv
 
 from core.design.model import CurveObject, DesignObject
 from core.geometry.points import pad3
-from core.geometry.sampling import span_samples
+from core.geometry.sampling import breakpoint_parameters, span_samples
 
 PREVIEW_COLOR = "#e8590c"
 SAMPLES_PER_SPAN = 24
+#: isoparametric lines drawn each way on a previewed surface (its breakpoints, thinned evenly)
+MAX_ISOLINES = 24
+
+
+def isoline_parameters(direction: object) -> np.ndarray:
+    """The breakpoints of a direction, thinned to at most ``MAX_ISOLINES`` (both ends kept)."""
+    breaks = breakpoint_parameters(direction)  # type: ignore[arg-type]
+    if len(breaks) <= MAX_ISOLINES:
+        return breaks
+    return breaks[np.unique(np.round(np.linspace(0, len(breaks) - 1, MAX_ISOLINES)).astype(int))]
 
 
 def preview_mesh(obj: DesignObject) -> pv.PolyData:
@@ -24,8 +36,10 @@ def preview_mesh(obj: DesignObject) -> pv.PolyData:
         return pv.lines_from_points(points)
     s = obj.surface
     du, dv = s.directions
-    grid = s.evaluate(span_samples(du, 6), span_samples(dv, 6))            # (nu, nv, 3)
-    lines = [grid[i] for i in range(grid.shape[0])] + [grid[:, j] for j in range(grid.shape[1])]
+    along_u, along_v = span_samples(du, 6), span_samples(dv, 6)
+    at_u = s.evaluate(isoline_parameters(du), along_v)                     # lines of constant u
+    at_v = s.evaluate(along_u, isoline_parameters(dv))                     # lines of constant v
+    lines = [at_u[i] for i in range(at_u.shape[0])] + [at_v[:, j] for j in range(at_v.shape[1])]
     cells, start = [], 0
     for line in lines:
         cells.append(np.concatenate([[len(line)], start + np.arange(len(line))]))
@@ -34,15 +48,24 @@ def preview_mesh(obj: DesignObject) -> pv.PolyData:
 
 
 class PreviewView:
+    """One actor while a preview is shown, given each new proposal's mesh in place (a live
+    preview changes many times a second; a new actor each time costs the renderer its setup);
+    removed when the preview ends."""
+
     def __init__(self, plotter: Any) -> None:
         self.plotter = plotter
         self.actor: Any = None
 
     def show(self, obj: DesignObject | None) -> None:
-        self.hide()
-        if obj is not None:
-            self.actor = self.plotter.add_mesh(preview_mesh(obj), color=PREVIEW_COLOR, line_width=4, opacity=0.85,
+        if obj is None:
+            self.hide()
+            return
+        mesh = preview_mesh(obj)
+        if self.actor is None:
+            self.actor = self.plotter.add_mesh(mesh, color=PREVIEW_COLOR, line_width=4, opacity=0.85,
                                                pickable=False, reset_camera=False, render=False)
+            return
+        self.actor.GetMapper().SetInputData(mesh)
 
     def hide(self) -> None:
         if self.actor is not None:
