@@ -81,7 +81,8 @@ def _ruled(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSpl
 def _loft(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
     surface, v = loft(list(curves), values["degree"], values["parameterization"], values["closed"],
                       with_parameters=True)
-    return surface, "sections at v = " + ", ".join(f"{x:.4g}" for x in np.asarray(v)[:len(curves)])
+    return surface, (f"degree across {surface.degree[1]}, sections at v = "
+                     + ", ".join(f"{x:.4g}" for x in np.asarray(v)[:len(curves)]))
 
 
 def _revolve(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:

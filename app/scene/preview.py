@@ -2,7 +2,8 @@
 a knot that is not removable, while the user is asked) drawn over the object in a warning
 colour, so the deviation the question names can be seen. One mesh, rebuilt per preview: a
 modelling dialog proposes a new surface each time an option changes, so a surface is drawn by
-its isoparametric lines at the knots (at most ``MAX_ISOLINES`` each way), not a dense grid."""
+isoparametric lines at its knots (between ``MIN_ISOLINES`` and ``MAX_ISOLINES`` each way), not a
+dense grid."""
 from __future__ import annotations
 
 from typing import Any
@@ -16,13 +17,16 @@ from core.geometry.sampling import breakpoint_parameters, span_samples
 
 PREVIEW_COLOR = "#e8590c"
 SAMPLES_PER_SPAN = 24
-#: isoparametric lines drawn each way on a previewed surface (its breakpoints, thinned evenly)
-MAX_ISOLINES = 24
+#: isoparametric lines drawn each way on a previewed surface: its breakpoints, thinned evenly to
+#: at most MAX_ISOLINES, or each span divided evenly where there are fewer than MIN_ISOLINES
+MAX_ISOLINES, MIN_ISOLINES = 24, 9
 
 
 def isoline_parameters(direction: object) -> np.ndarray:
-    """The breakpoints of a direction, thinned to at most ``MAX_ISOLINES`` (both ends kept)."""
+    """Where a previewed surface's isolines run along one direction (both ends kept)."""
     breaks = breakpoint_parameters(direction)  # type: ignore[arg-type]
+    if len(breaks) < MIN_ISOLINES:
+        return span_samples(direction, -(-(MIN_ISOLINES - 1) // (len(breaks) - 1)))  # type: ignore[arg-type]
     if len(breaks) <= MAX_ISOLINES:
         return breaks
     return breaks[np.unique(np.round(np.linspace(0, len(breaks) - 1, MAX_ISOLINES)).astype(int))]
