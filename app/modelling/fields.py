@@ -11,7 +11,6 @@ from PyQt6.QtWidgets import QCheckBox, QComboBox, QLineEdit, QSpinBox, QWidget
 
 from core import SplineError, parse_number
 
-KINDS = ("number", "vector", "integer", "choice", "flag")
 
 
 class FieldError(SplineError):

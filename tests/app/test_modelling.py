@@ -272,3 +272,47 @@ def test_offset_of_a_line_is_at_the_typed_distance(window) -> None:  # type: ign
     points = pad3(result.evaluate(np.linspace(*result.domain, 21)))
     np.testing.assert_allclose(points[:, 1], 0.5, atol=1e-9)              # to the left of +x about +z
     np.testing.assert_allclose(points[:, 2], 0, atol=1e-12)
+
+
+def test_translational_sweep_is_the_profile_moved_along_the_rail(window) -> None:  # type: ignore[no-untyped-def]
+    profile = BSplineCurve(np.array([[0, 0, 0], [1, 1, 0], [2, 0, 0], [3, 1, 0]], float), 3)
+    rail = BSplineCurve(np.array([[0, 0, 0], [0, 1, 1], [0, 2, 0], [0, 3, 2]], float), 2)
+    load(window, [CurveObject("profile", profile), CurveObject("rail", rail)])
+    trigger(window, "surface.from.sweep", lambda d: (type_into(d, "frame", "translation"), ok(d)))
+    s = window.doc.selected_object().surface
+    u = np.linspace(0, 1, 17)
+    expected = profile.evaluate(u)[:, None, :] + (rail.evaluate(u) - rail.evaluate([0.0]))[None, :, :]
+    np.testing.assert_allclose(s.evaluate(u, u), expected, atol=1e-12)
+
+
+def test_gordon_network_interpolates_its_curves(window) -> None:  # type: ignore[no-untyped-def]
+    t = np.linspace(0, 1, 4)[:, None]
+    height = lambda x, y: 0.3 * x * y                                       # noqa: E731 - a bilinear sheet
+    us = [BSplineCurve(np.hstack([3 * t, 0 * t + y, height(3 * t, y)]), 1) for y in (0.0, 2.0)]
+    vs = [BSplineCurve(np.hstack([0 * t + x, 2 * t, height(x, 2 * t)]), 1) for x in (0.0, 3.0)]
+    load(window, [CurveObject(f"n{k}", c) for k, c in enumerate(us + vs)])
+    trigger(window, "surface.from.gordon", ok)                              # 2 in u (the default), 2 in v
+    s = window.doc.selected_object().surface
+    u = np.linspace(0, 1, 11)
+    np.testing.assert_allclose(s.evaluate(u, [0.0])[:, 0], us[0].evaluate(u), atol=1e-12)
+    np.testing.assert_allclose(s.evaluate(u, [1.0])[:, 0], us[1].evaluate(u), atol=1e-12)
+    np.testing.assert_allclose(s.evaluate([1.0], u)[0], vs[1].evaluate(u), atol=1e-12)
+
+
+def test_extend_by_a_line_and_match_change_the_first_curve_in_one_step(window) -> None:  # type: ignore[no-untyped-def]
+    ids = load(window, _two_arcs())
+    a = window.doc.object(ids[0]).curve
+    window.doc.select_objects(ids[:1])
+    trigger(window, "curve.extend", lambda d: (type_into(d, "length", "0.5"), type_into(d, "kind", "line"), ok(d)))
+    longer = window.doc.object(ids[0]).curve
+    end, tangent = a.derivatives([1.0], 1)[:, 0]
+    np.testing.assert_allclose(longer.evaluate([longer.domain[1]])[0], end + 0.5 * tangent / np.linalg.norm(tangent),
+                               atol=1e-9)
+    assert window.undo.count() == 1 and window.doc.ids() == ids
+    window.undo.undo()
+    window.doc.select_objects(ids)
+    trigger(window, "curve.match", lambda d: (type_into(d, "continuity", "G1"), ok(d)))
+    matched, b = window.doc.object(ids[0]).curve, window.doc.object(ids[1]).curve
+    c = continuity(matched, "end", b, "start")
+    assert c.g0 < 1e-12 and c.g1 < 1e-9
+    np.testing.assert_allclose(matched.evaluate([0.0]), a.evaluate([0.0]), atol=1e-12)    # the other end stays
