@@ -35,6 +35,7 @@ from .interaction.drag import PointDragger
 from .interaction.view_events import ViewEvents
 from .memory import feature as memory_feature
 from .messages import Messages
+from .modelling import feature as modelling_feature
 from .model.document import Document
 from .operations import feature as operations_feature
 from .selection import feature as selection_feature
@@ -104,14 +105,15 @@ class MainWindow(QMainWindow):
         operations, self.operations = operations_feature.build(ctx)
         transform, self.transform_tool = transform_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
+        modelling, self.modelling, self.curve_checks = modelling_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         memory, self.layout_memory, self.history = memory_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, selection, clipboard, operations, transform, fit, panels, view, overlays,
-                gallery, memory, helps]
+        return [files, exchange, edit, selection, clipboard, operations, transform, fit, modelling, panels, view,
+                overlays, gallery, memory, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""
