@@ -20,7 +20,13 @@ def build(ctx: EditorContext) -> tuple[Feature, FitTool]:
     action.setCheckable(True)
     panel = FitPanel()
     tool = FitTool(ctx.plotter, ctx.viewport, ctx.doc, ctx.undo, ctx.notify, panel, action)
-    tool.file_fit = FileFit(ctx.doc, ctx.undo, ctx.notify, panel.settings, ctx.parent)
+    def show_settings() -> None:
+        if tool.dock is not None:
+            tool.dock.show()
+            tool.dock.raise_()
+
+    tool.file_fit = FileFit(ctx.doc, ctx.undo, ctx.notify, panel.settings, ctx.parent, describe=panel.describe,
+                            show_settings=show_settings, fit_view=ctx.fit_view)
 
     tool.dock = make_dock(ctx.parent, DOCK_TITLE, panel)
     specs = [

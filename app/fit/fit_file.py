@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 from PyQt6.QtCore import QObject, Qt, QThread, pyqtSignal
 from PyQt6.QtGui import QAction, QUndoStack
-from PyQt6.QtWidgets import QFileDialog, QProgressDialog, QWidget
+from PyQt6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog, QWidget
 
 from core.design.model import CurveObject
 from core.errors import SplineError
@@ -73,10 +73,13 @@ class FileFit(QObject):
     """The action, the dialog and the one command of a file fit."""
 
     def __init__(self, doc: Document, undo: QUndoStack, notify: Callable[[str], None],
-                 settings: Callable[[], FitSettings], parent_widget: QWidget) -> None:
+                 settings: Callable[[], FitSettings], parent_widget: QWidget,
+                 describe: Callable[[], str] | None = None, show_settings: Callable[[], None] | None = None,
+                 fit_view: Callable[[], None] | None = None) -> None:
         super().__init__(parent_widget)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.undo, self.notify, self.settings = doc, undo, notify, settings
         self.parent_widget = parent_widget
+        self.describe, self.show_settings, self.fit_view = describe, show_settings, fit_view
         self.action = QAction("Fit points from &file…", parent_widget)
         self.action.setStatusTip("A curve through (or, approximating, near) the x y [z] rows of a text file")
         self.action.triggered.connect(self.ask)
@@ -85,9 +88,25 @@ class FileFit(QObject):
         self._path = Path()
 
     def ask(self) -> None:
+        """Choose a file, then confirm the fit's settings (they are the Curve Through Points
+        dock's, which may be hidden: a fit never uses settings the user cannot see)."""
         name, _ = QFileDialog.getOpenFileName(self.parent_widget, "Fit points from file", "", FILE_FILTER)
-        if name:
-            self.start(Path(name))
+        if not name:
+            return
+        if self.describe is not None:
+            box = QMessageBox(QMessageBox.Icon.Question, "Fit points from file",
+                              f"Fit {Path(name).name} with {self.describe()}?", parent=self.parent_widget)
+            fit = box.addButton("Fit", QMessageBox.ButtonRole.AcceptRole)
+            change = box.addButton("Change Settings…", QMessageBox.ButtonRole.ActionRole)
+            box.addButton(QMessageBox.StandardButton.Cancel)
+            box.setDefaultButton(fit)
+            box.exec()
+            if box.clickedButton() is change and self.show_settings is not None:
+                self.show_settings()
+                return
+            if box.clickedButton() is not fit:
+                return
+        self.start(Path(name))
 
     def start(self, path: Path) -> FitJob | None:
         """Begin fitting ``path``; None (with a notice) if it cannot be read or a fit runs."""
@@ -139,5 +158,7 @@ class FileFit(QObject):
     def _add(self, fit: Fit, count: int) -> None:
         name = self.doc.unique_name(self._path.stem or "fitted curve")
         self.undo.push(AddObject(self.doc, CurveObject(name, fit.curve), f"Fit {name}"))
+        if self.fit_view is not None:
+            self.fit_view()                        # the new curve in sight, whatever its size
         residual = "" if fit.max_residual is None else f", max residual {fit.max_residual:.4g}"
         self.notify(f"Fitted {name}: {count} points, {fit.curve.control_points.shape[0]} control points{residual}")

@@ -85,7 +85,11 @@ class FitPanel(QWidget):
         points allow it) and tell the tool."""
         approximating = self.approximate.isChecked()
         self.control_count.setEnabled(approximating)
-        self.closed.setEnabled(not approximating)      # approximation fits open curves
+        if approximating and self.closed.isChecked():   # approximation fits open curves: say so, do not
+            self.closed.blockSignals(True)               # keep a hidden "closed" that returns later
+            self.closed.setChecked(False)
+            self.closed.blockSignals(False)
+        self.closed.setEnabled(not approximating)
         self.requested = FitSettings(self._requested_degree, str(self.parameterization.currentData()),
                                      self.closed.isChecked(),
                                      self._requested_control if approximating else None)
@@ -111,3 +115,10 @@ class FitPanel(QWidget):
 
     def settings(self) -> FitSettings:
         return self.requested
+
+    def describe(self) -> str:
+        """The settings in words, for a fit that does not show the dock (Fit Points from File)."""
+        s = self.requested
+        shape = "closed" if s.closed else "open"
+        how = f"approximating with {s.n_control} control points" if s.n_control else "through every point"
+        return f"degree {s.degree}, {s.parameterization} parameters, {shape}, {how}"

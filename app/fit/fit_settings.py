@@ -55,7 +55,7 @@ def fit_points(points: np.ndarray, settings: FitSettings) -> Fit:
     count = data.shape[0]
     degree = usable_degree(settings, count)
     n_control = usable_control_count(settings, count)
-    if n_control is not None:
+    if n_control is not None and n_control < count:     # as many control points as data: interpolation
         curve, residual = approximate(data, n_control, degree, settings.parameterization)
         return Fit(curve, residual)
     return Fit(interpolate(data, degree, settings.parameterization, settings.closed), None)

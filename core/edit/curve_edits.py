@@ -13,9 +13,43 @@ from core.geometry.direction import Direction
 from core.errors import KnotOrderError, PointCountError, SplineError
 
 
-def _rebuilt(curve: BSplineCurve, points: np.ndarray, weights: np.ndarray) -> BSplineCurve:
-    """Same degree and mode with a new point count; knots are generated for the mode."""
-    return BSplineCurve(points, curve.degree, weights=weights, mode=curve.mode)
+def _rebuilt(curve: BSplineCurve, points: np.ndarray, weights: np.ndarray,
+             knots: np.ndarray | None = None) -> BSplineCurve:
+    """Same degree and mode with a new point count: ``knots`` when given, else generated."""
+    return BSplineCurve(points, curve.degree, knots=knots, weights=weights, mode=curve.mode)
+
+
+def kept_knots(curve: BSplineCurve, index: int, inserted: bool) -> np.ndarray | None:
+    """A curve's own (not generated) knot vector after a point is inserted before, or removed at,
+    ``index``: one knot more or fewer, the others — a double knot and its kink — kept. The knot
+    added goes between the Greville abscissae of the new point's neighbours; the knot taken is
+    the simple interior knot nearest the removed point's abscissa (a multiple one only when no
+    simple one is left). None when the knots are generated, or for a closed curve, whose knots
+    follow its period (they are generated again)."""
+    direction = curve.direction
+    if direction.generated or curve.mode == "closed":
+        return None
+    p, t = curve.degree, np.array(curve.knots, float)
+    n = curve.control_points.shape[0]
+    low, high = float(t[p]), float(t[n])
+    greville = direction.greville()
+    if inserted:
+        left = greville[index - 1] if index > 0 else low
+        right = greville[index] if index < n else high
+        value = min(max(0.5 * (left + right), low), high)
+        if not low < value < high:
+            value = 0.5 * (low + high)
+        if np.count_nonzero(t == value) >= p:        # no knot may exceed multiplicity p inside
+            return None
+        return np.insert(t, int(np.searchsorted(t, value, side="right")), value)
+    inside = np.arange(p + 1, n)                    # t[p] < t[i] <= ... < t[n]: the interior knots
+    inside = inside[(t[inside] > low) & (t[inside] < high)]
+    if inside.size == 0:
+        return None
+    target = greville[index]
+    counts = np.array([np.count_nonzero(t == t[i]) for i in inside])
+    order = np.lexsort((np.abs(t[inside] - target), counts > 1))
+    return np.delete(t, inside[order[0]])
 
 
 def insert_point(curve: BSplineCurve, index: int, point: ArrayLike, weight: float = 1.0) -> BSplineCurve:
@@ -24,7 +58,7 @@ def insert_point(curve: BSplineCurve, index: int, point: ArrayLike, weight: floa
     if not 0 <= index <= n:
         raise SplineError(f"index: must be 0..{n}, got {index}")
     pts = np.insert(curve.control_points, index, np.asarray(point, float)[: curve.dimension], axis=0)
-    return _rebuilt(curve, pts, np.insert(curve.weights, index, weight))
+    return _rebuilt(curve, pts, np.insert(curve.weights, index, weight), kept_knots(curve, index, inserted=True))
 
 
 def remove_point(curve: BSplineCurve, index: int) -> BSplineCurve:
@@ -36,7 +70,8 @@ def remove_point(curve: BSplineCurve, index: int) -> BSplineCurve:
         raise PointCountError(
             f"control_points: a degree-{curve.degree} curve needs at least {curve.degree + 1} points; "
             f"lower the degree before deleting")
-    return _rebuilt(curve, np.delete(curve.control_points, index, axis=0), np.delete(curve.weights, index))
+    return _rebuilt(curve, np.delete(curve.control_points, index, axis=0), np.delete(curve.weights, index),
+                    kept_knots(curve, index, inserted=False))
 
 
 def nearest_segment(points: np.ndarray, target: np.ndarray, closed: bool) -> tuple[int, float, float]:

@@ -183,3 +183,73 @@ def test_a_dragged_point_keeps_its_grab_offset(window) -> None:  # type: ignore[
     after = window.doc.object(object_id).points3d()[1]
     assert after[0] == before[0] or abs(after[0] - before[0]) < 1e-9 * max(1.0, abs(before[0]))
     assert after[1] > before[1] + 0.1
+
+
+def test_showing_the_2d_basis_does_not_widen_the_window(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Minor 1: no panel may grow the window (it went from 1280 to 1505 px)."""
+    window.resize(1280, 860)
+    qtbot.wait(50)
+    width = window.width()
+    window.load_design(load_design(EXAMPLES / "surface-modes.json"))
+    window.table.action("view.basis_2d").trigger()
+    qtbot.waitUntil(lambda: window.overlay_ui.basis_2d.shown)
+    qtbot.wait(50)
+    assert window.width() == width and window.overlay_ui.basis_2d_dock.isVisible()
+
+
+def test_a_cell_takes_arithmetic_and_names_what_is_not_a_number(window) -> None:  # type: ignore[no-untyped-def]
+    """Minor 3: "2*3" typed in a cell is 6; "2*" is refused as not a number (not "nan")."""
+    from .test_table_editing import press_return, start_typing
+
+    table = window.curve_properties.table
+    object_id = window.doc.selected_id
+    editor = start_typing(table, 1, 0, "2*3")
+    press_return(editor)
+    assert window.doc.object(object_id).points3d()[1][0] == 6.0
+    editor = start_typing(table, 2, 0, "2*")
+    press_return(editor)
+    error = window.curve_properties.error
+    assert error.isVisible() and "not a number" in error.text() and "nan" not in error.text()
+    assert window.doc.object(object_id).points3d()[2][0] == 2.0
+
+
+def test_a_weight_of_zero_is_refused_with_the_reason(window) -> None:  # type: ignore[no-untyped-def]
+    """Minor 2: the Weight field puts a weight <= 0 back and says why."""
+    window.doc.select(window.doc.selected_id, 3)
+    spin = window.curve_properties.weight.spin
+    QTest.mouseClick(spin.lineEdit(), Qt.MouseButton.LeftButton)
+    spin.setFocus()
+    QTest.keyClick(spin, Qt.Key.Key_A, Qt.KeyboardModifier.ControlModifier)
+    QTest.keyClicks(spin, "0")
+    QTest.keyClick(spin, Qt.Key.Key_Return)
+    error = window.curve_properties.error
+    assert error.isVisible() and "> 0" in error.text()
+    assert window.doc.selected_object().flat_weights()[3] == 1.0
+
+
+def test_the_hover_line_goes_after_an_edit_that_renumbers_points(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Minor 5: after Elevate Degree the old hovered index names another point: it is cleared."""
+    object_id = window.doc.selected_id
+    window.scene.hover(object_id, 3)
+    assert window.hover_label.full_text().startswith("hover")
+    window.table.action("curve.elevate").trigger()
+    qtbot.wait(20)
+    assert window.scene.hovered is None and not window.hover_label.full_text().startswith("hover")
+
+
+def test_approximation_unticks_closed_instead_of_keeping_it_hidden(window) -> None:  # type: ignore[no-untyped-def]
+    """Minor 10: with Approximate on, Closed is unticked (not ticked and greyed), so unticking
+    Approximate later does not make a closed curve nobody asked for; N = every point interpolates."""
+    import numpy as np
+
+    from app.fit.fit_settings import FitSettings, fit_points
+
+    panel = window.fit_tool.panel
+    panel.closed.setChecked(True)
+    panel.approximate.setChecked(True)
+    assert not panel.closed.isChecked() and not panel.closed.isEnabled()
+    panel.approximate.setChecked(False)
+    assert not panel.closed.isChecked() and not panel.settings().closed
+    data = np.array([[0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 2, 0], [4, 0, 0]], float)
+    fit = fit_points(data, FitSettings(3, n_control=5))
+    assert fit.max_residual is None and fit.curve == fit_points(data, FitSettings(3)).curve   # the interpolant

@@ -80,3 +80,22 @@ def test_moved_keys_name_exactly_the_points_that_moved_or_were_reweighted() -> N
     assert moved_keys(SURFACE, moved) == [(1, 3), (4, 0)]
     assert moved_keys(CURVE, with_point(CURVE, 2, [0.0, 0.0, 0.0])) == [2]
     assert moved_keys(CURVE, with_degree_along(CURVE, 0, 2)) is None      # structure changed
+
+
+def test_deleting_or_inserting_a_point_keeps_a_double_knot_and_its_kink() -> None:
+    """Issue 21 minor 18: the curve's own knots survive a point edit (one knot fewer or more);
+    generated knots stay generated."""
+    import numpy as np
+
+    from core.edit.curve_edits import insert_point, remove_point
+
+    knots = [0, 0, 0, 0, 0.25, 0.5, 0.5, 0.75, 1, 1, 1, 1]       # a double knot at 0.5: C1 there
+    curve = BSplineCurve(np.column_stack([np.arange(8.0), np.sin(np.arange(8.0)), np.zeros(8)]), 3, knots=knots)
+    fewer = remove_point(curve, 1)
+    assert fewer.control_points.shape[0] == 7 and np.count_nonzero(fewer.knots == 0.5) == 2
+    assert fewer.knots.size == 7 + 3 + 1 and not fewer.direction.generated
+    more = insert_point(curve, 6, [5.5, 0.0, 0.0])
+    assert more.control_points.shape[0] == 9 and np.count_nonzero(more.knots == 0.5) == 2
+    assert np.all(np.diff(more.knots) >= 0) and more.knots.size == 9 + 3 + 1
+    plain = BSplineCurve(SEVEN, 3)
+    assert remove_point(plain, 3).direction.generated and insert_point(plain, 3, [1, 1, 0]).direction.generated
