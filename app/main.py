@@ -13,35 +13,49 @@ from core.design.resources import resource
 EXAMPLES = resource("examples")
 
 if TYPE_CHECKING:
+    from PyQt6.QtWidgets import QApplication
+
     from .main_window import MainWindow
 
 
 def run_editor(file: str | None = None) -> int:
     """Open the editor on ``file`` (or the default example) and run it until it closes."""
-    from PyQt6.QtWidgets import QApplication
 
+    app = application()
     window = build_editor(file)
-    app = QApplication.instance()
-    assert app is not None
     code = app.exec()
     del window
     return code
+
+
+def application() -> "QApplication":
+    """The one QApplication (made on first use and kept: PyQt deletes an unreferenced one)."""
+    from PyQt6.QtWidgets import QApplication
+
+    app = QApplication.instance()
+    if app is None:
+        _KEPT.append(QApplication(sys.argv[:1]))
+        app = _KEPT[-1]
+    app.setApplicationName("Knotwork")
+    app.setOrganizationName("Knotwork")
+    return cast(QApplication, app)
+
+
+_KEPT: list["QApplication"] = []
 
 
 def build_editor(file: str | None = None) -> "MainWindow":
     """The editor's window on ``file``, shown. A file that does not exist starts a new design
     that saves there; a file that cannot be read opens the default design with the reasons shown
     in the window (and on the console): started from a file manager, the user sees why."""
-    from PyQt6.QtWidgets import QApplication, QMessageBox
+    from PyQt6.QtWidgets import QMessageBox
 
     from core.design.io import DesignFileError, load_design
 
     from .files.controller import default_new_design, is_shipped_example
     from .main_window import MainWindow
 
-    app = cast(QApplication, QApplication.instance() or QApplication(sys.argv[:1]))
-    app.setApplicationName("Knotwork")
-    app.setOrganizationName("Knotwork")
+    application()
 
     def excepthook(kind: type[BaseException], value: BaseException, tb: TracebackType | None) -> None:
         traceback.print_exception(kind, value, tb, file=sys.stderr)      # for bug reports, on the console
@@ -70,11 +84,33 @@ def build_editor(file: str | None = None) -> "MainWindow":
             if not shipped:
                 window.files.add_recent(path)
     window.show()
+    end_on_sigterm(window)
     if problem:
         window.messages.show_error(f"Cannot open {path.name}", problem)
     else:
         offer_recovery(window)
     return window
+
+
+def end_on_sigterm(window: "MainWindow") -> None:
+    """SIGTERM (kill, a logout) ends the editor as Quit would, keeping unsaved work for the next
+    start and removing its lock. Python sees a signal only when it runs, so a timer wakes it."""
+    import signal
+
+    from PyQt6.QtCore import QTimer
+    from PyQt6.QtWidgets import QApplication
+
+    def ended(_signum: int, _frame: object) -> None:
+        window.recovery.terminate()
+        QApplication.quit()
+
+    try:
+        signal.signal(signal.SIGTERM, ended)
+    except ValueError:                      # not the main thread (an embedding host): leave it be
+        return
+    timer = QTimer(window)
+    timer.timeout.connect(lambda: None)
+    timer.start(250)
 
 
 def offer_recovery(window: "MainWindow") -> None:

@@ -171,6 +171,17 @@ class Recovery(QObject):
         if entry is not None and not owner_running(entry):
             entry.companion(".lock").unlink(missing_ok=True)
 
+    def terminate(self) -> None:
+        """Ended from outside (SIGTERM, a logout): unsaved work is written now and kept for the
+        next start; the lock is released, so no stale ``session-<pid>.lock`` stays behind."""
+        self.autosave()
+        self.idle.stop()
+        self.deadline.stop()
+        if self._lock is not None:
+            self._lock.close()
+            self._lock = None
+            self.own.companion(".lock").unlink(missing_ok=True)
+
     def close(self) -> None:
         """Normal end of the editor: nothing to recover, the lock is released."""
         self.idle.stop()
