@@ -42,7 +42,8 @@ from .cell_edit import drop_open_edit
 from .common import Editor
 from .knot_ruler import KnotRuler
 from .signals import signals_blocked
-from .number_field import VALUE_ROLE, ExactNumberDelegate, IntSpinBox, format_number, parse_number
+from .number_field import VALUE_ROLE, ExactNumberDelegate, IntSpinBox, format_number, parse_number, why_not_a_number
+from .points_model import cell_text
 
 
 class DirectionEditor(QGroupBox):
@@ -53,6 +54,7 @@ class DirectionEditor(QGroupBox):
         self.axis, self.name, self.editor = axis, name, editor
         self.doc, self.undo = editor.doc, editor.undo
         self._drag_start: DesignObject | None = None
+        self._shown_id: int | None = None
         self.degree = IntSpinBox()
         self.degree.setRange(1, 10)
         self.degree.setToolTip(f"Degree{suffix} (1–10); needs at least degree + 1 control points{suffix}")
@@ -112,17 +114,22 @@ class DirectionEditor(QGroupBox):
         dropped = drop_open_edit(self.table, lambda row, _column: f"knots[{row}]{self.suffix}")
         if dropped is not None:
             self.editor.error.show_error(dropped)
+        # one row per distinct knot with its multiplicity (each copy once made 0 0 0 0 rows), in
+        # the points table's six digits; the cell's editor holds the exact value
         values, counts = np.unique(d.knots, return_counts=True)
-        multiplicity = dict(zip(values.tolist(), counts.tolist()))
+        shown = (self._shown_id, self.axis)
         with signals_blocked(self.table):
-            self.table.setRowCount(d.knots.size)
-            for i, value in enumerate(d.knots.tolist()):
-                item = QTableWidgetItem(f"{value:.10g}")
+            self.table.setRowCount(values.size)
+            for i, (value, count) in enumerate(zip(values.tolist(), counts.tolist())):
+                item = QTableWidgetItem(cell_text(value))
                 item.setData(VALUE_ROLE, float(value))
                 self.table.setItem(i, 0, item)
-                mult = QTableWidgetItem(str(multiplicity[value]))
+                mult = QTableWidgetItem(str(count))
                 mult.setFlags(mult.flags() & ~mult.flags().ItemIsEditable)
                 self.table.setItem(i, 1, mult)
+        if shown != (self.doc.selected_id, self.axis):         # another object: start at the top
+            self.table.scrollToTop()
+        self._shown_id = self.doc.selected_id
 
     def _apply(self, text: str, edit: Callable[[DesignObject], DesignObject]) -> bool:
         ok = self.editor.apply(text, edit)
@@ -182,15 +189,23 @@ class DirectionEditor(QGroupBox):
 
     def _cell_edited(self, item: QTableWidgetItem) -> None:
         value = parse_number(item.text())
-        if value is None:
-            self.editor.error.show_error(f"knots[{item.row()}]: must be a finite number, got {item.text()!r}")
+        old = item.data(VALUE_ROLE)
+        if value is None or not isinstance(old, float):
+            self.editor.error.show_error(f"Knot{self.suffix}: {why_not_a_number(item.text())}")
             obj = self.doc.selected_object()
             if obj is not None:
                 self.refresh(obj)
             return
-        old = item.data(VALUE_ROLE)
-        text = f"Move knot {format_number(old) if isinstance(old, float) else item.row()} to {format_number(value)}"
-        self._apply(text + self.suffix, lambda o: self._move(o, item.row(), value))
+        text = f"Move knot {format_number(old)} to {format_number(value)}"
+        self._apply(text + self.suffix, lambda o: self._move_all(o, old, value))
+
+    def _move_all(self, obj: DesignObject, old: float, value: float) -> DesignObject:
+        """Every copy of the knot ``old`` to ``value`` (its multiplicity kept), one move at a time
+        from the copy nearest the move's direction, so each step keeps the knots in order."""
+        indices = np.flatnonzero(direction_of(obj, self.axis).knots == old)
+        for index in (indices[::-1] if value > old else indices):
+            obj = self._move(obj, int(index), value)
+        return obj
 
     def _knot_dragging(self, index: int, value: float) -> None:
         object_id, obj = self.doc.selected_id, self.doc.selected_object()

@@ -24,9 +24,14 @@ Index = QModelIndex | QPersistentModelIndex
 TEXT_ROLES = (Qt.ItemDataRole.DisplayRole, Qt.ItemDataRole.EditRole)
 
 
-def cell_text(value: float) -> str:
-    """What a cell shows: six significant digits, nothing for NaN."""
-    return "" if np.isnan(value) else f"{value:.6g}"
+def cell_text(value: float, scale: float = 0.0) -> str:
+    """What a cell shows: six significant digits, nothing for NaN; "0" for -0 and for rounding
+    noise (below 1e-12 of ``scale``, the largest magnitude of the table: 1.46958e-16 beside 4.2)."""
+    if np.isnan(value):
+        return ""
+    if value == 0 or abs(value) <= 1e-12 * scale:
+        return "0"
+    return f"{value:.6g}"
 
 
 class PointsModel(QAbstractTableModel):
@@ -39,6 +44,7 @@ class PointsModel(QAbstractTableModel):
         self.headers = list(headers)
         self.label = label
         self.values = np.zeros((0, len(headers)))
+        self.scale = 0.0                            # the largest magnitude shown (what noise is measured by)
         self.editable = [True] * len(headers)
 
     # ------------------------------------------------------------------ filling
@@ -46,6 +52,8 @@ class PointsModel(QAbstractTableModel):
         """Show new rows: one reset, nothing formatted until the view asks."""
         self.beginResetModel()
         self.values = np.array(rows, dtype=float).reshape(-1, len(self.headers))
+        finite = self.values[np.isfinite(self.values)]
+        self.scale = float(np.abs(finite).max(initial=0.0))
         self.editable = [True] * len(self.headers) if editable is None else list(editable)
         self.endResetModel()
 
@@ -81,7 +89,7 @@ class PointsModel(QAbstractTableModel):
             return None
         value = float(self.values[index.row(), index.column()])
         if role in TEXT_ROLES:
-            return cell_text(value)
+            return cell_text(value, self.scale)
         if role == VALUE_ROLE:
             return value
         return None
