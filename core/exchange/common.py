@@ -7,7 +7,7 @@ import os
 import tempfile
 from dataclasses import dataclass, fields
 from pathlib import Path
-from typing import Any, Callable, NamedTuple, TypeVar
+from typing import Any, Callable, TypeVar
 
 import numpy as np
 
@@ -49,11 +49,29 @@ class ExportReport:
         return out + [f"{self.path}: {note}" for note in self.notes]
 
 
-class ImportResult(NamedTuple):
-    """An imported design and the objects of the file that were not imported (name, reason)."""
+class ImportResult(tuple):  # type: ignore[type-arg]
+    """An imported design and the objects of the file that were not imported (name, reason);
+    it unpacks as ``design, skipped``. ``notes`` lists what the import mended or ignored (a name
+    shortened or made unique, a domain rescaled, metadata that did not validate, the reader's
+    warnings, each said once)."""
 
-    design: Design
-    skipped: tuple[tuple[str, str], ...]
+    def __new__(cls, design: Design, skipped: tuple[tuple[str, str], ...],
+                notes: tuple[str, ...] = ()) -> "ImportResult":
+        self = super().__new__(cls, (design, tuple(skipped)))
+        self._notes = tuple(notes)
+        return self
+
+    @property
+    def design(self) -> Design:
+        return self[0]  # type: ignore[no-any-return]
+
+    @property
+    def skipped(self) -> tuple[tuple[str, str], ...]:
+        return self[1]  # type: ignore[no-any-return]
+
+    @property
+    def notes(self) -> tuple[str, ...]:
+        return self._notes
 
 
 def require(module: str, fmt: str, path: Path | None = None) -> Any:
@@ -121,45 +139,126 @@ def metadata_of(obj: DesignObject) -> str:
     return json.dumps(keep, separators=(",", ":"))
 
 
-def parse_metadata(text: str | None, kind: str) -> dict[str, Any]:
-    """The metadata written by :func:`metadata_of`, or {} when absent, foreign or of another kind."""
-    if not text:
-        return {}
+MODES = ("open", "clamped", "closed")
+
+
+def _is_mode(value: Any) -> bool:
+    return isinstance(value, str) and value in MODES
+
+
+def _is_outer_pair(value: Any) -> bool:
+    return (isinstance(value, list) and len(value) == 2 and all(
+        isinstance(x, (int, float)) and not isinstance(x, bool) and np.isfinite(x) for x in value)
+        and value[0] <= value[1])
+
+
+def _is_points(value: Any) -> bool:
+    try:
+        array = np.asarray(value, float)
+    except (TypeError, ValueError, OverflowError, RecursionError):
+        return False
+    return array.ndim in (2, 3) and array.shape[-1] in (2, 3) and bool(np.isfinite(array).all())
+
+
+#: each metadata field: (the rule, a predicate per object kind)
+_FIELDS: dict[str, tuple[str, dict[str, Callable[[Any], bool]]]] = {
+    "name": ("must be a non-empty string", {k: lambda v: isinstance(v, str) and bool(v.strip())
+                                            for k in ("curve", "surface")}),
+    "mode": ("must be a mode (open, clamped, closed), two for a surface",
+             {"curve": _is_mode, "surface": lambda v: isinstance(v, list) and len(v) == 2 and all(map(_is_mode, v))}),
+    "display": ("must be an object of display settings", {k: lambda v: isinstance(v, dict)
+                                                          for k in ("curve", "surface")}),
+    "points": ("must be a list of finite points", {k: _is_points for k in ("curve", "surface")}),
+    "dimension": ("must be 2 or 3", {"curve": lambda v: type(v) is int and v in (2, 3)}),
+    "outer_knots": ("must be two finite knots, a pair per direction for a surface",
+                    {"curve": _is_outer_pair,
+                     "surface": lambda v: isinstance(v, list) and len(v) == 2 and all(map(_is_outer_pair, v))}),
+    "knots_given": ("must be true or false, two for a surface",
+                    {"curve": lambda v: isinstance(v, bool),
+                     "surface": lambda v: isinstance(v, list) and len(v) == 2 and all(isinstance(x, bool) for x in v)}),
+}
+
+
+def checked_metadata(text: Any, kind: str) -> tuple[dict[str, Any], list[str]]:
+    """The metadata written by :func:`metadata_of`, validated like a file: each field that breaks
+    its rule is dropped with a note (the geometry is kept); {} when absent, foreign or of another
+    kind. Deep nesting, huge numbers and wrong types are notes, never exceptions."""
+    if not text or not isinstance(text, str):
+        return {}, []
     try:
         data = json.loads(text)
+    except RecursionError:
+        return {}, [f"Knotwork metadata nested too deeply ({len(text):,} characters); ignored"]
     except ValueError:
-        return {}
-    return data if isinstance(data, dict) and data.get("type") == kind else {}
+        return {}, []
+    if not (isinstance(data, dict) and data.get("type") == kind):
+        return {}, []
+    kept: dict[str, Any] = {"type": kind}
+    notes: list[str] = []
+    for key, value in data.items():
+        if key not in _FIELDS:
+            continue
+        rule, tests = _FIELDS[key]
+        test = tests.get(kind)
+        try:
+            ok = test is not None and bool(test(value))
+        except (TypeError, ValueError, OverflowError, RecursionError):
+            ok = False
+        if ok:
+            kept[key] = value
+        elif test is not None:
+            notes.append(f"Knotwork metadata field {key!r} ignored: it {rule}, got {_shown(value)}")
+    return kept, notes
+
+
+def _shown(value: Any) -> str:
+    from core.design.json_text import shown
+
+    try:
+        return shown(value)
+    except RecursionError:
+        return "a deeply nested value"
+
+
+def parse_metadata(text: str | None, kind: str) -> dict[str, Any]:
+    """The valid fields of the metadata (see :func:`checked_metadata`), without the notes."""
+    return checked_metadata(text, kind)[0]
 
 
 Display = TypeVar("Display", CurveDisplay, SurfaceDisplay)
 
 
-def display_from(cls: type[Display], metadata: dict[str, Any], color: str) -> Display:
+def display_from(cls: type[Display], metadata: dict[str, Any], color: str, notes: list[str] | None = None
+                 ) -> Display:
     """Display settings from the metadata with the file's colour; a file without them gets the
     defaults. Settings that do not validate fall back to the defaults rather than refusing the
-    geometry."""
+    geometry (the import's admission then checks them against the file format)."""
     names = {f.name for f in fields(cls)}
-    args = {k: v for k, v in dict(metadata.get("display") or {}).items() if k in names}
-    if args.get("radii") is not None:
-        args["radii"] = tuple(args["radii"])
-    args["color"] = color
+    display = metadata.get("display")
     try:
+        args = {k: v for k, v in dict(display if isinstance(display, dict) else {}).items() if k in names}
+        if args.get("radii") is not None:
+            args["radii"] = tuple(float(r) for r in args["radii"])
+        args["color"] = color
         return cls(**args)
-    except (SplineError, TypeError, ValueError):
+    except (SplineError, TypeError, ValueError, OverflowError, RecursionError) as exc:
+        if notes is not None:
+            notes.append(f"Knotwork display settings ignored ({_shown(str(exc))}); the defaults are used")
         return cls(color=color)
 
 
-def curve_object(name: str, curve: BSplineCurve, metadata: dict[str, Any], color: str) -> CurveObject:
-    display = display_from(CurveDisplay, metadata, color)
+def curve_object(name: str, curve: BSplineCurve, metadata: dict[str, Any], color: str,
+                 notes: list[str] | None = None) -> CurveObject:
+    display = display_from(CurveDisplay, metadata, color, notes)
     try:
         return CurveObject(name, curve, display)
-    except SplineError:                  # per-point radii of another point count (edited elsewhere)
+    except (SplineError, TypeError):                  # per-point radii of another point count (edited elsewhere)
         return CurveObject(name, curve, CurveDisplay(color=color))
 
 
-def surface_object(name: str, surface: BSplineSurface, metadata: dict[str, Any], color: str) -> SurfaceObject:
-    return SurfaceObject(name, surface, display_from(SurfaceDisplay, metadata, color))
+def surface_object(name: str, surface: BSplineSurface, metadata: dict[str, Any], color: str,
+                   notes: list[str] | None = None) -> SurfaceObject:
+    return SurfaceObject(name, surface, display_from(SurfaceDisplay, metadata, color, notes))
 
 
 def hex_color(rgb: tuple[int, int, int]) -> str:

@@ -12,14 +12,16 @@ from __future__ import annotations
 
 import re
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 
 from core.design.model import PALETTE, CurveObject, Design, DesignObject
 from core.errors import SplineError
-from .common import (ExchangeError, ExportReport, ImportResult, curve_from_wrapped, curve_object, hex_color,
-                     metadata_of, parse_metadata, require, rgb_of, select_objects, write_atomically)
+from .admission import admit, admitted_description
+from .common import (ExchangeError, ExportReport, ImportResult, checked_metadata, curve_from_wrapped, curve_object,
+                     hex_color, metadata_of, require, rgb_of, select_objects, write_atomically)
+from .reading import ReaderGuard, describe
 
 APP_ID = "KNOTWORK"
 XDATA_STRING = 1000
@@ -79,19 +81,19 @@ def export_dxf(design: Design, path: Path, object_name: str | None = None) -> Ex
 
 
 # ---------------------------------------------------------------------------- import
-def _metadata(entity: Any) -> dict[str, Any]:
+def _metadata(entity: Any) -> tuple[dict[str, Any], list[str]]:
     if not entity.has_xdata(APP_ID):
-        return {}
+        return {}, []
     text = "".join(str(tag.value) for tag in entity.get_xdata(APP_ID) if tag.code == XDATA_STRING)
-    return parse_metadata(text, "curve")
+    return checked_metadata(text, "curve")
 
 
 def _color(entity: Any) -> str | None:
     if entity.dxf.hasattr("true_color"):
-        return hex_color(((entity.dxf.true_color >> 16) & 255, (entity.dxf.true_color >> 8) & 255,
-                          entity.dxf.true_color & 255))
+        value = int(entity.dxf.true_color) & 0xFFFFFF
+        return hex_color(((value >> 16) & 255, (value >> 8) & 255, value & 255))
     aci = entity.dxf.get("color", 256)
-    if 1 <= aci <= 255:
+    if isinstance(aci, int) and 1 <= aci <= 255:
         from ezdxf.colors import aci2rgb
 
         red, green, blue = aci2rgb(aci)
@@ -99,37 +101,67 @@ def _color(entity: Any) -> str | None:
     return None
 
 
-def curve_object_from_spline(entity: Any, index: int) -> CurveObject:
+def _knots(entity: Any, count: int, p: int) -> np.ndarray:
+    knots = np.array(entity.knots, float)
+    if knots.size != count + p + 1:
+        raise SplineError(f"SPLINE of degree {p} with {count} control points needs {count + p + 1} knots, "
+                          f"the file gives {knots.size}")
+    return knots
+
+
+def curve_object_from_spline(entity: Any, index: int, notes: list[str] | None = None) -> CurveObject:
+    """The Knotwork curve of one SPLINE entity; ``notes`` collects metadata that was ignored."""
     points = np.array(entity.control_points, float).reshape(-1, 3)
     if points.shape[0] == 0:
         raise SplineError("SPLINE defined by fit points only (no control points)")
     weights = np.array(entity.weights, float) if len(entity.weights) else None
     p = int(entity.dxf.degree)
-    metadata = _metadata(entity)
+    if not 1 <= p <= points.shape[0] - 1:
+        raise SplineError(f"SPLINE of degree {p} with {points.shape[0]} control points: the degree must be "
+                          f"1..{points.shape[0] - 1}")
+    if weights is not None and weights.shape != (points.shape[0],):
+        raise SplineError(f"SPLINE with {points.shape[0]} control points and {weights.size} weights")
+    metadata, found = _metadata(entity)
+    if notes is not None:
+        notes += found
     periodic = bool(entity.dxf.flags & entity.PERIODIC) or bool(entity.closed)
-    curve = curve_from_wrapped(points, weights, p, np.array(entity.knots, float), periodic, metadata)
+    curve = curve_from_wrapped(points, weights, p, _knots(entity, points.shape[0], p), periodic, metadata)
     name = metadata.get("name") or f"spline {index + 1}"
-    return curve_object(name, curve, metadata, _color(entity) or PALETTE[index % len(PALETTE)])
+    return curve_object(name, curve, metadata, _color(entity) or PALETTE[index % len(PALETTE)], notes)
+
+
+def _candidates(doc: Any, skipped: list[tuple[str, str]], notes: list[str]) -> Iterator[tuple[str, str, DesignObject]]:
+    for index, entity in enumerate(doc.modelspace()):
+        label = f"{entity.dxftype()} #{index + 1} on layer {entity.dxf.get('layer', '0')}"
+        if entity.dxftype() != "SPLINE":
+            skipped.append((label, f"{entity.dxftype()} is not a SPLINE"))
+            continue
+        found: list[str] = []
+        try:
+            obj = curve_object_from_spline(entity, index, found)
+        except SplineError as exc:
+            skipped.append((label, str(exc)))
+            continue
+        except Exception as exc:  # noqa: BLE001 - ezdxf trusts the file; any failure skips the entity
+            skipped.append((label, f"unreadable ({describe(exc)})"))
+            continue
+        notes += [f"{label}: {n}" for n in found]
+        yield label, obj.name, obj
 
 
 def import_dxf(path: Path) -> ImportResult:
     ezdxf = require("ezdxf", "DXF", path)
     if not path.is_file():
         raise ExchangeError(f"{path}: no such file")
-    try:
-        doc = ezdxf.readfile(str(path))
-    except (OSError, ezdxf.DXFError, UnicodeDecodeError) as exc:
-        raise ExchangeError(f"{path}: not a readable DXF file ({exc})") from exc
-    objects: list[DesignObject] = []
     skipped: list[tuple[str, str]] = []
-    for index, entity in enumerate(doc.modelspace()):
-        label = f"{entity.dxftype()} #{index + 1} on layer {entity.dxf.get('layer', '0')}"
-        if entity.dxftype() != "SPLINE":
-            skipped.append((label, f"{entity.dxftype()} is not a SPLINE"))
-            continue
+    notes: list[str] = []
+    with ReaderGuard(path, "DXF", "ezdxf") as guard:
         try:
-            objects.append(curve_object_from_spline(entity, index))
-        except (SplineError, ValueError) as exc:
-            skipped.append((label, str(exc)))
-    description = doc.header.custom_vars.get(DESCRIPTION_TAG) or ""
-    return ImportResult(Design(tuple(objects), description=description), tuple(skipped))
+            doc = ezdxf.readfile(str(path))
+        except (OSError, ezdxf.DXFError, UnicodeDecodeError) as exc:
+            raise ExchangeError(f"{path}: not a readable DXF file ({exc})") from exc
+        objects, skipped_more, mended = admit(_candidates(doc, skipped, notes))
+        description = doc.header.custom_vars.get(DESCRIPTION_TAG) or ""
+    description = description if isinstance(description, str) else ""
+    return ImportResult(Design(tuple(objects), description=admitted_description(description, notes)),
+                        tuple(skipped + skipped_more), tuple(guard.notes() + notes + mended))

@@ -15,7 +15,7 @@ OpenNURBS holds them. Names and colours are the object attributes; what Rhino ha
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -23,9 +23,11 @@ from core.geometry.curve import BSplineCurve
 from core.design.model import PALETTE, CurveObject, Design, DesignObject
 from core.errors import SplineError
 from core.geometry.surface import BSplineSurface
-from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, curve_from_wrapped, curve_object,
-                     hex_color, knots_or_generated, metadata_of, mode_and_count, parse_metadata, require, rgb_of,
+from .admission import admit, admitted_description
+from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, checked_metadata, curve_from_wrapped,
+                     curve_object, hex_color, knots_or_generated, metadata_of, mode_and_count, require, rgb_of,
                      select_objects, surface_object, wraps, write_atomically)
+from .reading import ReaderGuard, describe
 
 ARCHIVE_VERSION = 7     # readable by Rhino 7 and 8
 
@@ -190,35 +192,59 @@ def _color(r3: Any, attributes: Any) -> str | None:
     return hex_color(attributes.ObjectColor[:3])
 
 
-def _object_from_rhino(r3: Any, item: Any, index: int) -> DesignObject:
+def _object_from_rhino(r3: Any, item: Any, index: int, notes: list[str]) -> DesignObject:
     geometry, attributes = item.Geometry, item.Attributes
     kind = "curve" if isinstance(geometry, r3.NurbsCurve) else "surface"
-    metadata = parse_metadata(attributes.GetUserString(METADATA_KEY), kind)
+    metadata, found = checked_metadata(attributes.GetUserString(METADATA_KEY), kind)
+    notes += found
     name = attributes.Name or metadata.get("name") or f"{kind} {index + 1}"
     color = _color(r3, attributes) or PALETTE[index % len(PALETTE)]
     if kind == "curve":
-        return curve_object(name, curve_from_rhino(geometry, metadata), metadata, color)
-    return surface_object(name, surface_from_rhino(geometry, metadata), metadata, color)
+        return curve_object(name, curve_from_rhino(geometry, metadata), metadata, color, notes)
+    return surface_object(name, surface_from_rhino(geometry, metadata), metadata, color, notes)
+
+
+def _candidates(r3: Any, model: Any, skipped: list[tuple[str, str]], notes: list[str]
+                ) -> Iterator[tuple[str, str, DesignObject]]:
+    for index, item in enumerate(model.Objects):
+        found: list[str] = []
+        label = f"object {index + 1}"
+        try:
+            name = item.Attributes.Name
+            label = (name if len(name) <= 60 else name[:57] + "...") if name else label
+            if not isinstance(item.Geometry, (r3.NurbsCurve, r3.NurbsSurface)):
+                skipped.append((label, f"{type(item.Geometry).__name__} is not a NURBS curve or surface"))
+                continue
+            obj = _object_from_rhino(r3, item, index, found)
+        except SplineError as exc:
+            skipped.append((label, str(exc)))
+            continue
+        except Exception as exc:  # noqa: BLE001 - rhino3dm trusts the file; any failure skips the object
+            skipped.append((label, f"unreadable ({describe(exc)})"))
+            continue
+        notes += [f"{label}: {n}" for n in found]
+        yield label, obj.name, obj
+
+
+def _description(model: Any) -> str:
+    for item in model.Objects:
+        text = item.Attributes.GetUserString(DESCRIPTION_KEY)
+        if text:
+            return str(text)
+    return ""
 
 
 def import_3dm(path: Path) -> ImportResult:
     r3 = require("rhino3dm", "Rhino .3dm", path)
     if not path.is_file():
         raise ExchangeError(f"{path}: no such file")
-    model = r3.File3dm.Read(str(path))
-    if model is None:
-        raise ExchangeError(f"{path}: not a readable Rhino .3dm file")
-    objects: list[DesignObject] = []
     skipped: list[tuple[str, str]] = []
-    for index, item in enumerate(model.Objects):
-        label = item.Attributes.Name or f"object {index + 1}"
-        if not isinstance(item.Geometry, (r3.NurbsCurve, r3.NurbsSurface)):
-            skipped.append((label, f"{type(item.Geometry).__name__} is not a NURBS curve or surface"))
-            continue
-        try:
-            objects.append(_object_from_rhino(r3, item, index))
-        except SplineError as exc:
-            skipped.append((label, str(exc)))
-    description = next((d for d in (item.Attributes.GetUserString(DESCRIPTION_KEY) for item in model.Objects) if d),
-                       "")
-    return ImportResult(Design(tuple(objects), description=description), tuple(skipped))
+    notes: list[str] = []
+    with ReaderGuard(path, "Rhino .3dm") as guard:
+        model = r3.File3dm.Read(str(path))
+        if model is None:
+            raise ExchangeError(f"{path}: not a readable Rhino .3dm file")
+        objects, skipped_more, mended = admit(_candidates(r3, model, skipped, notes))
+        description = admitted_description(_description(model), notes)
+    return ImportResult(Design(tuple(objects), description=description), tuple(skipped + skipped_more),
+                        tuple(guard.notes() + notes + mended))

@@ -1,0 +1,80 @@
+"""Reading a foreign file with a third-party reader (ezdxf, rhino3dm) that trusts its input.
+
+A hostile or damaged file makes such a reader raise whatever its code meets: ``StopIteration``
+from a truncated DXF, ``OverflowError`` for ``inf`` where an integer belongs, ``ValueError``
+for a number that is not one, ``IndexError``, ``RecursionError``. :class:`ReaderGuard` turns
+every one of them into one :class:`ExchangeError` naming the file, and collects what the
+reader logs (ezdxf warns once per repeated entity handle: 2,999 lines for one damaged file)
+into notes that say each kind of warning once, with its count.
+"""
+from __future__ import annotations
+
+import logging
+import re
+from collections import Counter
+from pathlib import Path
+from types import TracebackType
+
+from .common import ExchangeError
+
+#: numbers and hexadecimal handles vary between repeats of one warning; the rest is its kind
+VARIABLE = re.compile(r"#?\b(?:0x)?[0-9A-Fa-f]*\d[0-9A-Fa-f]*\b")
+
+
+class _Collector(logging.Handler):
+    def __init__(self) -> None:
+        super().__init__(logging.WARNING)
+        self.kinds: Counter[str] = Counter()
+        self.first: dict[str, str] = {}
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            message = record.getMessage()
+        except Exception:  # noqa: BLE001 - a malformed log record must not end the import
+            message = str(record.msg)
+        kind = VARIABLE.sub("#", message)
+        self.kinds[kind] += 1
+        self.first.setdefault(kind, message)
+
+
+class ReaderGuard:
+    """``with ReaderGuard(path, "DXF", "ezdxf") as guard:`` around the reader's calls; after it,
+    ``guard.notes()`` are the reader's warnings, each kind once."""
+
+    def __init__(self, path: Path, fmt: str, logger: str | None = None) -> None:
+        self.path, self.fmt = path, fmt
+        self.logger = logging.getLogger(logger) if logger else None
+        self.collector = _Collector()
+        self._propagate = True
+
+    def __enter__(self) -> "ReaderGuard":
+        if self.logger is not None:
+            self.logger.addHandler(self.collector)
+            self._propagate, self.logger.propagate = self.logger.propagate, False
+        return self
+
+    def __exit__(self, kind: type[BaseException] | None, exc: BaseException | None,
+                 tb: TracebackType | None) -> bool:
+        if self.logger is not None:
+            self.logger.removeHandler(self.collector)
+            self.logger.propagate = self._propagate
+        if exc is None or isinstance(exc, (ExchangeError, KeyboardInterrupt, SystemExit, GeneratorExit)):
+            return False
+        if isinstance(exc, MemoryError):
+            raise ExchangeError(f"{self.path}: not importable: reading it needs more memory than there is") from exc
+        raise ExchangeError(f"{self.path}: not a readable {self.fmt} file ({describe(exc)})") from exc
+
+    def notes(self) -> list[str]:
+        out = []
+        for kind, count in self.collector.kinds.items():
+            first = self.collector.first[kind]
+            more = f" ({count:,} times, e.g. this one)" if count > 1 else ""
+            out.append(f"{self.fmt} reader: {first[:200]}{more}")
+        return out
+
+
+def describe(exc: BaseException) -> str:
+    """One short line for an exception a reader raised: its kind and message."""
+    text = str(exc).splitlines()[0] if str(exc) else ""
+    text = text[:160] + ("..." if len(text) > 160 else "")
+    return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
