@@ -182,12 +182,15 @@ def cmd_import(args: argparse.Namespace) -> int:
         print(f"knotwork import: output must be a .json design, got {out}", file=sys.stderr)
         return EXIT_USAGE
     try:
-        design, skipped = import_design(args.file)
+        result = import_design(args.file)
     except ExchangeError as exc:
         print(f"knotwork import: {exc}", file=sys.stderr)
         return EXIT_INVALID
+    design, skipped = result
     for name, why in skipped:
         print(f"{args.file}: object {name!r} skipped: {why}", file=sys.stderr)
+    for note in result.notes:
+        print(f"{args.file}: {note}", file=sys.stderr)
     if not design.objects:
         print(f"knotwork import: {args.file}: no NURBS curve or surface to import", file=sys.stderr)
         return EXIT_INVALID
