@@ -8,6 +8,7 @@ backup complete; the temporaries such a kill leaves are removed by the next save
 """
 from __future__ import annotations
 
+import errno
 import os
 import secrets
 import shutil
@@ -72,9 +73,31 @@ def _check_target(target: Path, overwrite_read_only: bool) -> os.stat_result | N
         raise DesignSaveError(target, "it is not a regular file")
     read_only = not info.st_mode & stat.S_IWUSR or not os.access(target, os.W_OK)
     if read_only and not overwrite_read_only:
+        refusal = _unreplaceable(target)
+        if refusal:
+            raise DesignSaveError(target, refusal)
         raise ReadOnlyTargetError(target, "the file is read-only (save again with overwrite_read_only to "
                                           "replace it anyway)")
     return info
+
+
+def read_only_mount(folder: Path) -> bool:
+    """Whether ``folder`` lies on a file system mounted read-only (nothing there can be written)."""
+    try:
+        return bool(os.statvfs(folder).f_flag & os.ST_RDONLY)
+    except (OSError, AttributeError):
+        return False
+
+
+def _unreplaceable(target: Path) -> str | None:
+    """Why a read-only file cannot be replaced even with the user's consent, or None: its file
+    system is mounted read-only, or its folder cannot be written (a save renames in the folder)."""
+    folder = target.parent if str(target.parent) else Path(".")
+    if read_only_mount(folder):
+        return f"the file system of {folder} is mounted read-only; save to another folder"
+    if not os.access(folder, os.W_OK | os.X_OK):
+        return f"the file is read-only and its folder {folder} cannot be written; save to another folder"
+    return None
 
 
 def _write_temporary(target: Path, data: bytes, mode: int | None) -> Path:
@@ -126,14 +149,25 @@ def _sync_folder(folder: Path) -> None:
         os.close(fd)
 
 
+def _reason(target: Path, exc: OSError) -> str:
+    """The reason of a failed save in the user's words."""
+    if exc.errno == errno.EROFS or (exc.errno in (errno.EACCES, errno.EPERM) and read_only_mount(target.parent)):
+        return f"the file system of {target.parent} is mounted read-only; save to another folder"
+    if exc.errno == errno.ENAMETOOLONG:
+        return (f"the file name is too long for the file system ({len(target.name)} characters; most allow "
+                f"255 bytes): choose a shorter name")
+    return exc.strerror or str(exc)
+
+
 def write_atomically(path: str | os.PathLike[str], data: bytes, backup: bool = True,
                      overwrite_read_only: bool = False) -> Path:
     """Replace the file at ``path`` by ``data`` atomically (see the module text); returns the
     file written (the link's target for a symbolic link). Raises :class:`ReadOnlyTargetError`
     for a read-only target unless ``overwrite_read_only``, and :class:`DesignSaveError` for
     every other failure, with the previous file untouched."""
-    target = resolve_target(Path(path))
+    target = Path(path)
     try:
+        target = resolve_target(target)
         info = _check_target(target, overwrite_read_only)
         remove_stale_temporaries(target)
         tmp = _write_temporary(target, data, None if info is None else stat.S_IMODE(info.st_mode))
@@ -147,6 +181,6 @@ def write_atomically(path: str | os.PathLike[str], data: bytes, backup: bool = T
     except DesignSaveError:
         raise
     except OSError as exc:
-        raise DesignSaveError(target, exc.strerror or str(exc)) from exc
+        raise DesignSaveError(target, _reason(target, exc)) from exc
     _sync_folder(target.parent if str(target.parent) else Path("."))
     return target

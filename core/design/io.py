@@ -192,7 +192,7 @@ MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _migrate
 def migrate(data: Any) -> dict[str, Any]:
     """Bring a parsed file to the current version, or refuse it with a reason."""
     if not isinstance(data, dict):
-        raise DesignFileError([f"file: must be a JSON object, got {type(data).__name__}"])
+        raise DesignFileError([f"file: must be a JSON object, got {shown(data)}"])
     if data.get("format") != FORMAT:
         raise DesignFileError([f"format: must be {FORMAT!r}, got {shown(data.get('format'))}"])
     version = data.get("version")

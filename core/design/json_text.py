@@ -114,7 +114,7 @@ def parse_json(raw: str | bytes) -> Any:
         raise DesignFileError([f"file: not valid JSON: {exc.msg} at line {exc.lineno} "
                                f"column {exc.colno}"]) from None
     except RecursionError:
-        raise DesignFileError(["file: nested too deeply to be a design"]) from None
+        raise DesignFileError([f"file: nested too deeply to be a design{_deep_place(text)}"]) from None
     except _NonFinite as exc:
         raise DesignFileError([f"file: {exc}{_token_place(text, exc.token)}"]) from None
     except ValueError:                       # an integer literal longer than int() converts
@@ -128,6 +128,26 @@ def parse_json(raw: str | bytes) -> Any:
     return data
 
 
+BRACKET_OR_STRING = re.compile(r'"(?:[^"\\]|\\.)*"|[\[\]{}]')
+MAX_DEPTH_SHOWN = 64          # a design nests at most ~6 levels; deeper than this is named as the place
+
+
+def _deep_place(text: str) -> str:
+    """Where the nesting first goes deeper than any design does: `` (more than 64 levels of [ and {
+    at line L column C)``, or nothing when the depth cannot be found (brackets inside strings are
+    skipped)."""
+    depth = 0
+    for match in BRACKET_OR_STRING.finditer(text):
+        char = match.group()
+        if char in "[{":
+            depth += 1
+            if depth > MAX_DEPTH_SHOWN:
+                return f" (more than {MAX_DEPTH_SHOWN} levels of [ and {{ at {line_column(text, match.start())})"
+        elif char in "]}":
+            depth -= 1
+    return ""
+
+
 def _repeated_keys(data: Any) -> Iterator[tuple[str, str]]:
     """(path, key) of each repeated key. Lists are entered only when they hold objects (the
     ``objects`` list): a dict inside a numeric array is refused by the type checks anyway, and
@@ -139,7 +159,7 @@ def _repeated_keys(data: Any) -> Iterator[tuple[str, str]]:
             yield from ((path, key) for key in node.repeated)
         if isinstance(node, dict):
             stack.extend((_join(path, k), v) for k, v in node.items() if isinstance(v, (dict, list)))
-        elif node and isinstance(node[0], dict):
+        elif isinstance(node, list) and node and isinstance(node[0], dict):
             stack.extend((f"{path}[{i}]", v) for i, v in enumerate(node) if isinstance(v, (dict, list)))
 
 
