@@ -140,8 +140,11 @@ def cmd_render(args: argparse.Namespace) -> int:
     if not out.parent.exists():
         print(f"knotwork render: folder {out.parent} does not exist", file=sys.stderr)
         return EXIT_INVALID
-    from app.scene.render import render_design
+    from app.scene.render import drawing_budget, render_design
 
+    design, notes = drawing_budget(design)
+    for note in notes:
+        print(f"{args.file}: {note}", file=sys.stderr)
     try:
         render_design(design, out, size=args.size, view=args.view, transparent=args.transparent)
     except OSError as exc:

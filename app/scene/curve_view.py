@@ -12,7 +12,7 @@ from core.geometry.cache import CurveSampler
 from core.design.model import CurveObject, tube_radii
 from core.analysis.hull import convex_hull
 from core.geometry.points import pad3
-from core.geometry.sampling import span_samples
+from core.geometry.sampling import DRAW_CURVE_SAMPLES, DRAW_TUBE_SAMPLES, drawn_per_span, span_samples, thinned
 
 from . import style
 from .meshes import hull_mesh, polyline, set_polyline, show_vertices
@@ -78,7 +78,8 @@ class CurveView:
         """Evaluate the samples; the row ranges that changed when only ``moved`` points did
         (None: all of them may have)."""
         curve = obj.curve
-        per_span = obj.display.samples_per_span
+        # the drawing budget: a huge curve draws fewer samples per span (never fewer than its breakpoints)
+        per_span = drawn_per_span((curve.direction,), obj.display.samples_per_span, DRAW_CURVE_SAMPLES)
         sampler = self._sampler
         if (sampler is not None and per_span == self._per_span and sampler.matches(curve)):
             if moved is not None:
@@ -184,8 +185,9 @@ class CurveView:
             else:
                 self.hull.copy_from(mesh)
         if (d.tube_radius > 0 or d.radii is not None) and d.visible and d.show_curve:
-            line = polyline(self.sample_points)
-            line.point_data["radius"] = tube_radii(obj, self.sample_params)
+            keep = thinned(len(self.sample_params), DRAW_TUBE_SAMPLES)    # each sample becomes a ring of 20
+            line = polyline(self.sample_points[keep])
+            line.point_data["radius"] = tube_radii(obj, self.sample_params[keep])
             tube = line.tube(scalars="radius", absolute=True, n_sides=20, capping=True)
             tube.point_data.pop("radius", None)
             if self.tube_mesh is None:

@@ -7,8 +7,10 @@ from pathlib import Path
 
 import numpy as np
 
-from core.design.model import Design
+from core.design.model import CurveObject, Design, with_display
 from core.design.limits import drawable_camera
+from core.geometry.sampling import (DRAW_CURVE_SAMPLES, DRAW_DESIGN_SAMPLES, DRAW_SURFACE_SAMPLES, DRAW_TUBE_SAMPLES,
+                                    drawn_count, drawn_per_span)
 
 
 def _prepare_headless() -> None:
@@ -39,10 +41,62 @@ def scale_marks(plotter: object, factor: float) -> None:
             prop.SetLineWidth(prop.GetLineWidth() * max(1.0, factor / 2))
 
 
+def drawing_budget(design: Design) -> tuple[Design, list[str]]:
+    """The design as a render draws it, and a note for each object drawn with fewer samples than
+    its ``samples_per_span`` asks: at most ``DRAW_CURVE_SAMPLES`` per curve and
+    ``DRAW_SURFACE_SAMPLES`` per surface, and ``DRAW_DESIGN_SAMPLES`` for the whole design (each
+    object's share in proportion to its own count). A 1600-pixel image cannot show more; every
+    breakpoint is always drawn, so corners stay sharp."""
+    wanted = []
+    for obj in design.objects:
+        cap = DRAW_CURVE_SAMPLES if isinstance(obj, CurveObject) else DRAW_SURFACE_SAMPLES
+        per = drawn_per_span(obj.directions, obj.display.samples_per_span, cap)
+        wanted.append((per, drawn_count(obj.directions, per)))
+    total = sum(count for _, count in wanted)
+    share = min(1.0, DRAW_DESIGN_SAMPLES / total) if total else 1.0
+    objects, notes = [], []
+    for obj, (per, count) in zip(design.objects, wanted):
+        if share < 1.0:
+            per = drawn_per_span(obj.directions, per, max(1, int(count * share)))
+        asked = obj.display.samples_per_span
+        if per < asked:
+            notes.append(f"object {obj.name[:60]!r}: drawn with {per} samples per span instead of {asked} "
+                         f"({drawn_count(obj.directions, per):,} samples; the drawing budget is "
+                         f"{DRAW_CURVE_SAMPLES:,} per curve, {DRAW_SURFACE_SAMPLES:,} per surface and "
+                         f"{DRAW_DESIGN_SAMPLES:,} per design)")
+            obj = with_display(obj, samples_per_span=per)
+        if isinstance(obj, CurveObject) and (obj.display.tube_radius > 0 or obj.display.radii is not None):
+            count = drawn_count(obj.directions, per)
+            if count > DRAW_TUBE_SAMPLES:
+                notes.append(f"object {obj.name[:60]!r}: its tube is drawn through {DRAW_TUBE_SAMPLES:,} of its "
+                             f"{count:,} samples (each becomes a ring of vertices)")
+        objects.append(obj)
+    return Design(tuple(objects), design.camera, design.description), notes
+
+
+def _tell_screen(plotter: object, scale: float) -> None:
+    """Tell the views the image's screen, as the editor's still frames do (:mod:`.quality`): a
+    large object then draws the samples, points and knot markers the image can tell apart
+    rather than every one of them. Marks are ``scale`` times the editor's size (see
+    :func:`scale_marks`), so points closer than ``scale`` pixels are one mark: a 10^6-point curve
+    drew ~300,000 overlapping spheres 40 pixels wide (21 s of software GL) before."""
+    from dataclasses import replace
+
+    from . import quality
+    from .screen_detail import STILL, screen_of
+
+    spacing = replace(STILL, points=STILL.points * max(scale, 1.0))
+    detail = quality.Detail(screen_of(plotter.renderer), spacing)  # type: ignore[attr-defined]
+    quality._told[plotter] = detail
+    for listener in list(quality._listeners.get(plotter, [])):
+        listener(detail)
+
+
 def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, int] = (1600, 1200),
                   view: str | None = None, transparent: bool = False) -> Path:
-    """Render ``design`` to ``out`` (PNG). ``view`` None uses the design's camera, else
-    :func:`default_view` (top for flat designs, iso otherwise)."""
+    """Render ``design`` to ``out`` (PNG) within the drawing budget (:func:`drawing_budget`).
+    ``view`` None uses the design's camera, else :func:`default_view` (top for flat designs,
+    iso otherwise)."""
     _prepare_headless()
     import pyvista as pv
 
@@ -52,13 +106,15 @@ def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, 
     plotter = pv.Plotter(off_screen=True, window_size=list(size), lighting="three lights")
     try:
         plotter.enable_anti_aliasing("ssaa")     # FXAA is not supported by the EGL / OSMesa builds
-        Scene(plotter).show_design(design)
-        scale_marks(plotter, SSAA_FACTOR * max(size) / EDITOR_VIEW_PIXELS)
+        Scene(plotter).show_design(drawing_budget(design)[0])
+        scale = SSAA_FACTOR * max(size) / EDITOR_VIEW_PIXELS
+        scale_marks(plotter, scale)
         cam = drawable_camera(design.camera)
         if view is None and cam is not None:
             plotter.camera_position = [cam.position, cam.focal_point, cam.view_up]
         else:
             apply_view(plotter, view or default_view(design))
+        _tell_screen(plotter, scale)
         target = Path(out)
         if transparent:
             plotter.set_background("white")  # type: ignore[arg-type]  # a gradient cannot be transparent

@@ -12,7 +12,7 @@ from core.analysis.differential import surface_curvatures
 from core.geometry.cache import SurfaceSampler
 from core.design.model import SurfaceObject
 from core.analysis.hull import convex_hull
-from core.geometry.sampling import breakpoint_parameters, span_samples
+from core.geometry.sampling import DRAW_SURFACE_SAMPLES, breakpoint_parameters, drawn_per_span, span_samples
 
 from . import style
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals
@@ -107,7 +107,7 @@ class SurfaceView:
     # ------------------------------------------------------------------ geometry
     def _samples(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> np.ndarray:
         s = obj.surface
-        per_span = obj.display.samples_per_span
+        per_span = drawn_per_span(s.directions, obj.display.samples_per_span, DRAW_SURFACE_SAMPLES)
         sampler = self._sampler
         self._changed_block = None
         if sampler is not None and per_span == self._per_span and sampler.matches(s):

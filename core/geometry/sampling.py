@@ -59,3 +59,46 @@ def breakpoints(curve: BSplineCurve) -> tuple[FloatArray, FloatArray]:
     """Breakpoint parameters and the points on the curve there (the knots drawn on the curve)."""
     params = breakpoint_parameters(curve.direction)
     return params, curve.evaluate(params)
+
+
+# ---------------------------------------------------------------------------- the drawing budget
+#: Samples a view draws of one object (a curve's points, a surface's grid points), of a whole
+#: design, and of a tube (each tube sample becomes a ring of vertices). A 1600-pixel image shows
+#: a few thousand distinct points along a line, so these leave the screen every detail it can
+#: show; they keep a view of any accepted design within about 1 GB (see tests/app render test).
+DRAW_CURVE_SAMPLES = 2**18
+DRAW_SURFACE_SAMPLES = 2**20
+DRAW_DESIGN_SAMPLES = 2**22
+DRAW_TUBE_SAMPLES = 2**14
+
+
+def drawn_count(directions: tuple[Direction, ...], per_span: int) -> int:
+    """How many samples ``per_span`` to a span makes: ``prod(S_i * per_span + 1)``."""
+    return int(np.prod([(breakpoint_parameters(d).size - 1) * per_span + 1 for d in directions]))
+
+
+def drawn_per_span(directions: tuple[Direction, ...], per_span: int, budget: int) -> int:
+    """The most samples per span, at most ``per_span``, whose sample count stays within
+    ``budget`` (at least 1: every breakpoint is always drawn, so corners stay sharp)."""
+    k = int(per_span)
+    if np.prod([(d.knots.size - 1) * k + 1 for d in directions]) <= budget:
+        return k                                     # knots.size - 1 bounds the span count: no sort
+    spans = [max(breakpoint_parameters(d).size - 1, 1) for d in directions]
+    count = lambda k: int(np.prod([s * k + 1 for s in spans]))  # noqa: E731
+    if count(k) <= budget:
+        return k
+    low, high = 1, k                                 # count(low) may exceed the budget: 1 is the floor
+    while low < high:
+        mid = (low + high + 1) // 2
+        if count(mid) <= budget:
+            low = mid
+        else:
+            high = mid - 1
+    return low
+
+
+def thinned(count: int, budget: int) -> NDArray[np.intp]:
+    """At most ``budget`` indices of ``count`` samples, evenly spread, first and last kept."""
+    if count <= budget:
+        return np.arange(count)
+    return np.unique(np.linspace(0, count - 1, max(budget, 2)).round().astype(np.intp))
