@@ -19,9 +19,11 @@ error of K grows like ``eps / d^2``, 1e-9 at ``d`` = 1e-4 of the domain), so wit
 degenerate direction by the cubic through the limit at the row and the regular values at 1, 2
 and 3 band widths, where the forms are well conditioned again.
 
-Whether a partial vanishes is decided per point against the surface's own scale
-(``diameter(net) / parameter range``), never against the other points asked for, so a point's
-result does not depend on the rest of the grid. NaN is returned only where no limit exists
+Whether a partial vanishes is decided per point against the scale of the control points that
+support it (``diameter(local patch) / parameter range``, :func:`local_scales`), never against the
+other points asked for, so a point's result does not depend on the rest of the grid, nor on a
+control point far away (one coordinate of 1e16 once made every normal of a unit surface NaN).
+NaN is returned only where no limit exists
 (both partials vanish, or the limiting cross product does too, or the row is not collapsed).
 """
 from __future__ import annotations
@@ -59,9 +61,44 @@ def _dot(a: FloatArray, b: FloatArray) -> FloatArray:
     return np.einsum("...i,...i->...", a, b)
 
 
-def vanishing_partials(surface: "BSplineSurface", su: FloatArray, sv: FloatArray) -> tuple[BoolArray, BoolArray]:
-    """Per point: does ``S_u`` vanish, does ``S_v`` vanish."""
-    scale_u, scale_v = _scales(surface)
+def _span_pairs(direction: object, params: FloatArray) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """The first control index of the span of each parameter, and of the span before it (the
+    same one except at an interior breakpoint, where both spans meet)."""
+    p = direction.degree  # type: ignore[attr-defined]
+    low = direction.domain[0]  # type: ignore[attr-defined]
+    after = direction.spans(params) - p  # type: ignore[attr-defined]
+    before = direction.spans(np.maximum(np.nextafter(params, -np.inf), low)) - p  # type: ignore[attr-defined]
+    return after, before
+
+
+def local_scales(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Per grid point: the scale of ``S_u`` and ``S_v`` there, ``diameter / parameter range``
+    with the diameter of the (p+1) x (q+1) control points that support the point (the smaller of
+    the two patches that meet at a breakpoint). Local, so one far-away control point (a
+    coordinate of 1e16 in a unit surface) does not make every other partial "vanish"."""
+    du, dv = surface.directions
+    p, q = du.degree, dv.degree
+    net = surface.wrapped_control_net
+    iu, iu_before = _span_pairs(du, uu)
+    iv, iv_before = _span_pairs(dv, vv)
+    rows_u, rows_v = np.unique(np.concatenate([iu, iu_before])), np.unique(np.concatenate([iv, iv_before]))
+    patches = net[np.add.outer(rows_u, np.arange(p + 1))][:, :, np.add.outer(rows_v, np.arange(q + 1))]
+    diameter = np.linalg.norm(patches.max(axis=(1, 3)) - patches.min(axis=(1, 3)), axis=-1)   # (a, b)
+    at_u = [np.searchsorted(rows_u, i) for i in (iu, iu_before)]
+    at_v = [np.searchsorted(rows_v, j) for j in (iv, iv_before)]
+    local = np.minimum.reduce([diameter[np.ix_(a, b)] for a in at_u for b in at_v])
+    (u0, u1), (v0, v1) = surface.domain
+    return local / (u1 - u0), local / (v1 - v0)
+
+
+def vanishing_partials(surface: "BSplineSurface", su: FloatArray, sv: FloatArray,
+                       uu: FloatArray | None = None, vv: FloatArray | None = None) -> tuple[BoolArray, BoolArray]:
+    """Per point: does ``S_u`` vanish, does ``S_v`` vanish. On a grid ``(uu, vv)`` the test is
+    against the local scale (:func:`local_scales`), else against the whole net's."""
+    if uu is not None and vv is not None:
+        scale_u, scale_v = local_scales(surface, np.asarray(uu, float), np.asarray(vv, float))
+    else:
+        scale_u, scale_v = _scales(surface)
     return (np.linalg.norm(su, axis=-1) <= VANISHING * scale_u,
             np.linalg.norm(sv, axis=-1) <= VANISHING * scale_v)
 
@@ -74,16 +111,17 @@ def _approach_signs(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray) -
     return su, sv
 
 
-def has_degenerate_points(surface: "BSplineSurface", d: FloatArray) -> bool:
+def has_degenerate_points(surface: "BSplineSurface", d: FloatArray, uu: FloatArray | None = None,
+                          vv: FloatArray | None = None) -> bool:
     """Whether any grid point of the first partials ``d`` needs a limit."""
-    flat_u, flat_v = vanishing_partials(surface, d[1, 0], d[0, 1])
+    flat_u, flat_v = vanishing_partials(surface, d[1, 0], d[0, 1], uu, vv)
     return bool(np.any(flat_u | flat_v))
 
 
 def unit_normals(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray, d: FloatArray) -> FloatArray:
     """Unit normals on the grid from partials ``d`` of order >= 2 (order 1 if no point is degenerate)."""
     su, sv = d[1, 0], d[0, 1]
-    flat_u, flat_v = vanishing_partials(surface, su, sv)
+    flat_u, flat_v = vanishing_partials(surface, su, sv, uu, vv)
     normal = np.cross(su, sv)
     reference = np.linalg.norm(su, axis=-1) * np.linalg.norm(sv, axis=-1)
     if np.any(flat_u | flat_v):
@@ -122,7 +160,7 @@ def curvatures(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray,
     collapsed rows and columns."""
     normal = unit_normals(surface, uu, vv, d)
     gauss, mean = fundamental_curvatures(d, normal)
-    flat_u, flat_v = vanishing_partials(surface, d[1, 0], d[0, 1])
+    flat_u, flat_v = vanishing_partials(surface, d[1, 0], d[0, 1], uu, vv)
     gauss[flat_u & flat_v] = mean[flat_u & flat_v] = np.nan
     for i in np.unique(np.nonzero(flat_v & ~flat_u)[0]):
         cols = flat_v[i] & ~flat_u[i]
@@ -185,9 +223,10 @@ def _euler_fit(tangent: FloatArray, second: FloatArray, normal: FloatArray) -> t
 
 def collapsed_ends(surface: "BSplineSurface") -> list[tuple[int, float, float]]:
     """Net rows (axis 0) or columns (axis 1) that collapse to one point at a clamped end of the
-    domain: ``(axis, parameter, inward sign)`` for each (the poles of a surface of revolution)."""
+    domain: ``(axis, parameter, inward sign)`` for each (the poles of a surface of revolution).
+    "One point" is judged against the end row and the row next to it, not the whole net, so a
+    control point far away does not collapse every end."""
     net = surface.control_net
-    diameter = float(np.linalg.norm(net.reshape(-1, 3).max(axis=0) - net.reshape(-1, 3).min(axis=0)))
     ends = []
     for axis, direction in enumerate(surface.directions):
         if direction.mode == "closed":
@@ -196,6 +235,8 @@ def collapsed_ends(surface: "BSplineSurface") -> list[tuple[int, float, float]]:
         rows = np.moveaxis(net, axis, 0)
         for index, clamped, at, inward in ((0, t[0] == t[p], t[p], 1.0), (-1, t[-1] == t[-p - 1], t[-p - 1], -1.0)):
             row = rows[index]
+            pair = np.concatenate([row, rows[1 if index == 0 else -2]]).reshape(-1, 3)
+            diameter = float(np.linalg.norm(pair.max(axis=0) - pair.min(axis=0)))
             if clamped and np.all(np.linalg.norm(row - row[0], axis=-1) <= VANISHING * diameter):
                 ends.append((axis, float(at), inward))
     return ends

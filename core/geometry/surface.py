@@ -166,7 +166,7 @@ class BSplineSurface:
         uu = self._u.parameters(u, "u")
         vv = self._v.parameters(v, "v")
         d = self.derivatives(uu, vv, 1)
-        if not has_degenerate_points(self, d) and not collapsed_ends(self):
+        if not has_degenerate_points(self, d, uu, vv) and not collapsed_ends(self):
             return unit_normals(self, uu, vv, d)
         return blended_normals(self, uu, vv, self.derivatives(uu, vv, 2))
 
