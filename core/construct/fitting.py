@@ -170,6 +170,34 @@ def approximation_knots(u: FloatArray, degree: int, count: int) -> FloatArray:
     return np.concatenate([np.full(p + 1, u[0]), inner, np.full(p + 1, u[-1])])
 
 
+DENSE_QR_ENTRIES = 2**22       # a dense least-squares matrix of at most 32 MB is solved by QR
+
+
+def least_squares(matrix: sp.spmatrix, rhs: FloatArray) -> FloatArray:
+    """``argmin |N P - R|`` for the sparse basis matrix ``N``.
+
+    A9.7 solves the normal equations ``N^T N P = N^T R``, which square the condition number:
+    degree 6 with 29 control points for 32 data points lost 6 digits of the residual. A matrix of
+    at most :data:`DENSE_QR_ENTRIES` entries is solved by Householder QR, ``R P = Q^T R`` (the
+    condition number enters once; LAPACK's SVD-based ``lstsq`` lost 30 times more on that case);
+    a larger one (banded, bandwidth p) by the sparse normal
+    equations followed by two steps of iterative refinement on the true residual, which recover
+    the QR accuracy as long as ``cond(N)^2 * eps < 1``.
+    """
+    rows, cols = matrix.shape
+    if rows * cols <= DENSE_QR_ENTRIES:
+        import scipy.linalg as sla
+
+        q, r = np.linalg.qr(matrix.toarray())
+        return np.asarray(sla.solve_triangular(r, q.T @ rhs))
+    normal = (matrix.T @ matrix).tocsc()
+    solution = solve_collocation(normal, np.asarray(matrix.T @ rhs))
+    for _ in range(2):
+        residual = rhs - matrix @ solution
+        solution = solution + solve_collocation(normal, np.asarray(matrix.T @ residual))
+    return np.asarray(solution)
+
+
 def approximate(points: ArrayLike, n_control: int, degree: int = 3, parameterization: str = "chord_length",
                 fixed_ends: bool = True) -> tuple[BSplineCurve, float]:
     """Least-squares clamped B-spline of ``n_control`` points near the data (A9.7) and the
@@ -192,8 +220,6 @@ def approximate(points: ArrayLike, n_control: int, degree: int = 3, parameteriza
         ctrl[0], ctrl[-1] = q[0], q[-1]
         rhs = q - basis[:, [0]] @ q[:1] - basis[:, [n_control - 1]] @ q[-1:]
         free = free[1:-1]
-    # A9.7's normal equations N^T N P = N^T R: banded (bandwidth p), one sparse LU
-    fitting = basis[:, free]
-    ctrl[free] = solve_collocation((fitting.T @ fitting).tocsc(), np.asarray(fitting.T @ rhs))
+    ctrl[free] = least_squares(basis[:, free], np.asarray(rhs))
     curve = BSplineCurve(ctrl, p, knots=knots)
     return curve, float(np.linalg.norm(curve.evaluate(u) - q, axis=1).max())

@@ -2,8 +2,14 @@
 or the unperturbed object)."""
 from __future__ import annotations
 
-import numpy as np
+from fractions import Fraction
 
+import numpy as np
+import pytest
+from scipy.interpolate import make_lsq_spline
+
+from core.construct.fitting import approximate, data_parameters
+from core.geometry.basis import basis_functions
 from core.geometry.surface import BSplineSurface
 
 
@@ -30,3 +36,51 @@ def test_one_far_control_point_leaves_the_other_normals_as_they_were() -> None:
     inside = normals[~outside]
     known = np.isfinite(inside).all(axis=1)
     np.testing.assert_allclose(np.linalg.norm(inside[known], axis=1), 1.0, atol=1e-12)
+
+
+# ---------------------------------------------------------------------------- least squares by QR
+def exact_sum_of_squares(matrix: np.ndarray, data: np.ndarray) -> Fraction:
+    """``min |N x - q|^2`` for the float matrix ``N`` and data ``q``, in exact rational
+    arithmetic (the normal equations solved by exact Gauss-Jordan: no rounding at all)."""
+    rows = [[Fraction(float(v)) for v in row] for row in matrix]
+    n = matrix.shape[1]
+    total = Fraction(0)
+    for column in data.T:
+        b = [Fraction(float(v)) for v in column]
+        nz = [[i for i in range(n) if row[i]] for row in rows]
+        m = [[Fraction(0)] * n for _ in range(n)]
+        r = [Fraction(0)] * n
+        for row, idx, bk in zip(rows, nz, b):
+            for i in idx:
+                r[i] += row[i] * bk
+                for j in idx:
+                    m[i][j] += row[i] * row[j]
+        for i in range(n):
+            for k in range(n):
+                if k != i and m[k][i]:
+                    f = m[k][i] / m[i][i]
+                    m[k] = [a - f * c for a, c in zip(m[k], m[i])]
+                    r[k] -= f * r[i]
+        x = [r[i] / m[i][i] for i in range(n)]
+        for row, idx, bk in zip(rows, nz, b):
+            e = sum((row[i] * x[i] for i in idx), Fraction(0)) - bk
+            total += e * e
+    return total
+
+
+@pytest.mark.parametrize("seed", [18, 3])
+def test_approximate_solves_the_least_squares_as_accurately_as_qr(seed: int) -> None:
+    """Degree 6, 29 control points for 32 points: cond(N) ~ 1e11. The normal equations lost
+    2e-11 of the sum of squares (seed 18); QR keeps it to a few ulps of the exact minimum."""
+    q = np.cumsum(np.random.default_rng(seed).normal(size=(32, 2)), axis=0)
+    curve, _ = approximate(q, 29, 6, fixed_ends=False)
+    u = data_parameters(q, "chord_length")
+    matrix = basis_functions(curve.knots, 6, u).toarray()
+    # the sum the least squares minimises, N P - Q (an evaluation of the curve adds its own
+    # rounding of |P| * eps, and P is large where cond(N) is)
+    ours = float(((matrix @ curve.control_points - q) ** 2).sum())
+    exact = float(exact_sum_of_squares(matrix, q))
+    assert abs(ours - exact) <= 1e-13 * exact
+    scipy_fit = make_lsq_spline(u, q, curve.knots, k=6)
+    theirs = float(((matrix @ scipy_fit.c - q) ** 2).sum())
+    assert ours <= theirs * (1 + 1e-12) and abs(ours - theirs) <= 2e-12 * theirs
