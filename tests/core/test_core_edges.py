@@ -6,10 +6,15 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from scipy.integrate import quad
 from scipy.interpolate import make_lsq_spline
+from scipy.optimize import minimize_scalar
+
+from core.analysis.arclength import arc_length, parameter_at_length
 
 from core.construct.fitting import approximate, data_parameters
 from core.geometry.basis import basis_functions
+from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
 
 
@@ -84,3 +89,40 @@ def test_approximate_solves_the_least_squares_as_accurately_as_qr(seed: int) -> 
     scipy_fit = make_lsq_spline(u, q, curve.knots, k=6)
     theirs = float(((matrix @ scipy_fit.c - q) ** 2).sum())
     assert ours <= theirs * (1 + 1e-12) and abs(ours - theirs) <= 2e-12 * theirs
+
+
+# ---------------------------------------------------------------------------- arc length
+NEAR_CUSP = np.array([[0.0, 0.0], [1.0, 1.0], [0.0, 1.0001], [1.0, 0.0]])
+
+
+def _quad_length(points: np.ndarray, upto: float = 1.0) -> float:
+    """scipy's adaptive quadrature of the Bézier speed (derivative in closed form), split at the
+    speed minimum: the independent reference."""
+    def speed(u: float) -> float:
+        d = 3 * ((1 - u) ** 2 * (points[1] - points[0]) + 2 * u * (1 - u) * (points[2] - points[1])
+                 + u ** 2 * (points[3] - points[2]))
+        return float(np.hypot(*d))
+    m = minimize_scalar(speed, bounds=(0.4, 0.6), method="bounded", options={"xatol": 1e-14}).x
+    cuts = sorted({0.0, min(m, upto), upto})
+    return sum(quad(speed, a, b, epsabs=0, epsrel=1e-13, limit=500)[0] for a, b in zip(cuts, cuts[1:]))
+
+
+def test_arc_length_near_a_cusp_meets_its_tolerance() -> None:
+    curve = BSplineCurve(NEAR_CUSP, 3)
+    reference = _quad_length(NEAR_CUSP)
+    assert abs(reference - 1.8284892583889598) <= 1e-15 * reference      # the issue's figure
+    assert abs(arc_length(curve) - reference) <= 1e-12 * reference      # was 5e-10 short
+    u = parameter_at_length(curve, [0.3 * reference, 0.5 * reference, 0.9 * reference])
+    for target, at in zip([0.3, 0.5, 0.9], u):
+        assert abs(_quad_length(NEAR_CUSP, float(at)) - target * reference) <= 1e-12 * reference
+
+
+@pytest.mark.parametrize("scale", [1e154, 1e200, 1e-200, 2.0 ** -1000])
+def test_arc_length_is_scale_free(scale: float) -> None:
+    """Length is homogeneous: at 1e154 the squared speed overflowed and the bisection never
+    ended; at 1e-200 it underflowed to 0.0."""
+    reference = arc_length(BSplineCurve(NEAR_CUSP, 3))
+    curve = BSplineCurve(NEAR_CUSP * scale, 3)
+    assert abs(arc_length(curve) / scale - reference) <= 2e-15 * reference        # the points rounded by the scaling
+    u = parameter_at_length(curve, [0.3 * reference * scale])
+    np.testing.assert_allclose(u, parameter_at_length(BSplineCurve(NEAR_CUSP, 3), [0.3 * reference]), rtol=1e-13)
