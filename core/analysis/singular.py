@@ -57,6 +57,14 @@ def _scales(surface: "BSplineSurface") -> tuple[float, float]:
     return diameter / (u1 - u0), diameter / (v1 - v0)
 
 
+def row_scale(*vectors: FloatArray) -> FloatArray:
+    """Per point, the largest absolute component of the given vectors (1 where all are 0): a
+    divisor that brings them near 1, so products of two or four of them neither overflow nor
+    underflow (coordinates of 1e150 squared in a cross product's length, of 1e-150 to 0)."""
+    scale = np.max([np.max(np.abs(v), axis=-1) for v in vectors], axis=0)
+    return np.where((scale > 0) & np.isfinite(scale), scale, 1.0)
+
+
 def _dot(a: FloatArray, b: FloatArray) -> FloatArray:
     return np.einsum("...i,...i->...", a, b)
 
@@ -122,10 +130,13 @@ def unit_normals(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray, d: F
     """Unit normals on the grid from partials ``d`` of order >= 2 (order 1 if no point is degenerate)."""
     su, sv = d[1, 0], d[0, 1]
     flat_u, flat_v = vanishing_partials(surface, su, sv, uu, vv)
+    # each vector divided by its own largest component: every cross product below is compared
+    # with the lengths of the same two vectors, so directions and tests do not change
+    su, sv = su / row_scale(su)[..., None], sv / row_scale(sv)[..., None]
     normal = np.cross(su, sv)
     reference = np.linalg.norm(su, axis=-1) * np.linalg.norm(sv, axis=-1)
     if np.any(flat_u | flat_v):
-        suv = d[1, 1]
+        suv = d[1, 1] / row_scale(d[1, 1])[..., None]
         sign_u, sign_v = _approach_signs(surface, uu, vv)
         along_u = np.cross(su, suv) * sign_u[:, None, None]
         along_v = np.cross(suv, sv) * sign_v[None, :, None]
@@ -144,13 +155,17 @@ def unit_normals(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray, d: F
 def fundamental_curvatures(d: FloatArray, normal: FloatArray) -> tuple[FloatArray, FloatArray]:
     """``K = (LN - M^2) / (EG - F^2)``, ``H = (EN - 2FM + GL) / (2 (EG - F^2))`` (NaN where
     the first fundamental form is singular)."""
-    su, sv, suu, suv, svv = d[1, 0], d[0, 1], d[2, 0], d[1, 1], d[0, 2]
+    first = row_scale(d[1, 0], d[0, 1])                  # scale-free: K ~ s2^2 / s1^4, H ~ s2 / s1^2
+    second = row_scale(d[2, 0], d[1, 1], d[0, 2])
+    su, sv = d[1, 0] / first[..., None], d[0, 1] / first[..., None]
+    suu, suv, svv = (d[i, j] / second[..., None] for i, j in ((2, 0), (1, 1), (0, 2)))
     e_, f_, g_ = _dot(su, su), _dot(su, sv), _dot(sv, sv)
     l_, m_, n_ = _dot(suu, normal), _dot(suv, normal), _dot(svv, normal)
     det = e_ * g_ - f_ * f_
-    with np.errstate(divide="ignore", invalid="ignore"):
-        gauss = np.where(det > 0, (l_ * n_ - m_ * m_) / det, np.nan)
-        mean = np.where(det > 0, (e_ * n_ - 2 * f_ * m_ + g_ * l_) / (2 * det), np.nan)
+    ratio = second / first / first
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore", under="ignore"):
+        gauss = np.where(det > 0, (l_ * n_ - m_ * m_) / det * ratio * ratio, np.nan)
+        mean = np.where(det > 0, (e_ * n_ - 2 * f_ * m_ + g_ * l_) / (2 * det) * ratio, np.nan)
     return gauss, mean
 
 

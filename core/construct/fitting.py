@@ -49,7 +49,11 @@ def data_parameters(points: FloatArray, parameterization: str = "chord_length",
         raise SplineError(f"parameterization: must be one of {', '.join(PARAMETERIZATIONS)}, "
                           f"got {parameterization!r}")
     ends = np.vstack([points, points[:1]]) if closed else points
-    steps = np.linalg.norm(np.diff(ends, axis=0), axis=1)
+    chords = np.diff(ends, axis=0)
+    size = float(np.max(np.abs(chords), initial=0.0))
+    if size > 0 and np.isfinite(size):     # parameters are scale-free: chords near 1 by an exact 2^k
+        chords = chords * 2.0 ** -np.round(np.log2(size))     # (1e-200 underflowed, 1e200 overflowed)
+    steps = np.linalg.norm(chords, axis=1)
     if parameterization == "uniform" or steps.sum() == 0:
         steps = np.ones_like(steps)
     elif parameterization == "centripetal":

@@ -27,6 +27,7 @@ from .validation import (
     as_float_array,
     check_count,
     check_order,
+    check_magnitude,
     check_points,
     check_weights,
     replaced_point,
@@ -65,6 +66,7 @@ class BSplineCurve:
         n = self._points.shape[0]
         check_count(n, p, "control_points")
         self._weights = check_weights(weights, (n,))
+        check_magnitude(self._points, self._weights)
         self._dir = Direction(n, p, mode, knots)
         self._homogeneous: FloatArray | None = None
         self._coeffs: FloatArray | None = None

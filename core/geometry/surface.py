@@ -19,6 +19,7 @@ from .validation import (
     as_float_array,
     check_count,
     check_order,
+    check_magnitude,
     check_points,
     check_weights,
     replaced_point,
@@ -56,6 +57,7 @@ class BSplineSurface:
         check_count(nu, self._u.degree, "control_net (u direction)")
         check_count(nv, self._v.degree, "control_net (v direction)")
         self._weights = check_weights(weights, (nu, nv))
+        check_magnitude(self._net, self._weights, "control_net")
         self._homogeneous: FloatArray | None = None
 
     # ----------------------------------------------------------------- properties

@@ -95,6 +95,23 @@ def index_text(name: str, index: tuple[int, ...]) -> str:
     return name + "".join(f"[{i}]" for i in index)
 
 
+#: The largest coordinate, and weight times coordinate, the evaluator takes: points, derivatives,
+#: power coefficients and homogeneous sums stay finite below it (a seeded run of degrees 1-10 on
+#: uneven knots at 1e300 found every point finite); 1e308 overflowed to NaN with a RuntimeWarning.
+MAX_ENGINE_COORDINATE = 1e300
+
+
+def check_magnitude(points: FloatArray, weights: FloatArray, name: str = "control_points") -> None:
+    """Raise :class:`ControlPointError` where ``|w x|`` or ``|x|`` exceeds MAX_ENGINE_COORDINATE."""
+    size = np.abs(points).max(axis=-1)
+    over = (size > MAX_ENGINE_COORDINATE) | (size * np.maximum(weights, 1.0) > MAX_ENGINE_COORDINATE)
+    if over.any():
+        index = first_bad(over)
+        raise ControlPointError(f"{index_text(name, index)}: coordinates (times the weight) must be at most "
+                                f"{MAX_ENGINE_COORDINATE:g} in size, or evaluation overflows; got "
+                                f"{points[index].tolist()} with weight {float(weights[index])!r}")
+
+
 def check_points(points: ArrayLike, ndim: int, name: str = "control_points",
                  dims: tuple[int, ...] = (2, 3)) -> FloatArray:
     """Control points as an array of ``ndim`` axes whose last axis has a length in ``dims``."""

@@ -2,6 +2,7 @@
 or the unperturbed object)."""
 from __future__ import annotations
 
+import warnings
 from fractions import Fraction
 
 import numpy as np
@@ -12,7 +13,9 @@ from scipy.optimize import minimize_scalar
 
 from core.analysis.arclength import arc_length, parameter_at_length
 
-from core.construct.fitting import approximate, data_parameters
+from core.analysis.differential import curvature, frenet_frame, surface_curvatures, torsion
+from core.construct.fitting import approximate, data_parameters, interpolate
+from core.errors import ControlPointError
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
@@ -126,3 +129,69 @@ def test_arc_length_is_scale_free(scale: float) -> None:
     assert abs(arc_length(curve) / scale - reference) <= 2e-15 * reference        # the points rounded by the scaling
     u = parameter_at_length(curve, [0.3 * reference * scale])
     np.testing.assert_allclose(u, parameter_at_length(BSplineCurve(NEAR_CUSP, 3), [0.3 * reference]), rtol=1e-13)
+
+
+# ---------------------------------------------------------------------------- scale
+CURVE_POINTS = np.random.default_rng(1).normal(size=(8, 3))
+NET = np.random.default_rng(0).normal(size=(6, 6, 3))
+T = np.linspace(0, 1, 9)
+
+
+@pytest.mark.parametrize("k", [500, -500, 498, -498])
+def test_curvatures_and_normals_are_scale_free(k: int) -> None:
+    """kappa(sC) = kappa(C) / s, tau likewise, K(sS) = K(S) / s^2, H(sS) = H(S) / s, normals and
+    frames unchanged. With s = 2^k the scaled objects are exact, so the results must be too; at
+    2^+-500 (~1e+-150) the cross products and fundamental forms overflowed or underflowed."""
+    s = 2.0 ** k
+    curve, scaled = BSplineCurve(CURVE_POINTS, 3), BSplineCurve(CURVE_POINTS * s, 3)
+    np.testing.assert_array_equal(curvature(scaled, T) * s, curvature(curve, T))
+    np.testing.assert_array_equal(torsion(scaled, T) * s, torsion(curve, T))
+    for a, b in zip(frenet_frame(scaled, T), frenet_frame(curve, T)):
+        np.testing.assert_array_equal(a, b)
+    surface, big = BSplineSurface(NET, (3, 3)), BSplineSurface(NET * s, (3, 3))
+    np.testing.assert_array_equal(big.normals(T, T), surface.normals(T, T))
+    (gauss, mean), (gauss0, mean0) = surface_curvatures(big, T, T), surface_curvatures(surface, T, T)
+    np.testing.assert_array_equal(gauss * s * s, gauss0)
+    np.testing.assert_array_equal(mean * s, mean0)
+    assert np.isfinite(gauss0).all() and np.isfinite(mean0).all()
+
+
+@pytest.mark.parametrize("scale", [1e-200, 1e200])
+def test_interpolate_is_scale_free(scale: float) -> None:
+    """Chord lengths of 1e-200 underflowed to 0 (uniform parameters, silently); of 1e200 they
+    overflowed and the knots were blamed."""
+    q = np.cumsum(np.random.default_rng(5).normal(size=(9, 2)), axis=0)
+    np.testing.assert_allclose(data_parameters(q * scale), data_parameters(q), rtol=0, atol=1e-15)
+    assert np.abs(data_parameters(q) - np.linspace(0, 1, 9)).max() > 0.01       # chord length is not uniform
+    curve = interpolate(q * scale)
+    np.testing.assert_allclose(curve.evaluate(data_parameters(q * scale)) / scale, q, rtol=0, atol=1e-12)
+
+
+def test_coordinates_that_would_overflow_are_refused() -> None:
+    q = np.array([[0.0, 0.0], [1.0, 1.0], [0.0, 1.0], [1.0, 0.0]])
+    with pytest.raises(ControlPointError, match=r"control_points\[1\].*at most 1e\+300"):
+        BSplineCurve(q * 1e308, 3)
+    with pytest.raises(ControlPointError, match="weight"):
+        BSplineCurve(q * 1e299, 3, weights=[1, 100, 1, 1])
+    with pytest.raises(ControlPointError, match=r"control_net\[0\]\[1\]"):
+        BSplineSurface(np.full((4, 4, 3), 1e301) * np.arange(1, 17).reshape(4, 4, 1) / 16, (3, 3))
+    big = BSplineCurve(q * 1e300, 3)                  # the largest accepted evaluates finite, with no warning
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert np.isfinite(big.evaluate(T)).all() and np.isfinite(big.derivatives(T, 3)).all()
+
+
+@pytest.mark.parametrize("ratio", [1e10, 1e-10])
+def test_extreme_weight_ratios_print_no_warning(ratio: float) -> None:
+    weights = np.ones(8)
+    weights[3] = ratio
+    curve = BSplineCurve(CURVE_POINTS, 3, weights=weights)
+    net_w = np.ones((6, 6))
+    net_w[2, 3] = ratio
+    surface = BSplineSurface(NET, (3, 3), weights=net_w)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        values = [curve.evaluate(T), curve.derivatives(T, 5), curvature(curve, T), torsion(curve, T),
+                  surface.evaluate(T, T), np.array([arc_length(curve)])]
+        surface.normals(T, T), surface_curvatures(surface, T, T)       # NaN where the weight flattens a partial
+    assert all(np.isfinite(v).all() for v in values)
