@@ -52,7 +52,9 @@ lint: $(STAMP)
 clean:
 	rm -rf $(VENV) build *.egg-info
 
-# Long run of the loader fuzz test (the suite runs 400 cases per family; this runs 20,000, ~2 min).
+# Long run of the loader and importer fuzz tests (the suite runs 400 loader and 40 importer cases per
+# family; this runs 20,000 and 2,000).
 .PHONY: fuzz
 fuzz: $(STAMP)
-	KNOTWORK_FUZZ_CASES=$${KNOTWORK_FUZZ_CASES:-20000} $(VENV)/bin/python -m pytest tests/core/test_fuzz_loader.py -q -p no:cacheprovider
+	KNOTWORK_FUZZ_CASES=$${KNOTWORK_FUZZ_CASES:-20000} KNOTWORK_IMPORT_FUZZ_CASES=$${KNOTWORK_IMPORT_FUZZ_CASES:-2000} \
+		$(VENV)/bin/python -m pytest tests/core/test_fuzz_loader.py -q -p no:cacheprovider

@@ -21,7 +21,7 @@ from core.errors import SplineError
 from .admission import admit, admitted_description
 from .common import (ExchangeError, ExportReport, ImportResult, checked_metadata, curve_from_wrapped, curve_object,
                      hex_color, metadata_of, require, rgb_of, select_objects, write_atomically)
-from .reading import ReaderGuard, describe
+from .reading import ReaderGuard, describe, one_line
 
 APP_ID = "KNOTWORK"
 XDATA_STRING = 1000
@@ -140,7 +140,7 @@ def _candidates(doc: Any, skipped: list[tuple[str, str]], notes: list[str]) -> I
         try:
             obj = curve_object_from_spline(entity, index, found)
         except SplineError as exc:
-            skipped.append((label, str(exc)))
+            skipped.append((label, one_line(str(exc), 300)))
             continue
         except Exception as exc:  # noqa: BLE001 - ezdxf trusts the file; any failure skips the entity
             skipped.append((label, f"unreadable ({describe(exc)})"))
@@ -159,7 +159,7 @@ def import_dxf(path: Path) -> ImportResult:
         try:
             doc = ezdxf.readfile(str(path))
         except (OSError, ezdxf.DXFError, UnicodeDecodeError) as exc:
-            raise ExchangeError(f"{path}: not a readable DXF file ({exc})") from exc
+            raise ExchangeError(f"{path}: not a readable DXF file ({one_line(str(exc))})") from exc
         objects, skipped_more, mended = admit(_candidates(doc, skipped, notes))
         description = doc.header.custom_vars.get(DESCRIPTION_TAG) or ""
     description = description if isinstance(description, str) else ""

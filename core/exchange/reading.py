@@ -10,10 +10,14 @@ into notes that say each kind of warning once, with its count.
 from __future__ import annotations
 
 import logging
+import os
 import re
+import signal
+import time
 from collections import Counter
 from pathlib import Path
 from types import TracebackType
+from typing import Callable
 
 from .common import ExchangeError
 
@@ -73,8 +77,53 @@ class ReaderGuard:
         return out
 
 
+def one_line(text: str, limit: int = 160) -> str:
+    """``text`` with its whitespace (newlines included) collapsed, cut to ``limit`` characters."""
+    text = " ".join(text.split())
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
 def describe(exc: BaseException) -> str:
     """One short line for an exception a reader raised: its kind and message."""
-    text = str(exc).splitlines()[0] if str(exc) else ""
-    text = text[:160] + ("..." if len(text) > 160 else "")
+    text = one_line(str(exc))
     return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
+
+
+PROBE_SECONDS = 20.0                 # a reader that takes longer on one file has stopped responding
+PROBE_MEMORY = 4 * 2**30             # the probe's address space: a damaged count must not exhaust the machine
+
+
+def probe(path: Path, fmt: str, read: Callable[[], object], seconds: float | None = None) -> None:
+    """Run ``read`` once in a forked child first, for a reader whose native code can hang or
+    crash the whole process on a damaged file (rhino3dm loops forever on some bit flips of a
+    .3dm): a child that does not finish in ``seconds`` is killed, one that dies of a signal is
+    reported, each as an :class:`ExchangeError` naming the file. Where ``fork`` is missing
+    (Windows) the file is read directly."""
+    if not hasattr(os, "fork"):
+        return
+    pid = os.fork()
+    if pid == 0:                                           # the child: read, report by exit status only
+        code = 1
+        try:
+            import resource
+
+            resource.setrlimit(resource.RLIMIT_AS, (PROBE_MEMORY, PROBE_MEMORY))
+            read()
+            code = 0
+        finally:
+            os._exit(code)
+    seconds = PROBE_SECONDS if seconds is None else seconds
+    deadline = time.monotonic() + seconds
+    while True:
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            break
+        if time.monotonic() > deadline:
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+            raise ExchangeError(f"{path}: not a readable {fmt} file (the reader stopped responding on it: "
+                                f"no answer after {seconds:g} s)")
+        time.sleep(0.005)
+    if os.WIFSIGNALED(status):
+        raise ExchangeError(f"{path}: not a readable {fmt} file (the reader crashed on it: signal "
+                            f"{signal.Signals(os.WTERMSIG(status)).name})")

@@ -27,7 +27,7 @@ from .admission import admit, admitted_description
 from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, checked_metadata, curve_from_wrapped,
                      curve_object, hex_color, knots_or_generated, metadata_of, mode_and_count, require, rgb_of,
                      select_objects, surface_object, wraps, write_atomically)
-from .reading import ReaderGuard, describe
+from .reading import ReaderGuard, describe, probe
 
 ARCHIVE_VERSION = 7     # readable by Rhino 7 and 8
 
@@ -240,6 +240,7 @@ def import_3dm(path: Path) -> ImportResult:
         raise ExchangeError(f"{path}: no such file")
     skipped: list[tuple[str, str]] = []
     notes: list[str] = []
+    probe(path, "Rhino .3dm", lambda: r3.File3dm.Read(str(path)))
     with ReaderGuard(path, "Rhino .3dm") as guard:
         model = r3.File3dm.Read(str(path))
         if model is None:

@@ -145,3 +145,88 @@ def test_special_files_are_refused(tmp_path: Path) -> None:
         with pytest.raises(DesignFileError) as info:
             load_design(path)
         assert len(info.value.errors) == 1 and info.value.errors[0].startswith("file: "), (path, info.value.errors)
+
+
+# ---------------------------------------------------------------------------- the importers
+IMPORT_CASES = int(os.environ.get("KNOTWORK_IMPORT_FUZZ_CASES", "40"))
+IMPORT_EXAMPLES = ("closed-cubic", "surface-modes", "tubes", "rational-circle", "degree-6-interior-knots")
+
+
+@pytest.fixture(scope="module")
+def exports(tmp_path_factory: pytest.TempPathFactory) -> list[Path]:
+    """The example designs exported as .3dm and .dxf (surfaces: .3dm only)."""
+    pytest.importorskip("ezdxf")
+    pytest.importorskip("rhino3dm")
+    from core.exchange import ExchangeError, export_design
+
+    folder = tmp_path_factory.mktemp("exports")
+    out = []
+    for name in IMPORT_EXAMPLES:
+        design = load_design(Path(__file__).resolve().parents[2] / "resources" / "examples" / f"{name}.json")
+        for suffix in (".3dm", ".dxf"):
+            try:
+                export_design(design, folder / f"{name}{suffix}")
+            except ExchangeError:
+                continue
+            out.append(folder / f"{name}{suffix}")
+    return out
+
+
+def _truncated(rng: random.Random, data: bytes) -> bytes:
+    return data[:rng.randrange(len(data))]
+
+
+def _bit_flips(rng: random.Random, data: bytes) -> bytes:
+    out = bytearray(data)
+    for _ in range(rng.randint(1, 8)):
+        i = rng.randrange(len(out))
+        out[i] ^= 1 << rng.randrange(8)
+    return bytes(out)
+
+
+def _mutated(rng: random.Random, data: bytes) -> bytes:
+    """A DXF's text (numbers, codes, the Knotwork metadata) or a .3dm's bytes changed in place."""
+    if data.startswith(b"  0\nSECTION"):
+        text = data.decode("utf-8", "replace")
+        tokens = list(re.finditer(r"-?\d+(\.\d+)?(e-?\d+)?|\"[a-z_]+\":", text))
+        for _ in range(rng.randint(1, 3)):
+            match = rng.choice(tokens)
+            new = rng.choice(["inf", "nan", "abc", "1e999", "-1", "0", "99999999", "1e308", '"display":5,"x":',
+                              '"name":[[[[5]]]],"y":', '"mode":"closed","z":', ""])
+            text = text[:match.start()] + new + text[match.end():]
+            tokens = list(re.finditer(r"-?\d+(\.\d+)?(e-?\d+)?|\"[a-z_]+\":", text))
+        return text.encode()
+    out = bytearray(data)
+    for _ in range(rng.randint(1, 4)):
+        i = rng.randrange(len(out))
+        out[i:i + rng.randint(1, 16)] = bytes(rng.randrange(256) for _ in range(rng.randint(0, 16)))
+    return bytes(out)
+
+
+@pytest.mark.parametrize("family", [_truncated, _bit_flips, _mutated], ids=lambda f: f.__name__.strip("_"))
+def test_fuzzed_imports_are_exchange_errors_or_designs_that_reopen(
+        family, exports: list[Path], tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
+    """Every damaged export ends in an ExchangeError naming the file, or a design that saves,
+    reopens equal and draws; a reader that hangs is stopped (the probe's limit is shortened)."""
+    from core.exchange import ExchangeError, import_design
+    from core.exchange import reading
+
+    monkeypatch.setattr(reading, "PROBE_SECONDS", 3.0)
+    rng = random.Random(f"knotwork-import-{family.__name__}")
+    outcomes = {"imported": 0, "refused": 0}
+    for case in range(IMPORT_CASES):
+        source = rng.choice(exports)
+        damaged = tmp_path / f"case{source.suffix}"
+        damaged.write_bytes(family(rng, source.read_bytes()))
+        try:
+            result = import_design(damaged)
+        except ExchangeError as exc:
+            assert str(damaged) in str(exc) and "\n" not in str(exc), (case, source.name, str(exc))
+            outcomes["refused"] += 1
+            continue
+        except Exception as exc:                                  # pragma: no cover - the failure report
+            raise AssertionError(f"case {case} ({source.name}): {type(exc).__name__}: {exc}") from exc
+        assert loads(dumps(result.design)) == result.design, (case, source.name)
+        assert_drawable(result.design)
+        outcomes["imported"] += 1
+    assert outcomes["refused"] + outcomes["imported"] == IMPORT_CASES
