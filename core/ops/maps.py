@@ -129,7 +129,8 @@ def max_deviation(old: Geometry, new: Geometry, axis: int = 0,
     direction ``axis`` where they can differ), sampled densely on every span of the changed
     direction (and of the other one for a surface). For curves the largest samples are then
     refined to the local maxima they sit on (golden-section search, all at once), so the
-    number bounds any denser sampling."""
+    number bounds any denser sampling. For clamped non-rational surfaces the other direction is
+    bounded by the convex hull of the difference (:mod:`core.ops.deviation`), never sampled."""
     def samples(direction: Direction, per_degree: int, changed: bool) -> FloatArray:
         u = domain_samples(direction, per_degree)
         return u[(u >= within[0]) & (u <= within[1])] if changed and within is not None else u
@@ -141,7 +142,11 @@ def max_deviation(old: Geometry, new: Geometry, axis: int = 0,
         return max(float(values.max()), _refined_maximum(distance, u, values))
     counts = (16, 2) if axis == 0 else (2, 16)
     u, v = (samples(d, k, i == axis) for i, (d, k) in enumerate(zip(old.directions, counts)))
-    return float(np.linalg.norm(old.evaluate(u, v) - new.evaluate(u, v), axis=-1).max())
+    sampled = float(np.linalg.norm(old.evaluate(u, v) - new.evaluate(u, v), axis=-1).max())
+    from .deviation import surface_deviation_bound      # a bound where the surfaces allow one
+
+    bound = surface_deviation_bound(old, new, axis, within)
+    return sampled if bound is None else max(sampled, bound)
 
 
 def _refined_maximum(distance: Callable[[FloatArray], FloatArray], u: FloatArray, values: FloatArray,

@@ -16,6 +16,7 @@ from core.analysis.arclength import arc_length, parameter_at_length
 from core.analysis.differential import curvature, frenet_frame, surface_curvatures, torsion
 from core.construct.fitting import approximate, data_parameters, interpolate
 from core.errors import ControlPointError
+from core.ops import KnotRemovalError, reduce_degree, remove_knot
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
@@ -195,3 +196,20 @@ def test_extreme_weight_ratios_print_no_warning(ratio: float) -> None:
                   surface.evaluate(T, T), np.array([arc_length(curve)])]
         surface.normals(T, T), surface_curvatures(surface, T, T)       # NaN where the weight flattens a partial
     assert all(np.isfinite(v).all() for v in values)
+
+
+# ---------------------------------------------------------------------------- surface deviation bounds
+@pytest.mark.parametrize("seed", [15, 3, 8])
+@pytest.mark.parametrize("axis", [0, 1])
+def test_surface_removal_and_reduction_report_a_bound_of_the_true_deviation(seed: int, axis: int) -> None:
+    """The deviation a surface removal or reduction reports is never below the distance on a
+    1201 x 1201 grid (the other direction used to be sampled 2 per degree: 1-3 % short)."""
+    surface = BSplineSurface(np.random.default_rng(seed).normal(size=(6, 6, 3)), (3, 3))
+    grid = np.linspace(0, 1, 1201)
+    for result, reported in (remove_knot(surface, 1 / 3, tolerance=None, axis=axis),
+                             reduce_degree(surface, axis=axis)):
+        true = float(np.linalg.norm(surface.evaluate(grid, grid) - result.evaluate(grid, grid), axis=-1).max())
+        assert true <= reported <= 1.1 * true, (seed, axis, reported, true)
+    _, reported = remove_knot(surface, 1 / 3, tolerance=None, axis=axis)
+    with pytest.raises(KnotRemovalError):
+        remove_knot(surface, 1 / 3, tolerance=0.999 * reported, axis=axis)
