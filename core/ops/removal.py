@@ -6,7 +6,8 @@ points refitted by least squares to the old curve on the spans they influence (a
 stay); it measures the maximum distance between the old geometry and each and keeps the closer
 one (A5.8 whenever it is exact). When even that is
 further than the tolerance it refuses with :class:`KnotRemovalError`, carrying the deviation.
-``tolerance=None`` always removes and reports the deviation. A closed direction removes the knot
+``tolerance=None`` removes whatever the deviation and reports it (a rational removal whose
+weights would not stay positive is still refused, with WeightError). A closed direction removes the knot
 with its periodic images by the least-squares fit and stays closed.
 """
 from __future__ import annotations
@@ -134,22 +135,40 @@ def _influence(direction: Direction, u: float) -> tuple[float, float]:
 
 
 def _size(geometry: BSplineCurve | BSplineSurface) -> float:
+    """The object's size: its largest control point coordinate (scale-free tolerances use it)."""
     points = geometry.control_points if isinstance(geometry, BSplineCurve) else geometry.control_net
-    return max(1.0, float(np.abs(points).max()))
+    return float(np.abs(points).max())
 
 
-def remove_knot(geometry: Geometry, value: float, times: int = 1, tolerance: float | None = 1e-9,
+class RelativeTolerance(float):
+    """A tolerance given as a fraction of the object's size (:func:`_size`), not a distance."""
+
+
+#: The default of :func:`remove_knot`: 1e-9 of the object's size, so an exact insert-then-remove
+#: succeeds at any scale (an absolute 1e-9 refused it at coordinates of 1e150 and accepted a
+#: visible change at 1e-12).
+RELATIVE = RelativeTolerance(1e-9)
+
+
+def remove_knot(geometry: Geometry, value: float, times: int = 1, tolerance: float | None = RELATIVE,
                 axis: int = 0) -> tuple[Geometry, float]:
     """``geometry`` with the knot ``value`` removed ``times`` times from direction ``axis`` and the
     measured maximum distance between the two (A5.8; see the module docstring).
 
-    Raises :class:`KnotRemovalError` (with ``.deviation``) when the distance would exceed
-    ``tolerance``; the input is never changed. ``tolerance=None`` always removes.
+    ``tolerance`` is a distance; the default :data:`RELATIVE` is 1e-9 of the object's size
+    (a :class:`RelativeTolerance` is always a fraction of it). Raises :class:`KnotRemovalError`
+    (with ``.deviation``) when the distance would exceed it, and the input is never changed.
+    ``tolerance=None`` removes whatever the deviation, but the removal can still be refused: a
+    rational object whose new weights would not all be positive raises
+    :class:`~core.errors.WeightError`, and a value that is not a removable knot raises
+    :class:`NotAKnotError` or :class:`~core.errors.PointCountError`.
     """
     direction = direction_of(geometry, axis)
     u = _check_removable(direction, value, times)
     if tolerance is not None and not (np.isfinite(tolerance) and tolerance >= 0):
         raise SplineError(f"tolerance: must be a finite number >= 0 or None, got {tolerance!r}")
+    if isinstance(tolerance, RelativeTolerance):
+        tolerance = float(tolerance) * _size(geometry)
     maps = [least_squares_removal_map(direction, u, times)]
     if direction.mode != "closed":
         maps.insert(0, a58_map(direction, u, times))

@@ -16,7 +16,7 @@ from core.analysis.arclength import arc_length, parameter_at_length
 from core.analysis.differential import curvature, frenet_frame, surface_curvatures, torsion
 from core.construct.fitting import approximate, data_parameters, interpolate
 from core.errors import ControlPointError
-from core.ops import KnotRemovalError, reduce_degree, remove_knot
+from core.ops import KnotRemovalError, insert_knot, reduce_degree, remove_knot
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
@@ -213,3 +213,20 @@ def test_surface_removal_and_reduction_report_a_bound_of_the_true_deviation(seed
     _, reported = remove_knot(surface, 1 / 3, tolerance=None, axis=axis)
     with pytest.raises(KnotRemovalError):
         remove_knot(surface, 1 / 3, tolerance=0.999 * reported, axis=axis)
+
+
+@pytest.mark.parametrize("scale", [1e150, 1.0, 1e-150])
+def test_the_default_removal_tolerance_is_relative_to_the_object(scale: float) -> None:
+    """An exact insert-then-remove succeeds at every scale (absolute 1e-9 refused it at 1e150);
+    a removal that changes the shape by 1e-3 of its size is refused at every scale (absolute 1e-9
+    accepted it at 1e-150)."""
+    q = np.random.default_rng(2).normal(size=(7, 3)) * scale
+    curve = BSplineCurve(q, 3)
+    back, deviation = remove_knot(insert_knot(curve, 0.37), 0.37)
+    np.testing.assert_allclose(back.control_points, curve.control_points, rtol=0, atol=1e-14 * scale)
+    assert deviation <= 1e-14 * scale
+    knot = float(curve.knots[4])
+    _, changed = remove_knot(curve, knot, tolerance=None)
+    assert changed > 1e-3 * np.abs(q).max()
+    with pytest.raises(KnotRemovalError):
+        remove_knot(curve, knot)
