@@ -103,6 +103,8 @@ def vanishing_partials(surface: "BSplineSurface", su: FloatArray, sv: FloatArray
                        uu: FloatArray | None = None, vv: FloatArray | None = None) -> tuple[BoolArray, BoolArray]:
     """Per point: does ``S_u`` vanish, does ``S_v`` vanish. On a grid ``(uu, vv)`` the test is
     against the local scale (:func:`local_scales`), else against the whole net's."""
+    scale_u: FloatArray | float
+    scale_v: FloatArray | float
     if uu is not None and vv is not None:
         scale_u, scale_v = local_scales(surface, np.asarray(uu, float), np.asarray(vv, float))
     else:

@@ -137,7 +137,7 @@ def admit_object(obj: DesignObject, name: str) -> tuple[DesignObject | None, lis
         return _load_one(data), notes, None
     except DesignFileError as exc:
         first = exc
-    defaults = type(obj.display)(color=obj.display.color)
+    defaults: Any = type(obj.display)(color=obj.display.color)
     plain = dict(data, display=object_to_dict(replace(obj, display=defaults))["display"])
     try:
         loaded = _load_one(plain)

@@ -55,6 +55,8 @@ class ImportResult(tuple):  # type: ignore[type-arg]
     shortened or made unique, a domain rescaled, metadata that did not validate, the reader's
     warnings, each said once)."""
 
+    _notes: tuple[str, ...]
+
     def __new__(cls, design: Design, skipped: tuple[tuple[str, str], ...],
                 notes: tuple[str, ...] = ()) -> "ImportResult":
         self = super().__new__(cls, (design, tuple(skipped)))

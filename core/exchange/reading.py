@@ -17,7 +17,7 @@ import time
 from collections import Counter
 from pathlib import Path
 from types import TracebackType
-from typing import Callable
+from typing import Callable, Literal
 
 from .common import ExchangeError
 
@@ -58,7 +58,7 @@ class ReaderGuard:
         return self
 
     def __exit__(self, kind: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> bool:
+                 tb: TracebackType | None) -> Literal[False]:
         if self.logger is not None:
             self.logger.removeHandler(self.collector)
             self.logger.propagate = self._propagate
