@@ -41,12 +41,18 @@ def scale_marks(plotter: object, factor: float) -> None:
             prop.SetLineWidth(prop.GetLineWidth() * max(1.0, factor / 2))
 
 
+#: a render draws the control points, knot markers and polygon of objects with at most this many
+#: control points; beyond it they are one dark mass in any image (and ~1 GB of software GL buffers)
+DRAW_CONTROL_POINTS = 2**17
+
+
 def drawing_budget(design: Design) -> tuple[Design, list[str]]:
     """The design as a render draws it, and a note for each object drawn with fewer samples than
     its ``samples_per_span`` asks: at most ``DRAW_CURVE_SAMPLES`` per curve and
     ``DRAW_SURFACE_SAMPLES`` per surface, and ``DRAW_DESIGN_SAMPLES`` for the whole design (each
     object's share in proportion to its own count). A 1600-pixel image cannot show more; every
-    breakpoint is always drawn, so corners stay sharp."""
+    breakpoint is always drawn, so corners stay sharp. An object of more than
+    ``DRAW_CONTROL_POINTS`` control points is drawn without its points, knot markers and polygon."""
     wanted = []
     for obj in design.objects:
         cap = DRAW_CURVE_SAMPLES if isinstance(obj, CurveObject) else DRAW_SURFACE_SAMPLES
@@ -65,6 +71,13 @@ def drawing_budget(design: Design) -> tuple[Design, list[str]]:
                          f"{DRAW_CURVE_SAMPLES:,} per curve, {DRAW_SURFACE_SAMPLES:,} per surface and "
                          f"{DRAW_DESIGN_SAMPLES:,} per design)")
             obj = with_display(obj, samples_per_span=per)
+        points = obj.points3d().shape[0]
+        shown = [k for k in ("show_points", "show_knots", "show_polygon", "show_net") if getattr(obj.display, k, False)]
+        if points > DRAW_CONTROL_POINTS and shown:
+            notes.append(f"object {obj.name[:60]!r}: its {points:,} control points, knot markers and control "
+                         f"{'polygon' if isinstance(obj, CurveObject) else 'net'} are not drawn (a render draws "
+                         f"them for at most {DRAW_CONTROL_POINTS:,} control points)")
+            obj = with_display(obj, **{k: False for k in shown})
         if isinstance(obj, CurveObject) and (obj.display.tube_radius > 0 or obj.display.radii is not None):
             count = drawn_count(obj.directions, per)
             if count > DRAW_TUBE_SAMPLES:

@@ -32,7 +32,10 @@ def walk(n: int, seed: int = 0) -> np.ndarray:
 def heavy_designs() -> dict[str, Design]:
     return {"cubic-20000-at-1024": Design((CurveObject("heavy", BSplineCurve(walk(20_000), 3),
                                                        CurveDisplay(samples_per_span=1024)),)),
-            "tube-50000": Design((CurveObject("tube", BSplineCurve(walk(50_000), 3), CurveDisplay(tube_radius=0.5)),))}
+            "tube-50000": Design((CurveObject("tube", BSplineCurve(walk(50_000), 3), CurveDisplay(tube_radius=0.5)),)),
+            # 10^6 points rounded to 2 decimals: 35 MB, under the 64 MB a design file may have
+            "curve-10^6": Design((CurveObject("million", BSplineCurve(np.round(walk(10**6), 2), 3),
+                                              CurveDisplay(samples_per_span=1)),))}
 
 
 @pytest.mark.parametrize("name", list(heavy_designs()))
@@ -45,7 +48,8 @@ def test_a_heavy_design_renders_within_a_gigabyte_and_says_so(name: str, tmp_pat
     *messages, last = run.stdout.strip().splitlines()
     code, peak_kb = map(int, last.split())
     assert code == 0, run.stdout + run.stderr
-    assert any("drawing budget" in m or "its tube is drawn through" in m for m in messages), messages
+    assert any("drawing budget" in m or "its tube is drawn through" in m or "are not drawn" in m
+               for m in messages), messages
     assert peak_kb < GIB_KB, f"{name}: peak {peak_kb / 1024:.0f} MB"
     image = np.asarray(Image.open(out).convert("L"))
     assert (image < 128).mean() > 0.01                       # the curve is there, not a blank image
@@ -61,6 +65,7 @@ def test_the_budget_keeps_every_breakpoint_and_shares_the_design_budget() -> Non
     drawn, notes = drawing_budget(design)
     counts = [drawn_count(o.directions, o.display.samples_per_span) for o in drawn.objects]
     assert sum(counts) <= DRAW_DESIGN_SAMPLES and max(counts[:-1]) <= DRAW_SURFACE_SAMPLES
-    assert len(notes) == len(design.objects) and all("samples per span instead of" in n for n in notes)
+    assert sum("samples per span instead of" in n for n in notes) == len(design.objects)
+    assert sum("are not drawn" in n for n in notes) == len(surfaces)          # 160,000 net points each
     small = Design((CurveObject("small", BSplineCurve(walk(7), 3)),))
     assert drawing_budget(small) == (small, [])
