@@ -140,8 +140,11 @@ def cmd_render(args: argparse.Namespace) -> int:
     if not out.parent.exists():
         print(f"knotwork render: folder {out.parent} does not exist", file=sys.stderr)
         return EXIT_INVALID
-    from app.scene.render import render_design
+    from app.scene.render import drawing_budget, render_design
 
+    design, notes = drawing_budget(design)
+    for note in notes:
+        print(f"{args.file}: {note}", file=sys.stderr)
     try:
         render_design(design, out, size=args.size, view=args.view, transparent=args.transparent)
     except OSError as exc:
@@ -182,12 +185,15 @@ def cmd_import(args: argparse.Namespace) -> int:
         print(f"knotwork import: output must be a .json design, got {out}", file=sys.stderr)
         return EXIT_USAGE
     try:
-        design, skipped = import_design(args.file)
+        result = import_design(args.file)
     except ExchangeError as exc:
         print(f"knotwork import: {exc}", file=sys.stderr)
         return EXIT_INVALID
+    design, skipped = result
     for name, why in skipped:
         print(f"{args.file}: object {name!r} skipped: {why}", file=sys.stderr)
+    for note in result.notes:
+        print(f"{args.file}: {note}", file=sys.stderr)
     if not design.objects:
         print(f"knotwork import: {args.file}: no NURBS curve or surface to import", file=sys.stderr)
         return EXIT_INVALID

@@ -19,6 +19,7 @@ from .validation import (
     as_float_array,
     check_count,
     check_order,
+    check_magnitude,
     check_points,
     check_weights,
     replaced_point,
@@ -56,6 +57,7 @@ class BSplineSurface:
         check_count(nu, self._u.degree, "control_net (u direction)")
         check_count(nv, self._v.degree, "control_net (v direction)")
         self._weights = check_weights(weights, (nu, nv))
+        check_magnitude(self._net, self._weights, "control_net")
         self._homogeneous: FloatArray | None = None
 
     # ----------------------------------------------------------------- properties
@@ -166,7 +168,7 @@ class BSplineSurface:
         uu = self._u.parameters(u, "u")
         vv = self._v.parameters(v, "v")
         d = self.derivatives(uu, vv, 1)
-        if not has_degenerate_points(self, d) and not collapsed_ends(self):
+        if not has_degenerate_points(self, d, uu, vv) and not collapsed_ends(self):
             return unit_normals(self, uu, vv, d)
         return blended_normals(self, uu, vv, self.derivatives(uu, vv, 2))
 
