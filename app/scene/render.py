@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from core.design.model import CurveObject, Design, with_display
+from core.design.model import Design, with_display
 from core.design.limits import drawable_camera
 from core.geometry.sampling import (DRAW_CURVE_SAMPLES, DRAW_DESIGN_SAMPLES, DRAW_SURFACE_SAMPLES, DRAW_TUBE_SAMPLES,
                                     drawn_count, drawn_per_span)
@@ -55,7 +55,7 @@ def drawing_budget(design: Design) -> tuple[Design, list[str]]:
     ``DRAW_CONTROL_POINTS`` control points is drawn without its points, knot markers and polygon."""
     wanted = []
     for obj in design.objects:
-        cap = DRAW_CURVE_SAMPLES if isinstance(obj, CurveObject) else DRAW_SURFACE_SAMPLES
+        cap = DRAW_CURVE_SAMPLES if len(obj.directions) == 1 else DRAW_SURFACE_SAMPLES
         per = drawn_per_span(obj.directions, obj.display.samples_per_span, cap)
         wanted.append((per, drawn_count(obj.directions, per)))
     total = sum(count for _, count in wanted)
@@ -75,10 +75,11 @@ def drawing_budget(design: Design) -> tuple[Design, list[str]]:
         shown = [k for k in ("show_points", "show_knots", "show_polygon", "show_net") if getattr(obj.display, k, False)]
         if points > DRAW_CONTROL_POINTS and shown:
             notes.append(f"object {obj.name[:60]!r}: its {points:,} control points, knot markers and control "
-                         f"{'polygon' if isinstance(obj, CurveObject) else 'net'} are not drawn (a render draws "
+                         f"{'polygon' if len(obj.directions) == 1 else 'net'} are not drawn (a render draws "
                          f"them for at most {DRAW_CONTROL_POINTS:,} control points)")
             obj = with_display(obj, **{k: False for k in shown})
-        if isinstance(obj, CurveObject) and (obj.display.tube_radius > 0 or obj.display.radii is not None):
+        tube = getattr(obj.display, "tube_radius", 0) > 0 or getattr(obj.display, "radii", None) is not None
+        if len(obj.directions) == 1 and tube:
             count = drawn_count(obj.directions, per)
             if count > DRAW_TUBE_SAMPLES:
                 notes.append(f"object {obj.name[:60]!r}: its tube is drawn through {DRAW_TUBE_SAMPLES:,} of its "
