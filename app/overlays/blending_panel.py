@@ -31,7 +31,8 @@ def matrix_html(blend: UniformCubicSpan) -> str:
             f"[u³ u² u 1] = <table style='display:inline'><tr>{row_html(blend.monomials)}</tr></table>"
             f"M / 6, M = <table border='1' cellspacing='0'>{rows}</table>"
             f"blending [N] = <table><tr>{row_html(blend.blending)}</tr></table>"
-            f"weights of {points}; C(t) = ({', '.join(f'{c:.4g}' for c in blend.point)})")
+            f"the blending values of {points} (not their weights); "
+            f"C(t) = ({', '.join(f'{c:.4g}' for c in blend.point)})")
 
 
 class BlendingMatrixView(LazyRedraw, QLabel):

@@ -16,6 +16,11 @@ from .object_properties import ObjectProperties
 from .signals import signals_blocked
 
 
+
+#: what the colour combo shows for each of the file's colour modes
+COLOR_LABELS = {"plain": "Plain colour", "gaussian": "Gaussian curvature K", "mean": "Mean curvature H",
+                "checker": "Checkerboard (u, v)", "zebra": "Zebra stripes"}
+
 class SurfaceProperties(ObjectProperties):
     DISPLAY_TOGGLES = (("show_surface", "Surface"), ("show_net", "Control net"), ("show_points", "Points"),
                        ("show_hull", "Convex hull"), ("show_isolines", "Isolines at knots"),
@@ -61,10 +66,11 @@ class SurfaceProperties(ObjectProperties):
     def _display_box(self) -> QGroupBox:
         box, form = self.display_box()
         self.color_mode = QComboBox()
-        self.color_mode.addItems(COLOR_MODES)
+        for mode in COLOR_MODES:                 # words a person reads; the file's id travels as data
+            self.color_mode.addItem(COLOR_LABELS.get(mode, mode), mode)
         self.color_mode.setToolTip("plain colour, Gaussian or mean curvature, or a checkerboard over the "
                                    "parameter domain (shows how the knots distribute the parameterisation)")
-        self.color_mode.currentTextChanged.connect(lambda m: self.editor.apply_display(f"Colour by {m}", color_mode=m))
+        self.color_mode.currentIndexChanged.connect(self._color_mode_chosen)
         self.samples = IntSpinBox()
         self.samples.setRange(1, 256)
         self.samples.setToolTip("Display samples per knot span, in each direction (a surface of more than\n"
@@ -86,6 +92,11 @@ class SurfaceProperties(ObjectProperties):
         nv = obj.surface.control_net.shape[1] if obj else 1
         return f"{row // nv},{row % nv}"
 
+    def _color_mode_chosen(self, index: int) -> None:
+        mode = self.color_mode.itemData(index)
+        if mode is not None:
+            self.editor.apply_display(f"Colour by {COLOR_LABELS.get(mode, mode).lower()}", color_mode=mode)
+
     def refresh(self) -> None:
         obj = self.current()
         if obj is None:
@@ -97,7 +108,7 @@ class SurfaceProperties(ObjectProperties):
         d = obj.display
         self.refresh_display(obj)
         with signals_blocked(self.color_mode, self.samples, self.opacity):
-            self.color_mode.setCurrentText(d.color_mode)
+            self.color_mode.setCurrentIndex(max(0, self.color_mode.findData(d.color_mode)))
             self.samples.setValue(d.samples_per_span)
             self.opacity.setValue(d.opacity)
 

@@ -158,7 +158,7 @@ def test_cylinder_lies_on_its_cylinder(window) -> None:  # type: ignore[no-untyp
 @pytest.mark.parametrize("mode", ["plain", "gaussian", "mean", "checker"])
 def test_colour_modes_and_the_sphere_curvature(window, mode: str) -> None:  # type: ignore[no-untyped-def]
     object_id, obj, view = _add(window, "Rational sphere")
-    window.surface_properties.color_mode.setCurrentText(mode)
+    window.surface_properties.color_mode.setCurrentIndex(window.surface_properties.color_mode.findData(mode))
     assert window.doc.object(object_id).display.color_mode == mode
     if mode in ("gaussian", "mean"):
         field = np.array(view.surface_mesh.point_data["curvature"]).reshape(len(view.params[0]), -1)
@@ -253,8 +253,8 @@ def test_zebra_stripes_follow_the_exact_normals_and_show_two_colours(window) -> 
 
     window.edits.add_object("Rational sphere")
     object_id = window.doc.selected_id
-    window.surface_properties.color_mode.setCurrentText("zebra")
-    assert window.doc.object(object_id).display.color_mode == "zebra" and window.undo.undoText() == "Colour by zebra"
+    window.surface_properties.color_mode.setCurrentIndex(window.surface_properties.color_mode.findData("zebra"))
+    assert window.doc.object(object_id).display.color_mode == "zebra" and window.undo.undoText() == "Colour by zebra stripes"
     view = window.scene.views[object_id]
     u, v = view.params
     normals = window.doc.object(object_id).surface.normals(u, v).reshape(-1, 3)
@@ -270,7 +270,7 @@ def test_zebra_stripes_follow_the_exact_normals_and_show_two_colours(window) -> 
         return float(np.all(pixels < 40, axis=-1).mean())
 
     striped = dark_share()
-    window.surface_properties.color_mode.setCurrentText("plain")
+    window.surface_properties.color_mode.setCurrentIndex(window.surface_properties.color_mode.findData("plain"))
     assert striped > 0.002 and striped > 5 * dark_share()               # the black stripes are drawn
 
 

@@ -212,7 +212,7 @@ def test_ctrl_snaps_a_dragged_point_to_the_grid(window) -> None:  # type: ignore
 
 def test_colour_bar_goes_with_its_surface_and_design(window) -> None:  # type: ignore[no-untyped-def]
     window.edits.add_object("Rational sphere")
-    window.surface_properties.color_mode.setCurrentText("gaussian")
+    window.surface_properties.color_mode.setCurrentIndex(window.surface_properties.color_mode.findData("gaussian"))
     assert len(window.plotter.scalar_bars) == 1
     assert_agree(window)
     window.files.open_path(EXAMPLES / "seven-point-cubic.json")

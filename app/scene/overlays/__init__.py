@@ -45,4 +45,5 @@ def install_overlays(doc: Any, viewport: Any) -> Overlays:
                         StrongHullOverlay(doc, viewport), KnotLabelsOverlay(doc, viewport),
                         LocalSupportOverlay(doc, viewport), RationalViewOverlay(doc, viewport))
     overlays.construction.parameter_changed.connect(overlays.strong_hull.set_fraction)
+    overlays.construction.enabled_changed.connect(overlays.strong_hull.set_construction_shown)
     return overlays

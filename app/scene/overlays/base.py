@@ -16,6 +16,8 @@ class CurveOverlay(QObject):
 
     #: after each refresh: whether the overlay is drawn now
     drawn = pyqtSignal(bool, arguments=["drawn"])
+    #: switched on or off (set_enabled with a new state)
+    enabled_changed = pyqtSignal(bool, arguments=["enabled"])
 
     def __init__(self, doc: Any, viewport: Any) -> None:
         super().__init__(viewport)
@@ -32,8 +34,11 @@ class CurveOverlay(QObject):
             signal.connect(slot)
 
     def set_enabled(self, on: bool) -> None:
+        changed = bool(on) != self.enabled
         self.enabled = bool(on)
         self._sync()
+        if changed:
+            self.enabled_changed.emit(self.enabled)
 
     def close(self) -> None:
         for signal, slot in self._connections:

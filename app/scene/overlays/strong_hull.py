@@ -78,6 +78,13 @@ class StrongHullOverlay(CurveOverlay):
         self.fraction = float(np.clip(fraction, 0.0, 1.0))
         self._sync()
 
+    #: whether the construction at t is shown: only then is its span marked (issue 21 polish 12)
+    construction_shown = False
+
+    def set_construction_shown(self, on: bool) -> None:
+        self.construction_shown = bool(on)
+        self._sync()
+
     def _build(self) -> None:
         self._add("hulls", self.hulls_mesh, color="#7f7f7f", opacity=style.HULL_OPACITY,
                   show_edges=True, edge_color="#7f7f7f", line_width=1)
@@ -106,3 +113,5 @@ class StrongHullOverlay(CurveOverlay):
         self.active_span = int(curve.direction.spans(curve.parameters([a + self.fraction * (b - a)]))[0])
         span_points = pad3(points[self.active_span - p: self.active_span + 1])
         self.active_mesh.copy_from(hull_mesh(convex_hull(span_points)))
+        if "active" in self.actors:
+            self.actors["active"].SetVisibility(self.construction_shown)
