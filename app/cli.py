@@ -58,6 +58,7 @@ def build_parser() -> argparse.ArgumentParser:
     m = sub.add_parser("import", help="read the NURBS curves and surfaces of a .3dm or .dxf file into a design")
     m.add_argument("file", metavar="IN.3dm|IN.dxf")
     m.add_argument("output", metavar="OUT.json")
+    m.add_argument("--force", action="store_true", help="replace OUT.json if it exists")
     return parser
 
 
@@ -197,6 +198,9 @@ def cmd_import(args: argparse.Namespace) -> int:
     if not design.objects:
         print(f"knotwork import: {args.file}: no NURBS curve or surface to import", file=sys.stderr)
         return EXIT_INVALID
+    if out.exists() and not args.force:
+        print(f"knotwork import: {out} exists; add --force to replace it", file=sys.stderr)
+        return EXIT_USAGE
     try:
         save_design(design, out)
     except OSError as exc:
@@ -214,6 +218,11 @@ def open_editor(file: str | None) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args_list = list(sys.argv[1:] if argv is None else argv)
+    if args_list in (["--version"], ["-V"]):
+        from . import version
+
+        print(f"knotwork {version()}")
+        return EXIT_OK
     if not args_list or args_list[0] not in COMMANDS and args_list[0] not in ("-h", "--help"):
         if len(args_list) > 1 or (args_list and args_list[0].startswith("-")):
             print("usage: knotwork [FILE] | knotwork {validate,info,render,export,import} ...", file=sys.stderr)

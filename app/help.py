@@ -1,12 +1,12 @@
 """Help › Mouse and Keys, and Help › About (with the installed version)."""
 from __future__ import annotations
 
-from importlib import metadata
 from typing import Callable
 
 from PyQt6.QtCore import Qt
 from PyQt6.QtWidgets import QDialog, QDialogButtonBox, QTextBrowser, QVBoxLayout, QWidget
 
+from . import version
 from .actions import ActionSpec, Std
 from .editor import EditorContext, Feature
 
@@ -23,13 +23,6 @@ the middle button pans.<br>
 Escape cancels a drag; Ctrl+Z / Ctrl+Shift+Z undo and redo wherever the focus is.<br>
 <b>Fields</b><br>A typed value applies on Enter or when the field loses the focus; the wheel
 changes a field only while it has the focus.<br>"""
-
-
-def version() -> str:
-    try:
-        return metadata.version("knotwork")
-    except metadata.PackageNotFoundError:
-        return "development checkout"
 
 
 ABOUT = ("<b>Knotwork</b> {version}<br>B-spline, NURBS and Bézier curves and surfaces.<br>"

@@ -254,7 +254,8 @@ def test_zebra_stripes_follow_the_exact_normals_and_show_two_colours(window) -> 
     window.edits.add_object("Rational sphere")
     object_id = window.doc.selected_id
     window.surface_properties.color_mode.setCurrentIndex(window.surface_properties.color_mode.findData("zebra"))
-    assert window.doc.object(object_id).display.color_mode == "zebra" and window.undo.undoText() == "Colour by zebra stripes"
+    assert window.doc.object(object_id).display.color_mode == "zebra"
+    assert window.undo.undoText() == "Colour by zebra stripes"
     view = window.scene.views[object_id]
     u, v = view.params
     normals = window.doc.object(object_id).surface.normals(u, v).reshape(-1, 3)

@@ -213,3 +213,19 @@ def test_mesh_export_reports_progress_and_can_be_cancelled(tmp_path: Path) -> No
     with pytest.raises(ExportCancelled, match=r"cut\.ply: export cancelled; nothing was written"):
         export_design(design, tmp_path / "cut.ply", tolerance=1e-3, progress=cancel_at_third)
     assert len(seen) == 3 and sorted(p.name for p in tmp_path.iterdir()) == ["all.ply"]
+
+
+def test_import_never_overwrites_a_file_without_force_and_version_is_printed(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 21 polish 24."""
+    src = str(ROOT / "resources" / "examples" / "weight-five.json")
+    assert main(["export", src, str(tmp_path / "w.dxf")]) == 0
+    target = tmp_path / "w.json"
+    target.write_text("mine")
+    assert main(["import", str(tmp_path / "w.dxf"), str(target)]) == 2
+    assert "exists; add --force" in capsys.readouterr().err and target.read_text() == "mine"
+    assert main(["import", str(tmp_path / "w.dxf"), str(target), "--force"]) == 0
+    assert target.read_text() != "mine"
+    capsys.readouterr()
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.startswith("knotwork ")
