@@ -39,6 +39,9 @@ def operation_specs(ops: Operations) -> list[ActionSpec]:
             suffix = f".{'uv'[axis]}" if kind == "surface" else ""
             specs.append(ActionSpec(f"{kind}.{key}{suffix}", menu, text.format(d=""), run,
                                     tip=tip.format(d=words), enabled_when=rule, section=section))
+    specs.append(ActionSpec("curve.explode", "Curve", "Explode into Bé&zier Segments", ops.explode,
+                            tip="The curve's Bézier segments (A5.6) as separate objects, each its own colour",
+                            enabled_when=CURVE, section="pieces"))
     specs.append(ActionSpec("curve.tolerance", "Curve", "Set &Tolerance…", ops.ask_tolerance,
                             tip="Largest deviation a knot removal or degree reduction may cause",
                             enabled_when=ALWAYS, section="settings"))

@@ -18,12 +18,13 @@ from PyQt6.QtCore import QObject
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QMessageBox, QWidget
 
-from core import SplineError, bezier_form, elevate_degree, insert_knot, reduce_degree, remove_knot, reverse, split
-from core.design.model import DesignObject
+from core import (SplineError, bezier_form, elevate_degree, insert_knot, reduce_degree, remove_knot, reverse, split,
+                  to_bezier)
+from core.design.model import PALETTE, DesignObject, with_display
 from core.geometry.direction import Direction
 
 from app.messages import beside_the_view
-from app.model.commands import AddObject, ReplaceObject
+from app.model.commands import AddObject, RemoveObject, ReplaceObject
 from app.model.document import Document
 
 from .dialogs import ask_item, ask_knot, ask_number, ask_parameter
@@ -209,6 +210,28 @@ class Operations(QObject):
             spans = len(np.unique(direction.knots[direction.degree:direction.stored_count + 1])) - 1
             pieces = max(1, spans)
             self._replace(object_id, obj, result, f"Bézier form{in_direction(obj, axis)}: {pieces} segments")
+
+    def explode(self, axis: int = 0) -> None:
+        """The curve's Bézier segments (A5.6) as separate objects, each its own palette colour,
+        replacing the curve: one undo step."""
+        selected = self._selected(axis)
+        if selected is None or axis != 0 or len(selected[1].directions) != 1:
+            return
+        object_id, obj = selected
+        pieces = self._run("Explode into Bézier Segments", lambda: to_bezier(geometry(obj)))
+        if not pieces:
+            return
+        text = f"Explode {obj.name} into {len(pieces)} Bézier segments"
+        index = self.doc.index_of(object_id)
+        self.undo.beginMacro(text)
+        self.undo.push(RemoveObject(self.doc, object_id))
+        for k, piece in enumerate(pieces):
+            colour = PALETTE[(index + k) % len(PALETTE)]
+            segment = replace(with_display(obj.with_geometry(piece), color=colour),
+                              name=self.doc.unique_name(f"{obj.name} {k + 1}"))
+            self.undo.push(AddObject(self.doc, segment, text, index + k))
+        self.undo.endMacro()
+        self.notify(text)
 
     def reverse(self, axis: int = 0) -> None:
         selected = self._selected(axis)

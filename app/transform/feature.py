@@ -14,6 +14,7 @@ from .apply import apply_matrix, has_targets, selection_centre
 from .panel import MODES, Request, TransformPanel
 
 TRANSFORMABLE = Rule("selected objects or points", has_targets)
+TEXTS = {"Move": "&Move…", "Rotate": "&Rotate…", "Scale": "&Scale…", "Mirror": "M&irror…"}
 KEYS = {"Move": "Ctrl+Alt+M", "Rotate": "Ctrl+Alt+R", "Scale": "Ctrl+Alt+S", "Mirror": "Ctrl+Alt+I"}
 TIPS = {"Move": "Move the selected objects or points by a typed offset",
         "Rotate": "Rotate the selection about an axis through the pivot by a typed angle",
@@ -51,7 +52,7 @@ class TransformTool:
 
 def build(ctx: EditorContext) -> tuple[Feature, TransformTool]:
     tool = TransformTool(ctx)
-    specs = [ActionSpec(f"edit.transform.{mode.lower()}", "Edit/Transform", f"&{mode}…",
+    specs = [ActionSpec(f"edit.transform.{mode.lower()}", "Edit/Transform", TEXTS[mode],
                         lambda m=mode: tool.show(m), KEYS[mode], TIPS[mode], TRANSFORMABLE, section="transform")
              for mode in MODES]
     return Feature(actions=specs, docks=[DockSpec(tool.dock, Qt.DockWidgetArea.RightDockWidgetArea, hidden=True)]), tool

@@ -217,3 +217,20 @@ def test_surface_knot_work_in_u_and_v_is_one_step_each(harness: Harness) -> None
     harness.trigger("surface.reduce.u")
     assert harness.doc.selected_object().surface.directions[0].degree == surface.directions[0].degree
     assert harness.undo.count() == 4
+
+
+def test_explode_makes_one_object_per_bezier_segment_in_one_step(harness: Harness) -> None:
+    """Issue 21 polish 15: the segments as separate objects, each its own colour."""
+    before = harness.curve
+    harness.trigger("curve.explode")
+    ids = harness.doc.ids()
+    assert len(ids) == 4 and harness.undo.count() == 1
+    pieces = [harness.doc.object(i) for i in ids]
+    assert len({p.display.color for p in pieces}) == 4
+    for piece in pieces:
+        low, high = piece.curve.domain
+        u = np.linspace(low, high, 21)
+        assert piece.curve.degree == 3 and piece.curve.control_points.shape[0] == 4
+        np.testing.assert_allclose(piece.curve.evaluate(u), before.evaluate(u), atol=1e-12)
+    harness.undo.undo()
+    assert len(harness.doc.ids()) == 1 and harness.curve == before
