@@ -135,6 +135,7 @@ def test_the_editor_started_on_a_missing_file_starts_a_design_that_saves_there(q
 
     monkeypatch.setattr("app.main_window.QSettings", lambda *a: QSettings(str(tmp_path / "s.ini"),
                                                                           QSettings.Format.IniFormat))
+    monkeypatch.setattr("app.files.recovery.default_folder", lambda: tmp_path / "recovery")   # no real offers
     target = tmp_path / "new.json"
     window = main.build_editor(str(target))
     qtbot.addWidget(window)
@@ -148,6 +149,7 @@ def test_the_editor_started_on_a_bad_file_shows_why_in_the_window(qtbot, tmp_pat
 
     monkeypatch.setattr("app.main_window.QSettings", lambda *a: QSettings(str(tmp_path / "s.ini"),
                                                                           QSettings.Format.IniFormat))
+    monkeypatch.setattr("app.files.recovery.default_folder", lambda: tmp_path / "recovery")   # no real offers
     bad = tmp_path / "bad.json"
     bad.write_text("{ not json")
     window = main.build_editor(str(bad))
