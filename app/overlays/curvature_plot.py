@@ -15,7 +15,7 @@ import pyqtgraph as pg
 from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
-from core.analysis.differential import curvature
+from core.analysis.differential import curvature, signed_curvature
 from core.analysis.arclength import arc_length
 from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject
@@ -41,14 +41,15 @@ def curvature_samples(curve: BSplineCurve, budget: int = SAMPLE_BUDGET) -> tuple
     return t, curvature(curve, t)
 
 
-def knot_lines(curve: BSplineCurve, top: float) -> tuple[np.ndarray, np.ndarray]:
-    """Vertical segments from 0 to ``top`` at the breakpoints, as pairs for ``connect="pairs"``."""
+def knot_lines(curve: BSplineCurve, top: float, bottom: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Vertical segments from ``bottom`` to ``top`` at the breakpoints, as pairs for ``connect="pairs"``."""
     breaks = breakpoint_parameters(curve.direction)
-    return np.repeat(breaks, 2), np.tile([0.0, top], breaks.size)
+    return np.repeat(breaks, 2), np.tile([bottom, top], breaks.size)
 
 
 class CurvaturePlot(LazyRedraw, QWidget):
-    """κ(t) of the document's selected curve; ``t`` and ``kappa`` are the values plotted."""
+    """κ(t) of the document's selected curve: ``t`` and ``kappa`` (|κ|); ``plotted`` is what is
+    plotted, the signed curvature of a curve in the XY plane."""
 
     def __init__(self, doc: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
@@ -67,6 +68,7 @@ class CurvaturePlot(LazyRedraw, QWidget):
         self.knot_marks = pg.PlotCurveItem(connect="pairs", pen=KNOT_PEN)
         self.plot.addItem(self.knot_marks)
         self.t, self.kappa = np.zeros(0), np.zeros(0)
+        self.plotted = self.kappa
         self._shown_id: int | None = None
         self._length_timer = QTimer(self)
         self._length_timer.setSingleShot(True)
@@ -94,6 +96,7 @@ class CurvaturePlot(LazyRedraw, QWidget):
         self._shown_id = self.doc.selected_id
         if not isinstance(obj, CurveObject):
             self.t, self.kappa = np.zeros(0), np.zeros(0)
+            self.plotted = self.kappa
             self.graph.setData([], [])
             self.knot_marks.setData([], [])
             self.caption.setText("Curvature: select a curve")
@@ -101,11 +104,16 @@ class CurvaturePlot(LazyRedraw, QWidget):
         curve = obj.curve
         self.t, self.kappa = curvature_samples(curve)
         top = float(self.kappa.max()) if self.kappa.size else 0.0
-        self.graph.setData(self.t, self.kappa)
-        self.knot_marks.setData(*knot_lines(curve, 1.05 * top if top > 0 else 1.0))
+        planar = curve.dimension == 2 or not np.any(curve.control_points[:, 2] - curve.control_points[0, 2])
+        # a curve in the XY plane turns left (κ > 0) or right (κ < 0): its inflections show as zeros
+        self.plotted = signed_curvature(curve, self.t) if planar else self.kappa
+        self.graph.setData(self.t, self.plotted)
+        low = float(min(0.0, self.plotted.min())) if self.plotted.size else 0.0
+        self.knot_marks.setData(*knot_lines(curve, 1.05 * top if top > 0 else 1.0, 1.05 * low))
         peak = int(np.argmax(self.kappa))
-        self._peak_text = f"largest κ {top:.4g} at t = {self.t[peak]:.4g}"
-        self.caption.setText(f"κ(t) of '{obj.name}': {self._peak_text}")
+        self._peak_text = f"largest |κ| {top:.4g} at t = {self.t[peak]:.4g}"
+        what = "signed κ(t) (> 0 turns left)" if planar else "κ(t)"
+        self.caption.setText(f"{what} of '{obj.name}': {self._peak_text}")
         self._length_timer.start()
 
     def _show_length(self) -> None:

@@ -182,14 +182,17 @@ def test_surface_support_outlines_the_patch_rectangle(window, overlays) -> None:
 # ------------------------------------------------------------------ curvature graph
 def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_selection(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     from app.overlays.curvature_plot import CurvaturePlot
-    from core.analysis.differential import curvature
+    from core.analysis.differential import curvature, signed_curvature
     from core.construct.conics import circle
 
     plot = CurvaturePlot(window.doc)
     qtbot.addWidget(plot)
     curve = window.doc.object(window.doc.selected_id).curve
     t, kappa = plot.graph.getData()
-    np.testing.assert_allclose(kappa, curvature(curve, t), rtol=1e-12, atol=1e-15)
+    # the seven-point cubic lies in the XY plane: its curvature is plotted signed (issue 21 polish 20)
+    np.testing.assert_allclose(kappa, signed_curvature(curve, t), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(np.abs(kappa), curvature(curve, t), rtol=1e-12, atol=1e-15)
+    assert kappa.min() < 0 < kappa.max()                        # it turns both ways
     assert set(np.unique(curve.knots)) <= set(t)                # every breakpoint is a sample
     assert t[0] == curve.domain[0] and t[-1] == curve.domain[1] and np.all(np.diff(t) > 0)
     marks_x, _ = plot.knot_marks.getData()
@@ -198,7 +201,7 @@ def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_select
     window.doc.set_object(object_id, with_point(window.doc.object(object_id), 2, [2.0, -5.0, 0.0]))
     qtbot.waitUntil(lambda: not plot._pending)
     moved = window.doc.object(object_id).curve
-    np.testing.assert_allclose(plot.graph.getData()[1], curvature(moved, t), rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(plot.graph.getData()[1], signed_curvature(moved, t), rtol=1e-12, atol=1e-15)
     shown = plot.graph.getData()[1].copy()
     calls: list[int] = []
     plot.refresh = lambda: calls.append(1)                     # type: ignore[method-assign]
