@@ -83,16 +83,35 @@ def step_design() -> Any:
     return Design(tuple(objects))
 
 
+def _silenced_stdout() -> Any:
+    """OCCT's writers print transfer statistics on the C stdout: send fd 1 to /dev/null, return a copy."""
+    import os
+
+    sys.stdout.flush()
+    saved = os.dup(1)
+    null = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(null, 1)
+    os.close(null)
+    return saved
+
+
 def step_main() -> None:
     try:
         import OCP  # noqa: F401
     except ImportError:
         print("STEP: OCP (cadquery-ocp-novtk) not installed, skipped")
         return
+    import os
+    import subprocess
+
     from core.exchange import export_design, import_design
+    from core.exchange.occt_reader import import_occt
+    from core.exchange.occt_worker import METHODS, start_method
 
     design = step_design()
-    print(f"\n{'100 objects':40s} {'export':>8s} {'import':>8s}")
+    out = os.fdopen(_silenced_stdout(), "w", buffering=1)
+    out.write(f"\nload average {os.getloadavg()[0]:.2f}; worker started by {start_method()} (default here)\n")
+    out.write(f"{'100 objects':40s} {'export':>8s} {'import':>8s}\n")
     with tempfile.TemporaryDirectory() as folder:
         for suffix in (".step", ".igs", ".3dm"):
             path = Path(folder) / f"d{suffix}"
@@ -100,13 +119,29 @@ def step_main() -> None:
             try:
                 export_design(design, path)
             except Exception as exc:          # a peer library missing: say so, keep going
-                print(f"{suffix:40s} skipped: {exc}")
+                out.write(f"{suffix:40s} skipped: {exc}\n")
                 continue
             middle = time.perf_counter()
             back, skipped = import_design(path)
             end = time.perf_counter()
             assert len(back.objects) == 100, skipped
-            print(f"{suffix:40s} {middle - start:7.2f}s {end - middle:7.2f}s  ({path.stat().st_size / 2**20:.1f} MB)")
+            size = path.stat().st_size / 2**20
+            out.write(f"{suffix:40s} {middle - start:7.2f}s {end - middle:7.2f}s  ({size:.1f} MB)\n")
+            if suffix == ".3dm":
+                continue
+            for method in METHODS:             # spawn: a fresh Python imports OCP for each read (the old worker)
+                start = time.perf_counter()
+                back, _ = import_occt(path, suffix.strip(".").replace("igs", "iges"), method=method)
+                out.write(f"{'  import, worker by ' + method:40s} {'':8s} {time.perf_counter() - start:7.2f}s\n")
+            for method in ("fork", "spawn"):   # the whole command, interpreter start and OCP import included
+                env = dict(os.environ, KNOTWORK_OCCT_WORKER=method,
+                           PYTHONPATH=str(Path(__file__).resolve().parents[1]))
+                start = time.perf_counter()
+                subprocess.run([sys.executable, "-m", "app.cli", "import", str(path), str(Path(folder) / "b.json")],
+                               env=env, check=True, stdout=subprocess.DEVNULL)
+                label = "  knotwork import, worker by " + method
+                out.write(f"{label:40s} {'':8s} {time.perf_counter() - start:7.2f}s\n")
+    out.write(f"load average {os.getloadavg()[0]:.2f}\n")
 
 
 if __name__ == "__main__":

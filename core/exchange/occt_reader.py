@@ -1,10 +1,11 @@
 """Reading STEP and IGES files in a worker process, and the design made of what it read.
 
 OCCT's readers are C++: a hostile file may crash the process or never end. The file is read in a
-child Python (``python -c``, no fork of the editor) under a time limit and a memory limit; the
-child writes the plain data (:class:`core.exchange.occt_document.Reading`, numpy arrays) to a
-temporary pickle file. A child that crashes, overruns or fails ends in one :class:`ExchangeError`
-line, and the editor stays up.
+worker process under a time limit and a memory limit (:mod:`core.exchange.occt_worker`: forked
+from an OCP-loaded caller on the single-threaded command line, from a fork server in the editor);
+the worker hands back plain data (:class:`core.exchange.occt_document.Reading`, numpy arrays). A
+worker that crashes, overruns or fails ends in one :class:`ExchangeError` line, and the editor
+stays up.
 
 Every imported object then passes the checks of a design file (:func:`core.design.io.design_from_dict`:
 the engine's rules and :mod:`core.design.limits`); an object that fails is listed as skipped with
@@ -13,11 +14,8 @@ listed too, as ``"<name> (trimming)"`` beside the skipped objects.
 """
 from __future__ import annotations
 
-import os
-import pickle
-import subprocess
+import importlib.util
 import sys
-import tempfile
 from pathlib import Path
 from typing import Any
 
@@ -27,13 +25,11 @@ from core.design.model import PALETTE, CurveDisplay, CurveObject, Design, Design
 from core.errors import SplineError
 from .common import ExchangeError, ImportResult
 from .occt_knots import CurveData, curve_from_data, surface_from_data
+from .occt_worker import run_in_worker
 
 TIME_LIMIT_S = 60.0
 MEMORY_LIMIT = 8 * 2**30
 FORMATS = {"step": "STEP", "iges": "IGES"}
-
-_CHILD = ("import sys; from core.exchange.occt_reader import child_main; "
-          "sys.exit(child_main(sys.argv[1], sys.argv[2], sys.argv[3]))")
 
 
 # ---------------------------------------------------------------------------- child side
@@ -62,55 +58,28 @@ def _read_document(path: str, fmt: str) -> Any:
     return doc
 
 
-def child_main(path: str, fmt: str, out: str) -> int:
-    """Worker entry: read ``path`` and pickle a Reading (or an error line) to ``out``."""
+def read_file(path: str, fmt: str) -> Any:
+    """Worker side: the Reading of ``path`` (or one ExchangeError line)."""
+    from .occt_geometry import ocp
+
+    ocp(FORMATS[fmt])                       # a broken install: the line that names the package
+    from OCP.Standard import Standard_Failure
+
+    from .occt_document import items_of_document
+
     try:
-        import resource
-
-        resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
-    except (ImportError, ValueError, OSError):
-        pass
-    try:
-        from OCP.Standard import Standard_Failure
-
-        from .occt_document import items_of_document
-
-        try:
-            result: Any = items_of_document(_read_document(path, fmt))
-        except Standard_Failure as exc:
-            result = ExchangeError(f"OpenCASCADE failed: {exc}")
-    except (ExchangeError, MemoryError) as exc:
-        result = ExchangeError(str(exc) or "out of memory")
-    with open(out, "wb") as handle:
-        pickle.dump(result, handle)
-    return 0
+        return items_of_document(_read_document(path, fmt))
+    except Standard_Failure as exc:
+        raise ExchangeError(f"OpenCASCADE failed: {exc}") from None
 
 
 # ---------------------------------------------------------------------------- parent side
-def read_in_worker(path: Path, fmt: str, time_limit: float = TIME_LIMIT_S) -> Any:
-    """The child's Reading of ``path``, or one ExchangeError line."""
-    fd, name = tempfile.mkstemp(prefix="knotwork-occt-", suffix=".pickle")
-    os.close(fd)
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+def read_in_worker(path: Path, fmt: str, time_limit: float = TIME_LIMIT_S, method: str | None = None) -> Any:
+    """The worker's Reading of ``path``, or one ExchangeError line naming the file."""
     try:
-        try:
-            proc = subprocess.run([sys.executable, "-c", _CHILD, str(path), fmt, name], env=env,
-                                  stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE,
-                                  timeout=time_limit)
-        except subprocess.TimeoutExpired as exc:
-            raise ExchangeError(f"{path}: reading the {FORMATS[fmt]} file took longer than {time_limit:g} s; "
-                                f"stopped") from exc
-        if proc.returncode != 0 or os.path.getsize(name) == 0:
-            tail = proc.stderr.decode("utf-8", "replace").strip().splitlines()
-            why = f"exit status {proc.returncode}" + (f": {tail[-1][:200]}" if tail else "")
-            raise ExchangeError(f"{path}: the {FORMATS[fmt]} reader stopped ({why})")
-        with open(name, "rb") as handle:
-            result = pickle.load(handle)
-    finally:
-        os.unlink(name)
-    if isinstance(result, ExchangeError):
-        raise ExchangeError(f"{path}: {result}")
-    return result
+        return run_in_worker(read_file, (str(path), fmt), time_limit, MEMORY_LIMIT, FORMATS[fmt], method)
+    except ExchangeError as exc:
+        raise type(exc)(f"{path}: {exc}") from None
 
 
 def _unique(name: str, used: set[str]) -> str:
@@ -148,11 +117,26 @@ def design_of_reading(reading: Any) -> ImportResult:
     return ImportResult(Design(tuple(objects)), tuple(skipped))
 
 
-def import_occt(path: Path, fmt: str, time_limit: float = TIME_LIMIT_S) -> ImportResult:
-    """Import a STEP (``fmt`` 'step') or IGES ('iges') file."""
+def check_ocp(fmt: str, path: Path) -> None:
+    """A MissingLibraryError line where OCP is not installed, without importing it here (~1.6 s
+    the caller need not spend: the worker imports it). Where it is loaded already, import it."""
     from .occt_geometry import ocp
 
-    ocp(FORMATS[fmt], path)
+    if "OCP" in sys.modules:
+        ocp(fmt, path)
+        return
+    try:
+        found = importlib.util.find_spec("OCP") is not None
+    except (ImportError, ValueError):
+        found = False
+    if not found:
+        ocp(fmt, path)
+
+
+def import_occt(path: Path, fmt: str, time_limit: float = TIME_LIMIT_S, method: str | None = None) -> ImportResult:
+    """Import a STEP (``fmt`` 'step') or IGES ('iges') file; ``method`` starts the worker
+    (:func:`core.exchange.occt_worker.start_method` by default)."""
+    check_ocp(FORMATS[fmt], path)
     if not path.is_file():
         raise ExchangeError(f"{path}: no such file")
-    return design_of_reading(read_in_worker(path, fmt, time_limit))
+    return design_of_reading(read_in_worker(path, fmt, time_limit, method))

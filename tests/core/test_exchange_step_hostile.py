@@ -3,18 +3,23 @@ ExchangeError line (the reader runs in a worker process) and the caller's proces
 from __future__ import annotations
 
 import builtins
+import os
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from core.design.io import design_to_dict
 from core.design.model import CurveObject, Design, SurfaceObject
 from core.exchange import ExchangeError, MissingLibraryError, export_design, import_design
 from core.exchange.occt_reader import import_occt
+from core.exchange.occt_worker import run_in_worker
 from core.geometry.curve import BSplineCurve
 
 pytest.importorskip("OCP")
 DATA = Path(__file__).resolve().parents[1] / "data" / "occt"
+METHODS = [m for m in ("fork", "forkserver", "spawn") if m in __import__("multiprocessing").get_all_start_methods()]
 
 
 @pytest.mark.parametrize("suffix", [".step", ".igs"])
@@ -118,19 +123,39 @@ def test_hundred_thousand_entities(tmp_path: Path) -> None:
         assert "\n" not in str(exc)
 
 
-def test_an_endless_read_is_stopped_at_the_time_limit(tmp_path: Path) -> None:
+@pytest.mark.parametrize("method", METHODS)
+def test_an_endless_read_is_stopped_at_the_time_limit(method: str) -> None:
     with pytest.raises(ExchangeError) as exc:
-        import_occt(exported_step(tmp_path), "step", time_limit=0.05)
-    assert "longer than" in one_line(exc)
+        run_in_worker(time.sleep, (60,), 0.5, 2**30, "STEP", method)
+    assert "longer than 0.5 s" in one_line(exc)
 
 
-def test_a_crashing_reader_is_one_line(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize("method", METHODS)
+def test_a_crashing_reader_is_one_line_and_this_process_stays_up(method: str) -> None:
+    with pytest.raises(ExchangeError) as exc:
+        run_in_worker(os.abort, (), 60, 2**30, "STEP", method)
+    assert "reader stopped (signal 6" in one_line(exc)
+    with pytest.raises(ExchangeError) as exc:      # a Python error in the worker: its one line, no traceback
+        run_in_worker(int, ("x",), 60, 2**30, "STEP", method)
+    assert one_line(exc) == "the reader failed: ValueError: invalid literal for int() with base 10: 'x'"
+
+
+def test_a_crash_inside_the_read_names_the_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     import core.exchange.occt_reader as reader
 
-    monkeypatch.setattr(reader, "_CHILD", "import os; os.abort()")
+    monkeypatch.setattr(reader, "read_file", lambda path, fmt: os.abort())      # a forked worker runs this
+    path = exported_step(tmp_path)
     with pytest.raises(ExchangeError) as exc:
-        import_design(exported_step(tmp_path))
-    assert "reader stopped" in one_line(exc)
+        import_occt(path, "step", method="fork")
+    assert one_line(exc).startswith(f"{path}: the STEP reader stopped (signal 6")
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_every_start_method_reads_the_same(tmp_path: Path, method: str) -> None:
+    path = exported_step(tmp_path)
+    design, skipped = import_occt(path, "step", method=method)
+    reference, _ = import_design(path)
+    assert skipped == () and design_to_dict(design) == design_to_dict(reference)
 
 
 @pytest.mark.parametrize("suffix", [".step", ".igs"])
