@@ -5,7 +5,10 @@ Run: ``.venv/bin/python benchmarks/bench_io.py``. Targets (issue 15): a valid 10
 loads in <= 3 s, any file under the 64 MB limit is accepted or refused in <= 2 s.
 Issue 24: a 100-object STEP export and import (worker process included), each timed, target < 2 s,
 beside the .3dm export and import of the same design in the same run (the peer; skipped without
-rhino3dm / OCP).
+rhino3dm / OCP), and
+the import by each way of starting the OCCT worker (``spawn``: a fresh Python imports OCP for
+each read, as the first worker did), and the whole ``knotwork import`` command; ``--before=DIR``
+adds that command run from another checkout (the code before a change) in the same run.
 """
 from __future__ import annotations
 
@@ -22,6 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from core.design.io import DesignFileError, load_design
 
+ROOT = Path(__file__).resolve().parents[1]
 N = 10**6
 RNG = np.random.default_rng(15)
 
@@ -133,13 +137,14 @@ def step_main() -> None:
                 start = time.perf_counter()
                 back, _ = import_occt(path, suffix.strip(".").replace("igs", "iges"), method=method)
                 out.write(f"{'  import, worker by ' + method:40s} {'':8s} {time.perf_counter() - start:7.2f}s\n")
-            for method in ("fork", "spawn"):   # the whole command, interpreter start and OCP import included
-                env = dict(os.environ, KNOTWORK_OCCT_WORKER=method,
-                           PYTHONPATH=str(Path(__file__).resolve().parents[1]))
+            roots = [("forkserver", ROOT)] + [("before", Path(a.split("=", 1)[1])) for a in sys.argv if
+                                              a.startswith("--before=")]
+            for label, root in roots:          # the whole command: interpreter start and OCP import included
+                env = dict(os.environ, PYTHONPATH=str(root))
                 start = time.perf_counter()
                 subprocess.run([sys.executable, "-m", "app.cli", "import", str(path), str(Path(folder) / "b.json")],
-                               env=env, check=True, stdout=subprocess.DEVNULL)
-                label = "  knotwork import, worker by " + method
+                               env=env, check=True, stdout=subprocess.DEVNULL, cwd=root)
+                label = f"  knotwork import ({label})"
                 out.write(f"{label:40s} {'':8s} {time.perf_counter() - start:7.2f}s\n")
     out.write(f"load average {os.getloadavg()[0]:.2f}\n")
 
