@@ -45,7 +45,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--size", type=_size, default=(1600, 1200), metavar="WxH")
     r.add_argument("--view", choices=("iso", "top", "front", "side"), default=None)
     r.add_argument("--transparent", action="store_true", help="transparent background")
-    e = sub.add_parser("export", help="write a design as .3dm, .dxf, .svg, .pdf or a mesh (.stl .obj .ply .gltf)")
+    e = sub.add_parser("export", help="write a design as .3dm, .dxf, .step/.stp, .igs/.iges, .svg, .pdf or a mesh "
+                       "(.stl .obj .ply .gltf)")
     e.add_argument("file", metavar="IN.json")
     e.add_argument("output", metavar="OUT.ext")
     e.add_argument("--object", default=None, metavar="NAME", help="export only this object")
@@ -55,8 +56,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="SVG, PDF: the orthographic view (default: top for flat designs, else iso)")
     e.add_argument("--polygon", action="store_true", help="SVG, PDF: draw the control polygons")
     e.add_argument("--points", action="store_true", help="SVG, PDF: draw the control points")
-    m = sub.add_parser("import", help="read the NURBS curves and surfaces of a .3dm or .dxf file into a design")
-    m.add_argument("file", metavar="IN.3dm|IN.dxf")
+    m = sub.add_parser("import", help="read the NURBS curves and surfaces of a .3dm, .dxf, .step/.stp or "
+                       ".igs/.iges file into a design")
+    m.add_argument("file", metavar="IN.3dm|IN.dxf|IN.step|IN.igs")
     m.add_argument("output", metavar="OUT.json")
     return parser
 
