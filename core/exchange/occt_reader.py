@@ -68,9 +68,13 @@ def read_file(path: str, fmt: str) -> Any:
     from .occt_document import items_of_document
 
     try:
-        return items_of_document(_read_document(path, fmt))
+        reading = items_of_document(_read_document(path, fmt))
     except Standard_Failure as exc:
         raise ExchangeError(f"OpenCASCADE failed: {exc}") from None
+    if not reading.items and not reading.skipped:
+        # OCCT drops an entity it cannot build (a decreasing knot vector, say) without a message
+        raise ExchangeError(f"OpenCASCADE translated none of the {FORMATS[fmt]} file's shapes")
+    return reading
 
 
 # ---------------------------------------------------------------------------- parent side

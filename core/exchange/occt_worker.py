@@ -23,6 +23,7 @@ extension module, and importing it takes ~1.6 s.
 """
 from __future__ import annotations
 
+import contextlib
 import faulthandler
 import importlib
 import multiprocessing
@@ -30,7 +31,7 @@ import os
 import pickle
 import sys
 import tempfile
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import Any
 
@@ -114,6 +115,25 @@ def _child(target: Callable[..., Any], args: tuple[Any, ...], out: str, log: str
         pickle.dump(result, handle)
 
 
+@contextlib.contextmanager
+def _main_hidden() -> Iterator[None]:
+    """Hide the caller's ``__main__`` while a forkserver or spawn child starts: multiprocessing
+    would re-run the caller's script (or re-import its ``-m`` module) in each child, which breaks
+    a script without an ``if __name__ == "__main__"`` guard and costs the script's imports. The
+    worker's target lives in an importable module and needs nothing from ``__main__``."""
+    main = sys.modules.get("__main__")
+    saved = {key: main.__dict__[key] for key in ("__spec__", "__file__") if main is not None and key in main.__dict__}
+    try:
+        if main is not None:
+            main.__dict__.pop("__file__", None)
+            main.__dict__["__spec__"] = None
+        yield
+    finally:
+        if main is not None:
+            main.__dict__.pop("__spec__", None)
+            main.__dict__.update(saved)
+
+
 def run_in_worker(target: Callable[..., Any], args: tuple[Any, ...], time_limit: float, memory: int,
                   what: str, method: str | None = None) -> Any:
     """``target(*args)`` computed in a worker process; an ExchangeError line (``what`` names the
@@ -127,7 +147,8 @@ def run_in_worker(target: Callable[..., Any], args: tuple[Any, ...], time_limit:
     os.close(log_fd)
     try:
         process = _context(method).Process(target=_child, args=(target, args, out, log, memory), daemon=True)
-        process.start()
+        with contextlib.nullcontext() if method == "fork" else _main_hidden():
+            process.start()
         process.join(time_limit)
         if process.is_alive():
             process.kill()

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import builtins
 import os
+import subprocess
+import sys
 import time
 from pathlib import Path
 
@@ -85,30 +87,48 @@ def test_truncated_step_and_binary_garbage(tmp_path: Path) -> None:
     one_line(exc)
 
 
-def test_nan_coordinates_and_decreasing_knots_are_refused(tmp_path: Path) -> None:
+def test_nan_coordinates_are_skipped_and_listed(tmp_path: Path) -> None:
     text = exported_step(tmp_path).read_text()
-    nan = text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(NAN,", 3)
-    (tmp_path / "nan.step").write_text(nan)
-    try:
-        design, _ = import_design(tmp_path / "nan.step")
-        assert all(np.isfinite(o.curve.control_points).all() for o in design.objects)
-    except ExchangeError as exc:
-        assert "\n" not in str(exc)
-    huge = text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(1.E300,", 6)  # past the design limits
-    (tmp_path / "huge.step").write_text(huge.replace("(1.E300,", "(", 0))
-    design, skipped = import_design(tmp_path / "huge.step") if "1.E300" in huge else (None, ())
-    assert not design.objects or all(np.abs(o.curve.control_points).max() <= 1e40 for o in design.objects)
+    (tmp_path / "nan.step").write_text(text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(NAN,", 3))
+    design, skipped = import_design(tmp_path / "nan.step")
+    assert design.objects == ()
+    assert skipped == (("c", "control_points[0]: coordinates must be finite, got [nan, nan, nan]"),)
+
+
+def test_coordinates_past_the_design_limits_are_skipped_and_listed(tmp_path: Path) -> None:
+    text = exported_step(tmp_path).read_text()
+    (tmp_path / "huge.step").write_text(text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(1.E300,", 6))
+    design, skipped = import_design(tmp_path / "huge.step")
+    assert design.objects == () and len(skipped) == 1
+    name, why = skipped[0]
+    assert name == "c" and "must be at most 1e+40" in why and "\n" not in why
+
+
+def test_a_decreasing_knot_vector_is_refused_naming_the_file(tmp_path: Path) -> None:
+    text = exported_step(tmp_path).read_text()
     knots = text[text.index("B_SPLINE_CURVE_WITH_KNOTS"):]
     start = knots.index("),(", knots.index(".F.")) + 3
-    values = knots[start:knots.index(")", start)]
+    values = knots[start:knots.index(")", start)]          # the distinct knots, 0 ... 1
     backwards = ",".join(reversed(values.split(",")))
+    assert backwards != values
     (tmp_path / "dec.step").write_text(text.replace(values, backwards))
-    try:
-        design, skipped = import_design(tmp_path / "dec.step")
-        for obj in design.objects:
-            assert np.all(np.diff(obj.curve.knots) >= 0)
-    except ExchangeError as exc:
-        assert "\n" not in str(exc)
+    with pytest.raises(ExchangeError) as exc:
+        import_design(tmp_path / "dec.step")
+    assert one_line(exc) == f"{tmp_path / 'dec.step'}: OpenCASCADE translated none of the STEP file's shapes"
+
+
+def test_a_script_without_a_main_guard_can_import(tmp_path: Path) -> None:
+    """The worker must not re-run the caller's script (multiprocessing would, for forkserver/spawn)."""
+    path = exported_step(tmp_path)
+    script = tmp_path / "script.py"
+    script.write_text("from pathlib import Path\nfrom core.exchange import import_design\n"
+                      f"design, skipped = import_design(Path({str(path)!r}))\n"
+                      "print('objects', len(design.objects), 'runs', 1)\n")
+    root = Path(__file__).resolve().parents[2]
+    proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, PYTHONPATH=str(root)))
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.count("objects 1 runs 1") == 1 and "Traceback" not in proc.stderr
 
 
 def test_hundred_thousand_entities(tmp_path: Path) -> None:
