@@ -48,15 +48,18 @@ def export_iges(design: Design, path: Path, object_name: str | None = None) -> E
     ocp("IGES", path)
     from .occt_document import document_of
 
+    from .occt_tubes import tube_surfaces
+
     objects = select_objects(design, path, object_name)
-    doc, exported, refused = document_of(objects)
+    tubes, tube_notes, deviation = tube_surfaces(objects)
+    doc, exported, refused = document_of(objects + tuple(tubes))
     if not exported:
         raise ExchangeError(f"{path}: nothing to export" + (f": {refused[0][0]!r}: {refused[0][1]}" if refused else ""))
     data = iges_bytes(doc)
     write_atomically(path, lambda tmp: tmp.write_bytes(data))
     notes = tuple(f"object {name!r}: IGES names are ASCII; OCCT writes other characters garbled"
                   for name in exported if not name.isascii())
-    return ExportReport(path, "IGES 5.3", tuple(exported), tuple(refused), notes=notes)
+    return ExportReport(path, "IGES 5.3", tuple(exported), tuple(refused), deviation, tuple(tube_notes) + notes)
 
 
 def import_iges(path: Path, time_limit: float = TIME_LIMIT_S) -> ImportResult:

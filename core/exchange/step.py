@@ -46,13 +46,16 @@ def export_step(design: Design, path: Path, object_name: str | None = None) -> E
     ocp("STEP", path)
     from .occt_document import document_of
 
+    from .occt_tubes import tube_surfaces
+
     objects = select_objects(design, path, object_name)
-    doc, exported, refused = document_of(objects)
+    tubes, tube_notes, deviation = tube_surfaces(objects)
+    doc, exported, refused = document_of(objects + tuple(tubes))
     if not exported:
         raise ExchangeError(f"{path}: nothing to export" + (f": {refused[0][0]!r}: {refused[0][1]}" if refused else ""))
     data = step_bytes(doc)
     write_atomically(path, lambda tmp: tmp.write_bytes(data))
-    return ExportReport(path, "STEP AP214", tuple(exported), tuple(refused))
+    return ExportReport(path, "STEP AP214", tuple(exported), tuple(refused), deviation, tuple(tube_notes))
 
 
 def import_step(path: Path, time_limit: float = TIME_LIMIT_S) -> ImportResult:

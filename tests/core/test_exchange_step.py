@@ -164,6 +164,10 @@ def test_step_round_trip_of_every_example(tmp_path: Path, path: Path) -> None:
     export_design(design, tmp_path / "e.step")
     back, skipped = import_design(tmp_path / "e.step")
     assert skipped == ()
+    tubes = [o.name for o in back.objects if o.name.endswith(" (tube)")]       # constant-radius tubes' surfaces
+    assert tubes == [f"{o.name} (tube)" for o in design.objects if isinstance(o, CurveObject)
+                     and o.display.tube_radius > 0 and o.display.radii is None]
+    back = Design(tuple(o for o in back.objects if o.name not in tubes))
     same_objects(flat, back, generated=False)      # given knots equal to generated ones come back generated
 
 
