@@ -13,7 +13,9 @@ extension module, and importing it takes ~1.6 s.
   ahead of it by :func:`prestart`, e.g. while the editor idles), imports OCP once
   (``set_forkserver_preload``) and forks a fresh single-threaded child for each read; a crash
   kills only that child. The caller itself need not import OCP to read (the command line does
-  not), so a read costs one OCP import per process, and none after the first.
+  not), so a read costs one OCP import per process, and none after the first. (The server's own
+  preload starts numpy's OpenBLAS thread pool, which OpenBLAS makes fork-safe with
+  ``pthread_atfork``; the server runs nothing else.)
 - ``fork``, on request only: the child is a copy of the caller. It is fast where the caller has
   imported OCP, but a fork of a process with other threads (numpy's OpenBLAS pool, Qt, VTK) may
   inherit a lock one of them held, and every Knotwork process has such threads.
@@ -43,7 +45,7 @@ PRELOAD = ("OCP.Standard", "OCP.IFSelect", "OCP.Interface", "OCP.TDocStd", "OCP.
            "OCP.TCollection", "OCP.Quantity", "OCP.TopAbs", "OCP.TopExp", "OCP.TopoDS", "OCP.BRep",
            "OCP.BRepTools", "OCP.BRepBuilderAPI", "OCP.Geom", "OCP.GeomConvert", "OCP.gp", "OCP.collections",
            "OCP.STEPCAFControl", "OCP.IGESCAFControl", "core.exchange.occt_reader")
-_prestarted: list[bool] = []
+_preload_set: list[bool] = []
 
 
 def start_method() -> str:
@@ -56,16 +58,20 @@ def start_method() -> str:
 
 
 def preload() -> None:
-    """Import OCP's reader modules here, so a forked child has them (ImportError where OCP is missing)."""
-    for name in PRELOAD:
-        importlib.import_module(name)
+    """Import OCP's reader modules here, so a forked child has them (where OCP is missing, the
+    child's own import says which package to install)."""
+    try:
+        for name in PRELOAD:
+            importlib.import_module(name)
+    except ImportError:
+        pass
 
 
 def _context(method: str) -> Any:
     context = multiprocessing.get_context(method)
-    if method == "forkserver" and not _prestarted:
+    if method == "forkserver" and not _preload_set:
         context.set_forkserver_preload(list(PRELOAD))      # takes effect when the server starts
-        _prestarted.append(True)
+        _preload_set.append(True)
     return context
 
 

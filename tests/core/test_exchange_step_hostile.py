@@ -160,6 +160,14 @@ def test_a_crashing_reader_is_one_line_and_this_process_stays_up(method: str) ->
     assert one_line(exc) == "the reader failed: ValueError: invalid literal for int() with base 10: 'x'"
 
 
+def test_the_worker_runs_under_the_memory_limit() -> None:
+    # 16 GiB of address space, never touched: refused under a 1 GiB limit (a forked worker runs the lambda)
+    with pytest.raises(ExchangeError) as exc:
+        run_in_worker(lambda: np.empty(2**31).size, (), 60, 2**30, "STEP", "fork")
+    assert one_line(exc) == "out of memory"
+    assert run_in_worker(lambda: np.empty(2**20).size, (), 60, 2**30, "STEP", "fork") == 2**20
+
+
 def test_a_crash_inside_the_read_names_the_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     import core.exchange.occt_reader as reader
 
