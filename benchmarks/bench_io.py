@@ -141,6 +141,7 @@ def step_main() -> None:
                                               a.startswith("--before=")]
             for label, root in roots:          # the whole command: interpreter start and OCP import included
                 env = dict(os.environ, PYTHONPATH=str(root))
+                (Path(folder) / "b.json").unlink(missing_ok=True)
                 start = time.perf_counter()
                 subprocess.run([sys.executable, "-m", "app.cli", "import", str(path), str(Path(folder) / "b.json")],
                                env=env, check=True, stdout=subprocess.DEVNULL, cwd=root)
