@@ -3,18 +3,25 @@ ExchangeError line (the reader runs in a worker process) and the caller's proces
 from __future__ import annotations
 
 import builtins
+import os
+import subprocess
+import sys
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from core.design.io import design_to_dict
 from core.design.model import CurveObject, Design, SurfaceObject
 from core.exchange import ExchangeError, MissingLibraryError, export_design, import_design
 from core.exchange.occt_reader import import_occt
+from core.exchange.occt_worker import run_in_worker
 from core.geometry.curve import BSplineCurve
 
 pytest.importorskip("OCP")
 DATA = Path(__file__).resolve().parents[1] / "data" / "occt"
+METHODS = [m for m in ("fork", "forkserver", "spawn") if m in __import__("multiprocessing").get_all_start_methods()]
 
 
 @pytest.mark.parametrize("suffix", [".step", ".igs"])
@@ -80,30 +87,48 @@ def test_truncated_step_and_binary_garbage(tmp_path: Path) -> None:
     one_line(exc)
 
 
-def test_nan_coordinates_and_decreasing_knots_are_refused(tmp_path: Path) -> None:
+def test_nan_coordinates_are_skipped_and_listed(tmp_path: Path) -> None:
     text = exported_step(tmp_path).read_text()
-    nan = text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(NAN,", 3)
-    (tmp_path / "nan.step").write_text(nan)
-    try:
-        design, _ = import_design(tmp_path / "nan.step")
-        assert all(np.isfinite(o.curve.control_points).all() for o in design.objects)
-    except ExchangeError as exc:
-        assert "\n" not in str(exc)
-    huge = text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(1.E300,", 6)  # past the design limits
-    (tmp_path / "huge.step").write_text(huge.replace("(1.E300,", "(", 0))
-    design, skipped = import_design(tmp_path / "huge.step") if "1.E300" in huge else (None, ())
-    assert not design.objects or all(np.abs(o.curve.control_points).max() <= 1e40 for o in design.objects)
+    (tmp_path / "nan.step").write_text(text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(NAN,", 3))
+    design, skipped = import_design(tmp_path / "nan.step")
+    assert design.objects == ()
+    assert skipped == (("c", "control_points[0]: coordinates must be finite, got [nan, nan, nan]"),)
+
+
+def test_coordinates_past_the_design_limits_are_skipped_and_listed(tmp_path: Path) -> None:
+    text = exported_step(tmp_path).read_text()
+    (tmp_path / "huge.step").write_text(text.replace("CARTESIAN_POINT('',(", "CARTESIAN_POINT('',(1.E300,", 6))
+    design, skipped = import_design(tmp_path / "huge.step")
+    assert design.objects == () and len(skipped) == 1
+    name, why = skipped[0]
+    assert name == "c" and "must be at most 1e+40" in why and "\n" not in why
+
+
+def test_a_decreasing_knot_vector_is_refused_naming_the_file(tmp_path: Path) -> None:
+    text = exported_step(tmp_path).read_text()
     knots = text[text.index("B_SPLINE_CURVE_WITH_KNOTS"):]
     start = knots.index("),(", knots.index(".F.")) + 3
-    values = knots[start:knots.index(")", start)]
+    values = knots[start:knots.index(")", start)]          # the distinct knots, 0 ... 1
     backwards = ",".join(reversed(values.split(",")))
+    assert backwards != values
     (tmp_path / "dec.step").write_text(text.replace(values, backwards))
-    try:
-        design, skipped = import_design(tmp_path / "dec.step")
-        for obj in design.objects:
-            assert np.all(np.diff(obj.curve.knots) >= 0)
-    except ExchangeError as exc:
-        assert "\n" not in str(exc)
+    with pytest.raises(ExchangeError) as exc:
+        import_design(tmp_path / "dec.step")
+    assert one_line(exc) == f"{tmp_path / 'dec.step'}: OpenCASCADE translated none of the STEP file's shapes"
+
+
+def test_a_script_without_a_main_guard_can_import(tmp_path: Path) -> None:
+    """The worker must not re-run the caller's script (multiprocessing would, for forkserver/spawn)."""
+    path = exported_step(tmp_path)
+    script = tmp_path / "script.py"
+    script.write_text("from pathlib import Path\nfrom core.exchange import import_design\n"
+                      f"design, skipped = import_design(Path({str(path)!r}))\n"
+                      "print('objects', len(design.objects), 'runs', 1)\n")
+    root = Path(__file__).resolve().parents[2]
+    proc = subprocess.run([sys.executable, str(script)], capture_output=True, text=True, timeout=300,
+                          env=dict(os.environ, PYTHONPATH=str(root)))
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.count("objects 1 runs 1") == 1 and "Traceback" not in proc.stderr
 
 
 def test_hundred_thousand_entities(tmp_path: Path) -> None:
@@ -118,19 +143,47 @@ def test_hundred_thousand_entities(tmp_path: Path) -> None:
         assert "\n" not in str(exc)
 
 
-def test_an_endless_read_is_stopped_at_the_time_limit(tmp_path: Path) -> None:
+@pytest.mark.parametrize("method", METHODS)
+def test_an_endless_read_is_stopped_at_the_time_limit(method: str) -> None:
     with pytest.raises(ExchangeError) as exc:
-        import_occt(exported_step(tmp_path), "step", time_limit=0.05)
-    assert "longer than" in one_line(exc)
+        run_in_worker(time.sleep, (60,), 0.5, 2**30, "STEP", method)
+    assert "longer than 0.5 s" in one_line(exc)
 
 
-def test_a_crashing_reader_is_one_line(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+@pytest.mark.parametrize("method", METHODS)
+def test_a_crashing_reader_is_one_line_and_this_process_stays_up(method: str) -> None:
+    with pytest.raises(ExchangeError) as exc:
+        run_in_worker(os.abort, (), 60, 2**30, "STEP", method)
+    assert "reader stopped (signal 6" in one_line(exc)
+    with pytest.raises(ExchangeError) as exc:      # a Python error in the worker: its one line, no traceback
+        run_in_worker(int, ("x",), 60, 2**30, "STEP", method)
+    assert one_line(exc) == "the reader failed: ValueError: invalid literal for int() with base 10: 'x'"
+
+
+def test_the_worker_runs_under_the_memory_limit() -> None:
+    # 16 GiB of address space, never touched: refused under a 1 GiB limit (a forked worker runs the lambda)
+    with pytest.raises(ExchangeError) as exc:
+        run_in_worker(lambda: np.empty(2**31).size, (), 60, 2**30, "STEP", "fork")
+    assert one_line(exc) == "out of memory"
+    assert run_in_worker(lambda: np.empty(2**20).size, (), 60, 2**30, "STEP", "fork") == 2**20
+
+
+def test_a_crash_inside_the_read_names_the_file(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     import core.exchange.occt_reader as reader
 
-    monkeypatch.setattr(reader, "_CHILD", "import os; os.abort()")
+    monkeypatch.setattr(reader, "read_file", lambda path, fmt: os.abort())      # a forked worker runs this
+    path = exported_step(tmp_path)
     with pytest.raises(ExchangeError) as exc:
-        import_design(exported_step(tmp_path))
-    assert "reader stopped" in one_line(exc)
+        import_occt(path, "step", method="fork")
+    assert one_line(exc).startswith(f"{path}: the STEP reader stopped (signal 6")
+
+
+@pytest.mark.parametrize("method", METHODS)
+def test_every_start_method_reads_the_same(tmp_path: Path, method: str) -> None:
+    path = exported_step(tmp_path)
+    design, skipped = import_occt(path, "step", method=method)
+    reference, _ = import_design(path)
+    assert skipped == () and design_to_dict(design) == design_to_dict(reference)
 
 
 @pytest.mark.parametrize("suffix", [".step", ".igs"])
