@@ -17,7 +17,7 @@ tube keeps its cross-section area scaled like the volume), a documented approxim
 """
 from __future__ import annotations
 
-from typing import Iterable, TypeVar
+from typing import Any, Iterable, TypeVar
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -175,11 +175,11 @@ def transform(geometry: Geometry, matrix: ArrayLike) -> Geometry:
 
 def _point_mask(geometry: BSplineCurve | BSplineSurface, indices: Iterable[object]) -> NDArray[np.bool_]:
     points = _points_of(geometry)
-    mask = np.zeros(points.shape[:-1], dtype=bool)
+    mask: NDArray[np.bool_] = np.zeros(points.shape[:-1], dtype=bool)
     for index in indices:
-        key = index if isinstance(geometry, BSplineSurface) else (index,)
+        given: Any = index if isinstance(geometry, BSplineSurface) else (index,)   # iterable or not: tried below
         try:
-            key = tuple(int(k) for k in key)  # type: ignore[union-attr]
+            key = tuple(int(k) for k in given)
         except (TypeError, ValueError):
             raise PointIndexError(f"indices: {index!r} is not a control point index") from None
         if len(key) != mask.ndim or not all(0 <= k < s for k, s in zip(key, mask.shape)):

@@ -5,6 +5,7 @@ row, then their mean), knots by averaging (eq. 9.8)."""
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Literal, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -93,6 +94,17 @@ def _closed_along(values: FloatArray, degree: int, v: FloatArray) -> tuple[Float
     lines = np.moveaxis(values, 1, 0)
     solved = solve_collocation(matrix, lines.reshape(m, -1))
     return np.moveaxis(solved.reshape(lines.shape), 0, 1), knots
+
+
+@overload
+def loft(curves: Sequence[BSplineCurve], degree: int = ..., parameterization: object = ...,
+         closed: bool = ..., with_parameters: Literal[False] = ...) -> BSplineSurface: ...
+@overload
+def loft(curves: Sequence[BSplineCurve], degree: int = ..., parameterization: object = ...,
+         closed: bool = ..., *, with_parameters: Literal[True]) -> tuple[BSplineSurface, FloatArray]: ...
+@overload
+def loft(curves: Sequence[BSplineCurve], degree: int = ..., parameterization: object = ...,
+         closed: bool = ..., with_parameters: bool = ...) -> BSplineSurface | tuple[BSplineSurface, FloatArray]: ...
 
 
 def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: object = "chord_length",

@@ -148,9 +148,9 @@ def gordon(u_curves: Sequence[BSplineCurve], v_curves: Sequence[BSplineCurve],
                                 f"reparametrize them so every u curve meets v curve i at the same u")
     p_u, p_v = min(3, len(vs) - 1), min(3, len(us) - 1)
     skin_u = loft(us, p_v, parameterization=vj)
-    skin_v = transposed(loft(vs, p_u, parameterization=ui))          # type: ignore[arg-type]
+    skin_v = transposed(loft(vs, p_u, parameterization=ui))
     net, knots_u = interpolate_along(grid, 0, p_u, ui)
     net, knots_v = interpolate_along(net, 1, p_v, vj)
     tensor = BSplineSurface(net, (p_u, p_v), knots=(knots_u, knots_v))
-    return boolean_sum(skin_u, skin_v, tensor)                       # type: ignore[arg-type]
+    return boolean_sum(skin_u, skin_v, tensor)
 

@@ -16,6 +16,8 @@ closed. Surfaces are the same with ``R_ij(u, v)`` (Eq. 4.12) and the net's point
 """
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -87,7 +89,7 @@ def minimal_change(rows: FloatArray, residual: FloatArray) -> FloatArray:
     if miss > 1e-9 * max(1.0, float(np.abs(residual).max(initial=0.0))):
         raise ConstraintError(f"targets: the constraints contradict each other (they miss by {miss:.3g}); "
                               "two targets at one parameter, or more targets than the span has points")
-    return change
+    return cast(FloatArray, change)         # lstsq of float64 arrays is float64
 
 
 def move_curve_points(curve: BSplineCurve, params: ArrayLike, targets: ArrayLike) -> BSplineCurve:

@@ -49,7 +49,7 @@ class ExportReport:
         return out + [f"{self.path}: {note}" for note in self.notes]
 
 
-class ImportResult(tuple):  # type: ignore[type-arg]
+class ImportResult(tuple):
     """An imported design and the objects of the file that were not imported (name, reason);
     it unpacks as ``design, skipped``. ``notes`` lists what the import mended or ignored (a name
     shortened or made unique, a domain rescaled, metadata that did not validate, the reader's
@@ -65,11 +65,11 @@ class ImportResult(tuple):  # type: ignore[type-arg]
 
     @property
     def design(self) -> Design:
-        return self[0]  # type: ignore[no-any-return]
+        return self[0]
 
     @property
     def skipped(self) -> tuple[tuple[str, str], ...]:
-        return self[1]  # type: ignore[no-any-return]
+        return self[1]
 
     @property
     def notes(self) -> tuple[str, ...]:

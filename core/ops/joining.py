@@ -11,6 +11,7 @@ A5.6's idea) and joins it on, removing the joint knot again as far as that is ex
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Literal, overload
 
 import numpy as np
 from numpy.typing import NDArray
@@ -65,6 +66,17 @@ def _oriented(curves: list[BSplineCurve], tolerance: float) -> list[BSplineCurve
     return out
 
 
+@overload
+def join(curves: Sequence[BSplineCurve], tolerance: float = ...,
+         with_parameters: Literal[False] = ...) -> BSplineCurve: ...
+@overload
+def join(curves: Sequence[BSplineCurve], tolerance: float = ..., *,
+         with_parameters: Literal[True]) -> tuple[BSplineCurve, FloatArray]: ...
+@overload
+def join(curves: Sequence[BSplineCurve], tolerance: float = ...,
+         with_parameters: bool = ...) -> BSplineCurve | tuple[BSplineCurve, FloatArray]: ...
+
+
 def join(curves: Sequence[BSplineCurve], tolerance: float = 1e-9,
          with_parameters: bool = False) -> BSplineCurve | tuple[BSplineCurve, FloatArray]:
     """One clamped curve on [0, 1] made of ``curves`` that meet end to end (in the given order,
@@ -88,7 +100,9 @@ def join(curves: Sequence[BSplineCurve], tolerance: float = 1e-9,
     lengths = np.where(lengths > 0, lengths, 1.0)
     breaks = np.concatenate([[0.0], np.cumsum(lengths) / lengths.sum()])
     breaks[-1] = 1.0
-    points, weights, knots = [], [], [np.zeros(p + 1)]
+    points: list[FloatArray] = []
+    weights: list[FloatArray] = []
+    knots = [np.zeros(p + 1)]
     for k, c in enumerate(pieces):
         w = c.weights
         pts = c.control_points
