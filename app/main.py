@@ -13,6 +13,7 @@ from core.design.resources import resource
 EXAMPLES = resource("examples")
 
 if TYPE_CHECKING:
+    from PyQt6.QtCore import QCoreApplication
     from PyQt6.QtWidgets import QApplication
 
     from .main_window import MainWindow
@@ -32,7 +33,7 @@ def application() -> "QApplication":
     """The one QApplication (made on first use and kept: PyQt deletes an unreferenced one)."""
     from PyQt6.QtWidgets import QApplication
 
-    app = QApplication.instance()
+    app: QCoreApplication | None = QApplication.instance()
     if app is None:
         _KEPT.append(QApplication(sys.argv[:1]))
         app = _KEPT[-1]

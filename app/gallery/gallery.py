@@ -115,7 +115,7 @@ class ExamplesGallery(QDialog):
         layout.addWidget(self.description)
         layout.addWidget(buttons)
         # four whole columns: the grid, the list's frame and spacing, and a vertical scroll bar
-        scroll = self.list.style().pixelMetric(QStyle.PixelMetric.PM_ScrollBarExtent) if self.list.style() else 16
+        scroll = style.pixelMetric(QStyle.PixelMetric.PM_ScrollBarExtent) if (style := self.list.style()) else 16
         self.resize(4 * GRID[0] + 2 * self.list.frameWidth() + scroll + 24 + 2 * layout.contentsMargins().left(),
                     3 * GRID[1] + 140)
         self._pending = list(range(len(self.entries)))

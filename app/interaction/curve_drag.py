@@ -12,11 +12,11 @@ undo step; Escape puts the curve back.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
-from core.design.model import DesignObject
+from core.design.model import CurveObject
 from core.edit.point_on import curve_point_support, move_curve_point
 from core.errors import SplineError
 from core.geometry.points import pad3
@@ -39,7 +39,7 @@ ANCHOR = "curve-drag-anchor"
 class CurveGrab:
     object_id: int
     t: float
-    start_obj: DesignObject
+    start_obj: CurveObject
     anchor: np.ndarray          # C(t) at the press (3-D)
     moved: bool = False
 
@@ -100,7 +100,7 @@ class CurveDrag:
         if hit is None:
             return False
         object_id, t = hit
-        obj = self.dragger.doc.object(object_id)
+        obj = cast(CurveObject, self.dragger.doc.object(object_id))     # curve_at finds curves only
         self.dragger.doc.select(object_id)
         anchor = pad3(obj.geometry.evaluate([t])[0])
         self.grab = CurveGrab(object_id, t, obj, anchor)
@@ -132,7 +132,7 @@ class CurveDrag:
         grab.moved = self.dragger.doc.set_object(grab.object_id, new) or grab.moved
         self._show_support(new, grab.t, target)
 
-    def _show_support(self, obj: DesignObject, t: float, at: np.ndarray) -> None:
+    def _show_support(self, obj: CurveObject, t: float, at: np.ndarray) -> None:
         support = curve_point_support(obj.geometry, t)
         self.sketch.points(SUPPORT, obj.points3d()[support], color="#ff8c00", point_size=16,
                            render_points_as_spheres=True)

@@ -24,14 +24,15 @@ SURFACE_GRID = 33
 
 def geometry_samples(obj: DesignObject) -> np.ndarray:
     """Points on the object (n, 3): a polyline along a curve, a row-major grid on a surface."""
-    geometry = obj.geometry
-    if len(obj.directions) == 1:
-        breaks = breakpoint_parameters(geometry.direction)
+    if len(obj.directions) == 1:                 # narrows obj to a CurveObject
+        curve = obj.geometry
+        breaks = breakpoint_parameters(curve.direction)
         steps = np.linspace(0.0, 1.0, PER_SPAN, endpoint=False)
         params = np.append((breaks[:-1, None] + np.diff(breaks)[:, None] * steps).ravel(), breaks[-1])
-        return pad3(geometry.evaluate(params))
-    (u0, u1), (v0, v1) = geometry.domain
-    grid = geometry.evaluate(np.linspace(u0, u1, SURFACE_GRID), np.linspace(v0, v1, SURFACE_GRID))
+        return pad3(curve.evaluate(params))
+    surface = obj.geometry
+    (u0, u1), (v0, v1) = surface.domain
+    grid = surface.evaluate(np.linspace(u0, u1, SURFACE_GRID), np.linspace(v0, v1, SURFACE_GRID))
     return grid.reshape(-1, 3)
 
 

@@ -24,7 +24,7 @@ class LayoutMemory(QObject):
         self.window, self.settings = window, settings
         self.default_geometry: QByteArray | None = None
         self.default_state: QByteArray | None = None
-        window.installEventFilter(self)
+        window.installEventFilter(self)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type the filter as Self
 
     def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:
         if watched is self.window and event is not None and event.type() == QEvent.Type.Show \

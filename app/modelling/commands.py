@@ -4,10 +4,10 @@ curve hidden: a display change), a new curve, or the first curve changed. A refu
 curves, a broken rule) changes nothing."""
 from __future__ import annotations
 
-from typing import Any, Sequence
+from typing import Any, Sequence, cast
 
 from core import BSplineCurve
-from core.design.model import CurveObject, DesignObject, SurfaceObject, with_display
+from core.design.model import CurveObject, SurfaceObject, with_display
 
 from app.editor import EditorContext
 from app.model.commands import AddObject, ReplaceObject
@@ -17,13 +17,14 @@ from .dialog import ConstructionDialog, Outcome
 from .live_preview import LivePreview
 from .surface_families import FAMILIES, Family
 
-Source = tuple[int, DesignObject]
+Source = tuple[int, CurveObject]
 
 
 def selected_curves(ctx: EditorContext) -> list[Source]:
     """The selected curves with their ids, in selection order (the current one last)."""
     doc = ctx.doc
-    return [(i, doc.object(i)) for i in doc.selected_ids if i in doc and len(doc.object(i).directions) == 1]
+    return [(i, cast(CurveObject, doc.object(i)))          # the test keeps curves only
+            for i in doc.selected_ids if i in doc and len(doc.object(i).directions) == 1]
 
 
 def sources_for(ctx: EditorContext, fewest: int, most: int | None) -> list[Source] | None:

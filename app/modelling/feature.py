@@ -3,8 +3,9 @@ menu's "Curve to curve" section, each greyed out until enough curves are selecte
 from __future__ import annotations
 
 from functools import partial
+from typing import Any, Callable
 
-from app.actions import CURVE, FOUR_CURVES, TWO_CURVES, ActionSpec
+from app.actions import CURVE, FOUR_CURVES, TWO_CURVES, ActionSpec, Rule
 from app.editor import EditorContext, Feature
 
 from .checks import CurveChecks
@@ -28,7 +29,7 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
     ]
     specs = [ActionSpec(f"surface.from.{key}", SURFACE_MENU, text, partial(s, key), tip=tip, enabled_when=rule)
              for key, text, rule, tip in surfaces]
-    curves = [
+    curves: list[tuple[str, str, Callable[[], Any], Rule, str]] = [
         ("join", "&Join", checks.join, TWO_CURVES, "Join the selected curves that meet end to end into one"),
         ("extend", "E&xtend…", partial(c, "extend"), CURVE, "Lengthen the current curve at one end"),
         ("offset", "&Offset…", partial(c, "offset"), CURVE, "A new curve at a distance from the current planar curve"),

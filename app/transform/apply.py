@@ -52,10 +52,11 @@ def selection_centre(doc: Document) -> np.ndarray:
 
 
 def _mapped_object(obj: DesignObject, matrix: np.ndarray, keys: tuple[Any, ...]) -> DesignObject:
+    geometry: Any = obj.geometry          # a curve or a surface: the maps keep the kind
     if keys:
         indices = [obj.key_of(obj.flat_of(k)) for k in keys]
-        return obj.with_geometry(transform_points(obj.geometry, indices, matrix))
-    new = obj.with_geometry(transform(obj.geometry, matrix))
+        return obj.with_geometry(transform_points(geometry, indices, matrix))
+    new = obj.with_geometry(transform(geometry, matrix))
     display = new.display
     factor = radius_scale(matrix)
     if getattr(display, "tube_radius", 0.0) and factor != 1.0:

@@ -74,7 +74,7 @@ class TransformPanel(QWidget):
     """The dock's widget. ``centre()`` gives the selection centre for the pivot; ``applied``
     carries each request the window should apply (the feature connects it)."""
 
-    applied = pyqtSignal(object)
+    applied = pyqtSignal(object, arguments=["request"])   # a Request
 
     def __init__(self, centre: Callable[[], np.ndarray]) -> None:
         super().__init__()
