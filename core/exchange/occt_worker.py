@@ -128,7 +128,8 @@ def _main_hidden() -> Iterator[None]:
     a script without an ``if __name__ == "__main__"`` guard and costs the script's imports. The
     worker's target lives in an importable module and needs nothing from ``__main__``."""
     main = sys.modules.get("__main__")
-    saved = {key: main.__dict__[key] for key in ("__spec__", "__file__") if main is not None and key in main.__dict__}
+    keys = ("__spec__", "__file__")
+    saved: dict[str, Any] = {key: main.__dict__[key] for key in keys if main is not None and key in main.__dict__}
     try:
         if main is not None:
             main.__dict__.pop("__file__", None)

@@ -7,7 +7,7 @@ from PyQt6.QtCore import Qt
 from PyQt6.QtTest import QTest
 from scipy.integrate import quad
 
-from .conftest import screen_pos
+from .conftest import screen_pos, notice
 
 
 def _pick(window, object_id: int, keys: list[int]) -> None:  # type: ignore[no-untyped-def]
@@ -24,7 +24,7 @@ def test_distance_and_angle_of_picked_points(window) -> None:  # type: ignore[no
     _pick(window, object_id, [1, 4])
     window.table.action("view.measure.distance").trigger()
     assert window.view_control.measure.last == np.sqrt(np.sum((pts[4] - pts[1]) ** 2))
-    assert window.statusBar().currentMessage().startswith("Distance")
+    assert notice(window).startswith("Distance")
     _pick(window, object_id, [0, 1, 2])
     window.table.action("view.measure.angle").trigger()
     a, b = pts[0] - pts[1], pts[2] - pts[1]
@@ -42,4 +42,4 @@ def test_curve_length_against_quadrature(window) -> None:  # type: ignore[no-unt
     speed = lambda t: float(np.linalg.norm(curve.derivatives([t], 1)[1, 0]))  # noqa: E731
     expected = sum(quad(speed, a, b, epsabs=1e-13, epsrel=1e-13)[0] for a, b in zip(knots[:-1], knots[1:]) if b > a)
     assert abs(window.view_control.measure.last - expected) < 1e-9 * expected
-    assert "Length" in window.statusBar().currentMessage()
+    assert "Length" in notice(window)

@@ -19,6 +19,8 @@ from core import BSplineCurve, closest_point, continuity, loft, reverse
 from core.design.model import CurveObject, Design
 from core.geometry.points import pad3
 
+from .conftest import notice
+
 Answer = Callable[[ConstructionDialog], None]
 
 
@@ -241,8 +243,8 @@ def test_intersect_lists_and_marks_the_points_until_the_selection_changes(window
     b = BSplineCurve(np.array([[0, 3, 0], [4, -1, 0]], float), 1)
     ids = load(window, [CurveObject("a", a), CurveObject("b", b)])
     window.table.action("curve.intersect").trigger()
-    assert "1 intersection" in window.statusBar().currentMessage()
-    assert "(1.5, 1.5, 0)" in window.statusBar().currentMessage()
+    assert "1 intersection" in notice(window)
+    assert "(1.5, 1.5, 0)" in notice(window)
     np.testing.assert_allclose(window.curve_checks.marked, [[1.5, 1.5, 0]], atol=1e-12)
     actor = window.curve_checks._sketch.actors["intersections"]
     assert actor.GetVisibility()
@@ -258,7 +260,7 @@ def test_continuity_check_reports_the_nearest_ends(window) -> None:  # type: ign
     end_a, end_b, c, level = window.curve_checks.last
     assert (end_a, end_b, level) == ("end", "end", "G0")
     assert c.g0 < 1e-15 and c.g1 == pytest.approx(np.pi / 4, abs=1e-12)
-    assert "G0 gap" in window.statusBar().currentMessage()
+    assert "G0 gap" in notice(window)
     for widget in QApplication.topLevelWidgets():
         if widget.objectName() == "continuity":
             widget.close()
