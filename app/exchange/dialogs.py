@@ -21,6 +21,21 @@ from app.files.controller import FileController
 from app.messages import Messages
 
 
+
+def start_step_reader() -> None:
+    """Start the STEP / IGES reader's worker (a fork server that imports OpenCASCADE, ~1.6 s)
+    ahead of a read, when OpenCASCADE is installed; a failure here only costs the read its head start."""
+    from importlib.util import find_spec
+
+    if find_spec("OCP") is None:
+        return
+    try:
+        from core.exchange.occt_worker import prestart
+
+        prestart()
+    except (OSError, ValueError, RuntimeError, ImportError):
+        pass
+
 class ExchangeActions:
     def __init__(self, doc: Document, undo: QUndoStack, files: FileController, messages: Messages,
                  parent: QWidget) -> None:
@@ -28,6 +43,7 @@ class ExchangeActions:
 
     # ------------------------------------------------------------------ import
     def import_dialog(self) -> None:
+        start_step_reader()                    # while the user picks a file, OCP loads in its worker
         chosen, _ = QFileDialog.getOpenFileName(self.parent, "Import curves and surfaces", self.files.folder(),
                                                 IMPORT_FILTER)
         if chosen:
