@@ -18,6 +18,7 @@ from core.errors import PointCountError, SplineError
 from core.geometry.direction import Direction
 from core.ops.insertion import periodic_knot_vector
 from core.ops.maps import user_basis
+from .loft_ends import EndConditionError, end_direction, interpolate_with_ends, row_derivatives
 from .fitting import solve_collocation, averaged_knots, data_parameters
 from core.geometry.knots import check_degree
 from core.ops.errors import DegenerateParametersError
@@ -98,17 +99,21 @@ def _closed_along(values: FloatArray, degree: int, v: FloatArray) -> tuple[Float
 
 @overload
 def loft(curves: Sequence[BSplineCurve], degree: int = ..., parameterization: object = ...,
-         closed: bool = ..., with_parameters: Literal[False] = ...) -> BSplineSurface: ...
+         closed: bool = ..., with_parameters: Literal[False] = ..., *, start: object = ..., end: object = ...,
+         magnitude: float = ...) -> BSplineSurface: ...
 @overload
 def loft(curves: Sequence[BSplineCurve], degree: int = ..., parameterization: object = ...,
-         closed: bool = ..., *, with_parameters: Literal[True]) -> tuple[BSplineSurface, FloatArray]: ...
+         closed: bool = ..., *, with_parameters: Literal[True], start: object = ..., end: object = ...,
+         magnitude: float = ...) -> tuple[BSplineSurface, FloatArray]: ...
 @overload
 def loft(curves: Sequence[BSplineCurve], degree: int = ..., parameterization: object = ...,
-         closed: bool = ..., with_parameters: bool = ...) -> BSplineSurface | tuple[BSplineSurface, FloatArray]: ...
+         closed: bool = ..., with_parameters: bool = ..., *, start: object = ..., end: object = ...,
+         magnitude: float = ...) -> BSplineSurface | tuple[BSplineSurface, FloatArray]: ...
 
 
 def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: object = "chord_length",
-         closed: bool = False, with_parameters: bool = False) -> BSplineSurface | tuple[BSplineSurface, FloatArray]:
+         closed: bool = False, with_parameters: bool = False, *, start: object = None, end: object = None,
+         magnitude: float = 1.0) -> BSplineSurface | tuple[BSplineSurface, FloatArray]:
     """Skinned surface through the section curves (The NURBS Book section 10.3): u along the
     curves, v across them. The sections are made compatible first (:mod:`.compatible`: degree
     elevation, then knot merging; exact), then corresponding control points (homogeneous when
@@ -116,13 +121,26 @@ def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: obje
     averaged over the rows (``parameterization`` = "chord_length", "centripetal", "uniform") or
     given (one value per section, plus one for the return when closed). ``S(u, v_k)`` is section
     ``k``. The v degree is at most ``len(curves) - 1``; ``closed=True`` closes the loft back to the
-    first section (periodic in v). ``with_parameters=True`` returns ``(surface, v)``."""
+    first section (periodic in v). ``with_parameters=True`` returns ``(surface, v)``.
+
+    ``start`` / ``end``: how the loft leaves its first section and arrives at its last -- None
+    (free), "normal" (normal to the planar section) or a 3-D direction -- with the tangent's
+    size scaled by ``magnitude``; ``S_v`` there is parallel to the direction for every u
+    (:mod:`.loft_ends`: end-derivative interpolation, section 9.2.2, row by row). Each condition
+    adds one control point across, so the v degree is at most ``len(curves) - 1`` plus their count."""
     from .compatible import as_3d, make_compatible
 
     if len(curves) < 2:
         raise PointCountError(f"curves: a loft needs at least 2 curves, got {len(curves)}")
     sections = [as_3d(c) for c in make_compatible(list(curves))]
-    q = min(check_degree(degree), len(curves) - 1)
+    conditions = [c for c in (start, end) if c is not None and not (isinstance(c, str) and c == "free")]
+    if closed and conditions:
+        raise EndConditionError("start / end: a closed loft has no ends; leave the end conditions out")
+    if conditions and not (np.isfinite(magnitude) and magnitude > 0):
+        raise EndConditionError(f"magnitude: the end tangents' size factor must be positive, got {magnitude!r}")
+    q = min(check_degree(degree), len(curves) - 1 + len(conditions))
+    if conditions and q < 2:
+        raise EndConditionError("degree: end conditions need degree 2 or more across the sections, got 1")
     if closed and len(curves) < 3:
         raise PointCountError(f"curves: a closed loft needs at least 3 sections, got {len(curves)}")
     pts = np.stack([c.control_points for c in sections], axis=1)
@@ -132,6 +150,13 @@ def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: obje
     homogeneous = np.concatenate([pts * weights[..., None], weights[..., None]], axis=2) if rational else pts
     if closed:
         net, v_knots = _closed_along(homogeneous, q, v)
+    elif conditions:
+        d0 = end_direction(start, pts[:, 0], pts[:, 1] - pts[:, 0], "start")
+        d1 = end_direction(end, pts[:, -1], pts[:, -1] - pts[:, -2], "end")
+        net, v_knots = interpolate_with_ends(
+            homogeneous, v, q,
+            None if d0 is None else row_derivatives(pts, weights, v, d0, "start", magnitude, rational),
+            None if d1 is None else row_derivatives(pts, weights, v, d1, "end", magnitude, rational))
     else:
         net, v_knots = interpolate_along(homogeneous, 1, q, v)
     first = sections[0]
