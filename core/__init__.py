@@ -61,6 +61,7 @@ from core.ops import (
     AxisCrossingError,
     Continuity,
     CurveNetworkError,
+    EdgeContinuity,
     FrameError,
     NoIntersectionError,
     OffsetSelfIntersectionError,
@@ -74,7 +75,9 @@ from core.ops import (
     intersect,
     join,
     match,
+    nearest_edges,
     offset,
+    surface_continuity,
 )
 
 __all__ = [
@@ -95,7 +98,7 @@ __all__ = [
     "extrude", "ruled", "revolve", "sweep", "coons", "gordon",
     "join", "extend", "offset", "blend", "match", "continuity", "Continuity", "intersect", "closest_point", "Plane",
     "ZeroLengthCurveError", "AxisCrossingError", "RailCuspError", "SelfBlendError", "OffsetSelfIntersectionError",
-    "CurveNetworkError", "NoIntersectionError", "FrameError",
+    "CurveNetworkError", "NoIntersectionError", "FrameError", "EdgeContinuity", "surface_continuity", "nearest_edges",
 ]
 
 # --- issue 22 (editing like a CAD tool): transforms, point-on drags, edit points, arithmetic,

@@ -46,7 +46,21 @@ def _loft_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
     return [Field("degree", "Degree across", 3, "The degree across the sections (at most sections - 1)", low=1, high=9),
             Field("parameterization", "Parameterization", "chord_length", "How the sections are spaced in v",
                   choices=("chord_length", "centripetal", "uniform")),
-            Field("closed", "Closed", False, "Loft back to the first section (needs at least 3)")]
+            Field("closed", "Closed", False, "Loft back to the first section (needs at least 3)"),
+            Field("start", "Start", "free", END_TIP, choices=END_CHOICES),
+            Field("start_direction", "Start direction", (0.0, 0.0, 1.0), "The start's direction: x, y, z"),
+            Field("end", "End", "free", END_TIP, choices=END_CHOICES),
+            Field("end_direction", "End direction", (0.0, 0.0, 1.0), "The end's direction: x, y, z"),
+            Field("magnitude", "End tangent size", 1.0, "Scales the end tangents (1: the chord to the next section)")]
+
+
+END_CHOICES = ("free", "normal", "direction")
+END_TIP = "free; normal to the (planar) section; or along the direction below"
+
+
+def _end(values: dict[str, Any], which: str) -> object:
+    choice = values[which]
+    return values[f"{which}_direction"] if choice == "direction" else (None if choice == "free" else choice)
 
 
 def _revolve_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
@@ -80,7 +94,8 @@ def _ruled(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSpl
 
 def _loft(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
     surface, v = loft(list(curves), values["degree"], values["parameterization"], values["closed"],
-                      with_parameters=True)
+                      with_parameters=True, start=_end(values, "start"), end=_end(values, "end"),
+                      magnitude=values["magnitude"])
     return surface, (f"degree across {surface.degree[1]}, sections at v = "
                      + ", ".join(f"{x:.4g}" for x in np.asarray(v)[:len(curves)]))
 

@@ -30,6 +30,7 @@ from .joining import extend, join
 from .offset import offset
 from .blending_curves import Continuity, blend, continuity, match
 from .intersection import closest_point, intersect
+from .surface_continuity import EdgeContinuity, nearest_edges, surface_continuity
 
 __all__ = [
     "insert_knot", "refine_knots", "remove_knot", "elevate_degree", "reduce_degree", "split",
@@ -38,5 +39,5 @@ __all__ = [
     "RepeatedPointError", "DegenerateParametersError", "IncompatibleCurvesError",
     "join", "extend", "offset", "blend", "match", "continuity", "Continuity", "intersect", "closest_point",
     "ZeroLengthCurveError", "AxisCrossingError", "RailCuspError", "SelfBlendError", "OffsetSelfIntersectionError",
-    "CurveNetworkError", "NoIntersectionError", "FrameError",
+    "CurveNetworkError", "NoIntersectionError", "FrameError", "EdgeContinuity", "surface_continuity", "nearest_edges",
 ]
