@@ -61,6 +61,7 @@ def _count(doc: Document, directions: int) -> int:
 CURVES = Rule("selected curves", lambda doc: _count(doc, 1) >= 1)
 TWO_CURVES = Rule("two selected curves", lambda doc: _count(doc, 1) >= 2)
 FOUR_CURVES = Rule("four selected curves", lambda doc: _count(doc, 1) >= 4)
+TWO_SURFACES = Rule("two selected surfaces", lambda doc: _count(doc, 2) >= 2)
 
 
 @dataclass

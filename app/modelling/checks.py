@@ -1,25 +1,29 @@
 """Curve › Curve to curve commands without options: Join (one undo step: the joined curve added,
 its pieces removed), Intersect (the points in the status line and marked in the view until the
 selection changes) and Continuity Check (the G0 / G1 / G2 deviations at the two curves' nearest
-ends, in the status line and a message)."""
+ends, in the status line, a message and an overlay in the view -- markers at the two ends and
+the figures beside them, Rhino's GCon -- until the selection changes); Surface › Continuity
+Check does the same for the nearest edges of two surfaces (G0 gap, G1 angle along the edge)."""
 from __future__ import annotations
 
 import numpy as np
 from PyQt6.QtWidgets import QMessageBox
 
-from core import SplineError, continuity, intersect, join
+from core import SplineError, continuity, intersect, join, nearest_edges, surface_continuity
 from core.design.model import CurveObject
 from core.geometry.points import pad3
+from core.ops.surface_continuity import edge_points
 
 from app.editor import EditorContext
 from app.model.commands import AddObject, RemoveObject
 from app.scene.sketch import Sketch
 
 from .commands import _geometries, sources_for
-from .curve_families import nearest_ends
+from .curve_families import end_point, nearest_ends
 from .surface_families import size
 
 MARKS = "intersections"
+ENDS_MARKS, ENDS_TEXT = "continuity-ends", "continuity-text"
 #: the relative gap two ends may have and still be joined
 JOIN_TOLERANCE = 1e-6
 
@@ -35,6 +39,8 @@ class CurveChecks:
         self.ctx = ctx
         self._sketch: Sketch | None = None
         self.marked: np.ndarray | None = None
+        #: the overlay's text while a continuity result is shown, else None
+        self.overlay_text: str | None = None
         ctx.doc.selection_changed.connect(self.unmark)
 
     def join(self) -> None:
@@ -77,18 +83,33 @@ class CurveChecks:
         listed = "; ".join(f"{format_point(p)} at s = {s:.9g}, t = {t:.9g}" for s, t, p in found)
         self.ctx.notify(f"{len(found)} intersection{'s' if len(found) > 1 else ''} of {names}: {listed}")
 
-    def mark(self, points: np.ndarray) -> None:
+    @property
+    def sketch(self) -> Sketch:
         if self._sketch is None:
             self._sketch = Sketch(self.ctx.plotter)
-        self._sketch.points(MARKS, points, color="#d6336c", point_size=16, render_points_as_spheres=True)
+        return self._sketch
+
+    def mark(self, points: np.ndarray) -> None:
+        self.sketch.points(MARKS, points, color="#d6336c", point_size=16, render_points_as_spheres=True)
         self.marked = points
         self.ctx.viewport.request_render()
 
     def unmark(self) -> None:
-        if self._sketch is not None and self.marked is not None:
+        if self._sketch is not None and (self.marked is not None or self.overlay_text is not None):
             self._sketch.points(MARKS, None)
+            self._sketch.points(ENDS_MARKS, None)
+            self._sketch.labels(ENDS_TEXT, None)
             self.ctx.viewport.request_render()
         self.marked = None
+        self.overlay_text = None
+
+    def overlay(self, ends: np.ndarray, text: str) -> None:
+        """Markers at ``ends`` (n × 3) and ``text`` beside the first, until the selection changes."""
+        self.unmark()
+        self.sketch.points(ENDS_MARKS, ends, color="#f08c00", point_size=14, render_points_as_spheres=True)
+        self.sketch.labels(ENDS_TEXT, ends[:1], [text], font_size=14, text_color="black", shape_color="#ffe8a8")
+        self.overlay_text = text
+        self.ctx.viewport.request_render()
 
     def check_continuity(self) -> None:
         sources = sources_for(self.ctx, 2, 2)
@@ -106,11 +127,35 @@ class CurveChecks:
         text = (f"{sources[0][1].name} ({end_a}) to {sources[1][1].name} ({end_b}): G0 gap {c.g0:.3g}, "
                 f"G1 angle {np.degrees(c.g1):.3g}°, G2 curvature difference {c.g2:.3g} — {level}")
         self.last = (end_a, end_b, c, level)
+        ends = np.vstack([end_point(a, end_a), end_point(b, end_b)])
+        self.overlay(ends, f"G0 gap {c.g0:.3g} / G1 {np.degrees(c.g1):.3g}° / G2 {c.g2:.3g} — {level}")
         self.ctx.notify(text)
         box = QMessageBox(QMessageBox.Icon.Information, "Continuity check", text, QMessageBox.StandardButton.Ok,
                           self.ctx.parent)
         box.setObjectName("continuity")
         box.open()
+
+    def check_surfaces(self) -> None:
+        """Surface › Continuity Check: the nearest edges of the first two selected surfaces."""
+        doc = self.ctx.doc
+        sources = [doc.object(i) for i in doc.selected_ids if i in doc and len(doc.object(i).directions) == 2][:2]
+        if len(sources) < 2:
+            self.ctx.notify("Select two surfaces first (Ctrl+click adds one)")
+            return
+        a, b = (obj.geometry for obj in sources)
+        try:
+            edge_a, edge_b = nearest_edges(a, b)
+            c = surface_continuity(a, edge_a, b, edge_b)
+        except SplineError as error:
+            self.ctx.messages.show_error("Continuity check", [str(error)])
+            return
+        scale = float(np.linalg.norm(np.ptp(np.vstack([o.points3d() for o in sources]), axis=0))) or 1.0
+        level = c.level(distance=1e-9 * scale, angle=1e-9)
+        self.last_surfaces = (edge_a, edge_b, c, level)
+        worst = edge_points(a, edge_a, np.array([c.at]))[0]
+        self.overlay(worst[None], f"G0 gap {c.g0:.3g} / G1 {np.degrees(c.g1):.3g}° — {level}")
+        self.ctx.notify(f"{sources[0].name} ({edge_a}) to {sources[1].name} ({edge_b}), {c.samples} samples along "
+                        f"the edge: G0 gap {c.g0:.3g}, G1 angle {np.degrees(c.g1):.3g}° — {level}")
 
     def reset(self) -> None:
         self.unmark()
@@ -118,3 +163,4 @@ class CurveChecks:
     def close(self) -> None:
         if self._sketch is not None:
             self._sketch.clear()
+

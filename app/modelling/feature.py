@@ -5,7 +5,7 @@ from __future__ import annotations
 from functools import partial
 from typing import Any, Callable
 
-from app.actions import CURVE, FOUR_CURVES, TWO_CURVES, ActionSpec, Rule
+from app.actions import CURVE, FOUR_CURVES, TWO_CURVES, TWO_SURFACES, ActionSpec, Rule
 from app.editor import EditorContext, Feature
 
 from .checks import CurveChecks
@@ -42,6 +42,9 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
     ]
     specs += [ActionSpec(f"curve.{key}", "Curve", text, run, tip=tip, enabled_when=rule, section=SECTION)
               for key, text, run, rule, tip in curves]
+    specs.append(ActionSpec("surface.continuity", "Surface", "Continuit&y Check", checks.check_surfaces,
+                            tip="The G0 gap and G1 angle along the nearest edges of the two selected surfaces",
+                            enabled_when=TWO_SURFACES, section="check"))
     return specs
 
 

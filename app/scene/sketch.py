@@ -25,6 +25,18 @@ class Sketch:
         self._show(name, pv.lines_from_points(np.asarray(xyz, float)) if xyz is not None and len(xyz) > 1 else None,
                    style)
 
+    def labels(self, name: str, xyz: np.ndarray | None, texts: list[str] | None = None, **style: Any) -> None:
+        """Show ``texts`` at the points ``xyz`` (n × 3), always on top, under ``name``; None hides
+        them. Made anew each time (VTK's label actor keeps its strings)."""
+        old = self.actors.pop(name, None)
+        if old is not None:
+            self.plotter.remove_actor(old, render=False)
+        if xyz is None or not len(xyz) or not texts:
+            return
+        self.actors[name] = self.plotter.add_point_labels(
+            np.asarray(xyz, float), list(texts), show_points=False, always_visible=True, shape_opacity=0.75,
+            reset_camera=False, render=False, name=f"sketch-{name}", **style)
+
     def _show(self, name: str, mesh: pv.PolyData | None, style: dict[str, Any]) -> None:
         actor = self.actors.get(name)
         if mesh is None:

@@ -1,0 +1,122 @@
+"""Issue 23's remaining editor parts, through the user's path: the Loft dialog's end conditions
+(normal to the first section, along a typed direction at the last; the result still passes
+through every section and leaves / arrives along the asked directions), the Continuity Check
+overlay (markers and the figures in the view until the selection changes), and Surface ›
+Continuity Check on two surfaces folded by a known angle."""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import pytest
+from PyQt6.QtWidgets import QApplication
+
+from app.modelling.dialog import ConstructionDialog
+from core import BSplineCurve, BSplineSurface, loft
+from core.design.model import CurveObject, Design, SurfaceObject
+from core.geometry.points import pad3
+
+from .conftest import notice
+from .test_modelling import load, ok, sections, trigger, type_into
+
+
+def sine_to(derivative: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    d = np.asarray(direction, float) / np.linalg.norm(direction)
+    return np.linalg.norm(np.cross(derivative, d), axis=-1) / np.linalg.norm(derivative, axis=-1)
+
+
+def test_loft_end_conditions_typed_into_the_dialog(window) -> None:  # type: ignore[no-untyped-def]
+    ids = load(window, sections())
+    seen: dict[str, Any] = {}
+
+    def answer(dialog: ConstructionDialog) -> None:
+        seen["free"] = window.doc.preview.surface.control_points.shape[1]
+        type_into(dialog, "start", "normal")
+        type_into(dialog, "end", "direction")
+        type_into(dialog, "end_direction", "0.3, -0.2, 1")
+        type_into(dialog, "magnitude", "0.8")
+        seen["ends"] = window.doc.preview.surface.control_points.shape[1]
+        ok(dialog)
+
+    trigger(window, "surface.from.loft", answer)
+    assert seen == {"free": 3, "ends": 5}                 # one more control point across per end condition
+    assert window.undo.count() == 1
+    surface = window.doc.selected_object().surface
+    curves = [window.doc.object(i).curve for i in ids]
+    _, v = loft(curves, 3, with_parameters=True, start="normal", end=(0.3, -0.2, 1), magnitude=0.8)
+    u = np.linspace(0, 1, 41)
+    for k, c in enumerate(curves):
+        np.testing.assert_allclose(surface.evaluate(u, [v[k]])[:, 0], c.evaluate(u), atol=1e-12)
+    sv = surface.derivatives(u, [0.0, 1.0], 1)[0, 1]
+    assert sine_to(sv[:, 0], [0, 0, 1]).max() < 1e-9 and np.all(sv[:, 0, 2] > 0)   # the sections lie in z = c
+    assert sine_to(sv[:, 1], [0.3, -0.2, 1]).max() < 1e-9
+
+
+def test_a_normal_end_on_a_section_that_is_not_planar_is_refused(window) -> None:  # type: ignore[no-untyped-def]
+    objects = sections()
+    bent = objects[0].curve
+    points = pad3(bent.control_points) + np.c_[np.zeros(6), np.zeros(6), np.linspace(0, 0.5, 6) ** 2]
+    objects[0] = CurveObject("bent", bent.with_control_points(points))
+    ids = load(window, objects)
+    seen: list[Any] = []
+
+    def answer(dialog: ConstructionDialog) -> None:
+        type_into(dialog, "start", "normal")
+        seen.append((dialog.reason.text(), dialog.ok_button.isEnabled(), window.doc.preview))
+        dialog.reject()
+
+    trigger(window, "surface.from.loft", answer)
+    reason, enabled, preview = seen[0]
+    assert "not planar" in reason and not enabled and preview is None
+    assert window.doc.ids() == ids and window.undo.count() == 0
+
+
+def _close_message() -> None:
+    for widget in QApplication.topLevelWidgets():
+        if widget.objectName() == "continuity":
+            widget.close()
+
+
+def test_continuity_overlay_shows_until_the_selection_changes(window) -> None:  # type: ignore[no-untyped-def]
+    a = BSplineCurve(np.array([[0, 0, 0], [1, 0, 0], [2, 0, 0]], float), 2)
+    b = BSplineCurve(np.array([[2.001, 0, 0], [2.501, 0.5, 0], [3.001, 1, 0]], float), 2)     # 1e-3 apart, 45° turned
+    ids = load(window, [CurveObject("a", a), CurveObject("b", b)])
+    window.table.action("curve.continuity").trigger()
+    _close_message()
+    checks = window.curve_checks
+    assert checks.overlay_text is not None and checks.overlay_text.startswith("G0 gap 0.001 / G1 45° / G2 0 — none")
+    label = checks._sketch.actors["continuity-text"]
+    marks = checks._sketch.actors["continuity-ends"]
+    assert label in window.plotter.renderer.actors.values() and marks.GetVisibility()
+    np.testing.assert_allclose(np.asarray(marks.GetMapper().GetInput().GetPoints().GetData()),
+                               [[2, 0, 0], [2.001, 0, 0]], atol=1e-12)
+    window.plotter.render()
+    window.doc.select_objects(ids[:1])
+    assert checks.overlay_text is None and not marks.GetVisibility()
+    assert "continuity-text" not in checks._sketch.actors and label not in window.plotter.renderer.actors.values()
+
+
+def _folded(angle: float) -> list[SurfaceObject]:
+    s, y = np.meshgrid(np.linspace(0, 1, 3), np.linspace(0, 1, 4), indexing="ij")
+    a = BSplineSurface(np.dstack([s, y, 0 * s]), (2, 3))
+    t, w = np.meshgrid(np.linspace(0, 1, 4), np.linspace(0, 1, 3), indexing="ij")
+    b = BSplineSurface(np.dstack([1 + w * np.cos(angle), t, w * np.sin(angle)]), (3, 2))
+    return [SurfaceObject("flat", a), SurfaceObject("folded", b)]
+
+
+@pytest.mark.parametrize("degrees", [0.0, 30.0])
+def test_surface_continuity_check_along_the_common_edge(window, degrees: float) -> None:  # type: ignore[no-untyped-def]
+    window.load_design(Design(tuple(_folded(np.radians(degrees)))))
+    ids = window.doc.ids()
+    window.doc.select_objects(ids)
+    action = window.table.action("surface.continuity")
+    assert action.isEnabled()
+    action.trigger()
+    edge_a, edge_b, c, level = window.curve_checks.last_surfaces
+    assert (edge_a, edge_b) == ("u1", "v0") and c.g0 < 1e-12
+    assert c.g1 == pytest.approx(np.radians(degrees), abs=1e-12)
+    assert level == ("G1" if degrees == 0 else "G0")
+    assert f"G1 angle {degrees:.3g}°" in notice(window)
+    assert window.curve_checks.overlay_text is not None
+    window.doc.select_objects(ids[:1])
+    assert not action.isEnabled() and window.curve_checks.overlay_text is None
