@@ -29,6 +29,7 @@ from .files import feature as files_feature
 from .fit import feature as fit_feature
 from .gallery import feature as gallery_feature
 from .transform import feature as transform_feature
+from .transform import shaping as shaping_feature
 from .view import feature as view_feature
 from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
@@ -104,6 +105,7 @@ class MainWindow(QMainWindow):
         clipboard, self.clipboard = clipboard_feature.build(ctx, self.edits.delete_selected_points)
         operations, self.operations = operations_feature.build(ctx)
         transform, self.transform_tool = transform_feature.build(ctx)
+        shaping, self.shaping = shaping_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
         modelling, self.modelling, self.curve_checks = modelling_feature.build(ctx)
         panels = self._build_panels()
@@ -112,8 +114,8 @@ class MainWindow(QMainWindow):
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         memory, self.layout_memory, self.history = memory_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, selection, clipboard, operations, transform, fit, modelling, panels, view,
-                overlays, gallery, memory, helps]
+        return [files, exchange, edit, selection, clipboard, operations, transform, shaping, fit, modelling, panels,
+                view, overlays, gallery, memory, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""

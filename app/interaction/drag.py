@@ -32,6 +32,7 @@ from app.scene.projection import axis_target, display_ray, ray_plane, view_norma
 from app.scene.quality import RenderQuality
 from .click_select import ClickSelect
 from .curve_drag import CurveDrag
+from .proportional_drag import ProportionalDrag
 from .rubber_band import RubberBand, snap_step
 
 WHEEL_FACTOR = 1.1
@@ -70,6 +71,11 @@ class PointDragger:
         #: Escape in the view with no drag to cancel (the selection feature: Select None)
         self.on_escape: Callable[[], None] = lambda: None
         self.curve_drag = CurveDrag(self)        # a press on a curve's line drags the curve (issue 22 §4)
+        self.proportional = ProportionalDrag(plotter, notify, request_render or plotter.render)
+        #: on-screen handles (edit points, the gumball) that take a press before the points do: each
+        #: has press(x, y) -> bool, move(x, y), release(), cancel() -> bool
+        self.handles: list[Any] = []
+        self.held: Any = None
         #: working plane and snaps (app.interaction.placement): (target, object, display xy) -> target
         self.adjust_target: Callable[..., np.ndarray] | None = None
         #: where the cursor's ray meets the plane a drag of an object stays in (placement), if any
@@ -121,6 +127,9 @@ class PointDragger:
         x, y = self._event_xy()
         iren = self.plotter.iren.interactor
         self.clicks.press(x, y)
+        self.held = next((h for h in self.handles if h.press(x, y)), None)
+        if self.held is not None:
+            return
         hit = self.pick(x, y)
         if hit is not None:
             self._press_on_point(*hit, shift=bool(iren.GetShiftKey()))
@@ -172,6 +181,9 @@ class PointDragger:
         if self.curve_drag.active:
             self.curve_drag.move(*self._event_xy())
             return
+        if self.held is not None:
+            self.held.move(*self._event_xy())
+            return
         if self.drag is None:
             self.style.OnMouseMove()
             if not self._panning and self.style.GetState() == 0:
@@ -201,7 +213,11 @@ class PointDragger:
             target = self._snapped(target, drag)
         offset = target - drag.start_point
         try:
-            new = current.with_points(drag.keys, drag.start_points + offset)
+            if self.proportional.enabled:      # the neighbours follow by their falloff (issue 22 §2)
+                new = self.proportional.moved(drag.start_obj, drag.keys, offset, target)
+                self.proportional.redo_step = lambda: self.move_drag_to(x, y)
+            else:
+                new = current.with_points(drag.keys, drag.start_points + offset)
         except SplineError as exc:
             self.notify(str(exc))
             return
@@ -239,6 +255,10 @@ class PointDragger:
         if self.curve_drag.active:
             self.curve_drag.release()
             return
+        if self.held is not None:
+            held, self.held = self.held, None
+            held.release()
+            return
         if self._panning:
             self.style.EndPan()
             self._panning = False
@@ -253,6 +273,7 @@ class PointDragger:
     def finish_drag(self) -> None:
         drag, self.drag = self.drag, None
         self.quality.end_interaction(at_once=True)
+        self.proportional.end()
         if drag is None or not drag.moved:
             return
         final = self.doc.object(drag.object_id)
@@ -263,8 +284,12 @@ class PointDragger:
         """Escape: put the point (or the dragged curve) back; nothing reaches the undo stack."""
         if self.curve_drag.cancel():
             return True
+        if self.held is not None:
+            held, self.held = self.held, None
+            return bool(held.cancel())
         drag, self.drag = self.drag, None
         self.quality.end_interaction(at_once=True)
+        self.proportional.end()
         if drag is None:
             return False
         self.doc.set_object(drag.object_id, drag.start_obj)

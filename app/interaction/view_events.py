@@ -74,6 +74,9 @@ class ViewEvents(QObject):
             return True
         steps = 1 if delta > 0 else -1
         x, y = self._display_xy(event)
+        alt = bool(event.modifiers() & Qt.KeyboardModifier.AltModifier)
+        if self.dragger.proportional.wheel(steps, self.dragger.drag is not None, alt):
+            return True                     # the proportional-editing radius (issue 22 §2)
         if event.modifiers() & Qt.KeyboardModifier.ShiftModifier:
             return self.dragger.wheel(x, y, steps)
         self.viewport.zoom_at(x, y, steps)

@@ -51,7 +51,7 @@ def selection_centre(doc: Document) -> np.ndarray:
     return 0.5 * (pts.min(axis=0) + pts.max(axis=0))
 
 
-def _mapped_object(obj: DesignObject, matrix: np.ndarray, keys: tuple[Any, ...]) -> DesignObject:
+def mapped_object(obj: DesignObject, matrix: np.ndarray, keys: tuple[Any, ...]) -> DesignObject:
     geometry: Any = obj.geometry          # a curve or a surface: the maps keep the kind
     if keys:
         indices = [obj.key_of(obj.flat_of(k)) for k in keys]
@@ -70,7 +70,7 @@ def apply_matrix(doc: Document, undo: QUndoStack, matrix: np.ndarray, text: str)
     """Map the selection by ``matrix`` as one undo step; returns how many objects changed.
     Every new object is made before anything is pushed, so a refused map changes nothing."""
     ids, keys = targets(doc)
-    changes = [(i, doc.object(i), _mapped_object(doc.object(i), matrix, keys)) for i in ids]
+    changes = [(i, doc.object(i), mapped_object(doc.object(i), matrix, keys)) for i in ids]
     if not changes:
         return 0
     if len(changes) == 1:

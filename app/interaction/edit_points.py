@@ -1,0 +1,146 @@
+"""Edit points (issue 22 §4, Rhino's EditPtOn): the points the current curve passes through, one
+per control point (at its Greville abscissa, :func:`core.edit.edit_points.edit_points`), shown as
+markers while the mode is on. A press on a marker drags that edit point: each move re-solves the
+curve from its value at the press with :func:`core.edit.edit_points.move_edit_point` (the other
+edit points stay where they are; knots, degree and weights are kept), so the edit point lands on
+the cursor's point of the drag plane (facing the camera; the working plane or a planar curve's
+own plane through the dragger's placement). The release pushes one undo step; Escape puts the
+curve back.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Callable
+
+import numpy as np
+
+from core.design.model import DesignObject
+from core.edit.edit_points import edit_points, move_edit_point
+from core.errors import SplineError
+from core.geometry.points import pad3
+
+from app.model.commands import ReplaceObject
+from app.scene.projection import display_ray, ray_plane, world_to_display
+from app.scene.sketch import Sketch
+
+if TYPE_CHECKING:
+    from .drag import PointDragger
+
+PICK_PIXELS = 9.0
+MARKERS = "edit-points"
+HELD = "edit-point-held"
+
+
+@dataclass
+class EditGrab:
+    object_id: int
+    k: int
+    start_obj: DesignObject
+    anchor: np.ndarray          # the edit point at the press (3-D)
+    moved: bool = False
+
+
+class EditPointHandles:
+    """The Edit Points mode of one view: its markers and the drag of one of them."""
+
+    def __init__(self, dragger: "PointDragger", request_render: Callable[[], None]) -> None:
+        self.dragger, self.request_render = dragger, request_render
+        self.doc = dragger.doc
+        self.sketch = Sketch(dragger.plotter)
+        self.enabled = False
+        self.grab: EditGrab | None = None
+        for signal in (self.doc.selection_changed, self.doc.geometry_changed, self.doc.display_changed,
+                       self.doc.object_removed, self.doc.reset):
+            signal.connect(lambda *_: self.refresh())
+
+    def curve(self) -> tuple[int, DesignObject] | None:
+        """(id, object) of the curve whose edit points are shown: the current object, a visible curve."""
+        object_id = self.doc.selected_id
+        if not self.enabled or object_id is None or object_id not in self.doc:
+            return None
+        obj = self.doc.object(object_id)
+        if len(obj.directions) != 1 or not obj.display.visible:
+            return None
+        return object_id, obj
+
+    def points(self) -> np.ndarray:
+        """The shown edit points (n, 3); empty when none are shown."""
+        found = self.curve()
+        return np.zeros((0, 3)) if found is None else pad3(edit_points(found[1].geometry)[1])
+
+    def set_enabled(self, on: bool) -> None:
+        self.enabled = bool(on)
+        self.refresh()
+
+    def refresh(self) -> None:
+        pts = self.points()
+        self.sketch.points(MARKERS, pts if len(pts) else None, color="#00b3b3", point_size=13,
+                           render_points_as_spheres=True)
+        self.request_render()
+
+    def hit(self, x: float, y: float) -> int | None:
+        """The index of the edit point marker under display pixel (x, y), if any."""
+        pts = self.points()
+        if not len(pts):
+            return None
+        d = np.linalg.norm(world_to_display(self.dragger.renderer, pts) - np.array([x, y], float), axis=1)
+        k = int(np.argmin(d))
+        return k if d[k] <= PICK_PIXELS else None
+
+    # ------------------------------------------------------------------ the drag (a dragger handle)
+    def press(self, x: float, y: float) -> bool:
+        k = self.hit(x, y)
+        found = self.curve()
+        if k is None or found is None:
+            return False
+        object_id, obj = found
+        self.grab = EditGrab(object_id, k, obj, self.points()[k].copy())
+        self.sketch.points(HELD, self.grab.anchor[None, :], color="#e8175d", point_size=16,
+                           render_points_as_spheres=True)
+        self.dragger.quality.begin_interaction()
+        return True
+
+    def target(self, x: float, y: float) -> np.ndarray:
+        """Where the edit point goes for the cursor at (x, y) (the dragger's plane rule and placement)."""
+        grab = self.grab
+        assert grab is not None
+        origin, direction = display_ray(self.dragger.renderer, x, y)
+        point = ray_plane(origin, direction, grab.anchor, self.dragger._drag_normal(grab.start_obj))
+        adjust: Any = self.dragger.adjust_target
+        return point if adjust is None else adjust(point, grab.start_obj, (x, y))
+
+    def move(self, x: float, y: float) -> None:
+        grab = self.grab
+        if grab is None:
+            return
+        target = self.target(x, y)
+        curve = grab.start_obj.geometry
+        try:
+            new = grab.start_obj.with_geometry(move_edit_point(curve, grab.k, target[: curve.dimension]))
+        except SplineError as exc:
+            self.dragger.notify(str(exc))
+            return
+        grab.moved = self.doc.set_object(grab.object_id, new) or grab.moved
+        self.sketch.points(HELD, pad3(np.atleast_2d(target)), color="#e8175d", point_size=16,
+                           render_points_as_spheres=True)
+
+    def _end(self) -> EditGrab | None:
+        grab, self.grab = self.grab, None
+        self.sketch.points(HELD, None)
+        self.dragger.quality.end_interaction(at_once=True)
+        return grab
+
+    def release(self) -> None:
+        grab = self._end()
+        if grab is None or not grab.moved:
+            return
+        final = self.doc.object(grab.object_id)
+        self.dragger.undo.push(ReplaceObject(self.doc, grab.object_id, grab.start_obj, final,
+                                             f"Move edit point {grab.k}"))
+
+    def cancel(self) -> bool:
+        grab = self._end()
+        if grab is None:
+            return False
+        self.doc.set_object(grab.object_id, grab.start_obj)
+        return True

@@ -1,0 +1,144 @@
+"""Edit › Proportional Editing (falloff, symmetry), Curve › Edit Points and Edit › Gumball
+(issue 22 §2 and §4): the actions that switch the view's shaping modes on and what they drive.
+
+The modes live in the interaction layer (:mod:`app.interaction.proportional_drag`,
+:mod:`app.interaction.edit_points`, :mod:`app.interaction.gumball`); this feature declares their
+actions and gives the gumball its selection: the centre of the selected objects or points, a
+preview of them moved, and the move as one undo step through :func:`core.transforms.translate`
+(by :func:`app.transform.apply.apply_matrix`).
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from PyQt6.QtGui import QAction, QActionGroup
+
+from core.design.model import DesignObject
+from core.edit.proportional import FALLOFFS
+from core.transforms import translation_matrix
+
+from app.actions import ALWAYS, ActionSpec
+from app.editor import EditorContext, Feature
+from app.interaction.edit_points import EditPointHandles
+from app.interaction.gumball import Gumball
+from app.interaction.rubber_band import snap_step
+
+from .apply import apply_matrix, has_targets, mapped_object, selection_centre, selection_points, targets
+
+FALLOFF_TIPS = {"constant": "Neighbours inside the radius move as much as the dragged point",
+                "linear": "Neighbours move less in proportion to their distance from the dragged point",
+                "smooth": "Neighbours follow with a smooth falloff (zero slope at the point and at the radius)"}
+
+
+class GumballMoves:
+    """The gumball's selection: its centre, a preview of it moved, the move as one undo step."""
+
+    def __init__(self, ctx: EditorContext) -> None:
+        self.ctx = ctx
+        self.start: list[tuple[int, DesignObject]] | None = None
+        self.keys: tuple[Any, ...] = ()
+
+    def centre(self) -> np.ndarray | None:
+        return selection_centre(self.ctx.doc) if has_targets(self.ctx.doc) else None
+
+    def step(self) -> float:
+        pts = selection_points(self.ctx.doc)
+        return float(snap_step(pts)) if len(pts) else 1.0
+
+    def preview(self, offset: np.ndarray) -> None:
+        doc = self.ctx.doc
+        if self.start is None:
+            ids, self.keys = targets(doc)
+            self.start = [(i, doc.object(i)) for i in ids]
+        matrix = translation_matrix(offset)
+        for i, obj in self.start:
+            doc.set_object(i, mapped_object(obj, matrix, self.keys))
+
+    def restore(self) -> None:
+        start, self.start = self.start, None
+        for i, obj in start or []:
+            self.ctx.doc.set_object(i, obj)
+
+    def commit(self, offset: np.ndarray) -> None:
+        self.restore()                  # then the move from the objects as they were, as one step
+        count = apply_matrix(self.ctx.doc, self.ctx.undo, translation_matrix(offset),
+                             "Gumball move by " + ", ".join(f"{v:.4g}" for v in offset))
+        self.ctx.notify(f"Moved {count} object{'s' if count != 1 else ''} by {np.round(offset, 6).tolist()}")
+
+
+class Shaping:
+    """The shaping modes of the view and their settings."""
+
+    def __init__(self, ctx: EditorContext) -> None:
+        self.ctx = ctx
+        dragger = ctx.dragger
+        self.proportional = dragger.proportional
+        self.edit_points = EditPointHandles(dragger, ctx.viewport.request_render)
+        self.moves = GumballMoves(ctx)
+        self.gumball = Gumball(dragger, ctx.viewport.request_render, self.moves.centre, self.moves.preview,
+                               self.moves.commit, self.moves.restore, self.moves.step)
+        dragger.handles.extend([self.gumball, self.edit_points])      # the gumball's arrows are on top
+        for signal in (ctx.doc.selection_changed, ctx.doc.geometry_changed, ctx.doc.reset):
+            signal.connect(lambda *_: self.gumball.refresh() if self.gumball.enabled else None)
+        self.falloff_group = QActionGroup(ctx.parent)
+        self.falloff_group.setExclusive(True)
+
+    def set_proportional(self, on: bool) -> None:
+        self.proportional.enabled = bool(on)
+        radius = self.proportional.radius
+        size = "" if radius is None else f", radius {radius:.4g}"
+        self.ctx.notify(f"Proportional editing {'on' if on else 'off'} ({self.proportional.kind}{size}; "
+                        "the wheel while dragging or Alt+wheel changes the radius)" if on else
+                        "Proportional editing off")
+
+    def set_falloff(self, kind: str) -> None:
+        self.proportional.set_kind(kind)
+        self.ctx.notify(f"Proportional falloff: {kind}")
+
+    def set_symmetry(self, axis: str, on: bool) -> None:
+        (self.proportional.symmetry.add if on else self.proportional.symmetry.discard)(axis)
+        self.ctx.notify(f"Proportional {axis.upper()} symmetry {'on' if on else 'off'}")
+
+    def set_edit_points(self, on: bool) -> None:
+        self.edit_points.set_enabled(on)
+        if on and self.edit_points.curve() is None:
+            self.ctx.notify("Edit points on: select a curve to see the points it passes through")
+        else:
+            self.ctx.notify(f"Edit points {'on' if on else 'off'}")
+
+    def set_gumball(self, on: bool) -> None:
+        self.gumball.set_enabled(on)
+        self.ctx.notify("Gumball on: drag an arrow to move the selection along it (Ctrl: in steps)" if on
+                        else "Gumball off")
+
+    def reset(self) -> None:
+        self.edit_points.refresh()
+        self.gumball.refresh()
+
+
+def build(ctx: EditorContext) -> tuple[Feature, Shaping]:
+    shaping = Shaping(ctx)
+    specs = [ActionSpec("edit.proportional", "Edit", "Pr&oportional Editing", shaping.set_proportional, "O",
+                        "A dragged control point carries its neighbours with a falloff over a radius "
+                        "(the wheel while dragging changes it)", ALWAYS, checkable=True, section="proportional")]
+    for kind in FALLOFFS:
+        action = QAction(f"&{kind.capitalize()}", ctx.parent)
+        action.setCheckable(True)
+        action.setChecked(kind == shaping.proportional.kind)
+        shaping.falloff_group.addAction(action)
+        specs.append(ActionSpec(f"edit.proportional.{kind}", "Edit/Proportional Falloff", f"&{kind.capitalize()}",
+                                lambda _on, k=kind: shaping.set_falloff(k), None, FALLOFF_TIPS[kind], ALWAYS,
+                                checkable=True, qaction=action, section="proportional"))
+    for axis in "xyz":
+        specs.append(ActionSpec(f"edit.proportional.symmetry_{axis}", "Edit/Proportional Symmetry",
+                                f"&{axis.upper()} Symmetry", lambda on, a=axis: shaping.set_symmetry(a, on), None,
+                                f"Proportional drags move the points mirrored across the world {axis.upper()} = 0 "
+                                "plane too", ALWAYS, checkable=True, section="proportional"))
+    specs.append(ActionSpec("curve.edit_points", "Curve", "&Edit Points", shaping.set_edit_points, "Ctrl+Shift+P",
+                            "Show the points the current curve passes through; drag one to re-solve the curve",
+                            ALWAYS, checkable=True, section="edit points"))
+    specs.append(ActionSpec("edit.gumball", "Edit", "&Gumball", shaping.set_gumball, "Ctrl+Shift+G",
+                            "Axis arrows at the selection's centre: drag one to move the selection along it",
+                            ALWAYS, checkable=True, section="proportional"))
+    return Feature(actions=specs, reset=shaping.reset), shaping
