@@ -49,8 +49,9 @@ class EditPointHandles:
         self.sketch = Sketch(dragger.plotter)
         self.enabled = False
         self.grab: EditGrab | None = None
-        for signal in (self.doc.selection_changed, self.doc.geometry_changed, self.doc.display_changed,
-                       self.doc.object_removed, self.doc.reset):
+        doc = self.doc
+        for signal in (doc.selection_changed, doc.geometry_changed, doc.points_moved, doc.display_changed,
+                       doc.object_removed, doc.reset):
             signal.connect(lambda *_: self.refresh())
 
     def curve(self) -> tuple[int, DesignObject] | None:

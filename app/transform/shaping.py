@@ -79,7 +79,7 @@ class Shaping:
         self.gumball = Gumball(dragger, ctx.viewport.request_render, self.moves.centre, self.moves.preview,
                                self.moves.commit, self.moves.restore, self.moves.step)
         dragger.handles.extend([self.gumball, self.edit_points])      # the gumball's arrows are on top
-        for signal in (ctx.doc.selection_changed, ctx.doc.geometry_changed, ctx.doc.reset):
+        for signal in (ctx.doc.selection_changed, ctx.doc.geometry_changed, ctx.doc.points_moved, ctx.doc.reset):
             signal.connect(lambda *_: self.gumball.refresh() if self.gumball.enabled else None)
         self.falloff_group = QActionGroup(ctx.parent)
         self.falloff_group.setExclusive(True)
