@@ -119,7 +119,7 @@ class Shaping:
 
 def build(ctx: EditorContext) -> tuple[Feature, Shaping]:
     shaping = Shaping(ctx)
-    specs = [ActionSpec("edit.proportional", "Edit", "Pr&oportional Editing", shaping.set_proportional, "O",
+    specs = [ActionSpec("edit.proportional", "Edit", "Proportional E&diting", shaping.set_proportional, "O",
                         "A dragged control point carries its neighbours with a falloff over a radius "
                         "(the wheel while dragging changes it)", ALWAYS, checkable=True, section="proportional")]
     for kind in FALLOFFS:
@@ -135,7 +135,7 @@ def build(ctx: EditorContext) -> tuple[Feature, Shaping]:
                                 f"&{axis.upper()} Symmetry", lambda on, a=axis: shaping.set_symmetry(a, on), None,
                                 f"Proportional drags move the points mirrored across the world {axis.upper()} = 0 "
                                 "plane too", ALWAYS, checkable=True, section="proportional"))
-    specs.append(ActionSpec("curve.edit_points", "Curve", "&Edit Points", shaping.set_edit_points, "Ctrl+Shift+P",
+    specs.append(ActionSpec("curve.edit_points", "Curve", "Edit Points on &Curve", shaping.set_edit_points, "Ctrl+Shift+P",
                             "Show the points the current curve passes through; drag one to re-solve the curve",
                             ALWAYS, checkable=True, section="edit points"))
     specs.append(ActionSpec("edit.gumball", "Edit", "&Gumball", shaping.set_gumball, "Ctrl+Shift+G",
