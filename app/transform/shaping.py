@@ -135,7 +135,8 @@ def build(ctx: EditorContext) -> tuple[Feature, Shaping]:
                                 f"&{axis.upper()} Symmetry", lambda on, a=axis: shaping.set_symmetry(a, on), None,
                                 f"Proportional drags move the points mirrored across the world {axis.upper()} = 0 "
                                 "plane too", ALWAYS, checkable=True, section="proportional"))
-    specs.append(ActionSpec("curve.edit_points", "Curve", "Edit Points on &Curve", shaping.set_edit_points, "Ctrl+Shift+P",
+    specs.append(ActionSpec("curve.edit_points", "Curve", "Edit Points on &Curve", shaping.set_edit_points,
+                            "Ctrl+Shift+P",
                             "Show the points the current curve passes through; drag one to re-solve the curve",
                             ALWAYS, checkable=True, section="edit points"))
     specs.append(ActionSpec("edit.gumball", "Edit", "&Gumball", shaping.set_gumball, "Ctrl+Shift+G",
