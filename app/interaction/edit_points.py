@@ -10,11 +10,11 @@ curve back.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable
+from typing import TYPE_CHECKING, Any, Callable, cast
 
 import numpy as np
 
-from core.design.model import DesignObject
+from core.design.model import CurveObject
 from core.edit.edit_points import edit_points, move_edit_point
 from core.errors import SplineError
 from core.geometry.points import pad3
@@ -35,7 +35,7 @@ HELD = "edit-point-held"
 class EditGrab:
     object_id: int
     k: int
-    start_obj: DesignObject
+    start_obj: CurveObject
     anchor: np.ndarray          # the edit point at the press (3-D)
     moved: bool = False
 
@@ -54,7 +54,7 @@ class EditPointHandles:
                        doc.object_removed, doc.reset):
             signal.connect(lambda *_: self.refresh())
 
-    def curve(self) -> tuple[int, DesignObject] | None:
+    def curve(self) -> tuple[int, CurveObject] | None:
         """(id, object) of the curve whose edit points are shown: the current object, a visible curve."""
         object_id = self.doc.selected_id
         if not self.enabled or object_id is None or object_id not in self.doc:
@@ -62,7 +62,7 @@ class EditPointHandles:
         obj = self.doc.object(object_id)
         if len(obj.directions) != 1 or not obj.display.visible:
             return None
-        return object_id, obj
+        return object_id, cast(CurveObject, obj)             # one direction: a curve
 
     def points(self) -> np.ndarray:
         """The shown edit points (n, 3); empty when none are shown."""

@@ -6,9 +6,12 @@ the figures beside them, Rhino's GCon -- until the selection changes); Surface â
 Check does the same for the nearest edges of two surfaces (G0 gap, G1 angle along the edge)."""
 from __future__ import annotations
 
+from typing import cast
+
 import numpy as np
 from PyQt6.QtWidgets import QMessageBox
 
+from core.geometry.surface import BSplineSurface
 from core import SplineError, continuity, intersect, join, nearest_edges, surface_continuity
 from core.design.model import CurveObject
 from core.geometry.points import pad3
@@ -142,7 +145,7 @@ class CurveChecks:
         if len(sources) < 2:
             self.ctx.notify("Select two surfaces first (Ctrl+click adds one)")
             return
-        a, b = (obj.geometry for obj in sources)
+        a, b = (cast(BSplineSurface, obj.geometry) for obj in sources)      # two directions: surfaces
         try:
             edge_a, edge_b = nearest_edges(a, b)
             c = surface_continuity(a, edge_a, b, edge_b)
