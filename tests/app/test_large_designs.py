@@ -38,7 +38,7 @@ def table(qtbot):  # type: ignore[no-untyped-def]
 def test_a_fill_of_ten_thousand_points_formats_only_the_cells_on_screen(table, monkeypatch) -> None:  # type: ignore[no-untyped-def]
     formatted: list[float] = []
     real = points_model.cell_text
-    monkeypatch.setattr(points_model, "cell_text", lambda value: formatted.append(value) or real(value))
+    monkeypatch.setattr(points_model, "cell_text", lambda value, *rest: formatted.append(value) or real(value, *rest))
     rows = _rows(10_000)
     table.fill(rows)
     table.grab()                                           # paints what is visible
