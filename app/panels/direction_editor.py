@@ -111,7 +111,7 @@ class DirectionEditor(QGroupBox):
             self.degree.setValue(d.degree)
             self.mode.setCurrentText(d.mode)
         self.ruler.set_knots(d.knots, d.domain, d.degree)
-        dropped = drop_open_edit(self.table, lambda row, _column: f"knots[{row}]{self.suffix}")
+        dropped = drop_open_edit(self.table, lambda row, _column: f"the knot {self._row_value(row)}{self.suffix}")
         if dropped is not None:
             self.editor.error.show_error(dropped)
         # one row per distinct knot with its multiplicity (each copy once made 0 0 0 0 rows), in
@@ -130,6 +130,11 @@ class DirectionEditor(QGroupBox):
         if shown != (self.doc.selected_id, self.axis):         # another object: start at the top
             self.table.scrollToTop()
         self._shown_id = self.doc.selected_id
+
+    def _row_value(self, row: int) -> str:
+        item = self.table.item(row, 0)
+        value = None if item is None else item.data(VALUE_ROLE)
+        return format_number(value) if isinstance(value, float) else f"in row {row + 1}"
 
     def _apply(self, text: str, edit: Callable[[DesignObject], DesignObject]) -> bool:
         ok = self.editor.apply(text, edit)

@@ -41,7 +41,7 @@ def test_a_second_run_gets_the_layout_toggles_and_folder_back(qtbot, tmp_path: P
     _dock(first, "Basis functions").hide()
     first.table.action("view.history").trigger()              # the History dock shown
     grid = first.table.action("view.grid")
-    assert not grid.isChecked()
+    assert grid.isChecked()                                   # the ground grid is on from the start
     grid.trigger()
     (tmp_path / "designs").mkdir()
     first.files.save_as(tmp_path / "designs" / "kept.json")
@@ -53,7 +53,7 @@ def test_a_second_run_gets_the_layout_toggles_and_folder_back(qtbot, tmp_path: P
     assert (second.width(), second.height()) == (1000, 700)
     assert not _dock(second, "Basis functions").isVisible()
     assert _dock(second, "History").isVisible()
-    assert second.table.action("view.grid").isChecked() and second.viewport is not None
+    assert not second.table.action("view.grid").isChecked() and second.viewport is not None   # kept off
     assert Path(second.files.folder()) == (tmp_path / "designs").resolve()
     second.undo.setClean()
 

@@ -164,13 +164,14 @@ def test_a_selection_change_in_the_same_object_while_typing_keeps_the_edit_for_i
     before = points(window, object_id)
     start_typing(table, 2, 0, "0.75")
     window.doc.select(object_id, 4)                     # as a pick in the view does
-    click_empty_view(window)
+    assert {i.row() for i in table.selectedItems()} == {4}
+    click_empty_view(window)                            # (a click on empty space clears the points, as in Rhino)
     expected = before.copy()
     expected[2, 0] = 0.75
     np.testing.assert_array_equal(points(window, object_id), expected)
     assert [window.undo.text(i) for i in range(window.undo.count())] == ["Edit x of point 2"]
     assert_table_shows_document(table, expected[:, :4])
-    assert {i.row() for i in table.selectedItems()} == {4}
+    assert {i.row() for i in table.selectedItems()} == set()
     assert not window.curve_properties.error.isVisible()
 
 
@@ -234,18 +235,18 @@ def test_a_drag_in_the_view_commits_the_edit_first(curve) -> None:  # type: igno
 
 def test_undo_while_typing_a_knot_drops_it_with_a_notice(curve) -> None:  # type: ignore[no-untyped-def]
     window, object_id = curve
-    knots = window.curve_properties.knot_table
-    press_return(start_typing(knots, 5, 0, "0.6"))       # knot 5: 0.5 -> 0.6
+    knots = window.curve_properties.knot_table           # one row per distinct knot: 0 0.25 0.5 0.75 1
+    press_return(start_typing(knots, 2, 0, "0.6"))       # knot 5: 0.5 -> 0.6
     assert window.doc.object(object_id).curve.knots[5] == 0.6
-    start_typing(knots, 4, 0, "0.3")
+    start_typing(knots, 1, 0, "0.3")
     action(window, "Undo").trigger()
     click_empty_view(window)
     assert window.doc.object(object_id).curve.knots[4] == 0.25
     assert window.doc.object(object_id).curve.knots[5] == 0.5
     assert window.undo.canRedo()
     assert knots.state() != QAbstractItemView.State.EditingState
-    assert knots.item(4, 0).text() == "0.25" and knots.item(5, 0).text() == "0.5"
-    assert "knots[4]" in window.curve_properties.error.text()
+    assert knots.item(1, 0).text() == "0.25" and knots.item(2, 0).text() == "0.5"
+    assert "the knot 0.25" in window.curve_properties.error.text()
 
 
 def test_undo_of_a_net_cell_being_typed_drops_the_edit_with_a_notice(curve) -> None:  # type: ignore[no-untyped-def]

@@ -33,6 +33,8 @@ wheres = st.floats(0.0, 1.0).map(lambda w: round(w, 4))
 def room_for(curve: BSplineCurve, value: float) -> int:
     """How many more times ``value`` may be inserted (interior: up to p)."""
     period = curve.knots[curve.degree:curve.stored_count] if curve.mode == "closed" else curve.knots
+    if curve.mode == "closed" and value == curve.domain[1]:
+        value = curve.domain[0]                 # the end of a period is its seam, the start
     return curve.degree - int(np.count_nonzero(period == value))
 
 
