@@ -7,8 +7,8 @@ from typing import Any
 
 from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtGui import QAction
-from PyQt6.QtWidgets import (QDoubleSpinBox, QFormLayout, QHBoxLayout, QLabel, QPushButton, QSlider,
-                             QSpinBox, QToolButton, QVBoxLayout, QWidget)
+from PyQt6.QtWidgets import (QDoubleSpinBox, QFormLayout, QFrame, QHBoxLayout, QLabel, QPushButton, QScrollArea,
+                             QSizePolicy, QSlider, QSpinBox, QToolButton, QVBoxLayout, QWidget)
 
 from .blending_panel import BlendingMatrixView
 from app.panels.signals import signals_blocked
@@ -16,6 +16,9 @@ from app.panels.signals import signals_blocked
 SLIDER_STEPS = 1000      # slider positions over the domain
 PLAY_INTERVAL_MS = 30    # one Play step per timer tick (about 33 frames a second)
 PLAY_STEP = 4            # slider positions per tick: the whole domain in about 7.5 s
+#: the widest texts the value label shows (``t`` in ``.4g``: at most a sign, four digits and a
+#: three-digit exponent); the label is that wide whatever it shows, so the slider never moves
+WIDEST_VALUES = ("t = -8.888e-308", "t = -0.0008888", "0.888 of the domain")
 
 
 def overlay_actions(overlays: Any, parent: Any) -> dict[str, QAction]:
@@ -48,6 +51,9 @@ class ConstructionPanel(QWidget):
         self.slider.setRange(0, SLIDER_STEPS)
         self.slider.setToolTip("The parameter t of the construction, over the curve's domain")
         self.value_label = QLabel()
+        metrics = self.value_label.fontMetrics()
+        self.value_label.setFixedWidth(max(metrics.horizontalAdvance(t) for t in WIDEST_VALUES) + 4)
+        self.value_label.setAlignment(Qt.AlignmentFlag.AlignRight | Qt.AlignmentFlag.AlignVCenter)
         self.play_button = QPushButton("Play")
         self.play_button.setCheckable(True)
         self.timer = QTimer(self)
@@ -76,25 +82,42 @@ class ConstructionPanel(QWidget):
         self._show_fraction(self.construction.fraction)
 
     def _layout(self, show_action: QAction | None, fit: QPushButton) -> None:
-        row = QHBoxLayout()
+        """Buttons, then the slider beside its fixed-width value, the comb's fields and the
+        blending text, all in a scroll area: at the default window the dock is short, and a
+        squashed field or a cut matrix is worse than a scroll bar (issue 21, minor 8)."""
+        buttons = QHBoxLayout()
         if show_action is not None:
             toggle = QToolButton()
             toggle.setDefaultAction(show_action)
-            row.addWidget(toggle)
+            buttons.addWidget(toggle)
+        buttons.addStretch(1)
+        buttons.addWidget(self.play_button)
+        row = QHBoxLayout()
         row.addWidget(self.slider, 1)
         row.addWidget(self.value_label)
-        row.addWidget(self.play_button)
         comb = QHBoxLayout()
         comb.addWidget(self.scale, 1)
         comb.addWidget(fit)
         form = QFormLayout()
+        form.setFieldGrowthPolicy(QFormLayout.FieldGrowthPolicy.AllNonFixedFieldsGrow)
         form.addRow("Comb scale", comb)
         form.addRow("Comb teeth per span", self.density)
+        self.blending.setSizePolicy(QSizePolicy.Policy.Preferred, QSizePolicy.Policy.Minimum)
+        content = QWidget()
+        inner = QVBoxLayout(content)
+        inner.addLayout(buttons)
+        inner.addLayout(row)
+        inner.addLayout(form)
+        inner.addWidget(self.blending)
+        inner.addStretch(1)
+        self.scroll = QScrollArea()
+        self.scroll.setWidget(content)
+        self.scroll.setWidgetResizable(True)
+        self.scroll.setFrameShape(QFrame.Shape.NoFrame)
+        self.scroll.setHorizontalScrollBarPolicy(Qt.ScrollBarPolicy.ScrollBarAlwaysOff)   # the text wraps
         layout = QVBoxLayout(self)
-        layout.addLayout(row)
-        layout.addLayout(form)
-        layout.addWidget(self.blending)
-        layout.addStretch(1)
+        layout.setContentsMargins(0, 0, 0, 0)
+        layout.addWidget(self.scroll)
 
     def set_playing(self, on: bool) -> None:
         with signals_blocked(self.play_button):
