@@ -46,6 +46,19 @@ from .number_field import VALUE_ROLE, ExactNumberDelegate, IntSpinBox, format_nu
 from .points_model import cell_text
 
 
+#: knot rows the table shows without scrolling (a clamped cubic with three interior knots has 5)
+KNOT_ROWS_SHOWN = 6
+
+
+def table_height(table: QTableWidget, rows: int) -> int:
+    """The height that shows the header and ``rows`` rows of ``table`` in full."""
+    header = table.horizontalHeader()
+    assert header is not None
+    vertical = table.verticalHeader()
+    assert vertical is not None
+    return header.sizeHint().height() + rows * vertical.defaultSectionSize() + 2 * table.frameWidth()
+
+
 class DirectionEditor(QGroupBox):
     def __init__(self, axis: int, name: str, editor: Editor, parent: QWidget | None = None) -> None:
         """``axis`` 0 for a curve (``name`` "") or a surface's u, 1 for its v."""
@@ -70,7 +83,7 @@ class DirectionEditor(QGroupBox):
         mult_header.setToolTip("multiplicity of the knot value")
         header.setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.table.setToolTip("The full knot vector (n + p + 1 entries); edit a value to move that knot")
-        self.table.setMaximumHeight(150)
+        self.table.setFixedHeight(table_height(self.table, KNOT_ROWS_SHOWN))
         self.table.setItemDelegateForColumn(0, ExactNumberDelegate(self.table))
         self.uniform_button = QPushButton("Uniform")
         self.uniform_button.setToolTip("Regenerate uniform knots for the current mode")

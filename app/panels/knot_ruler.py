@@ -25,6 +25,11 @@ def round_step(value: float, low: float, high: float, steps: int = CTRL_STEPS) -
 
 
 DOT_DIAMETER = 9.0
+LEVEL = 9.0            # pixels between the dots of a stack
+#: the most dots a stack draws; a higher multiplicity draws this many and "×m" beside them
+#: (a clamped degree-6 end has 7 knots: its stack once ran off the ruler's top, issue 21)
+MAX_LEVELS = 4
+RULER_HEIGHT = 70      # a full stack, its "×m" and a continuity label above it fit
 
 
 def _dot_pen(colour: str) -> QPen:
@@ -65,7 +70,7 @@ class KnotRuler(QWidget):
         self._dragging: int | None = None
         self._drag_value: float | None = None          # shown beside the knot while it is dragged
         self._press_value = 0.0
-        self.setMinimumHeight(58)
+        self.setMinimumHeight(RULER_HEIGHT)
         self.setSizePolicy(QSizePolicy.Policy.Expanding, QSizePolicy.Policy.Fixed)
         self.setMouseTracking(True)
         self.setToolTip("Knot ruler: drag a knot between its neighbours (Ctrl: round steps), double-click "
@@ -125,29 +130,42 @@ class KnotRuler(QWidget):
                          f"{self.knots[-1]:g} ")
         painter.setPen(QColor("#7a1f1f"))
         for value, s, k in self.continuity[:MAX_CONTINUITY_LABELS]:   # less smooth than the degree
-            painter.drawText(QRectF(self.x_of(value) - 20, base - 9 - 9 * s - 16, 40, 12),
+            painter.drawText(QRectF(self.x_of(value) - 20, self.dot_y(base, min(s, MAX_LEVELS)) - 18, 40, 12),
                              Qt.AlignmentFlag.AlignCenter, continuity_text(k))
         if self._drag_value is not None:                  # the value of the knot being dragged
             painter.drawText(QRectF(self.x_of(self._drag_value) - 40, 0, 80, 14), Qt.AlignmentFlag.AlignCenter,
                              f"{self._drag_value:.4g}")
 
+    @staticmethod
+    def dot_y(base: float, level: int) -> float:
+        """The centre of a stack's dot at ``level`` (0 on the axis)."""
+        return base - LEVEL - LEVEL * level
+
     def _draw_stacks(self, painter: QPainter, base: float) -> None:
-        """One dot per knot, repeated knots stacked upwards. Thousands of knots share a few hundred
-        pixel columns, so the stacks are drawn per column (its highest multiplicity) and per level,
+        """One dot per knot, repeated knots stacked upwards, at most ``MAX_LEVELS`` high with the
+        multiplicity written beside a taller stack. Thousands of knots share a few hundred pixel
+        columns, so the stacks are drawn per column (its highest multiplicity) and per level,
         each level of each colour in one ``drawPoints`` call."""
         columns, height, inside = knot_columns(self.knots, self.domain, self.x_of)
-        for level in range(int(height.max(initial=0))):
-            y = base - 9 - 9 * level
+        for level in range(min(int(height.max(initial=0)), MAX_LEVELS)):
+            y = self.dot_y(base, level)
             for colour, where in (("#1f4e79", inside), ("#9a9a9a", ~inside)):
                 xs = columns[where & (height > level)]
                 if xs.size:
                     painter.setPen(_dot_pen(colour))
                     painter.drawPoints(QPolygonF([QPointF(float(x), y) for x in xs]))
+        painter.setPen(QColor("#1f4e79"))
+        top = self.dot_y(base, MAX_LEVELS - 1)
+        for x, m in zip(columns[height > MAX_LEVELS].tolist(), height[height > MAX_LEVELS].tolist()):
+            right = x + 30 <= self.width()             # beside the stack, inwards at the right end
+            box = QRectF(x + 6, top - 7, 26, 14) if right else QRectF(x - 32, top - 7, 26, 14)
+            painter.drawText(box, Qt.AlignmentFlag.AlignVCenter | (
+                Qt.AlignmentFlag.AlignLeft if right else Qt.AlignmentFlag.AlignRight), f"×{m}")
         if self._dragging is not None and 0 <= self._dragging < self.knots.size:
             i = self._dragging
             level = i - int(np.searchsorted(self.knots, self.knots[i], side="left"))
             painter.setPen(_dot_pen("#d62728"))
-            painter.drawPoint(QPointF(self.x_of(float(self.knots[i])), base - 9 - 9 * level))
+            painter.drawPoint(QPointF(self.x_of(float(self.knots[i])), self.dot_y(base, min(level, MAX_LEVELS - 1))))
 
     # ------------------------------------------------------------------ mouse
     def mousePressEvent(self, event: QMouseEvent) -> None:  # type: ignore[override]

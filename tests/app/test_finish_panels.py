@@ -71,3 +71,76 @@ def test_construction_fields_and_blending_text_fit_default_window_qt_scroll_area
     pump(qtbot)
     shown = text.visibleRegion().boundingRect()
     assert shown.height() >= min(text.height(), panel.scroll.viewport().height()) - 1
+
+
+# ---------------------------------------------------------------- minor 16: knot ruler and table
+def blue_runs(image, x: int) -> list[tuple[int, int]]:  # type: ignore[no-untyped-def]
+    """(top, bottom) of the runs of knot-dot blue (#1f4e79) down the pixel column ``x``."""
+    runs, top = [], None
+    for y in range(image.height()):
+        c = image.pixelColor(x, y)
+        blue = abs(c.red() - 0x1f) < 40 and abs(c.green() - 0x4e) < 40 and abs(c.blue() - 0x79) < 40
+        if blue and top is None:
+            top = y
+        if not blue and top is not None:
+            runs.append((top, y - 1))
+            top = None
+    if top is not None:
+        runs.append((top, image.height() - 1))
+    return runs
+
+
+def dark_pixels(image, left: int, top: int, width: int, height: int) -> int:  # type: ignore[no-untyped-def]
+    return sum(image.pixelColor(x, y).lightness() < 140
+               for x in range(max(left, 0), min(left + width, image.width()))
+               for y in range(max(top, 0), min(top + height, image.height())))
+
+
+def set_degree(window, qtbot, degree: int) -> None:  # type: ignore[no-untyped-def]
+    field = window.curve_properties.degree
+    field.setFocus()
+    field.selectAll()
+    QTest.keyClicks(field, str(degree))
+    QTest.keyClick(field, Qt.Key.Key_Return)
+    qtbot.waitUntil(lambda: window.doc.selected_object().curve.degree == degree)
+
+
+def test_knot_ruler_draws_whole_stacks_and_writes_multiplicity_beside_tall_ones_rhino_style(window, qtbot) -> None:
+    """A clamped degree-6 curve has 7 knots at each end: the ruler draws a stack that fits
+    (every dot whole, none cut at the top) and "×7" beside it; a cubic's 4-stack has no label."""
+    ruler = window.curve_properties.ruler
+    pump(qtbot)
+    image = ruler.grab().toImage()
+    x0 = int(round(ruler.x_of(0.0)))
+    cubic = blue_runs(image, x0)
+    assert len(cubic) == 4 and dark_pixels(image, x0 + 6, 0, 26, ruler.height() - 18) == 0
+    set_degree(window, qtbot, 6)
+    assert list(window.doc.selected_object().curve.knots[:7]) == [0.0] * 7
+    pump(qtbot)
+    image = ruler.grab().toImage()
+    for x in (int(round(ruler.x_of(0.0))), int(round(ruler.x_of(1.0)))):
+        runs = blue_runs(image, x)
+        assert 3 <= len(runs) <= 5, runs                                 # a stack that fits, not 7 dots
+        assert runs[0][0] >= 1                                           # the top dot is not cut off
+        assert all(bottom - top >= 6 for top, bottom in runs), runs      # every dot drawn whole
+    x0, x1 = int(round(ruler.x_of(0.0))), int(round(ruler.x_of(1.0)))
+    assert dark_pixels(image, x0 + 6, 0, 26, ruler.height() - 18) > 15     # "×7" beside the left stack
+    assert dark_pixels(image, x1 - 32, 0, 26, ruler.height() - 18) > 15    # and inwards of the right one
+
+
+def test_knot_table_shows_every_row_of_six_distinct_knots(window, qtbot) -> None:
+    """The knot table (one row per distinct knot) has room for six rows: the cubic's five, and
+    six after a double-click on the ruler inserts a knot, are all in view without scrolling."""
+    table, ruler = window.curve_properties.knot_table, window.curve_properties.ruler
+
+    def all_rows_shown(rows: int) -> bool:
+        last = table.visualRect(table.model().index(rows - 1, 0))
+        return table.rowCount() == rows and last.top() >= 0 and last.bottom() < table.viewport().height()
+
+    pump(qtbot)
+    assert all_rows_shown(5)
+    QTest.mouseDClick(ruler, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                      QPoint(int(round(ruler.x_of(0.6))), ruler.height() // 2))
+    qtbot.waitUntil(lambda: table.rowCount() == 6)
+    pump(qtbot)
+    assert all_rows_shown(6) and not table.verticalScrollBar().isVisible()
