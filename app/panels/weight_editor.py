@@ -3,8 +3,8 @@ from __future__ import annotations
 
 import math
 
-from PyQt6.QtCore import Qt, pyqtSignal
-from PyQt6.QtWidgets import QHBoxLayout, QSlider, QWidget
+from PyQt6.QtCore import QSize, Qt, pyqtSignal
+from PyQt6.QtWidgets import QAbstractSpinBox, QHBoxLayout, QSlider, QStyle, QStyleOptionSpinBox, QWidget
 
 from .number_field import ExactSpinBox
 from .signals import signals_blocked
@@ -12,6 +12,21 @@ from .signals import signals_blocked
 LOG_RANGE = 3.0      # the slider spans 10^-3 .. 10^3
 WEIGHT_RANGE = (1e-8, 1e8)   # the spin box: the weights the engine evaluates exactly
 STEPS = 100          # slider steps per decade
+#: the widest weights of 10 significant digits the field shows in full (slider range and beyond)
+WIDEST_WEIGHTS = ("0.7071067812", "0.001234567891", "12345678.91")
+
+
+def width_for(spin: QAbstractSpinBox, texts: tuple[str, ...]) -> int:
+    """The width at which ``spin`` shows each of ``texts`` whole (its frame and arrows added by
+    the style, as Qt's own size hint does for the range's ends)."""
+    metrics = spin.fontMetrics()
+    text = max(metrics.horizontalAdvance(t + " ") for t in texts) + 2     # Qt adds a space and the cursor
+    option = QStyleOptionSpinBox()
+    spin.initStyleOption(option)
+    style = spin.style()
+    assert style is not None
+    return style.sizeFromContents(QStyle.ContentsType.CT_SpinBox, option,
+                                  QSize(text, spin.sizeHint().height()), spin).width()
 
 
 class WeightEditor(QWidget):
@@ -27,6 +42,7 @@ class WeightEditor(QWidget):
         self.spin.range_note = ": a weight must be > 0 (and at most 1e8)"
         self.spin.setSingleStep(0.1)
         self.spin.setToolTip("Weight of the selected control point (> 0); Shift+wheel over a point in the view")
+        self.spin.setMinimumWidth(width_for(self.spin, WIDEST_WEIGHTS))
         self.slider = QSlider(Qt.Orientation.Horizontal)
         self.slider.setRange(int(-LOG_RANGE * STEPS), int(LOG_RANGE * STEPS))
         self.slider.setToolTip("Weight on a logarithmic scale, 0.001 to 1000")

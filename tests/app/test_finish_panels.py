@@ -144,3 +144,23 @@ def test_knot_table_shows_every_row_of_six_distinct_knots(window, qtbot) -> None
     qtbot.waitUntil(lambda: table.rowCount() == 6)
     pump(qtbot)
     assert all_rows_shown(6) and not table.verticalScrollBar().isVisible()
+
+
+# ---------------------------------------------------------------- polish 4: the weight field
+def test_weight_field_shows_ten_significant_digits_whole(window, qtbot) -> None:
+    """Typed into the Weight field (a point selected), 0.7071067812 and 0.001234567891 show whole:
+    the line edit inside the spin box is wider than the text it holds."""
+    window.doc.select(window.doc.ids()[0], 2)
+    spin = window.curve_properties.weight.spin
+    qtbot.waitUntil(spin.isEnabled)
+    for text in ("0.7071067812", "0.001234567891"):
+        spin.setFocus()
+        spin.selectAll()
+        QTest.keyClicks(spin, text)
+        QTest.keyClick(spin, Qt.Key.Key_Return)
+        qtbot.waitUntil(lambda t=text: window.doc.selected_object().curve.weights[2] == float(t))
+        pump(qtbot)
+        edit = spin.lineEdit()
+        assert edit.text() == text and spin.isVisible()
+        shown = edit.contentsRect().width() - 4              # QLineEdit's horizontal text margin
+        assert edit.fontMetrics().horizontalAdvance(text) <= shown, (text, shown)
