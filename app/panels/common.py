@@ -4,7 +4,7 @@ from __future__ import annotations
 from typing import Any, Callable
 
 from PyQt6.QtGui import QUndoStack
-from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QWidget
+from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QSizePolicy, QWidget
 
 from core.design.model import DesignObject, with_display
 from core.errors import SplineError
@@ -13,13 +13,25 @@ from app.model.commands import ReplaceObject
 from app.model.document import Document
 
 
+#: lines of text the error label keeps room for, shown or not (a refusal is one to three lines)
+ERROR_LINES = 3
+
+
 class ErrorLabel(QLabel):
-    """A red message line next to the fields; empty when the last edit was accepted."""
+    """A red message line next to the fields; hidden when the last edit was accepted. Its room
+    (``ERROR_LINES`` lines) stays reserved while hidden, so a refusal appearing or going away
+    never pushes the tables below it up and down (issue 21, polish 8)."""
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setWordWrap(True)
         self.setStyleSheet("color: #b00020;")
+        self.setAlignment(self.alignment() | self.alignment().AlignTop)
+        self.setMinimumHeight(ERROR_LINES * self.fontMetrics().lineSpacing() + 2 * self.margin() + 2)
+        policy = self.sizePolicy()
+        policy.setRetainSizeWhenHidden(True)
+        policy.setVerticalPolicy(QSizePolicy.Policy.Minimum)
+        self.setSizePolicy(policy)
         self.setVisible(False)
 
     def show_error(self, text: str) -> None:

@@ -3,6 +3,7 @@ widths and visibility of labels and fields, grabs of the knot ruler and the basi
 dialog a bad file opens. Each test goes through the user's path (menu actions, mouse, keys)."""
 from __future__ import annotations
 
+import numpy as np
 from PyQt6.QtCore import QPoint, Qt
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QStyle, QStyleOptionSlider
@@ -164,3 +165,53 @@ def test_weight_field_shows_ten_significant_digits_whole(window, qtbot) -> None:
         assert edit.text() == text and spin.isVisible()
         shown = edit.contentsRect().width() - 4              # QLineEdit's horizontal text margin
         assert edit.fontMetrics().horizontalAdvance(text) <= shown, (text, shown)
+
+
+# ---------------------------------------------------------------- polish 8: refusals, dock width
+def test_refusal_shows_in_reserved_room_tables_stay_put(window, qtbot) -> None:
+    """A refused degree (typed: 9 on seven points) shows its reason in red without moving the
+    control point table; typing an accepted degree hides it, and the table stays put again."""
+    panel = window.curve_properties
+    pump(qtbot)
+    where = panel.table.mapTo(window, QPoint(0, 0))
+    set_degree_text = "9"
+    field = panel.degree
+    field.setFocus()
+    field.selectAll()
+    QTest.keyClicks(field, set_degree_text)
+    QTest.keyClick(field, Qt.Key.Key_Return)
+    qtbot.waitUntil(panel.error.isVisible)
+    pump(qtbot)
+    error = panel.error
+    assert "needs at least 10 control points" in error.text()
+    assert error.height() >= error.heightForWidth(error.width())          # the whole reason in view
+    assert panel.table.mapTo(window, QPoint(0, 0)) == where
+    set_degree(window, qtbot, 2)
+    pump(qtbot)
+    assert not error.isVisible() and panel.table.mapTo(window, QPoint(0, 0)) == where
+
+
+def test_properties_dock_keeps_one_width_between_curve_and_surface(window, qtbot) -> None:
+    """Clicking a curve, then a surface (a 6×6 net: wider row labels), then the curve again in
+    the Objects list leaves the Properties dock at one width."""
+    from core.design.model import SurfaceObject
+    from core.geometry.surface import BSplineSurface
+
+    from app.model.commands import AddObject
+
+    grid = np.stack(np.meshgrid(np.arange(6.0), np.arange(6.0), indexing="ij"), axis=-1)
+    net = np.concatenate([grid, np.sin(grid[..., :1])], axis=-1)
+    surface = SurfaceObject(name="net 6x6", surface=BSplineSurface(net, 3))
+    window.undo.push(AddObject(window.doc, surface, "Add surface"))
+    listing = window.objects_panel.list
+    pump(qtbot)
+    widths = set()
+    for row in (0, 1, 0, 1):
+        rect = listing.visualItemRect(listing.item(row))
+        QTest.mouseClick(listing.viewport(), Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, rect.center())
+        qtbot.waitUntil(lambda r=row: window.doc.selected_id == window.doc.ids()[r])
+        pump(qtbot, 60)
+        shown = window.properties.current()
+        assert shown.isVisible() and (shown is window.surface_properties) == (row == 1)
+        widths.add((window.properties_dock.width(), window.properties.viewport().width()))
+    assert len(widths) == 1, widths
