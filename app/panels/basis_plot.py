@@ -25,6 +25,8 @@ VERTEX_BUDGET = 24_000
 MIN_PER_SPAN, MAX_PER_SPAN = 3, 100
 #: colour groups; the supports of N_i and N_{i+GROUPS} never overlap (degree <= 10 < GROUPS)
 GROUPS = 12
+#: the functions of the selected points other than the current one: bold, below the current one's
+OTHERS_PEN = pg.mkPen((40, 40, 40, 200), width=2.5)
 KNOT_PEN = pg.mkPen((120, 120, 120), style=pg.QtCore.Qt.PenStyle.DashLine)
 
 
@@ -113,8 +115,8 @@ class BasisPlot(QWidget):
         self.doc = doc
         pg.setConfigOptions(antialias=True, background="w", foreground="k")
         self.plot = pg.PlotWidget()
-        self.plot.setToolTip("Basis functions N_i,p(t); dashed lines are knots, the bold curve belongs to "
-                             "the selected control point")
+        self.plot.setToolTip("Basis functions N_i,p(t); dashed lines are knots, the bold coloured curve belongs to "
+                             "the current control point, the dark bold ones to the other selected points")
         self.plot.showGrid(x=True, y=True, alpha=0.2)
         self.plot.setYRange(-0.05, 1.05)
         self.caption = QLabel()
@@ -130,7 +132,8 @@ class BasisPlot(QWidget):
         layout.addLayout(header)
         layout.addWidget(self.plot)
         self.groups = [self.plot.plot(connect="finite", pen=group_pen(g, GROUPS)) for g in range(GROUPS)]
-        self.highlight = self.plot.plot(connect="finite")
+        self.others = self.plot.plot(connect="finite", pen=OTHERS_PEN)    # the other selected points'
+        self.highlight = self.plot.plot(connect="finite")                   # the current point's, on top
         self.knot_marks = pg.PlotCurveItem(connect="pairs", pen=KNOT_PEN)
         self.plot.addItem(self.knot_marks)
         self.lines = BasisLines(np.zeros(0, np.intp), np.zeros(0), np.zeros(0), 0)
@@ -170,7 +173,7 @@ class BasisPlot(QWidget):
             self._highlight(obj, direction, weights is not None)
 
     def _clear(self) -> None:
-        for item in self.groups + [self.highlight, self.knot_marks]:
+        for item in self.groups + [self.others, self.highlight, self.knot_marks]:
             item.setData([], [])
         self.lines = BasisLines(np.zeros(0, np.intp), np.zeros(0), np.zeros(0), 0)
         self._key = None
@@ -186,18 +189,29 @@ class BasisPlot(QWidget):
         low, high = direction.domain
         self.plot.setXRange(low, high, padding=0.02)
 
-    def _selected_functions(self, obj: DesignObject, direction: Direction) -> list[int]:
+    def _functions_of(self, direction: Direction, index: int) -> list[int]:
+        if direction.mode == "closed" and index < direction.degree:
+            return [index, index + direction.n_user]              # the wrapped copy is the same point
+        return [index]
+
+    def _selected_functions(self, obj: DesignObject, direction: Direction) -> tuple[list[int], list[int]]:
+        """The current point's functions, and those of the other selected points (for a surface,
+        the index along the plotted direction)."""
+        two = len(obj.directions) == 2
+        axis = self.axis_choice.currentIndex() if two else 0
+
+        def index(key: Any) -> int:
+            return int(key[axis]) if two else int(key)
+
         point = self.doc.selected_point
-        if len(obj.directions) == 2 and point is not None:
-            point = point[self.axis_choice.currentIndex()]
-        if point is None:
-            return []
-        if direction.mode == "closed" and point < direction.degree:
-            return [point, point + direction.n_user]              # the wrapped copy is the same point
-        return [point]
+        current = [] if point is None else self._functions_of(direction, index(point))
+        others = sorted({f for key in self.doc.selected_points for f in self._functions_of(direction, index(key))}
+                        - set(current))
+        return current, others
 
     def _highlight(self, obj: DesignObject, direction: Direction, rational: bool) -> None:
-        functions = self._selected_functions(obj, direction)
+        functions, others = self._selected_functions(obj, direction)
+        self.others.setData(*self.lines.polyline(np.isin(self.lines.function, others)) if others else ([], []))
         if functions:
             self.highlight.setData(*self.lines.polyline(np.isin(self.lines.function, functions)))
             self.highlight.setPen(group_pen(functions[0] % GROUPS, len(self.lines), alpha=255, width=4))
@@ -209,4 +223,5 @@ class BasisPlot(QWidget):
         self.caption.setText(f"{name}_i,{direction.degree}(t) of the {what}, {direction.mode}, "
                              f"{direction.knots.size} knots"
                              + (", rational" if rational else "")
-                             + (f" — point {functions[0]} highlighted" if functions else ""))
+                             + (f" — point {functions[0]} highlighted" if functions else "")
+                             + (f" (dark: {len(self.doc.selected_points) - 1} more selected)" if others else ""))

@@ -215,3 +215,42 @@ def test_properties_dock_keeps_one_width_between_curve_and_surface(window, qtbot
         assert shown.isVisible() and (shown is window.surface_properties) == (row == 1)
         widths.add((window.properties_dock.width(), window.properties.viewport().width()))
     assert len(widths) == 1, widths
+
+
+# ---------------------------------------------------------------- polish 14: basis of a multi-selection
+def test_basis_plot_highlights_every_selected_point_current_strongest_blender_style(window, qtbot) -> None:
+    """Ctrl+clicking rows 1 then 4 of the point table: the plot draws N_1 bold too (dark pixels
+    over its support [0, 0.25], where N_4 is zero) beside the current point's, and the caption
+    says one more is selected."""
+    from PyQt6.QtCore import QPointF
+
+    table, plot = window.curve_properties.table, window.basis_plot
+
+    def click_row(row: int, modifier) -> None:  # type: ignore[no-untyped-def]
+        rect = table.visualRect(table.model().index(row, 0))
+        QTest.mouseClick(table.viewport(), Qt.MouseButton.LeftButton, modifier, rect.center())
+
+    def dark_over(low: float, high: float) -> int:
+        view = plot.plot.getPlotItem().getViewBox()
+        left = plot.plot.mapFromScene(view.mapViewToScene(QPointF(low, 1.0)))
+        right = plot.plot.mapFromScene(view.mapViewToScene(QPointF(high, 0.0)))
+        image = plot.plot.grab().toImage()
+        return dark_pixels(image, left.x(), left.y(), right.x() - left.x(), right.y() - left.y())
+
+    click_row(4, Qt.KeyboardModifier.NoModifier)
+    qtbot.waitUntil(lambda: list(window.doc.selected_points) == [4])
+    pump(qtbot, 60)
+    alone = dark_over(0.02, 0.23)
+    click_row(1, Qt.KeyboardModifier.ControlModifier)
+    qtbot.waitUntil(lambda: sorted(window.doc.selected_points) == [1, 4])
+    click_row(4, Qt.KeyboardModifier.ControlModifier)     # off and on again: 4 is the current point
+    qtbot.waitUntil(lambda: list(window.doc.selected_points) == [1])
+    click_row(4, Qt.KeyboardModifier.ControlModifier)
+    qtbot.waitUntil(lambda: sorted(window.doc.selected_points) == [1, 4])
+    current = window.doc.selected_point
+    assert current == 4
+    pump(qtbot, 60)
+    both = dark_over(0.02, 0.23)
+    assert both > alone + 100, (alone, both)
+    assert plot.caption.isVisible() and f"point {current} highlighted" in plot.caption.text()
+    assert "1 more selected" in plot.caption.text()
