@@ -28,6 +28,7 @@ from core.errors import SplineError
 from app.model.document import Document
 from app.messages import Messages
 from app.panels.number_field import IntSpinBox
+from .error_names import with_object_names
 
 MAX_RECENT = 8
 FILTER = "Knotwork designs (*.json);;All files (*)"
@@ -142,7 +143,7 @@ class FileController(QObject):
         try:
             design = load_design(path)
         except DesignFileError as exc:
-            self.messages.show_error(f"Cannot open {path.name}", exc.errors)
+            self.messages.show_error(f"Cannot open {path.name}", with_object_names(list(exc.errors), path))
             return False
         if is_shipped_example(path):            # never the save target, wherever it was opened from
             self.load(design, None)

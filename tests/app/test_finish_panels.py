@@ -254,3 +254,29 @@ def test_basis_plot_highlights_every_selected_point_current_strongest_blender_st
     assert both > alone + 100, (alone, both)
     assert plot.caption.isVisible() and f"point {current} highlighted" in plot.caption.text()
     assert "1 more selected" in plot.caption.text()
+
+
+# ---------------------------------------------------------------- polish 3: errors name the object
+def test_open_bad_file_names_the_object_in_the_visible_error(window, qtbot, tmp_path, monkeypatch) -> None:
+    """File › Open of a file whose second curve 'wave' has a negative weight: the dialog and the
+    notice name the object ("objects[1] ('wave').weights[5]"), not only its JSON path."""
+    import json
+
+    from PyQt6.QtWidgets import QApplication, QMessageBox
+
+    from tests.app.conftest import EXAMPLES, notice
+
+    raw = json.loads((EXAMPLES / "seven-point-cubic.json").read_text())
+    wave = dict(raw["objects"][0], name="wave", weights=[1, 1, 1, 1, 1, -1, 1])
+    raw["objects"].append(wave)
+    path = tmp_path / "bad.json"
+    path.write_text(json.dumps(raw))
+    monkeypatch.setattr("app.files.controller.QFileDialog.getOpenFileName", lambda *a, **k: (str(path), ""))
+    window.table.action("file.open").trigger()
+    boxes: list = []
+    qtbot.waitUntil(lambda: bool(boxes.extend(w for w in QApplication.topLevelWidgets()
+                                              if isinstance(w, QMessageBox) and w.isVisible()) or boxes))
+    box = boxes[0]
+    assert "objects[1] ('wave').weights[5]" in box.text(), box.text()
+    assert "objects[1] ('wave').weights[5]" in notice(window)
+    box.close()
