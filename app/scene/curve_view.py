@@ -1,5 +1,5 @@
 """Scene adapter of one curve: the curve (line or tube), control polygon, control points,
-knot markers and convex hull, each a mesh built once and updated in place."""
+knot markers, direction marker and convex hull, each a mesh built once and updated in place."""
 from __future__ import annotations
 
 from functools import partial
@@ -15,6 +15,7 @@ from core.geometry.points import pad3
 from core.geometry.sampling import DRAW_CURVE_SAMPLES, DRAW_TUBE_SAMPLES, drawn_per_span, span_samples, thinned
 
 from . import style
+from .direction_marker import DirectionMarker
 from .meshes import hull_mesh, polyline, set_polyline, show_vertices
 from .object_view import ObjectView
 from .quality import Detail
@@ -71,6 +72,9 @@ class CurveView(ObjectView):
             "selected": add(self.selected_mesh, color=style.SELECTED_COLOR, point_size=style.SELECTED_SIZE,
                             render_points_as_spheres=True, pickable=False, reset_camera=False),
         })
+        self.direction = DirectionMarker(color)
+        self.actors["direction"] = self.direction.add_to(plotter)
+        self._place_direction(True)
         self.actors["selected"].SetVisibility(False)
         self._fit_points()
         self.apply_display(obj)
@@ -131,6 +135,13 @@ class CurveView(ObjectView):
         assert self._sampler is not None
         return _owned(pad3(self._sampler.values[::self._per_span]))
 
+    def _place_direction(self, resize: bool) -> None:
+        """The cone at the start along the first sample chord (two points read, nothing evaluated)."""
+        assert self._sampler is not None
+        values = pad3(self._sampler.values[:2])
+        self.direction.place(values[0], values[1],
+                             DirectionMarker.length_for(self._sampler.values) if resize else None)
+
     @property
     def _shown(self) -> np.ndarray | slice:
         """Indices of the samples the mesh shows (all, or those the screen needs)."""
@@ -154,6 +165,7 @@ class CurveView(ObjectView):
         pts = pad3(curve.control_points)
         self._fit_line(self._samples(obj, moved))
         set_polyline(self.curve_mesh, self.sample_points)
+        self._place_direction(moved is None or not self._detail.moving)
         set_polyline(self.polygon_mesh, pts, curve.mode == "closed")
         resized = self.points_mesh.n_points != len(pts)
         if resized:
@@ -206,6 +218,7 @@ class CurveView(ObjectView):
         tube = d.tube_radius > 0 or d.radii is not None
         shown = {
             "curve": d.show_curve and not tube,
+            "direction": d.show_curve,
             "tube": d.show_curve and tube,
             "polygon": d.show_polygon,
             "points": d.show_points,
@@ -217,7 +230,7 @@ class CurveView(ObjectView):
             actor = self.actors.get(key)
             if actor is not None:
                 actor.SetVisibility(bool(visible and d.visible))
-        for key in ("curve", "tube", "hull"):
+        for key in ("curve", "tube", "hull", "direction"):
             actor = self.actors.get(key)
             if actor is not None:
                 actor.GetProperty().SetColor(pv.Color(d.color).float_rgb)
