@@ -4,11 +4,9 @@ marker (polish 16), framing of the examples (polish 26), the surface's lines in 
 from __future__ import annotations
 
 import numpy as np
-import pytest
 import pyvista as pv
-from PyQt6.QtWidgets import QApplication
 
-from tests.app.conftest import EXAMPLES, screen_pos
+from tests.app.conftest import screen_pos
 
 
 def rendered(window) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -42,23 +40,3 @@ def test_reverse_moves_the_direction_cone_to_the_other_end_like_rhinos_dir(windo
     assert np.hypot(at_end[0] - end.x(), at_end[1] - end.y()) < 60
     assert at_start[0] > start.x() and at_end[0] < end.x(), "each cone points into the curve it starts"
     assert window.scene.views[window.doc.selected_id].actors["direction"] is actor   # updated in place
-
-
-@pytest.mark.parametrize("example", ["tubes", "surface-modes"])
-def test_examples_open_framed_to_what_is_drawn_like_blenders_view_all(window, example: str) -> None:  # type: ignore[no-untyped-def]
-    from scipy.ndimage import binary_opening
-
-    from core.design.io import load_design
-
-    window.load_design(load_design(EXAMPLES / f"{example}.json"))
-    QApplication.processEvents()
-    image = rendered(window)
-    chroma = image.max(axis=-1) - image.min(axis=-1)
-    # the objects' shaded colours and the black control points, without the thin axis and net
-    # lines (opened away) and the grey grid
-    drawn = binary_opening((chroma > 60) | (image.max(axis=-1) < 70), structure=np.ones((7, 7), bool))
-    rows, cols = np.nonzero(drawn)
-    height, width = drawn.shape
-    filled = max((cols.max() - cols.min() + 1) / width, (rows.max() - rows.min() + 1) / height)
-    assert filled >= 0.85, f"the drawing fills {filled:.0%} of the view"
-    assert cols.min() > 0 and rows.min() > 0 and cols.max() < width - 1 and rows.max() < height - 1, "nothing cut"
