@@ -59,8 +59,10 @@ class CurveView(ObjectView):
         # the scene renders once per change (document_scene): adding a mesh must not render as well
         add = partial(plotter.add_mesh, render=False)
         self.actors.update({
-            # drawn as tubes: round joins, no square beads or gaps at bends (llvmpipe's wide lines)
-            "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH, render_lines_as_tubes=True,
+            # drawn as tubes: round joins, no square beads or gaps at bends (llvmpipe's wide lines);
+            # a large curve keeps plain lines (the tube shader's buffers cost 200 MB at 10^6 samples)
+            "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH,
+                         render_lines_as_tubes=len(self._sampler.values) <= LINES_ABOVE,
                          pickable=False,
                          reset_camera=False, name=None),
             "polygon": add(self.polygon_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
