@@ -14,7 +14,6 @@ from typing import Any
 from PyQt6.QtCore import QSettings, Qt
 from PyQt6.QtGui import QCloseEvent, QIcon, QUndoStack
 from PyQt6.QtWidgets import QDockWidget, QMainWindow, QWidget
-from pyvistaqt import QtInteractor
 
 from core.design.model import Design
 from core.design.resources import resource
@@ -45,6 +44,7 @@ from .panels.properties import PropertiesPanel
 from .panels.status import PointStatus
 from .scene.document_scene import DocumentScene
 from .scene.viewport import Viewport
+from pyvistaqt import QtInteractor                   # after .scene, which defers pyplot and Agg (issue 26)
 
 ICON = resource("icons", "knotwork.svg")
 

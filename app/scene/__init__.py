@@ -2,7 +2,11 @@
 
 The same code draws the editor's view and the headless ``knotwork render`` images.
 """
-from .scene import Scene
-from .views import VIEWS, apply_view
+from .deferred_imports import defer_matplotlib
+
+defer_matplotlib()                 # before pyvista is imported (issue 26: start-up)
+
+from .scene import Scene  # noqa: E402
+from .views import VIEWS, apply_view  # noqa: E402
 
 __all__ = ["Scene", "VIEWS", "apply_view"]

@@ -1,0 +1,63 @@
+"""Start-up (issue 26): pyvista imports ``matplotlib.pyplot`` and matplotlib's Agg canvas when it
+is imported, for a colour cycle and a chart canvas it uses only inside functions the editor never
+calls; pyplot and the canvas with their figure, axes, text and font modules are about 0.4-0.5 s of
+the editor's start on this shared machine (``python -X importtime -c "import app.main_window"``).
+
+``defer_matplotlib()`` puts stand-in modules under those names before pyvista is imported. The
+first attribute read from a stand-in removes every stand-in and imports the real module, and the
+stand-in answers from it from then on, so code that does use pyplot sees no difference but the
+moment it is loaded. ``FigureCanvasAgg`` (which pyvista binds by name at import and only calls)
+is a forwarding function that imports the real canvas class at its first call.
+"""
+from __future__ import annotations
+
+import importlib
+import sys
+import types
+from typing import Any, Callable
+
+#: module -> names pyvista binds at import time, given as forwarding callables
+DEFERRED: dict[str, tuple[str, ...]] = {
+    "matplotlib.pyplot": (),
+    "matplotlib.backends.backend_agg": ("FigureCanvasAgg",),
+}
+
+
+class DeferredModule(types.ModuleType):
+    """A module that imports the real one at its first attribute read and answers from it.
+
+    ``__spec__`` is None (as for a module made by hand), so the import system takes it as a module
+    already loaded and does not read through it; the import system's questions about other
+    module dunders (``__path__`` for ``from ... import``) are answered without loading."""
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("__") and name.endswith("__"):
+            raise AttributeError(name)
+        return getattr(load_real(self.__name__), name)
+
+
+def load_real(name: str) -> types.ModuleType:
+    """The real module ``name``, every stand-in removed first (pyplot imports the Agg backend)."""
+    for other in DEFERRED:
+        if isinstance(sys.modules.get(other), DeferredModule):
+            del sys.modules[other]
+    return importlib.import_module(name)
+
+
+def _forward(module: str, name: str) -> Callable[..., Any]:
+    def call(*args: Any, **kwargs: Any) -> Any:
+        return getattr(load_real(module), name)(*args, **kwargs)
+
+    call.__name__ = call.__qualname__ = name
+    return call
+
+
+def defer_matplotlib() -> None:
+    """Put the stand-ins in place, unless matplotlib's plotting modules are loaded already."""
+    if any(name in sys.modules for name in DEFERRED):
+        return
+    for name, forwarded in DEFERRED.items():
+        module = DeferredModule(name)
+        for attribute in forwarded:
+            setattr(module, attribute, _forward(name, attribute))
+        sys.modules[name] = module
