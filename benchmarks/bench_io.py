@@ -6,6 +6,9 @@ loads in <= 3 s, any file under the 64 MB limit is accepted or refused in <= 2 s
 Issue 24: a 100-object STEP export and import (worker process included), each timed, target < 2 s,
 beside the .3dm export and import of the same design in the same run (the peer; skipped without
 rhino3dm / OCP).
+Issue 26 (``--batch``): peak and resident memory over 500 renders in one process
+(``knotwork render … --out DIR``'s BatchRenderer) against ``render_design`` called again and again
+(a plotter per design), and renders/s against one ``knotwork render`` process per file.
 """
 from __future__ import annotations
 
@@ -109,6 +112,58 @@ def step_main() -> None:
             print(f"{suffix:40s} {middle - start:7.2f}s {end - middle:7.2f}s  ({path.stat().st_size / 2**20:.1f} MB)")
 
 
+BATCH_WORKER = """
+import gc, os, resource, sys, time
+from pathlib import Path
+from core.design.io import load_design
+from app.scene.batch_render import BatchRenderer
+from app.scene.render import render_design
+how, n, out = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+designs = [load_design(p) for p in sorted(Path('resources/examples').glob('*.json'))]
+resident = lambda: int(Path('/proc/self/statm').read_text().split()[1]) * os.sysconf('SC_PAGE_SIZE') / 2**20
+renderer = BatchRenderer((400, 300)) if how == 'batch' else None
+start, marks = time.perf_counter(), []
+for i in range(n):
+    if renderer is not None:
+        renderer.render(designs[i % len(designs)], out)
+    else:
+        render_design(designs[i % len(designs)], out, size=(400, 300)); gc.collect()
+    if (i + 1) % (n // 5) == 0:
+        marks.append(f"{i + 1}:{resident():.0f}")
+rate = n / (time.perf_counter() - start)
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+print(f"{rate:.2f} renders/s, peak {peak:.0f} MB, resident MB after n renders " + " ".join(marks))
+"""
+
+
+def batch_main(renders: int = 500, repeated: int = 100, processes: int = 10) -> None:
+    """Issue 26: memory and throughput of batch rendering (each case in its own process)."""
+    import os
+    import subprocess
+
+    root = Path(__file__).resolve().parents[1]
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}      # headless, as on a server
+    env["PYTHONPATH"] = str(root)
+    print("load: " + subprocess.check_output(["uptime"], text=True).strip())
+    with tempfile.TemporaryDirectory() as folder:
+        out = str(Path(folder) / "x.png")
+        for how, n in (("batch", renders), ("render_design", repeated)):
+            result = subprocess.run([sys.executable, "-c", BATCH_WORKER, how, str(n), out], cwd=root, env=env,
+                                    capture_output=True, text=True, check=True)
+            print(f"{how + f' x{n}':40s} {result.stdout.strip()}")
+        examples = sorted((root / "resources" / "examples").glob("*.json"))[:processes]
+        start = time.perf_counter()
+        for path in examples:
+            subprocess.run([sys.executable, "-m", "app.cli", "render", str(path), "-o", out, "--size", "400x300"],
+                           cwd=root, env=env, capture_output=True, check=True)
+        print(f"{f'one process per file x{len(examples)}':40s} {len(examples) / (time.perf_counter() - start):.2f} "
+              "renders/s")
+    print("load: " + subprocess.check_output(["uptime"], text=True).strip())
+
+
 if __name__ == "__main__":
-    main() if "--step" not in sys.argv else None
-    step_main()
+    if "--batch" in sys.argv:
+        batch_main()
+    else:
+        main() if "--step" not in sys.argv else None
+        step_main()

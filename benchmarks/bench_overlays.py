@@ -5,7 +5,9 @@ with each overlay (construction at t, curvature comb at 16 teeth per span, stron
 knot labels, local support of the dragged point, rational view), the curvature graph's tab in
 front, and all of them: the median time from a mouse move to the meshes being updated, its
 ratio to one render of the scene (the editor's target is <= 0.1) and to the move without
-overlays, and the frames per second with rendering. Run: ``.venv/bin/python benchmarks/bench_overlays.py [STEPS]``.
+overlays, and the frames per second with rendering. Issue 26: the ground grid (on by default)
+is switched off through View › Grid for the "no grid" rows, beside the same rows with it on.
+Run: ``.venv/bin/python benchmarks/bench_overlays.py [STEPS]``.
 """
 from __future__ import annotations
 
@@ -46,13 +48,18 @@ def main() -> None:
     cases = [("no overlay", ()), ("construction", ("construction",)), ("comb", ("comb",)),
              ("strong hull", ("strong_hull",)), ("knot labels", ("knot_labels",)),
              ("local support", ("local_support",)), ("rational view", ("rational_view",)),
-             ("curvature tab", ("curvature graph",)), ("all", names_all + ("curvature graph",))]
+             ("curvature tab", ("curvature graph",)), ("all", names_all + ("curvature graph",)),
+             ("no grid", ("no grid",)), ("all, no grid", names_all + ("curvature graph", "no grid")),
+             ("no overlay 2", ())]                                  # the first row again: the drift
+    grid = window.table.action("view.grid")
     base_move = None
     print(f"{'overlays':<14} {'render ms':>10} {'move ms':>9} {'move/render':>12} {'move/plain':>11} {'fps':>7}")
     for label, names in cases:
         window.load_design(design)
         for name in names_all:
             getattr(overlays, name).set_enabled(name in names)
+        if grid.isChecked() == ("no grid" in names):
+            grid.trigger()
         dock = window.overlay_ui.curvature_dock if "curvature graph" in names else window.basis_plot.parentWidget()
         dock.raise_()
         app.processEvents()
