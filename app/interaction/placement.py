@@ -41,6 +41,7 @@ class Placement:
         self.keep_planar = True
         self.snaps: set[str] = set()
         self.last_snap: Snap | None = None
+        self._curve_plane: Plane | None = None    # the last planar curve's plane (see plane_for)
         self.sketch = Sketch(plotter)
         from vtkmodules.vtkCommonCore import vtkCommand
 
@@ -61,7 +62,16 @@ class Placement:
         if self.plane is not None:
             return self.plane
         if self.keep_planar and len(obj.directions) == 1 and obj.geometry.dimension == 3:
-            return curve_plane(obj.geometry, 1e-9 * max(1.0, float(np.abs(obj.points3d()).max())))
+            points = obj.geometry.control_points
+            tolerance = 1e-9 * max(1.0, float(np.abs(points).max()))
+            # a drag keeps the curve in its plane: the plane found at the press still holds every
+            # point, and checking that is one product where the fit is an SVD of all the points
+            # (issue 26: the SVD of a 1000-point curve was 40 % of each drag step)
+            known = self._curve_plane
+            if known is not None and np.abs(known.signed_distance(points)).max() <= tolerance:
+                return known
+            self._curve_plane = curve_plane(obj.geometry, tolerance)
+            return self._curve_plane
         return None
 
     def plane_hit(self, obj: DesignObject, xy: tuple[float, float]) -> np.ndarray | None:
