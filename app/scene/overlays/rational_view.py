@@ -92,12 +92,16 @@ class RationalViewOverlay(CurveOverlay):
         lifted = homogeneous_curve(curve)
         self.params = span_samples(curve.direction, PER_SPAN)
         lifted_points = lifted.evaluate(self.params)
-        image = np.column_stack([curve.evaluate(self.params)[:, :2], np.ones(self.params.size)])
+        rational = bool(np.any(curve.weights != 1.0))
+        # every weight 1 (a B-spline shown in its rational view): C^w = (C, 1), the image is the
+        # lifted curve itself, and a drag need not evaluate the curve twice (issue 26)
+        xy = curve.evaluate(self.params)[:, :2] if rational else lifted_points[:, :2]
+        image = np.column_stack([xy, np.ones(self.params.size)])
         closed = curve.mode == "closed"
         set_polyline(self.meshes["lifted"], lifted_points)
         set_polyline(self.meshes["polygon"], lifted.control_points, closed)
         set_polyline(self.meshes["image"], image)
-        rim = farther(lifted_points, image)
+        rim = farther(lifted_points, image) if rational else image
         stride = -(-rim.shape[0] // CONE_RIM)
         self._replace("cone", cone_mesh(np.vstack([rim[:-1:stride], rim[-1:]])))
         control_image = lifted.control_points / lifted.control_points[:, 2:]
