@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 import shutil
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -19,11 +21,6 @@ ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "resources" / "examples"
 #: a curve, a NURBS curve, surfaces in several colour modes: what one design leaves behind shows in the next
 CHOSEN = ("surface-modes", "seven-point-cubic", "tubes", "rational-circle")
-
-
-@pytest.fixture(autouse=True)
-def headless(monkeypatch: pytest.MonkeyPatch) -> None:
-    monkeypatch.delenv("DISPLAY", raising=False)        # as knotwork render runs on a server
 
 
 def pixels(path: Path) -> np.ndarray:
@@ -76,6 +73,19 @@ def test_two_files_of_one_name_and_a_missing_folder_are_refused(tmp_path: Path,
     assert "helix.png" in capsys.readouterr().err
     assert main(["render", str(EXAMPLES / "helix.json"), "--out", str(tmp_path / "none")]) == 1
     assert not (tmp_path / "helix.png").exists()
+
+
+def test_without_a_display_in_its_own_process(tmp_path: Path) -> None:
+    # as on a server (EGL); in its own process, since a GL context of the test session's display
+    # and an EGL one do not mix in one process
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    files = [str(EXAMPLES / f"{n}.json") for n in CHOSEN[:2]]
+    result = subprocess.run([sys.executable, "-m", "app.cli", "render", *files, "--out", str(tmp_path),
+                             "--size", "320x240"], capture_output=True, text=True, cwd=ROOT, env=env, timeout=300)
+    assert result.returncode == 0, result.stderr
+    for name in CHOSEN[:2]:
+        image = pixels(tmp_path / f"{name}.png")
+        assert image.shape == (240, 320, 4) and image[..., :3].std() > 5       # drawn, not blank
 
 
 def resident_mb() -> float:
