@@ -62,7 +62,7 @@ class CurveView(ObjectView):
             # drawn as tubes: round joins, no square beads or gaps at bends (llvmpipe's wide lines);
             # a large curve keeps plain lines (the tube shader's buffers cost 200 MB at 10^6 samples)
             "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH,
-                         render_lines_as_tubes=len(self._sampler.values) <= LINES_ABOVE,
+                         render_lines_as_tubes=self.sample_count <= LINES_ABOVE,
                          pickable=False,
                          reset_camera=False, name=None),
             "polygon": add(self.polygon_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
@@ -148,6 +148,11 @@ class CurveView(ObjectView):
     def _shown(self) -> np.ndarray | slice:
         """Indices of the samples the mesh shows (all, or those the screen needs)."""
         return slice(None) if self._line_shown is None else self._line_shown
+
+    @property
+    def sample_count(self) -> int:
+        assert self._sampler is not None
+        return len(self._sampler.values)
 
     @property
     def sample_params(self) -> np.ndarray:

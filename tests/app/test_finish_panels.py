@@ -67,11 +67,11 @@ def test_construction_fields_and_blending_text_fit_default_window_qt_scroll_area
         assert field.width() >= field.sizeHint().width() and field.height() >= field.minimumSizeHint().height()
     text = panel.blending
     assert text.height() >= text.heightForWidth(text.width())        # every wrapped line has its room
-    assert text.width() <= panel.scroll.viewport().width()           # no line runs off to the right
-    panel.scroll.ensureWidgetVisible(text, 0, 0)                     # and the user can scroll to it
+    assert text.width() <= panel.scroller.viewport().width()           # no line runs off to the right
+    panel.scroller.ensureWidgetVisible(text, 0, 0)                     # and the user can scroll to it
     pump(qtbot)
     shown = text.visibleRegion().boundingRect()
-    assert shown.height() >= min(text.height(), panel.scroll.viewport().height()) - 1
+    assert shown.height() >= min(text.height(), panel.scroller.viewport().height()) - 1
 
 
 # ---------------------------------------------------------------- minor 16: knot ruler and table
