@@ -60,8 +60,9 @@ def test_plot_items_do_not_grow_with_the_number_of_functions(window, n: int) -> 
     window.load_design(Design((CurveObject("c", _long_curve(n)),)))
     plot = window.basis_plot
     assert len(plot.lines) == n
-    # 12 colour groups, the highlight, the knots, and the construction overlay's parameter line
-    assert len(plot.plot.getPlotItem().items) <= 15
+    # 12 colour groups, the highlight, the other selected points' highlight, the knots, and the
+    # construction overlay's parameter line: a fixed count, whatever the number of functions
+    assert len(plot.plot.getPlotItem().items) <= 16
     plotted = sum(np.count_nonzero(np.isfinite(x)) for x in (item.getData()[0] for item in plot.groups)
                   if x is not None)
     assert plotted == plot.lines.t.size                     # every function is drawn
