@@ -61,10 +61,10 @@ def _under_surface(xy: np.ndarray, point: np.ndarray) -> np.ndarray:
         d20 = np.sum(v2 * v0, -1)
         d21 = np.sum(v2 * v1, -1)
         denom = d00 * d11 - d01 * d01
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore"):      # degenerate triangles: refused below
             s = (d11 * d20 - d01 * d21) / denom
             t = (d00 * d21 - d01 * d20) / denom
-        inside = (np.abs(denom) > 1e-12) & (s >= 0) & (t >= 0) & (s + t <= 1)
+            inside = (np.abs(denom) > 1e-12) & (s >= 0) & (t >= 0) & (s + t <= 1)
         hits.append(np.argwhere(inside))
     return np.vstack(hits)
 
