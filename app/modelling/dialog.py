@@ -12,6 +12,8 @@ from PyQt6.QtWidgets import QCheckBox, QDialog, QDialogButtonBox, QFormLayout, Q
 from core import SplineError
 from core.design.model import DesignObject
 
+from app.messages import beside_the_view
+
 from .fields import Field, changed_signal, make_widget, read
 from .live_preview import LivePreview
 
@@ -92,6 +94,7 @@ class ConstructionDialog(QDialog):
 
     def ask(self) -> Outcome | None:
         """Open modally; the accepted result, or None (cancelled). The preview goes either way."""
+        beside_the_view(self, self.parentWidget())   # the preview it asks about stays in sight (minor 9's rule)
         try:
             accepted = self.exec() == QDialog.DialogCode.Accepted
         finally:
