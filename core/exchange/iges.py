@@ -15,7 +15,7 @@ import io
 from pathlib import Path
 
 from core.design.model import Design
-from .common import ExchangeError, ExportReport, ImportResult, select_objects, write_atomically
+from .common import ExchangeError, ExportReport, ImportResult
 from .occt_geometry import ocp
 from .occt_reader import TIME_LIMIT_S, import_occt
 from .step import REAL_FORMAT
@@ -46,20 +46,12 @@ def iges_bytes(doc: object) -> bytes:
 
 def export_iges(design: Design, path: Path, object_name: str | None = None) -> ExportReport:
     ocp("IGES", path)
-    from .occt_document import document_of
+    from .occt_document import export_document
 
-    from .occt_tubes import tube_surfaces
-
-    objects = select_objects(design, path, object_name)
-    tubes, tube_notes, deviation = tube_surfaces(objects)
-    doc, exported, refused = document_of(objects + tuple(tubes))
-    if not exported:
-        raise ExchangeError(f"{path}: nothing to export" + (f": {refused[0][0]!r}: {refused[0][1]}" if refused else ""))
-    data = iges_bytes(doc)
-    write_atomically(path, lambda tmp: tmp.write_bytes(data))
-    notes = tuple(f"object {name!r}: IGES names are ASCII; OCCT writes other characters garbled"
-                  for name in exported if not name.isascii())
-    return ExportReport(path, "IGES 5.3", tuple(exported), tuple(refused), deviation, tuple(tube_notes) + notes)
+    exported, refused, deviation, notes = export_document(design, path, object_name, iges_bytes)
+    notes += [f"object {name!r}: IGES names are ASCII; OCCT writes other characters garbled"
+              for name in exported if not name.isascii()]
+    return ExportReport(path, "IGES 5.3", tuple(exported), tuple(refused), deviation, tuple(notes))
 
 
 def import_iges(path: Path, time_limit: float = TIME_LIMIT_S) -> ImportResult:

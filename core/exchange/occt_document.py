@@ -7,14 +7,15 @@ Both run only where ``OCP`` is installed; :mod:`core.exchange.occt_reader` calls
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from pathlib import Path
+from typing import Any, Callable
 
 import numpy as np
 
 from core.design.limits import MAX_OBJECTS
 from core.design.model import CurveObject, DesignObject
 from core.errors import SplineError
-from .common import rgb_of
+from .common import ExchangeError, rgb_of, select_objects, write_atomically
 from .occt_geometry import (bspline_curve, bspline_surface, curve_data_of, surface_data_of, to_geom_curve,
                             to_geom_surface)
 from .occt_knots import CurveData, SurfaceData, curve_data, surface_data
@@ -87,6 +88,24 @@ def document_of(objects: tuple[DesignObject, ...]) -> tuple[Any, list[str], list
 
 
 # ---------------------------------------------------------------------------- import
+def export_document(design: Any, path: Path, object_name: str | None, to_bytes: Callable[[Any], bytes]
+                    ) -> tuple[list[str], list[tuple[str, str]], float | None, list[str]]:
+    """What STEP and IGES exports share: the chosen objects (tubes with their swept surfaces) in
+    one XCAF document, turned into the file's bytes by ``to_bytes`` and written atomically.
+    Returns the exported names, the refused (name, reason) pairs, the tubes' largest deviation and
+    their notes."""
+    from .occt_tubes import tube_surfaces
+
+    objects = select_objects(design, path, object_name)
+    tubes, tube_notes, deviation = tube_surfaces(objects)
+    doc, exported, refused = document_of(objects + tuple(tubes))
+    if not exported:
+        raise ExchangeError(f"{path}: nothing to export" + (f": {refused[0][0]!r}: {refused[0][1]}" if refused else ""))
+    data = to_bytes(doc)
+    write_atomically(path, lambda tmp: tmp.write_bytes(data))
+    return exported, refused, deviation, list(tube_notes)
+
+
 def _name(label: Any) -> str:
     from OCP.TDataStd import TDataStd_Name
 

@@ -14,7 +14,7 @@ import io
 from pathlib import Path
 
 from core.design.model import Design
-from .common import ExchangeError, ExportReport, ImportResult, select_objects, write_atomically
+from .common import ExchangeError, ExportReport, ImportResult
 from .occt_geometry import ocp
 from .occt_reader import TIME_LIMIT_S, import_occt
 
@@ -44,18 +44,10 @@ def step_bytes(doc: object) -> bytes:
 
 def export_step(design: Design, path: Path, object_name: str | None = None) -> ExportReport:
     ocp("STEP", path)
-    from .occt_document import document_of
+    from .occt_document import export_document
 
-    from .occt_tubes import tube_surfaces
-
-    objects = select_objects(design, path, object_name)
-    tubes, tube_notes, deviation = tube_surfaces(objects)
-    doc, exported, refused = document_of(objects + tuple(tubes))
-    if not exported:
-        raise ExchangeError(f"{path}: nothing to export" + (f": {refused[0][0]!r}: {refused[0][1]}" if refused else ""))
-    data = step_bytes(doc)
-    write_atomically(path, lambda tmp: tmp.write_bytes(data))
-    return ExportReport(path, "STEP AP214", tuple(exported), tuple(refused), deviation, tuple(tube_notes))
+    exported, refused, deviation, notes = export_document(design, path, object_name, step_bytes)
+    return ExportReport(path, "STEP AP214", tuple(exported), tuple(refused), deviation, tuple(notes))
 
 
 def import_step(path: Path, time_limit: float = TIME_LIMIT_S) -> ImportResult:
