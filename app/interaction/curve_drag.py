@@ -23,7 +23,7 @@ from core.geometry.points import pad3
 from core.geometry.sampling import span_samples
 
 from app.model.commands import ReplaceObject
-from app.scene.projection import display_ray, ray_plane, world_to_display
+from app.scene.projection import world_to_display
 from app.scene.sketch import Sketch
 
 if TYPE_CHECKING:
@@ -114,10 +114,7 @@ class CurveDrag:
         z = 0), then the dragger's snaps and working plane, when it has them."""
         grab = self.grab
         assert grab is not None
-        origin, direction = display_ray(self.dragger.renderer, x, y)
-        point = ray_plane(origin, direction, grab.anchor, self.dragger._drag_normal(grab.start_obj))
-        adjust = getattr(self.dragger, "adjust_target", None)
-        return point if adjust is None else adjust(point, grab.start_obj, (x, y))
+        return self.dragger.plane_target(grab.anchor, grab.start_obj, x, y)
 
     def move(self, x: float, y: float) -> None:
         grab = self.grab

@@ -224,6 +224,15 @@ class PointDragger:
         drag.moved = self.doc.set_object(drag.object_id, new) or drag.moved
         self.last_move_seconds = time.perf_counter() - begin
 
+    def plane_target(self, anchor: np.ndarray, obj: DesignObject, x: float, y: float) -> np.ndarray:
+        """Where a grabbed point of ``obj`` (held at ``anchor`` when pressed) goes for the cursor at
+        display (x, y): the cursor's ray met with the drag plane through ``anchor`` (facing the
+        camera; a 2-D curve's z = 0), then the working plane and snaps when the view has them.
+        The curve-point drag and the edit points share it."""
+        origin, direction = display_ray(self.renderer, x, y)
+        point = ray_plane(origin, direction, anchor, self._drag_normal(obj))
+        return point if self.adjust_target is None else self.adjust_target(point, obj, (x, y))
+
     def _snapped(self, target: np.ndarray, drag: Drag) -> np.ndarray:
         """Ctrl held: the dragged point on the grid (the step follows the object's size); an
         axis lock keeps the other coordinates where they were."""

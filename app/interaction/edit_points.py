@@ -10,7 +10,7 @@ curve back.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any, Callable, cast
+from typing import TYPE_CHECKING, Callable, cast
 
 import numpy as np
 
@@ -20,7 +20,7 @@ from core.errors import SplineError
 from core.geometry.points import pad3
 
 from app.model.commands import ReplaceObject
-from app.scene.projection import display_ray, ray_plane, world_to_display
+from app.scene.projection import world_to_display
 from app.scene.sketch import Sketch
 
 if TYPE_CHECKING:
@@ -105,10 +105,7 @@ class EditPointHandles:
         """Where the edit point goes for the cursor at (x, y) (the dragger's plane rule and placement)."""
         grab = self.grab
         assert grab is not None
-        origin, direction = display_ray(self.dragger.renderer, x, y)
-        point = ray_plane(origin, direction, grab.anchor, self.dragger._drag_normal(grab.start_obj))
-        adjust: Any = self.dragger.adjust_target
-        return point if adjust is None else adjust(point, grab.start_obj, (x, y))
+        return self.dragger.plane_target(grab.anchor, grab.start_obj, x, y)
 
     def move(self, x: float, y: float) -> None:
         grab = self.grab
