@@ -1,63 +1,51 @@
-"""The gumball (issue 22 §2): three axis arrows at the selection's centre; a press on one drags the
-selection along that world axis.
+"""The gumball (issue 22 §2): handles at the selection's centre, as Rhino's: an arrow per world
+axis moves the selection along it, a quarter ring rotates it about that axis through the centre,
+a box on the shaft scales it along that axis (Shift at the press: uniformly); Ctrl rounds to
+steps (the design's snapping step, 15°, 0.1).
 
-The arrows are drawn with a length that is a fixed share of the view's height, so they stay the same
-size on screen. A press within :data:`PICK_PIXELS` of an arrow (its screen segment) takes the drag
-before any control point does; each move asks for the offset ``s * axis`` where ``s`` is the
-parameter of the point of the axis line nearest the cursor's ray, minus where the press met it (so
-the selection does not jump); Ctrl rounds ``s`` to a step. The owner previews and commits the move
-(one undo step, through :mod:`core.transforms`); this module only measures the gesture.
+The handles are drawn with a length that is a fixed share of the view's height at the centre, so
+they keep their size on screen: they are redrawn when the camera moves (zoom, rotate) as well as
+when the selection does. A press within a few pixels of a handle takes the drag before any control
+point does; each move turns the cursor into the 4 × 4 map the handle asks for
+(:mod:`app.interaction.gumball_handles`). The owner previews and commits the map (one undo step,
+through :mod:`core.transforms`); this module measures the gesture and draws the handles.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import TYPE_CHECKING, Callable
 
 import numpy as np
 
-from app.scene.projection import axis_target, world_to_display
 from app.scene.sketch import Sketch
+
+from .gumball_handles import HANDLES, Gesture, Handle, View, hit, polyline
 
 if TYPE_CHECKING:
     from .drag import PointDragger
 
-PICK_PIXELS = 8.0
 #: the arrows' length as a share of the world height the view shows at the centre
 SCREEN_SHARE = 0.18
 COLOURS = ("#e53935", "#43a047", "#1e88e5")
-NAMES = ("gumball-x", "gumball-y", "gumball-z")
-
-
-@dataclass
-class GumballGrab:
-    axis: int
-    centre: np.ndarray
-    start_s: float
-    offset: np.ndarray
-
-
-def segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
-    """Distance from the 2-D point ``p`` to the segment ``a b``."""
-    ab = b - a
-    length2 = float(ab @ ab)
-    s = 0.0 if length2 == 0.0 else min(max(float((p - a) @ ab) / length2, 0.0), 1.0)
-    return float(np.linalg.norm(a + s * ab - p))
+GRABBED = "#fdd835"
+WIDTHS = {"move": 5, "rotate": 4, "scale": 3}
 
 
 class Gumball:
-    """The arrows of one view and their drag; ``centre()`` is the selection's centre (None: no
-    selection), ``preview(offset)`` shows the selection moved, ``commit(offset)`` makes the move
-    one undo step, ``restore()`` puts the selection back; ``step()`` is the Ctrl snapping step."""
+    """The handles of one view and their drag; ``centre()`` is the selection's centre (None: no
+    selection), ``preview(matrix)`` shows the selection mapped, ``commit(matrix, text)`` makes the
+    map one undo step, ``restore()`` puts the selection back; ``step()`` is the Ctrl move step."""
 
     def __init__(self, dragger: "PointDragger", request_render: Callable[[], None],
                  centre: Callable[[], np.ndarray | None], preview: Callable[[np.ndarray], None],
-                 commit: Callable[[np.ndarray], None], restore: Callable[[], None],
+                 commit: Callable[[np.ndarray, str], None], restore: Callable[[], None],
                  step: Callable[[], float]) -> None:
         self.dragger, self.request_render = dragger, request_render
         self.centre, self.preview, self.commit, self.restore, self.step = centre, preview, commit, restore, step
         self.sketch = Sketch(dragger.plotter)
         self.enabled = False
-        self.grab: GumballGrab | None = None
+        self.gesture: Gesture | None = None
+        self.drawn: tuple[object, ...] | None = None       # what the handles were last drawn for
+        dragger.renderer.AddObserver("StartEvent", self._before_render)
 
     def length(self, centre: np.ndarray) -> float:
         """World length of an arrow at ``centre``: a share of the height the view shows there."""
@@ -69,81 +57,107 @@ class Gumball:
             height = 2.0 * distance * np.tan(np.radians(camera.GetViewAngle()) / 2.0)
         return SCREEN_SHARE * height if height > 0 else 1.0
 
-    def arrows(self) -> list[tuple[np.ndarray, np.ndarray]] | None:
-        """(start, end) of the x, y, z arrows, or None when the gumball is not shown."""
+    def placement(self) -> tuple[np.ndarray, float] | None:
+        """(centre, arrow length) of the handles, or None when the gumball is not shown. During
+        a drag the handles ride with the selection (moved by the gesture's map)."""
         centre = self.centre() if self.enabled else None
         if centre is None:
             return None
-        if self.grab is not None:
-            centre = self.grab.centre + self.grab.offset
-        length = self.length(centre)
+        if self.gesture is not None:
+            centre = (self.gesture.matrix() @ np.append(self.gesture.centre, 1.0))[:3]
+        return centre, self.length(centre)
+
+    def arrows(self) -> list[tuple[np.ndarray, np.ndarray]] | None:
+        """(start, end) of the x, y, z arrows, or None when the gumball is not shown."""
+        placed = self.placement()
+        if placed is None:
+            return None
+        centre, length = placed
         return [(centre, centre + length * np.eye(3)[k]) for k in range(3)]
 
+    def handle_points(self, handle: Handle) -> np.ndarray | None:
+        """The world polyline of one handle as drawn now (None: not shown in this view)."""
+        placed = self.placement()
+        view = View.of(self.dragger.renderer)
+        return None if placed is None or not view.shows(handle) else polyline(handle, *placed, view)
+
+    def _draw(self) -> None:
+        """Give every handle's actor its polyline for the current camera (None hides it)."""
+        grabbed = None if self.gesture is None else self.gesture.handle
+        for handle in HANDLES:
+            colour = GRABBED if handle == grabbed else COLOURS[handle.axis]
+            self.sketch.line(handle.name, self.handle_points(handle), color=colour, line_width=WIDTHS[handle.kind])
+            actor = self.sketch.actors.get(handle.name)
+            if actor is not None:                  # the colour of an existing actor (grabbed or not)
+                actor.GetProperty().SetColor(*(int(colour[i:i + 2], 16) / 255 for i in (1, 3, 5)))
+        self.drawn = self._layout()
+
+    def _layout(self) -> tuple[object, ...] | None:
+        placed = self.placement()
+        if placed is None:
+            return None
+        camera = self.dragger.renderer.GetActiveCamera()
+        return (round(placed[1], 9), camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp())
+
     def refresh(self) -> None:
-        arrows = self.arrows()
-        for k, name in enumerate(NAMES):
-            self.sketch.line(name, None if arrows is None else np.array(arrows[k]), color=COLOURS[k], line_width=5)
+        self._draw()
         self.request_render()
+
+    def _before_render(self, *_: object) -> None:
+        """Keep the handles' size on screen and their faces to the viewer when the camera moves
+        (zoom, rotate): redrawn in place, just before the frame."""
+        if self.enabled and self.gesture is None and self.drawn is not None and self._layout() != self.drawn:
+            self._draw()
 
     def set_enabled(self, on: bool) -> None:
         self.enabled = bool(on)
         self.refresh()
 
-    def hit(self, x: float, y: float) -> int | None:
-        """The axis whose arrow is under display pixel (x, y), if any (the nearest)."""
-        arrows = self.arrows()
-        if arrows is None:
-            return None
-        xy = np.array([x, y], float)
-        best: tuple[float, int] | None = None
-        for k, (a, b) in enumerate(arrows):
-            screen = world_to_display(self.dragger.renderer, np.array([a, b]))
-            d = segment_distance(xy, screen[0], screen[1])
-            if d <= PICK_PIXELS and (best is None or d < best[0]):
-                best = (d, k)
-        return None if best is None else best[1]
-
-    def _s(self, x: float, y: float, axis: int, centre: np.ndarray) -> float:
-        return float((axis_target(self.dragger.renderer, x, y, centre, axis) - centre)[axis])
+    def hit(self, x: float, y: float) -> Handle | None:
+        """The handle under display pixel (x, y), if any (the nearest)."""
+        placed = self.placement()
+        return None if placed is None else hit(self.dragger.renderer, x, y, *placed)
 
     # ------------------------------------------------------------------ the drag (a dragger handle)
     def press(self, x: float, y: float) -> bool:
-        axis = self.hit(x, y)
-        centre = self.centre() if axis is not None else None
-        if axis is None or centre is None:
+        handle = self.hit(x, y)
+        centre = self.centre() if handle is not None else None
+        if handle is None or centre is None:
             return False
-        self.grab = GumballGrab(axis, centre, self._s(x, y, axis, centre), np.zeros(3))
+        uniform = bool(self.dragger.plotter.iren.interactor.GetShiftKey())
+        gesture = Gesture.begin(self.dragger.renderer, handle, x, y, centre, uniform)
+        if gesture is None:
+            return False
+        gesture.step = self.step()
+        self.gesture = gesture
         self.dragger.quality.begin_interaction()
+        self.refresh()
         return True
 
     def move(self, x: float, y: float) -> None:
-        grab = self.grab
-        if grab is None:
+        gesture = self.gesture
+        if gesture is None:
             return
-        s = self._s(x, y, grab.axis, grab.centre) - grab.start_s
-        if self.dragger.plotter.iren.interactor.GetControlKey():
-            step = self.step()
-            s = float(np.round(s / step) * step)
-        grab.offset = s * np.eye(3)[grab.axis]
-        self.preview(grab.offset)
+        gesture.update(self.dragger.renderer, x, y, bool(self.dragger.plotter.iren.interactor.GetControlKey()))
+        self.preview(gesture.matrix())
         self.refresh()
 
-    def _end(self) -> GumballGrab | None:
-        grab, self.grab = self.grab, None
+    def _end(self) -> Gesture | None:
+        gesture, self.gesture = self.gesture, None
         self.dragger.quality.end_interaction(at_once=True)
-        return grab
+        return gesture
 
     def release(self) -> None:
-        grab = self._end()
-        if grab is not None and np.any(grab.offset):
-            self.commit(grab.offset)
-        elif grab is not None:
+        gesture = self._end()
+        if gesture is not None and not gesture.is_identity():
+            self.commit(gesture.matrix(), gesture.describe())
+        elif gesture is not None:
             self.restore()
         self.refresh()
 
     def cancel(self) -> bool:
-        grab = self._end()
-        if grab is None:
+        gesture = self._end()
+        if gesture is None:
             return False
         self.restore()
         self.refresh()

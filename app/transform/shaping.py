@@ -4,8 +4,8 @@
 The modes live in the interaction layer (:mod:`app.interaction.proportional_drag`,
 :mod:`app.interaction.edit_points`, :mod:`app.interaction.gumball`); this feature declares their
 actions and gives the gumball its selection: the centre of the selected objects or points, a
-preview of them moved, and the move as one undo step through :func:`core.transforms.translate`
-(by :func:`app.transform.apply.apply_matrix`).
+preview of them mapped, and the map as one undo step through :mod:`core.transforms`
+(by :func:`app.transform.apply.apply_matrix`), rotations and scales about the centre likewise.
 """
 from __future__ import annotations
 
@@ -16,7 +16,6 @@ from PyQt6.QtGui import QAction, QActionGroup
 
 from core.design.model import DesignObject
 from core.edit.proportional import FALLOFFS
-from core.transforms import translation_matrix
 
 from app.actions import ALWAYS, ActionSpec
 from app.editor import EditorContext, Feature
@@ -46,12 +45,11 @@ class GumballMoves:
         pts = selection_points(self.ctx.doc)
         return float(snap_step(pts)) if len(pts) else 1.0
 
-    def preview(self, offset: np.ndarray) -> None:
+    def preview(self, matrix: np.ndarray) -> None:
         doc = self.ctx.doc
         if self.start is None:
             ids, self.keys = targets(doc)
             self.start = [(i, doc.object(i)) for i in ids]
-        matrix = translation_matrix(offset)
         for i, obj in self.start:
             doc.set_object(i, mapped_object(obj, matrix, self.keys))
 
@@ -60,11 +58,14 @@ class GumballMoves:
         for i, obj in start or []:
             self.ctx.doc.set_object(i, obj)
 
-    def commit(self, offset: np.ndarray) -> None:
-        self.restore()                  # then the move from the objects as they were, as one step
-        count = apply_matrix(self.ctx.doc, self.ctx.undo, translation_matrix(offset),
-                             "Gumball move by " + ", ".join(f"{v:.4g}" for v in offset))
-        self.ctx.notify(f"Moved {count} object{'s' if count != 1 else ''} by {np.round(offset, 6).tolist()}")
+    def commit(self, matrix: np.ndarray, text: str) -> None:
+        self.restore()                  # then the map from the objects as they were, as one step
+        try:
+            count = apply_matrix(self.ctx.doc, self.ctx.undo, matrix, text)
+        except ValueError as error:     # a map core refuses (a singular scale) changes nothing
+            self.ctx.notify(f"{text}: refused, {error}")
+            return
+        self.ctx.notify(f"{text[len('Gumball '):].capitalize()} ({count} object{'s' if count != 1 else ''})")
 
 
 class Shaping:
@@ -109,7 +110,8 @@ class Shaping:
 
     def set_gumball(self, on: bool) -> None:
         self.gumball.set_enabled(on)
-        self.ctx.notify("Gumball on: drag an arrow to move the selection along it (Ctrl: in steps)" if on
+        self.ctx.notify("Gumball on: drag an arrow to move, a ring to rotate, a box to scale (Shift: uniformly; "
+                        "Ctrl: in steps)" if on
                         else "Gumball off")
 
     def reset(self) -> None:
@@ -140,6 +142,7 @@ def build(ctx: EditorContext) -> tuple[Feature, Shaping]:
                             "Show the points the current curve passes through; drag one to re-solve the curve",
                             ALWAYS, checkable=True, section="edit points"))
     specs.append(ActionSpec("edit.gumball", "Edit", "&Gumball", shaping.set_gumball, "Ctrl+Shift+G",
-                            "Axis arrows at the selection's centre: drag one to move the selection along it",
+                            "Handles at the selection's centre: arrows move it along an axis, rings rotate it, "
+                            "boxes scale it (Shift: uniformly, Ctrl: in steps)",
                             ALWAYS, checkable=True, section="proportional"))
     return Feature(actions=specs, reset=shaping.reset), shaping

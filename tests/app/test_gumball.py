@@ -71,6 +71,6 @@ def test_a_press_beside_the_arrows_does_not_move_the_selection(window) -> None: 
     assert not any(window.undo.text(i).startswith("Gumball") for i in range(window.undo.count()))
     window.table.action("edit.gumball").trigger()              # off: the arrows go, a press there is no move
     assert window.shaping.gumball.arrows() is None
-    assert not window.shaping.gumball.sketch.actors["gumball-x"].GetVisibility()
+    assert not window.shaping.gumball.sketch.actors["gumball-move-x"].GetVisibility()
     drag(window, screen_pos(window, a + 0.7 * (b - a)), screen_pos(window, a + 0.7 * (b - a)) + QPoint(40, 0))
     assert not any(window.undo.text(i).startswith("Gumball") for i in range(window.undo.count()))
