@@ -18,6 +18,13 @@ the points inside a rectangle.<br>
 Hold X, Y or Z while dragging to move along that axis; hold Ctrl to snap to the grid.<br>
 Shift+wheel over a point changes its weight.<br>
 Ctrl+click on the control polygon inserts a point, elsewhere appends one.<br>
+Drag a curve's line (off its control points) to move the point of the curve under the cursor;
+with Surface › Drag by a Point on It (Ctrl+Shift+U) a press on a surface does the same.<br>
+With Proportional Editing on (O) a dragged point carries its neighbours; the wheel while
+dragging (or Alt+wheel) changes the radius, drawn as a circle.<br>
+With the gumball on (Ctrl+Shift+G) drag an arrow to move the selection, a ring to rotate it, a
+box to scale it (Shift: uniformly); Ctrl rounds to steps.<br>
+View › Measure waits for clicks on points, curves, surfaces or the XY plane; Escape gives up.<br>
 Drag on empty space rotates the camera (pans in 2-D mode); the wheel zooms toward the cursor;
 the middle button pans.<br>
 Escape cancels a drag; Ctrl+Z / Ctrl+Shift+Z undo and redo wherever the focus is.<br>

@@ -7,16 +7,17 @@ the point dragger takes first) finds t: the nearest of dense samples on screen, 
 screen segments either side. Each move solves again from the curve as it was at the press, so
 the change stays the minimal one for the whole gesture; the control points that move (the
 support of C(t), at most p + 1) are marked while the button is down. The release pushes one
-undo step; Escape puts the curve back.
+undo step; Escape puts the curve back. :class:`OnObjectDrag` is the gesture for any object (the
+surface's is in :mod:`app.interaction.surface_drag`).
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, cast
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from core.design.model import CurveObject
+from core.design.model import DesignObject
 from core.edit.point_on import curve_point_support, move_curve_point
 from core.errors import SplineError
 from core.geometry.points import pad3
@@ -36,12 +37,19 @@ ANCHOR = "curve-drag-anchor"
 
 
 @dataclass
-class CurveGrab:
+class OnGrab:
+    """One drag of a point on an object: its parameters (``(t,)`` or ``(u, v)``), the object as
+    it was at the press and the point there."""
+
     object_id: int
-    t: float
-    start_obj: CurveObject
-    anchor: np.ndarray          # C(t) at the press (3-D)
+    params: tuple[float, ...]
+    start_obj: DesignObject
+    anchor: np.ndarray          # the object's point at the press (3-D)
     moved: bool = False
+
+    @property
+    def t(self) -> float:
+        return self.params[0]
 
 
 def nearest_parameter(screen: np.ndarray, params: np.ndarray, xy: np.ndarray) -> tuple[float, float]:
@@ -65,17 +73,118 @@ def nearest_parameter(screen: np.ndarray, params: np.ndarray, xy: np.ndarray) ->
     return best_t, best_d
 
 
-class CurveDrag:
-    """The curve-drag gesture of one :class:`PointDragger` (its plotter, document and undo)."""
+class OnObjectDrag:
+    """A drag of a point ON an object by one :class:`PointDragger` (its plotter, document and
+    undo): ``find`` says what is under the cursor, ``solve`` moves the geometry so that its point
+    at the grabbed parameters reaches a target, ``support_of`` names the control points that move."""
+
+    word = "object"
 
     def __init__(self, dragger: "PointDragger") -> None:
         self.dragger = dragger
         self.sketch = Sketch(dragger.plotter)
-        self.grab: CurveGrab | None = None
+        self.grab: OnGrab | None = None
 
     @property
     def active(self) -> bool:
         return self.grab is not None
+
+    def find(self, x: float, y: float) -> tuple[int, tuple[float, ...]] | None:
+        raise NotImplementedError
+
+    def solve(self, geometry: Any, params: tuple[float, ...], target: np.ndarray) -> Any:
+        raise NotImplementedError
+
+    def support_of(self, geometry: Any, params: tuple[float, ...]) -> np.ndarray:
+        """Flat indices of the control points a drag at ``params`` moves."""
+        raise NotImplementedError
+
+    def describe(self, params: tuple[float, ...]) -> str:
+        raise NotImplementedError
+
+    def press(self, x: float, y: float) -> bool:
+        """Start a drag when (x, y) is on an object; it becomes the current object."""
+        hit = self.find(x, y)
+        if hit is None:
+            return False
+        object_id, params = hit
+        obj = self.dragger.doc.object(object_id)
+        self.dragger.doc.select(object_id)
+        anchor = self.point_at(obj, params)
+        self.grab = OnGrab(object_id, params, obj, anchor)
+        self._show_support(obj, params, anchor)
+        self.dragger.quality.begin_interaction()
+        return True
+
+    @staticmethod
+    def point_at(obj: DesignObject, params: tuple[float, ...]) -> np.ndarray:
+        geometry: Any = obj.geometry
+        if len(params) == 1:
+            return pad3(geometry.evaluate([params[0]])[0])
+        return np.asarray(geometry.evaluate([params[0]], [params[1]])[0, 0], float)
+
+    def target(self, x: float, y: float) -> np.ndarray:
+        """Where the grabbed point goes for the cursor at (x, y): the cursor's ray met with the
+        drag plane through the press point (the dragger's plane rule: facing the camera, a 2-D
+        curve's z = 0), then the dragger's snaps and working plane, when it has them."""
+        grab = self.grab
+        assert grab is not None
+        return self.dragger.plane_target(grab.anchor, grab.start_obj, x, y)
+
+    def move(self, x: float, y: float) -> None:
+        grab = self.grab
+        assert grab is not None
+        target = self.target(x, y)
+        geometry: Any = grab.start_obj.geometry
+        try:
+            new = grab.start_obj.with_geometry(self.solve(geometry, grab.params, target))
+        except SplineError as exc:
+            self.dragger.notify(str(exc))
+            return
+        grab.moved = self.dragger.doc.set_object(grab.object_id, new) or grab.moved
+        self._show_support(new, grab.params, target)
+
+    def _show_support(self, obj: DesignObject, params: tuple[float, ...], at: np.ndarray) -> None:
+        support = self.support_of(obj.geometry, params)
+        self.sketch.points(SUPPORT, obj.points3d()[support], color="#ff8c00", point_size=16,
+                           render_points_as_spheres=True)
+        self.sketch.points(ANCHOR, pad3(np.atleast_2d(at)), color="#e8175d", point_size=12,
+                           render_points_as_spheres=True)
+
+    def support(self) -> np.ndarray:
+        """The flat indices of the control points the current drag moves (empty when none)."""
+        grab = self.grab
+        return np.zeros(0, int) if grab is None else self.support_of(grab.start_obj.geometry, grab.params)
+
+    def _end(self) -> OnGrab | None:
+        grab, self.grab = self.grab, None
+        self.sketch.points(SUPPORT, None)
+        self.sketch.points(ANCHOR, None)
+        self.dragger.quality.end_interaction(at_once=True)
+        return grab
+
+    def release(self) -> None:
+        grab = self._end()
+        if grab is None or not grab.moved:
+            return
+        final = self.dragger.doc.object(grab.object_id)
+        self.dragger.undo.push(ReplaceObject(self.dragger.doc, grab.object_id, grab.start_obj, final,
+                                             self.describe(grab.params)))
+
+    def cancel(self) -> bool:
+        grab = self._end()
+        if grab is None:
+            return False
+        self.dragger.doc.set_object(grab.object_id, grab.start_obj)
+        return True
+
+
+class CurveDrag(OnObjectDrag):
+    """A press within a few pixels of a visible curve's line drags the curve by C(t)."""
+
+    def find(self, x: float, y: float) -> tuple[int, tuple[float, ...]] | None:
+        hit = self.curve_at(x, y)
+        return None if hit is None else (hit[0], (hit[1],))
 
     def curve_at(self, x: float, y: float) -> tuple[int, float] | None:
         """(object id, t) of the visible curve under display pixel (x, y), if any."""
@@ -94,71 +203,11 @@ class CurveDrag:
                 best = (dist, object_id, t)
         return None if best is None else (best[1], best[2])
 
-    def press(self, x: float, y: float) -> bool:
-        """Start a drag when (x, y) is on a curve; the curve becomes the current object."""
-        hit = self.curve_at(x, y)
-        if hit is None:
-            return False
-        object_id, t = hit
-        obj = cast(CurveObject, self.dragger.doc.object(object_id))     # curve_at finds curves only
-        self.dragger.doc.select(object_id)
-        anchor = pad3(obj.geometry.evaluate([t])[0])
-        self.grab = CurveGrab(object_id, t, obj, anchor)
-        self._show_support(obj, t, anchor)
-        self.dragger.quality.begin_interaction()
-        return True
+    def solve(self, geometry: Any, params: tuple[float, ...], target: np.ndarray) -> Any:
+        return move_curve_point(geometry, params[0], target[: geometry.dimension])
 
-    def target(self, x: float, y: float) -> np.ndarray:
-        """Where C(t) goes for the cursor at (x, y): the cursor's ray met with the drag plane
-        through the press point (the dragger's plane rule: facing the camera, a 2-D curve's
-        z = 0), then the dragger's snaps and working plane, when it has them."""
-        grab = self.grab
-        assert grab is not None
-        return self.dragger.plane_target(grab.anchor, grab.start_obj, x, y)
+    def support_of(self, geometry: Any, params: tuple[float, ...]) -> np.ndarray:
+        return curve_point_support(geometry, params[0])
 
-    def move(self, x: float, y: float) -> None:
-        grab = self.grab
-        assert grab is not None
-        target = self.target(x, y)
-        curve = grab.start_obj.geometry
-        try:
-            new = grab.start_obj.with_geometry(move_curve_point(curve, grab.t, target[: curve.dimension]))
-        except SplineError as exc:
-            self.dragger.notify(str(exc))
-            return
-        grab.moved = self.dragger.doc.set_object(grab.object_id, new) or grab.moved
-        self._show_support(new, grab.t, target)
-
-    def _show_support(self, obj: CurveObject, t: float, at: np.ndarray) -> None:
-        support = curve_point_support(obj.geometry, t)
-        self.sketch.points(SUPPORT, obj.points3d()[support], color="#ff8c00", point_size=16,
-                           render_points_as_spheres=True)
-        self.sketch.points(ANCHOR, pad3(np.atleast_2d(at)), color="#e8175d", point_size=12,
-                           render_points_as_spheres=True)
-
-    def support(self) -> np.ndarray:
-        """The indices of the control points the current drag moves (empty when none)."""
-        grab = self.grab
-        return np.zeros(0, int) if grab is None else curve_point_support(grab.start_obj.geometry, grab.t)
-
-    def _end(self) -> CurveGrab | None:
-        grab, self.grab = self.grab, None
-        self.sketch.points(SUPPORT, None)
-        self.sketch.points(ANCHOR, None)
-        self.dragger.quality.end_interaction(at_once=True)
-        return grab
-
-    def release(self) -> None:
-        grab = self._end()
-        if grab is None or not grab.moved:
-            return
-        final = self.dragger.doc.object(grab.object_id)
-        self.dragger.undo.push(ReplaceObject(self.dragger.doc, grab.object_id, grab.start_obj, final,
-                                             f"Drag curve at t = {grab.t:.4g}"))
-
-    def cancel(self) -> bool:
-        grab = self._end()
-        if grab is None:
-            return False
-        self.dragger.doc.set_object(grab.object_id, grab.start_obj)
-        return True
+    def describe(self, params: tuple[float, ...]) -> str:
+        return f"Drag curve at t = {params[0]:.4g}"

@@ -31,9 +31,11 @@ from app.scene import quick_press_fix
 from app.scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
 from app.scene.quality import RenderQuality
 from .click_select import ClickSelect
-from .curve_drag import CurveDrag
+from .curve_drag import CurveDrag, OnObjectDrag
+from .point_pick import PointPick
 from .proportional_drag import ProportionalDrag
 from .rubber_band import RubberBand, snap_step
+from .surface_drag import SurfaceDrag
 
 WHEEL_FACTOR = 1.1
 INSERT_PIXELS = 12.0
@@ -71,10 +73,13 @@ class PointDragger:
         #: Escape in the view with no drag to cancel (the selection feature: Select None)
         self.on_escape: Callable[[], None] = lambda: None
         self.curve_drag = CurveDrag(self)        # a press on a curve's line drags the curve (issue 22 §4)
+        self.surface_drag = SurfaceDrag(self)    # and on a surface, when Surface › Drag by a Point is ticked
         self.proportional = ProportionalDrag(plotter, notify, request_render or plotter.render)
         #: on-screen handles (edit points, the gumball) that take a press before the points do: each
         #: has press(x, y) -> bool, move(x, y), release(), cancel() -> bool
         self.handles: list[Any] = []
+        self.point_pick = PointPick(self)        # a tool waiting for clicks takes every press first
+        self.handles.append(self.point_pick)
         self.held: Any = None
         #: working plane and snaps (app.interaction.placement): (target, object, display xy) -> target
         self.adjust_target: Callable[..., np.ndarray] | None = None
@@ -122,6 +127,11 @@ class PointDragger:
         object_id = actors[actor]
         return object_id, self.doc.object(object_id).key_of(point)
 
+    @property
+    def on_object(self) -> OnObjectDrag | None:
+        """The drag of a point on a curve or a surface in progress, if any."""
+        return next((d for d in (self.curve_drag, self.surface_drag) if d.active), None)
+
     # ------------------------------------------------------------------ gestures
     def _press(self, obj: Any, event: str) -> None:
         x, y = self._event_xy()
@@ -134,7 +144,8 @@ class PointDragger:
         if hit is not None:
             self._press_on_point(*hit, shift=bool(iren.GetShiftKey()))
             return
-        if not (iren.GetShiftKey() or iren.GetControlKey()) and self.curve_drag.press(x, y):
+        if not (iren.GetShiftKey() or iren.GetControlKey()) and (self.curve_drag.press(x, y)
+                                                                  or self.surface_drag.press(x, y)):
             return
         if iren.GetShiftKey():
             self.rubber_band.begin(x, y)
@@ -178,8 +189,8 @@ class PointDragger:
         if self.rubber_band.active:
             self.rubber_band.extend(*self._event_xy())
             return
-        if self.curve_drag.active:
-            self.curve_drag.move(*self._event_xy())
+        if self.on_object is not None:
+            self.on_object.move(*self._event_xy())
             return
         if self.held is not None:
             self.held.move(*self._event_xy())
@@ -261,8 +272,8 @@ class PointDragger:
                 self.clicks.release(*self._event_xy(), shift=True)
             self.clicks.band(rect)
             return
-        if self.curve_drag.active:
-            self.curve_drag.release()
+        if self.on_object is not None:
+            self.on_object.release()
             return
         if self.held is not None:
             held, self.held = self.held, None
@@ -291,7 +302,7 @@ class PointDragger:
 
     def cancel_drag(self) -> bool:
         """Escape: put the point (or the dragged curve) back; nothing reaches the undo stack."""
-        if self.curve_drag.cancel():
+        if self.curve_drag.cancel() or self.surface_drag.cancel() or self.point_pick.abort():
             return True
         if self.held is not None:
             held, self.held = self.held, None

@@ -48,7 +48,7 @@ def _segment_distance(xy: np.ndarray, point: np.ndarray) -> float:
     return float(np.min(np.hypot(*(nearest - point).T)))
 
 
-def _under_surface(xy: np.ndarray, point: np.ndarray) -> np.ndarray:
+def cells_under(xy: np.ndarray, point: np.ndarray) -> np.ndarray:
     """Indices of the grid quads' triangles (as the quad's first corner) containing ``point``."""
     n = SURFACE_GRID
     g = xy.reshape(n, n, 2)
@@ -86,7 +86,7 @@ def pick_object(renderer: Any, objects: Iterable[tuple[int, DesignObject]], x: f
             if distance <= pixels and (best_curve is None or distance < best_curve[0]):
                 best_curve = (distance, object_id)
             continue
-        cells = _under_surface(xy, point)
+        cells = cells_under(xy, point)
         if len(cells):
             grid = samples.reshape(SURFACE_GRID, SURFACE_GRID, 3)
             depth = float(min(np.linalg.norm(grid[i, j] - eye) for i, j in cells))

@@ -1,11 +1,13 @@
-"""Edit › Proportional Editing (falloff, symmetry), Curve › Edit Points and Edit › Gumball
-(issue 22 §2 and §4): the actions that switch the view's shaping modes on and what they drive.
+"""Edit › Proportional Editing (falloff, symmetry), Curve › Edit Points, Surface › Drag by a Point
+on It and Edit › Gumball (issue 22 §2 and §4): the actions that switch the view's shaping modes on
+and what they drive.
 
 The modes live in the interaction layer (:mod:`app.interaction.proportional_drag`,
-:mod:`app.interaction.edit_points`, :mod:`app.interaction.gumball`); this feature declares their
-actions and gives the gumball its selection: the centre of the selected objects or points, a
-preview of them mapped, and the map as one undo step through :mod:`core.transforms`
-(by :func:`app.transform.apply.apply_matrix`), rotations and scales about the centre likewise.
+:mod:`app.interaction.edit_points`, :mod:`app.interaction.surface_drag`,
+:mod:`app.interaction.gumball`); this feature declares their actions and gives the gumball its
+selection: the centre of the selected objects or points, a preview of them mapped, and the map
+(a move, or a rotation or scale about the centre) as one undo step through :mod:`core.transforms`
+(by :func:`app.transform.apply.apply_matrix`).
 """
 from __future__ import annotations
 
@@ -108,6 +110,11 @@ class Shaping:
         else:
             self.ctx.notify(f"Edit points {'on' if on else 'off'}")
 
+    def set_surface_drag(self, on: bool) -> None:
+        self.ctx.dragger.surface_drag.enabled = bool(on)
+        self.ctx.notify("Drag surfaces by a point on them: press on a surface and drag (the camera turns "
+                        "from empty space)" if on else "Surface drag off: a press on a surface turns the camera")
+
     def set_gumball(self, on: bool) -> None:
         self.gumball.set_enabled(on)
         self.ctx.notify("Gumball on: drag an arrow to move, a ring to rotate, a box to scale (Shift: uniformly; "
@@ -141,6 +148,11 @@ def build(ctx: EditorContext) -> tuple[Feature, Shaping]:
                             "Ctrl+Shift+P",
                             "Show the points the current curve passes through; drag one to re-solve the curve",
                             ALWAYS, checkable=True, section="edit points"))
+    specs.append(ActionSpec("surface.drag_point", "Surface", "&Drag by a Point on It", shaping.set_surface_drag,
+                            "Ctrl+Shift+U",
+                            "A press on a surface grabs the point under the cursor: the net follows by the least "
+                            "change that keeps that point under the mouse", ALWAYS, checkable=True,
+                            section="edit points"))
     specs.append(ActionSpec("edit.gumball", "Edit", "&Gumball", shaping.set_gumball, "Ctrl+Shift+G",
                             "Handles at the selection's centre: arrows move it along an axis, rings rotate it, "
                             "boxes scale it (Shift: uniformly, Ctrl: in steps)",

@@ -73,4 +73,4 @@ def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
     measures, view.measure = measure_specs(ctx)
     specs += measures
     view.fit_ground()
-    return Feature(actions=specs), view
+    return Feature(actions=specs, reset=view.measure.reset), view

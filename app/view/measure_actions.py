@@ -1,47 +1,80 @@
-"""View › Measure: the distance between two picked points, the angle at the middle one of three,
-and the length of the current curve (core.analysis.measure), shown in the status line and in a
-message. The points are the control points picked in the view (click, Shift+click to add), in
-the order picked."""
+"""View › Measure: the distance between two points, the angle at the middle one of three, the
+length of the current curve and of a piece of a curve between two picked points
+(core.analysis.measure), shown in the status line.
+
+With the right number of control points selected (click, Shift+click, in order), Distance and
+Angle measure them at once. Otherwise they wait for clicks in the view, each landing on what is
+under the cursor (a control point, a point on a curve or a surface, else the XY plane:
+:mod:`app.interaction.point_pick`); Escape gives up. Curve Piece Length waits for two clicks on
+one curve and measures the arc between their parameters.
+"""
 from __future__ import annotations
+
+from typing import Any, Callable
 
 import numpy as np
 
 from core.analysis.measure import angle, curve_piece_length, distance
 from core.errors import SplineError
 
-from app.actions import CURVE, POINT, ActionSpec
+from app.actions import ALWAYS, CURVE, ActionSpec
 from app.editor import EditorContext
+from app.interaction.point_pick import Pick
+
+ORDINALS = ("first", "second", "third")
+
+
+def _where(pick: Pick) -> str:
+    return pick.kind if pick.kind != "plane" else "the plane"
 
 
 class Measure:
     def __init__(self, ctx: EditorContext) -> None:
         self.ctx = ctx
         self.last: float | None = None
+        self.picker = ctx.dragger.point_pick
+        self.picker.request_render = ctx.viewport.request_render
 
-    def _picked(self, count: int, what: str) -> np.ndarray | None:
+    def _selected(self, count: int) -> np.ndarray | None:
         doc = self.ctx.doc
         obj = doc.selected_object()
         keys = doc.selected_points
         if obj is None or len(keys) != count:
-            self._say(f"{what}: pick {count} control points in the view (click, then Shift+click)", None)
             return None
         return obj.points3d()[[obj.flat_of(k) for k in keys]]
+
+    def _ask(self, count: int, what: str, done: Callable[[list[Pick]], None]) -> None:
+        self.picker.start(count, done, lambda n: f"{what}: click the {ORDINALS[n]} point (a control point, "
+                          "a curve, a surface or the XY plane; Esc cancels)")
 
     def _say(self, text: str, value: float | None) -> None:
         self.last = value
         self.ctx.notify(text)
 
     def distance(self) -> None:
-        pts = self._picked(2, "Distance")
-        if pts is not None:
-            self._say(f"Distance {distance(pts[0], pts[1]):.6g}", distance(pts[0], pts[1]))
+        pts = self._selected(2)
+        if pts is None:
+            self._ask(2, "Distance", self._distance_of)
+            return
+        self._say(f"Distance {distance(pts[0], pts[1]):.6g}", distance(pts[0], pts[1]))
+
+    def _distance_of(self, picks: list[Pick]) -> None:
+        a, b = picks[0].point, picks[1].point
+        value = distance(a, b)
+        dx, dy, dz = np.abs(b - a)
+        self._say(f"Distance {value:.6g} (dx {dx:.4g}, dy {dy:.4g}, dz {dz:.4g}) from {_where(picks[0])} "
+                  f"to {_where(picks[1])}", value)
 
     def angle(self) -> None:
-        pts = self._picked(3, "Angle")
+        pts = self._selected(3)
         if pts is None:
+            self._ask(3, "Angle", lambda picks: self._angle_of(*(p.point for p in picks)))
             return
+        self._angle_of(pts[0], pts[1], pts[2])
+
+    def _angle_of(self, a: np.ndarray, vertex: np.ndarray, b: np.ndarray) -> None:
         try:
-            value = angle(pts[0], pts[1], pts[2], degrees=True)
+            value = angle(a, vertex, b, degrees=True)
         except SplineError as exc:
             self._say(f"Angle: {exc}", None)
             return
@@ -55,12 +88,35 @@ class Measure:
         value = curve_piece_length(obj.geometry, lo, hi)
         self._say(f"Length of {obj.name}: {value:.6g}", value)
 
+    def piece_length(self) -> None:
+        self._ask(2, "Curve piece length", self._piece_of)
+
+    def _piece_of(self, picks: list[Pick]) -> None:
+        a, b = picks
+        if a.kind != "curve" or b.kind != "curve" or a.object_id != b.object_id:
+            self._say("Curve piece length: both clicks must be on the same curve (nothing measured)", None)
+            return
+        assert a.param is not None and b.param is not None and a.object_id is not None
+        obj = self.ctx.doc.object(a.object_id)
+        curve: Any = obj.geometry                      # both picks are on this curve
+        t0, t1 = sorted((a.param[0], b.param[0]))
+        value = curve_piece_length(curve, t0, t1)
+        self._say(f"Length of {obj.name} from t = {t0:.4g} to {t1:.4g}: {value:.6g}", value)
+
+    def reset(self) -> None:
+        self.picker.abort()
+        self.picker.clear()
+
 
 def measure_specs(ctx: EditorContext) -> tuple[list[ActionSpec], Measure]:
     m = Measure(ctx)
     return [ActionSpec("view.measure.distance", "View/Measure", "&Distance", m.distance, "Ctrl+Alt+D",
-                       "Distance between the two picked control points", POINT),
+                       "Distance between two points: the two selected control points, or two clicks on "
+                       "points, curves, surfaces or the XY plane", ALWAYS),
             ActionSpec("view.measure.angle", "View/Measure", "&Angle", m.angle, "Ctrl+Alt+A",
-                       "Angle at the second of three picked control points", POINT),
+                       "Angle at the second of three points: three selected control points, or three clicks",
+                       ALWAYS),
             ActionSpec("view.measure.length", "View/Measure", "Curve &Length", m.curve_length, "Ctrl+Alt+L",
-                       "Length of the current curve (by arc length)", CURVE)], m
+                       "Length of the current curve (by arc length)", CURVE),
+            ActionSpec("view.measure.piece", "View/Measure", "Curve &Piece Length", m.piece_length, "Ctrl+Alt+P",
+                       "Length of a curve between two clicks on it", ALWAYS)], m
