@@ -7,7 +7,8 @@ benchmark in another process can put the events on its own time line):
 * ``window T 0`` — the main window exists (imports and window construction are done);
 * ``render T D full`` — one frame of the 3-D view drawn in D seconds, ``full`` = 1 when at full
   quality (FXAA on), 0 for a cheap interactive frame; T is when the frame was finished;
-* ``move T D`` — the drag handler moved a point in D seconds (document, scene, panels);
+* ``move T D`` — a drag step (a point, a point on an object, a gumball handle) took D seconds
+  (document, scene, panels);
 * ``mouse T 0`` — a mouse move reached the 3-D view (Qt event), handled or not;
 * ``view T 0 x y width height ratio m00 .. m33`` — after a frame whose camera or placement
   changed: the view's top-left corner on the screen (Qt pixels), its size in device pixels, the
@@ -88,14 +89,18 @@ def _time_renders(plotter: Any, log: FrameLog) -> None:
 
 
 def _time_moves(dragger: Any, log: FrameLog) -> None:
-    handler = dragger.move_drag_to
+    """Time every drag step: a control point's, a point on a curve or surface's, a handle's
+    (the gumball, the edit points)."""
+    for owner, name in [(dragger, "move_drag_to"), (dragger.curve_drag, "move"), (dragger.surface_drag, "move"),
+                        *((h, "move") for h in dragger.handles)]:
+        handler = getattr(owner, name)
 
-    def timed(x: float, y: float) -> None:
-        begin = time.perf_counter()
-        handler(x, y)
-        log.write("move", time.perf_counter() - begin)
+        def timed(x: float, y: float, handler: Any = handler) -> None:
+            begin = time.perf_counter()
+            handler(x, y)
+            log.write("move", time.perf_counter() - begin)
 
-    dragger.move_drag_to = timed        # the instance attribute shadows the method
+        setattr(owner, name, timed)     # the instance attribute shadows the method
 
 
 def log_frames_if_requested(plotter: Any, dragger: Any) -> FrameLog | None:

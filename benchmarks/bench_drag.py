@@ -46,35 +46,56 @@ class Case:
     name: str
     path: Path
     point: np.ndarray           # world position of the control point to drag
+    on_object: np.ndarray       # a point of the curve or surface between control points
+    centre: np.ndarray          # the centre of the control points' bounding box (the gumball's)
 
 
-def make_designs(folder: Path) -> list[Case]:
+def make_designs(folder: Path, hide_points: bool = False) -> list[Case]:
     """The seven-point example plus large designs generated with core (10 samples per curve span,
-    6 per surface span, as in bench_editor.py)."""
+    6 per surface span, as in bench_editor.py). ``hide_points``: the large designs hide their
+    control points and polygon, as a user does to drag a dense curve by its shape (a press within
+    the picker's reach of a shown control point drags that point)."""
     from core import BSplineCurve
     from core.construct.conics import flat_grid
     from core.design.model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
     from core.design.io import load_design, save_design
 
     seven = ROOT / "resources" / "examples" / "seven-point-cubic.json"
-    seven_points = load_design(seven).objects[0].curve.control_points           # type: ignore[union-attr]
-    cases = [Case("seven-point cubic", seven, np.append(seven_points[3], 0.0)[:3])]
+    seven_curve = load_design(seven).objects[0].curve           # type: ignore[union-attr]
+    cases = [Case("seven-point cubic", seven, pad3(seven_curve.control_points[3]),
+                  pad3(seven_curve.evaluate([0.43])[0]), centre_of(pad3(seven_curve.control_points)))]
     for n in (1000, 10_000):
         t = np.linspace(0, 20 * np.pi, n)
         points = np.column_stack([t, np.sin(t) * 3, np.zeros_like(t)])
         path = folder / f"curve-{n}.json"
-        save_design(Design((CurveObject(f"curve {n}", BSplineCurve(points, 3), CurveDisplay(samples_per_span=10)),)),
-                    path, backup=False)
-        cases.append(Case(f"{n}-point cubic", path, points[n // 2]))
+        curve = BSplineCurve(points, 3)
+        display = CurveDisplay(samples_per_span=10, show_points=not hide_points, show_polygon=not hide_points)
+        save_design(Design((CurveObject(f"curve {n}", curve, display),)), path, backup=False)
+        lo, hi = curve.domain
+        cases.append(Case(f"{n}-point cubic", path, points[n // 2], curve.evaluate([lo + 0.5017 * (hi - lo)])[0],
+                          centre_of(points)))
     for n in (40, 100):
         grid = flat_grid(n, n, (3, 3), float(n))
         net = grid.control_net.copy()
         net[..., 2] = np.sin(net[..., 0] / 4) * np.cos(net[..., 1] / 5) * 3
         path = folder / f"net-{n}.json"
         save_design(Design((SurfaceObject(f"net {n}x{n}", grid.with_control_net(net),
-                                          SurfaceDisplay(samples_per_span=6)),)), path, backup=False)
-        cases.append(Case(f"{n}x{n} bicubic net", path, net[n // 2, n // 2]))
+                                          SurfaceDisplay(samples_per_span=6, show_points=not hide_points,
+                                                         show_net=not hide_points)),)), path, backup=False)
+        surface = grid.with_control_net(net)
+        (u0, u1), (v0, v1) = surface.domain
+        on = surface.evaluate([u0 + 0.507 * (u1 - u0)], [v0 + 0.493 * (v1 - v0)])[0, 0]
+        cases.append(Case(f"{n}x{n} bicubic net", path, net[n // 2, n // 2], on, centre_of(net.reshape(-1, 3))))
     return cases
+
+
+def pad3(points: np.ndarray) -> np.ndarray:
+    points = np.asarray(points, float)
+    return np.concatenate([points, np.zeros(points.shape[:-1] + (3 - points.shape[-1],))], axis=-1)
+
+
+def centre_of(points: np.ndarray) -> np.ndarray:
+    return 0.5 * (points.min(axis=0) + points.max(axis=0))
 
 
 # ---------------------------------------------------------------------------------- environment
@@ -193,8 +214,34 @@ def remove_bytecode() -> None:
             shutil.rmtree(cache)
 
 
-def measure(case: Case, full_quality: bool, seconds: float, scratch: Path) -> dict[str, float]:
-    log = scratch / f"{case.path.stem}-{int(full_quality)}.log"
+def along_x(view: list[str], world: np.ndarray, pixels: float) -> tuple[int, int]:
+    """The screen pixel ``pixels`` from ``world`` along the projected world X axis (on the
+    gumball's X arrow, short of its scale box)."""
+    a, b = np.array(to_screen(view, world), float), np.array(to_screen(view, world + np.array([1e-3, 0, 0])), float)
+    step = (b - a) / max(float(np.linalg.norm(b - a)), 1e-9)
+    p = a + pixels * step
+    return int(round(p[0])), int(round(p[1]))
+
+
+def prepare(gesture_kind: str, case: Case, view: list[str], window_id: str) -> tuple[int, int]:
+    """Set the editor up for the gesture (keys as a user types them) and say where to press."""
+    if gesture_kind == "point":
+        return to_screen(view, case.point)
+    if gesture_kind == "curve":
+        if "net" in case.name:                              # Surface › Drag by a Point on It
+            xdotool("mousemove", *to_screen(view, case.on_object), "click", 1)
+            xdotool("key", "--window", window_id, "ctrl+shift+u")
+            time.sleep(0.3)
+        return to_screen(view, case.on_object)
+    xdotool("mousemove", *to_screen(view, case.point), "click", 1)      # the object current, focus
+    xdotool("key", "--window", window_id, "ctrl+a", "ctrl+shift+g")
+    time.sleep(0.5)
+    return along_x(view, case.centre, 18.0)
+
+
+def measure(case: Case, full_quality: bool, seconds: float, scratch: Path,
+            gesture_kind: str = "point") -> dict[str, float]:
+    log = scratch / f"{case.path.stem}-{int(full_quality)}-{gesture_kind}.log"
     home = Path(tempfile.mkdtemp(dir=scratch))                 # own settings, no recovery prompt
     env = dict(os.environ, KNOTWORK_PROFILE=str(log), QT_QPA_PLATFORM="xcb", XDG_DATA_HOME=str(home),
                XDG_CONFIG_HOME=str(home), KNOTWORK_FULL_QUALITY="1" if full_quality else "0")
@@ -210,7 +257,7 @@ def measure(case: Case, full_quality: bool, seconds: float, scratch: Path) -> di
         xdotool("windowsize", window_id.decode(), *WINDOW_SIZE, "windowmove", window_id.decode(), 0, 0)
         time.sleep(0.8)                                         # the resize and its frame
         view = [r for r in read_log(log) if r[0] == "view"][-1]
-        began, ended, sent, released = gesture(to_screen(view, case.point), seconds)
+        began, ended, sent, released = gesture(prepare(gesture_kind, case, view, window_id.decode()), seconds)
         lines = wait_for(log, lambda ls: not np.isnan(restore_delay(ls, released)),
                          timeout=5.0, must=False)
         out = gesture_figures(lines, began, ended, sent)
@@ -247,6 +294,8 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seconds", type=float, default=3.0, help="length of each drag (default 3)")
     parser.add_argument("--only", default="", help="run only designs whose name contains this")
+    parser.add_argument("--gesture", default="point", choices=("point", "curve", "gumball"),
+                        help="drag a control point (default), a point on the curve / surface, or the gumball")
     parser.add_argument("--no-bytecode", action="store_true",
                         help="start the editor without compiled bytecode (compiles every module each start)")
     args = parser.parse_args()
@@ -258,18 +307,19 @@ def main() -> None:
     ensure_xdotool()
     server = ensure_display()
     print(f"bench_drag on {os.environ['DISPLAY']}, window {WINDOW_SIZE[0]}x{WINDOW_SIZE[1]}, "
-          f"circle of {RADIUS} px at {RATE_HZ} Hz for {args.seconds:g} s; "
+          f"circle of {RADIUS} px at {RATE_HZ} Hz for {args.seconds:g} s; gesture {args.gesture}; "
           f"bytecode {'compiled at each start' if args.no_bytecode else 'compiled once'}; load: "
           + subprocess.check_output(["uptime"], text=True).strip())
     rows = []
     try:
         with tempfile.TemporaryDirectory() as folder:
             scratch = Path(folder)
-            for case in make_designs(scratch):
+            for case in make_designs(scratch, hide_points=args.gesture == "curve"):
                 if args.only not in case.name:
                     continue
                 for full in (False, True):
-                    rows.append((case.name, "full" if full else "LOD", measure(case, full, args.seconds, scratch)))
+                    rows.append((case.name, "full" if full else "LOD", measure(case, full, args.seconds, scratch,
+                                                                                 args.gesture)))
                     print(f"  {case.name}, {rows[-1][1]}: done", file=sys.stderr)
     finally:
         if server is not None:

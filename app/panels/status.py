@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from typing import Any
 
+from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QWidget
 
 from core.analysis.arclength import arc_length
@@ -19,11 +20,14 @@ from app.messages import ElidedLabel
 from app.model.document import Document
 from .lazy_redraw import LazyRedraw
 
+LENGTH_DELAY_MS = 120
 HINT = ("click a point to select it, drag to move it (Ctrl snaps), Shift+click or Shift+drag selects "
         "several; drag empty space to rotate, wheel to zoom")
 
 
-def describe_object(obj: DesignObject) -> str:
+def describe_object(obj: DesignObject, length: float | None = None) -> str:
+    """The object line; a curve's ``length`` is shown when given, else "length …" (it comes a
+    moment later: see :class:`PointStatus`)."""
     parts = []
     for axis, d in enumerate(obj.directions):
         name = "" if len(obj.directions) == 1 else "uv"[axis] + " "
@@ -31,8 +35,9 @@ def describe_object(obj: DesignObject) -> str:
         where = "".join(f", {continuity_text(k)} at {name.strip() or 't'}={v:.4g}" for v, _s, k in reduced[:3])
         parts.append(f"{name}degree {d.degree} {d.mode}{where}")
     count = obj.points3d().shape[0]
-    length = f", length {arc_length(obj.geometry):.6g}" if len(obj.directions) == 1 else ""
-    return f"{obj.kind} '{obj.name}': {', '.join(parts)}, {count} points{length}"
+    shown = "…" if length is None else f"{length:.6g}"
+    length_text = f", length {shown}" if len(obj.directions) == 1 else ""
+    return f"{obj.kind} '{obj.name}': {', '.join(parts)}, {count} points{length_text}"
 
 
 def describe_point(obj: DesignObject, key: Any, prefix: str) -> str:
@@ -44,13 +49,26 @@ def describe_point(obj: DesignObject, key: Any, prefix: str) -> str:
     return text + f"  {'t*' if len(stars) == 1 else '(u*, v*)'}={', '.join(stars)} (Greville)"
 
 
+def _same(a: Any, b: Any) -> bool:
+    return a is b or a == b
+
+
 class PointStatus(LazyRedraw, ElidedLabel):
-    """The point / object line of the status bar (elided to its room, whole in the tooltip)."""
+    """The point / object line of the status bar (elided to its room, whole in the tooltip).
+
+    A curve's arc length (adaptive Gauss over every span: 15 ms for 1000 spans) is measured once
+    the curve has held still for :data:`LENGTH_DELAY_MS`, not on every step of a drag that
+    reshapes it; the line says "length …" until then."""
 
     def __init__(self, doc: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.doc = doc
         self.hovered: tuple[int, Any] | None = None
+        self.measured: tuple[Any, float] | None = None        # (geometry, its length)
+        self.length_timer = QTimer(self)
+        self.length_timer.setSingleShot(True)
+        self.length_timer.setInterval(LENGTH_DELAY_MS)
+        self.length_timer.timeout.connect(self._measure)
         for signal in (doc.selection_changed, *doc.edited_signals(), doc.reset,
                        doc.object_removed, doc.object_added):
             signal.connect(self.schedule)
@@ -78,6 +96,22 @@ class PointStatus(LazyRedraw, ElidedLabel):
             if doc.selected_point is not None:
                 more = f"  (+{len(keys) - 1} more selected)" if len(keys) > 1 else ""
                 return describe_point(obj, doc.selected_point, "selected") + more
-            return f"{describe_object(obj)} — {HINT}"
+            return f"{describe_object(obj, self._length(obj))} — {HINT}"
         except SplineError:        # a point that has just gone (deleted): the next change redraws
             return ""
+
+    def _length(self, obj: DesignObject) -> float | None:
+        """The curve's length when measured for this very geometry, else None (measured soon)."""
+        if len(obj.directions) != 1:
+            return None
+        if self.measured is not None and _same(self.measured[0], obj.geometry):
+            return self.measured[1]
+        self.length_timer.start()                           # again: the curve is still changing
+        return None
+
+    def _measure(self) -> None:
+        obj = self.doc.selected_object()
+        if obj is None or len(obj.directions) != 1:
+            return
+        self.measured = (obj.geometry, float(arc_length(obj.geometry)))
+        self.refresh()

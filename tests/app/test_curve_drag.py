@@ -85,3 +85,26 @@ def test_a_press_off_the_curve_still_turns_the_camera(window) -> None:  # type: 
     drag(window, QPoint(30, 30), QPoint(120, 80), steps=6)
     assert window.dragger.curve_drag.grab is None
     assert window.plotter.camera_position != camera and window.doc.design() == design
+
+
+def test_the_status_line_measures_the_length_once_the_curve_holds_still(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """A curve drag reshapes the curve on every step; its arc length (the slow part of the status
+    line) comes once the curve holds still, and is then the new curve's length."""
+    from core.analysis.arclength import arc_length
+
+    object_id = window.doc.ids()[0]
+    window.doc.select(object_id)
+    qtbot.waitUntil(lambda: f"length {arc_length(window.doc.object(object_id).curve):.6g}"
+                    in window.hover_label.full_text())
+    curve = window.doc.object(object_id).curve
+    lo, hi = curve.domain
+    start = _press_point(window, curve, lo + 0.43 * (hi - lo))
+    QTest.mousePress(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    QTest.mouseMove(window.plotter, start + QPoint(10, -20))
+    QTest.qWait(5)                                       # one turn of the loop: redrawn, not measured
+    assert "length …" in window.hover_label.full_text()
+    QTest.mouseRelease(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                       start + QPoint(10, -20))
+    moved = window.doc.object(object_id).curve
+    assert moved != curve
+    qtbot.waitUntil(lambda: f"length {arc_length(moved):.6g}" in window.hover_label.full_text())
