@@ -45,6 +45,7 @@ class Gumball:
         self.enabled = False
         self.gesture: Gesture | None = None
         self.drawn: tuple[object, ...] | None = None       # what the handles were last drawn for
+        self.anchor: np.ndarray | None = None               # the selection's centre, when shown
         dragger.renderer.AddObserver("StartEvent", self._before_render)
 
     def length(self, centre: np.ndarray) -> float:
@@ -59,12 +60,14 @@ class Gumball:
 
     def placement(self) -> tuple[np.ndarray, float] | None:
         """(centre, arrow length) of the handles, or None when the gumball is not shown. During
-        a drag the handles ride with the selection (moved by the gesture's map)."""
-        centre = self.centre() if self.enabled else None
-        if centre is None:
-            return None
+        a drag the handles ride with the selection (moved by the gesture's map). The selection's
+        centre is read when the selection or the design changes (:meth:`refresh`), not per frame."""
         if self.gesture is not None:
             centre = (self.gesture.matrix() @ np.append(self.gesture.centre, 1.0))[:3]
+        elif self.enabled and self.anchor is not None:
+            centre = self.anchor
+        else:
+            return None
         return centre, self.length(centre)
 
     def arrows(self) -> list[tuple[np.ndarray, np.ndarray]] | None:
@@ -75,18 +78,21 @@ class Gumball:
         centre, length = placed
         return [(centre, centre + length * np.eye(3)[k]) for k in range(3)]
 
-    def handle_points(self, handle: Handle) -> np.ndarray | None:
+    def handle_points(self, handle: Handle, placed: tuple[np.ndarray, float] | None = None,
+                      view: View | None = None) -> np.ndarray | None:
         """The world polyline of one handle as drawn now (None: not shown in this view)."""
-        placed = self.placement()
-        view = View.of(self.dragger.renderer)
+        placed = self.placement() if placed is None else placed
+        view = View.of(self.dragger.renderer) if view is None else view
         return None if placed is None or not view.shows(handle) else polyline(handle, *placed, view)
 
     def _draw(self) -> None:
         """Give every handle's actor its polyline for the current camera (None hides it)."""
         grabbed = None if self.gesture is None else self.gesture.handle
+        placed, view = self.placement(), View.of(self.dragger.renderer)
         for handle in HANDLES:
             colour = GRABBED if handle == grabbed else COLOURS[handle.axis]
-            self.sketch.line(handle.name, self.handle_points(handle), color=colour, line_width=WIDTHS[handle.kind])
+            points = None if placed is None else self.handle_points(handle, placed, view)
+            self.sketch.line(handle.name, points, color=colour, line_width=WIDTHS[handle.kind])
             actor = self.sketch.actors.get(handle.name)
             if actor is not None:                  # the colour of an existing actor (grabbed or not)
                 actor.GetProperty().SetColor(*(int(colour[i:i + 2], 16) / 255 for i in (1, 3, 5)))
@@ -100,6 +106,10 @@ class Gumball:
         return (round(placed[1], 9), camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp())
 
     def refresh(self) -> None:
+        """Read the selection's centre again and redraw (the selection, the design or the
+        toggle changed); during a drag the gesture moves the handles itself."""
+        if self.gesture is None:
+            self.anchor = self.centre() if self.enabled else None
         self._draw()
         self.request_render()
 
@@ -121,11 +131,11 @@ class Gumball:
     # ------------------------------------------------------------------ the drag (a dragger handle)
     def press(self, x: float, y: float) -> bool:
         handle = self.hit(x, y)
-        centre = self.centre() if handle is not None else None
+        centre = self.anchor if handle is not None else None
         if handle is None or centre is None:
             return False
         uniform = bool(self.dragger.plotter.iren.interactor.GetShiftKey())
-        gesture = Gesture.begin(self.dragger.renderer, handle, x, y, centre, uniform)
+        gesture = Gesture.begin(self.dragger.renderer, handle, x, y, np.asarray(centre, float), uniform)
         if gesture is None:
             return False
         gesture.step = self.step()
@@ -140,7 +150,7 @@ class Gumball:
             return
         gesture.update(self.dragger.renderer, x, y, bool(self.dragger.plotter.iren.interactor.GetControlKey()))
         self.preview(gesture.matrix())
-        self.refresh()
+        self._draw()                               # the handles ride with the gesture
 
     def _end(self) -> Gesture | None:
         gesture, self.gesture = self.gesture, None

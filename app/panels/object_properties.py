@@ -88,7 +88,7 @@ class ObjectProperties(QWidget):
         if obj is None:
             return
         rows = self.rows(obj)
-        flats = [obj.flat_of(k) for k in moved]
+        flats = range(len(rows)) if len(moved) == len(rows) else [obj.flat_of(k) for k in moved]
         self.table.update_rows({f: rows[f] for f in flats})
         if self.doc.selected_point is not None and self.doc.selected_point in moved:
             self._show_weight(obj)

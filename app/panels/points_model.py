@@ -72,6 +72,16 @@ class PointsModel(QAbstractTableModel):
             if first <= end:
                 self.dataChanged.emit(self.index(row, first), self.index(row, end))
 
+    def set_many(self, rows: np.ndarray, values: np.ndarray) -> None:
+        """New values for many rows at once, one ``dataChanged`` over their span (the view
+        formats only the rows it shows)."""
+        keep = (rows >= 0) & (rows < len(self.values))
+        rows = rows[keep]
+        if not len(rows):
+            return
+        self.values[rows] = np.asarray(values, dtype=float)[keep]
+        self.dataChanged.emit(self.index(int(rows.min()), 0), self.index(int(rows.max()), len(self.headers) - 1))
+
     def refresh_cell(self, row: int, column: int) -> None:
         """Ask the view to show the stored value again (after a refused edit)."""
         index = self.index(row, column)

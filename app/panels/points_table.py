@@ -49,6 +49,10 @@ class Cell:
         return self.model.data(self.index(), role)
 
 
+#: more moved rows than this are given to the model in one block (one dataChanged)
+BULK_ROWS = 16
+
+
 class PointsTable(QTableView):
     """Rows are control points. ``cell_edited(row, column, value)`` fires on a user edit;
     ``rows_selected(rows, current)`` when the user selects rows (Shift / Ctrl for several);
@@ -90,6 +94,9 @@ class PointsTable(QTableView):
             if not _same(self.points.values[typing], rows[typing[0]][typing[1]]):
                 self._drop_open_edit()
                 typing = None
+        if typing is None and len(rows) > BULK_ROWS:          # many rows (a whole curve moved): one signal
+            self.points.set_many(np.fromiter(rows.keys(), int, len(rows)), np.array(list(rows.values())))
+            return
         for r, values in rows.items():
             if 0 <= r < self.points.rowCount():
                 self.points.set_row(r, values, keep=typing[1] if typing is not None and typing[0] == r else None)

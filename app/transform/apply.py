@@ -39,7 +39,10 @@ def selection_points(doc: Document) -> np.ndarray:
         return np.zeros((0, 3))
     if keys:
         obj = doc.object(ids[0])
-        return obj.points3d()[[obj.flat_of(k) for k in keys]]
+        points = obj.points3d()
+        if len(keys) == len(points) and len(obj.directions) == 1:     # every point (Ctrl+A)
+            return points
+        return points[[obj.flat_of(k) for k in keys]]
     return np.vstack([doc.object(i).points3d() for i in ids])
 
 

@@ -83,9 +83,15 @@ class Shaping:
                                self.moves.commit, self.moves.restore, self.moves.step)
         dragger.handles.extend([self.gumball, self.edit_points])      # the gumball's arrows are on top
         for signal in (ctx.doc.selection_changed, ctx.doc.geometry_changed, ctx.doc.points_moved, ctx.doc.reset):
-            signal.connect(lambda *_: self.gumball.refresh() if self.gumball.enabled else None)
+            signal.connect(self._selection_changed)
         self.falloff_group = QActionGroup(ctx.parent)
         self.falloff_group.setExclusive(True)
+
+    def _selection_changed(self, *_: object) -> None:
+        """The selection or the design changed: the gumball moves to the new centre (its own drag's
+        previews move it themselves)."""
+        if self.gumball.enabled and self.gumball.gesture is None:
+            self.gumball.refresh()
 
     def set_proportional(self, on: bool) -> None:
         self.proportional.enabled = bool(on)

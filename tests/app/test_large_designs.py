@@ -72,6 +72,21 @@ def test_update_rows_changes_those_rows_only(table, qtbot) -> None:  # type: ign
     assert float(table.item(500, 0).text()) == pytest.approx(moved[0], rel=1e-5)
 
 
+def test_update_rows_of_many_rows_is_one_signal_and_shows_every_row(table, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """A whole curve moved (a gumball drag of every point): one dataChanged over the moved span,
+    the other rows kept, the shown text the new values."""
+    rows = _rows(1000)
+    table.fill(rows)
+    moved = {r: rows[r] + 2.5 for r in range(100, 900)}
+    signals: list[tuple[int, int]] = []
+    table.points.dataChanged.connect(lambda a, b, *_: signals.append((a.row(), b.row())))
+    table.update_rows(moved)
+    assert signals == [(100, 899)]
+    np.testing.assert_array_equal(table.points.values[100:900], rows[100:900] + 2.5)
+    np.testing.assert_array_equal(table.points.values[:100], rows[:100])
+    assert float(table.item(899, 1).text()) == pytest.approx(rows[899, 1] + 2.5, rel=1e-5)
+
+
 def test_set_text_is_a_user_edit_and_restore_shows_the_stored_value(table, qtbot) -> None:  # type: ignore[no-untyped-def]
     rows = _rows(20)
     table.fill(rows, editable=[True, True, False, True])
