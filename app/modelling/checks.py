@@ -3,7 +3,8 @@ its pieces removed), Intersect (the points in the status line and marked in the 
 selection changes) and Continuity Check (the G0 / G1 / G2 deviations at the two curves' nearest
 ends, in the status line, a message and an overlay in the view -- markers at the two ends and
 the figures beside them, Rhino's GCon -- until the selection changes); Surface › Continuity
-Check does the same for the nearest edges of two surfaces (G0 gap, G1 angle along the edge)."""
+Check does the same for the nearest edges of two surfaces (G0 gap, G1 angle and G2 normal-curvature
+difference, sampled along the edge)."""
 from __future__ import annotations
 
 from typing import cast
@@ -153,12 +154,14 @@ class CurveChecks:
             self.ctx.messages.show_error("Continuity check", [str(error)])
             return
         scale = float(np.linalg.norm(np.ptp(np.vstack([o.points3d() for o in sources]), axis=0))) or 1.0
-        level = c.level(distance=1e-9 * scale, angle=1e-9)
+        level = c.level(distance=1e-9 * scale, angle=1e-9, curvature=1e-9 / scale)
         self.last_surfaces = (edge_a, edge_b, c, level)
         worst = edge_points(a, edge_a, np.array([c.at]))[0]
-        self.overlay(worst[None], f"G0 gap {c.g0:.3g} / G1 {np.degrees(c.g1):.3g}° — {level}")
+        skipped = f" ({c.skipped} at a pole skipped)" if c.skipped else ""
+        self.overlay(worst[None], f"G0 gap {c.g0:.3g} / G1 {np.degrees(c.g1):.3g}° / G2 {c.g2:.3g} — {level}")
         self.ctx.notify(f"{sources[0].name} ({edge_a}) to {sources[1].name} ({edge_b}), {c.samples} samples along "
-                        f"the edge: G0 gap {c.g0:.3g}, G1 angle {np.degrees(c.g1):.3g}° — {level}")
+                        f"the edge: G0 gap {c.g0:.3g}, G1 angle {np.degrees(c.g1):.3g}°, G2 normal-curvature "
+                        f"difference {c.g2:.3g}{skipped} — {level}")
 
     def reset(self) -> None:
         self.unmark()

@@ -43,7 +43,7 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
     specs += [ActionSpec(f"curve.{key}", "Curve", text, run, tip=tip, enabled_when=rule, section=SECTION)
               for key, text, run, rule, tip in curves]
     specs.append(ActionSpec("surface.continuity", "Surface", "Continuit&y Check", checks.check_surfaces,
-                            tip="The G0 gap and G1 angle along the nearest edges of the two selected surfaces",
+                            tip="G0 gap, G1 angle, G2 curvature jump along the nearest edges of two selected surfaces",
                             enabled_when=TWO_SURFACES, section="check"))
     return specs
 

@@ -2,7 +2,17 @@
 edge, the G0 gap (the largest distance from a point of the first edge to the second edge) and
 the G1 angle (the largest angle between the two surfaces' tangent planes, i.e. between their
 normal lines, at corresponding points -- unsigned, since a surface's orientation is its
-parameterisation's choice).
+parameterisation's choice) and the G2 curvature difference: the largest difference of NORMAL
+CURVATURE between the two surfaces over every tangent direction at corresponding points (the
+spectral norm of the difference of their second fundamental forms written in one orthonormal
+frame of the tangent plane: the edge's tangent and the cross-boundary direction; the normals
+oriented alike). Two G1 surfaces meet G2 when their normal curvatures agree in every direction
+(curvature continuity in the sense of differential geometry -- Euler's formula and Meusnier's
+theorem, e.g. do Carmo section 3-2; The NURBS Book has no surface-G2 measure of its own).
+Along the edge they agree by G1 alone, so the figure is in practice the cross-boundary
+curvature jump (a plane on a cylinder of radius r, tangent along a ruling: 1 / r).
+Points where a surface's first fundamental form is singular (a pole on the edge)
+have no tangent frame there and are skipped (:attr:`EdgeContinuity.skipped`).
 
 Corresponding points: each sample of ``edge_a`` is projected onto ``edge_b`` (the nearest of
 dense samples, then Newton's point inversion, The NURBS Book section 6.1),
@@ -23,17 +33,25 @@ EDGES = ("u0", "u1", "v0", "v1")
 
 @dataclass(frozen=True)
 class EdgeContinuity:
-    """``g0`` the largest gap, ``g1`` the largest tangent-plane angle (radians), over the
-    ``samples`` points of the first edge; ``at`` the edge parameter (0..1) of the largest gap."""
+    """``g0`` the largest gap, ``g1`` the largest tangent-plane angle (radians), ``g2`` the
+    largest normal-curvature difference (1 / length; NaN when every sample was skipped), over
+    the ``samples`` points of the first edge; ``at`` the edge parameter (0..1) of the largest
+    gap; ``skipped`` the samples without a G2 figure (a pole of either surface)."""
 
     g0: float
     g1: float
+    g2: float
     samples: int
     at: float
+    skipped: int = 0
 
-    def level(self, distance: float = 1e-9, angle: float = 1e-9) -> str:
-        """"G1", "G0" or "none": the highest met within the tolerances."""
-        return "none" if self.g0 > distance else ("G0" if self.g1 > angle else "G1")
+    def level(self, distance: float = 1e-9, angle: float = 1e-9, curvature: float = 1e-9) -> str:
+        """"G2", "G1", "G0" or "none": the highest met within the tolerances."""
+        if self.g0 > distance:
+            return "none"
+        if self.g1 > angle:
+            return "G0"
+        return "G2" if self.g2 <= curvature else "G1"
 
 
 def _check_edge(edge: str, name: str) -> str:
@@ -72,6 +90,51 @@ def _edge_derivatives(surface: BSplineSurface, edge: str, t: float) -> FloatArra
     return np.stack([d[0, 0], d[1, 0] * (u1 - u0), d[2, 0] * (u1 - u0) ** 2])
 
 
+def shape_matrix(surface: BSplineSurface, u: float, v: float, tangent: FloatArray,
+                 normal: FloatArray) -> FloatArray | None:
+    """The second fundamental form at ``(u, v)`` in the orthonormal frame ``(t1, t2 = n x t1)``
+    of the tangent plane, ``t1`` the unit ``tangent`` projected into it and ``n`` the unit normal
+    turned along ``normal`` (2 x 2: ``kappa_n(t) = t^T B t`` for a unit tangent ``t`` in the frame,
+    Euler's formula). None where ``S_u``, ``S_v`` do not span a plane (a pole)."""
+    d = surface.derivatives([u], [v], 2)[:, :, 0, 0]
+    jacobian = np.stack([d[1, 0], d[0, 1]], axis=1)               # 3 x 2
+    s = np.linalg.svd(jacobian, compute_uv=False)
+    if not s[1] > 1e-9 * s[0]:
+        return None
+    n = np.cross(d[1, 0], d[0, 1])
+    n /= np.linalg.norm(n)
+    if n @ normal < 0:
+        n = -n
+    t1 = tangent - (tangent @ n) * n
+    length = float(np.linalg.norm(t1))
+    if not length > 0:
+        return None
+    t1 /= length
+    frame = np.stack([t1, np.cross(n, t1)], axis=1)                # 3 x 2, orthonormal, in the plane
+    c = np.linalg.lstsq(jacobian, frame, rcond=None)[0]            # frame = J c
+    second = np.array([[d[2, 0] @ n, d[1, 1] @ n], [d[1, 1] @ n, d[0, 2] @ n]])
+    out: FloatArray = c.T @ second @ c
+    return out
+
+
+def _curvature_difference(surface_a: BSplineSurface, edge_a: str, ta: FloatArray, na: FloatArray,
+                          surface_b: BSplineSurface, edge_b: str, tb: FloatArray) -> tuple[float, int]:
+    """The largest spectral norm of ``B_a - B_b`` over the samples (both forms in A's frame,
+    both normals along A's), and how many samples had no frame."""
+    ua, va = edge_parameters(surface_a, edge_a, ta)
+    ub, vb = edge_parameters(surface_b, edge_b, tb)
+    worst, skipped = -np.inf, 0
+    for k in range(ta.size):
+        tangent = _edge_derivatives(surface_a, edge_a, float(ta[k]))[1]
+        ba = shape_matrix(surface_a, float(ua[k]), float(va[k]), tangent, na[k])
+        bb = shape_matrix(surface_b, float(ub[k]), float(vb[k]), tangent, na[k])
+        if ba is None or bb is None or not np.all(np.isfinite(na[k])):
+            skipped += 1
+            continue
+        worst = max(worst, float(np.linalg.norm(ba - bb, 2)))
+    return (worst if skipped < ta.size else float("nan")), skipped
+
+
 def _project(surface: BSplineSurface, edge: str, point: FloatArray, grid: FloatArray, dense: FloatArray) -> float:
     """Edge parameter of the point of ``edge`` nearest ``point``: the nearest dense sample, then
     Newton's iteration on ``(P(t) - q) . P'(t) = 0`` (P&T eq. 6.3), kept in [0, 1]."""
@@ -93,8 +156,9 @@ def _project(surface: BSplineSurface, edge: str, point: FloatArray, grid: FloatA
 
 def surface_continuity(surface_a: BSplineSurface, edge_a: str, surface_b: BSplineSurface, edge_b: str,
                        samples: int = 33) -> EdgeContinuity:
-    """G0 gap and G1 angle between ``edge_a`` of ``surface_a`` and ``edge_b`` of ``surface_b``,
-    sampled at ``samples`` points evenly spaced in the parameter of ``edge_a``."""
+    """G0 gap, G1 angle and G2 normal-curvature difference between ``edge_a`` of ``surface_a``
+    and ``edge_b`` of ``surface_b``, sampled at ``samples`` points evenly spaced in the parameter
+    of ``edge_a`` (each matched to its nearest point of ``edge_b``)."""
     _check_edge(edge_a, "edge_a")
     _check_edge(edge_b, "edge_b")
     if not 2 <= int(samples) <= 10000:
@@ -108,7 +172,8 @@ def surface_continuity(surface_a: BSplineSurface, edge_a: str, surface_b: BSplin
     gaps = np.linalg.norm(pa - pb, axis=1)
     angles = np.arctan2(np.linalg.norm(np.cross(na, nb), axis=1), np.abs(np.sum(na * nb, axis=1)))
     worst = int(np.argmax(gaps))
-    return EdgeContinuity(float(gaps.max()), float(np.nanmax(angles)), int(samples), float(t[worst]))
+    g2, skipped = _curvature_difference(surface_a, edge_a, t, na, surface_b, edge_b, tb)
+    return EdgeContinuity(float(gaps.max()), float(np.nanmax(angles)), g2, int(samples), float(t[worst]), skipped)
 
 
 def nearest_edges(surface_a: BSplineSurface, surface_b: BSplineSurface) -> tuple[str, str]:

@@ -2,7 +2,8 @@
 (normal to the first section, along a typed direction at the last; the result still passes
 through every section and leaves / arrives along the asked directions), the Continuity Check
 overlay (markers and the figures in the view until the selection changes), and Surface ›
-Continuity Check on two surfaces folded by a known angle."""
+Continuity Check on two surfaces folded by a known angle, and on a plane tangent to a cylinder
+(G1, not G2: the normal curvature jumps by 1 / r across the edge)."""
 from __future__ import annotations
 
 from typing import Any
@@ -12,7 +13,7 @@ import pytest
 from PyQt6.QtWidgets import QApplication
 
 from app.modelling.dialog import ConstructionDialog
-from core import BSplineCurve, BSplineSurface, loft
+from core import BSplineCurve, BSplineSurface, loft, revolve
 from core.design.model import CurveObject, Design, SurfaceObject
 from core.geometry.points import pad3
 
@@ -115,8 +116,23 @@ def test_surface_continuity_check_along_the_common_edge(window, degrees: float) 
     edge_a, edge_b, c, level = window.curve_checks.last_surfaces
     assert (edge_a, edge_b) == ("u1", "v0") and c.g0 < 1e-12
     assert c.g1 == pytest.approx(np.radians(degrees), abs=1e-12)
-    assert level == ("G1" if degrees == 0 else "G0")
+    assert level == ("G2" if degrees == 0 else "G0") and c.g2 < 1e-12     # planes: no curvature either side
     assert f"G1 angle {degrees:.3g}°" in notice(window)
     assert window.curve_checks.overlay_text is not None
     window.doc.select_objects(ids[:1])
     assert not action.isEnabled() and window.curve_checks.overlay_text is None
+
+
+def test_surface_continuity_check_reports_g2_of_a_plane_on_a_cylinder(window) -> None:  # type: ignore[no-untyped-def]
+    r = 2.0
+    cylinder = revolve(BSplineCurve(np.array([[r, 0.0, 0.0], [r, 0.0, 3.0]]), 1), (0, 0, 0), (0, 0, 1), np.pi / 2)
+    z, y = np.meshgrid(np.linspace(0, 3, 3), np.linspace(0, -1.5, 3), indexing="ij")
+    plane = BSplineSurface(np.dstack([np.full_like(z, r), y, z]), (2, 2))
+    window.load_design(Design((SurfaceObject("cylinder", cylinder), SurfaceObject("plane", plane))))
+    window.doc.select_objects(window.doc.ids())
+    window.table.action("surface.continuity").trigger()
+    edge_a, edge_b, c, level = window.curve_checks.last_surfaces
+    assert (edge_a, edge_b) == ("v0", "v0") and level == "G1"
+    assert c.g2 == pytest.approx(1 / r, rel=1e-12)
+    assert f"G2 normal-curvature difference {1 / r:.3g}" in notice(window) and "— G1" in notice(window)
+    assert "G2 0.5" in str(window.curve_checks.overlay_text)
