@@ -5,5 +5,8 @@ from .surfaces import extrude, revolve, ruled
 from .surfaces_network import coons, gordon
 from .surfaces_sweep import sweep
 from .compatible import make_compatible
+from .loft_guides import loft_guided
+from .loft_tangent import end_tangency
 
-__all__ = ["extrude", "ruled", "loft", "revolve", "sweep", "coons", "gordon", "make_compatible"]
+__all__ = ["extrude", "ruled", "loft", "revolve", "sweep", "coons", "gordon", "make_compatible", "loft_guided",
+           "end_tangency"]

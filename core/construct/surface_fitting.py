@@ -124,7 +124,8 @@ def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: obje
     first section (periodic in v). ``with_parameters=True`` returns ``(surface, v)``.
 
     ``start`` / ``end``: how the loft leaves its first section and arrives at its last -- None
-    (free), "normal" (normal to the planar section) or a 3-D direction -- with the tangent's
+    (free), "normal" (normal to the planar section), a 3-D direction, or a BSplineSurface the
+    section lies on, to leave tangentially (:mod:`.loft_tangent`) -- with the tangent's
     size scaled by ``magnitude``; ``S_v`` there is parallel to the direction for every u
     (:mod:`.loft_ends`: end-derivative interpolation, section 9.2.2, row by row). Each condition
     adds one control point across, so the v degree is at most ``len(curves) - 1`` plus their count."""
@@ -151,12 +152,9 @@ def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: obje
     if closed:
         net, v_knots = _closed_along(homogeneous, q, v)
     elif conditions:
-        d0 = end_direction(start, pts[:, 0], pts[:, 1] - pts[:, 0], "start")
-        d1 = end_direction(end, pts[:, -1], pts[:, -1] - pts[:, -2], "end")
-        net, v_knots = interpolate_with_ends(
-            homogeneous, v, q,
-            None if d0 is None else row_derivatives(pts, weights, v, d0, "start", magnitude, rational),
-            None if d1 is None else row_derivatives(pts, weights, v, d1, "end", magnitude, rational))
+        rows = [_end_rows(condition, which, sections[0 if which == "start" else -1], pts, weights, v, magnitude,
+                          rational) for condition, which in ((start, "start"), (end, "end"))]
+        net, v_knots = interpolate_with_ends(homogeneous, v, q, rows[0], rows[1])
     else:
         net, v_knots = interpolate_along(homogeneous, 1, q, v)
     first = sections[0]
@@ -169,3 +167,16 @@ def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: obje
         surface = BSplineSurface(net[..., :3] / w[..., None], (first.degree, q), knots=(u_knots, v_knots),
                                  weights=w, mode=mode)
     return (surface, v) if with_parameters else surface
+
+
+def _end_rows(condition: object, which: str, section: BSplineCurve, pts: FloatArray, weights: FloatArray,
+              v: FloatArray, magnitude: float, rational: bool) -> FloatArray | None:
+    """The rows' end derivatives for one end condition (None: free): a direction
+    (:mod:`.loft_ends`) or tangency to a surface (:mod:`.loft_tangent`)."""
+    from .loft_tangent import tangent_rows
+
+    if isinstance(condition, BSplineSurface):
+        return tangent_rows(condition, section, pts, weights, v, which, magnitude, rational)
+    towards = pts[:, 1] - pts[:, 0] if which == "start" else pts[:, -1] - pts[:, -2]
+    d = end_direction(condition, pts[:, 0 if which == "start" else -1], towards, which)
+    return None if d is None else row_derivatives(pts, weights, v, d, which, magnitude, rational)
