@@ -1,10 +1,11 @@
-"""The modelling commands on the selected curves: open a family's dialog with its live preview,
-then push the accepted result as ONE undo step — a new surface (and, when asked, each source
+"""The modelling commands on the selected curves: open a family's (non-modal) dialog with its live
+preview, which follows the source curves while the user drags them, then push the accepted result
+as ONE undo step — a new surface (and, when asked, each source
 curve hidden: a display change), a new curve, or the first curve changed. A refusal (too few
 curves, a broken rule) changes nothing."""
 from __future__ import annotations
 
-from typing import Any, Sequence, cast
+from typing import Any, Callable, Sequence, cast
 
 from core import BSplineCurve
 from core.design.model import CurveObject, SurfaceObject, with_display
@@ -13,8 +14,8 @@ from app.editor import EditorContext
 from app.model.commands import AddObject, ReplaceObject
 
 from .curve_families import CURVE_FAMILIES, CurveFamily
-from .dialog import ConstructionDialog, Outcome
-from .live_preview import LivePreview
+from .dialog import Build, ConstructionDialog, Outcome
+from .live_preview import LivePreview, SourceWatch
 from .surface_families import FAMILIES, Family
 
 Source = tuple[int, CurveObject]
@@ -45,24 +46,52 @@ def _geometries(sources: Sequence[Source]) -> list[BSplineCurve]:
 
 
 class Modelling:
-    """Runs the families of :mod:`.surface_families` and :mod:`.curve_families` on ``ctx``; the
-    dialog each opens is kept as :attr:`dialog` while open (tests answer it)."""
+    """Runs the families of :mod:`.surface_families` and :mod:`.curve_families` on ``ctx``. The
+    dialog each opens is non-modal and kept as :attr:`dialog` while open (one at a time: a new
+    command cancels the open one): its preview follows the source curves as the user drags their
+    points in the view, OK pushes the result as one undo step, Cancel leaves everything as it
+    was, and deleting a source curve (or opening another design) closes it."""
 
     def __init__(self, ctx: EditorContext) -> None:
         self.ctx = ctx
         self.preview = LivePreview(ctx.doc)
         self.dialog: ConstructionDialog | None = None
 
-    def _ask(self, title: str, fields: Any, build: Any, hide_option: bool, intro: str) -> \
-            tuple[Outcome, bool] | None:
-        self.dialog = ConstructionDialog(self.ctx.parent, title, fields, build, self.preview, hide_option, intro)
-        try:
-            outcome = self.dialog.ask()
-            hide = self.dialog.hide_sources.isChecked()
-        finally:
-            self.dialog.deleteLater()
-            self.dialog = None
-        return None if outcome is None else (outcome, hide)
+    def _open(self, title: str, fields: Any, build: Build, hide_option: bool, intro: str, ids: Sequence[int],
+              commit: Callable[[Outcome, bool], None]) -> None:
+        self.cancel()
+        dialog = ConstructionDialog(self.ctx.parent, title, fields, build, self.preview, hide_option, intro)
+        dialog.setObjectName("construction")
+
+        def gone(name: str) -> None:
+            self.ctx.notify(f"{title} closed: {name} is no longer in the design")
+            dialog.reject()
+
+        watch = SourceWatch(self.ctx.doc, ids, dialog.schedule, gone)
+
+        def finished(*_: object) -> None:
+            watch.close()
+            dialog.deleteLater()
+            if self.dialog is dialog:
+                self.dialog = None
+
+        def accepted() -> None:
+            if dialog.outcome is not None:
+                commit(dialog.outcome, dialog.hide_sources.isChecked())
+
+        dialog.accepted.connect(accepted)
+        dialog.finished.connect(finished)
+        self.dialog = dialog
+        dialog.open_beside()
+
+    def cancel(self) -> None:
+        """Close the open dialog, if any, as Cancel does."""
+        if self.dialog is not None:
+            self.dialog.reject()
+
+    def _current(self, ids: Sequence[int]) -> list[BSplineCurve]:
+        doc = self.ctx.doc
+        return [cast(CurveObject, doc.object(i)).geometry for i in ids]
 
     # ------------------------------------------------------------------ Surface › From Curves
     def surface(self, key: str) -> None:
@@ -70,27 +99,27 @@ class Modelling:
         sources = sources_for(self.ctx, family.fewest, family.most)
         if sources is None:
             return
-        curves = _geometries(sources)
+        ids = [i for i, _ in sources]
         name = self.ctx.doc.unique_name(family.name)
 
         def build(values: dict[str, Any]) -> Outcome:
-            surface, note = family.make(curves, values)
+            surface, note = family.make(self._current(ids), values)
             return Outcome(SurfaceObject(name, surface), note)
 
-        answer = self._ask(f"{family.name} from curves", family.fields(curves), build, True, family.intro)
-        if answer is None:
-            return
-        outcome, hide = answer
-        text = f"{family.name} of {', '.join(obj.name for _, obj in sources)}"
-        undo = self.ctx.undo
-        undo.beginMacro(text)
-        if hide:
-            for object_id, obj in sources:
-                undo.push(ReplaceObject(self.ctx.doc, object_id, obj, with_display(obj, visible=False),
-                                        f"Hide {obj.name}"))
-        undo.push(AddObject(self.ctx.doc, outcome.obj, text))
-        undo.endMacro()
-        self.ctx.notify(f"{text}{': ' + outcome.note if outcome.note else ''}")
+        def commit(outcome: Outcome, hide: bool) -> None:
+            doc, undo = self.ctx.doc, self.ctx.undo
+            text = f"{family.name} of {', '.join(doc.object(i).name for i in ids)}"
+            undo.beginMacro(text)
+            if hide:
+                for object_id in ids:
+                    obj = doc.object(object_id)
+                    undo.push(ReplaceObject(doc, object_id, obj, with_display(obj, visible=False), f"Hide {obj.name}"))
+            undo.push(AddObject(doc, outcome.obj, text))
+            undo.endMacro()
+            self.ctx.notify(f"{text}{': ' + outcome.note if outcome.note else ''}")
+
+        self._open(f"{family.name} from curves", family.fields(_geometries(sources)), build, True, family.intro,
+                   ids, commit)
 
     # ------------------------------------------------------------------ Curve › Curve to curve
     def curve(self, key: str) -> None:
@@ -98,23 +127,25 @@ class Modelling:
         sources = sources_for(self.ctx, family.count, family.count)
         if sources is None:
             return
-        curves = _geometries(sources)
-        first_id, first = sources[0]
+        ids = [i for i, _ in sources]
+        first_id = ids[0]
         name = self.ctx.doc.unique_name(family.name)
 
         def build(values: dict[str, Any]) -> Outcome:
-            curve, note = family.make(curves, values)
+            curve, note = family.make(self._current(ids), values)
+            first = cast(CurveObject, self.ctx.doc.object(first_id))          # a source: a curve
             obj = first.with_geometry(curve) if family.replaces else CurveObject(name, curve)
             return Outcome(obj, note)
 
-        answer = self._ask(family.name, family.fields(curves), build, False, family.intro)
-        if answer is None:
-            return
-        outcome, _ = answer
-        if family.replaces:
-            text = f"{family.name} {first.name}"
-            self.ctx.undo.push(ReplaceObject(self.ctx.doc, first_id, first, outcome.obj, text))
-        else:
-            text = f"{family.name} of {', '.join(obj.name for _, obj in sources)}"
-            self.ctx.undo.push(AddObject(self.ctx.doc, outcome.obj, text))
-        self.ctx.notify(f"{text}{': ' + outcome.note if outcome.note else ''}")
+        def commit(outcome: Outcome, _: bool) -> None:
+            doc = self.ctx.doc
+            if family.replaces:
+                first = doc.object(first_id)
+                text = f"{family.name} {first.name}"
+                self.ctx.undo.push(ReplaceObject(doc, first_id, first, outcome.obj, text))
+            else:
+                text = f"{family.name} of {', '.join(doc.object(i).name for i in ids)}"
+                self.ctx.undo.push(AddObject(doc, outcome.obj, text))
+            self.ctx.notify(f"{text}{': ' + outcome.note if outcome.note else ''}")
+
+        self._open(family.name, family.fields(_geometries(sources)), build, False, family.intro, ids, commit)

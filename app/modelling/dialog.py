@@ -1,12 +1,17 @@
 """The options dialog of a modelling command: its fields, a one-line reason when the options
 cannot make a result, an optional "Hide the source curves", and a LIVE PREVIEW of the result
-over the scene, recomputed whenever an option changes. Nothing in the document changes until
-OK; the caller then pushes the result as one undo step."""
+over the scene, recomputed whenever an option changes -- and, since the dialog is NON-MODAL
+(it stays open beside the view while the user works in it), whenever a source curve changes:
+:meth:`ConstructionDialog.schedule` coalesces the moves of a drag into one recompute per pass of
+the event loop. Nothing in the document changes until OK; the caller then pushes the result
+(made from the sources as they are then) as one undo step. Cancel or closing the dialog takes
+the preview away."""
 from __future__ import annotations
 
 from dataclasses import dataclass
 from typing import Any, Callable, Sequence
 
+from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtWidgets import QCheckBox, QDialog, QDialogButtonBox, QFormLayout, QLabel, QWidget
 
 from core import SplineError
@@ -38,7 +43,12 @@ class ConstructionDialog(QDialog):
                  preview: LivePreview, hide_option: bool = False, intro: str = "") -> None:
         super().__init__(parent)
         self.setWindowTitle(title)
+        self.setModal(False)
+        self.setWindowModality(Qt.WindowModality.NonModal)
         self.fields, self.build, self.preview = list(fields), build, preview
+        self._pending = False
+        self.recomputes = 0                     # how many results were made (the benchmark reads it)
+        self.finished.connect(self._finish)
         self.widgets: dict[str, QWidget] = {}
         self.outcome: Outcome | None = None
         form = QFormLayout(self)
@@ -77,8 +87,21 @@ class ConstructionDialog(QDialog):
     def values(self) -> dict[str, Any]:
         return {f.key: read(f, self.widgets[f.key]) for f in self.fields}
 
+    def schedule(self) -> None:
+        """Recompute once the events waiting now are handled (a drag's moves: one result each pass)."""
+        if not self._pending and self.isVisible():
+            self._pending = True
+            QTimer.singleShot(0, self._run_pending)
+
+    def _run_pending(self) -> None:
+        if self._pending and self.isVisible():
+            self.recompute()
+        self._pending = False
+
     def recompute(self, *_: object) -> None:
         """Make the result from the options now, and show it (or the reason there is none)."""
+        self._pending = False
+        self.recomputes += 1
         try:
             self.outcome = self.build(self.values())
         except (SplineError, ValueError) as error:      # a core rule broken: say which, propose nothing
@@ -92,11 +115,19 @@ class ConstructionDialog(QDialog):
             self.preview.show(self.outcome.obj)
         self.ok_button.setEnabled(self.outcome is not None)
 
-    def ask(self) -> Outcome | None:
-        """Open modally; the accepted result, or None (cancelled). The preview goes either way."""
-        beside_the_view(self, self.parentWidget())   # the preview it asks about stays in sight (minor 9's rule)
-        try:
-            accepted = self.exec() == QDialog.DialogCode.Accepted
-        finally:
-            self.preview.close()
-        return self.outcome if accepted else None
+    def open_beside(self) -> None:
+        """Show it, non-modal, beside the view (the preview it asks about stays in sight)."""
+        beside_the_view(self, self.parentWidget())
+        self.show()
+        self.raise_()
+
+    def accept(self) -> None:
+        """OK: the result of the sources as they are now (a recompute still waiting runs first)."""
+        if self._pending:
+            self.recompute()
+        if self.outcome is not None:
+            super().accept()
+
+    def _finish(self, *_: object) -> None:
+        self._pending = False
+        self.preview.close()

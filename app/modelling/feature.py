@@ -50,5 +50,14 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
 
 def build(ctx: EditorContext) -> tuple[Feature, Modelling, CurveChecks]:
     modelling, checks = Modelling(ctx), CurveChecks(ctx)
-    feature = Feature(actions=modelling_specs(modelling, checks), reset=checks.reset, close=checks.close)
+
+    def reset() -> None:
+        modelling.cancel()
+        checks.reset()
+
+    def close() -> None:
+        modelling.cancel()
+        checks.close()
+
+    feature = Feature(actions=modelling_specs(modelling, checks), reset=reset, close=close)
     return feature, modelling, checks

@@ -10,7 +10,7 @@ from typing import Any, Callable
 
 import numpy as np
 import pytest
-from PyQt6.QtCore import Qt, QTimer
+from PyQt6.QtCore import Qt
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QApplication, QCheckBox, QComboBox, QLineEdit, QSpinBox, QWidget
 
@@ -66,25 +66,17 @@ def ok(dialog: ConstructionDialog) -> None:
 
 
 def trigger(window: Any, action_id: str, answer: Answer) -> list[str]:
-    """Trigger the action and answer its dialog; what the answer raised is re-raised here."""
-    errors: list[str] = []
-
-    def poll() -> None:
-        dialog = QApplication.activeModalWidget()
-        if not isinstance(dialog, ConstructionDialog):
-            QTimer.singleShot(5, poll)
-            return
-        try:
-            answer(dialog)
-        except AssertionError as error:
-            errors.append(str(error))
-            if dialog.isVisible():
-                dialog.reject()
-
-    QTimer.singleShot(0, poll)
+    """Trigger the action and answer the (non-modal) dialog it leaves open beside the view; a
+    dialog the answer leaves open is cancelled."""
     window.table.action(action_id).trigger()
-    assert not errors, errors[0]
-    return errors
+    dialog = window.modelling.dialog
+    assert isinstance(dialog, ConstructionDialog) and dialog.isVisible() and not dialog.isModal(), action_id
+    try:
+        answer(dialog)
+    finally:
+        if dialog.isVisible():
+            dialog.reject()
+    return []
 
 
 def preview_shown(window: Any) -> bool:
