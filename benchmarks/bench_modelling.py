@@ -6,7 +6,13 @@ operations against scipy).
 ``--preview`` (needs a display: ``xvfb-run -a``) times the editor's live preview instead: a
 loft's and a revolve's options dialog open over the real window while a source curve's control
 point moves in a scripted loop; each frame is the construction recomputed, the preview mesh
-rebuilt and the view rendered (frames/s, target 30)."""
+rebuilt and the view rendered (frames/s, target 30).
+
+``--drag`` (also under a display) is the user's path: the Loft dialog opened from its menu
+QAction stays open (non-modal) while the mouse drags a control point of a source curve in the
+view (Qt mouse events into the view widget, one event-loop pass per move, as X delivers them);
+it reports the moves handled, the dialog's recomputes, the frames the view rendered and the
+time of each part, with the load average (the machine is shared)."""
 from __future__ import annotations
 
 import sys
@@ -126,8 +132,96 @@ def preview_fps(frames: int = 60) -> None:
     window.close()
 
 
+def drag_fps(moves: int = 120) -> None:
+    import os
+    import tempfile
+
+    os.environ.setdefault("QT_QPA_PLATFORM", "xcb")
+    from PyQt6.QtCore import QPoint, QSettings, Qt
+    from PyQt6.QtTest import QTest
+    from PyQt6.QtWidgets import QApplication
+
+    app = QApplication.instance() or QApplication([])
+    from app.main_window import MainWindow
+    from core.design.model import CurveObject, Design
+    from tests.app.conftest import screen_pos
+
+    folder = Path(tempfile.mkdtemp())
+    window = MainWindow(QSettings(str(folder / "s.ini"), QSettings.Format.IniFormat), recovery_folder=folder / "r")
+    window.files.confirm_discard = lambda: True
+    window.resize(1400, 900)
+    window.show()
+    spent = {"recompute": 0.0, "render": 0.0, "frames": 0}
+    render = window.plotter.render
+
+    def timed_render() -> None:
+        begin = time.perf_counter()
+        render()
+        spent["render"] += time.perf_counter() - begin
+        spent["frames"] += 1
+
+    window.plotter.render = timed_render                    # type: ignore[method-assign]
+
+    def gesture(start: QPoint) -> float:
+        """Press, one circle of ``moves`` mouse moves (an event-loop pass each), release: seconds."""
+        QTest.mousePress(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+        app.processEvents()
+        spent.update(recompute=0.0, render=0.0, frames=0)
+        began = time.perf_counter()
+        for k in range(moves):
+            angle = 2 * np.pi * k / moves
+            QTest.mouseMove(window.plotter, start + QPoint(int(40 * np.sin(angle)), int(40 * (1 - np.cos(angle)))))
+            app.processEvents()
+        elapsed = time.perf_counter() - began
+        QTest.mouseRelease(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+        app.processEvents()
+        return elapsed
+
+    for count, points in ((3, 8), (10, 100)):
+        x = np.linspace(0, 10, points)
+        curves = [BSplineCurve(np.c_[x, 2.0 * k + 0.3 * np.sin(x + k), np.full(points, 0.5 * k)], 3)
+                  for k in range(count)]
+        window.load_design(Design(tuple(CurveObject(f"s{k}", c) for k, c in enumerate(curves))))
+        window.set_view("top")
+        window.doc.select_objects(window.doc.ids())
+        app.processEvents()
+        target = window.doc.ids()[count // 2]
+        start = screen_pos(window, window.doc.object(target).curve.control_points[points // 2])
+        bare = gesture(start)                                 # the peer: the same drag, no dialog open
+        bare_frames = spent["frames"]
+        window.undo.undo()
+        window.table.action("surface.from.loft").trigger()
+        dialog = window.modelling.dialog
+        assert dialog is not None and dialog.isVisible() and not dialog.isModal()
+        recompute = dialog.recompute
+
+        def timed_recompute(*args: object, recompute=recompute) -> None:  # type: ignore[no-untyped-def]
+            begin = time.perf_counter()
+            recompute()
+            spent["recompute"] += time.perf_counter() - begin
+
+        dialog.recompute = timed_recompute                  # type: ignore[method-assign]
+        runs = dialog.recomputes
+        elapsed = gesture(start)
+        recomputes, frames = dialog.recomputes - runs, int(spent["frames"])
+        assert recomputes > 0, "the preview did not follow the drag"
+        dialog.reject()
+        load = os.getloadavg()
+        print(f"loft {count} sections x {points} points, {moves} drag moves: with the dialog open "
+              f"{frames / elapsed:5.1f} frames/s ({frames} frames, render {1e3 * spent['render'] / max(frames, 1):.1f} "
+              f"ms each; {recomputes} recomputes, {1e3 * spent['recompute'] / max(recomputes, 1):.1f} ms each: loft "
+              f"+ document preview + preview mesh) vs {bare_frames / bare:5.1f} frames/s with no dialog "
+              f"(ratio {(frames / elapsed) / (bare_frames / bare):.2f}); target 30: "
+              f"{'ok' if frames / elapsed >= 30 else 'MISSED'}; load average {load[0]:.2f} {load[1]:.2f}")
+    window.plotter.render = render                          # type: ignore[method-assign]
+    window.undo.setClean()
+    window.close()
+
+
 if __name__ == "__main__":
     if "--preview" in sys.argv:
         preview_fps()
+    elif "--drag" in sys.argv:
+        drag_fps()
     else:
         main()
