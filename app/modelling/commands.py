@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from typing import Any, Callable, Sequence, cast
 
-from core import BSplineCurve
+from core import BSplineCurve, BSplineSurface
 from core.design.model import CurveObject, SurfaceObject, with_display
 
 from app.editor import EditorContext
@@ -16,7 +16,7 @@ from app.model.commands import AddObject, ReplaceObject
 from .curve_families import CURVE_FAMILIES, CurveFamily
 from .dialog import Build, ConstructionDialog, Outcome
 from .live_preview import LivePreview, SourceWatch
-from .surface_families import FAMILIES, Family
+from .surface_families import FAMILIES, SURFACES, Family
 
 Source = tuple[int, CurveObject]
 
@@ -89,6 +89,11 @@ class Modelling:
         if self.dialog is not None:
             self.dialog.reject()
 
+    def _surfaces(self) -> list[BSplineSurface]:
+        """The design's surfaces (a loft may leave one of them tangentially)."""
+        doc = self.ctx.doc
+        return [cast(BSplineSurface, doc.object(i).geometry) for i in doc.ids() if len(doc.object(i).directions) == 2]
+
     def _current(self, ids: Sequence[int]) -> list[BSplineCurve]:
         doc = self.ctx.doc
         return [cast(CurveObject, doc.object(i)).geometry for i in ids]
@@ -103,7 +108,7 @@ class Modelling:
         name = self.ctx.doc.unique_name(family.name)
 
         def build(values: dict[str, Any]) -> Outcome:
-            surface, note = family.make(self._current(ids), values)
+            surface, note = family.make(self._current(ids), {**values, SURFACES: self._surfaces()})
             return Outcome(SurfaceObject(name, surface), note)
 
         def commit(outcome: Outcome, hide: bool) -> None:

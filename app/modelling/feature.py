@@ -12,6 +12,8 @@ from .checks import CurveChecks
 from .commands import Modelling
 
 SURFACE_MENU = "Surface/From Curves"
+THREE_CURVES = Rule("three selected curves",
+                    lambda doc: sum(len(o.directions) == 1 for o in doc.selected_objects()) >= 3)
 SECTION = "curve to curve"
 
 
@@ -22,6 +24,8 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
         ("extrude", "&Extrude…", CURVE, "Extrude the current curve along a vector (exact)"),
         ("ruled", "&Ruled…", TWO_CURVES, "A ruled surface between the first two selected curves (exact)"),
         ("loft", "&Loft…", TWO_CURVES, "A skinned surface through the selected curves in selection order (P&T 10.3)"),
+        ("loft_guided", "Loft with &Guides…", THREE_CURVES,
+         "A loft through the first selected curves that follows the rest as guides (a Gordon surface, P&T 10.5)"),
         ("revolve", "Re&volve…", CURVE, "Revolve the current curve about an axis: the exact rational surface (A8.1)"),
         ("sweep", "&Sweep…", TWO_CURVES, "Sweep the first selected curve along the second (P&T 10.4)"),
         ("coons", "&Coons Patch…", FOUR_CURVES, "A bilinearly blended Coons patch bounded by four curves (P&T 10.5)"),

@@ -4,11 +4,14 @@ and the dialog's values; a broken rule raises the core's SplineError, which the 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Sequence, cast
 
 import numpy as np
 
 from core import BSplineCurve, BSplineSurface, SplineError, coons, extrude, gordon, loft, reverse, revolve, ruled, sweep
+from core.construct.loft_ends import EndConditionError
+from core.construct.loft_guides import loft_guided
+from core.construct.loft_tangent import ON_SURFACE, end_tangency, feet
 from core.construct.surfaces_sweep import FRAMES
 from core.geometry.points import pad3
 
@@ -54,13 +57,35 @@ def _loft_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
             Field("magnitude", "End tangent size", 1.0, "Scales the end tangents (1: the chord to the next section)")]
 
 
-END_CHOICES = ("free", "normal", "direction")
-END_TIP = "free; normal to the (planar) section; or along the direction below"
+END_CHOICES = ("free", "normal", "direction", "tangent")
+END_TIP = ("free; normal to the (planar) section; along the direction below; or tangent to the surface of the "
+           "design that the section lies on")
+#: the key under which the commands hand a family the design's surfaces (for "tangent")
+SURFACES = "surfaces"
 
 
-def _end(values: dict[str, Any], which: str) -> object:
+def _end(values: dict[str, Any], which: str, section: BSplineCurve) -> object:
     choice = values[which]
+    if choice == "tangent":
+        return surface_under(section, values.get(SURFACES, ()), which)
     return values[f"{which}_direction"] if choice == "direction" else (None if choice == "free" else choice)
+
+
+def surface_under(section: BSplineCurve, surfaces: Sequence[BSplineSurface], which: str) -> BSplineSurface:
+    """The surface of the design that ``section`` lies on (the nearest, within the loft's
+    ON_SURFACE tolerance at a few of its points); :class:`EndConditionError` when none does."""
+    points = pad3(section.evaluate(np.linspace(*section.domain, 7)))
+    size = float(np.linalg.norm(np.ptp(points, axis=0))) or 1.0
+    best: tuple[float, BSplineSurface] | None = None
+    for surface in surfaces:
+        gap = float(feet(surface, points, size)[:, 2].max())
+        if gap <= ON_SURFACE * size and (best is None or gap < best[0]):
+            best = (gap, surface)
+    if best is None:
+        raise EndConditionError(f"{which.capitalize()}: 'tangent' needs a surface in the design that the "
+                                f"{'first' if which == 'start' else 'last'} section lies on; none of the "
+                                f"{len(surfaces)} surfaces does")
+    return best[1]
 
 
 def _revolve_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
@@ -93,11 +118,30 @@ def _ruled(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSpl
 
 
 def _loft(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    start, end = _end(values, "start", curves[0]), _end(values, "end", curves[-1])
     surface, v = loft(list(curves), values["degree"], values["parameterization"], values["closed"],
-                      with_parameters=True, start=_end(values, "start"), end=_end(values, "end"),
-                      magnitude=values["magnitude"])
-    return surface, (f"degree across {surface.degree[1]}, sections at v = "
-                     + ", ".join(f"{x:.4g}" for x in np.asarray(v)[:len(curves)]))
+                      with_parameters=True, start=start, end=end, magnitude=values["magnitude"])
+    note = (f"degree across {surface.degree[1]}, sections at v = "
+            + ", ".join(f"{x:.4g}" for x in np.asarray(v)[:len(curves)]))
+    for which, condition in (("start", start), ("end", end)):
+        if values[which] == "tangent":
+            tangency = end_tangency(surface, which, cast(BSplineSurface, condition))
+            note += f"; {which} tangent to the surface within a sine of {tangency:.2g}"
+    return surface, note
+
+
+def _guided_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
+    return [Field("sections", "Sections", max(2, len(curves) - 1),
+                  "How many of the selected curves (the first ones) are sections; the rest are guides across them",
+                  low=2, high=max(2, len(curves) - 1))]
+
+
+def _guided(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
+    k = values["sections"]
+    if not 2 <= k <= len(curves) - 1:
+        raise SplineError(f"Sections: must leave at least one guide, got {k} of {len(curves)} curves")
+    surface, notes = loft_guided(list(curves[:k]), list(curves[k:]))
+    return surface, "; ".join(notes)
 
 
 def _revolve(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
@@ -158,6 +202,9 @@ FAMILIES: dict[str, Family] = {
     "extrude": Family("Extrusion", 1, 1, _extrude_fields, _extrude, "The current curve moved along a vector."),
     "ruled": Family("Ruled", 2, 2, _no_fields, _ruled, "Straight lines between the first two selected curves."),
     "loft": Family("Loft", 2, None, _loft_fields, _loft, "A surface through the selected curves, in selection order."),
+    "loft_guided": Family("Guided loft", 3, None, _guided_fields, _guided,
+                          "A loft through the first selected curves (the sections) that also follows the rest "
+                          "(guides running across them): a Gordon surface of the network."),
     "revolve": Family("Revolution", 1, 1, _revolve_fields, _revolve, "The current curve turned about an axis."),
     "sweep": Family("Sweep", 2, 2, _sweep_fields, _sweep,
                     "The first selected curve (the profile) swept along the second (the rail)."),

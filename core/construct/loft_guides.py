@@ -73,5 +73,6 @@ def loft_guided(sections: Sequence[BSplineCurve], guides: Sequence[BSplineCurve]
         v_curves.append(_side(secs, -1, v))
         notes.append("the loft's side through the sections' ends added")
     surface = gordon(secs, v_curves, tolerance)
-    return surface, [f"a Gordon surface (P&T 10.5) of {len(secs)} sections and {len(gds)} guides"] + notes
+    plural = "s" if len(gds) > 1 else ""
+    return surface, [f"a Gordon surface (P&T 10.5) of {len(secs)} sections and {len(gds)} guide{plural}"] + notes
 
