@@ -11,7 +11,7 @@ found by point inversion (section 6.1, eqs. 6.6-6.7) -- and ``lambda_i`` the row
 parameter step, times ``magnitude``. That alone is tangent only where the plane is the same
 over a control point's support, so the ``D_i`` are then changed as little as possible (the
 minimal-norm correction, as in Fowler & Bartels' constrained edits) to make
-``S_v(u_k) . n(u_k) = 0`` exactly at ``2n - 1`` points of the section (the Greville abscissae and
+``S_v(u_k) . n(u_k) = 0`` exactly at ``2n - 1`` (closed: ``2n``) points of the section (the Greville abscissae and
 the points halfway between). ``S_v(u, v_0) = sum_i N_i(u) w_i D_i / w(u)`` (the weight's derivative
 0 when rational) then lies in the tangent plane exactly along a plane or a circle about a
 surface of revolution's axis, and elsewhere to third order in the control spacing (measured on
@@ -37,9 +37,25 @@ ON_SURFACE = 1e-7
 
 
 def greville(curve: BSplineCurve) -> FloatArray:
-    """The Greville abscissae ``(t_{i+1} + ... + t_{i+p}) / p`` of the control points."""
+    """The Greville abscissae ``(t_{i+1} + ... + t_{i+p}) / p`` of the control points (of a
+    closed curve's user points, wrapped into its domain)."""
     t, p, n = curve.knots, curve.degree, curve.control_points.shape[0]
-    return np.array([t[i + 1:i + p + 1].mean() for i in range(n)])
+    xi = np.array([t[i + 1:i + p + 1].mean() for i in range(n)])
+    if curve.mode == "closed":
+        low, high = curve.domain
+        xi = low + np.mod(xi - low, high - low)
+    return xi
+
+
+def _samples(curve: BSplineCurve, xi: FloatArray) -> FloatArray:
+    """The Greville abscissae and the points halfway between them (around the seam when closed)."""
+    ordered = np.sort(xi)
+    between = 0.5 * (ordered[1:] + ordered[:-1])
+    if curve.mode == "closed":
+        low, high = curve.domain
+        seam = 0.5 * (ordered[-1] + ordered[0] + high - low)
+        between = np.append(between, seam - (high - low) if seam >= high else seam)
+    return np.concatenate([xi, between])
 
 
 def _newton_foot(surface: BSplineSurface, q: FloatArray, u: float, v: float) -> tuple[float, float, float]:
@@ -129,7 +145,11 @@ def _tangent_correction(section: BSplineCurve, at: FloatArray, normals: FloatArr
     ``sum_i N_i(u) w_i D_i / w(u)``, so each point gives one linear condition on the ``3n``
     values, and the minimal-norm correction meets all of them (fewer conditions than values)."""
     n = d.shape[0]
-    basis = basis_functions(section.knots, section.degree, at).toarray() * section.weights[None, :]   # (K, n)
+    wrapped = basis_functions(section.knots, section.degree, at).toarray()      # a closed curve's wrapped points
+    basis = np.zeros((at.size, n))
+    for j in range(wrapped.shape[1]):                                           # fold onto the user points
+        basis[:, j % n] += wrapped[:, j]
+    basis *= section.weights[None, :]                                           # (K, n)
     a = (basis[:, :, None] * normals[:, None, :]).reshape(at.size, 3 * n)
     residual = a @ d.ravel()
     delta = np.linalg.lstsq(a, -residual, rcond=None)[0]

@@ -142,3 +142,15 @@ def test_guides_that_break_gordons_rule_are_refused_by_name() -> None:
     other = BSplineCurve(control, 3, knots=knots)
     with pytest.raises(CurveNetworkError, match=r"guides\[1\]: must cross the sections at the same guide parameters"):
         loft_guided(sections, [iso(bicubic(), 0.2, 0), other])
+
+
+def test_a_closed_section_leaves_a_plane_tangentially() -> None:
+    """Closed (periodic) sections: their Greville points wrap into the domain, the wrapped basis
+    folds onto the user's points."""
+    base = BSplineSurface(np.array([[[-3, -3, 0], [-3, 3, 0]], [[3, -3, 0], [3, 3, 0]]], float), (1, 1))
+    t = np.linspace(0, 2 * np.pi, 7)[:-1]
+    ring = BSplineCurve(np.c_[np.cos(t), np.sin(t), 0 * t], 3, mode="closed")
+    top = BSplineCurve(np.c_[1.5 * np.cos(t) + 0.2, 1.5 * np.sin(t), 0 * t + 1], 3, mode="closed")
+    surface = loft([ring, top], 2, start=base)
+    assert end_tangency(surface, "start", base) < 1e-12
+    np.testing.assert_allclose(surface.evaluate(S, [0])[:, 0], ring.evaluate(S), atol=1e-12)
