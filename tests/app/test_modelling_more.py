@@ -3,7 +3,8 @@
 through every section and leaves / arrives along the asked directions), the Continuity Check
 overlay (markers and the figures in the view until the selection changes), and Surface ›
 Continuity Check on two surfaces folded by a known angle, and on a plane tangent to a cylinder
-(G1, not G2: the normal curvature jumps by 1 / r across the edge)."""
+(G1, not G2: the normal curvature jumps by 1 / r across the edge), and a Coons patch of four
+circular arcs (rational boundaries reproduced, 1e-12)."""
 from __future__ import annotations
 
 from typing import Any
@@ -136,3 +137,19 @@ def test_surface_continuity_check_reports_g2_of_a_plane_on_a_cylinder(window) ->
     assert c.g2 == pytest.approx(1 / r, rel=1e-12)
     assert f"G2 normal-curvature difference {1 / r:.3g}" in notice(window) and "— G1" in notice(window)
     assert "G2 0.5" in str(window.curve_checks.overlay_text)
+
+
+def test_a_coons_patch_of_four_arcs_from_the_menu_reproduces_them(window) -> None:  # type: ignore[no-untyped-def]
+    """Rational boundaries (issue 23): four circular arcs, selected in any order and direction."""
+    from tests.core.test_network_rational import dome
+
+    c0, c1, d0, d1 = dome()
+    arcs = [c0, d1, c1.with_control_points(c1.control_points[::-1]).with_weights(c1.weights[::-1]), d0]
+    load(window, [CurveObject(f"arc{k}", c) for k, c in enumerate(arcs)])
+    trigger(window, "surface.from.coons", ok)
+    surface = window.doc.selected_object().surface
+    s = np.linspace(0, 1, 33)
+    assert surface.is_rational and window.undo.count() == 1
+    for got, curve in ((surface.evaluate(s, [0])[:, 0], c0), (surface.evaluate(s, [1])[:, 0], c1),
+                       (surface.evaluate([0], s)[0], d0), (surface.evaluate([1], s)[0], d1)):
+        np.testing.assert_allclose(got, curve.evaluate(s), atol=1e-12)
