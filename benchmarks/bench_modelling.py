@@ -12,7 +12,8 @@ rebuilt and the view rendered (frames/s, target 30).
 QAction stays open (non-modal) while the mouse drags a control point of a source curve in the
 view (Qt mouse events into the view widget, one event-loop pass per move, as X delivers them);
 it reports the moves handled, the dialog's recomputes, the frames the view rendered and the
-time of each part, with the load average (the machine is shared)."""
+time of each part, with the load average (the machine is shared). ``--drag --x`` sends the
+drag as real X events (xdotool, 100 Hz) to the window instead."""
 from __future__ import annotations
 
 import sys
@@ -132,7 +133,7 @@ def preview_fps(frames: int = 60) -> None:
     window.close()
 
 
-def drag_fps(moves: int = 120) -> None:
+def drag_fps(moves: int = 120, real: bool = False) -> None:
     import os
     import tempfile
 
@@ -162,8 +163,33 @@ def drag_fps(moves: int = 120) -> None:
 
     window.plotter.render = timed_render                    # type: ignore[method-assign]
 
+    def x_gesture(start: QPoint) -> float:
+        """The same circle as real X events (xdotool at 100 Hz) while the event loop runs: seconds."""
+        import subprocess
+
+        origin = window.plotter.mapToGlobal(start)
+        chain: list[str] = ["mousemove", str(origin.x()), str(origin.y()), "mousedown", "1", "sleep", "0.2"]
+        for k in range(moves):
+            angle = 2 * np.pi * k / moves
+            chain += ["mousemove", str(origin.x() + int(40 * np.sin(angle))),
+                      str(origin.y() + int(40 * (1 - np.cos(angle)))), "sleep", "0.01"]
+        proc = subprocess.Popen(["xdotool", *chain, "mouseup", "1"])
+        pressed = time.perf_counter() + 0.2
+        while time.perf_counter() < pressed:
+            app.processEvents()
+        spent.update(recompute=0.0, render=0.0, frames=0)
+        began = time.perf_counter()
+        while proc.poll() is None:
+            app.processEvents()
+        elapsed = time.perf_counter() - began
+        for _ in range(20):
+            app.processEvents()
+        return elapsed
+
     def gesture(start: QPoint) -> float:
         """Press, one circle of ``moves`` mouse moves (an event-loop pass each), release: seconds."""
+        if real:
+            return x_gesture(start)
         QTest.mousePress(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
         app.processEvents()
         spent.update(recompute=0.0, render=0.0, frames=0)
@@ -207,7 +233,8 @@ def drag_fps(moves: int = 120) -> None:
         assert recomputes > 0, "the preview did not follow the drag"
         dialog.reject()
         load = os.getloadavg()
-        print(f"loft {count} sections x {points} points, {moves} drag moves: with the dialog open "
+        kind = "X (xdotool)" if real else "Qt"
+        print(f"loft {count} sections x {points} points, {moves} {kind} drag moves: with the dialog open "
               f"{frames / elapsed:5.1f} frames/s ({frames} frames, render {1e3 * spent['render'] / max(frames, 1):.1f} "
               f"ms each; {recomputes} recomputes, {1e3 * spent['recompute'] / max(recomputes, 1):.1f} ms each: loft "
               f"+ document preview + preview mesh) vs {bare_frames / bare:5.1f} frames/s with no dialog "
@@ -222,6 +249,6 @@ if __name__ == "__main__":
     if "--preview" in sys.argv:
         preview_fps()
     elif "--drag" in sys.argv:
-        drag_fps()
+        drag_fps(real="--x" in sys.argv)
     else:
         main()
