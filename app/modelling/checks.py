@@ -159,9 +159,14 @@ class CurveChecks:
         worst = edge_points(a, edge_a, np.array([c.at]))[0]
         skipped = f" ({c.skipped} at a pole skipped)" if c.skipped else ""
         self.overlay(worst[None], f"G0 gap {c.g0:.3g} / G1 {np.degrees(c.g1):.3g}° / G2 {c.g2:.3g} — {level}")
-        self.ctx.notify(f"{sources[0].name} ({edge_a}) to {sources[1].name} ({edge_b}), {c.samples} samples along "
-                        f"the edge: G0 gap {c.g0:.3g}, G1 angle {np.degrees(c.g1):.3g}°, G2 normal-curvature "
-                        f"difference {c.g2:.3g}{skipped} — {level}")
+        text = (f"{sources[0].name} ({edge_a}) to {sources[1].name} ({edge_b}), {c.samples} samples along the edge: "
+                f"G0 gap {c.g0:.3g}, G1 angle {np.degrees(c.g1):.3g}°, G2 normal-curvature difference "
+                f"{c.g2:.3g}{skipped} — {level}")
+        self.ctx.notify(text)
+        box = QMessageBox(QMessageBox.Icon.Information, "Continuity check", text, QMessageBox.StandardButton.Ok,
+                          self.ctx.parent)
+        box.setObjectName("surface-continuity")
+        box.open()
 
     def reset(self) -> None:
         self.unmark()

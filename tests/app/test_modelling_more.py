@@ -137,6 +137,9 @@ def test_surface_continuity_check_reports_g2_of_a_plane_on_a_cylinder(window) ->
     assert c.g2 == pytest.approx(1 / r, rel=1e-12)
     assert f"G2 normal-curvature difference {1 / r:.3g}" in notice(window) and "— G1" in notice(window)
     assert "G2 0.5" in str(window.curve_checks.overlay_text)
+    boxes = [w for w in QApplication.topLevelWidgets() if w.objectName() == "surface-continuity" and w.isVisible()]
+    assert len(boxes) == 1 and "G2 normal-curvature difference 0.5" in boxes[0].text()    # as for curves
+    boxes[0].accept()
 
 
 def test_a_coons_patch_of_four_arcs_from_the_menu_reproduces_them(window) -> None:  # type: ignore[no-untyped-def]
