@@ -2,9 +2,10 @@
 
 The same code draws the editor's view and the headless ``knotwork render`` images.
 """
-from .deferred_imports import defer_matplotlib
+from .deferred_imports import defer_matplotlib, skip_qt_enum_copies
 
 defer_matplotlib()                 # before pyvista is imported (issue 26: start-up)
+skip_qt_enum_copies()              # before pyvistaqt imports qtpy's Qt modules
 
 from .scene import Scene  # noqa: E402
 from .views import VIEWS, apply_view  # noqa: E402

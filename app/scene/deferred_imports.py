@@ -61,3 +61,36 @@ def defer_matplotlib() -> None:
         for attribute in forwarded:
             setattr(module, attribute, _forward(name, attribute))
         sys.modules[name] = module
+
+
+def skip_qt_enum_copies() -> None:
+    """Start-up (issue 26): pyvistaqt imports Qt through qtpy, and qtpy, on PyQt6, copies every
+    member of every enum of every class of QtCore, QtGui and QtWidgets onto the class, so that
+    PyQt5-style unscoped names (``Qt.LeftButton``) keep working: some 44,000 ``getattr`` /
+    ``hasattr`` calls, 0.1-0.25 s of the editor's start. pyvistaqt names every enum scoped
+    (``Qt.MouseButton.LeftButton``; ``tests/test_startup_imports.py`` reads its source to keep
+    that true) and the editor imports PyQt6 itself, so only the copies qtpy's own modules read
+    just after (``Qt.BackgroundRole``, ``Qt.MiddleButton``…) are made: qtpy's modules take
+    :func:`_few_copies` for ``promote_enums`` when they import it. Nothing changes if qtpy's Qt
+    modules are loaded already."""
+    if any(name in sys.modules for name in ("qtpy.QtCore", "qtpy.QtGui", "qtpy.QtWidgets")):
+        return
+    try:
+        compat = importlib.import_module("qtpy.enums_compat")
+    except ImportError:                      # no qtpy (pyvistaqt not installed): nothing to skip
+        return
+    compat.promote_enums = _few_copies  # type: ignore[attr-defined]  # qtpy has no stubs for it
+
+
+#: the unscoped enum names qtpy's own modules read after promoting: class -> its enums to copy
+QTPY_READS: dict[str, tuple[str, ...]] = {"Qt": ("ItemDataRole", "MouseButton")}
+
+
+def _few_copies(module: types.ModuleType) -> None:
+    """qtpy's ``promote_enums`` for the few enums qtpy itself reads unscoped (see
+    :func:`skip_qt_enum_copies`)."""
+    for class_name, enums in QTPY_READS.items():
+        klass = getattr(module, class_name, None)
+        for enum_name in enums if klass is not None else ():
+            for name, value in getattr(klass, enum_name).__members__.items():
+                setattr(klass, name, value)

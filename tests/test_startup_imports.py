@@ -1,0 +1,41 @@
+"""Start-up (issue 26): the editor skips qtpy's copying of every Qt enum member onto its class
+(app/scene/deferred_imports.py). That is safe only while pyvistaqt, the one user of qtpy, names
+enums scoped; these tests prove the copies are skipped and read pyvistaqt's source for any
+unscoped name (a Qt class attribute that PyQt6 itself does not have)."""
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+PROBE = """
+import app.scene, pyvistaqt
+from qtpy import QtCore, QtWidgets
+print(hasattr(QtCore.Qt, "AlignLeft"), hasattr(QtWidgets.QSizePolicy, "Expanding"),
+      QtCore.Qt.BackgroundRole == QtCore.Qt.ItemDataRole.BackgroundRole)
+"""
+
+
+def test_the_editor_skips_qtpys_enum_copies_but_keeps_the_ones_qtpy_reads() -> None:
+    out = subprocess.run([sys.executable, "-c", PROBE], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False", "True"]
+
+
+def test_pyvistaqt_names_every_qt_enum_scoped() -> None:
+    """Every ``QClass.Name`` in the pyvistaqt modules the editor runs exists on PyQt6's own class
+    (an unscoped enum member, capitalised, would exist only through qtpy's copies)."""
+    import pyvistaqt
+    from PyQt6 import QtCore, QtGui, QtOpenGLWidgets, QtWidgets
+
+    modules = (QtCore, QtGui, QtWidgets, QtOpenGLWidgets)
+    folder = Path(pyvistaqt.__file__).parent
+    missing = []
+    for name in ("rwi.py", "plotting.py"):
+        for match in re.finditer(r"\b(Q[A-Za-z]+|Qt)\.([A-Za-z_]+)", (folder / name).read_text()):
+            owner = next((getattr(m, match[1]) for m in modules if hasattr(m, match[1])), None)
+            if owner is not None and isinstance(owner, type) and match[2][0].isupper() and not hasattr(owner, match[2]):
+                missing.append(f"{name}: {match[0]}")
+    assert missing == []
