@@ -67,7 +67,8 @@ class GumballMoves:
         except ValueError as error:     # a map core refuses (a singular scale) changes nothing
             self.ctx.notify(f"{text}: refused, {error}")
             return
-        self.ctx.notify(f"{text[len('Gumball '):].capitalize()} ({count} object{'s' if count != 1 else ''})")
+        what = text[len("Gumball "):]
+        self.ctx.notify(f"{what[:1].upper()}{what[1:]} ({count} object{'s' if count != 1 else ''})")
 
 
 class Shaping:

@@ -55,6 +55,7 @@ def test_the_z_ring_is_drawn_and_a_drag_on_it_rotates_about_z_as_one_step(window
     np.testing.assert_array_equal(after.curve.knots, before.curve.knots)
     np.testing.assert_array_equal(after.curve.weights, before.curve.weights)
     assert window.undo.count() == 1 and window.undo.undoText().startswith("Gumball rotate about Z")
+    assert notice(window).startswith("Rotate about Z by ")                  # the axis named as drawn
     window.undo.undo()
     assert window.doc.object(object_id) == before
 
