@@ -44,8 +44,8 @@ from .panels.basis_plot import BasisPlot
 from .panels.properties import PropertiesPanel
 from .panels.status import PointStatus
 from .scene.document_scene import DocumentScene
+from .scene.native_view import ViewWidget
 from .scene.viewport import Viewport
-from pyvistaqt import QtInteractor                   # after .scene, which defers pyplot and Agg (issue 26)
 
 ICON = resource("icons", "knotwork.svg")
 
@@ -82,7 +82,7 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ building
     def _build_context(self) -> EditorContext:
-        self.plotter = QtInteractor(self, auto_update=False, lighting="three lights", multi_samples=0)
+        self.plotter = ViewWidget(self, lighting="three lights")
         self.plotter.iren.clear_key_event_callbacks()           # no VTK/pyvista single-key actions
         self.plotter.renderer.SetUseFXAA(True)      # as enable_anti_aliasing("fxaa"), without its throwaway window
         self.setCentralWidget(self.plotter)
