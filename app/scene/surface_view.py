@@ -15,6 +15,7 @@ from core.analysis.hull import convex_hull
 from core.geometry.sampling import DRAW_SURFACE_SAMPLES, breakpoint_parameters, drawn_per_span, span_samples
 
 from . import style
+from .colour_bar import ColourBarLayout
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals
 from .object_view import ObjectView
 from .quality import Detail, coarse_indices
@@ -87,6 +88,7 @@ class SurfaceView(ObjectView):
         self.extras: dict[str, pv.PolyData] = {}
         self._texture = checker_texture()
         self._bar_title: str | None = None
+        self._bar_layout: ColourBarLayout | None = None
         # the scene renders once per change (document_scene): adding a mesh must not render as well
         add = partial(plotter.add_mesh, render=False)
         self._add_surface_actor()
@@ -251,7 +253,6 @@ class SurfaceView(ObjectView):
                           nan_color="#9a9a9a",
                           scalar_bar_args=dict(title=self._bar_title,
                                                n_labels=3, fmt="%.3g", color="#222222", vertical=True,
-                                               position_x=0.86, position_y=0.15, height=0.45, width=0.05,
                                                title_font_size=14, label_font_size=12))
         elif d.color_mode == "checker":
             kwargs.update(texture=self._texture)
@@ -262,6 +263,10 @@ class SurfaceView(ObjectView):
         else:
             kwargs.update(color=d.color)
         self.actors["surface"] = self.plotter.add_mesh(self.surface_mesh, render=False, **kwargs)
+        if self._bar_title is not None:         # laid out in pixels: title and labels whole in the view
+            heading = "Gaussian curvature K" if d.color_mode == "gaussian" else "Mean curvature H"
+            self._bar_layout = ColourBarLayout(self.plotter.renderer, self.plotter.scalar_bars[self._bar_title],
+                                               heading, self.obj.name)
         # smooth shading from the grid's own normals (pyvista's smooth_shading would draw a copy
         # of the mesh, which in-place updates never reach): samples a few pixels apart, as while
         # the user interacts, then show no facets
@@ -390,6 +395,9 @@ class SurfaceView(ObjectView):
         return [self._sampler.values.reshape(-1, 3)] if d.show_surface or d.show_isolines else []
 
     def _remove_scalar_bar(self) -> None:
+        if self._bar_layout is not None:
+            self._bar_layout.close()
+            self._bar_layout = None
         title = self._bar_title
         if title is not None and title in self.plotter.scalar_bars:
             self.plotter.remove_scalar_bar(title, render=False)
