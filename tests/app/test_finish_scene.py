@@ -4,9 +4,10 @@ marker (polish 16), framing of the examples (polish 26), the surface's lines in 
 from __future__ import annotations
 
 import numpy as np
+import pytest
 import pyvista as pv
 
-from tests.app.conftest import screen_pos
+from tests.app.conftest import save_grab, screen_pos
 
 
 def rendered(window) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -40,3 +41,54 @@ def test_reverse_moves_the_direction_cone_to_the_other_end_like_rhinos_dir(windo
     assert np.hypot(at_end[0] - end.x(), at_end[1] - end.y()) < 60
     assert at_start[0] > start.x() and at_end[0] < end.x(), "each cone points into the curve it starts"
     assert window.scene.views[window.doc.selected_id].actors["direction"] is actor   # updated in place
+
+
+def shown_without(window, actors) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
+    """The view rendered as it is, and with ``actors`` hidden."""
+    with_them = rendered(window)
+    for actor in actors:
+        actor.SetVisibility(False)
+    try:
+        without = rendered(window)
+    finally:
+        for actor in actors:
+            actor.SetVisibility(True)
+    return with_them, without
+
+
+def display_pixels(window, points: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """(column, row) in the rendered image of world points."""
+    from app.scene.projection import world_to_display
+
+    from core.geometry.points import pad3
+
+    xy = world_to_display(window.plotter.renderer, pad3(np.atleast_2d(points)))
+    return np.column_stack([xy[:, 0], window.plotter.renderer.GetSize()[1] - 1 - xy[:, 1]])
+
+
+@pytest.mark.parametrize("view", ["top", "iso"])
+def test_knot_labels_sit_beside_the_curve_inside_the_view_like_rhinos_annotations(window, view: str) -> None:  # type: ignore[no-untyped-def]
+    from scipy.ndimage import binary_dilation, label
+
+    window.set_view(view)
+    window.table.action("view.knot_labels").trigger()
+    overlay = window.overlay_ui.overlays.knot_labels
+    assert overlay.actors and len(overlay.labels) == 5
+    with_labels, without = shown_without(window, overlay.actors.values())
+    text = np.abs(with_labels - without).max(axis=-1) > 60           # the dark blue letters
+    height, width = text.shape
+    rows, cols = np.nonzero(text)
+    if cols.min() < 2 or cols.max() > width - 3:
+        save_grab(window, f"knot-labels-{view}")
+    assert cols.min() >= 2 and rows.min() >= 2 and cols.max() <= width - 3 and rows.max() <= height - 3, \
+        "a label is cut by the view's edge"
+    assert label(binary_dilation(text, iterations=3))[1] == len(overlay.labels), "every label drawn, apart"
+    obj = window.doc.object(window.doc.selected_id)
+    yy, xx = np.mgrid[0:height, 0:width]
+    for what, points in (("control point", obj.curve.control_points), ("knot", obj.curve.evaluate(overlay.params))):
+        for x, y in display_pixels(window, points):
+            near = (xx - x) ** 2 + (yy - y) ** 2 <= 7 ** 2
+            assert not (text & near).any(), f"a label covers a {what} at ({x:.0f}, {y:.0f})"
+    # each label is next to its knot: its letters' nearest pixel within 40 px
+    for x, y in display_pixels(window, obj.curve.evaluate(overlay.params)):
+        assert np.hypot(cols - x, rows - y).min() < 40

@@ -4,11 +4,18 @@ function is p − s times continuously differentiable at a knot of multiplicity 
 
 The labels are one pyvista point-label actor over a mesh this overlay owns: a drag moves the
 mesh's points in place; only a change of knots, degree or mode replaces the texts (in the same mesh and actor).
+``mesh`` holds the breakpoints themselves; the actor draws each text from a point of
+``placed`` (its lower left corner), set off its breakpoint on the screen beside the curve and inside the view
+(:mod:`.label_placement`), worked out again at the start of a frame whenever the camera, the
+view's size or the curve has changed (issue 21, polish 11).
 """
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pyvista as pv
+import vtk
 
 from core.design.model import CurveObject
 from core.geometry.direction import Direction
@@ -16,7 +23,9 @@ from core.geometry.knots import continuity_text, distinct_knots
 from core.geometry.points import pad3
 from core.geometry.sampling import breakpoint_parameters
 
+from app.scene.projection import world_to_clip
 from .base import CurveOverlay
+from .label_placement import place_labels
 
 LABEL_COLOR = "#1f3a93"
 #: labels drawn at most: VTK re-places every label each drag frame (1000 labels halved the frame
@@ -24,6 +33,10 @@ LABEL_COLOR = "#1f3a93"
 MAX_LABELS = 100
 #: VTK's built-in fonts are ASCII only (pyvista refuses other text): the view shows "x2 C1"
 TO_ASCII = str.maketrans("×⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "x0123456789-")
+FONT_SIZE = 12
+MARGIN = 3                                  # pixels of the label's white box around its text
+#: curve samples the labels keep clear of, at most (with every control point)
+OBSTACLE_SAMPLES = 2000
 
 
 def breakpoint_labels(direction: Direction) -> tuple[np.ndarray, list[str]]:
@@ -70,6 +83,35 @@ def label_mesh(points: np.ndarray, labels: list[str]) -> pv.PolyData:
     return mesh
 
 
+def text_sizes(texts: list[str], dpi: int) -> np.ndarray:
+    """Pixel sizes (n, 2) of the labels' boxes: the text's extent and the margin around it."""
+    prop = vtk.vtkTextProperty()
+    prop.SetFontSize(FONT_SIZE)
+    prop.SetFontFamilyToArial()
+    renderer = vtk.vtkTextRenderer.GetInstance()
+    sizes = np.zeros((len(texts), 2))
+    for i, text in enumerate(texts):
+        box = [0, 0, 0, 0]
+        if text and renderer.GetBoundingBox(prop, text, box, dpi):
+            sizes[i] = box[1] - box[0] + 1, box[3] - box[2] + 1
+    return sizes + 2 * MARGIN
+
+
+def project(clip: np.ndarray, points: np.ndarray, size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """Display pixels (n, 2) and normalised depths (n,) of world points, by the clip matrix."""
+    h = np.column_stack([points, np.ones(len(points))]) @ clip.T
+    w = np.where(np.abs(h[:, 3]) > 1e-300, h[:, 3], 1e-300)
+    ndc = h[:, :3] / w[:, None]
+    return (ndc[:, :2] + 1) * 0.5 * np.array(size, float), ndc[:, 2]
+
+
+def unproject(clip: np.ndarray, pixels: np.ndarray, depths: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """World points (n, 3) drawn at display ``pixels`` (n, 2) at normalised ``depths`` (n,)."""
+    ndc = np.column_stack([pixels / np.array(size, float) * 2 - 1, depths, np.ones(len(pixels))])
+    h = ndc @ np.linalg.inv(clip).T
+    return h[:, :3] / h[:, 3:4]
+
+
 class KnotLabelsOverlay(CurveOverlay):
     """Breakpoint labels of the selected curve: ``params`` and ``labels`` (with superscripts,
     for Qt texts; the view draws their ASCII form)."""
@@ -79,14 +121,28 @@ class KnotLabelsOverlay(CurveOverlay):
         self.params = np.zeros(0)
         self.labels: list[str] = []
         self.mesh = label_mesh(np.zeros((1, 3)), [""])
+        self.placed = label_mesh(np.zeros((1, 3)), [""])       # where the texts are drawn
         self._structure: tuple | None = None     # (knots, degree, mode) the texts belong to
+        self._sizes = np.zeros((1, 2))
+        self._ends = np.zeros((2, 1, 3))          # the curve a little before and after each breakpoint
+        self._obstacles = np.zeros((0, 3))
+        self._placed_for: tuple[Any, ...] | None = None
+        self._observer: int | None = None
 
     def _build(self) -> None:
         self._structure = None
         self.actors["labels"] = self.plotter.add_point_labels(
-            self.mesh, "label", show_points=False, always_visible=True, shape_opacity=0.6,
-            shape_color="white", text_color=LABEL_COLOR, font_size=12, margin=2, render=False,
+            self.placed, "label", show_points=False, always_visible=True, shape_opacity=0.75,
+            shape_color="white", text_color=LABEL_COLOR, font_size=FONT_SIZE, margin=MARGIN, render=False,
             reset_camera=False, name=f"knot-labels-{id(self)}")
+        self._observer = self.plotter.renderer.AddObserver("StartEvent", self._place)
+
+    def _remove_actors(self) -> None:
+        if self._observer is not None:
+            self.plotter.renderer.RemoveObserver(self._observer)
+            self._observer = None
+        self._placed_for = None
+        super()._remove_actors()
 
     def _update(self, obj: CurveObject) -> None:
         curve = obj.curve
@@ -94,6 +150,39 @@ class KnotLabelsOverlay(CurveOverlay):
         if structure != self._structure:        # new texts: copied into the same mesh, same actor
             self.params, self.labels = breakpoint_labels(curve.direction)
             self.mesh.copy_from(label_mesh(curve.evaluate(self.params), self.labels))
+            self.placed.copy_from(label_mesh(np.asarray(self.mesh.points), self.labels))
+            window = self.plotter.render_window
+            self._sizes = text_sizes(list(self.mesh.point_data["label"]), window.GetDPI() if window else 72)
             self._structure = structure
         else:                                   # a drag: the labels follow their points
             self.mesh.points = pad3(curve.evaluate(self.params))
+        lo, hi = curve.domain
+        step = 1e-3 * (hi - lo)
+        around = np.concatenate([np.clip(self.params - step, lo, hi), np.clip(self.params + step, lo, hi)])
+        self._ends = pad3(curve.evaluate(around)).reshape(2, -1, 3)
+        count = min(OBSTACLE_SAMPLES, 8 * max(1, len(curve.knots)))
+        shown = obj.display.show_points or obj.display.show_polygon
+        points = pad3(curve.control_points) if shown else np.zeros((0, 3))
+        self._obstacles = np.vstack([pad3(curve.evaluate(np.linspace(lo, hi, count))), points])
+        self._placed_for = None
+
+    def _place(self, *_: Any) -> None:
+        """At the start of a frame: the texts beside their breakpoints for this camera and view."""
+        renderer = self.plotter.renderer
+        width, height = renderer.GetSize()
+        size = (int(width), int(height))
+        if size[0] <= 0 or size[1] <= 0 or not self.labels:
+            return
+        clip = world_to_clip(renderer)
+        key = (clip.tobytes(), size)
+        if key == self._placed_for:
+            return
+        self._placed_for = key
+        anchors, depths = project(clip, np.asarray(self.mesh.points), size)
+        before = project(clip, self._ends[0], size)[0]
+        after = project(clip, self._ends[1], size)[0]
+        obstacles = project(clip, self._obstacles, size)[0]
+        centres = place_labels(anchors, after - before, self._sizes, obstacles, (size[0], size[1]))
+        # VTK anchors a label's text by its lower left corner (its box a margin around it)
+        corners = centres - self._sizes / 2 + MARGIN
+        self.placed.points = unproject(clip, corners, depths, size)
