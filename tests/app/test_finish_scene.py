@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 import pyvista as pv
 
-from tests.app.conftest import save_grab, screen_pos
+from core.geometry.points import pad3
+from tests.app.conftest import EXAMPLES, save_grab, screen_pos
 
 
 def rendered(window) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -92,3 +93,56 @@ def test_knot_labels_sit_beside_the_curve_inside_the_view_like_rhinos_annotation
     # each label is next to its knot: its letters' nearest pixel within 40 px
     for x, y in display_pixels(window, obj.curve.evaluate(overlay.params)):
         assert np.hypot(cols - x, rows - y).min() < 40
+
+
+def drawn_points(actor, mesh) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """A mesh's points where VTK draws them: through the actor's matrix (its user matrix)."""
+    matrix = np.array([[actor.GetMatrix().GetElement(i, j) for j in range(4)] for i in range(4)])
+    points = np.asarray(mesh.points)
+    return points @ matrix[:3, :3].T + matrix[:3, 3]
+
+
+@pytest.mark.parametrize("view", ["top", "front", "iso"])
+def test_the_rational_view_stands_its_cone_off_the_curve_s_plane_with_a_legend_like_the_nurbs_book_fig_4_1(
+        window, view: str) -> None:  # type: ignore[no-untyped-def]
+    from scipy.interpolate import BSpline
+
+    from core.design.io import load_design
+
+    window.load_design(load_design(EXAMPLES / "weight-five.json"))
+    weighted = next(i for i in window.doc.ids() if np.any(window.doc.object(i).curve.weights != 1))
+    window.doc.select(weighted)
+    window.set_view(view)
+    window.table.action("view.rational_view").trigger()
+    overlay = window.overlay_ui.overlays.rational_view
+    curve = window.doc.object(weighted).curve
+    rendered(window)
+    # what is drawn: the cone's apex off the curve's plane, the image at w = 1 on the curve itself,
+    # each point of C^w on the ray from the apex through C(t), w(t) of the way (scipy's B-spline of the weights)
+    apex = drawn_points(overlay.actors["cone"], overlay.meshes["cone"])[0]
+    size = np.ptp(curve.control_points[:, :2], axis=0).max()
+    assert abs(apex[2]) >= 0.25 * size, "the apex is off the curve's plane"
+    image = drawn_points(overlay.actors["image"], overlay.meshes["image"])
+    np.testing.assert_allclose(image, pad3(curve.evaluate(overlay.params)), atol=1e-9)
+    w = BSpline(curve.knots, curve.wrapped_weights, curve.degree)(overlay.params)
+    lifted = drawn_points(overlay.actors["lifted"], overlay.meshes["lifted"])
+    np.testing.assert_allclose(lifted, apex + w[:, None] * (image - apex), atol=1e-9)
+    # seen in this view the apex stands apart from the curve, and the rays meet there
+    apex_px = display_pixels(window, apex)[0]
+    curve_px = display_pixels(window, image)
+    height, width = rendered(window).shape[:2]
+    assert np.hypot(*(curve_px - apex_px).T).min() > 0.1 * height, "the cone does not collapse onto the curve"
+    parts = [overlay.actors[name] for name in ("cone", "rays", "lifted", "polygon", "image")]
+    with_cone, without = shown_without(window, parts)
+    changed = np.abs(with_cone - without).max(axis=-1) > 8
+    yy, xx = np.mgrid[0:height, 0:width]
+    assert (changed & ((xx - apex_px[0]) ** 2 + (yy - apex_px[1]) ** 2 <= 6 ** 2)).any(), "the rays reach the apex"
+    # the legend: each line drawn whole inside the view, and saying what the lines mean
+    texts = [actor.GetInput() for actor in overlay.legend]
+    assert any("w = 1" in t for t in texts) and any("apex" in t for t in texts) and any("C^w" in t for t in texts)
+    with_legend, without = shown_without(window, overlay.legend)
+    legend = np.abs(with_legend - without).max(axis=-1) > 60
+    rows, cols = np.nonzero(legend)
+    assert rows.size > 500 and cols.min() >= 2 and rows.min() >= 2 and cols.max() <= width - 3
+    lines = np.unique(rows // 17).size                               # 17-pixel lines, top down
+    assert lines >= len(texts) - 1

@@ -5,10 +5,14 @@ With control points P^w_i = (w_i x_i, w_i y_i, w_i) the homogeneous curve
 C^w(t) = sum N_i,p(t) P^w_i is an ordinary B-spline in 3-D; the ray from the origin through
 C^w(t) meets the plane w = 1 at (C(t), 1), the rational curve. The overlay draws C^w with its
 control polygon, the image at w = 1, the projection cone (a translucent fan from the origin) and
-the rays through the homogeneous control points. The third axis is w, so the image floats at
-z = 1 above the model's own curve in z = 0.
+the rays through the homogeneous control points. The meshes hold homogeneous coordinates; their
+actors are placed in the model by :mod:`.rational_frame` (the plane w = 1 is the curve's own
+plane, the projection centre an apex off it, visible in the current view), and a legend in the
+view's corner says what each line is.
 """
 from __future__ import annotations
+
+from typing import Any
 
 import numpy as np
 import pyvista as pv
@@ -18,10 +22,14 @@ from core.design.model import CurveObject
 from core.geometry.sampling import span_samples
 
 from app.scene.meshes import set_polyline
+from app.scene.projection import view_normal
 from .base import CurveOverlay
+from .rational_frame import (VISIBLE_SINE, apex_direction, apex_for, embedding, legend_actors, legend_lines,
+                             place_legend, visible_sine)
 
 LIFTED_COLOR = "#9467bd"
 IMAGE_COLOR = "#8c564b"
+RAYS_COLOR = "#7f7f7f"
 CONE_OPACITY = 0.12
 PER_SPAN = 16
 #: the translucent cone's rim points at most: a 1000-span curve's 16,000 translucent triangles
@@ -73,6 +81,12 @@ class RationalViewOverlay(CurveOverlay):
         super().__init__(doc, viewport)
         self.params = np.zeros(0)
         self.meshes = {name: pv.PolyData(np.zeros((1, 3))) for name in ("lifted", "polygon", "image", "cone", "rays")}
+        self.direction = np.array([0.0, 0.0, -1.0])      # from the curve's plane to the apex
+        self.apex = np.zeros(3)                          # where the projection centre is drawn
+        self.legend: list[Any] = []
+        self._points = np.zeros((1, 3))                  # the curve's control points, z = 0
+        self._observer: int | None = None
+        self._legend_height = -1
 
     def shown_object(self) -> CurveObject | None:
         """The selected visible curve when it is planar."""
@@ -85,7 +99,46 @@ class RationalViewOverlay(CurveOverlay):
         self._add("polygon", m["polygon"], color=LIFTED_COLOR, line_width=1, style="wireframe")
         self._add("image", m["image"], color=IMAGE_COLOR, line_width=2)
         self._add("cone", m["cone"], color=LIFTED_COLOR, opacity=CONE_OPACITY)
-        self._add("rays", m["rays"], color="#7f7f7f", line_width=1)
+        self._add("rays", m["rays"], color=RAYS_COLOR, line_width=1)
+        self.legend = legend_actors(legend_lines(LIFTED_COLOR, RAYS_COLOR, IMAGE_COLOR))
+        for i, actor in enumerate(self.legend):
+            self.actors[f"legend{i}"] = self.plotter.add_actor(actor, reset_camera=False, pickable=False, render=False,
+                                                               name=f"rational-legend-{i}-{id(self)}")[0]
+        self._legend_height = -1
+        self.direction = self._camera_direction()
+        self._observer = self.plotter.renderer.AddObserver("StartEvent", self._follow_camera)
+
+    def _remove_actors(self) -> None:
+        if self._observer is not None:
+            self.plotter.renderer.RemoveObserver(self._observer)
+            self._observer = None
+        self.legend = []
+        super()._remove_actors()
+
+    def _camera_direction(self) -> np.ndarray:
+        camera = self.plotter.renderer.GetActiveCamera()
+        return apex_direction(view_normal(self.plotter.renderer), np.array(camera.GetViewUp(), float))
+
+    def _place(self) -> None:
+        """The actors in the model: the apex over the curve along ``direction``."""
+        self.apex = apex_for(self._points, self.direction)
+        matrix = embedding(self.apex)
+        for name in self.meshes:
+            if name in self.actors:
+                self.actors[name].SetUserMatrix(matrix)
+        self.plotter.renderer.ResetCameraClippingRange()   # the apex may lie beyond what the camera was fitted to
+
+    def _follow_camera(self, *_: Any) -> None:
+        """At the start of a frame: a new apex direction once the camera looks nearly along the
+        old one; the legend in the view's corner."""
+        renderer = self.plotter.renderer
+        if visible_sine(self.direction, view_normal(renderer)) < VISIBLE_SINE:
+            self.direction = self._camera_direction()
+            self._place()
+        height = int(renderer.GetSize()[1])
+        if height != self._legend_height:
+            place_legend(self.legend, height)
+            self._legend_height = height
 
     def _update(self, obj: CurveObject) -> None:
         curve = obj.curve
@@ -106,6 +159,8 @@ class RationalViewOverlay(CurveOverlay):
         self._replace("cone", cone_mesh(np.vstack([rim[:-1:stride], rim[-1:]])))
         control_image = lifted.control_points / lifted.control_points[:, 2:]
         self._replace("rays", rays_mesh(farther(lifted.control_points, control_image)))
+        self._points = np.column_stack([curve.control_points[:, :2], np.zeros(len(curve.control_points))])
+        self._place()
 
     def _replace(self, name: str, fresh: pv.PolyData) -> None:
         mesh = self.meshes[name]
