@@ -10,7 +10,7 @@ from pathlib import Path
 
 from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QUndoStack
-from PyQt6.QtWidgets import QApplication, QFileDialog, QMessageBox, QProgressDialog, QWidget
+from PyQt6.QtWidgets import QApplication, QFileDialog, QMainWindow, QMessageBox, QProgressDialog, QWidget
 
 from core.exchange import ExchangeError, SvgOptions
 
@@ -20,6 +20,25 @@ from .formats import EXPORT_FILTER, IMPORT_FILTER, export_design, import_design
 from app.files.controller import FileController
 from app.messages import Messages
 
+
+def ask_export_path(parent: QWidget, folder: str) -> tuple[str, str]:
+    """The Export file dialog (Qt's save dialog, overwrite confirmed), placed at the window's
+    right over the panels and no wider than the room right of the view's middle, so the design
+    it exports stays in sight (polish 22: centred on the window, it hid what an opened design
+    shows). A platform's native dialog places itself; the chosen path and filter, or ("", "")."""
+    dialog = QFileDialog(parent, "Export", folder, EXPORT_FILTER)
+    dialog.setAcceptMode(QFileDialog.AcceptMode.AcceptSave)
+    window = parent.window()
+    view = window.centralWidget() if isinstance(window, QMainWindow) else None
+    if view is not None:
+        middle = view.mapTo(window, view.rect().center()).x() + view.width() // 6
+        width = max(dialog.minimumSizeHint().width(), window.width() - middle - 16)
+        dialog.resize(min(width, dialog.sizeHint().width()), dialog.sizeHint().height())
+        corner = window.mapToGlobal(window.rect().topRight())      # as app.messages.beside_the_view
+        dialog.move(corner.x() - dialog.width() - 16, corner.y() + 60)
+    if dialog.exec() != QFileDialog.DialogCode.Accepted or not dialog.selectedFiles():
+        return "", ""
+    return dialog.selectedFiles()[0], dialog.selectedNameFilter()
 
 
 def start_step_reader() -> None:
@@ -72,7 +91,7 @@ class ExchangeActions:
 
     # ------------------------------------------------------------------ export
     def export_dialog(self) -> None:
-        chosen, kind = QFileDialog.getSaveFileName(self.parent, "Export", self.files.folder(), EXPORT_FILTER)
+        chosen, kind = ask_export_path(self.parent, self.files.folder())
         if not chosen:
             return
         path = Path(chosen)

@@ -7,7 +7,10 @@ import dataclasses
 
 import numpy as np
 import pytest
-from PyQt6.QtWidgets import QApplication
+from PyQt6.QtCore import Qt
+from PyQt6.QtGui import QImage
+from PyQt6.QtTest import QTest
+from PyQt6.QtWidgets import QApplication, QLineEdit
 
 from core.design.io import load_design
 from tests.app.conftest import EXAMPLES, save_grab
@@ -83,3 +86,76 @@ def test_a_long_surface_name_is_elided_in_the_colour_bar_title(window) -> None: 
     assert heading == "Mean curvature H"
     assert shown.endswith("...") and long_name.startswith(shown[:-3]) and len(shown) > 10
     assert_bar_whole(window, "colour-bar-long-name", [heading, shown])
+
+
+def open_through_the_dialog(window, qtbot, path) -> None:  # type: ignore[no-untyped-def]
+    """File › Open, the path typed into the dialog's name field, Enter."""
+    from PyQt6.QtCore import QTimer
+
+    def answer() -> None:
+        dialog = visible_file_dialog()
+        edit = dialog.findChild(QLineEdit)
+        edit.setText(str(path))
+        QTest.keyClick(edit, Qt.Key.Key_Return)
+
+    QTimer.singleShot(300, answer)
+    window.table.action("file.open").trigger()
+
+
+def visible_file_dialog():  # type: ignore[no-untyped-def]
+    from PyQt6.QtWidgets import QFileDialog
+
+    return next((w for w in QApplication.topLevelWidgets() if isinstance(w, QFileDialog) and w.isVisible()), None)
+
+
+def screen_image() -> np.ndarray:
+    """The whole X screen as a person sees it, (rows, columns, rgb)."""
+    image = QApplication.primaryScreen().grabWindow(0).toImage().convertToFormat(QImage.Format.Format_RGB888)
+    data = np.frombuffer(image.constBits().asstring(image.sizeInBytes()), np.uint8)
+    return data.reshape(image.height(), image.bytesPerLine())[:, :image.width() * 3].reshape(
+        image.height(), image.width(), 3).astype(int)
+
+
+def design_pixels(image: np.ndarray, rect) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """Strongly coloured pixels (the tubes' blue and red; not the grey grid) inside ``rect``."""
+    part = image[rect.top():rect.bottom() + 1, rect.left():rect.right() + 1]
+    return (part.max(axis=-1) - part.min(axis=-1)) > 80
+
+
+@pytest.mark.parametrize("example", ["tubes", "polynomial-wiggle"])
+def test_the_export_dialog_opens_beside_the_view_so_an_opened_design_stays_in_sight(
+        window, qtbot, tmp_path, example: str) -> None:  # type: ignore[no-untyped-def]
+    from PyQt6.QtCore import QRect, QTimer
+
+    open_through_the_dialog(window, qtbot, EXAMPLES / f"{example}.json")
+    names = [obj.name for obj in load_design(EXAMPLES / f"{example}.json").objects]
+    qtbot.waitUntil(lambda: [window.doc.object(i).name for i in window.doc.ids()] == names)
+    QTest.qWait(200)
+    view = window.plotter
+    view_rect = QRect(view.mapToGlobal(view.rect().topLeft()), view.size())
+    before = design_pixels(screen_image(), view_rect).sum()
+    assert before > 2000, "the opened design is drawn"
+    seen: dict[str, object] = {}
+    target = tmp_path / "out.svg"
+
+    def look_and_answer() -> None:
+        dialog = visible_file_dialog()
+        seen["dialog"] = dialog
+        if dialog is None:
+            return
+        QTest.qWait(200)
+        covered = dialog.frameGeometry().intersected(view_rect)
+        shown = design_pixels(screen_image(), view_rect)
+        local = covered.translated(-view_rect.topLeft())
+        shown[max(local.top(), 0):local.bottom() + 1, max(local.left(), 0):local.right() + 1] = False
+        seen["share"] = shown.sum() / before
+        edit = dialog.findChild(QLineEdit)
+        edit.setText(str(target))
+        QTest.keyClick(edit, Qt.Key.Key_Return)
+
+    QTimer.singleShot(400, look_and_answer)
+    window.table.action("file.export").trigger()
+    assert seen["dialog"] is not None
+    assert seen["share"] >= 0.6, f"only {seen['share']:.0%} of the design is in sight beside the dialog"
+    qtbot.waitUntil(target.exists)                                   # and the dialog still exports
+    assert target.read_text().lstrip().startswith("<")
