@@ -260,5 +260,10 @@ class CurveView(ObjectView):
         self.actors["selected"].SetVisibility(d.visible and d.show_points)
 
     def drawn_points(self) -> list[np.ndarray]:
+        """The samples of the curve drawn, and its tube's surface when it is drawn as one (Fit
+        frames the tube's whole width)."""
         d = self.obj.display
-        return [self.sample_points] if d.show_curve else []
+        if not d.show_curve:
+            return []
+        tube = self.tube_mesh is not None and (d.tube_radius > 0 or d.radii is not None)
+        return [self.sample_points, np.asarray(self.tube_mesh.points)] if tube else [self.sample_points]

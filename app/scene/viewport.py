@@ -16,6 +16,7 @@ from PyQt6.QtCore import QObject, QTimer, pyqtSignal
 from core.design.model import Camera
 
 from . import style
+from .framing import frame_points
 from .projection import display_ray, ray_plane, view_normal
 from .views import apply_view
 
@@ -31,6 +32,8 @@ class Viewport(QObject):
         self.plotter = plotter
         self.two_d = False
         self._render_pending = False
+        self._frame_pending: np.ndarray | None = None
+        self._frame_observer: int | None = None
         self.hover_mesh = pv.PolyData(np.zeros((1, 3)))
         self.hover_actor = plotter.add_mesh(
             self.hover_mesh, color=style.HOVER_COLOR, point_size=style.SELECTED_SIZE,
@@ -55,15 +58,35 @@ class Viewport(QObject):
         self.fit(points)
 
     def fit(self, points: np.ndarray | None = None) -> None:
-        """Fit the camera to ``points`` (the visible objects); everything when None."""
+        """Fit the camera to ``points`` (the visible objects), filling the view (:mod:`.framing`);
+        everything when None."""
         if points is not None and len(points):
             lo, hi = points.min(axis=0), points.max(axis=0)
             pad = 1e-9 + 1e-3 * float(np.max(hi - lo))
             bounds = (lo[0] - pad, hi[0] + pad, lo[1] - pad, hi[1] + pad, lo[2] - pad, hi[2] + pad)
             self.plotter.renderer.reset_camera(render=False, bounds=bounds)   # Plotter.reset_camera always renders
+            self._frame_pending = points                      # fill the view, not the bounding sphere:
+            self._frame(None)                                 # now, or at the first render with a size
         else:
+            self._frame_pending = None
             self.plotter.renderer.reset_camera(render=False)
         self.request_render()
+
+    def _frame(self, *_: Any) -> None:
+        renderer = self.plotter.renderer
+        width, height = renderer.GetSize()
+        if self._frame_pending is None:
+            return
+        if width <= 0 or height <= 0:               # not shown yet (opening a file at start)
+            if self._frame_observer is None:
+                self._frame_observer = renderer.AddObserver("StartEvent", self._frame)
+            return
+        if self._frame_observer is not None:
+            renderer.RemoveObserver(self._frame_observer)
+            self._frame_observer = None
+        points, self._frame_pending = self._frame_pending, None
+        if frame_points(renderer.GetActiveCamera(), points, width / height):
+            renderer.ResetCameraClippingRange()
 
     def camera(self) -> Camera:
         position, focal, up = (tuple(float(x) for x in v[:3]) for v in self.plotter.camera_position)
@@ -71,6 +94,7 @@ class Viewport(QObject):
                       (up[0], up[1], up[2]))
 
     def set_camera(self, camera: Camera) -> None:
+        self._frame_pending = None                  # a stored camera wins over a pending fit
         self.plotter.camera_position = [camera.position, camera.focal_point, camera.view_up]
         self.request_render()
 

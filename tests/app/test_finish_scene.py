@@ -146,3 +146,36 @@ def test_the_rational_view_stands_its_cone_off_the_curve_s_plane_with_a_legend_l
     assert rows.size > 500 and cols.min() >= 2 and rows.min() >= 2 and cols.max() <= width - 3
     lines = np.unique(rows // 17).size                               # 17-pixel lines, top down
     assert lines >= len(texts) - 1
+
+
+def drawing_share(window, name: str) -> float:  # type: ignore[no-untyped-def]
+    """How much of the view's limiting axis the drawing spans; asserts nothing of it is cut."""
+    from scipy.ndimage import binary_opening
+
+    image = rendered(window)
+    chroma = image.max(axis=-1) - image.min(axis=-1)
+    # the objects' shaded colours and the black control points, without the thin axis and net
+    # lines (opened away) and the grey grid
+    drawn = binary_opening((chroma > 60) | (image.max(axis=-1) < 70), structure=np.ones((5, 5), bool))
+    rows, cols = np.nonzero(drawn)
+    height, width = drawn.shape
+    if cols.min() == 0 or rows.min() == 0 or cols.max() == width - 1 or rows.max() == height - 1:
+        save_grab(window, name)
+    assert cols.min() > 0 and rows.min() > 0 and cols.max() < width - 1 and rows.max() < height - 1, "nothing cut"
+    return max((cols.max() - cols.min() + 1) / width, (rows.max() - rows.min() + 1) / height)
+
+
+@pytest.mark.parametrize("example", ["tubes", "surface-modes"])
+def test_examples_open_and_fit_framed_to_what_is_drawn_like_blenders_view_all(window, example: str) -> None:  # type: ignore[no-untyped-def]
+    from PyQt6.QtWidgets import QApplication
+
+    window.files.open_path(EXAMPLES / f"{example}.json")          # what File › Open does with the chosen file
+    QApplication.processEvents()
+    opened = drawing_share(window, f"framed-{example}-open")
+    assert opened >= 0.85, f"the drawing fills {opened:.0%} of the view as it opens"
+    window.table.action("view.iso").trigger()
+    window.plotter.camera.Zoom(0.5)                                   # half size, then View › Fit All (F)
+    window.table.action("view.fit").trigger()
+    QApplication.processEvents()
+    fitted = drawing_share(window, f"framed-{example}-fit")
+    assert fitted >= 0.85, f"the drawing fills {fitted:.0%} of the view after Fit"

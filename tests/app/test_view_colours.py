@@ -62,9 +62,12 @@ def assert_scene_colours(window, after: str) -> None:  # type: ignore[no-untyped
 def double_click(window, button: Qt.MouseButton = Qt.MouseButton.LeftButton,  # type: ignore[no-untyped-def]
                  at: tuple[int, int] = (25, 25)) -> None:
     """What a real double click delivers: press, release, double-click, release (QTest's
-    mouseDClick alone sends only the last two)."""
+    mouseClick gives the first two; PyQt6 6.12's mouseDClick only the double-click, so the last
+    release is sent here: without it the view stayed in its cheap interactive frames, and the
+    pixels compared depended on how slow a frame happened to be)."""
     QTest.mouseClick(window.plotter, button, Qt.KeyboardModifier.NoModifier, QPoint(*at))
     QTest.mouseDClick(window.plotter, button, Qt.KeyboardModifier.NoModifier, QPoint(*at))
+    QTest.mouseRelease(window.plotter, button, Qt.KeyboardModifier.NoModifier, QPoint(*at))
     for _ in range(100):                    # the level of detail is back to full quality (a timer)
         if window.dragger.quality.full:
             break

@@ -1,0 +1,66 @@
+"""Frame what is drawn: the camera's eye and focal point (perspective) or its parallel scale moved
+so that the points' projection fills the view up to a margin, centred (issue 21, polish 26).
+
+VTK's ``ResetCamera(bounds)`` fits the bounding *sphere* of the bounding box, so a flat or
+elongated drawing seen obliquely fills half the view or less. This fit works in the camera's own
+screen axes instead, as Rhino's Zoom Extents and Blender's View All (Home) do, keeping the view
+direction and view-up. In camera coordinates (x right, y up, z along the view) a perspective eye
+at (ex, ey, ez) shows a point when ``|x - ex| <= t (z - ez)`` and ``|y - ey| <= s (z - ez)``,
+``t`` and ``s`` the tangents of the half angles (the margin taken off). The left and right
+frustum planes touch the drawing when ``ex + t ez = min(x + t z)`` and ``ex - t ez = max(x - t z)``,
+which gives the eye's ``ex`` and its nearest ``ez`` exactly, and the same for ``y``; the axis that
+needs the eye farther back limits, and the other is centred between its own planes.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+MARGIN = 1.08            # the drawing fills 1 / MARGIN of the limiting screen axis
+
+
+def _axes(camera: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The camera's right, up and forward unit vectors (view-up made square to the view)."""
+    forward = np.array(camera.GetFocalPoint(), float) - np.array(camera.GetPosition(), float)
+    forward /= np.linalg.norm(forward)
+    up = np.array(camera.GetViewUp(), float)
+    up -= forward * (up @ forward)
+    up /= np.linalg.norm(up)
+    return np.cross(forward, up), up, forward
+
+
+def frame_points(camera: Any, points: np.ndarray, aspect: float, margin: float = MARGIN) -> bool:
+    """Move ``camera`` (a ``vtkCamera``) to frame ``points`` (n, 3) in a view ``aspect`` =
+    width / height; False (camera unchanged) when the points span no area on the screen or the
+    view has no size yet."""
+    if not aspect > 0:
+        return False
+    points = np.asarray(points, float)
+    points = points[np.isfinite(points).all(axis=1)]
+    if len(points) == 0:
+        return False
+    right, up, forward = _axes(camera)
+    x, y, z = points @ right, points @ up, points @ forward
+    if max(np.ptp(x), np.ptp(y)) <= 1e-12 * max(1.0, float(np.abs(points).max())):
+        return False
+    middle = (z.min() + z.max()) / 2                 # the focal point's depth: the drawing's middle
+    if camera.GetParallelProjection():
+        ex, ey = (x.min() + x.max()) / 2, (y.min() + y.max()) / 2
+        camera.SetParallelScale(margin * max(np.ptp(y), np.ptp(x) / aspect) / 2)
+        distance = float(np.linalg.norm(np.array(camera.GetFocalPoint()) - np.array(camera.GetPosition())))
+        eye_depth = min(middle - distance, float(z.min()) - 1e-3 * max(np.ptp(x), np.ptp(y)))
+    else:
+        s = np.tan(np.radians(camera.GetViewAngle()) / 2) / margin       # vertical half angle, with margin
+        t = s * aspect
+        lo_x, hi_x = float(np.min(x + t * z)), float(np.max(x - t * z))
+        lo_y, hi_y = float(np.min(y + s * z)), float(np.max(y - s * z))
+        eye_depth = min((lo_x - hi_x) / (2 * t), (lo_y - hi_y) / (2 * s))   # the axis needing it farther back
+        eye_depth = min(eye_depth, float(z.min()) - 1e-6 * max(np.ptp(x), np.ptp(y)))   # every point ahead
+        ex, ey = (lo_x + hi_x) / 2, (lo_y + hi_y) / 2                     # centred between its planes
+    eye = ex * right + ey * up + eye_depth * forward
+    focal = ex * right + ey * up + max(middle, eye_depth + 1e-9) * forward
+    camera.SetPosition(*eye)
+    camera.SetFocalPoint(*focal)
+    camera.SetViewUp(*up)
+    return True
