@@ -265,5 +265,5 @@ class CurveView(ObjectView):
         d = self.obj.display
         if not d.show_curve:
             return []
-        tube = self.tube_mesh is not None and (d.tube_radius > 0 or d.radii is not None)
-        return [self.sample_points, np.asarray(self.tube_mesh.points)] if tube else [self.sample_points]
+        tube = self.tube_mesh if d.tube_radius > 0 or d.radii is not None else None
+        return [self.sample_points] if tube is None else [self.sample_points, np.asarray(tube.points)]
