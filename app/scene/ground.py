@@ -15,6 +15,8 @@ import pyvista as pv
 
 from core.geometry.planes import Plane
 
+from .in_front import keep_depth
+
 MAJOR_LINES = 10        # about this many major steps across what is drawn
 MINOR_PER_MAJOR = 5
 SINK = 2e-3              # grid lines sit this fraction of the grid's size under the plane
@@ -103,6 +105,7 @@ class Ground:
             if actor is None:
                 self.actors[name] = self.plotter.add_mesh(mesh, pickable=False, reset_camera=False, render=False,
                                                           lighting=False, **style)
+                keep_depth(self.actors[name])
             else:
                 actor.GetMapper().SetInputData(mesh)
             self.actors[name].SetVisibility(self.visible)

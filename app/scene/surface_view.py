@@ -16,6 +16,7 @@ from core.geometry.sampling import DRAW_SURFACE_SAMPLES, breakpoint_parameters, 
 
 from . import style
 from .colour_bar import ColourBarLayout
+from .in_front import keep_in_front, push_back_in_2d
 from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals
 from .object_view import ObjectView
 from .quality import Detail, coarse_indices
@@ -101,6 +102,8 @@ class SurfaceView(ObjectView):
         self.actors["selected"] = add(self.selected_mesh, color=style.SELECTED_COLOR,
                                       point_size=style.SELECTED_SIZE, render_points_as_spheres=True,
                                       pickable=False, reset_camera=False)
+        for key in ("net", "points", "selection", "selected"):
+            keep_in_front(plotter, self.actors[key])
         self.set_selected(())
         self._fit_points()
         self.apply_display(obj)
@@ -271,6 +274,7 @@ class SurfaceView(ObjectView):
         # of the mesh, which in-place updates never reach): samples a few pixels apart, as while
         # the user interacts, then show no facets
         self.actors["surface"].GetProperty().SetInterpolationToGouraud()
+        push_back_in_2d(self.plotter, self.actors["surface"])     # isolines drawn whole on it (polish 27)
         self._surface_mode = d.color_mode
 
     def update(self, obj: SurfaceObject, moved: list[tuple[int, int]] | None = None) -> None:

@@ -17,6 +17,7 @@ from core.design.model import Camera
 
 from . import style
 from .framing import frame_points
+from .in_front import in_front, resolve_coincident, set_in_front
 from .projection import display_ray, ray_plane, view_normal
 from .views import apply_view
 
@@ -31,6 +32,8 @@ class Viewport(QObject):
         super().__init__(plotter)
         self.plotter = plotter
         self.two_d = False
+        resolve_coincident()                        # lines on surfaces drawn whole (polish 27)
+        plotter.renderer.AddObserver("StartEvent", self._follow_two_d)
         self._render_pending = False
         self._frame_pending: np.ndarray | None = None
         self._frame_observer: int | None = None
@@ -124,6 +127,13 @@ class Viewport(QObject):
         else:
             self.plotter.disable_parallel_projection()
         self.fit(points)
+
+    def _follow_two_d(self, *_: Any) -> None:
+        """At the start of a frame: a surface's net and points over the surface while the view is
+        in 2-D mode and still looks straight down (a design's own camera may turn it)."""
+        down = self.two_d and abs(float(view_normal(self.plotter.renderer)[2])) > 0.999
+        if down != in_front(self.plotter):
+            set_in_front(self.plotter, down)
 
     # ------------------------------------------------------------------ the hover marker
     def show_hover(self, xyz: np.ndarray | None) -> None:

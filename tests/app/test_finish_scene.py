@@ -179,3 +179,84 @@ def test_examples_open_and_fit_framed_to_what_is_drawn_like_blenders_view_all(wi
     QApplication.processEvents()
     fitted = drawing_share(window, f"framed-{example}-fit")
     assert fitted >= 0.85, f"the drawing fills {fitted:.0%} of the view after Fit"
+
+
+def surfaces_for_the_top_view():  # type: ignore[no-untyped-def]
+    """Seen from above: a dish (its net under the surface), a bump (its net over it) and a
+    surface of degree 1 across (its net in the surface), each with isolines at its knots."""
+    from core.design.model import Design, SurfaceDisplay, SurfaceObject
+    from core.geometry.surface import BSplineSurface
+
+    u, v = np.meshgrid(np.linspace(0, 6, 7), np.linspace(0, 4, 5), indexing="ij")
+    bump = 2.0 * np.sin(np.pi * u / 6) * np.sin(np.pi * v / 4)
+    display = SurfaceDisplay(show_isolines=True, color="#8fb0d0")
+    shapes = {"dish": (np.stack([u, v, -bump], axis=-1), (3, 3)),
+              "bump": (np.stack([u + 7, v, bump], axis=-1), (3, 3)),
+              "folded": (np.stack([u, v + 5, 0.8 * np.cos(np.pi * v)], axis=-1), (3, 1))}
+    return Design(tuple(SurfaceObject(name, BSplineSurface(net, degrees), display)
+                        for name, (net, degrees) in shapes.items()))
+
+
+def shown_along(window, actor, polylines: list[np.ndarray], apart=()) -> float:  # type: ignore[no-untyped-def]
+    """Share of the points along ``polylines`` (world, (m, 3) each; their inner 60 %) where the
+    rendered view shows ``actor``: the pixel, or one beside it, changes when it is hidden (the
+    actors ``apart`` hidden throughout: points and lines in the same place would stand in for it)."""
+    for other in apart:
+        other.SetVisibility(False)
+    try:
+        with_it, without = shown_without(window, [actor])
+    finally:
+        for other in apart:
+            other.SetVisibility(True)
+    changed = np.abs(with_it - without).max(axis=-1) > 12
+    height, width = changed.shape
+    hits = []
+    for line in polylines:
+        ends = display_pixels(window, line)
+        lengths = np.r_[0, np.cumsum(np.hypot(*np.diff(ends, axis=0).T))]
+        for s in np.linspace(0.2, 0.8, 40) * lengths[-1]:
+            x, y = (np.interp(s, lengths, ends[:, k]) for k in (0, 1))
+            c, r = int(round(x)), int(round(y))
+            if 1 <= c < width - 1 and 1 <= r < height - 1:
+                hits.append(changed[r - 1:r + 2, c - 1:c + 2].any())
+    return float(np.mean(hits))
+
+
+def test_in_2d_mode_nets_are_drawn_over_their_surfaces_and_isolines_whole_like_rhinos_top_view(window) -> None:  # type: ignore[no-untyped-def]
+    from core.geometry.sampling import breakpoint_parameters
+
+    window.load_design(surfaces_for_the_top_view())
+    window.table.action("view.two_d").trigger()
+    rendered(window)
+    for object_id in window.doc.ids():
+        view, surface = window.scene.views[object_id], window.doc.object(object_id).surface
+        net = surface.control_net
+        segments = [np.array([net[i, j], net[i + 1, j]]) for i in range(net.shape[0] - 1) for j in range(net.shape[1])]
+        segments += [np.array([net[i, j], net[i, j + 1]]) for i in range(net.shape[0]) for j in range(net.shape[1] - 1)]
+        net_shown = shown_along(window, view.actors["net"], segments, apart=[view.actors["isolines"]])
+        du, dv = surface.directions
+        u, v = (np.linspace(*surface.domain[k], 60) for k in (0, 1))
+        isolines = [surface.evaluate(u, [t])[:, 0] for t in breakpoint_parameters(dv)[1:-1]]
+        isolines += [surface.evaluate([t], v)[0] for t in breakpoint_parameters(du)[1:-1]]
+        apart = [view.actors[k] for k in ("net", "points")]
+        isolines_shown = shown_along(window, view.actors["isolines"], isolines, apart=apart)
+        name = window.doc.object(object_id).name
+        if min(net_shown, isolines_shown) < 0.97:
+            save_grab(window, f"top-view-lines-{name}")
+        assert net_shown >= 0.97, f"{name}: the net is drawn along {net_shown:.0%} of its length"
+        assert isolines_shown >= 0.97, f"{name}: the isolines along {isolines_shown:.0%}"
+    window.table.action("view.two_d").trigger()                 # back in 3-D: every actor at its own depth
+    rendered(window)
+    dish = window.scene.views[window.doc.ids()[0]]
+    assert vtk_reference_pair(dish.actors["net"].GetMapper().GetRelativeCoincidentTopologyLineOffsetParameters) \
+        == (0.0, 0.0)
+    assert vtk_reference_pair(dish.actors["surface"].GetMapper().GetRelativeCoincidentTopologyPolygonOffsetParameters) \
+        == (0.0, 0.0)
+
+
+def vtk_reference_pair(getter) -> tuple[float, float]:  # type: ignore[no-untyped-def]
+    import vtk
+
+    a, b = vtk.reference(0.0), vtk.reference(0.0)
+    getter(a, b)
+    return float(a), float(b)
