@@ -110,7 +110,13 @@ class CurveView(ObjectView):
             self._line_shown = indices_with(self._line_shown, changed, count)
         else:
             pixels, _, front = screen.project(pad3(values))
-            self._line_shown = polyline_subset(pixels, front, self._detail.spacing.line)
+            # span ends too, as many as the screen tells apart (the same rule on the knots alone): the
+            # pieces between them share their end samples, so the line runs through the knot
+            # markers while a drag draws this subset (minor 15)
+            spacing = self._detail.spacing.line
+            ends = np.arange(0, count, max(1, self._per_span))
+            ends = ends[polyline_subset(pixels[ends], front[ends], spacing)]
+            self._line_shown = np.union1d(polyline_subset(pixels, front, spacing), ends)
 
     def _fit_points(self) -> None:
         """Which control points and knot markers are drawn: all of a small curve; of a large

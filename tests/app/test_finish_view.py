@@ -7,7 +7,8 @@ import dataclasses
 
 import numpy as np
 import pytest
-from PyQt6.QtCore import Qt
+import pyvista as pv
+from PyQt6.QtCore import QPoint, Qt
 from PyQt6.QtGui import QImage
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QApplication, QLineEdit
@@ -159,3 +160,74 @@ def test_the_export_dialog_opens_beside_the_view_so_an_opened_design_stays_in_si
     assert seen["share"] >= 0.6, f"only {seen['share']:.0%} of the design is in sight beside the dialog"
     qtbot.waitUntil(target.exists)                                   # and the dialog still exports
     assert target.read_text().lstrip().startswith("<")
+
+
+def test_a_large_curve_s_line_runs_unbroken_through_its_knots_during_a_drag(window) -> None:  # type: ignore[no-untyped-def]
+    """Minor 15: a curve of more samples than a drag frame draws shows a subset of them; the
+    pieces between its knots share their end samples, so the line is one piece through every
+    knot marker, as drawn in the middle of a mouse drag."""
+    from scipy.ndimage import binary_dilation, label
+
+    from app.scene.screen_detail import LINES_ABOVE
+    from core.design.model import CurveDisplay, CurveObject, Design
+    from core.geometry.curve import BSplineCurve
+    from core.geometry.points import pad3
+    from tests.app.conftest import screen_pos
+
+    t = np.linspace(0, 20 * np.pi, 3000)
+    points = np.column_stack([t, 3 * np.sin(t), 0 * t])
+    window.load_design(Design((CurveObject("long", BSplineCurve(points, 3), CurveDisplay(samples_per_span=10)),)))
+    window.set_view("top")
+    middle = screen_pos(window, points[1500])
+    ratio = window.plotter.devicePixelRatioF()
+    height = window.plotter.renderer.GetSize()[1]
+    window.viewport.zoom_at(middle.x() * ratio, height - middle.y() * ratio, 30)      # wheel notches at the point
+    rendered(window)
+    view = window.scene.views[window.doc.selected_id]
+    assert view.sample_count > LINES_ABOVE
+    start = screen_pos(window, points[1500])
+    QTest.mousePress(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    try:
+        for k in range(1, 6):
+            QTest.mouseMove(window.plotter, start + QPoint(0, -12 * k))
+        assert window.dragger.drag is not None and view._detail.moving
+        assert len(view.sample_points) < view.sample_count, "the drag frame draws a subset"
+        curve = window.doc.object(window.doc.selected_id).curve
+        knots = view._sampler.params[::view._per_span]
+        drawn_knots = np.isin(knots, view.sample_params)
+        knot_px = display_pixels(window, pad3(curve.evaluate(knots)))
+        height, width = rendered(window).shape[:2]
+        in_view = (knot_px[:, 0] > 2) & (knot_px[:, 0] < width - 3) & (knot_px[:, 1] > 2) & (knot_px[:, 1] < height - 3)
+        assert in_view.sum() >= 10 and drawn_knots[in_view].all(), "every knot in view is a vertex of the line"
+        others = [a for key, a in view.actors.items() if key != "curve"] + [window.hover_actor]
+        alone = rendered_without(window, others + list(window.view_control.ground.actors.values()))
+        curve_pixels = np.abs(alone - np.array(pv.Color(view.obj.display.color).int_rgb)).max(axis=-1) < 60
+        parts = label(binary_dilation(curve_pixels, iterations=1), structure=np.ones((3, 3)))[1]
+        if parts != 1:
+            save_grab(window, "large-curve-drag")
+        assert parts == 1, f"the line is drawn in {parts} pieces"
+        rows, cols = np.nonzero(curve_pixels)
+        for x, y in knot_px[in_view]:
+            assert np.hypot(cols - x, rows - y).min() <= 1.5, f"a knot at ({x:.0f}, {y:.0f}) off the line"
+    finally:
+        QTest.mouseRelease(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                           start + QPoint(0, -60))
+
+
+def rendered_without(window, actors) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """The view rendered with ``actors`` hidden."""
+    for actor in actors:
+        actor.SetVisibility(False)
+    try:
+        return rendered(window)
+    finally:
+        for actor in actors:
+            actor.SetVisibility(True)
+
+
+def display_pixels(window, points: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """(column, row) in the rendered image of world points (n, 3)."""
+    from app.scene.projection import world_to_display
+
+    xy = world_to_display(window.plotter.renderer, points)
+    return np.column_stack([xy[:, 0], window.plotter.renderer.GetSize()[1] - 1 - xy[:, 1]])
