@@ -7,7 +7,7 @@ Depth rules, all through VTK's coincident-topology resolution:
   no longer lose to them where the two rasterise to the same depth; the ground grid, just under
   its plane, keeps its depth (:func:`keep_depth`);
 * in 2-D mode (top view, parallel projection) the actors registered with :func:`keep_in_front`
-  (a surface's net, its points and the selection) are drawn over everything, as Rhino draws
+  (a surface's net, its points, the selection and the hover marker) are drawn over everything, as Rhino draws
   control points and polygons over shaded surfaces: seen from above, the part of a dish's net
   that lies under the surface was hidden by it, in dashes. VTK applies a line or point offset of
   ``u`` units as ``gl_FragDepth = gl_FragCoord.z + 0.000016 u`` (``vtkOpenGLPolyDataMapper``), so

@@ -17,7 +17,7 @@ from core.design.model import Camera
 
 from . import style
 from .framing import frame_points
-from .in_front import in_front, resolve_coincident, set_in_front
+from .in_front import in_front, keep_in_front, resolve_coincident, set_in_front
 from .projection import display_ray, ray_plane, view_normal
 from .views import apply_view
 
@@ -42,6 +42,7 @@ class Viewport(QObject):
             self.hover_mesh, color=style.HOVER_COLOR, point_size=style.SELECTED_SIZE,
             render_points_as_spheres=True, pickable=False, reset_camera=False)
         self.hover_actor.SetVisibility(False)
+        keep_in_front(plotter, self.hover_actor)    # on a net point drawn over its surface in 2-D mode
 
     # ------------------------------------------------------------------ rendering
     def request_render(self) -> None:
