@@ -110,7 +110,13 @@ class CurveView(ObjectView):
             self._line_shown = indices_with(self._line_shown, changed, count)
         else:
             pixels, _, front = screen.project(pad3(values))
-            self._line_shown = polyline_subset(pixels, front, self._detail.spacing.line)
+            # span ends too, as many as the screen tells apart (the same rule on the knots alone): the
+            # pieces between them share their end samples, so the line runs through the knot
+            # markers while a drag draws this subset (minor 15)
+            spacing = self._detail.spacing.line
+            ends = np.arange(0, count, max(1, self._per_span))
+            ends = ends[polyline_subset(pixels[ends], front[ends], spacing)]
+            self._line_shown = np.union1d(polyline_subset(pixels, front, spacing), ends)
 
     def _fit_points(self) -> None:
         """Which control points and knot markers are drawn: all of a small curve; of a large
@@ -260,5 +266,10 @@ class CurveView(ObjectView):
         self.actors["selected"].SetVisibility(d.visible and d.show_points)
 
     def drawn_points(self) -> list[np.ndarray]:
+        """The samples of the curve drawn, and its tube's surface when it is drawn as one (Fit
+        frames the tube's whole width)."""
         d = self.obj.display
-        return [self.sample_points] if d.show_curve else []
+        if not d.show_curve:
+            return []
+        tube = self.tube_mesh if d.tube_radius > 0 or d.radii is not None else None
+        return [self.sample_points] if tube is None else [self.sample_points, np.asarray(tube.points)]
