@@ -272,13 +272,14 @@ def test_about_names_the_version(window, qtbot) -> None:  # type: ignore[no-unty
         timer.stop()
 
 
-def test_status_line_shows_the_length_of_the_selected_curve(window) -> None:  # type: ignore[no-untyped-def]
+def test_status_line_shows_the_length_of_the_selected_curve(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """The length comes a moment after the curve is shown (it is measured once the curve holds
+    still): the circle's 2 pi, as the visible label reads it."""
     from core.analysis.arclength import arc_length
 
     window.load_design(load_design(EXAMPLES / "rational-circle.json"))
-    QApplication.processEvents()
     curve = window.doc.selected_object().curve
-    assert f"length {arc_length(curve):.6g}" in window.hover_label.text()
+    qtbot.waitUntil(lambda: f"length {arc_length(curve):.6g}" in window.hover_label.text(), timeout=3000)
 
 
 def test_import_adds_the_objects_of_an_exported_file_as_one_undo_step(window, tmp_path) -> None:  # type: ignore[no-untyped-def]
