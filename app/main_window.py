@@ -44,7 +44,7 @@ from .panels.basis_plot import BasisPlot
 from .panels.properties import PropertiesPanel
 from .panels.status import PointStatus
 from .scene.document_scene import DocumentScene
-from .scene.native_view import ViewWidget
+from .scene.native_view import make_view
 from .scene.viewport import Viewport
 
 ICON = resource("icons", "knotwork.svg")
@@ -82,7 +82,7 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ building
     def _build_context(self) -> EditorContext:
-        self.plotter = ViewWidget(self, lighting="three lights")
+        self.plotter = make_view(self, lighting="three lights")   # VTK's own widget on X11 (issue 26)
         self.plotter.iren.clear_key_event_callbacks()           # no VTK/pyvista single-key actions
         self.plotter.renderer.SetUseFXAA(True)      # as enable_anti_aliasing("fxaa"), without its throwaway window
         self.setCentralWidget(self.plotter)

@@ -1,7 +1,7 @@
-"""Start-up (issue 26): the editor skips qtpy's copying of every Qt enum member onto its class
-(app/scene/deferred_imports.py). That is safe only while pyvistaqt, the one user of qtpy, names
-enums scoped; these tests prove the copies are skipped and read pyvistaqt's source for any
-unscoped name (a Qt class attribute that PyQt6 itself does not have)."""
+"""Start-up (issue 26): where the editor uses pyvistaqt (off X11), it skips qtpy's copying of
+every Qt enum member onto its class (app/scene/deferred_imports.py). That is safe only while
+pyvistaqt, the one user of qtpy, names enums scoped; these tests prove the copies are skipped
+and read pyvistaqt's source for any unscoped name (a Qt class attribute PyQt6 does not have)."""
 from __future__ import annotations
 
 import re
@@ -12,7 +12,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 
 PROBE = """
-import app.scene, pyvistaqt
+from app.scene.deferred_imports import skip_qt_enum_copies
+skip_qt_enum_copies()                     # as app.scene.native_view.make_view does
+import pyvistaqt
 from qtpy import QtCore, QtWidgets
 print(hasattr(QtCore.Qt, "AlignLeft"), hasattr(QtWidgets.QSizePolicy, "Expanding"),
       QtCore.Qt.BackgroundRole == QtCore.Qt.ItemDataRole.BackgroundRole)

@@ -2,10 +2,9 @@
 
 The same code draws the editor's view and the headless ``knotwork render`` images.
 """
-from .deferred_imports import defer_matplotlib, skip_qt_enum_copies
+from .deferred_imports import defer_matplotlib
 
 defer_matplotlib()                 # before pyvista is imported (issue 26: start-up)
-skip_qt_enum_copies()              # before pyvistaqt imports qtpy's Qt modules
 
 from .scene import Scene  # noqa: E402
 from .views import VIEWS, apply_view  # noqa: E402

@@ -12,16 +12,22 @@ under it. It also starts without qtpy and pyvistaqt (some 0.35 s of imports).
 
 The plotter API the editor uses is pyvista's (``add_mesh``, ``renderer``, ``camera``,
 ``screenshot``…); ``render()`` draws at once (the viewport coalesces requests itself).
+
+:func:`make_view` picks the widget: the native one on X11 (``xcb``, where it was measured), and
+pyvistaqt's ``QtInteractor`` on other platforms (Wayland, macOS, Windows), where a GL child
+window inside a Qt window is less dependable than Qt's own composition, or when
+``KNOTWORK_VIEW=pyvistaqt`` asks for it.
 """
 from __future__ import annotations
 
 import contextlib
+import os
 from typing import Any, Iterator
 
 from pyvista import global_theme
 from pyvista.plotting import BasePlotter
 from pyvista.plotting.render_window_interactor import RenderWindowInteractor
-from PyQt6.QtGui import QCloseEvent
+from PyQt6.QtGui import QCloseEvent, QGuiApplication
 from PyQt6.QtWidgets import QWidget
 from vtkmodules.qt.QVTKRenderWindowInteractor import QVTKRenderWindowInteractor
 
@@ -94,3 +100,28 @@ class _Closed:
 
     def __getattr__(self, name: str) -> Any:
         return lambda *args, **kwargs: None
+
+
+#: ``KNOTWORK_VIEW=pyvistaqt`` (or ``native``) overrides the platform's choice
+VIEW_VARIABLE = "KNOTWORK_VIEW"
+
+
+def native_view_wanted() -> bool:
+    """Whether :func:`make_view` gives the native widget here."""
+    asked = os.environ.get(VIEW_VARIABLE, "").strip().lower()
+    if asked in ("native", "pyvistaqt"):
+        return asked == "native"
+    return QGuiApplication.platformName() == "xcb"
+
+
+def make_view(parent: QWidget, **kwargs: Any) -> Any:
+    """The editor's 3-D view: a :class:`ViewWidget`, or pyvistaqt's ``QtInteractor`` (see the
+    module's notes); ``kwargs`` go to pyvista's ``BasePlotter`` (``lighting``…)."""
+    if native_view_wanted():
+        return ViewWidget(parent, **kwargs)
+    from .deferred_imports import skip_qt_enum_copies
+
+    skip_qt_enum_copies()                        # before pyvistaqt imports qtpy's Qt modules
+    from pyvistaqt import QtInteractor          # imported only where it is used
+
+    return QtInteractor(parent, auto_update=False, multi_samples=0, **kwargs)

@@ -18,14 +18,19 @@ EVENTS = ("LeftButtonPressEvent", "MouseMoveEvent", "LeftButtonReleaseEvent")
 AT = QPoint(150, 150)
 
 
-@pytest.fixture
-def view(qtbot) -> Iterator[tuple[Any, Any, list[str]]]:  # type: ignore[no-untyped-def]
-    """A shown QtInteractor, a trackball style whose observers record the mouse events."""
+@pytest.fixture(params=["native", "pyvistaqt"])
+def view(qtbot, request) -> Iterator[tuple[Any, Any, list[str]]]:  # type: ignore[no-untyped-def]
+    """A shown view (the editor's native one, or pyvistaqt's QtInteractor it uses off X11), a
+    trackball style whose observers record the mouse events."""
     import pyvista as pv
-    from pyvistaqt import QtInteractor
     from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
 
-    plotter = QtInteractor(auto_update=False)
+    if request.param == "native":
+        from app.scene.native_view import ViewWidget
+        plotter = ViewWidget()
+    else:
+        from pyvistaqt import QtInteractor
+        plotter = QtInteractor(auto_update=False)
     qtbot.addWidget(plotter)
     plotter.add_mesh(pv.Sphere())
     plotter.resize(300, 300)
