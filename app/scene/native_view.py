@@ -38,14 +38,14 @@ def _no_second_plotter_init() -> Iterator[None]:
     ``BasePlotter.__init__`` with no arguments (pyvistaqt does the same dance): make that call a
     no-op, then call ``BasePlotter.__init__`` with the real arguments."""
     init = BasePlotter.__init__
-    BasePlotter.__init__ = lambda *args, **kwargs: None  # type: ignore[method-assign,assignment]
+    BasePlotter.__init__ = lambda *args, **kwargs: None  # type: ignore[method-assign]
     try:
         yield
     finally:
         BasePlotter.__init__ = init  # type: ignore[method-assign]
 
 
-class ViewWidget(QVTKRenderWindowInteractor, BasePlotter):  # type: ignore[misc]
+class ViewWidget(QVTKRenderWindowInteractor, BasePlotter):
     """A pyvista plotter in a native VTK window inside the Qt window."""
 
     def __init__(self, parent: QWidget | None = None, **kwargs: Any) -> None:
@@ -63,13 +63,13 @@ class ViewWidget(QVTKRenderWindowInteractor, BasePlotter):  # type: ignore[misc]
         self.iren = RenderWindowInteractor(self, interactor=render_window.GetInteractor())
         self.iren.interactor.RemoveObservers("MouseMoveEvent")      # as pyvistaqt: no render per move
         self.iren.initialize()
-        self.enable_trackball_style()
+        self.enable_trackball_style()  # type: ignore[call-arg]  # pyvista's decorator hides self
         self._observers: dict[Any, Any] = {}
         self.iren.add_observer("KeyPressEvent", self.key_press_event)
         self.reset_key_events()
         self._first_time = False            # BasePlotter: this window renders on its own
 
-    def render(self) -> None:  # type: ignore[override]
+    def render(self) -> None:
         """Draw the frame now (nothing after :meth:`close`)."""
         if getattr(self, "_closed", False) or self.render_window is None:
             return
@@ -81,7 +81,7 @@ class ViewWidget(QVTKRenderWindowInteractor, BasePlotter):  # type: ignore[misc]
         if event is not None:
             event.accept()
 
-    def close(self) -> None:  # type: ignore[override]
+    def close(self) -> None:
         """Release the render window once (the window's close and Qt's both end up here), and
         with it VTK's own connection to the X server, while the server is still there: a
         render window left to the garbage collector closes it at exit, and if the server has
