@@ -30,3 +30,40 @@ def test_rational_view_of_equal_weights(window, weight: float) -> None:  # type:
     cone = np.asarray(view.meshes["cone"].points)[1:]
     np.testing.assert_allclose(cone[:, :2] / cone[:, 2:], image[:, :2], atol=1e-12)      # rays through both
     assert np.all(np.linalg.norm(cone, axis=1) >= np.linalg.norm(oracle, axis=1) - 1e-12)
+
+
+def test_a_drag_updates_the_rational_view_locally_and_exactly(window, monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Dragging a point of a rational curve with the rational view on: the view's samplers update
+    the rows the point supports (no sampler is made again during the drag), and what is drawn
+    equals scipy's homogeneous B-spline of the moved curve."""
+    from PyQt6.QtCore import QPoint, Qt
+    from PyQt6.QtTest import QTest
+
+    from app.scene.overlays import rational_view as module
+
+    from .conftest import screen_pos
+
+    pts = np.array([[0, 0], [1, 2], [2, -1], [3, 2], [4, -1], [5, 2], [6, 0.0]])
+    curve = BSplineCurve(pts, 3, weights=np.array([1, 2, 0.5, 5, 1, 3, 1.0]))
+    window.load_design(Design((CurveObject("rational", curve),)))
+    window.doc.select(window.doc.ids()[0])
+    window.set_view("top")
+    window.table.action("view.rational_view").trigger()
+    view = window.overlay_ui.overlays.rational_view
+    made: list[object] = []
+    real = module.CurveSampler
+    monkeypatch.setattr(module, "CurveSampler", lambda *a: made.append(a) or real(*a))
+    start = screen_pos(window, np.append(pts[2], 0.0))
+    QTest.mousePress(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    for k in range(1, 6):
+        QTest.mouseMove(window.plotter, start + QPoint(6 * k, -9 * k))
+    QTest.mouseRelease(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                       start + QPoint(30, -45))
+    moved = window.doc.object(window.doc.ids()[0]).curve
+    assert not np.array_equal(moved.control_points, curve.control_points) and made == []
+    w = moved.wrapped_weights
+    oracle = BSpline(moved.knots, np.column_stack([moved.wrapped_control_points[:, :2] * w[:, None], w]),
+                     moved.degree)(view.params)
+    np.testing.assert_allclose(np.asarray(view.meshes["lifted"].points), oracle, atol=1e-12)
+    image = np.asarray(view.meshes["image"].points)[:, :2]
+    np.testing.assert_allclose(image, oracle[:, :2] / oracle[:, 2:], atol=1e-12)

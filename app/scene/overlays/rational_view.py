@@ -19,6 +19,7 @@ import pyvista as pv
 
 from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject
+from core.geometry.cache import CurveSampler
 from core.geometry.sampling import span_samples
 
 from app.scene.meshes import set_polyline
@@ -87,6 +88,11 @@ class RationalViewOverlay(CurveOverlay):
         self._points = np.zeros((1, 3))                  # the curve's control points, z = 0
         self._observer: int | None = None
         self._legend_height = -1
+        #: samplers of C^w and of C (when rational) at ``params``; a drag updates the rows the
+        #: moved points support instead of evaluating every sample again (issue 26)
+        self._samplers: dict[str, CurveSampler] = {}
+        self._sampled_curves: dict[str, BSplineCurve] = {}
+        self._moved: Any = None
 
     def shown_object(self) -> CurveObject | None:
         """The selected visible curve when it is planar."""
@@ -140,15 +146,36 @@ class RationalViewOverlay(CurveOverlay):
             place_legend(self.legend, height)
             self._legend_height = height
 
+    def _object_changed(self, object_id: int, keys: Any = None) -> None:
+        """A drag's ``points_moved`` names the points: the samplers update those rows only."""
+        self._moved = keys
+        try:
+            super()._object_changed(object_id, keys)
+        finally:
+            self._moved = None
+
+    def _sampled(self, name: str, curve: BSplineCurve) -> np.ndarray:
+        """Samples of ``curve`` at the overlay's parameters: the rows the moved points support
+        when the sampler fits the curve (same knots, degree, mode) and points moved, else all."""
+        sampler, last = self._samplers.get(name), self._sampled_curves.get(name)
+        if sampler is not None and last is not None and (last is curve or last == curve):
+            return sampler.values                       # a selection change: nothing moved
+        if sampler is not None and self._moved is not None and sampler.matches(curve):
+            sampler.update(curve, [int(k) for k in self._moved])
+        else:
+            sampler = self._samplers[name] = CurveSampler(curve, span_samples(curve.direction, PER_SPAN))
+        self._sampled_curves[name] = curve
+        return sampler.values
+
     def _update(self, obj: CurveObject) -> None:
         curve = obj.curve
         lifted = homogeneous_curve(curve)
-        self.params = span_samples(curve.direction, PER_SPAN)
-        lifted_points = lifted.evaluate(self.params)
+        lifted_points = self._sampled("lifted", lifted)
+        self.params = self._samplers["lifted"].params
         rational = bool(np.any(curve.weights != 1.0))
         # every weight 1 (a B-spline shown in its rational view): C^w = (C, 1), the image is the
         # lifted curve itself, and a drag need not evaluate the curve twice (issue 26)
-        xy = curve.evaluate(self.params)[:, :2] if rational else lifted_points[:, :2]
+        xy = self._sampled("image", curve)[:, :2] if rational else lifted_points[:, :2]
         image = np.column_stack([xy, np.ones(self.params.size)])
         closed = curve.mode == "closed"
         set_polyline(self.meshes["lifted"], lifted_points)
