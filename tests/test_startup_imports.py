@@ -41,3 +41,11 @@ def test_pyvistaqt_names_every_qt_enum_scoped() -> None:
             if owner is not None and isinstance(owner, type) and match[2][0].isupper() and not hasattr(owner, match[2]):
                 missing.append(f"{name}: {match[0]}")
     assert missing == []
+
+
+def test_the_editor_imports_vtk_by_module_not_the_whole_package() -> None:
+    """``import vtk`` loads every VTK module (0.7 s of the start measured here); the editor imports
+    the modules it uses from ``vtkmodules``, and on X11 neither pyvistaqt nor qtpy."""
+    probe = "import sys, app.main_window; print(*(m in sys.modules for m in ('vtk', 'pyvistaqt', 'qtpy')))"
+    out = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["False", "False", "False"]

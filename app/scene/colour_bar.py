@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from typing import Any
 
-import vtk
+from vtkmodules.vtkRenderingCore import vtkTextRenderer
 
 BAR_PIXELS = 16            # the colour strip's thickness
 MARGIN = 10                # from the view's right edge and between the texts
@@ -25,7 +25,7 @@ TITLE_GAP = 10             # pixels between the title and the top label
 def text_width(prop: Any, text: str, dpi: int) -> int:
     """Width in pixels of ``text`` drawn with the text property ``prop``."""
     box = [0, 0, 0, 0]
-    if not text or not vtk.vtkTextRenderer.GetInstance().GetBoundingBox(prop, text, box, dpi):
+    if not text or not vtkTextRenderer.GetInstance().GetBoundingBox(prop, text, box, dpi):
         return 0
     return int(box[1] - box[0] + 1)
 

@@ -26,7 +26,8 @@ from __future__ import annotations
 import weakref
 from typing import Any
 
-import vtk
+from vtkmodules.vtkCommonCore import reference
+from vtkmodules.vtkRenderingCore import vtkMapper
 
 FRONT_UNITS = -66000.0
 POLYGON_FACTOR = 2.0
@@ -38,16 +39,18 @@ _on: "weakref.WeakKeyDictionary[Any, bool]" = weakref.WeakKeyDictionary()
 
 def resolve_coincident() -> None:
     """Lines and points ahead of the polygons they lie on (a process-wide VTK setting)."""
-    vtk.vtkMapper.SetResolveCoincidentTopologyToPolygonOffset()
+    vtkMapper.SetResolveCoincidentTopologyToPolygonOffset()
 
 
 def keep_depth(actor: Any) -> None:
     """Cancel the pull forward that :func:`resolve_coincident` gives every line and point, for
     ``actor`` (the ground grid, just under the plane: it must stay under a surface lying in it)."""
-    line_factor, line_units = vtk.reference(0.0), vtk.reference(0.0)
-    vtk.vtkMapper.GetResolveCoincidentTopologyLineOffsetParameters(line_factor, line_units)
-    point_units = vtk.reference(0.0)
-    vtk.vtkMapper.GetResolveCoincidentTopologyPointOffsetParameter(point_units)
+    # VTK's out-parameters (its stubs type them as the floats they become)
+    line_factor: Any = reference(0.0)
+    line_units: Any = reference(0.0)
+    vtkMapper.GetResolveCoincidentTopologyLineOffsetParameters(line_factor, line_units)
+    point_units: Any = reference(0.0)
+    vtkMapper.GetResolveCoincidentTopologyPointOffsetParameter(point_units)
     mapper = actor.GetMapper()
     mapper.SetRelativeCoincidentTopologyLineOffsetParameters(-float(line_factor), -float(line_units))
     mapper.SetRelativeCoincidentTopologyPointOffsetParameter(-float(point_units))

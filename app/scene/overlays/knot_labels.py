@@ -15,7 +15,7 @@ from typing import Any
 
 import numpy as np
 import pyvista as pv
-import vtk
+from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
 
 from core.design.model import CurveObject
 from core.geometry.direction import Direction
@@ -85,10 +85,10 @@ def label_mesh(points: np.ndarray, labels: list[str]) -> pv.PolyData:
 
 def text_sizes(texts: list[str], dpi: int) -> np.ndarray:
     """Pixel sizes (n, 2) of the labels' boxes: the text's extent and the margin around it."""
-    prop = vtk.vtkTextProperty()
+    prop = vtkTextProperty()
     prop.SetFontSize(FONT_SIZE)
     prop.SetFontFamilyToArial()
-    renderer = vtk.vtkTextRenderer.GetInstance()
+    renderer = vtkTextRenderer.GetInstance()
     sizes = np.zeros((len(texts), 2))
     for i, text in enumerate(texts):
         box = [0, 0, 0, 0]

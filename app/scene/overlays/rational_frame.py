@@ -21,7 +21,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-import vtk
+from vtkmodules.vtkCommonMath import vtkMatrix4x4
+from vtkmodules.vtkRenderingCore import vtkTextActor
 
 #: the apex's height over the plane, as a share of the curve's extent
 APEX_HEIGHT = 0.5
@@ -64,11 +65,11 @@ def apex_for(points: np.ndarray, direction: np.ndarray) -> np.ndarray:
     return centre + APEX_HEIGHT * size * direction
 
 
-def embedding(apex: np.ndarray) -> vtk.vtkMatrix4x4:
+def embedding(apex: np.ndarray) -> vtkMatrix4x4:
     """E(x, y, w) = (x, y, 0) + (1 - w) apex as a VTK user matrix."""
     ax, ay, az = (float(v) for v in apex)
     rows = [[1.0, 0.0, -ax, ax], [0.0, 1.0, -ay, ay], [0.0, 0.0, -az, az], [0.0, 0.0, 0.0, 1.0]]
-    matrix = vtk.vtkMatrix4x4()
+    matrix = vtkMatrix4x4()
     for i, row in enumerate(rows):
         for j, value in enumerate(row):
             matrix.SetElement(i, j, value)
@@ -95,7 +96,7 @@ def legend_actors(lines: list[tuple[str, str]]) -> list[Any]:
 
     actors = []
     for text, colour in lines:
-        actor = vtk.vtkTextActor()
+        actor = vtkTextActor()
         actor.SetInput(text)
         prop = actor.GetTextProperty()
         prop.SetFontSize(LEGEND_FONT)
