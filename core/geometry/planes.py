@@ -118,7 +118,7 @@ def best_fit_plane(points: ArrayLike) -> tuple[Plane, float]:
     if p.shape[0] < 3 or not np.all(np.isfinite(p)):
         raise PlaneError(f"points: need at least 3 finite points, got {p.shape[0]}")
     centre = p.mean(axis=0)
-    _, s, vt = np.linalg.svd(p - centre)
+    _, s, vt = np.linalg.svd(p - centre, full_matrices=False)      # (n, 3): U is n x 3, not n x n
     if s[1] <= _RELATIVE * max(float(s[0]), np.finfo(float).tiny):
         raise PlaneError("points: they lie on one line, so they fix no plane")
     plane = Plane.through(centre, vt[2], vt[0])

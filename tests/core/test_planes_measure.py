@@ -103,3 +103,14 @@ def test_piece_lengths_add_up_and_match_scipy_quad() -> None:
     speed = lambda u: float(np.linalg.norm(c.derivatives([u], 1)[1, 0]))       # noqa: E731
     reference, _ = quad(speed, 0.13, 0.77, points=c.knots[4:-4], epsabs=1e-13, epsrel=1e-13, limit=200)
     assert curve_piece_length(c, 0.77, 0.13) == pytest.approx(reference, rel=1e-10)
+
+
+def test_best_fit_plane_of_a_hundred_thousand_points() -> None:
+    """The thin SVD (U is n × 3): the full one would need an n × n matrix, 80 GB here (the press
+    on a point of a 10,000-point curve, which asks for its plane, took 2.8 s with it)."""
+    rng = np.random.default_rng(3)
+    p = rng.random((100_000, 3))
+    p[:, 2] = 0.25 * p[:, 0] - 0.5 * p[:, 1] + 2.0                 # on the plane z = x/4 - y/2 + 2
+    plane, deviation = best_fit_plane(p)
+    normal = np.array([0.25, -0.5, -1.0]) / np.linalg.norm([0.25, -0.5, -1.0])
+    assert abs(abs(float(plane.normal @ normal)) - 1.0) < 1e-12 and deviation < 1e-12
