@@ -21,7 +21,15 @@ class Sketch:
         self._show(name, pv.PolyData(np.asarray(xyz, float)) if xyz is not None and len(xyz) else None, style)
 
     def line(self, name: str, xyz: np.ndarray | None, **style: Any) -> None:
-        """Show ``xyz`` (n × 3) as one polyline under ``name``; None hides it."""
+        """Show ``xyz`` (n × 3) as one polyline under ``name``; None hides it. A polyline of the
+        same length as the one shown gets its new points in place (a handle following a drag)."""
+        actor = self.actors.get(name)
+        if xyz is not None and len(xyz) > 1 and actor is not None:
+            mesh = actor.GetMapper().GetInput()
+            if mesh is not None and mesh.GetNumberOfPoints() == len(xyz) and mesh.GetNumberOfCells() == len(xyz) - 1:
+                pv.wrap(mesh).points = np.asarray(xyz, float)
+                actor.SetVisibility(True)
+                return
         self._show(name, pv.lines_from_points(np.asarray(xyz, float)) if xyz is not None and len(xyz) > 1 else None,
                    style)
 
