@@ -28,6 +28,10 @@ def _owned(points: np.ndarray) -> np.ndarray:
     return points if points.base is None else points.copy()
 
 
+#: curves of at most this many samples are shaded as tubes (see the "curve" actor)
+TUBE_LINES_UP_TO = 2_500
+
+
 class CurveView(ObjectView):
     """Draws a :class:`CurveObject` on a plotter and follows its changes.
 
@@ -60,9 +64,10 @@ class CurveView(ObjectView):
         add = partial(plotter.add_mesh, render=False)
         self.actors.update({
             # drawn as tubes: round joins, no square beads or gaps at bends (llvmpipe's wide lines);
-            # a large curve keeps plain lines (the tube shader's buffers cost 200 MB at 10^6 samples)
+            # a dense curve keeps plain lines: its bends between samples are too small to show a
+            # gap, and the tube shader cost a 10^4-sample curve 25 of a 65 ms still frame
             "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH,
-                         render_lines_as_tubes=self.sample_count <= LINES_ABOVE,
+                         render_lines_as_tubes=self.sample_count <= TUBE_LINES_UP_TO,
                          pickable=False,
                          reset_camera=False, name=None),
             "polygon": add(self.polygon_mesh, color=style.POLYGON_COLOR, line_width=style.POLYGON_WIDTH,
