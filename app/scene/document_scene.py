@@ -7,6 +7,7 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from PyQt6.QtCore import QObject, pyqtSignal
 
 from core.design.model import point_of
@@ -111,6 +112,23 @@ class DocumentScene(QObject):
         self.viewport.request_render()
 
     # ------------------------------------------------------------------ picking and hover
+    def show_mapped(self, object_ids: list[int], matrix: np.ndarray | None) -> None:
+        """Draw the objects ``object_ids`` as mapped by the 4 × 4 affine ``matrix`` (None: as they
+        are) without changing their meshes: a whole-object move, rotation or scale previewed by
+        the actors' user matrix, which is exact for B-splines and NURBS (the maps are affine, and
+        a curve's samples map as its control points do). The document is not touched."""
+        user = None
+        if matrix is not None:
+            user = vtkMatrix4x4()
+            for i in range(4):
+                for j in range(4):
+                    user.SetElement(i, j, float(matrix[i, j]))
+        for object_id in object_ids:
+            view = self.scene.views.get(object_id)
+            for actor in [] if view is None else view.actors.values():
+                actor.SetUserMatrix(user)
+        self.viewport.request_render()
+
     def pick_actors(self) -> dict[Any, int]:
         """The point actors the mouse may pick: visible objects showing their points."""
         out = {}

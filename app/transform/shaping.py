@@ -33,12 +33,17 @@ FALLOFF_TIPS = {"constant": "Neighbours inside the radius move as much as the dr
 
 
 class GumballMoves:
-    """The gumball's selection: its centre, a preview of it moved, the move as one undo step."""
+    """The gumball's selection: its centre, a preview of it moved, the move as one undo step.
+
+    When whole objects move (objects selected, or every point of the current one), the preview is
+    the scene's user matrix on their actors — exact, the maps being affine — and the document
+    changes once, at the release; a subset of points is previewed through the document."""
 
     def __init__(self, ctx: EditorContext) -> None:
         self.ctx = ctx
         self.start: list[tuple[int, DesignObject]] | None = None
         self.keys: tuple[Any, ...] = ()
+        self.whole = False                # the preview is the actors' user matrix
 
     def centre(self) -> np.ndarray | None:
         return selection_centre(self.ctx.doc) if has_targets(self.ctx.doc) else None
@@ -52,11 +57,18 @@ class GumballMoves:
         if self.start is None:
             ids, self.keys = targets(doc)
             self.start = [(i, doc.object(i)) for i in ids]
+            self.whole = not self.keys or (len(ids) == 1 and len(set(self.keys)) == len(doc.object(ids[0]).points3d()))
+        if self.whole:
+            self.ctx.scene.show_mapped([i for i, _ in self.start], matrix)
+            return
         for i, obj in self.start:
             doc.set_object(i, mapped_object(obj, matrix, self.keys))
 
     def restore(self) -> None:
         start, self.start = self.start, None
+        if self.whole:
+            self.ctx.scene.show_mapped([i for i, _ in start or []], None)
+            return
         for i, obj in start or []:
             self.ctx.doc.set_object(i, obj)
 

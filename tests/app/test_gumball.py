@@ -74,3 +74,27 @@ def test_a_press_beside_the_arrows_does_not_move_the_selection(window) -> None: 
     assert not window.shaping.gumball.sketch.actors["gumball-move-x"].GetVisibility()
     drag(window, screen_pos(window, a + 0.7 * (b - a)), screen_pos(window, a + 0.7 * (b - a)) + QPoint(40, 0))
     assert not any(window.undo.text(i).startswith("Gumball") for i in range(window.undo.count()))
+
+
+def test_a_whole_object_drag_is_previewed_by_the_actors_user_matrix(window) -> None:  # type: ignore[no-untyped-def]
+    """Moving a whole object, the preview maps its actors (exact: the map is affine) and leaves the
+    document alone until the release, which pushes the one step; the actors end unmapped."""
+    from PyQt6.QtTest import QTest
+
+    object_id, arrows = _setup(window)
+    before = window.doc.object(object_id)
+    a, b = arrows[0]
+    start = screen_pos(window, a + 0.7 * (b - a))
+    QTest.mousePress(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    for k in range(1, 4):
+        QTest.mouseMove(window.plotter, start + QPoint(20 * k, 0))
+    assert window.doc.object(object_id) == before and window.undo.count() == 0
+    curve_actor = window.scene.views[object_id].actors["curve"]
+    user = curve_actor.GetUserMatrix()
+    assert user is not None and user.GetElement(0, 3) > 0.1 and user.GetElement(1, 3) == 0.0
+    QTest.mouseRelease(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
+                       start + QPoint(60, 0))
+    after = window.doc.object(object_id)
+    np.testing.assert_allclose(after.points3d() - before.points3d(),
+                               np.tile([user.GetElement(0, 3), 0.0, 0.0], (len(before.points3d()), 1)), atol=1e-12)
+    assert curve_actor.GetUserMatrix() is None and window.undo.count() == 1
