@@ -23,7 +23,6 @@ from core.errors import SplineError
 from core.geometry.points import pad3
 from core.geometry.sampling import span_samples
 
-from app.model.commands import ReplaceObject
 from app.scene.projection import world_to_display
 from app.scene.sketch import Sketch
 
@@ -167,9 +166,7 @@ class OnObjectDrag:
         grab = self._end()
         if grab is None or not grab.moved:
             return
-        final = self.dragger.doc.object(grab.object_id)
-        self.dragger.undo.push(ReplaceObject(self.dragger.doc, grab.object_id, grab.start_obj, final,
-                                             self.describe(grab.params)))
+        self.dragger.commit_preview(grab.object_id, grab.start_obj, self.describe(grab.params))
 
     def cancel(self) -> bool:
         grab = self._end()

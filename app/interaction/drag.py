@@ -298,7 +298,13 @@ class PointDragger:
             return
         final = self.doc.object(drag.object_id)
         text = f"Move {final.describe(drag.key)}" if len(drag.keys) == 1 else f"Move {len(drag.keys)} points"
-        self.undo.push(ReplaceObject(self.doc, drag.object_id, drag.start_obj, final, text))
+        self.commit_preview(drag.object_id, drag.start_obj, text)
+
+    def commit_preview(self, object_id: int, start_obj: DesignObject, text: str) -> None:
+        """End a drag previewed in the document: one undo step from ``start_obj`` (the object at
+        the press) to the object as the drag left it (the point drag, the curve and surface drags,
+        the edit points)."""
+        self.undo.push(ReplaceObject(self.doc, object_id, start_obj, self.doc.object(object_id), text))
 
     def cancel_drag(self) -> bool:
         """Escape: put the point (or the dragged curve) back; nothing reaches the undo stack."""

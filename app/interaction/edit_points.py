@@ -19,7 +19,6 @@ from core.edit.edit_points import edit_points, move_edit_point
 from core.errors import SplineError
 from core.geometry.points import pad3
 
-from app.model.commands import ReplaceObject
 from app.scene.projection import world_to_display
 from app.scene.sketch import Sketch
 
@@ -132,9 +131,7 @@ class EditPointHandles:
         grab = self._end()
         if grab is None or not grab.moved:
             return
-        final = self.doc.object(grab.object_id)
-        self.dragger.undo.push(ReplaceObject(self.doc, grab.object_id, grab.start_obj, final,
-                                             f"Move edit point {grab.k}"))
+        self.dragger.commit_preview(grab.object_id, grab.start_obj, f"Move edit point {grab.k}")
 
     def cancel(self) -> bool:
         grab = self._end()

@@ -21,7 +21,7 @@ from core.edit.point_on import move_surface_point, surface_point_support
 from app.scene.projection import display_ray, world_to_display
 
 from .curve_drag import OnObjectDrag
-from .object_pick import SURFACE_GRID, cells_under
+from .object_pick import SURFACE_GRID, cells_under, geometry_samples
 
 NEWTON_STEPS = 30
 
@@ -75,8 +75,8 @@ class SurfaceDrag(OnObjectDrag):
                 continue
             surface = obj.geometry
             (u0, u1), (v0, v1) = surface.domain
-            us, vs = np.linspace(u0, u1, n), np.linspace(v0, v1, n)
-            grid = surface.evaluate(us, vs)
+            us, vs = np.linspace(u0, u1, n), np.linspace(v0, v1, n)     # the grid geometry_samples draws on
+            grid = geometry_samples(obj).reshape(n, n, 3)
             cells = cells_under(world_to_display(renderer, grid.reshape(-1, 3)), point)
             for i, j in cells:
                 depth = float(np.linalg.norm(grid[i, j] - eye))
