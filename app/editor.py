@@ -55,11 +55,13 @@ class EditorContext:
         self.viewport.fit(self.visible_points())
 
 
-def make_dock(parent: QMainWindow, title: str, widget: QWidget) -> QDockWidget:
-    """A dock holding ``widget``, named by its title (the window's saved layout finds it so)."""
+def make_dock(parent: QMainWindow, title: str, widget: QWidget | None = None) -> QDockWidget:
+    """A dock holding ``widget`` (or, for now, nothing), named by its title (the window's saved
+    layout finds it so)."""
     dock = QDockWidget(title, parent)
     dock.setObjectName(title)
-    dock.setWidget(widget)
+    if widget is not None:
+        dock.setWidget(widget)
     return dock
 
 

@@ -9,7 +9,7 @@ commands.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from PyQt6.QtCore import QSettings, Qt
 from PyQt6.QtGui import QCloseEvent, QIcon, QUndoStack
@@ -40,12 +40,15 @@ from .model.document import Document
 from .operations import feature as operations_feature
 from .selection import feature as selection_feature
 from .overlays import feature as overlays_feature
-from .panels.basis_plot import BasisPlot
+from .panels.deferred import AfterFirstFrame, Later
 from .panels.properties import PropertiesPanel
 from .panels.status import PointStatus
 from .scene.document_scene import DocumentScene
 from .scene.native_view import make_view
 from .scene.viewport import Viewport
+
+if TYPE_CHECKING:
+    from .panels.basis_plot import BasisPlot
 
 ICON = resource("icons", "knotwork.svg")
 
@@ -87,6 +90,7 @@ class MainWindow(QMainWindow):
         self.plotter.renderer.SetUseFXAA(True)      # as enable_anti_aliasing("fxaa"), without its throwaway window
         self.setCentralWidget(self.plotter)
         self.viewport = Viewport(self.plotter)
+        self.after_first_frame = AfterFirstFrame(self.plotter.ren_win, self)
         self.scene = DocumentScene(self.doc, self.viewport)
         self.hover_actor, self.hover_mesh = self.viewport.hover_actor, self.viewport.hover_mesh
         self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.scene.pick_actors, self.notify,
@@ -110,7 +114,7 @@ class MainWindow(QMainWindow):
         modelling, self.modelling, self.curve_checks = modelling_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
-        overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_plot)
+        overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_later, self.after_first_frame)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         memory, self.layout_memory, self.history = memory_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
@@ -118,15 +122,28 @@ class MainWindow(QMainWindow):
                 view, overlays, gallery, memory, helps]
 
     def _build_panels(self) -> Feature:
-        """The Properties and Basis functions docks (the Objects dock is the edit feature's)."""
+        """The Properties and Basis functions docks (the Objects dock is the edit feature's); the
+        basis plot is built after the first frame (``app/panels/deferred.py``)."""
         self.properties = PropertiesPanel(self.doc, self.undo)
         self.curve_properties, self.surface_properties = self.properties.curve, self.properties.surface
-        self.basis_plot = BasisPlot(self.doc)
         self.properties_dock = make_dock(self, "Properties", self.properties)
         self.properties_dock.setMinimumWidth(400)
-        self.basis_dock = make_dock(self, "Basis functions", self.basis_plot)
+        self.basis_dock = make_dock(self, "Basis functions")
+        self.basis_later = self.after_first_frame.add(Later(self.basis_dock, self._make_basis_plot))
         return Feature(docks=[DockSpec(self.properties_dock, Qt.DockWidgetArea.RightDockWidgetArea),
                               DockSpec(self.basis_dock, Qt.DockWidgetArea.BottomDockWidgetArea)])
+
+    def _make_basis_plot(self) -> "BasisPlot":
+        from .panels.basis_plot import BasisPlot
+
+        plot = BasisPlot(self.doc)
+        plot.refresh()
+        return plot
+
+    @property
+    def basis_plot(self) -> "BasisPlot":
+        """The Basis functions plot (built now if the first frame has not come yet)."""
+        return self.basis_later.get()
 
     def _place_docks(self, specs: list[DockSpec]) -> None:
         self.docks: list[QDockWidget] = []

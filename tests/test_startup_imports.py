@@ -49,3 +49,41 @@ def test_the_editor_imports_vtk_by_module_not_the_whole_package() -> None:
     probe = "import sys, app.main_window; print(*(m in sys.modules for m in ('vtk', 'pyvistaqt', 'qtpy')))"
     out = subprocess.run([sys.executable, "-c", probe], cwd=ROOT, capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["False", "False", "False"]
+
+
+FIRST_FRAME = """
+import sys, time
+from app.main import application, build_editor
+from core.lazy import is_loaded
+app = application()
+window = build_editor(None)
+frames = []
+window.plotter.ren_win.AddObserver("EndEvent", lambda *a: frames.append(
+    ("pyqtgraph" in sys.modules, is_loaded("scipy.sparse"), window.basis_later.built)))
+while not frames:
+    app.processEvents()
+size = window.plotter.size()
+deadline = time.time() + 10
+while not (window.basis_later.built and window.overlay_ui.curvature_later.built) and time.time() < deadline:
+    app.processEvents()
+for _ in range(20):
+    app.processEvents()
+print(*frames[0], window.basis_later.built, window.overlay_ui.basis_2d_later.built,
+      window.plotter.size() == size, len(window.basis_plot.lines))
+window.close()
+"""
+
+
+def test_the_first_frame_comes_before_pyqtgraph_and_scipy_sparse_and_the_plots_follow(tmp_path) -> None:
+    """Start-up (issue 26): the first frame of the 3-D view is drawn before pyqtgraph is imported
+    (the basis, curvature and 2-D basis plots are built on the next turn of the loop) and
+    before scipy.sparse is loaded (the small design's samplers combine the local basis values);
+    the plots are built after it, the basis plot with the design's seven functions, and the view
+    keeps its size when they arrive (their docks' stand-ins are as large as they are)."""
+    import os
+
+    env = dict(os.environ, QT_QPA_PLATFORM="xcb", XDG_CONFIG_HOME=str(tmp_path), XDG_DATA_HOME=str(tmp_path))
+    out = subprocess.run([sys.executable, "-c", FIRST_FRAME], cwd=ROOT, capture_output=True, text=True,
+                         env=env, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.split() == ["False", "False", "False", "True", "True", "True", "7"], out.stderr

@@ -6,7 +6,8 @@ parameter line in the basis plot, the Curvature graph and the 2-D basis of a sur
 so nothing carries over from one design to the next."""
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtGui import QAction
@@ -14,13 +15,17 @@ from PyQt6.QtWidgets import QDockWidget
 
 from app.actions import ActionSpec
 from app.editor import DockSpec, EditorContext, Feature, make_dock
-from app.panels.basis_plot import BasisPlot
+from app.panels.deferred import AfterFirstFrame, Later
 from app.scene.overlays import Overlays, install_overlays
 
-from .basis_2d import Basis2DPlot
 from .construction_panel import ConstructionPanel, overlay_actions
-from .curvature_plot import CurvaturePlot
-from .parameter_line import ParameterLine
+
+if TYPE_CHECKING:                   # pyqtgraph's plots: built after the first frame
+    from app.panels.basis_plot import BasisPlot
+
+    from .basis_2d import Basis2DPlot
+    from .curvature_plot import CurvaturePlot
+    from .parameter_line import ParameterLine
 
 BASIS_DOCK = "Basis functions"
 TIPS = {
@@ -41,11 +46,19 @@ class OverlayUI:
     actions: dict[str, QAction]
     panel: ConstructionPanel
     dock: QDockWidget
-    parameter_line: ParameterLine
-    curvature_plot: CurvaturePlot
+    curvature_later: "Later[CurvaturePlot]"
     curvature_dock: QDockWidget
-    basis_2d: Basis2DPlot
+    basis_2d_later: "Later[Basis2DPlot]"
     basis_2d_dock: QDockWidget
+    lines: list["ParameterLine"] = field(default_factory=list)   # the parameter line, once the plot is made
+
+    @property
+    def curvature_plot(self) -> "CurvaturePlot":
+        return self.curvature_later.get()
+
+    @property
+    def basis_2d(self) -> "Basis2DPlot":
+        return self.basis_2d_later.get()
 
     def show(self, name: str, fraction: float | None = None) -> None:
         """Switch on the overlay ``name`` (the construction at ``fraction`` of the domain), or
@@ -70,38 +83,65 @@ class OverlayUI:
         self.overlays.close()
 
 
-def follow_basis_2d(dock: QDockWidget, plot: Basis2DPlot) -> None:
+def follow_basis_2d(dock: QDockWidget) -> None:
     """The 2-D basis waits, a hidden tab of the Basis functions (a hidden dock shows no tab), until
     asked for (View › 2-D basis, or an example that shows it); then its tab comes to the front.
     Tabbed from the start, it never stands beside the basis plot, which widened the window by its
     size hint (issue 21, minor 1)."""
-    plot.set_shown(False)
     toggle = dock.toggleViewAction()
     assert toggle is not None
     # asked for: its tab comes to the front once the tab bar has it (the next turn of the loop)
     toggle.toggled.connect(lambda on: QTimer.singleShot(0, dock.raise_) if on else None)
+
+
+def follow_dock(plot: "CurvaturePlot | Basis2DPlot", later: Later) -> "CurvaturePlot | Basis2DPlot":
+    """A tab's plot redraws only while its dock can be seen (no work per drag frame behind the
+    basis functions); made after the first frame, it starts from the dock's state then."""
+    dock = later.dock
+    plot.set_shown(later.seen)
+    plot.schedule()
     dock.visibilityChanged.connect(plot.set_shown)
+    return plot
 
 
-def build(ctx: EditorContext, basis_plot: BasisPlot) -> tuple[Feature, OverlayUI]:
+def make_curvature_plot(ctx: EditorContext, later: Later) -> "CurvaturePlot":
+    from .curvature_plot import CurvaturePlot
+
+    return follow_dock(CurvaturePlot(ctx.doc), later)  # type: ignore[return-value]
+
+
+def make_basis_2d(ctx: EditorContext, later: Later) -> "Basis2DPlot":
+    from .basis_2d import Basis2DPlot
+
+    return follow_dock(Basis2DPlot(ctx.doc), later)  # type: ignore[return-value]
+
+
+def build(ctx: EditorContext, basis_plot: "Later[BasisPlot]",
+          after_first_frame: AfterFirstFrame) -> tuple[Feature, OverlayUI]:
     overlays = install_overlays(ctx.doc, ctx.viewport)
     actions = overlay_actions(overlays, ctx.parent)
     panel = ConstructionPanel(overlays, actions["construction"])
     ctx.scene.hover_changed.connect(overlays.local_support.set_hovered)
-    curvature, basis_2d = CurvaturePlot(ctx.doc), Basis2DPlot(ctx.doc)
     dock = make_dock(ctx.parent, "Construction at t", panel)
-    curvature_dock = make_dock(ctx.parent, "Curvature graph", curvature)
-    basis_2d_dock = make_dock(ctx.parent, "2-D basis", basis_2d)
+    curvature_dock = make_dock(ctx.parent, "Curvature graph")
+    basis_2d_dock = make_dock(ctx.parent, "2-D basis")
+    curvature: Later[CurvaturePlot] = after_first_frame.add(
+        Later(curvature_dock, lambda: make_curvature_plot(ctx, curvature)))
+    basis_2d: Later[Basis2DPlot] = after_first_frame.add(Later(basis_2d_dock, lambda: make_basis_2d(ctx, basis_2d)))
     actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
-    curvature.set_shown(False)                      # behind the basis functions: no work per drag frame
-    curvature_dock.visibilityChanged.connect(curvature.set_shown)
-    follow_basis_2d(basis_2d_dock, basis_2d)
+    follow_basis_2d(basis_2d_dock)
     for key, tab in (("curvature_plot", curvature_dock), ("basis_2d", basis_2d_dock)):
         toggle = tab.toggleViewAction()
         assert toggle is not None
         actions[key] = toggle
-    ui = OverlayUI(overlays, actions, panel, dock, ParameterLine(basis_plot, overlays.construction),
-                   curvature, curvature_dock, basis_2d, basis_2d_dock)
+    ui = OverlayUI(overlays, actions, panel, dock, curvature, curvature_dock, basis_2d, basis_2d_dock)
+
+    def line_in(plot: "BasisPlot") -> None:
+        from .parameter_line import ParameterLine
+
+        ui.lines.append(ParameterLine(plot, overlays.construction))
+
+    basis_plot.then(line_in)
     specs = [ActionSpec(f"view.{key}", "View", action.text(), qaction=action, tip=TIPS[key], enabled_when=None,
                         section="overlays" if key in TIPS and key not in ("curvature_plot", "basis_2d") else "tabs")
              for key, action in actions.items()]

@@ -10,7 +10,7 @@
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.basis import basis_functions

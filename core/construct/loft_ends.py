@@ -15,7 +15,7 @@ the next section over the parameter step, times ``magnitude`` (1: the plain inte
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 from numpy.typing import NDArray
 
 from core.errors import SplineError

@@ -12,7 +12,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 
 from core.errors import PointCountError, SplineError
 from core.geometry.direction import Direction

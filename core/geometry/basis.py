@@ -8,7 +8,7 @@ here, because every denominator is a difference of knots bracketing a non-empty 
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from core.errors import KnotCountError, ParameterError, describe

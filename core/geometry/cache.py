@@ -14,7 +14,7 @@ and update the sub-grid ``rows_u x rows_v`` of a moved net point.
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from .basis import assemble, local_basis
@@ -34,6 +34,14 @@ def stored_indices(direction: Direction, user_index: int) -> list[int]:
     return cols
 
 
+def _local_product(local: FloatArray, columns: IntArray, points: FloatArray) -> FloatArray:
+    """Rows ``sum_k local[r, k] * points[columns[r, k]]``."""
+    out = local[:, :1] * points[columns[:, 0]]
+    for k in range(1, local.shape[1]):
+        out += local[:, k:k + 1] * points[columns[:, k]]
+    return out
+
+
 class DirectionMatrix:
     """Basis matrix of one direction at fixed parameters, with point -> sample rows lookup.
 
@@ -41,7 +49,13 @@ class DirectionMatrix:
     so that a moved point re-evaluates its rows with a few small dense operations.
     """
 
-    __slots__ = ("direction", "params", "spans", "local", "columns", "matrix", "_sorted")
+    __slots__ = ("direction", "params", "spans", "local", "columns", "_matrix", "_sorted")
+
+    #: below this many samples a full evaluation combines the local form (a few dense
+    #: products) instead of building the sparse matrix: no ``scipy.sparse`` for a small design
+    #: (issue 26: start-up); above it the sparse product is the faster (0.56 against 2.2 ms
+    #: for 30,000 samples of a cubic)
+    SPARSE_FROM = 4096
 
     def __init__(self, direction: Direction, params: ArrayLike) -> None:
         p = direction.degree
@@ -50,8 +64,27 @@ class DirectionMatrix:
         self.spans = direction.spans(self.params)
         self.local = local_basis(direction.knots, p, self.spans, self.params)
         self.columns = (self.spans - p)[:, None] + np.arange(p + 1)
-        self.matrix: sp.csr_matrix = assemble(self.local, self.spans, p, direction.stored_count)
+        self._matrix: sp.csr_matrix | None = None
         self._sorted = bool(np.all(np.diff(self.spans) >= 0))
+
+    @property
+    def matrix(self) -> sp.csr_matrix:
+        """The sparse (samples x stored points) basis matrix, built on first use."""
+        if self._matrix is None:
+            self._matrix = assemble(self.local, self.spans, self.direction.degree, self.direction.stored_count)
+        return self._matrix
+
+    def dense(self) -> FloatArray:
+        """The basis matrix as a dense array, from the local form."""
+        out = np.zeros((len(self.spans), self.direction.stored_count))
+        np.put_along_axis(out, self.columns, self.local, axis=1)
+        return out
+
+    def product(self, points: FloatArray) -> FloatArray:
+        """``B @ points`` for every sample: the sparse product for many samples, else the local form."""
+        if len(self.spans) >= self.SPARSE_FROM:
+            return np.asarray(self.matrix @ points)
+        return _local_product(self.local, self.columns, points)
 
     def matches(self, direction: Direction) -> bool:
         return self.direction.n_user == direction.n_user and self.direction.same_as(direction)
@@ -80,8 +113,8 @@ class DirectionMatrix:
         return np.unique(np.concatenate(parts)) if parts else np.empty(0, dtype=np.intp)
 
     def combine(self, rows: IntArray | slice, points: FloatArray) -> FloatArray:
-        """``B[rows] @ points`` from the local form."""
-        return np.einsum("rk,rkd->rd", self.local[rows], points[self.columns[rows]])
+        """``B[rows] @ points`` from the local form (p + 1 scaled gathers: faster than one einsum)."""
+        return _local_product(self.local[rows], self.columns[rows], points)
 
 
 class CurveSampler:
@@ -111,8 +144,12 @@ class CurveSampler:
         return self.basis.matches(curve.direction)
 
     def evaluate(self, curve: BSplineCurve) -> FloatArray:
-        """All samples by one sparse product; also stored as ``values``."""
-        self.values = self._rows(curve, None)
+        """All samples (one sparse product for many); also stored as ``values``."""
+        if curve.is_rational:
+            h = self.basis.product(curve.homogeneous_points())
+            self.values = h[:, :-1] / h[:, -1:]
+        else:
+            self.values = self.basis.product(curve.wrapped_control_points)
         return self.values
 
     def update(self, curve: BSplineCurve, user_indices: ArrayLike) -> list[IntArray | slice]:
@@ -129,13 +166,6 @@ class CurveSampler:
                 self.values[rows] = self.basis.combine(rows, source)
         return ranges
 
-    def _rows(self, curve: BSplineCurve, rows: IntArray | None) -> FloatArray:
-        matrix = self.basis.matrix if rows is None else self.basis.matrix[rows]
-        if curve.is_rational:
-            h = matrix @ curve.homogeneous_points()
-            return h[:, :-1] / h[:, -1:]
-        return np.asarray(matrix @ curve.wrapped_control_points)
-
 
 class SurfaceSampler:
     """Grid samples of a surface at fixed ``u`` and ``v``, with optional first partials for
@@ -145,8 +175,8 @@ class SurfaceSampler:
         du, dv = surface.directions
         self.u = DirectionMatrix(du, u)
         self.v = DirectionMatrix(dv, v)
-        self._bu = self.u.matrix.toarray()
-        self._bv = self.v.matrix.toarray()
+        self._bu = self.u.dense()
+        self._bv = self.v.dense()
         self.values = self.evaluate(surface)
 
     def matches(self, surface: BSplineSurface) -> bool:

@@ -10,7 +10,7 @@ stored functions.
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from .direction import Direction

@@ -16,7 +16,7 @@ from __future__ import annotations
 from math import comb
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 
 from core.geometry.direction import Direction
 from core.errors import DegreeError, SplineError

@@ -11,7 +11,7 @@ from collections.abc import Iterable
 from math import comb
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction

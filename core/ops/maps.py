@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import TypeVar
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 from numpy.typing import NDArray
 
 from core.geometry.curve import BSplineCurve

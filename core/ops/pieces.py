@@ -8,7 +8,7 @@ change only the parameterisation (seed 000: the shape does not depend on it).
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 
 from core.geometry.direction import Direction
 from core.errors import EmptyDomainError, ParameterError

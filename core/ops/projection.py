@@ -10,7 +10,7 @@ equations; :func:`local_fit` refits only the points a local algorithm changed (k
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 
 from core.geometry.direction import Direction
 from .maps import DirectionMap, domain_samples, user_basis

@@ -13,7 +13,7 @@ with its periodic images by the least-squares fit and stays closed.
 from __future__ import annotations
 
 import numpy as np
-import scipy.sparse as sp
+from ..lazy import sparse as sp
 
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
