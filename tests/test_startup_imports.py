@@ -87,3 +87,38 @@ def test_the_first_frame_comes_before_pyqtgraph_and_scipy_sparse_and_the_plots_f
                          env=env, timeout=120)
     assert out.returncode == 0, out.stderr
     assert out.stdout.split() == ["False", "False", "False", "True", "True", "True", "7"], out.stderr
+
+
+EDITOR_THREADS = """
+import sys
+from PyQt6.QtCore import QTimer
+from PyQt6.QtWidgets import QApplication
+from threadpoolctl import threadpool_info
+from app.main import run_editor
+qt = QApplication(sys.argv[:1])
+before = [i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"]
+def report():
+    inside = [i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"]
+    print(max(before), *inside)          # OpenBLAS's default (the cores) before, the editor's inside
+    for window in qt.topLevelWidgets():
+        if hasattr(window, "undo"):
+            window.undo.setClean()
+    qt.quit()
+QTimer.singleShot(0, report)
+raise SystemExit(run_editor(None))
+"""
+
+
+def test_the_running_editor_uses_one_blas_thread(tmp_path) -> None:
+    """OpenBLAS's spinning workers took the core llvmpipe draws on (issue 26: the 100×100 net's
+    drag 22.9 -> 31.0 frames/s with one thread); the editor started as a user starts it runs its
+    numpy products on one BLAS thread. (On a one-core machine there is nothing to limit.)"""
+    import os
+
+    env = dict(os.environ, QT_QPA_PLATFORM="xcb", XDG_CONFIG_HOME=str(tmp_path), XDG_DATA_HOME=str(tmp_path))
+    env.pop("OPENBLAS_NUM_THREADS", None)
+    out = subprocess.run([sys.executable, "-c", EDITOR_THREADS], cwd=ROOT, capture_output=True, text=True,
+                         env=env, timeout=120)
+    assert out.returncode == 0, out.stderr
+    _before, *inside = (int(n) for n in out.stdout.split())
+    assert inside and all(n == 1 for n in inside), out.stdout
