@@ -16,7 +16,7 @@ from core.geometry.sampling import DRAW_CURVE_SAMPLES, DRAW_TUBE_SAMPLES, drawn_
 
 from . import style
 from .direction_marker import DirectionMarker
-from .meshes import hull_mesh, polyline, set_polyline, show_vertices
+from .meshes import hull_mesh, polyline, set_polyline, shade_points, show_vertices
 from .object_view import ObjectView
 from .quality import Detail
 from .screen_detail import LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, polyline_subset
@@ -126,9 +126,11 @@ class CurveView(ObjectView):
     def _fit_points(self) -> None:
         """Which control points and knot markers are drawn: all of a small curve; of a large
         one, those the screen can tell apart (the meshes keep every point for picking)."""
-        for mesh in (self.points_mesh, self.knots_mesh):
+        for key, mesh in (("points", self.points_mesh), ("knots", self.knots_mesh)):
             show_vertices(mesh, distinct_points(self._detail.screen, np.asarray(mesh.points),
                                                 self._detail.spacing.points))
+            if key in self.actors:
+                shade_points(self.actors[key], mesh.n_verts, self._detail.moving)
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large curve chooses what it shows again."""

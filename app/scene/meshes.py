@@ -1,6 +1,8 @@
 """Small builders of pyvista meshes shared by the object views."""
 from __future__ import annotations
 
+from typing import Any
+
 import numpy as np
 import pyvista as pv
 
@@ -98,6 +100,18 @@ def hull_mesh(hull: Hull) -> pv.PolyData:
     if hull.kind == "segment":
         return polyline(verts)
     return pv.PolyData(verts)
+
+
+#: at most this many points drawn as shaded spheres; more are drawn flat, as Rhino draws control
+#: points (issue 26: the 100×100 net's 9,749 shown spheres were 16 of its 78 ms still frame)
+SPHERES_UP_TO = 2_000
+
+
+def shade_points(actor: Any, shown: int, moving: bool) -> None:
+    """Spheres for up to :data:`SPHERES_UP_TO` shown points, flat beyond. Only still frames
+    choose: while the user interacts :mod:`.quality` may have made every point flat."""
+    if not moving:
+        actor.GetProperty().SetRenderPointsAsSpheres(shown <= SPHERES_UP_TO)
 
 
 def show_vertices(mesh: pv.PolyData, indices: np.ndarray | None) -> None:

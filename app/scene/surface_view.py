@@ -17,7 +17,8 @@ from core.geometry.sampling import DRAW_SURFACE_SAMPLES, breakpoint_parameters, 
 from . import style
 from .colour_bar import ColourBarLayout
 from .in_front import keep_in_front, push_back_in_2d
-from .meshes import grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals
+from .meshes import (grid_lines, grid_normals, hull_mesh, quad_faces, shade_points, show_vertices,
+                     update_grid_normals)
 from .object_view import ObjectView
 from .quality import Detail, coarse_indices
 from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, grid_steps
@@ -151,6 +152,8 @@ class SurfaceView(ObjectView):
         """Which net points are drawn: those the screen can tell apart (the mesh keeps all)."""
         show_vertices(self.points_mesh, distinct_points(self._detail.screen, np.asarray(self.points_mesh.points),
                                                         self._detail.spacing.points))
+        if "points" in self.actors:
+            shade_points(self.actors["points"], self.points_mesh.n_verts, self._detail.moving)
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large surface chooses its steps again."""

@@ -271,3 +271,30 @@ def test_a_mouse_drag_on_a_large_curve_shows_the_moved_piece_whole_then_the_stil
     # the spacing plus one sample step on the screen
     step = float(np.max(np.linalg.norm(np.diff(screen.project(every)[0], axis=0), axis=1)))
     assert _left_out_distance(screen, every, _shown_indices(view)) <= (STILL.line + step) / 2
+
+
+def test_many_shown_points_are_drawn_flat_and_a_few_as_spheres(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26, still frames: more than SPHERES_UP_TO shown net points are drawn flat (as Rhino
+    draws control points; 9,749 shaded spheres were 16 of the 100×100 net's 78 ms still frame),
+    a smaller net keeps its spheres, also after an interaction (which may flatten every point
+    and restores them)."""
+    from app.scene.meshes import SPHERES_UP_TO
+
+    from core.construct.conics import flat_grid
+
+    quality = window.dragger.quality
+    for n, spheres in ((60, False), (30, True)):
+        display = SurfaceDisplay(samples_per_span=2)
+        window.load_design(Design((SurfaceObject("net", flat_grid(n, n, (3, 3), float(n)), display),)))
+        window.plotter.render()
+        view = window.scene.views[window.doc.ids()[0]]
+        shown = view.points_mesh.n_verts
+        assert (shown > SPHERES_UP_TO) == (not spheres), shown
+        points = view.actors["points"].GetProperty()
+        assert bool(points.GetRenderPointsAsSpheres()) is spheres
+        quality.begin_interaction()
+        window.plotter.render()
+        quality.end_interaction(at_once=True)
+        qtbot.waitUntil(lambda: quality.full, timeout=5000)
+        window.plotter.render()
+        assert bool(points.GetRenderPointsAsSpheres()) is spheres
