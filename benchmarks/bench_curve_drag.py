@@ -58,6 +58,9 @@ def main() -> None:
     from core.design.model import CurveDisplay, CurveObject, Design
 
     app = QApplication.instance() or QApplication(sys.argv[:1])
+    from app.main import one_blas_thread
+
+    one_blas_thread()                          # as the editor runs (app/main.py)
     window = MainWindow(QSettings("/tmp/knotwork-bench-22.ini", QSettings.Format.IniFormat))
     t = np.linspace(0, 20 * np.pi, 1000)
     pts = np.column_stack([t, np.sin(t) * 3, np.zeros_like(t)])

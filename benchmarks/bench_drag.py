@@ -115,8 +115,9 @@ def ensure_display() -> subprocess.Popen | None:
     if os.environ.get("DISPLAY"):
         return None
     os.environ["DISPLAY"] = DISPLAY
-    if Path(f"/tmp/.X11-unix/X{DISPLAY[1:]}").exists():
-        return None
+    if Path(f"/tmp/.X11-unix/X{DISPLAY[1:]}").exists() and subprocess.run(
+            ["pgrep", "-f", f"Xvfb {DISPLAY}( |$)"], stdout=subprocess.DEVNULL).returncode == 0:
+        return None                                     # a live server (not a stale socket)
     server = subprocess.Popen(["Xvfb", DISPLAY, "-screen", "0", "1600x1200x24", "-nolisten", "tcp"],
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     time.sleep(1.0)

@@ -34,6 +34,9 @@ def main() -> None:
 
     steps = int(sys.argv[1]) if len(sys.argv) > 1 else 200          # drag steps per case
     app = QApplication.instance() or QApplication(sys.argv[:1])
+    from app.main import one_blas_thread
+
+    one_blas_thread()                          # as the editor runs (app/main.py)
     window = MainWindow(QSettings("/tmp/knotwork-bench-overlays.ini", QSettings.Format.IniFormat))
     t = np.linspace(0, 20 * np.pi, 1000)
     pts = np.column_stack([t, np.sin(t) * 3, np.zeros_like(t)])

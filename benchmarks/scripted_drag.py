@@ -24,7 +24,8 @@ def drag_timings(window, world_point: np.ndarray, steps: int = 200,  # type: ign
                  process_events: bool = False) -> tuple[float, float, float]:
     """(median render, median move -> meshes updated, frames per second) of a scripted drag of
     the control point at ``world_point``; ``process_events`` lets the panels' coalesced redraws
-    run after every move (as the event loop would)."""
+    and the view's one render of the step run after every move (as the event loop would: until
+    this stop a second, explicit render per step halved the frame rates of bench_overlays)."""
     from PyQt6.QtCore import QPoint, Qt
     from PyQt6.QtTest import QTest
     from PyQt6.QtWidgets import QApplication
@@ -51,8 +52,11 @@ def drag_timings(window, world_point: np.ndarray, steps: int = 200,  # type: ign
         QTest.mouseMove(widget, target)
         moves.append(time.perf_counter() - begin)
         if process_events:
-            QApplication.processEvents()
-        window.plotter.render()                          # one frame per step
+            QApplication.processEvents()                 # the editor's own (coalesced) render of the step
+        else:
+            window.plotter.render()                      # one frame per step
+    if process_events:
+        QApplication.processEvents()
     frames = steps / (time.perf_counter() - frame_start)
     QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, target)
     return float(np.median(renders)), float(np.median(moves)), frames
