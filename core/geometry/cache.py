@@ -34,8 +34,15 @@ def stored_indices(direction: Direction, user_index: int) -> list[int]:
     return cols
 
 
+#: up to this many rows one einsum is the faster (7.5 against 16 us for a moved point's ~40
+#: rows); beyond, p + 1 scaled gathers (2.2 against 3.6 ms for 30,000 rows)
+EINSUM_UP_TO = 1024
+
+
 def _local_product(local: FloatArray, columns: IntArray, points: FloatArray) -> FloatArray:
     """Rows ``sum_k local[r, k] * points[columns[r, k]]``."""
+    if len(local) <= EINSUM_UP_TO:
+        return np.einsum("rk,rkd->rd", local, points[columns])
     out = local[:, :1] * points[columns[:, 0]]
     for k in range(1, local.shape[1]):
         out += local[:, k:k + 1] * points[columns[:, k]]
@@ -113,7 +120,7 @@ class DirectionMatrix:
         return np.unique(np.concatenate(parts)) if parts else np.empty(0, dtype=np.intp)
 
     def combine(self, rows: IntArray | slice, points: FloatArray) -> FloatArray:
-        """``B[rows] @ points`` from the local form (p + 1 scaled gathers: faster than one einsum)."""
+        """``B[rows] @ points`` from the local form."""
         return _local_product(self.local[rows], self.columns[rows], points)
 
 
