@@ -13,6 +13,7 @@ from typing import Any, Callable, Generic, TypeVar
 
 from PyQt6.QtCore import QObject, QSize, QTimer
 from PyQt6 import sip
+from PyQt6.QtGui import QColor, QPalette
 from PyQt6.QtWidgets import QDockWidget, QWidget
 
 W = TypeVar("W", bound=QWidget)
@@ -24,6 +25,10 @@ class _StandIn(QWidget):
     def __init__(self, hint: QSize, minimum: QSize) -> None:
         super().__init__()
         self._hint, self._minimum = hint, minimum
+        palette = self.palette()                 # the plots' white, so the dock does not flash grey
+        palette.setColor(QPalette.ColorRole.Window, QColor("white"))
+        self.setPalette(palette)
+        self.setAutoFillBackground(True)
 
     def sizeHint(self) -> QSize:  # noqa: N802  (Qt's name)
         return self._hint
