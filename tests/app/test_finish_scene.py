@@ -260,3 +260,40 @@ def vtk_reference_pair(getter) -> tuple[float, float]:  # type: ignore[no-untype
     a, b = vtk.reference(0.0), vtk.reference(0.0)
     getter(a, b)
     return float(a), float(b)
+
+
+def test_knot_labels_keep_their_offsets_through_a_drag_and_are_placed_again_after_it(window, qtbot,
+                                                                                     monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26: while the user drags, each label follows its breakpoint at the offset it was
+    placed at (placing them again was 10 ms a frame); the still frame after the drag places them
+    afresh for the curve's new shape."""
+    from app.scene.overlays import knot_labels as module
+
+    window.set_view("top")
+    window.table.action("view.knot_labels").trigger()
+    overlay, quality = window.overlay_ui.overlays.knot_labels, window.dragger.quality
+    window.plotter.render()
+    placings = []
+    real = module.place_labels
+    monkeypatch.setattr(module, "place_labels", lambda *a, **k: placings.append(1) or real(*a, **k))
+
+    def offsets() -> np.ndarray:
+        return display_pixels(window, np.asarray(overlay.placed.points)) - display_pixels(
+            window, np.asarray(overlay.mesh.points))
+
+    before = offsets()
+    quality.begin_interaction()
+    object_id = window.doc.selected_id
+    obj = window.doc.object(object_id)
+    for step in range(1, 4):                                  # a drag of point 3, frame by frame
+        moved = obj.curve.control_points[3] + [0.0, 0.4 * step, 0.0]
+        window.doc.set_object(object_id, obj.with_points([3], np.asarray(moved)[None]))
+        window.plotter.render()
+        np.testing.assert_allclose(offsets(), before, atol=0.05)
+    anchors = display_pixels(window, window.doc.object(object_id).curve.evaluate(overlay.params))
+    np.testing.assert_allclose(display_pixels(window, np.asarray(overlay.mesh.points)), anchors, atol=0.05)
+    assert placings == []
+    quality.end_interaction(at_once=True)
+    qtbot.waitUntil(lambda: quality.full, timeout=5000)
+    window.plotter.render()
+    assert placings                                           # placed again for the new shape

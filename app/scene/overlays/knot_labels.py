@@ -24,6 +24,7 @@ from core.geometry.points import pad3
 from core.geometry.sampling import breakpoint_parameters
 
 from app.scene.projection import world_to_clip
+from app.scene.quality import Detail, follow_detail, forget_detail
 from .base import CurveOverlay
 from .label_placement import place_labels
 
@@ -128,6 +129,9 @@ class KnotLabelsOverlay(CurveOverlay):
         self._obstacles = np.zeros((0, 3))
         self._placed_for: tuple[Any, ...] | None = None
         self._observer: int | None = None
+        self._obj: CurveObject | None = None
+        self._offsets: np.ndarray | None = None   # the texts' corners from their anchors on the screen
+        self._moving = False                       # a drag or camera gesture: labels follow, not re-placed
 
     def _build(self) -> None:
         self._structure = None
@@ -136,11 +140,20 @@ class KnotLabelsOverlay(CurveOverlay):
             shape_color="white", text_color=LABEL_COLOR, font_size=FONT_SIZE, margin=MARGIN, render=False,
             reset_camera=False, name=f"knot-labels-{id(self)}")
         self._observer = self.plotter.renderer.AddObserver("StartEvent", self._place)
+        self._moving = follow_detail(self.plotter, self._detail).moving
+
+    def _detail(self, detail: Detail) -> None:
+        """While the user interacts the labels keep their places beside their breakpoints; the
+        still frame after it places them again (issue 26: 10 ms a drag frame)."""
+        if self._moving and not detail.moving:
+            self._placed_for = None
+        self._moving = detail.moving
 
     def _remove_actors(self) -> None:
         if self._observer is not None:
             self.plotter.renderer.RemoveObserver(self._observer)
             self._observer = None
+            forget_detail(self.plotter, self._detail)
         self._placed_for = None
         super()._remove_actors()
 
@@ -154,8 +167,16 @@ class KnotLabelsOverlay(CurveOverlay):
             window = self.plotter.render_window
             self._sizes = text_sizes(list(self.mesh.point_data["label"]), window.GetDPI() if window else 72)
             self._structure = structure
+            self._offsets = None                # new texts: placed afresh
         else:                                   # a drag: the labels follow their points
             self.mesh.points = pad3(curve.evaluate(self.params))
+        self._obj = obj                         # its obstacles are worked out when next placed
+        self._placed_for = None
+
+    def _around(self) -> None:
+        """The curve either side of each breakpoint and the samples and points to keep clear of."""
+        assert self._obj is not None
+        obj, curve = self._obj, self._obj.curve
         lo, hi = curve.domain
         step = 1e-3 * (hi - lo)
         around = np.concatenate([np.clip(self.params - step, lo, hi), np.clip(self.params + step, lo, hi)])
@@ -164,7 +185,7 @@ class KnotLabelsOverlay(CurveOverlay):
         shown = obj.display.show_points or obj.display.show_polygon
         points = pad3(curve.control_points) if shown else np.zeros((0, 3))
         self._obstacles = np.vstack([pad3(curve.evaluate(np.linspace(lo, hi, count))), points])
-        self._placed_for = None
+        self._obj = None
 
     def _place(self, *_: Any) -> None:
         """At the start of a frame: the texts beside their breakpoints for this camera and view."""
@@ -177,12 +198,19 @@ class KnotLabelsOverlay(CurveOverlay):
         key = (clip.tobytes(), size)
         if key == self._placed_for:
             return
-        self._placed_for = key
         anchors, depths = project(clip, np.asarray(self.mesh.points), size)
+        if self._moving and self._offsets is not None and len(self._offsets) == len(anchors):
+            # interacting: each text keeps its offset from its breakpoint; placed again when still
+            self.placed.points = unproject(clip, anchors + self._offsets, depths, size)
+            return
+        self._placed_for = key
+        if self._obj is not None:
+            self._around()
         before = project(clip, self._ends[0], size)[0]
         after = project(clip, self._ends[1], size)[0]
         obstacles = project(clip, self._obstacles, size)[0]
         centres = place_labels(anchors, after - before, self._sizes, obstacles, (size[0], size[1]))
         # VTK anchors a label's text by its lower left corner (its box a margin around it)
         corners = centres - self._sizes / 2 + MARGIN
+        self._offsets = corners - anchors
         self.placed.points = unproject(clip, corners, depths, size)
