@@ -67,3 +67,24 @@ def test_a_drag_updates_the_rational_view_locally_and_exactly(window, monkeypatc
     np.testing.assert_allclose(np.asarray(view.meshes["lifted"].points), oracle, atol=1e-12)
     image = np.asarray(view.meshes["image"].points)[:, :2]
     np.testing.assert_allclose(image, oracle[:, :2] / oracle[:, 2:], atol=1e-12)
+
+
+def test_a_long_curve_s_rational_view_samples_fewer_per_span_and_stays_exact(window) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26: 16 samples a span for an ordinary curve, at most MOST_SAMPLES for a long one (a
+    1000-span curve's spans are about a pixel each on the screen), what is drawn still scipy's."""
+    from app.scene.overlays.rational_view import MOST_SAMPLES, PER_SPAN, samples_per_span
+
+    assert samples_per_span(4) == PER_SPAN and samples_per_span(997) == 4 and samples_per_span(10**5) == 2
+    t = np.linspace(0, 20 * np.pi, 1000)
+    pts = np.column_stack([t, np.sin(t) * 3])
+    weights = 1 + 0.5 * (np.arange(len(t)) % 3 == 0)
+    curve = BSplineCurve(pts, 3, weights=weights)
+    window.load_design(Design((CurveObject("long", curve),)))
+    window.doc.select(window.doc.ids()[0])
+    window.table.action("view.rational_view").trigger()
+    view = window.overlay_ui.overlays.rational_view
+    assert view.params.size == 997 * 4 + 1 <= MOST_SAMPLES + 1
+    w = curve.wrapped_weights
+    oracle = BSpline(curve.knots, np.column_stack([curve.wrapped_control_points[:, :2] * w[:, None], w]),
+                     curve.degree)(view.params)
+    np.testing.assert_allclose(np.asarray(view.meshes["lifted"].points), oracle, atol=1e-9)

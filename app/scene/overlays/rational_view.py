@@ -20,7 +20,7 @@ import pyvista as pv
 from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject
 from core.geometry.cache import CurveSampler
-from core.geometry.sampling import span_samples
+from core.geometry.sampling import breakpoint_parameters, span_samples
 
 from app.scene.meshes import set_polyline
 from app.scene.projection import view_normal
@@ -33,6 +33,15 @@ IMAGE_COLOR = "#8c564b"
 RAYS_COLOR = "#7f7f7f"
 CONE_OPACITY = 0.12
 PER_SPAN = 16
+#: samples of each of the two curves at most (fewer per span on a long curve: a 1000-span curve's
+#: spans are about a pixel each on the screen, and its 16,000 samples a curve were a third of
+#: the overlay's drag frame)
+MOST_SAMPLES = 4000
+
+
+def samples_per_span(spans: int) -> int:
+    """``PER_SPAN`` samples a span, fewer when the curve has many spans (at least 2)."""
+    return max(2, min(PER_SPAN, MOST_SAMPLES // max(1, spans)))
 #: the translucent cone's rim points at most: a 1000-span curve's 16,000 translucent triangles
 #: tripled the render time, and a fan of 512 looks the same
 CONE_RIM = 512
@@ -163,7 +172,9 @@ class RationalViewOverlay(CurveOverlay):
         if sampler is not None and self._moved is not None and sampler.matches(curve):
             sampler.update(curve, [int(k) for k in self._moved])
         else:
-            sampler = self._samplers[name] = CurveSampler(curve, span_samples(curve.direction, PER_SPAN))
+            spans = len(breakpoint_parameters(curve.direction)) - 1
+            sampler = self._samplers[name] = CurveSampler(curve, span_samples(curve.direction,
+                                                                              samples_per_span(spans)))
         self._sampled_curves[name] = curve
         return sampler.values
 
