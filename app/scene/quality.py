@@ -3,7 +3,9 @@ quality again shortly after the release.
 
 Measured on software OpenGL (llvmpipe under Xvfb, window 1400x900): the FXAA pass costs about
 19 of the 24 ms of a seven-point curve's frame, so every frame during a drag or a camera move
-is drawn without it. Large scenes are then still dominated by their geometry: wide lines are
+is drawn without it, and translucent meshes (the rational view's cone, the hulls) are blended in
+their drawing order instead of VTK's order-independent translucency, whose extra full-window
+passes cost 8-9 ms a frame. Large scenes are then still dominated by their geometry: wide lines are
 drawn several times over and sphere-shaded points need a fragment shader per pixel (a 1000-point
 curve at 10 samples per span: 23 ms -> 13 ms with 1-pixel lines and flat points). So when a cheap
 frame still takes longer than ``THIN_FRAME_SECONDS``, the rest of the interaction also draws
@@ -98,6 +100,7 @@ class RenderQuality:
         self.interacting = False
         self.thin = False                       # lines 1 px and points flat, for heavy scenes
         self._fxaa_wanted = False
+        self._oit_wanted = True
         self._thinned: list[tuple[Any, float, bool]] = []        # (property, line width, spheres)
         self._frame_began = 0.0
         self._detail_key: tuple[Any, ...] | None = None       # the camera the views were last told of
@@ -120,9 +123,11 @@ class RenderQuality:
             return
         renderer = self.plotter.renderer
         self._fxaa_wanted = bool(renderer.GetUseFXAA())
+        self._oit_wanted = bool(renderer.GetUseOIT())
         self.interacting = True
         if not self.keep_full:
             renderer.SetUseFXAA(False)
+            renderer.SetUseOIT(False)       # translucent meshes (cone, hulls) blended in order: no extra passes
             self._tell_views(moving=True)
 
     def end_interaction(self, at_once: bool = False) -> None:
@@ -142,6 +147,7 @@ class RenderQuality:
         if self.keep_full:
             return
         self.plotter.renderer.SetUseFXAA(self._fxaa_wanted)
+        self.plotter.renderer.SetUseOIT(self._oit_wanted)
         for prop, width, spheres in self._thinned:
             prop.SetLineWidth(width)
             prop.SetRenderPointsAsSpheres(spheres)

@@ -3,6 +3,7 @@ full quality and one more frame after the release. Nothing is timed: the restore
 for, however long the machine takes."""
 from __future__ import annotations
 
+import numpy as np
 from PyQt6.QtCore import QPoint, Qt
 from PyQt6.QtTest import QTest
 
@@ -102,3 +103,31 @@ def test_fast_frames_keep_lines_and_spheres(window, qtbot, monkeypatch) -> None:
     assert not quality.thin and window.scene.views[window.doc.ids()[0]].actors["curve"].GetProperty().GetLineWidth() > 1
     quality.end_interaction()
     qtbot.waitUntil(lambda: not quality.interacting, timeout=5000)
+
+
+def test_drag_frames_blend_translucency_in_order_and_the_still_frame_is_order_independent(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26: VTK's order-independent translucency adds full-window passes (8-9 ms a frame
+    with the rational view's cone); a drag's frames blend translucent meshes in their drawing
+    order, and the still frame after it is order-independent again. The translucent hull is
+    drawn in both (its pixels differ from a frame without it)."""
+    from tests.app.test_finish_scene import shown_without
+
+    renderer, widget = window.plotter.renderer, window.plotter
+    window.table.action("view.strong_hull").trigger()
+    hull = window.overlay_ui.overlays.strong_hull
+    assert hull.actors and renderer.GetUseOIT()
+    kinds = []
+    window.plotter.ren_win.AddObserver("EndEvent", lambda *_: kinds.append(bool(renderer.GetUseOIT())))
+    start = screen_pos(window, window.doc.object(window.doc.ids()[0]).curve.control_points[3])
+    QTest.mousePress(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start)
+    for k in range(1, 4):
+        QTest.mouseMove(widget, start + QPoint(0, -6 * k))
+        window.plotter.render()
+    assert kinds and not any(kinds)
+    with_hull, without = shown_without(window, hull.actors.values())
+    assert (np.abs(with_hull.astype(int) - without).max(axis=-1) > 10).sum() > 500     # drawn while dragging
+    QTest.mouseRelease(widget, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier, start + QPoint(0, -18))
+    assert renderer.GetUseOIT()
+    count = len(kinds)
+    qtbot.waitUntil(lambda: len(kinds) > count, timeout=5000)
+    assert kinds[-1] is True
