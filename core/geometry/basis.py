@@ -162,3 +162,13 @@ def assemble(values: FloatArray, spans: NDArray[np.intp], degree: int, n: int) -
     cols = (spans - degree)[:, None] + np.arange(degree + 1)
     indptr = np.arange(0, m * (degree + 1) + 1, degree + 1)
     return sp.csr_matrix((values.ravel(), cols.ravel(), indptr), shape=(m, n))
+
+
+def assemble_dense(values: FloatArray, spans: NDArray[np.intp], degree: int, n: int,
+                   out: FloatArray | None = None) -> FloatArray:
+    """Dense (m, n) matrix from local values (m, p+1) at columns ``span - p + k`` (written into
+    ``out`` when given): :func:`assemble` without scipy.sparse."""
+    if out is None:
+        out = np.zeros((values.shape[0], n))
+    np.put_along_axis(out, (spans - degree)[:, None] + np.arange(degree + 1), values, axis=1)
+    return out

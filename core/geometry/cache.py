@@ -17,7 +17,7 @@ import numpy as np
 from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
-from .basis import assemble, local_basis
+from .basis import assemble, assemble_dense, local_basis
 from .curve import BSplineCurve
 from .direction import Direction
 from .surface import BSplineSurface, grid_product
@@ -83,9 +83,7 @@ class DirectionMatrix:
 
     def dense(self) -> FloatArray:
         """The basis matrix as a dense array, from the local form."""
-        out = np.zeros((len(self.spans), self.direction.stored_count))
-        np.put_along_axis(out, self.columns, self.local, axis=1)
-        return out
+        return assemble_dense(self.local, self.spans, self.direction.degree, self.direction.stored_count)
 
     def product(self, points: FloatArray) -> FloatArray:
         """``B @ points`` for every sample: the sparse product for many samples, else the local form."""

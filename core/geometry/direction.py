@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .basis import check_params, local_basis, local_basis_derivatives
+from .basis import assemble_dense, check_params, local_basis, local_basis_derivatives
 from .knots import check_degree, check_knots, check_mode, find_spans, generate_knots
 from .validation import check_periodic
 
@@ -68,12 +68,9 @@ class Direction:
             local = local_basis(self.knots, p, spans, params)[None]
         else:
             local = local_basis_derivatives(self.knots, p, spans, params, order)
-        m = params.shape[0]
-        out = np.zeros((order + 1, m, n))
-        cols = (spans - p)[:, None] + np.arange(p + 1)
-        rows = np.arange(m)[:, None]
+        out = np.zeros((order + 1, params.shape[0], n))
         for k in range(order + 1):
-            out[k, rows, cols] = local[k]
+            assemble_dense(local[k], spans, p, n, out=out[k])
         return out
 
     @property

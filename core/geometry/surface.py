@@ -11,7 +11,7 @@ from math import comb
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .basis import local_basis
+from .basis import assemble_dense, local_basis
 from .direction import Direction
 from core.errors import ControlPointError
 from core.analysis.singular import blended_normals, collapsed_ends, has_degenerate_points, unit_normals
@@ -257,9 +257,7 @@ def banded_grid_product(spans: NDArray[np.intp], local: FloatArray, degree: int,
     m = spans.size
     breaks = np.flatnonzero(np.diff(spans)) + 1
     if breaks.size + 1 > max(1, m // 4) or np.any(np.diff(spans) < 0):
-        dense = np.zeros((m, nu))
-        np.put_along_axis(dense, (spans - degree)[:, None] + np.arange(degree + 1), local, axis=1)
-        return (dense @ flat).reshape(m, mv, dim)
+        return (assemble_dense(local, spans, degree, nu) @ flat).reshape(m, mv, dim)
     out = np.empty((m, mv * dim))
     starts = np.concatenate([[0], breaks])
     ends = np.concatenate([breaks, [m]])
