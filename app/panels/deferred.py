@@ -86,7 +86,7 @@ class AfterFirstFrame(QObject):
     """Makes the waiting widgets on the loop's first turn after the render window's first frame."""
 
     def __init__(self, render_window: Any, parent: QObject | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.waiting: list[Later[Any]] = []
         self._done = False
         # no reference to the render window is kept: the view's close() must be able to release it

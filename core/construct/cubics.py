@@ -9,8 +9,9 @@
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.basis import basis_functions
@@ -20,6 +21,11 @@ from core.errors import ControlPointError, PointCountError, SplineError
 from .fitting import solve_collocation, check_data, data_parameters
 from core.geometry.knots import check_degree
 from core.geometry.validation import check_points
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 CATMULL_ROM_ENDS = ("interior", "duplicate", "reflected")

@@ -7,8 +7,9 @@ approximation. The banded systems are solved with scipy's sparse LU.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.basis import basis_functions
@@ -20,6 +21,11 @@ from core.ops.errors import DegenerateParametersError, RepeatedPointError
 from core.ops.insertion import periodic_knot_vector
 from core.ops.maps import user_basis
 from core.geometry.validation import check_points
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 PARAMETERIZATIONS = ("uniform", "chord_length", "centripetal")

@@ -14,14 +14,20 @@ the next section over the parameter step, times ``magnitude`` (1: the plain inte
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 from numpy.typing import NDArray
 
 from core.errors import SplineError
 from core.geometry.basis import basis_functions
 
 from .fitting import averaged_knots, solve_collocation
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 ENDS = ("start", "end")

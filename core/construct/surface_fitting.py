@@ -5,14 +5,13 @@ row, then their mean), knots by averaging (eq. 9.8)."""
 from __future__ import annotations
 
 from collections.abc import Sequence
-from typing import Literal, overload
+from typing import TYPE_CHECKING, Literal, overload
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
-from ..lazy import sparse as sp
 
 from core.errors import PointCountError, SplineError
 from core.geometry.direction import Direction
@@ -24,6 +23,11 @@ from core.geometry.knots import check_degree
 from core.ops.errors import DegenerateParametersError
 from core.geometry.surface import BSplineSurface, _pair
 from core.geometry.validation import check_points
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 

@@ -7,13 +7,19 @@ here, because every denominator is a difference of knots bracketing a non-empty 
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from core.errors import KnotCountError, ParameterError, describe
 from .knots import check_degree, check_knots, find_spans
 from .validation import check_order, is_complex
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 

@@ -13,14 +13,20 @@ and update the sub-grid ``rows_u x rows_v`` of a moved net point.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from .basis import assemble, assemble_dense, local_basis
 from .curve import BSplineCurve
 from .direction import Direction
 from .surface import BSplineSurface, grid_product
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]
@@ -206,7 +212,7 @@ class SurfaceSampler:
                 self.values[np.ix_(rows, cols)] = self._block(surface, rows, cols)
         return rows, cols
 
-    def _block(self, surface: BSplineSurface, rows: object, cols: object) -> FloatArray:
+    def _block(self, surface: BSplineSurface, rows: IntArray | slice, cols: IntArray | slice) -> FloatArray:
         values = grid_product(self._bu[rows], surface.homogeneous_net(), self._bv[cols])
         if surface.is_rational:
             return values[..., :3] / values[..., 3:]

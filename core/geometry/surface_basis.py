@@ -9,13 +9,19 @@ stored functions.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 from numpy.typing import ArrayLike, NDArray
 
 from .direction import Direction
 from core.errors import PointIndexError
 from .surface import BSplineSurface
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 

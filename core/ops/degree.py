@@ -13,10 +13,11 @@ elevation came from: reducing an elevated curve gives the original back.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from math import comb
 
 import numpy as np
-from ..lazy import sparse as sp
 
 from core.geometry.direction import Direction
 from core.errors import DegreeError, SplineError
@@ -26,6 +27,11 @@ from .insertion import bezier_map, periodic_knot_vector
 from .maps import DirectionMap, FloatArray, Geometry, apply_map, direction_of, max_deviation
 from .projection import projection_map
 from .removal import a58_matrix
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 
 def bezier_elevation(degree: int, times: int) -> FloatArray:

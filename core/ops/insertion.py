@@ -7,11 +7,12 @@ periodic and the points periodic (one more user point).
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from collections.abc import Iterable
 from math import comb
 
 import numpy as np
-from ..lazy import sparse as sp
 
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
@@ -27,6 +28,11 @@ from .maps import (
     open_view,
     wrap_matrix,
 )
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 
 def checked_value(direction: Direction, value: float, name: str = "value") -> float:

@@ -11,10 +11,9 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TypeVar
+from typing import TYPE_CHECKING, TypeVar
 
 import numpy as np
-from ..lazy import sparse as sp
 from numpy.typing import NDArray
 
 from core.geometry.curve import BSplineCurve
@@ -23,6 +22,11 @@ from core.errors import AxisError, WeightError
 from core.geometry.basis import basis_functions
 from core.geometry.sampling import span_samples
 from core.geometry.surface import BSplineSurface
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 Geometry = TypeVar("Geometry", BSplineCurve, BSplineSurface)

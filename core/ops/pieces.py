@@ -7,13 +7,19 @@ change only the parameterisation (seed 000: the shape does not depend on it).
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 
 from core.geometry.direction import Direction
 from core.errors import EmptyDomainError, ParameterError
 from .insertion import checked_value, insertion_map
 from .maps import DirectionMap, Geometry, apply_map, direction_of, identity_map, unwrap_map
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 
 def _open_geometry(geometry: Geometry, axis: int) -> Geometry:

@@ -9,11 +9,17 @@ equations; :func:`local_fit` refits only the points a local algorithm changed (k
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 
 from core.geometry.direction import Direction
 from .maps import DirectionMap, domain_samples, user_basis
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 
 def _samples(source: Direction, target: Direction) -> np.ndarray:

@@ -12,8 +12,9 @@ with its periodic images by the least-squares fit and stays closed.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-from ..lazy import sparse as sp
 
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
@@ -30,6 +31,11 @@ from .maps import (
     max_deviation,
 )
 from .projection import local_fit, projection_map
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+else:
+    from ..lazy import sparse as sp      # loaded on first use (start-up)
 
 
 def a58_matrix(knots: FloatArray, degree: int, n: int, u: float) -> sp.csr_matrix:
