@@ -7,7 +7,7 @@ so nothing carries over from one design to the next."""
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, TypeVar
 
 from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtGui import QAction
@@ -16,6 +16,7 @@ from PyQt6.QtWidgets import QDockWidget
 from app.actions import ActionSpec
 from app.editor import DockSpec, EditorContext, Feature, make_dock
 from app.panels.deferred import AfterFirstFrame, Later
+from app.panels.lazy_redraw import LazyRedraw
 from app.scene.overlays import Overlays, install_overlays
 
 from .construction_panel import ConstructionPanel, overlay_actions
@@ -27,6 +28,7 @@ if TYPE_CHECKING:                   # pyqtgraph's plots: built after the first f
     from .curvature_plot import CurvaturePlot
     from .parameter_line import ParameterLine
 
+P = TypeVar("P", bound=LazyRedraw)               # a tab's plot (curvature graph, 2-D basis)
 BASIS_DOCK = "Basis functions"
 TIPS = {
     "construction": "The de Boor (or de Casteljau) triangle of the selected curve at a parameter t",
@@ -94,7 +96,7 @@ def follow_basis_2d(dock: QDockWidget) -> None:
     toggle.toggled.connect(lambda on: QTimer.singleShot(0, dock.raise_) if on else None)
 
 
-def follow_dock(plot: "CurvaturePlot | Basis2DPlot", later: Later) -> "CurvaturePlot | Basis2DPlot":
+def follow_dock(plot: P, later: Later) -> P:
     """A tab's plot redraws only while its dock can be seen (no work per drag frame behind the
     basis functions); made after the first frame, it starts from the dock's state then."""
     dock = later.dock
@@ -107,13 +109,13 @@ def follow_dock(plot: "CurvaturePlot | Basis2DPlot", later: Later) -> "Curvature
 def make_curvature_plot(ctx: EditorContext, later: Later) -> "CurvaturePlot":
     from .curvature_plot import CurvaturePlot
 
-    return follow_dock(CurvaturePlot(ctx.doc), later)  # type: ignore[return-value]
+    return follow_dock(CurvaturePlot(ctx.doc), later)
 
 
 def make_basis_2d(ctx: EditorContext, later: Later) -> "Basis2DPlot":
     from .basis_2d import Basis2DPlot
 
-    return follow_dock(Basis2DPlot(ctx.doc), later)  # type: ignore[return-value]
+    return follow_dock(Basis2DPlot(ctx.doc), later)
 
 
 def build(ctx: EditorContext, basis_plot: "Later[BasisPlot]",

@@ -37,14 +37,14 @@ PER_SPAN = 16
 #: spans are about a pixel each on the screen, and its 16,000 samples a curve were a third of
 #: the overlay's drag frame)
 MOST_SAMPLES = 4000
+#: the translucent cone's rim points at most: a 1000-span curve's 16,000 translucent triangles
+#: tripled the render time, and a fan of 512 looks the same
+CONE_RIM = 512
 
 
 def samples_per_span(spans: int) -> int:
     """``PER_SPAN`` samples a span, fewer when the curve has many spans (at least 2)."""
     return max(2, min(PER_SPAN, MOST_SAMPLES // max(1, spans)))
-#: the translucent cone's rim points at most: a 1000-span curve's 16,000 translucent triangles
-#: tripled the render time, and a fan of 512 looks the same
-CONE_RIM = 512
 
 
 def is_planar(curve: BSplineCurve) -> bool:
