@@ -2,7 +2,8 @@
 
 Run: ``.venv/bin/python benchmarks/bench_core.py`` (or ``make bench``). Each case reports the
 best of several repeats of both implementations, on the same inputs, and checks that the two
-agree before timing them.
+agree before timing them. The millisecond surface cases take 41 repeats: with 7 the first calls'
+page faults on fresh 6 MB results still showed in the best time, for both implementations.
 """
 from __future__ import annotations
 
@@ -61,7 +62,8 @@ def main() -> None:
 
     def record(name: str, ours: Callable, theirs: Callable, target: float) -> None:
         check(ours(), theirs(), name)
-        a, b = best(ours, 7), best(theirs, 7)
+        repeat = 7 if name.startswith("curve") or name.startswith("NURBS") else 41
+        a, b = best(ours, repeat), best(theirs, repeat)
         rows.append((name, a, b, target))
 
     for degree in (3, 10):

@@ -26,23 +26,30 @@ FloatArray = NDArray[np.float64]
 
 def local_basis(knots: FloatArray, degree: int, spans: NDArray[np.intp],
                 params: FloatArray) -> FloatArray:
-    """Non-zero basis values ``N_{i-p+k,p}(u)``, ``k = 0..p``, as an (m, p+1) array (A2.2)."""
+    """Non-zero basis values ``N_{i-p+k,p}(u)``, ``k = 0..p``, as an (m, p+1) array (A2.2).
+
+    A2.2's inner loop over ``r`` runs as whole-array operations: row ``j`` of the triangle is
+    ``right * temp`` shifted by one and added to ``left * temp``, the same sums in the same
+    order as the scalar algorithm.
+    """
     p = degree
     m = params.shape[0]
-    values = np.zeros((m, p + 1))
-    values[:, 0] = 1.0
-    left = np.empty((p + 1, m))
-    right = np.empty((p + 1, m))
+    values = np.empty((p + 1, m))
+    values[0] = 1.0
+    if p == 0:
+        return values.T.copy()
+    k = np.arange(1, p + 1)[:, None]
+    left = params - knots[spans + 1 - k]            # left[j - 1] is A2.2's left[j]
+    right = knots[spans + k] - params               # right[j - 1] is A2.2's right[j]
     for j in range(1, p + 1):
-        left[j] = params - knots[spans + 1 - j]
-        right[j] = knots[spans + j] - params
-        saved = np.zeros(m)
-        for r in range(j):
-            temp = values[:, r] / (right[r + 1] + left[j - r])
-            values[:, r] = saved + right[r + 1] * temp
-            saved = left[j - r] * temp
-        values[:, j] = saved
-    return values
+        r_side = right[:j]                          # right[r + 1], r = 0..j-1
+        l_side = left[j - 1::-1]                    # left[j - r]
+        temp = values[:j] / (r_side + l_side)
+        saved = l_side * temp
+        values[j] = saved[j - 1]
+        values[1:j] = saved[:j - 1] + r_side[1:j] * temp[1:j]
+        values[0] = r_side[0] * temp[0]
+    return np.ascontiguousarray(values.T)
 
 
 def local_basis_derivatives(knots: FloatArray, degree: int, spans: NDArray[np.intp],
@@ -177,4 +184,49 @@ def assemble_dense(values: FloatArray, spans: NDArray[np.intp], degree: int, n: 
     if out is None:
         out = np.zeros((values.shape[0], n))
     np.put_along_axis(out, (spans - degree)[:, None] + np.arange(degree + 1), values, axis=1)
+    return out
+
+
+#: A basis in local form: the span of each parameter, its p + 1 non-zero values, the degree.
+LocalBasis = tuple[NDArray[np.intp], FloatArray, int]
+
+#: Rows a block of the banded product aims at: below this a BLAS call costs more than its work.
+BLOCK_ROWS = 16
+#: Multiply-adds of a dense product below which the banded one's set-up costs more than it saves.
+DENSE_WORK = 10**6
+
+
+def banded_product(values: FloatArray, spans: NDArray[np.intp], degree: int, n: int,
+                   rhs: FloatArray) -> FloatArray:
+    """``B @ rhs`` for the (m, n) basis matrix B given in local form (values (m, p+1), spans).
+
+    For sorted spans B is banded: a block of rows covering a few consecutive spans touches only
+    their p + 1 + (spans - 1) rows of ``rhs``, so the product is a handful of small dense
+    products over those rows (The NURBS Book's local support, grouped so that each BLAS call has
+    work to do: at least half the degree in spans and :data:`BLOCK_ROWS` rows per block). All the
+    blocks are scattered into one buffer at once. Unsorted spans and small products (below
+    :data:`DENSE_WORK`) are one dense product.
+    """
+    m = spans.shape[0]
+    steps = np.diff(spans)
+    if m * n * rhs.shape[1] <= DENSE_WORK or np.any(steps < 0):
+        return assemble_dense(values, spans, degree, n) @ rhs
+    firsts = np.concatenate([[0], np.flatnonzero(steps) + 1])
+    group = max((degree + 1) // 2, int(np.ceil(BLOCK_ROWS * firsts.size / m)))
+    if group >= firsts.size:
+        return assemble_dense(values, spans, degree, n) @ rhs
+    starts = firsts[::group]
+    ends = np.append(starts[1:], m)
+    lows = spans[starts] - degree                     # first rhs row of each block
+    widths = spans[ends - 1] + 1 - lows                 # rhs rows of each block
+    offsets = np.concatenate([[0], np.cumsum((ends - starts) * widths)])
+    block = np.repeat(np.arange(starts.size), ends - starts)
+    row = np.arange(m) - starts[block]
+    index = (offsets[block] + row * widths[block] + spans - degree - lows[block])[:, None]
+    buffer = np.zeros(offsets[-1])
+    buffer[index + np.arange(degree + 1)] = values
+    out = np.empty((m, rhs.shape[1]))
+    for a, b, lo, k, off in zip(starts.tolist(), ends.tolist(), lows.tolist(), widths.tolist(),
+                                offsets.tolist()):
+        np.matmul(buffer[off: off + (b - a) * k].reshape(b - a, k), rhs[lo: lo + k], out=out[a:b])
     return out

@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .basis import assemble_dense, check_params, local_basis, local_basis_derivatives
+from .basis import LocalBasis, assemble_dense, check_params, local_basis, local_basis_derivatives
 from .knots import check_degree, check_knots, check_mode, find_spans, generate_knots
 from .validation import check_periodic
 
@@ -59,6 +59,11 @@ class Direction:
 
     def spans(self, params: FloatArray) -> NDArray[np.intp]:
         return find_spans(self.knots, self.degree, self.stored_count, params)
+
+    def local(self, params: FloatArray) -> LocalBasis:
+        """The basis at sorted or unsorted ``params`` in local form (spans, values, degree)."""
+        spans = self.spans(params)
+        return spans, local_basis(self.knots, self.degree, spans, params), self.degree
 
     def dense_basis(self, params: FloatArray, order: int = 0) -> FloatArray:
         """Dense matrices (order+1, m, n_stored) of the basis functions and their derivatives."""

@@ -11,7 +11,7 @@ from math import comb
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .basis import assemble_dense, local_basis
+from .basis import LocalBasis, banded_product
 from .direction import Direction
 from core.errors import ControlPointError
 from core.analysis.singular import blended_normals, collapsed_ends, has_degenerate_points, unit_normals
@@ -133,10 +133,7 @@ class BSplineSurface:
         vv = self._v.parameters(v, "v")
         if uu.size == 0 or vv.size == 0:
             return np.zeros((uu.size, vv.size, 3))
-        spans = self._u.spans(uu)
-        local = local_basis(self._u.knots, self._u.degree, spans, uu)
-        bv = self._v.dense_basis(vv)[0]
-        values = banded_grid_product(spans, local, self._u.degree, self.homogeneous_net(), bv)
+        values = banded_grid_product(self._u.local(uu), self.homogeneous_net(), self._v.local(vv))
         if self.is_rational:
             return values[..., :3] / values[..., 3:]
         return values
@@ -239,32 +236,30 @@ def grid_product(bu: FloatArray, net: FloatArray, bv: FloatArray) -> FloatArray:
 def _contract_v(net: FloatArray, bv: FloatArray) -> FloatArray:
     """``sum_j net[i, j, :] bv[b, j]`` laid out as (nu, mv * D), by one matrix product."""
     nu, nv, dim = net.shape
-    mv = bv.shape[0]
     product = bv @ net.transpose(1, 0, 2).reshape(nv, nu * dim)          # (mv, nu * D)
-    return np.ascontiguousarray(product.reshape(mv, nu, dim).transpose(1, 0, 2)).reshape(nu, mv * dim)
+    return _v_major(product, nu, dim)
 
 
-def banded_grid_product(spans: NDArray[np.intp], local: FloatArray, degree: int,
-                        net: FloatArray, bv: FloatArray) -> FloatArray:
-    """:func:`grid_product` with the u-basis in local form (span, p+1 values per row).
+def _v_major(product: FloatArray, nu: int, dim: int) -> FloatArray:
+    """(mv, nu * D) laid out (v, u, D) as a contiguous (nu, mv * D) array."""
+    mv = product.shape[0]
+    # numpy copies a transposed (mv, nu, D) array D values at a time; as (mv, nu) records of D
+    # values the same transpose is one 2-D copy, about twice as fast
+    records = np.ascontiguousarray(product).view(np.dtype((np.void, dim * product.itemsize)))
+    return np.ascontiguousarray(records.T).view(product.dtype).reshape(nu, mv * dim)
 
-    For sorted ``u`` the rows of one span share their p+1 supporting net rows, so each span is
-    one small matrix product written straight into the output: p+1 instead of nu terms per
-    sample (local support).
+
+def banded_grid_product(u: LocalBasis, net: FloatArray, v: LocalBasis) -> FloatArray:
+    """:func:`grid_product` with both bases in local form (spans, p+1 values per row, degree).
+
+    Each contraction is :func:`~core.geometry.basis.banded_product`: p+1 instead of n terms per
+    sample where the parameters are sorted (local support), the small one over ``v`` first.
     """
-    nu, mv, dim = net.shape[0], bv.shape[0], net.shape[2]
-    flat = _contract_v(net, bv)
-    m = spans.size
-    breaks = np.flatnonzero(np.diff(spans)) + 1
-    if breaks.size + 1 > max(1, m // 4) or np.any(np.diff(spans) < 0):
-        return (assemble_dense(local, spans, degree, nu) @ flat).reshape(m, mv, dim)
-    out = np.empty((m, mv * dim))
-    starts = np.concatenate([[0], breaks])
-    ends = np.concatenate([breaks, [m]])
-    for a, b in zip(starts.tolist(), ends.tolist()):
-        s = int(spans[a])
-        np.matmul(local[a:b], flat[s - degree: s + 1], out=out[a:b])
-    return out.reshape(m, mv, dim)
+    nu, nv, dim = net.shape
+    (su, bu, p), (sv, bv, q) = u, v
+    half = banded_product(bv, sv, q, nv, net.transpose(1, 0, 2).reshape(nv, nu * dim))
+    out = banded_product(bu, su, p, nu, _v_major(half, nu, dim))
+    return out.reshape(su.shape[0], sv.shape[0], dim)
 
 
 def rational_surface_derivatives(raw: FloatArray, order: int) -> FloatArray:

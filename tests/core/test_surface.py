@@ -99,3 +99,27 @@ def test_rational_sphere_has_constant_curvature_and_pole_normals() -> None:
     normals = sphere.normals([0.0, 1.0], v)            # the poles: a collapsed row of the net
     assert np.all(np.isfinite(normals))
     np.testing.assert_allclose(np.abs(normals[..., 2]), 1.0, atol=1e-4)
+
+
+@pytest.mark.parametrize("modes", [("clamped", "clamped"), ("open", "closed"), ("closed", "clamped")])
+@pytest.mark.parametrize("degrees", [(1, 2), (3, 3), (5, 4), (10, 7)])
+@pytest.mark.parametrize("rational", [False, True])
+def test_large_grids_take_the_banded_products_and_match_scipy(
+        modes: tuple[str, str], degrees: tuple[int, int], rational: bool) -> None:
+    # grids big enough for the blocked banded products (not the small dense fallback), with
+    # sorted, reversed and shuffled parameters
+    rng = np.random.default_rng(sum(degrees) + rational)
+    net = rng.normal(size=(41, 33, 3))
+    weights = rng.uniform(0.3, 3.0, size=(41, 33)) if rational else None
+    s = BSplineSurface(net, degrees, mode=modes, weights=weights)
+    (u0, u1), (v0, v1) = s.domain
+    u = np.linspace(u0, u1, 307)
+    v = np.concatenate([np.linspace(v0, v1, 150), [v0, v1]])
+    (ku, kv), (p, q) = s.knots, s.degree
+    homogeneous = s.homogeneous_net()
+    for uu, vv in ((u, v), (u[::-1], v), (rng.permutation(u), rng.permutation(v))):
+        bu = BSpline.design_matrix(uu, ku, p).toarray()
+        bv = BSpline.design_matrix(vv, kv, q).toarray()
+        h = np.einsum("ai,ijd,bj->abd", bu, homogeneous, bv, optimize=True)
+        expected = h[..., :3] / h[..., 3:] if rational else h
+        np.testing.assert_allclose(s.evaluate(uu, vv), expected, atol=1e-11, rtol=1e-11)
