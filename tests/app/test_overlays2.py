@@ -80,6 +80,38 @@ def test_knot_labels_follow_a_drag_and_a_knot_edit(window, overlays) -> None:  #
     assert not labels.actors and actor not in window.plotter.renderer.actors.values()
 
 
+def test_knot_labels_paint_their_texts_once_and_a_drag_moves_only_their_boxes(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26: the texts are painted once into one texture (VTK's label mapper rasterised them in
+    every frame); each box is its text's extent plus the margin, drawn from the text's corner
+    less the margin, in whole pixels; a drag moves the boxes and leaves the texture as it was."""
+    from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
+
+    from app.scene.overlays.knot_labels import FONT_SIZE, MARGIN
+
+    load(window, CurveObject("c", BSplineCurve(wavy(8), 3)))
+    labels = overlays.knot_labels
+    labels.set_enabled(True)
+    window.plotter.render()
+    atlas = labels.atlas
+    prop = vtkTextProperty()
+    prop.SetFontSize(FONT_SIZE)
+    prop.SetFontFamilyToArial()
+    prop.SetBold(True)
+    for text, size in zip(labels.mesh.point_data["label"], atlas.sizes):
+        box = [0, 0, 0, 0]
+        vtkTextRenderer.GetInstance().GetBoundingBox(prop, str(text), box, window.plotter.render_window.GetDPI())
+        assert tuple(size) == (box[1] - box[0] + 1 + 2 * MARGIN, box[3] - box[2] + 1 + 2 * MARGIN)
+    corners = np.asarray(atlas.mesh.points)[::4, :2]
+    assert np.all(corners == np.round(corners))
+    texture_time = atlas.texture.GetInput().GetMTime()
+    object_id = window.doc.selected_id
+    obj = window.doc.object(object_id)
+    window.doc.set_object(object_id, with_point(obj, 3, [1.5, 7.0, 0.0]))
+    window.plotter.render()
+    assert not np.allclose(np.asarray(atlas.mesh.points)[::4, :2], corners)
+    assert atlas.texture.GetInput().GetMTime() == texture_time
+
+
 def test_closed_curve_labels_its_seam_once_with_continuity(window, overlays) -> None:  # type: ignore[no-untyped-def]
     curve = BSplineCurve(wavy(7), 3, mode="closed")
     load(window, CurveObject("c", curve))

@@ -2,12 +2,13 @@
 multiplicity s and the parametric continuity C^(p−s) there (The NURBS Book §2.2, P2.5: a basis
 function is p − s times continuously differentiable at a knot of multiplicity s).
 
-The labels are one pyvista point-label actor over a mesh this overlay owns: a drag moves the
-mesh's points in place; only a change of knots, degree or mode replaces the texts (in the same mesh and actor).
-``mesh`` holds the breakpoints themselves; the actor draws each text from a point of
-``placed`` (its lower left corner), set off its breakpoint on the screen beside the curve and inside the view
-(:mod:`.label_placement`), worked out again at the start of a frame whenever the camera, the
-view's size or the curve has changed (issue 21, polish 11).
+The labels are one 2-D actor drawing every text from a texture atlas (:mod:`.label_atlas`; VTK's
+point-label actor rasterised and placed every text again in each frame, 11-15 ms of a drag frame:
+issue 26). ``mesh`` holds the breakpoints themselves and ``placed`` each text's lower left corner
+in the model; the texts stand there, set off their breakpoints on the screen beside the curve and
+inside the view (:mod:`.label_placement`), worked out again at the start of a frame whenever the
+camera, the view's size or the curve has changed (issue 21, polish 11). A drag moves the meshes'
+points in place; only a change of knots, degree or mode paints new texts (same actor).
 """
 from __future__ import annotations
 
@@ -15,7 +16,6 @@ from typing import Any
 
 import numpy as np
 import pyvista as pv
-from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
 
 from core.design.model import CurveObject
 from core.geometry.direction import Direction
@@ -26,16 +26,17 @@ from core.geometry.sampling import breakpoint_parameters
 from app.scene.projection import world_to_clip
 from app.scene.quality import Detail, follow_detail, forget_detail
 from .base import CurveOverlay
+from .label_atlas import LabelAtlas
 from .label_placement import place_labels
 
 LABEL_COLOR = "#1f3a93"
-#: labels drawn at most: VTK re-places every label each drag frame (1000 labels halved the frame
-#: rate), and past a hundred they overlap anyway
+#: labels drawn at most: past a hundred they overlap anyway
 MAX_LABELS = 100
 #: VTK's built-in fonts are ASCII only (pyvista refuses other text): the view shows "x2 C1"
 TO_ASCII = str.maketrans("×⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "x0123456789-")
 FONT_SIZE = 12
 MARGIN = 3                                  # pixels of the label's white box around its text
+BOX_OPACITY = 0.75
 #: curve samples the labels keep clear of, at most (with every control point)
 OBSTACLE_SAMPLES = 2000
 
@@ -84,20 +85,6 @@ def label_mesh(points: np.ndarray, labels: list[str]) -> pv.PolyData:
     return mesh
 
 
-def text_sizes(texts: list[str], dpi: int) -> np.ndarray:
-    """Pixel sizes (n, 2) of the labels' boxes: the text's extent and the margin around it."""
-    prop = vtkTextProperty()
-    prop.SetFontSize(FONT_SIZE)
-    prop.SetFontFamilyToArial()
-    renderer = vtkTextRenderer.GetInstance()
-    sizes = np.zeros((len(texts), 2))
-    for i, text in enumerate(texts):
-        box = [0, 0, 0, 0]
-        if text and renderer.GetBoundingBox(prop, text, box, dpi):
-            sizes[i] = box[1] - box[0] + 1, box[3] - box[2] + 1
-    return sizes + 2 * MARGIN
-
-
 def project(clip: np.ndarray, points: np.ndarray, size: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
     """Display pixels (n, 2) and normalised depths (n,) of world points, by the clip matrix."""
     h = np.column_stack([points, np.ones(len(points))]) @ clip.T
@@ -132,13 +119,12 @@ class KnotLabelsOverlay(CurveOverlay):
         self._obj: CurveObject | None = None
         self._offsets: np.ndarray | None = None   # the texts' corners from their anchors on the screen
         self._moving = False                       # a drag or camera gesture: labels follow, not re-placed
+        self.atlas = LabelAtlas(LABEL_COLOR, FONT_SIZE, MARGIN, BOX_OPACITY)
 
     def _build(self) -> None:
         self._structure = None
-        self.actors["labels"] = self.plotter.add_point_labels(
-            self.placed, "label", show_points=False, always_visible=True, shape_opacity=0.75,
-            shape_color="white", text_color=LABEL_COLOR, font_size=FONT_SIZE, margin=MARGIN, render=False,
-            reset_camera=False, name=f"knot-labels-{id(self)}")
+        self.actors["labels"] = self.plotter.add_actor(self.atlas.actor, reset_camera=False, pickable=False,
+                                                       render=False, name=f"knot-labels-{id(self)}")[0]
         self._observer = self.plotter.renderer.AddObserver("StartEvent", self._place)
         self._moving = follow_detail(self.plotter, self._detail).moving
 
@@ -165,7 +151,7 @@ class KnotLabelsOverlay(CurveOverlay):
             self.mesh.copy_from(label_mesh(curve.evaluate(self.params), self.labels))
             self.placed.copy_from(label_mesh(np.asarray(self.mesh.points), self.labels))
             window = self.plotter.render_window
-            self._sizes = text_sizes(list(self.mesh.point_data["label"]), window.GetDPI() if window else 72)
+            self._sizes = self.atlas.set_texts(list(self.mesh.point_data["label"]), window.GetDPI() if window else 72)
             self._structure = structure
             self._offsets = None                # new texts: placed afresh
         else:                                   # a drag: the labels follow their points
@@ -201,7 +187,7 @@ class KnotLabelsOverlay(CurveOverlay):
         anchors, depths = project(clip, np.asarray(self.mesh.points), size)
         if self._moving and self._offsets is not None and len(self._offsets) == len(anchors):
             # interacting: each text keeps its offset from its breakpoint; placed again when still
-            self.placed.points = unproject(clip, anchors + self._offsets, depths, size)
+            self._show(clip, anchors + self._offsets, depths, size)
             return
         self._placed_for = key
         if self._obj is not None:
@@ -213,4 +199,10 @@ class KnotLabelsOverlay(CurveOverlay):
         # VTK anchors a label's text by its lower left corner (its box a margin around it)
         corners = centres - self._sizes / 2 + MARGIN
         self._offsets = corners - anchors
+        self._show(clip, corners, depths, size)
+
+    def _show(self, clip: np.ndarray, corners: np.ndarray, depths: np.ndarray, size: tuple[int, int]) -> None:
+        """The texts' lower left corners at display ``corners``: their boxes drawn a margin
+        around them, those of breakpoints outside the view's depth range not at all."""
         self.placed.points = unproject(clip, corners, depths, size)
+        self.atlas.place(corners - MARGIN, np.abs(depths) <= 1.0)
