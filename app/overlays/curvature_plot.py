@@ -33,11 +33,16 @@ GRAPH_PEN = pg.mkPen((31, 119, 180), width=1)
 KNOT_PEN = pg.mkPen((120, 120, 120), style=pg.QtCore.Qt.PenStyle.DashLine)
 
 
-def curvature_samples(curve: BSplineCurve, budget: int = SAMPLE_BUDGET) -> tuple[np.ndarray, np.ndarray]:
-    """Parameters (every breakpoint among them) and κ there."""
+def sample_parameters(curve: BSplineCurve, budget: int = SAMPLE_BUDGET) -> np.ndarray:
+    """The graph's parameters: every breakpoint among them, ``budget`` in all or so."""
     spans = max(1, breakpoint_parameters(curve.direction).size - 1)
     per_span = int(np.clip(budget // spans, MIN_PER_SPAN, MAX_PER_SPAN))
-    t = span_samples(curve.direction, per_span)
+    return span_samples(curve.direction, per_span)
+
+
+def curvature_samples(curve: BSplineCurve, budget: int = SAMPLE_BUDGET) -> tuple[np.ndarray, np.ndarray]:
+    """Parameters (every breakpoint among them) and κ there."""
+    t = sample_parameters(curve, budget)
     return t, curvature(curve, t)
 
 
@@ -102,11 +107,15 @@ class CurvaturePlot(LazyRedraw, QWidget):
             self.caption.setText("Curvature: select a curve")
             return
         curve = obj.curve
-        self.t, self.kappa = curvature_samples(curve)
-        top = float(self.kappa.max()) if self.kappa.size else 0.0
+        self.t = sample_parameters(curve)
         planar = curve.dimension == 2 or not np.any(curve.control_points[:, 2] - curve.control_points[0, 2])
-        # a curve in the XY plane turns left (κ > 0) or right (κ < 0): its inflections show as zeros
-        self.plotted = signed_curvature(curve, self.t) if planar else self.kappa
+        if planar:      # a curve in the XY plane turns left (κ > 0) or right (κ < 0): inflections are zeros
+            self.plotted = signed_curvature(curve, self.t)
+            self.kappa = np.abs(self.plotted)       # one evaluation of the derivatives a drag frame, not two
+        else:
+            self.kappa = curvature(curve, self.t)
+            self.plotted = self.kappa
+        top = float(self.kappa.max()) if self.kappa.size else 0.0
         self.graph.setData(self.t, self.plotted)
         low = float(min(0.0, self.plotted.min())) if self.plotted.size else 0.0
         self.knot_marks.setData(*knot_lines(curve, 1.05 * top if top > 0 else 1.0, 1.05 * low))

@@ -324,6 +324,31 @@ def test_rational_view_projects_the_homogeneous_bspline_onto_the_curve(window, o
     assert shown > 0
 
 
+def test_rational_view_of_a_long_curve_draws_evenly_spaced_rays_through_its_weighted_points(window, overlays) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26: a 600-point curve gets MOST_RAYS rays, the first and last point among them,
+    each from the apex (the origin of homogeneous space) through a weighted point (w x, w y, w)."""
+    from app.scene.overlays.rational_view import MOST_RAYS
+
+    t = np.linspace(0, 12 * np.pi, 600)
+    weights = 1.0 + 0.5 * np.cos(t) ** 2
+    curve = BSplineCurve(np.column_stack([t, np.sin(t), 0 * t]), 3, weights=weights)
+    load(window, CurveObject("long", curve))
+    view = overlays.rational_view
+    view.set_enabled(True)
+    rays = np.asarray(view.meshes["rays"].points)
+    np.testing.assert_array_equal(rays[0], [0, 0, 0])
+    ends = rays[1:]
+    assert len(ends) == MOST_RAYS
+    weighted = np.column_stack([curve.control_points[:, :2] * weights[:, None], weights])
+    image = weighted / weighted[:, 2:]
+    through = [int(np.argmin(np.linalg.norm(np.cross(weighted, e), axis=1))) for e in ends]
+    assert through[0] == 0 and through[-1] == len(weights) - 1
+    assert np.all(np.diff(through) > 0) and np.diff(through).max() <= np.ceil(600 / (MOST_RAYS - 1))
+    for end, i in zip(ends, through):
+        np.testing.assert_allclose(np.cross(end, weighted[i]), 0, atol=1e-9)      # on the ray through P^w_i
+        assert np.linalg.norm(end) >= max(np.linalg.norm(weighted[i]), np.linalg.norm(image[i])) - 1e-12
+
+
 def test_rational_view_follows_a_weight_edit_and_skips_space_curves(window, overlays) -> None:  # type: ignore[no-untyped-def]
     view = overlays.rational_view
     view.set_enabled(True)

@@ -24,6 +24,7 @@ from core.geometry.sampling import breakpoint_parameters, span_samples
 
 from app.scene.meshes import set_polyline
 from app.scene.projection import view_normal
+from app.scene.quality import Detail, follow_detail, forget_detail
 from .base import CurveOverlay
 from .rational_frame import (VISIBLE_SINE, apex_direction, apex_for, embedding, legend_actors, legend_lines,
                              place_legend, visible_sine)
@@ -40,6 +41,10 @@ MOST_SAMPLES = 4000
 #: the translucent cone's rim points at most: a 1000-span curve's 16,000 translucent triangles
 #: tripled the render time, and a fan of 512 looks the same
 CONE_RIM = 512
+#: rays drawn at most: through every weighted point of a curve of up to this many points, through
+#: evenly spaced ones (the first and last among them) beyond; a 1000-point curve's 1000 rays were
+#: a solid fan and 3-4 ms of each drag frame (issue 26)
+MOST_RAYS = 256
 
 
 def samples_per_span(spans: int) -> int:
@@ -77,6 +82,13 @@ def rays_mesh(ends: np.ndarray) -> pv.PolyData:
     return mesh
 
 
+def ray_points(count: int) -> np.ndarray:
+    """Indices of the weighted points the rays go through (see ``MOST_RAYS``)."""
+    if count <= MOST_RAYS:
+        return np.arange(count)
+    return np.unique(np.linspace(0, count - 1, MOST_RAYS).round().astype(int))
+
+
 def farther(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """Row by row the point of ``a`` or ``b`` farther from the origin (the rays reach both)."""
     keep_a = np.linalg.norm(a, axis=1) >= np.linalg.norm(b, axis=1)
@@ -102,6 +114,8 @@ class RationalViewOverlay(CurveOverlay):
         self._samplers: dict[str, CurveSampler] = {}
         self._sampled_curves: dict[str, BSplineCurve] = {}
         self._moved: Any = None
+        self._moving = False            # a drag or camera gesture: the clipping range kept while the apex stays
+        self._placed = False
 
     def shown_object(self) -> CurveObject | None:
         """The selected visible curve when it is planar."""
@@ -122,11 +136,20 @@ class RationalViewOverlay(CurveOverlay):
         self._legend_height = -1
         self.direction = self._camera_direction()
         self._observer = self.plotter.renderer.AddObserver("StartEvent", self._follow_camera)
+        self._placed = False
+        self._moving = follow_detail(self.plotter, self._detail).moving
+
+    def _detail(self, detail: Detail) -> None:
+        """The still frame after an interaction fits the clipping range to the overlay again."""
+        if self._moving and not detail.moving and self.actors:
+            self.plotter.renderer.ResetCameraClippingRange()
+        self._moving = detail.moving
 
     def _remove_actors(self) -> None:
         if self._observer is not None:
             self.plotter.renderer.RemoveObserver(self._observer)
             self._observer = None
+            forget_detail(self.plotter, self._detail)
         self.legend = []
         super()._remove_actors()
 
@@ -135,8 +158,13 @@ class RationalViewOverlay(CurveOverlay):
         return apex_direction(view_normal(self.plotter.renderer), np.array(camera.GetViewUp(), float))
 
     def _place(self) -> None:
-        """The actors in the model: the apex over the curve along ``direction``."""
-        self.apex = apex_for(self._points, self.direction)
+        """The actors in the model: the apex over the curve along ``direction``. While the user
+        drags, a frame whose apex stays where it was keeps the matrices and the clipping range
+        (fitting it to every actor's bounds was 2 ms a frame: issue 26)."""
+        apex = apex_for(self._points, self.direction)
+        if self._moving and self._placed and np.array_equal(apex, self.apex):
+            return
+        self.apex, self._placed = apex, True
         matrix = embedding(self.apex)
         for name in self.meshes:
             if name in self.actors:
@@ -196,7 +224,8 @@ class RationalViewOverlay(CurveOverlay):
         stride = -(-rim.shape[0] // CONE_RIM)
         self._replace("cone", cone_mesh(np.vstack([rim[:-1:stride], rim[-1:]])))
         control_image = lifted.control_points / lifted.control_points[:, 2:]
-        self._replace("rays", rays_mesh(farther(lifted.control_points, control_image)))
+        rays = ray_points(len(control_image))
+        self._replace("rays", rays_mesh(farther(lifted.control_points[rays], control_image[rays])))
         self._points = np.column_stack([curve.control_points[:, :2], np.zeros(len(curve.control_points))])
         self._place()
 
