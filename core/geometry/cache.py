@@ -46,12 +46,13 @@ EINSUM_UP_TO = 1024
 
 
 def _local_product(local: FloatArray, columns: IntArray, points: FloatArray) -> FloatArray:
-    """Rows ``sum_k local[r, k] * points[columns[r, k]]``."""
+    """Rows ``sum_k local[r, k] * points[columns[r, k]]`` (``take`` gathers the rows four times
+    faster than fancy indexing: 5 against 20 us for a moved point's ~400 rows)."""
     if len(local) <= EINSUM_UP_TO:
-        return np.einsum("rk,rkd->rd", local, points[columns])
-    out = local[:, :1] * points[columns[:, 0]]
+        return np.einsum("rk,rkd->rd", local, points.take(columns, axis=0))
+    out = local[:, :1] * points.take(columns[:, 0], axis=0)
     for k in range(1, local.shape[1]):
-        out += local[:, k:k + 1] * points[columns[:, k]]
+        out += local[:, k:k + 1] * points.take(columns[:, k], axis=0)
     return out
 
 
