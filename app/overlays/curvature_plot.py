@@ -3,7 +3,8 @@ exact rational derivatives), knots as dashed vertical lines, the largest curvatu
 edits pause) the curve's length in the caption.
 
 One pyqtgraph item draws the graph and one the knots whatever the curve's size: the samples per
-span shrink as spans grow (``SAMPLE_BUDGET`` in all). The graph depends on the geometry only: it
+span shrink as spans grow (``SAMPLE_BUDGET`` in all), and beyond a sample per pixel the graph
+draws each pixel column's extremes. The graph depends on the geometry only: it
 redraws on an edit or a drag of the selected curve (at most once per turn of the event loop) and
 when another object is selected, never when only the selected point changes; while it is hidden
 (its tab behind the basis functions) it only notes that it is stale and redraws when shown.
@@ -70,6 +71,10 @@ class CurvaturePlot(LazyRedraw, QWidget):
         layout.addWidget(self.caption)
         layout.addWidget(self.plot)
         self.graph = self.plot.plot(pen=GRAPH_PEN)
+        # a long curve has more samples than the plot has pixels: pyqtgraph draws each pixel
+        # column's lowest and highest value ("peak": the same picture), only those in view
+        self.graph.setDownsampling(auto=True, method="peak")
+        self.graph.setClipToView(True)
         self.knot_marks = pg.PlotCurveItem(connect="pairs", pen=KNOT_PEN)
         self.plot.addItem(self.knot_marks)
         self.t, self.kappa = np.zeros(0), np.zeros(0)
