@@ -138,9 +138,9 @@ def test_the_rational_view_stands_its_cone_off_the_curve_s_plane_with_a_legend_l
     yy, xx = np.mgrid[0:height, 0:width]
     assert (changed & ((xx - apex_px[0]) ** 2 + (yy - apex_px[1]) ** 2 <= 6 ** 2)).any(), "the rays reach the apex"
     # the legend: each line drawn whole inside the view, and saying what the lines mean
-    texts = [actor.GetInput() for actor in overlay.legend]
+    texts = overlay.legend.texts
     assert any("w = 1" in t for t in texts) and any("apex" in t for t in texts) and any("C^w" in t for t in texts)
-    with_legend, without = shown_without(window, overlay.legend)
+    with_legend, without = shown_without(window, [overlay.actors["legend"]])
     legend = np.abs(with_legend - without).max(axis=-1) > 60
     rows, cols = np.nonzero(legend)
     assert rows.size > 500 and cols.min() >= 2 and rows.min() >= 2 and cols.max() <= width - 3

@@ -286,8 +286,8 @@ def test_a_drag_recomputes_only_the_hulls_of_the_spans_it_moves(window, overlays
     assert len(calls) == 1
 
 
-def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays) -> None:  # type: ignore[no-untyped-def]
-    from app.scene.overlays.comb import MAX_TEETH
+def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
+    from app.scene.overlays.comb import MAX_TEETH, MAX_TEETH_MOVING, curvature_vectors
 
     t = np.linspace(0, 20 * np.pi, 1000)
     load_curve(window, BSplineCurve(np.column_stack([t, np.sin(t), 0 * t]), 3))
@@ -295,6 +295,19 @@ def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays) -> None:
     overlays.comb.set_enabled(True)
     spans = 997
     assert overlays.comb.params.size == (MAX_TEETH // spans) * spans + 1 <= MAX_TEETH + 1
+    # issue 26: fewer teeth while the user interacts (level of detail), all of them after
+    quality = window.dragger.quality
+    quality.begin_interaction()
+    comb = overlays.comb
+    assert comb.params.size == max(1, MAX_TEETH_MOVING // spans) * spans + 1 <= MAX_TEETH_MOVING + 1
+    base, tips = comb.teeth()
+    curve = window.doc.object(window.doc.selected_id).curve
+    points, kvec = curvature_vectors(curve, comb.params)
+    np.testing.assert_allclose(base, points, atol=1e-12)
+    np.testing.assert_allclose(tips, points - comb.scale * kvec, atol=1e-9)
+    quality.end_interaction(at_once=True)
+    qtbot.waitUntil(lambda: quality.full, timeout=5000)
+    assert comb.params.size == (MAX_TEETH // spans) * spans + 1
 
 
 @pytest.mark.parametrize("example", ["closed-cubic.json", "weight-five.json", "rational-circle.json",

@@ -349,6 +349,36 @@ def test_rational_view_of_a_long_curve_draws_evenly_spaced_rays_through_its_weig
         assert np.linalg.norm(end) >= max(np.linalg.norm(weighted[i]), np.linalg.norm(image[i])) - 1e-12
 
 
+def test_rational_view_thins_its_cone_while_the_user_interacts_and_draws_it_whole_after(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26: while a gesture lasts the translucent fan has CONE_RIM_MOVING rim points (its
+    long thin triangles cost llvmpipe by their number); the still frame after it CONE_RIM again,
+    on the curve's samples either way."""
+    from app.scene.overlays.rational_view import CONE_RIM, CONE_RIM_MOVING
+
+    t = np.linspace(0, 12 * np.pi, 600)
+    curve = BSplineCurve(np.column_stack([t, np.sin(t), 0 * t]), 3, weights=1.0 + 0.5 * np.cos(t) ** 2)
+    load(window, CurveObject("long", curve))
+    view = overlays.rational_view
+    view.set_enabled(True)
+    quality = window.dragger.quality
+
+    def rim() -> np.ndarray:
+        cone = np.asarray(view.meshes["cone"].points)[1:]
+        return cone[:, :2] / cone[:, 2:]                         # where the rays meet w = 1
+
+    image = np.asarray(view.meshes["image"].points)[:, :2]
+    still = rim()
+    assert CONE_RIM_MOVING < len(still) <= CONE_RIM + 1
+    quality.begin_interaction()
+    moving = rim()
+    assert len(moving) <= CONE_RIM_MOVING + 1
+    for points in (still, moving):                               # every rim point on the image curve
+        assert np.min(np.linalg.norm(points[:, None] - image[None], axis=2), axis=1).max() < 1e-9
+    quality.end_interaction(at_once=True)
+    qtbot.waitUntil(lambda: quality.full, timeout=5000)
+    np.testing.assert_allclose(rim(), still)
+
+
 def test_rational_view_follows_a_weight_edit_and_skips_space_curves(window, overlays) -> None:  # type: ignore[no-untyped-def]
     view = overlays.rational_view
     view.set_enabled(True)

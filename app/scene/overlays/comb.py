@@ -15,17 +15,22 @@ from core.design.model import CurveObject
 from core.geometry.points import pad3
 from core.geometry.sampling import span_samples
 
+from app.scene.quality import Detail, follow_detail, forget_detail
 from .base import CurveOverlay
 
 COMB_COLOR = "#e377c2"
 FIT_FRACTION = 0.2       # fit_scale(): the longest tooth this fraction of the control points' size
 MAX_TEETH = 4000         # long curves get fewer teeth per span: drawing 10^4 lines halves the frame rate
+#: teeth at most while the user drags or turns the view (level of detail, as the views'): a
+#: 1000-span curve's 4000 long teeth were 7 ms of a drag frame; the still frame after the gesture
+#: draws them all again
+MAX_TEETH_MOVING = 1000
 
 
-def comb_parameters(curve: BSplineCurve, density: int) -> np.ndarray:
-    """``density`` teeth per span, fewer when the whole comb would pass ``MAX_TEETH``."""
+def comb_parameters(curve: BSplineCurve, density: int, most: int = MAX_TEETH) -> np.ndarray:
+    """``density`` teeth per span, fewer when the whole comb would pass ``most``."""
     spans = max(1, curve.span_basis.spans.size)
-    return span_samples(curve.direction, max(1, min(int(density), MAX_TEETH // spans)))
+    return span_samples(curve.direction, max(1, min(int(density), most // spans)))
 
 
 def curvature_vectors(curve: BSplineCurve, params: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -62,6 +67,7 @@ class CurvatureComb(CurveOverlay):
         self._scale_chosen = False
         self.params = np.zeros(0)
         self.mesh = pv.PolyData(np.zeros((1, 3)))
+        self._moving = False
 
     def set_enabled(self, on: bool) -> None:
         super().set_enabled(on)
@@ -103,9 +109,21 @@ class CurvatureComb(CurveOverlay):
 
     def _build(self) -> None:
         self._add("comb", self.mesh, color=COMB_COLOR, line_width=1.5)
+        self._moving = follow_detail(self.plotter, self._detail).moving
+
+    def _detail(self, detail: Detail) -> None:
+        """A gesture's start and end: the teeth of that level of detail (``MAX_TEETH_MOVING``)."""
+        was_moving, self._moving = self._moving, detail.moving
+        if was_moving != detail.moving and self.actors:
+            self._sync()
+
+    def _remove_actors(self) -> None:
+        if self.actors:
+            forget_detail(self.plotter, self._detail)
+        super()._remove_actors()
 
     def _update(self, obj: CurveObject) -> None:
-        self.params = comb_parameters(obj.curve, self.density)
+        self.params = comb_parameters(obj.curve, self.density, MAX_TEETH_MOVING if self._moving else MAX_TEETH)
         base, kvec = curvature_vectors(obj.curve, self.params)
         tips = base - self.scale * kvec          # teeth point away from the centre of curvature
         if self.mesh.n_points == 2 * base.shape[0]:

@@ -56,13 +56,13 @@ def boxed(text: np.ndarray, margin: int, opacity: float) -> np.ndarray:
 class LabelAtlas:
     """Texts on boxes, drawn by one 2-D ``actor`` at the corners given to :meth:`place`."""
 
-    def __init__(self, color: str, font_size: int, margin: int, opacity: float) -> None:
-        self.margin, self.opacity = margin, opacity
+    def __init__(self, color: str, font_size: int, margin: int, opacity: float, bold: bool = True) -> None:
+        self.margin, self.opacity, self.color = margin, opacity, color
         self.prop = vtkTextProperty()
         self.prop.SetFontSize(font_size)
         self.prop.SetFontFamilyToArial()
-        self.prop.SetBold(True)                       # as pyvista draws point labels
-        self.prop.SetColor(pv.Color(color).float_rgb)
+        self.prop.SetBold(bold)                       # bold: as pyvista draws point labels
+        self.texts: list[str] = []
         self.sizes = np.zeros((0, 2))                 # each box's pixel width and height
         self.mesh = pv.PolyData()
         self.texture = vtkTexture()
@@ -76,9 +76,14 @@ class LabelAtlas:
         self.actor.SetTexture(self.texture)
         self.actor.SetPickable(False)
 
-    def set_texts(self, texts: list[str], dpi: int) -> np.ndarray:
-        """Paint the texts into the atlas (one box each, in a column); their boxes' sizes."""
-        boxes = [boxed(text_image(self.prop, text, dpi), self.margin, self.opacity) for text in texts]
+    def set_texts(self, texts: list[str], dpi: int, colors: list[str] | None = None) -> np.ndarray:
+        """Paint the texts into the atlas (one box each, in a column), in the atlas's colour or
+        each in its own of ``colors``; their boxes' sizes."""
+        boxes = []
+        for i, text in enumerate(texts):
+            self.prop.SetColor(pv.Color(colors[i] if colors else self.color).float_rgb)
+            boxes.append(boxed(text_image(self.prop, text, dpi), self.margin, self.opacity))
+        self.texts = list(texts)
         self.sizes = np.array([b.shape[1::-1] for b in boxes], float).reshape(-1, 2)
         width = max([b.shape[1] for b in boxes] + [1])
         rows = np.concatenate([[0], np.cumsum([b.shape[0] + GAP for b in boxes])]).astype(int)

@@ -18,11 +18,11 @@ eye, so orbiting the view does not make it swing.
 """
 from __future__ import annotations
 
-from typing import Any
 
 import numpy as np
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
-from vtkmodules.vtkRenderingCore import vtkTextActor
+
+from .label_atlas import LabelAtlas
 
 #: the apex's height over the plane, as a share of the curve's extent
 APEX_HEIGHT = 0.5
@@ -31,6 +31,8 @@ VISIBLE_SINE = 0.35
 LEGEND_FONT = 12
 LEGEND_LINE = 17          # pixels from one legend line to the next
 LEGEND_MARGIN = 8
+LEGEND_PADDING = 1        # pixels of the light box around each line's text
+LEGEND_OPACITY = 0.7
 
 
 def apex_direction(view: np.ndarray, view_up: np.ndarray) -> np.ndarray:
@@ -85,32 +87,21 @@ def legend_lines(lifted: str, rays: str, image: str) -> list[tuple[str, str]]:
     """The legend's (text, colour) lines (ASCII: VTK's own fonts)."""
     return [("Rational view: C(t) is the projection of C^w(t)", "#222222"),
             ("C^w(t): B-spline of the weighted points (w x, w y, w)", lifted),
-            ("rays from the apex (w = 0) through each weighted point", rays),
+            ("rays from the apex (w = 0) through the weighted points", rays),
             ("plane w = 1: the curve's own plane, where C(t) lies", image),
             ("apex (w = 0): half the curve's size off its plane, on the camera's side", "#555555")]
 
 
-def legend_actors(lines: list[tuple[str, str]]) -> list[Any]:
-    """One text actor a line, on a light box, for :func:`place_legend`."""
-    import pyvista as pv
-
-    actors = []
-    for text, colour in lines:
-        actor = vtkTextActor()
-        actor.SetInput(text)
-        prop = actor.GetTextProperty()
-        prop.SetFontSize(LEGEND_FONT)
-        prop.SetFontFamilyToArial()
-        prop.SetColor(pv.Color(colour).float_rgb)
-        prop.SetBackgroundColor(1.0, 1.0, 1.0)
-        prop.SetBackgroundOpacity(0.7)
-        prop.SetVerticalJustificationToTop()
-        actor.SetPickable(False)
-        actors.append(actor)
-    return actors
+def legend_atlas(lines: list[tuple[str, str]], dpi: int) -> LabelAtlas:
+    """The legend's lines, each in its colour on a light box, drawn by one actor (see
+    :mod:`.label_atlas`; five VTK text actors were 1-2 ms of each frame), for :func:`place_legend`."""
+    atlas = LabelAtlas("#222222", LEGEND_FONT, LEGEND_PADDING, LEGEND_OPACITY, bold=False)
+    atlas.set_texts([text for text, _ in lines], dpi, [colour for _, colour in lines])
+    return atlas
 
 
-def place_legend(actors: list[Any], height: int) -> None:
+def place_legend(atlas: LabelAtlas, height: int) -> None:
     """The legend's lines in the view's top left corner, one under the other."""
-    for i, actor in enumerate(actors):
-        actor.SetDisplayPosition(LEGEND_MARGIN, max(0, height - LEGEND_MARGIN - i * LEGEND_LINE))
+    tops = height - LEGEND_MARGIN - np.arange(len(atlas.sizes)) * LEGEND_LINE
+    corners = np.column_stack([np.full(len(tops), LEGEND_MARGIN), tops - atlas.sizes[:, 1]])
+    atlas.place(np.maximum(corners, 0))

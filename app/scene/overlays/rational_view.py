@@ -26,7 +26,8 @@ from app.scene.meshes import set_polyline
 from app.scene.projection import view_normal
 from app.scene.quality import Detail, follow_detail, forget_detail
 from .base import CurveOverlay
-from .rational_frame import (VISIBLE_SINE, apex_direction, apex_for, embedding, legend_actors, legend_lines,
+from .label_atlas import LabelAtlas
+from .rational_frame import (VISIBLE_SINE, apex_direction, apex_for, embedding, legend_atlas, legend_lines,
                              place_legend, visible_sine)
 
 LIFTED_COLOR = "#9467bd"
@@ -41,6 +42,10 @@ MOST_SAMPLES = 4000
 #: the translucent cone's rim points at most: a 1000-span curve's 16,000 translucent triangles
 #: tripled the render time, and a fan of 512 looks the same
 CONE_RIM = 512
+#: while the user drags or turns the view: the fan's long thin triangles cost llvmpipe in
+#: proportion to their number (512: 7 ms of a drag frame, 128: 3.4 ms); the still frame after
+#: the gesture draws the full rim again
+CONE_RIM_MOVING = 128
 #: rays drawn at most: through every weighted point of a curve of up to this many points, through
 #: evenly spaced ones (the first and last among them) beyond; a 1000-point curve's 1000 rays were
 #: a solid fan and 3-4 ms of each drag frame (issue 26)
@@ -105,7 +110,7 @@ class RationalViewOverlay(CurveOverlay):
         self.meshes = {name: pv.PolyData(np.zeros((1, 3))) for name in ("lifted", "polygon", "image", "cone", "rays")}
         self.direction = np.array([0.0, 0.0, -1.0])      # from the curve's plane to the apex
         self.apex = np.zeros(3)                          # where the projection centre is drawn
-        self.legend: list[Any] = []
+        self.legend: LabelAtlas | None = None            # its lines, drawn by actors["legend"]
         self._points = np.zeros((1, 3))                  # the curve's control points, z = 0
         self._observer: int | None = None
         self._legend_height = -1
@@ -115,6 +120,7 @@ class RationalViewOverlay(CurveOverlay):
         self._sampled_curves: dict[str, BSplineCurve] = {}
         self._moved: Any = None
         self._moving = False            # a drag or camera gesture: the clipping range kept while the apex stays
+        self._rim = np.zeros((0, 3))    # the cone's rim at every sample, thinned to CONE_RIM when drawn
         self._placed = False
 
     def shown_object(self) -> CurveObject | None:
@@ -129,10 +135,10 @@ class RationalViewOverlay(CurveOverlay):
         self._add("image", m["image"], color=IMAGE_COLOR, line_width=2)
         self._add("cone", m["cone"], color=LIFTED_COLOR, opacity=CONE_OPACITY)
         self._add("rays", m["rays"], color=RAYS_COLOR, line_width=1)
-        self.legend = legend_actors(legend_lines(LIFTED_COLOR, RAYS_COLOR, IMAGE_COLOR))
-        for i, actor in enumerate(self.legend):
-            self.actors[f"legend{i}"] = self.plotter.add_actor(actor, reset_camera=False, pickable=False, render=False,
-                                                               name=f"rational-legend-{i}-{id(self)}")[0]
+        window = self.plotter.render_window
+        self.legend = legend_atlas(legend_lines(LIFTED_COLOR, RAYS_COLOR, IMAGE_COLOR), window.GetDPI() if window else 72)
+        self.actors["legend"] = self.plotter.add_actor(self.legend.actor, reset_camera=False, pickable=False,
+                                                       render=False, name=f"rational-legend-{id(self)}")[0]
         self._legend_height = -1
         self.direction = self._camera_direction()
         self._observer = self.plotter.renderer.AddObserver("StartEvent", self._follow_camera)
@@ -140,17 +146,20 @@ class RationalViewOverlay(CurveOverlay):
         self._moving = follow_detail(self.plotter, self._detail).moving
 
     def _detail(self, detail: Detail) -> None:
-        """The still frame after an interaction fits the clipping range to the overlay again."""
-        if self._moving and not detail.moving and self.actors:
+        """The cone's rim follows the level of detail; the still frame after an interaction fits
+        the clipping range to the overlay again."""
+        was_moving, self._moving = self._moving, detail.moving
+        if was_moving != detail.moving and self.actors and len(self._rim):
+            self._draw_cone()
+        if was_moving and not detail.moving and self.actors:
             self.plotter.renderer.ResetCameraClippingRange()
-        self._moving = detail.moving
 
     def _remove_actors(self) -> None:
         if self._observer is not None:
             self.plotter.renderer.RemoveObserver(self._observer)
             self._observer = None
             forget_detail(self.plotter, self._detail)
-        self.legend = []
+        self.legend = None
         super()._remove_actors()
 
     def _camera_direction(self) -> np.ndarray:
@@ -179,7 +188,7 @@ class RationalViewOverlay(CurveOverlay):
             self.direction = self._camera_direction()
             self._place()
         height = int(renderer.GetSize()[1])
-        if height != self._legend_height:
+        if height != self._legend_height and self.legend is not None:
             place_legend(self.legend, height)
             self._legend_height = height
 
@@ -220,14 +229,18 @@ class RationalViewOverlay(CurveOverlay):
         set_polyline(self.meshes["lifted"], lifted_points)
         set_polyline(self.meshes["polygon"], lifted.control_points, closed)
         set_polyline(self.meshes["image"], image)
-        rim = farther(lifted_points, image) if rational else image
-        stride = -(-rim.shape[0] // CONE_RIM)
-        self._replace("cone", cone_mesh(np.vstack([rim[:-1:stride], rim[-1:]])))
+        self._rim = farther(lifted_points, image) if rational else image
+        self._draw_cone()
         control_image = lifted.control_points / lifted.control_points[:, 2:]
         rays = ray_points(len(control_image))
         self._replace("rays", rays_mesh(farther(lifted.control_points[rays], control_image[rays])))
         self._points = np.column_stack([curve.control_points[:, :2], np.zeros(len(curve.control_points))])
         self._place()
+
+    def _draw_cone(self) -> None:
+        rim = self._rim
+        stride = -(-rim.shape[0] // (CONE_RIM_MOVING if self._moving else CONE_RIM))
+        self._replace("cone", cone_mesh(np.vstack([rim[:-1:stride], rim[-1:]])))
 
     def _replace(self, name: str, fresh: pv.PolyData) -> None:
         mesh = self.meshes[name]
