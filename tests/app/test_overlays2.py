@@ -349,7 +349,8 @@ def test_rational_view_of_a_long_curve_draws_evenly_spaced_rays_through_its_weig
         assert np.linalg.norm(end) >= max(np.linalg.norm(weighted[i]), np.linalg.norm(image[i])) - 1e-12
 
 
-def test_rational_view_thins_its_cone_while_the_user_interacts_and_draws_it_whole_after(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]
+def test_rational_view_thins_its_cone_while_the_user_interacts_and_draws_it_whole_after(window, overlays,
+                                                                                        qtbot) -> None:  # type: ignore[no-untyped-def]
     """Issue 26: while a gesture lasts the translucent fan has CONE_RIM_MOVING rim points (its
     long thin triangles cost llvmpipe by their number); the still frame after it CONE_RIM again,
     on the curve's samples either way."""

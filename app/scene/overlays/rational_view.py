@@ -136,7 +136,8 @@ class RationalViewOverlay(CurveOverlay):
         self._add("cone", m["cone"], color=LIFTED_COLOR, opacity=CONE_OPACITY)
         self._add("rays", m["rays"], color=RAYS_COLOR, line_width=1)
         window = self.plotter.render_window
-        self.legend = legend_atlas(legend_lines(LIFTED_COLOR, RAYS_COLOR, IMAGE_COLOR), window.GetDPI() if window else 72)
+        lines = legend_lines(LIFTED_COLOR, RAYS_COLOR, IMAGE_COLOR)
+        self.legend = legend_atlas(lines, window.GetDPI() if window else 72)
         self.actors["legend"] = self.plotter.add_actor(self.legend.actor, reset_camera=False, pickable=False,
                                                        render=False, name=f"rational-legend-{id(self)}")[0]
         self._legend_height = -1
