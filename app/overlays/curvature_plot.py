@@ -57,6 +57,10 @@ class CurvaturePlot(LazyRedraw, QWidget):
     """κ(t) of the document's selected curve: ``t`` and ``kappa`` (|κ|); ``plotted`` is what is
     plotted, the signed curvature of a curve in the XY plane."""
 
+    #: a redraw (the samples' curvature, the axes and the graph: 8-10 ms for a 1000-span curve)
+    #: at most every other frame of a 30 frames/s drag (issue 26)
+    min_interval_s = 0.05
+
     def __init__(self, doc: Document, parent: QWidget | None = None) -> None:
         super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc = doc

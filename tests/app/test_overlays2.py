@@ -255,6 +255,42 @@ def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_select
                                rtol=1e-12, atol=1e-15)
 
 
+def test_curvature_graph_redraws_a_drag_every_few_frames_and_ends_on_its_last_step(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26: 30 drag steps 10 ms apart (a 100 Hz mouse) redraw the graph at most once per
+    ``min_interval_s`` (every step before: 8-10 ms of each frame on a long curve), and the graph
+    left on the screen is the curvature of the curve after the last step."""
+    import time
+
+    from app.overlays.curvature_plot import CurvaturePlot
+    from core.analysis.differential import signed_curvature
+
+    plot = CurvaturePlot(window.doc)
+    qtbot.addWidget(plot)
+    plot.show()
+    qtbot.waitUntil(lambda: not plot._pending)
+    redraws: list[float] = []
+    real = plot.refresh
+
+    def counted() -> None:
+        redraws.append(time.perf_counter())
+        real()
+
+    plot.refresh = counted                                      # type: ignore[method-assign]
+    object_id = window.doc.selected_id
+    began = time.perf_counter()
+    for step in range(30):
+        obj = window.doc.object(object_id)
+        window.doc.set_object(object_id, with_point(obj, 3, [2.0, 1.0 + 0.1 * step, 0.0]))
+        qtbot.wait(10)
+    qtbot.waitUntil(lambda: not plot._pending)
+    elapsed = time.perf_counter() - began
+    assert 1 <= len(redraws) <= elapsed / plot.min_interval_s + 2
+    assert np.all(np.diff(redraws) >= plot.min_interval_s - 0.005)
+    last = window.doc.object(object_id).curve
+    t, shown = plot.graph.getData()
+    np.testing.assert_allclose(shown, signed_curvature(last, t), rtol=1e-12, atol=1e-15)
+
+
 def test_curvature_graph_is_empty_for_a_surface(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     from app.overlays.curvature_plot import CurvaturePlot
 
