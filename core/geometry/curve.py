@@ -36,6 +36,10 @@ from .validation import (
 
 FloatArray = NDArray[np.float64]
 
+#: a curve evaluated at fewer parameters than 1/FEW_SHARE of its spans, before its power
+#: coefficients exist, is evaluated from its basis functions (:meth:`BSplineCurve._few`)
+FEW_SHARE = 8
+
 
 class BSplineCurve:
     """A B-spline / NURBS curve in 2-D or 3-D.
@@ -160,10 +164,26 @@ class BSplineCurve:
             self._coeffs = self.span_basis.coefficients(source)
         return self._coeffs
 
+    def _few(self, u: FloatArray) -> bool:
+        """Whether ``u`` are too few for the power basis to pay: a curve made by a drag has no
+        power coefficients yet, and converting a 1000-span curve for one point costs 0.6 ms,
+        against 30 us for the p + 1 basis functions at each parameter (issue 26)."""
+        return self._coeffs is None and u.shape[0] * FEW_SHARE < self._dir.stored_count - self.degree
+
+    def _from_basis(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:
+        """Points and derivatives from the basis functions at ``u`` (The NURBS Book A2.3 with
+        A3.2 / A4.2: :func:`~core.geometry.rational.rational_basis_derivatives`)."""
+        out = rational_basis_derivatives(self.knots, self.degree, self._dir.spans(u), u,
+                                         self.wrapped_control_points, self.wrapped_weights, order)
+        self._snap_clamped_ends(u, ordered, out[0])
+        return out
+
     def evaluate(self, params: ArrayLike) -> FloatArray:
         """Points on the curve, (m, d), for m parameters (one vectorised pass)."""
         u = self.parameters(params)
         ordered = is_sorted(u)
+        if self._few(u):
+            return self._from_basis(u, 0, ordered)[0]
         if self.is_rational:
             return self._rational(u, 0, ordered)[0]
         points = horner(self._power_coefficients(), self.span_basis, u, sorted_params=ordered)
@@ -180,6 +200,8 @@ class BSplineCurve:
         order = check_order(order)
         u = self.parameters(params)
         ordered = is_sorted(u)
+        if self._few(u):
+            return self._from_basis(u, int(order), ordered)
         if self.is_rational:
             return self._rational(u, int(order), ordered)
         out = self._homogeneous_derivatives(u, int(order), ordered)

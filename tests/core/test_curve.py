@@ -155,3 +155,35 @@ def test_values_are_immutable_and_operations_return_new_objects() -> None:
     assert c.with_degree(3).knots.size == 10
     assert c.with_weights([1, 1, 2, 1, 1, 1]).is_rational
     assert c == BSplineCurve(np.arange(12, dtype=float).reshape(6, 2), 2)
+
+
+@pytest.mark.parametrize("mode", ["clamped", "open", "closed"])
+@pytest.mark.parametrize("degree", [1, 3, 6])
+@pytest.mark.parametrize("weights", ["none", "mild", "wide"])
+def test_a_few_parameters_of_a_long_fresh_curve_agree_with_the_power_basis_and_scipy(
+        mode: str, degree: int, weights: str) -> None:
+    # issue 26: a curve evaluated at fewer parameters than an eighth of its spans, before its
+    # power coefficients exist, is evaluated from the basis functions at each parameter
+    rng = np.random.default_rng(degree)
+    points = rng.normal(size=(60, 2 if degree == 3 else 3))
+    w = {"none": None, "mild": rng.uniform(0.5, 2.0, 60), "wide": rng.uniform(1e-3, 1e3, 60)}[weights]
+    def fresh() -> BSplineCurve:
+        return BSplineCurve(points, degree, mode=mode, weights=w)
+    lo, hi = fresh().domain
+    u = np.array([lo, lo + 0.3 * (hi - lo), lo + 0.7 * (hi - lo), hi])
+    few = fresh().derivatives(u, 2)
+    assert fresh()._few(u)
+    many = fresh()
+    many.derivatives(np.linspace(lo, hi, 500), 2)                    # now it has its power basis
+    assert not many._few(u)
+    reference = many.derivatives(u, 2)
+    scale = np.abs(reference).max(axis=(1, 2), keepdims=True) + 1
+    np.testing.assert_allclose(few / scale, reference / scale, atol=1e-9)
+    np.testing.assert_allclose(fresh().evaluate(u), reference[0], atol=1e-9 * scale[0, 0, 0])
+    curve = fresh()
+    homogeneous = np.column_stack([curve.wrapped_control_points * curve.wrapped_weights[:, None],
+                                   curve.wrapped_weights])
+    h = BSpline(curve.knots, homogeneous, degree)(u)
+    np.testing.assert_allclose(few[0], h[:, :-1] / h[:, -1:], rtol=1e-9, atol=1e-9)
+    if mode == "clamped":
+        np.testing.assert_array_equal(few[0][[0, -1]], points[[0, -1]])   # the ends exactly
