@@ -19,7 +19,8 @@ from .direction_marker import DirectionMarker
 from .meshes import hull_mesh, polyline, set_polyline, shade_points, show_vertices
 from .object_view import ObjectView
 from .quality import Detail
-from .screen_detail import LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, polyline_subset
+from .screen_detail import (LINES_ABOVE, POINTS_ABOVE, distinct_points, fitted_point_size, indices_with,
+                            polyline_subset)
 
 
 def _owned(points: np.ndarray) -> np.ndarray:
@@ -126,11 +127,14 @@ class CurveView(ObjectView):
     def _fit_points(self) -> None:
         """Which control points and knot markers are drawn: all of a small curve; of a large
         one, those the screen can tell apart (the meshes keep every point for picking)."""
-        for key, mesh in (("points", self.points_mesh), ("knots", self.knots_mesh)):
-            show_vertices(mesh, distinct_points(self._detail.screen, np.asarray(mesh.points),
-                                                self._detail.spacing.points))
+        screen = self._detail.screen
+        for key, mesh, base in (("points", self.points_mesh, style.POINT_SIZE),
+                                ("knots", self.knots_mesh, style.KNOT_SIZE)):
+            points = np.asarray(mesh.points)
+            show_vertices(mesh, distinct_points(screen, points, self._detail.spacing.points))
             if key in self.actors:
-                shade_points(self.actors[key], mesh.n_verts, self._detail.moving)
+                shade_points(self.actors[key], mesh.n_verts, self._detail.moving,
+                             fitted_point_size(screen, points, base))
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large curve chooses what it shows again."""

@@ -107,11 +107,14 @@ def hull_mesh(hull: Hull) -> pv.PolyData:
 SPHERES_UP_TO = 2_000
 
 
-def shade_points(actor: Any, shown: int, moving: bool) -> None:
-    """Spheres for up to :data:`SPHERES_UP_TO` shown points, flat beyond. Only still frames
-    choose: while the user interacts :mod:`.quality` may have made every point flat."""
+def shade_points(actor: Any, shown: int, moving: bool, size: float | None = None) -> None:
+    """Spheres for up to :data:`SPHERES_UP_TO` shown points, flat beyond; ``size`` pixels when
+    given. Only still frames choose: while the user interacts :mod:`.quality` may have made
+    every point flat."""
     if not moving:
         actor.GetProperty().SetRenderPointsAsSpheres(shown <= SPHERES_UP_TO)
+        if size is not None:
+            actor.GetProperty().SetPointSize(size)
 
 
 def show_vertices(mesh: pv.PolyData, indices: np.ndarray | None) -> None:

@@ -127,12 +127,42 @@ def distinct_points(screen: Screen | None, points: np.ndarray, cell: float) -> n
     return point_subset(*screen.project(points), cell)
 
 
+#: a dense mesh's points (more than POINTS_ABOVE) are drawn at this share of the on-screen gap to
+#: their neighbours, at least LEAST_POINT_SIZE pixels: the 100×100 net's 10,000 points at 11
+#: pixels were one black mass over its surface (and 8 ms of each still frame); at 3 the surface
+#: shows between them, as Rhino draws a dense net's points small
+POINT_GAP_SHARE = 0.5
+LEAST_POINT_SIZE = 3.0
+
+
+def fitted_point_size(screen: Screen | None, points: np.ndarray, base: float,
+                      rows: int = 1) -> float | None:
+    """The size to draw a point mesh's points at: ``base`` for a small mesh; for a dense one
+    ``POINT_GAP_SHARE`` of the median gap on the screen between neighbours in the mesh's order
+    (along a polygon; along and across the rows of a net of ``rows`` rows), between
+    ``LEAST_POINT_SIZE`` and ``base``; None (leave it) before the first frame."""
+    if screen is None:
+        return None
+    if len(points) <= POINTS_ABOVE:
+        return base
+    pixels, _, front = screen.project(points)
+    grid, seen = pixels.reshape(rows, -1, 2), front.reshape(rows, -1)
+    gaps = [np.linalg.norm(np.diff(grid, axis=axis), axis=-1)[np.logical_and(
+        *((seen[1:], seen[:-1]) if axis == 0 else (seen[:, 1:], seen[:, :-1])))]
+        for axis in ((0, 1) if rows > 1 else (1,))]
+    medians = [float(np.median(g)) for g in gaps if g.size]
+    if not medians:
+        return base
+    return float(np.clip(POINT_GAP_SHARE * min(medians), LEAST_POINT_SIZE, base))
+
+
 def grid_steps(screen: Screen, grid: np.ndarray, spacing: float, at_most: tuple[int, int],
-               probes: int = 64) -> tuple[int, int]:
+               probes: int = 24) -> tuple[int, int]:
     """Steps between the sample rows and columns of a grid of points (mu, mv, 3) so that
     neighbours are about ``spacing`` pixels apart where they are farthest apart (the 90th
     percentile, so that a few stretched cells do not decide); at most ``at_most``. The gaps
-    along each direction are measured on ``probes`` lines of the other one."""
+    along each direction are measured on ``probes`` lines of the other one (64 lines were 6 of
+    the 10 ms a camera move's still frame of the 100×100 net spent choosing its detail)."""
     steps = []
     for axis, limit in zip((0, 1), at_most):
         lines = grid[:, ::max(1, grid.shape[1] // probes)] if axis == 0 else grid[::max(1, grid.shape[0] // probes)]

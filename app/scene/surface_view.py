@@ -21,7 +21,7 @@ from .meshes import (grid_lines, grid_normals, hull_mesh, quad_faces, shade_poin
                      update_grid_normals)
 from .object_view import ObjectView
 from .quality import Detail, coarse_indices
-from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, grid_steps
+from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, fitted_point_size, grid_steps
 
 CHECKER_CELLS = 8
 ZEBRA_STRIPES = 12                          # stripe pairs over the half turn of the normal
@@ -150,10 +150,11 @@ class SurfaceView(ObjectView):
 
     def _fit_points(self) -> None:
         """Which net points are drawn: those the screen can tell apart (the mesh keeps all)."""
-        show_vertices(self.points_mesh, distinct_points(self._detail.screen, np.asarray(self.points_mesh.points),
-                                                        self._detail.spacing.points))
+        screen, points = self._detail.screen, np.asarray(self.points_mesh.points)
+        show_vertices(self.points_mesh, distinct_points(screen, points, self._detail.spacing.points))
         if "points" in self.actors:
-            shade_points(self.actors["points"], self.points_mesh.n_verts, self._detail.moving)
+            size = fitted_point_size(screen, points, style.POINT_SIZE - 2, self.obj.surface.control_net.shape[0])
+            shade_points(self.actors["points"], self.points_mesh.n_verts, self._detail.moving, size)
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large surface chooses its steps again."""

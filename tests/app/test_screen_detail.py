@@ -8,6 +8,7 @@ timed."""
 from __future__ import annotations
 
 import numpy as np
+import pyvista as pv
 from vtkmodules.vtkRenderingCore import vtkCoordinate
 
 from app.scene.quality import coarse_indices
@@ -298,3 +299,49 @@ def test_many_shown_points_are_drawn_flat_and_a_few_as_spheres(window, qtbot) ->
         qtbot.waitUntil(lambda: quality.full, timeout=5000)
         window.plotter.render()
         assert bool(points.GetRenderPointsAsSpheres()) is spheres
+
+
+def test_a_dense_net_draws_its_points_small_enough_to_show_the_surface_between_them(window) -> None:  # type: ignore[no-untyped-def]
+    """Issue 26, still frames: a 100×100 net's 10,000 points at 11 pixels were one black mass
+    over the surface (and 8 ms of the frame); a dense mesh's points are drawn at half the gap
+    between neighbours on the screen (3 pixels at least), so the surface shows between them, and
+    at full size again once a zoom spreads them out. A small net keeps the full size."""
+    from app.scene import style
+    from app.scene.screen_detail import LEAST_POINT_SIZE, POINT_GAP_SHARE
+    from app.scene.projection import world_to_display
+
+    from core.construct.conics import flat_grid
+
+    window.set_view("top")
+    base = style.POINT_SIZE - 2
+
+    def shown(n: int) -> tuple[float, float]:
+        """(point size, share of the net's square on the screen that the points cover)."""
+        net = flat_grid(n, n, (3, 3), float(n))
+        window.load_design(Design((SurfaceObject("net", net, SurfaceDisplay(samples_per_span=2)),)))
+        window.set_view("top")
+        window.plotter.render()
+        view = window.scene.views[window.doc.ids()[0]]
+        size = view.actors["points"].GetProperty().GetPointSize()
+        image = np.asarray(window.plotter.screenshot(None, return_img=True))[..., :3].astype(int)
+        corners = world_to_display(window.plotter.renderer, pad3(net.control_net.reshape(-1, 3)))
+        height = window.plotter.renderer.GetSize()[1]
+        (x0, y0), (x1, y1) = corners.min(axis=0)[:2], corners.max(axis=0)[:2]
+        inner = image[int(height - y1) + 8: int(height - y0) - 8, int(x0) + 8: int(x1) - 8]
+        dark = np.abs(inner - np.array(pv.Color(style.POINT_COLOR).int_rgb)).max(axis=-1) < 30
+        return size, float(dark.mean())
+
+    size, covered = shown(100)
+    screen = screen_of(window.plotter.renderer)
+    view = window.scene.views[window.doc.ids()[0]]
+    pixels = screen.project(np.asarray(view.points_mesh.points))[0].reshape(100, 100, 2)
+    gap = min(np.median(np.linalg.norm(np.diff(pixels, axis=a), axis=-1)) for a in (0, 1))
+    assert size == np.clip(POINT_GAP_SHARE * gap, LEAST_POINT_SIZE, base) < base
+    assert covered < 0.6, covered                                   # the surface shows between them
+    window.plotter.camera.zoom(12)                                  # the points spread out
+    window.dragger.quality.begin_interaction()
+    window.dragger.quality.end_interaction(at_once=True)
+    window.plotter.render()
+    assert view.actors["points"].GetProperty().GetPointSize() > size
+    small, _ = shown(20)
+    assert small == base
