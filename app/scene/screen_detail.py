@@ -133,27 +133,39 @@ def distinct_points(screen: Screen | None, points: np.ndarray, cell: float) -> n
 #: shows between them, as Rhino draws a dense net's points small
 POINT_GAP_SHARE = 0.5
 LEAST_POINT_SIZE = 3.0
+#: a dense mesh's polygon or net is drawn one pixel wide when its neighbours lie closer than this
+#: on the screen (wide lines are quads drawn by a geometry shader: the 100×100 net's were 6 ms)
+THIN_LINE_GAP = 8.0
 
 
-def fitted_point_size(screen: Screen | None, points: np.ndarray, base: float,
-                      rows: int = 1) -> float | None:
-    """The size to draw a point mesh's points at: ``base`` for a small mesh; for a dense one
-    ``POINT_GAP_SHARE`` of the median gap on the screen between neighbours in the mesh's order
-    (along a polygon; along and across the rows of a net of ``rows`` rows), between
-    ``LEAST_POINT_SIZE`` and ``base``; None (leave it) before the first frame."""
+def neighbour_gap(screen: Screen | None, points: np.ndarray, rows: int = 1) -> float | None:
+    """The median gap on the screen between a point mesh's neighbours in the mesh's order
+    (along a polygon; along and across the rows of a net of ``rows`` rows, the smaller): inf for
+    a small mesh (at most ``POINTS_ABOVE`` points, drawn as styled), None before the first frame."""
     if screen is None:
         return None
     if len(points) <= POINTS_ABOVE:
-        return base
+        return float("inf")
     pixels, _, front = screen.project(points)
     grid, seen = pixels.reshape(rows, -1, 2), front.reshape(rows, -1)
-    gaps = [np.linalg.norm(np.diff(grid, axis=axis), axis=-1)[np.logical_and(
-        *((seen[1:], seen[:-1]) if axis == 0 else (seen[:, 1:], seen[:, :-1])))]
-        for axis in ((0, 1) if rows > 1 else (1,))]
-    medians = [float(np.median(g)) for g in gaps if g.size]
-    if not medians:
-        return base
-    return float(np.clip(POINT_GAP_SHARE * min(medians), LEAST_POINT_SIZE, base))
+    medians = []
+    for axis in (0, 1) if rows > 1 else (1,):
+        both = (seen[1:] & seen[:-1]) if axis == 0 else (seen[:, 1:] & seen[:, :-1])
+        gaps = np.linalg.norm(np.diff(grid, axis=axis), axis=-1)[both]
+        if gaps.size:
+            medians.append(float(np.median(gaps)))
+    return min(medians) if medians else float("inf")
+
+
+def fitted_point_size(gap: float | None, base: float) -> float | None:
+    """Points ``POINT_GAP_SHARE`` of the gap wide, between ``LEAST_POINT_SIZE`` and ``base``
+    (None: leave them as they are)."""
+    return None if gap is None else float(np.clip(POINT_GAP_SHARE * gap, LEAST_POINT_SIZE, base))
+
+
+def fitted_line_width(gap: float | None, base: float) -> float | None:
+    """``base`` wide, or one pixel when neighbours are closer than ``THIN_LINE_GAP``."""
+    return None if gap is None else (base if gap >= THIN_LINE_GAP else 1.0)
 
 
 def grid_steps(screen: Screen, grid: np.ndarray, spacing: float, at_most: tuple[int, int],

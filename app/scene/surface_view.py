@@ -21,7 +21,8 @@ from .meshes import (grid_lines, grid_normals, hull_mesh, quad_faces, shade_poin
                      update_grid_normals)
 from .object_view import ObjectView
 from .quality import Detail, coarse_indices
-from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, fitted_point_size, grid_steps
+from .screen_detail import (POINTS_ABOVE, SURFACE_ABOVE, distinct_points, fitted_line_width, fitted_point_size,
+                            grid_steps, neighbour_gap)
 
 CHECKER_CELLS = 8
 ZEBRA_STRIPES = 12                          # stripe pairs over the half turn of the normal
@@ -153,8 +154,12 @@ class SurfaceView(ObjectView):
         screen, points = self._detail.screen, np.asarray(self.points_mesh.points)
         show_vertices(self.points_mesh, distinct_points(screen, points, self._detail.spacing.points))
         if "points" in self.actors:
-            size = fitted_point_size(screen, points, style.POINT_SIZE - 2, self.obj.surface.control_net.shape[0])
-            shade_points(self.actors["points"], self.points_mesh.n_verts, self._detail.moving, size)
+            gap = neighbour_gap(screen, points, self.obj.surface.control_net.shape[0])
+            shade_points(self.actors["points"], self.points_mesh.n_verts, self._detail.moving,
+                         fitted_point_size(gap, style.POINT_SIZE - 2))
+            width = fitted_line_width(gap, style.POLYGON_WIDTH)
+            if width is not None and not self._detail.moving:
+                self.actors["net"].GetProperty().SetLineWidth(width)
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large surface chooses its steps again."""

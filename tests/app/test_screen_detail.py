@@ -304,10 +304,11 @@ def test_many_shown_points_are_drawn_flat_and_a_few_as_spheres(window, qtbot) ->
 def test_a_dense_net_draws_its_points_small_enough_to_show_the_surface_between_them(window) -> None:  # type: ignore[no-untyped-def]
     """Issue 26, still frames: a 100×100 net's 10,000 points at 11 pixels were one black mass
     over the surface (and 8 ms of the frame); a dense mesh's points are drawn at half the gap
-    between neighbours on the screen (3 pixels at least), so the surface shows between them, and
-    at full size again once a zoom spreads them out. A small net keeps the full size."""
+    between neighbours on the screen (3 pixels at least), so the surface shows between them, its
+    net one pixel wide, and at full size again once a zoom spreads them out. A small net keeps
+    the full sizes."""
     from app.scene import style
-    from app.scene.screen_detail import LEAST_POINT_SIZE, POINT_GAP_SHARE
+    from app.scene.screen_detail import LEAST_POINT_SIZE, POINT_GAP_SHARE, THIN_LINE_GAP
     from app.scene.projection import world_to_display
 
     from core.construct.conics import flat_grid
@@ -338,10 +339,14 @@ def test_a_dense_net_draws_its_points_small_enough_to_show_the_surface_between_t
     gap = min(np.median(np.linalg.norm(np.diff(pixels, axis=a), axis=-1)) for a in (0, 1))
     assert size == np.clip(POINT_GAP_SHARE * gap, LEAST_POINT_SIZE, base) < base
     assert covered < 0.6, covered                                   # the surface shows between them
+    assert gap < THIN_LINE_GAP and view.actors["net"].GetProperty().GetLineWidth() == 1.0
     window.plotter.camera.zoom(12)                                  # the points spread out
     window.dragger.quality.begin_interaction()
     window.dragger.quality.end_interaction(at_once=True)
     window.plotter.render()
     assert view.actors["points"].GetProperty().GetPointSize() > size
+    assert view.actors["net"].GetProperty().GetLineWidth() == style.POLYGON_WIDTH   # 12 x the gap
     small, _ = shown(20)
     assert small == base
+    view = window.scene.views[window.doc.ids()[0]]
+    assert view.actors["net"].GetProperty().GetLineWidth() == style.POLYGON_WIDTH
