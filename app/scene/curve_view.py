@@ -16,11 +16,10 @@ from core.geometry.sampling import DRAW_CURVE_SAMPLES, DRAW_TUBE_SAMPLES, drawn_
 
 from . import style
 from .direction_marker import DirectionMarker
-from .meshes import hull_mesh, polyline, set_polyline, shade_points, show_vertices
+from .meshes import fit_marks, hull_mesh, polyline, set_polyline, show_vertices
 from .object_view import ObjectView
 from .quality import Detail
-from .screen_detail import (LINES_ABOVE, POINTS_ABOVE, distinct_points, fitted_line_width, fitted_point_size,
-                            indices_with, neighbour_gap, polyline_subset)
+from .screen_detail import LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, neighbour_gap, polyline_subset
 
 
 def _owned(points: np.ndarray) -> np.ndarray:
@@ -133,12 +132,9 @@ class CurveView(ObjectView):
             points = np.asarray(mesh.points)
             show_vertices(mesh, distinct_points(screen, points, self._detail.spacing.points))
             if key in self.actors:
-                gap = neighbour_gap(screen, points)
-                shade_points(self.actors[key], mesh.n_verts, self._detail.moving, fitted_point_size(gap, base))
-                if key == "points" and "polygon" in self.actors and not self._detail.moving:
-                    width = fitted_line_width(gap, style.POLYGON_WIDTH)
-                    if width is not None:
-                        self.actors["polygon"].GetProperty().SetLineWidth(width)
+                lines = self.actors.get("polygon") if key == "points" else None
+                fit_marks(self.actors[key], lines, mesh.n_verts, neighbour_gap(screen, points), self._detail.moving,
+                          base, style.POLYGON_WIDTH)
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large curve chooses what it shows again."""

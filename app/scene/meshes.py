@@ -9,6 +9,8 @@ import pyvista as pv
 from core.analysis.hull import Hull
 from core.geometry.points import pad3
 
+from .screen_detail import fitted_line_width, fitted_point_size
+
 
 def polyline_cells(count: int, closed: bool = False) -> np.ndarray:
     """VTK line cell array of one polyline through ``count`` points."""
@@ -115,6 +117,17 @@ def shade_points(actor: Any, shown: int, moving: bool, size: float | None = None
         actor.GetProperty().SetRenderPointsAsSpheres(shown <= SPHERES_UP_TO)
         if size is not None:
             actor.GetProperty().SetPointSize(size)
+
+
+def fit_marks(points: Any, lines: Any | None, shown: int, gap: float | None, moving: bool,
+              point_base: float, line_base: float) -> None:
+    """A point mesh's ``points`` actor shaded and sized, and its polygon's or net's ``lines``
+    actor widened, for the ``gap`` between neighbours on the screen
+    (:func:`~.screen_detail.neighbour_gap`); still frames only."""
+    shade_points(points, shown, moving, fitted_point_size(gap, point_base))
+    width = fitted_line_width(gap, line_base)
+    if lines is not None and width is not None and not moving:
+        lines.GetProperty().SetLineWidth(width)
 
 
 def show_vertices(mesh: pv.PolyData, indices: np.ndarray | None) -> None:

@@ -17,12 +17,11 @@ from core.geometry.sampling import DRAW_SURFACE_SAMPLES, breakpoint_parameters, 
 from . import style
 from .colour_bar import ColourBarLayout
 from .in_front import keep_in_front, push_back_in_2d
-from .meshes import (grid_lines, grid_normals, hull_mesh, quad_faces, shade_points, show_vertices,
+from .meshes import (grid_lines, grid_normals, hull_mesh, quad_faces, fit_marks, show_vertices,
                      update_grid_normals)
 from .object_view import ObjectView
 from .quality import Detail, coarse_indices
-from .screen_detail import (POINTS_ABOVE, SURFACE_ABOVE, distinct_points, fitted_line_width, fitted_point_size,
-                            grid_steps, neighbour_gap)
+from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, grid_steps, neighbour_gap
 
 CHECKER_CELLS = 8
 ZEBRA_STRIPES = 12                          # stripe pairs over the half turn of the normal
@@ -155,11 +154,8 @@ class SurfaceView(ObjectView):
         show_vertices(self.points_mesh, distinct_points(screen, points, self._detail.spacing.points))
         if "points" in self.actors:
             gap = neighbour_gap(screen, points, self.obj.surface.control_net.shape[0])
-            shade_points(self.actors["points"], self.points_mesh.n_verts, self._detail.moving,
-                         fitted_point_size(gap, style.POINT_SIZE - 2))
-            width = fitted_line_width(gap, style.POLYGON_WIDTH)
-            if width is not None and not self._detail.moving:
-                self.actors["net"].GetProperty().SetLineWidth(width)
+            fit_marks(self.actors["points"], self.actors["net"], self.points_mesh.n_verts, gap,
+                      self._detail.moving, style.POINT_SIZE - 2, style.POLYGON_WIDTH)
 
     def set_detail(self, detail: Detail) -> None:
         """A new screen or spacing (:mod:`.quality`): a large surface chooses its steps again."""
