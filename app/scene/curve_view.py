@@ -19,7 +19,8 @@ from .direction_marker import DirectionMarker
 from .meshes import fit_marks, hull_mesh, polyline, set_polyline, show_vertices
 from .object_view import ObjectView
 from .quality import Detail
-from .screen_detail import LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, neighbour_gap, polyline_subset
+from .screen_detail import (LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, neighbour_gap, polyline_subset,
+                            project_dense)
 
 
 def _owned(points: np.ndarray) -> np.ndarray:
@@ -129,11 +130,11 @@ class CurveView(ObjectView):
         screen = self._detail.screen
         for key, mesh, base in (("points", self.points_mesh, style.POINT_SIZE),
                                 ("knots", self.knots_mesh, style.KNOT_SIZE)):
-            points = np.asarray(mesh.points)
-            show_vertices(mesh, distinct_points(screen, points, self._detail.spacing.points))
+            projected = project_dense(screen, np.asarray(mesh.points))
+            show_vertices(mesh, distinct_points(projected, self._detail.spacing.points))
             if key in self.actors:
                 lines = self.actors.get("polygon") if key == "points" else None
-                fit_marks(self.actors[key], lines, mesh.n_verts, neighbour_gap(screen, points), self._detail.moving,
+                fit_marks(self.actors[key], lines, mesh.n_verts, neighbour_gap(screen, projected), self._detail.moving,
                           base, style.POLYGON_WIDTH)
 
     def set_detail(self, detail: Detail) -> None:

@@ -98,12 +98,15 @@ def polyline_subset(pixels: np.ndarray, front: np.ndarray, spacing: float) -> np
     count = len(pixels)
     if count <= 2:
         return np.arange(count)
-    step = np.linalg.norm(np.diff(pixels, axis=0), axis=1)
+    delta = np.diff(pixels, axis=0)
+    step = np.hypot(delta[:, 0], delta[:, 1])
     unseen = ~(front[1:] & front[:-1]) | ~np.isfinite(step)
     step[unseen] = 0.0
     bucket = np.floor(np.concatenate([[0.0], np.cumsum(step)]) / spacing)
     keep = np.flatnonzero(np.diff(bucket) > 0) + 1
     around = np.flatnonzero(unseen)
+    if around.size == 0:      # the usual case: keep is sorted and inside 1..count-1, no sort needed
+        return np.concatenate([[0], keep[keep < count - 1], [count - 1]])
     return np.unique(np.concatenate([[0, count - 1], keep, around, around + 1]))
 
 
@@ -119,12 +122,22 @@ def point_subset(pixels: np.ndarray, depth: np.ndarray, front: np.ndarray, cell:
     return np.sort(np.concatenate([seen[order[first]], np.flatnonzero(~front)]))
 
 
-def distinct_points(screen: Screen | None, points: np.ndarray, cell: float) -> np.ndarray | None:
-    """The points of a point mesh to draw (:func:`point_subset`), or None (every one) for a
-    small mesh or before the first frame."""
+Projection = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def project_dense(screen: Screen | None, points: np.ndarray) -> Projection | None:
+    """:meth:`Screen.project` of a dense point mesh (more than ``POINTS_ABOVE``), once for both
+    :func:`distinct_points` and :func:`neighbour_gap`; None for a small mesh or before the first
+    frame."""
     if screen is None or len(points) <= POINTS_ABOVE:
         return None
-    return point_subset(*screen.project(points), cell)
+    return screen.project(points)
+
+
+def distinct_points(projected: Projection | None, cell: float) -> np.ndarray | None:
+    """The points of a point mesh to draw (:func:`point_subset`) from its
+    :func:`project_dense`, or None (every one)."""
+    return None if projected is None else point_subset(*projected, cell)
 
 
 #: a dense mesh's points (more than POINTS_ABOVE) are drawn at this share of the on-screen gap to
@@ -138,15 +151,15 @@ LEAST_POINT_SIZE = 3.0
 THIN_LINE_GAP = 8.0
 
 
-def neighbour_gap(screen: Screen | None, points: np.ndarray, rows: int = 1) -> float | None:
+def neighbour_gap(screen: Screen | None, projected: Projection | None, rows: int = 1) -> float | None:
     """The median gap on the screen between a point mesh's neighbours in the mesh's order
-    (along a polygon; along and across the rows of a net of ``rows`` rows, the smaller): inf for
-    a small mesh (at most ``POINTS_ABOVE`` points, drawn as styled), None before the first frame."""
+    (along a polygon; along and across the rows of a net of ``rows`` rows, the smaller), from its
+    :func:`project_dense`: inf for a small mesh (drawn as styled), None before the first frame."""
     if screen is None:
         return None
-    if len(points) <= POINTS_ABOVE:
+    if projected is None:
         return float("inf")
-    pixels, _, front = screen.project(points)
+    pixels, _, front = projected
     grid, seen = pixels.reshape(rows, -1, 2), front.reshape(rows, -1)
     medians = []
     for axis in (0, 1) if rows > 1 else (1,):

@@ -21,7 +21,7 @@ from .meshes import (grid_lines, grid_normals, hull_mesh, quad_faces, fit_marks,
                      update_grid_normals)
 from .object_view import ObjectView
 from .quality import Detail, coarse_indices
-from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, grid_steps, neighbour_gap
+from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, grid_steps, neighbour_gap, project_dense
 
 CHECKER_CELLS = 8
 ZEBRA_STRIPES = 12                          # stripe pairs over the half turn of the normal
@@ -150,10 +150,11 @@ class SurfaceView(ObjectView):
 
     def _fit_points(self) -> None:
         """Which net points are drawn: those the screen can tell apart (the mesh keeps all)."""
-        screen, points = self._detail.screen, np.asarray(self.points_mesh.points)
-        show_vertices(self.points_mesh, distinct_points(screen, points, self._detail.spacing.points))
+        screen = self._detail.screen
+        projected = project_dense(screen, np.asarray(self.points_mesh.points))
+        show_vertices(self.points_mesh, distinct_points(projected, self._detail.spacing.points))
         if "points" in self.actors:
-            gap = neighbour_gap(screen, points, self.obj.surface.control_net.shape[0])
+            gap = neighbour_gap(screen, projected, self.obj.surface.control_net.shape[0])
             fit_marks(self.actors["points"], self.actors["net"], self.points_mesh.n_verts, gap,
                       self._detail.moving, style.POINT_SIZE - 2, style.POLYGON_WIDTH)
 
