@@ -114,8 +114,9 @@ class CurvatureComb(CurveOverlay):
     def _detail(self, detail: Detail) -> None:
         """A gesture's start and end: the teeth of that level of detail (``MAX_TEETH_MOVING``)."""
         was_moving, self._moving = self._moving, detail.moving
-        if was_moving != detail.moving and self.actors:
-            self._sync()
+        obj = self.shown_object() if self.enabled else None
+        if was_moving != detail.moving and self.actors and obj is not None:
+            self._update(obj)           # the frame being drawn shows it: no render of its own
 
     def _remove_actors(self) -> None:
         if self.actors:
