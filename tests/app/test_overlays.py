@@ -283,7 +283,9 @@ def test_a_drag_recomputes_only_the_hulls_of_the_spans_it_moves(window, overlays
     assert len(calls) == 4 + 1                      # the p + 1 spans point 6 supports, and the active span
     calls.clear()
     window.doc.select(object_id, 2)                 # a new selected point: nothing moved
-    assert len(calls) == 1
+    assert len(calls) == 0
+    window.doc.set_object(object_id, with_point(window.doc.object(object_id), 0, [0, 2, 0]))
+    assert len(calls) == 1                          # point 0 supports one span, not the active one
 
 
 def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays, qtbot) -> None:  # type: ignore[no-untyped-def]

@@ -62,11 +62,15 @@ class StrongHullOverlay(CurveOverlay):
         self._segs: list[np.ndarray] = []        # per span: a segment when its points are collinear
         self._structure: Any = None              # what the cached pieces belong to
         self._points = np.empty((0, 3))          # the wrapped control points they were made from
+        self._active_key: Any = None             # the active span and its points, as last drawn
 
     def _show_cells(self, slots: np.ndarray, cells_changed: bool) -> None:
         mesh = self.hulls_mesh
-        if mesh.n_points == len(slots) and not cells_changed:
+        if mesh.n_points == len(slots):          # a drag: the same points moved, some spans' cells anew
             mesh.points = slots
+            if cells_changed:
+                mesh.faces = cell_array(self._tris, 3)
+                mesh.lines = cell_array(self._segs, 2)
             return
         fresh = pv.PolyData(slots)
         fresh.faces = cell_array(self._tris, 3)
@@ -112,6 +116,9 @@ class StrongHullOverlay(CurveOverlay):
         a, b = curve.domain
         self.active_span = int(curve.direction.spans(curve.parameters([a + self.fraction * (b - a)]))[0])
         span_points = pad3(points[self.active_span - p: self.active_span + 1])
-        self.active_mesh.copy_from(hull_mesh(convex_hull(span_points)))
+        active_key = (self.active_span, span_points.tobytes())
+        if active_key != self._active_key:         # a drag elsewhere leaves the active hull as it is
+            self.active_mesh.copy_from(hull_mesh(convex_hull(span_points)))
+            self._active_key = active_key
         if "active" in self.actors:
             self.actors["active"].SetVisibility(self.construction_shown)
