@@ -144,6 +144,10 @@ class FileFit(QObject):
         job, dialog = self.job, self.dialog
         self.job = self.dialog = None
         assert job is not None and dialog is not None
+        # QThread emits ``finished`` from its own thread just before that thread ends: deleting the
+        # object before it has ended crashed the process now and then (a segfault in CI in the
+        # cancelled fit's test); the wait is for the thread's last instructions only
+        job.wait()
         cancelled = job.cancelled or dialog.wasCanceled()
         dialog.close()
         dialog.deleteLater()
