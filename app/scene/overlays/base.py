@@ -9,6 +9,8 @@ from PyQt6.QtCore import QObject, pyqtSignal
 
 from core.design.model import CurveObject
 
+from app.scene.quality import Detail, follow_detail, forget_detail
+
 
 class CurveOverlay(QObject):
     """Base of the overlays: subclasses implement ``_build()`` (create ``self.actors``) and
@@ -83,7 +85,26 @@ class CurveOverlay(QObject):
         self.viewport.request_render()
         self.drawn.emit(True)
 
+    #: a drag or camera gesture is on (overlays that call :meth:`_follow_detail`)
+    _moving = False
+
+    def _follow_detail(self) -> None:
+        """From ``_build``: follow the level of detail of the view's frames (:mod:`app.scene.quality`);
+        ``_moving`` then says whether a gesture is on, and :meth:`_detail_changed` is called when
+        one starts or ends while the overlay is drawn."""
+        self._moving = follow_detail(self.plotter, self._on_detail).moving
+
+    def _on_detail(self, detail: Detail) -> None:
+        was_moving, self._moving = self._moving, detail.moving
+        if was_moving != detail.moving and self.actors:
+            self._detail_changed()
+
+    def _detail_changed(self) -> None:
+        """A gesture started or ended (``_moving``): the frame about to be drawn shows what the
+        overlay changes here, so it asks for no render of its own."""
+
     def _remove_actors(self) -> None:
+        forget_detail(self.plotter, self._on_detail)
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors = {}

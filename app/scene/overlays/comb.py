@@ -15,7 +15,6 @@ from core.design.model import CurveObject
 from core.geometry.points import pad3
 from core.geometry.sampling import span_samples
 
-from app.scene.quality import Detail, follow_detail, forget_detail
 from .base import CurveOverlay
 
 COMB_COLOR = "#e377c2"
@@ -67,7 +66,6 @@ class CurvatureComb(CurveOverlay):
         self._scale_chosen = False
         self.params = np.zeros(0)
         self.mesh = pv.PolyData(np.zeros((1, 3)))
-        self._moving = False
 
     def set_enabled(self, on: bool) -> None:
         super().set_enabled(on)
@@ -109,19 +107,13 @@ class CurvatureComb(CurveOverlay):
 
     def _build(self) -> None:
         self._add("comb", self.mesh, color=COMB_COLOR, line_width=1.5)
-        self._moving = follow_detail(self.plotter, self._detail).moving
+        self._follow_detail()
 
-    def _detail(self, detail: Detail) -> None:
+    def _detail_changed(self) -> None:
         """A gesture's start and end: the teeth of that level of detail (``MAX_TEETH_MOVING``)."""
-        was_moving, self._moving = self._moving, detail.moving
         obj = self.shown_object() if self.enabled else None
-        if was_moving != detail.moving and self.actors and obj is not None:
-            self._update(obj)           # the frame being drawn shows it: no render of its own
-
-    def _remove_actors(self) -> None:
-        if self.actors:
-            forget_detail(self.plotter, self._detail)
-        super()._remove_actors()
+        if obj is not None:
+            self._update(obj)
 
     def _update(self, obj: CurveObject) -> None:
         self.params = comb_parameters(obj.curve, self.density, MAX_TEETH_MOVING if self._moving else MAX_TEETH)

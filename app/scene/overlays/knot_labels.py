@@ -24,7 +24,6 @@ from core.geometry.points import pad3
 from core.geometry.sampling import breakpoint_parameters
 
 from app.scene.projection import world_to_clip
-from app.scene.quality import Detail, follow_detail, forget_detail
 from .base import CurveOverlay
 from .label_atlas import LabelAtlas
 from .label_placement import place_labels
@@ -118,7 +117,6 @@ class KnotLabelsOverlay(CurveOverlay):
         self._observer: int | None = None
         self._obj: CurveObject | None = None
         self._offsets: np.ndarray | None = None   # the texts' corners from their anchors on the screen
-        self._moving = False                       # a drag or camera gesture: labels follow, not re-placed
         self.atlas = LabelAtlas(LABEL_COLOR, FONT_SIZE, MARGIN, BOX_OPACITY)
 
     def _build(self) -> None:
@@ -126,20 +124,18 @@ class KnotLabelsOverlay(CurveOverlay):
         self.actors["labels"] = self.plotter.add_actor(self.atlas.actor, reset_camera=False, pickable=False,
                                                        render=False, name=f"knot-labels-{id(self)}")[0]
         self._observer = self.plotter.renderer.AddObserver("StartEvent", self._place)
-        self._moving = follow_detail(self.plotter, self._detail).moving
+        self._follow_detail()
 
-    def _detail(self, detail: Detail) -> None:
+    def _detail_changed(self) -> None:
         """While the user interacts the labels keep their places beside their breakpoints; the
         still frame after it places them again (issue 26: 10 ms a drag frame)."""
-        if self._moving and not detail.moving:
+        if not self._moving:
             self._placed_for = None
-        self._moving = detail.moving
 
     def _remove_actors(self) -> None:
         if self._observer is not None:
             self.plotter.renderer.RemoveObserver(self._observer)
             self._observer = None
-            forget_detail(self.plotter, self._detail)
         self._placed_for = None
         super()._remove_actors()
 

@@ -24,7 +24,6 @@ from core.geometry.sampling import breakpoint_parameters, span_samples
 
 from app.scene.meshes import set_polyline
 from app.scene.projection import view_normal
-from app.scene.quality import Detail, follow_detail, forget_detail
 from .base import CurveOverlay
 from .label_atlas import LabelAtlas
 from .rational_frame import (VISIBLE_SINE, apex_direction, apex_for, embedding, legend_atlas, legend_lines,
@@ -119,7 +118,6 @@ class RationalViewOverlay(CurveOverlay):
         self._samplers: dict[str, CurveSampler] = {}
         self._sampled_curves: dict[str, BSplineCurve] = {}
         self._moved: Any = None
-        self._moving = False            # a drag or camera gesture: the clipping range kept while the apex stays
         self._rim = np.zeros((0, 3))    # the cone's rim at every sample, thinned to CONE_RIM when drawn
         self._placed = False
 
@@ -144,22 +142,20 @@ class RationalViewOverlay(CurveOverlay):
         self.direction = self._camera_direction()
         self._observer = self.plotter.renderer.AddObserver("StartEvent", self._follow_camera)
         self._placed = False
-        self._moving = follow_detail(self.plotter, self._detail).moving
+        self._follow_detail()
 
-    def _detail(self, detail: Detail) -> None:
+    def _detail_changed(self) -> None:
         """The cone's rim follows the level of detail; the still frame after an interaction fits
-        the clipping range to the overlay again."""
-        was_moving, self._moving = self._moving, detail.moving
-        if was_moving != detail.moving and self.actors and len(self._rim):
+        the clipping range to the overlay again (a drag keeps it while the apex stays)."""
+        if len(self._rim):
             self._draw_cone()
-        if was_moving and not detail.moving and self.actors:
+        if not self._moving:
             self.plotter.renderer.ResetCameraClippingRange()
 
     def _remove_actors(self) -> None:
         if self._observer is not None:
             self.plotter.renderer.RemoveObserver(self._observer)
             self._observer = None
-            forget_detail(self.plotter, self._detail)
         self.legend = None
         super()._remove_actors()
 
