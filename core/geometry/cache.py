@@ -18,7 +18,7 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .basis import assemble, assemble_dense, local_basis
+from .basis import assemble, assemble_dense
 from .curve import BSplineCurve
 from .direction import Direction
 from .surface import BSplineSurface, grid_product
@@ -75,8 +75,7 @@ class DirectionMatrix:
         p = direction.degree
         self.direction = direction
         self.params = direction.parameters(params)
-        self.spans = direction.spans(self.params)
-        self.local = local_basis(direction.knots, p, self.spans, self.params)
+        self.spans, self.local, _ = direction.local(self.params)
         self.columns = (self.spans - p)[:, None] + np.arange(p + 1)
         self._matrix: sp.csr_matrix | None = None
         self._sorted = bool(np.all(np.diff(self.spans) >= 0))
