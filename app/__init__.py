@@ -1,11 +1,13 @@
 """Knotwork's desktop application: the Qt editor, its 3-D scene and the command line."""
 from __future__ import annotations
 
-from importlib import metadata
-
 
 def version() -> str:
-    """The installed distribution's version ("development checkout" when run from a checkout)."""
+    """The installed distribution's version ("development checkout" when run from a checkout).
+    ``importlib.metadata`` is imported here, not with the package: it is some 35 ms of the
+    editor's start (issue 26) and only Help › About and ``--version`` ask."""
+    from importlib import metadata
+
     try:
         return metadata.version("knotwork")
     except metadata.PackageNotFoundError:

@@ -63,7 +63,7 @@ def build_editor(file: str | None = None) -> "MainWindow":
     in the window (and on the console): started from a file manager, the user sees why."""
     from PyQt6.QtWidgets import QMessageBox
 
-    from core.design.io import DesignFileError, load_design
+    from core.design.io import DesignFileError, load_design, load_shipped
 
     from .files.controller import default_new_design, is_shipped_example
     from .main_window import MainWindow
@@ -85,14 +85,14 @@ def build_editor(file: str | None = None) -> "MainWindow":
         window.files.load(default_new_design(), path)
         window.messages.notify(f"New design: {path} does not exist yet; Save creates it")
     else:
+        shipped = file is None or is_shipped_example(path)
         try:
-            design = load_design(path)
+            design = (load_shipped if shipped else load_design)(path)
         except DesignFileError as exc:
             problem = exc.errors
             print("\n".join(f"{path}: {e}" for e in exc.errors), file=sys.stderr)
             window.files.load(default_new_design(), None)
         else:
-            shipped = file is None or is_shipped_example(path)
             window.files.load(design, None if shipped else path)
             if not shipped:
                 window.files.add_recent(path)

@@ -6,6 +6,11 @@ To compare two builds in one run (a shared machine's load changes from minute to
 other source trees with ``--against DIR``: the starts alternate between the trees and the
 median, best and worst of each are printed, with the load average.
 
+``--installed VENV`` also starts the editor of a user's install: ``VENV/bin/python -m app.cli``
+from a virtual environment made with ``python -m venv VENV && VENV/bin/pip install .`` (a wheel,
+compiled at install, without the test extra's tools: the development venv has mypy, which
+pyvista imports at its own import when it is there, and an editable-install finder).
+
 Run: ``.venv/bin/python benchmarks/bench_startup.py [--runs 7] [--against /tmp/old-checkout]``.
 It uses the display in ``DISPLAY`` or starts Xvfb on :92 (as bench_drag.py).
 """
@@ -29,13 +34,20 @@ from bench_drag import ensure_display, wait_for  # noqa: E402
 
 
 def start_once(tree: Path, scratch: Path, index: int) -> tuple[float, float]:
-    """Seconds from the process start to the main window and to its first frame."""
+    """Seconds from the process start to the main window and to its first frame. ``tree`` is a
+    source tree, or a virtual environment with Knotwork installed (it has ``bin/python``)."""
     log = scratch / f"start-{index}.log"
     home = Path(tempfile.mkdtemp(dir=scratch))                 # own settings, no recovery prompt
     env = dict(os.environ, KNOTWORK_PROFILE=str(log), QT_QPA_PLATFORM="xcb", XDG_DATA_HOME=str(home),
-               XDG_CONFIG_HOME=str(home), PYTHONPATH=str(tree))
+               XDG_CONFIG_HOME=str(home))
+    installed = (tree / "bin" / "python").exists()
+    if installed:
+        python, folder = str(tree / "bin" / "python"), scratch
+    else:
+        python, folder = sys.executable, tree
+        env["PYTHONPATH"] = str(tree)
     launched = time.time()
-    editor = subprocess.Popen([sys.executable, "-m", "app.cli"], cwd=tree, env=env,
+    editor = subprocess.Popen([python, "-m", "app.cli"], cwd=folder, env=env,
                               stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
         lines = wait_for(log, lambda ls: any(r[0] == "render" for r in ls))
@@ -52,11 +64,14 @@ def main() -> None:
     parser.add_argument("--runs", type=int, default=7, help="starts per tree (default 7)")
     parser.add_argument("--against", action="append", default=[], metavar="DIR",
                         help="another source tree to start in turn with this one")
+    parser.add_argument("--installed", action="append", default=[], metavar="VENV",
+                        help="a virtual environment with Knotwork installed (pip install .)")
     args = parser.parse_args()
     trees = [ROOT] + [Path(t).resolve() for t in args.against]
     for tree in trees:
         for package in ("app", "core"):
             compileall.compile_dir(str(tree / package), quiet=1)
+    trees += [Path(v).absolute() for v in args.installed]       # a venv's python is a link: not resolved
     server = ensure_display()
     print("bench_startup, load before: " + subprocess.check_output(["uptime"], text=True).strip())
     results: dict[Path, list[tuple[float, float]]] = {tree: [] for tree in trees}

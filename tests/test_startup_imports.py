@@ -59,7 +59,8 @@ app = application()
 window = build_editor(None)
 frames = []
 window.plotter.ren_win.AddObserver("EndEvent", lambda *a: frames.append(
-    ("pyqtgraph" in sys.modules, is_loaded("scipy.sparse"), window.basis_later.built)))
+    ("pyqtgraph" in sys.modules, is_loaded("scipy.sparse"), "jsonschema" in sys.modules,
+     window.basis_later.built)))
 while not frames:
     app.processEvents()
 size = window.plotter.size()
@@ -76,8 +77,9 @@ window.close()
 
 def test_the_first_frame_comes_before_pyqtgraph_and_scipy_sparse_and_the_plots_follow(tmp_path) -> None:
     """Start-up (issue 26): the first frame of the 3-D view is drawn before pyqtgraph is imported
-    (the basis, curvature and 2-D basis plots are built on the next turn of the loop) and
-    before scipy.sparse is loaded (the small design's samplers combine the local basis values);
+    (the basis, curvature and 2-D basis plots are built on the next turn of the loop), before
+    scipy.sparse is loaded (the small design's samplers combine the local basis values) and
+    before jsonschema is (the default example's bytes are as shipped: ``load_shipped``);
     the plots are built after it, the basis plot with the design's seven functions, and the view
     keeps its size when they arrive (their docks' stand-ins are as large as they are)."""
     import os
@@ -86,7 +88,7 @@ def test_the_first_frame_comes_before_pyqtgraph_and_scipy_sparse_and_the_plots_f
     out = subprocess.run([sys.executable, "-c", FIRST_FRAME], cwd=ROOT, capture_output=True, text=True,
                          env=env, timeout=120)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.split() == ["False", "False", "False", "True", "True", "True", "7"], out.stderr
+    assert out.stdout.split() == ["False", "False", "False", "False", "True", "True", "True", "7"], out.stderr
 
 
 EDITOR_THREADS = """

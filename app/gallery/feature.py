@@ -8,7 +8,7 @@ from typing import Callable
 
 from PyQt6.QtCore import Qt
 
-from core.design.io import load_design
+from core.design.io import load_shipped
 from core.design.seed_examples import BASIS_ROW
 
 from app.actions import ActionSpec
@@ -49,7 +49,7 @@ class Examples:
         return gallery
 
     def open_example(self, path: Path) -> bool:
-        if not self.files.new(load_design(path)):
+        if not self.files.new(load_shipped(path)):
             return False
         doc = self.ctx.doc
         if path.name in EXAMPLE_POINTS and doc.ids():

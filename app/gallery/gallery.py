@@ -17,7 +17,7 @@ from PyQt6.QtGui import QColor, QIcon, QPixmap
 from PyQt6.QtWidgets import (QDialog, QDialogButtonBox, QLabel, QListView, QListWidget, QListWidgetItem,
                              QStyle, QVBoxLayout, QWidget)
 
-from core.design.io import load_design
+from core.design.io import load_shipped
 from core.design.resources import resource
 
 THUMBNAIL_SIZE = (240, 180)
@@ -44,7 +44,7 @@ def gallery_entries(folder: Path | None = None) -> list[GalleryEntry]:
     folder = folder if folder is not None else resource("examples")
     entries = []
     for path in sorted(folder.glob("*.json")):
-        description = load_design(path).description
+        description = load_shipped(path).description
         match = SEED_PATTERN.search(description)
         entries.append(GalleryEntry(path, path.stem.replace("-", " "), description,
                                     match.group(1) if match else ""))
@@ -65,7 +65,7 @@ def thumbnail(path: Path, cache: Path, size: tuple[int, int] = THUMBNAIL_SIZE) -
 
         cache.mkdir(parents=True, exist_ok=True)
         partial = target.with_suffix(".part.png")      # a failed render leaves no thumbnail behind
-        render_design(load_design(path), partial, size=size)
+        render_design(load_shipped(path), partial, size=size)
         partial.replace(target)
     return target
 

@@ -11,7 +11,7 @@ from core.construct.conics import circle, quarter_cylinder
 from core.geometry.curve import BSplineCurve
 from .model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 from core.construct.fitting import interpolate
-from .io import save_design
+from .io import save_design, write_shipped_digests
 from .seed_examples import SEED_EXAMPLES
 from core.geometry.surface import BSplineSurface
 
@@ -212,11 +212,12 @@ EXAMPLES = {
 
 
 def main(argv: list[str]) -> int:
-    out = Path(argv[0]) if argv else Path(__file__).resolve().parents[1] / "resources" / "examples"
+    out = Path(argv[0]) if argv else Path(__file__).resolve().parents[2] / "resources" / "examples"
     out.mkdir(parents=True, exist_ok=True)
     for name, build in EXAMPLES.items():
         save_design(build(), out / name, backup=False)
         print(out / name)
+    print(write_shipped_digests(out))
     return 0
 
 

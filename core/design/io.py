@@ -25,6 +25,7 @@ byte-identical.
 """
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
@@ -293,14 +294,17 @@ def _build_objects(data: dict[str, Any], arrays: list[dict[str, Any]]) -> tuple[
     return objects, problems
 
 
-def design_from_dict(data: Any) -> Design:
-    """Validate and build a design from parsed JSON; raises DesignFileError listing problems."""
+def design_from_dict(data: Any, schema: bool = True) -> Design:
+    """Validate and build a design from parsed JSON; raises DesignFileError listing problems.
+    ``schema=False`` leaves out the JSON schema's check (see :func:`load_shipped`); the numbers,
+    names and camera are checked all the same."""
     data = migrate(data)
     count = len(data["objects"]) if isinstance(data.get("objects"), list) else 0
     if count > MAX_OBJECTS:                  # refused before validating each of them
         raise DesignFileError([f"objects: must have at most {MAX_OBJECTS} entries, got {count:,}"])
     arrays, problems = _array_errors(data)
-    problems += schema_errors(data)
+    if schema:
+        problems += schema_errors(data)
     cam = data.get("camera")
     if isinstance(cam, dict) and not any(p.startswith("camera") for p in problems):
         problems += camera_errors(cam)
@@ -350,6 +354,39 @@ def read_design_bytes(path: str | os.PathLike[str], limit: int = MAX_BYTES) -> b
 def load_design(path: str | os.PathLike[str]) -> Design:
     """Read a design file (all or nothing)."""
     return loads(read_design_bytes(path))
+
+
+def load_shipped(path: str | os.PathLike[str]) -> Design:
+    """A design Knotwork ships (its examples). A file whose bytes are as shipped (their SHA-256
+    is in the examples' ``SHA256SUMS``, which ``python -m core.design.examples`` writes with them)
+    is read without the JSON schema's check: jsonschema's import is some 50 ms of the editor's
+    start (issue 26), and the test suite checks every listed file against the published schema.
+    Its numbers, names and camera are checked all the same. Any other file (one edited where it
+    is installed) is read as :func:`load_design` reads it, with the same errors."""
+    raw = read_design_bytes(path)
+    if hashlib.sha256(raw).hexdigest() in shipped_digests(Path(path).parent):
+        return design_from_dict(parse_json(raw), schema=False)
+    return loads(raw)
+
+
+SHIPPED_DIGESTS = "SHA256SUMS"
+
+
+def shipped_digests(folder: Path) -> frozenset[str]:
+    """The digests listed in ``folder``'s ``SHA256SUMS`` (``sha256sum``'s format), none if absent."""
+    try:
+        lines = (folder / SHIPPED_DIGESTS).read_text(encoding="ascii").splitlines()
+    except (OSError, UnicodeDecodeError):
+        return frozenset()
+    return frozenset(line.split()[0] for line in lines if line.strip())
+
+
+def write_shipped_digests(folder: Path) -> Path:
+    """Write ``folder``'s ``SHA256SUMS`` for its ``*.json`` files (``sha256sum -c`` reads it)."""
+    lines = [f"{hashlib.sha256(p.read_bytes()).hexdigest()}  {p.name}\n" for p in sorted(folder.glob("*.json"))]
+    target = folder / SHIPPED_DIGESTS
+    target.write_text("".join(lines), encoding="ascii")
+    return target
 
 
 def validate_file(path: str | os.PathLike[str]) -> list[str]:

@@ -1,8 +1,11 @@
 """The seeds' examples are faithful to the seeds and say what they show (issue 9, part 4)."""
 from __future__ import annotations
 
+import hashlib
 import json
 import re
+from pathlib import Path
+from typing import Any
 
 import jsonschema
 import numpy as np
@@ -10,8 +13,11 @@ import pytest
 from scipy.optimize import minimize_scalar
 
 from core.design.model import Design
-from core.design.examples import EXAMPLES, helix, multiple_points_vs_knots, seed_circle_parametrisation
-from core.design.io import SCHEMA_PATH, DesignFileError, dumps, loads
+from core.design.examples import (DEFAULT_EXAMPLE, EXAMPLES, helix, multiple_points_vs_knots,
+                                  seed_circle_parametrisation)
+from core.design.io import (SCHEMA_PATH, SHIPPED_DIGESTS, DesignFileError, dumps, load_design, load_shipped,
+                            loads, shipped_digests, write_shipped_digests)
+from core.design.resources import resource
 
 SCHEMA = json.loads(SCHEMA_PATH.read_text())
 
@@ -78,3 +84,60 @@ def test_helix_description_states_its_true_deviation() -> None:
 
     measured = max(distance(q) for q in curve.evaluate(np.linspace(*curve.domain, 1201)))
     assert 0.7 * stated <= measured <= 1.05 * stated
+
+
+SHIPPED = sorted(resource("examples").glob("*.json"))
+
+
+def test_every_shipped_file_is_listed_meets_the_published_schema_and_reads_the_same_without_it() -> None:
+    """load_shipped leaves the schema out for the files Knotwork ships, as shipped (issue 26:
+    start-up): this is the check it relies on."""
+    assert len(SHIPPED) >= len(EXAMPLES)
+    listed = (resource("examples") / SHIPPED_DIGESTS).read_text().splitlines()
+    assert sorted(line.split("  ")[1] for line in listed) == [p.name for p in SHIPPED]
+    folder = resource("examples")
+    for path in SHIPPED:
+        assert hashlib.sha256(path.read_bytes()).hexdigest() in shipped_digests(folder), \
+            f"{path.name} changed: run python -m core.design.examples"
+        jsonschema.validate(json.loads(path.read_text()), SCHEMA)
+        assert load_shipped(path) == load_design(path)
+
+
+@pytest.mark.parametrize("change", [
+    lambda d: d.update(objects="none"),                         # a type the numbers' checks do not look at
+    lambda d: d["objects"][0].update(colour="#ff0000"),           # an unknown field
+    lambda d: d["objects"][0].pop("type"),                        # a required field missing
+    lambda d: d["objects"][0].update(name=7),                     # a name that is not a string
+    lambda d: d.update(camera={"position": [0, 0, 1]}),           # a camera without its other fields
+])
+def test_a_shipped_file_edited_where_installed_fails_as_any_file_does(tmp_path: Path, change: Any) -> None:
+    data = json.loads((resource("examples") / DEFAULT_EXAMPLE).read_text())
+    change(data)
+    path = tmp_path / DEFAULT_EXAMPLE
+    path.write_text(json.dumps(data))
+    with pytest.raises(DesignFileError) as checked:
+        load_design(path)
+    (tmp_path / SHIPPED_DIGESTS).write_bytes((resource("examples") / SHIPPED_DIGESTS).read_bytes())
+    with pytest.raises(DesignFileError) as shipped:
+        load_shipped(path)
+    assert shipped.value.errors == checked.value.errors
+
+
+def test_a_listed_file_skips_the_schema_and_an_unlisted_one_does_not(tmp_path: Path, monkeypatch: Any) -> None:
+    """The schema is left out exactly when the bytes are as listed: a copy of the default
+    example beside the list reads without it, the same file with one byte more reads with it."""
+    import core.design.io as io
+
+    calls: list[object] = []
+    monkeypatch.setattr(io, "schema_errors", lambda data: calls.append(data) or [])
+    path = tmp_path / DEFAULT_EXAMPLE
+    raw = (resource("examples") / DEFAULT_EXAMPLE).read_bytes()
+    path.write_bytes(raw)
+    write_shipped_digests(tmp_path)
+    design = load_shipped(path)
+    assert calls == []
+    assert design == load_design(path) and len(calls) == 1
+    calls.clear()
+    path.write_bytes(raw + b"\n")
+    load_shipped(path)
+    assert len(calls) == 1
