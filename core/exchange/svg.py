@@ -17,7 +17,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from xml.sax.saxutils import escape, quoteattr
 
 import numpy as np
 from numpy.typing import NDArray
@@ -38,6 +37,20 @@ PATH_LETTER = {1: "L", 2: "Q", 3: "C"}
 NOISE = 1e-12
 PAGE_MM = (160.0, 247.0)
 BOX_SAMPLES_PER_SPAN = 256
+
+
+def escape(text: str) -> str:
+    """``text`` as XML character data (``&``, ``<``, ``>`` escaped). Not ``xml.sax.saxutils``:
+    it imports ``urllib.request`` (http, ssl, email), some 20 ms of the editor's start."""
+    return text.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")
+
+
+def quoteattr(text: str) -> str:
+    """``text`` as a double-quoted XML attribute value, as ``xml.sax.saxutils.quoteattr`` writes
+    it (white space kept as character references)."""
+    body = escape(text).replace('"', "&quot;")
+    return '"' + body.replace("\n", "&#10;").replace("\r", "&#13;").replace("\t", "&#9;") + '"'
+
 
 
 @dataclass(frozen=True)

@@ -140,3 +140,14 @@ def test_control_polygon_and_points_are_optional(tmp_path: Path) -> None:
     pts = np.array([p.split(",") for p in polygon.split()], float)             # type: ignore[union-attr]
     np.testing.assert_array_equal(pts, design.objects[0].curve.control_points[:, :2])
     assert len(full.findall(".//svg:circle", NS)) == 7
+
+
+@pytest.mark.parametrize("text", ["a&b<c>d", 'say "hi", it\'s', "tab\there\nnew line\rreturn", "", "&amp; already"])
+def test_names_are_escaped_as_the_standard_librarys_xml_writer_escapes_them(text: str) -> None:
+    """svg.py escapes by hand (xml.sax.saxutils imports urllib.request: start-up, issue 26); the
+    standard library's escaping is the oracle."""
+    from xml.sax.saxutils import escape as sax_escape, quoteattr as sax_quoteattr
+
+    from core.exchange.svg import escape, quoteattr
+
+    assert escape(text) == sax_escape(text) and quoteattr(text) == sax_quoteattr(text)
