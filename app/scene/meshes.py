@@ -130,6 +130,24 @@ def fit_marks(points: Any, lines: Any | None, shown: int, gap: float | None, mov
         lines.GetProperty().SetLineWidth(width)
 
 
+def round_joins(prop: Any) -> None:
+    """A wide line's samples drawn as spheres of its width, over the line: VTK draws every segment
+    of a wide line (tubes included) as a box of its own, with no join, so a curve of short
+    segments bent a little at every sample looked beaded (a notch or a step every few pixels,
+    seen on llvmpipe and in every screenshot of the seven-point design); the spheres are its
+    round joins. Their colour follows :func:`set_line_color`."""
+    prop.SetVertexVisibility(True)
+    prop.SetPointSize(prop.GetLineWidth())
+    prop.SetRenderPointsAsSpheres(True)
+    prop.SetVertexColor(prop.GetColor())
+
+
+def set_line_color(prop: Any, rgb: tuple[float, float, float]) -> None:
+    """A line's colour, and its joins' (:func:`round_joins`) with it."""
+    prop.SetColor(rgb)
+    prop.SetVertexColor(rgb)
+
+
 def show_vertices(mesh: pv.PolyData, indices: np.ndarray | None) -> None:
     """Draw only the points ``indices`` of a point mesh (None: every point) by its vertex cells;
     the points themselves stay, so picking and in-place updates still see all of them."""

@@ -297,3 +297,30 @@ def test_knot_labels_keep_their_offsets_through_a_drag_and_are_placed_again_afte
     qtbot.waitUntil(lambda: quality.full, timeout=5000)
     window.plotter.render()
     assert placings                                           # placed again for the new shape
+
+
+def test_the_curve_is_a_smooth_band_without_beads_at_its_samples(window) -> None:  # type: ignore[no-untyped-def]
+    """VTK draws each segment of a wide line as a box of its own: the seven-point cubic's 129
+    samples a few pixels apart showed a notch or step at every one (its top edge jumped by 2 px or
+    more in 44 % of the columns). Its samples are its round joins now (meshes.round_joins): the
+    band's edge is smooth, its thickness even, and it is as wide as the line width."""
+    view = window.scene.views[window.doc.selected_id]
+    others = [a for key, a in view.actors.items() if key != "curve" and a.GetVisibility()]
+    others += window.view_control.ground.actors.values()
+    for actor in others:
+        actor.SetVisibility(False)
+    try:
+        mask = coloured(rendered(window), view.obj.display.color, tolerance=70)
+    finally:
+        for actor in others:
+            actor.SetVisibility(True)
+    obj = window.doc.object(window.doc.selected_id)
+    left, right = (screen_pos(window, obj.curve.evaluate([t])[0]).x() for t in (0.1, 0.9))
+    columns = mask[:, left:right]
+    assert columns.any(axis=0).all(), "the band is unbroken"
+    top = columns.argmax(axis=0)
+    jumps = np.abs(np.diff(top, 2)) >= 2
+    assert jumps.mean() < 0.1, f"the band's edge steps in {jumps.mean():.0%} of the columns"
+    flat = np.abs(np.diff(top)) <= 1                      # columns where the curve runs nearly level
+    thickness = columns.sum(axis=0)[1:][flat]
+    assert np.median(thickness) >= 3 and np.percentile(thickness, 95) - np.percentile(thickness, 5) <= 3
