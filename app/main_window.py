@@ -87,7 +87,9 @@ class MainWindow(QMainWindow):
     def _build_context(self) -> EditorContext:
         self.plotter = make_view(self, lighting="three lights")   # VTK's own widget on X11 (issue 26)
         self.plotter.iren.clear_key_event_callbacks()           # no VTK/pyvista single-key actions
-        self.plotter.renderer.SetUseFXAA(True)      # as enable_anti_aliasing("fxaa"), without its throwaway window
+        # FXAA (as enable_anti_aliasing("fxaa"), without its throwaway window) from the second frame:
+        # the first one, which shows the design, comes some 20 ms sooner (its shader is compiled then)
+        self.plotter.renderer.SetUseFXAA(False)
         self.setCentralWidget(self.plotter)
         self.viewport = Viewport(self.plotter)
         self.after_first_frame = AfterFirstFrame(self.plotter.ren_win, self)
@@ -95,8 +97,13 @@ class MainWindow(QMainWindow):
         self.hover_actor, self.hover_mesh = self.viewport.hover_actor, self.viewport.hover_mesh
         self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.scene.pick_actors, self.notify,
                                     self._hover, self.viewport.request_render)
+        self.after_first_frame.call(self._antialias)
         return EditorContext(self.doc, self.undo, self.viewport, self.scene, self.dragger, self.messages,
                              self.settings, self)
+
+    def _antialias(self) -> None:
+        self.dragger.quality.set_fxaa(True)
+        self.viewport.request_render()
 
     def _build_features(self, recovery_folder: Path | None) -> list[Feature]:
         """Each feature from the context, in menu order; a feature that needs another's result

@@ -57,10 +57,11 @@ from app.main import application, build_editor
 from core.lazy import is_loaded
 app = application()
 window = build_editor(None)
-frames = []
+frames, antialiased = [], []
 window.plotter.ren_win.AddObserver("EndEvent", lambda *a: frames.append(
     ("pyqtgraph" in sys.modules, is_loaded("scipy.sparse"), "jsonschema" in sys.modules,
      window.basis_later.built)))
+window.plotter.ren_win.AddObserver("EndEvent", lambda *a: antialiased.append(window.plotter.renderer.GetUseFXAA()))
 while not frames:
     app.processEvents()
 size = window.plotter.size()
@@ -69,8 +70,11 @@ while not (window.basis_later.built and window.overlay_ui.curvature_later.built)
     app.processEvents()
 for _ in range(20):
     app.processEvents()
+deadline = time.time() + 10
+while not any(antialiased) and time.time() < deadline:
+    app.processEvents()
 print(*frames[0], window.basis_later.built, window.overlay_ui.basis_2d_later.built,
-      window.plotter.size() == size, len(window.basis_plot.lines))
+      window.plotter.size() == size, len(window.basis_plot.lines), antialiased[0], antialiased[-1])
 window.close()
 """
 
@@ -79,7 +83,8 @@ def test_the_first_frame_comes_before_pyqtgraph_and_scipy_sparse_and_the_plots_f
     """Start-up (issue 26): the first frame of the 3-D view is drawn before pyqtgraph is imported
     (the basis, curvature and 2-D basis plots are built on the next turn of the loop), before
     scipy.sparse is loaded (the small design's samplers combine the local basis values) and
-    before jsonschema is (the default example's bytes are as shipped: ``load_shipped``);
+    before jsonschema is (the default example's bytes are as shipped: ``load_shipped``), and
+    without FXAA (its shader compiled later), which the still frames after it have;
     the plots are built after it, the basis plot with the design's seven functions, and the view
     keeps its size when they arrive (their docks' stand-ins are as large as they are)."""
     import os
@@ -88,7 +93,8 @@ def test_the_first_frame_comes_before_pyqtgraph_and_scipy_sparse_and_the_plots_f
     out = subprocess.run([sys.executable, "-c", FIRST_FRAME], cwd=ROOT, capture_output=True, text=True,
                          env=env, timeout=120)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.split() == ["False", "False", "False", "False", "True", "True", "True", "7"], out.stderr
+    assert out.stdout.split() == ["False", "False", "False", "False", "True", "True", "True", "7", "False", "True"], \
+        out.stderr
 
 
 EDITOR_THREADS = """

@@ -83,12 +83,15 @@ class Later(Generic[W]):
 
 
 class AfterFirstFrame(QObject):
-    """Makes the waiting widgets on the loop's first turn after the render window's first frame."""
+    """Makes the waiting widgets on the loop's first turn after the render window's first frame,
+    after the calls given to :meth:`call`."""
 
     def __init__(self, render_window: Any, parent: QObject | None = None) -> None:
         super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.waiting: list[Later[Any]] = []
-        self._done = False
+        self.calls: list[Callable[[], Any]] = []
+        self._done = False                  # the first frame is drawn
+        self._ran = False                   # the turn after it has come
         # no reference to the render window is kept: the view's close() must be able to release it
         render_window.AddObserver("EndEvent", self._drawn)
 
@@ -96,7 +99,19 @@ class AfterFirstFrame(QObject):
         self.waiting.append(later)
         return later
 
+    def call(self, callback: Callable[[], Any]) -> None:
+        """Run ``callback()`` on the loop's first turn after the first frame, before the widgets
+        are made (at once if that turn has come)."""
+        if self._ran:
+            callback()
+        else:
+            self.calls.append(callback)
+
     def build_all(self) -> None:
+        self._ran = True
+        for callback in self.calls:
+            callback()
+        self.calls.clear()
         for later in self.waiting:
             if not sip.isdeleted(later.dock):           # a window closed before its first turn
                 later.get()

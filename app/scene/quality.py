@@ -116,6 +116,14 @@ class RenderQuality:
         """True while frames are drawn at full quality."""
         return not self.interacting or self.keep_full
 
+    def set_fxaa(self, on: bool) -> None:
+        """Anti-aliasing (FXAA) for the still frames: at once, or from the next still frame when
+        the user is interacting (the cheap frames go without it)."""
+        if self.interacting and not self.keep_full:
+            self._fxaa_wanted = bool(on)
+        else:
+            self.plotter.renderer.SetUseFXAA(bool(on))
+
     def begin_interaction(self) -> None:
         """A button went down (drag or camera): draw the following frames cheaply."""
         self._restore_timer.stop()

@@ -36,6 +36,7 @@ def window(qtbot, tmp_path: Path) -> Iterator:  # type: ignore[no-untyped-def]
     qtbot.waitUntil(w.isActiveWindow)               # shortcuts and keyboard focus work as for a user
     w.set_view("top")
     w.plotter.render()
+    qtbot.waitUntil(w.plotter.renderer.GetUseFXAA, timeout=5000)   # the turn after the first frame has come
     yield w
     w.undo.setClean()
 

@@ -63,6 +63,19 @@ def test_full_quality_can_be_kept_during_interaction(window, qtbot) -> None:  # 
     assert window.plotter.renderer.GetUseFXAA()
 
 
+def test_anti_aliasing_asked_for_during_an_interaction_comes_with_the_still_frame(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """The editor's first frame goes without FXAA and asks for it after (set_fxaa): a button
+    already down then must not lose it, nor have it in the cheap frames."""
+    quality, renderer = window.dragger.quality, window.plotter.renderer
+    quality.set_fxaa(False)
+    assert not renderer.GetUseFXAA()
+    quality.begin_interaction()
+    quality.set_fxaa(True)
+    assert not renderer.GetUseFXAA()                                # the cheap frames stay cheap
+    quality.end_interaction(at_once=True)
+    assert renderer.GetUseFXAA()
+
+
 def test_user_without_anti_aliasing_keeps_it_off(window, qtbot) -> None:  # type: ignore[no-untyped-def]
     quality, renderer = window.dragger.quality, window.plotter.renderer
     renderer.SetUseFXAA(False)
