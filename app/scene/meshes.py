@@ -130,16 +130,19 @@ def fit_marks(points: Any, lines: Any | None, shown: int, gap: float | None, mov
         lines.GetProperty().SetLineWidth(width)
 
 
-def round_joins(prop: Any) -> None:
+def round_joins(prop: Any, shaded: bool = True) -> None:
     """A wide line's samples drawn as spheres of its width, over the line: VTK draws every segment
     of a wide line (tubes included) as a box of its own, with no join, so a curve of short
     segments bent a little at every sample looked beaded (a notch or a step every few pixels,
     seen on llvmpipe and in every screenshot of the seven-point design); the spheres are its
-    round joins. Their colour follows :func:`set_line_color`."""
+    round joins. A line drawn flat (not as a tube, ``shaded=False``) is drawn unlit, so that its
+    joins are flat discs of its colour. Their colour follows :func:`set_line_color`."""
     prop.SetVertexVisibility(True)
     prop.SetPointSize(prop.GetLineWidth())
     prop.SetRenderPointsAsSpheres(True)
     prop.SetVertexColor(prop.GetColor())
+    if not shaded:
+        prop.SetLighting(False)
 
 
 def set_line_color(prop: Any, rgb: tuple[float, float, float]) -> None:

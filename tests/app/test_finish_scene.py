@@ -8,6 +8,7 @@ import pytest
 import pyvista as pv
 
 from core.geometry.points import pad3
+from core.design.io import load_design
 from tests.app.conftest import EXAMPLES, save_grab, screen_pos
 
 
@@ -299,28 +300,59 @@ def test_knot_labels_keep_their_offsets_through_a_drag_and_are_placed_again_afte
     assert placings                                           # placed again for the new shape
 
 
+def alone(window, keep: list) -> np.ndarray:  # type: ignore[no-untyped-def]
+    """The view rendered with only the actors ``keep`` of the renderer visible."""
+    actors = window.plotter.renderer.GetActors()
+    hidden = [a for a in (actors.GetItemAsObject(i) for i in range(actors.GetNumberOfItems()))
+              if a.GetVisibility() and a not in keep]
+    for actor in hidden:
+        actor.SetVisibility(False)
+    try:
+        return rendered(window)
+    finally:
+        for actor in hidden:
+            actor.SetVisibility(True)
+
+
+def band_steps(mask: np.ndarray, left: int, right: int) -> tuple[float, np.ndarray]:
+    """Of a band of pixels between the columns ``left`` and ``right``, where it runs nearly level
+    (its top edge within 2 px over three columns): the share of columns where that edge bends by
+    2 px or more (a notch or a bead; a smooth edge bends by a pixel at most), and its thickness."""
+    columns = mask[:, left:right]
+    assert columns.any(axis=0).all(), "the band is unbroken"
+    top = columns.argmax(axis=0).astype(int)
+    level = np.abs(top[2:] - top[:-2]) <= 2
+    assert level.sum() >= 20, "the band runs level somewhere"
+    bends = np.abs(np.diff(top, 2))
+    return float((bends[level] >= 2).mean()), columns.sum(axis=0)[1:-1][level]
+
+
 def test_the_curve_is_a_smooth_band_without_beads_at_its_samples(window) -> None:  # type: ignore[no-untyped-def]
     """VTK draws each segment of a wide line as a box of its own: the seven-point cubic's 129
     samples a few pixels apart showed a notch or step at every one (its top edge jumped by 2 px or
     more in 44 % of the columns). Its samples are its round joins now (meshes.round_joins): the
     band's edge is smooth, its thickness even, and it is as wide as the line width."""
     view = window.scene.views[window.doc.selected_id]
-    others = [a for key, a in view.actors.items() if key != "curve" and a.GetVisibility()]
-    others += window.view_control.ground.actors.values()
-    for actor in others:
-        actor.SetVisibility(False)
-    try:
-        mask = coloured(rendered(window), view.obj.display.color, tolerance=70)
-    finally:
-        for actor in others:
-            actor.SetVisibility(True)
-    obj = window.doc.object(window.doc.selected_id)
-    left, right = (screen_pos(window, obj.curve.evaluate([t])[0]).x() for t in (0.1, 0.9))
-    columns = mask[:, left:right]
-    assert columns.any(axis=0).all(), "the band is unbroken"
-    top = columns.argmax(axis=0)
-    jumps = np.abs(np.diff(top, 2)) >= 2
-    assert jumps.mean() < 0.1, f"the band's edge steps in {jumps.mean():.0%} of the columns"
-    flat = np.abs(np.diff(top)) <= 1                      # columns where the curve runs nearly level
-    thickness = columns.sum(axis=0)[1:][flat]
+    mask = coloured(alone(window, [view.actors["curve"]]), view.obj.display.color, tolerance=70)
+    left, right = (screen_pos(window, view.obj.curve.evaluate([t])[0]).x() for t in (0.1, 0.9))
+    steps, thickness = band_steps(mask, left, right)
+    assert steps < 0.1, f"the band's edge steps in {steps:.0%} of the columns"
     assert np.median(thickness) >= 3 and np.percentile(thickness, 95) - np.percentile(thickness, 5) <= 3
+
+
+def test_the_rational_views_curved_lines_have_round_joins_too(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """The rational view's image of the curve (C(t) in its plane, 2 px) showed the same boxes: on
+    the weight-five example their corners poked out as red dots all along the grey curve, the
+    line 5 px thick where it ran level. With round joins it is as thick as it is wide."""
+    from app.scene.overlays.rational_view import IMAGE_COLOR
+
+    window.load_design(load_design(EXAMPLES / "weight-five.json"))
+    window.set_view("top")
+    window.overlay_ui.show("rational_view")
+    overlay = window.overlay_ui.overlays.rational_view
+    qtbot.waitUntil(lambda: "image" in overlay.actors, timeout=5000)
+    curve = window.doc.object(window.doc.selected_id).curve
+    mask = coloured(alone(window, [overlay.actors["image"]]), IMAGE_COLOR, tolerance=70)
+    left, right = (screen_pos(window, curve.evaluate([t])[0]).x() for t in (0.1, 0.9))
+    _, thickness = band_steps(mask, left, right)
+    assert 2 <= np.median(thickness) <= 3, f"the line is {np.median(thickness)} px thick where it runs level"
