@@ -2,9 +2,9 @@
 
 The same code draws the editor's view and the headless ``knotwork render`` images.
 """
-from .deferred_imports import defer_matplotlib
+from .deferred_imports import defer_imports
 
-defer_matplotlib()                 # before pyvista is imported (issue 26: start-up)
+defer_imports()                    # before pyvista is imported (issue 26: start-up)
 
 from .scene import Scene  # noqa: E402
 from .views import VIEWS, apply_view  # noqa: E402

@@ -2,8 +2,10 @@
 is imported, for a colour cycle and a chart canvas it uses only inside functions the editor never
 calls; pyplot and the canvas with their figure, axes, text and font modules are about 0.4-0.5 s of
 the editor's start on this shared machine (``python -X importtime -c "import app.main_window"``).
+It also imports ``pooch``, a downloader (with ``ssl``, ``ftplib``, ``tarfile``: some 18 ms), for
+reading files from URLs, which the editor never asks of it.
 
-``defer_matplotlib()`` puts stand-in modules under those names before pyvista is imported. The
+``defer_imports()`` puts stand-in modules under those names before pyvista is imported. The
 first attribute read from a stand-in removes every stand-in and imports the real module, and the
 stand-in answers from it from then on, so code that does use pyplot sees no difference but the
 moment it is loaded. ``FigureCanvasAgg`` (which pyvista binds by name at import and only calls)
@@ -20,6 +22,7 @@ from typing import Any, Callable
 DEFERRED: dict[str, tuple[str, ...]] = {
     "matplotlib.pyplot": (),
     "matplotlib.backends.backend_agg": ("FigureCanvasAgg",),
+    "pooch": (),
 }
 
 
@@ -52,11 +55,13 @@ def _forward(module: str, name: str) -> Callable[..., Any]:
     return call
 
 
-def defer_matplotlib() -> None:
-    """Put the stand-ins in place, unless matplotlib's plotting modules are loaded already."""
-    if any(name in sys.modules for name in DEFERRED):
-        return
+def defer_imports() -> None:
+    """Put the stand-ins in place: matplotlib's two unless either is loaded already (pyplot
+    imports the canvas), pooch's unless it is."""
+    matplotlib_loaded = any(name in sys.modules for name in DEFERRED if name.startswith("matplotlib"))
     for name, forwarded in DEFERRED.items():
+        if name in sys.modules or (matplotlib_loaded and name.startswith("matplotlib")):
+            continue
         module = DeferredModule(name)
         for attribute in forwarded:
             setattr(module, attribute, _forward(name, attribute))

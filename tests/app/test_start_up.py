@@ -35,3 +35,14 @@ def test_the_deferred_pyplot_is_the_real_one_at_first_use() -> None:
               "print(type(cycle).__name__, plt.figure.__module__, cmap.name, type(canvas).__name__, "
               "sys.modules['matplotlib.pyplot'].__file__.endswith('pyplot.py'))")
     assert out == "Cycler matplotlib.pyplot coolwarm FigureCanvasAgg True"
+
+
+def test_importing_the_window_does_not_load_pooch_and_pyvista_can_still_use_it() -> None:
+    """pyvista imports the downloader pooch for files read from URLs (start-up: some 18 ms with
+    ssl and ftplib); the editor puts it off, and pyvista's own call finds the real module."""
+    out = run("import sys, app.main_window\n"
+              "loaded = [m for m in ('pooch.core', 'ssl', 'ftplib') if m in sys.modules]\n"
+              "from pyvista.core.utilities import reader_registry\n"
+              "retrieve = reader_registry.pooch.retrieve\n"
+              "print(loaded, retrieve.__module__, sys.modules['pooch'].__file__.endswith('__init__.py'))")
+    assert out == "[] pooch.core True"
