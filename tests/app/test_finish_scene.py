@@ -10,6 +10,7 @@ import pyvista as pv
 from core.geometry.points import pad3
 from core.design.io import load_design
 from tests.app.conftest import EXAMPLES, save_grab, screen_pos
+from tests.pixels import band_steps
 
 
 def rendered(window) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -312,19 +313,6 @@ def alone(window, keep: list) -> np.ndarray:  # type: ignore[no-untyped-def]
     finally:
         for actor in hidden:
             actor.SetVisibility(True)
-
-
-def band_steps(mask: np.ndarray, left: int, right: int) -> tuple[float, np.ndarray]:
-    """Of a band of pixels between the columns ``left`` and ``right``, where it runs nearly level
-    (its top edge within 2 px over three columns): the share of columns where that edge bends by
-    2 px or more (a notch or a bead; a smooth edge bends by a pixel at most), and its thickness."""
-    columns = mask[:, left:right]
-    assert columns.any(axis=0).all(), "the band is unbroken"
-    top = columns.argmax(axis=0).astype(int)
-    level = np.abs(top[2:] - top[:-2]) <= 2
-    assert level.sum() >= 20, "the band runs level somewhere"
-    bends = np.abs(np.diff(top, 2))
-    return float((bends[level] >= 2).mean()), columns.sum(axis=0)[1:-1][level]
 
 
 def test_the_curve_is_a_smooth_band_without_beads_at_its_samples(window) -> None:  # type: ignore[no-untyped-def]

@@ -126,6 +126,25 @@ def test_render_without_display_shows_the_curve_colour(tmp_path: Path) -> None:
     assert _colour_fraction(out, "#202020", tol=70) > 0.0002  # and the control points
 
 
+def test_a_rendered_curve_is_a_smooth_band_as_wide_as_in_the_editor(tmp_path: Path) -> None:
+    """A render draws the marks larger than the editor (scale_marks); the curve's round joins
+    must grow with its width, or each sample shows as a dot on the line (and without joins the
+    line was beaded: its edge stepped in most level columns)."""
+    from tests.pixels import band_steps
+
+    out = tmp_path / "seven.png"
+    assert main(["render", str(ROOT / "resources/examples/seven-point-cubic.json"), "-o", str(out),
+                 "--size", "800x500", "--view", "top"]) == 0
+    img = np.asarray(Image.open(out).convert("RGB")).astype(int)
+    blue = np.abs(img - np.array([0x1f, 0x77, 0xb4])).max(axis=2) <= 70
+    columns = np.nonzero(blue.any(axis=0))[0]
+    left, right = columns.min(), columns.max()
+    width = right - left
+    steps, thickness = band_steps(blue, left + width // 8, right - width // 8, gaps=True)   # past the cone
+    assert steps < 0.1, f"the curve's edge steps in {steps:.0%} of its level columns"
+    assert 3 <= np.median(thickness) <= 8
+
+
 def test_render_transparent_background(tmp_path: Path) -> None:
     out = tmp_path / "t.png"
     assert main(["render", str(ROOT / "resources/examples/rational-circle.json"), "-o", str(out),
