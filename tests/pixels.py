@@ -1,7 +1,34 @@
 """Measures of what an image shows, shared by the editor's and the command line's pixel tests."""
 from __future__ import annotations
 
+from typing import Any, Iterable
+
 import numpy as np
+
+
+def rendered(window: Any) -> np.ndarray:
+    """The editor's view as a user sees it, (rows, columns, rgb), row 0 at the top."""
+    window.plotter.render()
+    return np.asarray(window.plotter.screenshot(None, return_img=True))[..., :3].astype(int)
+
+
+def rendered_without(window: Any, actors: Iterable[Any]) -> np.ndarray:
+    """The view rendered with ``actors`` hidden (shown again after)."""
+    actors = list(actors)
+    for actor in actors:
+        actor.SetVisibility(False)
+    try:
+        return rendered(window)
+    finally:
+        for actor in actors:
+            actor.SetVisibility(True)
+
+
+def rendered_alone(window: Any, keep: list[Any]) -> np.ndarray:
+    """The view rendered with only the actors ``keep`` of its renderer visible."""
+    actors = window.plotter.renderer.GetActors()
+    shown = (actors.GetItemAsObject(i) for i in range(actors.GetNumberOfItems()))
+    return rendered_without(window, [a for a in shown if a.GetVisibility() and a not in keep])
 
 
 def band_steps(mask: np.ndarray, left: int, right: int, gaps: bool = False) -> tuple[float, np.ndarray]:

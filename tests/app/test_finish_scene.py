@@ -10,13 +10,7 @@ import pyvista as pv
 from core.geometry.points import pad3
 from core.design.io import load_design
 from tests.app.conftest import EXAMPLES, save_grab, screen_pos
-from tests.pixels import band_steps
-
-
-def rendered(window) -> np.ndarray:  # type: ignore[no-untyped-def]
-    """The view's pixels as a user sees them, (rows, columns, rgb), row 0 at the top."""
-    window.plotter.render()
-    return np.asarray(window.plotter.screenshot(None, return_img=True))[..., :3].astype(int)
+from tests.pixels import band_steps, rendered, rendered_alone, rendered_without
 
 
 def coloured(image: np.ndarray, color: str, tolerance: int = 40) -> np.ndarray:
@@ -48,15 +42,7 @@ def test_reverse_moves_the_direction_cone_to_the_other_end_like_rhinos_dir(windo
 
 def shown_without(window, actors) -> tuple[np.ndarray, np.ndarray]:  # type: ignore[no-untyped-def]
     """The view rendered as it is, and with ``actors`` hidden."""
-    with_them = rendered(window)
-    for actor in actors:
-        actor.SetVisibility(False)
-    try:
-        without = rendered(window)
-    finally:
-        for actor in actors:
-            actor.SetVisibility(True)
-    return with_them, without
+    return rendered(window), rendered_without(window, actors)
 
 
 def display_pixels(window, points: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
@@ -301,27 +287,13 @@ def test_knot_labels_keep_their_offsets_through_a_drag_and_are_placed_again_afte
     assert placings                                           # placed again for the new shape
 
 
-def alone(window, keep: list) -> np.ndarray:  # type: ignore[no-untyped-def]
-    """The view rendered with only the actors ``keep`` of the renderer visible."""
-    actors = window.plotter.renderer.GetActors()
-    hidden = [a for a in (actors.GetItemAsObject(i) for i in range(actors.GetNumberOfItems()))
-              if a.GetVisibility() and a not in keep]
-    for actor in hidden:
-        actor.SetVisibility(False)
-    try:
-        return rendered(window)
-    finally:
-        for actor in hidden:
-            actor.SetVisibility(True)
-
-
 def test_the_curve_is_a_smooth_band_without_beads_at_its_samples(window) -> None:  # type: ignore[no-untyped-def]
     """VTK draws each segment of a wide line as a box of its own: the seven-point cubic's 129
     samples a few pixels apart showed a notch or step at every one (its top edge jumped by 2 px or
     more in 44 % of the columns). Its samples are its round joins now (meshes.round_joins): the
     band's edge is smooth, its thickness even, and it is as wide as the line width."""
     view = window.scene.views[window.doc.selected_id]
-    mask = coloured(alone(window, [view.actors["curve"]]), view.obj.display.color, tolerance=70)
+    mask = coloured(rendered_alone(window, [view.actors["curve"]]), view.obj.display.color, tolerance=70)
     left, right = (screen_pos(window, view.obj.curve.evaluate([t])[0]).x() for t in (0.1, 0.9))
     steps, thickness = band_steps(mask, left, right)
     assert steps < 0.1, f"the band's edge steps in {steps:.0%} of the columns"
@@ -340,7 +312,7 @@ def test_the_rational_views_curved_lines_have_round_joins_too(window, qtbot) -> 
     overlay = window.overlay_ui.overlays.rational_view
     qtbot.waitUntil(lambda: "image" in overlay.actors, timeout=5000)
     curve = window.doc.object(window.doc.selected_id).curve
-    mask = coloured(alone(window, [overlay.actors["image"]]), IMAGE_COLOR, tolerance=70)
+    mask = coloured(rendered_alone(window, [overlay.actors["image"]]), IMAGE_COLOR, tolerance=70)
     left, right = (screen_pos(window, curve.evaluate([t])[0]).x() for t in (0.1, 0.9))
     _, thickness = band_steps(mask, left, right)
     assert 2 <= np.median(thickness) <= 3, f"the line is {np.median(thickness)} px thick where it runs level"

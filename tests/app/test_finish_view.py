@@ -15,12 +15,7 @@ from PyQt6.QtWidgets import QApplication, QLineEdit
 
 from core.design.io import load_design
 from tests.app.conftest import EXAMPLES, save_grab
-
-
-def rendered(window) -> np.ndarray:  # type: ignore[no-untyped-def]
-    """The view's pixels as a user sees them, (rows, columns, rgb), row 0 at the top."""
-    window.plotter.render()
-    return np.asarray(window.plotter.screenshot(None, return_img=True))[..., :3].astype(int)
+from tests.pixels import rendered, rendered_without
 
 
 def colour_by(window, mode: str) -> None:  # type: ignore[no-untyped-def]
@@ -212,17 +207,6 @@ def test_a_large_curve_s_line_runs_unbroken_through_its_knots_during_a_drag(wind
     finally:
         QTest.mouseRelease(window.plotter, Qt.MouseButton.LeftButton, Qt.KeyboardModifier.NoModifier,
                            start + QPoint(0, -60))
-
-
-def rendered_without(window, actors) -> np.ndarray:  # type: ignore[no-untyped-def]
-    """The view rendered with ``actors`` hidden."""
-    for actor in actors:
-        actor.SetVisibility(False)
-    try:
-        return rendered(window)
-    finally:
-        for actor in actors:
-            actor.SetVisibility(True)
 
 
 def display_pixels(window, points: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
