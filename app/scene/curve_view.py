@@ -16,7 +16,7 @@ from core.geometry.sampling import DRAW_CURVE_SAMPLES, DRAW_TUBE_SAMPLES, drawn_
 
 from . import style
 from .direction_marker import DirectionMarker
-from .meshes import fit_marks, hull_mesh, polyline, round_joins, set_line_color, set_polyline, show_vertices
+from .meshes import fit_marks, hull_mesh, polyline, set_polyline, show_vertices
 from .object_view import ObjectView
 from .quality import Detail
 from .screen_detail import (LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, neighbour_gap, polyline_subset,
@@ -64,9 +64,9 @@ class CurveView(ObjectView):
         # the scene renders once per change (document_scene): adding a mesh must not render as well
         add = partial(plotter.add_mesh, render=False)
         self.actors.update({
-            # drawn as shaded tubes with round joins (meshes.round_joins, below); a dense curve
-            # keeps plain lines: its bends between samples are too small to show a gap, and the
-            # tube shader cost a 10^4-sample curve 25 of a 65 ms still frame
+            # drawn as tubes: round joins, no square beads or gaps at bends (llvmpipe's wide lines);
+            # a dense curve keeps plain lines: its bends between samples are too small to show a
+            # gap, and the tube shader cost a 10^4-sample curve 25 of a 65 ms still frame
             "curve": add(self.curve_mesh, color=color, line_width=style.LINE_WIDTH,
                          render_lines_as_tubes=self.sample_count <= TUBE_LINES_UP_TO,
                          pickable=False,
@@ -80,8 +80,6 @@ class CurveView(ObjectView):
             "selected": add(self.selected_mesh, color=style.SELECTED_COLOR, point_size=style.SELECTED_SIZE,
                             render_points_as_spheres=True, pickable=False, reset_camera=False),
         })
-        if self.actors["curve"].GetProperty().GetRenderLinesAsTubes():
-            round_joins(self.actors["curve"].GetProperty())
         self.direction = DirectionMarker(color)
         self.actors["direction"] = self.direction.add_to(plotter)
         self._place_direction(True)
@@ -260,7 +258,7 @@ class CurveView(ObjectView):
         for key in ("curve", "tube", "hull", "direction"):
             actor = self.actors.get(key)
             if actor is not None:
-                set_line_color(actor.GetProperty(), pv.Color(d.color).float_rgb)
+                actor.GetProperty().SetColor(pv.Color(d.color).float_rgb)
         if "hull" in self.actors:
             self.actors["hull"].GetProperty().SetEdgeColor(pv.Color(d.color).float_rgb)
         self.actors["selected"].SetVisibility(bool(self.selected) and d.visible and d.show_points)

@@ -21,9 +21,10 @@ def polyline_cells(count: int, closed: bool = False) -> np.ndarray:
 
 
 def polyline(points: np.ndarray, closed: bool = False) -> pv.PolyData:
-    mesh = pv.PolyData(pad3(points))
-    mesh.lines = polyline_cells(len(points), closed)
-    return mesh
+    """A polyline mesh: its line cell only. (``pv.PolyData(points)`` also makes a vertex cell of
+    every point, which VTK draws as a 5-pixel square: a curve drawn that way had a square bead
+    at every sample, in every screenshot.)"""
+    return pv.PolyData(pad3(points), lines=polyline_cells(len(points), closed))
 
 
 def set_polyline(mesh: pv.PolyData, points: np.ndarray, closed: bool = False) -> None:
@@ -128,27 +129,6 @@ def fit_marks(points: Any, lines: Any | None, shown: int, gap: float | None, mov
     width = fitted_line_width(gap, line_base)
     if lines is not None and width is not None and not moving:
         lines.GetProperty().SetLineWidth(width)
-
-
-def round_joins(prop: Any, shaded: bool = True) -> None:
-    """A wide line's samples drawn as spheres of its width, over the line: VTK draws every segment
-    of a wide line (tubes included) as a box of its own, with no join, so a curve of short
-    segments bent a little at every sample looked beaded (a notch or a step every few pixels,
-    seen on llvmpipe and in every screenshot of the seven-point design); the spheres are its
-    round joins. A line drawn flat (not as a tube, ``shaded=False``) is drawn unlit, so that its
-    joins are flat discs of its colour. Their colour follows :func:`set_line_color`."""
-    prop.SetVertexVisibility(True)
-    prop.SetPointSize(prop.GetLineWidth())
-    prop.SetRenderPointsAsSpheres(True)
-    prop.SetVertexColor(prop.GetColor())
-    if not shaded:
-        prop.SetLighting(False)
-
-
-def set_line_color(prop: Any, rgb: tuple[float, float, float]) -> None:
-    """A line's colour, and its joins' (:func:`round_joins`) with it."""
-    prop.SetColor(rgb)
-    prop.SetVertexColor(rgb)
 
 
 def show_vertices(mesh: pv.PolyData, indices: np.ndarray | None) -> None:

@@ -101,7 +101,7 @@ class RenderQuality:
         self.thin = False                       # lines 1 px and points flat, for heavy scenes
         self._fxaa_wanted = False
         self._oit_wanted = True
-        self._thinned: list[tuple[Any, float, bool, bool]] = []  # (property, line width, spheres, joins)
+        self._thinned: list[tuple[Any, float, bool]] = []        # (property, line width, spheres)
         self._frame_began = 0.0
         self._detail_key: tuple[Any, ...] | None = None       # the camera the views were last told of
         self._restore_timer = QTimer(plotter)                    # dies with the view
@@ -156,10 +156,9 @@ class RenderQuality:
             return
         self.plotter.renderer.SetUseFXAA(self._fxaa_wanted)
         self.plotter.renderer.SetUseOIT(self._oit_wanted)
-        for prop, width, spheres, joins in self._thinned:
+        for prop, width, spheres in self._thinned:
             prop.SetLineWidth(width)
             prop.SetRenderPointsAsSpheres(spheres)
-            prop.SetVertexVisibility(joins)
         self._thinned, self.thin = [], False
         self._tell_views(moving=False)
         self.render()
@@ -186,18 +185,15 @@ class RenderQuality:
             self._thin_out()
 
     def _thin_out(self) -> None:
-        """From the next frame on: every line one pixel wide (without its round joins), every
-        point flat."""
+        """From the next frame on: every line one pixel wide, every point flat."""
         self.thin = True
         actors = self.plotter.renderer.GetActors()
         actors.InitTraversal()
         for _ in range(actors.GetNumberOfItems()):
             prop = actors.GetNextActor().GetProperty()
-            self._thinned.append((prop, prop.GetLineWidth(), bool(prop.GetRenderPointsAsSpheres()),
-                                  bool(prop.GetVertexVisibility())))
+            self._thinned.append((prop, prop.GetLineWidth(), bool(prop.GetRenderPointsAsSpheres())))
             prop.SetLineWidth(1.0)
             prop.SetRenderPointsAsSpheres(False)
-            prop.SetVertexVisibility(False)
 
     def watch_camera(self, style: Any) -> None:
         """Follow the camera gestures of a VTK interactor style (rotate, pan, zoom, spin)."""

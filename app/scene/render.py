@@ -32,18 +32,14 @@ SSAA_FACTOR = 2              # SSAA draws at twice the size and shrinks: marks m
 
 def scale_marks(plotter: object, factor: float) -> None:
     """Point sizes and line widths are in pixels: scale them with the image, so a 1600-pixel
-    render shows the control points as the editor does, not as specks. A line with round joins
-    (:func:`.meshes.round_joins`) grows with the image and its joins with it; other lines grow
-    half as fast (wide lines of many short segments without joins look beaded)."""
+    render shows the control points and lines as the editor does, not as specks and hairlines.
+    (Lines had grown half as fast, against beads that were the vertex cells of their meshes drawn
+    as squares: see :func:`.meshes.polyline`.)"""
     for actor in plotter.actors.values():                    # type: ignore[attr-defined]
         prop = actor.GetProperty() if hasattr(actor, "GetProperty") else None
         if prop is not None and hasattr(prop, "SetPointSize"):
-            if prop.GetVertexVisibility():
-                prop.SetLineWidth(prop.GetLineWidth() * factor)
-                prop.SetPointSize(prop.GetLineWidth())
-            else:
-                prop.SetPointSize(prop.GetPointSize() * factor)
-                prop.SetLineWidth(prop.GetLineWidth() * max(1.0, factor / 2))
+            prop.SetPointSize(prop.GetPointSize() * factor)
+            prop.SetLineWidth(prop.GetLineWidth() * factor)
 
 
 #: a render draws the control points, knot markers and polygon of objects with at most this many

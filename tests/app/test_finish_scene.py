@@ -288,9 +288,9 @@ def test_knot_labels_keep_their_offsets_through_a_drag_and_are_placed_again_afte
 
 
 def test_the_curve_is_a_smooth_band_without_beads_at_its_samples(window) -> None:  # type: ignore[no-untyped-def]
-    """VTK draws each segment of a wide line as a box of its own: the seven-point cubic's 129
-    samples a few pixels apart showed a notch or step at every one (its top edge jumped by 2 px or
-    more in 44 % of the columns). Its samples are its round joins now (meshes.round_joins): the
+    """The curve's mesh had a vertex cell at each of its 129 samples (``pv.PolyData(points)`` makes
+    them), drawn as 5-pixel squares: a bead every few pixels (its top edge jumped by 2 px or more
+    in 18-44 % of the level columns). A polyline is its line cell only now (meshes.polyline): the
     band's edge is smooth, its thickness even, and it is as wide as the line width."""
     view = window.scene.views[window.doc.selected_id]
     mask = coloured(rendered_alone(window, [view.actors["curve"]]), view.obj.display.color, tolerance=70)
@@ -300,10 +300,10 @@ def test_the_curve_is_a_smooth_band_without_beads_at_its_samples(window) -> None
     assert np.median(thickness) >= 3 and np.percentile(thickness, 95) - np.percentile(thickness, 5) <= 3
 
 
-def test_the_rational_views_curved_lines_have_round_joins_too(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    """The rational view's image of the curve (C(t) in its plane, 2 px) showed the same boxes: on
-    the weight-five example their corners poked out as red dots all along the grey curve, the
-    line 5 px thick where it ran level. With round joins it is as thick as it is wide."""
+def test_the_rational_views_curved_lines_have_no_beads_either(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """The rational view's image of the curve (C(t) in its plane, 2 px) had the same squares: on
+    the weight-five example they poked out as red dots all along the grey curve, the line 5 px
+    thick where it ran level. Now it is as thick as it is wide."""
     from app.scene.overlays.rational_view import IMAGE_COLOR
 
     window.load_design(load_design(EXAMPLES / "weight-five.json"))

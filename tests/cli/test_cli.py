@@ -127,9 +127,9 @@ def test_render_without_display_shows_the_curve_colour(tmp_path: Path) -> None:
 
 
 def test_a_rendered_curve_is_a_smooth_band_as_wide_as_in_the_editor(tmp_path: Path) -> None:
-    """A render draws the marks larger than the editor (scale_marks); the curve's round joins
-    must grow with its width, or each sample shows as a dot on the line (and without joins the
-    line was beaded: its edge stepped in most level columns)."""
+    """A render draws the marks larger than the editor (scale_marks): the curve must be a smooth
+    band as wide as in the editor (its samples' vertex cells had drawn a square at each one: the
+    edge stepped in 24-26 % of its level columns), not a hairline."""
     from tests.pixels import band_steps
 
     out = tmp_path / "seven.png"

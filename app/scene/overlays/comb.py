@@ -47,9 +47,7 @@ def comb_mesh(base: np.ndarray, tips: np.ndarray) -> pv.PolyData:
     m = base.shape[0]
     teeth = np.column_stack([np.full(m, 2), np.arange(m), np.arange(m, 2 * m)]).ravel()
     envelope = np.concatenate([[m], np.arange(m, 2 * m)])
-    mesh = pv.PolyData(np.vstack([base, tips]))
-    mesh.lines = np.concatenate([teeth, envelope])
-    return mesh
+    return pv.PolyData(np.vstack([base, tips]), lines=np.concatenate([teeth, envelope]))   # no vertex cells
 
 
 class CurvatureComb(CurveOverlay):

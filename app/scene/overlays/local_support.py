@@ -54,10 +54,9 @@ def polylines_mesh(pieces: list[np.ndarray], closed: bool = False) -> pv.PolyDat
         ids = np.append(ids, start) if closed else ids
         cells.append(np.concatenate([[ids.size], ids]))
         start += len(piece)
-    mesh = pv.PolyData(pad3(np.vstack(pieces)) if pieces else np.zeros((1, 3)))
-    if cells:
-        mesh.lines = np.concatenate(cells)
-    return mesh
+    if not cells:
+        return pv.PolyData(np.zeros((1, 3)))
+    return pv.PolyData(pad3(np.vstack(pieces)), lines=np.concatenate(cells))    # no vertex cells (meshes.polyline)
 
 
 def curve_support(curve: BSplineCurve, index: int) -> tuple[list[tuple[float, float]], list[np.ndarray]]:

@@ -22,7 +22,7 @@ from core.design.model import CurveObject
 from core.geometry.cache import CurveSampler
 from core.geometry.sampling import breakpoint_parameters, span_samples
 
-from app.scene.meshes import round_joins, set_polyline
+from app.scene.meshes import set_polyline
 from app.scene.projection import view_normal
 from .base import CurveOverlay
 from .label_atlas import LabelAtlas
@@ -131,8 +131,6 @@ class RationalViewOverlay(CurveOverlay):
         self._add("lifted", m["lifted"], color=LIFTED_COLOR, line_width=3)
         self._add("polygon", m["polygon"], color=LIFTED_COLOR, line_width=1, style="wireframe")
         self._add("image", m["image"], color=IMAGE_COLOR, line_width=2)
-        for key in ("lifted", "image"):                 # curved wide lines: no beads at the samples
-            round_joins(self.actors[key].GetProperty(), shaded=False)
         self._add("cone", m["cone"], color=LIFTED_COLOR, opacity=CONE_OPACITY)
         self._add("rays", m["rays"], color=RAYS_COLOR, line_width=1)
         window = self.plotter.render_window
