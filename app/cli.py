@@ -14,8 +14,8 @@ from typing import Sequence
 
 import numpy as np
 
-from core.design.model import CurveObject, Design
 from core.design.io import DesignFileError, load_design, validate_file
+from core.design.model import CurveObject, Design
 
 COMMANDS = ("validate", "info", "render", "export", "import")
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
@@ -161,10 +161,9 @@ def cmd_export(args: argparse.Namespace) -> int:
     design = _load(args.file)
     if design is None:
         return EXIT_INVALID
-    from core.exchange import ExchangeError, SvgOptions
-
     from app.exchange.formats import export_design
     from app.scene.render import default_view
+    from core.exchange import ExchangeError, SvgOptions
 
     view = args.view or default_view(design)
     try:
@@ -180,8 +179,8 @@ def cmd_export(args: argparse.Namespace) -> int:
 
 
 def cmd_import(args: argparse.Namespace) -> int:
-    from core.exchange import ExchangeError, import_design
     from core.design.io import save_design
+    from core.exchange import ExchangeError, import_design
 
     out = Path(args.output)
     if out.suffix.lower() != ".json":
@@ -213,7 +212,7 @@ def cmd_import(args: argparse.Namespace) -> int:
 
 
 def open_editor(file: str | None) -> int:
-    from .main import run_editor             # the GUI's imports only when the editor opens
+    from .main import run_editor  # the GUI's imports only when the editor opens
 
     return run_editor(file)
 
@@ -231,7 +230,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_USAGE
         return open_editor(args_list[0] if args_list else None)
     if args_list[0] == "render" and any(a == "--out" or a.startswith("--out=") for a in args_list):
-        from app.scene.batch_render import run_batch        # many designs in one process (issue 26)
+        from app.scene.batch_render import run_batch  # many designs in one process (issue 26)
 
         return run_batch(args_list[1:])
     parser = build_parser()

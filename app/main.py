@@ -77,7 +77,7 @@ def build_editor(file: str | None = None) -> "MainWindow":
 
     sys.excepthook = excepthook
     window = MainWindow()
-    from .profiling import log_frames_if_requested     # KNOTWORK_PROFILE=path: frame timings
+    from .profiling import log_frames_if_requested  # KNOTWORK_PROFILE=path: frame timings
     log_frames_if_requested(window.plotter, window.dragger)
     path = Path(file) if file is not None else EXAMPLES / DEFAULT_EXAMPLE
     problem: list[str] = []

@@ -20,25 +20,21 @@ from core.design.resources import resource
 
 from . import help as help_feature
 from .actions import ActionSpec, ActionTable, Std
+from .clipboard import feature as clipboard_feature
 from .edit import feature as edit_feature
 from .editor import DockSpec, EditorContext, Feature, make_dock
-from .clipboard import feature as clipboard_feature
 from .exchange import feature as exchange_feature
 from .files import feature as files_feature
 from .fit import feature as fit_feature
 from .gallery import feature as gallery_feature
-from .transform import feature as transform_feature
-from .transform import shaping as shaping_feature
-from .view import feature as view_feature
 from .interaction.context_menu import CurveContextMenu
 from .interaction.drag import PointDragger
 from .interaction.view_events import ViewEvents
 from .memory import feature as memory_feature
 from .messages import Messages
-from .modelling import feature as modelling_feature
 from .model.document import Document
+from .modelling import feature as modelling_feature
 from .operations import feature as operations_feature
-from .selection import feature as selection_feature
 from .overlays import feature as overlays_feature
 from .panels.deferred import AfterFirstFrame, Later
 from .panels.properties import PropertiesPanel
@@ -46,6 +42,10 @@ from .panels.status import PointStatus
 from .scene.document_scene import DocumentScene
 from .scene.native_view import make_view
 from .scene.viewport import Viewport
+from .selection import feature as selection_feature
+from .transform import feature as transform_feature
+from .transform import shaping as shaping_feature
+from .view import feature as view_feature
 
 if TYPE_CHECKING:
     from .panels.basis_plot import BasisPlot

@@ -57,8 +57,8 @@ def make_designs(folder: Path, hide_points: bool = False) -> list[Case]:
     the picker's reach of a shown control point drags that point)."""
     from core import BSplineCurve
     from core.construct.conics import flat_grid
-    from core.design.model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
     from core.design.io import load_design, save_design
+    from core.design.model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 
     seven = ROOT / "resources" / "examples" / "seven-point-cubic.json"
     seven_curve = load_design(seven).objects[0].curve           # type: ignore[union-attr]

@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-from core import BSplineCurve, loft, revolve  # noqa: E402
-from tests.core.occt_oracle import occt_curve  # noqa: E402
+from core import BSplineCurve, loft, revolve
+from tests.core.occt_oracle import occt_curve
 
 
 def best(fn, repeat: int = 5) -> float:

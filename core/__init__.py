@@ -7,12 +7,14 @@ Public API::
 See README.md for the conventions (NURBS Book knot vectors with n + p + 1 entries, modes
 open / clamped / closed, right-limit evaluation at interior knots).
 """
-from core.analysis.differential import curvature, frenet_frame, surface_curvatures, torsion
 from core.analysis.arclength import arc_length, parameter_at_length
-from core.geometry.basis import basis_functions
-from core.geometry.bezier import bernstein, bezier_curve, bezier_surface, de_boor, de_casteljau
-from core.geometry.cache import CurveSampler, SurfaceSampler
-from core.geometry.curve import BSplineCurve
+from core.analysis.differential import curvature, frenet_frame, surface_curvatures, torsion
+from core.analysis.hull import Hull, convex_hull, strong_convex_hulls
+from core.construct import coons, extrude, gordon, revolve, ruled, sweep
+from core.construct.conics import circle, circular_arc, ellipse
+from core.construct.cubics import catmull_rom, composite_bezier, cubic_through_four, hermite, natural_cubic
+from core.construct.fitting import approximate, interpolate
+from core.construct.surface_fitting import interpolate_grid, loft
 from core.errors import (
     ControlPointError,
     DegreeError,
@@ -29,55 +31,51 @@ from core.errors import (
     SplineError,
     WeightError,
 )
-from core.construct.conics import circle, circular_arc, ellipse
-from core.construct.cubics import catmull_rom, composite_bezier, cubic_through_four, hermite, natural_cubic
-from core.construct.fitting import approximate, interpolate
-from core.analysis.hull import Hull, convex_hull, strong_convex_hulls
+from core.geometry.basis import basis_functions
+from core.geometry.bezier import bernstein, bezier_curve, bezier_surface, de_boor, de_casteljau
+from core.geometry.cache import CurveSampler, SurfaceSampler
+from core.geometry.curve import BSplineCurve
 from core.geometry.knots import MAX_DEGREE, MODES, generate_knots
+from core.geometry.sampling import breakpoints, sample_parameters
+from core.geometry.surface import BSplineSurface
 from core.ops import (
+    AxisCrossingError,
+    Continuity,
+    CurveNetworkError,
     DegenerateParametersError,
     DegreeReductionError,
+    EdgeContinuity,
+    FrameError,
     IncompatibleCurvesError,
     KnotRemovalError,
+    NoIntersectionError,
     NotAKnotError,
+    OffsetSelfIntersectionError,
+    RailCuspError,
     RepeatedPointError,
+    SelfBlendError,
     ToleranceError,
+    ZeroLengthCurveError,
     bezier_form,
+    blend,
+    closest_point,
+    continuity,
     elevate_degree,
+    extend,
     insert_knot,
+    intersect,
+    join,
+    match,
+    nearest_edges,
+    offset,
     reduce_degree,
     refine_knots,
     remove_knot,
     reparametrize,
     reverse,
     split,
-    to_bezier,
-)
-from core.geometry.sampling import breakpoints, sample_parameters
-from core.geometry.surface import BSplineSurface
-from core.construct.surface_fitting import interpolate_grid, loft
-from core.construct import coons, extrude, gordon, revolve, ruled, sweep
-from core.ops import (
-    AxisCrossingError,
-    Continuity,
-    CurveNetworkError,
-    EdgeContinuity,
-    FrameError,
-    NoIntersectionError,
-    OffsetSelfIntersectionError,
-    RailCuspError,
-    SelfBlendError,
-    ZeroLengthCurveError,
-    blend,
-    closest_point,
-    continuity,
-    extend,
-    intersect,
-    join,
-    match,
-    nearest_edges,
-    offset,
     surface_continuity,
+    to_bezier,
 )
 
 __all__ = [
@@ -103,24 +101,48 @@ __all__ = [
 
 # --- issue 22 (editing like a CAD tool): transforms, point-on drags, edit points, arithmetic,
 # proportional editing, working planes, measuring, snapping
-from core.transforms import (  # noqa: E402
-    TransformError, map_points, mirror, mirror_matrix, radius_scale, rotate, rotation_matrix, scale,
-    scale_matrix, transform, transform_points, translate, translation_matrix,
-)
-from core.edit.point_on import (  # noqa: E402
-    ConstraintError, curve_point_support, move_curve_point, move_curve_points, move_surface_point,
+from core.analysis.measure import MeasureError, angle, curve_piece_length, distance
+from core.arithmetic import ParseError, parse_number
+from core.edit.edit_points import edit_parameters, edit_points, move_edit_point
+from core.edit.point_on import (
+    ConstraintError,
+    curve_point_support,
+    move_curve_point,
+    move_curve_points,
+    move_surface_point,
     surface_point_support,
 )
-from core.edit.edit_points import edit_parameters, edit_points, move_edit_point  # noqa: E402
-from core.arithmetic import ParseError, parse_number  # noqa: E402
-from core.edit.proportional import (  # noqa: E402
-    ProportionalError, net_line, proportional_factors, proportional_offsets, symmetric_partners,
+from core.edit.proportional import (
+    ProportionalError,
+    net_line,
+    proportional_factors,
+    proportional_offsets,
+    symmetric_partners,
 )
-from core.geometry.planes import (  # noqa: E402
-    Plane, PlaneError, best_fit_plane, curve_plane, is_planar, plane_from_points,
+from core.geometry.planes import (
+    Plane,
+    PlaneError,
+    best_fit_plane,
+    curve_plane,
+    is_planar,
+    plane_from_points,
 )
-from core.analysis.measure import MeasureError, angle, curve_piece_length, distance  # noqa: E402
-from core.geometry.snapping import Snap, SnapError, grid_snap, nearest_on_curve, snap  # noqa: E402
+from core.geometry.snapping import Snap, SnapError, grid_snap, nearest_on_curve, snap
+from core.transforms import (
+    TransformError,
+    map_points,
+    mirror,
+    mirror_matrix,
+    radius_scale,
+    rotate,
+    rotation_matrix,
+    scale,
+    scale_matrix,
+    transform,
+    transform_points,
+    translate,
+    translation_matrix,
+)
 
 __all__ += [
     "TransformError", "map_points", "mirror", "mirror_matrix", "radius_scale", "rotate", "rotation_matrix",

@@ -22,7 +22,7 @@ from typing import Any, Iterable, TypeVar
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from core.errors import SplineError, PointIndexError
+from core.errors import PointIndexError, SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
 

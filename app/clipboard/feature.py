@@ -26,14 +26,13 @@ from PyQt6.QtCore import QMimeData
 from PyQt6.QtGui import QClipboard
 from PyQt6.QtWidgets import QApplication
 
+from app.actions import ALWAYS, ActionSpec, Rule, Std
+from app.editor import EditorContext, Feature
+from app.model.commands import AddObject, RemoveObject, ReplaceObject
 from core.construct.fitting import interpolate
 from core.design.model import CurveObject
 from core.edit.curve_edits import insert_point
 from core.errors import SplineError
-
-from app.actions import ALWAYS, ActionSpec, Rule, Std
-from app.editor import EditorContext, Feature
-from app.model.commands import AddObject, RemoveObject, ReplaceObject
 
 from .payload import MIME, ClipboardError, objects_text, parse, points_text
 

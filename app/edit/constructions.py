@@ -9,11 +9,10 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QMessageBox, QWidget
 
-from core import BSplineCurve, SplineError, catmull_rom, cubic_through_four, hermite, natural_cubic
-from core.design.model import CurveObject
-
 from app.model.commands import AddObject
 from app.model.document import Document
+from core import BSplineCurve, SplineError, catmull_rom, cubic_through_four, hermite, natural_cubic
+from core.design.model import CurveObject
 
 #: data points of the constructions when no curve is selected (a gentle wave)
 DEFAULT_POINTS = np.array([[0, 0, 0], [1, 1.5, 0], [2, 0.5, 0], [3, 2, 0], [4, 0, 0], [5, 1, 0]], float)

@@ -8,14 +8,13 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QWidget
 
+from app.messages import Messages
+from app.model.commands import AddObject, ReplaceObject
+from app.model.document import Document
+from app.panels.add_dialog import AddDialog, build_object, offset
 from core.design.model import PALETTE, DesignObject
 from core.edit.curve_edits import remove_point
 from core.errors import SplineError
-
-from app.model.commands import AddObject, ReplaceObject
-from app.model.document import Document
-from app.messages import Messages
-from app.panels.add_dialog import AddDialog, build_object, offset
 
 
 class ObjectEdits:

@@ -12,13 +12,13 @@ from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QApplication, QFileDialog, QMainWindow, QMessageBox, QProgressDialog, QWidget
 
-from core.exchange import ExchangeError, SvgOptions
-
-from app.model.commands import AddObject
-from app.model.document import Document
-from .formats import EXPORT_FILTER, IMPORT_FILTER, export_design, import_design
 from app.files.controller import FileController
 from app.messages import Messages
+from app.model.commands import AddObject
+from app.model.document import Document
+from core.exchange import ExchangeError, SvgOptions
+
+from .formats import EXPORT_FILTER, IMPORT_FILTER, export_design, import_design
 
 
 def ask_export_path(parent: QWidget, folder: str) -> tuple[str, str]:

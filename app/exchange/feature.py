@@ -1,7 +1,7 @@
 """File › Import… and File › Export…: other programs' formats, declared as two actions."""
 from __future__ import annotations
 
-from app.actions import ActionSpec, OBJECTS
+from app.actions import OBJECTS, ActionSpec
 from app.editor import EditorContext, Feature
 from app.files.controller import FileController
 

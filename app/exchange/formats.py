@@ -12,9 +12,8 @@ from pathlib import Path
 from typing import Callable
 
 from core.design.model import Design
-from core.exchange import EXPORT_SUFFIXES, IMPORT_SUFFIXES, ExchangeError, ExportReport, SvgOptions
+from core.exchange import EXPORT_SUFFIXES, IMPORT_SUFFIXES, ExchangeError, ExportReport, SvgOptions, import_design
 from core.exchange import export_design as export_exact
-from core.exchange import import_design
 
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".gltf")
 ALL_EXPORT_SUFFIXES = EXPORT_SUFFIXES + (".pdf",) + MESH_SUFFIXES

@@ -18,16 +18,16 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
-from core.geometry.curve import BSplineCurve
-from core.design.model import Camera, CurveObject, Design
+from app.messages import Messages
+from app.model.document import Document
+from app.panels.number_field import IntSpinBox
 from core.design.examples import SEVEN
 from core.design.io import DesignFileError, ReadOnlyTargetError, load_design, save_design
+from core.design.model import Camera, CurveObject, Design
 from core.design.resources import resource
 from core.errors import SplineError
+from core.geometry.curve import BSplineCurve
 
-from app.model.document import Document
-from app.messages import Messages
-from app.panels.number_field import IntSpinBox
 from .error_names import with_object_names
 
 MAX_RECENT = 8

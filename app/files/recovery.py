@@ -28,8 +28,8 @@ from PyQt6.QtCore import QObject, QStandardPaths, QTimer
 from PyQt6.QtGui import QUndoStack
 
 from core.design.atomic_save import write_atomically
-from core.design.model import Design
 from core.design.io import DesignFileError, load_design, save_design
+from core.design.model import Design
 
 try:
     import fcntl

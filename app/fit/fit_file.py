@@ -13,12 +13,12 @@ from PyQt6.QtCore import QObject, Qt, QThread, pyqtSignal
 from PyQt6.QtGui import QAction, QUndoStack
 from PyQt6.QtWidgets import QFileDialog, QMessageBox, QProgressDialog, QWidget
 
-from core.design.model import CurveObject
-from core.errors import SplineError
-from core.design.point_files import check_point_count, parse_point_lines
-
 from app.model.commands import AddObject
 from app.model.document import Document
+from core.design.model import CurveObject
+from core.design.point_files import check_point_count, parse_point_lines
+from core.errors import SplineError
+
 from .fit_settings import Fit, FitSettings, fit_points
 
 CHUNK_LINES = 2000

@@ -17,14 +17,14 @@ from PyQt6.QtCore import QEvent, QObject, QPointF, Qt
 from PyQt6.QtGui import QAction, QKeyEvent, QMouseEvent, QUndoStack
 from PyQt6.QtWidgets import QDockWidget
 
+from app.model.commands import AddObject
+from app.model.document import Document
+from app.scene.projection import display_ray, ray_plane, view_normal
+from app.scene.sketch import Sketch
 from core.design.model import CurveObject
 from core.errors import SplineError
 
-from app.model.commands import AddObject
-from app.model.document import Document
 from .fit_panel import FitPanel
-from app.scene.projection import display_ray, ray_plane, view_normal
-from app.scene.sketch import Sketch
 from .fit_settings import Fit, FitSettings, fit_points
 
 if TYPE_CHECKING:

@@ -8,12 +8,11 @@ from typing import Callable
 
 from PyQt6.QtCore import Qt
 
-from core.design.io import load_shipped
-from core.design.seed_examples import BASIS_ROW
-
 from app.actions import ActionSpec
 from app.editor import EditorContext, Feature
 from app.files.controller import FileController
+from core.design.io import load_shipped
+from core.design.seed_examples import BASIS_ROW
 
 from .gallery import ExamplesGallery
 

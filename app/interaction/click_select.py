@@ -19,6 +19,7 @@ from typing import Any, Callable
 import numpy as np
 
 from app.model.document import Document
+
 from .object_pick import geometry_samples, inside_rectangle, pick_object
 
 CLICK_PIXELS = 4.0

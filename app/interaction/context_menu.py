@@ -10,7 +10,6 @@ from PyQt6.QtCore import QPoint
 from PyQt6.QtGui import QAction
 from PyQt6.QtWidgets import QMenu
 
-
 from app.model.document import Document
 from app.scene.document_scene import DocumentScene
 from app.scene.projection import world_to_display

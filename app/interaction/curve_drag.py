@@ -17,14 +17,13 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from app.scene.projection import world_to_display
+from app.scene.sketch import Sketch
 from core.design.model import DesignObject
 from core.edit.point_on import curve_point_support, move_curve_point
 from core.errors import SplineError
 from core.geometry.points import pad3
 from core.geometry.sampling import span_samples
-
-from app.scene.projection import world_to_display
-from app.scene.sketch import Sketch
 
 if TYPE_CHECKING:
     from .drag import PointDragger

@@ -21,15 +21,15 @@ from vtkmodules.vtkCommonCore import vtkCommand
 from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera
 from vtkmodules.vtkRenderingCore import vtkPointPicker
 
-from core.design.model import CurveObject, DesignObject, point_of, weight_of, with_weight
-from core.edit.curve_edits import insert_point, nearest_segment
-from core.errors import SplineError
-
 from app.model.commands import ReplaceObject
 from app.model.document import Document
 from app.scene import quick_press_fix
 from app.scene.projection import axis_target, display_ray, ray_plane, view_normal, world_to_display
 from app.scene.quality import RenderQuality
+from core.design.model import CurveObject, DesignObject, point_of, weight_of, with_weight
+from core.edit.curve_edits import insert_point, nearest_segment
+from core.errors import SplineError
+
 from .click_select import ClickSelect
 from .curve_drag import CurveDrag, OnObjectDrag
 from .point_pick import PointPick

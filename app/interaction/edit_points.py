@@ -14,13 +14,12 @@ from typing import TYPE_CHECKING, Callable, cast
 
 import numpy as np
 
+from app.scene.projection import world_to_display
+from app.scene.sketch import Sketch
 from core.design.model import CurveObject
 from core.edit.edit_points import edit_points, move_edit_point
 from core.errors import SplineError
 from core.geometry.points import pad3
-
-from app.scene.projection import world_to_display
-from app.scene.sketch import Sketch
 
 if TYPE_CHECKING:
     from .drag import PointDragger

@@ -14,9 +14,8 @@ from typing import Any
 
 import numpy as np
 
-from core.transforms import rotation_matrix, scale_matrix, translation_matrix
-
 from app.scene.projection import axis_target, display_ray, ray_plane, world_to_display
+from core.transforms import rotation_matrix, scale_matrix, translation_matrix
 
 PICK_PIXELS = 8.0
 #: the rings' radius and the boxes' place on the shaft, as shares of the arrow's length

@@ -11,11 +11,10 @@ from typing import Any, Iterable
 
 import numpy as np
 
+from app.scene.projection import world_to_display
 from core.design.model import DesignObject
 from core.geometry.points import pad3
 from core.geometry.sampling import breakpoint_parameters
-
-from app.scene.projection import world_to_display
 
 PICK_PIXELS = 8.0
 PER_SPAN = 16

@@ -15,14 +15,14 @@ from typing import Any
 
 import numpy as np
 
+from app.model.document import Document
+from app.scene.projection import display_ray, world_to_display
+from app.scene.sketch import Sketch
 from core.design.model import DesignObject
 from core.geometry.planes import Plane, curve_plane
 from core.geometry.points import pad3
 from core.geometry.snapping import Snap, snap
 
-from app.model.document import Document
-from app.scene.projection import display_ray, world_to_display
-from app.scene.sketch import Sketch
 from .rubber_band import snap_step
 
 #: the snap bar's toggles and the core snap kinds each switches on

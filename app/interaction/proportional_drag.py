@@ -15,12 +15,11 @@ from typing import Any, Callable
 
 import numpy as np
 
+from app.scene.projection import view_normal
+from app.scene.sketch import Sketch
 from core.design.model import DesignObject
 from core.edit.proportional import FALLOFFS, proportional_offsets
 from core.errors import SplineError
-
-from app.scene.projection import view_normal
-from app.scene.sketch import Sketch
 
 CIRCLE = "proportional-radius"
 WHEEL_FACTOR = 1.15

@@ -16,9 +16,8 @@ from typing import Any
 
 import numpy as np
 
-from core.edit.point_on import move_surface_point, surface_point_support
-
 from app.scene.projection import display_ray, world_to_display
+from core.edit.point_on import move_surface_point, surface_point_support
 
 from .curve_drag import OnObjectDrag
 from .object_pick import SURFACE_GRID, cells_under, geometry_samples

@@ -12,15 +12,14 @@ from typing import cast
 import numpy as np
 from PyQt6.QtWidgets import QMessageBox
 
-from core.geometry.surface import BSplineSurface
-from core import SplineError, continuity, intersect, join, nearest_edges, surface_continuity
-from core.design.model import CurveObject
-from core.geometry.points import pad3
-from core.ops.surface_continuity import edge_points
-
 from app.editor import EditorContext
 from app.model.commands import AddObject, RemoveObject
 from app.scene.sketch import Sketch
+from core import SplineError, continuity, intersect, join, nearest_edges, surface_continuity
+from core.design.model import CurveObject
+from core.geometry.points import pad3
+from core.geometry.surface import BSplineSurface
+from core.ops.surface_continuity import edge_points
 
 from .commands import _geometries, sources_for
 from .curve_families import end_point, nearest_ends

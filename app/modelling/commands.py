@@ -7,11 +7,10 @@ from __future__ import annotations
 
 from typing import Any, Callable, Sequence, cast
 
-from core import BSplineCurve, BSplineSurface
-from core.design.model import CurveObject, SurfaceObject, with_display
-
 from app.editor import EditorContext
 from app.model.commands import AddObject, ReplaceObject
+from core import BSplineCurve, BSplineSurface
+from core.design.model import CurveObject, SurfaceObject, with_display
 
 from .curve_families import CURVE_FAMILIES, CurveFamily
 from .dialog import Build, ConstructionDialog, Outcome

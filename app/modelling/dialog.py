@@ -14,10 +14,9 @@ from typing import Any, Callable, Sequence
 from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtWidgets import QCheckBox, QDialog, QDialogButtonBox, QFormLayout, QLabel, QWidget
 
+from app.messages import beside_the_view
 from core import SplineError
 from core.design.model import DesignObject
-
-from app.messages import beside_the_view
 
 from .fields import Field, changed_signal, make_widget, read
 from .live_preview import LivePreview

@@ -12,7 +12,6 @@ from PyQt6.QtWidgets import QCheckBox, QComboBox, QLineEdit, QSpinBox, QWidget
 from core import SplineError, parse_number
 
 
-
 class FieldError(SplineError):
     """An option's text is not a value of its kind."""
 

@@ -7,9 +7,8 @@ from __future__ import annotations
 from contextlib import AbstractContextManager
 from typing import Any, Callable, Sequence
 
-from core.design.model import DesignObject
-
 from app.model.document import Document
+from core.design.model import DesignObject
 
 
 class LivePreview:

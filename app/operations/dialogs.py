@@ -13,9 +13,8 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
-from core.geometry.direction import Direction
-
 from app.panels.number_field import IntSpinBox, format_number, parse_number, why_not_a_number
+from core.geometry.direction import Direction
 
 
 class ValueDialog(QDialog):

@@ -18,17 +18,24 @@ from PyQt6.QtCore import QObject
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QMessageBox, QWidget
 
-from core import (SplineError, bezier_form, elevate_degree, insert_knot, reduce_degree, remove_knot, reverse, split,
-                  to_bezier)
-from core.design.model import PALETTE, DesignObject, with_display
-from core.geometry.direction import Direction
-
 from app.messages import beside_the_view
 from app.model.commands import AddObject, RemoveObject, ReplaceObject
 from app.model.document import Document
+from core import (
+    SplineError,
+    bezier_form,
+    elevate_degree,
+    insert_knot,
+    reduce_degree,
+    remove_knot,
+    reverse,
+    split,
+    to_bezier,
+)
+from core.design.model import PALETTE, DesignObject, with_display
+from core.geometry.direction import Direction
 
 from .dialogs import ask_item, ask_knot, ask_number, ask_parameter
-
 
 
 def removable_knots(direction: Direction) -> list[float]:

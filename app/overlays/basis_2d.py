@@ -14,13 +14,12 @@ import pyqtgraph as pg
 from PyQt6.QtCore import QRectF
 from PyQt6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
+from app.model.document import Document
+from app.panels.lazy_redraw import LazyRedraw
 from core.design.model import SurfaceObject
 from core.geometry.sampling import breakpoint_parameters
 from core.geometry.surface import BSplineSurface
 from core.geometry.surface_basis import surface_point_basis
-
-from app.model.document import Document
-from app.panels.lazy_redraw import LazyRedraw
 
 SAMPLES = 100
 KNOT_PEN = pg.mkPen((255, 255, 255, 140), style=pg.QtCore.Qt.PenStyle.DashLine)

@@ -13,10 +13,9 @@ import numpy as np
 from PyQt6.QtCore import Qt
 from PyQt6.QtWidgets import QLabel, QWidget
 
+from app.panels.lazy_redraw import LazyRedraw
 from core.analysis.blending import UNIFORM_CUBIC_MATRIX, UniformCubicSpan, uniform_cubic_span
 from core.design.model import CurveObject
-
-from app.panels.lazy_redraw import LazyRedraw
 
 
 def row_html(values: Any, fmt: str = "{:.4g}") -> str:

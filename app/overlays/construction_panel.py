@@ -7,11 +7,25 @@ from typing import Any
 
 from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtGui import QAction
-from PyQt6.QtWidgets import (QDoubleSpinBox, QFormLayout, QFrame, QHBoxLayout, QLabel, QPushButton, QScrollArea,
-                             QSizePolicy, QSlider, QSpinBox, QToolButton, QVBoxLayout, QWidget)
+from PyQt6.QtWidgets import (
+    QDoubleSpinBox,
+    QFormLayout,
+    QFrame,
+    QHBoxLayout,
+    QLabel,
+    QPushButton,
+    QScrollArea,
+    QSizePolicy,
+    QSlider,
+    QSpinBox,
+    QToolButton,
+    QVBoxLayout,
+    QWidget,
+)
+
+from app.panels.signals import signals_blocked
 
 from .blending_panel import BlendingMatrixView
-from app.panels.signals import signals_blocked
 
 SLIDER_STEPS = 1000      # slider positions over the domain
 PLAY_INTERVAL_MS = 30    # one Play step per timer tick (about 33 frames a second)

@@ -16,14 +16,13 @@ import pyqtgraph as pg
 from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QLabel, QVBoxLayout, QWidget
 
-from core.analysis.differential import curvature, signed_curvature
-from core.analysis.arclength import arc_length
-from core.geometry.curve import BSplineCurve
-from core.design.model import CurveObject
-from core.geometry.sampling import breakpoint_parameters, span_samples
-
 from app.model.document import Document
 from app.panels.lazy_redraw import LazyRedraw
+from core.analysis.arclength import arc_length
+from core.analysis.differential import curvature, signed_curvature
+from core.design.model import CurveObject
+from core.geometry.curve import BSplineCurve
+from core.geometry.sampling import breakpoint_parameters, span_samples
 
 SAMPLE_BUDGET = 8000
 #: the caption's arc length waits until edits pause this long: on a 1000-span curve it costs

@@ -6,9 +6,9 @@ import numpy as np
 from PyQt6.QtWidgets import QComboBox, QDialog, QDialogButtonBox, QFormLayout, QWidget
 
 from core.construct.conics import bezier_patch, closed_torus, cylinder, flat_grid, rational_sphere
-from core.geometry.curve import BSplineCurve
-from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, SurfaceDisplay, SurfaceObject
 from core.design.examples import SEVEN
+from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, SurfaceDisplay, SurfaceObject
+from core.geometry.curve import BSplineCurve
 
 from .number_field import IntSpinBox
 

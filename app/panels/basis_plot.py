@@ -14,11 +14,10 @@ import numpy as np
 import pyqtgraph as pg
 from PyQt6.QtWidgets import QComboBox, QHBoxLayout, QLabel, QVBoxLayout, QWidget
 
-from core.geometry.basis import local_basis
-from core.design.model import DesignObject
-from core.geometry.direction import Direction
-
 from app.model.document import Document
+from core.design.model import DesignObject
+from core.geometry.basis import local_basis
+from core.geometry.direction import Direction
 
 #: polyline vertices of all functions together: the drawing cost stays flat as n grows
 VERTEX_BUDGET = 24_000

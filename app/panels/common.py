@@ -6,12 +6,10 @@ from typing import Any, Callable
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QSizePolicy, QWidget
 
-from core.design.model import DesignObject, with_display
-from core.errors import SplineError
-
 from app.model.commands import ReplaceObject
 from app.model.document import Document
-
+from core.design.model import DesignObject, with_display
+from core.errors import SplineError
 
 #: lines of text the error label keeps room for, shown or not (a refusal is one to three lines)
 ERROR_LINES = 3

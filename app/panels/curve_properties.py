@@ -10,9 +10,9 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QGroupBox, QVBoxLayout, QWidget
 
+from app.model.document import Document
 from core.design.model import CurveObject, DesignObject
 
-from app.model.document import Document
 from .direction_editor import DirectionEditor
 from .number_field import ExactSpinBox, IntSpinBox
 from .object_properties import ObjectProperties

@@ -11,8 +11,8 @@ from __future__ import annotations
 
 from typing import Any, Callable, Generic, TypeVar
 
-from PyQt6.QtCore import QObject, QSize, QTimer
 from PyQt6 import sip
+from PyQt6.QtCore import QObject, QSize, QTimer
 from PyQt6.QtGui import QColor, QPalette
 from PyQt6.QtWidgets import QDockWidget, QWidget
 
@@ -30,10 +30,10 @@ class _StandIn(QWidget):
         self.setPalette(palette)
         self.setAutoFillBackground(True)
 
-    def sizeHint(self) -> QSize:  # noqa: N802  (Qt's name)
+    def sizeHint(self) -> QSize:
         return self._hint
 
-    def minimumSizeHint(self) -> QSize:  # noqa: N802  (Qt's name)
+    def minimumSizeHint(self) -> QSize:
         return self._minimum
 
 

@@ -23,6 +23,9 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
+from app.messages import beside_the_view
+from app.model.commands import ReplaceObject
+from core.design.model import DesignObject
 from core.edit.axis_edits import (
     direction_of,
     insert_knot_along,
@@ -32,19 +35,15 @@ from core.edit.axis_edits import (
     with_knots_along,
     with_mode_along,
 )
-from core.design.model import DesignObject
 from core.errors import SplineError
 from core.geometry.knots import MODES
 
-from app.messages import beside_the_view
-from app.model.commands import ReplaceObject
 from .cell_edit import drop_open_edit
 from .common import Editor
 from .knot_ruler import KnotRuler
-from .signals import signals_blocked
 from .number_field import VALUE_ROLE, ExactNumberDelegate, IntSpinBox, format_number, parse_number, why_not_a_number
 from .points_model import cell_text
-
+from .signals import signals_blocked
 
 #: knot rows the table shows without scrolling (a clamped cubic with three interior knots has 5)
 KNOT_ROWS_SHOWN = 6

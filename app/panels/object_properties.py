@@ -10,9 +10,9 @@ import numpy as np
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QFormLayout, QGroupBox, QVBoxLayout, QWidget
 
+from app.model.document import Document
 from core.design.model import DesignObject
 
-from app.model.document import Document
 from .common import Editor, ErrorLabel, add_display_toggles
 from .points_table import PointsTable
 from .signals import signals_blocked

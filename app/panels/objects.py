@@ -18,10 +18,10 @@ from PyQt6.QtWidgets import (
     QWidget,
 )
 
-from core.design.model import with_display
-
 from app.model.commands import AddObject, RemoveObject, ReplaceObject
 from app.model.document import Document
+from core.design.model import with_display
+
 from .signals import signals_blocked
 
 ID_ROLE = Qt.ItemDataRole.UserRole

@@ -9,6 +9,7 @@ from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QFrame, QLabel, QScrollArea, QStackedWidget, QWidget
 
 from app.model.document import Document
+
 from .curve_properties import CurveProperties
 from .object_properties import ObjectProperties
 from .surface_properties import SurfaceProperties

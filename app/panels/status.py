@@ -11,13 +11,13 @@ from typing import Any
 from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QWidget
 
+from app.messages import ElidedLabel
+from app.model.document import Document
 from core.analysis.arclength import arc_length
 from core.design.model import DesignObject, point_of, weight_of
 from core.errors import SplineError
 from core.geometry.knots import continuity_text, reduced_continuity
 
-from app.messages import ElidedLabel
-from app.model.document import Document
 from .lazy_redraw import LazyRedraw
 
 LENGTH_DELAY_MS = 120

@@ -6,16 +6,14 @@ from __future__ import annotations
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QComboBox, QGridLayout, QGroupBox, QHBoxLayout, QPushButton, QVBoxLayout, QWidget
 
+from app.model.document import Document
 from core.design.model import COLOR_MODES, DesignObject, SurfaceObject
 from core.edit.surface_edits import insert_net_line, remove_net_line
 
-from app.model.document import Document
 from .direction_editor import DirectionEditor
 from .number_field import ExactSpinBox, IntSpinBox
 from .object_properties import ObjectProperties
 from .signals import signals_blocked
-
-
 
 #: what the colour combo shows for each of the file's colour modes
 COLOR_LABELS = {"plain": "Plain colour", "gaussian": "Gaussian curvature K", "mean": "Mean curvature H",

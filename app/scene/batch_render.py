@@ -18,10 +18,10 @@ import os
 import re
 import sys
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence, cast
 
-from core.design.model import Design
 from core.design.limits import drawable_camera
+from core.design.model import Design
 
 from .render import EDITOR_VIEW_PIXELS, SSAA_FACTOR, _prepare_headless, default_view, scale_marks
 
@@ -42,7 +42,7 @@ class BatchRenderer:
         self.plotter.enable_anti_aliasing("ssaa")      # FXAA is not supported by the EGL / OSMesa builds
         self.scene = Scene(self.plotter)
         if transparent:
-            self.plotter.set_background("white")  # type: ignore[arg-type]  # a gradient cannot be transparent
+            cast(Any, self.plotter).set_background("white")   # a gradient cannot be transparent
         self.count = 0
 
     def render(self, design: Design, out: str | os.PathLike[str], view: str | None = None) -> Path:

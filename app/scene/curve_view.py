@@ -8,9 +8,9 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.geometry.cache import CurveSampler
-from core.design.model import CurveObject, tube_radii
 from core.analysis.hull import convex_hull
+from core.design.model import CurveObject, tube_radii
+from core.geometry.cache import CurveSampler
 from core.geometry.points import pad3
 from core.geometry.sampling import DRAW_CURVE_SAMPLES, DRAW_TUBE_SAMPLES, drawn_per_span, span_samples, thinned
 
@@ -19,8 +19,15 @@ from .direction_marker import DirectionMarker
 from .meshes import fit_marks, hull_mesh, polyline, set_polyline, show_vertices
 from .object_view import ObjectView
 from .quality import Detail
-from .screen_detail import (LINES_ABOVE, POINTS_ABOVE, distinct_points, indices_with, neighbour_gap, polyline_subset,
-                            project_dense)
+from .screen_detail import (
+    LINES_ABOVE,
+    POINTS_ABOVE,
+    distinct_points,
+    indices_with,
+    neighbour_gap,
+    polyline_subset,
+    project_dense,
+)
 
 
 def _owned(points: np.ndarray) -> np.ndarray:

@@ -7,14 +7,14 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
-from vtkmodules.vtkCommonMath import vtkMatrix4x4
 from PyQt6.QtCore import QObject, pyqtSignal
-
-from core.design.model import point_of
-from core.design.limits import drawable_camera
-from core.errors import SplineError
+from vtkmodules.vtkCommonMath import vtkMatrix4x4
 
 from app.model.document import Document
+from core.design.limits import drawable_camera
+from core.design.model import point_of
+from core.errors import SplineError
+
 from .preview import PreviewView
 from .render import default_view
 from .scene import Scene

@@ -22,13 +22,13 @@ from __future__ import annotations
 
 import contextlib
 import os
-from typing import Any, Iterator
+from typing import Any, Iterator, cast
 
+from PyQt6.QtGui import QCloseEvent, QGuiApplication
+from PyQt6.QtWidgets import QWidget
 from pyvista import global_theme
 from pyvista.plotting import BasePlotter
 from pyvista.plotting.render_window_interactor import RenderWindowInteractor
-from PyQt6.QtGui import QCloseEvent, QGuiApplication
-from PyQt6.QtWidgets import QWidget
 from vtkmodules.qt.QVTKRenderWindowInteractor import QVTKRenderWindowInteractor
 
 
@@ -63,7 +63,7 @@ class ViewWidget(QVTKRenderWindowInteractor, BasePlotter):
         self.iren = RenderWindowInteractor(self, interactor=render_window.GetInteractor())
         self.iren.interactor.RemoveObservers("MouseMoveEvent")      # as pyvistaqt: no render per move
         self.iren.initialize()
-        self.enable_trackball_style()  # type: ignore[call-arg]  # pyvista's decorator hides self
+        cast(Any, self).enable_trackball_style()   # pyvista's decorator hid self in some releases' stubs
         self._observers: dict[Any, Any] = {}
         self.iren.add_observer("KeyPressEvent", self.key_press_event)
         self.reset_key_events()
@@ -76,7 +76,7 @@ class ViewWidget(QVTKRenderWindowInteractor, BasePlotter):
         self._rendered = True
         BasePlotter.render(self)
 
-    def closeEvent(self, event: QCloseEvent | None) -> None:  # noqa: N802  (Qt's name)
+    def closeEvent(self, event: QCloseEvent | None) -> None:
         self.close()
         if event is not None:
             event.accept()
@@ -122,6 +122,6 @@ def make_view(parent: QWidget, **kwargs: Any) -> Any:
     from .deferred_imports import skip_qt_enum_copies
 
     skip_qt_enum_copies()                        # before pyvistaqt imports qtpy's Qt modules
-    from pyvistaqt import QtInteractor          # imported only where it is used
+    from pyvistaqt import QtInteractor  # imported only where it is used
 
     return QtInteractor(parent, auto_update=False, multi_samples=0, **kwargs)

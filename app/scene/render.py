@@ -4,13 +4,20 @@ from __future__ import annotations
 
 import os
 from pathlib import Path
+from typing import Any, cast
 
 import numpy as np
 
-from core.design.model import Design, with_display
 from core.design.limits import drawable_camera
-from core.geometry.sampling import (DRAW_CURVE_SAMPLES, DRAW_DESIGN_SAMPLES, DRAW_SURFACE_SAMPLES, DRAW_TUBE_SAMPLES,
-                                    drawn_count, drawn_per_span)
+from core.design.model import Design, with_display
+from core.geometry.sampling import (
+    DRAW_CURVE_SAMPLES,
+    DRAW_DESIGN_SAMPLES,
+    DRAW_SURFACE_SAMPLES,
+    DRAW_TUBE_SAMPLES,
+    drawn_count,
+    drawn_per_span,
+)
 
 
 def _prepare_headless() -> None:
@@ -132,7 +139,7 @@ def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, 
         _tell_screen(plotter, scale)
         target = Path(out)
         if transparent:
-            plotter.set_background("white")  # type: ignore[arg-type]  # a gradient cannot be transparent
+            cast(Any, plotter).set_background("white")   # a gradient cannot be transparent; typing varies by release
         plotter.screenshot(str(target), transparent_background=transparent, window_size=list(size))
         return target
     finally:

@@ -9,16 +9,15 @@ import numpy as np
 import pyvista as pv
 
 from core.analysis.differential import surface_curvatures
-from core.geometry.cache import SurfaceSampler
-from core.design.model import SurfaceObject
 from core.analysis.hull import convex_hull
+from core.design.model import SurfaceObject
+from core.geometry.cache import SurfaceSampler
 from core.geometry.sampling import DRAW_SURFACE_SAMPLES, breakpoint_parameters, drawn_per_span, span_samples
 
 from . import style
 from .colour_bar import ColourBarLayout
 from .in_front import keep_in_front, push_back_in_2d
-from .meshes import (grid_lines, grid_normals, hull_mesh, quad_faces, fit_marks, show_vertices,
-                     update_grid_normals)
+from .meshes import fit_marks, grid_lines, grid_normals, hull_mesh, quad_faces, show_vertices, update_grid_normals
 from .object_view import ObjectView
 from .quality import Detail, coarse_indices
 from .screen_detail import POINTS_ABOVE, SURFACE_ABOVE, distinct_points, grid_steps, neighbour_gap, project_dense

@@ -11,11 +11,10 @@ from typing import Any
 import numpy as np
 from PyQt6.QtGui import QUndoStack
 
-from core.design.model import DesignObject, with_display
-from core.transforms import radius_scale, transform, transform_points
-
 from app.model.commands import ReplaceObject
 from app.model.document import Document
+from core.design.model import DesignObject, with_display
+from core.transforms import radius_scale, transform, transform_points
 
 
 def targets(doc: Document) -> tuple[list[int], tuple[Any, ...]]:

@@ -5,10 +5,9 @@ from __future__ import annotations
 from PyQt6.QtCore import Qt
 from PyQt6.QtWidgets import QDockWidget
 
-from core.errors import SplineError
-
 from app.actions import ActionSpec, Rule
 from app.editor import DockSpec, EditorContext, Feature, make_dock
+from core.errors import SplineError
 
 from .apply import apply_matrix, has_targets, selection_centre
 from .panel import MODES, Request, TransformPanel

@@ -16,14 +16,13 @@ from typing import Any
 import numpy as np
 from PyQt6.QtGui import QAction, QActionGroup
 
-from core.design.model import DesignObject
-from core.edit.proportional import FALLOFFS
-
 from app.actions import ALWAYS, ActionSpec
 from app.editor import EditorContext, Feature
 from app.interaction.edit_points import EditPointHandles
 from app.interaction.gumball import Gumball
 from app.interaction.rubber_band import snap_step
+from core.design.model import DesignObject
+from core.edit.proportional import FALLOFFS
 
 from .apply import apply_matrix, has_targets, mapped_object, selection_centre, selection_points, targets
 

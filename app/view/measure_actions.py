@@ -14,12 +14,11 @@ from typing import Any, Callable
 
 import numpy as np
 
-from core.analysis.measure import angle, curve_piece_length, distance
-from core.errors import SplineError
-
 from app.actions import ALWAYS, CURVE, ActionSpec
 from app.editor import EditorContext
 from app.interaction.point_pick import Pick
+from core.analysis.measure import angle, curve_piece_length, distance
+from core.errors import SplineError
 
 ORDINALS = ("first", "second", "third")
 

@@ -7,12 +7,11 @@ from typing import Callable
 import numpy as np
 from PyQt6.QtGui import QAction, QActionGroup
 
-from core.geometry.planes import Plane, PlaneError, plane_from_points
-
 from app.actions import ALWAYS, ActionSpec
 from app.editor import EditorContext
 from app.interaction.placement import SNAP_KINDS, Placement
 from app.scene.projection import view_normal
+from core.geometry.planes import Plane, PlaneError, plane_from_points
 
 SNAP_TIPS = {"Grid": "Snap dragged points to the grid", "Points": "Snap to other objects' control points",
              "Ends": "Snap to curve ends", "Midpoints": "Snap to curve midpoints (by arc length)",

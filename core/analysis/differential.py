@@ -9,10 +9,11 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .arclength import arc_length as arc_length  # re-exported: it lived here first
 from core.geometry.curve import BSplineCurve
-from .singular import blended_curvatures, row_scale
 from core.geometry.surface import BSplineSurface
+
+from .arclength import arc_length as arc_length  # re-exported: it lived here first
+from .singular import blended_curvatures, row_scale
 
 FloatArray = NDArray[np.float64]
 

@@ -46,7 +46,7 @@ class Hull:
         if rank == 1:
             lo, hi = verts.min(), verts.max()
             return inside & (local[:, 0] >= lo - eps) & (local[:, 0] <= hi + eps)
-        from scipy.spatial import ConvexHull        # imported when first needed: see convex_hull
+        from scipy.spatial import ConvexHull  # imported when first needed: see convex_hull
 
         hull = ConvexHull(verts)
         signed = local[:, :rank] @ hull.equations[:, :-1].T + hull.equations[:, -1]

@@ -7,6 +7,7 @@ from numpy.typing import ArrayLike
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.points import pad3
+
 from .arclength import length_between
 
 

@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
-from core.geometry.curve import BSplineCurve
 from core.errors import ControlPointError, ParameterError
+from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
 
 SQRT_HALF = float(np.sqrt(0.5))

@@ -14,18 +14,19 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from core.errors import ControlPointError, PointCountError, SplineError
 from core.geometry.basis import basis_functions
 from core.geometry.bezier import bernstein
 from core.geometry.curve import BSplineCurve
-from core.errors import ControlPointError, PointCountError, SplineError
-from .fitting import solve_collocation, check_data, data_parameters
 from core.geometry.knots import check_degree
 from core.geometry.validation import check_points
+
+from .fitting import check_data, data_parameters, solve_collocation
 
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 CATMULL_ROM_ENDS = ("interior", "duplicate", "reflected")

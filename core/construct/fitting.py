@@ -12,20 +12,20 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from core.errors import PointCountError, SplineError
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
-from core.errors import PointCountError, SplineError
 from core.geometry.knots import check_degree
+from core.geometry.validation import check_points
 from core.ops.errors import DegenerateParametersError, RepeatedPointError
 from core.ops.insertion import periodic_knot_vector
 from core.ops.maps import user_basis
-from core.geometry.validation import check_points
 
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 PARAMETERIZATIONS = ("uniform", "chord_length", "centripetal")
@@ -89,7 +89,7 @@ def averaged_knots(u: FloatArray, degree: int, count: int) -> FloatArray:
 def solve_collocation(matrix: sp.spmatrix, rhs: FloatArray) -> FloatArray:
     """Solve a square B-spline system: banded LAPACK (gbsv) when the band is narrow, as it is
     for interpolation and normal equations, sparse LU otherwise (periodic systems)."""
-    import scipy.linalg as sla                  # the solvers are loaded with the first fit, not at start-up
+    import scipy.linalg as sla  # the solvers are loaded with the first fit, not at start-up
     import scipy.sparse.linalg as spla
 
     coo = sp.coo_matrix(matrix)

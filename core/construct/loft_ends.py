@@ -27,7 +27,7 @@ from .fitting import averaged_knots, solve_collocation
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 ENDS = ("start", "end")

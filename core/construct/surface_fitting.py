@@ -10,24 +10,24 @@ from typing import TYPE_CHECKING, Literal, overload
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from core.errors import PointCountError, SplineError
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
-
-from core.errors import PointCountError, SplineError
 from core.geometry.direction import Direction
-from core.ops.insertion import periodic_knot_vector
-from core.ops.maps import user_basis
-from .loft_ends import EndConditionError, end_direction, interpolate_with_ends, row_derivatives
-from .fitting import solve_collocation, averaged_knots, data_parameters
 from core.geometry.knots import check_degree
-from core.ops.errors import DegenerateParametersError
 from core.geometry.surface import BSplineSurface, _pair
 from core.geometry.validation import check_points
+from core.ops.errors import DegenerateParametersError
+from core.ops.insertion import periodic_knot_vector
+from core.ops.maps import user_basis
+
+from .fitting import averaged_knots, data_parameters, solve_collocation
+from .loft_ends import EndConditionError, end_direction, interpolate_with_ends, row_derivatives
 
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 

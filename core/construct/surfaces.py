@@ -13,9 +13,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from core.errors import ControlPointError, ParameterError
 from core.geometry.curve import BSplineCurve
+from core.geometry.sampling import span_samples
 from core.geometry.surface import BSplineSurface
 from core.ops.errors import AxisCrossingError
-from core.geometry.sampling import span_samples
+
 from .compatible import as_3d, check_curve, make_compatible
 
 FloatArray = NDArray[np.float64]

@@ -26,6 +26,7 @@ from core.ops.degree import elevate_degree
 from core.ops.errors import CurveNetworkError
 from core.ops.insertion import refine_knots
 from core.ops.intersection import intersect_curves
+
 from .compatible import KNOT_MERGE, as_3d, check_curve, make_compatible
 from .network_weights import coons_factors, from_homogeneous, gordon_factors, homogeneous, scaled, weight_at
 from .surface_fitting import interpolate_along, loft

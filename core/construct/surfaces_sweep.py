@@ -22,6 +22,7 @@ from core.geometry.curve import BSplineCurve
 from core.geometry.sampling import breakpoint_parameters, span_samples
 from core.geometry.surface import BSplineSurface
 from core.ops.errors import FrameError, RailCuspError, ToleranceError
+
 from .compatible import as_3d, check_curve
 from .surface_fitting import loft
 

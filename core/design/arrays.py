@@ -18,8 +18,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from .limits import MAX_COORDINATE, MAX_KNOT, MAX_WEIGHT, MIN_WEIGHT
 from .json_text import shown
+from .limits import MAX_COORDINATE, MAX_KNOT, MAX_WEIGHT, MIN_WEIGHT
 
 NUMBER_TYPES = frozenset({int, float})
 FloatArray = NDArray[np.float64]

@@ -8,12 +8,13 @@ from pathlib import Path
 import numpy as np
 
 from core.construct.conics import circle, quarter_cylinder
-from core.geometry.curve import BSplineCurve
-from .model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 from core.construct.fitting import interpolate
-from .io import save_design, write_shipped_digests
-from .seed_examples import SEED_EXAMPLES
+from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
+
+from .io import save_design, write_shipped_digests
+from .model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
+from .seed_examples import SEED_EXAMPLES
 
 SEVEN = np.array([[0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 2, 0], [4, -1, 0], [5, 2, 0], [6, 0, 0]], float)
 DEFAULT_EXAMPLE = "seven-point-cubic.json"

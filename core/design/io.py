@@ -36,8 +36,14 @@ from typing import Any, Callable
 
 import numpy as np
 
-from .atomic_save import write_atomically
+from core.errors import DesignFileError, DesignSaveError, RadiusError, ReadOnlyTargetError, SplineError
 from core.geometry.curve import BSplineCurve
+from core.geometry.surface import BSplineSurface
+
+from .arrays import object_arrays
+from .atomic_save import write_atomically
+from .json_text import cut, parse_json, shown
+from .limits import MAX_COORDINATE, MAX_OBJECTS, camera_errors, object_limit_errors
 from .model import (
     Camera,
     CurveDisplay,
@@ -48,12 +54,7 @@ from .model import (
     SurfaceDisplay,
     SurfaceObject,
 )
-from .arrays import object_arrays
-from .limits import MAX_COORDINATE, MAX_OBJECTS, camera_errors, object_limit_errors
 from .schema import MAX_ERRORS, SCHEMA_PATH, path_text, schema_errors, sorted_errors
-from core.errors import DesignFileError, DesignSaveError, RadiusError, ReadOnlyTargetError, SplineError
-from .json_text import cut, parse_json, shown
-from core.geometry.surface import BSplineSurface
 
 __all__ = ["DesignFileError", "DesignSaveError", "ReadOnlyTargetError", "SCHEMA_PATH", "MAX_ERRORS",
            "design_to_dict", "dumps", "save_design", "saveable", "parse_json", "loads", "load_design",

@@ -29,8 +29,9 @@ from typing import Any
 
 import numpy as np
 
-from .model import CurveObject, DesignObject
 from core.geometry.direction import Direction
+
+from .model import CurveObject, DesignObject
 
 MAX_COORDINATE = 1e40
 MAX_KNOT = 1e15

@@ -5,11 +5,12 @@ from __future__ import annotations
 import numpy as np
 
 from core.construct.cubics import catmull_rom, composite_bezier, cubic_through_four, hermite, natural_cubic
-from core.geometry.curve import BSplineCurve
-from .model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 from core.construct.fitting import interpolate
-from core.ops import to_bezier_segments
+from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
+from core.ops import to_bezier_segments
+
+from .model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 
 #: data points shared by the cubic constructions of seed 001 (x increasing, a wave in y)
 WAVE = np.array([[0, 0, 0], [1, 2, 0], [2.5, 1.5, 0], [4, 3, 0], [5, 0.5, 0], [6.5, 1, 0]], float)

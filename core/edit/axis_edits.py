@@ -12,15 +12,15 @@ from typing import Any
 
 from numpy.typing import ArrayLike
 
-from core.geometry.curve import BSplineCurve
 from core.design.model import DesignObject
-from core.geometry.direction import Direction
-from .curve_edits import moved_knots
 from core.errors import AxisError as AxisError  # re-exported: the error of direction_of
 from core.errors import SplineError
+from core.geometry.curve import BSplineCurve
+from core.geometry.direction import Direction
 from core.ops import insert_knot, remove_knot
 from core.ops.maps import direction_of as geometry_direction
 
+from .curve_edits import moved_knots
 
 
 def direction_of(obj: DesignObject, axis: int) -> Direction:

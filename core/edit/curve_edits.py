@@ -8,9 +8,9 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike
 
+from core.errors import KnotOrderError, PointCountError, SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
-from core.errors import KnotOrderError, PointCountError, SplineError
 
 
 def _rebuilt(curve: BSplineCurve, points: np.ndarray, weights: np.ndarray,

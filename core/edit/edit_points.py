@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from core.errors import PointIndexError
 from core.geometry.curve import BSplineCurve
+
 from .point_on import ConstraintError, check_target, curve_basis, move_curve_point
 
 FloatArray = NDArray[np.float64]

@@ -23,6 +23,7 @@ import os
 from pathlib import Path
 
 from core.design.model import Design
+
 from .common import ExchangeError, ExportReport, ImportResult, MissingLibraryError
 from .svg import SvgOptions
 

@@ -13,8 +13,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from core.geometry.curve import BSplineCurve
 from core.errors import SplineError
+from core.geometry.curve import BSplineCurve
 from core.geometry.sampling import breakpoint_parameters
 
 FloatArray = NDArray[np.float64]

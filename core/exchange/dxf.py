@@ -18,9 +18,22 @@ import numpy as np
 
 from core.design.model import PALETTE, CurveObject, Design, DesignObject
 from core.errors import SplineError
+
 from .admission import admit, admitted_description
-from .common import (ExchangeError, ExportReport, ImportResult, checked_metadata, curve_from_wrapped, curve_object,
-                     hex_color, metadata_of, require, rgb_of, select_objects, write_atomically)
+from .common import (
+    ExchangeError,
+    ExportReport,
+    ImportResult,
+    checked_metadata,
+    curve_from_wrapped,
+    curve_object,
+    hex_color,
+    metadata_of,
+    require,
+    rgb_of,
+    select_objects,
+    write_atomically,
+)
 from .reading import ReaderGuard, describe, one_line
 
 APP_ID = "KNOTWORK"
@@ -142,7 +155,7 @@ def _candidates(doc: Any, skipped: list[tuple[str, str]], notes: list[str]) -> I
         except SplineError as exc:
             skipped.append((label, one_line(str(exc), 300)))
             continue
-        except Exception as exc:  # noqa: BLE001 - ezdxf trusts the file; any failure skips the entity
+        except Exception as exc:
             skipped.append((label, f"unreadable ({describe(exc)})"))
             continue
         notes += [f"{label}: {n}" for n in found]

@@ -18,6 +18,7 @@ from typing import Any
 import numpy as np
 
 from core.errors import SplineError
+
 from .common import MissingLibraryError
 from .occt_knots import CurveData, Knots, SurfaceData
 
@@ -168,7 +169,7 @@ def bspline_curve(curve: Any, first: float, last: float) -> tuple[Any, str | Non
 def bspline_surface(surface: Any, bounds: tuple[float, float, float, float]) -> Any:
     """A ``Geom_BSplineSurface`` for a face's underlying surface: B-spline and bounded surfaces
     whole; unbounded ones (planes, cylinders, cones, extrusions) over the face's (u, v) box."""
-    from OCP.Geom import (Geom_BSplineSurface, Geom_OffsetSurface, Geom_RectangularTrimmedSurface)
+    from OCP.Geom import Geom_BSplineSurface, Geom_OffsetSurface, Geom_RectangularTrimmedSurface
     from OCP.GeomConvert import GeomConvert
 
     base = surface

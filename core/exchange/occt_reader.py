@@ -23,6 +23,7 @@ from core.design.io import design_from_dict, design_to_dict
 from core.design.limits import MAX_OBJECTS
 from core.design.model import PALETTE, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
 from core.errors import SplineError
+
 from .common import ExchangeError, ImportResult
 from .occt_knots import CurveData, curve_from_data, surface_from_data
 from .occt_worker import run_in_worker

@@ -34,7 +34,7 @@ class _Collector(logging.Handler):
     def emit(self, record: logging.LogRecord) -> None:
         try:
             message = record.getMessage()
-        except Exception:  # noqa: BLE001 - a malformed log record must not end the import
+        except Exception:
             message = str(record.msg)
         kind = VARIABLE.sub("#", message)
         self.kinds[kind] += 1

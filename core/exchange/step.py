@@ -14,6 +14,7 @@ import io
 from pathlib import Path
 
 from core.design.model import Design
+
 from .common import ExchangeError, ExportReport, ImportResult
 from .occt_geometry import ocp
 from .occt_reader import TIME_LIMIT_S, import_occt

@@ -21,10 +21,11 @@ from pathlib import Path
 import numpy as np
 from numpy.typing import NDArray
 
-from core.geometry.curve import BSplineCurve
 from core.design.model import Camera, CurveObject, Design
 from core.errors import SplineError
+from core.geometry.curve import BSplineCurve
 from core.ops import to_bezier_segments
+
 from .common import ExchangeError, ExportReport, select_objects, write_atomically
 from .cubic_approximation import approximate_by_cubics
 

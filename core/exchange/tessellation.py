@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from core.geometry.direction import Direction
 from core.errors import SplineError
+from core.geometry.direction import Direction
 from core.geometry.sampling import breakpoint_parameters, span_samples
 from core.geometry.surface import BSplineSurface
 

@@ -13,13 +13,14 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from core.errors import KnotCountError, ParameterError, describe
+
 from .knots import check_degree, check_knots, find_spans
 from .validation import check_order, is_complex
 
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 

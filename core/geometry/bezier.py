@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from core.errors import SplineError
+
 from .validation import check_points, check_weights
 
 FloatArray = NDArray[np.float64]

@@ -26,7 +26,7 @@ from .surface import BSplineSurface, grid_product
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 IntArray = NDArray[np.intp]

@@ -18,16 +18,17 @@ from math import comb
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from core.errors import ControlPointError
+
 from .direction import Direction
 from .knots import check_degree, check_mode
-from core.errors import ControlPointError
 from .piecewise import SpanBasis, derivative_coefficients, horner, is_sorted, positions_of
 from .rational import rational_basis_derivatives, unstable_spans
 from .validation import (
     as_float_array,
     check_count,
-    check_order,
     check_magnitude,
+    check_order,
     check_points,
     check_weights,
     replaced_point,

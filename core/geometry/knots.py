@@ -12,7 +12,6 @@ from typing import Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .validation import is_complex
 from core.errors import (
     DegreeError,
     EmptyDomainError,
@@ -23,6 +22,8 @@ from core.errors import (
     ModeError,
     describe,
 )
+
+from .validation import is_complex
 
 Mode = Literal["open", "clamped", "closed"]
 MODES: tuple[str, ...] = ("open", "clamped", "closed")

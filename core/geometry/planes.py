@@ -13,6 +13,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from core.errors import SplineError
+
 from .curve import BSplineCurve
 from .points import pad3
 from .surface import BSplineSurface

@@ -8,9 +8,10 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from core.errors import SplineError
+
 from .curve import BSplineCurve
 from .direction import Direction
-from core.errors import SplineError
 
 FloatArray = NDArray[np.float64]
 

@@ -19,8 +19,9 @@ from typing import Callable, Iterable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from core.analysis.arclength import parameter_at_length, length_to
+from core.analysis.arclength import length_to, parameter_at_length
 from core.errors import SplineError
+
 from .curve import BSplineCurve
 from .points import pad3
 from .sampling import breakpoint_parameters, span_samples

@@ -11,15 +11,16 @@ from math import comb
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from core.analysis.singular import blended_normals, collapsed_ends, has_degenerate_points, unit_normals
+from core.errors import ControlPointError
+
 from .basis import LocalBasis, banded_product
 from .direction import Direction
-from core.errors import ControlPointError
-from core.analysis.singular import blended_normals, collapsed_ends, has_degenerate_points, unit_normals
 from .validation import (
     as_float_array,
     check_count,
-    check_order,
     check_magnitude,
+    check_order,
     check_points,
     check_weights,
     replaced_point,

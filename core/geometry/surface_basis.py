@@ -14,14 +14,15 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from .direction import Direction
 from core.errors import PointIndexError
+
+from .direction import Direction
 from .surface import BSplineSurface
 
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 

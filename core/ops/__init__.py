@@ -2,34 +2,32 @@
 knot insertion and refinement (A5.1, A5.4), removal (A5.8), degree elevation (A5.9) and
 reduction, splitting, Bézier decomposition (A5.6), reversal and reparametrisation. Curves are
 axis 0; surfaces take ``axis=0`` (u) or ``axis=1`` (v)."""
+from .blending_curves import Continuity, blend, continuity, match
 from .degree import elevate_degree, reduce_degree
-from .errors import (
-    DegenerateParametersError,
-    DegreeReductionError,
-    IncompatibleCurvesError,
-    KnotRemovalError,
-    NotAKnotError,
-    RepeatedPointError,
-    ToleranceError,
-)
-from .insertion import bezier_form, insert_knot, refine_knots, to_bezier, to_bezier_segments
-from .maps import DirectionMap, apply_map, max_deviation
-from .pieces import reparametrize, reverse, split
-from .removal import remove_knot
 from .errors import (
     AxisCrossingError,
     CurveNetworkError,
+    DegenerateParametersError,
+    DegreeReductionError,
     FrameError,
+    IncompatibleCurvesError,
+    KnotRemovalError,
     NoIntersectionError,
+    NotAKnotError,
     OffsetSelfIntersectionError,
     RailCuspError,
+    RepeatedPointError,
     SelfBlendError,
+    ToleranceError,
     ZeroLengthCurveError,
 )
-from .joining import extend, join
-from .offset import offset
-from .blending_curves import Continuity, blend, continuity, match
+from .insertion import bezier_form, insert_knot, refine_knots, to_bezier, to_bezier_segments
 from .intersection import closest_point, intersect
+from .joining import extend, join
+from .maps import DirectionMap, apply_map, max_deviation
+from .offset import offset
+from .pieces import reparametrize, reverse, split
+from .removal import remove_knot
 from .surface_continuity import EdgeContinuity, nearest_edges, surface_continuity
 
 __all__ = [

@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 from core.errors import SplineError
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
+
 from .errors import SelfBlendError, ZeroLengthCurveError
 from .insertion import refine_knots
 from .joining import _clamped, check_end

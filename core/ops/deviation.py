@@ -16,6 +16,7 @@ from __future__ import annotations
 import numpy as np
 
 from core.geometry.surface import BSplineSurface
+
 from .maps import FloatArray, domain_samples
 
 REFINEMENTS = 2            # midpoint rounds of the other direction (each cuts the hull gap ~4x)

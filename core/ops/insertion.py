@@ -7,18 +7,18 @@ periodic and the points periodic (one more user point).
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
 from collections.abc import Iterable
 from math import comb
+from typing import TYPE_CHECKING
 
 import numpy as np
 
+from core.errors import KnotMultiplicityError, ParameterError, SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
-from core.errors import KnotMultiplicityError, ParameterError, SplineError
 from core.geometry.knots import find_spans
 from core.geometry.piecewise import SpanBasis
+
 from .maps import (
     DirectionMap,
     FloatArray,
@@ -32,7 +32,7 @@ from .maps import (
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 
 def checked_value(direction: Direction, value: float, name: str = "value") -> float:

@@ -6,7 +6,6 @@ eqs. 6.6-6.7, started from the best of dense samples), curve-curve intersections
 """
 from __future__ import annotations
 
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 

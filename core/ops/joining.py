@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
+
 from .degree import elevate_degree
 from .errors import NoIntersectionError
 from .insertion import to_bezier
@@ -28,7 +29,7 @@ ENDS = ("start", "end")
 
 
 def _clamped(curve: BSplineCurve) -> BSplineCurve:
-    from core.construct.compatible import clamped_form   # construct builds on ops; imported late
+    from core.construct.compatible import clamped_form  # construct builds on ops; imported late
 
     return clamped_form(curve)
 

@@ -16,17 +16,17 @@ from typing import TYPE_CHECKING, TypeVar
 import numpy as np
 from numpy.typing import NDArray
 
-from core.geometry.curve import BSplineCurve
-from core.geometry.direction import Direction
 from core.errors import AxisError, WeightError
 from core.geometry.basis import basis_functions
+from core.geometry.curve import BSplineCurve
+from core.geometry.direction import Direction
 from core.geometry.sampling import span_samples
 from core.geometry.surface import BSplineSurface
 
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 FloatArray = NDArray[np.float64]
 Geometry = TypeVar("Geometry", BSplineCurve, BSplineSurface)
@@ -147,7 +147,7 @@ def max_deviation(old: Geometry, new: Geometry, axis: int = 0,
     counts = (16, 2) if axis == 0 else (2, 16)
     u, v = (samples(d, k, i == axis) for i, (d, k) in enumerate(zip(old.directions, counts)))
     sampled = float(np.linalg.norm(old.evaluate(u, v) - new.evaluate(u, v), axis=-1).max())
-    from .deviation import surface_deviation_bound      # a bound where the surfaces allow one
+    from .deviation import surface_deviation_bound  # a bound where the surfaces allow one
 
     bound = surface_deviation_bound(old, new, axis, within)
     return sampled if bound is None else max(sampled, bound)

@@ -21,6 +21,7 @@ from numpy.typing import ArrayLike, NDArray
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.sampling import span_samples
+
 from .errors import OffsetSelfIntersectionError, ToleranceError
 
 FloatArray = NDArray[np.float64]

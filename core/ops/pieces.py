@@ -11,15 +11,16 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from core.geometry.direction import Direction
 from core.errors import EmptyDomainError, ParameterError
+from core.geometry.direction import Direction
+
 from .insertion import checked_value, insertion_map
 from .maps import DirectionMap, Geometry, apply_map, direction_of, identity_map, unwrap_map
 
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 
 def _open_geometry(geometry: Geometry, axis: int) -> Geometry:

@@ -14,12 +14,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from core.geometry.direction import Direction
+
 from .maps import DirectionMap, domain_samples, user_basis
 
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 
 def _samples(source: Direction, target: Direction) -> np.ndarray:
@@ -43,7 +44,7 @@ def projection_map(source: Direction, target: Direction, fix_ends: bool) -> Dire
         old = old - new[:, [0]] @ ends[[0]] - new[:, [n - 1]] @ ends[[1]]
         new = new[:, 1:n - 1]
     gram = (new.T @ new).tocsc()
-    import scipy.sparse.linalg as spla          # loaded with the first projection, not at start-up
+    import scipy.sparse.linalg as spla  # loaded with the first projection, not at start-up
 
     fitted = spla.splu(gram).solve(np.asarray((new.T @ old).toarray()))
     rows = np.vstack([ends[[0]].toarray(), fitted, ends[[1]].toarray()]) if fix_ends else fitted

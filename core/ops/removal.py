@@ -16,10 +16,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from core.errors import PointCountError, SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
-from core.errors import PointCountError, SplineError
 from core.geometry.surface import BSplineSurface
+
 from .errors import KnotRemovalError, NotAKnotError
 from .insertion import periodic_knot_vector, snapped_to_knot
 from .maps import (
@@ -35,7 +36,7 @@ from .projection import local_fit, projection_map
 if TYPE_CHECKING:
     import scipy.sparse as sp
 else:
-    from ..lazy import sparse as sp      # loaded on first use (start-up)
+    from ..lazy import sparse as sp  # loaded on first use (start-up)
 
 
 def a58_matrix(knots: FloatArray, degree: int, n: int, u: float) -> sp.csr_matrix:

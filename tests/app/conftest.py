@@ -44,7 +44,6 @@ def window(qtbot, tmp_path: Path) -> Iterator:  # type: ignore[no-untyped-def]
 def screen_pos(window, world: np.ndarray) -> QPoint:  # type: ignore[no-untyped-def]
     """Qt widget coordinates of a world point in the window's view."""
     from app.scene.projection import world_to_display
-
     from core.geometry.points import pad3
 
     xy = world_to_display(window.plotter.renderer, pad3(np.atleast_2d(world)))[0]

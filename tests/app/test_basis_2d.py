@@ -8,9 +8,9 @@ import numpy as np
 from PyQt6.QtCore import QPoint
 from PyQt6.QtTest import QTest
 
-from core.geometry.basis import basis_functions
 from core.design.model import Design, SurfaceObject, with_point
 from core.design.seed_examples import BASIS_ROW
+from core.geometry.basis import basis_functions
 from core.geometry.surface import BSplineSurface
 
 from .conftest import EXAMPLES, save_grab, screen_pos

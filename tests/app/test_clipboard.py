@@ -11,10 +11,9 @@ from PyQt6.QtCore import QMimeData, QSettings, Qt
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QApplication
 
+from app.clipboard.payload import MAX_CHARS, MIME
 from core.design.io import loads
 from core.design.model import Design
-
-from app.clipboard.payload import MIME, MAX_CHARS
 
 from .conftest import EXAMPLES
 

@@ -8,9 +8,9 @@ from PyQt6.QtGui import QUndoStack
 
 from app.model.commands import AddObject, RemoveObject, ReplaceObject
 from app.model.document import Document
-from core.geometry.curve import BSplineCurve
-from core.design.model import CurveObject, Design, with_point, with_weight
 from core.design.examples import SEVEN
+from core.design.model import CurveObject, Design, with_point, with_weight
+from core.geometry.curve import BSplineCurve
 
 
 def _recorder(doc: Document) -> list[tuple]:

@@ -10,7 +10,7 @@ from PIL import Image
 
 from core.design.io import load_design
 
-from .conftest import EXAMPLES, save_grab, notice
+from .conftest import EXAMPLES, notice, save_grab
 
 
 def test_save_then_open_gives_the_same_design(window, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

@@ -194,10 +194,9 @@ def test_refusal_shows_in_reserved_room_tables_stay_put(window, qtbot) -> None:
 def test_properties_dock_keeps_one_width_between_curve_and_surface(window, qtbot) -> None:
     """Clicking a curve, then a surface (a 6×6 net: wider row labels), then the curve again in
     the Objects list leaves the Properties dock at one width."""
+    from app.model.commands import AddObject
     from core.design.model import SurfaceObject
     from core.geometry.surface import BSplineSurface
-
-    from app.model.commands import AddObject
 
     grid = np.stack(np.meshgrid(np.arange(6.0), np.arange(6.0), indexing="ij"), axis=-1)
     net = np.concatenate([grid, np.sin(grid[..., :1])], axis=-1)

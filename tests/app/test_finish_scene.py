@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 import pyvista as pv
 
-from core.geometry.points import pad3
 from core.design.io import load_design
+from core.geometry.points import pad3
 from tests.app.conftest import EXAMPLES, save_grab, screen_pos
 from tests.pixels import band_steps, rendered, rendered_alone, rendered_without
 
@@ -48,7 +48,6 @@ def shown_without(window, actors) -> tuple[np.ndarray, np.ndarray]:  # type: ign
 def display_pixels(window, points: np.ndarray) -> np.ndarray:  # type: ignore[no-untyped-def]
     """(column, row) in the rendered image of world points."""
     from app.scene.projection import world_to_display
-
     from core.geometry.points import pad3
 
     xy = world_to_display(window.plotter.renderer, pad3(np.atleast_2d(points)))

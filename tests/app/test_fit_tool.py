@@ -11,7 +11,7 @@ from PyQt6.QtCore import QPoint, Qt
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QPushButton
 
-from .conftest import screen_pos, notice
+from .conftest import notice, screen_pos
 
 DATA = np.array([[0.5, 0.5, 0.0], [2.0, 3.0, 0.0], [3.5, 1.0, 0.0], [5.0, 3.5, 0.0], [6.0, 1.5, 0.0]])
 

@@ -6,9 +6,8 @@ from __future__ import annotations
 import numpy as np
 from PyQt6.QtCore import QPoint, Qt
 
-from core.transforms import translate
-
 from app.interaction.rubber_band import snap_step
+from core.transforms import translate
 
 from .conftest import drag, notice, screen_pos
 

@@ -8,9 +8,8 @@ import numpy as np
 from PyQt6.QtCore import QPoint, Qt
 from PyQt6.QtTest import QTest
 
-from core.transforms import rotate, scale
-
 from app.interaction.gumball_handles import BOX_SHARE, HANDLES, RING_SHARE, Handle
+from core.transforms import rotate, scale
 
 from .conftest import drag, notice, screen_pos
 

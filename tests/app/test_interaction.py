@@ -7,7 +7,7 @@ from PyQt6.QtTest import QTest
 
 from core.design.model import CurveObject
 
-from .conftest import drag, save_grab, screen_pos, notice
+from .conftest import drag, notice, save_grab, screen_pos
 
 
 def _curve_id(window) -> int:  # type: ignore[no-untyped-def]

@@ -3,7 +3,6 @@ draws stacks per pixel column with their multiplicity. Nothing is timed: what is
 work done (cells formatted) and what is checked is what the user sees (pixels, texts)."""
 from __future__ import annotations
 
-
 import numpy as np
 import pytest
 from PyQt6.QtCore import Qt
@@ -13,7 +12,6 @@ from app.panels import points_model
 from app.panels.knot_ruler import KnotRuler, knot_columns
 from app.panels.number_field import VALUE_ROLE
 from app.panels.points_table import PointsTable
-
 from core import BSplineCurve
 from core.design.model import CurveDisplay, CurveObject, Design
 

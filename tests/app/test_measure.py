@@ -9,7 +9,7 @@ from scipy.integrate import quad
 
 from core.geometry.points import pad3
 
-from .conftest import screen_pos, notice
+from .conftest import notice, screen_pos
 
 
 def _pick(window, object_id: int, keys: list[int]) -> None:  # type: ignore[no-untyped-def]

@@ -9,9 +9,8 @@ import numpy as np
 from PyQt6.QtCore import QSettings, Qt
 from PyQt6.QtTest import QTest
 
-from core.design.io import load_design
-
 from app.model.commands import ReplaceObject
+from core.design.io import load_design
 
 from .conftest import EXAMPLES
 

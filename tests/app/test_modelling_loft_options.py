@@ -12,10 +12,10 @@ from app.modelling.dialog import ConstructionDialog
 from core import BSplineCurve
 from core.construct.loft_tangent import end_tangency
 from core.design.model import CurveObject, SurfaceObject
+from tests.core.test_loft_tangent_guides import bicubic, bulging_guide, iso
 
 from .conftest import notice
 from .test_modelling import load, ok, trigger, type_into
-from tests.core.test_loft_tangent_guides import bicubic, bulging_guide, iso
 
 U = np.linspace(0, 1, 33)
 

@@ -12,7 +12,7 @@ from PyQt6.QtCore import QTimer
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QApplication, QInputDialog, QMainWindow, QMessageBox, QWidget
 
-from app.actions import ActionTable, ActionSpec
+from app.actions import ActionSpec, ActionTable
 from app.edit.constructions import add_construction
 from app.model.document import Document
 from app.operations.dialogs import ValueDialog

@@ -10,11 +10,11 @@ import pytest
 from app.overlays.construction_panel import SLIDER_STEPS, ConstructionPanel, overlay_actions
 from app.scene.overlays import install_overlays
 from core.analysis.differential import curvature
-from core.geometry.bezier import bezier_curve, de_boor, de_casteljau
-from core.construct.conics import circle
-from core.geometry.curve import BSplineCurve
-from core.design.model import CurveObject, Design, SurfaceObject, with_point
 from core.analysis.hull import convex_hull
+from core.construct.conics import circle
+from core.design.model import CurveObject, Design, SurfaceObject, with_point
+from core.geometry.bezier import bezier_curve, de_boor, de_casteljau
+from core.geometry.curve import BSplineCurve
 from core.geometry.points import pad3
 from core.geometry.surface import BSplineSurface
 

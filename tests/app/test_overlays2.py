@@ -9,8 +9,8 @@ import pytest
 from scipy.interpolate import BSpline
 
 from app.scene.overlays import install_overlays
-from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject, Design, SurfaceObject, with_point
+from core.geometry.curve import BSplineCurve
 from core.geometry.knots import continuity_at, multiplicity
 from core.geometry.points import pad3
 from core.geometry.sampling import span_samples

@@ -14,9 +14,9 @@ import pytest
 from PyQt6.QtGui import QUndoCommand, QUndoStack
 
 from app.files.recovery import Recovery
-from core.design.model import Design
 from core.design.examples import EXAMPLES
 from core.design.io import DesignFileError, load_design
+from core.design.model import Design
 
 ROOT = Path(__file__).resolve().parents[2]
 HELIX = EXAMPLES["helix.json"]()

@@ -12,9 +12,7 @@ import pyvista as pv
 from vtkmodules.vtkRenderingCore import vtkCoordinate
 
 from app.scene.quality import coarse_indices
-from app.scene.screen_detail import (MOVING, STILL, Screen, grid_steps, point_subset, polyline_subset,
-                                     screen_of)
-
+from app.scene.screen_detail import MOVING, STILL, Screen, grid_steps, point_subset, polyline_subset, screen_of
 from core import BSplineCurve
 from core.design.model import CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 from core.geometry.points import pad3
@@ -280,7 +278,6 @@ def test_many_shown_points_are_drawn_flat_and_a_few_as_spheres(window, qtbot) ->
     a smaller net keeps its spheres, also after an interaction (which may flatten every point
     and restores them)."""
     from app.scene.meshes import SPHERES_UP_TO
-
     from core.construct.conics import flat_grid
 
     quality = window.dragger.quality
@@ -308,9 +305,8 @@ def test_a_dense_net_draws_its_points_small_enough_to_show_the_surface_between_t
     net one pixel wide, and at full size again once a zoom spreads them out. A small net keeps
     the full sizes."""
     from app.scene import style
-    from app.scene.screen_detail import LEAST_POINT_SIZE, POINT_GAP_SHARE, THIN_LINE_GAP
     from app.scene.projection import world_to_display
-
+    from app.scene.screen_detail import LEAST_POINT_SIZE, POINT_GAP_SHARE, THIN_LINE_GAP
     from core.construct.conics import flat_grid
 
     window.set_view("top")

@@ -17,7 +17,6 @@ from core.design.io import load_design
 
 from .conftest import EXAMPLES, drag, screen_pos
 
-
 ORPHANED = "does not belong to this view"
 
 

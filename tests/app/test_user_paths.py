@@ -12,11 +12,11 @@ from PyQt6.QtGui import QWheelEvent
 from PyQt6.QtTest import QTest
 from PyQt6.QtWidgets import QApplication
 
-from core.geometry.curve import BSplineCurve
-from core.design.model import CurveObject, Design
 from core.design.io import load_design
+from core.design.model import CurveObject, Design
+from core.geometry.curve import BSplineCurve
 
-from .conftest import EXAMPLES, assert_agree, close_modals, drag, screen_pos, menu_actions
+from .conftest import EXAMPLES, assert_agree, close_modals, drag, menu_actions, screen_pos
 
 
 def _action(window, menu: str, text: str):  # type: ignore[no-untyped-def]

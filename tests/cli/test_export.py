@@ -13,9 +13,9 @@ import pyvista as pv
 from app.cli import main
 from app.exchange.formats import MESH_SUFFIXES, export_design
 from app.scene.mesh_export import object_mesh, surface_mesh
+from core.design.io import dumps, load_design
 from core.design.model import CurveObject, Design, SurfaceObject
 from core.exchange.tessellation import circle_sides, surface_parameters
-from core.design.io import dumps, load_design
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = sorted((ROOT / "resources" / "examples").glob("*.json"))

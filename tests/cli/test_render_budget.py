@@ -15,8 +15,13 @@ from app.scene.render import drawing_budget
 from core.design.io import save_design
 from core.design.model import CurveDisplay, CurveObject, Design, SurfaceObject
 from core.geometry.curve import BSplineCurve
-from core.geometry.sampling import (DRAW_CURVE_SAMPLES, DRAW_DESIGN_SAMPLES, DRAW_SURFACE_SAMPLES, drawn_count,
-                                    drawn_per_span)
+from core.geometry.sampling import (
+    DRAW_CURVE_SAMPLES,
+    DRAW_DESIGN_SAMPLES,
+    DRAW_SURFACE_SAMPLES,
+    drawn_count,
+    drawn_per_span,
+)
 from core.geometry.surface import BSplineSurface
 
 ROOT = Path(__file__).resolve().parents[2]

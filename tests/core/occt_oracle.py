@@ -8,10 +8,10 @@ from core.geometry.curve import BSplineCurve
 
 def occt_curve(curve: BSplineCurve):
     """A Geom_BSplineCurve with the same points, weights and knots (3-D)."""
-    from OCP.Geom import Geom_BSplineCurve
     from OCP.collections import Array1_double as TColStd_Array1OfReal
     from OCP.collections import Array1_gp_Pnt as TColgp_Array1OfPnt
     from OCP.collections import Array1_int as TColStd_Array1OfInteger
+    from OCP.Geom import Geom_BSplineCurve
     from OCP.gp import gp_Pnt
 
     pts = np.pad(curve.control_points, ((0, 0), (0, 3 - curve.dimension)))

@@ -4,6 +4,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from core.construct.conics import flat_grid
+from core.design.examples import SEVEN
+from core.design.model import CurveObject, SurfaceObject, moved_keys, with_point, with_weight
 from core.edit.axis_edits import (
     AxisError,
     direction_of,
@@ -14,10 +17,7 @@ from core.edit.axis_edits import (
     with_knots_along,
     with_mode_along,
 )
-from core.construct.conics import flat_grid
 from core.geometry.curve import BSplineCurve
-from core.design.model import CurveObject, SurfaceObject, moved_keys, with_point, with_weight
-from core.design.examples import SEVEN
 
 CURVE = CurveObject("c", BSplineCurve(SEVEN, 3))
 SURFACE = SurfaceObject("s", flat_grid(6, 5, (3, 2)))

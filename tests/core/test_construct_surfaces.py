@@ -5,10 +5,18 @@ import numpy as np
 import pytest
 
 from core import BSplineCurve, coons, extrude, gordon, loft, revolve, ruled, sweep
-from core.construct.conics import circle
 from core.construct.compatible import clamped_form
-from core.ops import AxisCrossingError, CurveNetworkError, IncompatibleCurvesError, RailCuspError, ZeroLengthCurveError
-from core.ops import insert_knot, reduce_degree, remove_knot
+from core.construct.conics import circle
+from core.ops import (
+    AxisCrossingError,
+    CurveNetworkError,
+    IncompatibleCurvesError,
+    RailCuspError,
+    ZeroLengthCurveError,
+    insert_knot,
+    reduce_degree,
+    remove_knot,
+)
 
 from .occt_oracle import occt_curve
 

@@ -12,14 +12,13 @@ from scipy.interpolate import make_lsq_spline
 from scipy.optimize import minimize_scalar
 
 from core.analysis.arclength import arc_length, parameter_at_length
-
 from core.analysis.differential import curvature, frenet_frame, surface_curvatures, torsion
 from core.construct.fitting import approximate, data_parameters, interpolate
 from core.errors import ControlPointError
-from core.ops import KnotRemovalError, insert_knot, reduce_degree, remove_knot
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
+from core.ops import KnotRemovalError, insert_knot, reduce_degree, remove_knot
 
 
 def _wavy_net() -> np.ndarray:

@@ -4,11 +4,22 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from core import BSplineCurve, blend, closest_point, continuity, curvature, extend, intersect, join, match, offset
+from core import (
+    BSplineCurve,
+    Plane,
+    blend,
+    closest_point,
+    continuity,
+    curvature,
+    extend,
+    intersect,
+    join,
+    match,
+    offset,
+)
 from core.analysis.arclength import arc_length
 from core.construct.compatible import clamped_form
 from core.construct.conics import circle, circular_arc
-from core import Plane
 from core.ops import OffsetSelfIntersectionError, SelfBlendError
 
 from .occt_oracle import occt_curve

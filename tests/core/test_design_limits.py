@@ -9,9 +9,9 @@ import numpy as np
 import pytest
 
 from core import BSplineCurve, BSplineSurface
-from core.design.model import CurveObject, SurfaceObject
-from core.design.limits import MAX_COORDINATE, MAX_KNOT, MIN_DOMAIN, MIN_SPAN_RATIO, object_limit_errors
 from core.design.io import DesignFileError, loads
+from core.design.limits import MAX_COORDINATE, MAX_KNOT, MIN_DOMAIN, MIN_SPAN_RATIO, object_limit_errors
+from core.design.model import CurveObject, SurfaceObject
 
 
 def edge_knots(rng: np.random.Generator, n: int, p: int) -> np.ndarray:

@@ -12,11 +12,19 @@ import numpy as np
 import pytest
 from scipy.optimize import minimize_scalar
 
+from core.design.examples import DEFAULT_EXAMPLE, EXAMPLES, helix, multiple_points_vs_knots, seed_circle_parametrisation
+from core.design.io import (
+    SCHEMA_PATH,
+    SHIPPED_DIGESTS,
+    DesignFileError,
+    dumps,
+    load_design,
+    load_shipped,
+    loads,
+    shipped_digests,
+    write_shipped_digests,
+)
 from core.design.model import Design
-from core.design.examples import (DEFAULT_EXAMPLE, EXAMPLES, helix, multiple_points_vs_knots,
-                                  seed_circle_parametrisation)
-from core.design.io import (SCHEMA_PATH, SHIPPED_DIGESTS, DesignFileError, dumps, load_design, load_shipped,
-                            loads, shipped_digests, write_shipped_digests)
 from core.design.resources import resource
 
 SCHEMA = json.loads(SCHEMA_PATH.read_text())

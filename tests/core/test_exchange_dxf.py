@@ -7,11 +7,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from core.geometry.curve import BSplineCurve
+from core.design.io import dumps, load_design
 from core.design.model import CurveObject, Design
 from core.exchange import ExchangeError, export_design, import_design
 from core.exchange.dxf import layer_name
-from core.design.io import dumps, load_design
+from core.geometry.curve import BSplineCurve
 
 ezdxf = pytest.importorskip("ezdxf")
 from ezdxf.math import BSpline  # noqa: E402

@@ -9,11 +9,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from core.geometry.curve import BSplineCurve
+from core.design.io import dumps, load_design
 from core.design.model import CurveObject, Design
 from core.exchange import ExchangeError, MissingLibraryError, export_design, import_design
 from core.exchange.rhino import curve_to_rhino, from_opennurbs_knots, to_opennurbs_knots
-from core.design.io import dumps, load_design
+from core.geometry.curve import BSplineCurve
 from core.geometry.knots import generate_knots
 
 r3 = pytest.importorskip("rhino3dm")

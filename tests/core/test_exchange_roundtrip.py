@@ -10,10 +10,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from core.geometry.curve import BSplineCurve
+from core.design.io import dumps
 from core.design.model import PALETTE, CurveDisplay, CurveObject, Design, SurfaceObject
 from core.exchange import export_design, import_design
-from core.design.io import dumps
+from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
 
 pytest.importorskip("rhino3dm")

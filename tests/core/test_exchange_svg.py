@@ -8,16 +8,16 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.spatial import cKDTree
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.spatial import cKDTree
 
-from core.geometry.curve import BSplineCurve
+from core.design.io import load_design
 from core.design.model import Camera, CurveObject, Design
 from core.exchange import ExchangeError, SvgOptions, export_design
 from core.exchange.cubic_approximation import approximate_by_cubics, cubic_points
 from core.exchange.svg import VIEWS, projected_curve, projection
-from core.design.io import load_design
+from core.geometry.curve import BSplineCurve
 from core.ops import to_bezier_segments
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "resources" / "examples").glob("*.json"))
@@ -146,7 +146,8 @@ def test_control_polygon_and_points_are_optional(tmp_path: Path) -> None:
 def test_names_are_escaped_as_the_standard_librarys_xml_writer_escapes_them(text: str) -> None:
     """svg.py escapes by hand (xml.sax.saxutils imports urllib.request: start-up, issue 26); the
     standard library's escaping is the oracle."""
-    from xml.sax.saxutils import escape as sax_escape, quoteattr as sax_quoteattr
+    from xml.sax.saxutils import escape as sax_escape
+    from xml.sax.saxutils import quoteattr as sax_quoteattr
 
     from core.exchange.svg import escape, quoteattr
 

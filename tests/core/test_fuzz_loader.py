@@ -14,8 +14,8 @@ from typing import Any
 import numpy as np
 import pytest
 
-from core.design.model import CurveObject, Design
 from core.design.io import DesignFileError, dumps, load_design, loads
+from core.design.model import CurveObject, Design
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "resources" / "examples").glob("*.json"))
 TEXTS = [p.read_bytes() for p in EXAMPLES]
@@ -208,8 +208,7 @@ def test_fuzzed_imports_are_exchange_errors_or_designs_that_reopen(
         family, exports: list[Path], tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:  # type: ignore[no-untyped-def]
     """Every damaged export ends in an ExchangeError naming the file, or a design that saves,
     reopens equal and draws; a reader that hangs is stopped (the probe's limit is shortened)."""
-    from core.exchange import ExchangeError, import_design
-    from core.exchange import reading
+    from core.exchange import ExchangeError, import_design, reading
 
     monkeypatch.setattr(reading, "PROBE_SECONDS", 3.0)
     rng = random.Random(f"knotwork-import-{family.__name__}")

@@ -13,7 +13,6 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from core import BSplineCurve, BSplineSurface
-from core.design.model import Camera, CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 from core.design.examples import EXAMPLES
 from core.design.io import (
     SCHEMA_PATH,
@@ -24,6 +23,7 @@ from core.design.io import (
     loads,
     save_design,
 )
+from core.design.model import Camera, CurveDisplay, CurveObject, Design, SurfaceDisplay, SurfaceObject
 
 from .strategies import curves
 

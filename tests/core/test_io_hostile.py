@@ -13,9 +13,9 @@ import numpy as np
 import pytest
 
 from core.design.arrays import CURVE_ARRAYS, ArrayRefused, numeric_array
+from core.design.io import DesignFileError, load_design, loads, read_design_bytes
 from core.design.limits import drawable_camera
 from core.design.schema import natural_key, published_schema
-from core.design.io import DesignFileError, load_design, loads, read_design_bytes
 
 EXAMPLE = Path(__file__).resolve().parents[2] / "resources" / "examples" / "weight-five.json"
 

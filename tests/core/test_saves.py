@@ -12,10 +12,10 @@ from pathlib import Path
 
 import pytest
 
-from core.design.model import Camera, Design
-from core.errors import DesignSaveError, ReadOnlyTargetError
 from core.design.examples import EXAMPLES
 from core.design.io import dumps, load_design, save_design
+from core.design.model import Camera, Design
+from core.errors import DesignSaveError, ReadOnlyTargetError
 
 DESIGNS = [EXAMPLES[name]() for name in ("seven-point-cubic.json", "helix.json", "surface-modes.json")]
 

@@ -5,10 +5,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from core.design import seed_examples as se
 from core.analysis.differential import curvature
-from core.geometry.bezier import bezier_curve
+from core.design import seed_examples as se
 from core.design.examples import EXAMPLES
+from core.geometry.bezier import bezier_curve
 
 
 def curves(design):  # type: ignore[no-untyped-def]

@@ -7,9 +7,8 @@ from typing import Any
 
 from PyQt6.QtCore import QObject, pyqtSignal
 
-from core.design.model import CurveObject
-
 from app.scene.quality import Detail, follow_detail, forget_detail
+from core.design.model import CurveObject
 
 
 class CurveOverlay(QObject):

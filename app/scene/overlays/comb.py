@@ -10,8 +10,8 @@ import numpy as np
 import pyvista as pv
 from PyQt6.QtCore import pyqtSignal
 
-from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject
+from core.geometry.curve import BSplineCurve
 from core.geometry.points import pad3
 from core.geometry.sampling import span_samples
 

@@ -8,13 +8,13 @@ import numpy as np
 import pyvista as pv
 from PyQt6.QtCore import pyqtSignal
 
-from core.geometry.bezier import de_boor, de_casteljau
-from core.geometry.curve import BSplineCurve
-from core.design.model import CurveObject
-from core.geometry.points import pad3
-
 from app.scene import style
 from app.scene.meshes import polyline
+from core.design.model import CurveObject
+from core.geometry.bezier import de_boor, de_casteljau
+from core.geometry.curve import BSplineCurve
+from core.geometry.points import pad3
+
 from .base import CurveOverlay
 
 LEVEL_COLORMAP = "plasma"

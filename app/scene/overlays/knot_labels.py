@@ -17,13 +17,13 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
+from app.scene.projection import world_to_clip
 from core.design.model import CurveObject
 from core.geometry.direction import Direction
 from core.geometry.knots import continuity_text, distinct_knots
 from core.geometry.points import pad3
 from core.geometry.sampling import breakpoint_parameters
 
-from app.scene.projection import world_to_clip
 from .base import CurveOverlay
 from .label_atlas import LabelAtlas
 from .label_placement import place_labels

@@ -17,8 +17,13 @@ import numpy as np
 import pyvista as pv
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData
-from vtkmodules.vtkRenderingCore import (vtkPolyDataMapper2D, vtkTextProperty, vtkTextRenderer, vtkTexture,
-                                         vtkTexturedActor2D)
+from vtkmodules.vtkRenderingCore import (
+    vtkPolyDataMapper2D,
+    vtkTextProperty,
+    vtkTextRenderer,
+    vtkTexture,
+    vtkTexturedActor2D,
+)
 
 #: rows of transparent pixels between two boxes of the atlas
 GAP = 1

@@ -14,10 +14,10 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.geometry.curve import BSplineCurve
 from core.design.model import CurveObject, SurfaceObject, point_of
-from core.geometry.direction import Direction
 from core.errors import SplineError
+from core.geometry.curve import BSplineCurve
+from core.geometry.direction import Direction
 from core.geometry.points import pad3
 from core.geometry.sampling import span_samples
 from core.geometry.surface import BSplineSurface

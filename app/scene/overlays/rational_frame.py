@@ -18,7 +18,6 @@ eye, so orbiting the view does not make it swing.
 """
 from __future__ import annotations
 
-
 import numpy as np
 from vtkmodules.vtkCommonMath import vtkMatrix4x4
 

@@ -17,17 +17,25 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.geometry.curve import BSplineCurve
-from core.design.model import CurveObject
-from core.geometry.cache import CurveSampler
-from core.geometry.sampling import breakpoint_parameters, span_samples
-
 from app.scene.meshes import set_polyline
 from app.scene.projection import view_normal
+from core.design.model import CurveObject
+from core.geometry.cache import CurveSampler
+from core.geometry.curve import BSplineCurve
+from core.geometry.sampling import breakpoint_parameters, span_samples
+
 from .base import CurveOverlay
 from .label_atlas import LabelAtlas
-from .rational_frame import (VISIBLE_SINE, apex_direction, apex_for, embedding, legend_atlas, legend_lines,
-                             place_legend, visible_sine)
+from .rational_frame import (
+    VISIBLE_SINE,
+    apex_direction,
+    apex_for,
+    embedding,
+    legend_atlas,
+    legend_lines,
+    place_legend,
+    visible_sine,
+)
 
 LIFTED_COLOR = "#9467bd"
 IMAGE_COLOR = "#8c564b"

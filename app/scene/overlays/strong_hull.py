@@ -14,12 +14,12 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.design.model import CurveObject
-from core.analysis.hull import Hull, convex_hull
-from core.geometry.points import pad3
-
 from app.scene import style
 from app.scene.meshes import hull_mesh
+from core.analysis.hull import Hull, convex_hull
+from core.design.model import CurveObject
+from core.geometry.points import pad3
+
 from .base import CurveOverlay
 
 ACTIVE_OPACITY = 0.45
