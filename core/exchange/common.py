@@ -2,19 +2,23 @@
 Knotwork metadata that lets a design survive a trip through a foreign file unchanged."""
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import json
 import os
 import tempfile
+import threading
+from collections.abc import Iterator
 from dataclasses import dataclass, fields
 from pathlib import Path
 from typing import Any, Callable, TypeVar
 
 import numpy as np
 
-from core.geometry.curve import BSplineCurve
+from core.design.io import object_to_dict
 from core.design.model import CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
 from core.errors import SplineError
-from core.design.io import object_to_dict
+from core.geometry.curve import BSplineCurve
 from core.geometry.knots import generate_knots
 from core.geometry.surface import BSplineSurface
 
@@ -28,6 +32,45 @@ class ExchangeError(SplineError):
 
 class MissingLibraryError(ExchangeError):
     """The optional library a format needs is not installed."""
+
+
+class ImportCancelled(ExchangeError):
+    """The user cancelled the read; nothing was imported."""
+
+
+class CancelToken:
+    """A flag another thread sets to stop a read (the editor's Cancel button): a reader in a
+    worker process is killed at once, see :func:`cancellable`."""
+
+    def __init__(self) -> None:
+        self._event = threading.Event()
+
+    def cancel(self) -> None:
+        self._event.set()
+
+    @property
+    def cancelled(self) -> bool:
+        return self._event.is_set()
+
+
+_CANCEL: contextvars.ContextVar[CancelToken | None] = contextvars.ContextVar("knotwork_cancel", default=None)
+
+
+@contextlib.contextmanager
+def cancellable(token: CancelToken) -> Iterator[CancelToken]:
+    """``with cancellable(token): import_design(path)``: the reads inside stop (ImportCancelled)
+    once ``token.cancel()`` is called, from any thread."""
+    reset = _CANCEL.set(token)
+    try:
+        yield token
+    finally:
+        _CANCEL.reset(reset)
+
+
+def cancel_requested() -> bool:
+    """Whether the read running in this context was cancelled."""
+    token = _CANCEL.get()
+    return token is not None and token.cancelled
 
 
 @dataclass(frozen=True)

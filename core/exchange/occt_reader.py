@@ -15,6 +15,7 @@ listed too, as ``"<name> (trimming)"`` beside the skipped objects.
 from __future__ import annotations
 
 import importlib.util
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -82,7 +83,8 @@ def read_file(path: str, fmt: str) -> Any:
 def read_in_worker(path: Path, fmt: str, time_limit: float = TIME_LIMIT_S, method: str | None = None) -> Any:
     """The worker's Reading of ``path``, or one ExchangeError line naming the file."""
     try:
-        return run_in_worker(read_file, (str(path), fmt), time_limit, MEMORY_LIMIT, FORMATS[fmt], method)
+        # absolute: the worker's working directory is not the caller's
+        return run_in_worker(read_file, (os.path.abspath(path), fmt), time_limit, MEMORY_LIMIT, FORMATS[fmt], method)
     except ExchangeError as exc:
         raise type(exc)(f"{path}: {exc}") from None
 
