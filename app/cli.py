@@ -17,7 +17,7 @@ import numpy as np
 from core.design.io import DesignFileError, load_design, validate_file
 from core.design.model import CurveObject, Design
 
-COMMANDS = ("validate", "info", "render", "export", "import")
+COMMANDS = ("validate", "info", "render", "export", "import", "run")
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
 
 
@@ -61,6 +61,10 @@ def build_parser() -> argparse.ArgumentParser:
     m.add_argument("file", metavar="IN.3dm|IN.dxf|IN.step|IN.igs")
     m.add_argument("output", metavar="OUT.json")
     m.add_argument("--force", action="store_true", help="replace OUT.json if it exists")
+    s = sub.add_parser("run", help="run a Python script on a design (the knotwork module; docs/console.md)")
+    s.add_argument("script", metavar="SCRIPT.py")
+    s.add_argument("design", nargs="?", default=None, metavar="DESIGN.json")
+    s.add_argument("-o", "--output", default=None, metavar="OUT.json", help="write the design the script leaves")
     return parser
 
 
@@ -226,7 +230,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return EXIT_OK
     if not args_list or args_list[0] not in COMMANDS and args_list[0] not in ("-h", "--help"):
         if len(args_list) > 1 or (args_list and args_list[0].startswith("-")):
-            print("usage: knotwork [FILE] | knotwork {validate,info,render,export,import} ...", file=sys.stderr)
+            print("usage: knotwork [FILE] | knotwork {validate,info,render,export,import,run} ...", file=sys.stderr)
             return EXIT_USAGE
         return open_editor(args_list[0] if args_list else None)
     if args_list[0] == "render" and any(a == "--out" or a.startswith("--out=") for a in args_list):
@@ -247,6 +251,10 @@ def main(argv: Sequence[str] | None = None) -> int:
             return cmd_export(args)
         if args.command == "import":
             return cmd_import(args)
+        if args.command == "run":
+            from knotwork.run import run_command
+
+            return run_command(args.script, args.design, args.output)
         return cmd_render(args)
     except KeyboardInterrupt:
         return 130

@@ -1,0 +1,146 @@
+"""Verbs that add objects: a curve or surface from its points, fits through points, surfaces
+from curves (the editor's Surface › From Curves), each one undo step; they return the new
+object's name (the editor's way of naming: "Loft", "Loft 2", …)."""
+from __future__ import annotations
+
+from typing import Any, Sequence
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from core import BSplineCurve, BSplineSurface
+from core import approximate as _approximate
+from core import extrude as _extrude
+from core import interpolate as _interpolate
+from core import loft as _loft
+from core import revolve as _revolve
+from core import ruled as _ruled
+from core.design.io import object_from_dict, object_to_dict
+from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, SurfaceObject
+from core.errors import SplineError
+
+from .lines import call
+from .objects import ObjectRef, checked_name, find, ref_of, unique_name
+from .session import current
+
+
+def _add(obj: DesignObject, text: str, line: str, index: int | None = None) -> str:
+    current().insert(obj, index, text, line)
+    return obj.name
+
+
+def _name(name: str | None, base: str) -> str:
+    design = current().design()
+    return unique_name(design, base) if name is None else checked_name(design, name)
+
+
+def _colour() -> str:
+    return PALETTE[len(current().design().objects) % len(PALETTE)]
+
+
+def _curves(refs: Sequence[ObjectRef]) -> tuple[list[BSplineCurve], list[ObjectRef]]:
+    s = current()
+    curves, names = [], []
+    for ref in refs:
+        index, obj = find(s, ref)
+        if len(obj.directions) != 1:
+            raise SplineError(f"curves: {obj.name} is a surface, not a curve")
+        curves.append(obj.geometry)
+        names.append(ref_of(s.design(), index))
+    return curves, names
+
+
+def add_curve(points: ArrayLike, degree: int = 3, *, name: str | None = None, mode: str = "clamped",
+              knots: ArrayLike | None = None, weights: ArrayLike | None = None, color: str | None = None) -> str:
+    """A B-spline (NURBS with ``weights``) curve on ``points`` (n × 2 or n × 3); knots are
+    generated for ``mode`` unless given (full NURBS Book vectors). Returns its name.
+
+    >>> knotwork.add_curve([(0, 0), (1, 2), (3, 2), (4, 0)], degree=3, name="arch")
+    """
+    curve = BSplineCurve(points, degree, knots=knots, weights=weights, mode=mode)
+    obj = CurveObject(_name(name, "Curve"), curve, CurveDisplay(color=color or _colour()))
+    line = call("add_curve", np.asarray(points, float).tolist(), int(degree), name=obj.name,
+                mode=None if mode == "clamped" else mode, knots=None if knots is None else np.asarray(knots, float),
+                weights=None if weights is None else np.asarray(weights, float), color=obj.display.color)
+    return _add(obj, f"Add {obj.name}", line)
+
+
+def add_surface(net: ArrayLike, degree: int | tuple[int, int] = 3, *, name: str | None = None,
+                mode: str | tuple[str, str] = "clamped", knots: Any = None, weights: ArrayLike | None = None) -> str:
+    """A B-spline (NURBS) surface on the control net (nu × nv × 3). Returns its name."""
+    surface = BSplineSurface(net, degree, knots=knots, weights=weights, mode=mode)
+    obj = SurfaceObject(_name(name, "Surface"), surface)
+    return _add(obj, f"Add {obj.name}", call("add_object", object_to_dict(obj)))
+
+
+def add_object(data: dict[str, Any], index: int | None = None) -> str:
+    """Add an object given in its design-file form (``knotwork.data(name)`` gives it), at
+    ``index`` in the design (default: last). Returns its name."""
+    try:
+        obj = object_from_dict(data)
+    except (KeyError, TypeError) as exc:
+        raise SplineError(f"data: not an object of a design file ({exc})") from None
+    checked_name(current().design(), obj.name)
+    count = len(current().design().objects)
+    if index is not None and (isinstance(index, bool) or not isinstance(index, int) or not 0 <= index <= count):
+        raise SplineError(f"index: must be 0..{count}, got {index!r}")
+    return _add(obj, f"Add {obj.name}", call("add_object", data, index=index), index)
+
+
+def interpolate(points: ArrayLike, degree: int = 3, *, name: str | None = None,
+                parameterization: str = "chord_length", closed: bool = False) -> str:
+    """A curve through ``points`` (global interpolation, A9.1). Returns its name."""
+    curve = _interpolate(points, degree, parameterization, closed)
+    obj = CurveObject(_name(name, "Interpolation"), curve, CurveDisplay(color=_colour()))
+    line = call("interpolate", np.asarray(points, float), int(degree), name=obj.name,
+                parameterization=None if parameterization == "chord_length" else parameterization,
+                closed=closed or None)
+    return _add(obj, f"Add {obj.name}", line)
+
+
+def approximate(points: ArrayLike, n_control: int, degree: int = 3, *, name: str | None = None,
+                parameterization: str = "chord_length") -> tuple[str, float]:
+    """A least-squares curve of ``n_control`` points near ``points`` (A9.6, ends fixed). Returns
+    its name and the largest distance from a data point to the curve at its parameter."""
+    curve, error = _approximate(points, n_control, degree, parameterization)
+    obj = CurveObject(_name(name, "Approximation"), curve, CurveDisplay(color=_colour()))
+    line = call("approximate", np.asarray(points, float), int(n_control), int(degree), name=obj.name,
+                parameterization=None if parameterization == "chord_length" else parameterization)
+    return _add(obj, f"Add {obj.name}", line), float(error)
+
+
+def loft(curves: Sequence[ObjectRef], degree: int = 3, *, name: str | None = None,
+         parameterization: str = "chord_length", closed: bool = False) -> str:
+    """A surface through the curves, in order (Surface › From Curves › Loft). Returns its name."""
+    geometries, refs = _curves(curves)
+    surface = _loft(geometries, degree, parameterization, closed)
+    obj = SurfaceObject(_name(name, "Loft"), surface)
+    return _add(obj, f"Loft of {', '.join(map(str, refs))}",
+                call("loft", refs, degree=degree if degree != 3 else None, name=name,
+                     parameterization=parameterization if parameterization != "chord_length" else None,
+                     closed=closed or None))
+
+
+def revolve(curve: ObjectRef, axis_point: ArrayLike = (0.0, 0.0, 0.0), axis_direction: ArrayLike = (0.0, 0.0, 1.0),
+            angle: float = 360.0, *, name: str | None = None) -> str:
+    """The curve turned by ``angle`` degrees about an axis (exact rational arcs). Returns its name."""
+    (geometry,), (ref,) = _curves([curve])
+    point, direction = tuple(np.asarray(axis_point, float).tolist()), tuple(np.asarray(axis_direction, float).tolist())
+    surface = _revolve(geometry, point, direction, float(np.radians(angle)))
+    obj = SurfaceObject(_name(name, "Revolution"), surface)
+    return _add(obj, f"Revolution of {ref}", call("revolve", ref, point, direction, float(angle), name=name))
+
+
+def extrude(curve: ObjectRef, vector: ArrayLike, *, name: str | None = None) -> str:
+    """The curve moved along ``vector``. Returns the surface's name."""
+    (geometry,), (ref,) = _curves([curve])
+    shift = tuple(np.asarray(vector, float).tolist())
+    obj = SurfaceObject(_name(name, "Extrusion"), _extrude(geometry, shift))
+    return _add(obj, f"Extrusion of {ref}", call("extrude", ref, shift, name=name))
+
+
+def ruled(first: ObjectRef, second: ObjectRef, *, name: str | None = None) -> str:
+    """Straight lines between two curves. Returns the surface's name."""
+    (a, b), refs = _curves([first, second])
+    obj = SurfaceObject(_name(name, "Ruled"), _ruled(a, b))
+    return _add(obj, f"Ruled of {', '.join(map(str, refs))}", call("ruled", *refs, name=name))
