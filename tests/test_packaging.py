@@ -25,14 +25,14 @@ SHIPPED = ("schema/knotwork-design.schema.json", "examples/helix.json", "icons/k
 
 def package_folders() -> set[str]:
     return {".".join(init.parent.relative_to(ROOT).parts)
-            for top in ("core", "app") for init in (ROOT / top).rglob("__init__.py")}
+            for top in ("core", "app", "knotwork") for init in (ROOT / top).rglob("__init__.py")}
 
 
 def test_every_package_folder_is_listed_for_the_wheel() -> None:
     listed = set(PYPROJECT["tool"]["setuptools"]["packages"])
     data = {name for name in listed if name.startswith("core.resource_files.")}
     assert package_folders() == listed - data
-    assert {name.rsplit(".", 1)[1] for name in data} == {"schema", "examples", "icons"}
+    assert {name.rsplit(".", 1)[1] for name in data} == {"schema", "examples", "icons", "scripts"}
 
 
 def test_resources_are_mapped_into_core_and_the_helper_finds_them_in_the_checkout() -> None:
@@ -55,7 +55,7 @@ def _build_wheel(tmp: Path, env: dict[str, str]) -> Path:
     """Wheel from a copy of the sources (the build must not leave build/ in the checkout)."""
     src = tmp / "src"
     ignore = shutil.ignore_patterns("__pycache__", "*.egg-info", "screenshots")
-    for name in ("core", "app", "resources"):
+    for name in ("core", "app", "knotwork", "resources"):
         shutil.copytree(ROOT / name, src / name, ignore=ignore)
     for name in ("pyproject.toml", "README.md"):
         shutil.copy(ROOT / name, src / name)
