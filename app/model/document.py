@@ -118,7 +118,9 @@ class Document(QObject):
         if old.display != obj.display:
             self.display_changed.emit(object_id)
         if old.geometry != obj.geometry:
-            moved = moved_keys(old, obj)
+            # a 2-D curve made 3-D (moved out of its plane) changes its samples' shape: rebuild it
+            same_dimension = _dimension(old) == _dimension(obj)
+            moved = moved_keys(old, obj) if same_dimension else None
             if moved is not None:
                 self.points_moved.emit(object_id, moved)
             else:
@@ -237,3 +239,9 @@ def _key(point: Any) -> Any:
     if isinstance(point, (tuple, list)) or hasattr(point, "__len__"):
         return tuple(int(k) for k in point)
     return int(point)
+
+
+def _dimension(obj: DesignObject) -> int:
+    """2 for a planar (2-D) curve, else 3."""
+    points = getattr(obj.geometry, "control_points", None)
+    return 3 if points is None else int(points.shape[-1])

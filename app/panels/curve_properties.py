@@ -18,6 +18,9 @@ from .number_field import ExactSpinBox, IntSpinBox
 from .object_properties import ObjectProperties
 from .signals import signals_blocked
 
+PLANAR_Z = ("z: this curve is 2-D (it lies in the plane z = 0, as drawn in a top or 2-D view), so its "
+            "points have no z to edit; move or rotate it out of the plane (Edit › Transform) to make it 3-D")
+
 
 class CurveProperties(ObjectProperties):
     DISPLAY_TOGGLES = (("show_curve", "Curve"), ("show_polygon", "Control polygon"), ("show_points", "Points"),
@@ -41,7 +44,7 @@ class CurveProperties(ObjectProperties):
 
     # ------------------------------------------------------------------ building
     def _points_box(self) -> QGroupBox:
-        box = QGroupBox("Control points")
+        box = self.points_box = QGroupBox("Control points")
         self.table.setToolTip("Edit coordinates, weights (> 0) and tube radii (> 0) of the control points; "
                               "Shift / Ctrl select several")
         self.points_layout(box).addWidget(self.table)
@@ -73,8 +76,12 @@ class CurveProperties(ObjectProperties):
         if obj is None:
             return
         self.direction.refresh(obj)
-        self.table.fill(self.rows(obj), editable=[True, True, obj.curve.dimension == 3, True,
-                                                  obj.display.radii is not None])
+        planar = obj.curve.dimension == 2
+        self.table.fill(self.rows(obj), editable=[True, True, not planar, True, obj.display.radii is not None],
+                        reasons=["", "", PLANAR_Z if planar else "", "",
+                                 "Radius per control point is off (Display: Radius per control point)"])
+        self.points_box.setTitle("Control points — a 2-D curve, in the plane z = 0" if planar else "Control points")
+        self.points_box.setToolTip(PLANAR_Z if planar else "")
         self.refresh_selection()
         d = obj.display
         self.refresh_display(obj)

@@ -46,16 +46,27 @@ class PointsModel(QAbstractTableModel):
         self.values = np.zeros((0, len(headers)))
         self.scale = 0.0                            # the largest magnitude shown (what noise is measured by)
         self.editable = [True] * len(headers)
+        self.reasons = [""] * len(headers)          # why a read-only column cannot be typed into
 
     # ------------------------------------------------------------------ filling
-    def set_rows(self, rows: np.ndarray, editable: list[bool] | None = None) -> None:
-        """Show new rows: one reset, nothing formatted until the view asks."""
+    def set_rows(self, rows: np.ndarray, editable: list[bool] | None = None,
+                 reasons: list[str] | None = None) -> None:
+        """Show new rows: one reset, nothing formatted until the view asks. ``reasons`` says
+        for each read-only column why (its cells' and header's tooltip, and the refusal a
+        double-click gets)."""
         self.beginResetModel()
         self.values = np.array(rows, dtype=float).reshape(-1, len(self.headers))
         finite = self.values[np.isfinite(self.values)]
         self.scale = float(np.abs(finite).max(initial=0.0))
         self.editable = [True] * len(self.headers) if editable is None else list(editable)
+        self.reasons = [""] * len(self.headers) if reasons is None else list(reasons)
         self.endResetModel()
+
+    def locked_reason(self, column: int) -> str:
+        """Why ``column`` cannot be edited ("" when it can, or when nothing says why)."""
+        if 0 <= column < len(self.headers) and not self.editable[column]:
+            return self.reasons[column]
+        return ""
 
     def set_row(self, row: int, values: np.ndarray, keep: int | None = None) -> None:
         """New values for one row; column ``keep`` (a cell being typed into) keeps its own."""
@@ -102,10 +113,14 @@ class PointsModel(QAbstractTableModel):
             return cell_text(value, self.scale)
         if role == VALUE_ROLE:
             return value
+        if role == Qt.ItemDataRole.ToolTipRole:
+            return self.locked_reason(index.column()) or None
         return None
 
     def headerData(self, section: int, orientation: Qt.Orientation,
                    role: int = Qt.ItemDataRole.DisplayRole) -> Any:
+        if role == Qt.ItemDataRole.ToolTipRole and orientation == Qt.Orientation.Horizontal:
+            return self.locked_reason(section) or None
         if role != Qt.ItemDataRole.DisplayRole:
             return None
         if orientation == Qt.Orientation.Horizontal:

@@ -81,10 +81,22 @@ class PointsTable(QTableView):
         self.selection().selectionChanged.connect(self._selected)
         self._committing = False
 
-    def fill(self, rows: np.ndarray, editable: list[bool] | None = None) -> None:
+    def fill(self, rows: np.ndarray, editable: list[bool] | None = None, reasons: list[str] | None = None) -> None:
         self._drop_open_edit()
         with signals_blocked(self.selection()):
-            self.points.set_rows(rows, editable)
+            self.points.set_rows(rows, editable, reasons)
+
+    def edit(self, index: Any, trigger: Any = None, event: Any = None) -> bool:  # type: ignore[override]
+        """Open a cell's editor; a read-only column that says why (a 2-D curve's z) answers a
+        double-click, F2 or a typed key with its reason instead of doing nothing."""
+        if trigger is None:
+            return bool(super().edit(index))        # type: ignore[func-returns-value]
+        reason = self.points.locked_reason(index.column()) if index.isValid() else ""
+        user = QAbstractItemView.EditTrigger
+        if reason and trigger in (user.DoubleClicked, user.EditKeyPressed, user.AnyKeyPressed):
+            self.edit_dropped.emit(reason)
+            return False
+        return bool(super().edit(index, trigger, event))
 
     def update_rows(self, rows: dict[int, np.ndarray]) -> None:
         """Refresh a few rows (during a drag) without touching the others. A cell being typed

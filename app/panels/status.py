@@ -37,7 +37,9 @@ def describe_object(obj: DesignObject, length: float | None = None) -> str:
     count = obj.points3d().shape[0]
     shown = "…" if length is None else f"{length:.6g}"
     length_text = f", length {shown}" if len(obj.directions) == 1 else ""
-    return f"{obj.kind} '{obj.name}': {', '.join(parts)}, {count} points{length_text}"
+    planar = getattr(obj.geometry, "dimension", 3) == 2
+    kind = f"2-D {obj.kind} (plane z = 0)" if planar else obj.kind
+    return f"{kind} '{obj.name}': {', '.join(parts)}, {count} points{length_text}"
 
 
 def describe_point(obj: DesignObject, key: Any, prefix: str) -> str:

@@ -151,8 +151,9 @@ class CurveSampler:
         return self.basis.params
 
     def matches(self, curve: BSplineCurve) -> bool:
-        """True when ``curve`` has the knots, degree and mode this sampler was built for."""
-        return self.basis.matches(curve.direction)
+        """True when ``curve`` has the knots, degree, mode and dimension (2-D or 3-D) this
+        sampler was built for."""
+        return self.basis.matches(curve.direction) and self.values.shape[-1] == curve.dimension
 
     def evaluate(self, curve: BSplineCurve) -> FloatArray:
         """All samples (one sparse product for many); also stored as ``values``."""
@@ -164,7 +165,11 @@ class CurveSampler:
         return self.values
 
     def update(self, curve: BSplineCurve, user_indices: ArrayLike) -> list[IntArray | slice]:
-        """Recompute the samples supported by the moved points; returns the changed row ranges."""
+        """Recompute the samples supported by the moved points; returns the changed row ranges.
+        A curve of another dimension (a 2-D curve moved out of its plane) is evaluated whole."""
+        if self.values.shape[-1] != curve.dimension:
+            self.evaluate(curve)
+            return [slice(None)]
         ranges = self.basis.row_ranges(user_indices)
         if curve.is_rational:
             source = curve.homogeneous_points()
