@@ -12,7 +12,8 @@ syntax with line and column) -> migrate -> numeric arrays with numpy (:mod:`core
 and the rest against the schema (:mod:`core.design.schema`) -> core constructors -> the
 representable range (:mod:`core.design.limits`).
 
-Format (version 2)::
+Format (version 3; a surface may carry ``"trim": {"outer": [pcurve, ...], "inner": [[pcurve, ...], ...]}``,
+each pcurve a 2-D curve's degree, mode, control_points, weights?, knots?; see :mod:`core.design.trim_io`)::
 
     {"format": "knotwork-design", "version": 2, "description": "..."?, "knot_convention": "...",
      "camera": {...} | null,
@@ -53,6 +54,7 @@ from .model import (
     DisplayError,
     SurfaceDisplay,
     SurfaceObject,
+    TrimmedSurfaceObject,
 )
 from .schema import MAX_ERRORS, SCHEMA_PATH, path_text, schema_errors, sorted_errors
 
@@ -61,7 +63,7 @@ __all__ = ["DesignFileError", "DesignSaveError", "ReadOnlyTargetError", "SCHEMA_
            "validate_file", "design_from_dict", "path_text"]
 
 FORMAT = "knotwork-design"
-VERSION = 2
+VERSION = 3
 MAX_BYTES = 64 * 1024 * 1024
 KNOT_CONVENTION = ("full NURBS Book knot vectors: n + p + 1 knots per direction for n stored control "
                    "points; a closed direction stores its n user points and n + 2p + 1 knots")
@@ -72,7 +74,8 @@ def design_to_dict(design: Design) -> dict[str, Any]:
     description = {"description": design.description} if design.description else {}
     return {
         "format": FORMAT,
-        "version": VERSION,
+        # a design without trims is written as version 2, which every earlier Knotwork reads
+        "version": VERSION if any(isinstance(o, TrimmedSurfaceObject) for o in design.objects) else 2,
         **description,
         "knot_convention": KNOT_CONVENTION,
         "camera": None if design.camera is None else {
@@ -100,6 +103,10 @@ def object_to_dict(obj: DesignObject) -> dict[str, Any]:
             out["weights"] = g.weights.tolist()
         if not all(g.knots_generated):
             out["knots"] = [None if gen else k.tolist() for gen, k in zip(g.knots_generated, g.knots)]
+        if isinstance(obj, TrimmedSurfaceObject):
+            from .trim_io import trim_to_dict
+
+            out["trim"] = trim_to_dict(obj)
     display = asdict(obj.display)
     if display.get("radii") is None:
         display.pop("radii", None)
@@ -188,7 +195,13 @@ def _migrate_1_to_2(data: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _migrate_1_to_2}
+def _migrate_2_to_3(data: dict[str, Any]) -> dict[str, Any]:
+    """Version 3 adds the optional ``trim`` of a surface (its loops in (u, v)); a version 2 file
+    is a version 3 file without trims, read unchanged."""
+    return dict(data, version=3)
+
+
+MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _migrate_1_to_2, 2: _migrate_2_to_3}
 
 
 def migrate(data: Any) -> dict[str, Any]:
@@ -237,6 +250,10 @@ def object_from_dict(data: dict[str, Any], arrays: dict[str, Any] | None = None)
         knots = tuple(arrays.get(f"knots[{i}]", k) for i, k in enumerate(knots))
     surface = BSplineSurface(points, tuple(data["degree"]), knots=knots, weights=weights, mode=tuple(data["mode"]))
     display_s = SurfaceDisplay(**_display_args(SurfaceDisplay, data.get("display", {})))
+    if "trim" in data:
+        from .trim_io import trimmed_from_dict
+
+        return trimmed_from_dict(data["name"], surface, display_s, data["trim"])
     return SurfaceObject(data["name"], surface, display_s)
 
 

@@ -18,6 +18,7 @@ from core.geometry.direction import Direction
 from core.errors import RadiusError, SplineError, WeightError
 from core.geometry.points import pad3
 from core.geometry.surface import BSplineSurface
+from core.trim.model import TrimLoop, TrimmedSurface
 
 #: a control point of an object: an index on a curve, an (i, j) pair on a surface
 PointKey = Union[int, tuple[int, int]]
@@ -214,6 +215,41 @@ class SurfaceObject:
     def describe(self, key: Any) -> str:
         i, j = key
         return f"point ({int(i)}, {int(j)})"
+
+
+@dataclass(frozen=True)
+class TrimmedSurfaceObject(SurfaceObject):
+    """A surface with its trim loops (:class:`core.trim.model.TrimmedSurface`): the control
+    points edit the surface and the loops follow in (u, v); a new domain maps them onto it."""
+
+    outer: TrimLoop | None = None
+    inner: tuple[TrimLoop, ...] = ()
+    trimmed: TrimmedSurface = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        from core.trim.model import TrimError
+
+        if self.outer is None:
+            raise TrimError("outer: a trimmed surface needs its outer loop")
+        object.__setattr__(self, "inner", tuple(self.inner))
+        object.__setattr__(self, "trimmed", TrimmedSurface(self.surface, self.outer, self.inner))
+
+    def with_geometry(self, surface: BSplineSurface) -> "TrimmedSurfaceObject":
+        mapped = self.trimmed.with_surface(surface)
+        return replace(self, surface=surface, outer=mapped.outer, inner=mapped.inner)
+
+    def with_trim(self, trimmed: TrimmedSurface) -> "TrimmedSurfaceObject":
+        return replace(self, surface=trimmed.surface, outer=trimmed.outer, inner=trimmed.inner)
+
+
+def trimmed_object(obj: SurfaceObject, trimmed: TrimmedSurface) -> TrimmedSurfaceObject:
+    """The object ``obj`` (trimmed or not) with the surface and loops of ``trimmed``."""
+    return TrimmedSurfaceObject(obj.name, trimmed.surface, obj.display, trimmed.outer, trimmed.inner)
+
+
+def untrimmed_object(obj: SurfaceObject) -> SurfaceObject:
+    """The object with its whole surface (Untrim all)."""
+    return SurfaceObject(obj.name, obj.surface, obj.display)
 
 
 DesignObject = Union[CurveObject, SurfaceObject]

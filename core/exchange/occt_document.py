@@ -28,6 +28,7 @@ class Item:
     name: str
     color: str | None
     data: CurveData | SurfaceData
+    trim: Any = None                  # a face's loops (core.exchange.occt_trims.TrimData), None: untrimmed
 
 
 @dataclass
@@ -143,26 +144,44 @@ def _faces_and_free_edges(shape: Any) -> tuple[list[Any], list[Any]]:
     return faces, edges
 
 
-def _face_data(face: Any) -> tuple[SurfaceData, str | None]:
-    """The face's underlying surface (untrimmed) and what was dropped, if anything."""
+def _face_data(face: Any) -> tuple[SurfaceData, Any, str | None]:
+    """The face's surface as a B-spline (:func:`core.exchange.occt_trims.nurbs_face`: its pcurves
+    carried onto it), its trim loops (None when it has only its natural boundary) and a note when
+    the loops could not be read (the whole surface is then imported)."""
     from OCP.BRep import BRep_Tool
-    from OCP.BRepTools import BRepTools
-    from OCP.TopAbs import TopAbs_WIRE
-    from OCP.TopExp import TopExp_Explorer
+    from OCP.Standard import Standard_Failure
 
-    surface = BRep_Tool.Surface_s(face)
-    bounds = BRepTools.UVBounds_s(face)
-    geom = bspline_surface(surface, bounds)
-    wires, explorer = 0, TopExp_Explorer(face, TopAbs_WIRE)
-    while explorer.More():
-        wires += 1
-        explorer.Next()
-    natural = tuple(float(b) for b in geom.Bounds())
-    if wires <= 1 and np.allclose(natural, bounds, rtol=0, atol=1e-9 * max(1.0, float(np.abs(natural).max()))):
-        return surface_data_of(geom), None
-    return surface_data_of(geom), (f"trimming dropped: the face's boundary ({wires} wire(s), parameter box "
-                                   f"{', '.join(f'{b:.6g}' for b in bounds)}) is not kept; the whole "
-                                   f"underlying surface was imported")
+    from .occt_trims import face_trim_data, nurbs_face
+
+    try:
+        converted = nurbs_face(face)
+    except Standard_Failure:
+        converted = None
+    if converted is None:                              # OCCT could not convert it: the old way, untrimmed
+        geom = bspline_surface(BRep_Tool.Surface_s(face), _uv_bounds(face))
+        return surface_data_of(geom), None, "OpenCASCADE could not convert the face to NURBS with its edges"
+    geom = bspline_surface(BRep_Tool.Surface_s(converted), _uv_bounds(converted))
+    try:
+        trim = face_trim_data(converted, tuple(float(b) for b in geom.Bounds()))
+    except (SplineError, Standard_Failure) as exc:
+        return surface_data_of(geom), None, str(exc) or type(exc).__name__
+    return surface_data_of(geom), trim, None
+
+
+def _uv_bounds(face: Any) -> tuple[float, float, float, float]:
+    from OCP.BRepTools import BRepTools
+
+    return tuple(float(b) for b in BRepTools.UVBounds_s(face))  # type: ignore[return-value]
+
+
+#: names OCCT's writers give a product that had none (the translator's header)
+TRANSLATOR_NAMES = ("Open CASCADE STEP translator", "Open CASCADE IGES translator", "Open CASCADE")
+
+
+def _own_name(label: Any) -> str:
+    """The label's name, or "" where it is only the translator's header."""
+    name = _name(label).strip()
+    return "" if name.startswith(TRANSLATOR_NAMES) else name
 
 
 def _edge_data(edge: Any) -> tuple[CurveData, str | None]:
@@ -187,26 +206,37 @@ def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
     labels = Sequence_TDF_Label()
     shapes.GetFreeShapes(labels)
     reading = Reading()
+    counts = {"face": 0, "curve": 0}
     surf = (XCAFDoc_ColorType.XCAFDoc_ColorSurf, XCAFDoc_ColorType.XCAFDoc_ColorGen)
     curv = (XCAFDoc_ColorType.XCAFDoc_ColorCurv, XCAFDoc_ColorType.XCAFDoc_ColorGen)
     for index in range(1, labels.Length() + 1):
         label = labels.Value(index)
         shape = shapes.GetShape_s(label)
-        base = _name(label) or f"shape {index}"
+        own = _own_name(label)
         faces, edges = _faces_and_free_edges(shape)
-        pieces = [("surface", f) for f in faces] + [("curve", e) for e in edges]
-        for number, (kind, piece) in enumerate(pieces, start=1):
+        pieces = [("face", f) for f in faces] + [("curve", e) for e in edges]
+        for kind, piece in pieces:
             if len(reading.items) > limit:
                 return reading
-            name = base if len(pieces) == 1 else f"{base} {kind} {number}"
+            counts[kind] += 1
+            # a face without a name of its own is "face 3" (the product's name before it)
+            numbered = f"{kind} {counts[kind]}"
+            if own:
+                name = own if len(pieces) == 1 else f"{own} {numbered}"
+            else:
+                name = f"shape {index}" if len(pieces) == 1 and kind == "curve" else numbered
+            trim = None
             try:
-                data, note = _face_data(piece) if kind == "surface" else _edge_data(piece)
+                if kind == "face":
+                    data, trim, note = _face_data(piece)
+                else:
+                    data, note = _edge_data(piece)
             except (SplineError, Standard_Failure) as exc:
                 reading.skipped.append((name, str(exc) or type(exc).__name__))
                 continue
-            color = _color(colors, piece, surf if kind == "surface" else curv) or _color(
-                colors, shape, surf if kind == "surface" else curv)
-            reading.items.append(Item(name, color, data))
+            color = _color(colors, piece, surf if kind == "face" else curv) or _color(
+                colors, shape, surf if kind == "face" else curv)
+            reading.items.append(Item(name, color, data, trim))
             if note:
                 reading.dropped.append((name, note))
     return reading

@@ -9,8 +9,8 @@ stays up.
 
 Every imported object then passes the checks of a design file (:func:`core.design.io.design_from_dict`:
 the engine's rules and :mod:`core.design.limits`); an object that fails is listed as skipped with
-the file's reason. Faces come in as their whole underlying surface; each dropped trimming is
-listed too, as ``"<name> (trimming)"`` beside the skipped objects.
+the file's reason. Faces keep their trim loops (:mod:`core.exchange.trim_import`); a face whose
+loops could not be kept comes in as its whole surface, and those faces are named in one note.
 """
 from __future__ import annotations
 
@@ -97,16 +97,27 @@ def _unique(name: str, used: set[str]) -> str:
     return candidate
 
 
-def _object(name: str, color: str, data: Any) -> DesignObject:
+def _object(name: str, color: str, data: Any, trim: Any = None) -> tuple[DesignObject, str | None]:
+    """The design object of one item and, for a face whose loops break a rule, why its trim was
+    not kept (the whole surface is imported then)."""
     if isinstance(data, CurveData):
-        return CurveObject(name, curve_from_data(data), CurveDisplay(color=color))
-    return SurfaceObject(name, surface_from_data(data), SurfaceDisplay(color=color))
+        return CurveObject(name, curve_from_data(data), CurveDisplay(color=color)), None
+    plain = SurfaceObject(name, surface_from_data(data), SurfaceDisplay(color=color))
+    if trim is None:
+        return plain, None
+    from .trim_import import trimmed_of_data
+
+    try:
+        return trimmed_of_data(plain, trim), None
+    except SplineError as exc:
+        return plain, str(exc)
 
 
 def design_of_reading(reading: Any) -> ImportResult:
     """The design of a Reading: each object validated as a design file's, the rest skipped."""
     objects: list[DesignObject] = []
     skipped = list(reading.skipped)
+    dropped = list(reading.dropped)
     used: set[str] = set()
     for index, item in enumerate(reading.items):
         if len(objects) == MAX_OBJECTS:
@@ -114,14 +125,19 @@ def design_of_reading(reading: Any) -> ImportResult:
             break
         name = _unique(item.name.strip() or f"object {index + 1}", used)
         try:
-            obj = _object(name, item.color or PALETTE[index % len(PALETTE)], item.data)
+            obj, untrimmed = _object(name, item.color or PALETTE[index % len(PALETTE)], item.data,
+                                     getattr(item, "trim", None))
             design_from_dict(design_to_dict(Design((obj,))))      # the design file's rules and limits
         except (SplineError, ValueError) as exc:
             skipped.append((item.name, str(exc)))
             continue
         objects.append(obj)
-    skipped += [(f"{name} (trimming)", why) for name, why in reading.dropped]
-    return ImportResult(Design(tuple(objects)), tuple(skipped))
+        if untrimmed:
+            dropped.append((name, untrimmed))
+    from .trim_import import trims_not_kept
+
+    notes = trims_not_kept(dropped)
+    return ImportResult(Design(tuple(objects)), tuple(skipped), notes)
 
 
 def check_ocp(fmt: str, path: Path) -> None:

@@ -42,7 +42,8 @@ def test_files_written_by_occt_import_as_what_they_hold(suffix: str) -> None:
 
     cylinder, skipped = import_design(DATA / f"cylinder{suffix}")
     surface = cylinder.objects[0].surface
-    assert len(skipped) == 1 and skipped[0][0].endswith("(trimming)") and "trimming dropped" in skipped[0][1]
+    # its one wire runs along the (seamed) domain's edges: a whole surface, nothing dropped
+    assert skipped == () and type(cylinder.objects[0]).__name__ == "SurfaceObject"
     (u0, u1), (v0, v1) = surface.domain
     grid = surface.evaluate(np.linspace(u0, u1, 37), np.linspace(v0, v1, 5))
     np.testing.assert_allclose(np.hypot(grid[..., 0], grid[..., 1]), 1.5, rtol=1e-12)

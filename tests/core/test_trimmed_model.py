@@ -139,7 +139,7 @@ def test_edges_lie_on_the_surface_and_a_duplicated_edge_within_its_tolerance() -
     for q in exact:                      # each exact point's distance to the fitted curve (bounded search)
         k = int(np.argmin(np.linalg.norm(fitted - q, axis=1)))
         lo, hi = grid[max(k - 1, 0)], grid[min(k + 1, 4000)]
-        best = optimize.minimize_scalar(lambda x: float(np.linalg.norm(curve.evaluate([x])[0] - q)),
+        best = optimize.minimize_scalar(lambda x, q=q: float(np.linalg.norm(curve.evaluate([x])[0] - q)),
                                         bounds=(lo, hi), method="bounded", options={"xatol": 1e-12})
         worst = max(worst, float(best.fun))
     assert worst <= 1e-5
