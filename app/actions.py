@@ -26,10 +26,10 @@ Std = QKeySequence.StandardKey
 Shortcut = str | QKeySequence.StandardKey | tuple[Any, ...] | None
 
 #: the menu bar, in order (a menu path's first part names one of these)
-MENU_ORDER = ("File", "Edit", "Add", "Curve", "Surface", "View", "Help")
+MENU_ORDER = ("File", "Edit", "Add", "Curve", "Surface", "View", "Tools", "Help")
 #: the mnemonic of each top-level menu
 MENU_TITLES = {"File": "&File", "Edit": "&Edit", "Add": "&Add", "Curve": "&Curve", "Surface": "&Surface",
-               "View": "&View", "Help": "&Help"}
+               "View": "&View", "Tools": "&Tools", "Help": "&Help"}
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ from core.design.resources import resource
 from . import help as help_feature
 from .actions import ActionSpec, ActionTable, Std
 from .clipboard import feature as clipboard_feature
+from .console import feature as console_feature
 from .edit import feature as edit_feature
 from .editor import DockSpec, EditorContext, Feature, make_dock
 from .exchange import feature as exchange_feature
@@ -33,6 +34,7 @@ from .interaction.view_events import ViewEvents
 from .memory import feature as memory_feature
 from .messages import Messages
 from .model.document import Document
+from .model.recorded_stack import RecordedUndoStack
 from .modelling import feature as modelling_feature
 from .operations import feature as operations_feature
 from .overlays import feature as overlays_feature
@@ -58,7 +60,7 @@ class MainWindow(QMainWindow):
         super().__init__()
         self.settings = settings or QSettings("Knotwork", "Knotwork")
         self.doc = Document()
-        self.undo = QUndoStack(self)
+        self.undo: QUndoStack = RecordedUndoStack(self.doc, self)   # says what each step did (the console's echo)
         self.messages = Messages(self)
         self.notify = self.messages.notify
         self.ctx = self._build_context()
@@ -124,9 +126,10 @@ class MainWindow(QMainWindow):
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_later, self.after_first_frame)
         gallery, self.examples = gallery_feature.build(ctx, self.files, self.overlay_ui.show)
         memory, self.layout_memory, self.history = memory_feature.build(ctx)
+        console, self.console = console_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
         return [files, exchange, edit, selection, clipboard, operations, transform, shaping, fit, modelling, panels,
-                view, overlays, gallery, memory, helps]
+                view, overlays, gallery, memory, console, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's); the

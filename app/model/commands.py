@@ -1,5 +1,7 @@
 """Undo commands: the only way the Document changes. Each is tiny and touches only the
-document (redo sets the new value, undo the old one)."""
+document (redo sets the new value, undo the old one). ``python`` is the line of the
+:mod:`knotwork` module that redoes a command, where its maker knows it (the console's verbs);
+otherwise the echo (``app.console.echo_log``) reads the line off the change itself."""
 from __future__ import annotations
 
 from typing import Any
@@ -19,6 +21,8 @@ class ReplaceObject(QUndoCommand):
     ``merge_key`` lets successive edits of the same thing (wheel steps on one weight) merge
     into one undo step. (Which points moved, the document works out itself.)
     """
+
+    python: str | None = None
 
     def __init__(self, doc: Document, object_id: int, old: DesignObject, new: DesignObject, text: str,
                  merge_key: Any = None) -> None:
@@ -44,6 +48,8 @@ class ReplaceObject(QUndoCommand):
 
 
 class AddObject(QUndoCommand):
+    python: str | None = None
+
     def __init__(self, doc: Document, obj: DesignObject, text: str, index: int | None = None) -> None:
         super().__init__(text)
         self.doc, self.obj, self.index = doc, obj, index
@@ -59,6 +65,8 @@ class AddObject(QUndoCommand):
 
 
 class RemoveObject(QUndoCommand):
+    python: str | None = None
+
     def __init__(self, doc: Document, object_id: int) -> None:
         super().__init__(f"Delete {doc.object(object_id).name}")
         self.doc, self.object_id = doc, object_id
