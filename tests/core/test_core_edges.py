@@ -76,22 +76,43 @@ def exact_sum_of_squares(matrix: np.ndarray, data: np.ndarray) -> Fraction:
     return total
 
 
+def residual_rounding(matrix: np.ndarray, points: np.ndarray, data: np.ndarray) -> float:
+    """A bound on how far ``sum((N P - q)^2)`` evaluated in floating point can be from its value in
+    exact arithmetic at the same ``P``: each residual has at most ``k = p + 2`` terms, so its rounding
+    is at most ``gamma_k (|N| |P| + |q|)`` (Higham, Accuracy and Stability, 3.5), and the sum of
+    squares moves by at most ``2 |r| delta + delta^2``. Derived from the numbers, not from one CPU."""
+    terms = int((matrix != 0).sum(axis=1).max()) + 1
+    eps = np.finfo(float).eps
+    gamma = terms * eps / (1 - terms * eps)
+    delta = gamma * (np.abs(matrix) @ np.abs(points) + np.abs(data))
+    r = np.abs(matrix @ points - data)
+    return float(2 * (r * delta).sum() + (delta ** 2).sum())
+
+
 @pytest.mark.parametrize("seed", [18, 3])
 def test_approximate_solves_the_least_squares_as_accurately_as_qr(seed: int) -> None:
     """Degree 6, 29 control points for 32 points: cond(N) ~ 1e11. The normal equations lost
-    2e-11 of the sum of squares (seed 18); QR keeps it to a few ulps of the exact minimum."""
+    2e-11 of the sum of squares 0.0432 (seed 18, 4.6e-10 relative); a backward-stable solve (QR)
+    stays within the rounding of the sum's own evaluation (worst case 1.25e-10 relative there)."""
     q = np.cumsum(np.random.default_rng(seed).normal(size=(32, 2)), axis=0)
     curve, _ = approximate(q, 29, 6, fixed_ends=False)
     u = data_parameters(q, "chord_length")
     matrix = basis_functions(curve.knots, 6, u).toarray()
-    # the sum the least squares minimises, N P - Q (an evaluation of the curve adds its own
-    # rounding of |P| * eps, and P is large where cond(N) is)
+    # the sum the least squares minimises, N P - Q: its evaluation in floats rounds by up to
+    # residual_rounding (P is large where cond(N) is). The reference for the solve is LAPACK's
+    # Householder QR run here, on the same machine and BLAS: ours must be as close to the exact
+    # minimum as it is, give or take the two evaluations' rounding.
     ours = float(((matrix @ curve.control_points - q) ** 2).sum())
     exact = float(exact_sum_of_squares(matrix, q))
-    assert abs(ours - exact) <= 1e-13 * exact
+    householder, triangle = np.linalg.qr(matrix)
+    reference = np.linalg.solve(triangle, householder.T @ q)
+    theirs_qr = float(((matrix @ reference - q) ** 2).sum())
+    rounding = residual_rounding(matrix, curve.control_points, q)
+    allowed = rounding + residual_rounding(matrix, reference, q) + max(0.0, theirs_qr - exact)
+    assert -rounding <= ours - exact <= allowed
     scipy_fit = make_lsq_spline(u, q, curve.knots, k=6)
     theirs = float(((matrix @ scipy_fit.c - q) ** 2).sum())
-    assert ours <= theirs * (1 + 1e-12) and abs(ours - theirs) <= 2e-12 * theirs
+    assert ours <= theirs + rounding + residual_rounding(matrix, scipy_fit.c, q)     # never worse than scipy's
 
 
 # ---------------------------------------------------------------------------- arc length
