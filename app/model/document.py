@@ -117,7 +117,7 @@ class Document(QObject):
             self.name_changed.emit(object_id)
         if old.display != obj.display:
             self.display_changed.emit(object_id)
-        if old.geometry != obj.geometry:
+        if old.geometry != obj.geometry or _trim_of(old) != _trim_of(obj):
             # a 2-D curve made 3-D (moved out of its plane) changes its samples' shape: rebuild it
             same_dimension = _dimension(old) == _dimension(obj)
             moved = moved_keys(old, obj) if same_dimension else None
@@ -239,6 +239,11 @@ def _key(point: Any) -> Any:
     if isinstance(point, (tuple, list)) or hasattr(point, "__len__"):
         return tuple(int(k) for k in point)
     return int(point)
+
+
+def _trim_of(obj: DesignObject) -> tuple[Any, ...]:
+    """A trimmed surface's loops (a trim edit changes the drawing, not the surface)."""
+    return (type(obj), getattr(obj, "outer", None), getattr(obj, "inner", ()))
 
 
 def _dimension(obj: DesignObject) -> int:

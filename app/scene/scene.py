@@ -3,16 +3,18 @@ from __future__ import annotations
 
 from typing import Any, Hashable
 
-from core.design.model import CurveObject, Design, DesignObject, SurfaceObject
+from core.design.model import CurveObject, Design, DesignObject, SurfaceObject, TrimmedSurfaceObject
 
 from . import style
 from .curve_view import CurveView
 from .object_view import ObjectView
 from .surface_view import SurfaceView
+from .trimmed_view import TrimmedSurfaceView
 
 View = ObjectView
 #: the view class that draws each kind of design object
-VIEW_FOR: dict[type, type[ObjectView]] = {CurveObject: CurveView, SurfaceObject: SurfaceView}
+VIEW_FOR: dict[type, type[ObjectView]] = {CurveObject: CurveView, SurfaceObject: SurfaceView,
+                                          TrimmedSurfaceObject: TrimmedSurfaceView}
 
 
 class Scene:
