@@ -1,5 +1,7 @@
-# Knotwork: `make run` starts the program, `make test` runs the whole test suite.
-# Both create .venv and install the project (with its test extra) when needed.
+# Knotwork: `make run` starts the program, `make test` runs the whole test suite (on every core, one
+# virtual display per worker), `make check` the fast loop (core, architecture and GUI smoke tests),
+# `make lint` ruff and mypy (pinned in the test extra). All create .venv and install the project
+# (with its test extra) when needed.
 PYTHON ?= python3
 VENV := .venv
 STAMP := $(VENV)/.installed
@@ -8,7 +10,7 @@ APT_PACKAGES := xvfb xauth libgl1-mesa-dri libegl1 libegl-mesa0 libdbus-1-3 libf
 	libglib2.0-0 libxkbcommon0 libxkbcommon-x11-0 libxcb-cursor0 libxcb-icccm4 libxcb-image0 \
 	libxcb-keysyms1 libxcb-render-util0 libxcb-render0 libxcb-shape0 libxcb-util1 libxcb-xkb1
 
-.PHONY: run test bench lint system-deps clean
+.PHONY: run test check bench lint system-deps clean
 
 $(STAMP): pyproject.toml
 	test -x $(VENV)/bin/python || $(PYTHON) -m venv $(VENV)
@@ -32,9 +34,21 @@ system-deps:
 run: $(STAMP)
 	$(VENV)/bin/knotwork
 
+# pytest-xdist: one worker per core (each starts its own Xvfb through pytest-xvfb); a file's tests stay
+# on one worker so its module fixtures are built once.
+PYTEST_PARALLEL := -n auto --dist loadfile
+
 test: system-deps $(STAMP)
-	@$(VENV)/bin/python -m pytest; rc=$$?; \
+	@$(VENV)/bin/python -m pytest $(PYTEST_PARALLEL); rc=$$?; \
 	if [ $$rc = 5 ]; then echo "pytest collected no tests: failing"; exit 1; fi; exit $$rc
+
+# The fast loop: everything that needs no window (the core, the command line, the architecture rules),
+# then the editor's smoke tests (start-up, the action table, a drag on the view).
+CHECK_GUI := tests/app/window/test_start_up.py tests/app/actions/test_action_table.py \
+	tests/app/interaction/test_point_drag_and_camera.py
+check: system-deps $(STAMP)
+	$(VENV)/bin/python -m pytest $(PYTEST_PARALLEL) -q -m "not gui and not packaging and not slow"
+	$(VENV)/bin/python -m pytest $(PYTEST_PARALLEL) -q $(CHECK_GUI)
 
 bench: system-deps $(STAMP)
 	$(VENV)/bin/python benchmarks/bench_core.py
