@@ -16,6 +16,7 @@ from core.design.limits import MAX_OBJECTS
 from core.design.model import CurveObject, DesignObject
 from core.errors import SplineError
 from .common import ExchangeError, rgb_of, select_objects, write_atomically
+from .occt_errors import is_occt_error, plain_reason
 from .occt_geometry import (bspline_curve, bspline_surface, curve_data_of, surface_data_of, to_geom_curve,
                             to_geom_surface)
 from .occt_knots import CurveData, SurfaceData, curve_data, surface_data
@@ -199,7 +200,6 @@ def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
     """Every face and free edge of the document's top-level shapes, as plain data. Reading stops
     after ``limit + 1`` objects (the importer refuses more than a design may hold)."""
     from OCP.collections import Sequence_TDF_Label
-    from OCP.Standard import Standard_Failure
     from OCP.XCAFDoc import XCAFDoc_ColorType, XCAFDoc_DocumentTool
 
     shapes, colors = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()), XCAFDoc_DocumentTool.ColorTool_s(doc.Main())
@@ -231,8 +231,10 @@ def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
                     data, trim, note = _face_data(piece)
                 else:
                     data, note = _edge_data(piece)
-            except (SplineError, Standard_Failure) as exc:
-                reading.skipped.append((name, str(exc) or type(exc).__name__))
+            except Exception as exc:         # OCP's exceptions derive from Exception, not Standard_Failure
+                if not isinstance(exc, SplineError) and not is_occt_error(exc):
+                    raise
+                reading.skipped.append((name, plain_reason(exc)))
                 continue
             color = _color(colors, piece, surf if kind == "face" else curv) or _color(
                 colors, shape, surf if kind == "face" else curv)

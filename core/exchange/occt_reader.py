@@ -26,6 +26,7 @@ from core.design.model import PALETTE, CurveDisplay, CurveObject, Design, Design
 from core.errors import SplineError
 
 from .common import ExchangeError, ImportResult
+from .occt_errors import is_occt_error, overflowing_real, plain_reason
 from .occt_knots import CurveData, curve_from_data, surface_from_data
 from .occt_worker import run_in_worker
 
@@ -54,10 +55,45 @@ def _read_document(path: str, fmt: str) -> Any:
     reader.SetColorMode(True)
     if reader.ReadFile(path) != IFSelect_ReturnStatus.IFSelect_RetDone:
         raise ExchangeError(f"not a readable {FORMATS[fmt]} file")
+    if reader.NbRootsForTransfer() == 0:
+        raise ExchangeError(f"not a readable {FORMATS[fmt]} file (it holds no entity OpenCASCADE can read)")
     doc = new_document()
-    if not reader.Transfer(doc):
-        raise ExchangeError(f"OpenCASCADE could not translate the {FORMATS[fmt]} file's shapes")
+    try:
+        translated = reader.Transfer(doc)
+    except Exception as exc:
+        if not is_occt_error(exc):
+            raise
+        translated = False
+    if not translated:
+        raise ExchangeError(f"not importable: {failing_root(path, fmt)}")
     return doc
+
+
+def failing_root(path: str, fmt: str) -> str:
+    """Which entity OCCT cannot translate, in words: each root read again on its own, the first
+    that fails named (IGES by its directory entry number, STEP by its #label)."""
+    if fmt == "step":
+        from OCP.STEPControl import STEPControl_Reader as Plain
+    else:
+        from OCP.IGESControl import IGESControl_Reader as Plain
+    reader = Plain()
+    reader.ReadFile(path)
+    for index in range(1, reader.NbRootsForTransfer() + 1):
+        try:
+            if reader.TransferOneRoot(index):
+                continue
+            reason = "OpenCASCADE could not translate it"
+        except Exception as exc:
+            if not is_occt_error(exc):
+                raise
+            reason = plain_reason(exc)
+        entity = reader.RootForTransfer(index)
+        kind = entity.DynamicType().Name()
+        model = reader.Model()
+        if hasattr(model, "DNum"):
+            return f"entity DE {model.DNum(entity)} ({kind.removeprefix('IGESGeom_').lower()}): {reason}"
+        return f"entity {index} ({kind.removeprefix('Step')}): {reason}"
+    return "OpenCASCADE could not translate the file's entities"
 
 
 def read_file(path: str, fmt: str) -> Any:
@@ -65,14 +101,14 @@ def read_file(path: str, fmt: str) -> Any:
     from .occt_geometry import ocp
 
     ocp(FORMATS[fmt])                       # a broken install: the line that names the package
-    from OCP.Standard import Standard_Failure
-
     from .occt_document import items_of_document
 
     try:
         reading = items_of_document(_read_document(path, fmt))
-    except Standard_Failure as exc:
-        raise ExchangeError(f"OpenCASCADE failed: {exc}") from None
+    except Exception as exc:                # OCP's exceptions derive from Exception, not Standard_Failure
+        if not is_occt_error(exc):
+            raise
+        raise ExchangeError(f"not importable: {plain_reason(exc)}") from None
     if not reading.items and not reading.skipped:
         # OCCT drops an entity it cannot build (a decreasing knot vector, say) without a message
         raise ExchangeError(f"OpenCASCADE translated none of the {FORMATS[fmt]} file's shapes")
@@ -156,10 +192,26 @@ def check_ocp(fmt: str, path: Path) -> None:
         ocp(fmt, path)
 
 
+def precheck(path: Path, fmt: str) -> None:
+    """Refuse at once, in words, what OCCT cannot read: an empty file, and a real beyond the
+    largest double (OCCT reads it as infinity, then loops for ever on an IGES line or makes NaN
+    points of a STEP knot)."""
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise ExchangeError(f"{path}: cannot read: {exc.strerror or exc}") from None
+    if not data.strip():
+        raise ExchangeError(f"{path}: not a readable {FORMATS[fmt]} file (it is empty)")
+    where = overflowing_real(data.decode("latin-1"), fmt)
+    if where is not None:
+        raise ExchangeError(f"{path}: not importable: {where}")
+
+
 def import_occt(path: Path, fmt: str, time_limit: float = TIME_LIMIT_S, method: str | None = None) -> ImportResult:
     """Import a STEP (``fmt`` 'step') or IGES ('iges') file; ``method`` starts the worker
     (:func:`core.exchange.occt_worker.start_method` by default)."""
     check_ocp(FORMATS[fmt], path)
     if not path.is_file():
         raise ExchangeError(f"{path}: no such file")
+    precheck(path, fmt)
     return design_of_reading(read_in_worker(path, fmt, time_limit, method))

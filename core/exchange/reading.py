@@ -19,7 +19,7 @@ from pathlib import Path
 from types import TracebackType
 from typing import Callable, Literal
 
-from .common import ExchangeError
+from .common import ExchangeError, ImportCancelled, cancel_requested
 
 #: numbers and hexadecimal handles vary between repeats of one warning; the rest is its kind
 VARIABLE = re.compile(r"#?\b(?:0x)?[0-9A-Fa-f]*\d[0-9A-Fa-f]*\b")
@@ -118,6 +118,10 @@ def probe(path: Path, fmt: str, read: Callable[[], object], seconds: float | Non
         done, status = os.waitpid(pid, os.WNOHANG)
         if done:
             break
+        if cancel_requested():                             # the editor's Cancel
+            os.kill(pid, signal.SIGKILL)
+            os.waitpid(pid, 0)
+            raise ImportCancelled(f"{path}: reading the {fmt} file was cancelled")
         if time.monotonic() > deadline:
             os.kill(pid, signal.SIGKILL)
             os.waitpid(pid, 0)

@@ -16,13 +16,15 @@ import pytest
 from core.design.io import design_to_dict, load_design
 from core.exchange import ExchangeError, occt_worker
 from core.exchange.common import CancelToken, ImportCancelled, cancellable
-from core.exchange.occt_reader import import_occt
+from core.exchange.occt_reader import import_occt, read_in_worker
 from core.exchange.occt_server import ForkServer
 
 pytest.importorskip("OCP")
 DATA = Path(__file__).resolve().parents[1] / "data" / "occt"
 REPRO = Path(__file__).resolve().parents[1] / "data" / "hostile"          # ../shared/repro, kept here
-HANG = REPRO / "iges-line-real-1D400-over60s.igs"          # OCCT's reader never returns on it
+#: OCCT's reader never returns on it (import_occt refuses it first: its real 1.0D400 overflows;
+#: read_in_worker hands it to OCCT as it is)
+HANG = REPRO / "iges-line-real-1D400-over60s.igs"
 KNOTWORK = Path(sys.executable).with_name("knotwork")
 #: a read's limit in these tests; what the tests bound is the limit's own order, not this machine's speed
 LIMIT = 6.0
@@ -104,7 +106,7 @@ def test_a_server_killed_during_a_read_ends_within_the_limit_and_takes_its_child
     killer.start()
     start = time.monotonic()
     with pytest.raises(ExchangeError) as exc:
-        import_occt(HANG, "iges", time_limit=LIMIT)
+        read_in_worker(HANG, "iges", time_limit=LIMIT)
     elapsed = time.monotonic() - start
     killer.join()
     assert seen, "the read's child was never seen"
@@ -142,7 +144,7 @@ def test_cancel_stops_a_read_at_once_and_kills_its_child() -> None:
     canceller = threading.Thread(target=cancel_when_reading)
     canceller.start()
     with cancellable(token), pytest.raises(ImportCancelled) as exc:
-        import_occt(HANG, "iges", time_limit=120)
+        read_in_worker(HANG, "iges", time_limit=120)
     canceller.join()
     assert str(exc.value) == f"{HANG}: reading the IGES file was cancelled"
     assert seen and all(gone(child, 10) for child in seen)
@@ -165,10 +167,11 @@ def test_a_server_that_never_answers_is_stopped_at_the_deadline(tmp_path: Path, 
 
 def test_a_killed_caller_leaves_no_server_and_no_reader_behind(tmp_path: Path) -> None:
     script = tmp_path / "caller.py"
-    script.write_text("import sys\nfrom pathlib import Path\nfrom core.exchange.occt_reader import import_occt\n"
-                      "import_occt(Path(sys.argv[1]), 'iges', time_limit=float(sys.argv[2]))\n")
+    script.write_text("import sys\nfrom pathlib import Path\nfrom core.exchange.occt_reader import read_in_worker\n"
+                      "read_in_worker(Path(sys.argv[1]), 'iges', time_limit=float(sys.argv[2]))\n")
     root = Path(__file__).resolve().parents[2]
-    caller = subprocess.Popen([sys.executable, str(script), str(HANG), str(LIMIT)], cwd=tmp_path,
+    limit = 20.0                                            # its own fresh server's OCP import counts in it
+    caller = subprocess.Popen([sys.executable, str(script), str(HANG), str(limit)], cwd=tmp_path,
                               env=dict(os.environ, PYTHONPATH=str(root)), stderr=subprocess.DEVNULL)
     try:
         end = time.monotonic() + 120
@@ -183,4 +186,4 @@ def test_a_killed_caller_leaves_no_server_and_no_reader_behind(tmp_path: Path) -
         caller.kill()
         caller.wait()
     # the child ends itself at its own limit (SIGALRM), and the server at the end of its input
-    assert all(gone(pid, 4 * LIMIT + 30) for pid in reader + servers)
+    assert all(gone(pid, 2 * limit + 30) for pid in reader + servers)
