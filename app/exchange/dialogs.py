@@ -1,12 +1,14 @@
 """File › Import… and File › Export…: other programs' formats (Rhino .3dm, DXF, SVG, PDF,
 meshes). Import adds the file's curves and surfaces to the open design as one undo step and
-lists what it skipped; a file that cannot be read changes nothing. Export writes the design
+lists what it skipped; a file that cannot be read changes nothing. The file is read off the GUI
+thread (:mod:`.import_run`: progress, a Cancel that works, the view usable meanwhile). Export writes the design
 (or only the selected object) and reports the tolerance where the format is not exact; a
 mesh export shows its progress and can be cancelled (nothing is written then)."""
 from __future__ import annotations
 
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QUndoStack
@@ -16,9 +18,11 @@ from app.files.controller import FileController
 from app.messages import Messages
 from app.model.commands import AddObject
 from app.model.document import Document
-from core.exchange import ExchangeError, SvgOptions
+from core.exchange import IGES_SUFFIXES, STEP_SUFFIXES, ExchangeError, SvgOptions
+from core.exchange.common import ImportCancelled
 
 from .formats import EXPORT_FILTER, IMPORT_FILTER, export_design, import_design
+from .import_run import ImportRun
 
 
 def ask_export_path(parent: QWidget, folder: str) -> tuple[str, str]:
@@ -59,6 +63,8 @@ class ExchangeActions:
     def __init__(self, doc: Document, undo: QUndoStack, files: FileController, messages: Messages,
                  parent: QWidget) -> None:
         self.doc, self.undo, self.files, self.messages, self.parent = doc, undo, files, messages, parent
+        self.running: ImportRun | None = None
+        self.last_imported = 0
 
     # ------------------------------------------------------------------ import
     def import_dialog(self) -> None:
@@ -66,28 +72,70 @@ class ExchangeActions:
         chosen, _ = QFileDialog.getOpenFileName(self.parent, "Import curves and surfaces", self.files.folder(),
                                                 IMPORT_FILTER)
         if chosen:
-            self.import_path(Path(chosen))
+            self.start_import(Path(chosen))
+
+    def start_import(self, path: Path) -> ImportRun | None:
+        """Read ``path`` off the GUI thread (progress, Cancel); its objects are added when the read
+        ends, as one undo step. None when another import is still running."""
+        if self.running is not None:
+            self.messages.notify(f"Cannot import {path.name} yet: {self.running.path.name} is still being read")
+            return None
+        limit = None
+        if path.suffix.lower() in STEP_SUFFIXES + IGES_SUFFIXES:
+            from core.exchange.occt_reader import TIME_LIMIT_S
+
+            limit = TIME_LIMIT_S
+        run = ImportRun(path, lambda: import_design(path), lambda result, error, cancelled:
+                        self._imported(path, result, error, cancelled), self.parent, limit)
+        self.running = run
+        run.ended.connect(lambda: setattr(self, "running", None))
+        return run
 
     def import_path(self, path: Path) -> int:
-        """Add the objects of ``path`` to the design (one undo step); returns how many."""
-        try:
-            design, skipped = import_design(path)
-        except ExchangeError as exc:
-            self.messages.show_error(f"Cannot import {path.name}", [str(exc)])
+        """Import ``path`` and wait for it (the window stays responsive meanwhile); how many objects
+        were added."""
+        run = self.start_import(path)
+        if run is None:
             return 0
+        run.wait()
+        return self.last_imported
+
+    def close(self) -> None:
+        """The window closes: a running import is cancelled (its worker killed) and waited for."""
+        if self.running is not None:
+            self.running.abandon()
+
+    def _imported(self, path: Path, result: Any, error: BaseException | None, cancelled: bool) -> None:
+        """On the GUI thread, when the read has ended: add the objects (one undo step) or say why not."""
+        self.last_imported = 0
+        if cancelled or isinstance(error, ImportCancelled):
+            self.messages.notify(f"Import of {path.name} cancelled; nothing was imported")
+            return
+        if isinstance(error, ExchangeError):
+            self.messages.show_error(f"Cannot import {path.name}", [str(error)])
+            return
+        if isinstance(error, OSError):
+            self.messages.show_error(f"Cannot import {path.name}", [f"{path}: {error.strerror or error}"])
+            return
+        if error is not None:                                # never a traceback: one line, the console has the rest
+            self.messages.show_error(f"Cannot import {path.name}",
+                                     [f"{path}: internal error: {type(error).__name__}: {error}"])
+            return
+        design, skipped = result
         if design.objects:
             self.undo.beginMacro(f"Import {path.name}")
             for obj in design.objects:
                 self.undo.push(AddObject(self.doc, replace(obj, name=self.doc.unique_name(obj.name)),
                                          f"Import {obj.name}"))
             self.undo.endMacro()
+        self.last_imported = len(design.objects)
         lines = [f"Imported {len(design.objects)} object(s) from {path.name}"]
         lines += [f"skipped {name}: {reason}" for name, reason in skipped]
+        lines += list(getattr(result, "notes", ()))
         if skipped:
             self.messages.show_error(f"Imported {path.name} with {len(skipped)} object(s) skipped", lines)
         else:
             self.messages.notify(lines[0])
-        return len(design.objects)
 
     # ------------------------------------------------------------------ export
     def export_dialog(self) -> None:
@@ -122,7 +170,11 @@ class ExchangeActions:
             self.messages.show_error(f"Cannot write {path.name}", [exc.strerror or str(exc)])
             return False
         finally:
-            progress.close()
+            # reset(), not close(): a dialog whose work ended before its minimum duration would show
+            # itself afterwards from its own timer, modal, with an empty bar, until Cancel
+            progress.reset()
+            progress.hide()
+            progress.deleteLater()
         lines = report.lines()
         if report.skipped:
             QMessageBox.information(self.parent, f"Exported {path.name}", "\n".join(lines))

@@ -17,4 +17,4 @@ def build(ctx: EditorContext, files: FileController) -> tuple[Feature, ExchangeA
                    "Write the design as Rhino .3dm, DXF, SVG, PDF or a mesh (STL, OBJ, PLY, glTF)", OBJECTS,
                    section="exchange"),
     ]
-    return Feature(actions=specs), exchange
+    return Feature(actions=specs, close=exchange.close), exchange
