@@ -28,6 +28,7 @@ from core.design.resources import resource
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
 
+from .disk_stamp import DiskStamp, changed_on_disk, stamp_of
 from .error_names import with_object_names
 
 MAX_RECENT = 8
@@ -84,6 +85,7 @@ class FileController(QObject):
         self.doc, self.undo, self.parent_widget = doc, undo, parent
         self.settings, self.view, self.messages = settings, view, messages
         self.path: Path | None = None
+        self.stamp: DiskStamp | None = None          # the file as this editor last read or wrote it
 
     # ------------------------------------------------------------------ guards
     def confirm_discard(self) -> bool:
@@ -101,9 +103,12 @@ class FileController(QObject):
         return answer == QMessageBox.StandardButton.Discard
 
     # ------------------------------------------------------------------ actions
-    def load(self, design: Design, path: Path | None = None, modified: bool = False) -> None:
+    def load(self, design: Design, path: Path | None = None, modified: bool = False,
+             stamp: DiskStamp | None = None) -> None:
         """Show ``design`` (New, Open, start-up, recovery) with a fresh undo history;
-        ``modified`` marks it unsaved; ``path`` is the file it belongs to."""
+        ``modified`` marks it unsaved; ``path`` is the file it belongs to, ``stamp`` that file as
+        it was read (taken now when not given)."""
+        self.stamp = (stamp or stamp_of(path)) if path is not None else None
         self.undo.clear()
         self.doc.load(design)
         if modified:
@@ -140,6 +145,7 @@ class FileController(QObject):
 
     def open_path(self, path: Path) -> bool:
         """Load without asking (the caller has confirmed); errors are shown, nothing changes."""
+        stamp = stamp_of(path)                  # before reading: a write in between shows as a change
         try:
             design = load_design(path)
         except DesignFileError as exc:
@@ -149,7 +155,7 @@ class FileController(QObject):
             self.load(design, None)
             self.messages.notify(f"Opened the example {path.name} as an untitled copy: Save asks for a name")
             return True
-        self.load(design, path)
+        self.load(design, path, stamp=stamp)
         self.add_recent(path)
         return True
 
@@ -181,7 +187,40 @@ class FileController(QObject):
             path = chosen if chosen.lower().endswith(".json") else chosen + ".json"
         return self.save_to(Path(path))
 
+    def ask_changed_on_disk(self, path: Path) -> str:
+        """The question when the design's file changed on disk since this editor read or wrote it:
+        "reload", "save_as", "overwrite" or "cancel"."""
+        box = QMessageBox(QMessageBox.Icon.Warning, "File changed on disk",
+                          f"{path.name} was changed on disk since you opened it (another editor or program "
+                          "saved it). Saving now would replace those changes.", parent=self.parent_widget)
+        box.setInformativeText("Reload it (your unsaved changes are dropped), save yours as another file, "
+                               "or overwrite it?")
+        buttons = {"reload": box.addButton("Reload from Disk", QMessageBox.ButtonRole.DestructiveRole),
+                   "save_as": box.addButton("Save As…", QMessageBox.ButtonRole.AcceptRole),
+                   "overwrite": box.addButton("Overwrite", QMessageBox.ButtonRole.DestructiveRole),
+                   "cancel": box.addButton(QMessageBox.StandardButton.Cancel)}
+        box.setDefaultButton(buttons["save_as"])
+        box.setEscapeButton(buttons["cancel"])
+        box.exec()
+        clicked = box.clickedButton()
+        return next((name for name, button in buttons.items() if button is clicked), "cancel")
+
+    def _same_file(self, path: Path) -> bool:
+        try:
+            return self.path is not None and path.resolve() == self.path.resolve()
+        except OSError:
+            return False
+
     def save_to(self, path: Path) -> bool:
+        if self._same_file(path) and changed_on_disk(self.stamp, path):
+            answer = self.ask_changed_on_disk(path)
+            if answer == "reload":
+                self.open_path(path)                 # the other editor's design, this one's changes dropped
+                return False
+            if answer == "save_as":
+                return self.save_as()
+            if answer != "overwrite":
+                return False
         design = self.current_design()
         try:
             try:
@@ -195,6 +234,7 @@ class FileController(QObject):
             return False
         self.undo.setClean()
         self._set_path(path)
+        self.stamp = stamp_of(path)
         self.add_recent(path)
         self.messages.notify(f"Saved {path}" + (f" ({'; '.join(notes)})" if notes else ""))
         return True
