@@ -113,6 +113,13 @@ def inferred(before: Snapshot, after: Snapshot, tolerance: float) -> list[str]:
         line = call("explode", ref_of(design, ids.index(removed[0])))
         if replays(design, text_of(design_of(after)), [line], tolerance):
             return [line]
+    if len(added) == 1 and not removed and not changed:
+        order = [i for i, _ in after]
+        k = order.index(added[0])
+        if k > 0 and order[k - 1] in old:                   # a copy placed after its original
+            line = call("duplicate", ref_of(design, ids.index(order[k - 1])))
+            if replays(design, text_of(design_of(after)), [line], tolerance):
+                return [line]
     if removed or added:
         return []
     lines = []

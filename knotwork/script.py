@@ -39,7 +39,7 @@ def run_source(source: str, filename: str, names: dict[str, Any] | None = None) 
     """Run ``source`` as the script ``filename`` in ``names`` (default :func:`namespace`);
     returns the namespace after. Raises :class:`ScriptError` naming the failing line."""
     scope = namespace() if names is None else names
-    scope.setdefault("__file__", filename)
+    scope["__file__"] = filename
     try:
         code = compile(source, filename, "exec")
     except SyntaxError as exc:

@@ -92,6 +92,13 @@ class Console:
         widget.setFocus()
         return widget
 
+    def toggle(self) -> None:
+        """View › Python Console: show it (built now if need be) and focus its input, or hide it."""
+        if self.dock.isVisible() and self.widget is not None and self.widget.input.hasFocus():
+            self.dock.hide()
+        else:
+            self.show()
+
     def _appended(self, entry: Entry, grown: bool) -> None:
         if self.recording is not None and not grown:
             self.recording.append(entry)
@@ -106,7 +113,7 @@ class Console:
 
     def run_script(self, path: Path) -> bool:
         widget = self.show()
-        ok = widget.run_script(path, self.session)
+        ok = widget.run_script(path, self.ctx.doc, self.ctx.undo)
         self.ctx.notify(f"Ran {path.name}" if ok else f"{path.name} failed: see the Python console")
         return ok
 
@@ -151,11 +158,9 @@ def macro_text(log: EchoLog, entries: list[Entry]) -> str:
 
 def build(ctx: EditorContext) -> tuple[Feature, Console]:
     console = Console(ctx)
-    toggle = console.dock.toggleViewAction()
-    assert toggle is not None
     specs = [
-        ActionSpec("view.console", "View", "&Python Console", shortcut="F12", section="panels", qaction=toggle,
-                   tip="Show or hide the Python console: the design, knotwork and core; every command echoed"),
+        ActionSpec("view.console", "View", "&Python Console", console.toggle, "F12", section="panels",
+                   tip="Show the Python console (again: hide it): the design, knotwork and core; every command echoed"),
         ActionSpec("tools.run_script", "Tools", "&Run Script…", console.ask_run_script, "Ctrl+Shift+R",
                    "Run a Python script on the open design as one undo step", ALWAYS, section="scripts"),
         ActionSpec("tools.record_macro", "Tools", "Record &Macro", console.toggle_recording,

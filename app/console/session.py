@@ -18,6 +18,7 @@ from knotwork.session import HistoryError
 class DocumentSession:
     def __init__(self, doc: Document, undo: QUndoStack) -> None:
         self.doc, self.undo_stack = doc, undo
+        self._depth = 0
 
     @property
     def tolerance(self) -> float:
@@ -53,12 +54,15 @@ class DocumentSession:
     def step(self, text: str) -> Iterator[None]:
         """One macro: one undo step; on an error what was done inside is undone again."""
         self.undo_stack.beginMacro(text)
+        self._depth += 1
         try:
             yield
         except BaseException:
+            self._depth -= 1
             self.undo_stack.endMacro()
             self.undo_stack.undo()
             raise
+        self._depth -= 1
         self.undo_stack.endMacro()
 
     def undo(self, times: int = 1) -> None:
@@ -70,7 +74,38 @@ class DocumentSession:
     def _move(self, times: int, available: int, move: object, what: str) -> None:
         if isinstance(times, bool) or not isinstance(times, int) or times < 0:
             raise HistoryError(f"times: must be a whole number >= 0, got {times!r}")
+        if self._depth:
+            raise HistoryError(f"{what}: not inside knotwork.step (the editor's history takes no {what} there)")
         if times > available:
             raise HistoryError(f"{what}: only {available} step(s) to {what}, asked for {times}")
         for _ in range(times):
             move()  # type: ignore[operator]
+
+
+def apply_result(doc: Document, undo: QUndoStack, result: Design, text: str) -> None:
+    """Make the document's objects those of ``result`` (a script's design, run apart) as ONE
+    undo step. Objects the script left untouched are the very same values; an object that is
+    gone and one that is new under the same name are an edit of that object; the rest are
+    deletions and additions in place."""
+    kept = {id(obj) for obj in result.objects}
+    start = [(i, doc.object(i)) for i in doc.ids()]
+    gone = [(i, obj) for i, obj in start if id(obj) not in kept]
+    present = {id(obj) for _, obj in start}
+    new = [(k, obj) for k, obj in enumerate(result.objects) if id(obj) not in present]
+    by_name = {obj.name: i for i, obj in gone}
+    renamed = {k: by_name.pop(obj.name) for k, obj in new if obj.name in by_name}
+    if not gone and not new:
+        return
+    undo.beginMacro(text)
+    try:
+        for i in by_name.values():
+            undo.push(RemoveObject(doc, i))
+        for k, obj in new:
+            if k in renamed:
+                object_id = renamed[k]
+                undo.push(ReplaceObject(doc, object_id, doc.object(object_id), obj, text))
+        for k, obj in new:
+            if k not in renamed:
+                undo.push(AddObject(doc, obj, text, k))
+    finally:
+        undo.endMacro()

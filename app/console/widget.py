@@ -15,6 +15,7 @@ import contextlib
 import re
 import rlcompleter
 import sys
+import traceback
 from pathlib import Path
 from typing import Any, Callable
 
@@ -62,11 +63,20 @@ class Interpreter(code.InteractiveConsole):
         self._write(data, "error")
 
     def showtraceback(self) -> None:
-        kind, value, _ = sys.exc_info()
-        if isinstance(value, SplineError) and kind is not None:
+        """Written here, never to ``sys.excepthook`` (the editor's hook would take it away)."""
+        kind, value, tb = sys.exc_info()
+        if value is None or kind is None:
+            return
+        if isinstance(value, SplineError):
             self.write(f"{kind.__name__}: {value}\n")        # a refusal: its one line
             return
-        super().showtraceback()
+        lines = traceback.format_exception(kind, value, tb.tb_next if tb is not None else None)
+        self.write("".join(lines))
+
+    def showsyntaxerror(self, filename: str | None = None, **_: Any) -> None:
+        kind, value, _tb = sys.exc_info()
+        if value is not None and kind is not None:
+            self.write("".join(traceback.format_exception_only(kind, value)))
 
 
 class InputLine(QLineEdit):
@@ -175,6 +185,8 @@ class ConsoleWidget(QWidget):
         """Run several lines (a pasted block), each as if typed, then close an open block."""
         more = False
         for line in source.splitlines():
+            if more and line and not line[0].isspace():
+                self.run_line("")                           # the blank line that ends a block
             more = self.run_line(line)
         if more:
             self.run_line("")
@@ -216,20 +228,26 @@ class ConsoleWidget(QWidget):
             self.input.setText(text[: match.start()] + common + rest)
             self.input.setCursorPosition(match.start() + len(common))
 
-    def run_script(self, path: Path, session: Session) -> bool:
-        """Tools › Run Script…: the whole script as one undo step, its output here, an error
-        named by its line (and everything it did undone). Returns whether it succeeded."""
+    def run_script(self, path: Path, doc: Any, undo: Any) -> bool:
+        """Tools › Run Script…: the script runs on a copy of the design (with a history of its
+        own, so it may undo), and what it leaves becomes ONE undo step; its output goes here, an
+        error is named by its line and changes nothing. Returns whether it succeeded."""
         from knotwork.script import ScriptError, run_file
+        from knotwork.session import MemorySession
+
+        from .session import apply_result
 
         self.write(f"# run {path}\n", "note")
+        apart = MemorySession(doc.design(), doc.tolerance)
         try:
-            with use(session), contextlib.redirect_stdout(self.interpreter.out), \
-                    contextlib.redirect_stderr(self.interpreter.err), session.step(f"Run {path.name}"):
+            with use(apart), contextlib.redirect_stdout(self.interpreter.out), \
+                    contextlib.redirect_stderr(self.interpreter.err):
                 run_file(path, self.names)
         except ScriptError as exc:
             self.write(f"{exc}\n" + (f"    {exc.source_line}\n" if exc.source_line else "")
-                       + "(the script's changes were undone)\n", "error")
+                       + "(the design is unchanged)\n", "error")
             return False
+        apply_result(doc, undo, apart.design(), f"Run {path.name}")
         return True
 
 

@@ -85,7 +85,8 @@ def test_a_block_in_one_step_and_the_namespace(window) -> None:  # type: ignore[
     console = window.console.show()
     window.doc.select(window.doc.ids()[0], 2)
     console.run("with knotwork.step('two knots'):\n    knotwork.insert_knot(selection.current, 0.3)\n"
-                "    knotwork.insert_knot(selection.current, 0.6)\nprint(selection.points, len(doc.ids()), core.MAX_DEGREE)")
+                "    knotwork.insert_knot(selection.current, 0.6)\n"
+                "print(selection.points, len(doc.ids()), core.MAX_DEGREE)")
     assert window.undo.undoText() == "two knots" and window.undo.count() == 1
     assert "[2] 1 10" in console.text()
     assert window.doc.object(window.doc.ids()[0]).curve.knots.size == 11 + 2
