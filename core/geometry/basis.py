@@ -55,55 +55,27 @@ def local_basis(knots: FloatArray, degree: int, spans: NDArray[np.intp],
 
 def local_basis_derivatives(knots: FloatArray, degree: int, spans: NDArray[np.intp],
                             params: FloatArray, order: int) -> FloatArray:
-    """Non-zero basis functions and derivatives as an (order+1, m, p+1) array (A2.3).
+    """Non-zero basis functions and derivatives as an (order+1, m, p+1) array.
 
     ``result[k, :, j]`` is the k-th derivative of ``N_{i-p+j,p}`` at each parameter; orders
-    above ``p`` are zero.
+    above ``p`` are zero. The k-th derivatives are the lower-degree basis ``N_{., p-k}`` (A2.2)
+    times the k-th differences of the unit coefficients (A3.3's derivative control points,
+    ``Q^(k)_i = (p-k+1) (Q^(k-1)_{i+1} - Q^(k-1)_i) / (t_{i+p+1} - t_{i+k})``; A3.4): every
+    entry of a difference matrix is a sum of terms of one sign, so each derivative is correct to
+    a few ulps however short the span, where A2.3's triangle cancels (a span of 1e-5 beside a
+    multiple knot lost up to 8 digits of the 8th derivative).
     """
     p = degree
     m = params.shape[0]
-    ndu = np.empty((p + 1, p + 1, m))
-    ndu[0, 0] = 1.0
-    left = np.empty((p + 1, m))
-    right = np.empty((p + 1, m))
-    for j in range(1, p + 1):
-        left[j] = params - knots[spans + 1 - j]
-        right[j] = knots[spans + j] - params
-        saved = np.zeros(m)
-        for r in range(j):
-            ndu[j, r] = right[r + 1] + left[j - r]          # lower triangle: knot differences
-            temp = ndu[r, j - 1] / ndu[j, r]
-            ndu[r, j] = saved + right[r + 1] * temp           # upper triangle: basis values
-            saved = left[j - r] * temp
-        ndu[j, j] = saved
     ders = np.zeros((order + 1, m, p + 1))
-    for j in range(p + 1):
-        ders[0, :, j] = ndu[j, p]
-    top = min(order, p)
-    a = np.zeros((2, p + 1, m))
-    for r in range(p + 1):
-        s1, s2 = 0, 1
-        a[0, 0] = 1.0
-        for k in range(1, top + 1):
-            d = np.zeros(m)
-            rk, pk = r - k, p - k
-            if r >= k:
-                a[s2, 0] = a[s1, 0] / ndu[pk + 1, rk]
-                d = a[s2, 0] * ndu[rk, pk]
-            j1 = 1 if rk >= -1 else -rk
-            j2 = k - 1 if r - 1 <= pk else p - r
-            for j in range(j1, j2 + 1):
-                a[s2, j] = (a[s1, j] - a[s1, j - 1]) / ndu[pk + 1, rk + j]
-                d = d + a[s2, j] * ndu[rk + j, pk]
-            if r <= pk:
-                a[s2, k] = -a[s1, k - 1] / ndu[pk + 1, r]
-                d = d + a[s2, k] * ndu[r, pk]
-            ders[k, :, r] = d
-            s1, s2 = s2, s1
-    factor = float(p)
-    for k in range(1, top + 1):
-        ders[k] *= factor
-        factor *= p - k
+    ders[0] = local_basis(knots, p, spans, params)
+    window = (spans - p)[:, None] + np.arange(p + 1)                  # N_{s-p} .. N_s
+    diff = np.broadcast_to(np.eye(p + 1), (m, p + 1, p + 1))          # (m, rows i, unit coefficient j)
+    for k in range(1, min(order, p) + 1):
+        i = window[:, :p + 1 - k]
+        gap = knots[i + p + 1] - knots[i + k]                         # >= the span's own length
+        diff = (p - k + 1) * (diff[:, 1:] - diff[:, :-1]) / gap[:, :, None]
+        ders[k] = np.einsum("mi,mij->mj", local_basis(knots, p - k, spans, params), diff)
     return ders
 
 

@@ -20,9 +20,10 @@ from numpy.typing import ArrayLike, NDArray
 
 from core.errors import ControlPointError
 
+from .differences import derivative_points, difference_derivatives
 from .direction import Direction
 from .knots import check_degree, check_mode
-from .piecewise import SpanBasis, derivative_coefficients, horner, is_sorted, positions_of
+from .piecewise import SpanBasis, horner, is_sorted, positions_of, rounding_bounds
 from .rational import rational_basis_derivatives, unstable_spans
 from .validation import (
     as_float_array,
@@ -40,6 +41,10 @@ FloatArray = NDArray[np.float64]
 #: a curve evaluated at fewer parameters than 1/FEW_SHARE of its spans, before its power
 #: coefficients exist, is evaluated from its basis functions (:meth:`BSplineCurve._few`)
 FEW_SHARE = 8
+
+#: the largest rounding error the power-basis path may make, relative to the largest value of
+#: that order among the parameters asked; spans that could exceed it are evaluated by A3.4
+PRECISION = 1e-13
 
 
 class BSplineCurve:
@@ -61,7 +66,8 @@ class BSplineCurve:
     [[0.0, 0.0], [4.0, 0.0]]
     """
 
-    __slots__ = ("_points", "_weights", "_dir", "_homogeneous", "_coeffs", "_unstable")
+    __slots__ = ("_points", "_weights", "_dir", "_homogeneous", "_coeffs", "_unstable", "_derivative_coeffs",
+                 "_rounding")
 
     def __init__(self, control_points: ArrayLike, degree: int = 3, knots: ArrayLike | None = None,
                  weights: ArrayLike | None = None, mode: str = "clamped") -> None:
@@ -76,6 +82,8 @@ class BSplineCurve:
         self._homogeneous: FloatArray | None = None
         self._coeffs: FloatArray | None = None
         self._unstable: NDArray[np.bool_] | None = None
+        self._derivative_coeffs: dict[int, FloatArray] = {}
+        self._rounding: dict[int, FloatArray] = {}
 
     # ----------------------------------------------------------------- properties
     @property
@@ -172,10 +180,15 @@ class BSplineCurve:
         return self._coeffs is None and u.shape[0] * FEW_SHARE < self._dir.stored_count - self.degree
 
     def _from_basis(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:
-        """Points and derivatives from the basis functions at ``u`` (The NURBS Book A2.3 with
-        A3.2 / A4.2: :func:`~core.geometry.rational.rational_basis_derivatives`)."""
-        out = rational_basis_derivatives(self.knots, self.degree, self._dir.spans(u), u,
-                                         self.wrapped_control_points, self.wrapped_weights, order)
+        """Points and derivatives from the basis functions at ``u``: differenced control points
+        (A3.3 / A3.4, :func:`~core.geometry.differences.difference_derivatives`), with A4.2
+        around the point for a rational curve (:func:`~core.geometry.rational.rational_basis_derivatives`)."""
+        if self.is_rational:
+            out = rational_basis_derivatives(self.knots, self.degree, self._dir.spans(u), u,
+                                             self.wrapped_control_points, self.wrapped_weights, order)
+        else:
+            out = difference_derivatives(self.knots, self.degree, self._dir.spans(u), u,
+                                         self.wrapped_control_points, order)
         self._snap_clamped_ends(u, ordered, out[0])
         return out
 
@@ -209,17 +222,54 @@ class BSplineCurve:
         self._snap_clamped_ends(u, ordered, out[0])
         return out
 
+    def _derivative_power_coefficients(self, order: int) -> FloatArray:
+        """Per-span power coefficients of the ``order``-th derivative curve, converted from its
+        own control points (A3.3, :func:`~core.geometry.differences.derivative_points`) rather
+        than differentiated from the curve's: the ``k``-th coefficient of a span of length ``h``
+        carries ``h^k``, so the curve's own coefficients lose ``eps |C| / h^k`` of ``C^(k)``
+        on a short span, and these lose only ``eps |C^(k)|``. Each span's rounding bound
+        (:func:`~core.geometry.piecewise.rounding_bounds`) is kept beside them."""
+        coeffs = self._derivative_coeffs.get(order)
+        if coeffs is None:
+            p, t = self.degree, self.knots
+            source = self.homogeneous_points() if self.is_rational else self.wrapped_control_points
+            if order == 0:
+                basis, points, coeffs = self.span_basis, source, self._power_coefficients()
+            elif order > p:
+                coeffs = np.zeros((self.span_basis.spans.size, 1, source.shape[1]))
+            else:
+                points = derivative_points(t, p, source, order)
+                basis = _span_basis(t[order:t.size - order], p - order, points.shape[0])
+                coeffs = basis.coefficients(points)
+            self._derivative_coeffs[order] = coeffs
+            self._rounding[order] = (np.zeros(coeffs.shape[0]) if order > p
+                                     else rounding_bounds(basis, points, coeffs))
+        return coeffs
+
     def _homogeneous_derivatives(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:
+        """Horner on each order's power coefficients; the parameters of spans where that is
+        not within ``PRECISION`` of the largest value of an order asked (a short span whose
+        values vary by far more than the values asked) are redone by A3.4
+        (:func:`~core.geometry.differences.difference_derivatives`)."""
         basis = self.span_basis
-        coeffs = self._power_coefficients()
         # one (order+1, D, m) buffer the sorted path writes into, returned as (order+1, m, D)
-        buffer = np.empty((order + 1, coeffs.shape[2], u.shape[0]))
+        dim = self._power_coefficients().shape[2]
+        buffer = np.empty((order + 1, dim, u.shape[0]))
         result = buffer.transpose(0, 2, 1)
+        located = basis.locate(u)
+        redo = np.zeros(u.shape[0], bool)
         for k in range(order + 1):
-            values = horner(derivative_coefficients(coeffs, basis.width, k) if k else coeffs, basis, u,
-                            sorted_params=ordered, into=buffer[k])
+            values = horner(self._derivative_power_coefficients(k), basis, u, sorted_params=ordered,
+                            into=buffer[k])
             if not np.shares_memory(values, buffer):
                 result[k] = values                       # the gather path made its own array
+            largest = float(np.abs(result[k]).max()) if u.size else 0.0
+            redo |= self._rounding[k][located] > PRECISION * largest
+        if np.any(redo):
+            at = np.flatnonzero(redo)
+            source = self.homogeneous_points() if self.is_rational else self.wrapped_control_points
+            result[:, at] = difference_derivatives(self.knots, self.degree, basis.spans[located[at]], u[at],
+                                                   source, order)
         return result
 
     def _rational(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:
@@ -308,17 +358,22 @@ class BSplineCurve:
 _SPAN_BASES: dict[tuple[bytes, int], SpanBasis] = {}
 
 
-def span_basis_for(direction: Direction) -> SpanBasis:
+def _span_basis(knots: FloatArray, degree: int, n: int) -> SpanBasis:
     """Shared :class:`SpanBasis` for a knot vector and degree (a small cache: a dragged curve
-    keeps its knots, so every new curve value reuses the conversion)."""
-    key = (direction.knots.tobytes(), direction.degree)
+    keeps its knots, so every new curve value reuses the conversion). Derivative curves use it
+    too, with their lower degree (0 included) and knots of multiplicity up to ``degree + 1``."""
+    key = (knots.tobytes(), degree)
     basis = _SPAN_BASES.get(key)
     if basis is None:
         if len(_SPAN_BASES) > 64:
             _SPAN_BASES.clear()
-        basis = _SPAN_BASES[key] = SpanBasis(direction.knots, direction.degree,
-                                             direction.stored_count)
+        basis = _SPAN_BASES[key] = SpanBasis(knots, degree, n)
     return basis
+
+
+def span_basis_for(direction: Direction) -> SpanBasis:
+    """Shared :class:`SpanBasis` of a direction (see :func:`_span_basis`)."""
+    return _span_basis(direction.knots, direction.degree, direction.stored_count)
 
 
 def rational_derivatives(raw: FloatArray) -> FloatArray:

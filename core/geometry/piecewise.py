@@ -65,15 +65,16 @@ class SpanBasis:
         return idx
 
 
-def derivative_coefficients(coeffs: FloatArray, width: FloatArray, order: int) -> FloatArray:
-    """Coefficients (S, p+1-order, D) of the ``order``-th derivative with respect to ``u``."""
-    p = coeffs.shape[1] - 1
-    if order > p:
-        return np.zeros((coeffs.shape[0], 1, coeffs.shape[2]))
-    powers = np.arange(order, p + 1)
-    falling = np.array([factorial(l) // factorial(l - order) for l in powers], dtype=float)
-    scale = falling[None, :, None] / width[:, None, None] ** order
-    return coeffs[:, order:, :] * scale
+def rounding_bounds(basis: SpanBasis, points: FloatArray, coeffs: FloatArray) -> FloatArray:
+    """Per span (S,), a bound on the rounding error of Horner's rule with ``coeffs`` anywhere on
+    the span (``|x| <= 1/2``): the coefficients' own error (``eps sum_k |M_kl| |P_k|``) and
+    Horner's (``(2q + 1) eps sum_l |a_l| / 2^l``), a few ulps of the largest term summed."""
+    p = basis.degree
+    local = np.abs(points[(basis.spans - p)[:, None] + np.arange(p + 1)])
+    spread = np.einsum("skl,skd->sld", np.abs(basis.matrix), local)      # sum_k |M_kl| |P_k|
+    halves = 0.5 ** np.arange(coeffs.shape[1])
+    terms = np.einsum("sld,l->sd", spread + np.abs(coeffs), halves)
+    return (2 * coeffs.shape[1] + 3) * np.finfo(float).eps * terms.max(axis=1)
 
 
 def is_sorted(params: FloatArray) -> bool:

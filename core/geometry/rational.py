@@ -9,7 +9,8 @@ from the basis functions themselves (The NURBS Book A2.3), which are non-negativ
 
 * the point is ``C = sum_j R_j P_j`` with the rational basis ``R_j = w_j N_j / W`` — a convex
   combination, so its error is a few ulps of the control points whatever the weights;
-* derivatives follow A4.2 rewritten around ``C`` so the big terms never cancel:
+* derivatives follow A4.2 rewritten around ``C`` so the big terms never cancel, the sums
+  over ``N_j^(k)`` taken by differencing ``(w_j (P_j - C), w_j)`` (A3.3 / A3.4), not from A2.3:
   ``C^(k) = sum_j (w_j N_j^(k) / W) (P_j - C) - sum_{i=1..k-1} binom(k, i) (W^(i) / W) C^(k-i)``
   (``A^(k) - W^(k) C = sum_j w_j N_j^(k) (P_j - C)``, divided through by ``W``), with the
   offsets ``P_j - C`` summed from control point differences (:func:`_offsets_from_curve`).
@@ -21,7 +22,8 @@ from math import comb
 import numpy as np
 from numpy.typing import NDArray
 
-from .basis import local_basis_derivatives
+from .basis import local_basis
+from .differences import window_derivatives
 
 FloatArray = NDArray[np.float64]
 
@@ -47,20 +49,23 @@ def rational_basis_derivatives(knots: FloatArray, degree: int, spans: NDArray[np
     control points and weights the basis acts on.
     """
     p = degree
-    ders = local_basis_derivatives(knots, p, spans, params, order)       # (K+1, m, p+1)
+    basis = local_basis(knots, p, spans, params)                          # (m, p+1)
     support = (spans - p)[:, None] + np.arange(p + 1)
-    weighted = ders * weights[support][None, :, :]                        # w_j N_j^(k)
-    total = weighted[0].sum(axis=1)                                       # W
-    ratios = weighted / total[None, :, None]                              # w_j N_j^(k) / W
+    local_w = weights[support]
+    weighted = basis * local_w                                            # w_j N_j
+    total = weighted.sum(axis=1)                                          # W
     local = points[support]                                               # (m, p+1, d)
     out = np.empty((order + 1, params.shape[0], points.shape[1]))
-    out[0] = np.einsum("mj,mjd->md", ratios[0], local)
+    out[0] = np.einsum("mj,mjd->md", weighted / total[:, None], local)
     if order == 0:
         return out
-    offsets = _offsets_from_curve(ratios[0], local)                       # P_j - C
-    weight_ders = ratios.sum(axis=2)                                      # W^(k) / W
+    offsets = _offsets_from_curve(weighted / total[:, None], local)       # P_j - C
+    # sum_j w_j N_j^(k) (P_j - C) and W^(k), by differencing (w_j (P_j - C), w_j) (A3.3 / A3.4)
+    lifted = np.concatenate([offsets * local_w[:, :, None], local_w[:, :, None]], axis=2)
+    raw = window_derivatives(knots, p, spans, params, lifted, order) / total[None, :, None]
+    weight_ders = raw[..., -1]                                            # W^(k) / W
     for k in range(1, order + 1):
-        value = np.einsum("mj,mjd->md", ratios[k], offsets)
+        value = raw[k, :, :-1].copy()
         for i in range(1, k):
             value -= comb(k, i) * weight_ders[i][:, None] * out[k - i]
         out[k] = value
