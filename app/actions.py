@@ -19,7 +19,6 @@ from PyQt6.QtCore import QObject
 from PyQt6.QtGui import QAction, QKeySequence
 from PyQt6.QtWidgets import QMainWindow, QMenu
 
-from .editor import SubmenuSpec
 from .model.document import Document
 
 Std = QKeySequence.StandardKey
@@ -91,6 +90,15 @@ class ActionSpec:
     @property
     def plain_text(self) -> str:
         return self.text.replace("&", "").replace("…", "")
+
+
+@dataclass
+class SubmenuSpec:
+    """A menu a feature fills itself (Open Recent): placed at ``menu`` in ``section``."""
+
+    menu: str
+    submenu: QMenu
+    section: str = ""
 
 
 def key_sequences(spec: ActionSpec) -> list[QKeySequence]:

@@ -3,9 +3,11 @@
 A feature (files, edits, operations, exchange, fit, overlays, gallery, view, help) is a function
 ``build(ctx) -> Feature``. It reads the document, pushes commands on the one undo stack, talks
 to the user through ``ctx.messages`` and parents its dialogs to ``ctx.parent``; it returns what it
-contributes — its actions (:class:`app.actions.ActionSpec`, declared as data), its docks, and
-what to do for a new document (``reset``) and on closing (``close``). The window builds the
-context, asks each feature for its contribution and places it; no feature imports the window.
+contributes — its actions (:class:`app.actions.ActionSpec`, declared as data), its docks, its
+tools of the 3-D view (:class:`app.interaction.tool.ToolSpec`, built on ``ctx.tools``) and snap
+filters, and what to do for a new document (``reset``) and on closing (``close``). The window
+builds the context, asks each feature for its contribution and places it; no feature imports
+the window, and none reaches the view's dispatcher.
 """
 from __future__ import annotations
 
@@ -15,28 +17,28 @@ from typing import TYPE_CHECKING, Any, Callable
 import numpy as np
 from PyQt6.QtCore import QSettings, Qt
 from PyQt6.QtGui import QUndoStack
-from PyQt6.QtWidgets import QDockWidget, QMainWindow, QMenu, QWidget
+from PyQt6.QtWidgets import QDockWidget, QMainWindow, QWidget
 
 from .messages import Messages
 from .model.document import Document
 
 if TYPE_CHECKING:                       # the scene and the interaction layer import pyvista
-    from .actions import ActionSpec
-    from .interaction.drag import PointDragger
+    from .actions import ActionSpec, SubmenuSpec
+    from .interaction.tool import SnapFilter, ToolContext, ToolSpec
     from .scene.document_scene import DocumentScene
     from .scene.viewport import Viewport
 
 
 @dataclass
 class EditorContext:
-    """The document, its undo stack, the 3-D view and its scene, the messages, the settings and
-    the widget every dialog and dock belongs to."""
+    """The document, its undo stack, the 3-D view and its scene, what the view's tools are built
+    on (``tools``), the messages, the settings and the widget every dialog and dock belongs to."""
 
     doc: Document
     undo: QUndoStack
     viewport: "Viewport"
     scene: "DocumentScene"
-    dragger: "PointDragger"
+    tools: "ToolContext"
     messages: Messages
     settings: QSettings
     parent: QMainWindow
@@ -82,19 +84,13 @@ class DockSpec:
 
 
 @dataclass
-class SubmenuSpec:
-    """A menu a feature fills itself (Open Recent): placed at ``menu`` in ``section``."""
-
-    menu: str
-    submenu: QMenu
-    section: str = ""
-
-
-@dataclass
 class Feature:
     actions: list["ActionSpec"] = field(default_factory=list)
     docks: list[DockSpec] = field(default_factory=list)
-    submenus: list[SubmenuSpec] = field(default_factory=list)
+    submenus: list["SubmenuSpec"] = field(default_factory=list)
+    #: gestures in the 3-D view (asked in priority order) and what a drag's target passes through
+    tools: list["ToolSpec"] = field(default_factory=list)
+    snaps: list["SnapFilter"] = field(default_factory=list)
     #: a new document was loaded (New, Open, an example, recovery): forget per-document state
     reset: Callable[[], None] | None = None
     #: the window closes: stop timers, disconnect

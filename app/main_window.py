@@ -28,8 +28,9 @@ from .exchange import feature as exchange_feature
 from .files import feature as files_feature
 from .fit import feature as fit_feature
 from .gallery import feature as gallery_feature
+from .interaction import view_tools
 from .interaction.context_menu import CurveContextMenu
-from .interaction.drag import PointDragger
+from .interaction.tools_by_name import ToolsByName
 from .interaction.view_events import ViewEvents
 from .memory import feature as memory_feature
 from .messages import Messages
@@ -69,7 +70,11 @@ class MainWindow(QMainWindow):
         specs.append(ActionSpec("file.quit", "File", "&Quit", self.close, Std.Quit, "Quit Knotwork", section="quit"))
         self.table = ActionTable(self, self.doc, specs, [s for f in self.features for s in f.submenus])
         self._place_docks([d for feature in self.features for d in feature.docks])
-        self.view_events = ViewEvents(self.viewport, self.dragger, self.notify, CurveContextMenu(
+        for feature in self.features:                   # the view's tools and snap filters
+            for tool in feature.tools:
+                self.view_tools.add(tool)
+            self.ctx.tools.snaps.extend(feature.snaps)
+        self.view_events = ViewEvents(self.viewport, self.view_tools, self.notify, CurveContextMenu(
             self.doc, self.scene, self.plotter, self.operations.insert_knot, self.operations.split,
             [self.table.action(f"curve.{key}") for key in ("remove_knot", "elevate", "reduce", "bezier", "reverse")]))
         self.hover_label = PointStatus(self.doc)
@@ -97,14 +102,15 @@ class MainWindow(QMainWindow):
         self.after_first_frame = AfterFirstFrame(self.plotter.ren_win, self)
         self.scene = DocumentScene(self.doc, self.viewport)
         self.hover_actor, self.hover_mesh = self.viewport.hover_actor, self.viewport.hover_mesh
-        self.dragger = PointDragger(self.plotter, self.doc, self.undo, self.scene.pick_actors, self.notify,
-                                    self._hover, self.viewport.request_render)
+        self.view_tools = view_tools.install(self.viewport, self.doc, self.undo, self.scene.pick_actors,
+                                             self.notify, self._hover)
+        self.dragger = ToolsByName(self.view_tools)       # the tools by name, for tests and the profiler
         self.after_first_frame.call(self._antialias)
-        return EditorContext(self.doc, self.undo, self.viewport, self.scene, self.dragger, self.messages,
+        return EditorContext(self.doc, self.undo, self.viewport, self.scene, self.view_tools.context, self.messages,
                              self.settings, self)
 
     def _antialias(self) -> None:
-        self.dragger.quality.set_fxaa(True)
+        self.view_tools.quality.set_fxaa(True)
         self.viewport.request_render()
 
     def _build_features(self, recovery_folder: Path | None) -> list[Feature]:

@@ -89,18 +89,17 @@ def _time_renders(plotter: Any, log: FrameLog) -> None:
 
 
 def _time_moves(dragger: Any, log: FrameLog) -> None:
-    """Time every drag step: a control point's, a point on a curve or surface's, a handle's
-    (the gumball, the edit points)."""
-    for owner, name in [(dragger, "move_drag_to"), (dragger.curve_drag, "move"), (dragger.surface_drag, "move"),
-                        *((h, "move") for h in dragger.handles)]:
-        handler = getattr(owner, name)
+    """Time every drag step of every tool of the view (a control point's, a point on a curve or
+    surface's, the gumball's, the edit points'...)."""
+    for tool in dragger.tools():
+        handler = tool.move
 
-        def timed(x: float, y: float, handler: Any = handler) -> None:
+        def timed(ev: Any, handler: Any = handler) -> None:
             begin = time.perf_counter()
-            handler(x, y)
+            handler(ev)
             log.write("move", time.perf_counter() - begin)
 
-        setattr(owner, name, timed)     # the instance attribute shadows the method
+        tool.move = timed               # the instance attribute shadows the method
 
 
 def log_frames_if_requested(plotter: Any, dragger: Any) -> FrameLog | None:

@@ -6,8 +6,8 @@ from pathlib import Path
 
 from PyQt6.QtWidgets import QMenu
 
-from app.actions import ALWAYS, ActionSpec, Rule, Std
-from app.editor import EditorContext, Feature, SubmenuSpec
+from app.actions import ALWAYS, ActionSpec, Rule, Std, SubmenuSpec
+from app.editor import EditorContext, Feature
 
 from .controller import FileController
 from .recovery import Recovery

@@ -3,7 +3,8 @@
 The rules, as Rhino's: a click (press and release within a few pixels, no camera turn) on a
 curve or surface — not on a control point — makes that object the only selected one and the
 current one; Shift+click adds the object to the selection or takes it out. A click on empty
-space clears the point selection and keeps only the current object selected.
+space deselects, in two steps: selected points first (their object stays current), then every
+object; each step says so in the status line, and the view's highlight shows it (issue 35, m2).
 
 Shift+drag draws a rectangle that ADDS to the selection:
 
@@ -31,18 +32,6 @@ class ClickSelect:
     def __init__(self, doc: Document, renderer: Callable[[], Any], pick_actors: Callable[[], dict[Any, int]],
                  notify: Callable[[str], None]) -> None:
         self.doc, self.renderer, self.pick_actors, self.notify = doc, renderer, pick_actors, notify
-        self.pressed_at: tuple[float, float] | None = None
-
-    def press(self, x: float, y: float) -> None:
-        self.pressed_at = (float(x), float(y))
-
-    def release(self, x: float, y: float, shift: bool = False) -> None:
-        """The left button came up after a press that started no drag of points: a click when it
-        did not move."""
-        start, self.pressed_at = self.pressed_at, None
-        if start is None or max(abs(start[0] - x), abs(start[1] - y)) > CLICK_PIXELS:
-            return
-        self.click(start[0], start[1], shift)
 
     def click(self, x: float, y: float, shift: bool) -> None:
         doc = self.doc
@@ -50,7 +39,7 @@ class ClickSelect:
         hit = pick_object(self.renderer(), objects, x, y)
         if hit is None:
             if not shift:
-                doc.select_objects(() if doc.selected_id is None else (doc.selected_id,))
+                self.click_empty()
             return
         if not shift:
             doc.select_objects((hit,))
@@ -60,9 +49,22 @@ class ClickSelect:
         else:
             doc.select_objects(doc.selected_ids + (hit,), current=hit)
 
+    def click_empty(self) -> None:
+        """A click on empty space: the selected points go (their objects stay), else every object."""
+        doc = self.doc
+        if doc.selected_points:
+            count = len(doc.selected_points)
+            doc.select_objects(doc.selected_ids, current=doc.selected_id)
+            self.notify(f"{count} point{'s' if count != 1 else ''} deselected (click again on empty space "
+                        "or press Esc to deselect the object)")
+        elif doc.selected_ids:
+            count = len(doc.selected_ids)
+            doc.select_objects(())
+            self.notify(f"Nothing selected ({count} object{'s' if count != 1 else ''} deselected by the click "
+                        "on empty space)")
+
     def band(self, rect: tuple[float, float, float, float] | None) -> None:
         """Shift+drag ended with the display rectangle ``rect`` (None: it was a Shift+click)."""
-        self.pressed_at = None
         if rect is None:
             return
         doc, renderer = self.doc, self.renderer()

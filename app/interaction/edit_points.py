@@ -4,25 +4,22 @@ markers while the mode is on. A press on a marker drags that edit point: each mo
 curve from its value at the press with :func:`core.edit.edit_points.move_edit_point` (the other
 edit points stay where they are; knots, degree and weights are kept), so the edit point lands on
 the cursor's point of the drag plane (facing the camera; the working plane or a planar curve's
-own plane through the dragger's placement). The release pushes one undo step; Escape puts the
-curve back.
+own plane through the snap filters). The release pushes one undo step; Escape puts the curve back.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Callable, cast
+from typing import cast
 
 import numpy as np
 
 from app.scene.projection import world_to_display
-from app.scene.sketch import Sketch
 from core.design.model import CurveObject
 from core.edit.edit_points import edit_points, move_edit_point
 from core.errors import SplineError
 from core.geometry.points import pad3
 
-if TYPE_CHECKING:
-    from .drag import PointDragger
+from .tool import Tool, ToolContext, ViewEvent
 
 PICK_PIXELS = 9.0
 MARKERS = "edit-points"
@@ -38,13 +35,15 @@ class EditGrab:
     moved: bool = False
 
 
-class EditPointHandles:
+class EditPointHandles(Tool):
     """The Edit Points mode of one view: its markers and the drag of one of them."""
 
-    def __init__(self, dragger: "PointDragger", request_render: Callable[[], None]) -> None:
-        self.dragger, self.request_render = dragger, request_render
-        self.doc = dragger.doc
-        self.sketch = Sketch(dragger.plotter)
+    name = "edit_points"
+
+    def __init__(self, ctx: ToolContext) -> None:
+        self.ctx = ctx
+        self.doc = ctx.doc
+        self.sketch = ctx.sketch()
         self.enabled = False
         self.grab: EditGrab | None = None
         doc = self.doc
@@ -75,20 +74,20 @@ class EditPointHandles:
         pts = self.points()
         self.sketch.points(MARKERS, pts if len(pts) else None, color="#00b3b3", point_size=13,
                            render_points_as_spheres=True)
-        self.request_render()
+        self.ctx.request_render()
 
     def hit(self, x: float, y: float) -> int | None:
         """The index of the edit point marker under display pixel (x, y), if any."""
         pts = self.points()
         if not len(pts):
             return None
-        d = np.linalg.norm(world_to_display(self.dragger.renderer, pts) - np.array([x, y], float), axis=1)
+        d = np.linalg.norm(world_to_display(self.ctx.renderer, pts) - np.array([x, y], float), axis=1)
         k = int(np.argmin(d))
         return k if d[k] <= PICK_PIXELS else None
 
-    # ------------------------------------------------------------------ the drag (a dragger handle)
-    def press(self, x: float, y: float) -> bool:
-        k = self.hit(x, y)
+    # ------------------------------------------------------------------ the drag (a tool)
+    def press(self, ev: ViewEvent) -> bool:
+        k = self.hit(ev.x, ev.y)
         found = self.curve()
         if k is None or found is None:
             return False
@@ -96,25 +95,25 @@ class EditPointHandles:
         self.grab = EditGrab(object_id, k, obj, self.points()[k].copy())
         self.sketch.points(HELD, self.grab.anchor[None, :], color="#e8175d", point_size=16,
                            render_points_as_spheres=True)
-        self.dragger.quality.begin_interaction()
+        self.ctx.quality.begin_interaction()
         return True
 
-    def target(self, x: float, y: float) -> np.ndarray:
-        """Where the edit point goes for the cursor at (x, y) (the dragger's plane rule and placement)."""
+    def target(self, ev: ViewEvent) -> np.ndarray:
+        """Where the edit point goes for the cursor (the drag plane, the snaps and the working plane)."""
         grab = self.grab
         assert grab is not None
-        return self.dragger.plane_target(grab.anchor, grab.start_obj, x, y)
+        return self.ctx.drag_target(grab.anchor, grab.start_obj, ev.xy)
 
-    def move(self, x: float, y: float) -> None:
+    def move(self, ev: ViewEvent) -> None:
         grab = self.grab
         if grab is None:
             return
-        target = self.target(x, y)
+        target = self.target(ev)
         curve = grab.start_obj.geometry
         try:
             new = grab.start_obj.with_geometry(move_edit_point(curve, grab.k, target[: curve.dimension]))
         except SplineError as exc:
-            self.dragger.notify(str(exc))
+            self.ctx.notify(str(exc))
             return
         grab.moved = self.doc.set_object(grab.object_id, new) or grab.moved
         self.sketch.points(HELD, pad3(np.atleast_2d(target)), color="#e8175d", point_size=16,
@@ -123,14 +122,14 @@ class EditPointHandles:
     def _end(self) -> EditGrab | None:
         grab, self.grab = self.grab, None
         self.sketch.points(HELD, None)
-        self.dragger.quality.end_interaction(at_once=True)
+        self.ctx.quality.end_interaction(at_once=True)
         return grab
 
-    def release(self) -> None:
+    def release(self, ev: ViewEvent) -> None:
         grab = self._end()
         if grab is None or not grab.moved:
             return
-        self.dragger.commit_preview(grab.object_id, grab.start_obj, f"Move edit point {grab.k}")
+        self.ctx.commit_preview(grab.object_id, grab.start_obj, f"Move edit point {grab.k}")
 
     def cancel(self) -> bool:
         grab = self._end()

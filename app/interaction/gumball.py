@@ -12,16 +12,12 @@ through :mod:`core.transforms`); this module measures the gesture and draws the 
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING, Callable
+from typing import Callable
 
 import numpy as np
 
-from app.scene.sketch import Sketch
-
 from .gumball_handles import HANDLES, Gesture, Handle, View, hit, polyline
-
-if TYPE_CHECKING:
-    from .drag import PointDragger
+from .tool import Tool, ToolContext, ViewEvent
 
 #: the arrows' length as a share of the world height the view shows at the centre
 SCREEN_SHARE = 0.18
@@ -30,27 +26,28 @@ GRABBED = "#fdd835"
 WIDTHS = {"move": 5, "rotate": 4, "scale": 3}
 
 
-class Gumball:
+class Gumball(Tool):
     """The handles of one view and their drag; ``centre()`` is the selection's centre (None: no
     selection), ``preview(matrix)`` shows the selection mapped, ``commit(matrix, text)`` makes the
     map one undo step, ``restore()`` puts the selection back; ``step()`` is the Ctrl move step."""
 
-    def __init__(self, dragger: "PointDragger", request_render: Callable[[], None],
-                 centre: Callable[[], np.ndarray | None], preview: Callable[[np.ndarray], None],
-                 commit: Callable[[np.ndarray, str], None], restore: Callable[[], None],
-                 step: Callable[[], float]) -> None:
-        self.dragger, self.request_render = dragger, request_render
+    name = "gumball"
+
+    def __init__(self, ctx: ToolContext, centre: Callable[[], np.ndarray | None],
+                 preview: Callable[[np.ndarray], None], commit: Callable[[np.ndarray, str], None],
+                 restore: Callable[[], None], step: Callable[[], float]) -> None:
+        self.ctx = ctx
         self.centre, self.preview, self.commit, self.restore, self.step = centre, preview, commit, restore, step
-        self.sketch = Sketch(dragger.plotter)
+        self.sketch = ctx.sketch()
         self.enabled = False
         self.gesture: Gesture | None = None
         self.drawn: tuple[object, ...] | None = None       # what the handles were last drawn for
         self.anchor: np.ndarray | None = None               # the selection's centre, when shown
-        dragger.renderer.AddObserver("StartEvent", self._before_render)
+        ctx.renderer.AddObserver("StartEvent", self._before_render)
 
     def length(self, centre: np.ndarray) -> float:
         """World length of an arrow at ``centre``: a share of the height the view shows there."""
-        camera = self.dragger.renderer.GetActiveCamera()
+        camera = self.ctx.renderer.GetActiveCamera()
         if camera.GetParallelProjection():
             height = 2.0 * camera.GetParallelScale()
         else:
@@ -82,13 +79,13 @@ class Gumball:
                       view: View | None = None) -> np.ndarray | None:
         """The world polyline of one handle as drawn now (None: not shown in this view)."""
         placed = self.placement() if placed is None else placed
-        view = View.of(self.dragger.renderer) if view is None else view
+        view = View.of(self.ctx.renderer) if view is None else view
         return None if placed is None or not view.shows(handle) else polyline(handle, *placed, view)
 
     def _draw(self) -> None:
         """Give every handle's actor its polyline for the current camera (None hides it)."""
         grabbed = None if self.gesture is None else self.gesture.handle
-        placed, view = self.placement(), View.of(self.dragger.renderer)
+        placed, view = self.placement(), View.of(self.ctx.renderer)
         for handle in HANDLES:
             colour = GRABBED if handle == grabbed else COLOURS[handle.axis]
             points = None if placed is None else self.handle_points(handle, placed, view)
@@ -102,7 +99,7 @@ class Gumball:
         placed = self.placement()
         if placed is None:
             return None
-        camera = self.dragger.renderer.GetActiveCamera()
+        camera = self.ctx.renderer.GetActiveCamera()
         return (round(placed[1], 9), camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp())
 
     def refresh(self) -> None:
@@ -111,7 +108,7 @@ class Gumball:
         if self.gesture is None:
             self.anchor = self.centre() if self.enabled else None
         self._draw()
-        self.request_render()
+        self.ctx.request_render()
 
     def _before_render(self, *_: object) -> None:
         """Keep the handles' size on screen and their faces to the viewer when the camera moves
@@ -126,38 +123,37 @@ class Gumball:
     def hit(self, x: float, y: float) -> Handle | None:
         """The handle under display pixel (x, y), if any (the nearest)."""
         placed = self.placement()
-        return None if placed is None else hit(self.dragger.renderer, x, y, *placed)
+        return None if placed is None else hit(self.ctx.renderer, x, y, *placed)
 
-    # ------------------------------------------------------------------ the drag (a dragger handle)
-    def press(self, x: float, y: float) -> bool:
-        handle = self.hit(x, y)
+    # ------------------------------------------------------------------ the drag (a tool)
+    def press(self, ev: ViewEvent) -> bool:
+        handle = self.hit(ev.x, ev.y)
         centre = self.anchor if handle is not None else None
         if handle is None or centre is None:
             return False
-        uniform = bool(self.dragger.plotter.iren.interactor.GetShiftKey())
-        gesture = Gesture.begin(self.dragger.renderer, handle, x, y, np.asarray(centre, float), uniform)
+        gesture = Gesture.begin(self.ctx.renderer, handle, ev.x, ev.y, np.asarray(centre, float), ev.shift)
         if gesture is None:
             return False
         gesture.step = self.step()
         self.gesture = gesture
-        self.dragger.quality.begin_interaction()
+        self.ctx.quality.begin_interaction()
         self.refresh()
         return True
 
-    def move(self, x: float, y: float) -> None:
+    def move(self, ev: ViewEvent) -> None:
         gesture = self.gesture
         if gesture is None:
             return
-        gesture.update(self.dragger.renderer, x, y, bool(self.dragger.plotter.iren.interactor.GetControlKey()))
+        gesture.update(self.ctx.renderer, ev.x, ev.y, ev.ctrl)
         self.preview(gesture.matrix())
         self._draw()                               # the handles ride with the gesture
 
     def _end(self) -> Gesture | None:
         gesture, self.gesture = self.gesture, None
-        self.dragger.quality.end_interaction(at_once=True)
+        self.ctx.quality.end_interaction(at_once=True)
         return gesture
 
-    def release(self) -> None:
+    def release(self, ev: ViewEvent) -> None:
         gesture = self._end()
         if gesture is not None and not gesture.is_identity():
             self.commit(gesture.matrix(), gesture.describe())

@@ -1,5 +1,6 @@
 """Which object a click in the view means when it is not on a control point: the curve drawn
-within a few pixels of it (the nearest), else the surface under it (the nearest to the camera).
+within a few pixels of it (the nearest), else the surface under it (the nearest to the camera);
+and where on a curve a pixel is (:func:`curve_at`, for the curve drag and the point pick).
 
 Everything is measured on the screen from the objects' own geometry, sampled here (a curve at 16
 points per knot span, a surface on a 33 x 33 grid), so the answer does not depend on what the
@@ -14,11 +15,13 @@ import numpy as np
 from app.scene.projection import world_to_display
 from core.design.model import DesignObject
 from core.geometry.points import pad3
-from core.geometry.sampling import breakpoint_parameters
+from core.geometry.sampling import breakpoint_parameters, span_samples
 
 PICK_PIXELS = 8.0
 PER_SPAN = 16
 SURFACE_GRID = 33
+#: samples per knot span of the curve search (refined on the screen segments either side)
+SAMPLES_PER_SPAN = 12
 
 
 def geometry_samples(obj: DesignObject) -> np.ndarray:
@@ -100,3 +103,42 @@ def inside_rectangle(renderer: Any, points: np.ndarray, rect: tuple[float, float
     x0, y0, x1, y1 = rect
     xy = world_to_display(renderer, points)
     return (xy[:, 0] >= x0) & (xy[:, 0] <= x1) & (xy[:, 1] >= y0) & (xy[:, 1] <= y1)
+
+
+def nearest_parameter(screen: np.ndarray, params: np.ndarray, xy: np.ndarray) -> tuple[float, float]:
+    """(t, pixel distance) of the point of the screen polyline ``screen`` (n, 2) sampled at
+    ``params`` nearest to ``xy``: the nearest sample, refined on its two segments."""
+    d = np.linalg.norm(screen - xy, axis=1)
+    i = int(np.argmin(d))
+    best_t, best_d = float(params[i]), float(d[i])
+    for j in (i - 1, i):
+        if j < 0 or j + 1 >= len(params):
+            continue
+        a, b = screen[j], screen[j + 1]
+        ab = b - a
+        length2 = float(ab @ ab)
+        if length2 == 0.0:
+            continue
+        s = min(max(float((xy - a) @ ab) / length2, 0.0), 1.0)
+        dist = float(np.linalg.norm(a + s * ab - xy))
+        if dist < best_d:
+            best_t, best_d = float(params[j] + s * (params[j + 1] - params[j])), dist
+    return best_t, best_d
+
+
+def curve_at(renderer: Any, objects: Iterable[tuple[int, DesignObject]], x: float, y: float,
+             pixels: float = PICK_PIXELS) -> tuple[int, float] | None:
+    """(object id, t) of the visible curve whose line passes within ``pixels`` of display pixel
+    (x, y) (the nearest), if any."""
+    xy = np.array([x, y], float)
+    best: tuple[float, int, float] | None = None
+    for object_id, obj in objects:
+        if len(obj.directions) != 1 or not (obj.display.visible and obj.display.show_curve):
+            continue
+        curve = obj.geometry
+        params = span_samples(curve.direction, SAMPLES_PER_SPAN)
+        screen = world_to_display(renderer, pad3(curve.evaluate(params)))
+        t, dist = nearest_parameter(screen, params, xy)
+        if dist <= pixels and (best is None or dist < best[0]):
+            best = (dist, object_id, t)
+    return None if best is None else (best[1], best[2])

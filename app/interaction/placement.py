@@ -1,13 +1,14 @@
 """Where a dragged point lands (issue 22 §3): the working plane, "keep planar", and snaps.
 
-The point dragger and the curve drag compute a target from the cursor's ray; :meth:`Placement.adjust`
-then (1) puts it on the working plane when one is chosen (the ray met with that plane), else,
-with "keep planar" on, on the plane of a planar curve (:func:`core.geometry.planes.curve_plane`:
-a curve is planar exactly when its control points are), so a flat curve dragged in the iso view
-stays flat; and (2) passes it through :func:`core.geometry.snapping.snap` with the kinds switched
-on, a tolerance in screen pixels (the distance of a target from the cursor on screen), the other
-objects' curves and points, and the grid step of the dragged object. A marker shows where a snap
-lands while the button is down.
+:class:`Placement` is a snap filter of the view's tools (:class:`app.interaction.tool.SnapFilter`):
+a drag's target is (1) on the working plane when one is chosen (:meth:`Placement.plane_hit`: the
+ray met with that plane), else, with "keep planar" on, on the plane of a planar curve
+(:func:`core.geometry.planes.curve_plane`: a curve is planar exactly when its control points are),
+so a flat curve dragged in the iso view stays flat; and (2) :meth:`Placement.adjust` passes it
+through :func:`core.geometry.snapping.snap` with the kinds switched on, a tolerance in screen
+pixels (the distance of a target from the cursor on screen), the other objects' curves and
+points, and the grid step of the dragged object. A marker shows where a snap lands while the
+button is down.
 """
 from __future__ import annotations
 
@@ -35,7 +36,7 @@ MARKER = "snap-marker"
 class Placement:
     """The working plane, keep-planar and snap settings of one view, and the adjusting of targets."""
 
-    def __init__(self, plotter: Any, doc: Document, style: Any) -> None:
+    def __init__(self, plotter: Any, doc: Document) -> None:
         self.plotter, self.doc = plotter, doc
         self.plane: Plane | None = None
         self.keep_planar = True
@@ -43,9 +44,6 @@ class Placement:
         self.last_snap: Snap | None = None
         self._curve_plane: Plane | None = None    # the last planar curve's plane (see plane_for)
         self.sketch = Sketch(plotter)
-        from vtkmodules.vtkCommonCore import vtkCommand
-
-        style.AddObserver(vtkCommand.LeftButtonReleaseEvent, lambda *_: self.hide_marker())
 
     @property
     def renderer(self) -> Any:
@@ -57,7 +55,7 @@ class Placement:
     # ------------------------------------------------------------------ planes
     def plane_for(self, obj: DesignObject) -> Plane | None:
         """The plane a drag of ``obj``'s points stays in: the working plane, else (keep planar)
-        the plane of a planar 3-D curve; None leaves the dragger's own rule (facing the camera,
+        the plane of a planar 3-D curve; None leaves the tools' own rule (facing the camera,
         a 2-D curve's z = 0)."""
         if self.plane is not None:
             return self.plane
@@ -82,15 +80,8 @@ class Placement:
         origin, direction = display_ray(self.renderer, *xy)
         return plane.intersect_ray(origin, direction)
 
-    def adjust(self, target: np.ndarray, obj: DesignObject, xy: tuple[float, float],
-               grab: np.ndarray | None = None) -> np.ndarray:
-        """The dragger's ``target`` for the cursor at display ``xy``, on the plane (plus the
-        ``grab`` offset the point kept from the cursor at the press) and snapped."""
-        hit = self.plane_hit(obj, xy)
-        if hit is not None:
-            target = hit if grab is None else hit + grab
-        elif grab is not None:
-            target = target + grab
+    def adjust(self, target: np.ndarray, obj: DesignObject, xy: tuple[float, float]) -> np.ndarray:
+        """A drag's ``target`` for the cursor at display ``xy`` snapped (or itself)."""
         found = self.snap_target(target, obj, xy)
         self.last_snap = found
         self.show_marker(None if found is None else found.point)
@@ -127,3 +118,7 @@ class Placement:
 
     def hide_marker(self) -> None:
         self.show_marker(None)
+
+    def end(self) -> None:
+        """A drag ended: the snap marker goes."""
+        self.hide_marker()

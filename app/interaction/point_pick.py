@@ -5,23 +5,22 @@ snaps do: a control point, a point on a visible curve (and its t), a point on a 
 plane through the origin when the view looks along XY). Each pick is marked, joined to the last
 by a line; Escape gives up. The tool gets the picks when the last click is in.
 
-The picker is a dragger handle, first in the list: while it waits, a press is a pick, not a
-camera turn or a point drag.
+The picker is the first tool of the view: while it waits, a press is a pick, not a camera turn
+or a point drag.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import TYPE_CHECKING, Callable
+from typing import Callable
 
 import numpy as np
 
 from app.scene.projection import display_ray, ray_plane, view_normal
-from app.scene.sketch import Sketch
 
-from .curve_drag import OnObjectDrag
-
-if TYPE_CHECKING:
-    from .drag import PointDragger
+from .object_pick import curve_at
+from .on_object import point_at
+from .surface_hit import surface_at
+from .tool import Tool, ToolContext, ViewEvent
 
 MARKS, PATH = "pick-marks", "pick-path"
 
@@ -37,12 +36,14 @@ class Pick:
     param: tuple[float, ...] | None = None
 
 
-class PointPick:
-    """The clicks one tool waits for; ``start`` asks, ``abort`` (Escape) gives up."""
+class PointPick(Tool):
+    """The clicks a command waits for; ``start`` asks, ``abort`` (Escape) gives up."""
 
-    def __init__(self, dragger: "PointDragger", request_render: Callable[[], None] = lambda: None) -> None:
-        self.dragger, self.request_render = dragger, request_render
-        self.sketch = Sketch(dragger.plotter)
+    name = "point_pick"
+
+    def __init__(self, ctx: ToolContext) -> None:
+        self.ctx = ctx
+        self.sketch = ctx.sketch()
         self.count = 0
         self.picks: list[Pick] = []
         self.done: Callable[[list[Pick]], None] | None = None
@@ -57,54 +58,49 @@ class PointPick:
         pick ``n`` (0-based)."""
         self.count, self.done, self.prompt, self.picks = count, done, prompt, []
         self._draw()
-        self.dragger.notify(prompt(0))
+        self.ctx.notify(prompt(0))
 
     def point_at(self, x: float, y: float) -> Pick:
         """What a click at display (x, y) picks (see the module's order)."""
-        dragger, doc = self.dragger, self.dragger.doc
-        hit = dragger.pick(x, y)
+        ctx, doc = self.ctx, self.ctx.doc
+        hit = ctx.pick(x, y)
         if hit is not None:
             obj = doc.object(hit[0])
             return Pick(obj.points3d()[obj.flat_of(hit[1])].copy(), "control point", hit[0])
-        on_curve = dragger.curve_drag.curve_at(x, y)
+        objects = [(i, doc.object(i)) for i in doc.ids()]
+        on_curve = curve_at(ctx.renderer, objects, x, y)
         if on_curve is not None:
             object_id, t = on_curve
-            return Pick(OnObjectDrag.point_at(doc.object(object_id), (t,)), "curve", object_id, (t,))
-        on_surface = dragger.surface_drag.surface_at(x, y)
+            return Pick(point_at(doc.object(object_id), (t,)), "curve", object_id, (t,))
+        on_surface = surface_at(ctx.renderer, objects, x, y)
         if on_surface is not None:
             object_id, uv = on_surface
-            return Pick(OnObjectDrag.point_at(doc.object(object_id), uv), "surface", object_id, uv)
-        origin, direction = display_ray(dragger.renderer, x, y)
+            return Pick(point_at(doc.object(object_id), uv), "surface", object_id, uv)
+        origin, direction = display_ray(ctx.renderer, x, y)
         normal = np.array([0.0, 0.0, 1.0])
         if abs(float(direction @ normal)) < 0.2:                    # looking along XY: the view plane
-            normal = view_normal(dragger.renderer)
+            normal = view_normal(ctx.renderer)
         return Pick(ray_plane(origin, direction, np.zeros(3), normal), "plane")
 
     def _draw(self) -> None:
         points = np.array([p.point for p in self.picks]) if self.picks else None
         self.sketch.points(MARKS, points, color="#d81b60", point_size=14, render_points_as_spheres=True)
         self.sketch.line(PATH, points, color="#d81b60", line_width=2)
-        self.request_render()
+        self.ctx.request_render()
 
-    # ------------------------------------------------------------------ a dragger handle
-    def press(self, x: float, y: float) -> bool:
+    # ------------------------------------------------------------------ the tool
+    def press(self, ev: ViewEvent) -> bool:
         if self.done is None:
             return False
-        self.picks.append(self.point_at(x, y))
+        self.picks.append(self.point_at(ev.x, ev.y))
         self._draw()
         if len(self.picks) < self.count:
-            self.dragger.notify(self.prompt(len(self.picks)))
+            self.ctx.notify(self.prompt(len(self.picks)))
             return True
         done, picks = self.done, self.picks
         self.done = None
         done(picks)
         return True
-
-    def move(self, x: float, y: float) -> None:
-        """Nothing follows the mouse between picks."""
-
-    def release(self) -> None:
-        """A pick is made on the press."""
 
     def cancel(self) -> bool:
         return self.abort()
@@ -115,7 +111,7 @@ class PointPick:
             return False
         self.done, self.picks = None, []
         self._draw()
-        self.dragger.notify("Picking cancelled")
+        self.ctx.notify("Picking cancelled")
         return True
 
     def clear(self) -> None:

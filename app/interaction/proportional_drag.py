@@ -7,19 +7,22 @@ neighbours: each control point of the object moves by the drag times the falloff
 the dragged ones across the world planes through the origin move by the mirrored drag. Only
 positions change: knots, degree and weights are the object's. The wheel while dragging (or
 Alt+wheel at any time) changes the radius, shown as a circle facing the camera around the
-dragged point. The dragger pushes one undo step at the release, as for any drag.
+dragged point. One undo step at the release, as for any drag. The tool comes before the point
+drag while the mode is on (:mod:`app.interaction.point_grab` grabs the point for both).
 """
 from __future__ import annotations
 
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
 from app.scene.projection import view_normal
-from app.scene.sketch import Sketch
 from core.design.model import DesignObject
 from core.edit.proportional import FALLOFFS, proportional_offsets
 from core.errors import SplineError
+
+from .point_grab import Drag, finish, grab_point, point_target, put_back
+from .tool import Tool, ToolContext, ViewEvent
 
 CIRCLE = "proportional-radius"
 WHEEL_FACTOR = 1.15
@@ -51,19 +54,51 @@ def circle_points(centre: np.ndarray, normal: np.ndarray, radius: float, segment
     return centre + radius * (np.cos(angles)[:, None] * a + np.sin(angles)[:, None] * b)
 
 
-class ProportionalDrag:
-    """The proportional-editing settings of one view and the drag step they give."""
+class ProportionalDrag(Tool):
+    """The proportional-editing settings of one view and the drag they give (active while
+    ``enabled``)."""
 
-    def __init__(self, plotter: Any, notify: Callable[[str], None], request_render: Callable[[], None]) -> None:
-        self.plotter, self.notify, self.request_render = plotter, notify, request_render
+    name = "proportional"
+
+    def __init__(self, ctx: ToolContext) -> None:
+        self.ctx = ctx
         self.enabled = False
         self.kind = "smooth"
         self.radius: float | None = None          # world units; None until the first drag sizes it
         self.symmetry: set[str] = set()
-        self.sketch = Sketch(plotter)
+        self.sketch = ctx.sketch()
+        self.drag: Drag | None = None
+        self._last: ViewEvent | None = None       # the last move, redone when the wheel changes the radius
         self._centre: np.ndarray | None = None    # the dragged point now (the circle's centre)
-        #: the dragger's last drag step, to redo it when the wheel changes the radius mid-drag
-        self.redo_step: Callable[[], None] | None = None
+
+    def press(self, ev: ViewEvent) -> bool:
+        if ev.hit is None:
+            return False
+        self.drag = grab_point(self.ctx, ev)
+        return True
+
+    def move(self, ev: ViewEvent) -> None:
+        drag = self.drag
+        if drag is None:
+            return
+        self._last = ev
+        target = point_target(self.ctx, drag, ev)
+        try:
+            new = self.moved(drag.start_obj, drag.keys, target - drag.start_point, target)
+        except SplineError as exc:
+            self.ctx.notify(str(exc))
+            return
+        drag.moved = self.ctx.doc.set_object(drag.object_id, new) or drag.moved
+
+    def release(self, ev: ViewEvent) -> None:
+        drag, self.drag = self.drag, None
+        self.end()
+        finish(self.ctx, drag)
+
+    def cancel(self) -> bool:
+        drag, self.drag = self.drag, None
+        self.end()
+        return put_back(self.ctx, drag)
 
     def set_kind(self, kind: str) -> None:
         if kind not in FALLOFFS:
@@ -94,29 +129,26 @@ class ProportionalDrag:
         if self._centre is None or self.radius is None:
             self.sketch.line(CIRCLE, None)
             return
-        self.sketch.line(CIRCLE, circle_points(self._centre, view_normal(self.plotter.renderer), self.radius),
+        self.sketch.line(CIRCLE, circle_points(self._centre, view_normal(self.ctx.renderer), self.radius),
                          color="#ffb000", line_width=2)
 
     def end(self) -> None:
         """The drag ended (or was cancelled): the circle goes."""
         self._centre = None
-        self.redo_step = None
+        self._last = None
         self.sketch.line(CIRCLE, None)
 
-    def wheel(self, steps: int, dragging: bool, alt: bool) -> bool:
-        """The wheel while dragging (or Alt+wheel) grows or shrinks the radius; True when used."""
-        if not self.enabled or not (dragging or alt):
+    def wheel(self, ev: ViewEvent, steps: int, dragging: bool) -> bool:
+        """The wheel while this tool drags (or Alt+wheel) grows or shrinks the radius; True when used."""
+        if not self.enabled or not (self.drag is not None or ev.alt):
             return False
         if self.radius is None:
-            self.notify("Proportional radius: set with the first drag")
+            self.ctx.notify("Proportional radius: set with the first drag")
             return True
         self.radius *= WHEEL_FACTOR ** steps
-        if self.redo_step is not None and dragging:
-            try:
-                self.redo_step()
-            except SplineError as exc:
-                self.notify(str(exc))
+        if self._last is not None and self.drag is not None:
+            self.move(self._last)                 # the neighbours follow the new radius at once
         self.show_circle()
-        self.request_render()
-        self.notify(f"Proportional radius {self.radius:.4g}")
+        self.ctx.request_render()
+        self.ctx.notify(f"Proportional radius {self.radius:.4g}")
         return True

@@ -1,6 +1,8 @@
 """Qt events of the 3-D view that VTK does not see well: keyboard focus, X / Y / Z axis locks,
-Escape (cancels a drag, else deselects), the wheel (zoom toward the cursor; Shift+wheel over a
-point changes its weight), and a right click without a drag (the operations at the clicked point of a curve)."""
+Escape (cancels a drag or a waiting tool; otherwise it is left to Edit › Select None, the
+selection feature's action), the wheel (the tools first: Shift+wheel over a point changes its
+weight, the proportional radius; else zoom toward the cursor), and a right click without a drag
+(the operations at the clicked point of a curve)."""
 from __future__ import annotations
 
 from typing import Any
@@ -11,7 +13,7 @@ from PyQt6.QtWidgets import QAbstractSpinBox, QApplication, QLineEdit
 
 from app.scene.viewport import Viewport
 
-from .drag import PointDragger
+from .view_tools import ViewTools
 
 AXIS_KEYS = {Qt.Key.Key_X: 0, Qt.Key.Key_Y: 1, Qt.Key.Key_Z: 2}
 
@@ -19,9 +21,9 @@ AXIS_KEYS = {Qt.Key.Key_X: 0, Qt.Key.Key_Y: 1, Qt.Key.Key_Z: 2}
 class ViewEvents(QObject):
     """Event filter installed on the view widget."""
 
-    def __init__(self, viewport: Viewport, dragger: PointDragger, notify: Any, context_menu: Any = None) -> None:
+    def __init__(self, viewport: Viewport, tools: ViewTools, notify: Any, context_menu: Any = None) -> None:
         super().__init__(viewport)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
-        self.viewport, self.dragger, self.notify = viewport, dragger, notify
+        self.viewport, self.tools, self.notify = viewport, tools, notify
         self.context_menu = context_menu
         self._right_press: QPointF | None = None
         widget = viewport.plotter
@@ -40,8 +42,11 @@ class ViewEvents(QObject):
             return self._wheel(event)
         elif kind == QEvent.Type.ShortcutOverride and isinstance(event, QKeyEvent) \
                 and event.key() == Qt.Key.Key_Escape:
-            event.accept()          # Escape in the view is the view's (a drag, the fit tool), not Select None's
-            return True
+            # Escape cancels the view's drag or waiting tool first; with none, it is Select None's
+            if self.tools.cancel():
+                event.accept()
+                return True
+            return False
         elif kind in (QEvent.Type.KeyPress, QEvent.Type.KeyRelease) and isinstance(event, QKeyEvent):
             return self._key(event)
         return False
@@ -76,22 +81,19 @@ class ViewEvents(QObject):
         steps = 1 if delta > 0 else -1
         x, y = self._display_xy(event)
         alt = bool(event.modifiers() & Qt.KeyboardModifier.AltModifier)
-        if self.dragger.proportional.wheel(steps, self.dragger.drag is not None, alt):
-            return True                     # the proportional-editing radius (issue 22 §2)
-        if event.modifiers() & Qt.KeyboardModifier.ShiftModifier:
-            return self.dragger.wheel(x, y, steps)
+        shift = bool(event.modifiers() & Qt.KeyboardModifier.ShiftModifier)
+        if self.tools.wheel(x, y, steps, shift, alt):
+            return True                     # a weight, the proportional-editing radius (issue 22 §2)
+        if shift:
+            return False
         self.viewport.zoom_at(x, y, steps)
         return True
 
     def _key(self, event: QKeyEvent) -> bool:
         key = Qt.Key(event.key())
         if key in AXIS_KEYS and not event.isAutoRepeat():
-            self.dragger.axis = AXIS_KEYS[key] if event.type() == QEvent.Type.KeyPress else None
+            self.tools.axis = AXIS_KEYS[key] if event.type() == QEvent.Type.KeyPress else None
             return True
         if key == Qt.Key.Key_Escape and event.type() == QEvent.Type.KeyPress:
-            if self.dragger.cancel_drag():
-                self.notify("Drag cancelled")
-            else:
-                self.dragger.on_escape()
-            return True
+            return self.tools.cancel()       # Select None disabled (nothing selected): a drag may still cancel
         return False

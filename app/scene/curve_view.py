@@ -52,6 +52,7 @@ class CurveView(ObjectView):
     """
 
     obj: CurveObject
+    highlight = ("curve_mesh", "show_curve", "halo")          # a selected curve (ObjectView.set_highlighted)
 
     def __init__(self, plotter: Any, obj: CurveObject) -> None:
         super().__init__(plotter, obj)

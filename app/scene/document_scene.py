@@ -97,6 +97,7 @@ class DocumentScene(QObject):
         view = self.scene.views.get(object_id)
         if view is not None:
             view.set_selected(self.doc.selected_points if object_id == self.doc.selected_id else ())
+            view.set_highlighted(object_id in self.doc.selected_ids)
 
     def _reset(self) -> None:
         self.scene.clear()

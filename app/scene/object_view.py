@@ -3,7 +3,9 @@
 A view builds its meshes once and updates them in place: ``update(obj, moved)`` for a new value
 (only the samples the ``moved`` points support, when known), ``update_display(obj)`` for a new
 display setting (restyled, nothing evaluated unless the sampling density changed),
-``set_selected(keys)`` for the highlighted points. The scene picks the view class for an object
+``set_selected(keys)`` for the highlighted points, ``set_highlighted(on)`` for a selected object
+(a halo in the selection colour on the drawn mesh itself, so it follows every in-place update
+for nothing). The scene picks the view class for an object
 from :data:`app.scene.scene.VIEW_FOR` (napari maps layer types to visuals the same way).
 """
 from __future__ import annotations
@@ -14,6 +16,7 @@ import numpy as np
 
 from core.design.model import DesignObject
 
+from . import style
 from .quality import Detail, follow_detail, forget_detail
 
 
@@ -24,6 +27,7 @@ class ObjectView:
         self.plotter = plotter
         self.obj = obj
         self.selected: tuple[Any, ...] = ()
+        self.highlighted = False
         self.actors: dict[str, Any] = {}
         self._detail = follow_detail(plotter, self.set_detail)
 
@@ -44,6 +48,44 @@ class ObjectView:
         """The sample points of what is drawn (curve, tube axis, surface), for Fit."""
         raise NotImplementedError
 
+    #: (the mesh drawn highlighted, the display flag that shows it, "halo" or "tint"), or None
+    highlight: tuple[str, str, str] | None = None
+
+    def _make_highlight(self) -> Any:
+        """The actor of the selected-object highlight, on the drawn mesh itself: a wide line in the
+        selection colour pushed back in depth (the curve drawn over it), or a translucent tint of
+        a surface pulled forward."""
+        if self.highlight is None:
+            return None
+        mesh = getattr(self, self.highlight[0])
+        if self.highlight[2] == "halo":
+            actor = self.plotter.add_mesh(mesh, color=style.SELECTED_COLOR, line_width=style.HIGHLIGHT_WIDTH,
+                                          pickable=False, reset_camera=False, render=False)
+            actor.GetMapper().SetRelativeCoincidentTopologyLineOffsetParameters(0.0, 200.0)
+            return actor
+        actor = self.plotter.add_mesh(mesh, color=style.SELECTED_COLOR, opacity=style.HIGHLIGHT_OPACITY,
+                                      scalars=None, show_scalar_bar=False, pickable=False, reset_camera=False,
+                                      render=False)
+        actor.GetMapper().ScalarVisibilityOff()
+        actor.GetMapper().SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -2.0)
+        return actor
+
+    def _highlight_shown(self) -> bool:
+        d = self.obj.display
+        return bool(d.visible and (self.highlight is None or getattr(d, self.highlight[1])))
+
+    def set_highlighted(self, on: bool) -> None:
+        """Show whether the object is selected (Rhino draws selected objects highlighted)."""
+        self.highlighted = bool(on)
+        actor = self.actors.get("highlight")
+        if actor is None and on:
+            actor = self._make_highlight()
+            if actor is None:
+                return
+            self.actors["highlight"] = actor
+        if actor is not None:
+            actor.SetVisibility(self.highlighted and self._highlight_shown())
+
     # -- written once
     def update_display(self, obj: Any) -> None:
         """A display change: restyle; re-sample only when the sampling density changed."""
@@ -53,6 +95,7 @@ class ObjectView:
         self.obj = obj
         self.apply_display(obj)
         self.set_selected(self.selected)
+        self.set_highlighted(self.highlighted)
 
     @property
     def pick_actor(self) -> Any:

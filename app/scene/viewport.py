@@ -37,6 +37,10 @@ class Viewport(QObject):
         self._render_pending = False
         self._frame_pending: np.ndarray | None = None
         self._frame_observer: int | None = None
+        # the last fit, kept while the camera stays where the fit put it: a view resized after it
+        # (docks filled after a file opens, fonts wider on another machine) is fitted again
+        self._fitted: tuple[np.ndarray, tuple[int, int], tuple[Any, ...]] | None = None
+        plotter.renderer.AddObserver("StartEvent", self._refit_resized)
         self.hover_mesh = pv.PolyData(np.zeros((1, 3)))
         self.hover_actor = plotter.add_mesh(
             self.hover_mesh, color=style.HOVER_COLOR, point_size=style.SELECTED_SIZE,
@@ -72,7 +76,7 @@ class Viewport(QObject):
             self._frame_pending = points                      # fill the view, not the bounding sphere:
             self._frame(None)                                 # now, or at the first render with a size
         else:
-            self._frame_pending = None
+            self._frame_pending = self._fitted = None
             self.plotter.renderer.reset_camera(render=False)
         self.request_render()
 
@@ -91,6 +95,26 @@ class Viewport(QObject):
         points, self._frame_pending = self._frame_pending, None
         if frame_points(renderer.GetActiveCamera(), points, width / height):
             renderer.ResetCameraClippingRange()
+            self._fitted = (points, (width, height), _camera_state(renderer.GetActiveCamera()))
+
+    def _refit_resized(self, *_: Any) -> None:
+        """Before a frame: when the view's size changed since the last fit and nobody moved the
+        camera since, fit again for the new shape (as the fit itself would have done), so the
+        drawing stays whole and centred; any camera move ends this."""
+        if self._fitted is None:
+            return
+        renderer = self.plotter.renderer
+        points, size, state = self._fitted
+        camera = renderer.GetActiveCamera()
+        if _camera_state(camera) != state:
+            self._fitted = None
+            return
+        width, height = renderer.GetSize()
+        if (width, height) == size or width <= 0 or height <= 0:
+            return
+        if frame_points(camera, points, width / height):
+            renderer.ResetCameraClippingRange()
+            self._fitted = (points, (width, height), _camera_state(camera))
 
     def camera(self) -> Camera:
         position, focal, up = (tuple(float(x) for x in v[:3]) for v in self.plotter.camera_position)
@@ -129,6 +153,12 @@ class Viewport(QObject):
             self.plotter.disable_parallel_projection()
         self.fit(points)
 
+    @property
+    def camera_mode(self) -> str:
+        """What a drag on empty space does to the camera: "pan" in 2-D mode, else "rotate" (the
+        view's tools read it: :mod:`app.interaction.view_tools`)."""
+        return "pan" if self.two_d else "rotate"
+
     def _follow_two_d(self, *_: Any) -> None:
         """At the start of a frame: a surface's net and points over the surface while the view is
         in 2-D mode and still looks straight down (a design's own camera may turn it)."""
@@ -163,3 +193,9 @@ class Viewport(QObject):
             if transparent:
                 self.plotter.set_background(style.BACKGROUND, top=style.BACKGROUND_TOP)
                 self.request_render()
+
+
+def _camera_state(camera: Any) -> tuple[Any, ...]:
+    """What a camera move changes (position, focal point, view-up, angle, parallel scale)."""
+    return (camera.GetPosition(), camera.GetFocalPoint(), camera.GetViewUp(), camera.GetViewAngle(),
+            camera.GetParallelScale(), camera.GetParallelProjection())

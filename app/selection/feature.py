@@ -1,10 +1,14 @@
-"""Edit › Select All / Select None / Invert Selection, declared as actions; Escape in the view
-(with no drag to cancel) selects nothing too. Clicks and rectangles in the view select through
-:mod:`app.interaction.click_select`."""
+"""Edit › Select All / Select None / Invert Selection, declared as actions; Escape is Select
+None's key everywhere, the 3-D view included (there a drag or a waiting tool takes it first).
+Clicks and rectangles in the view select through the band-and-click tool
+(:mod:`app.interaction.band_select`); the scene highlights the selected objects
+(``ObjectView.set_highlighted``), so a click on empty space that deselects shows it."""
 from __future__ import annotations
 
 from app.actions import OBJECTS, ActionSpec, Rule, Std
 from app.editor import EditorContext, Feature
+from app.interaction.band_select import BandSelect
+from app.interaction.tool import BAND, ToolSpec
 
 from .control import SelectionControl
 
@@ -13,7 +17,6 @@ ANYTHING = Rule("a selection", lambda doc: bool(doc.selected_ids) or doc.selecte
 
 def build(ctx: EditorContext) -> tuple[Feature, SelectionControl]:
     control = SelectionControl(ctx.doc, ctx.notify)
-    ctx.dragger.on_escape = control.select_none
     specs = [
         ActionSpec("edit.select_all", "Edit", "Select &All", control.select_all, Std.SelectAll,
                    "Select every point of the current object (again: every object; no object: every object)",
@@ -24,4 +27,4 @@ def build(ctx: EditorContext) -> tuple[Feature, SelectionControl]:
                    "Select the other points of the current object, or the other objects when no point is selected",
                    OBJECTS, section="select"),
     ]
-    return Feature(actions=specs), control
+    return Feature(actions=specs, tools=[ToolSpec(BandSelect(ctx.tools, ctx.scene.pick_actors), BAND)]), control

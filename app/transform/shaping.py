@@ -1,10 +1,11 @@
 """Edit › Proportional Editing (falloff, symmetry), Curve › Edit Points, Surface › Drag by a Point
-on It and Edit › Gumball (issue 22 §2 and §4): the actions that switch the view's shaping modes on
-and what they drive.
+on It, Edit › Keep Ends When Dragging and Edit › Gumball (issue 22 §2 and §4, issue 35 m1): the
+actions that switch the view's shaping modes on and what they drive.
 
-The modes live in the interaction layer (:mod:`app.interaction.proportional_drag`,
-:mod:`app.interaction.edit_points`, :mod:`app.interaction.surface_drag`,
-:mod:`app.interaction.gumball`); this feature declares their actions and gives the gumball its
+The modes are tools of the view (:mod:`app.interaction.proportional_drag`,
+:mod:`app.interaction.edit_points`, :mod:`app.interaction.curve_drag`,
+:mod:`app.interaction.surface_drag`, :mod:`app.interaction.gumball`), which this feature makes
+and contributes (``Feature.tools``); it declares their actions and gives the gumball its
 selection: the centre of the selected objects or points, a preview of them mapped, and the map
 (a move, or a rotation or scale about the centre) as one undo step through :mod:`core.transforms`
 (by :func:`app.transform.apply.apply_matrix`).
@@ -18,9 +19,13 @@ from PyQt6.QtGui import QAction, QActionGroup
 
 from app.actions import ALWAYS, ActionSpec
 from app.editor import EditorContext, Feature
+from app.interaction.curve_drag import CurveDrag
 from app.interaction.edit_points import EditPointHandles
 from app.interaction.gumball import Gumball
+from app.interaction.proportional_drag import ProportionalDrag
 from app.interaction.rubber_band import snap_step
+from app.interaction.surface_drag import SurfaceDrag
+from app.interaction.tool import CURVE_DRAG, EDIT_POINTS, GUMBALL, PROPORTIONAL, SURFACE_DRAG, ToolSpec
 from core.design.model import DesignObject
 from core.edit.proportional import FALLOFFS
 
@@ -87,13 +92,13 @@ class Shaping:
 
     def __init__(self, ctx: EditorContext) -> None:
         self.ctx = ctx
-        dragger = ctx.dragger
-        self.proportional = dragger.proportional
-        self.edit_points = EditPointHandles(dragger, ctx.viewport.request_render)
+        self.proportional = ProportionalDrag(ctx.tools)
+        self.edit_points = EditPointHandles(ctx.tools)
+        self.curve_drag = CurveDrag(ctx.tools)         # a press on a curve's line drags the curve (issue 22 §4)
+        self.surface_drag = SurfaceDrag(ctx.tools)     # and on a surface, when Drag by a Point is ticked
         self.moves = GumballMoves(ctx)
-        self.gumball = Gumball(dragger, ctx.viewport.request_render, self.moves.centre, self.moves.preview,
-                               self.moves.commit, self.moves.restore, self.moves.step)
-        dragger.handles.extend([self.gumball, self.edit_points])      # the gumball's arrows are on top
+        self.gumball = Gumball(ctx.tools, self.moves.centre, self.moves.preview, self.moves.commit,
+                               self.moves.restore, self.moves.step)
         for signal in (ctx.doc.selection_changed, ctx.doc.geometry_changed, ctx.doc.points_moved, ctx.doc.reset):
             signal.connect(self._selection_changed)
         self.falloff_group = QActionGroup(ctx.parent)
@@ -128,8 +133,20 @@ class Shaping:
         else:
             self.ctx.notify(f"Edit points {'on' if on else 'off'}")
 
+    def tools(self) -> list[ToolSpec]:
+        """The shaping tools, the gumball's arrows on top of the edit points and the point drags."""
+        p = self.proportional
+        return [ToolSpec(self.gumball, GUMBALL), ToolSpec(self.edit_points, EDIT_POINTS),
+                ToolSpec(p, PROPORTIONAL, lambda: p.enabled), ToolSpec(self.curve_drag, CURVE_DRAG),
+                ToolSpec(self.surface_drag, SURFACE_DRAG, lambda: self.surface_drag.enabled)]
+
+    def set_keep_ends(self, on: bool) -> None:
+        self.curve_drag.keep_ends = self.surface_drag.keep_ends = bool(on)
+        self.ctx.notify("Dragging a curve or surface by a point on it keeps its ends and corners" if on else
+                        "Keep ends off: a drag by a point on a curve or surface may move its ends and corners")
+
     def set_surface_drag(self, on: bool) -> None:
-        self.ctx.dragger.surface_drag.enabled = bool(on)
+        self.surface_drag.enabled = bool(on)
         self.ctx.notify("Drag surfaces by a point on them: press on a surface and drag (the camera turns "
                         "from empty space)" if on else "Surface drag off: a press on a surface turns the camera")
 
@@ -171,8 +188,14 @@ def build(ctx: EditorContext) -> tuple[Feature, Shaping]:
                             "A press on a surface grabs the point under the cursor: the net follows by the least "
                             "change that keeps that point under the mouse", ALWAYS, checkable=True,
                             section="edit points"))
+    keep = QAction("Keep &Ends When Dragging", ctx.parent)
+    keep.setCheckable(True)
+    keep.setChecked(True)
+    specs.append(ActionSpec("edit.keep_ends", "Edit", "Keep &Ends When Dragging", shaping.set_keep_ends, None,
+                            "A curve or surface dragged by a point on it keeps its ends and corners where they are",
+                            ALWAYS, checkable=True, qaction=keep, section="proportional"))
     specs.append(ActionSpec("edit.gumball", "Edit", "&Gumball", shaping.set_gumball, "Ctrl+Shift+G",
                             "Handles at the selection's centre: arrows move it along an axis, rings rotate it, "
                             "boxes scale it (Shift: uniformly, Ctrl: in steps)",
                             ALWAYS, checkable=True, section="proportional"))
-    return Feature(actions=specs, reset=shaping.reset), shaping
+    return Feature(actions=specs, reset=shaping.reset, tools=shaping.tools()), shaping

@@ -1,11 +1,17 @@
 """The View menu's camera actions and the view toolbar: standard views, Fit, 2-D mode and the
-grid, declared as actions of the editor context."""
+grid, declared as actions of the editor context; and the view's own tools: dragging control
+points, Ctrl+click to add one, the clicks a measurement waits for, with the working plane and
+the snaps as their snap filter."""
 from __future__ import annotations
 
 from PyQt6.QtGui import QAction
 
 from app.actions import ALWAYS, ActionSpec
 from app.editor import EditorContext, Feature
+from app.interaction.add_point import AddPoint
+from app.interaction.point_drag import PointDrag
+from app.interaction.point_pick import PointPick
+from app.interaction.tool import ADD_POINT, PICK, POINT_DRAG, ToolSpec
 from app.scene.ground import Ground
 
 from .measure_actions import Measure, measure_specs
@@ -40,9 +46,9 @@ class ViewControl:
         self.ctx.fit_view()
 
     def set_two_d(self, on: bool) -> None:
-        self.ctx.dragger.two_d = bool(on)
+        """2-D mode: the camera looks down on XY, in parallel projection, and a drag on empty
+        space pans (the viewport's camera mode, which the view's tools read)."""
         self.ctx.viewport.set_two_d(on, self.ctx.visible_points())
-
 
 
 def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
@@ -68,9 +74,13 @@ def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
                             "The ground grid on the working plane: minor and major lines, X axis red, Y green, the "
                             "origin (Ctrl while dragging snaps to a grid step)", ALWAYS, section="mode",
                             qaction=ground, toolbar=True))
-    placement, view.placement = placement_specs(ctx, view.ground.set_plane)
+    placement, control = placement_specs(ctx, view.ground.set_plane)
+    view.placement = control
     specs += placement
-    measures, view.measure = measure_specs(ctx)
+    picker = PointPick(ctx.tools)
+    measures, view.measure = measure_specs(ctx, picker)
     specs += measures
     view.fit_ground()
-    return Feature(actions=specs, reset=view.measure.reset), view
+    tools = [ToolSpec(picker, PICK), ToolSpec(PointDrag(ctx.tools), POINT_DRAG),
+             ToolSpec(AddPoint(ctx.tools), ADD_POINT)]
+    return Feature(actions=specs, reset=view.measure.reset, tools=tools, snaps=[control.placement]), view

@@ -16,7 +16,7 @@ import numpy as np
 
 from app.actions import ALWAYS, CURVE, ActionSpec
 from app.editor import EditorContext
-from app.interaction.point_pick import Pick
+from app.interaction.point_pick import Pick, PointPick
 from core.analysis.measure import angle, curve_piece_length, distance
 from core.errors import SplineError
 
@@ -28,11 +28,10 @@ def _where(pick: Pick) -> str:
 
 
 class Measure:
-    def __init__(self, ctx: EditorContext) -> None:
+    def __init__(self, ctx: EditorContext, picker: PointPick) -> None:
         self.ctx = ctx
         self.last: float | None = None
-        self.picker = ctx.dragger.point_pick
-        self.picker.request_render = ctx.viewport.request_render
+        self.picker = picker                  # the view's point-pick tool (the view feature's)
 
     def _selected(self, count: int) -> np.ndarray | None:
         doc = self.ctx.doc
@@ -107,8 +106,8 @@ class Measure:
         self.picker.clear()
 
 
-def measure_specs(ctx: EditorContext) -> tuple[list[ActionSpec], Measure]:
-    m = Measure(ctx)
+def measure_specs(ctx: EditorContext, picker: PointPick) -> tuple[list[ActionSpec], Measure]:
+    m = Measure(ctx, picker)
     return [ActionSpec("view.measure.distance", "View/Measure", "&Distance", m.distance, "Ctrl+Alt+D",
                        "Distance between two points: the two selected control points, or two clicks on "
                        "points, curves, surfaces or the XY plane", ALWAYS),

@@ -28,9 +28,7 @@ class PlacementControl:
 
     def __init__(self, ctx: EditorContext, on_plane: Callable[[Plane | None], None]) -> None:
         self.ctx, self.on_plane = ctx, on_plane
-        self.placement = Placement(ctx.plotter, ctx.doc, ctx.dragger.style)
-        ctx.dragger.adjust_target = self.placement.adjust
-        ctx.dragger.plane_hit = self.placement.plane_hit
+        self.placement = Placement(ctx.plotter, ctx.doc)      # the view feature's snap filter
         self.plane_actions: dict[str, QAction] = {}
         self.group = QActionGroup(ctx.parent)
         self.group.setExclusive(True)

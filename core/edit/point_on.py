@@ -136,6 +136,29 @@ def move_surface_point(surface: BSplineSurface, u: float, v: float, target: Arra
     return moved
 
 
+def move_surface_points(surface: BSplineSurface, uvs: ArrayLike, targets: ArrayLike) -> BSplineSurface:
+    """The surface with the least (Frobenius-norm) change of its net that makes
+    ``S(u_k, v_k) = targets[k]`` for every ``(u_k, v_k)`` of ``uvs`` (NURBS Book §11.5, several
+    constraints: the rows ``R_ij(u_k, v_k)`` of Eq. 4.12 solved together by
+    :func:`minimal_change`); weights, knots, degrees and modes kept. Refused
+    (:class:`ConstraintError`) when the constraints contradict each other."""
+    params = np.asarray(uvs, dtype=float).reshape(-1, 2)
+    goal = check_target(targets, 3, "targets").reshape(-1, 3)
+    if goal.shape[0] != params.shape[0]:
+        raise ConstraintError(f"targets: need one target per (u, v) ({params.shape[0]}), got {goal.shape[0]}")
+    rows = np.array([surface_basis(surface, u, v).ravel() for u, v in params])
+    shape = surface.control_net.shape
+    moved = surface
+    for _ in range(1 + _REFINEMENTS):
+        now = np.array([moved.evaluate(moved.directions[0].parameters([u], "u"),
+                                       moved.directions[1].parameters([v], "v"))[0, 0] for u, v in params])
+        residual = goal - now
+        if not np.any(residual):
+            break
+        moved = moved.with_control_net(moved.control_net + minimal_change(rows, residual).reshape(shape))
+    return moved
+
+
 def surface_point_support(surface: BSplineSurface, u: float, v: float) -> list[tuple[int, int]]:
     """Net points ``(i, j)`` a drag of ``S(u, v)`` moves (``R_ij(u, v) != 0``)."""
     return [(int(i), int(j)) for i, j in np.argwhere(surface_basis(surface, u, v))]

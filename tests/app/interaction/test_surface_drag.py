@@ -54,11 +54,18 @@ def test_a_drag_on_the_surface_moves_the_point_under_the_cursor_by_the_least_cha
     origin, direction = _ray(window)
     w = point - origin
     assert np.linalg.norm(w - (w @ direction) * direction) < 1e-6 * np.ptp(before.points3d())  # on the ray
-    # the least change: the pseudo-inverse of the basis row times the point's move
-    row = surface_basis(before.surface, gu, gv).ravel()[None, :]
+    # the least change: the pseudo-inverse of the basis rows times the point's move, the four
+    # corners held where they were (Edit › Keep Ends When Dragging, on by default: issue 35 m1;
+    # every corner of a Bézier patch shares the support of S(u, v))
+    (u0, u1), (v0, v1) = before.surface.domain
+    corners = [(a, b) for a in (u0, u1) for b in (v0, v1)]
+    rows = np.array([surface_basis(before.surface, a, b).ravel() for a, b in [(gu, gv), *corners]])
     goal_move = point - before.surface.evaluate([gu], [gv])[0, 0]
-    least = (np.linalg.pinv(row) @ goal_move[None, :]).reshape(before.surface.control_net.shape)
+    moves = np.vstack([goal_move, np.zeros((4, 3))])
+    least = (np.linalg.pinv(rows) @ moves).reshape(before.surface.control_net.shape)
     np.testing.assert_allclose(after.surface.control_net - before.surface.control_net, least, atol=1e-12)
+    for a, b in corners:
+        np.testing.assert_allclose(after.surface.evaluate([a], [b]), before.surface.evaluate([a], [b]), atol=1e-12)
     np.testing.assert_array_equal(after.surface.directions[0].knots, before.surface.directions[0].knots)
     assert window.undo.count() == 1 and window.undo.undoText().startswith("Drag surface at u")
     window.undo.undo()
