@@ -25,9 +25,20 @@ def run_editor(file: str | None = None) -> int:
     app = application()
     one_blas_thread()
     window = build_editor(file)
-    code = app.exec()
+    code = app.exec() if ENDING.signum is None else 0     # SIGTERM during start-up: no loop to run
+    if ENDING.signum is not None:
+        window.recovery.terminate()                       # the work kept for the next start, the lock gone
     del window
     return code
+
+
+class Ending:
+    """Set when a signal ends the editor: questions then change nothing and are not asked."""
+
+    signum: int | None = None
+
+
+ENDING = Ending()
 
 
 def one_blas_thread() -> None:
@@ -106,23 +117,41 @@ def build_editor(file: str | None = None) -> "MainWindow":
 
 
 def end_on_sigterm(window: "MainWindow") -> None:
-    """SIGTERM (kill, a logout) ends the editor as Quit would, keeping unsaved work for the next
-    start and removing its lock. Python sees a signal only when it runs, so a timer wakes it."""
+    """SIGTERM (kill, a logout) ends the editor without a question: unsaved work is written to
+    its recovery file now and kept for the next start; an open question (the unsaved-changes one,
+    the start-up "Restore unsaved work?") is dismissed and its answer ignored, so nothing is
+    discarded; the recovery lock is held until the process ends, so no other editor offers this
+    one's work while it still runs. Python sees a signal only when it runs, so a timer wakes it."""
     import signal
 
     from PyQt6.QtCore import QTimer
-    from PyQt6.QtWidgets import QApplication
+    from PyQt6.QtWidgets import QApplication, QDialog
 
-    def ended(_signum: int, _frame: object) -> None:
-        window.recovery.terminate()
+    def dismiss_questions() -> None:
+        for widget in QApplication.topLevelWidgets():
+            if isinstance(widget, QDialog) and widget.isVisible():
+                widget.reject()
+
+    def ended(signum: int, _frame: object) -> None:
+        if ENDING.signum is not None:
+            return
+        ENDING.signum = signum
+        window.recovery.autosave()
+        window.recovery.ending = True               # the window's close keeps the file, then lets go of the lock
+        window.files.ending = True                  # and asks nothing
+        dismiss_questions()
         QApplication.quit()
+
+    def wake() -> None:                             # Python runs (and sees a signal) at each tick
+        if ENDING.signum is not None:
+            dismiss_questions()                     # one that opened after the signal came
 
     try:
         signal.signal(signal.SIGTERM, ended)
     except ValueError:                      # not the main thread (an embedding host): leave it be
         return
     timer = QTimer(window)
-    timer.timeout.connect(lambda: None)
+    timer.timeout.connect(wake)
     timer.start(250)
 
 
@@ -133,9 +162,13 @@ def offer_recovery(window: "MainWindow") -> None:
     from core.design.io import DesignFileError
 
     for entry in window.recovery.pending():
+        if ENDING.signum is not None:
+            return
         answer = QMessageBox.question(
             window, "Restore unsaved work?",
             f"Knotwork did not close normally. Restore the unsaved design {entry.name!r} it kept?")
+        if ENDING.signum is not None:               # ended while asking: the question was not answered
+            return
         if answer != QMessageBox.StandardButton.Yes:
             window.recovery.discard(entry)
             continue

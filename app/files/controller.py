@@ -86,11 +86,13 @@ class FileController(QObject):
         self.settings, self.view, self.messages = settings, view, messages
         self.path: Path | None = None
         self.stamp: DiskStamp | None = None          # the file as this editor last read or wrote it
+        self.ending = False                          # a signal ends the editor: ask nothing (recovery keeps the work)
 
     # ------------------------------------------------------------------ guards
     def confirm_discard(self) -> bool:
-        """True when it is fine to drop the current design (saved, or the user agrees)."""
-        if self.undo.isClean():
+        """True when it is fine to drop the current design (saved, or the user agrees; or a signal
+        ends the editor, whose recovery file then keeps the unsaved work for the next start)."""
+        if self.undo.isClean() or self.ending:
             return True
         target = f"Save them to {self.path}" if self.path is not None else "Save them to a file (Save As…)"
         answer = QMessageBox.question(

@@ -111,6 +111,7 @@ class Recovery(QObject):
         stem = f"session-{os.getpid()}-{secrets.token_hex(3)}"
         self.path = self.folder / f"{stem}.json"
         self._lock: IO[bytes] | None = None
+        self.ending = False              # a signal ends the editor: close() keeps the work (see terminate)
         self.idle = self._single_shot(idle_ms)
         self.deadline = self._single_shot(max_delay_ms)
         undo.indexChanged.connect(self._changed)
@@ -173,7 +174,8 @@ class Recovery(QObject):
 
     def terminate(self) -> None:
         """Ended from outside (SIGTERM, a logout): unsaved work is written now and kept for the
-        next start; the lock is released, so no stale ``session-<pid>.lock`` stays behind."""
+        next start; the lock is released, so no stale ``session-<pid>.lock`` stays behind. Call it
+        only as the process ends: while the lock is held no other editor offers this work."""
         self.autosave()
         self.idle.stop()
         self.deadline.stop()
@@ -183,7 +185,11 @@ class Recovery(QObject):
             self.own.companion(".lock").unlink(missing_ok=True)
 
     def close(self) -> None:
-        """Normal end of the editor: nothing to recover, the lock is released."""
+        """Normal end of the editor: nothing to recover, the lock is released. Ended by a signal
+        (``ending``): as :meth:`terminate`, the unsaved work kept."""
+        if self.ending:
+            self.terminate()
+            return
         self.idle.stop()
         self.deadline.stop()
         self.discard()
