@@ -189,3 +189,61 @@ def test_few_questions_about_the_kind_of_an_object() -> None:
     pattern = re.compile(r"isinstance\([^)]*\b(CurveObject|SurfaceObject|BSplineCurve|BSplineSurface)\b")
     count = sum(len(pattern.findall(p.read_text())) for p in (ROOT / "app").rglob("*.py"))
     assert count <= 15
+
+
+INTERACTION = ROOT / "app" / "interaction"
+DISPATCHER = "ViewTools"
+
+
+def _defines_a_tool(path: Path) -> bool:
+    """A tool file: a class with a ``name = "..."`` of its own (the tools' lookup name)."""
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ClassDef):
+            for item in node.body:
+                named = isinstance(item, ast.Assign) and any(isinstance(t, ast.Name) and t.id == "name"
+                                                            for t in item.targets)
+                if named and isinstance(item.value, ast.Constant) and isinstance(item.value.value, str):
+                    return True
+    return False
+
+
+TOOL_FILES = sorted(p for p in INTERACTION.glob("*.py") if p.name != "tool.py" and _defines_a_tool(p))
+
+
+def test_every_gesture_is_a_tool_file() -> None:
+    names = {p.stem for p in TOOL_FILES}
+    assert {"point_drag", "proportional_drag", "curve_drag", "surface_drag", "band_select", "add_point",
+            "point_pick", "gumball", "edit_points"} <= names
+
+
+def test_nothing_outside_the_interaction_room_names_the_dispatcher() -> None:
+    word = re.compile(rf"\b{DISPATCHER}\b")
+    for path in (ROOT / "app").rglob("*.py"):
+        if INTERACTION in path.parents:
+            continue
+        assert not word.search(path.read_text()), f"{path.relative_to(ROOT)} names the view's dispatcher"
+
+
+@pytest.mark.parametrize("path", TOOL_FILES, ids=lambda p: p.name)
+def test_tool_files_import_the_tool_protocol_and_never_another_tool_or_the_dispatcher(path: Path) -> None:
+    imported = {name for name in imported_modules(path) if name.startswith("app.interaction.")}
+    modules = {name.split(".")[2] for name in imported}
+    bases = {m for m in modules if (INTERACTION / f"{m}.py").exists()
+             and "app.interaction.tool" in imported_modules(INTERACTION / f"{m}.py")}
+    assert "tool" in modules or bases          # directly, or through a shared base (on_object)
+    others = {p.stem for p in TOOL_FILES} - {path.stem}
+    assert not modules & (others | {"view_tools", "tools_by_name"}), modules & (others | {"view_tools"})
+    rooms = {_room(name) for name in imported_modules(path)} - {None}
+    assert rooms <= {"interaction", "scene", "model"}, rooms
+
+
+def test_the_dispatcher_names_no_gesture() -> None:
+    imported = {name.split(".")[2] for name in imported_modules(INTERACTION / "view_tools.py")
+                if name.startswith("app.interaction.") and name.count(".") >= 2}
+    assert not imported & {p.stem for p in TOOL_FILES}
+    assert len((INTERACTION / "view_tools.py").read_text().splitlines()) <= 160
+
+
+def test_no_interaction_file_over_250_lines() -> None:
+    for path in INTERACTION.glob("*.py"):
+        assert len(path.read_text().splitlines()) <= 250, f"{path.name} has grown past 250 lines"
