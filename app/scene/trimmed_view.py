@@ -129,4 +129,3 @@ class TrimmedSurfaceView(SurfaceView):
 
 def _same_key(a: tuple[Any, ...], b: tuple[Any, ...]) -> bool:
     return a[0] is b[0] and len(a[1]) == len(b[1]) and all(x is y for x, y in zip(a[1], b[1])) and a[2:] == b[2:]
-

@@ -177,12 +177,14 @@ def _uv_bounds(face: Any) -> tuple[float, float, float, float]:
 
 #: names OCCT's writers give a product that had none (the translator's header)
 TRANSLATOR_NAMES = ("Open CASCADE STEP translator", "Open CASCADE IGES translator", "Open CASCADE")
+#: and the names its IGES reader gives a shape by its type
+SHAPE_TYPE_NAMES = ("COMPOUND", "COMPSOLID", "SOLID", "SHELL", "FACE", "WIRE", "EDGE", "VERTEX")
 
 
 def _own_name(label: Any) -> str:
     """The label's name, or "" where it is only the translator's header."""
     name = _name(label).strip()
-    return "" if name.startswith(TRANSLATOR_NAMES) else name
+    return "" if name.startswith(TRANSLATOR_NAMES) or name.upper() in SHAPE_TYPE_NAMES else name
 
 
 def _edge_data(edge: Any) -> tuple[CurveData, str | None]:

@@ -16,7 +16,7 @@ importers and edits use; the constructor itself refuses a wrongly turned loop.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
@@ -32,6 +32,11 @@ FloatArray = NDArray[np.float64]
 GAP = 1e-6
 #: chordal tolerance of the loops' polygons used for the checks, relative to the domain's size
 CHECK_SAMPLING = 1e-5
+
+
+#: trims whose rules were checked lately: (loop ids, domain) -> (the loops, their polygons)
+_CHECKED: dict[tuple[Any, ...], tuple[tuple["TrimLoop", ...], dict[float, tuple[FloatArray, ...]]]] = {}
+CHECKED_KEPT = 64
 
 
 class TrimError(SplineError):
@@ -122,7 +127,17 @@ class TrimmedSurface:
         for name, loop in self.named_loops():
             if not isinstance(loop, TrimLoop):
                 raise TrimError(f"{name}: must be a TrimLoop, got {type(loop).__name__}")
+        # the rules depend on the loops and the domain only: a control point edit (the same loop
+        # values on a surface of the same domain) is not checked again, and keeps the polygons
+        key = (tuple(id(loop) for loop in self.loops), self.surface.domain)
+        known = _CHECKED.get(key)
+        if known is not None and all(a is b for a, b in zip(known[0], self.loops)):
+            self._rings.update(known[1])
+            return
         _check_loops(self)
+        if len(_CHECKED) >= CHECKED_KEPT:
+            _CHECKED.pop(next(iter(_CHECKED)))
+        _CHECKED[key] = (self.loops, self._rings)
 
     # -- questions
     @property
