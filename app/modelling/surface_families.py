@@ -9,9 +9,8 @@ from typing import Any, Callable, Sequence, cast
 import numpy as np
 
 from core import BSplineCurve, BSplineSurface, SplineError, coons, extrude, gordon, loft, reverse, revolve, ruled, sweep
-from core.construct.loft_ends import EndConditionError
 from core.construct.loft_guides import loft_guided
-from core.construct.loft_tangent import ON_SURFACE, end_tangency, feet
+from core.construct.loft_tangent import end_tangency, surface_under
 from core.construct.surfaces_sweep import FRAMES
 from core.geometry.points import pad3
 
@@ -69,23 +68,6 @@ def _end(values: dict[str, Any], which: str, section: BSplineCurve) -> object:
     if choice == "tangent":
         return surface_under(section, values.get(SURFACES, ()), which)
     return values[f"{which}_direction"] if choice == "direction" else (None if choice == "free" else choice)
-
-
-def surface_under(section: BSplineCurve, surfaces: Sequence[BSplineSurface], which: str) -> BSplineSurface:
-    """The surface of the design that ``section`` lies on (the nearest, within the loft's
-    ON_SURFACE tolerance at a few of its points); :class:`EndConditionError` when none does."""
-    points = pad3(section.evaluate(np.linspace(*section.domain, 7)))
-    size = float(np.linalg.norm(np.ptp(points, axis=0))) or 1.0
-    best: tuple[float, BSplineSurface] | None = None
-    for surface in surfaces:
-        gap = float(feet(surface, points, size)[:, 2].max())
-        if gap <= ON_SURFACE * size and (best is None or gap < best[0]):
-            best = (gap, surface)
-    if best is None:
-        raise EndConditionError(f"{which.capitalize()}: 'tangent' needs a surface in the design that the "
-                                f"{'first' if which == 'start' else 'last'} section lies on; none of the "
-                                f"{len(surfaces)} surfaces does")
-    return best[1]
 
 
 def _revolve_fields(curves: Sequence[BSplineCurve]) -> list[Field]:

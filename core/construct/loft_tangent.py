@@ -21,11 +21,14 @@ the tangent plane along the section.
 """
 from __future__ import annotations
 
+from typing import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
+from core.geometry.points import pad3
 from core.geometry.surface import BSplineSurface
 from core.ops.intersection import closest_point_surface
 
@@ -92,6 +95,25 @@ def feet(surface: BSplineSurface, points: FloatArray, size: float) -> FloatArray
             (u, v), _, distance = closest_point_surface(surface, q)
         out[k] = u, v, distance
     return out
+
+
+def surface_under(section: BSplineCurve, surfaces: Sequence[BSplineSurface], which: str) -> BSplineSurface:
+    """The surface of ``surfaces`` that ``section`` lies on (the nearest, by the largest of the
+    :func:`feet` distances of seven of its points, within :data:`ON_SURFACE` of its size): what a
+    loft's "tangent" end leaves; :class:`EndConditionError` when none does (``which`` names the
+    end: "start" or "end")."""
+    points = pad3(section.evaluate(np.linspace(*section.domain, 7)))
+    size = float(np.linalg.norm(np.ptp(points, axis=0))) or 1.0
+    best: tuple[float, BSplineSurface] | None = None
+    for surface in surfaces:
+        gap = float(feet(surface, points, size)[:, 2].max())
+        if gap <= ON_SURFACE * size and (best is None or gap < best[0]):
+            best = (gap, surface)
+    if best is None:
+        raise EndConditionError(f"{which.capitalize()}: 'tangent' needs a surface in the design that the "
+                                f"{'first' if which == 'start' else 'last'} section lies on; none of the "
+                                f"{len(surfaces)} surfaces does")
+    return best[1]
 
 
 def _foot_normals(surface: BSplineSurface, points: FloatArray, name: str, size: float) -> FloatArray:
