@@ -30,6 +30,30 @@ def _axes(camera: Any) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return np.cross(forward, up), up, forward
 
 
+def _centred(x: np.ndarray, z: np.ndarray, eye_depth: float) -> float:
+    """The eye's offset ``e`` along one screen axis that centres the points on the screen seen
+    from depth ``eye_depth``: their screen coordinates ``(x - e) / (z - eye_depth)`` reach as far
+    on both sides. The sum of the largest and the smallest falls as ``e`` grows, so bisection finds
+    the root (to the last bit: 80 halvings of a bracket a few times the drawing wide). For the axis
+    that limits the fit this is the exact touch of both frustum planes; for the other, the
+    planes' midpoint (which assumed its own, nearer eye) would leave one margin wider."""
+    depth = z - eye_depth
+
+    def excess(e: float) -> float:
+        screen = (x - e) / depth
+        return float(screen.max() + screen.min())
+
+    span = float(np.ptp(x)) + 1.0
+    lo, hi = float(x.min()) - span, float(x.max()) + span
+    for _ in range(80):
+        mid = (lo + hi) / 2
+        if excess(mid) > 0:
+            lo = mid
+        else:
+            hi = mid
+    return (lo + hi) / 2
+
+
 def frame_points(camera: Any, points: np.ndarray, aspect: float, margin: float = MARGIN) -> bool:
     """Move ``camera`` (a ``vtkCamera``) to frame ``points`` (n, 3) in a view ``aspect`` =
     width / height; False (camera unchanged) when the points span no area on the screen or the
@@ -57,7 +81,7 @@ def frame_points(camera: Any, points: np.ndarray, aspect: float, margin: float =
         lo_y, hi_y = float(np.min(y + s * z)), float(np.max(y - s * z))
         eye_depth = min((lo_x - hi_x) / (2 * t), (lo_y - hi_y) / (2 * s))   # the axis needing it farther back
         eye_depth = min(eye_depth, float(z.min()) - 1e-6 * max(np.ptp(x), np.ptp(y)))   # every point ahead
-        ex, ey = (lo_x + hi_x) / 2, (lo_y + hi_y) / 2                     # centred between its planes
+        ex, ey = _centred(x, z, eye_depth), _centred(y, z, eye_depth)     # even margins on the screen
     eye = ex * right + ey * up + eye_depth * forward
     focal = ex * right + ey * up + max(middle, eye_depth + 1e-9) * forward
     camera.SetPosition(*eye)

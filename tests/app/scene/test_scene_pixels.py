@@ -168,6 +168,46 @@ def test_examples_open_and_fit_framed_to_what_is_drawn_like_blenders_view_all(wi
     assert fitted >= 0.85, f"the drawing fills {fitted:.0%} of the view after Fit"
 
 
+def margins(window) -> tuple[float, float, float, float]:  # type: ignore[no-untyped-def]
+    """The drawing's left, right, top and bottom margins as shares of the view's width / height."""
+    from scipy.ndimage import binary_opening
+
+    image = rendered(window)
+    chroma = image.max(axis=-1) - image.min(axis=-1)
+    drawn = binary_opening((chroma > 60) | (image.max(axis=-1) < 70), structure=np.ones((5, 5), bool))
+    rows, cols = np.nonzero(drawn)
+    height, width = drawn.shape
+    return (cols.min() / width, (width - 1 - cols.max()) / width,
+            rows.min() / height, (height - 1 - rows.max()) / height)
+
+
+def test_a_view_resized_after_a_file_opens_keeps_the_drawing_whole_and_centred(window) -> None:  # type: ignore[no-untyped-def]
+    """Docks that grow after a file opens (a surface's panel, wider fonts or another DPI on
+    another machine) leave a narrower view: until the camera is moved, the fit follows the view's
+    shape, so nothing is cut and the margins stay even, whatever the docks' widths."""
+    from PyQt6.QtCore import Qt
+    from PyQt6.QtWidgets import QApplication
+
+    window.files.open_path(EXAMPLES / "surface-modes.json")
+    QApplication.processEvents()
+    before = window.plotter.renderer.GetSize()
+    dock = window.properties_dock
+    window.resizeDocks([dock], [dock.width() + 220], Qt.Orientation.Horizontal)
+    QApplication.processEvents()
+    assert window.plotter.renderer.GetSize()[0] < before[0] - 100, "the view got narrower"
+    share = drawing_share(window, "framed-after-resize")
+    assert share >= 0.85, f"the drawing fills {share:.0%} of the narrower view"
+    left, right, top, bottom = margins(window)
+    limiting = min(left + right, top + bottom)
+    assert abs(left - right) <= 0.03 + 0.5 * limiting and abs(top - bottom) <= 0.03 + 0.5 * limiting
+    window.plotter.camera.Azimuth(20)                 # the user's own camera is kept on a resize
+    moved = window.plotter.camera.GetPosition()
+    window.resizeDocks([dock], [dock.width() - 120], Qt.Orientation.Horizontal)
+    QApplication.processEvents()
+    window.plotter.render()
+    assert window.plotter.camera.GetPosition() == moved
+
+
 def surfaces_for_the_top_view():  # type: ignore[no-untyped-def]
     """Seen from above: a dish (its net under the surface), a bump (its net over it) and a
     surface of degree 1 across (its net in the surface), each with isolines at its knots."""
