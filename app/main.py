@@ -44,9 +44,9 @@ ENDING = Ending()
 def one_blas_thread() -> None:
     """The editor's numpy products are small (a drag's block of samples, a net's normals): one
     BLAS thread. OpenBLAS's worker threads spin on a core for a while after every product, and on
-    a two-core machine with software OpenGL that core is the one llvmpipe draws the frame on:
-    measured on the 100×100 net (`bench_drag.py`), a drag 22.9 -> 31.0 frames/s, the camera 37.9
-    -> 44.5. Batch commands (``knotwork render`` …) keep OpenBLAS's default."""
+    a two-core machine with software OpenGL that core is the one llvmpipe draws the frame on (the
+    measurement: benchmarks/README.md). Batch commands (``knotwork render`` …) keep OpenBLAS's
+    default."""
     from threadpoolctl import threadpool_limits
 
     threadpool_limits(limits=1, user_api="blas")

@@ -1,7 +1,8 @@
 """Modules loaded on first use (issue 26: start-up).
 
-``scipy.sparse`` costs 0.15-0.24 s to import on this machine, mostly scipy's array-API layer,
-and the editor's first frame needs none of it: the samplers that draw a design combine the
+``scipy.sparse`` is slow to import (a sizeable part of the editor's start, mostly scipy's
+array-API layer; benchmarks/README.md has the figure), and the editor's first frame needs none
+of it: the samplers that draw a design combine the
 local basis values themselves (:class:`core.geometry.cache.DirectionMatrix`). The core's
 modules therefore name ``sparse`` from here: a module object that runs ``scipy.sparse`` the first
 time one of its attributes is read, by the standard library's ``importlib.util.LazyLoader``

@@ -1,9 +1,9 @@
 """Start-up (issue 26): pyvista imports ``matplotlib.pyplot`` and matplotlib's Agg canvas when it
 is imported, for a colour cycle and a chart canvas it uses only inside functions the editor never
-calls; pyplot and the canvas with their figure, axes, text and font modules are about 0.4-0.5 s of
-the editor's start on this shared machine (``python -X importtime -c "import app.main_window"``).
-It also imports ``pooch``, a downloader (with ``ssl``, ``ftplib``, ``tarfile``: some 18 ms), for
-reading files from URLs, which the editor never asks of it.
+calls; pyplot and the canvas with their figure, axes, text and font modules are a large part of
+the editor's start (``python -X importtime -c "import app.main_window"`` shows it). It also
+imports ``pooch``, a downloader (with ``ssl``, ``ftplib``, ``tarfile``), for reading files from
+URLs, which the editor never asks of it.
 
 ``defer_imports()`` puts stand-in modules under those names before pyvista is imported. The
 first attribute read from a stand-in removes every stand-in and imports the real module, and the
@@ -72,7 +72,7 @@ def skip_qt_enum_copies() -> None:
     """Start-up (issue 26): pyvistaqt imports Qt through qtpy, and qtpy, on PyQt6, copies every
     member of every enum of every class of QtCore, QtGui and QtWidgets onto the class, so that
     PyQt5-style unscoped names (``Qt.LeftButton``) keep working: some 44,000 ``getattr`` /
-    ``hasattr`` calls, 0.1-0.25 s of the editor's start. pyvistaqt names every enum scoped
+    ``hasattr`` calls at the editor's start. pyvistaqt names every enum scoped
     (``Qt.MouseButton.LeftButton``; ``tests/test_startup_imports.py`` reads its source to keep
     that true) and the editor imports PyQt6 itself, so only the copies qtpy's own modules read
     just after (``Qt.BackgroundRole``, ``Qt.MiddleButton``…) are made: qtpy's modules take

@@ -3,12 +3,11 @@ native window of its own.
 
 pyvistaqt's ``QtInteractor`` draws VTK into an offscreen framebuffer of a ``QOpenGLWidget``;
 Qt then composes the whole window with OpenGL around that texture on every frame. With software
-OpenGL (llvmpipe) that composition is most of a frame: measured on the seven-point drag, the
-VTK frame is 8 ms while llvmpipe spent some 30 ms of CPU per frame (two threads at 30 % each at
-20 frames/s). :class:`ViewWidget` is VTK's ``QVTKRenderWindowInteractor`` with its ``QWidget``
+OpenGL (llvmpipe) that composition costs more than VTK's own frame (the measurement:
+benchmarks/README.md). :class:`ViewWidget` is VTK's ``QVTKRenderWindowInteractor`` with its ``QWidget``
 base — a native child window that VTK's own render window draws into and swaps — joined with
 pyvista's ``BasePlotter``, as pyvistaqt's ``QtInteractor`` joins them; Qt composes nothing
-under it. It also starts without qtpy and pyvistaqt (some 0.35 s of imports).
+under it. It also starts without importing qtpy and pyvistaqt.
 
 The plotter API the editor uses is pyvista's (``add_mesh``, ``renderer``, ``camera``,
 ``screenshot``…); ``render()`` draws at once (the viewport coalesces requests itself).
