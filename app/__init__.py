@@ -4,8 +4,8 @@ from __future__ import annotations
 
 def version() -> str:
     """The installed distribution's version ("development checkout" when run from a checkout).
-    ``importlib.metadata`` is imported here, not with the package: it is some 35 ms of the
-    editor's start (issue 26) and only Help › About and ``--version`` ask."""
+    ``importlib.metadata`` is imported here, not with the package: it would lengthen the editor's
+    start, and only Help › About and ``--version`` ask."""
     from importlib import metadata
 
     try:

@@ -1,8 +1,8 @@
 """Dock contents built after the first frame (issue 26: start-up).
 
 The plots of the basis functions, the curvature graph and the 2-D basis are pyqtgraph widgets:
-pyqtgraph's import and the four widgets are some 0.2 s of the start, before the design can be
-drawn. Their docks are placed with the window (so the layout, the View › Panels toggles and the
+pyqtgraph's import and the four widgets are a noticeable part of the start, before the design
+can be drawn. Their docks are placed with the window (so the layout, the View › Panels toggles and the
 saved dock state are the same from the start) holding an empty stand-in of the same size, and
 the plots are built on the event loop's first turn after the 3-D view's first frame (a fraction
 of a second after the window opens), or at once when something asks for one (:meth:`Later.get`).

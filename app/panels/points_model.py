@@ -1,7 +1,7 @@
 """The numbers behind the control point table: a Qt table model over one numpy array.
 
 A QTableWidget holds one QTableWidgetItem per cell, so filling it costs a Python call and a
-formatted string per value (measured: 167 ms for 1000 points, 580 ms for 10,000). This model
+formatted string per value: a visible pause for a thousand points (benchmarks/README.md). This model
 keeps the rows as one ``(n, columns)`` float array and formats a value only when the view asks
 for it, i.e. for the cells on screen: filling is a model reset, whatever the number of points.
 

@@ -24,7 +24,7 @@ SINK = 2e-3              # grid lines sit this fraction of the grid's size under
 
 #: grid lines of low contrast against the background: FXAA, the still frame's anti-aliasing pass,
 #: skips low-contrast pixels early, and dark lines over the whole view doubled the still frame
-#: of the seven-point design (22 -> 53 ms on llvmpipe; 31 ms with these)
+#: of the seven-point design on llvmpipe
 MINOR_COLOR = "#e3e6ea"
 MAJOR_COLOR = "#c8cdd3"
 

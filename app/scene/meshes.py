@@ -106,7 +106,8 @@ def hull_mesh(hull: Hull) -> pv.PolyData:
 
 
 #: at most this many points drawn as shaded spheres; more are drawn flat, as Rhino draws control
-#: points (issue 26: the 100×100 net's 9,749 shown spheres were 16 of its 78 ms still frame)
+#: points (a sphere costs a fragment shader per pixel: a dense net's spheres were a fifth of its
+#: still frame)
 SPHERES_UP_TO = 2_000
 
 

@@ -1,17 +1,16 @@
 """Level of detail while the user interacts: cheaper frames while a mouse button is down, full
 quality again shortly after the release.
 
-Measured on software OpenGL (llvmpipe under Xvfb, window 1400x900): the FXAA pass costs about
-19 of the 24 ms of a seven-point curve's frame, so every frame during a drag or a camera move
-is drawn without it, and translucent meshes (the rational view's cone, the hulls) are blended in
-their drawing order instead of VTK's order-independent translucency, whose extra full-window
-passes cost 8-9 ms a frame. Large scenes are then still dominated by their geometry: wide lines are
-drawn several times over and sphere-shaded points need a fragment shader per pixel (a 1000-point
-curve at 10 samples per span: 23 ms -> 13 ms with 1-pixel lines and flat points). So when a cheap
-frame still takes longer than ``THIN_FRAME_SECONDS``, the rest of the interaction also draws
-lines one pixel wide and points flat. A single-shot timer restores everything and draws one
-still frame once the interaction has ended. ``KNOTWORK_FULL_QUALITY=1`` keeps full quality
-throughout (the benchmark compares both).
+On software OpenGL (llvmpipe) the FXAA pass is most of a small design's frame, so every frame
+during a drag or a camera move is drawn without it, and translucent meshes (the rational view's
+cone, the hulls) are blended in their drawing order instead of VTK's order-independent
+translucency, whose extra full-window passes are dear too. Large scenes are then still dominated by
+their geometry: wide lines are drawn several times over and sphere-shaded points need a fragment
+shader per pixel (1-pixel lines and flat points nearly halve a long curve's frame; the figures:
+benchmarks/README.md). So when a cheap frame still takes longer than ``THIN_FRAME_SECONDS``, the
+rest of the interaction also draws lines one pixel wide and points flat. A single-shot timer
+restores everything and draws one still frame once the interaction has ended.
+``KNOTWORK_FULL_QUALITY=1`` keeps full quality throughout (the benchmark compares both).
 
 Large objects draw as much as the screen can show (:mod:`.screen_detail`): a view registered with
 :func:`follow_detail` is told the screen and the pixel spacing to keep, with a spacing of a pixel

@@ -3,8 +3,8 @@
 A 10,000-point curve at 10 samples per span has 100,000 samples; seen whole in a 700-pixel view
 that is some 50 samples to a pixel of its length, and its 10,000 control points of 13 pixels
 each cover one another many times over. On software OpenGL every one of them still costs its
-vertex work and its fill (measured on llvmpipe, a still frame of that curve: 124 ms, of which
-the curve line is 66 and the points 35). So when a mesh is large (more than ``LINES_ABOVE``
+vertex work and its fill (on llvmpipe the line and the points were most of that curve's still
+frame: benchmarks/README.md). So when a mesh is large (more than ``LINES_ABOVE``
 samples, ``SURFACE_ABOVE`` surface samples, ``POINTS_ABOVE`` points), its view asks the
 camera how far apart its samples are on the screen and keeps:
 
@@ -19,12 +19,12 @@ camera how far apart its samples are on the screen and keeps:
 
 Still frames use a spacing of a pixel for curves and points and three pixels for surfaces, which
 are shaded smoothly from their grid normals (:data:`STILL`), so what they show does not visibly
-change (that curve's still frame: 25 ms); while the user drags or turns the camera the spacing is
-a few pixels more (:data:`MOVING`), the usual cheaper level of detail. The subsets are worked
-out again whenever the camera, the view's size or the mesh's size changes (:mod:`.quality` tells
-the views); points that cannot be projected (behind the eye) are always kept. Point meshes
-keep every point: only their vertex cells are a subset, so picking and in-place updates see all
-points.
+change (that curve's still frame is a fifth of what it was); while the user drags or turns the
+camera the spacing is a few pixels more (:data:`MOVING`), the usual cheaper level of detail. The
+subsets are worked out again whenever the camera, the view's size or the mesh's size changes
+(:mod:`.quality` tells the views); points that cannot be projected (behind the eye) are always
+kept. Point meshes keep every point: only their vertex cells are a subset, so picking and in-place
+updates see all points.
 """
 from __future__ import annotations
 

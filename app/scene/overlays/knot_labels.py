@@ -3,12 +3,12 @@ multiplicity s and the parametric continuity C^(p−s) there (The NURBS Book §2
 function is p − s times continuously differentiable at a knot of multiplicity s).
 
 The labels are one 2-D actor drawing every text from a texture atlas (:mod:`.label_atlas`; VTK's
-point-label actor rasterised and placed every text again in each frame, 11-15 ms of a drag frame:
-issue 26). ``mesh`` holds the breakpoints themselves and ``placed`` each text's lower left corner
-in the model; the texts stand there, set off their breakpoints on the screen beside the curve and
-inside the view (:mod:`.label_placement`), worked out again at the start of a frame whenever the
-camera, the view's size or the curve has changed (issue 21, polish 11). A drag moves the meshes'
-points in place; only a change of knots, degree or mode paints new texts (same actor).
+point-label actor rasterised and placed every text again in each frame). ``mesh`` holds the
+breakpoints themselves and ``placed`` each text's lower left corner in the model; the texts stand
+there, set off their breakpoints on the screen beside the curve and inside the view
+(:mod:`.label_placement`), worked out again at the start of a frame whenever the camera, the view's
+size or the curve has changed (issue 21, polish 11). A drag moves the meshes' points in place; only
+a change of knots, degree or mode paints new texts (same actor).
 """
 from __future__ import annotations
 
@@ -128,7 +128,7 @@ class KnotLabelsOverlay(CurveOverlay):
 
     def _detail_changed(self) -> None:
         """While the user interacts the labels keep their places beside their breakpoints; the
-        still frame after it places them again (issue 26: 10 ms a drag frame)."""
+        still frame after it places them again (placing them is too dear for every drag frame)."""
         if not self._moving:
             self._placed_for = None
 

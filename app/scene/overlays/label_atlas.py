@@ -1,12 +1,12 @@
 """Many short texts drawn as one 2-D actor (issue 26: the knot labels' drag frames).
 
 VTK's label mappers (pyvista's point labels, ``vtkLabeledDataMapper``) rasterise and place every
-text again in each frame: a hundred knot labels cost 11-15 ms of a frame on software OpenGL,
-whether the texts changed or not. Here the texts are rendered once, by VTK's own text renderer
-(the same fonts), each on its box, into one texture atlas; a frame then draws one mesh of
-rectangles in display pixels (``vtkPolyDataMapper2D`` with a ``vtkTexturedActor2D``, as VTK's
-logo representation draws its image), and moving the labels moves only the rectangles' corners.
-Drawn in the overlay pass, the labels are in front of the whole scene.
+text again in each frame, whether the texts changed or not: on software OpenGL a hundred knot
+labels were a large part of every drag frame. Here the texts are rendered once, by VTK's own text
+renderer (the same fonts), each on its box, into one texture atlas; a frame then draws one mesh of
+rectangles in display pixels (``vtkPolyDataMapper2D`` with a ``vtkTexturedActor2D``, as VTK's logo
+representation draws its image), and moving the labels moves only the rectangles' corners. Drawn in
+the overlay pass, the labels are in front of the whole scene.
 
 Corners are whole pixels and the texture is sampled without interpolation, so every text is
 drawn texel for pixel, as sharp as VTK's own label mappers draw it.
