@@ -13,7 +13,7 @@ from typing import Any, Callable
 import numpy as np
 
 from core.design.limits import MAX_OBJECTS
-from core.design.model import CurveObject, DesignObject
+from core.design.model import CurveObject, DesignObject, SurfaceObject, TrimmedSurfaceObject
 from core.errors import SplineError
 from .common import ExchangeError, rgb_of, select_objects, write_atomically
 from .occt_errors import is_occt_error, plain_reason
@@ -52,6 +52,10 @@ def shape_of(obj: DesignObject) -> Any:
 
     if isinstance(obj, CurveObject):
         return BRepBuilderAPI_MakeEdge(to_geom_curve(curve_data(obj.curve, periodic=False))).Edge()
+    if isinstance(obj, TrimmedSurfaceObject):             # the face with its wires (occt_trims)
+        from .occt_trims import face_of_trim
+
+        return face_of_trim(obj.trimmed, to_geom_surface(surface_data(obj.surface, periodic=False)))
     return BRepBuilderAPI_MakeFace(to_geom_surface(surface_data(obj.surface, periodic=False)), 1e-7).Face()
 
 
@@ -73,6 +77,22 @@ def document_of(objects: tuple[DesignObject, ...]) -> tuple[Any, list[str], list
     doc = new_document()
     shapes, colors = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()), XCAFDoc_DocumentTool.ColorTool_s(doc.Main())
     exported, refused = [], []
+
+    def name_label(label: Any, name: str) -> None:
+        TDataStd_Name.Set_s(label, TCollection_ExtendedString(name, True))
+
+    def color_label(label: Any, color: str) -> None:
+        red, green, blue = (c / 255 for c in rgb_of(color))
+        colors.SetColor(label, Quantity_Color(red, green, blue, Quantity_TypeOfColor.Quantity_TOC_sRGB),
+                        XCAFDoc_ColorType.XCAFDoc_ColorSurf)
+
+    if any(isinstance(o, TrimmedSurfaceObject) for o in objects):
+        # a part: its surfaces sewn into shells and solids, one label with a sub-label per face
+        from .occt_sewing import add_sewn
+
+        surfaces = [o for o in objects if isinstance(o, SurfaceObject)]
+        exported, refused = add_sewn(shapes, colors, surfaces, shape_of, name_label, color_label)
+        objects = tuple(o for o in objects if not isinstance(o, SurfaceObject))
     for obj in objects:
         try:
             shape = shape_of(obj)
@@ -178,13 +198,13 @@ def _uv_bounds(face: Any) -> tuple[float, float, float, float]:
 #: names OCCT's writers give a product that had none (the translator's header)
 TRANSLATOR_NAMES = ("Open CASCADE STEP translator", "Open CASCADE IGES translator", "Open CASCADE")
 #: and the names its IGES reader gives a shape by its type
-SHAPE_TYPE_NAMES = ("COMPOUND", "COMPSOLID", "SOLID", "SHELL", "FACE", "WIRE", "EDGE", "VERTEX")
+SHAPE_TYPE_NAMES = ("COMPOUND", "COMPSOLID", "SOLID", "SHELL")
 
 
 def _own_name(label: Any) -> str:
     """The label's name, or "" where it is only the translator's header."""
     name = _name(label).strip()
-    return "" if name.startswith(TRANSLATOR_NAMES) or name.upper() in SHAPE_TYPE_NAMES else name
+    return "" if name.startswith(TRANSLATOR_NAMES) or name in SHAPE_TYPE_NAMES else name
 
 
 def _edge_data(edge: Any) -> tuple[CurveData, str | None]:
