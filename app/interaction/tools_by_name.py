@@ -23,7 +23,8 @@ class ToolsByName:
     @property
     def drag(self) -> Any:
         """The control-point drag in progress (plain or proportional), if any."""
-        return next((t.drag for t in self.tools() if t.name in ("point_drag", "proportional") and t.drag), None)
+        grabs = (getattr(t, "drag", None) for t in self.tools() if t.name in ("point_drag", "proportional"))
+        return next((grab for grab in grabs if grab is not None), None)
 
     def change_weight(self, object_id: int, key: Any, factor: float) -> None:
         """Shift+wheel's edit: the weight of one point times ``factor``."""

@@ -80,7 +80,7 @@ class ViewTools:
         if self.owner is not None:
             return
         if self.viewport.camera_mode == "pan":
-            self.style.FindPokedRenderer(ev.x, ev.y)
+            self.style.FindPokedRenderer(int(ev.x), int(ev.y))
             self.style.StartPan()
             self._camera = "pan"
             return
