@@ -38,7 +38,23 @@ from .edits import (
                     show,
                     split,
 )
-from .files import curve, data, design, export, get, names, new, open, redo, save, set_tolerance, step, surface, undo
+from .files import (
+                    curve,
+                    data,
+                    design,
+                    export,
+                    get,
+                    mark,
+                    names,
+                    new,
+                    open,
+                    redo,
+                    save,
+                    set_tolerance,
+                    step,
+                    surface,
+                    undo,
+)
 from .objects import DirectionError, ObjectNameError
 from .script import ScriptError
 from .session import HistoryError, MemorySession, current, use
@@ -48,7 +64,7 @@ __all__ = [
     "bezier_form", "delete", "duplicate", "elevate_degree", "explode", "hide", "insert_knot", "move_points",
     "reduce_degree", "remove_knot", "rename", "replace_object", "reverse", "set_display", "set_points", "set_weight",
     "show", "split",
-    "curve", "data", "design", "export", "get", "names", "new", "open", "redo", "save", "set_tolerance", "step",
+    "curve", "data", "design", "export", "get", "mark", "names", "new", "open", "redo", "save", "set_tolerance", "step",
     "surface", "undo",
     "DirectionError", "HistoryError", "ObjectNameError", "ScriptError", "ToleranceExceededError",
     "MemorySession", "current", "use",

@@ -86,6 +86,12 @@ def undo(times: int = 1) -> None:
     current().undo(times)
 
 
+def mark(text: str = "") -> None:
+    """An undo step that changes nothing: the echo writes it for an editor command that left the
+    design as it was, so the undos after it count the same steps."""
+    current().mark(text)
+
+
 def redo(times: int = 1) -> None:
     """Redo ``times`` undone steps."""
     current().redo(times)

@@ -33,6 +33,7 @@ class Session(Protocol):
     def insert(self, obj: DesignObject, index: int | None, text: str, line: str) -> None: ...
     def remove(self, index: int, text: str, line: str) -> None: ...
     def step(self, text: str) -> ContextManager[None]: ...
+    def mark(self, text: str) -> None: ...
     def undo(self, times: int = 1) -> None: ...
     def redo(self, times: int = 1) -> None: ...
 
@@ -96,6 +97,12 @@ class MemorySession:
         self._depth -= 1
         if self._depth == 0 and self._before is not None and self._before is not self._design:
             self._done.append(self._before)
+            self._undone.clear()
+
+    def mark(self, text: str) -> None:
+        """An undo step that changes nothing (the editor's history had one)."""
+        if self._depth == 0:
+            self._done.append(self._design)
             self._undone.clear()
 
     def undo(self, times: int = 1) -> None:

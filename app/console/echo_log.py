@@ -83,10 +83,12 @@ def _lines(entry: Entry) -> list[str]:
     if entry.kind == "reset":
         return ["# a design was opened: the lines below start from it"]
     from knotwork.echo import step_lines
+    from knotwork.lines import call
 
     step = entry.step
     assert step is not None
-    return step_lines(step.before, step.after, _hints(step.hints), step.text, step.tolerance)
+    lines = step_lines(step.before, step.after, _hints(step.hints), step.text, step.tolerance)
+    return lines or [call("mark", step.text)]          # a step that changed nothing is still a step
 
 
 def _hints(hints: list[str | None]) -> list[str]:

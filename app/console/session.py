@@ -12,6 +12,7 @@ from PyQt6.QtGui import QUndoStack
 from app.model.commands import AddObject, RemoveObject, ReplaceObject
 from app.model.document import Document
 from core.design.model import Design, DesignObject
+from knotwork.lines import call
 from knotwork.session import HistoryError
 
 
@@ -64,6 +65,13 @@ class DocumentSession:
             raise
         self._depth -= 1
         self.undo_stack.endMacro()
+
+    def mark(self, text: str) -> None:
+        from PyQt6.QtGui import QUndoCommand
+
+        command = QUndoCommand(text)
+        command.python = call("mark", text)  # type: ignore[attr-defined]
+        self.undo_stack.push(command)
 
     def undo(self, times: int = 1) -> None:
         self._move(times, self.undo_stack.index(), self.undo_stack.undo, "undo")

@@ -64,13 +64,14 @@ class RecordedUndoStack(QUndoStack):
             super().push(cmd)
             return
         index, count = self.index(), self.count()
+        text = cmd.text() if cmd is not None else ""         # a merged command is deleted by the push
         self._quiet = True
         try:
             super().push(cmd)
         finally:
             self._quiet = False
         merged = self.index() == index and self.count() == count and self._last is not None
-        self._record(cmd.text() if cmd is not None else "", [hint], merged)
+        self._record(text, [hint], merged)
 
     def beginMacro(self, text: str | None) -> None:
         if self._depth == 0:

@@ -107,3 +107,24 @@ def test_tab_completes_and_history_survives_a_restart(window, tmp_path) -> None:
     again.walk_history(-1)
     assert again.input.text() == "knotwork.names()"
     again.deleteLater()
+
+
+def test_the_editors_start_loads_neither_the_console_nor_knotwork(qtbot, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """Start-up does not grow: a fresh editor, built and shown, has not imported the console's
+    widget, the interpreter's modules or the knotwork package (they come with F12)."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    probe = ("import sys\nfrom app.main import application, build_editor\napp = application()\n"
+             "window = build_editor(None)\nwindow.show()\nfor _ in range(50): app.processEvents()\n"
+             "print(*(m in sys.modules for m in ('knotwork', 'app.console.widget', 'code', 'rlcompleter')))\n"
+             "window.console.show()\nprint(*(m in sys.modules for m in ('knotwork', 'app.console.widget')))\n"
+             "window.files.confirm_discard = lambda: True\nwindow.close()\n")
+    root = Path(__file__).resolve().parents[3]
+    # settings of its own: a layout saved with the console open opens it at the start, as it should
+    env = dict(os.environ, QT_QPA_PLATFORM="xcb", XDG_CONFIG_HOME=str(tmp_path), XDG_DATA_HOME=str(tmp_path))
+    done = subprocess.run([sys.executable, "-c", probe], cwd=root, env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert done.stdout.split()[-6:] == ["False", "False", "False", "False", "True", "True"]

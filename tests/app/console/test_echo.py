@@ -106,7 +106,7 @@ def test_a_drag_and_a_weight_are_echoed_as_verbs(window) -> None:  # type: ignor
     from app.model.commands import ReplaceObject
 
     log, doc = window.console.log, window.doc
-    object_id, start = doc.ids()[0], _objects(window)
+    object_id, start, first = doc.ids()[0], _objects(window), len(window.console.log.entries)
     obj = doc.object(object_id)
     moved = obj.with_points([2, 3], obj.points3d()[[2, 3]] + np.array([0.125, -0.5, 0.0]))
     window.undo.push(ReplaceObject(doc, object_id, obj, moved, "Move 2 points"))
@@ -114,7 +114,7 @@ def test_a_drag_and_a_weight_are_echoed_as_verbs(window) -> None:  # type: ignor
     for _ in range(3):                                      # wheel notches merge into one step
         window.undo.push(ReplaceObject(doc, object_id, doc.object(object_id), weighted, "Weight", merge_key=("w", 4)))
         weighted = weighted.with_point_weights([4], [weighted.flat_weights()[4] * 1.1])
-    lines = [line for e in log.entries for line in log.lines(e)]
+    lines = [line for e in log.entries[first:] for line in log.lines(e)]
     assert lines[0] == 'knotwork.move_points("seed cubic", [2, 3], (0.125, -0.5, 0.0))'
     assert lines[1].startswith('knotwork.set_weight("seed cubic", [4], ') and len(lines) == 2
     assert text_of(replay(start, lines)) == text_of(_objects(window))
