@@ -48,6 +48,7 @@ from .scene.viewport import Viewport
 from .selection import feature as selection_feature
 from .transform import feature as transform_feature
 from .transform import shaping as shaping_feature
+from .trim import feature as trim_feature
 from .view import feature as view_feature
 
 if TYPE_CHECKING:
@@ -127,6 +128,7 @@ class MainWindow(QMainWindow):
         shaping, self.shaping = shaping_feature.build(ctx)
         fit, self.fit_tool = fit_feature.build(ctx)
         modelling, self.modelling, self.curve_checks = modelling_feature.build(ctx)
+        trim, self.trim_edits = trim_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_later, self.after_first_frame)
@@ -134,8 +136,8 @@ class MainWindow(QMainWindow):
         memory, self.layout_memory, self.history = memory_feature.build(ctx)
         console, self.console = console_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
-        return [files, exchange, edit, selection, clipboard, operations, transform, shaping, fit, modelling, panels,
-                view, overlays, gallery, memory, console, helps]
+        return [files, exchange, edit, selection, clipboard, operations, transform, shaping, fit, modelling, trim,
+                panels, view, overlays, gallery, memory, console, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's); the

@@ -129,7 +129,7 @@ APP_LAYERS = {
     "panels": 2, "interaction": 2,
     "editor": 3, "actions": 3,
     "files": 4, "exchange": 4, "edit": 4, "operations": 4, "fit": 4, "overlays": 4, "gallery": 4, "view": 4,
-    "help": 4, "profiling": 4, "selection": 4, "clipboard": 4, "memory": 4, "transform": 4, "modelling": 4,
+    "help": 4, "profiling": 4, "selection": 4, "clipboard": 4, "memory": 4, "transform": 4, "modelling": 4, "trim": 4,
     "console": 4,
     "main_window": 5,
     "main": 6, "cli": 6,
