@@ -147,15 +147,24 @@ def cmd_render(args: argparse.Namespace) -> int:
     if not out.parent.exists():
         print(f"knotwork render: folder {out.parent} does not exist", file=sys.stderr)
         return EXIT_INVALID
+    from app.scene.drawn_check import NothingDrawn, scale_notes
     from app.scene.render import drawing_budget, render_design
 
     design, notes = drawing_budget(design)
+    try:
+        notes += scale_notes(design, args.size)
+    except NothingDrawn as exc:
+        print(f"knotwork render: {args.file}: {exc}", file=sys.stderr)
+        return EXIT_INVALID
     for note in notes:
         print(f"{args.file}: {note}", file=sys.stderr)
     try:
         render_design(design, out, size=args.size, view=args.view, transparent=args.transparent)
     except OSError as exc:
         print(f"knotwork render: cannot write {out}: {exc.strerror or exc}", file=sys.stderr)
+        return EXIT_INVALID
+    except NothingDrawn as exc:
+        print(f"knotwork render: {args.file}: {exc}", file=sys.stderr)
         return EXIT_INVALID
     print(f"wrote {out} ({args.size[0]}x{args.size[1]})")
     return EXIT_OK

@@ -23,6 +23,7 @@ from typing import Any, Sequence, cast
 from core.design.limits import drawable_camera
 from core.design.model import Design
 
+from .drawn_check import NothingDrawn, scale_notes
 from .render import EDITOR_VIEW_PIXELS, SSAA_FACTOR, _prepare_headless, default_view, scale_marks
 
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
@@ -47,6 +48,7 @@ class BatchRenderer:
 
     def render(self, design: Design, out: str | os.PathLike[str], view: str | None = None) -> Path:
         """Draw ``design`` to ``out`` as :func:`render.render_design` would."""
+        from .drawn_check import drawn_image, save_png
         from .views import apply_view
 
         plotter = self.plotter
@@ -59,7 +61,7 @@ class BatchRenderer:
             else:
                 apply_view(plotter, view or default_view(design))
             target = Path(out)
-            plotter.screenshot(str(target), transparent_background=self.transparent, window_size=list(self.size))
+            save_png(drawn_image(plotter, design, self.transparent, self.size), target)   # never a blank image
             return target
         finally:
             self.scene.clear()
@@ -137,9 +139,15 @@ def run_batch(argv: Sequence[str]) -> int:
                 continue
             target = out / f"{path.stem}.png"
             try:
+                for note in scale_notes(design, size):
+                    print(f"{path}: {note}", file=sys.stderr)
                 renderer.render(design, target, args.view)
             except OSError as exc:
                 print(f"knotwork render: cannot write {target}: {exc.strerror or exc}", file=sys.stderr)
+                status = EXIT_INVALID
+                continue
+            except NothingDrawn as exc:
+                print(f"{path}: {exc}", file=sys.stderr)
                 status = EXIT_INVALID
                 continue
             except Exception as exc:  # one bad design must not stop the batch; never a traceback

@@ -116,12 +116,15 @@ def _tell_screen(plotter: object, scale: float) -> None:
 
 def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, int] = (1600, 1200),
                   view: str | None = None, transparent: bool = False) -> Path:
-    """Render ``design`` to ``out`` (PNG) within the drawing budget (:func:`drawing_budget`).
+    """Render ``design`` to ``out`` (PNG) within the drawing budget (:func:`drawing_budget`);
+    :class:`.drawn_check.NothingDrawn` (nothing written) where the image would show none of its
+    visible objects.
     ``view`` None uses the design's camera, else :func:`default_view` (top for flat designs,
     iso otherwise)."""
     _prepare_headless()
     import pyvista as pv
 
+    from .drawn_check import drawn_image, save_png
     from .scene import Scene
     from .views import apply_view
 
@@ -140,7 +143,7 @@ def render_design(design: Design, out: str | os.PathLike[str], size: tuple[int, 
         target = Path(out)
         if transparent:
             cast(Any, plotter).set_background("white")   # a gradient cannot be transparent; typing varies by release
-        plotter.screenshot(str(target), transparent_background=transparent, window_size=list(size))
+        save_png(drawn_image(plotter, design, transparent, size), target)   # never a blank image said to be it
         return target
     finally:
         plotter.close()
