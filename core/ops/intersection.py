@@ -7,98 +7,23 @@ eqs. 6.6-6.7, started from the best of dense samples), curve-curve intersections
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import ArrayLike, NDArray
+from numpy.typing import NDArray
 
 from core.errors import ControlPointError
 from core.geometry.curve import BSplineCurve
 from core.geometry.planes import Plane
 from core.geometry.sampling import span_samples
-from core.geometry.surface import BSplineSurface
+
+from .closest import closest_point, closest_point_curve, closest_point_surface
+
+__all__ = ["closest_point", "closest_point_curve", "closest_point_surface", "intersect", "intersect_curves",
+           "intersect_plane"]
 
 FloatArray = NDArray[np.float64]
 
 
 def _pad(points: FloatArray) -> FloatArray:
     return points if points.shape[-1] == 3 else np.concatenate([points, np.zeros(points.shape[:-1] + (1,))], -1)
-
-
-def _newton_curve(curve: BSplineCurve, point: FloatArray, u: float, steps: int = 50) -> float:
-    low, high = curve.domain
-    for _ in range(steps):
-        d = curve.derivatives([u], 2)[:, 0]
-        diff = d[0] - point
-        f = d[1] @ diff
-        df = d[2] @ diff + d[1] @ d[1]
-        if df <= 0:
-            break
-        new = min(max(u - f / df, low), high)
-        if abs(new - u) <= 1e-16 * max(1.0, abs(u)):
-            return new
-        u = new
-    return u
-
-
-def closest_point_curve(curve: BSplineCurve, point: ArrayLike) -> tuple[float, FloatArray, float]:
-    """Parameter, point and distance of the point of ``curve`` nearest ``point``."""
-    q = np.asarray(point, dtype=float).ravel()
-    if q.size != curve.dimension or not np.all(np.isfinite(q)):
-        raise ControlPointError(f"point: must be a finite {curve.dimension}-D point, got {point!r}")
-    u = span_samples(curve.direction, 16 * (curve.degree + 1))
-    dist = np.linalg.norm(curve.evaluate(u) - q, axis=1)
-    best: tuple[float, FloatArray, float] | None = None
-    for start in u[np.argsort(dist)[:4]]:
-        s = _newton_curve(curve, q, float(start))
-        c = curve.evaluate([s])[0]
-        d = float(np.linalg.norm(c - q))
-        if best is None or d < best[2]:
-            best = (s, c, d)
-    assert best is not None
-    return best
-
-
-def closest_point_surface(surface: BSplineSurface, point: ArrayLike) -> tuple[tuple[float, float], FloatArray, float]:
-    """Parameters ``(u, v)``, point and distance of the point of ``surface`` nearest ``point``
-    (Newton, eqs. 6.6-6.7, with the step kept in the domain)."""
-    q = np.asarray(point, dtype=float).ravel()
-    if q.size != 3 or not np.all(np.isfinite(q)):
-        raise ControlPointError(f"point: must be a finite 3-D point, got {point!r}")
-    du, dv = surface.directions
-    us, vs = span_samples(du, 4 * (du.degree + 1)), span_samples(dv, 4 * (dv.degree + 1))
-    dist = np.linalg.norm(surface.evaluate(us, vs) - q, axis=2)
-    (ul, uh), (vl, vh) = surface.domain
-    best = None
-    for flat in np.argsort(dist, axis=None)[:4]:
-        i, j = np.unravel_index(flat, dist.shape)
-        u, v = float(us[i]), float(vs[j])
-        for _ in range(60):
-            d = surface.derivatives([u], [v], 2)[:, :, 0, 0]
-            r = d[0, 0] - q
-            su, sv, suu, suv, svv = d[1, 0], d[0, 1], d[2, 0], d[1, 1], d[0, 2]
-            g = np.array([r @ su, r @ sv])
-            h = np.array([[su @ su + r @ suu, su @ sv + r @ suv], [su @ sv + r @ suv, sv @ sv + r @ svv]])
-            try:
-                step = np.linalg.solve(h, -g)
-            except np.linalg.LinAlgError:
-                break
-            nu, nv = min(max(u + step[0], ul), uh), min(max(v + step[1], vl), vh)
-            done = abs(nu - u) <= 1e-16 * max(1.0, abs(u)) and abs(nv - v) <= 1e-16 * max(1.0, abs(v))
-            u, v = nu, nv
-            if done:
-                break
-        p = surface.evaluate([u], [v])[0, 0]
-        dd = float(np.linalg.norm(p - q))
-        if best is None or dd < best[2]:
-            best = ((u, v), p, dd)
-    assert best is not None
-    return best
-
-
-def closest_point(geometry: BSplineCurve | BSplineSurface, point: ArrayLike) -> tuple[object, FloatArray, float]:
-    """``(parameter, point, distance)`` of the nearest point of a curve (parameter a float) or of
-    a surface (parameter ``(u, v)``)."""
-    if isinstance(geometry, BSplineSurface):
-        return closest_point_surface(geometry, point)
-    return closest_point_curve(geometry, point)
 
 
 def _refine_pair(a: BSplineCurve, b: BSplineCurve, s: float, t: float) -> tuple[float, float, float]:
