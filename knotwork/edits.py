@@ -31,6 +31,11 @@ class ToleranceExceededError(SplineError):
     the tolerance allows."""
 
 
+def _geometry(obj: DesignObject) -> Any:
+    """The object's curve or surface: the operations of core.ops take either, along an axis."""
+    return obj.geometry
+
+
 def _apply(ref: ObjectRef, new: DesignObject, text: str, verb: str, *args: Any, **kwargs: Any) -> None:
     s = current()
     index, _ = find(s, ref)
@@ -58,7 +63,7 @@ def insert_knot(obj: ObjectRef, value: float, multiplicity: int = 1, direction: 
     """
     _, o = find(current(), obj)
     axis = axis_of(o, direction)
-    new = o.with_geometry(_insert_knot(o.geometry, value, times=multiplicity, axis=axis))
+    new = o.with_geometry(_insert_knot(_geometry(o), value, times=multiplicity, axis=axis))
     label = f" x{multiplicity}" if multiplicity > 1 else ""
     _apply(obj, new, f"Insert knot {value:.6g}{label}{in_direction(o, axis)}", "insert_knot", float(value),
            multiplicity=int(multiplicity), direction=direction_of(o, axis))
@@ -70,7 +75,7 @@ def remove_knot(obj: ObjectRef, value: float, direction: str | None = None, tole
     s = current()
     _, o = find(s, obj)
     axis = axis_of(o, direction)
-    result, deviation = _remove_knot(o.geometry, value, tolerance=None, axis=axis)
+    result, deviation = _remove_knot(_geometry(o), value, tolerance=None, axis=axis)
     limit = s.tolerance if tolerance is None else float(tolerance)
     if deviation > limit:
         raise ToleranceExceededError(f"tolerance: removing knot {value:.6g} moves the shape by {deviation:.3g}, "
@@ -84,7 +89,7 @@ def elevate_degree(obj: ObjectRef, times: int = 1, direction: str | None = None)
     """Raise the degree by ``times`` (A5.9): the shape is kept."""
     _, o = find(current(), obj)
     axis = axis_of(o, direction)
-    new = o.with_geometry(_elevate(o.geometry, times=times, axis=axis))
+    new = o.with_geometry(_elevate(_geometry(o), times=times, axis=axis))
     _apply(obj, new, f"Elevate degree{in_direction(o, axis)} to {new.directions[axis].degree}", "elevate_degree",
            times=int(times) if times != 1 else None, direction=direction_of(o, axis))
 
@@ -94,7 +99,7 @@ def reduce_degree(obj: ObjectRef, direction: str | None = None, tolerance: float
     s = current()
     _, o = find(s, obj)
     axis = axis_of(o, direction)
-    result, deviation = _reduce(o.geometry, axis=axis)
+    result, deviation = _reduce(_geometry(o), axis=axis)
     limit = s.tolerance if tolerance is None else float(tolerance)
     if deviation > limit:
         raise ToleranceExceededError(f"tolerance: reducing the degree moves the shape by {deviation:.3g}, "
@@ -109,7 +114,7 @@ def bezier_form(obj: ObjectRef, direction: str | None = None) -> None:
     """Every knot to multiplicity p (A5.6): the points become each span's Bézier points."""
     _, o = find(current(), obj)
     axis = axis_of(o, direction)
-    new = o.with_geometry(_bezier_form(o.geometry, axis=axis))
+    new = o.with_geometry(_bezier_form(_geometry(o), axis=axis))
     _apply(obj, new, f"Bézier form{in_direction(o, axis)}", "bezier_form", direction=direction_of(o, axis))
 
 
@@ -117,7 +122,7 @@ def reverse(obj: ObjectRef, direction: str | None = None) -> None:
     """Traverse the other way (the shape is kept)."""
     _, o = find(current(), obj)
     axis = axis_of(o, direction)
-    _apply(obj, o.with_geometry(_reverse(o.geometry, axis=axis)), f"Reverse{in_direction(o, axis)}", "reverse",
+    _apply(obj, o.with_geometry(_reverse(_geometry(o), axis=axis)), f"Reverse{in_direction(o, axis)}", "reverse",
            direction=direction_of(o, axis))
 
 
@@ -127,7 +132,7 @@ def split(obj: ObjectRef, value: float, direction: str | None = None) -> str:
     s = current()
     index, o = find(s, obj)
     axis = axis_of(o, direction)
-    first, second = _split(o.geometry, value, axis=axis)
+    first, second = _split(_geometry(o), value, axis=axis)
     name = unique_name(s.design(), o.name)
     text = f"Split {o.name}{in_direction(o, axis)} at {value:.6g}"
     line = call("split", ref_of(s.design(), index), float(value), direction=direction_of(o, axis))
@@ -238,7 +243,7 @@ def explode(obj: ObjectRef) -> list[str]:
     index, o = find(s, obj)
     if len(o.directions) != 1:
         raise SplineError(f"object: {o.name} is a surface; only curves explode into Bézier segments")
-    pieces = to_bezier(o.geometry)
+    pieces = to_bezier(_geometry(o))
     text = f"Explode {o.name} into {len(pieces)} Bézier segments"
     names: list[str] = []
     with s.step(text):

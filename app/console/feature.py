@@ -159,7 +159,7 @@ def macro_text(log: EchoLog, entries: list[Entry]) -> str:
 def build(ctx: EditorContext) -> tuple[Feature, Console]:
     console = Console(ctx)
     specs = [
-        ActionSpec("view.console", "View", "&Python Console", console.toggle, "F12", section="panels",
+        ActionSpec("view.console", "View", "P&ython Console", console.toggle, "F12", section="panels",
                    tip="Show the Python console (again: hide it): the design, knotwork and core; every command echoed"),
         ActionSpec("tools.run_script", "Tools", "&Run Script…", console.ask_run_script, "Ctrl+Shift+R",
                    "Run a Python script on the open design as one undo step", ALWAYS, section="scripts"),

@@ -106,7 +106,7 @@ class InputLine(QLineEdit):
 class ConsoleWidget(QWidget):
     def __init__(self, names: dict[str, Any], session: Session, settings: QSettings,
                  parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.names, self.settings = names, settings
         self.output = QPlainTextEdit()
         self.output.setReadOnly(True)
@@ -135,7 +135,7 @@ class ConsoleWidget(QWidget):
         self.completer = rlcompleter.Completer(names)
         self.write("Python console: doc, selection, knotwork, core, np. Every change of the design is echoed "
                    "below as the knotwork line that makes it.\n", "note")
-        self.setFocusProxy(self.input)
+        self.setFocusProxy(self.input)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type the proxy as Self
 
     # ------------------------------------------------------------------ output
     def write(self, text: str, kind: str = "output") -> None:
