@@ -76,7 +76,8 @@ def document_of(objects: tuple[DesignObject, ...]) -> tuple[Any, list[str], list
 
     doc = new_document()
     shapes, colors = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()), XCAFDoc_DocumentTool.ColorTool_s(doc.Main())
-    exported, refused = [], []
+    exported: list[str] = []
+    refused: list[tuple[str, str]] = []
 
     def name_label(label: Any, name: str) -> None:
         TDataStd_Name.Set_s(label, TCollection_ExtendedString(name, True))
@@ -183,7 +184,8 @@ def _face_data(face: Any) -> tuple[SurfaceData, Any, str | None]:
         return surface_data_of(geom), None, "OpenCASCADE could not convert the face to NURBS with its edges"
     geom = bspline_surface(BRep_Tool.Surface_s(converted), _uv_bounds(converted))
     try:
-        trim = face_trim_data(converted, tuple(float(b) for b in geom.Bounds()))
+        u0, u1, v0, v1 = (float(b) for b in geom.Bounds())
+        trim = face_trim_data(converted, (u0, u1, v0, v1))
     except (SplineError, Standard_Failure) as exc:
         return surface_data_of(geom), None, str(exc) or type(exc).__name__
     return surface_data_of(geom), trim, None
@@ -248,6 +250,7 @@ def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
             else:
                 name = f"shape {index}" if len(pieces) == 1 and kind == "curve" else numbered
             trim = None
+            data: CurveData | SurfaceData
             try:
                 if kind == "face":
                     data, trim, note = _face_data(piece)

@@ -91,7 +91,8 @@ def project_curve(surface: BSplineSurface, curve: BSplineCurve, tolerance: float
     image on the surface within ``tolerance`` of the projected curve at the samples' midpoints."""
     if not (np.isfinite(tolerance) and tolerance > 0):
         raise SplineError(f"tolerance: must be finite and > 0, got {tolerance}")
-    closed = curve.mode == "closed" or bool(np.allclose(*curve.evaluate(np.array(curve.domain)), atol=1e-12))
+    ends = curve.evaluate(np.array(curve.domain))
+    closed = curve.mode == "closed" or bool(np.allclose(ends[0], ends[1], atol=1e-12))
     lo, hi = curve.domain
     points3 = np.asarray(curve.control_points, float)
     count = max(16, 4 * curve.stored_count)

@@ -15,6 +15,7 @@ points move.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -36,7 +37,7 @@ class TrimTessellation:
     cut_cells: int                  # how many grid cells the trim cut (for the record and benchmarks)
 
 
-def _region(trimmed: TrimmedSurface, tolerance: float):  # type: ignore[no-untyped-def]
+def _region(trimmed: TrimmedSurface, tolerance: float) -> Any:
     import shapely
 
     rings = trimmed.rings(tolerance)
@@ -52,8 +53,8 @@ def tessellate(trimmed: TrimmedSurface, u: FloatArray, v: FloatArray, tolerance:
     u, v = np.asarray(u, float), np.asarray(v, float)
     nu, nv = u.size, v.size
     region = _region(trimmed, tolerance)
-    i, j = np.meshgrid(np.arange(nu - 1), np.arange(nv - 1), indexing="ij")
-    i, j = i.ravel(), j.ravel()
+    ii, jj = np.meshgrid(np.arange(nu - 1), np.arange(nv - 1), indexing="ij")
+    i, j = ii.ravel(), jj.ravel()
     inside, touched = _cells(trimmed, region, u, v, tolerance)
     # whole cells: two triangles on the grid's points (vertex k = a * nv + b)
     a, b = i[inside], j[inside]
@@ -66,7 +67,7 @@ def tessellate(trimmed: TrimmedSurface, u: FloatArray, v: FloatArray, tolerance:
     return TrimTessellation(uv, triangles, int(touched.sum()))
 
 
-def _cells(trimmed: TrimmedSurface, region, u: FloatArray, v: FloatArray,  # type: ignore[no-untyped-def]
+def _cells(trimmed: TrimmedSurface, region: Any, u: FloatArray, v: FloatArray,
            tolerance: float) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
     """Which grid cells are wholly inside the trim and which the boundary cuts (flattened, u
     index first). A cell is cut when its corners are not all on one side or a point of the
@@ -94,7 +95,7 @@ def _cells(trimmed: TrimmedSurface, region, u: FloatArray, v: FloatArray,  # typ
     return corners.all(axis=0) & ~touched, touched
 
 
-def _clipped(region, u: FloatArray, v: FloatArray, i: IntArray, j: IntArray) -> NDArray[np.object_]:  # type: ignore[no-untyped-def]
+def _clipped(region: Any, u: FloatArray, v: FloatArray, i: IntArray, j: IntArray) -> NDArray[np.object_]:
     """The region clipped to each cut cell (GEOS's rectangle clipping, far cheaper per cell than a
     general overlay: 2 ms against 35 ms for the three-hole plate's 116 cut cells)."""
     import shapely
@@ -153,7 +154,7 @@ class TrimMeshEvaluator:
         return s, normals
 
 
-def _basis_matrices(surface: BSplineSurface, uv: FloatArray) -> tuple:  # type: ignore[type-arg]
+def _basis_matrices(surface: BSplineSurface, uv: FloatArray) -> tuple[Any, Any, Any]:
     """Sparse (N, nu * nv) matrices of ``N_i(u) N_j(v)``, ``N_i'(u) N_j(v)`` and ``N_i(u) N_j'(v)``."""
     import scipy.sparse as sp
 
