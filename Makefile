@@ -34,9 +34,9 @@ system-deps:
 run: $(STAMP)
 	$(VENV)/bin/knotwork
 
-# pytest-xdist: one worker per core (each starts its own Xvfb through pytest-xvfb); a file's tests stay
-# on one worker so its module fixtures are built once.
-PYTEST_PARALLEL := -n auto --dist loadfile
+# pytest-xdist: one worker per core (each starts its own Xvfb through pytest-xvfb); tests are handed
+# out one by one and an idle worker takes queued tests from a busy one (a long parametrized walk is shared).
+PYTEST_PARALLEL := -n auto --dist worksteal
 
 test: system-deps $(STAMP)
 	@$(VENV)/bin/python -m pytest $(PYTEST_PARALLEL); rc=$$?; \
