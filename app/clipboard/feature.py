@@ -1,9 +1,10 @@
 """Edit › Cut / Copy / Paste (Ctrl+X / C / V) through the system clipboard.
 
 Copy puts the selected control points of the current object on the clipboard as ``x y z``
-lines (text/plain); with no point selected, the selected objects as design-file text, under
-both :data:`~app.clipboard.payload.MIME` and text/plain (a paste works between two editors and
-into a text editor). Cut copies, then deletes what it copied (one undo step).
+lines (text/plain); with every point of the object selected (Ctrl+A), or no point selected,
+the selected objects as design-file text, under both :data:`~app.clipboard.payload.MIME` and
+text/plain (a paste works between two editors and into a text editor). Cut copies, then
+deletes what it copied (one undo step).
 
 Paste reads the clipboard's own MIME type first, else its plain text, and validates it like a
 file (:func:`app.clipboard.payload.parse`):
@@ -39,6 +40,11 @@ from .payload import MIME, ClipboardError, objects_text, parse, points_text
 SOMETHING = Rule("selected objects or points", lambda doc: bool(doc.selected_ids) or bool(doc.selected_points))
 
 
+def plural(count: int, noun: str) -> str:
+    """"1 point", "3 points"."""
+    return f"{count} {noun}" if count == 1 else f"{count} {noun}s"
+
+
 class Clipboard:
     def __init__(self, ctx: EditorContext, delete_points: Callable[[], None]) -> None:
         self.ctx, self.doc, self.undo = ctx, ctx.doc, ctx.undo
@@ -51,42 +57,52 @@ class Clipboard:
         return board
 
     # ------------------------------------------------------------------ copy / cut
-    def copy(self) -> str | None:
+    def copies_points(self) -> bool:
+        """Whether Copy takes points (some, not all, points of the current object are
+        selected); with every point selected (Ctrl+A) it takes the object, as Rhino does."""
+        doc = self.doc
+        obj = doc.selected_object()
+        if obj is None or not doc.selected_points:
+            return False
+        return len(set(doc.selected_points)) < obj.points3d().shape[0]
+
+    def copy(self, verb: str = "Copied") -> str | None:
         """Put the selection on the clipboard; returns what was put there (None: nothing)."""
         doc = self.doc
         obj = doc.selected_object()
         data = QMimeData()
-        if obj is not None and doc.selected_points:
+        whole = obj is not None and doc.selected_points and not self.copies_points()
+        if obj is not None and self.copies_points():
             pts = obj.points3d()[[obj.flat_of(k) for k in doc.selected_points]]
             text = points_text(pts)
             data.setText(text)
-            what = f"{len(pts)} points"
-        elif doc.selected_ids:
-            objects = doc.selected_objects()
+            what = plural(len(pts), "point")
+        elif doc.selected_ids or whole:
+            objects = doc.selected_objects() if doc.selected_ids else [obj]
             text = objects_text(objects)
             data.setData(MIME, text.encode("utf-8"))
             data.setText(text)
-            what = f"{len(objects)} objects" if len(objects) > 1 else objects[0].name
+            what = plural(len(objects), "object") if len(objects) > 1 else objects[0].name
         else:
             self.ctx.notify("Select objects or points to copy")
             return None
         self.system().setMimeData(data)
-        self.ctx.notify(f"Copied {what}")
+        self.ctx.notify(f"{verb} {what}")
         return text
 
     def cut(self) -> None:
         doc = self.doc
         obj = doc.selected_object()
-        if obj is not None and doc.selected_points and len(obj.directions) == 2:
+        points = self.copies_points()
+        if points and obj is not None and len(obj.directions) == 2:
             self.ctx.notify("Cut points of a surface: delete a whole row or column (Properties › Control net)")
             return
-        points = obj is not None and bool(doc.selected_points)
-        if self.copy() is None:
+        if self.copy("Cut") is None:
             return
         if points:
             self.delete_points()
             return
-        ids = list(doc.selected_ids)
+        ids = list(doc.selected_ids) or [doc.selected_id]
         self.undo.beginMacro(f"Cut {len(ids)} objects" if len(ids) > 1 else f"Cut {doc.object(ids[0]).name}")
         for object_id in ids:
             self.undo.push(RemoveObject(doc, object_id))
@@ -126,7 +142,8 @@ class Clipboard:
             self.undo.push(AddObject(doc, replace(obj, name=name), f"Paste {name}"))
         self.undo.endMacro()
         doc.select_objects([i for i in doc.ids() if i not in ids_before])
-        self.ctx.notify(f"Pasted {len(pasted.objects)} objects")
+        count = len(pasted.objects)
+        self.ctx.notify(f"Pasted {plural(count, 'object')}" if count > 1 else f"Pasted {name}")
         return True
 
     def _paste_points(self, points: np.ndarray) -> bool:
@@ -146,9 +163,9 @@ class Clipboard:
             object_id = doc.selected_id
             assert object_id is not None
             first = obj.geometry.control_points.shape[0]
-            self.undo.push(ReplaceObject(doc, object_id, obj, new, f"Paste {len(points)} points"))
+            self.undo.push(ReplaceObject(doc, object_id, obj, new, f"Paste {plural(len(points), 'point')}"))
             doc.select_points(object_id, range(first, first + len(points)))
-            self.ctx.notify(f"Pasted {len(points)} points after the last of {obj.name}")
+            self.ctx.notify(f"Pasted {plural(len(points), 'point')} after the last of {obj.name}")
             return True
         if len(points) < 2:
             raise ClipboardError("clipboard: a curve through pasted points needs at least 2 of them")

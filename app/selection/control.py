@@ -34,7 +34,9 @@ class SelectionControl:
                 self.notify(f"All {len(keys)} points of {obj.name} selected")
                 return
         doc.select_objects(doc.ids(), current=doc.selected_id)
-        self.notify(f"All {len(doc.selected_ids)} objects selected")
+        count = len(doc.selected_ids)
+        only = doc.object(doc.selected_ids[0]).name if count == 1 else ""
+        self.notify(f"{only} selected (the only object)" if count == 1 else f"All {count} objects selected")
 
     def select_none(self) -> None:
         self.doc.select_objects(())
@@ -47,8 +49,9 @@ class SelectionControl:
             chosen = set(doc.selected_points)
             rest = tuple(k for k in all_keys(obj) if k not in chosen)
             doc.select_points(doc.selected_id, rest)
-            self.notify(f"{len(rest)} points of {obj.name} selected")
+            self.notify(f"{len(rest)} point{'' if len(rest) == 1 else 's'} of {obj.name} selected")
             return
         chosen_ids = set(doc.selected_ids)
         doc.select_objects([i for i in doc.ids() if i not in chosen_ids])
-        self.notify(f"{len(doc.selected_ids)} objects selected")
+        count = len(doc.selected_ids)
+        self.notify(f"{count} object{'' if count == 1 else 's'} selected")
