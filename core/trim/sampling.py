@@ -24,8 +24,8 @@ def curve_parameters(curve: BSplineCurve, tolerance: float) -> FloatArray:
     lo, hi = curve.domain
     knots = np.unique(curve.knots[(curve.knots >= lo) & (curve.knots <= hi)])
     knots = np.unique(np.concatenate([[lo, hi], knots]))
-    per = 2 * (curve.degree + 1)
-    t = np.unique(np.concatenate([np.linspace(a, b, per + 1) for a, b in zip(knots[:-1], knots[1:])]))
+    counts = _start_counts(curve, knots, tolerance)
+    t = np.unique(np.concatenate([np.linspace(a, b, n + 1) for a, b, n in zip(knots[:-1], knots[1:], counts)]))
     points = curve.evaluate(t)
     for _ in range(MAX_ROUNDS):
         mid = 0.5 * (t[:-1] + t[1:])
@@ -37,6 +37,22 @@ def curve_parameters(curve: BSplineCurve, tolerance: float) -> FloatArray:
         t = np.insert(t, np.flatnonzero(far) + 1, mid[far])
         points = np.insert(points, np.flatnonzero(far) + 1, at_mid[far], axis=0)
     return t
+
+
+def _start_counts(curve: BSplineCurve, knots: FloatArray, tolerance: float) -> list[int]:
+    """Samples per span to start from: the Bézier bound ``p (p - 1) max |second difference| /
+    (8 n^2)`` on the chordal error, met (for the span's control points; a rational span is then
+    refined as any other), at least ``2 (p + 1)``."""
+    p = curve.degree
+    points = curve.wrapped_control_points
+    spans = np.searchsorted(curve.knots, knots[:-1], side="right") - 1
+    out = []
+    for span in spans.tolist():
+        local = points[max(span - p, 0): span + 1]
+        second = np.diff(local, 2, axis=0) if local.shape[0] > 2 else np.zeros((1, points.shape[1]))
+        bound = p * (p - 1) * float(np.max(np.linalg.norm(second, axis=1), initial=0.0)) / (8 * tolerance)
+        out.append(int(min(max(np.ceil(np.sqrt(bound)), 2 * (p + 1)), 4096)))
+    return out
 
 
 def loop_samples(curves: Sequence[BSplineCurve], tolerance: float) -> tuple[FloatArray, NDArray[np.intp], FloatArray]:
