@@ -92,6 +92,7 @@ class TransformPanel(QWidget):
         self.mode.setToolTip("Which transform Apply makes")
         self.pages = QStackedWidget()
         self.fields: dict[str, NumberField] = {}
+        self.defaults: dict[str, dict[str, float]] = {}
         self._page("Move", [("dx", 0.0), ("dy", 0.0), ("dz", 0.0)])
         self._page("Rotate", [("axis x", 0.0), ("axis y", 0.0), ("axis z", 1.0), ("angle°", 90.0)])
         scale = self._page("Scale", [("factor", 2.0), ("sx", 1.0), ("sy", 1.0), ("sz", 1.0)])
@@ -108,7 +109,11 @@ class TransformPanel(QWidget):
             field = self.fields[name] = NumberField(name, 0.0)
             pivot_row.addWidget(field)
         self.apply_button = QPushButton("Apply")
-        self.apply_button.setToolTip("Apply the transform to the selected objects or points (one undo step)")
+        self.apply_button.setToolTip("Apply the transform to the selected objects or points (one undo step); "
+                                     "the button says what it will do, with every value the fields hold")
+        self.reset_button = QPushButton("Reset")
+        self.reset_button.setToolTip("Put this transform's fields back to their starting values "
+                                     "(Move: 0, 0, 0)")
         self.error = QLabel("")
         self.error.setObjectName("transform-error")
         self.error.setStyleSheet("color: #c0392b;")
@@ -120,19 +125,29 @@ class TransformPanel(QWidget):
         form.addRow("Pivot", self.pivot)
         form.addRow(pivot_row)
         layout.addLayout(form)
-        layout.addWidget(self.apply_button)
+        buttons = QHBoxLayout()
+        buttons.addWidget(self.apply_button, 1)
+        buttons.addWidget(self.reset_button)
+        layout.addLayout(buttons)
         layout.addWidget(self.error)
         layout.addStretch(1)
         self.mode.currentIndexChanged.connect(self.pages.setCurrentIndex)
         self.pivot.currentIndexChanged.connect(self._pivot_changed)
         self.apply_button.clicked.connect(self.apply)
+        self.reset_button.clicked.connect(self.reset_fields)
         for field in self.fields.values():
             field.returnPressed.connect(self.apply)
+            field.textChanged.connect(self._show_what_apply_does)
+        self.mode.currentIndexChanged.connect(self._show_what_apply_does)
+        self.pivot.currentIndexChanged.connect(self._show_what_apply_does)
+        self.uniform.toggled.connect(self._show_what_apply_does)
         self._pivot_changed()
+        self._show_what_apply_does()
 
     def _page(self, mode: str, names: list[tuple[str, float]]) -> QFormLayout:
         page = QWidget()
         form = QFormLayout(page)
+        self.defaults[mode] = dict(names)
         for name, value in names:
             field = self.fields[name] = NumberField(name, value)
             form.addRow(name, field)
@@ -147,6 +162,22 @@ class TransformPanel(QWidget):
         field = self.fields[first]
         field.setFocus()
         field.selectAll()
+
+    def reset_fields(self) -> None:
+        """The current transform's fields back to their starting values."""
+        for name, value in self.defaults[MODES[self.mode.currentIndex()]].items():
+            self.fields[name].accept(value)
+        self.error.setText("")
+
+    def _show_what_apply_does(self, *_: object) -> None:
+        """The Apply button names the transform the fields ask for now ("Apply: Move by (0.5,
+        3, 1.5)"), so a value kept from an earlier transform is in sight before it is applied."""
+        try:
+            request, _read = self.request()
+        except SplineError:
+            self.apply_button.setText("Apply")
+            return
+        self.apply_button.setText(f"Apply: {request.text}")
 
     def _pivot_changed(self) -> None:
         typed = self.pivot.currentText() == "Point"
