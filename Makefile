@@ -66,9 +66,10 @@ lint: $(STAMP)
 clean:
 	rm -rf $(VENV) build *.egg-info
 
-# Long run of the loader and importer fuzz tests (the suite runs 400 loader and 40 importer cases per
-# family; this runs 20,000 and 2,000).
+# Long run of the loader and importer fuzz tests (the suite runs 400 loader, 40 importer and 10 STEP/IGES
+# cases per family; this runs 20,000, 2,000 and 1,000).
 .PHONY: fuzz
 fuzz: $(STAMP)
 	KNOTWORK_FUZZ_CASES=$${KNOTWORK_FUZZ_CASES:-20000} KNOTWORK_IMPORT_FUZZ_CASES=$${KNOTWORK_IMPORT_FUZZ_CASES:-2000} \
-		$(VENV)/bin/python -m pytest tests/core/test_fuzz_loader.py -q -p no:cacheprovider
+	KNOTWORK_STEP_FUZZ_CASES=$${KNOTWORK_STEP_FUZZ_CASES:-1000} \
+		$(VENV)/bin/python -m pytest tests/core/test_fuzz_loader.py tests/core/test_fuzz_step_iges.py -q -p no:cacheprovider

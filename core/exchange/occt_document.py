@@ -220,6 +220,10 @@ def _edge_data(edge: Any) -> tuple[CurveData, str | None]:
     return curve_data_of(geom), note
 
 
+#: why a top-level shape with neither a face nor a free edge is listed as skipped
+EMPTY_SHAPE = "OpenCASCADE could not build its geometry from the file (nothing of it came through)"
+
+
 def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
     """Every face and free edge of the document's top-level shapes, as plain data. Reading stops
     after ``limit + 1`` objects (the importer refuses more than a design may hold)."""
@@ -239,6 +243,8 @@ def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
         own = _own_name(label)
         faces, edges = _faces_and_free_edges(shape)
         pieces = [("face", f) for f in faces] + [("curve", e) for e in edges]
+        if not pieces:                       # OCCT built nothing of it (decreasing knots, say): say so
+            reading.skipped.append((own or f"shape {index}", EMPTY_SHAPE))
         for kind, piece in pieces:
             if len(reading.items) > limit:
                 return reading

@@ -101,18 +101,52 @@ def read_file(path: str, fmt: str) -> Any:
     from .occt_geometry import ocp
 
     ocp(FORMATS[fmt])                       # a broken install: the line that names the package
-    from .occt_document import items_of_document
+    from .occt_document import EMPTY_SHAPE, items_of_document
 
     try:
-        reading = items_of_document(_read_document(path, fmt))
+        doc = _read_document(path, fmt)
+        reading = items_of_document(doc)
+        if fmt == "iges":
+            reading.skipped += dropped_iges_roots(path, doc)
     except Exception as exc:                # OCP's exceptions derive from Exception, not Standard_Failure
         if not is_occt_error(exc):
             raise
         raise ExchangeError(f"not importable: {plain_reason(exc)}") from None
-    if not reading.items and not reading.skipped:
+    if not reading.items and all(why == EMPTY_SHAPE for _, why in reading.skipped):
         # OCCT drops an entity it cannot build (a decreasing knot vector, say) without a message
         raise ExchangeError(f"OpenCASCADE translated none of the {FORMATS[fmt]} file's shapes")
     return reading
+
+
+def dropped_iges_roots(path: str, doc: Any) -> list[tuple[str, str]]:
+    """The IGES entities OCCT dropped without a word (a B-spline with decreasing knots, say):
+    fewer top-level shapes than root entities, each root read again on its own, those that
+    give no shape named by their directory entry number."""
+    from OCP.collections import Sequence_TDF_Label
+    from OCP.IGESControl import IGESControl_Reader
+    from OCP.XCAFDoc import XCAFDoc_DocumentTool
+
+    labels = Sequence_TDF_Label()
+    XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()).GetFreeShapes(labels)
+    reader = IGESControl_Reader()
+    reader.ReadFile(path)
+    roots = reader.NbRootsForTransfer()
+    if labels.Length() >= roots:
+        return []
+    model, dropped = reader.Model(), []
+    for index in range(1, roots + 1):
+        before = reader.NbShapes()
+        try:
+            reader.TransferOneRoot(index)
+        except Exception as exc:
+            if not is_occt_error(exc):
+                raise
+        if reader.NbShapes() == before:
+            entity = reader.RootForTransfer(index)
+            kind = entity.DynamicType().Name().removeprefix("IGESGeom_").lower()
+            dropped.append((f"entity DE {model.DNum(entity)} ({kind})",
+                            "OpenCASCADE could not build its geometry from the file (nothing of it came through)"))
+    return dropped
 
 
 # ---------------------------------------------------------------------------- parent side
