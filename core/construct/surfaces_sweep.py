@@ -82,8 +82,11 @@ def frames(rail: BSplineCurve, t: FloatArray, kind: str) -> FloatArray:
             continue
         v1 = x[i + 1] - x[i]                                   # double reflection
         c1 = v1 @ v1
-        r_l = normal[i] - (2.0 / c1) * (v1 @ normal[i]) * v1
-        t_l = tangent[i] - (2.0 / c1) * (v1 @ tangent[i]) * v1
+        if c1 > 0:
+            r_l = normal[i] - (2.0 / c1) * (v1 @ normal[i]) * v1
+            t_l = tangent[i] - (2.0 / c1) * (v1 @ tangent[i]) * v1
+        else:                  # two grid parameters an ulp apart (a knot merged with its sample): no step
+            r_l, t_l = normal[i], tangent[i]
         v2 = tangent[i + 1] - t_l
         c2 = v2 @ v2
         n = r_l - (2.0 / c2) * (v2 @ r_l) * v2 if c2 > 0 else r_l
