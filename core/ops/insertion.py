@@ -37,7 +37,10 @@ else:
 
 def checked_value(direction: Direction, value: float, name: str = "value") -> float:
     low, high = direction.domain
-    u = float(value)
+    try:
+        u = float(value)
+    except (TypeError, ValueError):
+        raise ParameterError(f"{name}: must be a number in the domain [{low}, {high}], got {value!r}") from None
     if not np.isfinite(u) or not low <= u <= high:
         raise ParameterError(f"{name}: must lie in the domain [{low}, {high}], got {value}")
     return u

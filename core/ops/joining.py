@@ -205,7 +205,11 @@ def _tangent_piece(d: FloatArray, tangent: FloatArray, length: float, kind: str)
     t3 = d3[1] / np.linalg.norm(d3[1])
     b = cross / np.linalg.norm(cross)
     n = np.cross(b, t3)
-    arc = circular_arc(radius, -np.pi / 2, -np.pi / 2 + min(length / radius, 2 * np.pi))
+    if length > 2 * np.pi * radius:
+        raise SplineError(f"length: an arc extension follows the end's circle of curvature (radius {radius:.6g}), "
+                          f"at most once around, {2 * np.pi * radius:.6g}; got {length:.6g}; extend with "
+                          f"kind='line' or 'smooth', or by less")
+    arc = circular_arc(radius, -np.pi / 2, -np.pi / 2 + length / radius)
     local = arc.control_points
     centre = d3[0] + radius * n
     pts = centre + local[:, :1] * t3 + local[:, 1:2] * n
