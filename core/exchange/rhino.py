@@ -206,12 +206,16 @@ def _object_from_rhino(r3: Any, item: Any, index: int, notes: list[str]) -> Desi
 
 def _candidates(r3: Any, model: Any, skipped: list[tuple[str, str]], notes: list[str]
                 ) -> Iterator[tuple[str, str, DesignObject]]:
+    faces = [0]                                  # unnamed Brep faces so far ("face 3")
     for index, item in enumerate(model.Objects):
         found: list[str] = []
         label = f"object {index + 1}"
         try:
             name = item.Attributes.Name
             label = (name if len(name) <= 60 else name[:57] + "...") if name else label
+            if isinstance(item.Geometry, r3.Brep):           # its faces, trimmed (core.exchange.rhino_breps)
+                yield from _brep_faces(r3, item, name, notes, faces)
+                continue
             if not isinstance(item.Geometry, (r3.NurbsCurve, r3.NurbsSurface)):
                 skipped.append((label, f"{type(item.Geometry).__name__} is not a NURBS curve or surface"))
                 continue
@@ -224,6 +228,21 @@ def _candidates(r3: Any, model: Any, skipped: list[tuple[str, str]], notes: list
             continue
         notes += [f"{label}: {n}" for n in found]
         yield label, obj.name, obj
+
+
+def _brep_faces(r3: Any, item: Any, name: str, notes: list[str], faces: list[int]
+                ) -> Iterator[tuple[str, str, DesignObject]]:
+    """A Brep's faces as "<name> face N" ("face N" without a name, numbered through the file:
+    ``faces`` holds the count so far), the faces whose trims could not be kept in one note."""
+    from .rhino_breps import brep_objects
+    from .trim_import import trims_not_kept
+
+    dropped: list[tuple[str, str]] = []
+    for obj in brep_objects(r3, item.Geometry, name, _color(r3, item.Attributes), dropped,
+                            first=1 if name else faces[0] + 1):
+        faces[0] += 0 if name else 1
+        yield obj.name, obj.name, obj
+    notes += list(trims_not_kept(dropped))
 
 
 def _description(model: Any) -> str:

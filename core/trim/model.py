@@ -92,7 +92,12 @@ class TrimLoop:
 
 
 def reverse_curve(curve: BSplineCurve) -> BSplineCurve:
-    """The curve run backwards over the same domain: points, weights and mirrored knots reversed."""
+    """The curve run backwards over the same domain: points, weights and mirrored knots reversed.
+    A closed curve is first written as the open curve over its wrapped points (the same curve on
+    the same domain), since reversing its user points would move its seam."""
+    if curve.mode == "closed":
+        curve = BSplineCurve(curve.wrapped_control_points, curve.degree, knots=curve.knots,
+                             weights=curve.wrapped_weights, mode="open")
     lo, hi = curve.domain
     knots = None if curve.knots_generated else (lo + hi) - curve.knots[::-1]
     return BSplineCurve(curve.control_points[::-1], curve.degree, knots=knots, weights=curve.weights[::-1],

@@ -27,6 +27,25 @@ class ProjectionError(SplineError):
     """A curve that does not project onto the surface (it misses it, or leaves its domain)."""
 
 
+def seam_periods(surface: BSplineSurface) -> list[float | None]:
+    """The period of each direction whose two ends are one seam (closed mode, or a clamped net
+    that meets itself, as a cylinder from Rhino does), else None."""
+    out: list[float | None] = []
+    size = max(float(np.max(np.ptp(surface.control_net.reshape(-1, 3), axis=0))), 1e-300)
+    (u0, u1), (v0, v1) = surface.domain
+    for axis, ((lo, hi), mode) in enumerate(zip(surface.domain, surface.mode)):
+        if mode == "closed":
+            out.append(hi - lo)
+            continue
+        across = np.linspace(*(surface.domain[1 - axis]), 7)
+        if axis == 0:
+            a, b = surface.evaluate([u0], across)[0], surface.evaluate([u1], across)[0]
+        else:
+            a, b = surface.evaluate(across, [v0])[:, 0], surface.evaluate(across, [v1])[:, 0]
+        out.append(hi - lo if float(np.max(np.linalg.norm(a - b, axis=1))) <= 1e-12 * size else None)
+    return out
+
+
 def _start(surface: BSplineSurface, points: FloatArray, direction: FloatArray | None) -> FloatArray:
     """Starting (u, v) for each point: the nearest grid sample (across the view: nearest to the ray)."""
     (u0, u1), (v0, v1) = surface.domain
@@ -45,6 +64,7 @@ def project_points(surface: BSplineSurface, points: ArrayLike, direction: ArrayL
     d = None if direction is None else np.asarray(direction, float) / np.linalg.norm(direction)
     (u0, u1), (v0, v1) = surface.domain
     uv = _start(surface, q, d)
+    periods = seam_periods(surface)
     size = float(np.max(np.ptp(surface.control_net.reshape(-1, 3), axis=0)))
     for _ in range(NEWTON_STEPS):
         s, su, sv = point_derivatives(surface, uv[:, 0], uv[:, 1])
@@ -63,7 +83,10 @@ def project_points(surface: BSplineSurface, points: ArrayLike, direction: ArrayL
         ok = np.abs(det) > 1e-300
         step = np.zeros_like(uv)
         step[ok] = np.linalg.solve(jac[ok], rhs[ok][..., None])[..., 0]
-        uv = np.column_stack([np.clip(uv[:, 0] + step[:, 0], u0, u1), np.clip(uv[:, 1] + step[:, 1], v0, v1)])
+        uv = uv + step
+        for axis, ((lo, hi), period) in enumerate(zip(surface.domain, periods)):
+            # across a seam the parameter wraps (clipping would hold a point on the wrong side)
+            uv[:, axis] = lo + np.mod(uv[:, axis] - lo, period) if period else np.clip(uv[:, axis], lo, hi)
         if np.all(np.abs(step) <= 1e-14 * max(u1 - u0, v1 - v0)):
             break
     if d is not None:
@@ -78,11 +101,38 @@ def project_points(surface: BSplineSurface, points: ArrayLike, direction: ArrayL
 
 
 def _distance_to_image(surface: BSplineSurface, pcurve: BSplineCurve, targets: FloatArray, samples: int) -> float:
-    """The largest distance from the targets to the pcurve's image (its dense samples)."""
+    """The largest distance from the targets to the pcurve's image, as a polyline of dense
+    samples (the distance to its segments errs by their sagitta, not their length)."""
     from scipy.spatial import cKDTree
 
     image = point_derivatives(surface, *pcurve.evaluate(np.linspace(*pcurve.domain, samples)).T)[0]
-    return float(np.max(cKDTree(image).query(targets)[0]))
+    nearest = np.asarray(cKDTree(image).query(targets)[1])
+    best = np.full(targets.shape[0], np.inf)
+    for a, b in ((nearest - 1, nearest), (nearest, nearest + 1)):
+        ok = (a >= 0) & (b < image.shape[0])
+        pa, pb = image[np.clip(a, 0, image.shape[0] - 1)], image[np.clip(b, 0, image.shape[0] - 1)]
+        d = pb - pa
+        t = np.clip(np.einsum("kd,kd->k", targets - pa, d) / np.maximum(np.einsum("kd,kd->k", d, d), 1e-300), 0, 1)
+        dist = np.linalg.norm(pa + t[:, None] * d - targets, axis=1)
+        best = np.where(ok, np.minimum(best, dist), best)
+    return float(np.max(best))
+
+
+def _domain_size(surface: BSplineSurface) -> float:
+    (u0, u1), (v0, v1) = surface.domain
+    return max(u1 - u0, v1 - v0)
+
+
+def _unwrapped(surface: BSplineSurface, uv: FloatArray) -> FloatArray:
+    """Samples made continuous across the seam of a closed direction (np.unwrap by its period),
+    then moved by whole periods so that they lie in the domain (their middle does)."""
+    out = np.array(uv)
+    for axis, ((lo, _hi), period) in enumerate(zip(surface.domain, seam_periods(surface))):
+        if period:
+            out[:, axis] = np.unwrap(out[:, axis], period=period)
+            middle = 0.5 * (out[:, axis].min() + out[:, axis].max())
+            out[:, axis] -= period * np.floor((middle - lo) / period)
+    return out
 
 
 def project_curve(surface: BSplineSurface, curve: BSplineCurve, tolerance: float,
@@ -100,8 +150,9 @@ def project_curve(surface: BSplineSurface, curve: BSplineCurve, tolerance: float
         t = np.linspace(lo, hi, count + 1)
         samples = curve.evaluate(t)
         samples = np.column_stack([samples, np.zeros(len(samples))]) if points3.shape[1] == 2 else samples
-        uv = project_points(surface, samples, direction)
-        pcurve = interpolate(uv[:-1], 3, closed=True) if closed else interpolate(uv, 3)
+        uv = _unwrapped(surface, project_points(surface, samples, direction))
+        closed_uv = closed and bool(np.linalg.norm(uv[0] - uv[-1]) <= 1e-9 * _domain_size(surface))
+        pcurve = interpolate(uv[:-1], 3, closed=True) if closed_uv else interpolate(uv, 3)
         mid = curve.evaluate(0.5 * (t[:-1] + t[1:]))
         mid = np.column_stack([mid, np.zeros(len(mid))]) if points3.shape[1] == 2 else mid
         target = point_derivatives(surface, *project_points(surface, mid, direction).T)[0]

@@ -180,3 +180,18 @@ def test_a_broken_trim_in_a_file_is_named_by_its_place() -> None:
     with pytest.raises(DesignFileError) as bad:
         design_from_dict(data)
     assert any("trim.inner[2]: must run clockwise" in e for e in bad.value.errors), bad.value.errors
+
+
+@pytest.mark.parametrize("mode", ["closed", "clamped", "open"])
+def test_a_reversed_pcurve_is_the_same_curve_run_backwards(mode: str) -> None:
+    from core.construct.fitting import interpolate
+    from core.trim.model import reverse_curve
+
+    a = np.linspace(0, 2 * np.pi, 13)[:-1]
+    points = np.column_stack([np.cos(a), 0.7 * np.sin(a) + 0.1 * np.cos(3 * a)])
+    curve = interpolate(points, 3, closed=True) if mode == "closed" else BSplineCurve(points, 3, mode=mode)
+    back = reverse_curve(curve)
+    lo, hi = curve.domain
+    t = np.linspace(lo, hi, 97)
+    assert back.domain == pytest.approx(curve.domain, abs=4 * EPS)
+    np.testing.assert_allclose(back.evaluate(lo + hi - t), curve.evaluate(t), rtol=0, atol=16 * EPS)
