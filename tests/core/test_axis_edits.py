@@ -18,6 +18,7 @@ from core.edit.axis_edits import (
     with_mode_along,
 )
 from core.geometry.curve import BSplineCurve
+from tests.tolerances import mean_bound
 
 CURVE = CurveObject("c", BSplineCurve(SEVEN, 3))
 SURFACE = SurfaceObject("s", flat_grid(6, 5, (3, 2)))
@@ -72,7 +73,7 @@ def test_greville_abscissae_are_the_knot_averages() -> None:
     d = CURVE.curve.direction
     t = d.knots
     expected = [np.mean(t[i + 1: i + d.degree + 1]) for i in range(d.n_user)]
-    np.testing.assert_allclose(d.greville(), expected, atol=1e-15)
+    np.testing.assert_allclose(d.greville(), expected, rtol=0, atol=2 * mean_bound(d.degree, float(np.abs(t).max())))
 
 
 def test_moved_keys_name_exactly_the_points_that_moved_or_were_reweighted() -> None:

@@ -19,6 +19,7 @@ from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
 from core.ops import KnotRemovalError, insert_knot, reduce_degree, remove_knot
+from tests.tolerances import dot_bound
 
 
 def _wavy_net() -> np.ndarray:
@@ -182,7 +183,8 @@ def test_interpolate_is_scale_free(scale: float) -> None:
     """Chord lengths of 1e-200 underflowed to 0 (uniform parameters, silently); of 1e200 they
     overflowed and the knots were blamed."""
     q = np.cumsum(np.random.default_rng(5).normal(size=(9, 2)), axis=0)
-    np.testing.assert_allclose(data_parameters(q * scale), data_parameters(q), rtol=0, atol=1e-15)
+    # parameters in [0, 1] from a cumulative sum of 8 chords: each side rounds by dot_bound(8, 1)
+    np.testing.assert_allclose(data_parameters(q * scale), data_parameters(q), rtol=0, atol=2 * dot_bound(len(q), 1.0))
     assert np.abs(data_parameters(q) - np.linspace(0, 1, 9)).max() > 0.01       # chord length is not uniform
     curve = interpolate(q * scale)
     np.testing.assert_allclose(curve.evaluate(data_parameters(q * scale)) / scale, q, rtol=0, atol=1e-12)

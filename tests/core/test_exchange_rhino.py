@@ -15,6 +15,7 @@ from core.exchange import ExchangeError, MissingLibraryError, export_design, imp
 from core.exchange.rhino import curve_to_rhino, from_opennurbs_knots, to_opennurbs_knots
 from core.geometry.curve import BSplineCurve
 from core.geometry.knots import generate_knots
+from tests.tolerances import gamma
 
 r3 = pytest.importorskip("rhino3dm")
 
@@ -34,7 +35,8 @@ def test_opennurbs_knots_drop_the_ends_and_come_back(mode: str, degree: int) -> 
     if degree == 1:         # no repeated end knot to tell clamped from open: the ends are clamped
         assert (back[0], back[-1]) == (short[0], short[-1])
         return
-    np.testing.assert_allclose(back, full, rtol=0, atol=1e-15)
+    # the end knots come back by one subtraction and one addition of knots: two roundings of their size
+    np.testing.assert_allclose(back, full, rtol=0, atol=2 * gamma(2) * float(np.abs(full).max()))
     if mode == "clamped":
         assert np.array_equal(back, full)
 

@@ -19,6 +19,7 @@ from core.exchange.cubic_approximation import approximate_by_cubics, cubic_point
 from core.exchange.svg import VIEWS, projected_curve, projection
 from core.geometry.curve import BSplineCurve
 from core.ops import to_bezier_segments
+from tests.tolerances import orthonormal_bound
 
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "resources" / "examples").glob("*.json"))
 CURVE_EXAMPLES = [p for p in EXAMPLES if any(isinstance(o, CurveObject) for o in load_design(p).objects)]
@@ -97,10 +98,10 @@ def test_svg_paths_follow_the_curves(example: Path, view: str, tmp_path: Path) -
 def test_projections_are_orthonormal_and_top_keeps_plane_coordinates() -> None:
     for view in VIEWS:
         m = projection(view)
-        np.testing.assert_allclose(m @ m.T, np.eye(2), atol=1e-15)
+        np.testing.assert_allclose(m @ m.T, np.eye(2), rtol=0, atol=orthonormal_bound(3))
     assert projection("top").tolist() == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
     cam = Camera((0.0, -5.0, 0.0), (0.0, 0.0, 0.0), (0.0, 0.0, 1.0))
-    np.testing.assert_allclose(projection("camera", cam), projection("front"), atol=1e-15)
+    np.testing.assert_allclose(projection("camera", cam), projection("front"), rtol=0, atol=orthonormal_bound(3))
     with pytest.raises(Exception, match="view: 'camera' needs a design with a camera"):
         projection("camera")
 

@@ -10,6 +10,7 @@ from core.analysis.measure import MeasureError, angle, curve_piece_length, dista
 from core.construct.conics import circle
 from core.geometry.planes import Plane, PlaneError, best_fit_plane, curve_plane, is_planar, plane_from_points
 from core.transforms import rotate
+from tests.tolerances import orthonormal_bound
 
 
 def test_a_plane_through_three_points_contains_them_and_is_orthonormal() -> None:
@@ -17,7 +18,8 @@ def test_a_plane_through_three_points_contains_them_and_is_orthonormal() -> None
     plane = plane_from_points(a, b, c)
     assert np.abs(plane.signed_distance([a, b, c])).max() < 1e-14
     frame = np.array([plane.u_axis, plane.v_axis, plane.normal])
-    assert np.allclose(frame @ frame.T, np.eye(3), atol=1e-15) and np.isclose(np.linalg.det(frame), 1.0)
+    assert np.allclose(frame @ frame.T, np.eye(3), rtol=0, atol=orthonormal_bound(3))
+    assert np.isclose(np.linalg.det(frame), 1.0)
     assert np.allclose(plane.u_axis, (b - a) / np.linalg.norm(b - a))
     assert np.allclose(np.cross(b - a, c - a) / np.linalg.norm(np.cross(b - a, c - a)), plane.normal)
 
