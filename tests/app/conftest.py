@@ -145,3 +145,27 @@ def notice(window) -> str:  # type: ignore[no-untyped-def]
     label = window.messages.notice
     assert label.isVisible() and label.width() >= 200, (label.isVisible(), label.width())
     return label.full_text()
+
+
+@pytest.fixture
+def feature_bench(qtbot, tmp_path: Path):  # type: ignore[no-untyped-def]
+    """``feature_bench(build)``: one feature on a bare editor context (tests/app/feature_bench.py),
+    shown and active, so its QActions' shortcuts reach it as a user's keys would."""
+    from tests.app.feature_bench import FeatureBench
+
+    made: list = []
+
+    def make(build):  # type: ignore[no-untyped-def]
+        bench = FeatureBench(tmp_path / "bench.ini", build)
+        qtbot.addWidget(bench)
+        bench.show()
+        qtbot.waitExposed(bench)
+        bench.activateWindow()
+        qtbot.waitUntil(bench.isActiveWindow)
+        made.append(bench)
+        return bench
+
+    yield make
+    for bench in made:
+        bench.undo.setClean()
+        bench.close_bench()
