@@ -10,16 +10,15 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QUndoStack
-from PyQt6.QtWidgets import QApplication, QFileDialog, QMainWindow, QMessageBox, QProgressDialog, QWidget
+from PyQt6.QtWidgets import QFileDialog, QMainWindow, QMessageBox, QWidget
 
 from app.files.controller import FileController
 from app.messages import Messages
 from app.model.commands import AddObject
 from app.model.document import Document
 from core.exchange import IGES_SUFFIXES, STEP_SUFFIXES, ExchangeError, SvgOptions
-from core.exchange.common import ImportCancelled
+from core.exchange.common import Cancelled, ImportCancelled, cancel_requested
 
 from .formats import EXPORT_FILTER, IMPORT_FILTER, export_design, import_design
 from .import_run import ImportRun
@@ -65,6 +64,7 @@ class ExchangeActions:
         self.doc, self.undo, self.files, self.messages, self.parent = doc, undo, files, messages, parent
         self.running: ImportRun | None = None
         self.last_imported = 0
+        self.last_exported = False
 
     # ------------------------------------------------------------------ import
     def import_dialog(self) -> None:
@@ -148,35 +148,66 @@ class ExchangeActions:
         self.export_path(path)
 
     def export_path(self, path: Path, selected_only: bool = False) -> bool:
+        """Write the design (or its selected object) to ``path`` and wait for it (the window stays
+        responsive meanwhile); whether the file was written."""
+        run = self.start_export(path, selected_only)
+        if run is None:
+            return False
+        run.wait()
+        return self.last_exported
+
+    def start_export(self, path: Path, selected_only: bool = False) -> ImportRun | None:
+        """Write off the GUI thread (PDF, drawn by Qt's painter, on it), with progress where the
+        format reports it and a Cancel that leaves any older file as it was. The design is the
+        one at the start: edits meanwhile are not in the file. None when a file is being read
+        or written."""
+        if self.running is not None:
+            self.messages.notify(f"Cannot export {path.name} yet: {self.running.path.name} is still in progress")
+            return None
         design = self.files.current_design()
         obj = self.doc.selected_object()
         name = obj.name if (selected_only and obj is not None) else None
-        progress = QProgressDialog(f"Exporting {path.name}…", "Cancel", 0, 100, self.parent)
-        progress.setWindowModality(Qt.WindowModality.WindowModal)
-        progress.setMinimumDuration(400)
+        svg = SvgOptions(view="camera" if design.camera else "top")
+        fraction: list[float | None] = [None]
 
-        def step(fraction: float) -> bool:
-            progress.setValue(int(100 * fraction))
-            QApplication.processEvents()
-            return not progress.wasCanceled()
+        def step(done: float) -> bool:                 # called on the export's thread
+            fraction[0] = done
+            return not cancel_requested()
 
-        try:
-            report = export_design(design, path, name, svg=SvgOptions(view="camera" if design.camera else "top"),
-                                   progress=step)
-        except ExchangeError as exc:
-            self.messages.show_error(f"Cannot export {path.name}", [str(exc)])
-            return False
-        except OSError as exc:
-            self.messages.show_error(f"Cannot write {path.name}", [exc.strerror or str(exc)])
-            return False
-        finally:
-            # reset(), not close(): a dialog whose work ended before its minimum duration would show
-            # itself afterwards from its own timer, modal, with an empty bar, until Cancel
-            progress.reset()
-            progress.hide()
-            progress.deleteLater()
+        def write() -> Any:
+            return export_design(design, path, name, svg=svg, progress=step)
+
+        self.last_exported = False
+        if path.suffix.lower() == ".pdf":               # QPainter on a QPdfWriter: the GUI thread
+            try:
+                self._exported(path, write(), None, False)
+            except (ExchangeError, OSError) as exc:
+                self._exported(path, None, exc, False)
+            return None
+        run = ImportRun(path, write, lambda result, error, cancelled: self._exported(path, result, error, cancelled),
+                        self.parent, verb="Exporting", fraction=lambda: fraction[0])
+        self.running = run
+        run.ended.connect(lambda: setattr(self, "running", None))
+        return run
+
+    def _exported(self, path: Path, report: Any, error: BaseException | None, cancelled: bool) -> None:
+        """On the GUI thread, when the write has ended: say what was written, or why not."""
+        self.last_exported = False
+        if cancelled or isinstance(error, Cancelled) or type(error).__name__ == "ExportCancelled":
+            self.messages.notify(f"Export of {path.name} cancelled; nothing was written")
+            return
+        if isinstance(error, ExchangeError):
+            self.messages.show_error(f"Cannot export {path.name}", [str(error)])
+            return
+        if isinstance(error, OSError):
+            self.messages.show_error(f"Cannot write {path.name}", [error.strerror or str(error)])
+            return
+        if error is not None:                                # never a traceback: one line
+            self.messages.show_error(f"Cannot export {path.name}", [f"{path}: internal error: "
+                                                                    f"{type(error).__name__}: {error}"])
+            return
+        self.last_exported = True
         lines = report.lines()
         if report.skipped:
             QMessageBox.information(self.parent, f"Exported {path.name}", "\n".join(lines))
         self.messages.notify("; ".join(lines[:2]))
-        return True

@@ -1,6 +1,7 @@
-"""An import off the GUI thread: File › Import… reads the file in a QThread while the window stays
-responsive (a drag, the camera, other edits), with a progress dialog that says how long it has
-run and a Cancel that works.
+"""An import (or export) off the GUI thread: File › Import… reads the file in a QThread while the
+window stays responsive (a drag, the camera, other edits), with a progress dialog that says how
+long it has run and a Cancel that works; File › Export… writes the same way (its progress where
+the format reports one, Cancel before the file replaces anything).
 
 OCCT's STEP / IGES readers run in a worker process (:mod:`core.exchange.occt_worker`); Cancel
 kills it at once (:class:`core.exchange.common.CancelToken`), and so does the fork-probe of a
@@ -47,17 +48,19 @@ class ImportRun(QObject):
     ended = pyqtSignal(arguments=[])
 
     def __init__(self, path: Path, read: Callable[[], Any], done: Callable[[Any, BaseException | None, bool], None],
-                 parent: QWidget, time_limit_s: float | None = None) -> None:
+                 parent: QWidget, time_limit_s: float | None = None, verb: str = "Importing",
+                 fraction: Callable[[], float | None] | None = None) -> None:
         super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.path, self.done, self.time_limit_s = path, done, time_limit_s
+        self.verb, self.fraction = verb, fraction
         self.token = CancelToken()
         self.cancelled = False
         self.finished = False
         self.started = time.monotonic()
         self.thread = _ReadThread(read, self.token)
         self.thread.finished.connect(self._finished)
-        self.progress = QProgressDialog(f"Importing {path.name}…", "Cancel", 0, 0, parent)
-        self.progress.setWindowTitle("Import")
+        self.progress = QProgressDialog(f"{verb} {path.name}…", "Cancel", 0, 0, parent)
+        self.progress.setWindowTitle(verb.removesuffix("ing"))
         self.progress.setWindowModality(Qt.WindowModality.NonModal)     # the view stays usable meanwhile
         self.progress.setMinimumDuration(SHOW_AFTER_MS)
         self.progress.setAutoClose(False)
@@ -71,8 +74,13 @@ class ImportRun(QObject):
     def _tick(self) -> None:
         seconds = time.monotonic() - self.started
         limit = f" (stopped at {self.time_limit_s:g} s)" if self.time_limit_s else ""
-        self.progress.setLabelText(f"Importing {self.path.name}… {seconds:.0f} s{limit}")
-        self.progress.setValue(0)                        # a busy bar; shows the dialog after SHOW_AFTER_MS
+        self.progress.setLabelText(f"{self.verb} {self.path.name}… {seconds:.0f} s{limit}")
+        done = self.fraction() if self.fraction is not None else None
+        if done is None:
+            self.progress.setValue(0)                    # a busy bar; shows the dialog after SHOW_AFTER_MS
+        else:
+            self.progress.setMaximum(100)
+            self.progress.setValue(min(99, int(100 * done)))
 
     def cancel(self) -> None:
         """Stop the read (a worker process is killed at once); nothing is imported."""

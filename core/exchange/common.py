@@ -34,7 +34,11 @@ class MissingLibraryError(ExchangeError):
     """The optional library a format needs is not installed."""
 
 
-class ImportCancelled(ExchangeError):
+class Cancelled(ExchangeError):
+    """The user cancelled the read or the write (see :func:`cancellable`): nothing changed."""
+
+
+class ImportCancelled(Cancelled):
     """The user cancelled the read; nothing was imported."""
 
 
@@ -149,6 +153,8 @@ def write_atomically(path: Path, write: Callable[[Path], object]) -> None:
     tmp = Path(name)
     try:
         write(tmp)
+        if cancel_requested():                # the editor's Cancel: the older file stays as it was
+            raise Cancelled(f"{path}: export cancelled; nothing was written")
         os.chmod(tmp, _file_mode(path))      # mkstemp's 0600 would make the export private
         os.replace(tmp, path)
     except OSError as exc:

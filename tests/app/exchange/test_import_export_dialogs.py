@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from PyQt6.QtCore import QPoint
+from PyQt6.QtCore import QPoint, QTimer
 from PyQt6.QtWidgets import QApplication, QProgressDialog, QPushButton
 
 from tests.app.conftest import drag, screen_pos
@@ -111,3 +111,43 @@ def test_an_export_through_the_menu_leaves_no_dialog_on_screen(window, qtbot, mo
     assert not visible_progress()
     assert QApplication.activeModalWidget() is None
     assert np.isfinite(window.doc.object(window.doc.selected_id).curve.control_points).all()
+
+
+def test_a_long_export_runs_off_the_gui_thread_and_cancel_keeps_the_older_file(  # type: ignore[no-untyped-def]
+        window, qtbot, monkeypatch, tmp_path) -> None:
+    """A slow writer (its progress reported, its file written atomically): the progress bar
+    follows it, the window answers meanwhile, and Cancel leaves the older file as it was."""
+    from app.exchange import dialogs
+    from core.exchange.common import write_atomically
+
+    out = tmp_path / "design.stl"
+    out.write_text("older")
+    steps: list[float] = []
+
+    def slow_export(design, path, name=None, tolerance=None, svg=None, progress=None):  # type: ignore[no-untyped-def]
+        for k in range(2000):
+            steps.append(k / 2000)
+            if progress is not None and not progress(k / 2000):
+                break
+            time.sleep(0.01)
+        write_atomically(Path(path), lambda tmp: tmp.write_text("newer"))
+        raise AssertionError("not reached: the write is cancelled")
+
+    monkeypatch.setattr(dialogs, "export_design", slow_export)
+    run = window.exchange.start_export(out)
+    assert run is not None
+    qtbot.waitUntil(lambda: bool(visible_progress()) and visible_progress()[0].value() > 0, timeout=20_000)
+    (progress,) = visible_progress()
+    assert not progress.isModal() and progress.maximum() == 100
+    ticks: list[int] = []
+    timer = QTimer()
+    timer.timeout.connect(lambda: ticks.append(1))
+    timer.start(10)
+    qtbot.waitUntil(lambda: len(ticks) >= 20, timeout=20_000)      # the GUI thread's own timer runs meanwhile
+    timer.stop()
+    assert not run.finished
+    (button,) = progress.findChildren(QPushButton)
+    button.click()
+    qtbot.waitUntil(lambda: run.finished, timeout=20_000)
+    assert out.read_text() == "older" and not list(tmp_path.glob(".knotwork-*"))
+    assert "cancelled" in window.messages.notice.full_text() and not visible_progress()
