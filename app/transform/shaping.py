@@ -188,10 +188,10 @@ def build(ctx: EditorContext) -> tuple[Feature, Shaping]:
                             "A press on a surface grabs the point under the cursor: the net follows by the least "
                             "change that keeps that point under the mouse", ALWAYS, checkable=True,
                             section="edit points"))
-    keep = QAction("Keep &Ends When Dragging", ctx.parent)
+    keep = QAction("&Keep Ends When Dragging", ctx.parent)
     keep.setCheckable(True)
     keep.setChecked(True)
-    specs.append(ActionSpec("edit.keep_ends", "Edit", "Keep &Ends When Dragging", shaping.set_keep_ends, None,
+    specs.append(ActionSpec("edit.keep_ends", "Edit", "&Keep Ends When Dragging", shaping.set_keep_ends, None,
                             "A curve or surface dragged by a point on it keeps its ends and corners where they are",
                             ALWAYS, checkable=True, qaction=keep, section="proportional"))
     specs.append(ActionSpec("edit.gumball", "Edit", "&Gumball", shaping.set_gumball, "Ctrl+Shift+G",
