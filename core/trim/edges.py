@@ -14,7 +14,6 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from core.construct.fitting import interpolate
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
 
@@ -72,6 +71,8 @@ def pcurve_on_surface(trimmed: TrimmedSurface, pcurve: BSplineCurve, tolerance: 
     """A 3-D cubic within ``tolerance`` of ``S(pcurve(t))`` (Curve > Project onto Surface's 3-D curve)."""
     if not (np.isfinite(tolerance) and tolerance > 0):
         raise SplineError(f"tolerance: must be finite and > 0, got {tolerance}")
+    from core.construct.fitting import interpolate  # scipy's solvers: loaded when first used
+
     lo, hi = pcurve.domain
     count = 4 * max(pcurve.stored_count, 4)
     for _ in range(MAX_DOUBLINGS):

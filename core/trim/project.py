@@ -10,7 +10,6 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from core.construct.fitting import interpolate
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
@@ -139,6 +138,8 @@ def project_curve(surface: BSplineSurface, curve: BSplineCurve, tolerance: float
                   direction: ArrayLike | None = None) -> BSplineCurve:
     """The pcurve (2-D, in the surface's domain) of ``curve`` projected onto ``surface``, its
     image on the surface within ``tolerance`` of the projected curve at the samples' midpoints."""
+    from core.construct.fitting import interpolate  # scipy's solvers: loaded when first used
+
     if not (np.isfinite(tolerance) and tolerance > 0):
         raise SplineError(f"tolerance: must be finite and > 0, got {tolerance}")
     ends = curve.evaluate(np.array(curve.domain))
