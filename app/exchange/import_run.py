@@ -57,8 +57,8 @@ class ImportRun(QObject):
         self.cancelled = False
         self.finished = False
         self.started = time.monotonic()
-        self.thread = _ReadThread(read, self.token)
-        self.thread.finished.connect(self._finished)
+        self.worker = _ReadThread(read, self.token)
+        self.worker.finished.connect(self._finished)
         self.progress = QProgressDialog(f"{verb} {path.name}…", "Cancel", 0, 0, parent)
         self.progress.setWindowTitle(verb.removesuffix("ing"))
         self.progress.setWindowModality(Qt.WindowModality.NonModal)     # the view stays usable meanwhile
@@ -69,7 +69,7 @@ class ImportRun(QObject):
         self.clock = QTimer(self)
         self.clock.timeout.connect(self._tick)
         self.clock.start(250)
-        self.thread.start()
+        self.worker.start()
 
     def _tick(self) -> None:
         seconds = time.monotonic() - self.started
@@ -101,14 +101,14 @@ class ImportRun(QObject):
         if self.finished:
             return
         self.finished = True
-        self.thread.wait()                               # finished is emitted just before the thread ends
+        self.worker.wait()                               # finished is emitted just before the thread ends
         if not self.cancelled:
             self._close_progress()
         try:
-            self.done(self.thread.result, self.thread.error, self.cancelled)
+            self.done(self.worker.result, self.worker.error, self.cancelled)
         finally:
             self.ended.emit()
-            self.thread.deleteLater()
+            self.worker.deleteLater()
             self.deleteLater()
 
     def wait(self, timeout_ms: int | None = None) -> bool:
@@ -125,5 +125,5 @@ class ImportRun(QObject):
     def abandon(self) -> None:
         """The window closes: cancel, and wait for the thread so it is not destroyed while it runs."""
         self.cancel()
-        self.thread.wait()
+        self.worker.wait()
         self._finished()

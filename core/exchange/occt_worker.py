@@ -173,8 +173,8 @@ def _in_process(method: str, target: Callable[..., Any], args: tuple[Any, ...], 
     """The exit status of a ``fork`` or ``spawn`` child, or "deadline" / "cancelled" (killed then)."""
     if method == "fork":
         preload()
-    process = multiprocessing.get_context(method).Process(target=child_entry, args=(target, args, out, log, memory),
-                                                          daemon=True)
+    context: Any = multiprocessing.get_context(method)
+    process = context.Process(target=child_entry, args=(target, args, out, log, memory), daemon=True)
     with contextlib.nullcontext() if method == "fork" else _main_hidden():
         process.start()
     outcome: int | str | None = None
