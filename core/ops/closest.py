@@ -19,13 +19,11 @@ from core.geometry.curve import BSplineCurve
 from core.geometry.sampling import span_samples
 from core.geometry.surface import BSplineSurface, rational_surface_derivatives
 
+from .closest_curve import search_curve
 from .subdivision import (
     box_distance,
     cartesian,
-    chord_cylinders,
     corner_boxes,
-    curve_pieces,
-    cylinder_distance,
     split_halves,
     surface_pieces,
 )
@@ -57,69 +55,10 @@ def _checked_point(point: ArrayLike, dimension: int) -> FloatArray:
     return q
 
 
-def _curve_newton(curve: BSplineCurve, q: FloatArray, u: FloatArray, low: FloatArray, high: FloatArray,
-                  steps: int = 40) -> FloatArray:
-    """Newton on ``f(u) = C'(u) . (C(u) - q)`` for many starts at once, each kept in its interval
-    (a step that would not lower ``f' > 0`` falls back to bisection's safety: it is clamped)."""
-    for _ in range(steps):
-        d = curve.derivatives(u, 2)
-        diff = d[0] - q
-        f = np.einsum("md,md->m", d[1], diff)
-        df = np.einsum("md,md->m", d[2], diff) + np.einsum("md,md->m", d[1], d[1])
-        step = np.where(df > 0, -f / np.where(df > 0, df, 1.0), np.where(f > 0, low - u, high - u))
-        new = np.clip(u + step, low, high)
-        if np.all(np.abs(new - u) <= 2e-15 * np.maximum(1.0, np.abs(u))):
-            return new
-        u = new
-    return u
-
-
 def closest_point_curve(curve: BSplineCurve, point: ArrayLike) -> tuple[float, FloatArray, float]:
-    """Parameter, point and distance of the point of ``curve`` nearest ``point`` (global)."""
-    q = _checked_point(point, curve.dimension)
-    samples = span_samples(curve.direction, 8 * (curve.degree + 1))
-    distance = np.linalg.norm(curve.evaluate(samples) - q, axis=1)
-    best_u = float(samples[int(np.argmin(distance))])
-    best = float(distance.min())
-    low, high = curve.domain
-
-    def polish(u: FloatArray, a: FloatArray, b: FloatArray) -> None:
-        nonlocal best, best_u
-        u = _curve_newton(curve, q, u, a, b)
-        found = np.linalg.norm(curve.evaluate(u) - q, axis=1)
-        k = int(np.argmin(found))
-        if found[k] < best:
-            best, best_u = float(found[k]), float(u[k])
-
-    polish(np.array([best_u]), np.array([low]), np.array([high]))
-    points, intervals = curve_pieces(curve)
-    scale = max(float(np.abs(curve.control_points).max()), float(np.abs(q).max()), 1e-300)
-    for level in range(DEPTH):
-        xyz = cartesian(points)
-        origin, axis, extent, radius, length = chord_cylinders(xyz)
-        lower = cylinder_distance(origin, axis, extent, radius, q)
-        keep = lower < best * (1 - RELATIVE) - 1e-15 * scale
-        points, intervals, lower = points[keep], intervals[keep], lower[keep]
-        radius, length = radius[keep], length[keep]
-        if points.shape[0] == 0:
-            break
-        convex = radius * (best + length) <= CONVEX * length ** 2
-        if np.any(convex):
-            polish(intervals[convex].mean(axis=1), intervals[convex, 0], intervals[convex, 1])
-            points, intervals, lower = points[~convex], intervals[~convex], lower[~convex]
-            if points.shape[0] == 0:
-                break
-        if level % NEWTON_EVERY == 0:
-            nearest = np.argsort(lower)[:NEWTON_STARTS]
-            polish(intervals[nearest].mean(axis=1), intervals[nearest, 0], intervals[nearest, 1])
-        if points.shape[0] > MAX_PIECES:
-            polish(intervals.mean(axis=1), intervals[:, 0], intervals[:, 1])
-            break
-        left, right = split_halves(points)
-        mid = intervals.mean(axis=1)
-        points = np.concatenate([left, right])
-        intervals = np.concatenate([np.column_stack([intervals[:, 0], mid]), np.column_stack([mid, intervals[:, 1]])])
-    return best_u, curve.evaluate([best_u])[0], best
+    """Parameter, point and distance of the point of ``curve`` nearest ``point`` (global; all
+    Bézier pieces searched at once, :mod:`.closest_curve`)."""
+    return search_curve(curve, _checked_point(point, curve.dimension))
 
 
 def _surface_newton(surface: BSplineSurface, q: FloatArray, u: FloatArray, v: FloatArray,
