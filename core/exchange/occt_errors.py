@@ -147,11 +147,28 @@ def _iges_place(text: str, at: int) -> str:
     return f"entity DE {int(entity)} ({name}): its {_iges_field(kind, index, values)}"
 
 
+def _iges_parameters(text: str) -> str:
+    """``text`` with everything but the IGES parameter data (columns 1-64 of the P lines) blanked,
+    the offsets kept."""
+    kept = []
+    for line in text.splitlines(keepends=True):
+        body = line.rstrip("\r\n")
+        end = line[len(body):]
+        if len(body) >= 73 and body[72] == "P":
+            kept.append(body[:64] + " " * (len(body) - 64) + end)
+        else:
+            kept.append(" " * len(body) + end)
+    return "".join(kept)
+
+
 def overflowing_real(text: str, fmt: str) -> str | None:
     """Where the file writes a real beyond the largest double (``1.0D400``), in words, with the
     value; None when it writes none. OCCT reads such a real as infinity and then loops for ever
-    (an IGES line) or makes NaN points of it (a STEP knot)."""
-    for match in TOKEN.finditer(text):
+    (an IGES line) or makes NaN points of it (a STEP knot). In IGES only the parameter data are
+    read (columns 1-64 of the lines marked P): the directory entries' fixed fields, such as
+    ``000010200D0000305``, are digits and a D that only look like a real."""
+    scanned = _iges_parameters(text) if fmt == "iges" else text
+    for match in TOKEN.finditer(scanned):
         token = match.group(0)
         if token.startswith("'") or not _overflows(token):
             continue
