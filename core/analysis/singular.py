@@ -106,7 +106,7 @@ def vanishing_partials(surface: "BSplineSurface", su: FloatArray, sv: FloatArray
     scale_u: FloatArray | float
     scale_v: FloatArray | float
     if uu is not None and vv is not None:
-        scale_u, scale_v = local_scales(surface, np.asarray(uu, float), np.asarray(vv, float))
+        scale_u, scale_v = term_scales(surface, np.asarray(uu, float), np.asarray(vv, float))
     else:
         scale_u, scale_v = _scales(surface)
     return (np.linalg.norm(su, axis=-1) <= VANISHING * scale_u,
@@ -119,6 +119,39 @@ def _approach_signs(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray) -
     su = np.where((uu == u1) & (du.mode != "closed"), -1.0, 1.0)
     sv = np.where((vv == v1) & (dv.mode != "closed"), -1.0, 1.0)
     return su, sv
+
+
+def term_scales(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray,
+                componentwise: bool = False) -> tuple[FloatArray, FloatArray]:
+    """Per grid point: the size of the terms that sum to ``S_u`` and ``S_v`` there (the scale of
+    their rounding), ``(sum |N'_i(u) M_j(v)| w_ij |P_ij| + |S| sum |N'_i M_j| w_ij) / w(u, v)``
+    (and the same with ``M'``); per coordinate (a, b, 3) with ``componentwise``. A partial is a
+    few ulps of it where it vanishes (the equal points of a pole cancel) and of its own size
+    elsewhere, whatever the magnitude of control points that do not support the point: a
+    coordinate of 1e16 in a unit patch no longer makes the partials beside it "vanish"."""
+    du, dv = surface.directions
+    bu, bv = du.dense_basis(uu, 1), dv.dense_basis(vv, 1)
+    net, w = surface.wrapped_control_net, surface.wrapped_weights
+    point = np.abs(surface.evaluate(uu, vv))                                    # (a, b, 3)
+    weight = np.einsum("ai,ij,bj->ab", bu[0], w, bv[0])
+    far = np.abs(net) * w[..., None]
+    scales = []
+    for first, second in ((np.abs(bu[1]), np.abs(bv[0])), (np.abs(bu[0]), np.abs(bv[1]))):
+        terms = np.einsum("ai,ijd,bj->abd", first, far, second) + \
+            point * np.einsum("ai,ij,bj->ab", first, w, second)[..., None]
+        terms = terms / weight[..., None]
+        scales.append(terms if componentwise else np.linalg.norm(terms, axis=-1))
+    if componentwise:
+        return scales[0], scales[1]
+    local_u, local_v = local_scales(surface, uu, vv)
+    return np.minimum(scales[0], local_u), np.minimum(scales[1], local_v)
+
+
+def _abs_cross(a: FloatArray, b: FloatArray) -> FloatArray:
+    """``|a_2 b_3| + |a_3 b_2|`` and so on: the size of the terms of each component of ``a x b``."""
+    a, b = np.abs(a), np.abs(b)
+    return np.stack([a[..., 1] * b[..., 2] + a[..., 2] * b[..., 1], a[..., 2] * b[..., 0] + a[..., 0] * b[..., 2],
+                     a[..., 0] * b[..., 1] + a[..., 1] * b[..., 0]], axis=-1)
 
 
 def has_degenerate_points(surface: "BSplineSurface", d: FloatArray, uu: FloatArray | None = None,
@@ -134,9 +167,17 @@ def unit_normals(surface: "BSplineSurface", uu: FloatArray, vv: FloatArray, d: F
     flat_u, flat_v = vanishing_partials(surface, su, sv, uu, vv)
     # each vector divided by its own largest component: every cross product below is compared
     # with the lengths of the same two vectors, so directions and tests do not change
-    su, sv = su / row_scale(su)[..., None], sv / row_scale(sv)[..., None]
+    ru, rv = row_scale(su)[..., None], row_scale(sv)[..., None]
+    su, sv = su / ru, sv / rv
     normal = np.cross(su, sv)
     reference = np.linalg.norm(su, axis=-1) * np.linalg.norm(sv, axis=-1)
+    # the rounding of each coordinate of S_u and S_v is relative to that coordinate's own terms,
+    # so the cross product's rounding is at most (|dS_u| x |S_v| + |S_u| x |dS_v|) with dS the
+    # terms' sizes: partials nearly parallel because one huge coordinate dominates both (a 1e16
+    # control point) still give a defined normal from their small, accurate coordinates
+    tu, tv = term_scales(surface, uu, vv, componentwise=True)
+    rounding = np.linalg.norm(_abs_cross(tu / ru, sv) + _abs_cross(su, tv / rv), axis=-1)
+    reference = np.minimum(reference, rounding)
     if np.any(flat_u | flat_v):
         suv = d[1, 1] / row_scale(d[1, 1])[..., None]
         sign_u, sign_v = _approach_signs(surface, uu, vv)
@@ -241,8 +282,8 @@ def _euler_fit(tangent: FloatArray, second: FloatArray, normal: FloatArray) -> t
 def collapsed_ends(surface: "BSplineSurface") -> list[tuple[int, float, float]]:
     """Net rows (axis 0) or columns (axis 1) that collapse to one point at a clamped end of the
     domain: ``(axis, parameter, inward sign)`` for each (the poles of a surface of revolution).
-    "One point" is judged against the end row and the row next to it, not the whole net, so a
-    control point far away does not collapse every end."""
+    "One point" is judged against the median step from the end row to the row next to it, not
+    the whole net, so a control point far away does not collapse every end."""
     net = surface.control_net
     ends = []
     for axis, direction in enumerate(surface.directions):
@@ -251,10 +292,15 @@ def collapsed_ends(surface: "BSplineSurface") -> list[tuple[int, float, float]]:
         t, p = direction.knots, direction.degree
         rows = np.moveaxis(net, axis, 0)
         for index, clamped, at, inward in ((0, t[0] == t[p], t[p], 1.0), (-1, t[-1] == t[-p - 1], t[-p - 1], -1.0)):
-            row = rows[index]
-            pair = np.concatenate([row, rows[1 if index == 0 else -2]]).reshape(-1, 3)
-            diameter = float(np.linalg.norm(pair.max(axis=0) - pair.min(axis=0)))
-            if clamped and np.all(np.linalg.norm(row - row[0], axis=-1) <= VANISHING * diameter):
+            row, beside = rows[index], rows[1 if index == 0 else -2]
+            # each end point's distance to its neighbour, the median: one far neighbour (a
+            # coordinate of 1e16) neither collapses the row nor keeps a true pole from collapsing
+            steps = np.linalg.norm(beside - row, axis=-1)
+            scale = float(np.median(steps))
+            if scale == 0:
+                pair = np.concatenate([row, beside]).reshape(-1, 3)
+                scale = float(np.linalg.norm(pair.max(axis=0) - pair.min(axis=0)))
+            if clamped and np.all(np.linalg.norm(row - row[0], axis=-1) <= VANISHING * scale):
                 ends.append((axis, float(at), inward))
     return ends
 
