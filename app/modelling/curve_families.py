@@ -9,7 +9,9 @@ from typing import Any, Callable, Sequence
 import numpy as np
 
 from core import BSplineCurve, blend, extend, match, offset
+from core.analysis.differential import curvature
 from core.geometry.points import pad3
+from core.ops.blend_fair import fold_warning
 
 from .fields import Field
 from .surface_families import size
@@ -75,7 +77,9 @@ def _two_end_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
 
 
 def _blend_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
-    return _two_end_fields(curves) + [Field("bulge", "Bulge", 1.0, "How far the bridge leaves each end (1: a third)")]
+    return _two_end_fields(curves) + [Field("bulge", "Bulge", 1.0,
+                                            "How far the bridge leaves each end: G1, 1 is a third of the gap; "
+                                            "G2 and G3, 1 is the fairest bridge (least variation of curvature)")]
 
 
 def _extend(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineCurve, str]:
@@ -88,7 +92,12 @@ def _offset(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSp
 
 
 def _blend(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineCurve, str]:
-    return blend(curves[0], values["end_a"], curves[1], values["end_b"], values["continuity"], values["bulge"]), ""
+    a, b = curves[0], curves[1]
+    bridge = blend(a, values["end_a"], b, values["end_b"], values["continuity"], values["bulge"])
+    ends = tuple(float(curvature(c, [c.domain[0 if end == "start" else 1]])[0])
+                 for c, end in ((a, values["end_a"]), (b, values["end_b"])))
+    folds = fold_warning(bridge.control_points, (ends[0], ends[1]))
+    return bridge, f"Warning: {folds}; try a smaller bulge" if folds else ""
 
 
 def _match(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineCurve, str]:

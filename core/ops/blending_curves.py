@@ -1,12 +1,14 @@
 """Curve to curve continuity: blend (a bridge curve between two ends, Rhino's BlendCrv), match
 (an end moved onto another curve, MatchCrv) and the G0 / G1 / G2 deviation between two ends.
 
-G^k at a joint is C^k after a reparameterisation; here the linear one ``s = alpha t`` (the
-factor kept positive), so the bridge's derivatives at its ends are ``alpha^j D_j`` of the end's
-derivatives ``D_j`` (j <= k). A bridge of degree ``2k + 1`` (a Bézier curve) has exactly the
-``k + 1`` control points at each end those ``k`` derivatives fix (The NURBS Book eq. 1.10's
-derivatives of a Bézier curve at its ends), so the conditions are met exactly: tangent
-direction, curvature (and its vector) and, for G3, the third derivative.
+G^k at a joint is C^k after a reparameterisation ``t = phi(s)``. A bridge of degree ``2k + 1``
+(a Bézier curve) has exactly the ``k + 1`` control points at each end that the bridge's first
+``k`` derivatives fix (The NURBS Book eq. 1.10's derivatives of a Bézier curve at its ends), so
+the conditions are met exactly: tangent direction, curvature (and its vector) and, for G3, the
+third derivative. G1 takes the linear reparameterisation (legs a third of the gap times the
+bulge); G2 and G3 choose the free values of ``phi`` (its second and third derivatives and the
+legs) so that the bridge is fair, as Rhino's BlendCrv does (:mod:`.blend_fair`): the plain
+choice folded G3 bridges into a Z with two cusps.
 """
 from __future__ import annotations
 
@@ -20,6 +22,7 @@ from core.errors import SplineError
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
 
+from .blend_fair import fair_points
 from .errors import SelfBlendError, ZeroLengthCurveError
 from .insertion import refine_knots
 from .joining import _clamped, check_end
@@ -62,8 +65,9 @@ def _bezier_end_points(derivs: FloatArray, n: int, at_start: bool) -> list[Float
 def blend(curve_a: BSplineCurve, end_a: str, curve_b: BSplineCurve, end_b: str, continuity: object = "G2",
           bulge: float = 1.0) -> BSplineCurve:
     """A Bézier bridge from ``end_a`` of ``curve_a`` to ``end_b`` of ``curve_b`` with G0..G3 at
-    both ends (see the module docstring); its first leg is ``bulge`` times a third of the
-    distance between the ends. The bridge runs from curve_a's end (continuing curve_a) to
+    both ends (see the module docstring). G1: each leg is ``bulge`` times a third of the
+    distance between the ends; G2, G3: the fair bridge (:func:`.blend_fair.fair_points`), its
+    legs scaled by ``bulge``. The bridge runs from curve_a's end (continuing curve_a) to
     curve_b's end (then into curve_b)."""
     k = _level(continuity)
     end_a, end_b = check_end(end_a, "end_a"), check_end(end_b, "end_b")
@@ -86,6 +90,8 @@ def blend(curve_a: BSplineCurve, end_a: str, curve_b: BSplineCurve, end_b: str, 
     for name, d in (("curve_a", da), ("curve_b", db)):
         if not np.linalg.norm(d[1]) > 0:
             raise ZeroLengthCurveError(f"{name}: the tangent vanishes at the chosen end")
+    if k >= 2:
+        return BSplineCurve(fair_points(da, db, k, float(bulge)), n)
     leg = bulge * gap / 3.0
     alpha_a = n * leg / float(np.linalg.norm(da[1]))
     alpha_b = n * leg / float(np.linalg.norm(db[1]))
