@@ -15,6 +15,9 @@ from PyQt6.QtWidgets import QLabel, QMainWindow, QMessageBox, QSizePolicy, QWidg
 
 NOTE_MS = 8000
 REFUSAL_MS = 12000
+#: a refusal's tint (red) and a confirmation's (green): told apart at a glance, as a dialog's
+#: error and information icons are
+REFUSAL_COLOUR, CONFIRMATION_COLOUR = "#f8d7da", "#d9f2dd"
 #: words that make a notice a refusal (tinted red, shown longer)
 REFUSAL_WORDS = ("cannot", "refused", "failed", "not ", "needs", "must", "error", "invalid", "select ")
 
@@ -53,6 +56,7 @@ class NoticeLabel(ElidedLabel):
         super().__init__(parent)
         self.setObjectName("notice")
         self.setContentsMargins(6, 0, 6, 0)
+        self.kind = ""                              # "refusal" or "confirmation": which tint it has
         self.timer = QTimer(self)
         self.timer.setSingleShot(True)
         self.timer.timeout.connect(self.clear_notice)
@@ -60,7 +64,8 @@ class NoticeLabel(ElidedLabel):
 
     def show_notice(self, text: str) -> None:
         refusal = any(word in text.lower() for word in REFUSAL_WORDS)
-        colour = "#f8d7da" if refusal else "#fff3bf"
+        self.kind = "refusal" if refusal else "confirmation"
+        colour = REFUSAL_COLOUR if refusal else CONFIRMATION_COLOUR
         self.setStyleSheet(f"QLabel#notice {{ background: {colour}; color: #1a1a1a; border-radius: 3px; }}")
         self.set_full_text(text)
         self.show()
