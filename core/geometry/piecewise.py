@@ -47,10 +47,19 @@ class SpanBasis:
         high = knots[self.spans + 1]
         self.width = high - self.low
         self.mid = 0.5 * (self.low + high)
-        ders = local_basis_derivatives(knots, p, self.spans, self.mid, p)   # (p+1, S, p+1)
-        scale = self.width[None, :] ** np.arange(p + 1)[:, None]            # (p+1, S)
-        scale /= np.array([factorial(k) for k in range(p + 1)], dtype=float)[:, None]
-        self.matrix = np.ascontiguousarray((ders * scale[:, :, None]).transpose(1, 2, 0))
+        with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+            ders = local_basis_derivatives(knots, p, self.spans, self.mid, p)   # (p+1, S, p+1)
+            scale = self.width[None, :] ** np.arange(p + 1)[:, None]            # (p+1, S)
+            scale /= np.array([factorial(k) for k in range(p + 1)], dtype=float)[:, None]
+            matrix = np.ascontiguousarray((ders * scale[:, :, None]).transpose(1, 2, 0))
+        # a span so short (1e-300) that N^(l) ~ h^-l overflows: the same coefficients from the
+        # span's own knots in the local parameter, ((t - mid) / h), where no power of h appears
+        for s in np.flatnonzero(~np.all(np.isfinite(matrix), axis=(1, 2))):
+            i = int(self.spans[s])
+            local = (knots[i - p:i + p + 2] - self.mid[s]) / self.width[s]
+            d = local_basis_derivatives(local, p, np.array([p]), np.zeros(1), p)[:, 0, :]    # (l, k)
+            matrix[s] = (d / np.array([factorial(k) for k in range(p + 1)], dtype=float)[:, None]).T
+        self.matrix = matrix
 
     def coefficients(self, points: FloatArray) -> FloatArray:
         """Per-span polynomial coefficients (S, p+1, D) of the curve with these control points."""
@@ -122,7 +131,7 @@ def _horner_blocks(coeffs: FloatArray, basis: SpanBasis, params: FloatArray,
         if a == b:
             continue
         x = params[a:b] - basis.mid[s]
-        x *= 1.0 / basis.width[s]
+        x /= basis.width[s]
         block = out[:, a:b]
         c = coeffs[s]
         block[:] = c[q][:, None]
