@@ -276,13 +276,17 @@ class BSplineCurve:
         """NURBS derivatives: the power-basis fast path, redone from the basis functions on the
         spans whose weights spread too far for it (:mod:`core.geometry.rational`); clamped ends are the
         end control points exactly."""
-        if order == 0:
-            out = horner(self._power_coefficients(), self.span_basis, u, project=True,
-                         sorted_params=ordered)[None]
-        else:
-            out = rational_derivatives(self._homogeneous_derivatives(u, order, ordered))
         if self._unstable is None:
             self._unstable = unstable_spans(self.span_basis.spans, self.degree, self.wrapped_weights)
+        # on unstable spans the fast path's weight may round to 0 (weights 1e-12 beside 1e12):
+        # its 0/0 and x/0 are overwritten below, so they are not the caller's warnings
+        quiet = "ignore" if np.any(self._unstable) else "warn"
+        with np.errstate(divide=quiet, invalid=quiet, over=quiet):
+            if order == 0:
+                out = horner(self._power_coefficients(), self.span_basis, u, project=True,
+                             sorted_params=ordered)[None]
+            else:
+                out = rational_derivatives(self._homogeneous_derivatives(u, order, ordered))
         if np.any(self._unstable):
             self._redo_unstable(u, out, self._unstable)
         self._snap_clamped_ends(u, ordered, out[0])
