@@ -36,6 +36,7 @@ class FitJob(QThread):
         self.fit: Fit | None = None
         self.error: str | None = None
         self.point_count = 0
+        self.points: np.ndarray | None = None
         self.cancelled = False
 
     def cancel(self) -> None:
@@ -47,6 +48,7 @@ class FitJob(QThread):
             if points is None:
                 return
             self.point_count = points.shape[0]
+            self.points = points
             fit = fit_points(points, self.settings)
             self.progressed.emit(100)
             self.fit = fit
@@ -74,12 +76,14 @@ class FileFit(QObject):
 
     def __init__(self, doc: Document, undo: QUndoStack, notify: Callable[[str], None],
                  settings: Callable[[], FitSettings], parent_widget: QWidget,
-                 describe: Callable[[], str] | None = None, show_settings: Callable[[], None] | None = None,
-                 fit_view: Callable[[], None] | None = None) -> None:
+                 describe: Callable[[int], str] | None = None, show_settings: Callable[[], None] | None = None,
+                 fit_view: Callable[[], None] | None = None,
+                 show_data: Callable[[np.ndarray | None], None] | None = None) -> None:
         super().__init__(parent_widget)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.doc, self.undo, self.notify, self.settings = doc, undo, notify, settings
         self.parent_widget = parent_widget
         self.describe, self.show_settings, self.fit_view = describe, show_settings, fit_view
+        self.show_data = show_data          # marks the fitted data points in the view (None: hides them)
         self.action = QAction("Fit points from &file…", parent_widget)
         self.action.setStatusTip("A curve through (or, approximating, near) the x y [z] rows of a text file")
         self.action.triggered.connect(self.ask)
@@ -94,8 +98,12 @@ class FileFit(QObject):
         if not name:
             return
         if self.describe is not None:
+            count = self.count_points(Path(name))
+            if count is None:
+                return
             box = QMessageBox(QMessageBox.Icon.Question, "Fit points from file",
-                              f"Fit {Path(name).name} with {self.describe()}?", parent=self.parent_widget)
+                              f"Fit the {count} points of {Path(name).name} with {self.describe(count)}?",
+                              parent=self.parent_widget)
             fit = box.addButton("Fit", QMessageBox.ButtonRole.AcceptRole)
             change = box.addButton("Change Settings…", QMessageBox.ButtonRole.ActionRole)
             box.addButton(QMessageBox.StandardButton.Cancel)
@@ -107,6 +115,18 @@ class FileFit(QObject):
             if box.clickedButton() is not fit:
                 return
         self.start(Path(name))
+
+    def count_points(self, path: Path) -> int | None:
+        """How many points the file holds (read here, so the question can state what their
+        count allows); None, with the reason said, when it cannot be read."""
+        try:
+            text = path.read_text(encoding="utf-8-sig")
+            return int(check_point_count(parse_point_lines(text.splitlines(), 1, None)).shape[0])
+        except (OSError, UnicodeDecodeError) as exc:
+            self.notify(f"{path.name}: cannot be read ({exc})")
+        except SplineError as exc:
+            self.notify(f"{path.name}: {exc}")
+        return None
 
     def start(self, path: Path) -> FitJob | None:
         """Begin fitting ``path``; None (with a notice) if it cannot be read or a fit runs."""
@@ -158,6 +178,8 @@ class FileFit(QObject):
             self.notify(f"{self._path.name}: {job.error}")
         else:
             self._add(job.fit, job.point_count)
+            if self.show_data is not None and job.points is not None:
+                self.show_data(job.points)
 
     def _add(self, fit: Fit, count: int) -> None:
         name = self.doc.unique_name(self._path.stem or "fitted curve")

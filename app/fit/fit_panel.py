@@ -20,6 +20,10 @@ from .fit_settings import MAX_DEGREE, FitSettings, usable_control_count, usable_
 PARAMETERIZATION_NAMES = {"uniform": "Uniform", "chord_length": "Chord length", "centripetal": "Centripetal"}
 
 
+#: the parameterisations in words (the dialogs never show raw identifiers)
+PARAMETER_WORDS = {"uniform": "uniform", "chord_length": "chord-length", "centripetal": "centripetal"}
+
+
 class FitPanel(QWidget):
     settings_changed = pyqtSignal(object, arguments=["settings"])   # a FitSettings
     create_requested = pyqtSignal(arguments=[])
@@ -116,9 +120,29 @@ class FitPanel(QWidget):
     def settings(self) -> FitSettings:
         return self.requested
 
-    def describe(self) -> str:
-        """The settings in words, for a fit that does not show the dock (Fit Points from File)."""
+    def describe(self, count: int | None = None) -> str:
+        """The settings in words, for a fit that does not show the dock (Fit Points from File);
+        with the file's point ``count``, what will be made of them, and what of the request
+        those points cannot carry (a degree above count - 1, more control points than points)."""
         s = self.requested
+        words = PARAMETER_WORDS.get(s.parameterization, s.parameterization.replace("_", "-"))
         shape = "closed" if s.closed else "open"
-        how = f"approximating with {s.n_control} control points" if s.n_control else "through every point"
-        return f"degree {s.degree}, {s.parameterization} parameters, {shape}, {how}"
+        if count is None:
+            how = f"approximating with {s.n_control} control points" if s.n_control else "through every point"
+            return f"degree {s.degree}, {words} parameters, {shape}, {how}"
+        degree = usable_degree(s, count)
+        control = usable_control_count(s, count)
+        notes = []
+        if degree != s.degree:
+            notes.append(f"degree {s.degree} asked: {count} points carry at most degree {count - 1}")
+        if control is not None and control < count:
+            how = f"approximating with {control} control points"
+            if control != s.n_control:
+                notes.append(f"{s.n_control} control points asked: degree {degree} needs at least {degree + 1}")
+        else:
+            how = "through every point"
+            if s.n_control is not None:
+                notes.append(f"{s.n_control} control points asked: {count} points allow at most {count}, "
+                             "which interpolates")
+        told = f" ({'; '.join(notes)})" if notes else ""
+        return f"degree {degree}, {words} parameters, {shape}, {how}{told}"
