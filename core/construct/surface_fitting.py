@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Literal, overload
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from core.errors import PointCountError, SplineError
+from core.errors import PointCountError, SplineError, WeightError
 from core.geometry.basis import basis_functions
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
@@ -168,9 +168,29 @@ def loft(curves: Sequence[BSplineCurve], degree: int = 3, parameterization: obje
         surface = BSplineSurface(net, (first.degree, q), knots=(u_knots, v_knots), mode=mode)
     else:
         w = net[..., 3]
+        _check_lofted_weights(w, weights, q, any(len(c.control_points) != weights.shape[0] for c in curves))
         surface = BSplineSurface(net[..., :3] / w[..., None], (first.degree, q), knots=(u_knots, v_knots),
                                  weights=w, mode=mode)
     return (surface, v) if with_parameters else surface
+
+
+def _check_lofted_weights(lofted: FloatArray, weights: FloatArray, q: int, refined: bool) -> None:
+    """Refuse a rational loft whose weights, interpolated across the sections, are not all
+    positive (interpolating homogeneous points can overshoot: sections with middle weights 3,
+    0.3, 3 give -2.4), naming the sections and the control-point row, before any surface is
+    built; degree 1 across interpolates linearly and always keeps positive weights."""
+    bad = np.argwhere(~(np.isfinite(lofted) & (lofted > 0)))
+    if bad.size == 0:
+        return
+    row = int(bad[0][0])
+    across = ", ".join(f"{x:.6g}" for x in weights[row])
+    which = " (of the sections made compatible)" if refined else ""
+    raise WeightError(
+        f"curves: the sections' weights at control point {row}{which} "
+        f"({across} in sections 0..{weights.shape[1] - 1}) "
+        f"vary too much to loft rationally at degree {q} across them: interpolating them gives the weight "
+        f"{float(lofted[tuple(bad[0])]):.6g}, and weights must be > 0. Bring those sections' weights closer "
+        "together, or loft with degree=1 across the sections (which keeps every weight positive)")
 
 
 def _end_rows(condition: object, which: str, section: BSplineCurve, pts: FloatArray, weights: FloatArray,
