@@ -8,7 +8,8 @@
   Wang, Jüttler, Zheng and Liu 2008), the Frenet frame, or the projection-normal frame
   (Siltanen and Woodward, as in P&T: ``N_k = B_{k-1} x T_k``). The sections are doubled until the
   measured deviation from the exactly placed profile -- at the midpoints between sections,
-  where the skin is furthest from its data -- is within ``tolerance``; it is returned.
+  where the skin is furthest from its data -- is within ``tolerance``; it is returned. It is a
+  sampled maximum (an estimate, not a bound on the deviation between the samples).
 
 The profile is taken where it lies, as placed at the rail's start ``R(t_0)``.
 """
@@ -124,8 +125,10 @@ def _section_parameters(rail: BSplineCurve, pieces: int) -> FloatArray:
 
 def sweep(profile: BSplineCurve, rail: BSplineCurve, frame: str = "rotation_minimizing",
           tolerance: float = 1e-4) -> tuple[BSplineSurface, float]:
-    """The profile swept along the rail and the measured maximum deviation from the exact sweep
-    (0 for ``frame="translation"``, which is exact); see the module docstring. u runs along the
+    """The profile swept along the rail and its *sampled* deviation from the exact sweep: the
+    largest distance found at the midpoints between sections, 8 points per profile span (0 for
+    ``frame="translation"``, which is exact); see the module docstring. It is an estimate, not a
+    bound: elsewhere the true deviation was found up to 10 % above it. u runs along the
     profile, v along the rail. Raises :class:`RailCuspError` for a rail with a cusp,
     :class:`FrameError` where the Frenet frame is undefined, :class:`ToleranceError` when even
     ``MAX_SECTIONS`` sections miss the tolerance."""
