@@ -30,6 +30,8 @@ from .surface_fitting import loft
 FloatArray = NDArray[np.float64]
 FRAMES = ("rotation_minimizing", "frenet", "projection", "translation")
 MAX_SECTIONS = 2049
+#: profile control points at most (the skin holds MAX_SECTIONS copies of them at worst)
+MAX_PROFILE_POINTS = 10000
 
 
 def _unit(v: FloatArray) -> FloatArray:
@@ -140,6 +142,14 @@ def sweep(profile: BSplineCurve, rail: BSplineCurve, frame: str = "rotation_mini
     r = as_3d(check_curve(rail, "rail"))
     if frame == "translation":
         return translational_sweep(p, r), 0.0
+    knots = r.knots
+    spans = int(np.count_nonzero(np.diff(knots[r.degree:knots.size - r.degree]) > 0))
+    if spans + 1 > MAX_SECTIONS:
+        raise SplineError(f"rail: a sweep places a section at every breakpoint of the rail, at most {MAX_SECTIONS}, "
+                          f"so a rail of at most {MAX_SECTIONS - 1} spans; this one has {spans}")
+    if p.control_points.shape[0] > MAX_PROFILE_POINTS:
+        raise SplineError(f"profile: a sweep places the profile at up to {MAX_SECTIONS} sections, so a profile of at "
+                          f"most {MAX_PROFILE_POINTS} control points; this one has {p.control_points.shape[0]}")
     check_rail(r)
     low, high = r.domain
     u = span_samples(p.direction, 8)

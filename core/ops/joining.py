@@ -166,6 +166,10 @@ def _smooth_piece(curve: BSplineCurve, length: float) -> BSplineCurve:
     return piece(0.5 * (lo + hi))
 
 
+#: control points at most for :func:`extend` (about 2 s at 10^5 on a loaded 2-core machine, linear)
+MAX_EXTEND_POINTS = 200_000
+
+
 def extend(curve: BSplineCurve, length: float, end: str = "end", kind: str = "smooth") -> BSplineCurve:
     """``curve`` lengthened by ``length`` (arc length of the added part) at ``end``; ``kind`` is
     "line" (along the end tangent), "arc" (tangent circular arc of the end's curvature, a line
@@ -179,6 +183,9 @@ def extend(curve: BSplineCurve, length: float, end: str = "end", kind: str = "sm
     if not (isinstance(length, (int, float)) and np.isfinite(length) and length > 0):
         raise SplineError(f"length: must be a finite number > 0, got {length!r}")
     c = check_curve(curve, "curve")
+    if c.control_points.shape[0] > MAX_EXTEND_POINTS:
+        raise SplineError(f"curve: extend joins and re-checks the whole curve, so it takes curves of at most "
+                          f"{MAX_EXTEND_POINTS} control points; this one has {c.control_points.shape[0]}")
     c = _clamped(c if end == "end" else reverse(c))
     d = c.derivatives([1.0], 2)[:, 0]
     tangent = d[1] / np.linalg.norm(d[1])

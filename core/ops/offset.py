@@ -38,7 +38,9 @@ def _plane_normal(curve: BSplineCurve, normal: ArrayLike | None) -> FloatArray:
     if curve.dimension == 2:
         return np.array([0.0, 0.0, 1.0])
     pts = curve.control_points - curve.control_points.mean(axis=0)
-    _, s, vt = np.linalg.svd(pts)
+    # the 3 x 3 triangle of a QR has the points' singular values and directions: linear memory
+    # (the full SVD of 10^6 points built a 10^6 x 10^6 U, 7.3 TiB)
+    _, s, vt = np.linalg.svd(np.linalg.qr(pts, mode="r"))
     if s[-1] > 1e-9 * max(s[0], 1e-300):
         raise SplineError("curve: the curve is not planar; give the plane's normal, or offset a planar curve")
     return vt[-1]
@@ -72,6 +74,11 @@ def offset(curve: BSplineCurve, distance: float, normal: ArrayLike | None = None
     if not (isinstance(tolerance, (int, float)) and np.isfinite(tolerance) and tolerance > 0):
         raise SplineError(f"tolerance: must be a finite number > 0, got {tolerance!r}")
     c = clamped_form(check_curve(curve, "curve"))
+    knots = c.knots
+    spans = int(np.count_nonzero(np.diff(knots[c.degree:knots.size - c.degree]) > 0))
+    if 4 * spans + 1 > MAX_NODES:
+        raise SplineError(f"curve: offset fits at least 4 nodes per span, at most {MAX_NODES} in all, so a curve "
+                          f"of at most {(MAX_NODES - 1) // 4} spans; this one has {spans}")
     n = _plane_normal(c, normal)
     dense = span_samples(c.direction, 64 * (c.degree + 1))
     _, kappa = _exact(c, dense, n, float(distance))
