@@ -14,6 +14,7 @@ Conventions
 from __future__ import annotations
 
 from math import comb
+from typing import Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -280,7 +281,7 @@ class BSplineCurve:
             self._unstable = unstable_spans(self.span_basis.spans, self.degree, self.wrapped_weights)
         # on unstable spans the fast path's weight may round to 0 (weights 1e-12 beside 1e12):
         # its 0/0 and x/0 are overwritten below, so they are not the caller's warnings
-        quiet = "ignore" if np.any(self._unstable) else "warn"
+        quiet: Literal["ignore"] | None = "ignore" if np.any(self._unstable) else None   # None: unchanged
         with np.errstate(divide=quiet, invalid=quiet, over=quiet):
             if order == 0:
                 out = horner(self._power_coefficients(), self.span_basis, u, project=True,
