@@ -103,6 +103,9 @@ from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QApplication
 from threadpoolctl import threadpool_info
 from app.main import run_editor
+import pytest
+
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
 qt = QApplication(sys.argv[:1])
 before = [i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"]
 def report():

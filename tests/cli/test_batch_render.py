@@ -17,6 +17,8 @@ from app.scene.batch_render import BatchRenderer
 from app.scene.render import render_design
 from core.design.io import load_design
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "resources" / "examples"
 #: a curve, a NURBS curve, surfaces in several colour modes: what one design leaves behind shows in the next

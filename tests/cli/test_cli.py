@@ -116,6 +116,7 @@ def _colour_fraction(png: Path, hex_colour: str, tol: int = 40) -> float:
     return float(np.mean(np.abs(img - rgb).max(axis=2) <= tol))
 
 
+@pytest.mark.slow
 def test_render_without_display_shows_the_curve_colour(tmp_path: Path) -> None:
     out = tmp_path / "seven.png"
     result = run_cli("render", str(ROOT / "resources/examples/seven-point-cubic.json"), "-o", str(out),
@@ -153,6 +154,7 @@ def test_render_transparent_background(tmp_path: Path) -> None:
     assert alpha.min() == 0 and alpha.max() == 255
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("example", EXAMPLES, ids=[p.stem for p in EXAMPLES])
 def test_every_example_renders_with_its_colours(example: Path) -> None:
     ARTIFACTS.mkdir(parents=True, exist_ok=True)

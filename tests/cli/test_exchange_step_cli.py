@@ -17,6 +17,8 @@ from core.design.model import CurveObject, Design, SurfaceObject
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 ROOT = Path(__file__).resolve().parents[2]
 BLOCK_OCP = '''import sys
 

@@ -24,6 +24,8 @@ from core.geometry.sampling import (
 )
 from core.geometry.surface import BSplineSurface
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 ROOT = Path(__file__).resolve().parents[2]
 GIB_KB = 1024 * 1024                      # ru_maxrss is in kilobytes on Linux
 MEASURE = ("import resource, subprocess, sys; r = subprocess.run(sys.argv[1:], capture_output=True, text=True); "

@@ -54,6 +54,7 @@ def designs(draw: st.DrawFn) -> Design:
 
 @settings(max_examples=40)
 @given(designs())
+@pytest.mark.slow
 def test_rhino_round_trip_of_generated_designs(design: Design) -> None:
     with tempfile.TemporaryDirectory() as folder:
         export_design(design, Path(folder) / "d.3dm")

@@ -19,6 +19,8 @@ from core.exchange.occt_reader import import_occt
 from core.exchange.occt_worker import run_in_worker
 from core.geometry.curve import BSplineCurve
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 pytest.importorskip("OCP")
 DATA = Path(__file__).resolve().parents[1] / "data" / "occt"
 METHODS = [m for m in ("fork", "forkserver", "spawn") if m in __import__("multiprocessing").get_all_start_methods()]

@@ -13,6 +13,8 @@ from core.exchange import export_design, import_design
 from core.exchange.occt_tubes import RELATIVE_TOLERANCE, tube_profile
 from core.geometry.curve import BSplineCurve
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 pytest.importorskip("OCP")
 
 

@@ -17,6 +17,8 @@ import pytest
 from core.design.io import DesignFileError, dumps, load_design, loads
 from core.design.model import CurveObject, Design
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 EXAMPLES = sorted((Path(__file__).resolve().parents[2] / "resources" / "examples").glob("*.json"))
 TEXTS = [p.read_bytes() for p in EXAMPLES]
 CASES = int(os.environ.get("KNOTWORK_FUZZ_CASES", "400"))

@@ -25,6 +25,8 @@ from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
 from tests.core.test_fuzz_loader import assert_drawable
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 pytest.importorskip("OCP")
 CASES = int(os.environ.get("KNOTWORK_STEP_FUZZ_CASES", "10"))
 #: 25 times the longest honest read of these small files here (0.2 s); a hang ends here (OCCT loops

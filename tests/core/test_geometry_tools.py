@@ -227,6 +227,7 @@ def test_signed_curvature_of_a_counter_clockwise_circle_is_positive() -> None:
 
 
 @given(curves(modes=("open", "clamped")), st.floats(0.1, 0.9))
+@pytest.mark.slow
 def test_removing_an_inserted_knot_gives_the_curve_back(curve: BSplineCurve, where: float) -> None:
     from core.edit.curve_edits import remove_knot
 

@@ -217,6 +217,7 @@ def test_a_short_domain_is_rescaled_exactly(tmp_path: Path) -> None:
     assert any("2^" in n for n in result.notes), result.notes
 
 
+@pytest.mark.slow
 def test_more_objects_than_a_design_holds_keep_the_first_and_list_the_rest(tmp_path: Path) -> None:
     cases = [(f"c{i}", POINTS + i, KNOTS, None) for i in range(MAX_OBJECTS + 5)]
     result = import_design(_rhino_file(tmp_path / "many.3dm", cases))

@@ -71,6 +71,7 @@ def designs(draw: st.DrawFn) -> Design:
 
 
 @given(designs())
+@pytest.mark.slow
 def test_design_json_design_is_identity_and_bytes_are_stable(design: Design) -> None:
     text = dumps(design)
     again = loads(text)
@@ -201,6 +202,7 @@ def assert_same_but_float_noise(committed: str, generated: str, name: str) -> No
                                err_msg=f"{name} is stale: run python -m core.design.examples")
 
 
+@pytest.mark.slow
 def test_committed_examples_match_their_generator_and_the_schema() -> None:
     for name, build in EXAMPLES.items():
         text = (EXAMPLES_DIR / name).read_text()

@@ -23,6 +23,8 @@ from core.construct.surface_fitting import interpolate_along
 from core.geometry.basis import basis_functions
 from core.ops.insertion import refine_knots
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 S = np.linspace(0, 1, 41)
 
 

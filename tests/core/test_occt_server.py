@@ -19,6 +19,8 @@ from core.exchange.common import CancelToken, ImportCancelled, cancellable
 from core.exchange.occt_reader import import_occt, read_in_worker
 from core.exchange.occt_server import ForkServer
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 pytest.importorskip("OCP")
 DATA = Path(__file__).resolve().parents[1] / "data" / "occt"
 REPRO = Path(__file__).resolve().parents[1] / "data" / "hostile"          # ../shared/repro, kept here

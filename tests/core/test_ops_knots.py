@@ -118,6 +118,7 @@ def test_surface_insertion_per_direction_keeps_the_surface(mode: tuple[str, str]
 
 
 @given(curves(), wheres.filter(lambda w: 0 < w < 1), st.integers(1, 3))
+@pytest.mark.slow
 def test_removing_inserted_knots_gives_the_original_back(curve: BSplineCurve, where: float, times: int) -> None:
     value = interior_value(curve, where)
     times = min(times, room_for(curve, value))

@@ -6,6 +6,7 @@ so it is correct to the last bit and shares no code with the engine.
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -50,6 +51,7 @@ def spread_weight_curves(draw: st.DrawFn) -> BSplineCurve:
 
 @settings(max_examples=60, deadline=None)
 @given(spread_weight_curves(), st.integers(0, 2**32 - 1))
+@pytest.mark.slow
 def test_values_and_derivatives_match_exact_homogeneous_de_boor(curve: BSplineCurve, seed: int) -> None:
     rng = np.random.default_rng(seed)
     low, high = curve.domain

@@ -34,6 +34,7 @@ def _saving_child(path: Path) -> int:
     return pid
 
 
+@pytest.mark.slow
 @pytest.mark.skipif(not hasattr(os, "fork"), reason="needs fork")
 def test_kill_during_saves_leaves_target_and_backup_whole(tmp_path: Path) -> None:
     path = tmp_path / "design.json"

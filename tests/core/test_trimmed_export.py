@@ -17,6 +17,8 @@ from core.exchange import export_design, import_design
 from .test_trimmed_files import area_of, write
 from .trimmed_parts import PARTS, faces, holes, occt_area
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 
 def read_back(path: Path) -> Any:
     from OCP.STEPControl import STEPControl_Reader

@@ -21,6 +21,8 @@ from core.trim.tessellate import TrimMeshEvaluator, tessellate
 
 from .trimmed_parts import PARTS, holes, occt_area
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 OCCT_EPS = 1e-10
 
 

@@ -50,6 +50,7 @@ def test_the_area_of_a_plane_with_round_holes_is_exact_to_rounding() -> None:
     assert trimmed_area(t) == pytest.approx(exact, rel=200 * EPS)
 
 
+@pytest.mark.slow
 def test_the_area_on_a_curved_surface_agrees_with_scipys_double_integral() -> None:
     s = bump()
     t = oriented_trim(s, domain_loop(s), [hole(0.2, (0.5, 0.5))])

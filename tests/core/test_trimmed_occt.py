@@ -22,6 +22,8 @@ from core.trim.model import TrimmedSurface, domain_loop
 
 from .trimmed_parts import PARTS, faces, holes, occt_area, occt_states
 
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 #: OCCT's integration accuracy asked for; its own error estimate is added to the allowance
 OCCT_EPS = 1e-10
 #: our Green's-theorem quadrature's relative tolerance (core.trim.area)

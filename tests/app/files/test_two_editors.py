@@ -101,7 +101,8 @@ def test_a_save_over_a_file_another_process_saved_asks_first(qtbot, tmp_path: Pa
     assert names(other) == ["first", "mine"] and names(shared_file) == ["first", "theirs 0", "theirs 1"]
 
 
-def test_reload_takes_the_other_editors_design_and_overwrite_replaces_it(qtbot, tmp_path: Path, shared_file: Path) -> None:  # type: ignore[no-untyped-def]
+def test_reload_takes_the_other_editors_design_and_overwrite_replaces_it(qtbot, tmp_path: Path,  # type: ignore[no-untyped-def]
+                                                                      shared_file: Path) -> None:
     files, doc, undo, window = editor(tmp_path, "one")
     assert files.open_path(shared_file)
     add_curve(doc, undo, "mine")
