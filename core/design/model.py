@@ -13,9 +13,9 @@ from typing import Any, Sequence, Union
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from core.errors import RadiusError, SplineError, WeightError
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
-from core.errors import RadiusError, SplineError, WeightError
 from core.geometry.points import pad3
 from core.geometry.surface import BSplineSurface
 from core.trim.model import TrimLoop, TrimmedSurface

@@ -27,8 +27,14 @@ from typing import Any, Iterable
 import numpy as np
 
 from core.design.io import FORMAT, VERSION, design_from_dict, object_to_dict
-from core.design.limits import (MAX_CURVE_SAMPLES, MAX_KNOT, MAX_OBJECTS, MAX_SURFACE_SAMPLES, MIN_DOMAIN,
-                                spans_in_domain)
+from core.design.limits import (
+    MAX_CURVE_SAMPLES,
+    MAX_KNOT,
+    MAX_OBJECTS,
+    MAX_SURFACE_SAMPLES,
+    MIN_DOMAIN,
+    spans_in_domain,
+)
 from core.design.model import CurveObject, DesignObject
 from core.errors import DesignFileError
 

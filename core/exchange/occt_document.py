@@ -15,10 +15,17 @@ import numpy as np
 from core.design.limits import MAX_OBJECTS
 from core.design.model import CurveObject, DesignObject, SurfaceObject, TrimmedSurfaceObject
 from core.errors import SplineError
+
 from .common import ExchangeError, rgb_of, select_objects, write_atomically
 from .occt_errors import is_occt_error, plain_reason
-from .occt_geometry import (bspline_curve, bspline_surface, curve_data_of, surface_data_of, to_geom_curve,
-                            to_geom_surface)
+from .occt_geometry import (
+    bspline_curve,
+    bspline_surface,
+    curve_data_of,
+    surface_data_of,
+    to_geom_curve,
+    to_geom_surface,
+)
 from .occt_knots import CurveData, SurfaceData, curve_data, surface_data
 
 

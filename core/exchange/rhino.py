@@ -19,14 +19,31 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from core.geometry.curve import BSplineCurve
 from core.design.model import PALETTE, CurveObject, Design, DesignObject
 from core.errors import SplineError
+from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
+
 from .admission import admit, admitted_description
-from .common import (METADATA_KEY, ExchangeError, ExportReport, ImportResult, checked_metadata, curve_from_wrapped,
-                     curve_object, hex_color, knots_or_generated, metadata_of, mode_and_count, require, rgb_of,
-                     select_objects, surface_object, wraps, write_atomically)
+from .common import (
+    METADATA_KEY,
+    ExchangeError,
+    ExportReport,
+    ImportResult,
+    checked_metadata,
+    curve_from_wrapped,
+    curve_object,
+    hex_color,
+    knots_or_generated,
+    metadata_of,
+    mode_and_count,
+    require,
+    rgb_of,
+    select_objects,
+    surface_object,
+    wraps,
+    write_atomically,
+)
 from .reading import ReaderGuard, describe, probe
 
 ARCHIVE_VERSION = 7     # readable by Rhino 7 and 8
@@ -223,7 +240,7 @@ def _candidates(r3: Any, model: Any, skipped: list[tuple[str, str]], notes: list
         except SplineError as exc:
             skipped.append((label, str(exc)))
             continue
-        except Exception as exc:  # noqa: BLE001 - rhino3dm trusts the file; any failure skips the object
+        except Exception as exc:
             skipped.append((label, f"unreadable ({describe(exc)})"))
             continue
         notes += [f"{label}: {n}" for n in found]
