@@ -4,8 +4,9 @@ A view builds its meshes once and updates them in place: ``update(obj, moved)`` 
 (only the samples the ``moved`` points support, when known), ``update_display(obj)`` for a new
 display setting (restyled, nothing evaluated unless the sampling density changed),
 ``set_selected(keys)`` for the highlighted points, ``set_highlighted(on)`` for a selected object
-(a halo in the selection colour on the drawn mesh itself, so it follows every in-place update
-for nothing). The scene picks the view class for an object
+(a curve: a halo in the selection colour on its drawn mesh itself, so it follows every in-place
+update for nothing, left out of the cheap frames of a dense curve; a surface: the selection
+colour as its ambient colour, no extra actor). The scene picks the view class for an object
 from :data:`app.scene.scene.VIEW_FOR` (napari maps layer types to visuals the same way).
 """
 from __future__ import annotations
@@ -28,8 +29,10 @@ class ObjectView:
         self.obj = obj
         self.selected: tuple[Any, ...] = ()
         self.highlighted = False
+        self._moving = False
         self.actors: dict[str, Any] = {}
         self._detail = follow_detail(plotter, self.set_detail)
+        follow_detail(plotter, self._detail_for_highlight)
 
     # -- what each kind draws its own way
     def update(self, obj: Any, moved: list[Any] | None = None) -> None:
@@ -52,39 +55,43 @@ class ObjectView:
     highlight: tuple[str, str, str] | None = None
 
     def _make_highlight(self) -> Any:
-        """The actor of the selected-object highlight, on the drawn mesh itself: a wide line in the
-        selection colour pushed back in depth (the curve drawn over it), or a translucent tint of
-        a surface pulled forward."""
-        if self.highlight is None:
-            return None
-        mesh = getattr(self, self.highlight[0])
-        if self.highlight[2] == "halo":
-            actor = self.plotter.add_mesh(mesh, color=style.SELECTED_COLOR, line_width=style.HIGHLIGHT_WIDTH,
-                                          pickable=False, reset_camera=False, render=False)
-            actor.GetMapper().SetRelativeCoincidentTopologyLineOffsetParameters(0.0, 200.0)
-            return actor
-        actor = self.plotter.add_mesh(mesh, color=style.SELECTED_COLOR, opacity=style.HIGHLIGHT_OPACITY,
-                                      scalars=None, show_scalar_bar=False, pickable=False, reset_camera=False,
+        """A wide line in the selection colour on the drawn mesh, pushed back in depth so the
+        line is drawn over it."""
+        assert self.highlight is not None
+        actor = self.plotter.add_mesh(getattr(self, self.highlight[0]), color=style.SELECTED_COLOR,
+                                      line_width=style.HIGHLIGHT_WIDTH, pickable=False, reset_camera=False,
                                       render=False)
-        actor.GetMapper().ScalarVisibilityOff()
-        actor.GetMapper().SetRelativeCoincidentTopologyPolygonOffsetParameters(-1.0, -2.0)
+        actor.GetMapper().SetRelativeCoincidentTopologyLineOffsetParameters(0.0, 200.0)
         return actor
 
     def _highlight_shown(self) -> bool:
         d = self.obj.display
-        return bool(d.visible and (self.highlight is None or getattr(d, self.highlight[1])))
+        if not (self.highlighted and d.visible and (self.highlight is None or getattr(d, self.highlight[1]))):
+            return False
+        dense = self.highlight is not None and getattr(self, self.highlight[0]).n_points > style.HIGHLIGHT_MOVING_UP_TO
+        return not (self._moving and dense)
+
+    def _detail_for_highlight(self, detail: Detail) -> None:
+        self._moving = detail.moving
+        if "highlight" in self.actors:
+            self.actors["highlight"].SetVisibility(self._highlight_shown())
 
     def set_highlighted(self, on: bool) -> None:
         """Show whether the object is selected (Rhino draws selected objects highlighted)."""
         self.highlighted = bool(on)
+        if self.highlight is None:
+            return
+        if self.highlight[2] == "tint":
+            surface = self.actors.get(self.highlight[0])
+            if surface is not None:
+                prop = surface.GetProperty()
+                prop.SetAmbientColor(style.SELECTED_RGB if self.highlighted else prop.GetDiffuseColor())
+            return
         actor = self.actors.get("highlight")
         if actor is None and on:
-            actor = self._make_highlight()
-            if actor is None:
-                return
-            self.actors["highlight"] = actor
+            actor = self.actors["highlight"] = self._make_highlight()
         if actor is not None:
-            actor.SetVisibility(self.highlighted and self._highlight_shown())
+            actor.SetVisibility(self._highlight_shown())
 
     # -- written once
     def update_display(self, obj: Any) -> None:
@@ -113,6 +120,7 @@ class ObjectView:
     def remove(self) -> None:
         """Take every actor this view owns off the plotter."""
         forget_detail(self.plotter, self.set_detail)
+        forget_detail(self.plotter, self._detail_for_highlight)
         for actor in self.actors.values():
             self.plotter.remove_actor(actor, render=False)
         self.actors.clear()

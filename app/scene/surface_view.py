@@ -66,7 +66,7 @@ class SurfaceView(ObjectView):
     while the user interacts; ``params`` are always those of the samples the mesh shows."""
 
     obj: SurfaceObject
-    highlight = ("surface_mesh", "show_surface", "tint")      # a selected surface (ObjectView.set_highlighted)
+    highlight = ("surface", "show_surface", "tint")           # a selected surface (ObjectView.set_highlighted)
 
     def __init__(self, plotter: Any, obj: SurfaceObject) -> None:
         super().__init__(plotter, obj)

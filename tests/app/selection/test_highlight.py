@@ -76,3 +76,17 @@ def test_escape_in_the_view_is_the_select_none_action(window) -> None:  # type: 
     window.plotter.setFocus()
     QTest.keyClick(window.plotter, Qt.Key.Key_Escape)
     assert triggered == [True] and window.doc.selected_ids == () and not _shown(window, second)
+
+
+def test_a_selected_surface_takes_the_selection_colour_as_its_ambient_colour(window) -> None:  # type: ignore[no-untyped-def]
+    from core.design.io import load_design
+    from tests.app.conftest import EXAMPLES
+
+    window.load_design(load_design(EXAMPLES / "bezier-patch.json"))
+    object_id = window.doc.ids()[0]
+    prop = window.scene.views[object_id].actors["surface"].GetProperty()
+    assert window.doc.selected_ids == (object_id,)
+    np.testing.assert_allclose(prop.GetAmbientColor(), style.SELECTED_RGB)
+    window.doc.select_objects(())
+    np.testing.assert_allclose(prop.GetAmbientColor(), prop.GetDiffuseColor())
+    assert np.any(np.abs(np.array(prop.GetDiffuseColor()) - style.SELECTED_RGB) > 0.1)
