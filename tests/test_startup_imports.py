@@ -9,6 +9,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
+pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
+
 ROOT = Path(__file__).resolve().parents[1]
 
 PROBE = """
@@ -103,9 +107,6 @@ from PyQt6.QtCore import QTimer
 from PyQt6.QtWidgets import QApplication
 from threadpoolctl import threadpool_info
 from app.main import run_editor
-import pytest
-
-pytestmark = pytest.mark.slow          # over ~10 s each: left out of `make check`
 qt = QApplication(sys.argv[:1])
 before = [i["num_threads"] for i in threadpool_info() if i["user_api"] == "blas"]
 def report():
