@@ -28,6 +28,7 @@ from .exchange import feature as exchange_feature
 from .files import feature as files_feature
 from .fit import feature as fit_feature
 from .gallery import feature as gallery_feature
+from .inquiry import feature as inquiry_feature
 from .interaction import view_tools
 from .interaction.context_menu import CurveContextMenu
 from .interaction.tools_by_name import ToolsByName
@@ -42,6 +43,8 @@ from .overlays import feature as overlays_feature
 from .panels.deferred import AfterFirstFrame, Later
 from .panels.properties import PropertiesPanel
 from .panels.status import PointStatus
+from .rebuild import feature as rebuild_feature
+from .results import feature as results_feature
 from .scene.document_scene import DocumentScene
 from .scene.native_view import make_view
 from .scene.viewport import Viewport
@@ -129,6 +132,9 @@ class MainWindow(QMainWindow):
         fit, self.fit_tool = fit_feature.build(ctx)
         modelling, self.modelling, self.curve_checks = modelling_feature.build(ctx)
         trim, self.trim_edits = trim_feature.build(ctx)
+        results, self.results = results_feature.build(ctx)
+        rebuild, self.rebuild = rebuild_feature.build(ctx)
+        inquiry, self.inquiry = inquiry_feature.build(ctx)
         panels = self._build_panels()
         view, self.view_control = view_feature.build(ctx)
         overlays, self.overlay_ui = overlays_feature.build(ctx, self.basis_later, self.after_first_frame)
@@ -137,7 +143,7 @@ class MainWindow(QMainWindow):
         console, self.console = console_feature.build(ctx)
         helps = help_feature.build(ctx, lambda: self.table.keys_page())
         return [files, exchange, edit, selection, clipboard, operations, transform, shaping, fit, modelling, trim,
-                panels, view, overlays, gallery, memory, console, helps]
+                panels, results, rebuild, inquiry, view, overlays, gallery, memory, console, helps]
 
     def _build_panels(self) -> Feature:
         """The Properties and Basis functions docks (the Objects dock is the edit feature's); the

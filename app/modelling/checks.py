@@ -14,6 +14,7 @@ from PyQt6.QtWidgets import QMessageBox
 
 from app.editor import EditorContext
 from app.model.commands import AddObject, RemoveObject
+from app.results.feature import write
 from app.scene.sketch import Sketch
 from core import SplineError, continuity, intersect, join, nearest_edges, surface_continuity
 from core.design.model import CurveObject
@@ -79,12 +80,12 @@ class CurveChecks:
         names = f"{sources[0][1].name} and {sources[1][1].name}"
         if not found:
             self.unmark()
-            self.ctx.notify(f"{names} do not intersect")
+            write(self.ctx, f"{names} do not intersect")
             return
         points = pad3(np.array([p for _, _, p in found], float))
         self.mark(points)
         listed = "; ".join(f"{format_point(p)} at s = {s:.9g}, t = {t:.9g}" for s, t, p in found)
-        self.ctx.notify(f"{len(found)} intersection{'s' if len(found) > 1 else ''} of {names}: {listed}")
+        write(self.ctx, f"{len(found)} intersection{'s' if len(found) > 1 else ''} of {names}: {listed}")
 
     @property
     def sketch(self) -> Sketch:
@@ -132,7 +133,7 @@ class CurveChecks:
         self.last = (end_a, end_b, c, level)
         ends = np.vstack([end_point(a, end_a), end_point(b, end_b)])
         self.overlay(ends, f"G0 gap {c.g0:.3g} / G1 {np.degrees(c.g1):.3g}° / G2 {c.g2:.3g} — {level}")
-        self.ctx.notify(text)
+        write(self.ctx, text)
         box = QMessageBox(QMessageBox.Icon.Information, "Continuity check", text, QMessageBox.StandardButton.Ok,
                           self.ctx.parent)
         box.setObjectName("continuity")
@@ -161,7 +162,7 @@ class CurveChecks:
         text = (f"{sources[0].name} ({edge_a}) to {sources[1].name} ({edge_b}), {c.samples} samples along the edge: "
                 f"G0 gap {c.g0:.3g}, G1 angle {np.degrees(c.g1):.3g}°, G2 normal-curvature difference "
                 f"{c.g2:.3g}{skipped} — {level}")
-        self.ctx.notify(text)
+        write(self.ctx, text)
         box = QMessageBox(QMessageBox.Icon.Information, "Continuity check", text, QMessageBox.StandardButton.Ok,
                           self.ctx.parent)
         box.setObjectName("surface-continuity")

@@ -17,6 +17,7 @@ import numpy as np
 from app.actions import ALWAYS, CURVE, ActionSpec
 from app.editor import EditorContext
 from app.interaction.point_pick import Pick, PointPick
+from app.results.feature import write
 from core.analysis.measure import angle, curve_piece_length, distance
 from core.errors import SplineError
 
@@ -47,7 +48,7 @@ class Measure:
 
     def _say(self, text: str, value: float | None) -> None:
         self.last = value
-        self.ctx.notify(text)
+        write(self.ctx, text)                   # the Results panel keeps it, copyable
 
     def distance(self) -> None:
         pts = self._selected(2)

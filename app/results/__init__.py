@@ -1,0 +1,1 @@
+"""View › Results: the lines Measure, Intersect, Continuity Check, Closest Point and Evaluate write."""
