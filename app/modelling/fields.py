@@ -47,6 +47,12 @@ def format_value(value: Any) -> str:
     return repr(float(value)).removesuffix(".0") if float(value) == int(float(value)) else repr(float(value))
 
 
+def choice_words(choice: str) -> str:
+    """A choice as a person reads it: ``rotation_minimizing`` -> "rotation minimizing",
+    ``chord_length`` -> "chord length" (a dialog never shows a raw identifier)."""
+    return choice.replace("_", " ")
+
+
 def make_widget(field: Field) -> QWidget:
     widget: QWidget
     if field.kind == "integer":
@@ -56,8 +62,9 @@ def make_widget(field: Field) -> QWidget:
         widget = spin
     elif field.kind == "choice":
         combo = QComboBox()
-        combo.addItems(list(field.choices))
-        combo.setCurrentText(str(field.default))
+        for choice in field.choices:                 # words shown, the identifier kept as the item's data
+            combo.addItem(choice_words(choice), choice)
+        combo.setCurrentIndex(max(0, combo.findData(str(field.default))))
         widget = combo
     elif field.kind == "flag":
         box = QCheckBox()
@@ -75,7 +82,8 @@ def read(field: Field, widget: QWidget) -> Any:
     if isinstance(widget, QSpinBox):
         return int(widget.value())
     if isinstance(widget, QComboBox):
-        return widget.currentText()
+        data = widget.currentData()
+        return data if isinstance(data, str) else widget.currentText()
     if isinstance(widget, QCheckBox):
         return widget.isChecked()
     assert isinstance(widget, QLineEdit)
