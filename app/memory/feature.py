@@ -3,7 +3,7 @@
 a click on a line undoes or redoes back to it."""
 from __future__ import annotations
 
-from PyQt6.QtCore import Qt
+from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtWidgets import QUndoView
 
 from app.actions import ActionSpec
@@ -15,7 +15,17 @@ from .layout import LayoutMemory
 def build(ctx: EditorContext) -> tuple[Feature, LayoutMemory, QUndoView]:
     memory = LayoutMemory(ctx.parent, ctx.settings)
     history = QUndoView(ctx.undo)
-    history.setEmptyLabel("<opened>")
+    history.setEmptyLabel("<new design>")
+
+    def first_line() -> None:
+        """The History's first line says how the design came: opened from a file, or new
+        (File › New, an example, the start-up design); the files feature sets its path after
+        the document's reset, so this runs once that turn is over."""
+        files = getattr(ctx.parent, "files", None)
+        path = getattr(files, "path", None)
+        history.setEmptyLabel(f"<opened {path.name}>" if path is not None else "<new design>")
+
+    ctx.doc.reset.connect(lambda *_: QTimer.singleShot(0, first_line))
     history.setToolTip("What was done, oldest first: click a line to go back to it (undo or redo up to there)")
     dock = make_dock(ctx.parent, "History", history)
     toggle = dock.toggleViewAction()
