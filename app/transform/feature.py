@@ -29,6 +29,8 @@ class TransformTool:
         self.panel = TransformPanel(lambda: selection_centre(ctx.doc))
         self.dock: QDockWidget = make_dock(ctx.parent, "Transform", self.panel)
         self.panel.applied.connect(self.apply)
+        for signal in (ctx.doc.selection_changed, *ctx.doc.edited_signals(), ctx.doc.reset):
+            signal.connect(lambda *_: self.panel.show_centre() if self.dock.isVisible() else None)
 
     def show(self, mode: str) -> None:
         self.dock.show()

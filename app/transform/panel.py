@@ -158,6 +158,7 @@ class TransformPanel(QWidget):
     def show_mode(self, mode: str) -> None:
         """Switch to ``mode`` and put the keyboard in its first field, text selected."""
         self.mode.setCurrentIndex(MODES.index(mode))
+        self.show_centre()
         first = {"Move": "dx", "Rotate": "angle°", "Scale": "factor", "Mirror": "normal x"}[mode]
         field = self.fields[first]
         field.setFocus()
@@ -183,6 +184,19 @@ class TransformPanel(QWidget):
         typed = self.pivot.currentText() == "Point"
         for name in ("pivot x", "pivot y", "pivot z"):
             self.fields[name].setEnabled(typed)
+        self.show_centre()
+
+    def show_centre(self) -> None:
+        """With the selection centre as pivot, its greyed fields show where that centre is now
+        (they showed 0, 0, 0); switching to "Point" starts from it."""
+        if self.pivot.currentText() != "Selection centre":
+            return
+        centre = np.asarray(self.centre(), float)
+        for name, value in zip(("pivot x", "pivot y", "pivot z"), centre):
+            field = self.fields[name]
+            field.blockSignals(True)
+            field.accept(float(value))
+            field.blockSignals(False)
 
     def pivot_point(self) -> np.ndarray:
         choice = self.pivot.currentText()

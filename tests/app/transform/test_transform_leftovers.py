@@ -52,3 +52,21 @@ def test_apply_names_the_leftover_value_and_reset_clears_it(window) -> None:  # 
     np.testing.assert_array_equal(after[:, 1], before[:, 1])           # no leftover dy
     np.testing.assert_array_equal(after[:, 2], before[:, 2] + 1.5)
     assert window.undo.undoText() == "Move by (0, 0, 1.5)"
+
+
+def test_the_selection_centre_pivot_shows_where_the_centre_is(window) -> None:  # type: ignore[no-untyped-def]
+    from app.transform.apply import selection_centre
+
+    object_id = window.doc.ids()[0]
+    window.doc.select(object_id)
+    panel = window.transform_tool.panel
+    window.table.action("edit.transform.rotate").trigger()
+    assert panel.pivot.currentText() == "Selection centre"
+    centre = selection_centre(window.doc)
+    assert np.any(centre != 0)
+    shown = [float(panel.fields[n].text()) for n in ("pivot x", "pivot y", "pivot z")]
+    np.testing.assert_array_equal(shown, centre)
+    assert not panel.fields["pivot x"].isEnabled()
+    window.doc.select_points(object_id, (0,))                    # the centre of one point: the point
+    point = window.doc.object(object_id).points3d()[0]
+    np.testing.assert_array_equal([float(panel.fields[n].text()) for n in ("pivot x", "pivot y", "pivot z")], point)
