@@ -15,6 +15,9 @@ SURFACE_MENU = "Surface/From Curves"
 THREE_CURVES = Rule("three selected curves",
                     lambda doc: sum(len(o.directions) == 1 for o in doc.selected_objects()) >= 3)
 SECTION = "curve to curve"
+#: shortcuts of the curve-to-curve commands (Rhino's letters where Ctrl+letter is free)
+CURVE_KEYS = {"join": "Ctrl+J", "extend": "Ctrl+Alt+E", "offset": "Ctrl+Alt+O", "blend": "Ctrl+Shift+L",
+              "match": "Ctrl+Alt+H", "intersect": "Ctrl+Alt+N", "continuity": "Ctrl+Alt+C"}
 
 
 def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpec]:
@@ -44,7 +47,8 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
         ("continuity", "Contin&uity Check", checks.check_continuity, TWO_CURVES,
          "The G0 / G1 / G2 deviations where the two selected curves meet"),
     ]
-    specs += [ActionSpec(f"curve.{key}", "Curve", text, run, tip=tip, enabled_when=rule, section=SECTION)
+    specs += [ActionSpec(f"curve.{key}", "Curve", text, run, CURVE_KEYS.get(key), tip=tip, enabled_when=rule,
+                         section=SECTION)
               for key, text, run, rule, tip in curves]
     specs.append(ActionSpec("surface.continuity", "Surface", "Continuit&y Check", checks.check_surfaces,
                             tip="G0 gap, G1 angle, G2 curvature jump along the nearest edges of two selected surfaces",

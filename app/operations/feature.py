@@ -26,6 +26,12 @@ OPERATIONS: tuple[tuple[str, str, str, str, str], ...] = (
 )
 
 
+#: the Curve menu's operations by key (the surface's two directions share the menu letters only:
+#: one shortcut cannot serve u and v)
+CURVE_KEYS = {"insert_knot": "Ctrl+K", "remove_knot": "Ctrl+Shift+K", "elevate": "Ctrl+Alt+Up",
+              "reduce": "Ctrl+Alt+Down", "split": "Ctrl+Shift+X", "bezier": "Ctrl+Alt+B", "reverse": "Ctrl+Alt+V"}
+
+
 def operation_specs(ops: Operations) -> list[ActionSpec]:
     """The Curve menu (axis 0 of a curve) and the Surface menu (u and v), from one table."""
     specs: list[ActionSpec] = []
@@ -38,8 +44,9 @@ def operation_specs(ops: Operations) -> list[ActionSpec]:
             run: Callable[[], None] = partial(getattr(ops, method), axis)
             suffix = f".{'uv'[axis]}" if kind == "surface" else ""
             specs.append(ActionSpec(f"{kind}.{key}{suffix}", menu, text.format(d=""), run,
+                                    CURVE_KEYS.get(key) if kind == "curve" else None,
                                     tip=tip.format(d=words), enabled_when=rule, section=section))
-    specs.append(ActionSpec("curve.explode", "Curve", "Explode into Bé&zier Segments", ops.explode,
+    specs.append(ActionSpec("curve.explode", "Curve", "Explode into Bé&zier Segments", ops.explode, "Ctrl+Alt+Z",
                             tip="The curve's Bézier segments (A5.6) as separate objects, each its own colour",
                             enabled_when=CURVE, section="pieces"))
     specs.append(ActionSpec("curve.tolerance", "Curve", "Set &Tolerance…", ops.ask_tolerance,

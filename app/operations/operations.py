@@ -198,7 +198,13 @@ class Operations(QObject):
             return
         first, second = pieces
         text = f"Split {obj.name}{in_direction(obj, axis)} at {value:.6g}"
-        other = replace(obj.with_geometry(second), name=self.doc.unique_name(obj.name))
+        # the second half in the palette colour after the first's, so the halves are told apart
+        colour = obj.display.color
+        following = PALETTE[(PALETTE.index(colour) + 1) % len(PALETTE)] if colour in PALETTE else PALETTE[0]
+        if following == colour:
+            following = PALETTE[1]
+        other = replace(with_display(obj.with_geometry(second), color=following),
+                        name=self.doc.unique_name(obj.name))
         self.undo.beginMacro(text)
         self.undo.push(ReplaceObject(self.doc, object_id, obj, obj.with_geometry(first), text))
         self.undo.push(AddObject(self.doc, other, text, self.doc.index_of(object_id) + 1))

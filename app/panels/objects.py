@@ -3,6 +3,7 @@ several at once (Ctrl+click, Shift+click): the list shows the document's selecte
 its current item is the current object."""
 from __future__ import annotations
 
+import re
 from dataclasses import replace
 from typing import Callable
 
@@ -141,10 +142,17 @@ class ObjectsPanel(QWidget):
         obj = self.doc.selected_object()
         if obj is None:
             return
-        copy = replace(obj, name=self.doc.unique_name(obj.name + " copy"))
+        copy = replace(obj, name=self.doc.unique_name(copy_base(obj.name) + " copy"))
         index = self.doc.index_of(self.doc.selected_id) + 1  # type: ignore[arg-type]
         self.undo.push(AddObject(self.doc, copy, f"Duplicate {obj.name}", index))
 
     def delete_selected(self) -> None:
         if self.doc.selected_id is not None:
             self.undo.push(RemoveObject(self.doc, self.doc.selected_id))
+
+
+def copy_base(name: str) -> str:
+    """The name a copy is named after: without the " copy" (or " copy 3") a copy of a copy
+    already carries, so duplicates read "fitted curve copy", "fitted curve copy 2", ... and never
+    "fitted curve copy copy"."""
+    return re.sub(r"( copy( \d+)?)+$", "", name) or name

@@ -100,7 +100,7 @@ class Rebuild:
 
 def build(ctx: EditorContext) -> tuple[Feature, Rebuild]:
     rebuild = Rebuild(ctx)
-    specs = [ActionSpec("curve.rebuild", "Curve", "Rebuild Wit&h Points and Degree…", rebuild.open, None,
+    specs = [ActionSpec("curve.rebuild", "Curve", "Rebuild Wit&h Points and Degree…", rebuild.open, "Ctrl+Shift+B",
                         "Rebuild the current curve with a chosen point count and degree (uniform knots), "
                         "showing the deviation", CURVE, section="rebuild"),
              ActionSpec("surface.rebuild", "Surface", "Rebuild Wit&h Points and Degree…", rebuild.open, None,

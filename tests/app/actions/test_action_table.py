@@ -147,5 +147,5 @@ def test_f1_opens_the_keys_page_built_from_the_table(window, qtbot) -> None:  # 
                                 for w in QApplication.topLevelWidgets()))
     page = next(w for w in QApplication.topLevelWidgets() if w.windowTitle() == "Mouse and Keys")
     text = page.findChild(QTextBrowser).toPlainText()
-    assert "Ctrl+2" in text and "View › Top" in text and "Curve › Insert Knot" not in text  # no shortcut
+    assert "Ctrl+2" in text and "View › Top" in text and "Curve › Set Tolerance" not in text  # no shortcut
     page.close()
