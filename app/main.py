@@ -90,6 +90,11 @@ def build_editor(file: str | None = None) -> "MainWindow":
     window = MainWindow()
     from .profiling import log_frames_if_requested  # KNOTWORK_PROFILE=path: frame timings
     log_frames_if_requested(window.plotter, window.dragger)
+    if file is None:                                # the design open when the editor last closed
+        from .memory.last_design import last_design
+
+        remembered = last_design(window.settings)
+        file = None if remembered is None else str(remembered)
     path = Path(file) if file is not None else EXAMPLES / DEFAULT_EXAMPLE
     problem: list[str] = []
     if file is not None and not path.exists():

@@ -9,6 +9,7 @@ from PyQt6.QtWidgets import QUndoView
 from app.actions import ActionSpec
 from app.editor import DockSpec, EditorContext, Feature, make_dock
 
+from .last_design import remember_design
 from .layout import LayoutMemory
 
 
@@ -26,6 +27,9 @@ def build(ctx: EditorContext) -> tuple[Feature, LayoutMemory, QUndoView]:
         history.setEmptyLabel(f"<opened {path.name}>" if path is not None else "<new design>")
 
     ctx.doc.reset.connect(lambda *_: QTimer.singleShot(0, first_line))
+    files = getattr(ctx.parent, "files", None)
+    if files is not None:                       # the design's file, reopened at the next start
+        files.path_changed.connect(lambda: remember_design(ctx.settings, files.path))
     history.setToolTip("What was done, oldest first: click a line to go back to it (undo or redo up to there)")
     dock = make_dock(ctx.parent, "History", history)
     toggle = dock.toggleViewAction()
