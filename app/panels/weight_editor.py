@@ -12,8 +12,10 @@ from .signals import signals_blocked
 LOG_RANGE = 3.0      # the slider spans 10^-3 .. 10^3
 WEIGHT_RANGE = (1e-8, 1e8)   # the spin box: the weights the engine evaluates exactly
 STEPS = 100          # slider steps per decade
-#: the widest weights of 10 significant digits the field shows in full (slider range and beyond)
-WIDEST_WEIGHTS = ("0.7071067812", "0.001234567891", "12345678.91")
+#: the widest weights the field shows in full: a weight is shown in the shortest text that reads
+#: back exactly, up to 17 significant digits (1.1^5 = 1.6105100000000006 after five Shift+wheel
+#: notches), across the slider's range and beyond
+WIDEST_WEIGHTS = ("0.70710678118654757", "0.0012345678901234567", "1.6105100000000006", "12345678.901234567")
 
 
 def width_for(spin: QAbstractSpinBox, texts: tuple[str, ...]) -> int:
