@@ -67,6 +67,7 @@ class ConstructionDialog(QDialog):
             form.addRow(self.hide_sources)
         self.note = QLabel("")
         self.note.setObjectName("note")
+        self.note.setWordWrap(True)
         self.reason = QLabel("")
         self.reason.setObjectName("reason")
         self.reason.setStyleSheet("color: #b00020")
@@ -113,6 +114,18 @@ class ConstructionDialog(QDialog):
             self.note.setText(self.outcome.note)
             self.preview.show(self.outcome.obj)
         self.ok_button.setEnabled(self.outcome is not None)
+        self._fit_words()
+
+    def _fit_words(self) -> None:
+        """Grow the dialog to show the whole reason and note (a wrapped label's height is set
+        for the width the dialog had when it was laid out: the Offset refusal was cut off)."""
+        layout = self.layout()
+        if layout is None:
+            return
+        layout.activate()
+        wanted = layout.totalHeightForWidth(self.width()) if layout.hasHeightForWidth() else -1
+        if wanted > self.height():
+            self.resize(self.width(), wanted)
 
     def open_beside(self) -> None:
         """Show it, non-modal, beside the view (the preview it asks about stays in sight)."""
