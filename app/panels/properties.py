@@ -6,7 +6,7 @@ from typing import Any
 
 from PyQt6.QtCore import Qt
 from PyQt6.QtGui import QUndoStack
-from PyQt6.QtWidgets import QFrame, QLabel, QScrollArea, QStackedWidget, QWidget
+from PyQt6.QtWidgets import QFrame, QLabel, QScrollArea, QStackedWidget, QTableWidget, QWidget
 
 from app.model.document import Document
 
@@ -54,8 +54,19 @@ class PropertiesPanel(QScrollArea):
             self._shown_id = self.doc.selected_id
             if isinstance(panel, ObjectProperties):
                 panel.refresh()
+            self._start_fresh(panel)
         elif isinstance(panel, ObjectProperties):
             panel.refresh_selection()
+
+    def _start_fresh(self, panel: QWidget) -> None:
+        """Another object (or document): the panel from its top and no knot row selected, as
+        for the first object shown (the scroll position and knot row had carried over)."""
+        bar = self.verticalScrollBar()
+        if bar is not None:
+            bar.setValue(bar.minimum())
+        for table in panel.findChildren(QTableWidget):
+            table.clearSelection()
+            table.setCurrentItem(None)
 
     def _reset(self) -> None:
         self._shown_id = None
