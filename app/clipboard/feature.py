@@ -78,7 +78,7 @@ class Clipboard:
             data.setText(text)
             what = plural(len(pts), "point")
         elif doc.selected_ids or whole:
-            objects = doc.selected_objects() if doc.selected_ids else [obj]
+            objects = doc.selected_objects() if doc.selected_ids or obj is None else [obj]
             text = objects_text(objects)
             data.setData(MIME, text.encode("utf-8"))
             data.setText(text)
@@ -102,7 +102,7 @@ class Clipboard:
         if points:
             self.delete_points()
             return
-        ids = list(doc.selected_ids) or [doc.selected_id]
+        ids = list(doc.selected_ids) or ([] if doc.selected_id is None else [doc.selected_id])
         self.undo.beginMacro(f"Cut {len(ids)} objects" if len(ids) > 1 else f"Cut {doc.object(ids[0]).name}")
         for object_id in ids:
             self.undo.push(RemoveObject(doc, object_id))

@@ -10,7 +10,7 @@ domain, says why under the field and changes nothing. The marks go when the dial
 """
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from PyQt6.QtCore import Qt
@@ -55,17 +55,17 @@ class InquiryDialog(QDialog):
         self.field = QLineEdit(default)
         self.field.setObjectName("input")
         self.field.setToolTip(tip)
-        self.result = QLabel("")
-        self.result.setObjectName("result")
-        self.result.setWordWrap(True)
-        self.result.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
+        self.answer = QLabel("")
+        self.answer.setObjectName("answer")
+        self.answer.setWordWrap(True)
+        self.answer.setTextInteractionFlags(Qt.TextInteractionFlag.TextSelectableByMouse)
         self.apply_button = QPushButton("Apply")
         self.apply_button.setDefault(True)
         close = QPushButton("Close")
         close.clicked.connect(self.reject)
         form = QFormLayout(self)
         form.addRow(label, self.field)
-        form.addRow(self.result)
+        form.addRow(self.answer)
         buttons = QHBoxLayout()
         buttons.addStretch(1)
         buttons.addWidget(self.apply_button)
@@ -107,16 +107,16 @@ class Inquiry:
 
         def apply() -> None:
             if object_id not in doc:
-                dialog.result.setText("The object is no longer in the design")
+                dialog.answer.setText("The object is no longer in the design")
                 return
             obj = doc.object(object_id)
             try:
                 line, found, typed = answer(obj, dialog.field.text())
             except SplineError as exc:
-                dialog.result.setText(str(exc))
+                dialog.answer.setText(str(exc))
                 return
             self.found = found
-            dialog.result.setText(line)
+            dialog.answer.setText(line)
             self._marks(found, typed)
             write(self.ctx, line)
 
@@ -153,7 +153,7 @@ class Inquiry:
                 raise SplineError(f"point: {obj.name} is a 2-D curve in the plane z = 0; type x, y (or z = 0)")
             point = point[:2]
         parameter, found, distance = closest_point(obj.geometry, point)
-        at = f"t = {float(parameter)!r}" if len(obj.directions) == 1 else f"(u, v) = ({_text(parameter)})"
+        at = f"t = {float(cast(float, parameter))!r}" if len(obj.directions) == 1 else f"(u, v) = ({_text(parameter)})"
         line = (f"Closest point on {obj.name} to ({_text(point)}): ({_text(found)}) at {at}, "
                 f"distance {float(distance)!r}")
         return line, pad3(np.atleast_2d(found))[0], pad3(np.atleast_2d(point))[0]
@@ -163,7 +163,7 @@ class Inquiry:
         if obj is None:
             return
         surface = len(obj.directions) == 2
-        domain = obj.geometry.domain
+        domain: Any = obj.geometry.domain
         middle = ", ".join(repr((lo + hi) / 2) for lo, hi in domain) if surface else repr(sum(domain) / 2)
         self._open(f"Evaluate {obj.name}", "u, v" if surface else "t",
                    f"The parameter{'s' if surface else ''} to evaluate at (domain {domain}); arithmetic allowed",

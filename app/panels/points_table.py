@@ -90,7 +90,8 @@ class PointsTable(QTableView):
         """Open a cell's editor; a read-only column that says why (a 2-D curve's z) answers a
         double-click, F2 or a typed key with its reason instead of doing nothing."""
         if trigger is None:
-            return bool(super().edit(index))        # type: ignore[func-returns-value]
+            super().edit(index)
+            return True
         reason = self.points.locked_reason(index.column()) if index.isValid() else ""
         user = QAbstractItemView.EditTrigger
         if reason and trigger in (user.DoubleClicked, user.EditKeyPressed, user.AnyKeyPressed):

@@ -41,7 +41,7 @@ class Rebuild:
         self.cancel()
         surface = len(obj.directions) == 2
         if surface:
-            (du, dv) = obj.directions
+            du, dv = obj.directions[0], obj.directions[-1]
             fields = [Field("points_u", "Points in u", du.n_user, "Control points in u after the rebuild",
                             low=2, high=MAX_POINTS),
                       Field("points_v", "Points in v", dv.n_user, "Control points in v after the rebuild",
@@ -49,7 +49,7 @@ class Rebuild:
                       Field("degree_u", "Degree in u", du.degree, "Degree in u (1 to 10)", low=1, high=10),
                       Field("degree_v", "Degree in v", dv.degree, "Degree in v (1 to 10)", low=1, high=10)]
         else:
-            (d,) = obj.directions
+            d = obj.directions[0]
             fields = [Field("points", "Points", d.n_user, "Control points after the rebuild", low=2, high=MAX_POINTS),
                       Field("degree", "Degree", d.degree, "Degree after the rebuild (1 to 10)", low=1, high=10)]
 

@@ -22,7 +22,7 @@ _PANELS: "weakref.WeakKeyDictionary[Any, ResultsPanel]" = weakref.WeakKeyDiction
 
 class ResultsPanel(QWidget):
     def __init__(self, parent: QWidget | None = None) -> None:
-        super().__init__(parent)
+        super().__init__(parent)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.text = QPlainTextEdit()
         self.text.setObjectName("results")
         self.text.setReadOnly(True)

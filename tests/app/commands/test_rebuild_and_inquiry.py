@@ -106,7 +106,7 @@ def test_evaluate_at_a_typed_parameter_and_a_refused_one(window, qtbot) -> None:
     field.selectAll()
     QTest.keyClicks(field, "7")
     QTest.keyClick(field, Qt.Key.Key_Return)
-    assert "domain" in dialog.result.text() and len(window.results.lines()) == count
+    assert "domain" in dialog.answer.text() and len(window.results.lines()) == count
     QTest.mouseClick(window.results.copy_button, Qt.MouseButton.LeftButton)
     assert QApplication.clipboard().text().splitlines()[-1] == line
     dialog.reject()
