@@ -243,7 +243,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return EXIT_USAGE
         return open_editor(args_list[0] if args_list else None)
     if args_list[0] == "render" and any(a == "--out" or a.startswith("--out=") for a in args_list):
-        from app.scene.batch_render import run_batch  # many designs in one process (issue 26)
+        from app.scene.batch_render import run_batch  # many designs in one process
 
         return run_batch(args_list[1:])
     parser = build_parser()

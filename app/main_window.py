@@ -96,7 +96,7 @@ class MainWindow(QMainWindow):
 
     # ------------------------------------------------------------------ building
     def _build_context(self) -> EditorContext:
-        self.plotter = make_view(self, lighting="three lights")   # VTK's own widget on X11 (issue 26)
+        self.plotter = make_view(self, lighting="three lights")   # VTK's own widget on X11
         self.plotter.iren.clear_key_event_callbacks()           # no VTK/pyvista single-key actions
         # FXAA (as enable_anti_aliasing("fxaa"), without its throwaway window) from the second frame:
         # the first one, which shows the design, comes some 20 ms sooner (its shader is compiled then)

@@ -4,7 +4,7 @@ that need reading (the first line shown, the rest under "Show Details").
 The notice has a label of its own at the left of the status line, with half of its width and a
 tinted background, and stays 8 s (a refusal 12 s); the hovered / selected point's line shares the
 rest. ``QStatusBar.showMessage`` is not used: the point line, a permanent widget, took the whole bar
-and no message could be seen (issue 21, major 1). Text too long for the room is elided with "…"
+and no message could be seen. Text too long for the room is elided with "…"
 and given whole in the tooltip.
 """
 from __future__ import annotations

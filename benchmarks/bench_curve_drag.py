@@ -1,4 +1,4 @@
-"""Issue 22 speed: dragging the 1000-point curve by a point ON it (move_curve_point each move),
+"""Speed of dragging the 1000-point curve by a point ON it (move_curve_point each move),
 beside the control-point drag of the same curve in the same run (bench_editor.py's case), and a
 Transform-dock Apply (Move of the whole curve, one undo step). Scripted 200-step drags with a
 render per step, as benchmarks/scripted_drag.py does; target 30 frames per second.

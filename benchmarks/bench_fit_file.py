@@ -1,4 +1,4 @@
-"""Speed of "Fit points from file…" (issue 11) on 10^4 and 10^5 points: reading the rows
+"""Speed of "Fit points from file…" on 10^4 and 10^5 points: reading the rows
 (``core.design.point_files``) against ``np.loadtxt`` of the same text, and the fit
 (``app.fit.fit_settings.fit_points``: interpolation A9.1, approximation A9.7) against
 ``scipy.interpolate.make_interp_spline`` / ``make_lsq_spline`` on the same parameters and knots.

@@ -1,14 +1,14 @@
 """Speed of the design loader on large and hostile files, against a bare ``json.loads`` of the
 same text in the same run (ratio = load_design / json.loads; the parse is the floor).
 
-Run: ``.venv/bin/python benchmarks/bench_io.py``. Targets (issue 15): a valid 10^6-point curve
+Run: ``.venv/bin/python benchmarks/bench_io.py``. Targets: a valid 10^6-point curve
 loads in <= 3 s, any file under the 64 MB limit is accepted or refused in <= 2 s.
-Issue 24: a 100-object STEP export and import (worker process included), each timed, target < 2 s,
+A 100-object STEP export and import (worker process included), each timed, target < 2 s,
 beside the .3dm export and import of the same design in the same run (the peer; skipped without
 rhino3dm / OCP), the import by each way of starting the OCCT worker (``spawn``: a fresh Python imports OCP for
 each read, as the first worker did), and the whole ``knotwork import`` command; ``--before=DIR``
 adds that command run from another checkout (the code before a change) in the same run.
-Issue 26 (``--batch``): peak and resident memory over 500 renders in one process
+``--batch``: peak and resident memory over 500 renders in one process
 (``knotwork render … --out DIR``'s BatchRenderer) against ``render_design`` called again and again
 (a plotter per design), and renders/s against one ``knotwork render`` process per file.
 """
@@ -177,7 +177,7 @@ print(f"{rate:.2f} renders/s, peak {peak:.0f} MB, resident MB after n renders " 
 
 
 def batch_main(renders: int = 500, repeated: int = 100, processes: int = 10) -> None:
-    """Issue 26: memory and throughput of batch rendering (each case in its own process)."""
+    """Memory and throughput of batch rendering (each case in its own process)."""
     import os
     import subprocess
 

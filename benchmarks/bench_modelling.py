@@ -1,5 +1,5 @@
 """Loft of 10 sections x 100 control points and revolve of a 100-point profile, each against
-OpenCASCADE on the same input (issue 23's target: under 50 ms each). Run:
+OpenCASCADE on the same input (The target: under 50 ms each). Run:
     PYTHONPATH=. python benchmarks/bench_modelling.py (beside bench_ops.py, which times the knot
 operations against scipy).
 

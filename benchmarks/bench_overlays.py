@@ -5,7 +5,7 @@ with each overlay (construction at t, curvature comb at 16 teeth per span, stron
 knot labels, local support of the dragged point, rational view), the curvature graph's tab in
 front, and all of them: the median time from a mouse move to the meshes being updated, its
 ratio to one render of the scene (the editor's target is <= 0.1) and to the move without
-overlays, and the frames per second with rendering. Issue 26: the ground grid (on by default)
+overlays, and the frames per second with rendering. The ground grid (on by default)
 is switched off through View › Grid for the "no grid" rows, beside the same rows with it on.
 Run: ``.venv/bin/python benchmarks/bench_overlays.py [STEPS]``.
 """

@@ -1,4 +1,4 @@
-"""Still frames (issue 26): how long one full-quality frame of each bench_drag design takes, as
+"""Still frames: how long one full-quality frame of each bench_drag design takes, as
 the editor draws it at rest — a redraw with the camera unchanged (an edit, an expose) and the
 first frame after the camera moved (the views first fit their detail to the new screen) — with
 what FXAA and the dearest actors cost of it (each measured by hiding it).

@@ -1,5 +1,5 @@
 """Speed of trimmed surfaces: tessellating a 40 x 40 face with three holes (target <= 20 ms),
-importing the filleted block of issue 38 from STEP, and a control point drag on it (target
+importing the filleted block from STEP, and a control point drag on it (target
 >= 30 frames/s: only the moved face is re-evaluated, nothing is cut again).
 
 Run: ``.venv/bin/python benchmarks/bench_trimmed.py`` (needs OCP for the block; the drag runs in

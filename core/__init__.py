@@ -99,7 +99,7 @@ __all__ = [
     "CurveNetworkError", "NoIntersectionError", "FrameError", "EdgeContinuity", "surface_continuity", "nearest_edges",
 ]
 
-# --- issue 22 (editing like a CAD tool): transforms, point-on drags, edit points, arithmetic,
+# --- editing like a CAD tool: transforms, point-on drags, edit points, arithmetic,
 # proportional editing, working planes, measuring, snapping
 from core.analysis.measure import MeasureError, angle, curve_piece_length, distance
 from core.arithmetic import ParseError, parse_number

@@ -1,4 +1,4 @@
-"""Modules loaded on first use (issue 26: start-up).
+"""Modules loaded on first use (start-up).
 
 ``scipy.sparse`` is slow to import (a sizeable part of the editor's start, mostly scipy's
 array-API layer; benchmarks/README.md has the figure), and the editor's first frame needs none

@@ -103,7 +103,7 @@ def test_importing_the_model_loads_no_render_library() -> None:
 
 
 def test_starting_the_editor_loads_no_solver_it_does_not_need() -> None:
-    """Start-up (issue 10): the linear solvers are loaded with the first fit or projection;
+    """Start-up: the linear solvers are loaded with the first fit or projection;
     building the window does not import them (about 45 ms of a 1.5 s start)."""
     assert loaded_by("app.main_window", ("scipy.linalg", "scipy.sparse.linalg")) == []
 

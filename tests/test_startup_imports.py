@@ -1,4 +1,4 @@
-"""Start-up (issue 26): where the editor uses pyvistaqt (off X11), it skips qtpy's copying of
+"""Start-up: where the editor uses pyvistaqt (off X11), it skips qtpy's copying of
 every Qt enum member onto its class (app/scene/deferred_imports.py). That is safe only while
 pyvistaqt, the one user of qtpy, names enums scoped; these tests prove the copies are skipped
 and read pyvistaqt's source for any unscoped name (a Qt class attribute PyQt6 does not have)."""
@@ -84,7 +84,7 @@ window.close()
 
 
 def test_the_first_frame_comes_before_pyqtgraph_and_scipy_sparse_and_the_plots_follow(tmp_path) -> None:
-    """Start-up (issue 26): the first frame of the 3-D view is drawn before pyqtgraph is imported
+    """Start-up: the first frame of the 3-D view is drawn before pyqtgraph is imported
     (the basis, curvature and 2-D basis plots are built on the next turn of the loop), before
     scipy.sparse is loaded (the small design's samplers combine the local basis values) and
     before jsonschema is (the default example's bytes are as shipped: ``load_shipped``), and
@@ -122,7 +122,7 @@ raise SystemExit(run_editor(None))
 
 
 def test_the_running_editor_uses_one_blas_thread(tmp_path) -> None:
-    """OpenBLAS's spinning workers took the core llvmpipe draws on (issue 26: the 100×100 net's
+    """OpenBLAS's spinning workers took the core llvmpipe draws on (the 100×100 net's
     drag 22.9 -> 31.0 frames/s with one thread); the editor started as a user starts it runs its
     numpy products on one BLAS thread. (On a one-core machine there is nothing to limit.)"""
     import os

@@ -62,7 +62,7 @@ class View(Protocol):
 
 
 def default_new_design() -> Design:
-    """File › New: the seven-point cubic the editor starts with (issue 21 polish 1), ready to drag."""
+    """File › New: the seven-point cubic the editor starts with, ready to drag."""
     return Design((CurveObject("curve", BSplineCurve(SEVEN, 3)),))
 
 

@@ -1,5 +1,5 @@
 """Loader errors in a person's words: ``objects[1].weights[5]: ...`` becomes
-``objects[1] ('wave').weights[5]: ...`` when the file names that object (issue 21, polish 3)."""
+``objects[1] ('wave').weights[5]: ...`` when the file names that object."""
 from __future__ import annotations
 
 import json

@@ -1,5 +1,5 @@
 """Curve › Curve Through Points (a view mode with its dock) and Curve › Fit Points from File…,
-declared as two actions of the editor context (issue 11)."""
+declared as two actions of the editor context."""
 from __future__ import annotations
 
 import numpy as np

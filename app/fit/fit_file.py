@@ -1,4 +1,4 @@
-"""Curve > "Fit points from file…" (issue 11): a text file of ``x y [z]`` rows (CSV or
+"""Curve > "Fit points from file…": a text file of ``x y [z]`` rows (CSV or
 whitespace, 10^4+ points) read and fitted in a worker thread under a progress dialog, with the
 "Curve through points" panel's settings. Cancel leaves the document untouched (the worker stops
 between chunks of lines; a solve already running finishes and its result is dropped). A bad file

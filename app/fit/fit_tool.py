@@ -1,4 +1,4 @@
-"""The "Curve through points" mode (issue 11): while its action is checked, each left click in
+"""The "Curve through points" mode: while its action is checked, each left click in
 the view places a data point — in the plane z = 0 in a top or 2-D view, otherwise in the plane
 through the last point facing the camera — and the curve through them (or near them, with N
 control points) is shown live. Backspace removes the last point; Escape, Cancel or unchecking

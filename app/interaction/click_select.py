@@ -1,10 +1,10 @@
-"""Clicks and rubber bands that select objects and points (issue 22 §1, issue 21 minors 6 and 7).
+"""Clicks and rubber bands that select objects and points.
 
 The rules, as Rhino's: a click (press and release within a few pixels, no camera turn) on a
 curve or surface — not on a control point — makes that object the only selected one and the
 current one; Shift+click adds the object to the selection or takes it out. A click on empty
 space deselects, in two steps: selected points first (their object stays current), then every
-object; each step says so in the status line, and the view's highlight shows it (issue 35, m2).
+object; each step says so in the status line, and the view's highlight shows it.
 
 Shift+drag draws a rectangle that ADDS to the selection:
 

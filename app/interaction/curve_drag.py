@@ -1,4 +1,4 @@
-"""Dragging a curve by a point ON it (issue 22 §4): the point C(t) under the cursor follows the
+"""Dragging a curve by a point ON it: the point C(t) under the cursor follows the
 mouse exactly, by the least change of the control points (Fowler & Bartels 1993, "Constraint-
 based curve manipulation"; The NURBS Book §11.5), through :mod:`core.edit.point_on`.
 
@@ -7,7 +7,7 @@ point drag takes first; no Shift or Ctrl) finds t (:func:`app.interaction.object
 The control points that move (the support of C(t), at most p + 1) are marked while the button is
 down. With Keep Ends (the default) an open curve's ends are two more constraints, C(a) and C(b)
 where they were, whenever the drag's support reaches them (a clamped end is then its end point,
-which stays): the curve no longer slides off the point it was snapped or joined to (issue 35, m1).
+which stays): the curve no longer slides off the point it was snapped or joined to.
 """
 from __future__ import annotations
 

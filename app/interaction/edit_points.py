@@ -1,4 +1,4 @@
-"""Edit points (issue 22 §4, Rhino's EditPtOn): the points the current curve passes through, one
+"""Edit points (Rhino's EditPtOn): the points the current curve passes through, one
 per control point (at its Greville abscissa, :func:`core.edit.edit_points.edit_points`), shown as
 markers while the mode is on. A press on a marker drags that edit point: each move re-solves the
 curve from its value at the press with :func:`core.edit.edit_points.move_edit_point` (the other

@@ -1,4 +1,4 @@
-"""The gumball (issue 22 §2): handles at the selection's centre, as Rhino's: an arrow per world
+"""The gumball: handles at the selection's centre, as Rhino's: an arrow per world
 axis moves the selection along it, a quarter ring rotates it about that axis through the centre,
 a box on the shaft scales it along that axis (Shift at the press: uniformly); Ctrl rounds to
 steps (the design's snapping step, 15°, 0.1).

@@ -1,4 +1,4 @@
-"""The gumball's handles and what a drag on each means (issue 22 §2), as Rhino's gumball has them:
+"""The gumball's handles and what a drag on each means, as Rhino's gumball has them:
 an arrow per world axis (move along it), a quarter ring per axis between the other two arrows
 (rotate about it) and a box on each arrow's shaft (scale along it; Shift: all three alike).
 

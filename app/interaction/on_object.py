@@ -1,4 +1,4 @@
-"""The drag of a point ON an object (issue 22 §4), written once for the curve drag and the
+"""The drag of a point ON an object, written once for the curve drag and the
 surface drag (each a tool of its own file; this base is none): ``find`` says what is under the
 cursor, ``solve`` moves the geometry so that its point at the grabbed parameters reaches a
 target, ``support_of`` names the control points that move.
@@ -7,7 +7,7 @@ The press selects the object and grabs the point at its parameters; each move so
 from the object as it was at the press, so the change stays the minimal one for the whole
 gesture, and marks the control points that move. The release pushes one undo step; Escape
 puts the object back. With ``keep_ends`` (on by default: Edit › Keep Ends When Dragging) a
-curve's ends and a surface's corners stay where they are (issue 35, m1).
+curve's ends and a surface's corners stay where they are.
 """
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Where a dragged point lands (issue 22 §3): the working plane, "keep planar", and snaps.
+"""Where a dragged point lands: the working plane, "keep planar", and snaps.
 
 :class:`Placement` is a snap filter of the view's tools (:class:`app.interaction.tool.SnapFilter`):
 a drag's target is (1) on the working plane when one is chosen (:meth:`Placement.plane_hit`: the
@@ -64,7 +64,7 @@ class Placement:
             tolerance = 1e-9 * max(1.0, float(np.abs(points).max()))
             # a drag keeps the curve in its plane: the plane found at the press still holds every
             # point, and checking that is one product where the fit is an SVD of all the points
-            # (issue 26: the SVD of a 1000-point curve was 40 % of each drag step)
+            # (the SVD of a 1000-point curve was 40 % of each drag step)
             known = self._curve_plane
             if known is not None and np.abs(known.signed_distance(points)).max() <= tolerance:
                 return known

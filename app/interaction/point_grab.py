@@ -32,7 +32,7 @@ class Drag:
     start_points: np.ndarray     # (len(keys), 3)
     moved: bool = False
     #: the point minus where the press ray met its drag plane: the point keeps this offset from the
-    #: cursor, so it does not jump to the cursor on the first move (issue 21, minor 4)
+    #: cursor, so it does not jump to the cursor on the first move
     grab: np.ndarray | None = None
 
 

@@ -1,4 +1,4 @@
-"""Picking points anywhere in the view for a tool (View › Measure, issue 22 §3): a tool asks for
+"""Picking points anywhere in the view for a tool (View › Measure): a tool asks for
 ``count`` clicks; each click lands on what is under the cursor, in this order, as Rhino's object
 snaps do: a control point, a point on a visible curve (and its t), a point on a visible surface
 (the cursor's ray met with it), else the cursor's ray met with the world XY plane (or the view

@@ -1,4 +1,4 @@
-"""Proportional editing while dragging control points (issue 22 §2, Blender's O key).
+"""Proportional editing while dragging control points (Blender's O key).
 
 With the mode on, a dragged control point (or the selected points dragged with it) carries its
 neighbours: each control point of the object moves by the drag times the falloff of its distance

@@ -1,4 +1,4 @@
-"""Dragging a surface by a point ON it (issue 22 §4): with Surface › Drag by a Point on It ticked,
+"""Dragging a surface by a point ON it: with Surface › Drag by a Point on It ticked,
 a press on a visible surface (not on a control point, which the point drag takes first) grabs
 the point S(u, v) under the cursor (:func:`app.interaction.surface_hit.surface_at`), and the net
 moves by the least change that makes S(u, v) follow the mouse exactly
@@ -6,7 +6,7 @@ moves by the least change that makes S(u, v) follow the mouse exactly
 The net points that move (the support of S(u, v), (p + 1)(q + 1) at most) are marked while the
 button is down; one undo step; Escape puts it back. With Keep Ends (the default) the corners of a
 surface open in both directions stay where they are whenever the drag's support reaches them, so
-a surface made from curves keeps its corners on them (issue 35, m1). When the mode is off, a
+a surface made from curves keeps its corners on them. When the mode is off, a
 press on a surface turns the camera.
 """
 from __future__ import annotations

@@ -83,7 +83,7 @@ class ViewEvents(QObject):
         alt = bool(event.modifiers() & Qt.KeyboardModifier.AltModifier)
         shift = bool(event.modifiers() & Qt.KeyboardModifier.ShiftModifier)
         if self.tools.wheel(x, y, steps, shift, alt):
-            return True                     # a weight, the proportional-editing radius (issue 22 §2)
+            return True                     # a weight, the proportional-editing radius
         if shift:
             return False
         self.viewport.zoom_at(x, y, steps)

@@ -1,4 +1,4 @@
-"""The window's layout kept in the settings between runs (issue 22 §5).
+"""The window's layout kept in the settings between runs.
 
 On the window's first show the layout it was built with is kept as the default (View › Reset
 Layout goes back to it), then the saved one is restored: the geometry (``saveGeometry``), the

@@ -1,2 +1,2 @@
-"""Modelling (issue 23): surfaces from curves (Surface › From Curves) and curve-to-curve
+"""Modelling: surfaces from curves (Surface › From Curves) and curve-to-curve
 commands (Curve menu), each on the selected curves, with a live preview and one undo step."""

@@ -98,7 +98,7 @@ class ConstructionPanel(QWidget):
     def _layout(self, show_action: QAction | None, fit: QPushButton) -> None:
         """Buttons, then the slider beside its fixed-width value, the comb's fields and the
         blending text, all in a scroll area: at the default window the dock is short, and a
-        squashed field or a cut matrix is worse than a scroll bar (issue 21, minor 8)."""
+        squashed field or a cut matrix is worse than a scroll bar."""
         buttons = QHBoxLayout()
         if show_action is not None:
             toggle = QToolButton()

@@ -57,7 +57,7 @@ class CurvaturePlot(LazyRedraw, QWidget):
     plotted, the signed curvature of a curve in the XY plane."""
 
     #: a redraw (the samples' curvature, the axes and the graph: 8-10 ms for a 1000-span curve)
-    #: at most every other frame of a 30 frames/s drag (issue 26)
+    #: at most every other frame of a 30 frames/s drag
     min_interval_s = 0.05
 
     def __init__(self, doc: Document, parent: QWidget | None = None) -> None:

@@ -1,4 +1,4 @@
-"""The mathematics overlays as a feature of the editor context (issue 12): their View menu
+"""The mathematics overlays as a feature of the editor context: their View menu
 toggles, the "Construction at t" dock (shown when the construction is switched on), the
 parameter line in the basis plot, the Curvature graph and the 2-D basis of a surface point
 (tabs beside the Basis functions), and the local support following the hovered point.
@@ -89,7 +89,7 @@ def follow_basis_2d(dock: QDockWidget) -> None:
     """The 2-D basis waits, a hidden tab of the Basis functions (a hidden dock shows no tab), until
     asked for (View › 2-D basis, or an example that shows it); then its tab comes to the front.
     Tabbed from the start, it never stands beside the basis plot, which widened the window by its
-    size hint (issue 21, minor 1)."""
+    size hint."""
     toggle = dock.toggleViewAction()
     assert toggle is not None
     # asked for: its tab comes to the front once the tab bar has it (the next turn of the loop)

@@ -1,4 +1,4 @@
-"""An open cell editor when its table is refreshed from the document (issue 16).
+"""An open cell editor when its table is refreshed from the document.
 
 A document change can reach a table while one of its cells is being typed into and still has
 the keyboard: an undo or redo from the menu, a selection made in code, an object added by a

@@ -18,7 +18,7 @@ ERROR_LINES = 3
 class ErrorLabel(QLabel):
     """A red message line next to the fields; hidden when the last edit was accepted. Its room
     (``ERROR_LINES`` lines) stays reserved while hidden, so a refusal appearing or going away
-    never pushes the tables below it up and down (issue 21, polish 8)."""
+    never pushes the tables below it up and down."""
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)

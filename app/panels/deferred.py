@@ -1,4 +1,4 @@
-"""Dock contents built after the first frame (issue 26: start-up).
+"""Dock contents built after the first frame (start-up).
 
 The plots of the basis functions, the curvature graph and the 2-D basis are pyqtgraph widgets:
 pyqtgraph's import and the four widgets are a noticeable part of the start, before the design

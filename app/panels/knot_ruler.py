@@ -27,7 +27,7 @@ def round_step(value: float, low: float, high: float, steps: int = CTRL_STEPS) -
 DOT_DIAMETER = 9.0
 LEVEL = 9.0            # pixels between the dots of a stack
 #: the most dots a stack draws; a higher multiplicity draws this many and "×m" beside them
-#: (a clamped degree-6 end has 7 knots: its stack once ran off the ruler's top, issue 21)
+#: (a clamped degree-6 end has 7 knots: its stack once ran off the ruler's top)
 MAX_LEVELS = 4
 RULER_HEIGHT = 70      # a full stack, its "×m" and a continuity label above it fit
 

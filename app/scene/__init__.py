@@ -4,7 +4,7 @@ The same code draws the editor's view and the headless ``knotwork render`` image
 """
 from .deferred_imports import defer_imports
 
-defer_imports()                    # before pyvista is imported (issue 26: start-up)
+defer_imports()                    # before pyvista is imported (start-up)
 
 from .scene import Scene  # noqa: E402
 from .views import VIEWS, apply_view  # noqa: E402

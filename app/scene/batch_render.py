@@ -1,4 +1,4 @@
-"""Many designs to PNG in one process (issue 26): ``knotwork render A.json B.json … --out DIR``
+"""Many designs to PNG in one process: ``knotwork render A.json B.json … --out DIR``
 or ``knotwork render FOLDER --out DIR`` (every ``*.json`` in the folder, sorted).
 
 One off-screen plotter draws them all: a plotter per design (as :func:`render.render_design`

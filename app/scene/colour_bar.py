@@ -1,5 +1,5 @@
 """The colour bar of a surface coloured by curvature, laid out in pixels so that its title and
-labels stay whole inside the view at any view size (issue 21, polish 9).
+labels stay whole inside the view at any view size.
 
 VTK's ``vtkScalarBarActor`` centres its title over a box given as a share of the view; with
 fixed font sizes a title wider than that box spills past the view's right edge. Here the box is

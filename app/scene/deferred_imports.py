@@ -1,4 +1,4 @@
-"""Start-up (issue 26): pyvista imports ``matplotlib.pyplot`` and matplotlib's Agg canvas when it
+"""Start-up: pyvista imports ``matplotlib.pyplot`` and matplotlib's Agg canvas when it
 is imported, for a colour cycle and a chart canvas it uses only inside functions the editor never
 calls; pyplot and the canvas with their figure, axes, text and font modules are a large part of
 the editor's start (``python -X importtime -c "import app.main_window"`` shows it). It also
@@ -69,7 +69,7 @@ def defer_imports() -> None:
 
 
 def skip_qt_enum_copies() -> None:
-    """Start-up (issue 26): pyvistaqt imports Qt through qtpy, and qtpy, on PyQt6, copies every
+    """Start-up: pyvistaqt imports Qt through qtpy, and qtpy, on PyQt6, copies every
     member of every enum of every class of QtCore, QtGui and QtWidgets onto the class, so that
     PyQt5-style unscoped names (``Qt.LeftButton``) keep working: some 44,000 ``getattr`` /
     ``hasattr`` calls at the editor's start. pyvistaqt names every enum scoped

@@ -1,5 +1,5 @@
 """Frame what is drawn: the camera's eye and focal point (perspective) or its parallel scale moved
-so that the points' projection fills the view up to a margin, centred (issue 21, polish 26).
+so that the points' projection fills the view up to a margin, centred.
 
 VTK's ``ResetCamera(bounds)`` fits the bounding *sphere* of the bounding box, so a flat or
 elongated drawing seen obliquely fills half the view or less. This fit works in the camera's own

@@ -1,4 +1,4 @@
-"""Orientation in the 3-D view (issue 22 §3): a ground grid on the working plane with minor and
+"""Orientation in the 3-D view: a ground grid on the working plane with minor and
 major lines and coloured axes (X red, Y green, along the plane's own u and v), an origin marker,
 and an axis triad in the corner (VTK's orientation marker, through pyvista's ``add_axes``).
 

@@ -1,4 +1,4 @@
-"""Lines over surfaces: no z-fighting, and a surface's net in front in 2-D mode (issue 21, polish 27).
+"""Lines over surfaces: no z-fighting, and a surface's net in front in 2-D mode.
 
 Depth rules, all through VTK's coincident-topology resolution:
 

@@ -1,4 +1,4 @@
-"""The editor's 3-D view widget (issue 26): pyvista's plotter on VTK's own Qt widget, drawn into a
+"""The editor's 3-D view widget: pyvista's plotter on VTK's own Qt widget, drawn into a
 native window of its own.
 
 pyvistaqt's ``QtInteractor`` draws VTK into an offscreen framebuffer of a ``QOpenGLWidget``;

@@ -1,1 +1,1 @@
-"""Transforms of the selection: the Transform dock and the Edit › Transform actions (issue 22 §2)."""
+"""Transforms of the selection: the Transform dock and the Edit › Transform actions."""

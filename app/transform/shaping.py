@@ -1,5 +1,5 @@
 """Edit › Proportional Editing (falloff, symmetry), Curve › Edit Points, Surface › Drag by a Point
-on It, Edit › Keep Ends When Dragging and Edit › Gumball (issue 22 §2 and §4, issue 35 m1): the
+on It, Edit › Keep Ends When Dragging and Edit › Gumball: the
 actions that switch the view's shaping modes on and what they drive.
 
 The modes are tools of the view (:mod:`app.interaction.proportional_drag`,
@@ -94,7 +94,7 @@ class Shaping:
         self.ctx = ctx
         self.proportional = ProportionalDrag(ctx.tools)
         self.edit_points = EditPointHandles(ctx.tools)
-        self.curve_drag = CurveDrag(ctx.tools)         # a press on a curve's line drags the curve (issue 22 §4)
+        self.curve_drag = CurveDrag(ctx.tools)         # a press on a curve's line drags the curve
         self.surface_drag = SurfaceDrag(ctx.tools)     # and on a surface, when Drag by a Point is ticked
         self.moves = GumballMoves(ctx)
         self.gumball = Gumball(ctx.tools, self.moves.centre, self.moves.preview, self.moves.commit,

@@ -65,7 +65,7 @@ def build(ctx: EditorContext) -> tuple[Feature, ViewControl]:
                    "Lock the camera to the XY plane (drag on empty space pans)", checkable=True, section="mode",
                    toolbar=True),
     ]
-    # the ground grid replaces the labelled bounding box "Grid" was (issue 22 §3): on from the start
+    # the ground grid replaces the labelled bounding box "Grid" was: on from the start
     ground = QAction("&Grid", ctx.parent)
     ground.setCheckable(True)
     ground.setChecked(True)

@@ -378,7 +378,7 @@ def load_shipped(path: str | os.PathLike[str]) -> Design:
     """A design Knotwork ships (its examples). A file whose bytes are as shipped (their SHA-256
     is in the examples' ``SHA256SUMS``, which ``python -m core.design.examples`` writes with them)
     is read without the JSON schema's check: jsonschema's import is some 50 ms of the editor's
-    start (issue 26), and the test suite checks every listed file against the published schema.
+    start, and the test suite checks every listed file against the published schema.
     Its numbers, names and camera are checked all the same. Any other file (one edited where it
     is installed) is read as :func:`load_design` reads it, with the same errors."""
     raw = read_design_bytes(path)

@@ -1,4 +1,4 @@
-"""More of the seeds' examples as designs (issue 12): each builder returns a :class:`Design`
+"""More of the seeds' examples as designs: each builder returns a :class:`Design`
 whose one-line description names its seed; ``core.design.examples.EXAMPLES`` registers them."""
 from __future__ import annotations
 

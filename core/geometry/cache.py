@@ -67,7 +67,7 @@ class DirectionMatrix:
 
     #: below this many samples a full evaluation combines the local form (a few dense
     #: products) instead of building the sparse matrix: no ``scipy.sparse`` for a small design
-    #: (issue 26: start-up); above it the sparse product is the faster (0.56 against 2.2 ms
+    #: (start-up); above it the sparse product is the faster (0.56 against 2.2 ms
     #: for 30,000 samples of a cubic)
     SPARSE_FROM = 4096
 

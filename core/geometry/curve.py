@@ -177,7 +177,7 @@ class BSplineCurve:
     def _few(self, u: FloatArray) -> bool:
         """Whether ``u`` are too few for the power basis to pay: a curve made by a drag has no
         power coefficients yet, and converting a 1000-span curve for one point costs 0.6 ms,
-        against 30 us for the p + 1 basis functions at each parameter (issue 26)."""
+        against 30 us for the p + 1 basis functions at each parameter."""
         return self._coeffs is None and u.shape[0] * FEW_SHARE < self._dir.stored_count - self.degree
 
     def _from_basis(self, u: FloatArray, order: int, ordered: bool) -> FloatArray:

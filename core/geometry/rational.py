@@ -3,7 +3,7 @@
 The fast path of :mod:`core.geometry.piecewise` turns each span of the homogeneous curve ``(w P, w)`` into a
 polynomial in the power basis. When the weights of a span differ by orders of magnitude its
 coefficients cancel one another and the weight polynomial loses relative precision, which the
-homogeneous divide then spreads to the point (issue 9: 6e-9 at weights 1e-4..1e4). Those spans
+homogeneous divide then spreads to the point (6e-9 at weights 1e-4..1e4). Those spans
 (decided once per curve from their p + 1 weights, see :func:`unstable_spans`) are evaluated here
 from the basis functions themselves (The NURBS Book A2.3), which are non-negative:
 

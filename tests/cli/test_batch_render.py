@@ -1,4 +1,4 @@
-"""``knotwork render A.json B.json … --out DIR`` / ``render FOLDER --out DIR`` (issue 26): one
+"""``knotwork render A.json B.json … --out DIR`` / ``render FOLDER --out DIR``: one
 process, one plotter, the same images as one ``render`` per file, memory that does not grow."""
 from __future__ import annotations
 

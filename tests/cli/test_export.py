@@ -217,7 +217,6 @@ def test_mesh_export_reports_progress_and_can_be_cancelled(tmp_path: Path) -> No
 
 def test_import_never_overwrites_a_file_without_force_and_version_is_printed(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    """Issue 21 polish 24."""
     src = str(ROOT / "resources" / "examples" / "weight-five.json")
     assert main(["export", src, str(tmp_path / "w.dxf")]) == 0
     target = tmp_path / "w.json"

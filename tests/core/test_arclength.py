@@ -1,4 +1,4 @@
-"""Arc length and its inverse against analytic lengths and scipy.integrate.quad (issue 9, part 3).
+"""Arc length and its inverse against analytic lengths and scipy.integrate.quad.
 
 The quad integrand is built from scipy's BSpline (homogeneous coordinates and the quotient rule
 for NURBS), so the oracle shares no evaluation code with the engine.

@@ -84,7 +84,7 @@ def test_moved_keys_name_exactly_the_points_that_moved_or_were_reweighted() -> N
 
 
 def test_deleting_or_inserting_a_point_keeps_a_double_knot_and_its_kink() -> None:
-    """Issue 21 minor 18: the curve's own knots survive a point edit (one knot fewer or more);
+    """The curve's own knots survive a point edit (one knot fewer or more);
     generated knots stay generated."""
     import numpy as np
 

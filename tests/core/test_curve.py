@@ -162,7 +162,7 @@ def test_values_are_immutable_and_operations_return_new_objects() -> None:
 @pytest.mark.parametrize("weights", ["none", "mild", "wide"])
 def test_a_few_parameters_of_a_long_fresh_curve_agree_with_the_power_basis_and_scipy(
         mode: str, degree: int, weights: str) -> None:
-    # issue 26: a curve evaluated at fewer parameters than an eighth of its spans, before its
+    # A curve evaluated at fewer parameters than an eighth of its spans, before its
     # power coefficients exist, is evaluated from the basis functions at each parameter
     rng = np.random.default_rng(degree)
     points = rng.normal(size=(60, 2 if degree == 3 else 3))

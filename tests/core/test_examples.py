@@ -1,4 +1,4 @@
-"""The seeds' examples are faithful to the seeds and say what they show (issue 9, part 4)."""
+"""The seeds' examples are faithful to the seeds and say what they show."""
 from __future__ import annotations
 
 import hashlib
@@ -98,8 +98,8 @@ SHIPPED = sorted(resource("examples").glob("*.json"))
 
 
 def test_every_shipped_file_is_listed_meets_the_published_schema_and_reads_the_same_without_it() -> None:
-    """load_shipped leaves the schema out for the files Knotwork ships, as shipped (issue 26:
-    start-up): this is the check it relies on."""
+    """load_shipped leaves the schema out for the files Knotwork ships, as shipped (start-up): this
+    is the check it relies on."""
     assert len(SHIPPED) >= len(EXAMPLES)
     listed = (resource("examples") / SHIPPED_DIGESTS).read_text().splitlines()
     assert sorted(line.split("  ")[1] for line in listed) == [p.name for p in SHIPPED]

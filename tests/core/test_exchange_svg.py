@@ -145,7 +145,7 @@ def test_control_polygon_and_points_are_optional(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize("text", ["a&b<c>d", 'say "hi", it\'s', "tab\there\nnew line\rreturn", "", "&amp; already"])
 def test_names_are_escaped_as_the_standard_librarys_xml_writer_escapes_them(text: str) -> None:
-    """svg.py escapes by hand (xml.sax.saxutils imports urllib.request: start-up, issue 26); the
+    """svg.py escapes by hand (xml.sax.saxutils imports urllib.request: start-up); the
     standard library's escaping is the oracle."""
     from xml.sax.saxutils import escape as sax_escape
     from xml.sax.saxutils import quoteattr as sax_quoteattr

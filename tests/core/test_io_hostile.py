@@ -1,4 +1,4 @@
-"""Hostile design files: each family of issue 15 is refused with one line naming its place (or
+"""Hostile design files: each family is refused with one line naming its place (or
 loads and draws), special files never hang, and the schema and the numpy array checks agree."""
 from __future__ import annotations
 

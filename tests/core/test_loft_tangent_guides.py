@@ -1,4 +1,4 @@
-"""Loft options of issue 23 (core.construct.loft_tangent, loft_guides):
+"""Loft options (core.construct.loft_tangent, loft_guides):
 
 * ``start`` / ``end`` = a surface the section lies on: the loft leaves it tangentially -- the
   cross derivative ``S_v`` along the section has no component along the surface's normal:

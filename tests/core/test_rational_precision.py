@@ -1,4 +1,4 @@
-"""NURBS curves at extreme weight ratios, against exact rational arithmetic (issue 9, part 1).
+"""NURBS curves at extreme weight ratios, against exact rational arithmetic.
 
 The reference is the homogeneous de Boor triangle evaluated in fractions (tests/core/exact_nurbs.py),
 so it is correct to the last bit and shares no code with the engine.

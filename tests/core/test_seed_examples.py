@@ -1,4 +1,4 @@
-"""The examples added for issue 12 show what their descriptions say (checked against the seeds'
+"""The examples added show what their descriptions say (checked against the seeds'
 formulas, not against stored numbers)."""
 from __future__ import annotations
 

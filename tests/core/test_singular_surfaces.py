@@ -1,4 +1,4 @@
-"""Normals and curvatures at poles and collapsed rows, as limits (issue 9, part 2).
+"""Normals and curvatures at poles and collapsed rows, as limits.
 
 References are analytic: a sphere has K = 1/r^2, H = -1/r along the outward normal and radial
 normals; the exact torus and cylinder have their textbook curvatures.

@@ -1,4 +1,4 @@
-"""The exported SVG's page (issue 21, minor 13 and polish 25): it has a physical size in mm with
+"""The exported SVG's page (minor 13 and polish 25): it has a physical size in mm with
 the viewBox's aspect ratio, its box holds what is drawn and nothing else, and round-off noise is
 written as 0. Checked on the parsed file's attributes, against the curve sampled independently
 (scipy's B-spline evaluation) and against the PDF's page box."""

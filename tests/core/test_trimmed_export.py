@@ -1,6 +1,6 @@
 """Trimmed surfaces go out to STEP as faces with their wires, sewn into the solid they came from:
 OCCT reads the file back as one valid solid (``BRepCheck_Analyzer``) with the part's faces,
-holes and area (1e-6 relative, issue 38's bound: the 3-D edges are built from the pcurves to
+holes and area (1e-6 relative, The bound: the 3-D edges are built from the pcurves to
 OCCT's 1e-7), and Knotwork reads it back with the same trims."""
 from __future__ import annotations
 

@@ -1,5 +1,5 @@
 """Parts built in OpenCASCADE for the trimmed-surface tests (the oracle builds them, Knotwork
-reads them): the filleted block with a hole of issue 38, a plate with three holes, a sphere cut
+reads them): the filleted block with a hole, a plate with three holes, a sphere cut
 by a plane and a revolved part; plus OCCT's area and face classifier to compare with."""
 from __future__ import annotations
 

@@ -7,7 +7,7 @@ point-label actor rasterised and placed every text again in each frame). ``mesh`
 breakpoints themselves and ``placed`` each text's lower left corner in the model; the texts stand
 there, set off their breakpoints on the screen beside the curve and inside the view
 (:mod:`.label_placement`), worked out again at the start of a frame whenever the camera, the view's
-size or the curve has changed (issue 21, polish 11). A drag moves the meshes' points in place; only
+size or the curve has changed. A drag moves the meshes' points in place; only
 a change of knots, degree or mode paints new texts (same actor).
 """
 from __future__ import annotations

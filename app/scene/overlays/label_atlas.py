@@ -1,4 +1,4 @@
-"""Many short texts drawn as one 2-D actor (issue 26: the knot labels' drag frames).
+"""Many short texts drawn as one 2-D actor (the knot labels' drag frames).
 
 VTK's label mappers (pyvista's point labels, ``vtkLabeledDataMapper``) rasterise and place every
 text again in each frame, whether the texts changed or not: on software OpenGL a hundred knot

@@ -1,5 +1,4 @@
-"""Where the rational view's homogeneous space stands in the model, and its legend (issue 21,
-polish 13).
+"""Where the rational view's homogeneous space stands in the model, and its legend.
 
 The overlay's meshes are in homogeneous coordinates (w x, w y, w), the projection centre at their
 origin. Drawn as they are, that centre is the model's origin, in the curve's own plane, and in

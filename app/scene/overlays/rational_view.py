@@ -55,7 +55,7 @@ CONE_RIM = 512
 CONE_RIM_MOVING = 128
 #: rays drawn at most: through every weighted point of a curve of up to this many points, through
 #: evenly spaced ones (the first and last among them) beyond; a 1000-point curve's 1000 rays were
-#: a solid fan and 3-4 ms of each drag frame (issue 26)
+#: a solid fan and 3-4 ms of each drag frame
 MOST_RAYS = 256
 
 
@@ -122,7 +122,7 @@ class RationalViewOverlay(CurveOverlay):
         self._observer: int | None = None
         self._legend_height = -1
         #: samplers of C^w and of C (when rational) at ``params``; a drag updates the rows the
-        #: moved points support instead of evaluating every sample again (issue 26)
+        #: moved points support instead of evaluating every sample again
         self._samplers: dict[str, CurveSampler] = {}
         self._sampled_curves: dict[str, BSplineCurve] = {}
         self._moved: Any = None
@@ -174,7 +174,7 @@ class RationalViewOverlay(CurveOverlay):
     def _place(self) -> None:
         """The actors in the model: the apex over the curve along ``direction``. While the user
         drags, a frame whose apex stays where it was keeps the matrices and the clipping range
-        (fitting it to every actor's bounds was 2 ms a frame: issue 26)."""
+        (fitting it to every actor's bounds was 2 ms a frame)."""
         apex = apex_for(self._points, self.direction)
         if self._moving and self._placed and np.array_equal(apex, self.apex):
             return
@@ -227,7 +227,7 @@ class RationalViewOverlay(CurveOverlay):
         self.params = self._samplers["lifted"].params
         rational = bool(np.any(curve.weights != 1.0))
         # every weight 1 (a B-spline shown in its rational view): C^w = (C, 1), the image is the
-        # lifted curve itself, and a drag need not evaluate the curve twice (issue 26)
+        # lifted curve itself, and a drag need not evaluate the curve twice
         xy = self._sampled("image", curve)[:, :2] if rational else lifted_points[:, :2]
         image = np.column_stack([xy, np.ones(self.params.size)])
         closed = curve.mode == "closed"

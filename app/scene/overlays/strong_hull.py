@@ -82,7 +82,7 @@ class StrongHullOverlay(CurveOverlay):
         self.fraction = float(np.clip(fraction, 0.0, 1.0))
         self._sync()
 
-    #: whether the construction at t is shown: only then is its span marked (issue 21 polish 12)
+    #: whether the construction at t is shown: only then is its span marked
     construction_shown = False
 
     def set_construction_shown(self, on: bool) -> None:

@@ -1,4 +1,4 @@
-"""The editor's actions are one declared table (issue 20): every action has a tooltip naming its
+"""The editor's actions are one declared table: every action has a tooltip naming its
 shortcut, no two actions share a shortcut, the menus grey out what cannot run, and every action
 triggered from its menu, in every state a user meets, raises nothing and leaves the document and
 the scene in agreement."""
@@ -93,7 +93,7 @@ def test_every_action_from_its_menu_agrees_with_its_rule_and_raises_nothing(wind
 
 
 def test_the_surface_menu_keeps_its_mnemonics_apart(window) -> None:  # type: ignore[no-untyped-def]
-    """Issue 21 polish 21: in each menu (and submenu) every mnemonic letter is used once."""
+    """In each menu (and submenu) every mnemonic letter is used once."""
     for path, menu in window.table.menus.items():
         letters = [a.text().split("&")[1][0].lower() for a in menu.actions() if "&" in a.text()]
         assert len(letters) == len(set(letters)), (path, letters)
@@ -127,7 +127,7 @@ def test_ticking_convex_hull_evaluates_no_sample(window, qtbot, monkeypatch) -> 
 
 
 def test_a_new_document_starts_with_no_overlay_and_a_fresh_comb_scale(window) -> None:  # type: ignore[no-untyped-def]
-    """Issue 21 minor 20: overlays and the comb's scale do not carry over between documents."""
+    """Overlays and the comb's scale do not carry over between documents."""
     ui = window.overlay_ui
     ui.actions["comb"].trigger()
     ui.overlays.comb.set_scale(123.0)

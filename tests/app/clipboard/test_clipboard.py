@@ -1,4 +1,4 @@
-"""Edit › Cut / Copy / Paste through the system clipboard (issue 22 §1): keys on the focused
+"""Edit › Cut / Copy / Paste through the system clipboard: keys on the focused
 window, between two windows, into and out of plain text, and bad content refused with nothing
 changed."""
 from __future__ import annotations

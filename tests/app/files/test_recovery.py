@@ -171,7 +171,7 @@ def test_the_window_keeps_unsaved_work_until_it_is_saved(window, qtbot, tmp_path
 
 
 def test_an_editor_ended_by_sigterm_keeps_its_work_and_leaves_no_lock(qtbot, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
-    """Issue 21 polish 23: terminate() (the SIGTERM handler) writes the unsaved work for the next
+    """``terminate()`` (the SIGTERM handler) writes the unsaved work for the next
     start (its recovery file stays) and removes the lock."""
     folder = tmp_path / "recovery"
     recovery, undo, _ = make_recovery(folder)

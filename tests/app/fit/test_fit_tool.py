@@ -1,5 +1,5 @@
 """The "Curve through points" tool and "Fit points from file…" driven through real clicks on
-the view (issue 11). The live curve is checked against the data it must pass through, at the
+the view. The live curve is checked against the data it must pass through, at the
 parameters of the NURBS Book's eqs. 9.3 / 9.5 / 9.6 computed here independently."""
 from __future__ import annotations
 

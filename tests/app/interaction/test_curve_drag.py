@@ -1,4 +1,4 @@
-"""Dragging the curve itself (issue 22 §4): a press on the curve's line, off the control points,
+"""Dragging the curve itself: a press on the curve's line, off the control points,
 drags C(t) so that it lands on the cursor's ray exactly, by the minimal change of the control
 points, as one undo step; the moving control points are marked during the drag."""
 from __future__ import annotations

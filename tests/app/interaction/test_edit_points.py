@@ -1,4 +1,4 @@
-"""Curve › Edit Points (issue 22 §4, Rhino's EditPtOn): the markers are the curve's edit points
+"""Curve › Edit Points (Rhino's EditPtOn): the markers are the curve's edit points
 (the curve at its Greville abscissae); dragging one re-solves the curve so that it passes through
 the cursor's point of the drag plane there, the other edit points staying put; one undo step."""
 from __future__ import annotations

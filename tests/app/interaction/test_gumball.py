@@ -1,4 +1,4 @@
-"""Edit › Gumball (issue 22 §2): axis arrows at the selection's centre; dragging the X arrow moves
+"""Edit › Gumball: axis arrows at the selection's centre; dragging the X arrow moves
 the selection along X only, exactly as core.transforms.translate does, as one undo step; Ctrl
 moves it in whole snapping steps."""
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Edit › Gumball's rings and boxes (issue 22 §2, as Rhino's gumball): a drag on the Z ring rotates
+"""Edit › Gumball's rings and boxes (as Rhino's gumball): a drag on the Z ring rotates
 the selection about Z through its centre, exactly as core.transforms.rotate does; a drag on the X
 box scales it along X only (Shift: uniformly); Ctrl rounds to 15° and to 0.1; the handles keep
 their size on screen when the view zooms; each gesture is one undo step."""

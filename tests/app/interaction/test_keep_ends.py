@@ -1,4 +1,4 @@
-"""Edit › Keep Ends When Dragging (issue 35, m1), through the mouse on the view: dragging a curve
+"""Edit › Keep Ends When Dragging, through the mouse on the view: dragging a curve
 by a point near its clamped end used to move the end ((0, 0) -> (-0.001, 0.300)), dragging a
 surface by a point near a corner moved the corner off the curve it was lofted from. With the
 option (on by default) the end and the corners stay; off, the old least change moves them."""

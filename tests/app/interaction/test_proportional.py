@@ -1,4 +1,4 @@
-"""Proportional editing in the window (issue 22 §2): Edit › Proportional Editing on, a dragged
+"""Proportional editing in the window: Edit › Proportional Editing on, a dragged
 control point carries its neighbours by the falloff of their distance over the radius, the
 wheel while dragging changes the radius (a circle shows it), X symmetry moves the mirrored point
 by the mirrored drag; knots, degree and weights stay; one undo step per drag."""

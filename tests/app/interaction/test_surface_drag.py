@@ -1,4 +1,4 @@
-"""Surface › Drag by a Point on It (issue 22 §4): a press on the surface, off the net points,
+"""Surface › Drag by a Point on It: a press on the surface, off the net points,
 grabs S(u, v) under the cursor; dragging puts that point on the cursor's ray exactly, by the
 least change of the net (equal to numpy's pseudo-inverse solution), only the support moving; one
 undo step; with the action off the same press turns the camera and changes nothing."""
@@ -55,7 +55,7 @@ def test_a_drag_on_the_surface_moves_the_point_under_the_cursor_by_the_least_cha
     w = point - origin
     assert np.linalg.norm(w - (w @ direction) * direction) < 1e-6 * np.ptp(before.points3d())  # on the ray
     # the least change: the pseudo-inverse of the basis rows times the point's move, the four
-    # corners held where they were (Edit › Keep Ends When Dragging, on by default: issue 35 m1;
+    # corners held where they were (Edit › Keep Ends When Dragging, on by default;
     # every corner of a Bézier patch shares the support of S(u, v))
     (u0, u1), (v0, v1) = before.surface.domain
     corners = [(a, b) for a in (u0, u1) for b in (v0, v1)]

@@ -1,4 +1,4 @@
-"""Memory between runs (issue 22 §5): a second window reading the first one's settings file gets
+"""Memory between runs: a second window reading the first one's settings file gets
 its size, dock layout, view toggles and last folder back; View › Reset Layout undoes a layout;
 the History dock goes back to a clicked line."""
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Issue 23's editor side, through the user's path: curves selected, the Surface › From Curves or
+"""Modelling in the editor, through the user's path: curves selected, the Surface › From Curves or
 Curve-menu action triggered from the window's table, its dialog answered by typing into its
 fields, OK pressed. Results are checked against exact invariants (a loft passes through its
 sections, every point of a revolution lies at its profile's radius, Coons boundaries equal the

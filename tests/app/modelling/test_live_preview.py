@@ -1,5 +1,5 @@
 """The modelling dialogs are non-modal, so their live preview follows the source curves while a
-user drags them (issue 23's last editor part), through the user's path: the Loft dialog opened
+user drags them (The last editor part), through the user's path: the Loft dialog opened
 from its menu QAction stays open beside the view; a control point of a source curve is dragged
 with the mouse in the view; the preview is recomputed from the moved curve (it passes through
 it, as an independent loft of the moved curves does, 1e-12); OK adds the surface as ONE undo

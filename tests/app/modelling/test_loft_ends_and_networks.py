@@ -1,4 +1,4 @@
-"""Issue 23's remaining editor parts, through the user's path: the Loft dialog's end conditions
+"""Loft end conditions and curve networks in the editor, through the user's path: the Loft dialog's end conditions
 (normal to the first section, along a typed direction at the last; the result still passes
 through every section and leaves / arrives along the asked directions), the Continuity Check
 overlay (markers and the figures in the view until the selection changes), and Surface ›
@@ -142,7 +142,7 @@ def test_surface_continuity_check_reports_g2_of_a_plane_on_a_cylinder(window) ->
 
 
 def test_a_coons_patch_of_four_arcs_from_the_menu_reproduces_them(window) -> None:  # type: ignore[no-untyped-def]
-    """Rational boundaries (issue 23): four circular arcs, selected in any order and direction."""
+    """Rational boundaries: four circular arcs, selected in any order and direction."""
     from tests.core.test_network_rational import dome
 
     c0, c1, d0, d1 = dome()

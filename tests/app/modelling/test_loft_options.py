@@ -1,4 +1,4 @@
-"""The Loft options added for issue 23, through the user's path (menu QAction, typed fields, OK):
+"""The Loft options, through the user's path (menu QAction, typed fields, OK):
 Start = "tangent" leaves the design's surface that the first section lies on tangentially (the
 note states the measured tangency, and an independent measure agrees: sine <= 2e-3 on a bicubic,
 the core's stated tolerance), or says why not when no surface is under the section; Surface ›

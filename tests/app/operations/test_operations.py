@@ -194,7 +194,7 @@ def test_curve_actions_are_disabled_for_a_surface(harness: Harness) -> None:
 
 
 def test_insert_knot_takes_a_multiplicity_and_keeps_the_typed_value_exactly(harness: Harness) -> None:
-    """Issue 23 §3 / issue 21 minor 19: 1/3 typed is the float 1/3, not 0.333333."""
+    """1/3 typed is the float 1/3, not 0.333333."""
     before = harness.curve
     harness.trigger("curve.insert_knot", number("1/3", times=2))
     assert np.count_nonzero(harness.curve.knots == 1 / 3) == 2 and same_shape(before, harness.curve)
@@ -202,7 +202,7 @@ def test_insert_knot_takes_a_multiplicity_and_keeps_the_typed_value_exactly(harn
 
 
 def test_surface_knot_work_in_u_and_v_is_one_step_each(harness: Harness) -> None:
-    """Issue 23 §3: insert (with multiplicity), remove and reduce along u or v, from the menu."""
+    """Insert (with multiplicity), remove and reduce along u or v, from the menu."""
     harness.doc.load(Design((SurfaceObject("grid", flat_grid()),)))
     surface = harness.doc.selected_object().surface
     harness.trigger("surface.insert_knot.v", number(0.25, times=2))
@@ -220,7 +220,7 @@ def test_surface_knot_work_in_u_and_v_is_one_step_each(harness: Harness) -> None
 
 
 def test_explode_makes_one_object_per_bezier_segment_in_one_step(harness: Harness) -> None:
-    """Issue 21 polish 15: the segments as separate objects, each its own colour."""
+    """The segments as separate objects, each its own colour."""
     before = harness.curve
     harness.trigger("curve.explode")
     ids = harness.doc.ids()

@@ -295,7 +295,7 @@ def test_comb_of_a_long_curve_keeps_its_teeth_bounded(window, overlays, qtbot) -
     overlays.comb.set_enabled(True)
     spans = 997
     assert overlays.comb.params.size == (MAX_TEETH // spans) * spans + 1 <= MAX_TEETH + 1
-    # issue 26: fewer teeth while the user interacts (level of detail), all of them after
+    # Fewer teeth while the user interacts (level of detail), all of them after
     quality = window.dragger.quality
     quality.begin_interaction()
     comb = overlays.comb

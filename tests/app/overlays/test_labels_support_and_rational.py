@@ -80,7 +80,7 @@ def test_knot_labels_follow_a_drag_and_a_knot_edit(window, overlays) -> None:  #
 
 
 def test_knot_labels_paint_their_texts_once_and_a_drag_moves_only_their_boxes(window, overlays) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26: the texts are painted once into one texture (VTK's label mapper rasterised them in
+    """The texts are painted once into one texture (VTK's label mapper rasterised them in
     every frame); each box is its text's extent plus the margin, drawn from the text's corner
     less the margin, in whole pixels; a drag moves the boxes and leaves the texture as it was."""
     from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
@@ -220,7 +220,7 @@ def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_select
     qtbot.addWidget(plot)
     curve = window.doc.object(window.doc.selected_id).curve
     t, kappa = plot.graph.getData()
-    # the seven-point cubic lies in the XY plane: its curvature is plotted signed (issue 21 polish 20)
+    # the seven-point cubic lies in the XY plane: its curvature is plotted signed
     np.testing.assert_allclose(kappa, signed_curvature(curve, t), rtol=1e-12, atol=1e-15)
     np.testing.assert_allclose(np.abs(kappa), curvature(curve, t), rtol=1e-12, atol=1e-15)
     assert kappa.min() < 0 < kappa.max()                        # it turns both ways
@@ -255,7 +255,7 @@ def test_curvature_graph_plots_core_curvature_and_follows_edits_not_point_select
 
 
 def test_curvature_graph_redraws_a_drag_every_few_frames_and_ends_on_its_last_step(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26: 30 drag steps 10 ms apart (a 100 Hz mouse) redraw the graph at most once per
+    """30 drag steps 10 ms apart (a 100 Hz mouse) redraw the graph at most once per
     ``min_interval_s`` (every step before: 8-10 ms of each frame on a long curve), and the graph
     left on the screen is the curvature of the curve after the last step."""
     import time
@@ -360,7 +360,7 @@ def test_rational_view_projects_the_homogeneous_bspline_onto_the_curve(window, o
 
 
 def test_rational_view_of_a_long_curve_draws_evenly_spaced_rays_through_its_weighted_points(window, overlays) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26: a 600-point curve gets MOST_RAYS rays, the first and last point among them,
+    """A 600-point curve gets MOST_RAYS rays, the first and last point among them,
     each from the apex (the origin of homogeneous space) through a weighted point (w x, w y, w)."""
     from app.scene.overlays.rational_view import MOST_RAYS
 
@@ -386,7 +386,7 @@ def test_rational_view_of_a_long_curve_draws_evenly_spaced_rays_through_its_weig
 
 def test_rational_view_thins_its_cone_while_the_user_interacts_and_draws_it_whole_after(window, overlays,
                                                                                         qtbot) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26: while a gesture lasts the translucent fan has CONE_RIM_MOVING rim points (its
+    """While a gesture lasts the translucent fan has CONE_RIM_MOVING rim points (its
     long thin triangles cost llvmpipe by their number); the still frame after it CONE_RIM again,
     on the curve's samples either way."""
     from app.scene.overlays.rational_view import CONE_RIM, CONE_RIM_MOVING

@@ -1,4 +1,4 @@
-"""The rational view of a curve whose weights are all 1 (issue 26: drawn without evaluating the
+"""The rational view of a curve whose weights are all 1 (drawn without evaluating the
 curve twice) and of one whose weights are all equal but not 1 (still rational in its view:
 C^w = w (C, 1)), both against scipy's B-spline of the homogeneous points."""
 from __future__ import annotations
@@ -69,7 +69,7 @@ def test_a_drag_updates_the_rational_view_locally_and_exactly(window, monkeypatc
 
 
 def test_a_long_curve_s_rational_view_samples_fewer_per_span_and_stays_exact(window) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26: 16 samples a span for an ordinary curve, at most MOST_SAMPLES for a long one (a
+    """16 samples a span for an ordinary curve, at most MOST_SAMPLES for a long one (a
     1000-span curve's spans are about a pixel each on the screen), what is drawn still scipy's."""
     from app.scene.overlays.rational_view import MOST_SAMPLES, PER_SPAN, samples_per_span
 

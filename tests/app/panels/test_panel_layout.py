@@ -1,4 +1,4 @@
-"""Issue 21's panel findings, checked on what a person sees at the default 1280×860 window:
+"""The panel findings, checked on what a person sees at the default 1280×860 window:
 widths and visibility of labels and fields, grabs of the knot ruler and the basis plot, the
 dialog a bad file opens. Each test goes through the user's path (menu actions, mouse, keys)."""
 from __future__ import annotations

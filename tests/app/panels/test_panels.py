@@ -42,7 +42,7 @@ def test_mode_knot_buttons_and_knot_table(window) -> None:  # type: ignore[no-un
     np.testing.assert_allclose(_selected(window).curve.knots, (np.arange(11) - 3) / 4)
     panel.clamped_button.click()
     assert _selected(window).curve.mode == "clamped"
-    # one row per distinct knot (0, 0.25, 0.5, 0.75, 1), each with its multiplicity (issue 21 minor 16)
+    # one row per distinct knot (0, 0.25, 0.5, 0.75, 1), each with its multiplicity
     assert panel.knot_table.rowCount() == 5 and panel.knot_table.item(0, 1).text() == "4"
     panel.knot_table.item(2, 0).setText("0.6")         # knots[5] 0.5 -> 0.6 (between 0.25 and 0.75)
     assert _selected(window).curve.knots[5] == 0.6

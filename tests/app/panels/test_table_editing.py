@@ -1,4 +1,4 @@
-"""A cell being typed into while its table is refreshed from the document (issue 16): the edit is
+"""A cell being typed into while its table is refreshed from the document: the edit is
 committed to its own point, or dropped with a notice next to the fields; never lost silently,
 never applied to another object, and Qt never complains about an orphaned editor."""
 from __future__ import annotations

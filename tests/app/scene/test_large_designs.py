@@ -1,4 +1,4 @@
-"""Large designs (issue 10): the points table formats only what is on screen, the knot ruler
+"""Large designs: the points table formats only what is on screen, the knot ruler
 draws stacks per pixel column with their multiplicity. Nothing is timed: what is counted is
 work done (cells formatted) and what is checked is what the user sees (pixels, texts)."""
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The editor's view on X11 is VTK's own widget in a native window (issue 26: Qt no longer
+"""The editor's view on X11 is VTK's own widget in a native window (Qt no longer
 composes the window around an offscreen GL texture every frame), started without pyvistaqt or
 qtpy; ``KNOTWORK_VIEW=pyvistaqt`` (and other platforms) get pyvistaqt's QtInteractor. Each case
 runs in a process of its own, which must build the window, draw the design, close it and exit 0

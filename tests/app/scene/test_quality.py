@@ -119,7 +119,7 @@ def test_fast_frames_keep_lines_and_spheres(window, qtbot, monkeypatch) -> None:
 
 
 def test_drag_frames_blend_translucency_in_order_and_the_still_frame_is_order_independent(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26: VTK's order-independent translucency adds full-window passes (8-9 ms a frame
+    """VTK's order-independent translucency adds full-window passes (8-9 ms a frame
     with the rational view's cone); a drag's frames blend translucent meshes in their drawing
     order, and the still frame after it is order-independent again. The translucent hull is
     drawn in both (its pixels differ from a frame without it)."""

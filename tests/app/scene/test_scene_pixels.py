@@ -1,4 +1,4 @@
-"""Issue 21's scene findings, checked on what the view shows (rendered pixels): the direction
+"""The scene findings, checked on what the view shows (rendered pixels): the direction
 marker (polish 16), framing of the examples (polish 26), the surface's lines in 2-D mode
 (polish 27), knot labels (polish 11) and the rational view's legend (polish 13)."""
 from __future__ import annotations
@@ -291,7 +291,7 @@ def vtk_reference_pair(getter) -> tuple[float, float]:  # type: ignore[no-untype
 
 def test_knot_labels_keep_their_offsets_through_a_drag_and_are_placed_again_after_it(window, qtbot,
                                                                                      monkeypatch) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26: while the user drags, each label follows its breakpoint at the offset it was
+    """While the user drags, each label follows its breakpoint at the offset it was
     placed at (placing them again was 10 ms a frame); the still frame after the drag places them
     afresh for the curve's new shape."""
     from app.scene.overlays import knot_labels as module

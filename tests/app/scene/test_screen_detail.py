@@ -1,4 +1,4 @@
-"""Level of detail by screen size (issue 10): a large mesh draws what the screen can show.
+"""Level of detail by screen size: a large mesh draws what the screen can show.
 
 What is checked is what a person would see: on the screen of the view, every sample a curve
 leaves out lies within half a pixel of the line drawn (still frames), every control point left
@@ -273,7 +273,7 @@ def test_a_mouse_drag_on_a_large_curve_shows_the_moved_piece_whole_then_the_stil
 
 
 def test_many_shown_points_are_drawn_flat_and_a_few_as_spheres(window, qtbot) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26, still frames: more than SPHERES_UP_TO shown net points are drawn flat (as Rhino
+    """Still frames: more than SPHERES_UP_TO shown net points are drawn flat (as Rhino
     draws control points; 9,749 shaded spheres were 16 of the 100×100 net's 78 ms still frame),
     a smaller net keeps its spheres, also after an interaction (which may flatten every point
     and restores them)."""
@@ -299,7 +299,7 @@ def test_many_shown_points_are_drawn_flat_and_a_few_as_spheres(window, qtbot) ->
 
 
 def test_a_dense_net_draws_its_points_small_enough_to_show_the_surface_between_them(window) -> None:  # type: ignore[no-untyped-def]
-    """Issue 26, still frames: a 100×100 net's 10,000 points at 11 pixels were one black mass
+    """Still frames: a 100×100 net's 10,000 points at 11 pixels were one black mass
     over the surface (and 8 ms of the frame); a dense mesh's points are drawn at half the gap
     between neighbours on the screen (3 pixels at least), so the surface shows between them, its
     net one pixel wide, and at full size again once a zoom spreads them out. A small net keeps

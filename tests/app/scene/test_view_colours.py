@@ -1,4 +1,4 @@
-"""The rendered 3-D view shows the scene's colours, whatever the user does (issue 16).
+"""The rendered 3-D view shows the scene's colours, whatever the user does.
 
 A double click on the view used to let pyvista's chart toggling put its own default interactor
 style back; VTK's one-key bindings then came alive, and "3" switched the render window to
@@ -87,7 +87,7 @@ def test_the_view_starts_in_the_scene_s_colours(window) -> None:  # type: ignore
 
 
 def test_the_colour_check_sees_a_magenta_view(window) -> None:  # type: ignore[no-untyped-def]
-    """The check itself: the stereo mode issue 16 fell into is caught."""
+    """The check itself: the stereo mode a double click once turned on is caught."""
     window.plotter.render_window.SetStereoRender(True)
     try:
         assert background_share(view_pixels(window)) < 0.5

@@ -1,4 +1,4 @@
-"""Issue 21's view findings, checked on what the view shows (rendered pixels): the colour bar's
+"""The view findings, checked on what the view shows (rendered pixels): the colour bar's
 title (polish 9), the view behind File › Export (polish 22) and a large curve's line during a
 drag (minor 15)."""
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""Selected objects are highlighted in the view, and deselecting shows (issue 35, m2): a click on
+"""Selected objects are highlighted in the view, and deselecting shows: a click on
 empty space used to drop a multi-selection silently, so the next Loft was greyed out for no
 visible reason. Now each selected object carries a halo in the selection colour, a click on
 empty space deselects points first, then the objects, saying so, and Escape is Select None's."""

@@ -1,5 +1,5 @@
-"""Edit › Select All / None / Invert, clicks on objects and rubber bands (issue 22 §1, issue 21
-minors 6 and 7), through the user's path: keys on the focused window, the mouse on the view."""
+"""Edit › Select All / None / Invert, clicks on objects and rubber bands, through the user's path:
+keys on the focused window, the mouse on the view."""
 from __future__ import annotations
 
 import numpy as np

@@ -1,4 +1,4 @@
-"""Keep Planar remembers the plane of the curve it last dragged (issue 26: fitting a plane to every
+"""Keep Planar remembers the plane of the curve it last dragged (fitting a plane to every
 control point at each drag step was 40 % of a 1000-point drag): a drag of another planar curve,
 in another plane, must stay in that curve's own plane, never the remembered one."""
 from __future__ import annotations

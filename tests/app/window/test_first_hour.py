@@ -1,4 +1,4 @@
-"""Issue 21, the finish: what a person meets in the first hour, each checked on what is visible
+"""The finish: what a person meets in the first hour, each checked on what is visible
 (a shown label and its room, a grab, the window's size), through the user's path."""
 from __future__ import annotations
 

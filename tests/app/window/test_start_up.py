@@ -1,4 +1,4 @@
-"""Start-up (issue 26): what building the window imports, and that what it puts off still works.
+"""Start-up: what building the window imports, and that what it puts off still works.
 
 Each check runs in a fresh interpreter, because the test session has imported everything already."""
 from __future__ import annotations
