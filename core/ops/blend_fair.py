@@ -34,7 +34,6 @@ from typing import Callable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import minimize
 
 FloatArray = NDArray[np.float64]
 
@@ -170,6 +169,8 @@ def _search(cost: Callable[[FloatArray], FloatArray], start: FloatArray) -> Floa
     first = float(cost(start[None])[0])
     if not np.isfinite(first):
         return start
+    from scipy.optimize import minimize  # loaded with the first fair blend (the editor's start needs no solver)
+
     found = minimize(value_and_gradient, start, jac=True, method="BFGS", options={"maxiter": 300, "gtol": 1e-8})
     return found.x if np.isfinite(found.fun) and found.fun <= first else start
 
