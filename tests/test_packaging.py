@@ -32,7 +32,7 @@ def test_every_package_folder_is_listed_for_the_wheel() -> None:
     listed = set(PYPROJECT["tool"]["setuptools"]["packages"])
     data = {name for name in listed if name.startswith("core.resource_files.")}
     assert package_folders() == listed - data
-    assert {name.rsplit(".", 1)[1] for name in data} == {"schema", "examples", "icons", "scripts"}
+    assert {name.rsplit(".", 1)[1] for name in data} == {"schema", "examples", "icons", "scripts", "docs"}
 
 
 def test_resources_are_mapped_into_core_and_the_helper_finds_them_in_the_checkout() -> None:
