@@ -18,7 +18,7 @@ from core import remove_knot as _remove_knot
 from core import reverse as _reverse
 from core import split as _split
 from core.design.io import object_from_dict
-from core.design.model import DesignObject, with_display
+from core.design.model import DesignObject, following_colour, with_display
 from core.errors import SplineError
 
 from .lines import call
@@ -138,7 +138,9 @@ def split(obj: ObjectRef, value: float, direction: str | None = None) -> str:
     line = call("split", ref_of(s.design(), index), float(value), direction=direction_of(o, axis))
     with s.step(text):
         s.replace(index, o.with_geometry(first), text, line)
-        s.insert(replace(o.with_geometry(second), name=name), index + 1, text, "")
+        # the second half in the palette colour after the first's, as the editor's Split does
+        half = with_display(o.with_geometry(second), color=following_colour(o.display.color))
+        s.insert(replace(half, name=name), index + 1, text, "")
     return name
 
 

@@ -55,7 +55,7 @@ def _build_wheel(tmp: Path, env: dict[str, str]) -> Path:
     """Wheel from a copy of the sources (the build must not leave build/ in the checkout)."""
     src = tmp / "src"
     ignore = shutil.ignore_patterns("__pycache__", "*.egg-info", "screenshots")
-    for name in ("core", "app", "knotwork", "resources"):
+    for name in ("core", "app", "knotwork", "resources", "docs"):
         shutil.copytree(ROOT / name, src / name, ignore=ignore)
     for name in ("pyproject.toml", "README.md"):
         shutil.copy(ROOT / name, src / name)

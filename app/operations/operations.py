@@ -32,7 +32,7 @@ from core import (
     split,
     to_bezier,
 )
-from core.design.model import PALETTE, DesignObject, with_display
+from core.design.model import PALETTE, DesignObject, following_colour, with_display
 from core.geometry.direction import Direction
 
 from .dialogs import ask_item, ask_knot, ask_number, ask_parameter
@@ -199,11 +199,7 @@ class Operations(QObject):
         first, second = pieces
         text = f"Split {obj.name}{in_direction(obj, axis)} at {value:.6g}"
         # the second half in the palette colour after the first's, so the halves are told apart
-        colour = obj.display.color
-        following = PALETTE[(PALETTE.index(colour) + 1) % len(PALETTE)] if colour in PALETTE else PALETTE[0]
-        if following == colour:
-            following = PALETTE[1]
-        other = replace(with_display(obj.with_geometry(second), color=following),
+        other = replace(with_display(obj.with_geometry(second), color=following_colour(obj.display.color)),
                         name=self.doc.unique_name(obj.name))
         self.undo.beginMacro(text)
         self.undo.push(ReplaceObject(self.doc, object_id, obj, obj.with_geometry(first), text))

@@ -28,6 +28,13 @@ COLOR_MODES = ("plain", "gaussian", "mean", "checker", "zebra")
 PALETTE = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf")
 
 
+def following_colour(colour: str) -> str:
+    """The palette colour after ``colour`` (the first one for a colour not in the palette, the
+    second when that would be ``colour`` itself): a split's second half is told apart by it."""
+    following = PALETTE[(PALETTE.index(colour) + 1) % len(PALETTE)] if colour in PALETTE else PALETTE[0]
+    return PALETTE[1] if following == colour else following
+
+
 class DisplayError(SplineError):
     """A display setting breaks its rule (colour, sampling, radius, colour mode)."""
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 from numpy.typing import NDArray
 
 from core.construct.fitting import least_squares
@@ -31,6 +30,7 @@ from core.geometry.direction import Direction
 from core.geometry.knots import MAX_DEGREE
 from core.geometry.surface import BSplineSurface
 
+from ..lazy import sparse as sp  # loaded with the first rebuild (the editor's first frame needs none)
 from .closest import closest_point_curve
 
 FloatArray = NDArray[np.float64]
