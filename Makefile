@@ -43,9 +43,12 @@ test: system-deps $(STAMP)
 	if [ $$rc = 5 ]; then echo "pytest collected no tests: failing"; exit 1; fi; exit $$rc
 
 # The fast loop: everything that needs no window (the core, the command line, the architecture rules),
-# then the editor's smoke tests (start-up, the action table, a drag on the view).
-CHECK_GUI := tests/app/window/test_start_up.py tests/app/actions/test_action_table.py \
-	tests/app/interaction/test_point_drag_and_camera.py
+# then the editor's smoke tests (start-up imports, the action table's tooltips and shortcuts, a point drag and a camera drag).
+CHECK_GUI := tests/app/window/test_start_up.py \
+	tests/app/actions/test_action_table.py::test_every_action_has_a_tooltip_that_names_its_shortcut \
+	tests/app/actions/test_action_table.py::test_no_two_actions_share_a_shortcut \
+	tests/app/interaction/test_point_drag_and_camera.py::test_dragging_a_point_moves_it_updates_the_mesh_and_keeps_the_camera \
+	tests/app/interaction/test_point_drag_and_camera.py::test_drag_on_empty_space_rotates_the_camera_and_changes_nothing
 check: system-deps $(STAMP)
 	$(VENV)/bin/python -m pytest $(PYTEST_PARALLEL) -q -m "not gui and not packaging and not slow"
 	$(VENV)/bin/python -m pytest $(PYTEST_PARALLEL) -q $(CHECK_GUI)
