@@ -14,12 +14,12 @@ from typing import cast
 import numpy as np
 
 from app.scene.projection import world_to_display
-from core.design.model import CurveObject
+from core.design.model import CurveObject, DesignObject
 from core.edit.edit_points import edit_points, move_edit_point
-from core.errors import SplineError
 from core.geometry.points import pad3
 
-from .tool import Tool, ToolContext, ViewEvent
+from .object_grab import Grab, ObjectGrabDrag
+from .tool import ToolContext, ViewEvent
 
 PICK_PIXELS = 9.0
 MARKERS = "edit-points"
@@ -27,25 +27,21 @@ HELD = "edit-point-held"
 
 
 @dataclass
-class EditGrab:
-    object_id: int
-    k: int
-    start_obj: CurveObject
-    anchor: np.ndarray          # the edit point at the press (3-D)
-    moved: bool = False
+class EditGrab(Grab):
+    """The drag of edit point ``k`` of a curve."""
+
+    k: int = 0
 
 
-class EditPointHandles(Tool):
+class EditPointHandles(ObjectGrabDrag):
     """The Edit Points mode of one view: its markers and the drag of one of them."""
 
     name = "edit_points"
 
     def __init__(self, ctx: ToolContext) -> None:
-        self.ctx = ctx
+        super().__init__(ctx)
         self.doc = ctx.doc
-        self.sketch = ctx.sketch()
         self.enabled = False
-        self.grab: EditGrab | None = None
         doc = self.doc
         for signal in (doc.selection_changed, doc.geometry_changed, doc.points_moved, doc.display_changed,
                        doc.object_removed, doc.reset):
@@ -92,48 +88,21 @@ class EditPointHandles(Tool):
         if k is None or found is None:
             return False
         object_id, obj = found
-        self.grab = EditGrab(object_id, k, obj, self.points()[k].copy())
-        self.sketch.points(HELD, self.grab.anchor[None, :], color="#e8175d", point_size=16,
-                           render_points_as_spheres=True)
-        self.ctx.quality.begin_interaction()
+        self.begin(EditGrab(object_id, obj, self.points()[k].copy(), k=k))
         return True
 
-    def target(self, ev: ViewEvent) -> np.ndarray:
-        """Where the edit point goes for the cursor (the drag plane, the snaps and the working plane)."""
-        grab = self.grab
-        assert grab is not None
-        return self.ctx.drag_target(grab.anchor, grab.start_obj, ev.xy)
-
-    def move(self, ev: ViewEvent) -> None:
-        grab = self.grab
-        if grab is None:
-            return
-        target = self.target(ev)
+    def reshaped(self, grab: Grab, target: np.ndarray) -> DesignObject:
+        assert isinstance(grab, EditGrab) and isinstance(grab.start_obj, CurveObject)
         curve = grab.start_obj.geometry
-        try:
-            new = grab.start_obj.with_geometry(move_edit_point(curve, grab.k, target[: curve.dimension]))
-        except SplineError as exc:
-            self.ctx.notify(str(exc))
-            return
-        grab.moved = self.doc.set_object(grab.object_id, new) or grab.moved
-        self.sketch.points(HELD, pad3(np.atleast_2d(target)), color="#e8175d", point_size=16,
+        return grab.start_obj.with_geometry(move_edit_point(curve, grab.k, target[: curve.dimension]))
+
+    def mark(self, obj: DesignObject, at: np.ndarray) -> None:
+        self.sketch.points(HELD, pad3(np.atleast_2d(at)), color="#e8175d", point_size=16,
                            render_points_as_spheres=True)
 
-    def _end(self) -> EditGrab | None:
-        grab, self.grab = self.grab, None
+    def unmark(self) -> None:
         self.sketch.points(HELD, None)
-        self.ctx.quality.end_interaction(at_once=True)
-        return grab
 
-    def release(self, ev: ViewEvent) -> None:
-        grab = self._end()
-        if grab is None or not grab.moved:
-            return
-        self.ctx.commit_preview(grab.object_id, grab.start_obj, f"Move edit point {grab.k}")
-
-    def cancel(self) -> bool:
-        grab = self._end()
-        if grab is None:
-            return False
-        self.doc.set_object(grab.object_id, grab.start_obj)
-        return True
+    def step_text(self, grab: Grab) -> str:
+        assert isinstance(grab, EditGrab)
+        return f"Move edit point {grab.k}"

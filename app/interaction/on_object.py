@@ -17,25 +17,21 @@ from typing import Any
 import numpy as np
 
 from core.design.model import DesignObject
-from core.errors import SplineError
 from core.geometry.points import pad3
 
-from .tool import Tool, ToolContext, ViewEvent
+from .object_grab import Grab, ObjectGrabDrag
+from .tool import ToolContext, ViewEvent
 
 SUPPORT = "curve-drag-support"
 ANCHOR = "curve-drag-anchor"
 
 
 @dataclass
-class OnGrab:
-    """One drag of a point on an object: its parameters (``(t,)`` or ``(u, v)``), the object as
-    it was at the press and the point there."""
+class OnGrab(Grab):
+    """One drag of a point on an object: its parameters (``(t,)`` or ``(u, v)``) besides the
+    object as it was at the press and the point there."""
 
-    object_id: int
-    params: tuple[float, ...]
-    start_obj: DesignObject
-    anchor: np.ndarray          # the object's point at the press (3-D)
-    moved: bool = False
+    params: tuple[float, ...] = ()
 
     @property
     def t(self) -> float:
@@ -50,18 +46,14 @@ def point_at(obj: DesignObject, params: tuple[float, ...]) -> np.ndarray:
     return np.asarray(geometry.evaluate([params[0]], [params[1]])[0, 0], float)
 
 
-class OnObjectDrag(Tool):
+class OnObjectDrag(ObjectGrabDrag):
     """A drag of a point ON an object; subclasses say how to find, solve and describe it."""
 
-    def __init__(self, ctx: ToolContext) -> None:
-        self.ctx = ctx
-        self.sketch = ctx.sketch()
-        self.grab: OnGrab | None = None
-        self.keep_ends = True
+    grab: OnGrab | None
 
-    @property
-    def active(self) -> bool:
-        return self.grab is not None
+    def __init__(self, ctx: ToolContext) -> None:
+        super().__init__(ctx)
+        self.keep_ends = True
 
     def find(self, x: float, y: float) -> tuple[int, tuple[float, ...]] | None:
         raise NotImplementedError
@@ -91,61 +83,35 @@ class OnObjectDrag(Tool):
         object_id, params = hit
         obj = self.ctx.doc.object(object_id)
         self.ctx.doc.select(object_id)
-        anchor = point_at(obj, params)
-        self.grab = OnGrab(object_id, params, obj, anchor)
-        self._show_support(obj, params, anchor)
-        self.ctx.quality.begin_interaction()
+        self.begin(OnGrab(object_id, obj, point_at(obj, params), params=params))
         return True
 
-    def target(self, ev: ViewEvent) -> np.ndarray:
-        """Where the grabbed point goes for the cursor: the cursor's ray met with the drag plane
-        through the press point, then the snaps and the working plane."""
+    def reshaped(self, grab: Grab, target: np.ndarray) -> DesignObject:
+        params = self._params(grab)
+        return grab.start_obj.with_geometry(self.solve(grab.start_obj.geometry, params, target))
+
+    def mark(self, obj: DesignObject, at: np.ndarray) -> None:
         grab = self.grab
         assert grab is not None
-        return self.ctx.drag_target(grab.anchor, grab.start_obj, ev.xy)
-
-    def move(self, ev: ViewEvent) -> None:
-        grab = self.grab
-        if grab is None:
-            return
-        target = self.target(ev)
-        geometry: Any = grab.start_obj.geometry
-        try:
-            new = grab.start_obj.with_geometry(self.solve(geometry, grab.params, target))
-        except SplineError as exc:
-            self.ctx.notify(str(exc))
-            return
-        grab.moved = self.ctx.doc.set_object(grab.object_id, new) or grab.moved
-        self._show_support(new, grab.params, target)
-
-    def _show_support(self, obj: DesignObject, params: tuple[float, ...], at: np.ndarray) -> None:
-        support = self.support_of(obj.geometry, params)
+        support = self.support_of(obj.geometry, grab.params)
         self.sketch.points(SUPPORT, obj.points3d()[support], color="#ff8c00", point_size=16,
                            render_points_as_spheres=True)
         self.sketch.points(ANCHOR, pad3(np.atleast_2d(at)), color="#e8175d", point_size=12,
                            render_points_as_spheres=True)
 
+    def unmark(self) -> None:
+        self.sketch.points(SUPPORT, None)
+        self.sketch.points(ANCHOR, None)
+
+    def step_text(self, grab: Grab) -> str:
+        return self.describe(self._params(grab))
+
+    @staticmethod
+    def _params(grab: Grab) -> tuple[float, ...]:
+        assert isinstance(grab, OnGrab)
+        return grab.params
+
     def support(self) -> np.ndarray:
         """The flat indices of the control points the current drag moves (empty when none)."""
         grab = self.grab
         return np.zeros(0, int) if grab is None else self.support_of(grab.start_obj.geometry, grab.params)
-
-    def _end(self) -> OnGrab | None:
-        grab, self.grab = self.grab, None
-        self.sketch.points(SUPPORT, None)
-        self.sketch.points(ANCHOR, None)
-        self.ctx.quality.end_interaction(at_once=True)
-        return grab
-
-    def release(self, ev: ViewEvent) -> None:
-        grab = self._end()
-        if grab is None or not grab.moved:
-            return
-        self.ctx.commit_preview(grab.object_id, grab.start_obj, self.describe(grab.params))
-
-    def cancel(self) -> bool:
-        grab = self._end()
-        if grab is None:
-            return False
-        self.ctx.doc.set_object(grab.object_id, grab.start_obj)
-        return True
