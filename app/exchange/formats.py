@@ -17,15 +17,43 @@ from core.exchange import export_design as export_exact
 
 MESH_SUFFIXES = (".stl", ".obj", ".ply", ".gltf")
 ALL_EXPORT_SUFFIXES = EXPORT_SUFFIXES + (".pdf",) + MESH_SUFFIXES
-# QFileDialog name filters
-EXPORT_FILTER = ("Rhino 3dm (*.3dm);;DXF (*.dxf);;STEP (*.step *.stp);;IGES (*.igs *.iges);;"
-                 "SVG (*.svg);;PDF (*.pdf);;STL mesh (*.stl);;"
-                 "OBJ mesh (*.obj);;PLY mesh (*.ply);;glTF mesh (*.gltf)")
-IMPORT_FILTER = ("Rhino 3dm, DXF, STEP or IGES (*.3dm *.dxf *.step *.stp *.igs *.iges);;Rhino 3dm (*.3dm);;"
-                 "DXF (*.dxf);;STEP (*.step *.stp);;IGES (*.igs *.iges)")
 
-__all__ = ["ALL_EXPORT_SUFFIXES", "EXPORT_FILTER", "IMPORT_FILTER", "IMPORT_SUFFIXES", "export_design",
-           "import_design"]
+#: (name, suffixes, is a mesh) of every format File › Export… writes, in the dialog's order; the
+#: dialog's filter and the action's tip (shown in Help › Mouse and Keys) are both made from it
+EXPORT_FORMATS: tuple[tuple[str, tuple[str, ...], bool], ...] = (
+    ("Rhino 3dm", (".3dm",), False), ("DXF", (".dxf",), False), ("STEP", (".step", ".stp"), False),
+    ("IGES", (".igs", ".iges"), False), ("SVG", (".svg",), False), ("PDF", (".pdf",), False),
+    ("STL", (".stl",), True), ("OBJ", (".obj",), True), ("PLY", (".ply",), True), ("glTF", (".gltf",), True))
+#: the same for File › Import…
+IMPORT_FORMATS: tuple[tuple[str, tuple[str, ...], bool], ...] = EXPORT_FORMATS[:4]
+
+
+def _patterns(suffixes: tuple[str, ...]) -> str:
+    return " ".join("*" + suffix for suffix in suffixes)
+
+
+def _names(names: list[str]) -> str:
+    """"A, B or C"."""
+    return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " or " + names[-1]
+
+
+def format_list(formats: tuple[tuple[str, tuple[str, ...], bool], ...]) -> str:
+    """The formats as a sentence names them: "Rhino 3dm, DXF, STEP, IGES, SVG, PDF or a mesh
+    (STL, OBJ, PLY, glTF)"."""
+    exact = [name for name, _, mesh in formats if not mesh]
+    meshes = [name for name, _, mesh in formats if mesh]
+    return _names(exact + ([f"a mesh ({', '.join(meshes)})"] if meshes else []))
+
+
+# QFileDialog name filters
+EXPORT_FILTER = ";;".join(f"{name}{' mesh' if mesh else ''} ({_patterns(suffixes)})"
+                          for name, suffixes, mesh in EXPORT_FORMATS)
+IMPORT_FILTER = ";;".join(
+    [f"{format_list(IMPORT_FORMATS)} ({_patterns(tuple(s for _, sx, _ in IMPORT_FORMATS for s in sx))})"]
+    + [f"{name} ({_patterns(suffixes)})" for name, suffixes, _ in IMPORT_FORMATS])
+
+__all__ = ["ALL_EXPORT_SUFFIXES", "EXPORT_FILTER", "EXPORT_FORMATS", "IMPORT_FILTER", "IMPORT_FORMATS",
+           "IMPORT_SUFFIXES", "export_design", "format_list", "import_design"]
 
 
 def export_design(design: Design, path: str | os.PathLike[str], object_name: str | None = None,

@@ -21,12 +21,11 @@ from PyQt6.QtWidgets import (
 from app.messages import Messages
 from app.model.document import Document
 from app.panels.number_field import IntSpinBox
-from core.design.examples import SEVEN
+from core.design.examples import seed_curve
 from core.design.io import DesignFileError, ReadOnlyTargetError, load_design, save_design
-from core.design.model import Camera, CurveObject, Design
+from core.design.model import Camera, Design
 from core.design.resources import resource
 from core.errors import SplineError
-from core.geometry.curve import BSplineCurve
 
 from .disk_stamp import DiskStamp, changed_on_disk, stamp_of
 from .error_names import with_object_names
@@ -62,8 +61,8 @@ class View(Protocol):
 
 
 def default_new_design() -> Design:
-    """File › New: the seven-point cubic the editor starts with, ready to drag."""
-    return Design((CurveObject("curve", BSplineCurve(SEVEN, 3)),))
+    """File › New: the seven-point cubic the editor starts with (its name and colour), ready to drag."""
+    return Design((seed_curve(),))
 
 
 def is_shipped_example(path: Path) -> bool:

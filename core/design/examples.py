@@ -18,14 +18,22 @@ from .seed_examples import SEED_EXAMPLES
 
 SEVEN = np.array([[0, 0, 0], [1, 2, 0], [2, -1, 0], [3, 2, 0], [4, -1, 0], [5, 2, 0], [6, 0, 0]], float)
 DEFAULT_EXAMPLE = "seven-point-cubic.json"
+#: the name of the curve the editor starts with and File › New makes (one name for the one curve)
+SEED_CURVE_NAME = "seed cubic"
+SEED_CURVE_COLOUR = "#1f77b4"
 
 
 def _curve(name: str, curve: BSplineCurve, color: str, **display: object) -> CurveObject:
     return CurveObject(name, curve, CurveDisplay(color=color, **display))  # type: ignore[arg-type]
 
 
+def seed_curve() -> CurveObject:
+    """The seven-point cubic, as the editor starts with it and File › New makes it."""
+    return _curve(SEED_CURVE_NAME, BSplineCurve(SEVEN, 3), SEED_CURVE_COLOUR)
+
+
 def seven_point_cubic() -> Design:
-    return Design((_curve("seed cubic", BSplineCurve(SEVEN, 3), "#1f77b4"),),
+    return Design((seed_curve(),),
                   description="Seed 000: a cubic B-spline on seven control points, clamped so it "
                               "passes through the end points")
 
