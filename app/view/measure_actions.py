@@ -6,7 +6,8 @@ With the right number of control points selected (click, Shift+click, in order),
 Angle measure them at once. Otherwise they wait for clicks in the view, each landing on what is
 under the cursor (a control point, a point on a curve or a surface, else the XY plane:
 :mod:`app.interaction.point_pick`); Escape gives up. Curve Piece Length waits for two clicks on
-one curve and measures the arc between their parameters.
+one curve and measures the arc between their parameters; that arc (the piece of the curve, not
+the chord between the clicks) is drawn highlighted until the next measurement.
 """
 from __future__ import annotations
 
@@ -16,12 +17,27 @@ import numpy as np
 
 from app.actions import ALWAYS, CURVE, ActionSpec
 from app.editor import EditorContext
-from app.interaction.point_pick import Pick, PointPick
+from app.interaction.point_pick import PATH, Pick, PointPick
 from app.results.feature import write
+from app.scene import style
 from core.analysis.measure import angle, curve_piece_length, distance
 from core.errors import SplineError
+from core.geometry.points import pad3
+from core.geometry.sampling import span_samples
 
 ORDINALS = ("first", "second", "third")
+PIECE = "measure-piece"
+PIECE_COLOR = "#d81b60"           # the pick marks' colour
+#: samples per knot span of the drawn piece (the curve views draw 32 by default)
+PIECE_PER_SPAN = 64
+
+
+def piece_points(curve: Any, t0: float, t1: float, per_span: int = PIECE_PER_SPAN) -> np.ndarray:
+    """Points (n, 3) on ``curve`` from t0 to t1 (t0 < t1): both ends and the span samples between,
+    so the polyline follows the arc that is measured, not the chord."""
+    params = span_samples(curve.direction, per_span)
+    params = np.concatenate([[t0], params[(params > t0) & (params < t1)], [t1]])
+    return pad3(curve.evaluate(params))
 
 
 def _where(pick: Pick) -> str:
@@ -43,6 +59,7 @@ class Measure:
         return obj.points3d()[[obj.flat_of(k) for k in keys]]
 
     def _ask(self, count: int, what: str, done: Callable[[list[Pick]], None]) -> None:
+        self._show_piece(None)
         self.picker.start(count, done, lambda n: f"{what}: click the {ORDINALS[n]} point (a control point, "
                           "a curve, a surface or the XY plane; Esc cancels)")
 
@@ -100,11 +117,24 @@ class Measure:
         curve: Any = obj.geometry                      # both picks are on this curve
         t0, t1 = sorted((a.param[0], b.param[0]))
         value = curve_piece_length(curve, t0, t1)
+        self._show_piece(piece_points(curve, t0, t1))
         self._say(f"Length of {obj.name} from t = {t0:.4g} to {t1:.4g}: {value:.6g}", value)
+
+    def _show_piece(self, points: np.ndarray | None) -> None:
+        """The measured piece of the curve, highlighted (None: taken away); the chord between
+        the two clicks is hidden while it shows."""
+        sketch = self.picker.sketch
+        sketch.line(PIECE, points, color=PIECE_COLOR, line_width=style.HIGHLIGHT_WIDTH)
+        if points is not None:
+            sketch.line(PATH, None)
+            # pushed back in depth like a selected curve's halo: the curve's own line stays on top
+            sketch.actors[PIECE].GetMapper().SetRelativeCoincidentTopologyLineOffsetParameters(0.0, 200.0)
+        self.picker.ctx.request_render()
 
     def reset(self) -> None:
         self.picker.abort()
         self.picker.clear()
+        self._show_piece(None)
 
 
 def measure_specs(ctx: EditorContext, picker: PointPick) -> tuple[list[ActionSpec], Measure]:
