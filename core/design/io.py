@@ -12,8 +12,10 @@ syntax with line and column) -> migrate -> numeric arrays with numpy (:mod:`core
 and the rest against the schema (:mod:`core.design.schema`) -> core constructors -> the
 representable range (:mod:`core.design.limits`).
 
-Format (version 3; a surface may carry ``"trim": {"outer": [pcurve, ...], "inner": [[pcurve, ...], ...]}``,
-each pcurve a 2-D curve's degree, mode, control_points, weights?, knots?; see :mod:`core.design.trim_io`)::
+Format (version 4 adds point objects, ``{"type": "point", "name": ..., "location": [x, y, z],
+"display": {"color": ..., "visible": ...}}``, see :mod:`core.design.point_io`; in version 3 a
+surface may carry ``"trim": {"outer": [pcurve, ...], "inner": [[pcurve, ...], ...]}``, each pcurve a 2-D curve's
+degree, mode, control_points, weights?, knots?; see :mod:`core.design.trim_io`)::
 
     {"format": "knotwork-design", "version": 2, "description": "..."?, "knot_convention": "...",
      "camera": {...} | null,
@@ -52,6 +54,7 @@ from .model import (
     Design,
     DesignObject,
     DisplayError,
+    PointObject,
     SurfaceDisplay,
     SurfaceObject,
     TrimmedSurfaceObject,
@@ -63,7 +66,7 @@ __all__ = ["DesignFileError", "DesignSaveError", "ReadOnlyTargetError", "SCHEMA_
            "validate_file", "design_from_dict", "path_text"]
 
 FORMAT = "knotwork-design"
-VERSION = 3
+VERSION = 4
 MAX_BYTES = 64 * 1024 * 1024
 KNOT_CONVENTION = ("full NURBS Book knot vectors: n + p + 1 knots per direction for n stored control "
                    "points; a closed direction stores its n user points and n + 2p + 1 knots")
@@ -74,8 +77,7 @@ def design_to_dict(design: Design) -> dict[str, Any]:
     description = {"description": design.description} if design.description else {}
     return {
         "format": FORMAT,
-        # a design without trims is written as version 2, which every earlier Knotwork reads
-        "version": VERSION if any(isinstance(o, TrimmedSurfaceObject) for o in design.objects) else 2,
+        "version": written_version(design),
         **description,
         "knot_convention": KNOT_CONVENTION,
         "camera": None if design.camera is None else {
@@ -86,7 +88,19 @@ def design_to_dict(design: Design) -> dict[str, Any]:
     }
 
 
+def written_version(design: Design) -> int:
+    """The oldest format version that holds the design, so that earlier Knotwork reads what it
+    can: 4 with a point object, else 3 with a trimmed surface, else 2."""
+    if any(isinstance(o, PointObject) for o in design.objects):
+        return 4
+    return 3 if any(isinstance(o, TrimmedSurfaceObject) for o in design.objects) else 2
+
+
 def object_to_dict(obj: DesignObject) -> dict[str, Any]:
+    if isinstance(obj, PointObject):
+        from .point_io import point_to_dict
+
+        return point_to_dict(obj)
     if isinstance(obj, CurveObject):
         g: Any = obj.curve
         out: dict[str, Any] = {"type": "curve", "name": obj.name, "degree": g.degree, "mode": g.mode,
@@ -201,7 +215,14 @@ def _migrate_2_to_3(data: dict[str, Any]) -> dict[str, Any]:
     return dict(data, version=3)
 
 
-MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _migrate_1_to_2, 2: _migrate_2_to_3}
+def _migrate_3_to_4(data: dict[str, Any]) -> dict[str, Any]:
+    """Version 4 adds point objects (``"type": "point"``); a version 3 file has none and is read
+    unchanged."""
+    return dict(data, version=4)
+
+
+MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _migrate_1_to_2, 2: _migrate_2_to_3,
+                                                                     3: _migrate_3_to_4}
 
 
 def migrate(data: Any) -> dict[str, Any]:
@@ -235,6 +256,10 @@ def _file_field(message: str) -> str:
 def object_from_dict(data: dict[str, Any], arrays: dict[str, Any] | None = None) -> DesignObject:
     """Build one object; ``arrays`` holds its numeric fields already converted (design_arrays)."""
     arrays = arrays or {}
+    if data["type"] == "point":
+        from .point_io import point_from_dict
+
+        return point_from_dict(data)
     points = arrays.get("control_points", data["control_points"])
     weights = arrays.get("weights", data.get("weights"))
     if data["type"] == "curve":

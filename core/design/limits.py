@@ -31,7 +31,7 @@ import numpy as np
 
 from core.geometry.direction import Direction
 
-from .model import CurveObject, DesignObject
+from .model import CurveObject, DesignObject, PointObject
 
 MAX_COORDINATE = 1e40
 MAX_KNOT = 1e15
@@ -75,6 +75,8 @@ def spans_in_domain(direction: Direction) -> int:
 
 
 def sample_count_errors(obj: DesignObject, path: str) -> list[str]:
+    if isinstance(obj, PointObject):
+        return []
     per = obj.display.samples_per_span
     if isinstance(obj, CurveObject):
         count, cap, what = spans_in_domain(obj.curve.direction) * per + 1, MAX_CURVE_SAMPLES, "curve"
@@ -90,6 +92,8 @@ def sample_count_errors(obj: DesignObject, path: str) -> list[str]:
 
 def object_limit_errors(obj: DesignObject, path: str) -> list[str]:
     """Every range rule that needs the built object (knots may be generated)."""
+    if isinstance(obj, PointObject):
+        return []                              # its location was checked when it was read
     if isinstance(obj, CurveObject):
         errors = knot_span_errors(obj.curve.direction, f"{path}.knots")
         errors += weight_ratio_errors(obj.curve.weights, f"{path}.weights")

@@ -1,4 +1,4 @@
-"""The design document as plain data: named curves and surfaces, display settings, camera.
+"""The design document as plain data: named curves, surfaces and points, display settings, camera.
 
 Everything here is an immutable value; the editor's Document wraps a Design and replaces
 objects through commands. Geometry is held as :class:`BSplineCurve` / :class:`BSplineSurface`
@@ -259,7 +259,80 @@ def untrimmed_object(obj: SurfaceObject) -> SurfaceObject:
     return SurfaceObject(obj.name, obj.surface, obj.display)
 
 
-DesignObject = Union[CurveObject, SurfaceObject]
+class PointLocationError(SplineError):
+    """A point object's location that is not three finite coordinates."""
+
+
+@dataclass(frozen=True)
+class PointDisplay:
+    """How a point object is drawn: a round dot in its colour."""
+
+    color: str = PALETTE[0]
+    visible: bool = True
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "color", check_color(self.color))
+
+
+@dataclass(frozen=True)
+class PointObject:
+    """One named point in space (Rhino's point object; Intersect adds them): a location and how
+    it is drawn. It answers the control point questions with its one point (key 0, weight 1),
+    so selecting, dragging, the table and the transforms treat it as the others."""
+
+    name: str
+    location: tuple[float, float, float]
+    display: PointDisplay = field(default_factory=PointDisplay)
+
+    def __post_init__(self) -> None:
+        try:
+            xyz = np.asarray(self.location, float).reshape(-1)
+        except (TypeError, ValueError):
+            raise PointLocationError(f"location: must be 3 numbers (x, y, z), got {self.location!r}") from None
+        if xyz.shape != (3,) or not np.isfinite(xyz).all():
+            raise PointLocationError(f"location: must be 3 finite numbers (x, y, z), got {xyz.tolist()}")
+        object.__setattr__(self, "location", tuple(float(c) for c in xyz))
+
+    @property
+    def kind(self) -> str:
+        return "point"
+
+    @property
+    def geometry(self) -> NDArray[np.float64]:
+        return np.array(self.location)
+
+    @property
+    def directions(self) -> tuple[()]:
+        """No parametric direction: a point is neither a curve nor a surface."""
+        return ()
+
+    def points3d(self) -> NDArray[np.float64]:
+        return np.array([self.location])
+
+    def flat_weights(self) -> NDArray[np.float64]:
+        return np.ones(1)
+
+    def key_of(self, flat: int) -> int:
+        return int(flat)
+
+    def flat_of(self, key: Any) -> int:
+        return _checked_index(key, 1, "point")
+
+    def with_location(self, xyz: ArrayLike) -> "PointObject":
+        return replace(self, location=tuple(np.asarray(xyz, float).reshape(-1).tolist()))
+
+    def with_points(self, keys: Sequence[Any], xyz: ArrayLike) -> "PointObject":
+        rows = [self.flat_of(k) for k in keys]
+        return self.with_location(np.asarray(xyz, float).reshape(len(rows), 3)[-1]) if rows else self
+
+    def with_point_weights(self, keys: Sequence[Any], weights: ArrayLike) -> "PointObject":
+        raise WeightError("weight: a point object has no weight (only curves and surfaces do)")
+
+    def describe(self, key: Any) -> str:
+        return "the point"
+
+
+DesignObject = Union[CurveObject, SurfaceObject, PointObject]
 
 
 class PointKeyError(SplineError):
