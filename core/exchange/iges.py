@@ -7,12 +7,16 @@ in mode 0 (untrimmed surfaces, no B-rep solids). OCCT writes IGES reals with 9 d
 sends the model itself through ``IGESData_IGESWriter`` with ``%#.17G``, so values read back bit
 for bit.
 
+Hidden objects: OCCT writes no visibility to IGES; :func:`blank_hidden` sets their entities' blank
+status (01), and the reader reads it back (:func:`core.exchange.occt_reader._blank_status`).
+
 Import: ``IGESCAFControl_Reader`` in a worker process (:mod:`core.exchange.occt_reader`).
 """
 from __future__ import annotations
 
 import io
 from pathlib import Path
+from typing import Any
 
 from core.design.model import Design
 
@@ -20,6 +24,21 @@ from .common import ExchangeError, ExportReport, ImportResult
 from .occt_geometry import ocp
 from .occt_reader import TIME_LIMIT_S, import_occt
 from .step import REAL_FORMAT
+
+
+def blank_hidden(model: Any, doc: object) -> None:
+    """Blank (directory entry status 01) the entities of the document's invisible labels:
+    OCCT's IGES writer does not write XCAF's visibility. An entity is found by the name the
+    writer gave it from its label (a design's names are unique)."""
+    from .occt_document import _name, hidden_labels
+
+    hidden = {_name(label) for label in hidden_labels(doc)}
+    if not hidden:
+        return
+    for number in range(1, model.NbEntities() + 1):
+        entity = model.Entity(number)
+        if entity.HasName() and entity.NameValue().ToCString() in hidden:
+            entity.InitStatus(1, entity.SubordinateStatus(), entity.UseFlag(), entity.HierarchyStatus())
 
 
 def iges_bytes(doc: object) -> bytes:
@@ -36,6 +55,7 @@ def iges_bytes(doc: object) -> bytes:
         raise ExchangeError("OpenCASCADE could not translate the objects to IGES")
     writer.ComputeModel()
     model = writer.Model()
+    blank_hidden(model, doc)
     out = IGESData_IGESWriter(model)
     out.FloatWriter().SetFormat(REAL_FORMAT)
     out.SendModel(model.Protocol())

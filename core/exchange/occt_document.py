@@ -31,12 +31,14 @@ from .occt_knots import CurveData, SurfaceData, curve_data, surface_data
 
 @dataclass(frozen=True)
 class Item:
-    """One object read from a file: its name, colour (``#rrggbb`` or None) and geometry."""
+    """One object read from a file: its name, colour (``#rrggbb`` or None), geometry and whether
+    the file shows it (STEP's INVISIBILITY, IGES's blank status 01: hidden)."""
 
     name: str
     color: str | None
     data: CurveData | SurfaceData
     trim: Any = None                  # a face's loops (core.exchange.occt_trims.TrimData), None: untrimmed
+    visible: bool = True
 
 
 @dataclass
@@ -74,8 +76,8 @@ def new_document() -> Any:
 
 
 def document_of(objects: tuple[DesignObject, ...]) -> tuple[Any, list[str], list[tuple[str, str]]]:
-    """An XCAF document with one label per object (name, colour), the exported names and the
-    objects OCCT refused (name, why)."""
+    """An XCAF document with one label per object (name, colour, hidden ones invisible), the
+    exported names and the objects OCCT refused (name, why)."""
     from OCP.Quantity import Quantity_Color, Quantity_TypeOfColor
     from OCP.TCollection import TCollection_ExtendedString
     from OCP.TDataStd import TDataStd_Name
@@ -113,6 +115,8 @@ def document_of(objects: tuple[DesignObject, ...]) -> tuple[Any, list[str], list
         kind = (XCAFDoc_ColorType.XCAFDoc_ColorCurv if isinstance(obj, CurveObject)
                 else XCAFDoc_ColorType.XCAFDoc_ColorSurf)
         colors.SetColor(label, Quantity_Color(red, green, blue, Quantity_TypeOfColor.Quantity_TOC_sRGB), kind)
+        if not obj.display.visible:       # STEP writes it as INVISIBILITY; IGES as blank status (iges.py)
+            colors.SetVisibility(label, False)
         exported.append(obj.name)
     return doc, exported, refused
 
@@ -231,9 +235,41 @@ def _edge_data(edge: Any) -> tuple[CurveData, str | None]:
 EMPTY_SHAPE = "OpenCASCADE could not build its geometry from the file (nothing of it came through)"
 
 
-def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
+def hidden_labels(doc: Any) -> list[Any]:
+    """The document's invisible labels: top-level shapes and their sub-shapes (a sewn part's faces)."""
+    from OCP.collections import Sequence_TDF_Label
+    from OCP.XCAFDoc import XCAFDoc_ColorTool, XCAFDoc_DocumentTool
+
+    shapes = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main())
+    labels, hidden = Sequence_TDF_Label(), []
+    shapes.GetFreeShapes(labels)
+    for index in range(1, labels.Length() + 1):
+        label = labels.Value(index)
+        subs = Sequence_TDF_Label()
+        shapes.GetSubShapes_s(label, subs)
+        hidden += [sub for sub in [label] + [subs.Value(k) for k in range(1, subs.Length() + 1)]
+                   if not XCAFDoc_ColorTool.IsVisible_s(sub)]
+    return hidden
+
+
+def _shown(shapes: Any, label: Any, piece: Any, blanked: Callable[[Any], bool] | None) -> bool:
+    """Whether the file shows a piece of a top-level shape: neither its label nor the piece's own
+    sub-shape label is invisible, and (IGES) neither entity is blanked."""
+    from OCP.TDF import TDF_Label
+    from OCP.XCAFDoc import XCAFDoc_ColorTool
+
+    if not XCAFDoc_ColorTool.IsVisible_s(label):
+        return False
+    sub = TDF_Label()
+    if shapes.FindSubShape(label, piece, sub) and not XCAFDoc_ColorTool.IsVisible_s(sub):
+        return False
+    return blanked is None or not (blanked(piece) or blanked(shapes.GetShape_s(label)))
+
+
+def items_of_document(doc: Any, limit: int = MAX_OBJECTS, blanked: Callable[[Any], bool] | None = None) -> Reading:
     """Every face and free edge of the document's top-level shapes, as plain data. Reading stops
-    after ``limit + 1`` objects (the importer refuses more than a design may hold)."""
+    after ``limit + 1`` objects (the importer refuses more than a design may hold). ``blanked``
+    says whether the file hides a shape where XCAF does not carry it (IGES's blank status)."""
     from OCP.collections import Sequence_TDF_Label
     from OCP.XCAFDoc import XCAFDoc_ColorType, XCAFDoc_DocumentTool
 
@@ -276,7 +312,7 @@ def items_of_document(doc: Any, limit: int = MAX_OBJECTS) -> Reading:
                 continue
             color = _color(colors, piece, surf if kind == "face" else curv) or _color(
                 colors, shape, surf if kind == "face" else curv)
-            reading.items.append(Item(name, color, data, trim))
+            reading.items.append(Item(name, color, data, trim, _shown(shapes, label, piece, blanked)))
             if note:
                 reading.dropped.append((name, note))
     return reading

@@ -36,7 +36,8 @@ FORMATS = {"step": "STEP", "iges": "IGES"}
 
 
 # ---------------------------------------------------------------------------- child side
-def _read_document(path: str, fmt: str) -> Any:
+def _read_document(path: str, fmt: str) -> tuple[Any, Any]:
+    """The XCAF document of the file and (IGES) the predicate of blanked shapes."""
     from OCP.IFSelect import IFSelect_ReturnStatus
 
     from .occt_document import new_document
@@ -66,7 +67,21 @@ def _read_document(path: str, fmt: str) -> Any:
         translated = False
     if not translated:
         raise ExchangeError(f"not importable: {failing_root(path, fmt)}")
-    return doc
+    return doc, (_blank_status(reader) if fmt == "iges" else None)
+
+
+def _blank_status(reader: Any) -> Any:
+    """Whether the IGES entity a shape was read from is blanked (its directory entry's blank
+    status 01): OCCT's IGES reader does not carry it into XCAF's visibility."""
+    work_session = reader.WS()
+    transfer = work_session.TransferReader()
+
+    def blanked(shape: Any) -> bool:
+        _ = work_session                      # keep the session (and its transfer reader) alive
+        # mode 1: the entity the shape came from (a face's 128 surface); 3: its root (the 144 around it)
+        entities = (transfer.EntityFromShapeResult(shape, mode) for mode in (1, 3))
+        return any(e is not None and getattr(e, "BlankStatus", lambda: 0)() == 1 for e in entities)
+    return blanked
 
 
 def failing_root(path: str, fmt: str) -> str:
@@ -104,8 +119,8 @@ def read_file(path: str, fmt: str) -> Any:
     from .occt_document import EMPTY_SHAPE, items_of_document
 
     try:
-        doc = _read_document(path, fmt)
-        reading = items_of_document(doc)
+        doc, blanked = _read_document(path, fmt)
+        reading = items_of_document(doc, blanked=blanked)
         if fmt == "iges":
             reading.skipped += dropped_iges_roots(path, doc)
     except Exception as exc:                # OCP's exceptions derive from Exception, not Standard_Failure
@@ -167,12 +182,13 @@ def _unique(name: str, used: set[str]) -> str:
     return candidate
 
 
-def _object(name: str, color: str, data: Any, trim: Any = None) -> tuple[DesignObject, str | None]:
+def _object(name: str, color: str, data: Any, trim: Any = None, visible: bool = True
+            ) -> tuple[DesignObject, str | None]:
     """The design object of one item and, for a face whose loops break a rule, why its trim was
     not kept (the whole surface is imported then)."""
     if isinstance(data, CurveData):
-        return CurveObject(name, curve_from_data(data), CurveDisplay(color=color)), None
-    plain = SurfaceObject(name, surface_from_data(data), SurfaceDisplay(color=color))
+        return CurveObject(name, curve_from_data(data), CurveDisplay(color=color, visible=visible)), None
+    plain = SurfaceObject(name, surface_from_data(data), SurfaceDisplay(color=color, visible=visible))
     if trim is None:
         return plain, None
     from .trim_import import trimmed_of_data
@@ -196,7 +212,7 @@ def design_of_reading(reading: Any) -> ImportResult:
         name = _unique(item.name.strip() or f"object {index + 1}", used)
         try:
             obj, untrimmed = _object(name, item.color or PALETTE[index % len(PALETTE)], item.data,
-                                     getattr(item, "trim", None))
+                                     getattr(item, "trim", None), getattr(item, "visible", True))
             design_from_dict(design_to_dict(Design((obj,))))      # the design file's rules and limits
         except (SplineError, ValueError) as exc:
             skipped.append((item.name, str(exc)))

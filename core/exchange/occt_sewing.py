@@ -97,4 +97,6 @@ def add_sewn(shapes: Any, colors: Any, objects: list[SurfaceObject], face_of: Ca
         if shapes.FindSubShape(label, image, sub) or not (sub := shapes.AddSubShape(label, image)).IsNull():
             name_label(sub, obj.name)
             color_label(sub, obj.display.color)
+            if not obj.display.visible:
+                colors.SetVisibility(sub, False)
     return [o.name for o in kept], refused

@@ -65,7 +65,8 @@ def tube_surfaces(objects: tuple[DesignObject, ...]) -> tuple[list[DesignObject]
         except SplineError as exc:
             notes.append(f"object {obj.name!r}: its tube was not swept ({exc}); the centre curve goes alone")
             continue
-        surfaces.append(SurfaceObject(f"{obj.name} (tube)", surface, SurfaceDisplay(color=obj.display.color)))
+        surfaces.append(SurfaceObject(f"{obj.name} (tube)", surface, SurfaceDisplay(color=obj.display.color,
+                                                                                  visible=obj.display.visible)))
         notes.append(f"object {obj.name!r}: its tube of radius {radius:g} goes as surface {obj.name + ' (tube)'!r}, "
                      f"within {error:.3g} of the exact tube (tolerance {tolerance:.3g})")
         worst = error if worst is None else max(worst, error)
