@@ -21,6 +21,7 @@ from core.exchange import IGES_SUFFIXES, STEP_SUFFIXES, ExchangeError, SvgOption
 from core.exchange.common import Cancelled, ImportCancelled, cancel_requested
 
 from .formats import EXPORT_FILTER, IMPORT_FILTER, export_design, import_design
+from .import_names import imported_names, renamed_words
 from .import_run import ImportRun
 
 
@@ -122,14 +123,16 @@ class ExchangeActions:
                                      [f"{path}: internal error: {type(error).__name__}: {error}"])
             return
         design, skipped = result
+        old = [obj.name for obj in design.objects]
+        new = imported_names(old, path.name, self.doc.names())
         if design.objects:
             self.undo.beginMacro(f"Import {path.name}")
-            for obj in design.objects:
-                self.undo.push(AddObject(self.doc, replace(obj, name=self.doc.unique_name(obj.name)),
-                                         f"Import {obj.name}"))
+            for obj, name in zip(design.objects, new):
+                self.undo.push(AddObject(self.doc, replace(obj, name=name), f"Import {name}"))
             self.undo.endMacro()
         self.last_imported = len(design.objects)
-        lines = [f"Imported {len(design.objects)} object(s) from {path.name}"]
+        renamed = renamed_words(old, new)
+        lines = [f"Imported {len(design.objects)} object(s) from {path.name}" + (f"; {renamed}" if renamed else "")]
         lines += [f"skipped {name}: {reason}" for name, reason in skipped]
         lines += list(getattr(result, "notes", ()))
         if skipped:
