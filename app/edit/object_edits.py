@@ -9,7 +9,7 @@ from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QWidget
 
 from app.messages import Messages
-from app.model.commands import AddObject, ReplaceObject
+from app.model.commands import AddObject, RemoveObject, ReplaceObject
 from app.model.document import Document
 from app.panels.add_dialog import AddDialog, build_object, offset
 from core.design.model import PALETTE, DesignObject
@@ -32,6 +32,10 @@ class ObjectEdits:
             return
         if obj is None or not keys:
             self.messages.notify("Select a control point to delete")
+            return
+        if not obj.directions:                      # a point object's one point is the object
+            assert self.doc.selected_id is not None
+            self.undo.push(RemoveObject(self.doc, self.doc.selected_id))
             return
         try:
             curve = obj.geometry

@@ -1,5 +1,5 @@
-"""Which object a click in the view means when it is not on a control point: the curve drawn
-within a few pixels of it (the nearest), else the surface under it (the nearest to the camera);
+"""Which object a click in the view means when it is not on a control point: the curve or point
+object drawn within a few pixels of it (the nearest), else the surface under it (the nearest to the camera);
 and where on a curve a pixel is (:func:`curve_at`, for the curve drag and the point pick).
 
 Everything is measured on the screen from the objects' own geometry, sampled here (a curve at 16
@@ -25,7 +25,10 @@ SAMPLES_PER_SPAN = 12
 
 
 def geometry_samples(obj: DesignObject) -> np.ndarray:
-    """Points on the object (n, 3): a polyline along a curve, a row-major grid on a surface."""
+    """Points on the object (n, 3): a polyline along a curve, a row-major grid on a surface, the
+    location of a point object."""
+    if not obj.directions:
+        return obj.points3d()
     if len(obj.directions) == 1:                 # narrows obj to a CurveObject
         curve = obj.geometry
         breaks = breakpoint_parameters(curve.direction)
@@ -83,7 +86,7 @@ def pick_object(renderer: Any, objects: Iterable[tuple[int, DesignObject]], x: f
             continue
         samples = geometry_samples(obj)
         xy = world_to_display(renderer, samples)
-        if len(obj.directions) == 1:
+        if len(obj.directions) <= 1:                  # a curve's line, a point object's dot
             distance = _segment_distance(xy, point)
             if distance <= pixels and (best_curve is None or distance < best_curve[0]):
                 best_curve = (distance, object_id)

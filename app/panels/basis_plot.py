@@ -145,7 +145,7 @@ class BasisPlot(QWidget):
     def _direction(self, obj: DesignObject | None) -> Direction | None:
         two = obj is not None and len(obj.directions) == 2
         self.axis_choice.setVisible(two)
-        if obj is None:
+        if obj is None or not obj.directions:         # a point object has no basis functions
             return None
         return obj.directions[self.axis_choice.currentIndex() if two else 0]
 

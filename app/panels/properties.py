@@ -12,6 +12,7 @@ from app.model.document import Document
 
 from .curve_properties import CurveProperties
 from .object_properties import ObjectProperties
+from .point_properties import PointProperties
 from .surface_properties import SurfaceProperties
 
 
@@ -21,11 +22,12 @@ class PropertiesPanel(QScrollArea):
         self.doc = doc
         self.curve = CurveProperties(doc, undo)
         self.surface = SurfaceProperties(doc, undo)
-        self.panels: list[ObjectProperties] = [self.curve, self.surface]
+        self.point = PointProperties(doc, undo)
+        self.panels: list[ObjectProperties] = [self.curve, self.surface, self.point]
         self.none = QLabel("Select an object to edit its properties.")
         self.none.setAlignment(Qt.AlignmentFlag.AlignTop)
         self.stack = QStackedWidget()
-        for widget in (self.none, self.curve, self.surface):
+        for widget in (self.none, self.curve, self.surface, self.point):
             self.stack.addWidget(widget)
         self.setWidget(self.stack)
         self.setWidgetResizable(True)
@@ -40,7 +42,7 @@ class PropertiesPanel(QScrollArea):
 
     def current(self) -> QWidget:
         widget = self.stack.currentWidget()
-        assert widget is not None                    # the stack always holds its three pages
+        assert widget is not None                    # the stack always holds its four pages
         return widget
 
     def _panel_for_selection(self) -> QWidget:

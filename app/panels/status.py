@@ -46,6 +46,8 @@ def describe_point(obj: DesignObject, key: Any, prefix: str) -> str:
     xyz = point_of(obj, key)
     text = (f"{prefix}: {obj.name} {obj.describe(key)}  ({xyz[0]:.4g}, {xyz[1]:.4g}, {xyz[2]:.4g})"
             f"  w={weight_of(obj, key):.4g}")
+    if not obj.directions:                          # a point object: its location is all there is
+        return f"{prefix}: point object '{obj.name}'  ({xyz[0]!r}, {xyz[1]!r}, {xyz[2]!r})"
     keys = (key,) if len(obj.directions) == 1 else tuple(key)
     stars = [f"{d.greville()[int(k)]:.4g}" for d, k in zip(obj.directions, keys)]
     return text + f"  {'t*' if len(stars) == 1 else '(u*, v*)'}={', '.join(stars)} (Greville)"

@@ -49,7 +49,8 @@ def too_small(design: Design, size: tuple[int, int]) -> list[tuple[str, float, f
     points = np.concatenate([o.points3d() for o in shown])
     whole = float(np.linalg.norm(np.ptp(points, axis=0)))
     pixel = whole / max(size)
-    return [(o.name, _extent(o), whole) for o in shown if _extent(o) < pixel]
+    # a point object is a dot of a fixed pixel size, never too small to draw
+    return [(o.name, _extent(o), whole) for o in shown if o.directions and _extent(o) < pixel]
 
 
 def scale_notes(design: Design, size: tuple[int, int]) -> list[str]:

@@ -66,6 +66,8 @@ def tube_mesh(obj: CurveObject, tolerance: float) -> pv.PolyData:
 
 def object_mesh(obj: DesignObject, tolerance: float, done: Callable[[float], None] | None = None
                 ) -> pv.PolyData | None:
+    if not obj.directions:                          # a point object has no mesh
+        return None
     if len(obj.directions) == 2:
         return surface_mesh(obj, tolerance, done)
     if obj.display.tube_radius > 0 or obj.display.radii is not None:

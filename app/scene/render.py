@@ -63,6 +63,9 @@ def drawing_budget(design: Design) -> tuple[Design, list[str]]:
     ``DRAW_CONTROL_POINTS`` control points is drawn without its points, knot markers and polygon."""
     wanted = []
     for obj in design.objects:
+        if not obj.directions:                      # a point object: one dot, no samples
+            wanted.append((0, 1))
+            continue
         cap = DRAW_CURVE_SAMPLES if len(obj.directions) == 1 else DRAW_SURFACE_SAMPLES
         per = drawn_per_span(obj.directions, obj.display.samples_per_span, cap)
         wanted.append((per, drawn_count(obj.directions, per)))
@@ -70,6 +73,9 @@ def drawing_budget(design: Design) -> tuple[Design, list[str]]:
     share = min(1.0, DRAW_DESIGN_SAMPLES / total) if total else 1.0
     objects, notes = [], []
     for obj, (per, count) in zip(design.objects, wanted):
+        if not obj.directions:
+            objects.append(obj)
+            continue
         if share < 1.0:
             per = drawn_per_span(obj.directions, per, max(1, int(count * share)))
         asked = obj.display.samples_per_span

@@ -3,18 +3,19 @@ from __future__ import annotations
 
 from typing import Any, Hashable
 
-from core.design.model import CurveObject, Design, DesignObject, SurfaceObject, TrimmedSurfaceObject
+from core.design.model import CurveObject, Design, DesignObject, PointObject, SurfaceObject, TrimmedSurfaceObject
 
 from . import style
 from .curve_view import CurveView
 from .object_view import ObjectView
+from .point_view import PointView
 from .surface_view import SurfaceView
 from .trimmed_view import TrimmedSurfaceView
 
 View = ObjectView
 #: the view class that draws each kind of design object
 VIEW_FOR: dict[type, type[ObjectView]] = {CurveObject: CurveView, SurfaceObject: SurfaceView,
-                                          TrimmedSurfaceObject: TrimmedSurfaceView}
+                                          TrimmedSurfaceObject: TrimmedSurfaceView, PointObject: PointView}
 
 
 class Scene:

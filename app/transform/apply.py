@@ -13,8 +13,8 @@ from PyQt6.QtGui import QUndoStack
 
 from app.model.commands import ReplaceObject
 from app.model.document import Document
-from core.design.model import DesignObject, with_display
-from core.transforms import radius_scale, transform, transform_points
+from core.design.model import DesignObject, PointObject, with_display
+from core.transforms import map_points, radius_scale, transform, transform_points
 
 
 def targets(doc: Document) -> tuple[list[int], tuple[Any, ...]]:
@@ -54,6 +54,8 @@ def selection_centre(doc: Document) -> np.ndarray:
 
 
 def mapped_object(obj: DesignObject, matrix: np.ndarray, keys: tuple[Any, ...]) -> DesignObject:
+    if isinstance(obj, PointObject):      # its one point, mapped as a control point is
+        return obj.with_location(map_points(obj.points3d(), matrix)[0])
     geometry: Any = obj.geometry          # a curve or a surface: the maps keep the kind
     if keys:
         indices = [obj.key_of(obj.flat_of(k)) for k in keys]

@@ -273,6 +273,11 @@ class PointDisplay:
     def __post_init__(self) -> None:
         object.__setattr__(self, "color", check_color(self.color))
 
+    @property
+    def show_points(self) -> bool:
+        """The dot is the object: shown (and picked) whenever the object is visible."""
+        return True
+
 
 @dataclass(frozen=True)
 class PointObject:
@@ -298,8 +303,9 @@ class PointObject:
         return "point"
 
     @property
-    def geometry(self) -> NDArray[np.float64]:
-        return np.array(self.location)
+    def geometry(self) -> tuple[float, float, float]:
+        """The location (a value that compares, as the curves and surfaces do)."""
+        return self.location
 
     @property
     def directions(self) -> tuple[()]:

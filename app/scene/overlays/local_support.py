@@ -117,7 +117,7 @@ class LocalSupportOverlay(CurveOverlay):
             point_of(obj, point[1])
         except SplineError:                       # a hovered point deleted before the hover heard
             return None
-        return obj if obj.display.visible else None
+        return obj if obj.display.visible and obj.directions else None    # a point object has no support
 
     def _object_changed(self, object_id: int, _keys: Any = None) -> None:
         point = self.support_point()
