@@ -7,9 +7,15 @@ sized from the measured texts instead: a thin bar, the labels beside it, a title
 (what is shown, then the surface's name, elided with "..." when the view is too narrow), all
 right-aligned a margin from the view's edge, as ParaView places its colour legend. The layout is
 checked at the start of every frame and changes only when the view's size or the texts do.
+
+The bar never covers the drawing when the view is fitted: :func:`reserved_width` is the strip at
+the view's right edge that the shown bars take, and the viewport's fit (:mod:`.framing`) frames
+the drawing in the rest (and fits again when a bar comes or goes while the camera is still where
+the last fit put it).
 """
 from __future__ import annotations
 
+import weakref
 from typing import Any
 
 from vtkmodules.vtkRenderingCore import vtkTextRenderer
@@ -44,6 +50,21 @@ def elided(prop: Any, text: str, room: int, dpi: int) -> str:
     return text[:lo].rstrip() + "..."
 
 
+#: the live layouts, for :func:`reserved_width`
+_LAYOUTS: "weakref.WeakSet[ColourBarLayout]" = weakref.WeakSet()
+
+
+def reserved_width(renderer: Any) -> int:
+    """Pixels at the right edge of ``renderer``'s view taken by its shown colour bars (their box
+    and a margin on both sides); 0 when none is shown."""
+    width, height = renderer.GetSize()
+    if width <= 0 or height <= 0:
+        return 0
+    boxes = [layout.box_width(width)[1] for layout in list(_LAYOUTS)
+             if layout.renderer is renderer and layout.shown()]
+    return max(boxes) + 2 * MARGIN if boxes else 0
+
+
 class ColourBarLayout:
     """Keeps the scalar bar ``bar`` of ``renderer`` inside the view: ``heading`` (e.g. "Gaussian
     curvature K") over ``name``; call :meth:`close` when the bar is removed."""
@@ -51,16 +72,24 @@ class ColourBarLayout:
     def __init__(self, renderer: Any, bar: Any, heading: str, name: str) -> None:
         self.renderer, self.bar, self.heading, self.name = renderer, bar, heading, name
         self._key: tuple[Any, ...] | None = None
+        self._boxes: dict[tuple[Any, ...], tuple[list[str], int]] = {}   # box_width's answers
         bar.SetBarRatio(0.3)
         bar.SetVerticalTitleSeparation(TITLE_GAP)
         for prop in (bar.GetTitleTextProperty(), bar.GetLabelTextProperty()):
             prop.SetBackgroundColor(1.0, 1.0, 1.0)        # legible over the surface and the grid
             prop.SetBackgroundOpacity(0.65)
         bar.GetTitleTextProperty().SetLineSpacing(1.1)
-        self._observer = renderer.AddObserver("StartEvent", self._layout)
+        self._observer: int | None = renderer.AddObserver("StartEvent", self._layout)
+        _LAYOUTS.add(self)
         self._layout()
 
+    def shown(self) -> bool:
+        """Whether the bar is on the view (until :meth:`close`; hiding the actor for a moment, as
+        a screenshot without it does, keeps its strip)."""
+        return self._observer is not None and bool(self.renderer.HasViewProp(self.bar))
+
     def close(self) -> None:
+        _LAYOUTS.discard(self)
         if self._observer is not None:
             self.renderer.RemoveObserver(self._observer)
             self._observer = None
@@ -69,6 +98,24 @@ class ColourBarLayout:
         lo, hi = self.bar.GetLookupTable().GetRange()
         fmt = self.bar.GetLabelFormat()
         return [fmt % value for value in (lo, 0.5 * (lo + hi), hi)]
+
+    def box_width(self, width: int) -> tuple[list[str], int]:
+        """The title's lines and the bar's box width in pixels in a view ``width`` pixels wide."""
+        key = (width, tuple(self._labels()))
+        if key not in self._boxes:
+            if len(self._boxes) > 64:
+                self._boxes.clear()
+            self._boxes[key] = self._measure(width)
+        return self._boxes[key]
+
+    def _measure(self, width: int) -> tuple[list[str], int]:
+        dpi = self.renderer.GetRenderWindow().GetDPI() if self.renderer.GetRenderWindow() else 72
+        title_prop = self.bar.GetTitleTextProperty()
+        room = max(40, int(MOST_WIDTH * width) - 2 * MARGIN)
+        lines = [elided(title_prop, self.heading, room, dpi), elided(title_prop, self.name, room, dpi)]
+        label_width = max(text_width(self.bar.GetLabelTextProperty(), text, dpi) for text in self._labels())
+        title_width = max(text_width(title_prop, line, dpi) for line in lines)
+        return lines, max(title_width + 4, BAR_PIXELS + MARGIN // 2 + label_width + 4)
 
     def _layout(self, *_: Any) -> None:
         width, height = self.renderer.GetSize()
@@ -79,14 +126,9 @@ class ColourBarLayout:
         if key == self._key:
             return
         self._key = key
-        dpi = self.renderer.GetRenderWindow().GetDPI() if self.renderer.GetRenderWindow() else 72
-        bar, title_prop = self.bar, self.bar.GetTitleTextProperty()
-        room = max(40, int(MOST_WIDTH * width) - 2 * MARGIN)
-        lines = [elided(title_prop, self.heading, room, dpi), elided(title_prop, self.name, room, dpi)]
+        bar = self.bar
+        lines, box = self.box_width(width)
         bar.SetTitle("\n".join(lines))
-        label_width = max(text_width(bar.GetLabelTextProperty(), text, dpi) for text in labels)
-        title_width = max(text_width(title_prop, line, dpi) for line in lines)
-        box = max(title_width + 4, BAR_PIXELS + MARGIN // 2 + label_width + 4)
         bar.SetBarRatio(min(0.9, BAR_PIXELS / box))
         bar.SetPosition(max(0.0, 1.0 - (box + MARGIN) / width), BOTTOM)
         bar.SetPosition2(min(1.0, box / width), HEIGHT)

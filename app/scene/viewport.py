@@ -16,6 +16,7 @@ from PyQt6.QtCore import QObject, QTimer, pyqtSignal
 from core.design.model import Camera
 
 from . import style
+from .colour_bar import reserved_width
 from .framing import frame_points
 from .in_front import in_front, keep_in_front, resolve_coincident, set_in_front
 from .projection import display_ray, ray_plane, view_normal
@@ -38,8 +39,9 @@ class Viewport(QObject):
         self._frame_pending: np.ndarray | None = None
         self._frame_observer: int | None = None
         # the last fit, kept while the camera stays where the fit put it: a view resized after it
-        # (docks filled after a file opens, fonts wider on another machine) is fitted again
-        self._fitted: tuple[np.ndarray, tuple[int, int], tuple[Any, ...]] | None = None
+        # (docks filled after a file opens, fonts wider on another machine), or one whose colour
+        # bar came or went (the strip kept free for it), is fitted again
+        self._fitted: tuple[np.ndarray, tuple[int, int, int], tuple[Any, ...]] | None = None
         plotter.renderer.AddObserver("StartEvent", self._refit_resized)
         self.hover_mesh = pv.PolyData(np.zeros((1, 3)))
         self.hover_actor = plotter.add_mesh(
@@ -93,9 +95,16 @@ class Viewport(QObject):
             renderer.RemoveObserver(self._frame_observer)
             self._frame_observer = None
         points, self._frame_pending = self._frame_pending, None
-        if frame_points(renderer.GetActiveCamera(), points, width / height):
+        self._frame_now(points, width, height)
+
+    def _frame_now(self, points: np.ndarray, width: int, height: int) -> None:
+        """Frame ``points`` in the view, the strip of the colour bars (:func:`.reserved_width`) left free."""
+        renderer = self.plotter.renderer
+        camera = renderer.GetActiveCamera()
+        reserve = reserved_width(renderer)
+        if frame_points(camera, points, width / height, reserve=reserve / width):
             renderer.ResetCameraClippingRange()
-            self._fitted = (points, (width, height), _camera_state(renderer.GetActiveCamera()))
+            self._fitted = (points, (width, height, reserve), _camera_state(camera))
 
     def _refit_resized(self, *_: Any) -> None:
         """Before a frame: when the view's size changed since the last fit and nobody moved the
@@ -110,11 +119,9 @@ class Viewport(QObject):
             self._fitted = None
             return
         width, height = renderer.GetSize()
-        if (width, height) == size or width <= 0 or height <= 0:
+        if width <= 0 or height <= 0 or (width, height, reserved_width(renderer)) == size:
             return
-        if frame_points(camera, points, width / height):
-            renderer.ResetCameraClippingRange()
-            self._fitted = (points, (width, height), _camera_state(camera))
+        self._frame_now(points, width, height)
 
     def camera(self) -> Camera:
         position, focal, up = (tuple(float(x) for x in v[:3]) for v in self.plotter.camera_position)
