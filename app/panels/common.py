@@ -3,6 +3,7 @@ from __future__ import annotations
 
 from typing import Any, Callable
 
+from PyQt6.QtCore import pyqtSignal
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QCheckBox, QFormLayout, QLabel, QSizePolicy, QWidget
 
@@ -16,18 +17,23 @@ ERROR_LINES = 3
 
 
 class ErrorLabel(QLabel):
-    """A red message line next to the fields; hidden when the last edit was accepted. Its room
-    (``ERROR_LINES`` lines) stays reserved while hidden, so a refusal appearing or going away
-    never pushes the tables below it up and down."""
+    """A red message line directly under the field or table it speaks for; hidden when the last
+    edit was accepted. With ``reserve`` its room (``ERROR_LINES`` lines) stays reserved while
+    hidden, so a refusal appearing or going away never pushes the tables below it up and down;
+    without, it takes room only while it shows. ``shown`` fires when it starts showing a refusal
+    (the Properties dock scrolls it into view)."""
 
-    def __init__(self, parent: QWidget | None = None) -> None:
+    shown = pyqtSignal()
+
+    def __init__(self, parent: QWidget | None = None, reserve: bool = True) -> None:
         super().__init__(parent)
         self.setWordWrap(True)
         self.setStyleSheet("color: #b00020;")
         self.setAlignment(self.alignment() | self.alignment().AlignTop)
-        self.setMinimumHeight(ERROR_LINES * self.fontMetrics().lineSpacing() + 2 * self.margin() + 2)
         policy = self.sizePolicy()
-        policy.setRetainSizeWhenHidden(True)
+        if reserve:
+            self.setMinimumHeight(ERROR_LINES * self.fontMetrics().lineSpacing() + 2 * self.margin() + 2)
+            policy.setRetainSizeWhenHidden(True)
         policy.setVerticalPolicy(QSizePolicy.Policy.Minimum)
         self.setSizePolicy(policy)
         self.setVisible(False)
@@ -35,20 +41,38 @@ class ErrorLabel(QLabel):
     def show_error(self, text: str) -> None:
         self.setText(text)
         self.setVisible(bool(text))
+        if text:
+            self.shown.emit()
 
 
 class Editor:
     """Applies an edit function to the selected object and pushes one command; a
-    :class:`SplineError` is shown next to the field and nothing changes."""
+    :class:`SplineError` is shown in the label of the field it came from (``error``: the label
+    under that field, by default the editor's own ``error``) and nothing changes."""
 
     def __init__(self, doc: Document, undo: QUndoStack, error: ErrorLabel) -> None:
         self.doc, self.undo, self.error = doc, undo, error
+        self.labels: list[ErrorLabel] = [error]
         # a refusal stays until the document changes (a later edit, undo, redo); connected before
         # the panels' refreshes, so a notice a refresh raises (a dropped cell edit) is shown after
         for signal in (*doc.edited_signals(), doc.object_added, doc.object_removed, doc.reset):
-            signal.connect(lambda *_: error.show_error(""))
+            signal.connect(lambda *_: self.clear())
 
-    def apply(self, text: str, edit: Callable[[DesignObject], DesignObject], merge_key: Any = None) -> bool:
+    def add_label(self, label: ErrorLabel) -> ErrorLabel:
+        """Another field's refusal line, cleared with the others when the document changes."""
+        self.labels.append(label)
+        return label
+
+    def clear(self) -> None:
+        for label in self.labels:
+            label.show_error("")
+
+    def shown(self) -> ErrorLabel:
+        """The label holding a refusal now (the editor's own when none does)."""
+        return next((label for label in self.labels if label.text() and not label.isHidden()), self.error)
+
+    def apply(self, text: str, edit: Callable[[DesignObject], DesignObject], merge_key: Any = None,
+              error: ErrorLabel | None = None) -> bool:
         object_id = self.doc.selected_id
         if object_id is None:
             return False
@@ -56,17 +80,18 @@ class Editor:
         try:
             new = edit(old)
         except SplineError as exc:
-            self.error.show_error(str(exc))
+            self.clear()
+            (error or self.error).show_error(str(exc))
             return False
-        self.error.show_error("")
+        self.clear()
         if new == old:
             return False
         self.undo.push(ReplaceObject(self.doc, object_id, old, new, text, merge_key))
         return True
 
-    def apply_display(self, text: str, **changes: Any) -> bool:
+    def apply_display(self, text: str, error: ErrorLabel | None = None, **changes: Any) -> bool:
         """Change display settings of the selected object (one command)."""
-        return self.apply(text, lambda o: with_display(o, **changes))
+        return self.apply(text, lambda o: with_display(o, **changes), error=error)
 
 
 def add_display_toggles(form: QFormLayout, editor: "Editor",

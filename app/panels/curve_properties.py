@@ -34,7 +34,7 @@ class CurveProperties(ObjectProperties):
         self.uniform_button, self.clamped_button = d.uniform_button, d.clamped_button
         layout = QVBoxLayout(self)
         layout.addWidget(self.direction)
-        layout.addWidget(self.error)
+        layout.addWidget(self.knots_error)
         layout.addWidget(self._points_box())
         layout.addWidget(self._display_box())
         layout.addStretch(1)
@@ -47,7 +47,7 @@ class CurveProperties(ObjectProperties):
         box = self.points_box = QGroupBox("Control points")
         self.table.setToolTip("Edit coordinates, weights (> 0) and tube radii (> 0) of the control points; "
                               "Shift / Ctrl select several")
-        self.points_layout(box).addWidget(self.table)
+        self.add_table(self.points_layout(box))
         return box
 
     def _display_box(self) -> QGroupBox:
@@ -56,12 +56,15 @@ class CurveProperties(ObjectProperties):
         self.samples.setRange(1, 1024)
         self.samples.setToolTip("Display samples per knot span (a curve of more than 20,000 samples draws only\n"
                                 "those the screen can tell apart: about one per pixel of its length)")
-        self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", samples_per_span=v))
+        self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", self.display_error,
+                                                                          samples_per_span=v))
         self.tube = ExactSpinBox()
         self.tube.setRange(0.0, 1e4)
         self.tube.setSingleStep(0.05)
         self.tube.setToolTip("Tube radius (0 draws a line)")
-        self.tube.valueChanged.connect(lambda v: self.editor.apply_display("Tube radius", tube_radius=v))
+        self.tube.valueChanged.connect(lambda v: self.editor.apply_display("Tube radius", self.display_error,
+                                                                          tube_radius=v))
+        self.refuse_typed(self.tube, "Tube radius")
         self.per_point = QCheckBox("Radius per control point")
         self.per_point.setToolTip("Blend one radius per control point with the curve's basis functions")
         self.per_point.toggled.connect(self._per_point_toggled)
@@ -109,4 +112,4 @@ class CurveProperties(ObjectProperties):
             radii = list(o.display.radii or [])
             radii[row] = value
             return replace(o, display=replace(o.display, radii=tuple(radii)))
-        return self.editor.apply(f"Radius of point {row}", edit_radius)
+        return self.editor.apply(f"Radius of point {row}", edit_radius, error=self.table_error)

@@ -1,15 +1,17 @@
 """The Properties dock: the panel of the selected object's kind, kept in step with the
-document (it subscribes itself; the window only places it)."""
+document (it subscribes itself; the window only places it). A refusal shown under a field is
+scrolled into view, whole, the moment it appears."""
 from __future__ import annotations
 
 from typing import Any
 
-from PyQt6.QtCore import Qt
+from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtGui import QUndoStack
 from PyQt6.QtWidgets import QFrame, QLabel, QScrollArea, QStackedWidget, QTableWidget, QWidget
 
 from app.model.document import Document
 
+from .common import ErrorLabel
 from .curve_properties import CurveProperties
 from .object_properties import ObjectProperties
 from .point_properties import PointProperties
@@ -39,6 +41,22 @@ class PropertiesPanel(QScrollArea):
             signal.connect(self._object_changed)
         doc.points_moved.connect(self._points_moved)
         doc.reset.connect(self._reset)
+        for panel in self.panels:
+            for label in panel.findChildren(ErrorLabel):
+                label.shown.connect(lambda label=label: QTimer.singleShot(0, lambda: self.reveal(label)))
+
+    def reveal(self, label: QWidget) -> None:
+        """Scroll so that ``label`` (a refusal just shown) is in view, all its lines: once the
+        layouts have made room for it."""
+        if not label.isVisible():
+            return
+        widget = label.parentWidget()
+        while widget is not None and widget is not self:
+            layout = widget.layout()
+            if layout is not None:
+                layout.activate()
+            widget = widget.parentWidget()
+        self.ensureWidgetVisible(label, 0, 4)
 
     def current(self) -> QWidget:
         widget = self.stack.currentWidget()

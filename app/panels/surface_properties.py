@@ -32,7 +32,7 @@ class SurfaceProperties(ObjectProperties):
             sides.addWidget(editor)
         layout = QVBoxLayout(self)
         layout.addLayout(sides)
-        layout.addWidget(self.error)
+        layout.addWidget(self.knots_error)
         layout.addWidget(self._net_box())
         layout.addWidget(self._display_box())
         layout.addStretch(1)
@@ -58,7 +58,7 @@ class SurfaceProperties(ObjectProperties):
         layout.addLayout(grid)
         self.table.setToolTip("The net, row by row: (i, j) is the point at u index i, v index j; "
                               "Shift / Ctrl select several")
-        layout.addWidget(self.table)
+        self.add_table(layout)
         return box
 
     def _display_box(self) -> QGroupBox:
@@ -73,12 +73,15 @@ class SurfaceProperties(ObjectProperties):
         self.samples.setRange(1, 256)
         self.samples.setToolTip("Display samples per knot span, in each direction (a surface of more than\n"
                                 "20,000 samples draws every k-th row and column, about 3 pixels apart)")
-        self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", samples_per_span=v))
+        self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", self.display_error,
+                                                                          samples_per_span=v))
         self.opacity = ExactSpinBox()
         self.opacity.setRange(0.05, 1.0)
         self.opacity.setSingleStep(0.1)
         self.opacity.setToolTip("Opacity of the shaded surface")
-        self.opacity.valueChanged.connect(lambda v: self.editor.apply_display("Opacity", opacity=v))
+        self.opacity.valueChanged.connect(lambda v: self.editor.apply_display("Opacity", self.display_error,
+                                                                             opacity=v))
+        self.refuse_typed(self.opacity, "Opacity")
         form.addRow("Colour", self.color_mode)
         form.addRow("Samples / span", self.samples)
         form.addRow("Opacity", self.opacity)
@@ -119,7 +122,7 @@ class SurfaceProperties(ObjectProperties):
     def _line_action(self, action: str) -> None:
         point = self.doc.selected_point
         if point is None:
-            self.error.show_error("Select a point of the net first")
+            self.table_error.show_error("Select a point of the net first")
             return
         axis = 0 if action.endswith("row") else 1
         index = point[axis]
@@ -127,4 +130,4 @@ class SurfaceProperties(ObjectProperties):
             edit = lambda o: o.with_geometry(insert_net_line(o.surface, axis, index))  # noqa: E731
         else:
             edit = lambda o: o.with_geometry(remove_net_line(o.surface, axis, index))  # noqa: E731
-        self.editor.apply(action.replace("_", " ").capitalize() + f" {index}", edit)
+        self.editor.apply(action.replace("_", " ").capitalize() + f" {index}", edit, error=self.table_error)
