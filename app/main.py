@@ -115,7 +115,9 @@ def build_editor(file: str | None = None) -> "MainWindow":
     window.show()
     end_on_sigterm(window)
     if problem:
-        window.messages.show_error(f"Cannot open {path.name}", problem)
+        from app.files.error_names import with_object_names
+
+        window.messages.show_error(f"Cannot open {path.name}", with_object_names(problem, path))
     else:
         offer_recovery(window)
     return window

@@ -37,7 +37,7 @@ def test_a_bad_file_shows_the_message_and_keeps_the_design(window, tmp_path: Pat
     design = window.doc.design()
     assert not window.files.open(bad)
     assert window.doc.design() == design
-    assert "objects[0] ('helix').weights" in notice(window)          # the object named
+    assert "Object 1 'helix', weights" in notice(window)             # the object named, in words
 
 
 def test_unsaved_changes_are_guarded(window, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]

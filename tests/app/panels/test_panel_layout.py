@@ -258,7 +258,7 @@ def test_basis_plot_highlights_every_selected_point_current_strongest_blender_st
 # ---------------------------------------------------------------- polish 3: errors name the object
 def test_open_bad_file_names_the_object_in_the_visible_error(window, qtbot, tmp_path, monkeypatch) -> None:
     """File › Open of a file whose second curve 'wave' has a negative weight: the dialog and the
-    notice name the object ("objects[1] ('wave').weights[5]"), not only its JSON path."""
+    notice name the object in words ("Object 2 'wave', weight of control point 6"), not only its JSON path."""
     import json
 
     from PyQt6.QtWidgets import QApplication, QMessageBox
@@ -276,6 +276,6 @@ def test_open_bad_file_names_the_object_in_the_visible_error(window, qtbot, tmp_
     qtbot.waitUntil(lambda: bool(boxes.extend(w for w in QApplication.topLevelWidgets()
                                               if isinstance(w, QMessageBox) and w.isVisible()) or boxes))
     box = boxes[0]
-    assert "objects[1] ('wave').weights[5]" in box.text(), box.text()
-    assert "objects[1] ('wave').weights[5]" in notice(window)
+    assert "Object 2 'wave', weight of control point 6" in box.text(), box.text()
+    assert "Object 2 'wave', weight of control point 6" in notice(window)
     box.close()
