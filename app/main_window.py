@@ -188,6 +188,10 @@ class MainWindow(QMainWindow):
                 assert toggle is not None
                 toggle.setToolTip(f"Show or hide the {spec.title} panel")
                 panels.addAction(toggle)
+        # a dock dragged by its title bar goes beside the others, never on top of one as a tab: a
+        # drag begun a pixel below the splitter between two docks hid the Properties behind a tab
+        # (the tabs the window itself makes, Basis functions and its neighbours, stay)
+        self.setDockOptions(QMainWindow.DockOption.AnimatedDocks | QMainWindow.DockOption.AllowNestedDocks)
         self.setCorner(Qt.Corner.BottomLeftCorner, Qt.DockWidgetArea.LeftDockWidgetArea)
         self.setCorner(Qt.Corner.BottomRightCorner, Qt.DockWidgetArea.RightDockWidgetArea)
         self.resizeDocks([placed["Basis functions"]], [210], Qt.Orientation.Vertical)

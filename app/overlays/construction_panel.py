@@ -84,6 +84,7 @@ class ConstructionPanel(QWidget):
         fit = QPushButton("Fit")
         fit.setToolTip("Scale the comb so its longest tooth is a fifth of the curve's size")
         self.blending = BlendingMatrixView(self.construction)
+        self.room: Any = None                   # the dock's DockRoom, once placed in a window
         self._layout(show_action, fit)
         self.slider.valueChanged.connect(self._slider_moved)
         self.play_button.toggled.connect(self.set_playing)

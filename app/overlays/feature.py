@@ -20,6 +20,7 @@ from app.panels.lazy_redraw import LazyRedraw
 from app.scene.overlays import Overlays, install_overlays
 
 from .construction_panel import ConstructionPanel, overlay_actions
+from .dock_room import DockRoom
 
 if TYPE_CHECKING:                   # pyqtgraph's plots: built after the first frame
     from app.panels.basis_plot import BasisPlot
@@ -131,6 +132,7 @@ def build(ctx: EditorContext, basis_plot: "Later[BasisPlot]",
         Later(curvature_dock, lambda: make_curvature_plot(ctx, curvature)))
     basis_2d: Later[Basis2DPlot] = after_first_frame.add(Later(basis_2d_dock, lambda: make_basis_2d(ctx, basis_2d)))
     actions["construction"].toggled.connect(lambda on: dock.setVisible(True) if on else None)
+    panel.room = DockRoom(ctx.parent, dock, panel.scroller)      # tall enough for its text when shown
     follow_basis_2d(basis_2d_dock)
     for key, tab in (("curvature_plot", curvature_dock), ("basis_2d", basis_2d_dock)):
         toggle = tab.toggleViewAction()
