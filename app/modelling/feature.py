@@ -17,7 +17,10 @@ THREE_CURVES = Rule("three selected curves",
 SECTION = "curve to curve"
 #: shortcuts of the curve-to-curve commands (Rhino's letters where Ctrl+letter is free)
 CURVE_KEYS = {"join": "Ctrl+J", "extend": "Ctrl+Alt+E", "offset": "Ctrl+Alt+O", "blend": "Ctrl+Shift+L",
-              "match": "Ctrl+Alt+H", "intersect": "Ctrl+Alt+N", "continuity": "Ctrl+Alt+C"}
+              "match": "Ctrl+Alt+H", "intersect": "Ctrl+Alt+N", "intersect_points": "Ctrl+Alt+Shift+N",
+              "continuity": "Ctrl+Alt+C"}
+#: shortcuts of the common Surface › From Curves constructions (Loft, Revolve, Sweep, Extrude)
+SURFACE_KEYS = {"loft": "Ctrl+L", "revolve": "Ctrl+R", "sweep": "Ctrl+Alt+W", "extrude": "Ctrl+Alt+X"}
 
 
 def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpec]:
@@ -34,7 +37,8 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
         ("coons", "&Coons Patch…", FOUR_CURVES, "A bilinearly blended Coons patch bounded by four curves (P&T 10.5)"),
         ("gordon", "&Network (Gordon)…", FOUR_CURVES, "A Gordon surface through a network of curves (P&T 10.5)"),
     ]
-    specs = [ActionSpec(f"surface.from.{key}", SURFACE_MENU, text, partial(s, key), tip=tip, enabled_when=rule)
+    specs = [ActionSpec(f"surface.from.{key}", SURFACE_MENU, text, partial(s, key), SURFACE_KEYS.get(key), tip=tip,
+                        enabled_when=rule)
              for key, text, rule, tip in surfaces]
     curves: list[tuple[str, str, Callable[[], Any], Rule, str]] = [
         ("join", "&Join", checks.join, TWO_CURVES, "Join the selected curves that meet end to end into one"),
@@ -43,7 +47,10 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
         ("blend", "B&lend…", partial(c, "blend"), TWO_CURVES, "A bridge curve between two curve ends, G0 to G3"),
         ("match", "&Match…", partial(c, "match"), TWO_CURVES, "Change an end of the first curve to meet the second"),
         ("intersect", "I&ntersect", checks.intersect, TWO_CURVES,
-         "Find where the two selected curves cross: listed in the status line and marked"),
+         "Find where the two selected curves cross: listed in the Results panel and marked"),
+        ("intersect_points", "Intersect, Ma&ke Points", partial(checks.intersect, add_points=True), TWO_CURVES,
+         "Find where the two selected curves cross and add a point object at each crossing "
+         "(intersection 1, 2, ...; one undo step)"),
         ("continuity", "Contin&uity Check", checks.check_continuity, TWO_CURVES,
          "The G0 / G1 / G2 deviations where the two selected curves meet"),
     ]
@@ -51,6 +58,7 @@ def modelling_specs(modelling: Modelling, checks: CurveChecks) -> list[ActionSpe
                          section=SECTION)
               for key, text, run, rule, tip in curves]
     specs.append(ActionSpec("surface.continuity", "Surface", "Continuit&y Check", checks.check_surfaces,
+                            "Ctrl+Alt+Shift+C",
                             tip="G0 gap, G1 angle, G2 curvature jump along the nearest edges of two selected surfaces",
                             enabled_when=TWO_SURFACES, section="check"))
     return specs

@@ -26,10 +26,20 @@ OPERATIONS: tuple[tuple[str, str, str, str, str], ...] = (
 )
 
 
-#: the Curve menu's operations by key (the surface's two directions share the menu letters only:
-#: one shortcut cannot serve u and v)
+#: the Curve menu's operations by key
 CURVE_KEYS = {"insert_knot": "Ctrl+K", "remove_knot": "Ctrl+Shift+K", "elevate": "Ctrl+Alt+Up",
               "reduce": "Ctrl+Alt+Down", "split": "Ctrl+Shift+X", "bezier": "Ctrl+Alt+B", "reverse": "Ctrl+Alt+V"}
+#: the Surface menu's operations in u by key; in v the same key with Shift ("Alt+K" inserts a knot
+#: in u, "Alt+Shift+K" in v). No letter of a menu bar mnemonic (Alt+F, E, A, C, S, V, T, H): the
+#: surface's Reverse is Alt+R where the curve's is Ctrl+Alt+V
+SURFACE_KEYS = {"insert_knot": "Alt+K", "remove_knot": "Alt+J", "elevate": "Alt+Up", "reduce": "Alt+Down",
+                "split": "Alt+X", "bezier": "Alt+B", "reverse": "Alt+R"}
+
+
+def surface_key(key: str, axis: int) -> str | None:
+    """The shortcut of a surface operation in u (axis 0) or v (axis 1: Shift added)."""
+    u = SURFACE_KEYS.get(key)
+    return None if u is None else (u if axis == 0 else u.replace("Alt+", "Alt+Shift+", 1))
 
 
 def operation_specs(ops: Operations) -> list[ActionSpec]:
@@ -44,7 +54,7 @@ def operation_specs(ops: Operations) -> list[ActionSpec]:
             run: Callable[[], None] = partial(getattr(ops, method), axis)
             suffix = f".{'uv'[axis]}" if kind == "surface" else ""
             specs.append(ActionSpec(f"{kind}.{key}{suffix}", menu, text.format(d=""), run,
-                                    CURVE_KEYS.get(key) if kind == "curve" else None,
+                                    CURVE_KEYS.get(key) if kind == "curve" else surface_key(key, axis),
                                     tip=tip.format(d=words), enabled_when=rule, section=section))
     specs.append(ActionSpec("curve.explode", "Curve", "Explode into Bé&zier Segments", ops.explode, "Ctrl+Alt+Z",
                             tip="The curve's Bézier segments (A5.6) as separate objects, each its own colour",

@@ -103,7 +103,8 @@ def build(ctx: EditorContext) -> tuple[Feature, Rebuild]:
     specs = [ActionSpec("curve.rebuild", "Curve", "Rebuild Wit&h Points and Degree…", rebuild.open, "Ctrl+Shift+B",
                         "Rebuild the current curve with a chosen point count and degree (uniform knots), "
                         "showing the deviation", CURVE, section="rebuild"),
-             ActionSpec("surface.rebuild", "Surface", "Rebuild Wit&h Points and Degree…", rebuild.open, None,
+             ActionSpec("surface.rebuild", "Surface", "Rebuild Wit&h Points and Degree…", rebuild.open,
+                        "Ctrl+Alt+Shift+B",
                         "Rebuild the current surface with chosen point counts and degrees (uniform knots), "
                         "showing the deviation", SURFACE, section="rebuild")]
     return Feature(actions=specs, reset=rebuild.cancel, close=rebuild.cancel), rebuild

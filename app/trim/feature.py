@@ -31,7 +31,7 @@ def view_direction(ctx: EditorContext) -> np.ndarray:
 def build(ctx: EditorContext) -> tuple[Feature, TrimEdits]:
     edits = TrimEdits(ctx.doc, ctx.undo, ctx.notify, lambda: view_direction(ctx))
     specs = [
-        ActionSpec("surface.trim_with_curve", "Surface", "&Trim with Curve", lambda: edits.trim(False),
+        ActionSpec("surface.trim_with_curve", "Surface", "&Trim with Curve", lambda: edits.trim(False), "Ctrl+Shift+T",
                    tip="Cut a hole in the selected surface where the selected closed curve, projected along "
                        "the view, encloses", enabled_when=SURFACE_AND_CURVE, section="trim"),
         ActionSpec("surface.trim_along_normal", "Surface", "Trim with Curve Along Nor&mal", lambda: edits.trim(True),
@@ -43,7 +43,7 @@ def build(ctx: EditorContext) -> tuple[Feature, TrimEdits]:
         ActionSpec("surface.untrim_hole", "Surface", "Untrim &Last Hole", lambda: edits.untrim(False),
                    tip="Close the hole cut last in the selected trimmed surface", enabled_when=TRIMMED,
                    section="trim"),
-        ActionSpec("surface.untrim_all", "Surface", "Untrim &All", lambda: edits.untrim(True),
+        ActionSpec("surface.untrim_all", "Surface", "Untrim &All", lambda: edits.untrim(True), "Ctrl+Alt+U",
                    tip="Give back the whole surface under the selected trimmed surface", enabled_when=TRIMMED,
                    section="trim"),
         ActionSpec("curve.project_onto_surface", "Curve", "Project onto Surf&ace", edits.project,
