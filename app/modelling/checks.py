@@ -1,8 +1,10 @@
 """Curve › Curve to curve commands without options: Join (one undo step: the joined curve added,
-its pieces removed), Intersect (the points in the status line and marked in the view until the
-selection changes) and Continuity Check (the G0 / G1 / G2 deviations at the two curves' nearest
-ends, in the status line, a message and an overlay in the view -- markers at the two ends and
-the figures beside them, Rhino's GCon -- until the selection changes); Surface › Continuity
+its pieces removed), Intersect (the points in the Results panel and marked in the view until the
+selection changes; Intersect, Make Points also adds each crossing as a point object, "intersection 1",
+..., all in one undo step, as Rhino's Intersect does) and Continuity Check (the G0 / G1 / G2
+deviations at the two curves' nearest ends, in the status line, a message and an overlay in the
+view -- markers at the two ends and the figures beside them, Rhino's GCon -- until the selection
+changes); Surface › Continuity
 Check does the same for the nearest edges of two surfaces (G0 gap, G1 angle and G2 normal-curvature
 difference, sampled along the edge)."""
 from __future__ import annotations
@@ -17,7 +19,7 @@ from app.model.commands import AddObject, RemoveObject
 from app.results.feature import write
 from app.scene.sketch import Sketch
 from core import SplineError, continuity, intersect, join, nearest_edges, surface_continuity
-from core.design.model import CurveObject
+from core.design.model import PALETTE, CurveObject, PointDisplay, PointObject
 from core.geometry.points import pad3
 from core.geometry.surface import BSplineSurface
 from core.ops.surface_continuity import edge_points
@@ -30,6 +32,8 @@ MARKS = "intersections"
 ENDS_MARKS, ENDS_TEXT = "continuity-ends", "continuity-text"
 #: the relative gap two ends may have and still be joined
 JOIN_TOLERANCE = 1e-6
+#: the name and colour of the point objects Intersect, Make Points makes
+POINT_NAME, POINT_COLOUR = "intersection", PALETTE[1]
 
 
 def format_point(p: np.ndarray) -> str:
@@ -67,7 +71,9 @@ class CurveChecks:
         undo.endMacro()
         self.ctx.notify(f"{text}: one curve of degree {joined.degree} with {len(sources) - 1} joint(s)")
 
-    def intersect(self) -> None:
+    def intersect(self, add_points: bool = False) -> None:
+        """List (and mark) where the two selected curves cross; with ``add_points`` also add a
+        point object at each crossing (one undo step for all of them)."""
         sources = sources_for(self.ctx, 2, 2)
         if sources is None:
             return
@@ -83,9 +89,34 @@ class CurveChecks:
             write(self.ctx, f"{names} do not intersect")
             return
         points = pad3(np.array([p for _, _, p in found], float))
-        self.mark(points)
         listed = "; ".join(f"{format_point(p)} at s = {s:.9g}, t = {t:.9g}" for s, t, p in found)
-        write(self.ctx, f"{len(found)} intersection{'s' if len(found) > 1 else ''} of {names}: {listed}")
+        added = ""
+        if add_points:
+            added = f" — added as {self.add_points(points)}"
+        self.mark(points)                           # after the points are added: their selection unmarks
+        write(self.ctx, f"{len(found)} intersection{'s' if len(found) > 1 else ''} of {names}: {listed}{added}")
+
+    def add_points(self, points: np.ndarray) -> str:
+        """A point object at each row of ``points`` (n, 3), named "intersection 1", ... (numbers
+        already taken are skipped), as one undo step; the new points end up selected. Returns
+        their names in words."""
+        doc, undo = self.ctx.doc, self.ctx.undo
+        taken, k, made = set(doc.names()), 1, []
+        for point in points:
+            while f"{POINT_NAME} {k}" in taken:
+                k += 1
+            made.append(PointObject(f"{POINT_NAME} {k}", tuple(point), PointDisplay(POINT_COLOUR)))
+            taken.add(made[-1].name)
+        before = set(doc.ids())
+        text = f"Add {len(made)} intersection point{'s' if len(made) > 1 else ''}"
+        undo.beginMacro(text)
+        try:
+            for obj in made:
+                undo.push(AddObject(doc, obj, f"Add {obj.name}"))
+        finally:
+            undo.endMacro()
+        doc.select_objects([i for i in doc.ids() if i not in before])
+        return made[0].name if len(made) == 1 else f"{made[0].name} … {made[-1].name}"
 
     @property
     def sketch(self) -> Sketch:
