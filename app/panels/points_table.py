@@ -1,7 +1,10 @@
 """Editable table of control points: x, y, z, weight (and radius for per-point tubes).
 
 A QTableView over :class:`.points_model.PointsModel`, so that a design of 10,000 points fills
-in a model reset and only the cells on screen are ever formatted. :class:`Cell` and the few
+in a model reset and only the cells on screen are ever formatted. A refused cell (text that is
+no number, or a value the engine refuses) keeps the cell's value and, when Return refused it,
+opens again holding the typed text, tinted, to be corrected (Escape gives up), as the number
+fields of the panel do. :class:`Cell` and the few
 item-style methods of :class:`PointsTable` (``item``, ``selectedItems``, ``editItem`` ...) keep
 the interface callers and :mod:`.cell_edit` used when this was a QTableWidget.
 """
@@ -10,11 +13,20 @@ from __future__ import annotations
 from typing import Any, Callable
 
 import numpy as np
-from PyQt6.QtCore import QItemSelection, QItemSelectionModel, QModelIndex, QRect, pyqtSignal
-from PyQt6.QtWidgets import QAbstractItemView, QHeaderView, QTableView, QWidget
+from PyQt6.QtCore import QItemSelection, QItemSelectionModel, QModelIndex, QRect, QTimer, pyqtSignal
+from PyQt6.QtGui import QPalette
+from PyQt6.QtWidgets import (
+    QAbstractItemDelegate,
+    QAbstractItemView,
+    QApplication,
+    QHeaderView,
+    QLineEdit,
+    QTableView,
+    QWidget,
+)
 
 from .cell_edit import drop_open_edit, open_editor, pending_text
-from .number_field import ExactNumberDelegate, parse_number, why_not_a_number
+from .number_field import REFUSED_TINT, ExactNumberDelegate, parse_number, why_not_a_number
 from .points_model import PointsModel
 from .signals import signals_blocked
 
@@ -80,6 +92,7 @@ class PointsTable(QTableView):
         self.points.edited.connect(self._changed)
         self.selection().selectionChanged.connect(self._selected)
         self._committing = False
+        self._typed: tuple[int, int, str] | None = None        # the cell being committed, its text
 
     def fill(self, rows: np.ndarray, editable: list[bool] | None = None, reasons: list[str] | None = None) -> None:
         self._drop_open_edit()
@@ -141,9 +154,38 @@ class PointsTable(QTableView):
         return model
 
     def restore(self, row: int, column: int) -> None:
-        """Put back the stored value of a refused edit."""
+        """Put back the stored value of a refused edit; refused while Return committed it, the
+        cell opens again with the typed text (see :meth:`_reopen`)."""
         if 0 <= row < self.points.rowCount():
             self.points.refresh_cell(row, column)
+            typed = self._typed
+            if typed is not None and typed[:2] == (row, column) and self._focus_here():
+                QTimer.singleShot(0, lambda: self._reopen(row, column, typed[2]))
+
+    def _focus_here(self) -> bool:
+        """The keyboard is in the table or its cell editor (Return, not a click elsewhere)."""
+        focus = QApplication.focusWidget()
+        return focus is not None and (focus is self or self.isAncestorOf(focus))
+
+    def _reopen(self, row: int, column: int, text: str) -> None:
+        """The refused cell's editor again, holding ``text``, tinted as a refused field."""
+        if not (0 <= row < self.points.rowCount()) or open_editor(self) is not None:
+            return
+        index = self.points.index(row, column)
+        self.selection().setCurrentIndex(index, QItemSelectionModel.SelectionFlag.NoUpdate)
+        super().edit(index)
+        edit = open_editor(self)
+        if edit is None or not isinstance(edit[1], QLineEdit):
+            return
+        editor = edit[1]
+        assert isinstance(editor, QLineEdit)
+        editor.setText(text)
+        palette = editor.palette()
+        palette.setColor(QPalette.ColorRole.Base, REFUSED_TINT)
+        editor.setPalette(palette)
+        editor.setAutoFillBackground(True)
+        editor.setProperty("refused", True)
+        editor.setFocus()
 
     # ------------------------------------------------------------------ QTableWidget's item interface
     def rowCount(self) -> int:
@@ -190,18 +232,29 @@ class PointsTable(QTableView):
         if notice is not None:
             self.edit_dropped.emit(notice)
 
+    def closeEditor(self, editor: QWidget | None, hint: QAbstractItemDelegate.EndEditHint) -> None:
+        """Escape on a refused cell gives up: the value stays, the reason goes."""
+        refused = editor is not None and bool(editor.property("refused"))
+        super().closeEditor(editor, hint)
+        if refused and hint == QAbstractItemDelegate.EndEditHint.RevertModelCache:
+            self.edit_dropped.emit("")
+
     def _changed(self, row: int, column: int, text: str) -> None:
         value = parse_number(text)
-        if value is None:                  # said in words, the cell keeps its value
-            self.edit_dropped.emit(f"{self.points.headers[column]} of point {self.label(row)}: "
-                                   f"{why_not_a_number(text)}")
-            self.restore(row, column)
-            return
-        self._committing = True            # the open editor's own commit: it is not a pending edit
+        self._typed = (row, column, text)
         try:
-            self.cell_edited.emit(row, column, float("nan") if value is None else value)
+            if value is None:                  # said in words, the cell keeps its value
+                self.edit_dropped.emit(f"{self.points.headers[column]} of point {self.label(row)}: "
+                                       f"{why_not_a_number(text)}")
+                self.restore(row, column)
+                return
+            self._committing = True            # the open editor's own commit: it is not a pending edit
+            try:
+                self.cell_edited.emit(row, column, float("nan") if value is None else value)
+            finally:
+                self._committing = False
         finally:
-            self._committing = False
+            self._typed = None
 
     def _selected(self) -> None:
         rows = sorted({i.row() for i in self.selectedIndexes()})

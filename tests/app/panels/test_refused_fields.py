@@ -127,3 +127,27 @@ def test_a_refused_tube_radius_keeps_its_text_with_the_reason_under_the_display_
     QTest.keyClick(field, Qt.Key.Key_Escape)
     qtbot.wait(30)
     assert field.lineEdit().text() == "0" and not showing_refusals(panel)
+
+
+@pytest.mark.parametrize("typed, says", [("0", "> 0"), ("2*", "not a number")])
+def test_a_refused_cell_opens_again_with_the_typed_text_and_escape_gives_up(window, qtbot, typed, says) -> None:  # type: ignore[no-untyped-def]
+    from PyQt6.QtWidgets import QAbstractItemView, QLineEdit
+
+    from tests.app.panels.test_table_editing import press_return, start_typing
+
+    panel = window.curve_properties
+    table = panel.table
+    design = window.doc.design()
+    press_return(start_typing(table, 4, 3, typed))
+    qtbot.waitUntil(lambda: table.state() == QAbstractItemView.State.EditingState)
+    editor = QApplication.focusWidget()
+    assert isinstance(editor, QLineEdit) and editor.text() == typed and editor.property("refused") is True
+    assert (table.currentRow(), table.currentColumn()) == (4, 3)
+    assert window.doc.design() == design and table.item(4, 3).text() == "1"
+    [label] = showing_refusals(panel)
+    assert says in label.text()
+    assert_seen_whole(window, label)
+    QTest.keyClick(editor, Qt.Key.Key_Escape)
+    qtbot.waitUntil(lambda: table.state() != QAbstractItemView.State.EditingState)
+    assert table.item(4, 3).text() == "1" and not showing_refusals(panel)
+    assert window.doc.design() == design and window.doc.selected_id is not None
