@@ -106,6 +106,8 @@ def _rescaled_domains(data: dict[str, Any], obj: DesignObject) -> list[str]:
 
 def _fitted_samples(data: dict[str, Any], obj: DesignObject) -> list[str]:
     """Lower ``samples_per_span`` to the most the sample cap allows for this object."""
+    if not obj.directions:                       # a point object draws no samples
+        return []
     per = int(obj.display.samples_per_span)
     spans = [spans_in_domain(d) for d in obj.directions]
     cap = MAX_CURVE_SAMPLES if isinstance(obj, CurveObject) else MAX_SURFACE_SAMPLES

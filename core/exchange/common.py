@@ -16,7 +16,16 @@ from typing import Any, Callable, TypeVar
 import numpy as np
 
 from core.design.io import object_to_dict
-from core.design.model import CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
+from core.design.model import (
+    CurveDisplay,
+    CurveObject,
+    Design,
+    DesignObject,
+    PointDisplay,
+    PointObject,
+    SurfaceDisplay,
+    SurfaceObject,
+)
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.knots import generate_knots
@@ -177,6 +186,8 @@ def metadata_of(obj: DesignObject) -> str:
     """JSON of what a foreign format has no field for: the Knotwork name, the dimension of a
     curve, the modes (a 'closed' Knotwork object is stored wrapped) and the display settings."""
     data = object_to_dict(obj)
+    if isinstance(obj, PointObject):            # the location is the file's own point
+        return json.dumps({"name": obj.name, "type": "point", "display": data["display"]}, separators=(",", ":"))
     keep = {"name": obj.name, "type": data["type"], "mode": data["mode"], "display": data["display"]}
     if "weights" in data:       # homogeneous storage (w x) / w may differ from x in the last bit
         keep["points"] = data["control_points"]
@@ -214,11 +225,11 @@ def _is_points(value: Any) -> bool:
 #: each metadata field: (the rule, a predicate per object kind)
 _FIELDS: dict[str, tuple[str, dict[str, Callable[[Any], bool]]]] = {
     "name": ("must be a non-empty string", {k: lambda v: isinstance(v, str) and bool(v.strip())
-                                            for k in ("curve", "surface")}),
+                                            for k in ("curve", "surface", "point")}),
     "mode": ("must be a mode (open, clamped, closed), two for a surface",
              {"curve": _is_mode, "surface": lambda v: isinstance(v, list) and len(v) == 2 and all(map(_is_mode, v))}),
     "display": ("must be an object of display settings", {k: lambda v: isinstance(v, dict)
-                                                          for k in ("curve", "surface")}),
+                                                          for k in ("curve", "surface", "point")}),
     "points": ("must be a list of finite points", {k: _is_points for k in ("curve", "surface")}),
     "dimension": ("must be 2 or 3", {"curve": lambda v: type(v) is int and v in (2, 3)}),
     "outer_knots": ("must be two finite knots, a pair per direction for a surface",
@@ -310,6 +321,13 @@ def curve_object(name: str, curve: BSplineCurve, metadata: dict[str, Any], color
 def surface_object(name: str, surface: BSplineSurface, metadata: dict[str, Any], color: str,
                    notes: list[str] | None = None) -> SurfaceObject:
     return SurfaceObject(name, surface, display_from(SurfaceDisplay, metadata, color, notes))
+
+
+def point_object(name: str, location: Any, metadata: dict[str, Any], color: str,
+                 notes: list[str] | None = None) -> PointObject:
+    """A point object read from a file (its location, the file's colour, Knotwork's display
+    settings where the metadata has them)."""
+    return PointObject(name, tuple(float(c) for c in location), display_from(PointDisplay, metadata, color, notes))
 
 
 def hex_color(rgb: tuple[int, int, int]) -> str:

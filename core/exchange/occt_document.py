@@ -13,7 +13,7 @@ from typing import Any, Callable
 import numpy as np
 
 from core.design.limits import MAX_OBJECTS
-from core.design.model import CurveObject, DesignObject, SurfaceObject, TrimmedSurfaceObject
+from core.design.model import CurveObject, DesignObject, PointObject, SurfaceObject, TrimmedSurfaceObject
 from core.errors import SplineError
 
 from .common import ExchangeError, rgb_of, select_objects, write_atomically
@@ -30,13 +30,20 @@ from .occt_knots import CurveData, SurfaceData, curve_data, surface_data
 
 
 @dataclass(frozen=True)
+class PointData:
+    """A free vertex of the file (STEP's CARTESIAN_POINT of a vertex, IGES's point entity 116)."""
+
+    location: tuple[float, float, float]
+
+
+@dataclass(frozen=True)
 class Item:
     """One object read from a file: its name, colour (``#rrggbb`` or None), geometry and whether
     the file shows it (STEP's INVISIBILITY, IGES's blank status 01: hidden)."""
 
     name: str
     color: str | None
-    data: CurveData | SurfaceData
+    data: CurveData | SurfaceData | PointData
     trim: Any = None                  # a face's loops (core.exchange.occt_trims.TrimData), None: untrimmed
     visible: bool = True
 
@@ -59,6 +66,11 @@ def shape_of(obj: DesignObject) -> Any:
     poles by an ulp (measured). The importer recognises them as closed again (:func:`closes`)."""
     from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeEdge, BRepBuilderAPI_MakeFace
 
+    if isinstance(obj, PointObject):                      # a vertex: STEP's CARTESIAN_POINT, IGES's point (116)
+        from OCP.BRepBuilderAPI import BRepBuilderAPI_MakeVertex
+        from OCP.gp import gp_Pnt
+
+        return BRepBuilderAPI_MakeVertex(gp_Pnt(*obj.location)).Vertex()
     if isinstance(obj, CurveObject):
         return BRepBuilderAPI_MakeEdge(to_geom_curve(curve_data(obj.curve, periodic=False))).Edge()
     if isinstance(obj, TrimmedSurfaceObject):             # the face with its wires (occt_trims)
@@ -112,7 +124,7 @@ def document_of(objects: tuple[DesignObject, ...]) -> tuple[Any, list[str], list
         label = shapes.AddShape(shape, False)
         TDataStd_Name.Set_s(label, TCollection_ExtendedString(obj.name, True))
         red, green, blue = (c / 255 for c in rgb_of(obj.display.color))
-        kind = (XCAFDoc_ColorType.XCAFDoc_ColorCurv if isinstance(obj, CurveObject)
+        kind = (XCAFDoc_ColorType.XCAFDoc_ColorCurv if isinstance(obj, (CurveObject, PointObject))
                 else XCAFDoc_ColorType.XCAFDoc_ColorSurf)
         colors.SetColor(label, Quantity_Color(red, green, blue, Quantity_TypeOfColor.Quantity_TOC_sRGB), kind)
         if not obj.display.visible:       # STEP writes it as INVISIBILITY; IGES as blank status (iges.py)
@@ -158,6 +170,22 @@ def _color(colors: Any, shape: Any, kinds: tuple[Any, ...]) -> str | None:
             rgb = color.Values(Quantity_TypeOfColor.Quantity_TOC_sRGB)
             return "#{:02x}{:02x}{:02x}".format(*(int(np.clip(round(c * 255), 0, 255)) for c in rgb))
     return None
+
+
+def free_vertices(shape: Any) -> list[PointData]:
+    """The vertices of ``shape`` on no edge (a point object written as a vertex), as locations."""
+    from OCP.BRep import BRep_Tool
+    from OCP.TopAbs import TopAbs_EDGE, TopAbs_VERTEX
+    from OCP.TopExp import TopExp_Explorer
+    from OCP.TopoDS import TopoDS
+
+    found = []
+    explorer = TopExp_Explorer(shape, TopAbs_VERTEX, TopAbs_EDGE)
+    while explorer.More():
+        p = BRep_Tool.Pnt_s(TopoDS.Vertex(explorer.Current()))
+        found.append(PointData((float(p.X()), float(p.Y()), float(p.Z()))))
+        explorer.Next()
+    return found
 
 
 def _faces_and_free_edges(shape: Any) -> tuple[list[Any], list[Any]]:
@@ -211,7 +239,7 @@ def _uv_bounds(face: Any) -> tuple[float, float, float, float]:
 #: names OCCT's writers give a product that had none (the translator's header)
 TRANSLATOR_NAMES = ("Open CASCADE STEP translator", "Open CASCADE IGES translator", "Open CASCADE")
 #: and the names its IGES reader gives a shape by its type
-SHAPE_TYPE_NAMES = ("COMPOUND", "COMPSOLID", "SOLID", "SHELL")
+SHAPE_TYPE_NAMES = ("COMPOUND", "COMPSOLID", "SOLID", "SHELL", "VERTEX")
 
 
 def _own_name(label: Any) -> str:
@@ -277,7 +305,7 @@ def items_of_document(doc: Any, limit: int = MAX_OBJECTS, blanked: Callable[[Any
     labels = Sequence_TDF_Label()
     shapes.GetFreeShapes(labels)
     reading = Reading()
-    counts = {"face": 0, "curve": 0}
+    counts = {"face": 0, "curve": 0, "point": 0}
     surf = (XCAFDoc_ColorType.XCAFDoc_ColorSurf, XCAFDoc_ColorType.XCAFDoc_ColorGen)
     curv = (XCAFDoc_ColorType.XCAFDoc_ColorCurv, XCAFDoc_ColorType.XCAFDoc_ColorGen)
     for index in range(1, labels.Length() + 1):
@@ -286,7 +314,13 @@ def items_of_document(doc: Any, limit: int = MAX_OBJECTS, blanked: Callable[[Any
         own = _own_name(label)
         faces, edges = _faces_and_free_edges(shape)
         pieces = [("face", f) for f in faces] + [("curve", e) for e in edges]
-        if not pieces:                       # OCCT built nothing of it (decreasing knots, say): say so
+        points = free_vertices(shape)
+        for k, point in enumerate(points):          # point objects: a name, a colour, shown or hidden
+            counts["point"] += 1
+            name = (own if len(points) == 1 else f"{own} point {k + 1}") if own else f"point {counts['point']}"
+            reading.items.append(Item(name, _color(colors, shape, curv), point, None,
+                                      _shown(shapes, label, shape, blanked)))
+        if not pieces and not points:        # OCCT built nothing of it (decreasing knots, say): say so
             reading.skipped.append((own or f"shape {index}", EMPTY_SHAPE))
         for kind, piece in pieces:
             if len(reading.items) > limit:

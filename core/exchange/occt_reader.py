@@ -22,7 +22,17 @@ from typing import Any
 
 from core.design.io import design_from_dict, design_to_dict
 from core.design.limits import MAX_OBJECTS
-from core.design.model import PALETTE, CurveDisplay, CurveObject, Design, DesignObject, SurfaceDisplay, SurfaceObject
+from core.design.model import (
+    PALETTE,
+    CurveDisplay,
+    CurveObject,
+    Design,
+    DesignObject,
+    PointDisplay,
+    PointObject,
+    SurfaceDisplay,
+    SurfaceObject,
+)
 from core.errors import SplineError
 
 from .common import ExchangeError, ImportResult
@@ -186,8 +196,12 @@ def _object(name: str, color: str, data: Any, trim: Any = None, visible: bool = 
             ) -> tuple[DesignObject, str | None]:
     """The design object of one item and, for a face whose loops break a rule, why its trim was
     not kept (the whole surface is imported then)."""
+    from .occt_document import PointData
+
     if isinstance(data, CurveData):
         return CurveObject(name, curve_from_data(data), CurveDisplay(color=color, visible=visible)), None
+    if isinstance(data, PointData):
+        return PointObject(name, data.location, PointDisplay(color=color, visible=visible)), None
     plain = SurfaceObject(name, surface_from_data(data), SurfaceDisplay(color=color, visible=visible))
     if trim is None:
         return plain, None

@@ -19,7 +19,7 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from core.design.model import PALETTE, CurveObject, Design, DesignObject
+from core.design.model import PALETTE, CurveObject, Design, DesignObject, PointObject
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.surface import BSplineSurface
@@ -37,6 +37,7 @@ from .common import (
     knots_or_generated,
     metadata_of,
     mode_and_count,
+    point_object,
     require,
     rgb_of,
     select_objects,
@@ -123,7 +124,9 @@ def export_3dm(design: Design, path: Path, object_name: str | None = None) -> Ex
         attributes = _attributes(r3, obj)
         if design.description:          # rhino3dm cannot write document text: each object carries it
             attributes.SetUserString(DESCRIPTION_KEY, design.description)
-        if isinstance(obj, CurveObject):
+        if isinstance(obj, PointObject):
+            model.Objects.AddPoint(r3.Point3d(*obj.location), attributes)
+        elif isinstance(obj, CurveObject):
             model.Objects.AddCurve(curve_to_rhino(obj.curve), attributes)
         else:
             model.Objects.AddSurface(surface_to_rhino(obj.surface), attributes)
@@ -211,11 +214,14 @@ def _color(r3: Any, attributes: Any) -> str | None:
 
 def _object_from_rhino(r3: Any, item: Any, index: int, notes: list[str]) -> DesignObject:
     geometry, attributes = item.Geometry, item.Attributes
-    kind = "curve" if isinstance(geometry, r3.NurbsCurve) else "surface"
+    kind = "point" if isinstance(geometry, r3.Point) else "curve" if isinstance(geometry, r3.NurbsCurve) else "surface"
     metadata, found = checked_metadata(attributes.GetUserString(METADATA_KEY), kind)
     notes += found
     name = attributes.Name or metadata.get("name") or f"{kind} {index + 1}"
     color = _color(r3, attributes) or PALETTE[index % len(PALETTE)]
+    if kind == "point":
+        where = geometry.Location
+        return point_object(name, (where.X, where.Y, where.Z), metadata, color, notes)
     if kind == "curve":
         return curve_object(name, curve_from_rhino(geometry, metadata), metadata, color, notes)
     return surface_object(name, surface_from_rhino(geometry, metadata), metadata, color, notes)
@@ -233,8 +239,8 @@ def _candidates(r3: Any, model: Any, skipped: list[tuple[str, str]], notes: list
             if isinstance(item.Geometry, r3.Brep):           # its faces, trimmed (core.exchange.rhino_breps)
                 yield from _brep_faces(r3, item, name, notes, faces)
                 continue
-            if not isinstance(item.Geometry, (r3.NurbsCurve, r3.NurbsSurface)):
-                skipped.append((label, f"{type(item.Geometry).__name__} is not a NURBS curve or surface"))
+            if not isinstance(item.Geometry, (r3.NurbsCurve, r3.NurbsSurface, r3.Point)):
+                skipped.append((label, f"{type(item.Geometry).__name__} is not a point or a NURBS curve or surface"))
                 continue
             obj = _object_from_rhino(r3, item, index, found)
         except SplineError as exc:

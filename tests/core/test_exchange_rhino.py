@@ -122,13 +122,15 @@ def test_a_foreign_file_gets_modes_from_its_knots_and_skips_other_kinds(tmp_path
               for mode in ("clamped", "open", "closed")]
     _foreign_file(tmp_path / "f.3dm", curves)
     design, skipped = import_design(tmp_path / "f.3dm")
-    assert [o.curve.mode for o in design.objects] == ["clamped", "open", "closed"]
-    assert [o.name for o in design.objects] == ["rhino 0", "rhino 1", "rhino 2"]
-    assert design.objects[0].display.color == "#ff0080"
-    for obj, curve in zip(design.objects, curves):
+    *objects, point = design.objects                   # the file's Point is a point object
+    assert [o.curve.mode for o in objects] == ["clamped", "open", "closed"]
+    assert [o.name for o in objects] == ["rhino 0", "rhino 1", "rhino 2"]
+    assert objects[0].display.color == "#ff0080"
+    for obj, curve in zip(objects, curves):
         t = np.linspace(*curve.domain, 50)
         np.testing.assert_allclose(obj.curve.evaluate(t), curve.evaluate(t), rtol=0, atol=1e-12)
-    assert [why.split()[0] for _, why in skipped] == ["Point", "LineCurve"]
+    assert point.kind == "point" and point.location == (1.0, 2.0, 3.0)
+    assert [why.split()[0] for _, why in skipped] == ["LineCurve"]
 
 
 def test_a_degree_knotwork_cannot_hold_is_skipped_with_the_reason(tmp_path: Path) -> None:
