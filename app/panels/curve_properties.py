@@ -58,6 +58,7 @@ class CurveProperties(ObjectProperties):
                                 "those the screen can tell apart: about one per pixel of its length)")
         self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", self.display_error,
                                                                           samples_per_span=v))
+        self.refuse_typed(self.samples, "Samples / span")
         self.tube = ExactSpinBox()
         self.tube.setRange(0.0, 1e4)
         self.tube.setSingleStep(0.05)

@@ -100,6 +100,7 @@ class DirectionEditor(QGroupBox):
         layout.addLayout(buttons)
         layout.addWidget(self.table)
         self.degree.valueChanged.connect(self._degree_changed)
+        self.degree.refused.connect(lambda reason: self.editor.error.show_error(reason and f"Degree{suffix}: {reason}"))
         self.mode.currentTextChanged.connect(
             lambda m: self._apply(f"Mode {m}{suffix}", lambda o: with_mode_along(o, axis, m)))
         self.uniform_button.clicked.connect(

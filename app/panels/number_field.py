@@ -17,8 +17,8 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from PyQt6.QtCore import QAbstractItemModel, QEvent, QLocale, QModelIndex, QObject, Qt, pyqtSignal
-from PyQt6.QtGui import QColor, QFocusEvent, QKeyEvent, QPalette, QValidator, QWheelEvent
+from PyQt6.QtCore import QAbstractItemModel, QLocale, QModelIndex, QObject, Qt, pyqtSignal
+from PyQt6.QtGui import QValidator, QWheelEvent
 from PyQt6.QtWidgets import (
     QDoubleSpinBox,
     QLineEdit,
@@ -29,6 +29,8 @@ from PyQt6.QtWidgets import (
 )
 
 from core.arithmetic import parse_number as arithmetic
+
+from .refusing_field import RefusingField
 
 #: Qt's largest number of decimals (DBL_MAX_10_EXP + DBL_DIG): QDoubleSpinBox rounds every
 #: value to its decimals, so anything smaller would round the user's values
@@ -78,12 +80,7 @@ def _wheel_only_with_focus(widget: QWidget, event: QWheelEvent) -> bool:
     return False
 
 
-#: the tint of a refused field's text area (a light red: the error label's red, #b00020, faded)
-REFUSED_TINT = QColor("#ffdde3")
-ENTER_KEYS = (Qt.Key.Key_Return, Qt.Key.Key_Enter)
-
-
-class ExactSpinBox(QDoubleSpinBox):
+class ExactSpinBox(RefusingField, QDoubleSpinBox):
     """A double spin box that keeps full precision and commits on Enter / focus out. It takes
     arithmetic (``1/3``). A value it cannot take is refused: the typed text stays (tinted, the
     reason in ``refusal`` and said through ``refused``) and the value does not change; Escape
@@ -98,12 +95,7 @@ class ExactSpinBox(QDoubleSpinBox):
         self.setKeyboardTracking(False)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
         self.setLocale(QLocale.c())
-        self.refusal = ""
-        self._keeping = False                    # focus out is putting refused text back
-        self._plain_palette = QPalette(self.palette())
-        edit = self.lineEdit()
-        assert edit is not None
-        edit.textChanged.connect(self._text_changed)
+        self.start_refusing()
 
     def textFromValue(self, value: float) -> str:
         return format_number(value)
@@ -137,103 +129,43 @@ class ExactSpinBox(QDoubleSpinBox):
             body = body[: -len(self.suffix())]
         return body.strip()
 
-    # ------------------------------------------------------------------ refusals
-    def typed_text(self) -> str:
-        edit = self.lineEdit()
-        return edit.text() if edit is not None else self.text()
-
-    def pending(self) -> bool:
-        """The field shows text that is not its value (typed, not yet committed, or refused)."""
-        return self.typed_text() != self.textFromValue(self.value())
-
-    def restore(self) -> None:
-        """Escape: the value's text back, the refusal over."""
-        edit = self.lineEdit()
-        if edit is not None:
-            edit.setText(self.textFromValue(self.value()))     # ends the refusal (_text_changed)
-            edit.selectAll()
-        self._end_refusal()
-
-    def _refuse(self, reason: str) -> None:
-        self.refusal = reason
-        palette = QPalette(self._plain_palette)
-        palette.setColor(QPalette.ColorRole.Base, REFUSED_TINT)
-        self.setPalette(palette)
-        self.setProperty("refused", True)
-        self.refused.emit(reason)
-
-    def _end_refusal(self) -> None:
-        if self.refusal:
-            self.refusal = ""
-            self.setPalette(self._plain_palette)
-            self.setProperty("refused", False)
-            self.refused.emit("")
-
-    def _text_changed(self, text: str) -> None:
-        if self.refusal and not self._keeping and text == self.textFromValue(self.value()):
-            self._end_refusal()                  # a value shown again: set, stepped, undone
-
-    def event(self, event: QEvent | None) -> bool:
-        """Escape belongs to a field with something to put back (not to Select None)."""
-        if (event is not None and event.type() == QEvent.Type.ShortcutOverride and isinstance(event, QKeyEvent)
-                and event.key() == Qt.Key.Key_Escape and (self.pending() or self.refusal)):
-            event.accept()
-            return True
-        return super().event(event)
-
-    def keyPressEvent(self, event: QKeyEvent | None) -> None:
-        if event is not None and event.key() in ENTER_KEYS:
-            reason = self.why_refused(self.typed_text())
-            if reason:                           # Qt would put the old value back: keep the text
-                self._refuse(reason)
-                event.accept()
-                return
-            self._end_refusal()
-        elif event is not None and event.key() == Qt.Key.Key_Escape and (self.pending() or self.refusal):
-            self.restore()
-            event.accept()
-            return
-        super().keyPressEvent(event)
-
-    def focusOutEvent(self, event: QFocusEvent | None) -> None:
-        """Leaving the field commits a valid value; refused text stays, tinted, to be corrected."""
-        typed = self.typed_text()
-        reason = self.why_refused(typed) if self.pending() else ""
-        self._keeping = bool(reason)
-        try:
-            super().focusOutEvent(event)         # Qt puts the value's text back ...
-        finally:
-            self._keeping = False
-        edit = self.lineEdit()
-        if reason and edit is not None:          # ... and the typed text returns, still refused
-            edit.blockSignals(True)
-            try:
-                edit.setText(typed)
-            finally:
-                edit.blockSignals(False)
-            if reason != self.refusal:
-                self._refuse(reason)
-
-    def fixup(self, text: str | None) -> str:
-        return text or ""                        # refused text is kept (see keyPressEvent)
-
-    def stepBy(self, steps: int) -> None:
-        if self.refusal:                         # an arrow steps from the value, not the refused text
-            self.restore()
-        super().stepBy(steps)
-
     def wheelEvent(self, event: QWheelEvent | None) -> None:
         if event is not None and _wheel_only_with_focus(self, event):
             super().wheelEvent(event)
 
 
-class IntSpinBox(QSpinBox):
-    """An integer spin box that commits on Enter / focus out and takes the wheel only with focus."""
+class IntSpinBox(RefusingField, QSpinBox):
+    """An integer spin box that commits on Enter / focus out and takes the wheel only with focus.
+    Any text may be typed; a value outside the range, or not a whole number, is refused as in
+    :class:`ExactSpinBox` (Qt swallowed the key instead: "11" typed into 1 .. 10 gave 1)."""
+
+    refused = pyqtSignal(str, arguments=["reason"])
 
     def __init__(self, parent: QWidget | None = None) -> None:
         super().__init__(parent)
         self.setKeyboardTracking(False)
         self.setFocusPolicy(Qt.FocusPolicy.StrongFocus)
+        self.start_refusing()
+
+    def validate(self, text: str | None, pos: int) -> tuple[QValidator.State, str, int]:
+        if self.why_refused(text or "") == "":
+            return QValidator.State.Acceptable, text or "", pos
+        return QValidator.State.Intermediate, text or "", pos
+
+    def valueFromText(self, text: str | None) -> int:
+        value = parse_number((text or "").strip())
+        return self.value() if value is None or value != int(value) else int(value)
+
+    def why_refused(self, text: str) -> str:
+        body = text.strip()
+        value = parse_number(body)
+        if value is None:
+            return why_not_a_number(body)
+        if value != int(value):
+            return f"'{body}' is not a whole number"
+        if not self.minimum() <= value <= self.maximum():
+            return f"{format_number(value)} is outside {self.minimum()} .. {self.maximum()}"
+        return ""
 
     def wheelEvent(self, event: QWheelEvent | None) -> None:
         if event is not None and _wheel_only_with_focus(self, event):

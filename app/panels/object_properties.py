@@ -19,7 +19,7 @@ from app.model.document import Document
 from core.design.model import DesignObject
 
 from .common import Editor, ErrorLabel, add_display_toggles
-from .number_field import ExactSpinBox
+from .number_field import ExactSpinBox, IntSpinBox
 from .points_table import PointsTable
 from .signals import signals_blocked
 from .weight_editor import WeightEditor
@@ -54,7 +54,7 @@ class ObjectProperties(QWidget):
         """The refusal line showing now (the degree, mode and knots' when none is)."""
         return self.editor.shown()
 
-    def refuse_typed(self, field: ExactSpinBox, name: str) -> None:
+    def refuse_typed(self, field: ExactSpinBox | IntSpinBox, name: str) -> None:
         """A display field's refusal (typed text it cannot take) under the display fields."""
         field.refused.connect(lambda reason: self.display_error.show_error(reason and f"{name}: {reason}"))
 

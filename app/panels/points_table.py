@@ -26,8 +26,9 @@ from PyQt6.QtWidgets import (
 )
 
 from .cell_edit import drop_open_edit, open_editor, pending_text
-from .number_field import REFUSED_TINT, ExactNumberDelegate, parse_number, why_not_a_number
+from .number_field import ExactNumberDelegate, parse_number, why_not_a_number
 from .points_model import PointsModel
+from .refusing_field import REFUSED_TINT
 from .signals import signals_blocked
 
 

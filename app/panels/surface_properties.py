@@ -75,6 +75,7 @@ class SurfaceProperties(ObjectProperties):
                                 "20,000 samples draws every k-th row and column, about 3 pixels apart)")
         self.samples.valueChanged.connect(lambda v: self.editor.apply_display("Sampling", self.display_error,
                                                                           samples_per_span=v))
+        self.refuse_typed(self.samples, "Samples / span")
         self.opacity = ExactSpinBox()
         self.opacity.setRange(0.05, 1.0)
         self.opacity.setSingleStep(0.1)

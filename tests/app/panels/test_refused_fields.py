@@ -151,3 +151,22 @@ def test_a_refused_cell_opens_again_with_the_typed_text_and_escape_gives_up(wind
     qtbot.waitUntil(lambda: table.state() != QAbstractItemView.State.EditingState)
     assert table.item(4, 3).text() == "1" and not showing_refusals(panel)
     assert window.doc.design() == design and window.doc.selected_id is not None
+
+
+@pytest.mark.parametrize("typed", ["11", "0", "2.5"])
+def test_a_degree_outside_its_range_is_refused_not_cut_to_one_digit(window, qtbot, typed) -> None:  # type: ignore[no-untyped-def]
+    """Qt's spin box swallowed the second key of "11" (range 1 .. 10) and applied degree 1."""
+    panel = window.curve_properties
+    design = window.doc.design()
+    type_into(panel.degree, typed)
+    qtbot.wait(30)
+    assert panel.degree.lineEdit().text() == typed and panel.degree.property("refused") is True
+    assert window.doc.design() == design and window.doc.selected_object().curve.degree == 3
+    [label] = showing_refusals(panel)
+    assert label.text().startswith("Degree") and ("1 .. 10" in label.text() or "whole number" in label.text())
+    box, where = rect_in(panel.direction, panel), rect_in(label, panel)
+    assert box.bottom() < where.top() < box.bottom() + 12          # directly under degree, mode and knots
+    assert_seen_whole(window, label)
+    QTest.keyClick(panel.degree, Qt.Key.Key_Escape)
+    qtbot.wait(30)
+    assert panel.degree.lineEdit().text() == "3" and not showing_refusals(panel)
