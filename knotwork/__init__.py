@@ -16,7 +16,18 @@ raises a :class:`~core.errors.SplineError` naming the field and the rule when it
 changed nothing. The geometry underneath is :mod:`core` (``knotwork.curve(name)`` is a
 :class:`core.BSplineCurve`). See ``docs/console.md``.
 """
-from .building import add_curve, add_object, add_surface, approximate, extrude, interpolate, loft, revolve, ruled
+from .building import (
+                    add_curve,
+                    add_object,
+                    add_point,
+                    add_surface,
+                    approximate,
+                    extrude,
+                    interpolate,
+                    loft,
+                    revolve,
+                    ruled,
+)
 from .edits import (
                     ToleranceExceededError,
                     bezier_form,
@@ -60,7 +71,8 @@ from .script import ScriptError
 from .session import HistoryError, MemorySession, current, use
 
 __all__ = [
-    "add_curve", "add_object", "add_surface", "approximate", "extrude", "interpolate", "loft", "revolve", "ruled",
+    "add_curve", "add_object", "add_point", "add_surface", "approximate", "extrude", "interpolate", "loft", "revolve",
+    "ruled",
     "bezier_form", "delete", "duplicate", "elevate_degree", "explode", "hide", "insert_knot", "move_points",
     "reduce_degree", "remove_knot", "rename", "replace_object", "reverse", "set_display", "set_points", "set_weight",
     "show", "split",

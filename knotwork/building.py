@@ -16,7 +16,7 @@ from core import loft as _loft
 from core import revolve as _revolve
 from core import ruled as _ruled
 from core.design.io import object_from_dict, object_to_dict
-from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, SurfaceObject
+from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, PointDisplay, PointObject, SurfaceObject
 from core.errors import SplineError
 
 from .lines import call
@@ -44,7 +44,7 @@ def _curves(refs: Sequence[ObjectRef]) -> tuple[list[BSplineCurve], list[ObjectR
     for ref in refs:
         index, obj = find(s, ref)
         if len(obj.directions) != 1:
-            raise SplineError(f"curves: {obj.name} is a surface, not a curve")
+            raise SplineError(f"curves: {obj.name} is a {obj.kind}, not a curve")
         curves.append(obj.geometry)
         names.append(ref_of(s.design(), index))
     return curves, names
@@ -63,6 +63,16 @@ def add_curve(points: ArrayLike, degree: int = 3, *, name: str | None = None, mo
                 mode=None if mode == "clamped" else mode, knots=None if knots is None else np.asarray(knots, float),
                 weights=None if weights is None else np.asarray(weights, float), color=obj.display.color)
     return _add(obj, f"Add {obj.name}", line)
+
+
+def add_point(location: ArrayLike, *, name: str | None = None, color: str | None = None) -> str:
+    """A point object at ``location`` (x, y, z), as Intersect, Make Points adds them. Returns its name.
+
+    >>> knotwork.add_point((1.5, 0.25, 0), name="corner")
+    """
+    obj = PointObject(_name(name, "point"), tuple(np.asarray(location, float).reshape(-1).tolist()),
+                      PointDisplay(color=color or _colour()))
+    return _add(obj, f"Add {obj.name}", call("add_point", list(obj.location), name=obj.name, color=obj.display.color))
 
 
 def add_surface(net: ArrayLike, degree: int | tuple[int, int] = 3, *, name: str | None = None,

@@ -43,8 +43,9 @@ def _apply(ref: ObjectRef, new: DesignObject, text: str, verb: str, *args: Any, 
 
 
 def _keys(obj: DesignObject, points: Any) -> list[Any]:
-    """Point keys as the object takes them: an index (curves), an (i, j) pair (surfaces), or a list."""
-    if len(obj.directions) == 1:
+    """Point keys as the object takes them: an index (curves; 0 for a point object's one point),
+    an (i, j) pair (surfaces), or a list."""
+    if len(obj.directions) <= 1:
         keys = [points] if isinstance(points, (int, np.integer)) else list(points)
         keys = [int(k) if isinstance(k, (int, np.integer)) and not isinstance(k, bool) else k for k in keys]
     else:
@@ -244,7 +245,7 @@ def explode(obj: ObjectRef) -> list[str]:
     s = current()
     index, o = find(s, obj)
     if len(o.directions) != 1:
-        raise SplineError(f"object: {o.name} is a surface; only curves explode into Bézier segments")
+        raise SplineError(f"object: {o.name} is a {o.kind}; only curves explode into Bézier segments")
     pieces = to_bezier(_geometry(o))
     text = f"Explode {o.name} into {len(pieces)} Bézier segments"
     names: list[str] = []

@@ -34,7 +34,7 @@ def curve(obj: ObjectRef) -> BSplineCurve:
     """The object's :class:`~core.BSplineCurve` (evaluate it, measure it, …)."""
     value = get(obj)
     if len(value.directions) != 1:
-        raise SplineError(f"object: {value.name} is a surface, not a curve")
+        raise SplineError(f"object: {value.name} is a {value.kind}, not a curve")
     return value.geometry
 
 
@@ -42,7 +42,7 @@ def surface(obj: ObjectRef) -> BSplineSurface:
     """The object's :class:`~core.BSplineSurface`."""
     value = get(obj)
     if len(value.directions) != 2:
-        raise SplineError(f"object: {value.name} is a curve, not a surface")
+        raise SplineError(f"object: {value.name} is a {value.kind}, not a surface")
     return value.geometry
 
 

@@ -46,7 +46,11 @@ def ref_of(design: Design, index: int) -> ObjectRef:
 
 
 def axis_of(obj: DesignObject, direction: str | None) -> int:
-    """The axis of ``direction``: a curve has one (None); a surface "u" (the default) or "v"."""
+    """The axis of ``direction``: a curve has one (None); a surface "u" (the default) or "v"; a
+    point object none (refused: it has no knots, degree or direction to edit)."""
+    if not obj.directions:
+        raise DirectionError(f"object: {obj.name} is a point object; it has no knots, degree or direction "
+                             "(only curves and surfaces do)")
     if len(obj.directions) == 1:
         if direction not in (None, "u"):
             raise DirectionError(f"direction: {obj.name} is a curve and has no direction {direction!r}")
