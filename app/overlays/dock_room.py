@@ -23,7 +23,8 @@ def content_height(scroller: QScrollArea) -> int:
     content = scroller.widget()
     if content is None:
         return 0
-    width = scroller.viewport().width() if scroller.viewport() is not None else scroller.width()
+    viewport = scroller.viewport()
+    width = viewport.width() if viewport is not None else scroller.width()
     layout = content.layout()
     if layout is not None and layout.hasHeightForWidth():
         return int(layout.totalHeightForWidth(width))
@@ -34,7 +35,7 @@ class DockRoom(QObject):
     """Keeps ``dock`` (holding ``scroller`` somewhere inside) as tall as its contents need."""
 
     def __init__(self, window: QMainWindow, dock: QDockWidget, scroller: QScrollArea) -> None:
-        super().__init__(dock)
+        super().__init__(dock)  # type: ignore[arg-type]  # PyQt6 6.12 stubs type parent as Self
         self.window, self.dock, self.scroller = window, dock, scroller
         self.timer = QTimer(self)
         self.timer.setSingleShot(True)
@@ -43,7 +44,7 @@ class DockRoom(QObject):
         dock.visibilityChanged.connect(lambda shown: self.timer.start() if shown else None)
         content = scroller.widget()
         if content is not None:
-            content.installEventFilter(self)
+            content.installEventFilter(self)  # type: ignore[arg-type]  # the stubs want a QWidget
 
     def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:
         if event is not None and event.type() == QEvent.Type.LayoutRequest and self.dock.isVisible():

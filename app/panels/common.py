@@ -23,7 +23,7 @@ class ErrorLabel(QLabel):
     without, it takes room only while it shows. ``shown`` fires when it starts showing a refusal
     (the Properties dock scrolls it into view)."""
 
-    shown = pyqtSignal()
+    shown = pyqtSignal(arguments=[])
 
     def __init__(self, parent: QWidget | None = None, reserve: bool = True) -> None:
         super().__init__(parent)

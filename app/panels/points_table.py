@@ -166,7 +166,9 @@ class PointsTable(QTableView):
     def _focus_here(self) -> bool:
         """The keyboard is in the table or its cell editor (Return, not a click elsewhere)."""
         focus = QApplication.focusWidget()
-        return focus is not None and (focus is self or self.isAncestorOf(focus))
+        while focus is not None and focus is not self:
+            focus = focus.parentWidget()
+        return focus is self
 
     def _reopen(self, row: int, column: int, text: str) -> None:
         """The refused cell's editor again, holding ``text``, tinted as a refused field."""

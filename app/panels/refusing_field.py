@@ -87,7 +87,7 @@ class RefusingField:
                 and event.key() == Qt.Key.Key_Escape and (self.pending() or self.refusal)):
             event.accept()
             return True
-        return super(RefusingField, self).event(event)
+        return super(RefusingField, self).event(event)  # type: ignore[misc]  # a mixin: the Qt class comes next
 
     def keyPressEvent(self: Any, event: QKeyEvent | None) -> None:
         if event is not None and event.key() in ENTER_KEYS:
@@ -101,7 +101,7 @@ class RefusingField:
             self.restore()
             event.accept()
             return
-        super(RefusingField, self).keyPressEvent(event)
+        super(RefusingField, self).keyPressEvent(event)  # type: ignore[misc]  # a mixin: the Qt class comes next
 
     def focusOutEvent(self: Any, event: QFocusEvent | None) -> None:
         """Leaving the field commits a valid value; refused text stays, tinted, to be corrected."""
@@ -109,7 +109,7 @@ class RefusingField:
         reason = self.why_refused(typed) if self.pending() else ""
         self._keeping = bool(reason)
         try:
-            super(RefusingField, self).focusOutEvent(event)         # Qt puts the value's text back ...
+            super(RefusingField, self).focusOutEvent(event)  # type: ignore[misc]  # Qt puts the old text back ...
         finally:
             self._keeping = False
         edit = self.lineEdit()
@@ -128,5 +128,5 @@ class RefusingField:
     def stepBy(self: Any, steps: int) -> None:
         if self.refusal:                         # an arrow steps from the value, not the refused text
             self.restore()
-        super(RefusingField, self).stepBy(steps)
+        super(RefusingField, self).stepBy(steps)  # type: ignore[misc]  # a mixin: the Qt class comes next
 
