@@ -20,6 +20,7 @@ from typing import Any, Callable
 import numpy as np
 
 from app.model.document import Document
+from app.model.selection_memory import BRING_BACK
 
 from .object_pick import geometry_samples, inside_rectangle, pick_object
 
@@ -61,7 +62,7 @@ class ClickSelect:
             count = len(doc.selected_ids)
             doc.select_objects(())
             self.notify(f"Nothing selected ({count} object{'s' if count != 1 else ''} deselected by the click "
-                        "on empty space)")
+                        f"on empty space; {BRING_BACK})")
 
     def band(self, rect: tuple[float, float, float, float] | None) -> None:
         """Shift+drag ended with the display rectangle ``rect`` (None: it was a Shift+click)."""

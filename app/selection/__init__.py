@@ -1,1 +1,1 @@
-"""Edit › Select All / Select None / Invert Selection."""
+"""Edit › Select All / Select None / Invert Selection / Select Previous."""
