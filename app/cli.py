@@ -15,7 +15,7 @@ from typing import Sequence
 import numpy as np
 
 from core.design.io import DesignFileError, load_design, validate_file
-from core.design.model import CurveObject, Design
+from core.design.model import CurveObject, Design, PointObject
 
 COMMANDS = ("validate", "info", "render", "export", "import", "run")
 EXIT_OK, EXIT_INVALID, EXIT_USAGE = 0, 1, 2
@@ -94,7 +94,10 @@ def cmd_validate(files: list[str]) -> int:
 def describe(design: Design) -> list[str]:
     lines = []
     for obj in design.objects:
-        if isinstance(obj, CurveObject):
+        if isinstance(obj, PointObject):
+            x, y, z = obj.location
+            lines.append(f"{obj.name}: point at ({x!r}, {y!r}, {z!r})")
+        elif isinstance(obj, CurveObject):
             c = obj.curve
             kind = "NURBS curve" if c.is_rational else "B-spline curve"
             pts = c.control_points

@@ -43,7 +43,7 @@ class CurveContextMenu:
 
     def build(self, object_id: int, t: float) -> QMenu:
         menu = QMenu(self.widget)
-        low, high = self.doc.object(object_id).directions[0].domain
+        low, high = next(iter(self.doc.object(object_id).directions)).domain        # a curve's one direction
         inside = low < t < high
         for text, slot in ((f"Insert Knot at t = {t:.6g}", lambda: self.insert_knot(0, t, 1)),
                            (f"Split at t = {t:.6g}", lambda: self.split(0, t))):

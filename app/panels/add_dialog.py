@@ -7,7 +7,15 @@ from PyQt6.QtWidgets import QComboBox, QDialog, QDialogButtonBox, QFormLayout, Q
 
 from core.construct.conics import bezier_patch, closed_torus, cylinder, flat_grid, rational_sphere
 from core.design.examples import SEVEN
-from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, SurfaceDisplay, SurfaceObject
+from core.design.model import (
+    PALETTE,
+    CurveDisplay,
+    CurveObject,
+    DesignObject,
+    PointObject,
+    SurfaceDisplay,
+    SurfaceObject,
+)
 from core.geometry.curve import BSplineCurve
 
 from .number_field import IntSpinBox
@@ -72,6 +80,8 @@ class AddDialog(QDialog):
 
 def offset(obj: DesignObject, shift: np.ndarray) -> DesignObject:
     """Move a new object beside the existing ones."""
+    if isinstance(obj, PointObject):
+        return obj.with_location(np.asarray(obj.location) + shift)
     if isinstance(obj, CurveObject):
         return obj.with_geometry(obj.curve.with_control_points(obj.curve.control_points + shift[: obj.curve.dimension]))
     return obj.with_geometry(obj.surface.with_control_net(obj.surface.control_net + shift))

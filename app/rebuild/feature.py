@@ -36,7 +36,7 @@ class Rebuild:
         doc = self.ctx.doc
         object_id = doc.selected_id
         obj = doc.selected_object()
-        if obj is None or object_id is None:
+        if obj is None or object_id is None or not obj.directions:       # a point object has nothing to rebuild
             return
         self.cancel()
         surface = len(obj.directions) == 2

@@ -96,7 +96,7 @@ class ObjectView:
     # -- written once
     def update_display(self, obj: Any) -> None:
         """A display change: restyle; re-sample only when the sampling density changed."""
-        if obj.display.samples_per_span != self.obj.display.samples_per_span:
+        if getattr(obj.display, "samples_per_span", None) != getattr(self.obj.display, "samples_per_span", None):
             self.update(obj)
             return
         self.obj = obj

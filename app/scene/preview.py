@@ -11,7 +11,7 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.design.model import CurveObject, DesignObject
+from core.design.model import CurveObject, DesignObject, PointObject
 from core.geometry.points import pad3
 from core.geometry.sampling import breakpoint_parameters, span_samples
 
@@ -33,7 +33,10 @@ def isoline_parameters(direction: object) -> np.ndarray:
 
 
 def preview_mesh(obj: DesignObject) -> pv.PolyData:
-    """Polylines of the object: the curve, or a surface's isoparametric lines (wireframe)."""
+    """Polylines of the object: the curve, or a surface's isoparametric lines (wireframe); a point
+    object's location."""
+    if isinstance(obj, PointObject):
+        return pv.PolyData(obj.points3d())
     if isinstance(obj, CurveObject):
         c = obj.curve
         points = pad3(c.evaluate(span_samples(c.direction, SAMPLES_PER_SPAN)))

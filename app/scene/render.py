@@ -9,7 +9,7 @@ from typing import Any, cast
 import numpy as np
 
 from core.design.limits import drawable_camera
-from core.design.model import Design, with_display
+from core.design.model import Design, DesignObject, with_display
 from core.geometry.sampling import (
     DRAW_CURVE_SAMPLES,
     DRAW_DESIGN_SAMPLES,
@@ -71,7 +71,8 @@ def drawing_budget(design: Design) -> tuple[Design, list[str]]:
         wanted.append((per, drawn_count(obj.directions, per)))
     total = sum(count for _, count in wanted)
     share = min(1.0, DRAW_DESIGN_SAMPLES / total) if total else 1.0
-    objects, notes = [], []
+    objects: list[DesignObject] = []
+    notes: list[str] = []
     for obj, (per, count) in zip(design.objects, wanted):
         if not obj.directions:
             objects.append(obj)

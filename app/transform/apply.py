@@ -60,7 +60,7 @@ def mapped_object(obj: DesignObject, matrix: np.ndarray, keys: tuple[Any, ...]) 
     if keys:
         indices = [obj.key_of(obj.flat_of(k)) for k in keys]
         return obj.with_geometry(transform_points(geometry, indices, matrix))
-    new = obj.with_geometry(transform(geometry, matrix))
+    new: DesignObject = obj.with_geometry(transform(geometry, matrix))
     display = new.display
     factor = radius_scale(matrix)
     if getattr(display, "tube_radius", 0.0) and factor != 1.0:

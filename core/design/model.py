@@ -303,13 +303,20 @@ class PointObject:
         return "point"
 
     @property
-    def geometry(self) -> tuple[float, float, float]:
-        """The location (a value that compares, as the curves and surfaces do)."""
+    def geometry(self) -> Any:
+        """The location (x, y, z), a value that compares as the curves and surfaces do. Typed Any:
+        code that has told a curve or surface from a point by ``len(obj.directions)`` reads the
+        geometry of those without a cast (type checkers cannot follow that test)."""
         return self.location
+
+    def with_geometry(self, location: Any) -> "PointObject":
+        """The same point at a new ``location`` (x, y, z)."""
+        return self.with_location(location)
 
     @property
     def directions(self) -> tuple[()]:
-        """No parametric direction: a point is neither a curve nor a surface."""
+        """No parametric direction: a point is neither a curve nor a surface (``len(directions)``
+        tells the three kinds apart, and type checkers follow it)."""
         return ()
 
     def points3d(self) -> NDArray[np.float64]:

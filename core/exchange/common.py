@@ -287,7 +287,7 @@ def parse_metadata(text: str | None, kind: str) -> dict[str, Any]:
     return checked_metadata(text, kind)[0]
 
 
-Display = TypeVar("Display", CurveDisplay, SurfaceDisplay)
+Display = TypeVar("Display", CurveDisplay, SurfaceDisplay, PointDisplay)
 
 
 def display_from(cls: type[Display], metadata: dict[str, Any], color: str, notes: list[str] | None = None
@@ -327,7 +327,8 @@ def point_object(name: str, location: Any, metadata: dict[str, Any], color: str,
                  notes: list[str] | None = None) -> PointObject:
     """A point object read from a file (its location, the file's colour, Knotwork's display
     settings where the metadata has them)."""
-    return PointObject(name, tuple(float(c) for c in location), display_from(PointDisplay, metadata, color, notes))
+    x, y, z = (float(c) for c in location)
+    return PointObject(name, (x, y, z), display_from(PointDisplay, metadata, color, notes))
 
 
 def hex_color(rgb: tuple[int, int, int]) -> str:
