@@ -126,3 +126,24 @@ def test_dragging_the_dot_moves_the_point_in_the_view_plane(with_point) -> None:
     pixel = np.hypot(0.5, 0.25) / np.hypot(end.x() - start.x(), end.y() - start.y())
     assert np.hypot(moved[0] - LOCATION[0] - 0.5, moved[1] - LOCATION[1] - 0.25) <= 2 * pixel
     assert window.undo.count() == 1
+
+
+def test_the_gumball_moves_a_selected_point_along_its_x_arrow(with_point) -> None:  # type: ignore[no-untyped-def]
+    from PyQt6.QtCore import QPoint
+
+    from tests.app.conftest import drag
+
+    window, pid = with_point
+    window.doc.select_objects([pid])
+    window.table.action("edit.gumball").trigger()
+    arrows = window.shaping.gumball.arrows()
+    assert arrows is not None
+    a, b = arrows[0]
+    np.testing.assert_allclose(a, LOCATION, atol=1e-12)            # the arrows start at the point
+    start = screen_pos(window, a + 0.7 * (b - a))
+    drag(window, start, start + QPoint(60, 25))
+    moved = window.doc.object(pid).location
+    assert moved[0] > LOCATION[0] and moved[1:] == LOCATION[1:]    # along x only
+    assert window.undo.count() == 1
+    window.undo.undo()
+    assert window.doc.object(pid).location == LOCATION
