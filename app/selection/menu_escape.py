@@ -12,6 +12,7 @@ Previous brings any selection back.
 from __future__ import annotations
 
 import time
+from typing import Any, cast
 
 from PyQt6.QtCore import QEvent, QObject, Qt, QTimer
 from PyQt6.QtGui import QKeyEvent
@@ -20,7 +21,7 @@ from PyQt6.QtWidgets import QApplication, QMenu, QWidget
 
 class MenuEscapeGuard(QObject):
     def __init__(self, window: QWidget) -> None:
-        super().__init__(window)
+        super().__init__(cast(Any, window))       # PyQt6's stubs type a parent as the class itself
         self.window = window
         self._closed_at: float | None = None
         QTimer.singleShot(0, self.install)           # after the window has built its menu bar
@@ -31,10 +32,14 @@ class MenuEscapeGuard(QObject):
             self.watch(menu)
 
     def watch(self, menu: QMenu) -> None:
-        menu.installEventFilter(self)                # installing twice keeps one filter
+        cast(Any, menu).installEventFilter(self)     # installing twice keeps one filter
         if not menu.property("escape-guarded"):
             menu.setProperty("escape-guarded", True)
-            menu.aboutToShow.connect(lambda m=menu: [self.watch(sub) for sub in m.findChildren(QMenu)])
+            menu.aboutToShow.connect(lambda m=menu: self._watch_submenus(m))
+
+    def _watch_submenus(self, menu: QMenu) -> None:
+        for sub in menu.findChildren(QMenu):
+            self.watch(sub)
 
     def eventFilter(self, watched: QObject | None, event: QEvent | None) -> bool:
         if (isinstance(watched, QMenu) and isinstance(event, QKeyEvent)
