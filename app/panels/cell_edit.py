@@ -10,13 +10,20 @@ The rule here: before a table is rebuilt, its open editor is closed explicitly w
 committing. If it held text the table does not (the user's typing, not yet committed), the
 caller gets a sentence naming the dropped edit to show next to the fields. During the editor's
 own commit its text is already in the item, so nothing is reported.
+
+A cell refused on Return (no number, a value the engine refuses) keeps the stored value, and
+:func:`reopen_refused` opens its editor again holding the typed text, tinted as a refused field,
+so the user corrects what they typed instead of typing it again (Escape gives up).
 """
 from __future__ import annotations
 
 from typing import Callable
 
-from PyQt6.QtCore import QModelIndex
-from PyQt6.QtWidgets import QAbstractItemDelegate, QAbstractItemView, QLineEdit, QTableWidget, QWidget
+from PyQt6.QtCore import QItemSelectionModel, QModelIndex, QTimer
+from PyQt6.QtGui import QPalette
+from PyQt6.QtWidgets import QAbstractItemDelegate, QAbstractItemView, QApplication, QLineEdit, QTableWidget, QWidget
+
+from .refusing_field import REFUSED_TINT
 
 
 def open_editor(table: QAbstractItemView) -> tuple[QModelIndex, QWidget] | None:
@@ -53,3 +60,47 @@ def drop_open_edit(table: QTableWidget, describe: Callable[[int, int], str]) -> 
         return None
     return (f"Edit of {describe(index.row(), index.column())} ({typed!r}) not applied: the object changed "
             "while it was being typed (undo, redo, selection or another edit); enter it again")
+
+
+def focus_inside(table: QAbstractItemView) -> bool:
+    """The keyboard is in ``table`` or its cell editor (a Return, not a click elsewhere)."""
+    focus = QApplication.focusWidget()
+    while focus is not None and focus is not table:
+        focus = focus.parentWidget()
+    return focus is table
+
+
+def reopen_refused(table: QAbstractItemView, row: int, column: int, text: str) -> None:
+    """Once the refused editor is gone (a later turn of the event loop), open the cell's editor
+    again holding ``text``, tinted, its ``refused`` property true; nothing when the focus
+    has left the table (the user clicked elsewhere) or the cell is gone."""
+    if not focus_inside(table):
+        return
+
+    def reopen() -> None:
+        model = table.model()
+        if model is None or not (0 <= row < model.rowCount()) or open_editor(table) is not None:
+            return
+        index = model.index(row, column)
+        selection = table.selectionModel()
+        if selection is not None:
+            selection.setCurrentIndex(index, QItemSelectionModel.SelectionFlag.NoUpdate)
+        QAbstractItemView.edit(table, index)
+        edit = open_editor(table)
+        if edit is None or not isinstance(edit[1], QLineEdit):
+            return
+        editor = edit[1]
+        assert isinstance(editor, QLineEdit)
+        editor.setText(text)
+        palette = editor.palette()
+        palette.setColor(QPalette.ColorRole.Base, REFUSED_TINT)
+        editor.setPalette(palette)
+        editor.setAutoFillBackground(True)
+        editor.setProperty("refused", True)
+        editor.setFocus()
+
+    committing = QApplication.focusWidget()
+    if isinstance(committing, QLineEdit):        # the refused editor: reopen once it is gone, or it
+        committing.destroyed.connect(lambda *_: QTimer.singleShot(0, reopen))   # commits again
+    else:
+        QTimer.singleShot(0, reopen)

@@ -10,6 +10,7 @@ from typing import Callable
 
 import numpy as np
 from PyQt6.QtWidgets import (
+    QAbstractItemDelegate,
     QComboBox,
     QFormLayout,
     QGroupBox,
@@ -38,7 +39,7 @@ from core.edit.axis_edits import (
 from core.errors import SplineError
 from core.geometry.knots import MODES
 
-from .cell_edit import drop_open_edit
+from .cell_edit import drop_open_edit, reopen_refused
 from .common import Editor
 from .knot_ruler import KnotRuler
 from .number_field import VALUE_ROLE, ExactNumberDelegate, IntSpinBox, format_number, parse_number, why_not_a_number
@@ -66,6 +67,7 @@ class DirectionEditor(QGroupBox):
         self.axis, self.name, self.editor = axis, name, editor
         self.doc, self.undo = editor.doc, editor.undo
         self._drag_start: DesignObject | None = None
+        self._committing = False
         self._shown_id: int | None = None
         self.degree = IntSpinBox()
         self.degree.setRange(1, 10)
@@ -83,7 +85,9 @@ class DirectionEditor(QGroupBox):
         header.setSectionResizeMode(QHeaderView.ResizeMode.Stretch)
         self.table.setToolTip("The full knot vector (n + p + 1 entries); edit a value to move that knot")
         self.table.setFixedHeight(table_height(self.table, KNOT_ROWS_SHOWN))
-        self.table.setItemDelegateForColumn(0, ExactNumberDelegate(self.table))
+        knots = ExactNumberDelegate(self.table)
+        self.table.setItemDelegateForColumn(0, knots)
+        knots.closeEditor.connect(self._editor_closed)
         self.uniform_button = QPushButton("Uniform")
         self.uniform_button.setToolTip("Regenerate uniform knots for the current mode")
         self.clamped_button = QPushButton("Clamped")
@@ -125,7 +129,7 @@ class DirectionEditor(QGroupBox):
             self.mode.setCurrentText(d.mode)
         self.ruler.set_knots(d.knots, d.domain, d.degree)
         dropped = drop_open_edit(self.table, lambda row, _column: f"the knot {self._row_value(row)}{self.suffix}")
-        if dropped is not None:
+        if dropped is not None and not self._committing:      # a refused commit says its own reason
             self.editor.error.show_error(dropped)
         # one row per distinct knot with its multiplicity (each copy once made 0 0 0 0 rows), in
         # the points table's six digits; the cell's editor holds the exact value
@@ -206,16 +210,33 @@ class DirectionEditor(QGroupBox):
         return box.exec() == QMessageBox.StandardButton.Yes
 
     def _cell_edited(self, item: QTableWidgetItem) -> None:
-        value = parse_number(item.text())
+        """A typed knot; refused (no number, out of order), the cell opens again holding it."""
+        self._committing = True            # the editor's own commit: its text is no dropped edit
+        try:
+            self._commit(item)
+        finally:
+            self._committing = False
+
+    def _commit(self, item: QTableWidgetItem) -> None:
+        typed, row = item.text(), item.row()
+        value = parse_number(typed)
         old = item.data(VALUE_ROLE)
         if value is None or not isinstance(old, float):
-            self.editor.error.show_error(f"Knot{self.suffix}: {why_not_a_number(item.text())}")
+            self.editor.error.show_error(f"Knot{self.suffix}: {why_not_a_number(typed)}")
             obj = self.doc.selected_object()
             if obj is not None:
                 self.refresh(obj)
+            reopen_refused(self.table, row, 0, typed)
             return
         text = f"Move knot {format_number(old)} to {format_number(value)}"
-        self._apply(text + self.suffix, lambda o: self._move_all(o, old, value))
+        if not self._apply(text + self.suffix, lambda o: self._move_all(o, old, value)) and value != old:
+            reopen_refused(self.table, row, 0, typed)
+
+    def _editor_closed(self, editor: QWidget | None, hint: QAbstractItemDelegate.EndEditHint) -> None:
+        """Escape on a refused knot gives up: the value stays, the reason goes."""
+        revert = hint == QAbstractItemDelegate.EndEditHint.RevertModelCache
+        if editor is not None and editor.property("refused") and revert:
+            self.editor.error.show_error("")
 
     def _move_all(self, obj: DesignObject, old: float, value: float) -> DesignObject:
         """Every copy of the knot ``old`` to ``value`` (its multiplicity kept), one move at a time

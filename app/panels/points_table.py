@@ -13,22 +13,18 @@ from __future__ import annotations
 from typing import Any, Callable
 
 import numpy as np
-from PyQt6.QtCore import QItemSelection, QItemSelectionModel, QModelIndex, QRect, QTimer, pyqtSignal
-from PyQt6.QtGui import QPalette
+from PyQt6.QtCore import QItemSelection, QItemSelectionModel, QModelIndex, QRect, pyqtSignal
 from PyQt6.QtWidgets import (
     QAbstractItemDelegate,
     QAbstractItemView,
-    QApplication,
     QHeaderView,
-    QLineEdit,
     QTableView,
     QWidget,
 )
 
-from .cell_edit import drop_open_edit, open_editor, pending_text
+from .cell_edit import drop_open_edit, open_editor, pending_text, reopen_refused
 from .number_field import ExactNumberDelegate, parse_number, why_not_a_number
 from .points_model import PointsModel
-from .refusing_field import REFUSED_TINT
 from .signals import signals_blocked
 
 
@@ -156,39 +152,12 @@ class PointsTable(QTableView):
 
     def restore(self, row: int, column: int) -> None:
         """Put back the stored value of a refused edit; refused while Return committed it, the
-        cell opens again with the typed text (see :meth:`_reopen`)."""
+        cell opens again with the typed text (:func:`.cell_edit.reopen_refused`)."""
         if 0 <= row < self.points.rowCount():
             self.points.refresh_cell(row, column)
             typed = self._typed
-            if typed is not None and typed[:2] == (row, column) and self._focus_here():
-                QTimer.singleShot(0, lambda: self._reopen(row, column, typed[2]))
-
-    def _focus_here(self) -> bool:
-        """The keyboard is in the table or its cell editor (Return, not a click elsewhere)."""
-        focus = QApplication.focusWidget()
-        while focus is not None and focus is not self:
-            focus = focus.parentWidget()
-        return focus is self
-
-    def _reopen(self, row: int, column: int, text: str) -> None:
-        """The refused cell's editor again, holding ``text``, tinted as a refused field."""
-        if not (0 <= row < self.points.rowCount()) or open_editor(self) is not None:
-            return
-        index = self.points.index(row, column)
-        self.selection().setCurrentIndex(index, QItemSelectionModel.SelectionFlag.NoUpdate)
-        super().edit(index)
-        edit = open_editor(self)
-        if edit is None or not isinstance(edit[1], QLineEdit):
-            return
-        editor = edit[1]
-        assert isinstance(editor, QLineEdit)
-        editor.setText(text)
-        palette = editor.palette()
-        palette.setColor(QPalette.ColorRole.Base, REFUSED_TINT)
-        editor.setPalette(palette)
-        editor.setAutoFillBackground(True)
-        editor.setProperty("refused", True)
-        editor.setFocus()
+            if typed is not None and typed[:2] == (row, column):
+                reopen_refused(self, row, column, typed[2])
 
     # ------------------------------------------------------------------ QTableWidget's item interface
     def rowCount(self) -> int:

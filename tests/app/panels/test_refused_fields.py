@@ -170,3 +170,25 @@ def test_a_degree_outside_its_range_is_refused_not_cut_to_one_digit(window, qtbo
     QTest.keyClick(panel.degree, Qt.Key.Key_Escape)
     qtbot.wait(30)
     assert panel.degree.lineEdit().text() == "3" and not showing_refusals(panel)
+
+
+@pytest.mark.parametrize("typed, says", [("0.9", "between its neighbours"), ("x", "not a number")])
+def test_a_refused_knot_opens_again_with_the_typed_text(window, qtbot, typed, says) -> None:  # type: ignore[no-untyped-def]
+    from PyQt6.QtWidgets import QAbstractItemView, QLineEdit
+
+    from tests.app.panels.test_table_editing import press_return, start_typing
+
+    panel = window.curve_properties
+    knots = panel.knot_table                                      # one row per distinct knot: 0 0.25 0.5 0.75 1
+    design = window.doc.design()
+    press_return(start_typing(knots, 2, 0, typed))                # 0.5 -> 0.9: past its neighbour 0.75
+    qtbot.waitUntil(lambda: knots.state() == QAbstractItemView.State.EditingState)
+    editor = QApplication.focusWidget()
+    assert isinstance(editor, QLineEdit) and editor.text() == typed and editor.property("refused") is True
+    assert window.doc.design() == design and knots.item(2, 0).text() == "0.5"
+    [label] = showing_refusals(panel)
+    assert says in label.text()
+    assert_seen_whole(window, label)
+    QTest.keyClick(editor, Qt.Key.Key_Escape)
+    qtbot.waitUntil(lambda: knots.state() != QAbstractItemView.State.EditingState)
+    assert knots.item(2, 0).text() == "0.5" and not showing_refusals(panel) and window.doc.design() == design
