@@ -31,8 +31,9 @@ CURVE_KEYS = {"insert_knot": "Ctrl+K", "remove_knot": "Ctrl+Shift+K", "elevate":
               "reduce": "Ctrl+Alt+Down", "split": "Ctrl+Shift+X", "bezier": "Ctrl+Alt+B", "reverse": "Ctrl+Alt+V"}
 #: the Surface menu's operations in u by key; in v the same key with Shift ("Alt+K" inserts a knot
 #: in u, "Alt+Shift+K" in v). No letter of a menu bar mnemonic (Alt+F, E, A, C, S, V, T, H): the
-#: surface's Reverse is Alt+R where the curve's is Ctrl+Alt+V
-SURFACE_KEYS = {"insert_knot": "Alt+K", "remove_knot": "Alt+J", "elevate": "Alt+Up", "reduce": "Alt+Down",
+#: surface's Reverse is Alt+R where the curve's is Ctrl+Alt+V. The degree is Alt+PgUp / PgDown, not
+#: Alt+Up / Down: a focused combo box opens its list with Alt+Down (the shortcut would take it)
+SURFACE_KEYS = {"insert_knot": "Alt+K", "remove_knot": "Alt+J", "elevate": "Alt+PgUp", "reduce": "Alt+PgDown",
                 "split": "Alt+X", "bezier": "Alt+B", "reverse": "Alt+R"}
 
 

@@ -1,5 +1,5 @@
 """The Surface menu's operations have shortcuts: in u Alt + a key, in v the same with Shift
-(Alt+R reverses in u, Alt+Shift+R in v; Alt+Up / Alt+Shift+Up elevate; Alt+K / Alt+Shift+K
+(Alt+R reverses in u, Alt+Shift+R in v; Alt+PgUp / Alt+Shift+PgUp elevate; Alt+K / Alt+Shift+K
 insert a knot), and the common constructions and trims one each (Ctrl+L lofts). Pressed on the
 focused view; each result is core's own operation on the same surface. The Curve shortcuts stay
 as they were, and no surface key is a menu bar mnemonic (Alt+F opens File)."""
@@ -55,9 +55,9 @@ def test_alt_r_reverses_in_u_and_alt_shift_r_in_v(window, axis: int) -> None:  #
 
 
 @pytest.mark.parametrize("axis", [0, 1])
-def test_alt_up_elevates_the_degree_in_u_and_with_shift_in_v(window, axis: int) -> None:  # type: ignore[no-untyped-def]
+def test_alt_pgup_elevates_the_degree_in_u_and_with_shift_in_v(window, axis: int) -> None:  # type: ignore[no-untyped-def]
     before = with_patch(window)
-    press(window, Qt.Key.Key_Up, ALT | (SHIFT if axis else Qt.KeyboardModifier.NoModifier))
+    press(window, Qt.Key.Key_PageUp, ALT | (SHIFT if axis else Qt.KeyboardModifier.NoModifier))
     after = window.doc.selected_object().surface
     same_surface(after, elevate_degree(before, axis=axis))
     assert after.degree == ((4, 3) if axis == 0 else (3, 4))
@@ -106,3 +106,18 @@ def test_the_curve_keys_stay_and_no_surface_key_is_a_menu_mnemonic(window) -> No
     assert not mnemonics & set(surface.values()), mnemonics & set(surface.values())
     page = window.table.keys_page()
     assert all(QKeySequence(k).toString() in page for k in surface.values())
+
+
+def test_alt_down_in_a_focused_combo_box_is_left_to_the_combo_box(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Alt+Down opens a focused combo box's list (Qt's convention): no surface shortcut takes it."""
+    from PyQt6.QtWidgets import QComboBox
+
+    before = with_patch(window)
+    combo = next(c for c in window.findChildren(QComboBox) if c.isVisible())
+    combo.setFocus()
+    qtbot.waitUntil(combo.hasFocus)
+    QTest.keyClick(combo, Qt.Key.Key_Down, ALT)
+    qtbot.waitUntil(combo.view().isVisible)
+    combo.hidePopup()
+    same_surface(window.doc.selected_object().surface, before)
+    assert window.undo.count() == 0
