@@ -37,11 +37,11 @@ def imported_names(names: Sequence[str], source: str, taken: Iterable[str]) -> l
 
 
 def renamed_words(old: Sequence[str], new: Sequence[str], shown: int = 3) -> str:
-    """'' where nothing was renamed; else e.g. "2 renamed, their names were taken: 'curve' is now
-    'curve (part.step)', 'net' is now 'net (part.step)'" (the first ``shown``, then how many more)."""
+    """'' where nothing was renamed; else e.g. "2 renamed, their names were taken: 'curve (part.step)',
+    'net (part.step)'" (each new name holds the old one; the first ``shown``, then how many more)."""
     pairs = [(a, b) for a, b in zip(old, new) if a != b]
     if not pairs:
         return ""
-    listed = ", ".join(f"{a!r} is now {b!r}" for a, b in pairs[:shown])
+    listed = ", ".join(repr(b) for _, b in pairs[:shown])
     more = f" and {len(pairs) - shown} more" if len(pairs) > shown else ""
     return f"{len(pairs)} renamed, their names were taken: {listed}{more}"

@@ -73,7 +73,7 @@ def test_clashing_names_say_the_file_they_came_from(window, qtbot, monkeypatch, 
     assert names[4:] == ["curve a (d.step)", "curve b (d.step)", "surface a (d.step)", "surface b (d.step)"]
     notice = window.messages.notice.full_text()
     assert notice.startswith("Imported 4 object(s) from d.step; 4 renamed, their names were taken: "
-                             "'curve a' is now 'curve a (d.step)'")
+                             "'curve a (d.step)', 'curve b (d.step)', 'surface a (d.step)' and 1 more")
     assert "and 1 more" in notice and window.messages.notice.kind == "confirmation"
     import_through_the_menu(window, qtbot, monkeypatch, out)      # again: only then a number
     assert list(shown(window))[8:] == ["curve a (d.step) 2", "curve b (d.step) 2", "surface a (d.step) 2",
