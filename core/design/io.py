@@ -35,7 +35,7 @@ import os
 import stat
 from dataclasses import asdict, fields, replace
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 
@@ -47,6 +47,10 @@ from .arrays import object_arrays
 from .atomic_save import write_atomically
 from .json_text import cut, parse_json, shown
 from .limits import MAX_COORDINATE, MAX_OBJECTS, camera_errors, object_limit_errors
+from .migrations import FORMAT as FORMAT
+from .migrations import MIGRATIONS as MIGRATIONS
+from .migrations import VERSION as VERSION
+from .migrations import migrate
 from .model import (
     Camera,
     CurveDisplay,
@@ -65,8 +69,6 @@ __all__ = ["DesignFileError", "DesignSaveError", "ReadOnlyTargetError", "SCHEMA_
            "design_to_dict", "dumps", "save_design", "saveable", "parse_json", "loads", "load_design",
            "validate_file", "design_from_dict", "path_text"]
 
-FORMAT = "knotwork-design"
-VERSION = 4
 MAX_BYTES = 64 * 1024 * 1024
 KNOT_CONVENTION = ("full NURBS Book knot vectors: n + p + 1 knots per direction for n stored control "
                    "points; a closed direction stores its n user points and n + 2p + 1 knots")
@@ -187,64 +189,6 @@ def save_design(design: Design, path: str | os.PathLike[str], backup: bool = Tru
 
 
 # ---------------------------------------------------------------------------- reading
-def _migrate_1_to_2(data: dict[str, Any]) -> dict[str, Any]:
-    """Version 1 (the preview format) kept an object's colour at the top level as [r, g, b]
-    floats in 0..1 and had no display block. Malformed parts are passed on unchanged for the
-    schema to name."""
-    out = dict(data, version=2)
-    if not isinstance(data.get("objects"), list):
-        return out
-    objects = []
-    for obj in data["objects"]:
-        if isinstance(obj, dict) and "color" in obj and isinstance(obj.get("display", {}), dict):
-            obj = dict(obj)
-            rgb = obj.pop("color")
-            display = dict(obj.get("display", {}))
-            if isinstance(rgb, list) and len(rgb) == 3 and all(
-                    isinstance(c, (int, float)) and not isinstance(c, bool) and math.isfinite(c) for c in rgb):
-                display["color"] = "#" + "".join(f"{int(round(min(max(c, 0), 1) * 255)):02x}" for c in rgb)
-            obj["display"] = display
-        objects.append(obj)
-    out["objects"] = objects
-    return out
-
-
-def _migrate_2_to_3(data: dict[str, Any]) -> dict[str, Any]:
-    """Version 3 adds the optional ``trim`` of a surface (its loops in (u, v)); a version 2 file
-    is a version 3 file without trims, read unchanged."""
-    return dict(data, version=3)
-
-
-def _migrate_3_to_4(data: dict[str, Any]) -> dict[str, Any]:
-    """Version 4 adds point objects (``"type": "point"``); a version 3 file has none and is read
-    unchanged."""
-    return dict(data, version=4)
-
-
-MIGRATIONS: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _migrate_1_to_2, 2: _migrate_2_to_3,
-                                                                     3: _migrate_3_to_4}
-
-
-def migrate(data: Any) -> dict[str, Any]:
-    """Bring a parsed file to the current version, or refuse it with a reason."""
-    if not isinstance(data, dict):
-        raise DesignFileError([f"file: must be a JSON object, got {shown(data)}"])
-    if data.get("format") != FORMAT:
-        raise DesignFileError([f"format: must be {FORMAT!r}, got {shown(data.get('format'))}"])
-    version = data.get("version")
-    if isinstance(version, bool) or not isinstance(version, int):
-        raise DesignFileError([f"version: must be an integer, got {shown(version)}"])
-    if version > VERSION:
-        raise DesignFileError([f"version: this file is format version {cut(str(version))}, newer than this "
-                               f"Knotwork reads (up to {VERSION}); please update Knotwork"])
-    if version < 1:
-        raise DesignFileError([f"version: must be >= 1, got {cut(str(version))}"])
-    while version < VERSION:
-        data = MIGRATIONS[version](data)
-        version = data["version"]
-    return data
-
-
 def _file_field(message: str) -> str:
     """Core messages name constructor arguments; map them to the file's field names."""
     for core_name, file_name in (("[u]", "[0]"), ("[v]", "[1]"), ("control_net", "control_points")):

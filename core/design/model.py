@@ -20,6 +20,9 @@ from core.geometry.points import pad3
 from core.geometry.surface import BSplineSurface
 from core.trim.model import TrimLoop, TrimmedSurface
 
+from .radii import resample_radii
+from .radii import tube_radii as tube_radii  # re-exported: the views blend a tube's radii with it
+
 #: a control point of an object: an index on a curve, an (i, j) pair on a surface
 PointKey = Union[int, tuple[int, int]]
 
@@ -273,17 +276,13 @@ class PointDisplay:
     def __post_init__(self) -> None:
         object.__setattr__(self, "color", check_color(self.color))
 
-    @property
-    def show_points(self) -> bool:
-        """The dot is the object: shown (and picked) whenever the object is visible."""
-        return True
+    show_points = property(lambda self: True, doc="The dot is the object: shown whenever it is visible.")
 
 
 @dataclass(frozen=True)
 class PointObject:
-    """One named point in space (Rhino's point object; Intersect adds them): a location and how
-    it is drawn. It answers the control point questions with its one point (key 0, weight 1),
-    so selecting, dragging, the table and the transforms treat it as the others."""
+    """A named point in space (Rhino's point object): a location and how it is drawn. It answers
+    the control point questions with its one point (key 0, weight 1), as the others do."""
 
     name: str
     location: tuple[float, float, float]
@@ -298,25 +297,18 @@ class PointObject:
             raise PointLocationError(f"location: must be 3 finite numbers (x, y, z), got {xyz.tolist()}")
         object.__setattr__(self, "location", tuple(float(c) for c in xyz))
 
-    @property
-    def kind(self) -> str:
-        return "point"
+    kind = "point"                    # a class attribute, not a field
 
     @property
-    def geometry(self) -> Any:
-        """The location (x, y, z), a value that compares as the curves and surfaces do. Typed Any:
-        code that has told a curve or surface from a point by ``len(obj.directions)`` reads the
-        geometry of those without a cast (type checkers cannot follow that test)."""
+    def geometry(self) -> Any:        # the location; Any: callers narrow by len(directions) first
         return self.location
 
     def with_geometry(self, location: Any) -> "PointObject":
-        """The same point at a new ``location`` (x, y, z)."""
         return self.with_location(location)
 
     @property
     def directions(self) -> tuple[()]:
-        """No parametric direction: a point is neither a curve nor a surface (``len(directions)``
-        tells the three kinds apart, and type checkers follow it)."""
+        """None: ``len(directions)`` tells points, curves and surfaces apart (and mypy follows it)."""
         return ()
 
     def points3d(self) -> NDArray[np.float64]:
@@ -335,8 +327,8 @@ class PointObject:
         return replace(self, location=tuple(np.asarray(xyz, float).reshape(-1).tolist()))
 
     def with_points(self, keys: Sequence[Any], xyz: ArrayLike) -> "PointObject":
-        rows = [self.flat_of(k) for k in keys]
-        return self.with_location(np.asarray(xyz, float).reshape(len(rows), 3)[-1]) if rows else self
+        checked = [self.flat_of(k) for k in keys]                       # only key 0
+        return self.with_location(np.asarray(xyz, float).reshape(-1, 3)[-1]) if checked else self
 
     def with_point_weights(self, keys: Sequence[Any], weights: ArrayLike) -> "PointObject":
         raise WeightError("weight: a point object has no weight (only curves and surfaces do)")
@@ -424,20 +416,3 @@ class Design:
     def names(self) -> list[str]:
         return [o.name for o in self.objects]
 
-
-def resample_radii(radii: tuple[float, ...], count: int) -> tuple[float, ...]:
-    """Radii for a new point count, interpolated along the old ones."""
-    old = np.asarray(radii, float)
-    return tuple(np.interp(np.linspace(0, 1, count), np.linspace(0, 1, old.size), old).tolist())
-
-
-def tube_radii(obj: CurveObject, params: np.ndarray) -> np.ndarray:
-    """Tube radius at each parameter: the per-point radii blended by the curve's own (rational)
-    basis functions, or the constant radius."""
-    if obj.display.radii is None:
-        return np.full(np.asarray(params).shape[0], obj.display.tube_radius)
-    c = obj.curve
-    carrier = BSplineCurve(np.column_stack([obj.display.radii, np.zeros(len(obj.display.radii))]),
-                           c.degree, knots=None if c.knots_generated else c.knots,
-                           weights=c.weights, mode=c.mode)
-    return carrier.evaluate(params)[:, 0]
