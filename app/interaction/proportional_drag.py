@@ -36,7 +36,7 @@ def object_net(obj: DesignObject) -> tuple[np.ndarray, list[Any]]:
     point key in the order of ``points3d()``."""
     flat = obj.points3d()
     keys = [obj.key_of(k) for k in range(len(flat))]
-    if len(obj.directions) == 1:
+    if len(obj.directions) <= 1:                  # a curve's points, a point object's one point
         return flat, keys
     nu, nv = obj.geometry.control_net.shape[:2]
     return flat.reshape(nu, nv, 3), keys

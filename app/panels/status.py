@@ -28,6 +28,9 @@ HINT = ("click a point to select it, drag to move it (Ctrl snaps), Shift+click o
 def describe_object(obj: DesignObject, length: float | None = None) -> str:
     """The object line; a curve's ``length`` is shown when given, else "length …" (it comes a
     moment later: see :class:`PointStatus`)."""
+    if not obj.directions:
+        x, y, z = obj.points3d()[0]
+        return f"point '{obj.name}' at ({x:.6g}, {y:.6g}, {z:.6g})"
     parts = []
     for axis, d in enumerate(obj.directions):
         name = "" if len(obj.directions) == 1 else "uv"[axis] + " "

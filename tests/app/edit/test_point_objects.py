@@ -147,3 +147,25 @@ def test_the_gumball_moves_a_selected_point_along_its_x_arrow(with_point) -> Non
     assert window.undo.count() == 1
     window.undo.undo()
     assert window.doc.object(pid).location == LOCATION
+
+
+def test_a_proportional_drag_moves_the_point_alone(with_point) -> None:  # type: ignore[no-untyped-def]
+    from tests.app.conftest import drag
+
+    window, pid = with_point
+    curve_id = window.doc.ids()[0]
+    curve_before = window.doc.object(curve_id)
+    window.table.action("edit.proportional").trigger()
+    start = screen_pos(window, np.array(LOCATION))
+    end = screen_pos(window, np.array(LOCATION) + [0.0, 0.5, 0.0])
+    drag(window, start, end)
+    assert window.doc.object(pid).location[1] > LOCATION[1]
+    assert window.doc.object(curve_id) == curve_before          # another object's points stay
+
+
+def test_the_status_line_says_where_the_point_is(with_point) -> None:  # type: ignore[no-untyped-def]
+    from app.panels.status import describe_object
+
+    window, pid = with_point
+
+    assert describe_object(window.doc.object(pid)) == "point 'pt' at (1.25, 0.75, 0)"
