@@ -38,7 +38,11 @@ def blank_hidden(model: Any, doc: object) -> None:
     for number in range(1, model.NbEntities() + 1):
         entity = model.Entity(number)
         if entity.HasName() and entity.NameValue().ToCString() in hidden:
-            entity.InitStatus(1, entity.SubordinateStatus(), entity.UseFlag(), entity.HierarchyStatus())
+            # a trimmed face's (144) own surface (128) too: OCCT's reader maps a face in a group
+            # (a sewn part's 402) to that surface entity, not to the 144 around it
+            surface = getattr(entity, "Surface", None)
+            for blanked in [entity] + ([surface()] if callable(surface) else []):
+                blanked.InitStatus(1, blanked.SubordinateStatus(), blanked.UseFlag(), blanked.HierarchyStatus())
 
 
 def iges_bytes(doc: object) -> bytes:

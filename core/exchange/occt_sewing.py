@@ -99,4 +99,6 @@ def add_sewn(shapes: Any, colors: Any, objects: list[SurfaceObject], face_of: Ca
             color_label(sub, obj.display.color)
             if not obj.display.visible:
                 colors.SetVisibility(sub, False)
+    if not any(o.display.visible for o in kept):        # STEP writes INVISIBILITY for whole shapes only
+        colors.SetVisibility(label, False)
     return [o.name for o in kept], refused

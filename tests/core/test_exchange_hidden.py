@@ -119,3 +119,21 @@ def test_a_blanked_entity_written_by_hand_comes_in_hidden(tmp_path: Path) -> Non
     (tmp_path / "e.igs").write_text("\n".join(lines) + "\n")
     assert shown(import_design(tmp_path / "e.igs").design) == {
         "hidden curve": True, "shown curve": False, "hidden surface": True, "shown surface": True}
+
+
+def test_a_hidden_face_of_a_sewn_part(tmp_path: Path) -> None:
+    """A design with trimmed surfaces goes out as one sewn part (core.exchange.occt_sewing). IGES
+    keeps a hidden face hidden (its 144 and that one's 128 blanked). OCCT's STEP writer writes
+    INVISIBILITY for whole shapes only: a part whose faces are all hidden comes back hidden, one
+    hidden face of a shown part comes back shown (a limit of OCCT's writer, said in docs)."""
+    from tests.core.test_trimmed_files import write
+    from tests.core.trimmed_parts import PARTS
+
+    part = import_design(write(PARTS["plate"](), tmp_path / "in.step")).design
+    one = Design((with_display(part.objects[0], visible=False),) + part.objects[1:])
+    export_design(one, tmp_path / "one.igs")
+    back = import_design(tmp_path / "one.igs").design
+    assert [o.display.visible for o in back.objects] == [o.display.visible for o in one.objects]
+    everything = Design(tuple(with_display(o, visible=False) for o in part.objects))
+    export_design(everything, tmp_path / "all.step")
+    assert not any(o.display.visible for o in import_design(tmp_path / "all.step").design.objects)
