@@ -132,7 +132,9 @@ class ExchangeActions:
             self.undo.endMacro()
         self.last_imported = len(design.objects)
         renamed = renamed_words(old, new)
-        lines = [f"Imported {len(design.objects)} object(s) from {path.name}" + (f"; {renamed}" if renamed else "")]
+        hidden = sum(not obj.display.visible for obj in design.objects)
+        lines = [f"Imported {len(design.objects)} object(s) from {path.name}"
+                 + (f" ({hidden} hidden)" if hidden else "") + (f"; {renamed}" if renamed else "")]
         lines += [f"skipped {name}: {reason}" for name, reason in skipped]
         lines += list(getattr(result, "notes", ()))
         if skipped:

@@ -59,6 +59,7 @@ def test_objects_hidden_in_the_panel_come_back_hidden(window, qtbot, monkeypatch
     window.table.action("file.new").trigger()
     import_through_the_menu(window, qtbot, monkeypatch, out)
     assert {name: v for name, v in shown(window).items() if name in hidden} == hidden
+    assert window.messages.notice.full_text() == f"Imported 4 object(s) from d{suffix} (2 hidden)"
     assert [listing.item(k).checkState() for k in range(listing.count())][-4:] == [
         Qt.CheckState.Unchecked, Qt.CheckState.Checked, Qt.CheckState.Unchecked, Qt.CheckState.Checked]
 
