@@ -5,10 +5,12 @@
 PYTHON ?= python3
 VENV := .venv
 STAMP := $(VENV)/.installed
-# System libraries a headless Debian/Ubuntu machine lacks for Qt (xcb) and VTK under Xvfb.
+# System libraries a headless Debian/Ubuntu machine lacks for Qt (xcb) and VTK under Xvfb, and
+# xdotool (the tests that drag with the X server's own pointer).
 APT_PACKAGES := xvfb xauth libgl1-mesa-dri libegl1 libegl-mesa0 libdbus-1-3 libfontconfig1 \
 	libglib2.0-0 libxkbcommon0 libxkbcommon-x11-0 libxcb-cursor0 libxcb-icccm4 libxcb-image0 \
-	libxcb-keysyms1 libxcb-render-util0 libxcb-render0 libxcb-shape0 libxcb-util1 libxcb-xkb1
+	libxcb-keysyms1 libxcb-render-util0 libxcb-render0 libxcb-shape0 libxcb-util1 libxcb-xkb1 \
+	xdotool
 
 .PHONY: run test check bench lint system-deps clean
 
