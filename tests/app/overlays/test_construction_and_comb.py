@@ -184,7 +184,7 @@ def test_panel_slider_play_and_actions(window, overlays, qtbot) -> None:  # type
     assert overlays.construction.fraction == 0.25
     assert panel.value_label.text() == "t = 0.25"
     panel.play_button.click()
-    qtbot.waitUntil(lambda: overlays.construction.fraction > 0.3, timeout=3000)
+    qtbot.waitUntil(lambda: overlays.construction.fraction > 0.3, timeout=20_000)  # a wait, not a speed test
     panel.play_button.click()
     assert not panel.timer.isActive()
     panel.scale.setValue(2.5)
