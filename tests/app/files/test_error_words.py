@@ -140,3 +140,16 @@ def test_the_reproducers_themselves_open_without_a_message(window, qtbot) -> Non
         repro(name)
         assert window.files.open(REPRO / name)
         assert not [w for w in QApplication.topLevelWidgets() if isinstance(w, QMessageBox) and w.isVisible()]
+
+
+def test_lines_without_an_object_and_unreadable_files_keep_the_loader_s_words(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from app.files.error_names import with_object_names
+
+    broken = tmp_path / "broken.json"
+    broken.write_text('{"objects": [')
+    line = "objects[0].weights[1]: must be > 0, got -1.0"
+    assert with_object_names([line], broken) == [
+        "Object 1, weight of control point 2: must be > 0, got -1.0 (objects[0].weights[1] in the file)"]
+    text = "file: Infinity is not a number JSON allows (numbers must be finite) at line 1 column 9"
+    assert with_object_names([text, "camera.position: must have 3 entries"], broken) == [
+        text, "camera.position: must have 3 entries"]
