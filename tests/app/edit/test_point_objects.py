@@ -169,3 +169,18 @@ def test_the_status_line_says_where_the_point_is(with_point) -> None:  # type: i
     window, pid = with_point
 
     assert describe_object(window.doc.object(pid)) == "point 'pt' at (1.25, 0.75, 0)"
+
+
+def test_choosing_a_colour_recolours_the_dot_in_one_step(with_point) -> None:  # type: ignore[no-untyped-def]
+    window, pid = with_point
+    window.doc.select(pid)
+    combo = window.properties.point.colour
+    index = combo.findData("#2ca02c")
+    combo.setCurrentIndex(index)
+    combo.activated.emit(index)                                   # what a pick from the list sends
+    assert window.doc.object(pid).display.color == "#2ca02c"
+    dot = window.scene.views[pid].actors["points"]
+    assert np.allclose(dot.GetProperty().GetColor(), (0x2c / 255, 0xa0 / 255, 0x2c / 255))
+    assert window.undo.count() == 1
+    window.undo.undo()
+    assert np.allclose(dot.GetProperty().GetColor(), (0xd6 / 255, 0x27 / 255, 0x28 / 255))
