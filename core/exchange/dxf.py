@@ -6,7 +6,8 @@ by ``p`` and the CLOSED and PERIODIC flags set. The colour is the entity's true 
 object goes on a layer named after it; the Knotwork name, dimension, mode and display settings
 travel as XDATA of the application ``KNOTWORK`` (DXF strings hold 255 characters, so the JSON is
 cut into pieces). DXF has no NURBS surfaces outside ACIS solids, so surfaces are skipped and the
-report says so.
+report says so. A point object is a POINT entity (its location, colour, layer and XDATA the same
+way), both ways.
 """
 from __future__ import annotations
 
@@ -16,7 +17,7 @@ from typing import Any, Iterator
 
 import numpy as np
 
-from core.design.model import PALETTE, CurveObject, Design, DesignObject
+from core.design.model import PALETTE, CurveObject, Design, DesignObject, PointObject
 from core.errors import SplineError
 
 from .admission import admit, admitted_description
@@ -29,6 +30,7 @@ from .common import (
     curve_object,
     hex_color,
     metadata_of,
+    point_object,
     require,
     rgb_of,
     select_objects,
@@ -51,16 +53,29 @@ def layer_name(name: str) -> str:
     return LAYER_FORBIDDEN.sub("_", name).strip() or "knotwork"
 
 
+def _attributes(doc: Any, obj: DesignObject) -> dict[str, Any]:
+    """The entity's layer (made when new) and true colour."""
+    layer = layer_name(obj.name)
+    if layer not in doc.layers:
+        doc.layers.add(layer)
+    return {"layer": layer, "true_color": int("".join(f"{v:02x}" for v in rgb_of(obj.display.color)), 16)}
+
+
+def _set_metadata(entity: Any, obj: DesignObject) -> None:
+    text = metadata_of(obj)
+    entity.set_xdata(APP_ID, [(XDATA_STRING, text[i:i + CHUNK]) for i in range(0, len(text), CHUNK)])
+
+
+def _add_point(doc: Any, obj: PointObject) -> None:
+    _set_metadata(doc.modelspace().add_point(obj.location, dxfattribs=_attributes(doc, obj)), obj)
+
+
 def _add_spline(doc: Any, obj: CurveObject) -> None:
     c = obj.curve
     points = c.wrapped_control_points
     if points.shape[1] == 2:
         points = np.column_stack([points, np.zeros(points.shape[0])])
-    layer = layer_name(obj.name)
-    if layer not in doc.layers:
-        doc.layers.add(layer)
-    spline = doc.modelspace().add_spline(dxfattribs={"layer": layer, "true_color": int(
-        "".join(f"{v:02x}" for v in rgb_of(obj.display.color)), 16)})
+    spline = doc.modelspace().add_spline(dxfattribs=_attributes(doc, obj))
     spline.dxf.degree = c.degree
     spline.control_points = points.tolist()
     spline.knots = c.knots.tolist()
@@ -68,8 +83,7 @@ def _add_spline(doc: Any, obj: CurveObject) -> None:
         spline.weights = c.wrapped_weights.tolist()
     if c.mode == "closed":
         spline.dxf.flags = spline.PERIODIC | spline.CLOSED
-    text = metadata_of(obj)
-    spline.set_xdata(APP_ID, [(XDATA_STRING, text[i:i + CHUNK]) for i in range(0, len(text), CHUNK)])
+    _set_metadata(spline, obj)
 
 
 def export_dxf(design: Design, path: Path, object_name: str | None = None) -> ExportReport:
@@ -81,8 +95,8 @@ def export_dxf(design: Design, path: Path, object_name: str | None = None) -> Ex
         doc.header.custom_vars.append(DESCRIPTION_TAG, design.description)
     exported, skipped = [], []
     for obj in objects:
-        if isinstance(obj, CurveObject):
-            _add_spline(doc, obj)
+        if isinstance(obj, (CurveObject, PointObject)):
+            _add_point(doc, obj) if isinstance(obj, PointObject) else _add_spline(doc, obj)
             exported.append(obj.name)
         else:
             skipped.append((obj.name, "DXF holds curves only (SPLINE); export surfaces as .3dm or a mesh"))
@@ -94,11 +108,20 @@ def export_dxf(design: Design, path: Path, object_name: str | None = None) -> Ex
 
 
 # ---------------------------------------------------------------------------- import
-def _metadata(entity: Any) -> tuple[dict[str, Any], list[str]]:
+def _metadata(entity: Any, kind: str = "curve") -> tuple[dict[str, Any], list[str]]:
     if not entity.has_xdata(APP_ID):
         return {}, []
     text = "".join(str(tag.value) for tag in entity.get_xdata(APP_ID) if tag.code == XDATA_STRING)
-    return checked_metadata(text, "curve")
+    return checked_metadata(text, kind)
+
+
+def point_object_from_entity(entity: Any, index: int, notes: list[str]) -> PointObject:
+    """The point object of one POINT entity (Knotwork's name and display from its XDATA)."""
+    metadata, found = _metadata(entity, "point")
+    notes += found
+    name = metadata.get("name") or f"point {index + 1}"
+    return point_object(name, tuple(entity.dxf.location), metadata, _color(entity) or PALETTE[index % len(PALETTE)],
+                        notes)
 
 
 def _color(entity: Any) -> str | None:
@@ -146,12 +169,13 @@ def curve_object_from_spline(entity: Any, index: int, notes: list[str] | None = 
 def _candidates(doc: Any, skipped: list[tuple[str, str]], notes: list[str]) -> Iterator[tuple[str, str, DesignObject]]:
     for index, entity in enumerate(doc.modelspace()):
         label = f"{entity.dxftype()} #{index + 1} on layer {entity.dxf.get('layer', '0')}"
-        if entity.dxftype() != "SPLINE":
-            skipped.append((label, f"{entity.dxftype()} is not a SPLINE"))
+        if entity.dxftype() not in ("SPLINE", "POINT"):
+            skipped.append((label, f"{entity.dxftype()} is not a SPLINE or a POINT"))
             continue
         found: list[str] = []
         try:
-            obj = curve_object_from_spline(entity, index, found)
+            obj: DesignObject = (point_object_from_entity(entity, index, found) if entity.dxftype() == "POINT"
+                                 else curve_object_from_spline(entity, index, found))
         except SplineError as exc:
             skipped.append((label, one_line(str(exc), 300)))
             continue

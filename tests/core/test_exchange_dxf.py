@@ -94,7 +94,7 @@ def test_a_foreign_drawing_imports_its_splines_and_skips_the_rest(tmp_path: Path
     t = np.linspace(0, 4, 60)
     np.testing.assert_allclose(obj.curve.evaluate(t), expected.evaluate(t), rtol=0, atol=1e-12)
     np.testing.assert_allclose(obj.curve.evaluate(t), ezdxf_points(spline, t), rtol=0, atol=1e-12)
-    assert [why for _, why in skipped] == ["LINE is not a SPLINE",
+    assert [why for _, why in skipped] == ["LINE is not a SPLINE or a POINT",
                                            "SPLINE defined by fit points only (no control points)"]
 
 

@@ -1,7 +1,7 @@
 """Point objects through the exchange formats: .3dm (a Rhino Point), STEP (a free vertex, its
-CARTESIAN_POINT) and IGES (entity 116) carry them; each format's own reader finds the location bit
-for bit and Knotwork's import gives the point object back. DXF and SVG hold curves only: the
-points are listed as skipped, with the reason, and nothing fails."""
+CARTESIAN_POINT), IGES (entity 116) and DXF (a POINT entity) carry them; each format's own
+reader finds the location bit for bit and Knotwork's import gives the point object back. SVG
+holds curves only: the points are listed as skipped, with the reason, and nothing fails."""
 from __future__ import annotations
 
 import re
@@ -82,10 +82,18 @@ def test_iges_writes_entity_116_with_the_exact_coordinates(tmp_path) -> None:  #
     assert re.search(r"^116,", text, re.MULTILINE)
 
 
-@pytest.mark.parametrize("suffix", [".dxf", ".svg"])
-def test_curve_only_formats_skip_points_with_the_reason(tmp_path, suffix: str) -> None:  # type: ignore[no-untyped-def]
-    if suffix == ".dxf":
-        pytest.importorskip("ezdxf")
+def test_dxf_writes_point_entities_and_reads_them_back(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    ezdxf = pytest.importorskip("ezdxf")
+    path = tmp_path / "points.dxf"
+    report = export_design(_design(), path)
+    assert report.skipped == () and set(report.exported) == {"c", "p0", "p1", "p2"}
+    found = [tuple(e.dxf.location) for e in ezdxf.readfile(str(path)).modelspace() if e.dxftype() == "POINT"]
+    assert found == LOCATIONS                                            # ezdxf reads each exactly
+    assert _points(import_design(path).design) == _points(_design())      # name, colour, hidden (XDATA)
+
+
+def test_svg_skips_points_with_the_reason(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    suffix = ".svg"
     report = export_design(_design(), tmp_path / f"points{suffix}")
     assert report.exported == ("c",)
     assert [name for name, _ in report.skipped] == ["p0", "p1", "p2"]
@@ -97,7 +105,7 @@ def test_a_design_of_points_alone_exports_to_every_format_that_holds_them(tmp_pa
     pytest.importorskip("OCP")
     pytest.importorskip("rhino3dm")
     alone = Design(tuple(_points(_design())))
-    for suffix in (".3dm", ".step", ".igs"):
+    for suffix in (".3dm", ".step", ".igs", ".dxf"):
         export_design(alone, tmp_path / f"alone{suffix}")
         locations = sorted(p.location for p in _points(import_design(tmp_path / f"alone{suffix}").design))
         assert locations == sorted(LOCATIONS)
