@@ -1,8 +1,8 @@
 """File › Open of a design the loader refuses: the message box a person reads says the place in
 words (the object by number and name, the control point, knot, degree, mode or trim loop,
 counted from 1), the file's JSON path kept at the end in parentheses; core's own errors keep
-their paths (core is an API). Files: the shared reproducers (../shared/repro) broken on the fly
-at one field each, and a few made here."""
+their paths (core is an API). Files: the shared reproducers (tests/data/hostile)
+broken on the fly at one field each, and a few made here."""
 from __future__ import annotations
 
 import json
@@ -17,15 +17,12 @@ from tests.app.conftest import EXAMPLES, notice
 
 pytestmark = pytest.mark.gui
 ROOT = Path(__file__).resolve().parents[3]
-REPRO = ROOT.parent / "shared" / "repro"
+REPRO = ROOT / "tests" / "data" / "hostile"          # ../shared/repro, kept here
 ARTIFACTS = ROOT / "test-artifacts" / "editor"
 
 
 def repro(name: str) -> dict:  # type: ignore[type-arg]
-    path = REPRO / name
-    if not path.exists():
-        pytest.skip(f"{path} is not here")
-    return json.loads(path.read_text())
+    return json.loads((REPRO / name).read_text())
 
 
 def open_through_the_menu(window, qtbot, monkeypatch, path: Path) -> QMessageBox:  # type: ignore[no-untyped-def]
