@@ -7,6 +7,9 @@ in mode 0 (untrimmed surfaces, no B-rep solids). OCCT writes IGES reals with 9 d
 sends the model itself through ``IGESData_IGESWriter`` with ``%#.17G``, so values read back bit
 for bit.
 
+Point objects are point entities (116); OCCT's writer names none, so :func:`name_points` gives
+each the name (a Name property, 406 form 15) of the point object at its very coordinates.
+
 Hidden objects: OCCT writes no visibility to IGES; :func:`blank_hidden` sets their entities' blank
 status (01), and the reader reads it back (:func:`core.exchange.occt_reader._blank_status`).
 
@@ -24,6 +27,37 @@ from .common import ExchangeError, ExportReport, ImportResult
 from .occt_geometry import ocp
 from .occt_reader import TIME_LIMIT_S, import_occt
 from .step import REAL_FORMAT
+
+
+def name_points(model: Any, doc: object) -> None:
+    """Name the model's unnamed point entities (116) after the document's point objects, each
+    matched by its exact coordinates (in the document's order where two share a place)."""
+    from OCP.collections import Sequence_TDF_Label
+    from OCP.IGESBasic import IGESBasic_Name
+    from OCP.IGESGeom import IGESGeom_Point
+    from OCP.TCollection import TCollection_HAsciiString
+    from OCP.XCAFDoc import XCAFDoc_DocumentTool
+
+    from .occt_document import _name, free_vertices
+
+    shapes, labels = XCAFDoc_DocumentTool.ShapeTool_s(doc.Main()), Sequence_TDF_Label()  # type: ignore[attr-defined]
+    shapes.GetFreeShapes(labels)
+    named: list[tuple[tuple[float, float, float], str]] = []
+    for index in range(1, labels.Length() + 1):
+        label = labels.Value(index)
+        named += [(p.location, _name(label)) for p in free_vertices(shapes.GetShape_s(label))]
+    for number in range(1, model.NbEntities() + 1):
+        entity = model.Entity(number)
+        if not isinstance(entity, IGESGeom_Point) or entity.HasName():
+            continue
+        xyz = entity.Value()
+        found = next((k for k, (where, _) in enumerate(named) if where == (xyz.X(), xyz.Y(), xyz.Z())), None)
+        if found is None:
+            continue
+        name = IGESBasic_Name()
+        name.Init(1, TCollection_HAsciiString(named.pop(found)[1]))
+        entity.AddProperty(name)
+        model.AddEntity(name)
 
 
 def blank_hidden(model: Any, doc: object) -> None:
@@ -59,6 +93,7 @@ def iges_bytes(doc: object) -> bytes:
         raise ExchangeError("OpenCASCADE could not translate the objects to IGES")
     writer.ComputeModel()
     model = writer.Model()
+    name_points(model, doc)
     blank_hidden(model, doc)
     out = IGESData_IGESWriter(model)
     out.FloatWriter().SetFormat(REAL_FORMAT)

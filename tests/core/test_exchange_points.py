@@ -74,11 +74,11 @@ def test_iges_writes_entity_116_with_the_exact_coordinates(tmp_path) -> None:  #
     directory = [line for line in text.splitlines() if line[72:73] == "D"]
     assert sum(line[:8].strip() == "116" for line in directory) == 2 * len(LOCATIONS)    # two DE lines each
     imported = _points(import_design(path).design)
-    # IGES carries the location (written with 17 digits: exact); OCCT's IGES writer gives a point
-    # entity no name and no blank status (and not every colour), so the points come back as
-    # "point 1", ..., shown
+    # IGES carries the location (written with 17 digits: exact), the name (a Name property Knotwork
+    # adds: OCCT's writer names no point entity) and the hidden state (the blank status); not every
+    # colour comes back
     assert [p.location for p in imported] == LOCATIONS
-    assert [p.name for p in imported] == ["point 1", "point 2", "point 3"]
+    assert [(p.name, p.display.visible) for p in imported] == [(p.name, p.display.visible) for p in _points(_design())]
     assert re.search(r"^116,", text, re.MULTILINE)
 
 
