@@ -22,12 +22,9 @@ from .building import (
                     add_point,
                     add_surface,
                     approximate,
-                    extrude,
                     interpolate,
-                    loft,
-                    revolve,
-                    ruled,
 )
+from .curve_ops import blend, extend, join, match, offset
 from .edits import (
                     ToleranceExceededError,
                     bezier_form,
@@ -66,13 +63,15 @@ from .files import (
                     surface,
                     undo,
 )
+from .from_curves import coons, extrude, loft, loft_guided, network, revolve, ruled, sweep
 from .objects import DirectionError, ObjectNameError
 from .script import ScriptError
 from .session import HistoryError, MemorySession, current, use
 
 __all__ = [
-    "add_curve", "add_object", "add_point", "add_surface", "approximate", "extrude", "interpolate", "loft", "revolve",
-    "ruled",
+    "add_curve", "add_object", "add_point", "add_surface", "approximate", "interpolate",
+    "coons", "extrude", "loft", "loft_guided", "network", "revolve", "ruled", "sweep",
+    "blend", "extend", "join", "match", "offset",
     "bezier_form", "delete", "duplicate", "elevate_degree", "explode", "hide", "insert_knot", "move_points",
     "reduce_degree", "remove_knot", "rename", "replace_object", "reverse", "set_display", "set_points", "set_weight",
     "show", "split",

@@ -1,26 +1,22 @@
-"""Verbs that add objects: a curve or surface from its points, fits through points, surfaces
-from curves (the editor's Surface › From Curves), each one undo step; they return the new
-object's name (the editor's way of naming: "Loft", "Loft 2", …)."""
+"""Verbs that add objects: a curve, surface or point from its data, fits through points, each
+one undo step; they return the new object's name (the editor's way of naming: "Curve",
+"Curve 2", …). Surfaces from curves are in :mod:`.from_curves`."""
 from __future__ import annotations
 
-from typing import Any, Sequence
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 from core import BSplineCurve, BSplineSurface
 from core import approximate as _approximate
-from core import extrude as _extrude
 from core import interpolate as _interpolate
-from core import loft as _loft
-from core import revolve as _revolve
-from core import ruled as _ruled
 from core.design.io import object_from_dict, object_to_dict
 from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, PointDisplay, PointObject, SurfaceObject
 from core.errors import SplineError
 
 from .lines import call
-from .objects import ObjectRef, checked_name, find, ref_of, unique_name
+from .objects import checked_name, unique_name
 from .session import current
 
 
@@ -36,18 +32,6 @@ def _name(name: str | None, base: str) -> str:
 
 def _colour() -> str:
     return PALETTE[len(current().design().objects) % len(PALETTE)]
-
-
-def _curves(refs: Sequence[ObjectRef]) -> tuple[list[BSplineCurve], list[ObjectRef]]:
-    s = current()
-    curves, names = [], []
-    for ref in refs:
-        index, obj = find(s, ref)
-        if len(obj.directions) != 1:
-            raise SplineError(f"curves: {obj.name} is a {obj.kind}, not a curve")
-        curves.append(obj.geometry)
-        names.append(ref_of(s.design(), index))
-    return curves, names
 
 
 def add_curve(points: ArrayLike, degree: int = 3, *, name: str | None = None, mode: str = "clamped",
@@ -117,40 +101,3 @@ def approximate(points: ArrayLike, n_control: int, degree: int = 3, *, name: str
     line = call("approximate", np.asarray(points, float), int(n_control), int(degree), name=obj.name,
                 parameterization=None if parameterization == "chord_length" else parameterization)
     return _add(obj, f"Add {obj.name}", line), float(error)
-
-
-def loft(curves: Sequence[ObjectRef], degree: int = 3, *, name: str | None = None,
-         parameterization: str = "chord_length", closed: bool = False) -> str:
-    """A surface through the curves, in order (Surface › From Curves › Loft). Returns its name."""
-    geometries, refs = _curves(curves)
-    surface = _loft(geometries, degree, parameterization, closed)
-    obj = SurfaceObject(_name(name, "Loft"), surface)
-    return _add(obj, f"Loft of {', '.join(map(str, refs))}",
-                call("loft", refs, degree=degree if degree != 3 else None, name=name,
-                     parameterization=parameterization if parameterization != "chord_length" else None,
-                     closed=closed or None))
-
-
-def revolve(curve: ObjectRef, axis_point: ArrayLike = (0.0, 0.0, 0.0), axis_direction: ArrayLike = (0.0, 0.0, 1.0),
-            angle: float = 360.0, *, name: str | None = None) -> str:
-    """The curve turned by ``angle`` degrees about an axis (exact rational arcs). Returns its name."""
-    (geometry,), (ref,) = _curves([curve])
-    point, direction = tuple(np.asarray(axis_point, float).tolist()), tuple(np.asarray(axis_direction, float).tolist())
-    surface = _revolve(geometry, point, direction, float(np.radians(angle)))
-    obj = SurfaceObject(_name(name, "Revolution"), surface)
-    return _add(obj, f"Revolution of {ref}", call("revolve", ref, point, direction, float(angle), name=name))
-
-
-def extrude(curve: ObjectRef, vector: ArrayLike, *, name: str | None = None) -> str:
-    """The curve moved along ``vector``. Returns the surface's name."""
-    (geometry,), (ref,) = _curves([curve])
-    shift = tuple(np.asarray(vector, float).tolist())
-    obj = SurfaceObject(_name(name, "Extrusion"), _extrude(geometry, shift))
-    return _add(obj, f"Extrusion of {ref}", call("extrude", ref, shift, name=name))
-
-
-def ruled(first: ObjectRef, second: ObjectRef, *, name: str | None = None) -> str:
-    """Straight lines between two curves. Returns the surface's name."""
-    (a, b), refs = _curves([first, second])
-    obj = SurfaceObject(_name(name, "Ruled"), _ruled(a, b))
-    return _add(obj, f"Ruled of {', '.join(map(str, refs))}", call("ruled", *refs, name=name))

@@ -19,13 +19,13 @@ from app.model.commands import AddObject, RemoveObject
 from app.results.feature import write
 from app.scene.sketch import Sketch
 from core import SplineError, continuity, intersect, join, nearest_edges, surface_continuity
+from core.construct.boundary import end_point, nearest_ends
 from core.design.model import PALETTE, CurveObject, PointDisplay, PointObject
 from core.geometry.points import pad3
 from core.geometry.surface import BSplineSurface
 from core.ops.surface_continuity import edge_points
 
 from .commands import _geometries, sources_for
-from .curve_families import end_point, nearest_ends
 from .surface_families import size
 
 MARKS = "intersections"

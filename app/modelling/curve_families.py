@@ -10,6 +10,7 @@ import numpy as np
 
 from core import BSplineCurve, blend, extend, match, offset
 from core.analysis.differential import curvature
+from core.construct.boundary import ENDS, nearest_ends
 from core.geometry.points import pad3
 from core.ops.blend_fair import fold_warning
 
@@ -17,7 +18,6 @@ from .fields import Field
 from .surface_families import size
 
 MakeCurve = Callable[[Sequence[BSplineCurve], dict[str, Any]], tuple[BSplineCurve, str]]
-ENDS = ("start", "end")
 CONTINUITIES = ("G0", "G1", "G2", "G3")
 
 
@@ -29,17 +29,6 @@ class CurveFamily:
     fields: Callable[[Sequence[BSplineCurve]], list[Field]]
     make: MakeCurve
     intro: str
-
-
-def end_point(curve: BSplineCurve, end: str) -> np.ndarray:
-    return pad3(curve.evaluate(np.array([curve.domain[0 if end == "start" else 1]], float)))[0]
-
-
-def nearest_ends(a: BSplineCurve, b: BSplineCurve) -> tuple[str, str]:
-    """The ends of ``a`` and ``b`` that lie nearest each other (first such pair on a tie)."""
-    pairs = [(float(np.linalg.norm(end_point(a, ea) - end_point(b, eb))), ea, eb) for ea in ENDS for eb in ENDS]
-    _, ea, eb = min(pairs, key=lambda p: p[0])
-    return ea, eb
 
 
 def _extend_fields(curves: Sequence[BSplineCurve]) -> list[Field]:

@@ -8,11 +8,11 @@ from typing import Any, Callable, Sequence, cast
 
 import numpy as np
 
-from core import BSplineCurve, BSplineSurface, SplineError, coons, extrude, gordon, loft, reverse, revolve, ruled, sweep
+from core import BSplineCurve, BSplineSurface, SplineError, coons, extrude, gordon, loft, revolve, ruled, sweep
+from core.construct.boundary import arrange_boundary, box_size
 from core.construct.loft_guides import loft_guided
 from core.construct.loft_tangent import end_tangency, surface_under
 from core.construct.surfaces_sweep import FRAMES
-from core.geometry.points import pad3
 
 from .fields import Field
 
@@ -35,8 +35,7 @@ class Family:
 
 def size(curves: Sequence[BSplineCurve]) -> float:
     """The diagonal of the curves' control points' box (1 when they are all one point)."""
-    points = np.vstack([pad3(c.control_points) for c in curves])
-    return float(np.linalg.norm(points.max(axis=0) - points.min(axis=0))) or 1.0
+    return box_size(curves)
 
 
 def _extrude_fields(curves: Sequence[BSplineCurve]) -> list[Field]:
@@ -133,40 +132,6 @@ def _revolve(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BS
 def _sweep(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
     surface, error = sweep(curves[0], curves[1], values["frame"], values["tolerance"])
     return surface, f"largest deviation from the exact sweep {error:.3g}"
-
-
-def arrange_boundary(curves: Sequence[BSplineCurve]) -> tuple[BSplineCurve, BSplineCurve, BSplineCurve, BSplineCurve]:
-    """Four curves that bound a patch, in any order and direction, as ``coons``' c0, c1, d0, d1:
-    c0 is the first; d0 and d1 the curves that meet its start and its end, turned to leave c0;
-    c1 the last, turned to run from d0's end to d1's end. Curves that do not close a loop are
-    returned as given (the core then names the corner that misses)."""
-    c0, rest = curves[0], list(curves[1:])
-    ends = [_ends(c) for c in curves]
-    scale = size(curves)
-
-    def touching(point: np.ndarray, pool: list[BSplineCurve]) -> tuple[BSplineCurve, bool] | None:
-        best = min(((min(np.linalg.norm(_ends(c)[k] - point) for k in (0, 1)), i) for i, c in enumerate(pool)))
-        if best[0] > 1e-6 * scale:
-            return None
-        c = pool.pop(best[1])
-        start, end = _ends(c)
-        return (c, False) if np.linalg.norm(start - point) <= np.linalg.norm(end - point) else (c, True)
-
-    a, b = ends[0]
-    d0, d1 = touching(a, rest), touching(b, rest)
-    if d0 is None or d1 is None:
-        return curves[0], curves[1], curves[2], curves[3]
-    e0, e1 = (reverse(d0[0]) if d0[1] else d0[0]), (reverse(d1[0]) if d1[1] else d1[0])
-    c1 = rest[0]
-    start = _ends(c1)[0]
-    if np.linalg.norm(start - _ends(e0)[1]) > np.linalg.norm(start - _ends(e1)[1]):
-        c1 = reverse(c1)
-    return c0, c1, e0, e1
-
-
-def _ends(curve: BSplineCurve) -> tuple[np.ndarray, np.ndarray]:
-    points = pad3(curve.evaluate(np.array(curve.domain, float)))
-    return points[0], points[1]
 
 
 def _coons(curves: Sequence[BSplineCurve], values: dict[str, Any]) -> tuple[BSplineSurface, str]:
