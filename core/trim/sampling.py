@@ -21,22 +21,40 @@ MAX_SAMPLES = 200_000
 
 def curve_parameters(curve: BSplineCurve, tolerance: float) -> FloatArray:
     """Increasing parameters over the curve's domain whose polyline is within ``tolerance`` of it."""
+    return sampled_curve(curve, tolerance, straight=False)[0]
+
+
+def sampled_curve(curve: BSplineCurve, tolerance: float, straight: bool = True) -> tuple[FloatArray, FloatArray]:
+    """:func:`curve_parameters` and the curve's points there (evaluated once: the midpoints of
+    each round are the points the next one inserts). With ``straight``, a degree-1 curve is
+    sampled at its breakpoints only: it is straight between them (rational or not), so in (u, v)
+    that polyline is exact (its image on the surface is not straight: edges drawn in 3-D keep
+    the ``2 (p + 1)`` samples a span)."""
     lo, hi = curve.domain
     knots = np.unique(curve.knots[(curve.knots >= lo) & (curve.knots <= hi)])
     knots = np.unique(np.concatenate([[lo, hi], knots]))
+    if straight and curve.degree == 1:
+        t, points = curve.knots, curve.wrapped_control_points
+        if not curve.is_rational and t.size == points.shape[0] + 2 and np.all(np.diff(t[1:-1]) > 0) \
+                and t[0] == t[1] == lo and t[-1] == t[-2] == hi:
+            return t[1:-1].copy(), points.copy()           # clamped, simple knots: C(t_(i+1)) = P_i
+        return knots, curve.evaluate(knots)
     counts = _start_counts(curve, knots, tolerance)
     t = np.unique(np.concatenate([np.linspace(a, b, n + 1) for a, b, n in zip(knots[:-1], knots[1:], counts)]))
-    points = curve.evaluate(t)
+    mid = 0.5 * (t[:-1] + t[1:])
+    both = curve.evaluate(np.concatenate([t, mid]))             # one pass for the samples and their midpoints
+    points, at_mid = both[:t.size], both[t.size:]
     for _ in range(MAX_ROUNDS):
-        mid = 0.5 * (t[:-1] + t[1:])
-        at_mid = curve.evaluate(mid)
         chord_mid = 0.5 * (points[:-1] + points[1:])
         far = np.linalg.norm(at_mid - chord_mid, axis=1) > tolerance
         if not far.any() or t.size > MAX_SAMPLES:
             break
-        t = np.insert(t, np.flatnonzero(far) + 1, mid[far])
-        points = np.insert(points, np.flatnonzero(far) + 1, at_mid[far], axis=0)
-    return t
+        where = np.flatnonzero(far) + 1
+        t = np.insert(t, where, mid[far])
+        points = np.insert(points, where, at_mid[far], axis=0)
+        mid = 0.5 * (t[:-1] + t[1:])
+        at_mid = curve.evaluate(mid)
+    return t, points
 
 
 def _start_counts(curve: BSplineCurve, knots: FloatArray, tolerance: float) -> list[int]:
@@ -60,8 +78,9 @@ def loop_samples(curves: Sequence[BSplineCurve], tolerance: float) -> tuple[Floa
     its parameter on that pcurve."""
     rings, which, params = [], [], []
     for k, curve in enumerate(curves):
-        t = curve_parameters(curve, tolerance)[:-1]          # the next pcurve starts where this one ends
-        rings.append(curve.evaluate(t)[:, :2])
+        t, points = sampled_curve(curve, tolerance)
+        t = t[:-1]                                          # the next pcurve starts where this one ends
+        rings.append(points[:-1, :2])
         which.append(np.full(t.size, k, np.intp))
         params.append(t)
     return np.vstack(rings), np.concatenate(which), np.concatenate(params)

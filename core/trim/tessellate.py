@@ -97,17 +97,24 @@ def _cells(trimmed: TrimmedSurface, region: Any, u: FloatArray, v: FloatArray,
 
 def _clipped(region: Any, u: FloatArray, v: FloatArray, i: IntArray, j: IntArray) -> NDArray[np.object_]:
     """The region clipped to each cut cell (GEOS's rectangle clipping, far cheaper per cell than a
-    general overlay: 2 ms against 35 ms for the three-hole plate's 116 cut cells)."""
+    general overlay: 2 ms against 35 ms for the three-hole plate's 116 cut cells), all cells in
+    one call of the ufunc (shapely's wrapper takes one rectangle a call)."""
     import shapely
 
-    out = np.empty(i.size, dtype=object)
-    for k, (a, b) in enumerate(zip(i.tolist(), j.tolist())):
-        out[k] = shapely.clip_by_rect(region, u[a], v[b], u[a + 1], v[b + 1])
-    return out
+    try:
+        from shapely import lib
+
+        return np.asarray(lib.clip_by_rect(region, u[i], v[j], u[i + 1], v[j + 1]), dtype=object)
+    except (ImportError, AttributeError, TypeError, ValueError):        # another shapely: one call a cell
+        out = np.empty(i.size, dtype=object)
+        for k, (a, b) in enumerate(zip(i.tolist(), j.tolist())):
+            out[k] = shapely.clip_by_rect(region, u[a], v[b], u[a + 1], v[b + 1])
+        return out
 
 
 def _cut_cells(pieces: NDArray[np.object_]) -> tuple[FloatArray, IntArray]:
-    """The triangles of the clipped cells (constrained Delaunay, each triangle's own 3 vertices)."""
+    """The triangles of the clipped cells (constrained Delaunay), a vertex shared by the
+    triangles that meet there (GEOS gives each triangle its own copy of the same coordinates)."""
     import shapely
 
     pieces = pieces[~shapely.is_empty(pieces)]
@@ -121,7 +128,8 @@ def _cut_cells(pieces: NDArray[np.object_]) -> tuple[FloatArray, IntArray]:
     e1, e2 = coords[:, 1] - coords[:, 0], coords[:, 2] - coords[:, 0]
     flip = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0] < 0
     coords[flip] = coords[flip][:, ::-1]
-    return coords.reshape(-1, 2), np.arange(coords.shape[0] * 3, dtype=np.int64).reshape(-1, 3)
+    uv, index = np.unique(coords.reshape(-1, 2), axis=0, return_inverse=True)
+    return uv, index.reshape(-1, 3).astype(np.int64)
 
 
 class TrimMeshEvaluator:
@@ -131,7 +139,8 @@ class TrimMeshEvaluator:
 
     def __init__(self, surface: BSplineSurface, uv: FloatArray) -> None:
         self._shape = surface.homogeneous_net().shape
-        self._matrices = _basis_matrices(surface, uv)
+        self._matrix = _basis_matrix(surface, uv)
+        self._count = uv.shape[0]
         self.rational = surface.is_rational
 
     def matches(self, surface: BSplineSurface) -> bool:
@@ -140,7 +149,9 @@ class TrimMeshEvaluator:
     def evaluate(self, surface: BSplineSurface) -> tuple[FloatArray, FloatArray]:
         """The vertices (N, 3) and unit normals (N, 3; NaN where the surface has none)."""
         net = surface.homogeneous_net().reshape(-1, self._shape[2])
-        a, au, av = (m @ net for m in self._matrices)
+        n = self._count
+        stacked = self._matrix @ net                           # one sparse product: S, S_u, S_v stacked
+        a, au, av = stacked[:n], stacked[n:2 * n], stacked[2 * n:]
         if self.rational:
             w = a[:, 3:]
             s = a[:, :3] / w
@@ -154,29 +165,30 @@ class TrimMeshEvaluator:
         return s, normals
 
 
-def _basis_matrices(surface: BSplineSurface, uv: FloatArray) -> tuple[Any, Any, Any]:
-    """Sparse (N, nu * nv) matrices of ``N_i(u) N_j(v)``, ``N_i'(u) N_j(v)`` and ``N_i(u) N_j'(v)``."""
+def _basis_matrix(surface: BSplineSurface, uv: FloatArray) -> Any:
+    """One sparse (3 N, nu * nv) matrix: the rows of ``N_i(u) N_j(v)``, then ``N_i'(u) N_j(v)``,
+    then ``N_i(u) N_j'(v)`` (one matrix built and multiplied, not three)."""
     import scipy.sparse as sp
 
     from core.geometry.basis import local_basis_derivatives
 
     du, dv = surface.directions
     (u0, u1), (v0, v1) = surface.domain
-    uu, vv = np.clip(uv[:, 0], u0, u1), np.clip(uv[:, 1], v0, v1)
+    # the basis at each distinct parameter once (the grid's vertices share a row or column)
+    uu, iu = np.unique(np.clip(uv[:, 0], u0, u1), return_inverse=True)
+    vv, iv = np.unique(np.clip(uv[:, 1], v0, v1), return_inverse=True)
     su, sv = du.spans(uu), dv.spans(vv)
-    bu = local_basis_derivatives(du.knots, du.degree, su, uu, 1)             # (2, N, p+1)
-    bv = local_basis_derivatives(dv.knots, dv.degree, sv, vv, 1)
+    bu = local_basis_derivatives(du.knots, du.degree, su, uu, 1)[:, iu]      # (2, N, p+1)
+    bv = local_basis_derivatives(dv.knots, dv.degree, sv, vv, 1)[:, iv]
+    su, sv = su[iu], sv[iv]
     p, q = du.degree, dv.degree
     nv = dv.stored_count
     rows = (su[:, None] - p + np.arange(p + 1))[:, :, None]                  # (N, p+1, 1)
     cols = (sv[:, None] - q + np.arange(q + 1))[:, None, :]                  # (N, 1, q+1)
-    index = (rows * nv + cols).reshape(uv.shape[0], -1)
+    index = (rows * nv + cols).reshape(-1)
     per = (p + 1) * (q + 1)
-    indptr = np.arange(0, uv.shape[0] * per + 1, per)
-    shape = (uv.shape[0], du.stored_count * nv)
-
-    def matrix(ku: int, kv: int) -> sp.csr_matrix:
-        values = (bu[ku][:, :, None] * bv[kv][:, None, :]).reshape(-1)
-        return sp.csr_matrix((values, index.ravel(), indptr), shape=shape)
-
-    return matrix(0, 0), matrix(1, 0), matrix(0, 1)
+    count = uv.shape[0]
+    values = np.concatenate([(bu[ku][:, :, None] * bv[kv][:, None, :]).reshape(-1)
+                             for ku, kv in ((0, 0), (1, 0), (0, 1))])
+    indptr = np.arange(0, 3 * count * per + 1, per)
+    return sp.csr_matrix((values, np.tile(index, 3), indptr), shape=(3 * count, du.stored_count * nv))
