@@ -26,6 +26,7 @@ from core.geometry.surface import BSplineSurface
 from core.ops.surface_continuity import edge_points
 
 from .commands import _geometries, sources_for
+from .echo_lines import join_line, refs
 from .surface_families import size
 
 MARKS = "intersections"
@@ -64,10 +65,16 @@ class CurveChecks:
         names = ", ".join(obj.name for _, obj in sources)
         text = f"Join {names}"
         undo, doc = self.ctx.undo, self.ctx.doc
+        names_in_line = refs(doc, [i for i, _ in sources])
         undo.beginMacro(text)
         for object_id, _ in sources:
-            undo.push(RemoveObject(doc, object_id))
-        undo.push(AddObject(doc, CurveObject(doc.unique_name("Joined"), joined), text))
+            removed = RemoveObject(doc, object_id)
+            removed.python = ""                        # covered by the join's line
+            undo.push(removed)
+        name = doc.unique_name("Joined")
+        added = AddObject(doc, CurveObject(name, joined), text)
+        added.python = join_line(names_in_line, name)
+        undo.push(added)
         undo.endMacro()
         self.ctx.notify(f"{text}: one curve of degree {joined.degree} with {len(sources) - 1} joint(s)")
 

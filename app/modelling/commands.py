@@ -14,6 +14,7 @@ from core.design.model import CurveObject, SurfaceObject, with_display
 
 from .curve_families import CURVE_FAMILIES, CurveFamily
 from .dialog import Build, ConstructionDialog, Outcome
+from .echo_lines import curve_line, refs, surface_line
 from .live_preview import LivePreview, SourceWatch
 from .surface_families import FAMILIES, SURFACES, Family
 
@@ -108,17 +109,22 @@ class Modelling:
 
         def build(values: dict[str, Any]) -> Outcome:
             surface, note = family.make(self._current(ids), {**values, SURFACES: self._surfaces()})
-            return Outcome(SurfaceObject(name, surface), note)
+            return Outcome(SurfaceObject(name, surface), note, values)
 
         def commit(outcome: Outcome, hide: bool) -> None:
             doc, undo = self.ctx.doc, self.ctx.undo
             text = f"{family.name} of {', '.join(doc.object(i).name for i in ids)}"
+            line = surface_line(key, refs(doc, ids), self._current(ids), outcome.values, name, hide)
             undo.beginMacro(text)
             if hide:
                 for object_id in ids:
                     obj = doc.object(object_id)
-                    undo.push(ReplaceObject(doc, object_id, obj, with_display(obj, visible=False), f"Hide {obj.name}"))
-            undo.push(AddObject(doc, outcome.obj, text))
+                    hidden = ReplaceObject(doc, object_id, obj, with_display(obj, visible=False), f"Hide {obj.name}")
+                    hidden.python = "" if line else None          # the verb's hide_sources=True covers it
+                    undo.push(hidden)
+            added = AddObject(doc, outcome.obj, text)
+            added.python = line
+            undo.push(added)
             undo.endMacro()
             self.ctx.notify(f"{text}{': ' + outcome.note if outcome.note else ''}")
 
@@ -139,17 +145,21 @@ class Modelling:
             curve, note = family.make(self._current(ids), values)
             first = cast(CurveObject, self.ctx.doc.object(first_id))          # a source: a curve
             obj = first.with_geometry(curve) if family.replaces else CurveObject(name, curve)
-            return Outcome(obj, note)
+            return Outcome(obj, note, values)
 
         def commit(outcome: Outcome, _: bool) -> None:
             doc = self.ctx.doc
+            line = curve_line(key, refs(doc, ids), self._current(ids), outcome.values, name)
+            command: ReplaceObject | AddObject
             if family.replaces:
                 first = doc.object(first_id)
                 text = f"{family.name} {first.name}"
-                self.ctx.undo.push(ReplaceObject(doc, first_id, first, outcome.obj, text))
+                command = ReplaceObject(doc, first_id, first, outcome.obj, text)
             else:
                 text = f"{family.name} of {', '.join(doc.object(i).name for i in ids)}"
-                self.ctx.undo.push(AddObject(doc, outcome.obj, text))
+                command = AddObject(doc, outcome.obj, text)
+            command.python = line
+            self.ctx.undo.push(command)
             self.ctx.notify(f"{text}{': ' + outcome.note if outcome.note else ''}")
 
         self._open(family.name, family.fields(_geometries(sources)), build, False, family.intro, ids, commit)

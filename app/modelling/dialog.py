@@ -28,6 +28,8 @@ class Outcome:
 
     obj: DesignObject
     note: str = ""
+    #: the options that made it (the echo writes them as the verb's arguments)
+    values: Any = None
 
 
 Build = Callable[[dict[str, Any]], Outcome]
