@@ -9,6 +9,8 @@ and given whole in the tooltip.
 """
 from __future__ import annotations
 
+import re
+
 from PyQt6.QtCore import Qt, QTimer
 from PyQt6.QtGui import QResizeEvent
 from PyQt6.QtWidgets import QLabel, QMainWindow, QMessageBox, QSizePolicy, QWidget
@@ -20,6 +22,15 @@ REFUSAL_MS = 12000
 REFUSAL_COLOUR, CONFIRMATION_COLOUR = "#f8d7da", "#d9f2dd"
 #: words that make a notice a refusal (tinted red, shown longer)
 REFUSAL_WORDS = ("cannot", "refused", "failed", "not ", "needs", "must", "error", "invalid", "select ")
+#: a hint in parentheses that names a menu path ("(Edit › Select Previous (Ctrl+Shift+D) brings it
+#: back)") says where to go next, not what went wrong: its words do not make a refusal
+MENU_HINT = re.compile(r"\((?:[^()]|\([^()]*\))*›(?:[^()]|\([^()]*\))*\)")
+
+
+def is_refusal(text: str) -> bool:
+    """Whether a notice tells of something refused (its words, menu-path hints left out)."""
+    said = MENU_HINT.sub("", text).lower()
+    return any(word in said for word in REFUSAL_WORDS)
 
 
 class ElidedLabel(QLabel):
@@ -63,7 +74,7 @@ class NoticeLabel(ElidedLabel):
         self.hide()
 
     def show_notice(self, text: str) -> None:
-        refusal = any(word in text.lower() for word in REFUSAL_WORDS)
+        refusal = is_refusal(text)
         self.kind = "refusal" if refusal else "confirmation"
         colour = REFUSAL_COLOUR if refusal else CONFIRMATION_COLOUR
         self.setStyleSheet(f"QLabel#notice {{ background: {colour}; color: #1a1a1a; border-radius: 3px; }}")
