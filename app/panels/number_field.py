@@ -48,6 +48,16 @@ def format_number(value: float) -> str:
     return repr(value)
 
 
+def bound_text(value: float) -> str:
+    """A field's bound as a person writes it: ``1e-8``, ``1e8``, ``0.5`` (no ``1e-08`` or ``100000000``)."""
+    value = float(value)
+    if value == 0 or 1e-3 <= abs(value) < 1e5:
+        return format_number(value)
+    mantissa, exponent = f"{value:.15e}".split("e")
+    mantissa = mantissa.rstrip("0").rstrip(".")
+    return f"{mantissa}e{int(exponent)}"
+
+
 def parse_number(text: str) -> float | None:
     """The float a user typed (``,`` accepted as the decimal mark), or the value of simple
     arithmetic (``2*3``, ``1/3``, ``sqrt(2)``, ``pi``: :func:`core.arithmetic.parse_number`,
@@ -116,8 +126,8 @@ class ExactSpinBox(RefusingField, QDoubleSpinBox):
         if value is None:
             return why_not_a_number(body)
         if not self.minimum() <= value <= self.maximum():
-            return (f"{format_number(value)} is outside {format_number(self.minimum())} .. "
-                    f"{format_number(self.maximum())}{self.range_note}")
+            return (f"{format_number(value)} is outside {bound_text(self.minimum())} .. "
+                    f"{bound_text(self.maximum())}{self.range_note}")
         return ""
 
     #: words after a range refusal ("; a weight must be > 0")
