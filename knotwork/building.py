@@ -11,8 +11,17 @@ from numpy.typing import ArrayLike
 from core import BSplineCurve, BSplineSurface
 from core import approximate as _approximate
 from core import interpolate as _interpolate
-from core.design.io import object_from_dict, object_to_dict
-from core.design.model import PALETTE, CurveDisplay, CurveObject, DesignObject, PointDisplay, PointObject, SurfaceObject
+from core.design.io import object_from_dict
+from core.design.model import (
+                    PALETTE,
+                    CurveDisplay,
+                    CurveObject,
+                    DesignObject,
+                    PointDisplay,
+                    PointObject,
+                    SurfaceDisplay,
+                    SurfaceObject,
+)
 from core.errors import SplineError
 
 from .lines import call
@@ -60,11 +69,30 @@ def add_point(location: ArrayLike, *, name: str | None = None, color: str | None
 
 
 def add_surface(net: ArrayLike, degree: int | tuple[int, int] = 3, *, name: str | None = None,
-                mode: str | tuple[str, str] = "clamped", knots: Any = None, weights: ArrayLike | None = None) -> str:
-    """A B-spline (NURBS) surface on the control net (nu × nv × 3). Returns its name."""
+                mode: str | tuple[str, str] = "clamped", knots: Any = None, weights: ArrayLike | None = None,
+                color: str | None = None) -> str:
+    """A B-spline (NURBS with ``weights``) surface on the control net (nu × nv × 3); knots are
+    generated for ``mode`` (one, or one per direction) unless given (a full vector, or None,
+    per direction). Returns its name.
+
+    >>> knotwork.add_surface([[(0, 0, 0), (0, 1, 0)], [(1, 0, 0), (1, 1, 1)]], degree=1, name="patch")
+    """
     surface = BSplineSurface(net, degree, knots=knots, weights=weights, mode=mode)
-    obj = SurfaceObject(_name(name, "Surface"), surface)
-    return _add(obj, f"Add {obj.name}", call("add_object", object_to_dict(obj)))
+    obj = SurfaceObject(_name(name, "Surface"), surface,
+                        SurfaceDisplay() if color is None else SurfaceDisplay(color=color))
+    shown_knots = None if knots is None else [None if k is None else np.asarray(k, float) for k in knots]
+    line = call("add_surface", np.asarray(net, float), _pair_text(degree), name=obj.name,
+                mode=None if mode == "clamped" else _pair_text(mode), knots=shown_knots,
+                weights=None if weights is None else np.asarray(weights, float), color=color)
+    return _add(obj, f"Add {obj.name}", line)
+
+
+def _pair_text(value: Any) -> Any:
+    """A degree or mode as a line writes it: one value, or a (u, v) pair."""
+    if isinstance(value, (str, int, np.integer)):
+        return value if isinstance(value, str) else int(value)
+    pair = tuple(value)
+    return pair[0] if pair[0] == pair[1] else pair
 
 
 def add_object(data: dict[str, Any], index: int | None = None) -> str:

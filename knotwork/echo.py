@@ -2,13 +2,15 @@
 design (a menu command, a drag, a panel edit), and what a macro records.
 
 A step is known by the document before and after it (snapshots: ``(id, object)`` pairs in
-design order) and by the lines its commands carried (the console's own verbs carry theirs). The
-line is, by preference, (1) the commands' own lines, (2) a verb read off the change (a move of
-points by one offset, a weight, a display toggle, a rename, an inserted knot, a raised degree,
-a split, a reversal…), (3) the exact form (``replace_object`` / ``add_object`` with the
-object's design-file data). Every candidate is *run* on the design before the step and kept
-only when it gives the design after it byte for byte (the objects' JSON compared as text), so
-replaying a log on the design it started from always gives the same design.
+design order) and by the lines its commands carried (the console's own verbs and the modelling
+commands carry theirs). The line is, by preference, (1) the commands' own lines, (2) a verb
+read off the change (a move of points by one offset, a weight, a display toggle, a rename, an
+inserted knot, a raised degree, a split, a reversal…; an added object as a copy of one in the
+design, else ``add_curve`` / ``add_surface`` / ``add_point`` with its data: :mod:`.echo_added`),
+(3) the exact form (``replace_object`` / ``add_object`` with the object's design-file data).
+Every candidate is *run* on the design before the step and kept only when it gives the design
+after it byte for byte (the objects' JSON compared as text), so replaying a log on the design
+it started from always gives the same design.
 """
 from __future__ import annotations
 
@@ -20,6 +22,7 @@ import numpy as np
 from core.design.io import object_to_dict
 from core.design.model import Design, DesignObject, moved_keys, same_structure
 
+from .echo_added import added_lines
 from .lines import call, literal
 from .objects import direction_of, ref_of
 from .session import MemorySession, use
@@ -113,13 +116,10 @@ def inferred(before: Snapshot, after: Snapshot, tolerance: float) -> list[str]:
         line = call("explode", ref_of(design, ids.index(removed[0])))
         if replays(design, text_of(design_of(after)), [line], tolerance):
             return [line]
-    if len(added) == 1 and not removed and not changed:
+    if added and not removed and not changed:             # Add, Paste, Duplicate: copies and new objects
         order = [i for i, _ in after]
-        k = order.index(added[0])
-        if k > 0 and order[k - 1] in old:                   # a copy placed after its original
-            line = call("duplicate", ref_of(design, ids.index(order[k - 1])))
-            if replays(design, text_of(design_of(after)), [line], tolerance):
-                return [line]
+        placed = sorted(((order.index(i), new[i]) for i in added), key=lambda p: p[0])
+        return added_lines(design, placed, lambda d, lines: replay(d, lines, tolerance))
     if removed or added:
         return []
     lines = []

@@ -216,13 +216,23 @@ def delete(obj: ObjectRef) -> None:
     s.remove(index, f"Delete {o.name}", call("delete", ref_of(s.design(), index)))
 
 
-def duplicate(obj: ObjectRef) -> str:
-    """A copy after the object, named "<name> copy"; returns the copy's name."""
+def duplicate(obj: ObjectRef, *, name: str | None = None, index: int | None = None) -> str:
+    """A copy of the object, named ``name`` (default "<name> copy"), placed at ``index`` in the
+    design (default: right after the object; Edit › Paste places its copies last). Returns
+    the copy's name.
+
+    >>> knotwork.duplicate("seed cubic", name="seed cubic 2", index=1)
+    """
     s = current()
-    index, o = find(s, obj)
-    name = unique_name(s.design(), o.name + " copy")
-    s.insert(replace(o, name=name), index + 1, f"Duplicate {o.name}", call("duplicate", ref_of(s.design(), index)))
-    return name
+    where, o = find(s, obj)
+    design = s.design()
+    new = unique_name(design, o.name + " copy") if name is None else checked_name(design, name)
+    count = len(design.objects)
+    if index is not None and (isinstance(index, bool) or not isinstance(index, int) or not 0 <= index <= count):
+        raise SplineError(f"index: must be 0..{count}, got {index!r}")
+    s.insert(replace(o, name=new), where + 1 if index is None else index, f"Duplicate {o.name}",
+             call("duplicate", ref_of(design, where), name=name, index=index))
+    return new
 
 
 def replace_object(obj: ObjectRef, data: dict[str, Any]) -> None:
