@@ -19,7 +19,7 @@ from core.geometry.curve import BSplineCurve
 
 from .model import TrimmedSurface
 from .pointwise import point_derivatives
-from .sampling import loop_samples
+from .sampling import loop_samples, segment_ends
 
 FloatArray = NDArray[np.float64]
 NEWTON_STEPS = 12
@@ -40,27 +40,34 @@ def _newton_on_curve(curve: BSplineCurve, t: FloatArray, q: FloatArray) -> Float
 
 
 def loop_distance(trimmed: TrimmedSurface, points: FloatArray, chord: float) -> FloatArray:
-    """The distance in (u, v) from each point (K, 2) to the exact boundary (all loops)."""
+    """The distance in (u, v) from each point (K, 2) to the exact boundary (all loops). Newton
+    starts on the pcurve of the polygon's nearest segment (GEOS's ``line_locate_point``), at the
+    parameter interpolated there, and from that segment's far end on its own pcurve: the
+    nearest sample alone may sit on another pcurve than the nearest part of a long segment."""
+    import shapely
+
     best = np.full(points.shape[0], np.inf)
     for loop in trimmed.loops:
         ring, which, params = loop_samples(loop.curves, chord)
-        nearest = _nearest(points, ring)
-        for k, curve in enumerate(loop.curves):
-            mine = which[nearest] == k
-            if not mine.any():
-                continue
-            t = _newton_on_curve(curve, params[nearest[mine]], points[mine])
-            d = np.linalg.norm(curve.evaluate(t) - points[mine], axis=1)
-            at_sample = np.linalg.norm(ring[nearest[mine]] - points[mine], axis=1)
-            best[mine] = np.minimum(best[mine], np.minimum(d, at_sample))
+        t_end = segment_ends(loop.curves, which, params)
+        closed = np.vstack([ring, ring[:1]])
+        lengths = np.linalg.norm(np.diff(closed, axis=0), axis=1)
+        along = np.concatenate([[0.0], np.cumsum(lengths)])
+        s = np.asarray(shapely.line_locate_point(shapely.LineString(closed), shapely.points(points)), float)
+        k = np.clip(np.searchsorted(along, s, "right") - 1, 0, ring.shape[0] - 1)
+        share = np.clip((s - along[k]) / np.where(lengths[k] > 0, lengths[k], 1.0), 0.0, 1.0)
+        nxt = (k + 1) % ring.shape[0]
+        starts = ((which[k], params[k] + share * (t_end[k] - params[k])), (which[nxt], params[nxt]))
+        for owner, t0 in starts:
+            for c in np.unique(owner).tolist():
+                mine = np.flatnonzero(owner == c)
+                curve = loop.curves[c]
+                t = _newton_on_curve(curve, t0[mine], points[mine])
+                d = np.linalg.norm(curve.evaluate(t)[:, :2] - points[mine], axis=1)
+                best[mine] = np.minimum(best[mine], d)
+        for vertex in (k, nxt):                                   # samples are points of the loop
+            best = np.minimum(best, np.linalg.norm(ring[vertex] - points, axis=1))
     return best
-
-
-def _nearest(points: FloatArray, ring: FloatArray) -> NDArray[np.intp]:
-    """The index of the ring's sample nearest to each point (a k-d tree)."""
-    from scipy.spatial import cKDTree
-
-    return np.asarray(cKDTree(ring).query(points)[1], np.intp)
 
 
 @dataclass(frozen=True)

@@ -86,6 +86,13 @@ def loop_samples(curves: Sequence[BSplineCurve], tolerance: float) -> tuple[Floa
     return np.vstack(rings), np.concatenate(which), np.concatenate(params)
 
 
+def segment_ends(curves: Sequence[BSplineCurve], which: NDArray[np.intp], params: FloatArray) -> FloatArray:
+    """The parameter, on the pcurve ``which[k]``, at which the ring's segment from sample ``k``
+    to the next ends: the next sample's, or the pcurve's end where the next pcurve begins."""
+    last = np.array([c.domain[1] for c in curves])
+    return np.where(np.roll(which, -1) == which, np.roll(params, -1), last[which])
+
+
 def signed_area(ring: FloatArray) -> float:
     """Shoelace area of a closed ring: > 0 counter-clockwise."""
     x, y = ring[:, 0], ring[:, 1]
