@@ -27,6 +27,7 @@ from .building import (
 from .curve_ops import blend, extend, join, match, offset
 from .edits import (
                     ToleranceExceededError,
+                    append_points,
                     bezier_form,
                     delete,
                     duplicate,
@@ -72,7 +73,8 @@ __all__ = [
     "add_curve", "add_object", "add_point", "add_surface", "approximate", "interpolate",
     "coons", "extrude", "loft", "loft_guided", "network", "revolve", "ruled", "sweep",
     "blend", "extend", "join", "match", "offset",
-    "bezier_form", "delete", "duplicate", "elevate_degree", "explode", "hide", "insert_knot", "move_points",
+    "append_points", "bezier_form", "delete", "duplicate", "elevate_degree", "explode", "hide", "insert_knot",
+    "move_points",
     "reduce_degree", "remove_knot", "rename", "replace_object", "reverse", "set_display", "set_points", "set_weight",
     "show", "split",
     "curve", "data", "design", "export", "get", "mark", "names", "new", "open", "redo", "save", "set_tolerance", "step",

@@ -227,6 +227,16 @@ def _reversed(ref: Any, old: DesignObject, new: DesignObject, tolerance: float) 
             in enumerate(zip(old.directions, new.directions)) if a.degree == b.degree and a.knots.size == b.knots.size]
 
 
+def _appended(ref: Any, old: DesignObject, new: DesignObject, tolerance: float) -> list[list[str]]:
+    """Control points added after a curve's last one (Edit › Paste of x y z lines)."""
+    if old.name != new.name or old.display != new.display or len(old.directions) != 1 or len(new.directions) != 1:
+        return []
+    a, b = old.points3d(), new.points3d()
+    if len(b) <= len(a) or not np.array_equal(a, b[:len(a)]):
+        return []
+    return [[call("append_points", ref, b[len(a):])]]
+
+
 def _multiset_difference(more: np.ndarray, fewer: np.ndarray) -> list[float] | None:
     """The values of ``more`` beyond those of ``fewer`` (both sorted), or None if ``fewer``
     is not contained in ``more``."""
@@ -239,4 +249,4 @@ def _multiset_difference(more: np.ndarray, fewer: np.ndarray) -> list[float] | N
 
 
 _CANDIDATES: tuple[Callable[[Any, DesignObject, DesignObject, float], list[list[str]]], ...] = (
-    _renamed, _display, _reversed, _points, _structure)
+    _renamed, _display, _reversed, _points, _structure, _appended)

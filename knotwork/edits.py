@@ -171,6 +171,30 @@ def set_points(obj: ObjectRef, points: Any, xyz: ArrayLike) -> None:
     _apply(obj, o.with_points(keys, rows), text, "set_points", keys, rows.tolist())
 
 
+def append_points(obj: ObjectRef, xyz: ArrayLike) -> None:
+    """Add control points after the curve's last one, one per row of ``xyz`` (x, y, z; z must
+    be 0 on a planar x y curve), as Edit › Paste does with x y z lines.
+
+    >>> knotwork.append_points("seed cubic", [(4.5, 1, 0), (5.5, -0.25, 0)])
+    """
+    from core.edit.curve_edits import insert_point
+
+    _, o = find(current(), obj)
+    if len(o.directions) != 1:
+        raise SplineError(f"object: {o.name} is a {o.kind}; points are appended to curves only")
+    rows = np.asarray(xyz, float)
+    if rows.ndim != 2 or rows.shape[1] != 3 or not rows.size or not np.all(np.isfinite(rows)):
+        raise SplineError(f"xyz: must be one or more finite (x, y, z) rows, got shape {np.shape(xyz)}")
+    curve = _geometry(o)
+    if curve.dimension == 2 and np.any(rows[:, 2] != 0):
+        raise SplineError(f"xyz: {o.name} is a planar (x y) curve and the points have z values other than 0")
+    for point in rows:
+        curve = insert_point(curve, curve.control_points.shape[0], point)
+    count = len(rows)
+    _apply(obj, o.with_geometry(curve), f"Paste {count} point{'s' if count > 1 else ''}", "append_points",
+           rows.tolist())
+
+
 def set_weight(obj: ObjectRef, points: Any, weight: float | Sequence[float]) -> None:
     """Set the weight of control points (one value for all, or one per point); weights > 0."""
     _, o = find(current(), obj)
