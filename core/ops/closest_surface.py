@@ -1,0 +1,417 @@
+"""The global closest point of a surface, every Bézier patch at once (The NURBS Book section 6.1's
+point inversion, eqs. 6.6-6.7, made global by branch and bound).
+
+A surface's Bézier patches (:func:`.subdivision.surface_pieces`) and what the search needs of them
+that does not depend on the point (corner boxes, Bernstein samples, the Bernstein coefficients of
+the gradient's parts) are prepared once per surface object (surfaces are immutable) and searched
+together, each numpy pass handling all patches:
+
+1. the best Bernstein sample of every patch is the first candidate (so the answer is never worse
+   than any sample), polished by projected Newton inside its patch;
+2. a patch whose corner box is further away than the best distance cannot hold a nearer point and
+   is dropped (:func:`.subdivision.box_distance`);
+3. *gradient signs*: ``g_u = S_u . (S - q)`` is, times ``w^3``, the tensor Bernstein polynomial
+   ``(A_u w - A w_u) . (A - w q)`` (A the homogeneous point, w the weight). When all its
+   coefficients are positive the distance grows with u across the whole closed patch, so the
+   patch's nearest point lies on its ``u = u0`` edge: the patch holds no critical point and is
+   dropped; if that edge is an edge of the domain, the edge's own global closest point (a curve
+   search, :mod:`.closest_curve`) is a candidate first. Likewise for negative coefficients (edge
+   ``u1``) and for v. The global minimiser is either interior (zero gradient: no test passes on
+   a patch holding it) or on a domain edge (found by that edge's curve search), so no drop loses it;
+4. a patch flat enough that the squared distance is convex across it (``CONVEX``) is searched by
+   projected Newton and done; the others are quartered (de Casteljau, A1.5, the gradient's
+   coefficients with them) and searched again.
+"""
+from __future__ import annotations
+
+from collections import OrderedDict
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+
+from core.geometry.curve import BSplineCurve
+from core.geometry.direction import Direction
+from core.geometry.surface import BSplineSurface, rational_surface_derivatives
+
+from .closest_curve import _basis3, _bernstein, _product, search_curve
+from .subdivision import box_distance, corner_boxes, split_halves, surface_pieces
+
+FloatArray = NDArray[np.float64]
+EPS = float(np.finfo(float).eps)
+
+#: quarterings at most (a patch of 2^-60 of a span is a point)
+DEPTH = 60
+#: patches kept at most: past it (a point equidistant from a whole region, where no bound
+#: prunes) the search stops after Newton's iteration has run from the patches nearest by bound
+MAX_PIECES = 4096
+#: Newton's iteration runs from this many of the patches nearest by their bound, every few rounds
+NEWTON_STARTS = 4
+NEWTON_EVERY = 4
+#: a patch is searched by Newton's iteration and dropped once ``thickness * (distance + size) <=
+#: CONVEX * size^2``: the squared distance is then convex across it, with one minimum
+CONVEX = 0.05
+#: a patch is dropped when it cannot be nearer than the best distance by this share of it
+RELATIVE = 1e-13
+#: surfaces whose prepared patches are kept (the last ones searched)
+CACHED = 16
+
+
+class _Patches(NamedTuple):
+    """A stack of K patches: homogeneous points (K, p+1, q+1, 4), parameter boxes (K, 4) as
+    ``(u0, u1, v0, v1)``, corner boxes, and the gradient parts: ``g_u = gu[..., 3] - gu[..., :3] . q``
+    (tensor Bernstein coefficients, likewise ``g_v``)."""
+    h: FloatArray
+    box: FloatArray
+    origin: FloatArray
+    frame: FloatArray
+    extent: FloatArray
+    gu: FloatArray
+    gv: FloatArray
+
+    def take(self, mask: NDArray[np.bool_]) -> _Patches:
+        return _Patches(*(field[mask] for field in self))
+
+
+class _Prepared(NamedTuple):
+    top: _Patches
+    samples: FloatArray          # (K, n, n, 3) Cartesian samples of every top patch
+    grid: FloatArray             # (n,) the samples' local parameters
+    scale: float                 # the largest control-point coordinate
+    gscale: tuple[FloatArray, FloatArray]   # abs-sum bounds of gu, gv: (4,) each, for rounding
+    creases: tuple[FloatArray, FloatArray]  # u and v values of the lines searched as curves
+    patches: FloatArray                     # (Su, Sv, p+1, q+1, 4), for those lines
+    breaks: tuple[FloatArray, FloatArray]   # the (Su, 2) and (Sv, 2) intervals
+    lines: dict[tuple[int, float], BSplineCurve]   # the lines' curves, made when first needed
+    rational: bool
+
+
+_cache: OrderedDict[int, tuple[BSplineSurface, _Prepared]] = OrderedDict()
+
+
+def _times(a: FloatArray, b: FloatArray) -> FloatArray:
+    """Tensor Bernstein product of (K, m, n, ...) and (K, r, s, ...) stacks, the trailing axes
+    multiplied elementwise (the Bernstein product rule in each direction)."""
+    (m, n), (r, s) = a.shape[1:3], b.shape[1:3]
+    tu = _product(m - 1, r - 1).reshape(m * r, m + r - 1)
+    tv = _product(n - 1, s - 1).reshape(n * s, n + s - 1)
+    outer = a[:, :, None, :, None] * b[:, None, :, None, :]
+    rest = outer.shape[5:]
+    outer = outer.reshape((a.shape[0], m * r, n * s, -1))
+    along = np.einsum("kxyc,xm->kmyc", outer, tu)
+    return np.einsum("kmyc,yn->kmnc", along, tv).reshape((a.shape[0], m + r - 1, n + s - 1) + rest)
+
+
+def _gradient_parts(h: FloatArray, axis: int, rational: bool) -> tuple[FloatArray, FloatArray]:
+    """Coefficients (K, m, n, 4) of ``N . A`` in the last slot and ``N w`` in the first three, where
+    ``N = A_u w - A w_u`` (``A_u`` when not rational), so that the gradient's part is
+    ``N . A - (N w) . q``; and the same computed on absolute values (a rounding bound)."""
+    a, w = h[..., :3], h[..., 3:]
+    deg = h.shape[axis] - 1
+    da = deg * np.diff(a, axis=axis)
+    if rational:
+        dw = deg * np.diff(w, axis=axis)
+        n = _times(da, w) - _times(dw, a)
+        nabs = _times(np.abs(da), w) + _times(np.abs(dw), np.abs(a))
+    else:
+        n, nabs = da, np.abs(da)
+    out = np.concatenate([_times(n, w), _times(n, a).sum(axis=-1, keepdims=True)], axis=-1)
+    bound = np.concatenate([_times(nabs, w), _times(nabs, np.abs(a)).sum(axis=-1, keepdims=True)], axis=-1)
+    return out, bound
+
+
+def _convex(h: FloatArray, q: FloatArray, scale: float) -> NDArray[np.bool_]:
+    """Patches (non-rational ``h``, (K, p+1, q+1, 4)) on which ``|S - q|^2 / 2`` is certainly
+    strictly convex: the Hessian's entries ``S_u . S_u + (S - q) . S_uu``, ``S_u . S_v + (S - q) . S_uv``
+    and ``S_v . S_v + (S - q) . S_vv`` are tensor Bernstein polynomials (degrees (2p-2, 2q),
+    (2p-1, 2q-1), (2p, 2q-2)); with ``min h00 > 0``, ``min h11 > 0`` and ``min h00 * min h11 >
+    max |h01|^2`` over their coefficients (the convex hull property) the Hessian is positive
+    definite across the patch, so the patch holds one minimum, which projected Newton finds."""
+    p, q_ = h.shape[1] - 1, h.shape[2] - 1
+    if p < 1 or q_ < 1:
+        return np.zeros(h.shape[0], dtype=bool)
+    a = h[..., :3] - q
+    su, sv = p * np.diff(a, axis=1), q_ * np.diff(a, axis=2)
+
+    def entry(d1: FloatArray, d2: FloatArray, second: FloatArray | None) -> FloatArray:
+        value = _times(d1, d2).sum(axis=-1)
+        return value if second is None else value + _times(a, second).sum(axis=-1)
+
+    h00 = entry(su, su, p * (p - 1) * np.diff(a, 2, axis=1) if p > 1 else None)
+    h11 = entry(sv, sv, q_ * (q_ - 1) * np.diff(a, 2, axis=2) if q_ > 1 else None)
+    h01 = entry(su, sv, p * q_ * np.diff(su / p, axis=2))
+    big = 4 * scale * scale * (p + q_) ** 2
+    tol = 64 * (p + q_ + 2 + DEPTH) * EPS * big
+    lo00, lo11 = h00.min(axis=(1, 2)), h11.min(axis=(1, 2))
+    hi01 = np.abs(h01).max(axis=(1, 2)) + tol
+    return (lo00 > tol) & (lo11 > tol) & ((lo00 - tol) * (lo11 - tol) > hi01 * hi01)
+
+
+def _make(h: FloatArray, box: FloatArray, gu: FloatArray, gv: FloatArray) -> _Patches:
+    origin, frame, extent = corner_boxes(h[..., :3] / h[..., 3:])
+    return _Patches(h, box, origin, frame, extent, gu, gv)
+
+
+def _edge_curve(pieces: FloatArray, breaks: FloatArray, degree: int, rational: bool) -> BSplineCurve:
+    """The clamped B-spline of a chain of homogeneous Bézier pieces (S, degree+1, 4)."""
+    points = np.concatenate([pieces[0], *(piece[1:] for piece in pieces[1:])])
+    knots = np.concatenate([[breaks[0, 0]], np.repeat(np.append(breaks[:, 0], breaks[-1, 1]), degree),
+                            [breaks[-1, 1]]])
+    w = points[:, 3]
+    return BSplineCurve(points[:, :3] / w[:, None], degree, knots=knots, weights=w if rational else None)
+
+
+def _creases(direction: Direction, breaks: FloatArray) -> FloatArray:
+    """The parameters of a direction where the surface may not be C1 across: the domain's ends
+    (a closed direction's seam too, whatever its continuity) and every joint whose knot has
+    multiplicity of at least the degree. A nearest point on such a line need not zero the
+    gradient, so the line is searched as a curve."""
+    ends = np.append(breaks[:, 0], breaks[-1, 1])
+    knots, p = direction.knots, direction.degree
+    width = float(ends[-1] - ends[0])
+    inner = ends[1:-1]
+    multiplicity = np.count_nonzero(np.abs(knots[None, :] - inner[:, None]) <= 1e-12 * width, axis=1)
+    return np.concatenate([ends[:1], inner[multiplicity >= p], ends[-1:]])
+
+
+def _line(prep: _Prepared, axis: int, value: float) -> BSplineCurve:
+    """The isoparametric curve ``u = value`` (axis 0) or ``v = value`` (axis 1), from the patches."""
+    key = (axis, value)
+    if key not in prep.lines:
+        breaks = prep.breaks[axis]
+        ends = np.append(breaks[:, 0], breaks[-1, 1])
+        i = int(np.argmin(np.abs(ends - value)))
+        patches = prep.patches if axis == 0 else prep.patches.transpose(1, 0, 3, 2, 4)
+        rows = patches[i, :, 0] if i < breaks.shape[0] else patches[-1, :, -1]
+        other = prep.breaks[1 - axis]
+        prep.lines[key] = _edge_curve(rows, other, rows.shape[1] - 1, prep.rational)
+    return prep.lines[key]
+
+
+def _prepare(surface: BSplineSurface) -> _Prepared:
+    patches, iu, iv = surface_pieces(surface)
+    rational = surface.is_rational
+    if not rational:
+        patches = patches.copy()
+        patches[..., 3] = 1.0
+    su, sv, p1, q1 = patches.shape[:4]
+    h = patches.reshape((su * sv,) + patches.shape[2:])
+    box = np.column_stack([np.repeat(iu, sv, axis=0), np.tile(iv, (su, 1))])
+    gu, gu_abs = _gradient_parts(h, 1, rational)
+    gv, gv_abs = _gradient_parts(h, 2, rational)
+    top = _make(h, box, gu, gv)
+    n = max(p1, q1) + 2
+    grid = np.linspace(0.0, 1.0, n)
+    bu, bv = _bernstein(grid, p1 - 1), _bernstein(grid, q1 - 1)
+    values = np.einsum("si,kijd,tj->kstd", bu, h, bv)
+    samples = values[..., :3] / values[..., 3:]
+    creases = (_creases(surface.directions[0], iu), _creases(surface.directions[1], iv))
+    gscale = (gu_abs.reshape(-1, 4).max(axis=0), gv_abs.reshape(-1, 4).max(axis=0))
+    for field in (*top, samples):
+        field.setflags(write=False)
+    return _Prepared(top, samples, grid, float(np.abs(surface.control_net).max()), gscale, creases, patches,
+                     (iu, iv), {}, rational)
+
+
+def _prepared(surface: BSplineSurface) -> _Prepared:
+    """Cached by identity (the entry holds the surface, so its id is not reused while cached)."""
+    key = id(surface)
+    hit = _cache.get(key)
+    if hit is not None and hit[0] is surface:
+        _cache.move_to_end(key)
+        return hit[1]
+    prepared = _prepare(surface)
+    _cache[key] = (surface, prepared)
+    while len(_cache) > CACHED:
+        _cache.popitem(last=False)
+    return prepared
+
+
+#: the partials up to order 2, in the order of :func:`_nets`' stack
+ORDERS = ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2))
+
+
+def _nets(h: FloatArray) -> FloatArray:
+    """The partials' Bernstein nets of patches ``h`` (m, p+1, q+1, 4), order ``ORDERS``, each
+    padded with zeros to (p+1, q+1): (m, 6, p+1, q+1, 4)."""
+    p, q = h.shape[1] - 1, h.shape[2] - 1
+    out = np.zeros((h.shape[0], len(ORDERS)) + h.shape[1:])
+    factor = (1, p, p * (p - 1)), (1, q, q * (q - 1))
+    for c, (k, l) in enumerate(ORDERS):
+        d = np.diff(np.diff(h, k, axis=1), l, axis=2) * (factor[0][k] * factor[1][l])
+        out[:, c, :d.shape[1], :d.shape[2]] = d
+    return out
+
+
+def _partials(nets: FloatArray, s: FloatArray, t: FloatArray, rational: bool) -> FloatArray:
+    """Partials (3, 3, m, 3) at local ``(s_i, t_i)`` up to order 2 (entries past ``k + l = 2`` zero)."""
+    p, q = nets.shape[2] - 1, nets.shape[3] - 1
+    bu, bv = _basis3(s, p), _basis3(t, q)                       # (m, 3, p+1), (m, 3, q+1)
+    ku, kv = _ORDER_U, _ORDER_V
+    values = np.einsum("mci,mcijd,mcj->cmd", bu[:, ku], nets, bv[:, kv])
+    raw = np.zeros((3, 3, s.size, 4))
+    raw[ku, kv] = values
+    if rational:
+        return rational_surface_derivatives(raw, 2)
+    return raw[..., :3]
+
+
+_ORDER_U = np.array([k for k, _ in ORDERS])
+_ORDER_V = np.array([l for _, l in ORDERS])
+
+
+def _newton(h: FloatArray, q: FloatArray, s: FloatArray, t: FloatArray, rational: bool,
+            steps: int = 30) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """Projected Newton on ``|S - q|^2 / 2`` (eqs. 6.6-6.7) in each patch's [0, 1]^2 at once: a
+    coordinate on its bound with the gradient pointing out is held and the other minimised along
+    that edge; a non-convex step is a scaled gradient step; a step that makes the distance grow
+    is halved (a line search). A start is done when its step is below 4 ulps or no halving helps.
+    Returns s, t and the distances."""
+    def dot(a: FloatArray, b: FloatArray) -> FloatArray:
+        return np.einsum("md,md->m", a, b)
+
+    s, t = s.copy(), t.copy()
+    nets = _nets(h)
+    d = _partials(nets, s, t, rational)
+    value = np.einsum("md,md->m", d[0, 0] - q, d[0, 0] - q)
+    active = np.arange(s.size)
+    for _ in range(steps):
+        sub = nets[active]
+        da = d[:, :, active]
+        sa, ta = s[active], t[active]
+        r = da[0, 0] - q
+        su, sv, suu, suv, svv = da[1, 0], da[0, 1], da[2, 0], da[1, 1], da[0, 2]
+        gu, gv = dot(r, su), dot(r, sv)
+        h00, h01, h11 = dot(su, su) + dot(r, suu), dot(su, sv) + dot(r, suv), dot(sv, sv) + dot(r, svv)
+        held_u = ((sa <= 0) & (gu > 0)) | ((sa >= 1) & (gu < 0))
+        held_v = ((ta <= 0) & (gv > 0)) | ((ta >= 1) & (gv < 0))
+        det = h00 * h11 - h01 * h01
+        convex = (det > 0) & (h00 > 0)
+        safe = np.where(convex, det, 1.0)
+        one_u = np.where(h00 > 0, -gu / np.where(h00 > 0, h00, 1.0), -gu / np.maximum(dot(su, su), 1e-300))
+        one_v = np.where(h11 > 0, -gv / np.where(h11 > 0, h11, 1.0), -gv / np.maximum(dot(sv, sv), 1e-300))
+        ds = np.where(convex, -(h11 * gu - h01 * gv) / safe, one_u)
+        dt = np.where(convex, -(h00 * gv - h01 * gu) / safe, one_v)
+        ds = np.where(held_u, 0.0, np.where(held_v, one_u, ds))
+        dt = np.where(held_v, 0.0, np.where(held_u, one_v, dt))
+        now = value[active]
+        for _ in range(6):                                      # the line search
+            ns, nt = np.clip(sa + ds, 0.0, 1.0), np.clip(ta + dt, 0.0, 1.0)
+            nd = _partials(sub, ns, nt, rational)
+            nr = nd[0, 0] - q
+            new = dot(nr, nr)
+            worse = new > now
+            if not np.any(worse):
+                break
+            ds, dt = np.where(worse, ds / 2, ds), np.where(worse, dt / 2, dt)
+        better = new <= now
+        moved = active[better]
+        s[moved], t[moved], value[moved] = ns[better], nt[better], new[better]
+        d[:, :, moved] = nd[:, :, better]
+        tiny = (np.abs(ns - sa) <= 4 * EPS) & (np.abs(nt - ta) <= 4 * EPS)
+        active = active[better & ~tiny & (new < now * (1 - 4 * EPS))]
+        if active.size == 0:
+            break
+    return s, t, np.sqrt(value)
+
+
+def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float, float], FloatArray, float]:
+    """Parameters, point and distance of the point of ``surface`` nearest the checked point ``q``."""
+    prep = _prepared(surface)
+    top, rational = prep.top, prep.rational
+    scale = max(prep.scale, float(np.abs(q).max()), 1e-300)
+    slack = 1e-15 * scale
+    dist = np.linalg.norm(prep.samples - q, axis=3).reshape(top.h.shape[0], -1)
+    at = np.argmin(dist, axis=1)
+    near = dist[np.arange(at.size), at]
+    k0 = int(np.argmin(near))
+    n = prep.grid.size
+    best = float(near[k0])
+    box0 = top.box[k0]
+    s0, t0 = prep.grid[at // n], prep.grid[at % n]
+    best_uv = (float(box0[0] + s0[k0] * (box0[1] - box0[0])), float(box0[2] + t0[k0] * (box0[3] - box0[2])))
+
+    def polish(level: _Patches, s: FloatArray, t: FloatArray) -> None:
+        nonlocal best, best_uv
+        s, t, found = _newton(level.h, q, s, t, rational)
+        k = int(np.argmin(found))
+        if found[k] < best:
+            b = level.box[k]
+            best = float(found[k])
+            best_uv = (float(np.clip(b[0] + s[k] * (b[1] - b[0]), b[0], b[1])),
+                       float(np.clip(b[2] + t[k] * (b[3] - b[2]), b[2], b[3])))
+
+    def centres(count: int) -> FloatArray:
+        return np.full(count, 0.5)
+
+    starts = np.argsort(near)[:NEWTON_STARTS]
+    polish(top.take(starts), s0[starts], t0[starts])
+    solved: set[tuple[int, float]] = set()
+    tol_u = 64 * (3 * sum(surface.degree) + DEPTH) * EPS * float(prep.gscale[0][3] + prep.gscale[0][:3] @ np.abs(q))
+    tol_v = 64 * (3 * sum(surface.degree) + DEPTH) * EPS * float(prep.gscale[1][3] + prep.gscale[1][:3] @ np.abs(q))
+    level = top
+    for depth in range(DEPTH):
+        lower = box_distance(level.origin, level.frame, level.extent, q)
+        keep = lower < best * (1 - RELATIVE) - slack
+        gu = level.gu[..., 3] - level.gu[..., :3] @ q
+        gv = level.gv[..., 3] - level.gv[..., :3] @ q
+        signs = [np.all(gu > tol_u, axis=(1, 2)), np.all(gu < -tol_u, axis=(1, 2)),
+                 np.all(gv > tol_v, axis=(1, 2)), np.all(gv < -tol_v, axis=(1, 2))]
+        for sign, side in zip(signs, (0, 1, 2, 3)):
+            # the patch's nearest point lies on its side ``side`` (u0, u1, v0, v1)
+            axis = side // 2
+            ends = level.box[keep & sign, side]
+            for value in np.unique(ends[np.isin(ends, prep.creases[axis])]):
+                if (axis, float(value)) in solved:
+                    continue
+                solved.add((axis, float(value)))
+                c, _, dc = search_curve(_line(prep, axis, float(value)), q)
+                if dc < best:
+                    best = dc
+                    best_uv = (float(value), c) if axis == 0 else (c, float(value))
+            keep &= ~sign
+        if not np.all(keep):
+            level, lower = level.take(keep), lower[keep]
+            if lower.size == 0:
+                break
+        size = level.extent[:, :, 1] - level.extent[:, :, 0]
+        across = size[:, :2].max(axis=1)
+        if rational:
+            convex = size[:, 2] * (best + across) <= CONVEX * across ** 2
+        else:
+            convex = _convex(level.h, q, scale)
+        if np.any(convex):
+            polish(level.take(convex), centres(int(convex.sum())), centres(int(convex.sum())))
+            level, lower = level.take(~convex), lower[~convex]
+            if lower.size == 0:
+                break
+        if depth % NEWTON_EVERY == NEWTON_EVERY - 1:
+            near = np.zeros(lower.size, dtype=bool)
+            near[np.argsort(lower)[:NEWTON_STARTS]] = True
+            polish(level.take(near), centres(int(near.sum())), centres(int(near.sum())))
+        if lower.size > MAX_PIECES:
+            near = np.zeros(lower.size, dtype=bool)
+            near[np.argsort(lower)[:MAX_PIECES // 16]] = True
+            polish(level.take(near), centres(int(near.sum())), centres(int(near.sum())))
+            break
+        level = _quarters(level)
+    return best_uv, surface.evaluate([best_uv[0]], [best_uv[1]])[0, 0], best
+
+
+def _halves(level: _Patches, axis: int) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """The patches, their boxes and gradient parts split at the middle of u (axis 1) or v (2)."""
+    h, gu, gv = (np.concatenate(split_halves(a, axis=axis)) for a in (level.h, level.gu, level.gv))
+    b = level.box
+    lo, hi = (0, 1) if axis == 1 else (2, 3)
+    mid = (b[:, lo] + b[:, hi]) / 2
+    first, second = b.copy(), b.copy()
+    first[:, hi], second[:, lo] = mid, mid
+    return h, np.concatenate([first, second]), gu, gv
+
+
+def _quarters(level: _Patches) -> _Patches:
+    """Every patch split in four (de Casteljau at the middle of u, then of v)."""
+    h, box, gu, gv = _halves(level, 1)
+    half = _Patches(h, box, h[:, 0, 0, :3], h[:, 0, 0, :3], h[:, 0, 0, :3], gu, gv)
+    h, box, gu, gv = _halves(half, 2)
+    return _make(h, box, gu, gv)
