@@ -351,6 +351,7 @@ class SurfaceView(ObjectView):
         base = obj.surface.evaluate(uu, vv).reshape(-1, 3)
         normal = obj.surface.normals(uu, vv).reshape(-1, 3)
         known = np.isfinite(normal).all(axis=1)            # no normal where no tangent plane exists
+        known &= self._normal_bases(obj, uu, vv)
         base, normal = base[known], normal[known]
         size = float(np.linalg.norm(np.ptp(obj.surface.control_net.reshape(-1, 3), axis=0))) * 0.06
         pts = np.empty((2 * len(base), 3))
@@ -358,6 +359,11 @@ class SurfaceView(ObjectView):
         lines = np.column_stack([np.full(len(base), 2), np.arange(0, 2 * len(base), 2),
                                  np.arange(1, 2 * len(base), 2)]).ravel()
         return pv.PolyData(pts, lines=lines)
+
+    def _normal_bases(self, obj: SurfaceObject, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Which of the grid ``u x v`` (flattened) may carry a normal: all (a trimmed surface
+        keeps those on its trimmed part)."""
+        return np.ones(u.size * v.size, bool)
 
     # ------------------------------------------------------------------ display
     def apply_display(self, obj: SurfaceObject) -> None:

@@ -6,7 +6,8 @@ The triangles are cut in (u, v) once per trim and sampling grid; a control point
 them and moves their vertices by one sparse product (:class:`TrimMeshEvaluator`), the trim edges
 with them, so only the object whose point moves is re-evaluated and nothing is cut again. The
 colourings (curvature, zebra, checker) are fields on the same vertices, so they show only the
-trimmed part, and Fit frames only what is drawn.
+trimmed part, and Fit frames only what is drawn. The isolines are cut at the loops (their ends
+on the exact pcurves) and the normals drawn only at grid points of the trimmed part.
 """
 from __future__ import annotations
 
@@ -17,7 +18,10 @@ import pyvista as pv
 
 from core.analysis.differential import surface_curvatures
 from core.design.model import TrimmedSurfaceObject
+from core.geometry.sampling import breakpoint_parameters
+from core.trim.classify import contains
 from core.trim.edges import loop_edges
+from core.trim.isolines import trimmed_isolines
 from core.trim.tessellate import TrimMeshEvaluator, TrimTessellation, tessellate
 
 from .surface_view import SurfaceView, zebra_field
@@ -38,6 +42,8 @@ class TrimmedSurfaceView(SurfaceView):
         self._key: tuple[Any, ...] | None = None
         self._evaluator: TrimMeshEvaluator | None = None
         self._edge_cells = np.zeros(0, np.int64)
+        self._iso_cache: tuple[Any, ...] | None = None
+        self._normal_cache: tuple[Any, ...] | None = None
         self.edges_mesh = pv.PolyData()
         super().__init__(plotter, obj)
         self.actors["trim"] = plotter.add_mesh(self.edges_mesh, color=EDGE_COLOR, line_width=EDGE_WIDTH,
@@ -111,6 +117,46 @@ class TrimmedSurfaceView(SurfaceView):
 
     def _set_mesh_points(self, grid: np.ndarray) -> None:          # the grid is not drawn
         pass
+
+    # ------------------------------------------------------------------ overlays cut to the trim
+    def _trim_tolerance(self) -> float:
+        u, v = self.params
+        return TRIM_SAMPLING * min(float(np.min(np.diff(u))), float(np.min(np.diff(v))))
+
+    def _isolines(self, obj: TrimmedSurfaceObject) -> pv.PolyData:
+        """The isolines at the knots, cut at the trim loops (:func:`trimmed_isolines`): cut once
+        per trim and sampling, their (u, v) then moved with the surface by one sparse product."""
+        du, dv = obj.surface.directions
+        u, v = self.params
+        ku, kv = breakpoint_parameters(du), breakpoint_parameters(dv)
+        key = (obj.outer, obj.inner, obj.surface.domain, u.tobytes(), v.tobytes(), ku.tobytes(), kv.tobytes())
+        cached = self._iso_cache
+        if cached is None or not _same_key(cached[0], key):
+            tol = self._trim_tolerance()
+            pieces = (trimmed_isolines(obj.trimmed, ku, v, 0, tol) + trimmed_isolines(obj.trimmed, kv, u, 1, tol))
+            counts = [p.shape[0] for p in pieces]
+            starts = np.cumsum([0] + counts[:-1])
+            cells = (np.concatenate([np.concatenate([[n], s + np.arange(n)]) for n, s in zip(counts, starts)])
+                     if pieces else np.zeros(0, np.int64))
+            uv = np.vstack(pieces) if pieces else np.zeros((0, 2))
+            cached = self._iso_cache = (key, uv, cells, None)
+        key, uv, cells, evaluator = cached
+        if uv.shape[0] == 0:
+            return pv.PolyData()
+        if evaluator is None or not evaluator.matches(obj.surface):
+            evaluator = TrimMeshEvaluator(obj.surface, uv)
+            self._iso_cache = (key, uv, cells, evaluator)
+        return pv.PolyData(evaluator.evaluate(obj.surface)[0], lines=cells)
+
+    def _normal_bases(self, obj: Any, u: np.ndarray, v: np.ndarray) -> np.ndarray:
+        """Normals only where the grid point is on the trimmed part (or its boundary)."""
+        key = (obj.outer, obj.inner, obj.surface.domain, u.tobytes(), v.tobytes())
+        cached = self._normal_cache
+        if cached is None or not _same_key(cached[0], key):
+            uu, vv = np.meshgrid(u, v, indexing="ij")
+            inside = contains(obj.trimmed, uu.ravel(), vv.ravel(), tolerance=self._trim_tolerance())
+            cached = self._normal_cache = (key, inside)
+        return cached[1]
 
     # ------------------------------------------------------------------ display
     def apply_display(self, obj: Any) -> None:

@@ -1,0 +1,136 @@
+"""The isolines and normals of a trimmed surface keep out of its holes: drawn only on the
+trimmed part, the isolines still reaching the outer boundary, and a drag moving them without
+cutting them again. The plate is the map (u, v) -> (4 u, 4 v, 0) exactly (its control points
+at the Greville abscissae), so the drawn points give their (u, v) back; the hole is checked
+against shapely on an evenly and densely sampled circle, not the code's own sampling."""
+from __future__ import annotations
+
+import os
+
+import numpy as np
+import pytest
+import shapely
+
+from core.construct.conics import circle
+from core.design.model import SurfaceDisplay, SurfaceObject, TrimmedSurfaceObject, trimmed_object
+from core.geometry.surface import BSplineSurface
+from core.trim.model import TrimLoop, domain_loop, oriented_trim
+
+pytestmark = pytest.mark.gui
+
+SIZE, DEGREE, POINTS = 4.0, 3, 7
+CENTRE, RADIUS = (0.5, 0.5), 0.2            # in (u, v): the knot lines u = 0.5, v = 0.5 cross it
+DENSE = 4096
+SHOT = os.environ.get("KNOTWORK_TRIM_OVERLAY_SHOT")        # where to save the view, to look at it
+
+
+def greville() -> np.ndarray:
+    knots = np.concatenate([np.zeros(DEGREE), np.linspace(0, 1, POINTS - DEGREE + 1), np.ones(DEGREE)])
+    return np.array([knots[i + 1:i + DEGREE + 1].mean() for i in range(POINTS)])
+
+
+def plate(normals: bool = True) -> TrimmedSurfaceObject:
+    g = np.meshgrid(SIZE * greville(), SIZE * greville(), indexing="ij")
+    s = BSplineSurface(np.stack([g[0], g[1], np.zeros_like(g[0])], -1), (DEGREE, DEGREE))
+    t = oriented_trim(s, domain_loop(s), [TrimLoop((circle(RADIUS, CENTRE),))])
+    d = SurfaceDisplay(color="#2ca02c", show_net=False, show_points=False, show_isolines=True,
+                       show_normals=normals)
+    return trimmed_object(SurfaceObject("plate", s, d), t)
+
+
+def hole_polygon() -> tuple[shapely.Polygon, float]:
+    """The hole from even parameters, shrunk by its chordal error (r (1 - cos(pi / n)) for a
+    circle of n chords) and rounding of the drawn points (a few ulps of the plate's size)."""
+    a = np.linspace(0, 2 * np.pi, DENSE, endpoint=False)
+    ring = np.column_stack([CENTRE[0] + RADIUS * np.cos(a), CENTRE[1] + RADIUS * np.sin(a)])
+    slack = RADIUS * (1 - np.cos(np.pi / DENSE)) + 64 * np.finfo(float).eps * SIZE
+    return shapely.Polygon(ring), slack
+
+
+@pytest.fixture
+def plotter():  # type: ignore[no-untyped-def]
+    import pyvista as pv
+
+    p = pv.Plotter(off_screen=True, window_size=(400, 400))
+    yield p
+    p.close()
+
+
+def shown(plotter, obj):  # type: ignore[no-untyped-def]
+    from app.scene.scene import Scene
+
+    scene = Scene(plotter)
+    view = scene.add(0, obj)
+    plotter.view_xy()
+    plotter.reset_camera()
+    plotter.render()
+    return scene, view
+
+
+def isolines_uv(view) -> list[np.ndarray]:  # type: ignore[no-untyped-def]
+    mesh = view.extras["isolines"]
+    points, lines, out, k = np.asarray(mesh.points), np.asarray(mesh.lines), [], 0
+    while k < lines.size:
+        n = int(lines[k])
+        out.append(points[lines[k + 1:k + 1 + n], :2] / SIZE)
+        k += n + 1
+    return out
+
+
+def test_isolines_and_normals_keep_out_of_the_hole(plotter) -> None:  # type: ignore[no-untyped-def]
+    _, view = shown(plotter, plate())
+    hole, slack = hole_polygon()
+    inner = shapely.buffer(hole, -slack)
+    lines = isolines_uv(view)
+    assert lines
+    for line in lines:
+        assert not shapely.intersects(shapely.LineString(line), inner), (line[0], line[-1])
+    # the line u = 0.5 is cut in two at the hole and reaches both edges of the plate
+    middle = sorted((p for p in lines if np.allclose(p[:, 0], 0.5)), key=lambda p: p[0, 1])
+    assert len(middle) == 2
+    ulps = 16 * np.finfo(float).eps                       # the points are S(u, v) / SIZE: a few roundings
+    assert abs(middle[0][0, 1]) <= ulps and abs(middle[1][-1, 1] - 1.0) <= ulps
+    # its ends at the hole are the circle's exact crossings of u = 0.5 (through the centre)
+    assert abs(middle[0][-1, 1] - (CENTRE[1] - RADIUS)) <= ulps and abs(middle[1][0, 1] - (CENTRE[1] + RADIUS)) <= ulps
+    # normals: bases (the even points of the segments) none in the hole, some kept, some dropped
+    normals = np.asarray(view.extras["normals"].points)
+    bases = normals[0::2, :2] / SIZE
+    assert bases.shape[0] > 0
+    assert not np.any(shapely.contains_xy(inner, bases[:, 0], bases[:, 1]))
+    u, v = view.params
+    grid = np.meshgrid(u[::max(1, len(u) // 16)], v[::max(1, len(v) // 16)], indexing="ij")
+    in_hole = shapely.contains_xy(hole, grid[0].ravel(), grid[1].ravel())
+    assert in_hole.any() and bases.shape[0] == grid[0].size - int(in_hole.sum())
+
+
+def test_a_drag_moves_the_cut_isolines_without_cutting_them_again(plotter) -> None:  # type: ignore[no-untyped-def]
+    scene, view = shown(plotter, plate())
+    cut = view._iso_cache[1]
+    obj = view.obj
+    moved = obj.with_points([(3, 3)], [[2.0, 2.0, 0.9]])
+    scene.update(0, moved, [(3, 3)])
+    assert view._iso_cache[1] is cut                       # the same (u, v): nothing cut again
+    points = np.asarray(view.extras["isolines"].points)
+    exact = np.array([moved.surface.evaluate([a], [b])[0, 0] for a, b in cut])
+    assert np.max(np.abs(points - exact)) <= 64 * np.finfo(float).eps * SIZE
+
+
+def test_the_hole_shows_no_isoline_pixel(plotter) -> None:  # type: ignore[no-untyped-def]
+    _, view = shown(plotter, plate(normals=False))
+    image = np.asarray(plotter.screenshot(None, return_img=True))[..., :3].astype(int)
+    if SHOT:
+        plotter.screenshot(SHOT)
+    renderer = plotter.renderer
+    renderer.SetWorldPoint(SIZE * CENTRE[0], SIZE * CENTRE[1], 0.0, 1.0)
+    renderer.WorldToDisplay()
+    x, y, _ = renderer.GetDisplayPoint()
+    row, col = image.shape[0] - 1 - int(round(y)), int(round(x))
+    around = image[row - 3:row + 4, col - 3:col + 4]
+    # the isoline colour is #222222; the background where the hole is open is light
+    assert around.min() > 0x80, around.min()
+    # and an isoline is drawn on the plate beside the hole (u = 0.5 at v = 0.15)
+    renderer.SetWorldPoint(SIZE * 0.5, SIZE * 0.15, 0.0, 1.0)
+    renderer.WorldToDisplay()
+    x, y, _ = renderer.GetDisplayPoint()
+    row, col = image.shape[0] - 1 - int(round(y)), int(round(x))
+    assert image[row - 2:row + 3, col - 2:col + 3].max(axis=-1).min() < 0x60
