@@ -9,8 +9,10 @@ from __future__ import annotations
 
 from typing import Sequence
 
+import numpy as np
 from numpy.typing import ArrayLike
 
+from core import BSplineCurve
 from core import blend as _blend
 from core import extend as _extend
 from core import join as _join
@@ -36,14 +38,16 @@ def _end(value: str, field: str) -> str:
     return value
 
 
-def _replace(ref: ObjectRef, curve: object, text: str, line: str) -> None:
+def _replace(ref: ObjectRef, curve: BSplineCurve, text: str, line: str) -> None:
     s = current()
     index = source_curves([ref])[2][0]
-    s.replace(index, s.design().objects[index].with_geometry(curve), text, line)
+    obj = s.design().objects[index]
+    assert isinstance(obj, CurveObject)                 # source_curves took curves only
+    s.replace(index, obj.with_geometry(curve), text, line)
 
 
-def _add_curve(curve: object, name: str, text: str, line: str) -> str:
-    current().insert(CurveObject(name, curve), None, text, line)      # type: ignore[arg-type]
+def _add_curve(curve: BSplineCurve, name: str, text: str, line: str) -> str:
+    current().insert(CurveObject(name, curve), None, text, line)
     return name
 
 
@@ -69,7 +73,7 @@ def offset(curve: ObjectRef, distance: float, normal: ArrayLike | None = None, t
     Returns its name and the largest error found (a sampled estimate)."""
     (geometry,), refs, indices = source_curves([curve])
     limit = 1e-5 * box_size([geometry]) if tolerance is None else float(tolerance)
-    plane = None if normal is None else tuple(float(x) for x in normal)      # type: ignore[union-attr]
+    plane = None if normal is None else tuple(float(x) for x in np.asarray(normal, float).reshape(-1))
     result, error = _offset(geometry, distance, plane, limit)
     name = new_name(name, "Offset")
     text = f"Offset of {current().design().objects[indices[0]].name}"

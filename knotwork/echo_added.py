@@ -85,11 +85,12 @@ def _candidates(design: Design, index: int, obj: DesignObject) -> list[list[str]
     elif type(obj) is SurfaceObject:        # a trimmed surface has no add verb: its exact form
         s = obj.surface
         weights = s.weights if (s.weights != 1).any() else None
-        knots = None if all(s.knots_generated) else [None if gen else k for gen, k in zip(s.knots_generated, s.knots)]
+        net_knots = None if all(s.knots_generated) else [None if generated else k
+                                                         for generated, k in zip(s.knots_generated, s.knots)]
         degree: Any = s.degree[0] if s.degree[0] == s.degree[1] else tuple(s.degree)
         mode: Any = s.mode[0] if s.mode[0] == s.mode[1] else tuple(s.mode)
         made = call("add_surface", s.control_net, degree, name=obj.name, mode=None if mode == "clamped" else mode,
-                    knots=knots, weights=weights, color=obj.display.color)
+                    knots=net_knots, weights=weights, color=obj.display.color)
         out.append(_with_display(made, obj, SurfaceDisplay(color=obj.display.color)))
     return out
 

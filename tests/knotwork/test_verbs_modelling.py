@@ -215,3 +215,28 @@ def test_duplicate_takes_a_name_and_a_place_and_refuses_bad_ones(session) -> Non
     with pytest.raises(SplineError, match="name: 'u0' is already used"):
         knotwork.duplicate("left", name="u0")
     assert text_of(session.design()) == before
+
+
+def test_append_points_is_the_pastes_insertion_and_refuses_bad_rows(session) -> None:  # type: ignore[no-untyped-def]
+    from core.edit.curve_edits import insert_point
+
+    left = _c(session, "left")
+    knotwork.append_points("left", [(0.5, 1.0, 0.0), (1.5, -1.0, 0.0)])
+    expected = insert_point(insert_point(left, 4, (0.5, 1.0, 0.0)), 5, (1.5, -1.0, 0.0))
+    assert _same(_c(session, "left"), expected)
+    assert session.log == ['knotwork.append_points("left", [[0.5, 1.0, 0.0], [1.5, -1.0, 0.0]])']
+    before = text_of(session.design())
+    for bad, words in (([(1.0, 2.0)], "xyz: must be one or more finite (x, y, z) rows"),
+                       ([], "xyz: must be one or more"), ([(np.nan, 0, 0)], "finite")):
+        with pytest.raises(SplineError, match=words.replace("(", r"\(").replace(")", r"\)")):
+            knotwork.append_points("left", bad)
+    knotwork.ruled("u0", "u1")
+    before = text_of(session.design())
+    with pytest.raises(SplineError, match="Ruled is a surface; points are appended to curves only"):
+        knotwork.append_points("Ruled", [(0.0, 0.0, 0.0)])
+    planar = CurveObject("flat", BSplineCurve([[0.0, 0.0], [1.0, 1.0], [2.0, 0.0]], 2))
+    knotwork.add_object(object_to_dict(planar))
+    before = text_of(session.design())
+    with pytest.raises(SplineError, match="xyz: flat is a planar"):
+        knotwork.append_points("flat", [(3.0, 1.0, 0.5)])
+    assert text_of(session.design()) == before
