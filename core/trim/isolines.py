@@ -27,17 +27,18 @@ MAX_ITERATIONS = 60
 
 
 def trimmed_isolines(trimmed: TrimmedSurface, constants: ArrayLike, params: ArrayLike, axis: int,
-                     tolerance: float) -> list[FloatArray]:
+                     tolerance: float, span: tuple[float, float] | None = None) -> list[FloatArray]:
     """The (u, v) polylines (k, 2) of the isolines at ``constants``: ``u = c`` running along
     ``v`` through ``params`` for ``axis`` 0, ``v = c`` running along ``u`` for ``axis`` 1, each
     cut to the trimmed region. A kept piece runs from its exact end on a loop (or the domain's
     edge) through the ``params`` strictly inside it to its other end. ``tolerance`` is the loops'
-    chordal tolerance in (u, v) and the classification's."""
+    chordal tolerance in (u, v) and the classification's. ``span`` limits the lines to a part of
+    the running parameter's domain (a rectangle's side, say)."""
     if axis not in (0, 1):
         raise ValueError(f"axis: 0 (lines u = c) or 1 (lines v = c), got {axis!r}")
     constants = np.asarray(constants, float).ravel()
     params = np.asarray(params, float).ravel()
-    lo, hi = trimmed.surface.domain[1 - axis]
+    lo, hi = trimmed.surface.domain[1 - axis] if span is None else (float(span[0]), float(span[1]))
     crossing_line, crossing_at = _crossings(trimmed, constants, axis, tolerance)
     lines: list[FloatArray] = []
     breaks_of = [np.unique(np.clip(np.concatenate([[lo, hi], crossing_at[crossing_line == k]]), lo, hi))

@@ -14,7 +14,7 @@ from typing import Any
 import numpy as np
 import pyvista as pv
 
-from core.design.model import CurveObject, SurfaceObject, point_of
+from core.design.model import CurveObject, SurfaceObject, TrimmedSurfaceObject, point_of
 from core.errors import SplineError
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
@@ -28,6 +28,7 @@ from .base import CurveOverlay
 SUPPORT_COLOR = "#e6550d"
 SUPPORT_WIDTH = 7.0
 PER_SPAN = 24            # samples per knot span along the highlighted part
+TRIM_TOLERANCE = 1e-4    # the trim loops' chordal tolerance in (u, v), a share of the domain
 
 
 def support_intervals(direction: Direction, index: int) -> list[tuple[float, float]]:
@@ -84,6 +85,21 @@ def surface_support(surface: BSplineSurface, key: tuple[int, int]) -> tuple[list
     return rectangles, outlines
 
 
+def trimmed_support_uv(trimmed: Any, rectangles: list[tuple], tolerance: float) -> list[np.ndarray]:
+    """The sides of the support rectangles in (u, v), cut to a trimmed surface's trimmed part
+    (:func:`core.trim.isolines.trimmed_isolines` on each side's span): the outline is drawn only
+    where the surface is."""
+    from core.trim.isolines import trimmed_isolines
+
+    du, dv = trimmed.surface.directions
+    pieces: list[np.ndarray] = []
+    for iu, iv in rectangles:
+        us, vs = interval_samples(du, iu), interval_samples(dv, iv)
+        for axis, constants, running, span in ((1, [iv[0], iv[1]], us, iu), (0, [iu[0], iu[1]], vs, iv)):
+            pieces += trimmed_isolines(trimmed, constants, running, axis, tolerance, span=span)
+    return pieces
+
+
 class LocalSupportOverlay(CurveOverlay):
     """The selected point's support on its curve (``intervals``) or surface (``rectangles``);
     while no point is selected, the hovered point's (``set_hovered``, from the scene's
@@ -124,6 +140,19 @@ class LocalSupportOverlay(CurveOverlay):
         if point is not None and object_id == point[0]:
             self._sync()
 
+    def _trimmed_outline(self, obj: TrimmedSurfaceObject) -> list[np.ndarray]:
+        """The outline cut to the trim; its (u, v) cut once per trim and rectangles (a drag of
+        the point moves the surface, not the trim), then evaluated on the surface."""
+        from core.trim.pointwise import point_derivatives
+
+        key = (obj.outer, obj.inner, obj.surface.domain, tuple(self.rectangles))
+        cached = getattr(self, "_trim_cut", None)
+        if cached is None or not (cached[0][0] is key[0] and len(cached[0][1]) == len(key[1])
+                                  and all(a is b for a, b in zip(cached[0][1], key[1])) and cached[0][2:] == key[2:]):
+            tolerance = TRIM_TOLERANCE * obj.trimmed.domain_size
+            cached = self._trim_cut = (key, trimmed_support_uv(obj.trimmed, self.rectangles, tolerance))
+        return [point_derivatives(obj.surface, uv[:, 0], uv[:, 1])[0] for uv in cached[1]]
+
     def _build(self) -> None:
         self._add("support", self.mesh, color=SUPPORT_COLOR, line_width=SUPPORT_WIDTH,
                   render_lines_as_tubes=True)
@@ -136,6 +165,8 @@ class LocalSupportOverlay(CurveOverlay):
         else:
             self.rectangles, pieces = surface_support(obj.surface, (int(key[0]), int(key[1])))
             self.intervals, closed = [], True
+            if isinstance(obj, TrimmedSurfaceObject) and not obj.trimmed.is_natural():
+                pieces, closed = self._trimmed_outline(obj), False
         fresh = polylines_mesh(pieces, closed)
         if fresh.n_points == self.mesh.n_points and np.array_equal(fresh.lines, self.mesh.lines):
             self.mesh.points = fresh.points       # a drag: same cells, points moved in place

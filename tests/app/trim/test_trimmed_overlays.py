@@ -19,7 +19,7 @@ from core.trim.model import TrimLoop, domain_loop, oriented_trim
 pytestmark = pytest.mark.gui
 
 SIZE, DEGREE, POINTS = 4.0, 3, 7
-CENTRE, RADIUS = (0.5, 0.5), 0.2            # in (u, v): the knot lines u = 0.5, v = 0.5 cross it
+CENTRE, RADIUS = (0.5, 0.5), 0.3            # in (u, v): the knot lines 0.25, 0.5, 0.75 cross it
 DENSE = 4096
 SHOT = os.environ.get("KNOTWORK_TRIM_OVERLAY_SHOT")        # where to save the view, to look at it
 
@@ -134,3 +134,35 @@ def test_the_hole_shows_no_isoline_pixel(plotter) -> None:  # type: ignore[no-un
     x, y, _ = renderer.GetDisplayPoint()
     row, col = image.shape[0] - 1 - int(round(y)), int(round(x))
     assert image[row - 2:row + 3, col - 2:col + 3].max(axis=-1).min() < 0x60
+
+
+def test_the_local_support_outline_keeps_out_of_the_hole(window) -> None:  # type: ignore[no-untyped-def]
+    """View > Local support on the point (4, 4), whose patch [0.25, 1] x [0.25, 1] has two sides
+    across the hole: they are drawn only on the plate, and reach its corners."""
+    from app.scene.overlays import install_overlays
+    from core.design.model import Design
+
+    overlays = install_overlays(window.doc, window.viewport)
+    try:
+        window.load_design(Design((plate(normals=False),)))
+        support = overlays.local_support
+        support.set_enabled(True)
+        window.doc.select(window.doc.selected_id, (4, 4))
+        (iu, iv), = support.rectangles
+        assert iu == (0.25, 1.0) and iv == (0.25, 1.0)
+        hole, slack = hole_polygon()
+        inner = shapely.buffer(hole, -slack)
+        mesh = support.mesh
+        points, lines, k, pieces = np.asarray(mesh.points)[:, :2] / SIZE, np.asarray(mesh.lines), 0, []
+        while k < lines.size:
+            n = int(lines[k])
+            pieces.append(points[lines[k + 1:k + 1 + n]])
+            k += n + 1
+        assert len(pieces) == 6                       # two sides whole, two cut in two each
+        for piece in pieces:
+            assert not shapely.intersects(shapely.LineString(piece), inner)
+        ulps = 16 * np.finfo(float).eps
+        for corner in ((0.25, 0.25), (1.0, 1.0), (0.25, 1.0), (1.0, 0.25)):
+            assert np.min(np.linalg.norm(points - corner, axis=1)) <= ulps
+    finally:
+        overlays.close()
