@@ -333,6 +333,8 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
 
     def polish(level: _Patches, s: FloatArray, t: FloatArray) -> None:
         nonlocal best, best_uv
+        if s.size == 0:
+            return
         s, t, found = _newton(level.h, q, s, t, rational)
         k = int(np.argmin(found))
         if found[k] < best:
