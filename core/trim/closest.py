@@ -17,7 +17,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from core.geometry.curve import BSplineCurve
 
-from .model import TrimmedSurface
+from .model import TrimLoop, TrimmedSurface
 from .pointwise import point_derivatives
 from .sampling import loop_samples, segment_ends
 
@@ -47,26 +47,43 @@ def loop_distance(trimmed: TrimmedSurface, points: FloatArray, chord: float) -> 
     import shapely
 
     best = np.full(points.shape[0], np.inf)
-    for loop in trimmed.loops:
-        ring, which, params = loop_samples(loop.curves, chord)
-        t_end = segment_ends(loop.curves, which, params)
-        closed = np.vstack([ring, ring[:1]])
-        lengths = np.linalg.norm(np.diff(closed, axis=0), axis=1)
-        along = np.concatenate([[0.0], np.cumsum(lengths)])
-        s = np.asarray(shapely.line_locate_point(shapely.LineString(closed), shapely.points(points)), float)
-        k = np.clip(np.searchsorted(along, s, "right") - 1, 0, ring.shape[0] - 1)
-        share = np.clip((s - along[k]) / np.where(lengths[k] > 0, lengths[k], 1.0), 0.0, 1.0)
-        nxt = (k + 1) % ring.shape[0]
-        starts = ((which[k], params[k] + share * (t_end[k] - params[k])), (which[nxt], params[nxt]))
-        for owner, t0 in starts:
-            for c in np.unique(owner).tolist():
-                mine = np.flatnonzero(owner == c)
-                curve = loop.curves[c]
-                t = _newton_on_curve(curve, t0[mine], points[mine])
-                d = np.linalg.norm(curve.evaluate(t)[:, :2] - points[mine], axis=1)
-                best[mine] = np.minimum(best[mine], d)
-        for vertex in (k, nxt):                                   # samples are points of the loop
-            best = np.minimum(best, np.linalg.norm(ring[vertex] - points, axis=1))
+    samples = [loop_samples(loop.curves, chord) for loop in trimmed.loops]
+    where = shapely.points(points)
+    # the exact loop is within ``chord`` of its polygon: a loop whose polygon is farther than the
+    # nearest polygon by more than twice that cannot hold the nearest point, and is skipped
+    gaps = np.array([shapely.distance(shapely.LinearRing(np.vstack([r, r[:1]])), where) for r, _, _ in samples])
+    bound = gaps.min(axis=0) + 2 * chord
+    for loop, (ring, which, params), gap in zip(trimmed.loops, samples, gaps):
+        near = np.flatnonzero(gap <= bound)
+        if near.size:
+            best[near] = np.minimum(best[near], _loop_distance(loop, ring, which, params, points[near]))
+    return best
+
+
+def _loop_distance(loop: TrimLoop, ring: FloatArray, which: NDArray[np.intp], params: FloatArray,
+                   points: FloatArray) -> FloatArray:
+    """The distance from each point to one loop (see :func:`loop_distance`)."""
+    import shapely
+
+    best = np.full(points.shape[0], np.inf)
+    t_end = segment_ends(loop.curves, which, params)
+    closed = np.vstack([ring, ring[:1]])
+    lengths = np.linalg.norm(np.diff(closed, axis=0), axis=1)
+    along = np.concatenate([[0.0], np.cumsum(lengths)])
+    s = np.asarray(shapely.line_locate_point(shapely.LineString(closed), shapely.points(points)), float)
+    k = np.clip(np.searchsorted(along, s, "right") - 1, 0, ring.shape[0] - 1)
+    share = np.clip((s - along[k]) / np.where(lengths[k] > 0, lengths[k], 1.0), 0.0, 1.0)
+    nxt = (k + 1) % ring.shape[0]
+    starts = ((which[k], params[k] + share * (t_end[k] - params[k])), (which[nxt], params[nxt]))
+    for owner, t0 in starts:
+        for c in np.unique(owner).tolist():
+            mine = np.flatnonzero(owner == c)
+            curve = loop.curves[c]
+            t = _newton_on_curve(curve, t0[mine], points[mine])
+            d = np.linalg.norm(curve.evaluate(t)[:, :2] - points[mine], axis=1)
+            best[mine] = np.minimum(best[mine], d)
+    for vertex in (k, nxt):                                   # samples are points of the loop
+        best = np.minimum(best, np.linalg.norm(ring[vertex] - points, axis=1))
     return best
 
 

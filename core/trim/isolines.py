@@ -8,8 +8,9 @@ counted once) brackets a root of ``c_u(t) - c`` on its pcurve, since the samples
 the pcurve. That root is found by regula falsi with the Illinois modification (Dowell &
 Jarratt 1971), all crossings of all lines at once, to a few ulps of the parameters. The pieces
 between consecutive crossings (and the line's two ends) are then kept or dropped by the class
-of their midpoint (:func:`core.trim.classify.classify`; a point on the boundary is kept, so an
-isoline along the outer loop, such as the domain's own edge, is drawn whole).
+of their midpoint (by the loops' polygon, and near it by :func:`core.trim.classify.classify`; a
+point on the boundary is kept, so an isoline along the outer loop, such as the domain's own
+edge, is drawn whole).
 """
 from __future__ import annotations
 
@@ -49,7 +50,7 @@ def trimmed_isolines(trimmed: TrimmedSurface, constants: ArrayLike, params: Arra
     if at.size == 0:
         return lines
     fixed = constants[which]
-    kept = classify(trimmed, *((fixed, at) if axis == 0 else (at, fixed)), tolerance=tolerance) >= ON
+    kept = _kept(trimmed, *((fixed, at) if axis == 0 else (at, fixed)), tolerance)
     start = 0
     for k, breaks in enumerate(breaks_of):
         keep = kept[start:start + breaks.size - 1]
@@ -61,6 +62,22 @@ def trimmed_isolines(trimmed: TrimmedSurface, constants: ArrayLike, params: Arra
             piece[:, axis], piece[:, 1 - axis] = constants[k], running
             lines.append(piece)
     return lines
+
+
+def _kept(trimmed: TrimmedSurface, u: FloatArray, v: FloatArray, tolerance: float) -> NDArray[np.bool_]:
+    """Inside or on the trimmed region: by the loops' polygon (within ``tolerance`` of the exact
+    loops, so right for points farther than that from it), and by :func:`classify` against the
+    exact pcurves for the points nearer than twice that."""
+    import shapely
+
+    rings = trimmed.rings(tolerance)
+    region = shapely.Polygon(rings[0], holes=list(rings[1:]))
+    shapely.prepare(region)
+    kept = np.asarray(shapely.intersects_xy(region, u, v), bool)
+    near = np.flatnonzero(np.asarray(shapely.distance(region.boundary, shapely.points(u, v))) <= 2 * tolerance)
+    if near.size:
+        kept[near] = classify(trimmed, u[near], v[near], tolerance=tolerance) >= ON
+    return kept
 
 
 def _runs(breaks: FloatArray, keep: NDArray[np.bool_]) -> list[tuple[float, float]]:
