@@ -60,7 +60,8 @@ CACHED = 16
 class _Patches(NamedTuple):
     """A stack of K patches: homogeneous points (K, p+1, q+1, 4), parameter boxes (K, 4) as
     ``(u0, u1, v0, v1)``, corner boxes, and the gradient parts: ``g_u = gu[..., 3] - gu[..., :3] . q``
-    (tensor Bernstein coefficients, likewise ``g_v``)."""
+    (tensor Bernstein coefficients, likewise ``g_v``) and, for a non-rational surface, the
+    Hessian's entries in the same form (:func:`_hessian_parts`; (K, 1, 1, 4) zeros otherwise)."""
     h: FloatArray
     box: FloatArray
     origin: FloatArray
@@ -68,6 +69,9 @@ class _Patches(NamedTuple):
     extent: FloatArray
     gu: FloatArray
     gv: FloatArray
+    h00: FloatArray
+    h01: FloatArray
+    h11: FloatArray
 
     def take(self, mask: NDArray[np.bool_]) -> _Patches:
         return _Patches(*(field[mask] for field in self))
@@ -120,36 +124,44 @@ def _gradient_parts(h: FloatArray, axis: int, rational: bool) -> tuple[FloatArra
     return out, bound
 
 
-def _convex(h: FloatArray, q: FloatArray, scale: float) -> NDArray[np.bool_]:
-    """Patches (non-rational ``h``, (K, p+1, q+1, 4)) on which ``|S - q|^2 / 2`` is certainly
-    strictly convex: the Hessian's entries ``S_u . S_u + (S - q) . S_uu``, ``S_u . S_v + (S - q) . S_uv``
-    and ``S_v . S_v + (S - q) . S_vv`` are tensor Bernstein polynomials (degrees (2p-2, 2q),
-    (2p-1, 2q-1), (2p, 2q-2)); with ``min h00 > 0``, ``min h11 > 0`` and ``min h00 * min h11 >
-    max |h01|^2`` over their coefficients (the convex hull property) the Hessian is positive
-    definite across the patch, so the patch holds one minimum, which projected Newton finds."""
-    p, q_ = h.shape[1] - 1, h.shape[2] - 1
-    if p < 1 or q_ < 1:
-        return np.zeros(h.shape[0], dtype=bool)
-    a = h[..., :3] - q
-    su, sv = p * np.diff(a, axis=1), q_ * np.diff(a, axis=2)
+def _hessian_parts(h: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The entries of the Hessian of ``|S - q|^2 / 2`` of non-rational patches ``h`` (K, p+1, q+1, 4):
+    ``S_u . S_u + (S - q) . S_uu``, ``S_u . S_v + (S - q) . S_uv`` and ``S_v . S_v + (S - q) . S_vv``,
+    tensor Bernstein polynomials of degrees (2p-2, 2q), (2p-1, 2q-1), (2p, 2q-2), each as
+    coefficients (K, m, n, 4): the entry is ``e[..., 3] - e[..., :3] . q``."""
+    p, q = h.shape[1] - 1, h.shape[2] - 1
+    a = h[..., :3]
+    one = np.ones(h.shape[:3] + (1,))
+    su, sv = p * np.diff(a, axis=1), q * np.diff(a, axis=2)
 
     def entry(d1: FloatArray, d2: FloatArray, second: FloatArray | None) -> FloatArray:
-        value = _times(d1, d2).sum(axis=-1)
-        return value if second is None else value + _times(a, second).sum(axis=-1)
+        value = _times(d1, d2).sum(axis=-1, keepdims=True)
+        if second is None:
+            return np.concatenate([np.zeros(value.shape[:3] + (3,)), value], axis=-1)
+        return np.concatenate([_times(one, second), value + _times(a, second).sum(axis=-1, keepdims=True)], axis=-1)
 
     h00 = entry(su, su, p * (p - 1) * np.diff(a, 2, axis=1) if p > 1 else None)
-    h11 = entry(sv, sv, q_ * (q_ - 1) * np.diff(a, 2, axis=2) if q_ > 1 else None)
-    h01 = entry(su, sv, p * q_ * np.diff(su / p, axis=2))
-    big = 4 * scale * scale * (p + q_) ** 2
-    tol = 64 * (p + q_ + 2 + DEPTH) * EPS * big
+    h11 = entry(sv, sv, q * (q - 1) * np.diff(a, 2, axis=2) if q > 1 else None)
+    h01 = entry(su, sv, p * q * np.diff(su / p, axis=2))
+    return h00, h01, h11
+
+
+def _convex(level: _Patches, q: FloatArray, tol: float) -> NDArray[np.bool_]:
+    """Patches on which ``|S - q|^2 / 2`` is certainly strictly convex: with ``min h00 > 0``,
+    ``min h11 > 0`` and ``min h00 * min h11 > max |h01|^2`` over the Hessian entries' Bernstein
+    coefficients (the convex hull property), each with ``tol`` of rounding, the Hessian is
+    positive definite across the patch, so the patch holds one minimum, which projected Newton
+    (kept in the patch) finds."""
+    h00, h01, h11 = (e[..., 3] - e[..., :3] @ q for e in (level.h00, level.h01, level.h11))
     lo00, lo11 = h00.min(axis=(1, 2)), h11.min(axis=(1, 2))
     hi01 = np.abs(h01).max(axis=(1, 2)) + tol
     return (lo00 > tol) & (lo11 > tol) & ((lo00 - tol) * (lo11 - tol) > hi01 * hi01)
 
 
-def _make(h: FloatArray, box: FloatArray, gu: FloatArray, gv: FloatArray) -> _Patches:
+def _make(h: FloatArray, box: FloatArray, gu: FloatArray, gv: FloatArray,
+          hessian: tuple[FloatArray, FloatArray, FloatArray]) -> _Patches:
     origin, frame, extent = corner_boxes(h[..., :3] / h[..., 3:])
-    return _Patches(h, box, origin, frame, extent, gu, gv)
+    return _Patches(h, box, origin, frame, extent, gu, gv, *hessian)
 
 
 def _edge_curve(pieces: FloatArray, breaks: FloatArray, degree: int, rational: bool) -> BSplineCurve:
@@ -199,7 +211,11 @@ def _prepare(surface: BSplineSurface) -> _Prepared:
     box = np.column_stack([np.repeat(iu, sv, axis=0), np.tile(iv, (su, 1))])
     gu, gu_abs = _gradient_parts(h, 1, rational)
     gv, gv_abs = _gradient_parts(h, 2, rational)
-    top = _make(h, box, gu, gv)
+    if rational or min(p1, q1) < 2:
+        hessian = (np.zeros((h.shape[0], 1, 1, 4)),) * 3
+    else:
+        hessian = _hessian_parts(h)
+    top = _make(h, box, gu, gv, hessian)
     n = max(p1, q1) + 2
     grid = np.linspace(0.0, 1.0, n)
     bu, bv = _bernstein(grid, p1 - 1), _bernstein(grid, q1 - 1)
@@ -351,6 +367,8 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
     solved: set[tuple[int, float]] = set()
     tol_u = 64 * (3 * sum(surface.degree) + DEPTH) * EPS * float(prep.gscale[0][3] + prep.gscale[0][:3] @ np.abs(q))
     tol_v = 64 * (3 * sum(surface.degree) + DEPTH) * EPS * float(prep.gscale[1][3] + prep.gscale[1][:3] @ np.abs(q))
+    p, q_ = surface.degree
+    tol_h = 64 * (2 * (p + q_) + DEPTH) * EPS * 4 * scale * scale * (p + q_) ** 2
     level = top
     for depth in range(DEPTH):
         lower = box_distance(level.origin, level.frame, level.extent, q)
@@ -362,8 +380,10 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
         for sign, side in zip(signs, (0, 1, 2, 3)):
             # the patch's nearest point lies on its side ``side`` (u0, u1, v0, v1)
             axis = side // 2
+            if not np.any(sign):
+                continue
             ends = level.box[keep & sign, side]
-            for value in np.unique(ends[np.isin(ends, prep.creases[axis])]):
+            for value in np.unique(ends[np.isin(ends, prep.creases[axis])]) if ends.size else ():
                 if (axis, float(value)) in solved:
                     continue
                 solved.add((axis, float(value)))
@@ -381,7 +401,7 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
         if rational:
             convex = size[:, 2] * (best + across) <= CONVEX * across ** 2
         else:
-            convex = _convex(level.h, q, scale)
+            convex = _convex(level, q, tol_h)
         if np.any(convex):
             polish(level.take(convex), centres(int(convex.sum())), centres(int(convex.sum())))
             level, lower = level.take(~convex), lower[~convex]
@@ -400,20 +420,35 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
     return best_uv, surface.evaluate([best_uv[0]], [best_uv[1]])[0, 0], best
 
 
-def _halves(level: _Patches, axis: int) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
-    """The patches, their boxes and gradient parts split at the middle of u (axis 1) or v (2)."""
-    h, gu, gv = (np.concatenate(split_halves(a, axis=axis)) for a in (level.h, level.gu, level.gv))
-    b = level.box
-    lo, hi = (0, 1) if axis == 1 else (2, 3)
-    mid = (b[:, lo] + b[:, hi]) / 2
-    first, second = b.copy(), b.copy()
-    first[:, hi], second[:, lo] = mid, mid
-    return h, np.concatenate([first, second]), gu, gv
+_splits: dict[int, tuple[FloatArray, FloatArray]] = {}
+
+
+def _split_matrices(n: int) -> tuple[FloatArray, FloatArray]:
+    """De Casteljau at 1/2 (A1.5) as two (n, n) matrices: the halves' points from the points."""
+    if n not in _splits:
+        left, right = split_halves(np.eye(n)[None], axis=1)
+        _splits[n] = (left[0], right[0])
+    return _splits[n]
+
+
+def _halve(a: FloatArray, axis: int) -> FloatArray:
+    """Both halves of every Bernstein net in ``a`` (K, m, n, c) along ``axis`` (1 or 2), stacked."""
+    left, right = _split_matrices(a.shape[axis])
+    spec = "ij,kjnc->kinc" if axis == 1 else "ij,kmjc->kmic"
+    return np.concatenate([np.einsum(spec, left, a), np.einsum(spec, right, a)])
 
 
 def _quarters(level: _Patches) -> _Patches:
-    """Every patch split in four (de Casteljau at the middle of u, then of v)."""
-    h, box, gu, gv = _halves(level, 1)
-    half = _Patches(h, box, h[:, 0, 0, :3], h[:, 0, 0, :3], h[:, 0, 0, :3], gu, gv)
-    h, box, gu, gv = _halves(half, 2)
-    return _make(h, box, gu, gv)
+    """Every patch split in four (de Casteljau at the middle of u, then of v), the gradient's
+    coefficients with it."""
+    b = level.box
+    mu, mv = (b[:, 0] + b[:, 1]) / 2, (b[:, 2] + b[:, 3]) / 2
+    first, second = b.copy(), b.copy()
+    first[:, 1], second[:, 0] = mu, mu
+    box = np.concatenate([first, second])
+    mv = np.concatenate([mv, mv])
+    first, second = box.copy(), box.copy()
+    first[:, 3], second[:, 2] = mv, mv
+    h, gu, gv, h00, h01, h11 = (_halve(_halve(a, 1), 2) for a in
+                                (level.h, level.gu, level.gv, level.h00, level.h01, level.h11))
+    return _make(h, np.concatenate([first, second]), gu, gv, (h00, h01, h11))
