@@ -128,8 +128,10 @@ def _cut_cells(pieces: NDArray[np.object_]) -> tuple[FloatArray, IntArray]:
     e1, e2 = coords[:, 1] - coords[:, 0], coords[:, 2] - coords[:, 0]
     flip = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0] < 0
     coords[flip] = coords[flip][:, ::-1]
-    uv, index = np.unique(coords.reshape(-1, 2), axis=0, return_inverse=True)
-    return uv, index.reshape(-1, 3).astype(np.int64)
+    flat = coords.reshape(-1, 2)
+    # equal (u, v) pairs found as equal complex numbers (a 1-D sort: ten times np.unique(axis=0))
+    _, first, index = np.unique(flat[:, 0] + 1j * flat[:, 1], return_index=True, return_inverse=True)
+    return flat[first], index.reshape(-1, 3).astype(np.int64)
 
 
 class TrimMeshEvaluator:
