@@ -125,3 +125,48 @@ def test_a_verb_on_a_fresh_session_gives_the_editors_document(window, qtbot) -> 
         with knotwork.use(session):
             exec(compile("\n".join(lines), "<echo>", "exec"), {"knotwork": knotwork})
         assert dumps(Design(session.design().objects)) == dumps(_objects(window)), (action_id, lines)
+
+
+def test_typed_options_are_the_verbs_arguments(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    """Options a person types (a loft leaving the surface under its first section tangentially,
+    with a larger end tangent; a G1 blend from chosen ends with a smaller bulge) are written as
+    the verb's arguments, and the line replays to the same design."""
+    from core.design.model import SurfaceObject
+    from tests.app.modelling.test_from_curves import load, ok, trigger, type_into
+    from tests.core.test_loft_tangent_guides import bicubic, iso
+
+    base = bicubic()
+    section = iso(base, 0.35, 1)
+    above = [BSplineCurve(section.control_points + shift, 3, knots=section.knots)
+             for shift in ([0.3, -0.5, 1.2], [0.5, -1.2, 2.0])]
+    load(window, [SurfaceObject("base", base)] + [CurveObject(f"s{k}", c) for k, c in enumerate([section, *above])])
+    start, first = _objects(window), len(window.console.log.entries)
+
+    def loft_answer(dialog) -> None:  # type: ignore[no-untyped-def]
+        type_into(dialog, "start", "tangent")
+        type_into(dialog, "magnitude", "1.5")
+        type_into(dialog, "degree", "2")
+        ok(dialog)
+
+    trigger(window, "surface.from.loft", loft_answer)
+    log = window.console.log
+    lines = [line for e in log.entries[first:] for line in log.lines(e)]
+    assert lines == ['knotwork.loft(["s0", "s1", "s2"], degree=2, name="Loft", start="tangent", magnitude=1.5)'], lines
+    assert text_of(replay(start, lines)) == text_of(_objects(window))
+
+    window.load_design(curves_design())
+    window.undo.clear()
+    ids = {window.doc.object(i).name: i for i in window.doc.ids()}
+    window.doc.select_objects([ids["left"], ids["right"]])
+    start, first = _objects(window), len(log.entries)
+
+    def blend_answer(dialog) -> None:  # type: ignore[no-untyped-def]
+        type_into(dialog, "end_a", "start")
+        type_into(dialog, "continuity", "G1")
+        type_into(dialog, "bulge", "0.5")
+        ok(dialog)
+
+    trigger(window, "curve.blend", blend_answer)
+    lines = [line for e in log.entries[first:] for line in log.lines(e)]
+    assert lines == ['knotwork.blend("left", "right", end_a="start", continuity="G1", bulge=0.5, name="Blend")'], lines
+    assert text_of(replay(start, lines)) == text_of(_objects(window))
