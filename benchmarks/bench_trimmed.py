@@ -54,6 +54,26 @@ def tessellation() -> None:
           f"{grid * 1e3:.2f} ms (ratio {move / grid:.2f})")
 
 
+def isolines() -> None:
+    """The knot isolines of the same face cut at its loops (once per trim and sampling; a drag
+    only re-evaluates them), beside the untrimmed isolines' evaluation."""
+    from core.trim.isolines import trimmed_isolines
+
+    t = three_hole_face()
+    u = v = np.linspace(0, 1, 41)
+    knots = np.linspace(0, 1, 6)
+    tol = 0.05 / 40
+
+    def cut() -> None:
+        trimmed_isolines(t, knots, v, 0, tol)
+        trimmed_isolines(t, knots, u, 1, tol)
+
+    whole = best(cut, 9)
+    plain = best(lambda: (t.surface.evaluate(knots, v), t.surface.evaluate(u, knots)), 41)
+    print(f"cut its 12 knot isolines at the holes: {whole * 1e3:.1f} ms (their untrimmed evaluation "
+          f"{plain * 1e3:.2f} ms)")
+
+
 def block_import_and_drag() -> None:
     try:
         from tests.core.test_trimmed_files import write
@@ -111,4 +131,5 @@ def drag_rate(objects, index: int, frames: int = 30):  # type: ignore[no-untyped
 
 if __name__ == "__main__":
     tessellation()
+    isolines()
     block_import_and_drag()
