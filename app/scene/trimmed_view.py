@@ -123,7 +123,7 @@ class TrimmedSurfaceView(SurfaceView):
         u, v = self.params
         return TRIM_SAMPLING * min(float(np.min(np.diff(u))), float(np.min(np.diff(v))))
 
-    def _isolines(self, obj: TrimmedSurfaceObject) -> pv.PolyData:
+    def _isolines(self, obj: Any) -> pv.PolyData:
         """The isolines at the knots, cut at the trim loops (:func:`trimmed_isolines`): cut once
         per trim and sampling, their (u, v) then moved with the surface by one sparse product."""
         du, dv = obj.surface.directions

@@ -50,7 +50,8 @@ def trimmed_isolines(trimmed: TrimmedSurface, constants: ArrayLike, params: Arra
     if at.size == 0:
         return lines
     fixed = constants[which]
-    kept = _kept(trimmed, *((fixed, at) if axis == 0 else (at, fixed)), tolerance)
+    uu, vv = (fixed, at) if axis == 0 else (at, fixed)
+    kept = _kept(trimmed, uu, vv, tolerance)
     start = 0
     for k, breaks in enumerate(breaks_of):
         keep = kept[start:start + breaks.size - 1]
