@@ -237,6 +237,16 @@ def _appended(ref: Any, old: DesignObject, new: DesignObject, tolerance: float) 
     return [[call("append_points", ref, b[len(a):])]]
 
 
+def _written_knots(ref: Any, old: DesignObject, new: DesignObject, tolerance: float) -> list[list[str]]:
+    """The same degrees and knot counts, the knots now written out (no longer generated) and the
+    points at most rounded: the Bézier form of a direction that already was one."""
+    if old.name != new.name or old.display != new.display or not old.directions:
+        return []
+    if any(a.degree != b.degree or a.knots.size != b.knots.size for a, b in zip(old.directions, new.directions)):
+        return []
+    return [[call("bezier_form", ref, direction=direction_of(old, axis))] for axis in range(len(old.directions))]
+
+
 def _multiset_difference(more: np.ndarray, fewer: np.ndarray) -> list[float] | None:
     """The values of ``more`` beyond those of ``fewer`` (both sorted), or None if ``fewer``
     is not contained in ``more``."""
@@ -249,4 +259,4 @@ def _multiset_difference(more: np.ndarray, fewer: np.ndarray) -> list[float] | N
 
 
 _CANDIDATES: tuple[Callable[[Any, DesignObject, DesignObject, float], list[list[str]]], ...] = (
-    _renamed, _display, _reversed, _points, _structure, _appended)
+    _renamed, _display, _reversed, _points, _structure, _appended, _written_knots)

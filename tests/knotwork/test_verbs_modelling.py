@@ -240,3 +240,20 @@ def test_append_points_is_the_pastes_insertion_and_refuses_bad_rows(session) -> 
     with pytest.raises(SplineError, match="xyz: flat is a planar"):
         knotwork.append_points("flat", [(3.0, 1.0, 0.5)])
     assert text_of(session.design()) == before
+
+
+def test_the_bezier_form_of_a_direction_that_already_is_one_echoes_as_bezier_form() -> None:
+    """Only the knots' being written out changes in the file (and the points by a rounding):
+    the verb that does it, not the exact data."""
+    from core import bezier_form
+
+    u, v = np.meshgrid(np.arange(4.0), np.arange(5.0), indexing="ij")
+    grid = SurfaceObject("grid", BSplineSurface(np.stack([u, v, 0.2 * u * v], axis=-1), 3))
+    cubic = CurveObject("c", BSplineCurve(np.eye(4)[:, :3], 3))
+    for obj, direction in ((grid, "u"), (cubic, None)):
+        new = obj.with_geometry(bezier_form(obj.geometry, axis=0))
+        assert text_of(Design((new,))) != text_of(Design((obj,)))
+        lines = step_lines(((1, obj),), ((1, new),))
+        expected = f'knotwork.bezier_form("{obj.name}"' + (f', direction="{direction}")' if direction else ")")
+        assert lines == [expected]
+        assert text_of(replay(Design((obj,)), lines)) == text_of(Design((new,)))
