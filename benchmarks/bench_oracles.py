@@ -1,12 +1,15 @@
 """Intersection and closest point against OpenCASCADE in one run (ratio = Knotwork / OCCT;
 < 1: Knotwork is faster). Each case checks that both agree first (OCCT's projection reports
-interior extrema only, so the end / edge points are added to its answer).
+interior extrema only, so the end / edge points are added to its answer). A closest point reuses
+what it prepared for the same curve or surface object (geometry values are immutable); the
+"first query" rows time it on a new object each time, preparation included.
 
 Run: ``.venv/bin/python benchmarks/bench_oracles.py`` (needs OCP, the test extra).
 """
 from __future__ import annotations
 
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -54,9 +57,24 @@ def closest_surfaces() -> None:
         surface = BSplineSurface(RNG.uniform(-1, 1, (n, n, 3)), p)
         geom = to_geom_surface(surface_data(surface))
         points = RNG.uniform(-1.5, 1.5, (5, 3))
+        (u0, u1), (v0, v1) = surface.domain
+        grid = np.linspace(0, 1, 201)
+        edges = [surface.evaluate(u0 + grid * (u1 - u0), [v0, v1]), surface.evaluate([u0, u1], v0 + grid * (v1 - v0))]
+        first = 0.0
+        for q in points:
+            fresh = BSplineSurface(surface.control_net, p)       # a new object: nothing cached
+            start = time.perf_counter()
+            d = closest_point(fresh, q)[2]
+            first += time.perf_counter() - start
+            pr = GeomAPI_ProjectPointOnSurf(gp_Pnt(*q), geom)
+            edge = min(float(np.linalg.norm(e - q, axis=-1).min()) for e in edges)
+            ref = min(pr.LowerDistance() if pr.NbPoints() else np.inf, edge)
+            if d > ref * (1 + 1e-12) + 1e-15:
+                raise SystemExit(f"closest point, {n}x{n} surface: {d} against OCCT's {ref}")
         ours = best(lambda s=surface, qs=points: [closest_point(s, q) for q in qs], 2) / len(points)
         theirs = best(lambda g=geom, qs=points: [GeomAPI_ProjectPointOnSurf(gp_Pnt(*q), g).NbPoints() for q in qs], 2)
         row(f"closest point, surface {n}x{n} p={p} (per point)", ours, theirs / len(points))
+        row("  the same, first query on a new object", first / len(points), theirs / len(points))
 
 
 def intersections() -> None:

@@ -311,12 +311,16 @@ def _newton(h: FloatArray, q: FloatArray, s: FloatArray, t: FloatArray, rational
         ds = np.where(held_u, 0.0, np.where(held_v, one_u, ds))
         dt = np.where(held_v, 0.0, np.where(held_u, one_v, dt))
         now = value[active]
-        for _ in range(6):                                      # the line search
+        # a full Newton step (not halved) is converging quadratically: below 1e-9 it is the last
+        quadratic = convex | (held_v & (h00 > 0)) | (held_u & (h11 > 0))
+        for trial in range(6):                                  # the line search
             ns, nt = np.clip(sa + ds, 0.0, 1.0), np.clip(ta + dt, 0.0, 1.0)
             nd = _partials(sub, ns, nt, rational)
             nr = nd[0, 0] - q
             new = dot(nr, nr)
             worse = new > now
+            if trial == 0:
+                quadratic &= ~worse
             if not np.any(worse):
                 break
             ds, dt = np.where(worse, ds / 2, ds), np.where(worse, dt / 2, dt)
@@ -324,7 +328,8 @@ def _newton(h: FloatArray, q: FloatArray, s: FloatArray, t: FloatArray, rational
         moved = active[better]
         s[moved], t[moved], value[moved] = ns[better], nt[better], new[better]
         d[:, :, moved] = nd[:, :, better]
-        tiny = (np.abs(ns - sa) <= 4 * EPS) & (np.abs(nt - ta) <= 4 * EPS)
+        step = np.maximum(np.abs(ns - sa), np.abs(nt - ta))
+        tiny = (step <= 4 * EPS) | (quadratic & (step <= 1e-9))
         active = active[better & ~tiny & (new < now * (1 - 4 * EPS))]
         if active.size == 0:
             break
@@ -420,22 +425,26 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
     return best_uv, surface.evaluate([best_uv[0]], [best_uv[1]])[0, 0], best
 
 
-_splits: dict[int, tuple[FloatArray, FloatArray]] = {}
+_splits: dict[int, FloatArray] = {}
 
 
-def _split_matrices(n: int) -> tuple[FloatArray, FloatArray]:
-    """De Casteljau at 1/2 (A1.5) as two (n, n) matrices: the halves' points from the points."""
+def _split_matrix(n: int) -> FloatArray:
+    """De Casteljau at 1/2 (A1.5) as one (2n, n) matrix: both halves' points from the points."""
     if n not in _splits:
         left, right = split_halves(np.eye(n)[None], axis=1)
-        _splits[n] = (left[0], right[0])
+        _splits[n] = np.concatenate([left[0], right[0]])
     return _splits[n]
 
 
 def _halve(a: FloatArray, axis: int) -> FloatArray:
-    """Both halves of every Bernstein net in ``a`` (K, m, n, c) along ``axis`` (1 or 2), stacked."""
-    left, right = _split_matrices(a.shape[axis])
-    spec = "ij,kjnc->kinc" if axis == 1 else "ij,kmjc->kmic"
-    return np.concatenate([np.einsum(spec, left, a), np.einsum(spec, right, a)])
+    """Both halves of every Bernstein net in ``a`` (K, m, n, c) along ``axis`` (1 or 2), stacked
+    (all first halves, then all second halves): one matrix product."""
+    k, m, n, c = a.shape
+    if axis == 1:
+        both = np.matmul(_split_matrix(m), a.reshape(k, m, n * c)).reshape(k, 2, m, n, c)
+    else:
+        both = np.matmul(_split_matrix(n), a).reshape(k, m, 2, n, c).transpose(0, 2, 1, 3, 4)
+    return np.concatenate([both[:, 0], both[:, 1]])
 
 
 def _quarters(level: _Patches) -> _Patches:
