@@ -166,3 +166,42 @@ def test_the_local_support_outline_keeps_out_of_the_hole(window) -> None:  # typ
             assert np.min(np.linalg.norm(points - corner, axis=1)) <= ulps
     finally:
         overlays.close()
+
+
+def test_the_drilled_block_shows_no_isoline_or_normal_in_its_hole(plotter, tmp_path) -> None:  # type: ignore[no-untyped-def]
+    """The block from OCCT (filleted, drilled through): on each drilled face, the isolines'
+    (u, v) and the normals' grid points stay out of the hole, checked against the hole's loop
+    sampled evenly and densely (its chordal error from the midpoints of that sampling)."""
+    pytest.importorskip("OCP")
+    from app.scene.scene import Scene
+    from core.design.model import with_display
+    from core.exchange import import_design
+    from tests.core.test_trimmed_files import write
+    from tests.core.trimmed_parts import block
+
+    design = import_design(write(block(), tmp_path / "part.step")).design
+    drilled = [o for o in design.objects if isinstance(o, TrimmedSurfaceObject) and o.inner]
+    assert drilled
+    scene = Scene(plotter)
+    for k, obj in enumerate(drilled):
+        view = scene.add(k, with_display(obj, show_isolines=True, show_normals=True))
+        scale = obj.trimmed.domain_size
+        for hole in obj.inner:
+            ring, chord = [], 0.0
+            for curve in hole.curves:
+                t = np.linspace(*curve.domain, DENSE + 1)
+                p = curve.evaluate(t)[:, :2]
+                mid = curve.evaluate(0.5 * (t[:-1] + t[1:]))[:, :2]
+                chord = max(chord, float(np.max(np.linalg.norm(mid - 0.5 * (p[:-1] + p[1:]), axis=1))))
+                ring.append(p[:-1])
+            inner = shapely.buffer(shapely.Polygon(np.vstack(ring)), -(chord + 64 * np.finfo(float).eps * scale))
+            uv = view._iso_cache[1]
+            assert uv.shape[0] > 0
+            assert not np.any(shapely.contains_xy(inner, uv[:, 0], uv[:, 1]))
+            u, v = view.params
+            uu, vv = u[::max(1, len(u) // 16)], v[::max(1, len(v) // 16)]
+            gu, gv = np.meshgrid(uu, vv, indexing="ij")
+            kept = view._normal_bases(view.obj, uu, vv)
+            assert kept.any() and np.any(shapely.contains_xy(inner, gu, gv))     # some grid points in the hole
+            assert not np.any(shapely.contains_xy(inner, gu.ravel()[kept], gv.ravel()[kept]))
+            assert np.asarray(view.extras["normals"].points).shape[0] == 2 * int(kept.sum())
