@@ -237,6 +237,22 @@ def _appended(ref: Any, old: DesignObject, new: DesignObject, tolerance: float) 
     return [[call("append_points", ref, b[len(a):])]]
 
 
+def _deleted(ref: Any, old: DesignObject, new: DesignObject, tolerance: float) -> list[list[str]]:
+    """Control points deleted from a curve: the old points the new ones skip, in order."""
+    if old.name != new.name or old.display != new.display or len(old.directions) != 1 or len(new.directions) != 1:
+        return []
+    a, b = old.points3d(), new.points3d()
+    if len(b) >= len(a):
+        return []
+    gone, k = [], 0
+    for i, point in enumerate(a):
+        if k < len(b) and np.array_equal(point, b[k]):
+            k += 1
+        else:
+            gone.append(i)
+    return [[call("delete_points", ref, gone)]] if k == len(b) else []
+
+
 def _written_knots(ref: Any, old: DesignObject, new: DesignObject, tolerance: float) -> list[list[str]]:
     """The same degrees and knot counts, the knots now written out (no longer generated) and the
     points at most rounded: the Bézier form of a direction that already was one."""
@@ -259,4 +275,4 @@ def _multiset_difference(more: np.ndarray, fewer: np.ndarray) -> list[float] | N
 
 
 _CANDIDATES: tuple[Callable[[Any, DesignObject, DesignObject, float], list[list[str]]], ...] = (
-    _renamed, _display, _reversed, _points, _structure, _appended, _written_knots)
+    _renamed, _display, _reversed, _points, _structure, _appended, _deleted, _written_knots)

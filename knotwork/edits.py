@@ -195,6 +195,28 @@ def append_points(obj: ObjectRef, xyz: ArrayLike) -> None:
            rows.tolist())
 
 
+def delete_points(obj: ObjectRef, points: Any) -> None:
+    """Delete control points of a curve (Edit › Delete Point, Cut of selected points); the knots
+    are kept where they can be. Refused, changing nothing, when the degree needs more points.
+
+    >>> knotwork.delete_points("seed cubic", [2, 4])
+    """
+    from core.edit.curve_edits import remove_point
+
+    _, o = find(current(), obj)
+    if len(o.directions) != 1:
+        raise SplineError(f"object: {o.name} is a {o.kind}; points are deleted from curves only (on a surface, "
+                          "delete a whole row or column)")
+    keys = _keys(o, points)
+    if len(set(keys)) != len(keys):
+        raise SplineError(f"points: a point is named twice, got {points!r}")
+    curve = _geometry(o)
+    for index in sorted(keys, reverse=True):
+        curve = remove_point(curve, index)
+    text = f"Delete point {keys[0]}" if len(keys) == 1 else f"Delete {len(keys)} points"
+    _apply(obj, o.with_geometry(curve), text, "delete_points", sorted(keys))
+
+
 def set_weight(obj: ObjectRef, points: Any, weight: float | Sequence[float]) -> None:
     """Set the weight of control points (one value for all, or one per point); weights > 0."""
     _, o = find(current(), obj)

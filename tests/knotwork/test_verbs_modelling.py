@@ -120,7 +120,7 @@ def test_hide_sources_hides_them_in_the_same_undo_step(session) -> None:  # type
 
 
 @pytest.mark.parametrize("line, words", [
-    ('knotwork.loft(["u0"])', "loft"),
+    ('knotwork.loft(["u0"])', "curves: a loft needs at least 2 curves, got 1"),
     ('knotwork.loft("u0")', "curves: must be a list of curves"),
     ('knotwork.extrude("left", (0, 1))', "vector: must be three finite numbers"),
     ('knotwork.loft(["u0", "nothing"])', "no object named 'nothing'"),
@@ -131,7 +131,7 @@ def test_hide_sources_hides_them_in_the_same_undo_step(session) -> None:  # type
     ('knotwork.blend("left", "right", end_a="middle")', "end_a: must be 'start' or 'end'"),
     ('knotwork.join(["u0"])', "curves: a join takes at least 2 curves"),
     ('knotwork.join(["u0", "u0"])', "a curve is named twice"),
-    ('knotwork.join(["left", "right"])', ""),
+    ('knotwork.join(["left", "right"])', "curves[1]: does not meet curves[0]"),
     ('knotwork.ruled("u0", "u1", name="left")', "name: 'left' is already used"),
 ])
 def test_a_refused_modelling_verb_names_the_field_and_changes_nothing(session, line: str, words: str) -> None:  # type: ignore[no-untyped-def]
@@ -257,3 +257,22 @@ def test_the_bezier_form_of_a_direction_that_already_is_one_echoes_as_bezier_for
         expected = f'knotwork.bezier_form("{obj.name}"' + (f', direction="{direction}")' if direction else ")")
         assert lines == [expected]
         assert text_of(replay(Design((obj,)), lines)) == text_of(Design((new,)))
+
+
+def test_deleted_control_points_echo_as_delete_points_and_the_verb_is_cores_removal() -> None:
+    from core.edit.curve_edits import remove_point
+
+    design = Design((CurveObject("c", BSplineCurve(_net().reshape(-1, 3)[:9], 3)),))
+    old = design.objects[0]
+    expected = remove_point(remove_point(old.curve, 6), 2)
+    new = old.with_geometry(expected)
+    lines = step_lines(((1, old),), ((1, new),))
+    assert lines == ['knotwork.delete_points("c", [2, 6])']
+    assert text_of(replay(design, lines)) == text_of(Design((new,)))
+    s = knotwork.MemorySession(design)
+    with knotwork.use(s):
+        for bad, words in (([2, 2], "a point is named twice"), ([20], "20"),
+                           (list(range(7)), "needs at least 4 points")):
+            with pytest.raises(SplineError, match=words):
+                knotwork.delete_points("c", bad)
+            assert text_of(s.design()) == text_of(design)
