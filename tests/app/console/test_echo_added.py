@@ -103,3 +103,14 @@ def test_pasted_points_are_appended_points_or_a_new_curve(window, qtbot) -> None
     doc.select_objects([])
     _, lines = _echo(window, qtbot, window.findChild(QAction, "edit.paste").trigger)
     assert len(lines) == 1 and lines[0].startswith("knotwork.add_curve("), lines
+
+
+def test_deleting_or_cutting_control_points_echoes_delete_points(window, qtbot) -> None:  # type: ignore[no-untyped-def]
+    doc = window.doc
+    object_id = doc.ids()[0]
+    doc.select(object_id, 2)
+    _, lines = _echo(window, qtbot, window.findChild(QAction, "edit.delete_points").trigger)
+    assert lines == ['knotwork.delete_points("seed cubic", [2])'], lines
+    doc.select(object_id, 3)
+    _, lines = _echo(window, qtbot, window.findChild(QAction, "edit.cut").trigger)
+    assert lines == ['knotwork.delete_points("seed cubic", [3])'], lines
