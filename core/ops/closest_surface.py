@@ -380,15 +380,21 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
         keep = lower < best * (1 - RELATIVE) - slack
         gu = level.gu[..., 3] - level.gu[..., :3] @ q
         gv = level.gv[..., 3] - level.gv[..., :3] @ q
-        signs = [np.all(gu > tol_u, axis=(1, 2)), np.all(gu < -tol_u, axis=(1, 2)),
-                 np.all(gv > tol_v, axis=(1, 2)), np.all(gv < -tol_v, axis=(1, 2))]
-        for sign, side in zip(signs, (0, 1, 2, 3)):
-            # the patch's nearest point lies on its side ``side`` (u0, u1, v0, v1)
+        strict = [np.all(gu > tol_u, axis=(1, 2)), np.all(gu < -tol_u, axis=(1, 2)),
+                  np.all(gv > tol_v, axis=(1, 2)), np.all(gv < -tol_v, axis=(1, 2))]
+        loose = [np.all(gu > -tol_u, axis=(1, 2)), np.all(gu < tol_u, axis=(1, 2)),
+                 np.all(gv > -tol_v, axis=(1, 2)), np.all(gv < tol_v, axis=(1, 2))]
+        for side in range(4):
+            # the patch's nearest point lies on its side ``side`` (u0, u1, v0, v1): for certain
+            # when the gradient's sign is strict; where the side is a crease line, which is
+            # searched as a curve, a sign within rounding of zero is enough (a collapsed side,
+            # a sphere's pole, has a zero gradient along it)
             axis = side // 2
+            crease = np.isin(level.box[:, side], prep.creases[axis])
+            sign = strict[side] | (loose[side] & crease)
             if not np.any(sign):
                 continue
-            ends = level.box[keep & sign, side]
-            for value in np.unique(ends[np.isin(ends, prep.creases[axis])]) if ends.size else ():
+            for value in np.unique(level.box[keep & sign & crease, side]):
                 if (axis, float(value)) in solved:
                     continue
                 solved.add((axis, float(value)))

@@ -66,6 +66,17 @@ def test_a_sphere_gives_the_radial_foot_point() -> None:
         np.testing.assert_allclose(sphere.evaluate([u], [v])[0, 0], point, rtol=0, atol=0)
 
 
+@pytest.mark.parametrize("z", [5.0, 0.5, -0.5, -5.0])
+def test_a_point_on_a_sphere_axis_finds_its_pole(z: float) -> None:
+    """A pole is a collapsed side: the gradient vanishes along it, so only the loose sign test
+    beside a searched side (a domain edge) can drop the patches around it."""
+    sphere = rational_sphere(2.0)
+    q = np.array([0.0, 0.0, z])
+    (u, v), point, distance = closest_point(sphere, q)
+    tol = tolerance(sphere, q) * 8
+    assert abs(distance - abs(abs(z) - 2.0)) <= tol
+    np.testing.assert_allclose(point, [0.0, 0.0, 2.0 * np.sign(z)], rtol=0, atol=np.sqrt(tol))
+
 def test_a_plane_gives_the_orthogonal_projection_or_the_nearest_edge_point() -> None:
     rng = np.random.default_rng(42)
     xs = np.linspace(-1, 2, 4)
