@@ -190,7 +190,9 @@ def _basis_matrix(surface: BSplineSurface, uv: FloatArray) -> Any:
     index = (rows * nv + cols).reshape(-1)
     per = (p + 1) * (q + 1)
     count = uv.shape[0]
-    values = np.concatenate([(bu[ku][:, :, None] * bv[kv][:, None, :]).reshape(-1)
-                             for ku, kv in ((0, 0), (1, 0), (0, 1))])
+    values = np.empty((3, count, p + 1, q + 1))
+    for k, (ku, kv) in enumerate(((0, 0), (1, 0), (0, 1))):
+        np.multiply(bu[ku][:, :, None], bv[kv][:, None, :], out=values[k])
     indptr = np.arange(0, 3 * count * per + 1, per)
-    return sp.csr_matrix((values, np.tile(index, 3), indptr), shape=(3 * count, du.stored_count * nv))
+    indices = np.broadcast_to(index, (3, index.size)).reshape(-1)
+    return sp.csr_matrix((values.reshape(-1), indices, indptr), shape=(3 * count, du.stored_count * nv))
