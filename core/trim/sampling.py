@@ -32,7 +32,8 @@ def sampled_curve(curve: BSplineCurve, tolerance: float, straight: bool = True) 
     the ``2 (p + 1)`` samples a span)."""
     lo, hi = curve.domain
     knots = np.unique(curve.knots[(curve.knots >= lo) & (curve.knots <= hi)])
-    knots = np.unique(np.concatenate([[lo, hi], knots]))
+    if knots.size < 2 or knots[0] != lo or knots[-1] != hi:        # the domain's ends are knots: kept as a guard
+        knots = np.unique(np.concatenate([[lo, hi], knots]))
     if straight and curve.degree == 1:
         t, points = curve.knots, curve.wrapped_control_points
         if not curve.is_rational and t.size == points.shape[0] + 2 and np.all(np.diff(t[1:-1]) > 0) \
@@ -40,7 +41,8 @@ def sampled_curve(curve: BSplineCurve, tolerance: float, straight: bool = True) 
             return t[1:-1].copy(), points.copy()           # clamped, simple knots: C(t_(i+1)) = P_i
         return knots, curve.evaluate(knots)
     counts = _start_counts(curve, knots, tolerance)
-    t = np.unique(np.concatenate([np.linspace(a, b, n + 1) for a, b, n in zip(knots[:-1], knots[1:], counts)]))
+    # each span's even samples, its end left to the next span (increasing, no repeats: no sort)
+    t = np.concatenate([np.linspace(a, b, n + 1)[:-1] for a, b, n in zip(knots[:-1], knots[1:], counts)] + [[hi]])
     mid = 0.5 * (t[:-1] + t[1:])
     both = curve.evaluate(np.concatenate([t, mid]))             # one pass for the samples and their midpoints
     points, at_mid = both[:t.size], both[t.size:]

@@ -122,8 +122,8 @@ def _cut_cells(pieces: NDArray[np.object_]) -> tuple[FloatArray, IntArray]:
         return np.zeros((0, 2)), np.zeros((0, 3), np.int64)
     triangles = shapely.get_parts(shapely.constrained_delaunay_triangles(pieces))
     triangles = triangles[shapely.get_type_id(triangles) == 3]
-    rings = shapely.get_exterior_ring(triangles)
-    coords = shapely.get_coordinates(rings).reshape(-1, 4, 2)[:, :3]          # drop each ring's closing point
+    # a triangle has no holes: its coordinates are its exterior ring's, closed
+    coords = shapely.get_coordinates(triangles).reshape(-1, 4, 2)[:, :3]      # drop each ring's closing point
     # counter-clockwise in (u, v), as the whole cells are: the normals agree
     e1, e2 = coords[:, 1] - coords[:, 0], coords[:, 2] - coords[:, 0]
     flip = e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0] < 0
