@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from core.errors import AxisError, ParameterError
 from core.geometry.curve import BSplineCurve
 
 from .classify import ON, classify
@@ -36,9 +37,13 @@ def trimmed_isolines(trimmed: TrimmedSurface, constants: ArrayLike, params: Arra
     chordal tolerance in (u, v) and the classification's. ``span`` limits the lines to a part of
     the running parameter's domain (a rectangle's side, say)."""
     if axis not in (0, 1):
-        raise ValueError(f"axis: 0 (lines u = c) or 1 (lines v = c), got {axis!r}")
+        raise AxisError(f"axis: 0 (lines u = c) or 1 (lines v = c), got {axis!r}")
     constants = np.asarray(constants, float).ravel()
     params = np.asarray(params, float).ravel()
+    if not (np.all(np.isfinite(constants)) and np.all(np.isfinite(params)) and np.isfinite(tolerance)
+            and tolerance > 0):
+        raise ParameterError(f"constants, params and tolerance: must be finite (tolerance > 0), got "
+                             f"tolerance {tolerance!r}")
     lo, hi = trimmed.surface.domain[1 - axis] if span is None else (float(span[0]), float(span[1]))
     crossing_line, crossing_at = _crossings(trimmed, constants, axis, tolerance)
     lines: list[FloatArray] = []

@@ -145,3 +145,15 @@ def test_isolines_of_the_drilled_block_keep_out_of_the_hole(tmp_path: Path) -> N
                 inside = shapely.intersection(shapely.LineString(piece), shapely.buffer(hole, -slack))
                 assert inside.length == 0.0
             assert shapely.covers(shapely.buffer(outer, slack), shapely.LineString(piece))
+
+
+def test_bad_input_is_one_clear_error() -> None:
+    from core.errors import AxisError, ParameterError
+
+    trimmed = three_holes()
+    with pytest.raises(AxisError, match="axis"):
+        trimmed_isolines(trimmed, [0.5], [0.0, 1.0], 2, 1e-3)
+    with pytest.raises(ParameterError, match="tolerance"):
+        trimmed_isolines(trimmed, [0.5], [0.0, 1.0], 0, 0.0)
+    with pytest.raises(ParameterError, match="finite"):
+        trimmed_isolines(trimmed, [np.nan], [0.0, 1.0], 0, 1e-3)
