@@ -88,6 +88,7 @@ class _Prepared(NamedTuple):
     breaks: tuple[FloatArray, FloatArray]   # the (Su, 2) and (Sv, 2) intervals
     lines: dict[tuple[int, float], BSplineCurve]   # the lines' curves, made when first needed
     rational: bool
+    ready: NDArray[np.bool_]                # top patches whose gradient / Hessian parts are made
 
 
 _cache: OrderedDict[int, tuple[BSplineSurface, _Prepared]] = OrderedDict()
@@ -95,33 +96,43 @@ _cache: OrderedDict[int, tuple[BSplineSurface, _Prepared]] = OrderedDict()
 
 def _times(a: FloatArray, b: FloatArray) -> FloatArray:
     """Tensor Bernstein product of (K, m, n, ...) and (K, r, s, ...) stacks, the trailing axes
-    multiplied elementwise (the Bernstein product rule in each direction)."""
+    multiplied elementwise (the Bernstein product rule in each direction; two matrix products)."""
     (m, n), (r, s) = a.shape[1:3], b.shape[1:3]
     tu = _product(m - 1, r - 1).reshape(m * r, m + r - 1)
     tv = _product(n - 1, s - 1).reshape(n * s, n + s - 1)
     outer = a[:, :, None, :, None] * b[:, None, :, None, :]
-    rest = outer.shape[5:]
-    outer = outer.reshape((a.shape[0], m * r, n * s, -1))
-    along = np.einsum("kxyc,xm->kmyc", outer, tu)
-    return np.einsum("kmyc,yn->kmnc", along, tv).reshape((a.shape[0], m + r - 1, n + s - 1) + rest)
+    k, rest = a.shape[0], outer.shape[5:]
+    outer = outer.reshape((k, m * r, n * s, -1))
+    c = outer.shape[3]
+    along = np.matmul(tu.T, outer.reshape(k, m * r, n * s * c)).reshape(k, m + r - 1, n * s, c)
+    both = np.matmul(along.transpose(0, 1, 3, 2), tv).transpose(0, 1, 3, 2)
+    return both.reshape((k, m + r - 1, n + s - 1) + rest)
 
 
-def _gradient_parts(h: FloatArray, axis: int, rational: bool) -> tuple[FloatArray, FloatArray]:
+def _gradient_parts(h: FloatArray, axis: int, rational: bool) -> FloatArray:
     """Coefficients (K, m, n, 4) of ``N . A`` in the last slot and ``N w`` in the first three, where
     ``N = A_u w - A w_u`` (``A_u`` when not rational), so that the gradient's part is
-    ``N . A - (N w) . q``; and the same computed on absolute values (a rounding bound)."""
+    ``N . A - (N w) . q``."""
     a, w = h[..., :3], h[..., 3:]
     deg = h.shape[axis] - 1
     da = deg * np.diff(a, axis=axis)
     if rational:
         dw = deg * np.diff(w, axis=axis)
         n = _times(da, w) - _times(dw, a)
-        nabs = _times(np.abs(da), w) + _times(np.abs(dw), np.abs(a))
     else:
-        n, nabs = da, np.abs(da)
-    out = np.concatenate([_times(n, w), _times(n, a).sum(axis=-1, keepdims=True)], axis=-1)
-    bound = np.concatenate([_times(nabs, w), _times(nabs, np.abs(a)).sum(axis=-1, keepdims=True)], axis=-1)
-    return out, bound
+        n = da
+    return np.concatenate([_times(n, w), _times(n, a).sum(axis=-1, keepdims=True)], axis=-1)
+
+
+def _gradient_bound(h: FloatArray, axis: int, rational: bool) -> FloatArray:
+    """The bound (4,) of :func:`_gradient_parts` for all patches ``h`` at once."""
+    a, w = h[..., :3], h[..., 3:]
+    deg = h.shape[axis] - 1
+    amax, wmax = float(np.abs(a).max()), float(w.max())
+    nmax = deg * float(np.abs(np.diff(a, axis=axis)).max())
+    if rational:
+        nmax = nmax * wmax + deg * float(np.abs(np.diff(w, axis=axis)).max()) * amax
+    return np.array([nmax * wmax] * 3 + [3 * nmax * amax])
 
 
 def _hessian_parts(h: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
@@ -209,24 +220,43 @@ def _prepare(surface: BSplineSurface) -> _Prepared:
     su, sv, p1, q1 = patches.shape[:4]
     h = patches.reshape((su * sv,) + patches.shape[2:])
     box = np.column_stack([np.repeat(iu, sv, axis=0), np.tile(iv, (su, 1))])
-    gu, gu_abs = _gradient_parts(h, 1, rational)
-    gv, gv_abs = _gradient_parts(h, 2, rational)
-    if rational or min(p1, q1) < 2:
+    # the gradient's and Hessian's coefficients are made per patch when a search first keeps it
+    # (:func:`_fill`); their rounding bounds, for the whole surface, now
+    first = [_gradient_parts(h[:1], axis, rational) for axis in (1, 2)]
+    gu, gv = (np.zeros((h.shape[0],) + part.shape[1:]) for part in first)
+    gu_abs, gv_abs = (_gradient_bound(h, axis, rational) for axis in (1, 2))
+    if rational:
         hessian = (np.zeros((h.shape[0], 1, 1, 4)),) * 3
     else:
-        hessian = _hessian_parts(h)
+        hessian = tuple(np.zeros((h.shape[0],) + e.shape[1:]) for e in _hessian_parts(h[:1]))
     top = _make(h, box, gu, gv, hessian)
     n = max(p1, q1) + 2
     grid = np.linspace(0.0, 1.0, n)
     bu, bv = _bernstein(grid, p1 - 1), _bernstein(grid, q1 - 1)
-    values = np.einsum("si,kijd,tj->kstd", bu, h, bv)
+    k = h.shape[0]
+    values = np.matmul(bu, h.reshape(k, p1, q1 * 4)).reshape(k, n, q1, 4)
+    values = np.matmul(values.transpose(0, 1, 3, 2), bv.T).transpose(0, 1, 3, 2)
     samples = values[..., :3] / values[..., 3:]
     creases = (_creases(surface.directions[0], iu), _creases(surface.directions[1], iv))
-    gscale = (gu_abs.reshape(-1, 4).max(axis=0), gv_abs.reshape(-1, 4).max(axis=0))
-    for field in (*top, samples):
+    gscale = (gu_abs, gv_abs)
+    for field in (top.h, top.box, top.origin, top.frame, top.extent, samples):
         field.setflags(write=False)
     return _Prepared(top, samples, grid, float(np.abs(surface.control_net).max()), gscale, creases, patches,
-                     (iu, iv), {}, rational)
+                     (iu, iv), {}, rational, np.zeros(h.shape[0], dtype=bool))
+
+
+def _fill(prep: _Prepared, rows: NDArray[np.intp]) -> None:
+    """The gradient's and Hessian's coefficients of the top patches ``rows`` not made yet."""
+    rows = rows[~prep.ready[rows]]
+    if rows.size == 0:
+        return
+    top, h = prep.top, prep.top.h[rows]
+    top.gu[rows] = _gradient_parts(h, 1, prep.rational)
+    top.gv[rows] = _gradient_parts(h, 2, prep.rational)
+    if not prep.rational:
+        for field, value in zip((top.h00, top.h01, top.h11), _hessian_parts(h)):
+            field[rows] = value
+    prep.ready[rows] = True
 
 
 def _prepared(surface: BSplineSurface) -> _Prepared:
@@ -378,6 +408,8 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
     for depth in range(DEPTH):
         lower = box_distance(level.origin, level.frame, level.extent, q)
         keep = lower < best * (1 - RELATIVE) - slack
+        if depth == 0:
+            _fill(prep, np.flatnonzero(keep))
         gu = level.gu[..., 3] - level.gu[..., :3] @ q
         gv = level.gv[..., 3] - level.gv[..., :3] @ q
         strict = [np.all(gu > tol_u, axis=(1, 2)), np.all(gu < -tol_u, axis=(1, 2)),
