@@ -42,8 +42,9 @@ def _newton_on_curve(curve: BSplineCurve, t: FloatArray, q: FloatArray) -> Float
 def loop_distance(trimmed: TrimmedSurface, points: FloatArray, chord: float) -> FloatArray:
     """The distance in (u, v) from each point (K, 2) to the exact boundary (all loops). Newton
     starts on the pcurve of the polygon's nearest segment (GEOS's ``line_locate_point``), at the
-    parameter interpolated there, and from that segment's far end on its own pcurve: the
-    nearest sample alone may sit on another pcurve than the nearest part of a long segment."""
+    parameter interpolated there, and from the samples either side of that segment, each on its
+    own pcurve: the nearest sample alone may sit on another pcurve than the nearest part of a
+    long segment, and a foot across a joint or seam is reached only from its other side."""
     import shapely
 
     best = np.full(points.shape[0], np.inf)
@@ -73,8 +74,11 @@ def _loop_distance(loop: TrimLoop, ring: FloatArray, which: NDArray[np.intp], pa
     s = np.asarray(shapely.line_locate_point(shapely.LineString(closed), shapely.points(points)), float)
     k = np.clip(np.searchsorted(along, s, "right") - 1, 0, ring.shape[0] - 1)
     share = np.clip((s - along[k]) / np.where(lengths[k] > 0, lengths[k], 1.0), 0.0, 1.0)
-    nxt = (k + 1) % ring.shape[0]
-    starts = ((which[k], params[k] + share * (t_end[k] - params[k])), (which[nxt], params[nxt]))
+    nxt, prv = (k + 1) % ring.shape[0], (k - 1) % ring.shape[0]
+    # the foot may lie across a joint of the pcurves (or a closed pcurve's own seam), where Newton
+    # from segment k stops at an end: the neighbouring segments' samples start it there too
+    starts = ((which[k], params[k] + share * (t_end[k] - params[k])), (which[nxt], params[nxt]),
+              (which[prv], params[prv]))
     for owner, t0 in starts:
         for c in np.unique(owner).tolist():
             mine = np.flatnonzero(owner == c)
