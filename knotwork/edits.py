@@ -5,7 +5,7 @@ the weight and display fields. Each is one undo step, computes its result with t
 from __future__ import annotations
 
 from dataclasses import replace
-from typing import Any, Sequence
+from typing import Any, Sequence, cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -215,6 +215,32 @@ def delete_points(obj: ObjectRef, points: Any) -> None:
         curve = remove_point(curve, index)
     text = f"Delete point {keys[0]}" if len(keys) == 1 else f"Delete {len(keys)} points"
     _apply(obj, o.with_geometry(curve), text, "delete_points", sorted(keys))
+
+
+def rebuild(obj: ObjectRef, points: int | tuple[int, int], degree: int | tuple[int, int]) -> float:
+    """Remake the object on uniform knots with ``points`` control points of ``degree`` (a
+    surface: (u, v) pairs), fitted to its shape (Curve / Surface › Rebuild…); returns the
+    largest distance from the original. Closed stays closed.
+
+    >>> knotwork.rebuild("seed cubic", 10, 3)
+    """
+    from core.ops.rebuild import rebuild_curve, rebuild_surface
+
+    _, o = find(current(), obj)
+    if not o.directions:
+        raise SplineError(f"object: {o.name} is a point object; only curves and surfaces are rebuilt")
+    if len(o.directions) == 2:
+        pairs = [tuple(x) if isinstance(x, (tuple, list)) else () for x in (points, degree)]
+        counts, degrees = pairs
+        if len(counts) != 2 or len(degrees) != 2:
+            raise SplineError(f"points, degree: a surface takes (u, v) pairs, got {points!r} and {degree!r}")
+        rebuilt = rebuild_surface(_geometry(o), (int(counts[0]), int(counts[1])), (int(degrees[0]), int(degrees[1])))
+        shown: tuple[Any, Any] = ((int(counts[0]), int(counts[1])), (int(degrees[0]), int(degrees[1])))
+    else:
+        rebuilt = rebuild_curve(_geometry(o), points, degree)        # type: ignore[arg-type]
+        shown = (points, degree)
+    _apply(obj, o.with_geometry(cast(Any, rebuilt.geometry)), f"Rebuild {o.name}", "rebuild", *shown)
+    return float(rebuilt.deviation)
 
 
 def set_weight(obj: ObjectRef, points: Any, weight: float | Sequence[float]) -> None:

@@ -61,7 +61,7 @@ class Rebuild:
             else:
                 rebuilt = rebuild_curve(cast(Any, current.geometry), values["points"], values["degree"])
             self.last = rebuilt
-            return Outcome(current.with_geometry(cast(Any, rebuilt.geometry)), deviation_text(rebuilt))
+            return Outcome(current.with_geometry(cast(Any, rebuilt.geometry)), deviation_text(rebuilt), values)
 
         dialog = ConstructionDialog(self.ctx.parent, f"Rebuild {obj.name}", fields, build, self.preview, False,
                                     "The object on uniform knots with the point count and degree below; "
@@ -80,7 +80,9 @@ class Rebuild:
                 return
             old = doc.object(object_id)
             text = f"Rebuild {old.name}"
-            self.ctx.undo.push(ReplaceObject(doc, object_id, old, outcome.obj, text))
+            command = ReplaceObject(doc, object_id, old, outcome.obj, text)
+            command.python = _line(doc, object_id, outcome.values, surface)
+            self.ctx.undo.push(command)
             shape = outcome.obj.directions
             counts = " × ".join(str(x.n_user) for x in shape)
             degrees = " × ".join(str(x.degree) for x in shape)
@@ -108,3 +110,14 @@ def build(ctx: EditorContext) -> tuple[Feature, Rebuild]:
                         "Rebuild the current surface with chosen point counts and degrees (uniform knots), "
                         "showing the deviation", SURFACE, section="rebuild")]
     return Feature(actions=specs, reset=rebuild.cancel, close=rebuild.cancel), rebuild
+
+
+def _line(doc: Any, object_id: int, values: dict[str, Any], surface: bool) -> str:
+    """The echo's line: ``knotwork.rebuild(name, points, degree)`` with the dialog's numbers."""
+    from app.modelling.echo_lines import refs
+    from knotwork.lines import call
+
+    if surface:
+        return call("rebuild", refs(doc, [object_id])[0], (int(values["points_u"]), int(values["points_v"])),
+                    (int(values["degree_u"]), int(values["degree_v"])))
+    return call("rebuild", refs(doc, [object_id])[0], int(values["points"]), int(values["degree"]))

@@ -276,3 +276,24 @@ def test_deleted_control_points_echo_as_delete_points_and_the_verb_is_cores_remo
             with pytest.raises(SplineError, match=words):
                 knotwork.delete_points("c", bad)
             assert text_of(s.design()) == text_of(design)
+
+
+def test_rebuild_is_cores_rebuild_and_refuses_a_point_object() -> None:
+    from core.ops.rebuild import rebuild_curve, rebuild_surface
+
+    u, v = np.meshgrid(np.arange(4.0), np.arange(5.0), indexing="ij")
+    grid = SurfaceObject("grid", BSplineSurface(np.stack([u, v, 0.2 * u * v], axis=-1), 3))
+    design = Design((grid, CurveObject("c", BSplineCurve(_net().reshape(-1, 3)[:9], 3)), PointObject("p", (0, 0, 0))))
+    s = knotwork.MemorySession(design)
+    with knotwork.use(s):
+        deviation = knotwork.rebuild("c", 12, 4)
+        expected = rebuild_curve(design.objects[1].curve, 12, 4)
+        assert _same(s.design().objects[1].geometry, expected.geometry) and deviation == expected.deviation
+        knotwork.rebuild("grid", (6, 5), (2, 3))
+        assert _same(s.design().objects[0].geometry, rebuild_surface(grid.surface, (6, 5), (2, 3)).geometry)
+        assert s.log == ['knotwork.rebuild("c", 12, 4)', 'knotwork.rebuild("grid", (6, 5), (2, 3))']
+        before = text_of(s.design())
+        for line in ('knotwork.rebuild("p", 4, 3)', 'knotwork.rebuild("grid", 6, 3)', 'knotwork.rebuild("c", 1, 3)'):
+            with pytest.raises(SplineError):
+                exec(line, {"knotwork": knotwork})
+            assert text_of(s.design()) == before

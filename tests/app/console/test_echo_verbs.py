@@ -170,3 +170,25 @@ def test_typed_options_are_the_verbs_arguments(window, qtbot) -> None:  # type: 
     lines = [line for e in log.entries[first:] for line in log.lines(e)]
     assert lines == ['knotwork.blend("left", "right", end_a="start", continuity="G1", bulge=0.5, name="Blend")'], lines
     assert text_of(replay(start, lines)) == text_of(_objects(window))
+
+
+@pytest.mark.parametrize("example", ["seven-point-cubic.json", "repeated-middle-knot.json", "surface-modes.json"])
+def test_rebuild_echoes_its_verb_with_the_dialogs_counts(window, qtbot, example: str) -> None:  # type: ignore[no-untyped-def]
+    from core.design.io import load_design
+    from tests.app.conftest import EXAMPLES
+
+    window.load_design(load_design(EXAMPLES / example))
+    window.undo.clear()
+    doc = window.doc
+    doc.select_objects(doc.ids()[:1])
+    start, first = _objects(window), len(window.console.log.entries)
+    window.findChild(QAction, "curve.rebuild" if len(doc.object(doc.ids()[0]).directions) == 1
+                     else "surface.rebuild").trigger()
+    dialog = window.rebuild.dialog                  # the Rebuild dialog, open beside the view
+    assert dialog is not None and dialog.outcome is not None, dialog.reason.text()
+    dialog.accept()
+    qtbot.wait(5)
+    log = window.console.log
+    lines = [line for e in log.entries[first:] for line in log.lines(e)]
+    assert len(lines) == 1 and lines[0].startswith(f'knotwork.rebuild("{doc.object(doc.ids()[0]).name}", '), lines
+    assert text_of(replay(start, lines)) == text_of(_objects(window)), lines
