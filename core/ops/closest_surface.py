@@ -2,9 +2,10 @@
 point inversion, eqs. 6.6-6.7, made global by branch and bound).
 
 A surface's Bézier patches (:func:`.subdivision.surface_pieces`) and what the search needs of them
-that does not depend on the point (corner boxes, Bernstein samples, the Bernstein coefficients of
-the gradient's parts) are prepared once per surface object (surfaces are immutable) and searched
-together, each numpy pass handling all patches:
+that does not depend on the point (corner boxes, Bernstein samples; the Bernstein coefficients of
+the gradient's and the Hessian's parts, :mod:`.patch_bernstein`, per patch when first kept) are
+prepared once per surface object (surfaces are immutable) and searched together, each numpy pass
+handling all patches:
 
 1. the best Bernstein sample of every patch is the first candidate (so the answer is never worse
    than any sample), polished by projected Newton inside its patch;
@@ -13,14 +14,17 @@ together, each numpy pass handling all patches:
 3. *gradient signs*: ``g_u = S_u . (S - q)`` is, times ``w^3``, the tensor Bernstein polynomial
    ``(A_u w - A w_u) . (A - w q)`` (A the homogeneous point, w the weight). When all its
    coefficients are positive the distance grows with u across the whole closed patch, so the
-   patch's nearest point lies on its ``u = u0`` edge: the patch holds no critical point and is
-   dropped; if that edge is an edge of the domain, the edge's own global closest point (a curve
-   search, :mod:`.closest_curve`) is a candidate first. Likewise for negative coefficients (edge
-   ``u1``) and for v. The global minimiser is either interior (zero gradient: no test passes on
-   a patch holding it) or on a domain edge (found by that edge's curve search), so no drop loses it;
-4. a patch flat enough that the squared distance is convex across it (``CONVEX``) is searched by
-   projected Newton and done; the others are quartered (de Casteljau, A1.5, the gradient's
-   coefficients with them) and searched again.
+   patch's nearest point lies on its ``u = u0`` side and the patch is dropped. Likewise for
+   negative coefficients (side ``u1``) and for v. A side on a *crease line* (a domain edge, a
+   closed direction's seam, a joint whose knot has multiplicity >= the degree: where the surface
+   may not be C1) is searched as a curve first (:mod:`.closest_curve`, global), and there a sign
+   within rounding of zero suffices (a collapsed side, a sphere's pole, has a zero gradient). The
+   global minimiser is either at a zero of a continuous gradient (no test passes on a patch
+   holding it) or on a crease line (found by that line's search), so no drop loses it;
+4. a non-rational patch whose Hessian entries' Bernstein coefficients certify it positive definite
+   (:func:`_convex`) holds one minimum: projected Newton finds it and the patch is done (a
+   rational patch: once flat to ``CONVEX``); the others are quartered (de Casteljau, A1.5, the
+   gradient's and Hessian's coefficients with them) and searched again.
 """
 from __future__ import annotations
 
@@ -32,10 +36,11 @@ from numpy.typing import NDArray
 
 from core.geometry.curve import BSplineCurve
 from core.geometry.direction import Direction
-from core.geometry.surface import BSplineSurface, rational_surface_derivatives
+from core.geometry.surface import BSplineSurface
 
-from .closest_curve import _basis3, _bernstein, _product, search_curve
-from .subdivision import box_distance, corner_boxes, split_halves, surface_pieces
+from .closest_curve import _bernstein, search_curve
+from .patch_bernstein import derivative_nets, gradient_bound, gradient_parts, halve, hessian_parts, partials
+from .subdivision import box_distance, corner_boxes, surface_pieces
 
 FloatArray = NDArray[np.float64]
 EPS = float(np.finfo(float).eps)
@@ -61,7 +66,7 @@ class _Patches(NamedTuple):
     """A stack of K patches: homogeneous points (K, p+1, q+1, 4), parameter boxes (K, 4) as
     ``(u0, u1, v0, v1)``, corner boxes, and the gradient parts: ``g_u = gu[..., 3] - gu[..., :3] . q``
     (tensor Bernstein coefficients, likewise ``g_v``) and, for a non-rational surface, the
-    Hessian's entries in the same form (:func:`_hessian_parts`; (K, 1, 1, 4) zeros otherwise)."""
+    Hessian's entries in the same form (:func:`hessian_parts`; (K, 1, 1, 4) zeros otherwise)."""
     h: FloatArray
     box: FloatArray
     origin: FloatArray
@@ -73,7 +78,7 @@ class _Patches(NamedTuple):
     h01: FloatArray
     h11: FloatArray
 
-    def take(self, mask: NDArray[np.bool_]) -> _Patches:
+    def take(self, mask: NDArray[np.bool_] | NDArray[np.intp]) -> _Patches:
         return _Patches(*(field[mask] for field in self))
 
 
@@ -92,69 +97,6 @@ class _Prepared(NamedTuple):
 
 
 _cache: OrderedDict[int, tuple[BSplineSurface, _Prepared]] = OrderedDict()
-
-
-def _times(a: FloatArray, b: FloatArray) -> FloatArray:
-    """Tensor Bernstein product of (K, m, n, ...) and (K, r, s, ...) stacks, the trailing axes
-    multiplied elementwise (the Bernstein product rule in each direction; two matrix products)."""
-    (m, n), (r, s) = a.shape[1:3], b.shape[1:3]
-    tu = _product(m - 1, r - 1).reshape(m * r, m + r - 1)
-    tv = _product(n - 1, s - 1).reshape(n * s, n + s - 1)
-    outer = a[:, :, None, :, None] * b[:, None, :, None, :]
-    k, rest = a.shape[0], outer.shape[5:]
-    outer = outer.reshape((k, m * r, n * s, -1))
-    c = outer.shape[3]
-    along = np.matmul(tu.T, outer.reshape(k, m * r, n * s * c)).reshape(k, m + r - 1, n * s, c)
-    both = np.matmul(along.transpose(0, 1, 3, 2), tv).transpose(0, 1, 3, 2)
-    return both.reshape((k, m + r - 1, n + s - 1) + rest)
-
-
-def _gradient_parts(h: FloatArray, axis: int, rational: bool) -> FloatArray:
-    """Coefficients (K, m, n, 4) of ``N . A`` in the last slot and ``N w`` in the first three, where
-    ``N = A_u w - A w_u`` (``A_u`` when not rational), so that the gradient's part is
-    ``N . A - (N w) . q``."""
-    a, w = h[..., :3], h[..., 3:]
-    deg = h.shape[axis] - 1
-    da = deg * np.diff(a, axis=axis)
-    if rational:
-        dw = deg * np.diff(w, axis=axis)
-        n = _times(da, w) - _times(dw, a)
-    else:
-        n = da
-    return np.concatenate([_times(n, w), _times(n, a).sum(axis=-1, keepdims=True)], axis=-1)
-
-
-def _gradient_bound(h: FloatArray, axis: int, rational: bool) -> FloatArray:
-    """The bound (4,) of :func:`_gradient_parts` for all patches ``h`` at once."""
-    a, w = h[..., :3], h[..., 3:]
-    deg = h.shape[axis] - 1
-    amax, wmax = float(np.abs(a).max()), float(w.max())
-    nmax = deg * float(np.abs(np.diff(a, axis=axis)).max())
-    if rational:
-        nmax = nmax * wmax + deg * float(np.abs(np.diff(w, axis=axis)).max()) * amax
-    return np.array([nmax * wmax] * 3 + [3 * nmax * amax])
-
-
-def _hessian_parts(h: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-    """The entries of the Hessian of ``|S - q|^2 / 2`` of non-rational patches ``h`` (K, p+1, q+1, 4):
-    ``S_u . S_u + (S - q) . S_uu``, ``S_u . S_v + (S - q) . S_uv`` and ``S_v . S_v + (S - q) . S_vv``,
-    tensor Bernstein polynomials of degrees (2p-2, 2q), (2p-1, 2q-1), (2p, 2q-2), each as
-    coefficients (K, m, n, 4): the entry is ``e[..., 3] - e[..., :3] . q``."""
-    p, q = h.shape[1] - 1, h.shape[2] - 1
-    a = h[..., :3]
-    one = np.ones(h.shape[:3] + (1,))
-    su, sv = p * np.diff(a, axis=1), q * np.diff(a, axis=2)
-
-    def entry(d1: FloatArray, d2: FloatArray, second: FloatArray | None) -> FloatArray:
-        value = _times(d1, d2).sum(axis=-1, keepdims=True)
-        if second is None:
-            return np.concatenate([np.zeros(value.shape[:3] + (3,)), value], axis=-1)
-        return np.concatenate([_times(one, second), value + _times(a, second).sum(axis=-1, keepdims=True)], axis=-1)
-
-    h00 = entry(su, su, p * (p - 1) * np.diff(a, 2, axis=1) if p > 1 else None)
-    h11 = entry(sv, sv, q * (q - 1) * np.diff(a, 2, axis=2) if q > 1 else None)
-    h01 = entry(su, sv, p * q * np.diff(su / p, axis=2))
-    return h00, h01, h11
 
 
 def _convex(level: _Patches, q: FloatArray, tol: float) -> NDArray[np.bool_]:
@@ -222,13 +164,15 @@ def _prepare(surface: BSplineSurface) -> _Prepared:
     box = np.column_stack([np.repeat(iu, sv, axis=0), np.tile(iv, (su, 1))])
     # the gradient's and Hessian's coefficients are made per patch when a search first keeps it
     # (:func:`_fill`); their rounding bounds, for the whole surface, now
-    first = [_gradient_parts(h[:1], axis, rational) for axis in (1, 2)]
+    first = [gradient_parts(h[:1], axis, rational) for axis in (1, 2)]
     gu, gv = (np.zeros((h.shape[0],) + part.shape[1:]) for part in first)
-    gu_abs, gv_abs = (_gradient_bound(h, axis, rational) for axis in (1, 2))
+    gu_abs, gv_abs = (gradient_bound(h, axis, rational) for axis in (1, 2))
     if rational:
-        hessian = (np.zeros((h.shape[0], 1, 1, 4)),) * 3
+        empty = np.zeros((h.shape[0], 1, 1, 4))
+        hessian: tuple[FloatArray, FloatArray, FloatArray] = (empty, empty, empty)
     else:
-        hessian = tuple(np.zeros((h.shape[0],) + e.shape[1:]) for e in _hessian_parts(h[:1]))
+        h00, h01, h11 = (np.zeros((h.shape[0],) + e.shape[1:]) for e in hessian_parts(h[:1]))
+        hessian = (h00, h01, h11)
     top = _make(h, box, gu, gv, hessian)
     n = max(p1, q1) + 2
     grid = np.linspace(0.0, 1.0, n)
@@ -251,10 +195,10 @@ def _fill(prep: _Prepared, rows: NDArray[np.intp]) -> None:
     if rows.size == 0:
         return
     top, h = prep.top, prep.top.h[rows]
-    top.gu[rows] = _gradient_parts(h, 1, prep.rational)
-    top.gv[rows] = _gradient_parts(h, 2, prep.rational)
+    top.gu[rows] = gradient_parts(h, 1, prep.rational)
+    top.gv[rows] = gradient_parts(h, 2, prep.rational)
     if not prep.rational:
-        for field, value in zip((top.h00, top.h01, top.h11), _hessian_parts(h)):
+        for field, value in zip((top.h00, top.h01, top.h11), hessian_parts(h)):
             field[rows] = value
     prep.ready[rows] = True
 
@@ -273,39 +217,6 @@ def _prepared(surface: BSplineSurface) -> _Prepared:
     return prepared
 
 
-#: the partials up to order 2, in the order of :func:`_nets`' stack
-ORDERS = ((0, 0), (1, 0), (0, 1), (2, 0), (1, 1), (0, 2))
-
-
-def _nets(h: FloatArray) -> FloatArray:
-    """The partials' Bernstein nets of patches ``h`` (m, p+1, q+1, 4), order ``ORDERS``, each
-    padded with zeros to (p+1, q+1): (m, 6, p+1, q+1, 4)."""
-    p, q = h.shape[1] - 1, h.shape[2] - 1
-    out = np.zeros((h.shape[0], len(ORDERS)) + h.shape[1:])
-    factor = (1, p, p * (p - 1)), (1, q, q * (q - 1))
-    for c, (k, l) in enumerate(ORDERS):
-        d = np.diff(np.diff(h, k, axis=1), l, axis=2) * (factor[0][k] * factor[1][l])
-        out[:, c, :d.shape[1], :d.shape[2]] = d
-    return out
-
-
-def _partials(nets: FloatArray, s: FloatArray, t: FloatArray, rational: bool) -> FloatArray:
-    """Partials (3, 3, m, 3) at local ``(s_i, t_i)`` up to order 2 (entries past ``k + l = 2`` zero)."""
-    p, q = nets.shape[2] - 1, nets.shape[3] - 1
-    bu, bv = _basis3(s, p), _basis3(t, q)                       # (m, 3, p+1), (m, 3, q+1)
-    ku, kv = _ORDER_U, _ORDER_V
-    values = np.einsum("mci,mcijd,mcj->cmd", bu[:, ku], nets, bv[:, kv])
-    raw = np.zeros((3, 3, s.size, 4))
-    raw[ku, kv] = values
-    if rational:
-        return rational_surface_derivatives(raw, 2)
-    return raw[..., :3]
-
-
-_ORDER_U = np.array([k for k, _ in ORDERS])
-_ORDER_V = np.array([l for _, l in ORDERS])
-
-
 def _newton(h: FloatArray, q: FloatArray, s: FloatArray, t: FloatArray, rational: bool,
             steps: int = 30) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Projected Newton on ``|S - q|^2 / 2`` (eqs. 6.6-6.7) in each patch's [0, 1]^2 at once: a
@@ -317,8 +228,8 @@ def _newton(h: FloatArray, q: FloatArray, s: FloatArray, t: FloatArray, rational
         return np.einsum("md,md->m", a, b)
 
     s, t = s.copy(), t.copy()
-    nets = _nets(h)
-    d = _partials(nets, s, t, rational)
+    nets = derivative_nets(h)
+    d = partials(nets, s, t, rational)
     value = np.einsum("md,md->m", d[0, 0] - q, d[0, 0] - q)
     active = np.arange(s.size)
     for _ in range(steps):
@@ -345,7 +256,7 @@ def _newton(h: FloatArray, q: FloatArray, s: FloatArray, t: FloatArray, rational
         quadratic = convex | (held_v & (h00 > 0)) | (held_u & (h11 > 0))
         for trial in range(6):                                  # the line search
             ns, nt = np.clip(sa + ds, 0.0, 1.0), np.clip(ta + dt, 0.0, 1.0)
-            nd = _partials(sub, ns, nt, rational)
+            nd = partials(sub, ns, nt, rational)
             nr = nd[0, 0] - q
             new = dot(nr, nr)
             worse = new > now
@@ -463,28 +374,6 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
     return best_uv, surface.evaluate([best_uv[0]], [best_uv[1]])[0, 0], best
 
 
-_splits: dict[int, FloatArray] = {}
-
-
-def _split_matrix(n: int) -> FloatArray:
-    """De Casteljau at 1/2 (A1.5) as one (2n, n) matrix: both halves' points from the points."""
-    if n not in _splits:
-        left, right = split_halves(np.eye(n)[None], axis=1)
-        _splits[n] = np.concatenate([left[0], right[0]])
-    return _splits[n]
-
-
-def _halve(a: FloatArray, axis: int) -> FloatArray:
-    """Both halves of every Bernstein net in ``a`` (K, m, n, c) along ``axis`` (1 or 2), stacked
-    (all first halves, then all second halves): one matrix product."""
-    k, m, n, c = a.shape
-    if axis == 1:
-        both = np.matmul(_split_matrix(m), a.reshape(k, m, n * c)).reshape(k, 2, m, n, c)
-    else:
-        both = np.matmul(_split_matrix(n), a).reshape(k, m, 2, n, c).transpose(0, 2, 1, 3, 4)
-    return np.concatenate([both[:, 0], both[:, 1]])
-
-
 def _quarters(level: _Patches) -> _Patches:
     """Every patch split in four (de Casteljau at the middle of u, then of v), the gradient's
     coefficients with it."""
@@ -496,6 +385,6 @@ def _quarters(level: _Patches) -> _Patches:
     mv = np.concatenate([mv, mv])
     first, second = box.copy(), box.copy()
     first[:, 3], second[:, 2] = mv, mv
-    h, gu, gv, h00, h01, h11 = (_halve(_halve(a, 1), 2) for a in
+    h, gu, gv, h00, h01, h11 = (halve(halve(a, 1), 2) for a in
                                 (level.h, level.gu, level.gv, level.h00, level.h01, level.h11))
     return _make(h, np.concatenate([first, second]), gu, gv, (h00, h01, h11))
