@@ -22,9 +22,10 @@ handling all patches:
    global minimiser is either at a zero of a continuous gradient (no test passes on a patch
    holding it) or on a crease line (found by that line's search), so no drop loses it;
 4. a non-rational patch whose Hessian entries' Bernstein coefficients certify it positive definite
-   (:func:`_convex`) holds one minimum: projected Newton finds it and the patch is done (a
-   rational patch: once flat to ``CONVEX``); the others are quartered (de Casteljau, A1.5, the
-   gradient's and Hessian's coefficients with them) and searched again.
+   (:func:`_convex`), or a rational one whose gradient map is certified strictly monotone
+   (:func:`_monotone`), holds one KKT point, its minimum: projected Newton finds it and the patch
+   is done; the others are quartered (de Casteljau, A1.5, the gradient's and Hessian's
+   coefficients with them) and searched again.
 """
 from __future__ import annotations
 
@@ -53,9 +54,6 @@ MAX_PIECES = 4096
 #: Newton's iteration runs from this many of the patches nearest by their bound, every few rounds
 NEWTON_STARTS = 4
 NEWTON_EVERY = 4
-#: a patch is searched by Newton's iteration and dropped once ``thickness * (distance + size) <=
-#: CONVEX * size^2``: the squared distance is then convex across it, with one minimum
-CONVEX = 0.05
 #: a patch is dropped when it cannot be nearer than the best distance by this share of it
 RELATIVE = 1e-13
 #: surfaces whose prepared patches are kept (the last ones searched)
@@ -109,6 +107,25 @@ def _convex(level: _Patches, q: FloatArray, tol: float) -> NDArray[np.bool_]:
     lo00, lo11 = h00.min(axis=(1, 2)), h11.min(axis=(1, 2))
     hi01 = np.abs(h01).max(axis=(1, 2)) + tol
     return (lo00 > tol) & (lo11 > tol) & ((lo00 - tol) * (lo11 - tol) > hi01 * hi01)
+
+
+def _monotone(gu: FloatArray, gv: FloatArray, tol_u: float, tol_v: float) -> NDArray[np.bool_]:
+    """Patches on which the map ``G = (g_u, g_v)`` (the gradient of the squared distance times
+    ``w^3 / 2``, Bernstein coefficients (K, m, n) each, in the patch's own parameters) is strictly
+    monotone: its Jacobian's symmetric part is positive definite across the patch (diagonal
+    coefficients' minima positive, their product above the off-diagonal's bound squared, each
+    with its rounding). Then the box-constrained minimum has one KKT point (two would give
+    ``(G(x) - G(y)) . (x - y) <= 0``), which is the patch's minimum and what projected Newton
+    converges to (Gale and Nikaido's univalence, for rational patches too)."""
+    mu, nu = gu.shape[1] - 1, gu.shape[2] - 1
+    mv, nv = gv.shape[1] - 1, gv.shape[2] - 1
+    if min(mu, nu, mv, nv) < 1:
+        return np.zeros(gu.shape[0], dtype=bool)
+    a = mu * np.diff(gu, axis=1).min(axis=(1, 2)) - 2 * mu * tol_u
+    d = nv * np.diff(gv, axis=2).min(axis=(1, 2)) - 2 * nv * tol_v
+    b = (nu * (np.abs(np.diff(gu, axis=2)).max(axis=(1, 2)) + 2 * tol_u)
+         + mv * (np.abs(np.diff(gv, axis=1)).max(axis=(1, 2)) + 2 * tol_v)) / 2
+    return (a > 0) & (d > 0) & (a * d > b * b)
 
 
 def _make(h: FloatArray, box: FloatArray, gu: FloatArray, gv: FloatArray,
@@ -350,10 +367,9 @@ def search_surface(surface: BSplineSurface, q: FloatArray) -> tuple[tuple[float,
             level, lower = level.take(keep), lower[keep]
             if lower.size == 0:
                 break
-        size = level.extent[:, :, 1] - level.extent[:, :, 0]
-        across = size[:, :2].max(axis=1)
         if rational:
-            convex = size[:, 2] * (best + across) <= CONVEX * across ** 2
+            convex = _monotone(level.gu[..., 3] - level.gu[..., :3] @ q,
+                               level.gv[..., 3] - level.gv[..., :3] @ q, tol_u, tol_v)
         else:
             convex = _convex(level, q, tol_h)
         if np.any(convex):
