@@ -53,16 +53,19 @@ def closest_surfaces() -> None:
     from OCP.GeomAPI import GeomAPI_ProjectPointOnSurf
     from OCP.gp import gp_Pnt
 
-    for n, p in ((6, 3), (20, 3)):
-        surface = BSplineSurface(RNG.uniform(-1, 1, (n, n, 3)), p)
+    from core.construct.conics import rational_sphere
+
+    for n, p in ((6, 3), (20, 3), (0, 2)):
+        surface = BSplineSurface(RNG.uniform(-1, 1, (n, n, 3)), p) if n else rational_sphere(1.0)
         geom = to_geom_surface(surface_data(surface))
         points = RNG.uniform(-1.5, 1.5, (5, 3))
+        name = f"surface {n}x{n} p={p}" if n else "rational sphere (5x9, p=2)"
         (u0, u1), (v0, v1) = surface.domain
         grid = np.linspace(0, 1, 201)
         edges = [surface.evaluate(u0 + grid * (u1 - u0), [v0, v1]), surface.evaluate([u0, u1], v0 + grid * (v1 - v0))]
         first = 0.0
         for q in points:
-            fresh = BSplineSurface(surface.control_net, p)       # a new object: nothing cached
+            fresh = surface.with_control_net(surface.control_net)   # a new object: nothing cached
             start = time.perf_counter()
             d = closest_point(fresh, q)[2]
             first += time.perf_counter() - start
@@ -70,10 +73,10 @@ def closest_surfaces() -> None:
             edge = min(float(np.linalg.norm(e - q, axis=-1).min()) for e in edges)
             ref = min(pr.LowerDistance() if pr.NbPoints() else np.inf, edge)
             if d > ref * (1 + 1e-12) + 1e-15:
-                raise SystemExit(f"closest point, {n}x{n} surface: {d} against OCCT's {ref}")
+                raise SystemExit(f"closest point, {name}: {d} against OCCT's {ref}")
         ours = best(lambda s=surface, qs=points: [closest_point(s, q) for q in qs], 2) / len(points)
         theirs = best(lambda g=geom, qs=points: [GeomAPI_ProjectPointOnSurf(gp_Pnt(*q), g).NbPoints() for q in qs], 2)
-        row(f"closest point, surface {n}x{n} p={p} (per point)", ours, theirs / len(points))
+        row(f"closest point, {name} (per point)", ours, theirs / len(points))
         row("  the same, first query on a new object", first / len(points), theirs / len(points))
 
 
