@@ -26,7 +26,9 @@ class ResultsPanel(QWidget):
         self.text = QPlainTextEdit()
         self.text.setObjectName("results")
         self.text.setReadOnly(True)
-        self.text.setLineWrapMode(QPlainTextEdit.LineWrapMode.NoWrap)
+        # wrapped to the panel's width, so a long line (Intersect's crossings) is read whole, not
+        # its tail behind a horizontal scroll; a copy still gives each result as one line
+        self.text.setLineWrapMode(QPlainTextEdit.LineWrapMode.WidgetWidth)
         self.text.setFont(QFont("monospace"))
         self.text.setToolTip("Results of Measure, Intersect, Continuity Check, Closest Point and Evaluate; "
                              "select lines and Ctrl+C, or Copy All")
