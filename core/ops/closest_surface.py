@@ -56,8 +56,11 @@ NEWTON_STARTS = 4
 NEWTON_EVERY = 4
 #: a patch is dropped when it cannot be nearer than the best distance by this share of it
 RELATIVE = 1e-13
-#: surfaces whose prepared patches are kept (the last ones searched)
+#: surfaces whose prepared patches are kept (the last ones searched), and the most bytes they
+#: may hold together (a 100 x 100 bicubic's patches, samples and coefficients are ~75 MB; the
+#: last one searched is kept whatever its size)
 CACHED = 16
+CACHE_BYTES = 128 * 2 ** 20
 
 
 class _Patches(NamedTuple):
@@ -229,9 +232,14 @@ def _prepared(surface: BSplineSurface) -> _Prepared:
         return hit[1]
     prepared = _prepare(surface)
     _cache[key] = (surface, prepared)
-    while len(_cache) > CACHED:
+    while len(_cache) > CACHED or (len(_cache) > 1 and sum(map(_bytes, _cache.values())) > CACHE_BYTES):
         _cache.popitem(last=False)
     return prepared
+
+
+def _bytes(entry: tuple[BSplineSurface, _Prepared]) -> int:
+    prep = entry[1]
+    return sum(a.nbytes for a in (*prep.top, prep.samples, prep.patches))
 
 
 def _newton(h: FloatArray, q: FloatArray, s: FloatArray, t: FloatArray, rational: bool,
