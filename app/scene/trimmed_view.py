@@ -24,7 +24,8 @@ from core.trim.edges import loop_edges
 from core.trim.isolines import trimmed_isolines
 from core.trim.tessellate import TrimMeshEvaluator, TrimTessellation, tessellate
 
-from .surface_view import SurfaceView, zebra_field
+from .surface_shading import zebra_field
+from .surface_view import SurfaceView
 
 #: the loops' chordal tolerance in (u, v), as a share of the smallest grid step drawn
 TRIM_SAMPLING = 0.05

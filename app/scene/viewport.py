@@ -80,7 +80,13 @@ class Viewport(QObject):
         else:
             self._frame_pending = self._fitted = None
             self.plotter.renderer.reset_camera(render=False)
+        self._camera_is_set()
         self.request_render()
+
+    def _camera_is_set(self) -> None:
+        """Tell pyvista the camera is placed: its ``Plotter.camera`` resets an unset camera to the
+        bounds of every actor (the ground's grid too, which the fit leaves out) when first read."""
+        self.plotter.renderer.camera.is_set = True
 
     def _frame(self, *_: Any) -> None:
         renderer = self.plotter.renderer
@@ -131,6 +137,7 @@ class Viewport(QObject):
     def set_camera(self, camera: Camera) -> None:
         self._frame_pending = None                  # a stored camera wins over a pending fit
         self.plotter.camera_position = [camera.position, camera.focal_point, camera.view_up]
+        self._camera_is_set()
         self.request_render()
 
     def zoom_at(self, x: float, y: float, steps: int) -> None:

@@ -247,7 +247,7 @@ def test_curvature_colouring_updates_in_place_while_dragging(window) -> None:  #
 
 
 def test_zebra_stripes_follow_the_exact_normals_and_show_two_colours(window) -> None:  # type: ignore[no-untyped-def]
-    from app.scene.surface_view import ZEBRA_DIRECTION, ZEBRA_STRIPES
+    from app.scene.surface_shading import ZEBRA_DIRECTION, ZEBRA_STRIPES
 
     window.edits.add_object("Rational sphere")
     object_id = window.doc.selected_id
