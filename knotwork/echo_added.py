@@ -12,14 +12,14 @@ from typing import Any, Callable
 
 from core.design.io import object_to_dict
 from core.design.model import (
-                    CurveDisplay,
-                    CurveObject,
-                    Design,
-                    DesignObject,
-                    PointDisplay,
-                    PointObject,
-                    SurfaceDisplay,
-                    SurfaceObject,
+    CurveDisplay,
+    CurveObject,
+    Design,
+    DesignObject,
+    PointDisplay,
+    PointObject,
+    SurfaceDisplay,
+    SurfaceObject,
 )
 
 from .lines import call

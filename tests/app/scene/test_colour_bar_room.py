@@ -6,12 +6,11 @@ from __future__ import annotations
 import numpy as np
 import pytest
 from PyQt6.QtWidgets import QApplication
-from vtkmodules.vtkRenderingCore import vtkCamera
 
 from app.scene.framing import MARGIN, frame_points
 from core.design.io import load_design
 from tests.app.conftest import EXAMPLES, save_grab
-from tests.app.scene.test_framing import screen
+from tests.app.scene.test_framing import random_view, screen
 from tests.pixels import rendered, rendered_without
 
 
@@ -20,15 +19,7 @@ from tests.pixels import rendered, rendered_without
 @pytest.mark.parametrize("reserve", [0.15, 0.4])
 def test_a_fit_with_a_reserved_strip_keeps_it_free_and_centres_the_drawing_in_the_rest(
         seed: int, parallel: bool, reserve: float) -> None:
-    rng = np.random.default_rng(seed)
-    points = rng.normal(size=(200, 3)) * rng.uniform(0.1, 10, 3) + rng.normal(size=3) * 5
-    camera = vtkCamera()
-    camera.SetParallelProjection(parallel)
-    direction = rng.normal(size=3)
-    camera.SetFocalPoint(*points.mean(axis=0))
-    camera.SetPosition(*(points.mean(axis=0) - 50 * direction / np.linalg.norm(direction)))
-    camera.SetViewUp(0, 0, 1) if abs(direction[2]) < 0.9 * np.linalg.norm(direction) else camera.SetViewUp(0, 1, 0)
-    aspect = float(rng.uniform(0.5, 2.0))
+    points, camera, aspect = random_view(seed, parallel)
     assert frame_points(camera, points, aspect, reserve=reserve)
     xy = screen(camera, points, aspect)
     low, high = xy.min(axis=0), xy.max(axis=0)

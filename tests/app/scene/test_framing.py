@@ -18,9 +18,9 @@ def screen(camera: vtkCamera, points: np.ndarray, aspect: float) -> np.ndarray:
     return h[:, :2] / h[:, 3:4]
 
 
-@pytest.mark.parametrize("seed", range(12))
-@pytest.mark.parametrize("parallel", [False, True])
-def test_the_fit_fills_the_limiting_axis_and_centres_both(seed: int, parallel: bool) -> None:
+def random_view(seed: int, parallel: bool) -> tuple[np.ndarray, vtkCamera, float]:
+    """A random cloud of 200 points (axes 0.1 .. 10 apart in scale, off the origin), a camera
+    looking at it from a random direction, and a random aspect ratio."""
     rng = np.random.default_rng(seed)
     points = rng.normal(size=(200, 3)) * rng.uniform(0.1, 10, 3) + rng.normal(size=3) * 5
     camera = vtkCamera()
@@ -29,7 +29,13 @@ def test_the_fit_fills_the_limiting_axis_and_centres_both(seed: int, parallel: b
     camera.SetFocalPoint(*points.mean(axis=0))
     camera.SetPosition(*(points.mean(axis=0) - 50 * direction / np.linalg.norm(direction)))
     camera.SetViewUp(0, 0, 1) if abs(direction[2]) < 0.9 * np.linalg.norm(direction) else camera.SetViewUp(0, 1, 0)
-    aspect = float(rng.uniform(0.5, 2.0))
+    return points, camera, float(rng.uniform(0.5, 2.0))
+
+
+@pytest.mark.parametrize("seed", range(12))
+@pytest.mark.parametrize("parallel", [False, True])
+def test_the_fit_fills_the_limiting_axis_and_centres_both(seed: int, parallel: bool) -> None:
+    points, camera, aspect = random_view(seed, parallel)
     assert frame_points(camera, points, aspect)
     xy = screen(camera, points, aspect)
     low, high = xy.min(axis=0), xy.max(axis=0)

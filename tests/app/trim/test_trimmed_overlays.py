@@ -15,6 +15,7 @@ from core.construct.conics import circle
 from core.design.model import SurfaceDisplay, SurfaceObject, TrimmedSurfaceObject, trimmed_object
 from core.geometry.surface import BSplineSurface
 from core.trim.model import TrimLoop, domain_loop, oriented_trim
+from tests.app.trim.conftest import shown_from_above
 
 pytestmark = pytest.mark.gui
 
@@ -47,24 +48,8 @@ def hole_polygon() -> tuple[shapely.Polygon, float]:
     return shapely.Polygon(ring), slack
 
 
-@pytest.fixture
-def plotter():  # type: ignore[no-untyped-def]
-    import pyvista as pv
-
-    p = pv.Plotter(off_screen=True, window_size=(400, 400))
-    yield p
-    p.close()
-
-
 def shown(plotter, obj):  # type: ignore[no-untyped-def]
-    from app.scene.scene import Scene
-
-    scene = Scene(plotter)
-    view = scene.add(0, obj)
-    plotter.view_xy()
-    plotter.reset_camera()
-    plotter.render()
-    return scene, view
+    return shown_from_above(plotter, obj)
 
 
 def isolines_uv(view) -> list[np.ndarray]:  # type: ignore[no-untyped-def]

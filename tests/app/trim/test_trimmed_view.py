@@ -9,6 +9,7 @@ from core.construct.conics import circle
 from core.design.model import SurfaceDisplay, SurfaceObject, TrimmedSurfaceObject, trimmed_object
 from core.geometry.surface import BSplineSurface
 from core.trim.model import TrimLoop, domain_loop, oriented_trim
+from tests.app.trim.conftest import shown_from_above
 
 pytestmark = pytest.mark.gui
 
@@ -22,23 +23,8 @@ def plate() -> TrimmedSurfaceObject:
     return trimmed_object(SurfaceObject("plate", s, SurfaceDisplay(color=COLOUR, show_net=False, show_points=False)), t)
 
 
-@pytest.fixture
-def plotter():  # type: ignore[no-untyped-def]
-    import pyvista as pv
-
-    p = pv.Plotter(off_screen=True, window_size=(400, 400))
-    yield p
-    p.close()
-
-
 def shown(plotter, obj):  # type: ignore[no-untyped-def]
-    from app.scene.scene import Scene
-
-    scene = Scene(plotter)
-    view = scene.add(0, obj)
-    plotter.view_xy()
-    plotter.reset_camera()
-    plotter.render()
+    scene, view = shown_from_above(plotter, obj)
     return scene, view, np.asarray(plotter.screenshot(None, return_img=True))[..., :3].astype(int)
 
 
